@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because VTK's MPI dependency probes it.
+project(auvmag VERSION 0.1.0
+        DESCRIPTION "AUV magnetometer calibration and magnetic anomaly mapping"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake" "/usr/share/cmake/geographiclib")
+
+# AUVMAG_CORE_ONLY builds just the GUI-free core and its fuzz target (used by the libFuzzer
+# build with clang, which needs none of Qt or VTK).
+option(AUVMAG_CORE_ONLY "Build only auvmag::core (and the fuzz targets)" OFF)
+option(AUVMAG_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(FastFloat REQUIRED)
+find_package(GeographicLib REQUIRED)
+# Debian's GeographicLib ships only a Find module with variables: wrap it once.
+add_library(auvmag_geographiclib INTERFACE)
+target_include_directories(auvmag_geographiclib SYSTEM INTERFACE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(auvmag_geographiclib INTERFACE ${GeographicLib_LIBRARIES})
+add_library(GeographicLib::GeographicLib ALIAS auvmag_geographiclib)
+
+set(AUVMAG_RESOURCE_DIR "${CMAKE_SOURCE_DIR}/resources")
+set(AUVMAG_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/auvmag")
+
+add_subdirectory(core)
+
+if(AUVMAG_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
+if(NOT AUVMAG_CORE_ONLY)
+  find_package(CLI11 REQUIRED)
+  find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test)
+  qt_standard_project_setup()
+  find_package(VTK REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonColor FiltersSources FiltersGeneral
+    RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
+    InteractionStyle InteractionWidgets)
+  find_package(Catch2 REQUIRED)
+  find_package(benchmark REQUIRED)
+
+  add_subdirectory(widgets)
+  add_subdirectory(app)
+
+  enable_testing()
+  add_subdirectory(tests)
+
+  install(FILES resources/igrf14coeffs.txt DESTINATION ${AUVMAG_INSTALL_DATADIR})
+  install(DIRECTORY resources/sample DESTINATION ${AUVMAG_INSTALL_DATADIR})
+endif()

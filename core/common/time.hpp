@@ -1,0 +1,27 @@
+#pragma once
+// UTC time handling. Times are carried as seconds since 1970-01-01T00:00:00Z in a double
+// (resolution about 0.25 µs for present-day dates, enough for the µs of SPEC §1). Leap seconds
+// are ignored, as in POSIX time and in every dive log we read.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace auvmag {
+
+/// Parses ISO 8601 UTC: "YYYY-MM-DD", "YYYY-MM-DDThh:mm", "YYYY-MM-DDThh:mm:ss[.f…]" with an
+/// optional "Z" or "±hh:mm" offset ('T' may be a space). Returns nullopt when the text is not
+/// such a time or names an impossible date (2023-02-30, 25:00).
+std::optional<double> parseIsoTime(std::string_view text);
+
+/// "2022-10-12T09:00:00.100000Z" with `fraction_digits` decimals (0–6).
+std::string formatIsoTime(double unix_s, int fraction_digits = 3);
+
+/// Calendar year plus the elapsed fraction of that year (e.g. 2020-07-02T00:00Z → 2020.5):
+/// the time argument of the IGRF.
+double decimalYear(double unix_s);
+
+/// Seconds since the epoch at 00:00 UTC on the given proleptic Gregorian date.
+double unixFromCivil(int year, int month, int day);
+
+}  // namespace auvmag

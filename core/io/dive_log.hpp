@@ -1,0 +1,99 @@
+#pragma once
+// A dive log in memory (SPEC §1): every stream resampled onto the magnetometer's timestamps.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/progress.hpp"
+
+namespace auvmag::io {
+
+/// One problem with one record, reported rather than thrown (rows skipped, NaN, gaps).
+struct RecordIssue {
+  std::string file;
+  std::size_t line = 0;    ///< 1-based line in file
+  std::size_t column = 0;  ///< 1-based column (field index), 0 when the whole row is concerned
+  std::string reason;
+};
+
+/// Samples of the magnetometer stream for which another stream gave no value: outside that
+/// stream's time span, or inside one of its gaps longer than ReadOptions::max_gap_s.
+struct StreamGap {
+  std::string file;        ///< the stream's (first) file
+  std::string channels;    ///< comma-separated channel names of that stream
+  double start_s = 0;      ///< first sample time without a value (Unix seconds, UTC)
+  double end_s = 0;        ///< last sample time without a value
+  std::size_t samples = 0; ///< magnetometer samples that got NaN
+};
+
+struct LoadReport {
+  std::vector<std::string> files;
+  std::size_t rows_read = 0;     ///< data rows seen in all files (not comments or headers)
+  std::size_t rows_skipped = 0;  ///< rows not used; rows_read - rows_skipped rows contributed
+  /// Skipped rows in file order, at most kMaxListedIssues of them (rows_skipped has the count).
+  std::vector<RecordIssue> skipped;
+  std::vector<StreamGap> gaps;
+  /// Human-readable lines for the user ("N rows skipped: first at file:line (reason)", …).
+  std::vector<std::string> warnings;
+
+  static constexpr std::size_t kMaxListedIssues = 100;
+};
+
+struct DiveLog {
+  /// Sample times, seconds since 1970-01-01 UTC, strictly increasing.
+  std::vector<double> time_s;
+  // Channels: each either empty (absent from every file) or time_s.size() long; NaN = no value.
+  std::vector<double> lat_deg, lon_deg;  ///< WGS84
+  std::vector<double> depth_m;           ///< below sea surface, positive down (height = −depth)
+  std::vector<double> altitude_m;        ///< above the seabed
+  std::vector<double> heading_deg;       ///< clockwise from true north, [0, 360)
+  std::vector<double> pitch_deg;         ///< positive nose up
+  std::vector<double> roll_deg;          ///< positive starboard down
+  std::vector<double> mag_x_nT, mag_y_nT, mag_z_nT;  ///< sensor frame
+  std::vector<double> temp_degC;
+  std::vector<double> f_ref_nT;          ///< scalar reference magnetometer
+  /// Profile id per sample as an index into line_names; -1 = not on a profile. Empty if absent.
+  std::vector<std::int32_t> line;
+  std::vector<std::string> line_names;
+
+  LoadReport report;
+
+  std::size_t size() const { return time_s.size(); }
+  bool hasPosition() const { return !lat_deg.empty() && !lon_deg.empty(); }
+  /// Names (SPEC §1 spelling) of the channels present, in SPEC order, "time" first.
+  std::vector<std::string> channelNames() const;
+};
+
+struct ReadOptions {
+  /// A gap longer than this in a non-magnetometer stream leaves NaN (seconds).
+  double max_gap_s = 2.0;
+  /// Path of a format file (SPEC §1 "--format layout.json"); empty = SPEC layout.
+  std::string format_file;
+};
+
+/// Reads one or many CSV files into one log. Files with the same set of columns are one stream
+/// (concatenated in time order); the stream holding mag_x/mag_y/mag_z gives the sample times and
+/// every other stream is interpolated onto them (linear; angles through unit vectors).
+/// Throws InputError (file, line, column) for malformed files, Error for impossible requests;
+/// per-row problems go to DiveLog::report. Reports progress and honours cancellation.
+DiveLog readDiveLog(const std::vector<std::string>& paths, const ReadOptions& options = {},
+                    const Progress* progress = nullptr);
+
+/// What `auvmag info` prints (SPEC §2).
+struct LogSummary {
+  std::size_t samples = 0;
+  double rate_Hz = 0;          ///< median sample rate
+  double start_s = 0, end_s = 0;
+  std::vector<std::string> columns;
+  /// Gaps in the sample times longer than max_gap_s (start, end Unix seconds).
+  std::vector<std::pair<double, double>> time_gaps;
+  bool has_bbox = false;
+  double lat_min_deg = 0, lat_max_deg = 0, lon_min_deg = 0, lon_max_deg = 0;
+  double depth_min_m = 0, depth_max_m = 0;
+};
+
+LogSummary summarize(const DiveLog& log, double max_gap_s = 2.0);
+
+}  // namespace auvmag::io

@@ -1,0 +1,8 @@
+add_subdirectory(common)
+add_subdirectory(io)
+add_subdirectory(geomag)
+
+# core/ must stay GUI-free: no Qt Widgets, no VTK (after QGIS's forbidden-include test).
+add_test(NAME core/no_gui_in_core
+  COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${CMAKE_SOURCE_DIR}/core
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_gui.cmake)
