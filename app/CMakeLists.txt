@@ -1,1 +1,1 @@
-# (to be filled)
+add_subdirectory(cli)

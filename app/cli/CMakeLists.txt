@@ -1,0 +1,9 @@
+add_executable(auvmag
+  main.cpp
+  terminal_progress.cpp terminal_progress.hpp
+  verbs.hpp
+  verb_info.cpp
+  verb_igrf.cpp)
+target_link_libraries(auvmag PRIVATE auvmag::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(auvmag PRIVATE -Wall -Wextra -Wpedantic)
+install(TARGETS auvmag RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

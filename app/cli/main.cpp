@@ -1,0 +1,55 @@
+// auvmag: the command line over auvmag::core. One program, one verb per step of the chain
+// (SPEC §2). Exit status: 0 success, 1 bad data or failed work, 2 usage error.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "common/error.hpp"
+#include "verbs.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"auvmag " AUVMAG_VERSION
+               " - AUV magnetometer calibration and magnetic anomaly mapping",
+               "auvmag"};
+  app.set_version_flag("--version", "auvmag " AUVMAG_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough();
+
+  auvmag::cli::GlobalOptions global;
+  app.add_flag("-q,--quiet", global.quiet, "No progress output on stderr");
+
+  struct Verb {
+    CLI::App* command;
+    auvmag::cli::Runner run;
+  };
+  std::vector<Verb> verbs;
+  auto add = [&](const char* name, const char* description, auto factory) {
+    CLI::App* sub = app.add_subcommand(name, description);
+    verbs.push_back({sub, factory(*sub, global)});
+  };
+  add("info", "Sample count, rate, time span, columns, gaps and bounding box of a dive log",
+      auvmag::cli::addInfoVerb);
+  add("igrf", "IGRF-14 field at a place and time: north east down total (nT)",
+      auvmag::cli::addIgrfVerb);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    for (const Verb& verb : verbs) {
+      if (verb.command->parsed()) verb.run();
+    }
+  } catch (const auvmag::Cancelled&) {
+    std::fprintf(stderr, "auvmag: cancelled; no output was written\n");
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "auvmag: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,65 @@
+#include "terminal_progress.hpp"
+
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+
+namespace auvmag::cli {
+namespace {
+
+Progress* g_interruptible = nullptr;
+
+extern "C" void onInterrupt(int) {
+  // std::atomic<bool> is lock-free here, so setting it is async-signal-safe.
+  if (g_interruptible) g_interruptible->cancel();
+}
+
+}  // namespace
+
+TerminalProgress::TerminalProgress(bool quiet)
+    : progress_([this](double f, const std::string& s) { report(f, s); }),
+      quiet_(quiet),
+      tty_(isatty(STDERR_FILENO) != 0) {
+  g_interruptible = &progress_;
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+}
+
+TerminalProgress::~TerminalProgress() {
+  finish();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  g_interruptible = nullptr;
+}
+
+void TerminalProgress::finish() {
+  if (drawn_ && tty_) std::fputc('\n', stderr);
+  drawn_ = false;
+}
+
+void TerminalProgress::report(double fraction, const std::string& stage) {
+  if (quiet_) return;
+  const int percent = static_cast<int>(fraction * 100.0 + 0.5);
+  const auto now = std::chrono::steady_clock::now();
+  if (tty_) {
+    // Redraw at most 20 times a second.
+    if (percent == last_percent_ && stage == last_stage_) return;
+    if (percent != 100 && now - last_draw_ < std::chrono::milliseconds(50)) return;
+    constexpr int kWidth = 30;
+    const int filled = percent * kWidth / 100;
+    std::fprintf(stderr, "\r%-24.24s [%.*s%*s] %3d%%", stage.c_str(), filled,
+                 "##############################", kWidth - filled, "", percent);
+    std::fflush(stderr);
+    drawn_ = true;
+  } else {
+    // Plain lines: one per stage and per 10 %.
+    if (stage == last_stage_ && percent / 10 == last_percent_ / 10) return;
+    std::fprintf(stderr, "%s: %d%%\n", stage.c_str(), percent);
+  }
+  last_percent_ = percent;
+  last_stage_ = stage;
+  last_draw_ = now;
+}
+
+}  // namespace auvmag::cli

@@ -1,0 +1,37 @@
+#pragma once
+// Progress on stderr for the CLI: a redrawn bar on a terminal, plain lines otherwise (logs, CI).
+// Ctrl-C raises the cancel flag of the Progress it owns, so a long verb stops cleanly and leaves
+// no half-written output.
+
+#include <chrono>
+#include <string>
+
+#include "common/progress.hpp"
+
+namespace auvmag::cli {
+
+class TerminalProgress {
+ public:
+  /// quiet: print nothing (the cancel flag still works).
+  explicit TerminalProgress(bool quiet);
+  ~TerminalProgress();
+  TerminalProgress(const TerminalProgress&) = delete;
+  TerminalProgress& operator=(const TerminalProgress&) = delete;
+
+  const Progress& progress() const { return progress_; }
+  /// Ends the bar's line on a terminal.
+  void finish();
+
+ private:
+  void report(double fraction, const std::string& stage);
+
+  Progress progress_;
+  bool quiet_;
+  bool tty_;
+  int last_percent_ = -1;
+  std::string last_stage_;
+  std::chrono::steady_clock::time_point last_draw_{};
+  bool drawn_ = false;
+};
+
+}  // namespace auvmag::cli

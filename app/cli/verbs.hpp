@@ -1,0 +1,22 @@
+#pragma once
+// Each verb registers its options on a CLI11 subcommand and returns the function that runs it.
+// Runners throw auvmag::Error (exit 1); CLI11 handles usage errors (exit 2).
+
+#include <functional>
+
+namespace CLI {
+class App;
+}
+
+namespace auvmag::cli {
+
+struct GlobalOptions {
+  bool quiet = false;
+};
+
+using Runner = std::function<void()>;
+
+Runner addInfoVerb(CLI::App& app, const GlobalOptions& global);
+Runner addIgrfVerb(CLI::App& app, const GlobalOptions& global);
+
+}  // namespace auvmag::cli
