@@ -40,10 +40,11 @@ function(auvmag_add_benchmark name)
   target_compile_definitions(bench_${name} PRIVATE
     AUVMAG_TEST_DATA_DIR="${AUVMAG_TEST_DATA_DIR}"
     AUVMAG_BENCH_WORK_DIR="${CMAKE_BINARY_DIR}/bench-work")
-  add_custom_command(TARGET bench POST_BUILD
+  # add_custom_command(TARGET bench ...) is refused from subdirectories: one run target each.
+  add_custom_target(run_bench_${name}
     COMMAND bench_${name} --benchmark_counters_tabular=true
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR} VERBATIM)
-  add_dependencies(bench bench_${name})
+  add_dependencies(bench run_bench_${name})
 endfunction()
 
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/test-output")
