@@ -1,0 +1,20 @@
+#pragma once
+// Ready-made dives after the three vehicles of Oehler et al. (2024), Table 1: each preset's
+// calibration manoeuvre, sample rate and vehicle field give about the raw total-field scatter
+// reported there (STD of |H_mes| − F_IGRF over the manoeuvre): NemoSens ≈ 40 nT (figure-8,
+// ±25° roll), Sentry ≈ 100 nT (level spins), HUGIN ≈ 120 nT (squares with ±20° dives).
+
+#include <string>
+#include <vector>
+
+#include "simulation/config.hpp"
+
+namespace auvmag::simulation {
+
+/// "nemosens", "sentry", "hugin".
+std::vector<std::string> presetNames();
+
+/// The named preset; throws Error naming the known presets for any other name.
+SimulationConfig preset(const std::string& name);
+
+}  // namespace auvmag::simulation

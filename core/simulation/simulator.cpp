@@ -1,0 +1,404 @@
+#include "simulation/simulator.hpp"
+
+#include <Eigen/LU>
+#include <GeographicLib/LocalCartesian.hpp>
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "common/error.hpp"
+#include "common/time.hpp"
+#include "geomag/igrf.hpp"
+#include "simulation/track.hpp"
+
+namespace auvmag::simulation {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+constexpr double kRadToDeg = 180.0 / kPi;
+// Periods of the small attitude oscillations (s): incommensurate, so pitch and roll do not
+// lock together.
+constexpr double kPitchWobblePeriod_s = 9.0;
+constexpr double kRollWobblePeriod_s = 6.3;
+constexpr double kTempDriftPeriod_s = 5400.0;
+constexpr double kTempDrift_degC = 0.3;
+
+// Centred moving average over `window` samples (shrinking at the ends).
+std::vector<double> boxSmooth(const std::vector<double>& x, std::size_t window) {
+  const std::size_t n = x.size();
+  if (window < 2 || n == 0) return x;
+  const std::size_t half = window / 2;
+  std::vector<double> prefix(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + x[i];
+  std::vector<double> y(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t a = i > half ? i - half : 0;
+    const std::size_t b = std::min(n, i + half + 1);
+    y[i] = (prefix[b] - prefix[a]) / static_cast<double>(b - a);
+  }
+  return y;
+}
+
+// Twice, so the result (depth, roll) has a continuous slope: pitch stays smooth.
+std::vector<double> smooth(const std::vector<double>& x, std::size_t window) {
+  return boxSmooth(boxSmooth(x, window), window);
+}
+
+double normalizedHeadingDeg(double heading_rad) {
+  double h = std::fmod(heading_rad * kRadToDeg, 360.0);
+  if (h < 0) h += 360.0;
+  if (h >= 360.0) h = 0.0;
+  return h;
+}
+
+const char* fomKind(FomPattern p) {
+  switch (p) {
+    case FomPattern::FigureEight:
+      return "figure-8";
+    case FomPattern::Spins:
+      return "spins";
+    case FomPattern::Squares:
+      return "squares";
+  }
+  return "";
+}
+
+void validate(const SimulationConfig& c) {
+  if (!(c.sample_rate_Hz > 0) || !(c.vehicle.speed_mps > 0))
+    throw Error("the sample rate and the vehicle speed must be positive");
+  if (!(std::abs(c.origin_lat_deg) < 89) || !std::isfinite(c.origin_lon_deg))
+    throw Error("the origin must be a finite position away from the poles");
+  if (!(c.survey.altitude_m > 0) || !(c.fom.altitude_m > 0))
+    throw Error("survey and manoeuvre altitudes must be positive");
+  for (int i = 0; i < 3; ++i)
+    if (!(c.sensor.noise_sigma_nT[i] >= 0)) throw Error("noise sigmas must not be negative");
+  for (const Tone& t : c.sensor.tones)
+    if (!(t.frequency_Hz > 0)) throw Error("tone frequencies must be positive");
+}
+
+// Altitude each phase is flown at; transits blend between their neighbours'.
+double phaseAltitude(const SimulationConfig& c, Phase p) {
+  return p == Phase::Fom ? c.fom.altitude_m : c.survey.altitude_m;
+}
+
+}  // namespace
+
+calibration::Olsen9 equivalentOlsen(const SimulationConfig& config) {
+  const Eigen::Matrix3d sp = config.sensor.olsen.SP();
+  const Eigen::Matrix3d m = sp * (Eigen::Matrix3d::Identity() + config.vehicle.soft_iron);
+  const Eigen::Vector3d o = sp * config.vehicle.hard_iron_nT + config.sensor.olsen.O_nT;
+  return calibration::Olsen9::fromAffine(m, o);
+}
+
+SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
+                       const Progress* progress) {
+  validate(config);
+  auto report = [&](double f, const char* stage) {
+    if (progress) progress->update(f, stage);
+  };
+  report(0.0, "planning the track");
+
+  SimulatedDive dive;
+  dive.config = config;
+  dive.seed = seed;
+  SimulationTruth& truth = dive.truth;
+  truth.olsen = equivalentOlsen(config);
+
+  const DivePlan plan = planDive(config);
+  const double rate = config.sample_rate_Hz;
+  const double spacing_m = config.vehicle.speed_mps / rate;
+  const TrackSamples track = sampleTrack(plan, spacing_m);
+  const std::size_t n = track.size();
+  auto phaseOf = [&](std::size_t i) { return plan.segments[track.segment[i]].phase; };
+  auto segmentOf = [&](std::size_t i) -> const Segment& { return plan.segments[track.segment[i]]; };
+
+  io::DiveLog& log = dive.log;
+  log.time_s.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    log.time_s[i] = config.start_unix_s + static_cast<double>(i) / rate;
+
+  // --- Depth: seabed-following at the phase's altitude, constant in the manoeuvre (plus the
+  // climbs and dives of the squares), then smoothed to the vehicle's response time.
+  report(0.05, "attitude and depth");
+  std::vector<double> seabed(n), depth_target(n);
+  for (std::size_t i = 0; i < n; ++i)
+    seabed[i] = seabedDepth_m(config.seabed, track.north_m[i], track.east_m[i]);
+  const double fom_depth_m =
+      seabedDepth_m(config.seabed, plan.fom_centre.north_m, plan.fom_centre.east_m) -
+      config.fom.altitude_m;
+  // Peak slope of −H/2·(1 − cos(2πs/L)) is H·π/L: H gives the planned peak pitch.
+  const double dive_side_m = config.fom.side_m - 2 * config.fom.radius_m;
+  const double dive_height_m = std::tan(config.fom.pitch_deg * kDegToRad) * dive_side_m / kPi;
+  for (std::size_t i = 0; i < n;) {
+    const Phase p = phaseOf(i);
+    std::size_t j = i;
+    while (j < n && phaseOf(j) == p) ++j;
+    for (std::size_t k = i; k < j; ++k) {
+      if (p == Phase::Fom) {
+        double d = fom_depth_m;
+        const Segment& s = segmentOf(k);
+        if (config.fom.pattern == FomPattern::Squares && s.turn == 0)
+          d -= 0.5 * dive_height_m * (1 - std::cos(2 * kPi * track.s_in_segment_m[k] / s.length_m));
+        depth_target[k] = d;
+      } else if (p == Phase::Transit) {
+        const double from = i == 0 ? config.fom.altitude_m : phaseAltitude(config, phaseOf(i - 1));
+        const double to = j == n ? config.survey.altitude_m : phaseAltitude(config, phaseOf(j));
+        const double f = static_cast<double>(k - i) / static_cast<double>(j - i);
+        depth_target[k] = seabed[k] - (from + (to - from) * 0.5 * (1 - std::cos(kPi * f)));
+      } else {
+        depth_target[k] = seabed[k] - config.survey.altitude_m;
+      }
+    }
+    i = j;
+  }
+  const auto window =
+      static_cast<std::size_t>(std::max(1.0, std::round(config.smoothing_s * rate)));
+  std::vector<double> depth = smooth(depth_target, window);
+
+  // --- Small pitch and roll oscillations (pitch through a matching depth ripple, so depth
+  // and pitch stay consistent), with the amplitude of the phase, blended at phase changes.
+  std::vector<double> wobble_deg(n), roll_target(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Segment& s = segmentOf(i);
+    const bool fom = s.phase == Phase::Fom;
+    wobble_deg[i] = fom ? config.fom.wobble_deg : config.survey.wobble_deg;
+    double bank = config.survey.turn_roll_deg;
+    if (fom && config.fom.pattern == FomPattern::FigureEight) bank = config.fom.roll_deg;
+    if (fom && config.fom.pattern == FomPattern::Spins) bank = 0;
+    roll_target[i] = s.turn * bank;
+  }
+  wobble_deg = smooth(wobble_deg, window);
+  const std::vector<double> roll_smooth = smooth(roll_target, window);
+  const double ripple_per_deg_m = config.vehicle.speed_mps * kPitchWobblePeriod_s / (2 * kPi);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / rate;
+    depth[i] += std::tan(wobble_deg[i] * kDegToRad) * ripple_per_deg_m *
+                std::sin(2 * kPi * t / kPitchWobblePeriod_s);
+  }
+
+  if (*std::min_element(depth.begin(), depth.end()) < 1.0)
+    throw Error("the seabed is too shallow for the planned altitudes: the vehicle would surface");
+  log.depth_m = depth;
+  log.altitude_m.resize(n);
+  log.heading_deg.resize(n);
+  log.pitch_deg.resize(n);
+  log.roll_deg.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / rate;
+    log.altitude_m[i] = seabed[i] - depth[i];
+    log.heading_deg[i] = normalizedHeadingDeg(track.heading_rad[i]);
+    const std::size_t a = i > 0 ? i - 1 : 0;
+    const std::size_t b = std::min(n - 1, i + 1);
+    const double run_m = static_cast<double>(b - a) * spacing_m;
+    log.pitch_deg[i] = b > a ? std::atan2(-(depth[b] - depth[a]), run_m) * kRadToDeg : 0.0;
+    log.roll_deg[i] =
+        roll_smooth[i] + wobble_deg[i] * std::sin(2 * kPi * t / kRollWobblePeriod_s + 1.0);
+  }
+
+  // --- Positions, profiles, manoeuvres.
+  const GeographicLib::LocalCartesian local(config.origin_lat_deg, config.origin_lon_deg, 0.0);
+  log.lat_deg.resize(n);
+  log.lon_deg.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double h = 0;
+    local.Reverse(track.east_m[i], track.north_m[i], -depth[i], log.lat_deg[i], log.lon_deg[i], h);
+  }
+  log.line.assign(n, -1);
+  for (const PlannedLine& l : plan.lines) log.line_names.push_back(l.name);
+  truth.lines.resize(plan.lines.size());
+  std::vector<bool> seen(plan.lines.size(), false);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Segment& s = segmentOf(i);
+    if (s.phase == Phase::Fom) {
+      if (truth.foms.empty() || truth.foms.back().last + 1 != i) {
+        truth.foms.push_back({fomKind(config.fom.pattern), log.time_s[i], log.time_s[i], i, i});
+      }
+      truth.foms.back().last = i;
+      truth.foms.back().end_s = log.time_s[i];
+    }
+    if (s.phase != Phase::Line && s.phase != Phase::Tie) continue;
+    log.line[i] = s.group;
+    LineTruth& lt = truth.lines[s.group];
+    if (!seen[s.group]) {
+      seen[s.group] = true;
+      lt.name = plan.lines[s.group].name;
+      lt.tie = plan.lines[s.group].tie;
+      lt.heading_deg = normalizedHeadingDeg(s.start.heading_rad);
+      lt.start_s = log.time_s[i];
+      lt.start_lat_deg = log.lat_deg[i];
+      lt.start_lon_deg = log.lon_deg[i];
+      lt.start_north_m = track.north_m[i];
+      lt.start_east_m = track.east_m[i];
+    }
+    lt.end_s = log.time_s[i];
+    lt.end_lat_deg = log.lat_deg[i];
+    lt.end_lon_deg = log.lon_deg[i];
+    lt.end_north_m = track.north_m[i];
+    lt.end_east_m = track.east_m[i];
+  }
+
+  // --- Main field at every sample.
+  report(0.15, "IGRF-14");
+  const geomag::Igrf& igrf = geomag::Igrf::igrf14();
+  std::vector<geomag::GeodeticPoint> points(n);
+  std::vector<double> years(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    points[i] = {log.lat_deg[i], log.lon_deg[i], -depth[i]};
+    years[i] = decimalYear(log.time_s[i]);
+  }
+  const std::vector<geomag::FieldNED> main_field = igrf.field(points, years);
+
+  // --- Buried sources: induced moments along the main field over the survey.
+  report(0.45, "buried sources");
+  const geomag::FieldNED centre_field = igrf.field(
+      geomag::GeodeticPoint{log.lat_deg[n / 2], log.lon_deg[n / 2], -depth[n / 2]}, years[n / 2]);
+  const Eigen::Vector3d b_hat =
+      Eigen::Vector3d(centre_field.north_nT, centre_field.east_nT, centre_field.down_nT)
+          .normalized();
+  std::vector<Dipole> dipoles;
+  auto place = [&](Dipole d, double north_m, double east_m, double burial_m) {
+    d.position_ned_m = {north_m, east_m, seabedDepth_m(config.seabed, north_m, east_m) + burial_m};
+    double h = 0;
+    local.Reverse(east_m, north_m, -d.position_ned_m.z(), d.lat_deg, d.lon_deg, h);
+    dipoles.push_back(std::move(d));
+  };
+  for (const PointSource& src : config.sources) {
+    double north_m = 0, east_m = 0;
+    plan.surveyPoint(src.along_fraction, src.across_fraction, north_m, east_m);
+    if (src.under_line) {
+      const double across_m = (src.across_fraction - 0.5) * plan.survey_width_m;
+      const double step_m = plan.line_count > 1 ? plan.survey_width_m / (plan.line_count - 1) : 1.0;
+      const int k =
+          std::clamp(static_cast<int>(std::lround(across_m / step_m + 0.5 * (plan.line_count - 1))),
+                     0, plan.line_count - 1);
+      const double shift_m = plan.lineOffset(k) - across_m;
+      north_m += shift_m * plan.across_north;
+      east_m += shift_m * plan.across_east;
+    }
+    Dipole d;
+    d.name = src.name;
+    d.kind = src.name.rfind("wreck", 0) == 0 ? "wreck" : "object";
+    d.moment_ned_Am2 = src.induced_Am2 * b_hat + src.remanent_ned_Am2;
+    place(d, north_m, east_m, src.burial_m);
+  }
+  for (const CableSource& cable : config.cables) {
+    double n0 = 0, e0 = 0, n1 = 0, e1 = 0;
+    plan.surveyPoint(cable.from_along, cable.from_across, n0, e0);
+    plan.surveyPoint(cable.to_along, cable.to_across, n1, e1);
+    const double length_m = std::hypot(n1 - n0, e1 - e0);
+    if (!(cable.spacing_m > 0)) throw Error("the cable's dipole spacing must be positive");
+    const int count = static_cast<int>(std::floor(length_m / cable.spacing_m)) + 1;
+    const Eigen::Vector3d along((n1 - n0) / length_m, (e1 - e0) / length_m, 0.0);
+    for (int k = 0; k < count; ++k) {
+      const double f = count > 1 ? static_cast<double>(k) / (count - 1) : 0.0;
+      Dipole d;
+      d.name = cable.name + "-" + std::to_string(k + 1);
+      d.kind = "cable";
+      // The armour's magnetisation varies along the cable: periods of 17 and 23 dipoles.
+      d.moment_ned_Am2 = cable.induced_Am2 * (1 + 0.3 * std::sin(2 * kPi * k / 17.0)) * b_hat +
+                         cable.remanent_Am2 * std::cos(2 * kPi * k / 23.0 + 0.5) * along;
+      place(d, n0 + f * (n1 - n0), e0 + f * (e1 - e0), cable.burial_m);
+    }
+  }
+  const auto [nmin, nmax] = std::minmax_element(track.north_m.begin(), track.north_m.end());
+  const auto [emin, emax] = std::minmax_element(track.east_m.begin(), track.east_m.end());
+  const DipoleSet sources(dipoles, *nmin, *nmax, *emin, *emax);
+  truth.dipoles = std::move(dipoles);
+
+  // The trend and the external variation are referred to the manoeuvre (see config.hpp).
+  const std::size_t fom_first = truth.foms.empty() ? 0 : truth.foms.front().first;
+  const std::size_t fom_last = truth.foms.empty() ? 0 : truth.foms.front().last;
+  const std::size_t fom_mid = (fom_first + fom_last) / 2;
+  Eigen::Vector3d fom_centroid_m = Eigen::Vector3d::Zero();
+  for (std::size_t i = fom_first; i <= fom_last; ++i)
+    fom_centroid_m += Eigen::Vector3d(track.north_m[i], track.east_m[i], depth[i]);
+  fom_centroid_m /= static_cast<double>(fom_last - fom_first + 1);
+  truth.geology_reference_ned_nT = geologyField_nT(config.geology, fom_centroid_m);
+  truth.diurnal_reference_s = log.time_s[fom_mid];
+  const double diurnal_reference_nT =
+      diurnal_nT(config.diurnal, log.time_s[fom_mid], log.lon_deg[fom_mid]);
+
+  // --- Field, vehicle, sensor, noise.
+  report(0.5, "field and sensor");
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uniform_phase(0.0, 2 * kPi);
+  for (std::size_t k = 0; k < config.sensor.tones.size(); ++k)
+    truth.tone_phase_rad.push_back(uniform_phase(rng));
+  std::normal_distribution<double> gauss(0.0, 1.0);
+
+  const Eigen::Matrix3d sp = config.sensor.olsen.SP();
+  const Eigen::Matrix3d m_total = sp * (Eigen::Matrix3d::Identity() + config.vehicle.soft_iron);
+  const Eigen::Vector3d o_total = sp * config.vehicle.hard_iron_nT + config.sensor.olsen.O_nT;
+  // Noise maps into the calibrated frame through the equivalent model's inverse (S·P)⁻¹.
+  const Eigen::Matrix3d to_cal = truth.olsen.SP().inverse();
+  std::vector<Eigen::Vector3d> tone_cal;
+  for (const Tone& t : config.sensor.tones) tone_cal.push_back(to_cal * t.amplitude_nT);
+
+  for (auto* v : {&truth.f_true_nT, &truth.igrf_f_nT, &truth.anomaly_nT, &truth.diurnal_nT,
+                  &truth.clean_x_nT, &truth.clean_y_nT, &truth.clean_z_nT, &log.mag_x_nT,
+                  &log.mag_y_nT, &log.mag_z_nT, &log.temp_degC})
+    v->resize(n);
+  double floor_variance_sum = 0;
+  const std::size_t chunk = 8192;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i % chunk == 0) report(0.5 + 0.5 * static_cast<double>(i) / n, "field and sensor");
+    const double t = static_cast<double>(i) / rate;
+    const geomag::FieldNED& f = main_field[i];
+    const Eigen::Vector3d b_igrf(f.north_nT, f.east_nT, f.down_nT);
+    const Eigen::Vector3d p(track.north_m[i], track.east_m[i], depth[i]);
+    const Eigen::Vector3d b_anom =
+        sources.field_nT(p) + geologyField_nT(config.geology, p) - truth.geology_reference_ned_nT;
+    const Eigen::Vector3d b_internal = b_igrf + b_anom;
+    const double external_nT =
+        diurnal_nT(config.diurnal, log.time_s[i], log.lon_deg[i]) - diurnal_reference_nT;
+    const Eigen::Vector3d b_true = b_internal + external_nT * b_igrf.normalized();
+    const double f_igrf = b_igrf.norm();
+    const double f_internal = b_internal.norm();
+    truth.igrf_f_nT[i] = f_igrf;
+    truth.anomaly_nT[i] = f_internal - f_igrf;
+    truth.f_true_nT[i] = b_true.norm();
+    truth.diurnal_nT[i] = truth.f_true_nT[i] - f_internal;
+
+    const Eigen::Matrix3d r =
+        bodyToNed(track.heading_rad[i], log.pitch_deg[i] * kDegToRad, log.roll_deg[i] * kDegToRad);
+    const Eigen::Vector3d h_body = r.transpose() * b_true;
+    const Eigen::Vector3d clean = m_total * h_body + o_total;
+    Eigen::Vector3d disturbance;
+    for (int a = 0; a < 3; ++a) disturbance[a] = config.sensor.noise_sigma_nT[a] * gauss(rng);
+    for (std::size_t k = 0; k < config.sensor.tones.size(); ++k)
+      disturbance +=
+          config.sensor.tones[k].amplitude_nT *
+          std::sin(2 * kPi * config.sensor.tones[k].frequency_Hz * t + truth.tone_phase_rad[k]);
+    truth.clean_x_nT[i] = clean.x();
+    truth.clean_y_nT[i] = clean.y();
+    truth.clean_z_nT[i] = clean.z();
+    log.mag_x_nT[i] = clean.x() + disturbance.x();
+    log.mag_y_nT[i] = clean.y() + disturbance.y();
+    log.mag_z_nT[i] = clean.z() + disturbance.z();
+    log.temp_degC[i] =
+        config.sensor.temp_degC + kTempDrift_degC * std::sin(2 * kPi * t / kTempDriftPeriod_s);
+
+    // To first order the total-field error is the calibrated disturbance along the field.
+    const Eigen::Vector3d g = truth.olsen.calibrate(clean).normalized();
+    double variance = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double proj = g.dot(to_cal.col(a)) * config.sensor.noise_sigma_nT[a];
+      variance += proj * proj;
+    }
+    for (const Eigen::Vector3d& tc : tone_cal) variance += 0.5 * g.dot(tc) * g.dot(tc);
+    floor_variance_sum += variance;
+  }
+  truth.noise_floor_nT = std::sqrt(floor_variance_sum / static_cast<double>(n));
+  if (config.scalar_reference.enabled) {
+    // A generator of its own, so adding the reference leaves the vector noise unchanged.
+    std::mt19937_64 ref_rng(seed ^ 0x5ca1a5ef5ca1a5efULL);
+    log.f_ref_nT.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      log.f_ref_nT[i] = truth.f_true_nT[i] + config.scalar_reference.sigma_nT * gauss(ref_rng);
+  }
+  report(1.0, "done");
+  return dive;
+}
+
+}  // namespace auvmag::simulation
