@@ -1,0 +1,93 @@
+#include "jobs/Job.hpp"
+
+#include <QElapsedTimer>
+#include <QMetaObject>
+#include <QThread>
+#include <exception>
+
+#include "common/error.hpp"
+#include "common/progress.hpp"
+
+namespace auvmag::widgets {
+namespace {
+
+constexpr qint64 kProgressInterval_ms = 40;
+
+qint64 monotonicMs() {
+  static QElapsedTimer clock = [] {
+    QElapsedTimer t;
+    t.start();
+    return t;
+  }();
+  return clock.elapsed();
+}
+
+}  // namespace
+
+Job::Job(Work work, QObject* parent) : QObject(parent), work_(std::move(work)) {
+  progress_ = std::make_unique<auvmag::Progress>(
+      [this](double fraction, const std::string& stage) { reportProgress(fraction, stage); });
+}
+
+Job::~Job() {
+  cancel();
+  if (thread_) thread_->wait();
+}
+
+void Job::start() {
+  if (thread_) return;
+  thread_.reset(QThread::create([this] { run(); }));
+  thread_->setObjectName(QStringLiteral("auvmag-job"));
+  thread_->start();
+}
+
+void Job::cancel() { progress_->cancel(); }
+
+bool Job::isRunning() const { return thread_ && !finished_; }
+
+bool Job::isFinished() const { return finished_; }
+
+void Job::reportProgress(double fraction, const std::string& stage) {
+  const qint64 now_ms = monotonicMs();
+  if (stage == last_stage_ && last_report_ms_ >= 0 && now_ms - last_report_ms_ < kProgressInterval_ms &&
+      fraction < 1.0)
+    return;
+  last_report_ms_ = now_ms;
+  last_stage_ = stage;
+  const QString text = QString::fromStdString(stage);
+  QMetaObject::invokeMethod(
+      this, [this, fraction, text] { emit progress(fraction, text); }, Qt::QueuedConnection);
+}
+
+// Runs on the worker thread. Every outcome is posted to this object's thread; an exception
+// never escapes into QThread (that would terminate the process).
+void Job::run() {
+  enum class Outcome { Succeeded, Failed, Cancelled } outcome = Outcome::Succeeded;
+  QString message;
+  try {
+    progress_->checkCancelled();
+    work_(*progress_);
+  } catch (const auvmag::Cancelled&) {
+    outcome = Outcome::Cancelled;
+  } catch (const std::exception& e) {
+    outcome = Outcome::Failed;
+    message = QString::fromUtf8(e.what());
+  } catch (...) {
+    outcome = Outcome::Failed;
+    message = tr("unknown error");
+  }
+  QMetaObject::invokeMethod(
+      this,
+      [this, outcome, message] {
+        finished_ = true;
+        switch (outcome) {
+          case Outcome::Succeeded: emit succeeded(); break;
+          case Outcome::Failed: emit failed(message); break;
+          case Outcome::Cancelled: emit cancelled(); break;
+        }
+        emit finished();
+      },
+      Qt::QueuedConnection);
+}
+
+}  // namespace auvmag::widgets
