@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "common/progress.hpp"
@@ -71,6 +73,14 @@ struct ReadOptions {
   double max_gap_s = 2.0;
   /// Path of a format file (SPEC §1 "--format layout.json"); empty = SPEC layout.
   std::string format_file;
+  /// Throw InputError at the first row-level problem instead of skipping the row.
+  bool strict = false;
+};
+
+/// A file's name (for messages) and its whole contents.
+struct TextInput {
+  std::string name;
+  std::string_view text;
 };
 
 /// Reads one or many CSV files into one log. Files with the same set of columns are one stream
@@ -80,6 +90,13 @@ struct ReadOptions {
 /// per-row problems go to DiveLog::report. Reports progress and honours cancellation.
 DiveLog readDiveLog(const std::vector<std::string>& paths, const ReadOptions& options = {},
                     const Progress* progress = nullptr);
+
+/// readDiveLog on text already in memory (tests, fuzzing, network sources). `format`, when
+/// given, is the format file's name and JSON text and takes precedence over options.format_file.
+DiveLog readDiveLogFromBuffers(const std::vector<TextInput>& files,
+                               const ReadOptions& options = {},
+                               const Progress* progress = nullptr,
+                               const TextInput* format = nullptr);
 
 /// What `auvmag info` prints (SPEC §2).
 struct LogSummary {
