@@ -42,6 +42,8 @@ void TerminalProgress::report(double fraction, const std::string& stage) {
   if (quiet_) return;
   const int percent = static_cast<int>(fraction * 100.0 + 0.5);
   const auto now = std::chrono::steady_clock::now();
+  // Work that ends within a second needs no progress report.
+  if (!drawn_ && last_percent_ < 0 && now - start_ < std::chrono::seconds(1)) return;
   if (tty_) {
     // Redraw at most 20 times a second.
     if (percent == last_percent_ && stage == last_stage_) return;

@@ -30,6 +30,7 @@ class TerminalProgress {
   bool tty_;
   int last_percent_ = -1;
   std::string last_stage_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_draw_{};
   bool drawn_ = false;
 };

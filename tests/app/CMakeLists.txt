@@ -22,14 +22,14 @@ function(auvmag_cli_test name)
     string(REPLACE ";" "\\;" numbers "${C_NUMBERS}")
     list(APPEND defs "-DNUMBERS=${numbers}" "-DTOLERANCE=${C_TOLERANCE}")
   endif()
-  string(REPLACE ";" "\\;" cmd "$<TARGET_FILE:auvmag>;${C_ARGS}")
+  set(cmd "$<TARGET_FILE:auvmag>;${C_ARGS}")
   add_test(NAME cli/${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs} -P ${RUN_CLI})
   set_tests_properties(cli/${name} PROPERTIES TIMEOUT 180)
 endfunction()
 
 auvmag_cli_test(version EXIT 0 ARGS --version STDOUT "^auvmag ${PROJECT_VERSION}\n$")
 # Only working verbs are listed.
-auvmag_cli_test(help EXIT 0 ARGS --help STDOUT "info.*igrf" NOT_STDOUT "calibrate|process|grid")
+auvmag_cli_test(help EXIT 0 ARGS --help STDOUT "info.*igrf.*fom.*calibrate" NOT_STDOUT "process|grid")
 auvmag_cli_test(no_verb EXIT 2 ARGS "" STDERR "subcommand")
 auvmag_cli_test(unknown_verb EXIT 2 ARGS frobnicate)
 auvmag_cli_test(igrf_help EXIT 0 ARGS igrf --help STDOUT "LAT.*LON.*HEIGHT_M.*TIME")
@@ -37,7 +37,7 @@ auvmag_cli_test(igrf_help EXIT 0 ARGS igrf --help STDOUT "LAT.*LON.*HEIGHT_M.*TI
 # IGRF values: NOAA NCEI calculator, São Paulo 2024-01-01, 700 m (tests/data/igrf/
 # reference_values.csv row noaa-sao-paulo-2024-01-01; F = |(X, Y, Z)|), printed to 0.1 nT.
 auvmag_cli_test(igrf_noaa_sao_paulo EXIT 0 ARGS igrf -23.5 -43.7 700 2024-01-01
-  NUMBERS 15700.20 -6573.20 -15568.50 23067.72 TOLERANCE 0.15)
+  NUMBERS 15700.20 -6573.20 -15568.50 23066.89 TOLERANCE 0.15)
 # igrf14syn, geodetic test file line 4: 2012.2, 77.18 km, colatitude 4.81, longitude 190.69.
 auvmag_cli_test(igrf_igrf14syn_decimal_year EXIT 0 ARGS igrf 85.19 190.69 77180 2012.2
   NUMBERS 750.04 394.68 55395.17 55401.65 TOLERANCE 0.10)
@@ -58,3 +58,98 @@ auvmag_cli_test(info_magnav EXIT 0 ARGS info ${DATA}/magnav/sgl_flux_a.csv
 auvmag_cli_test(info_missing_file EXIT 1 ARGS info ${DATA}/does_not_exist.csv
   STDERR "does_not_exist\\.csv")
 auvmag_cli_test(info_no_file EXIT 2 ARGS info)
+
+# simulate: a known preset writes the three files; an unknown preset is a usage error.
+auvmag_cli_test(simulate_help EXIT 0 ARGS simulate --help STDOUT "--preset.*--seed.*--out.*--lines")
+auvmag_cli_test(simulate_unknown_preset EXIT 2 ARGS simulate --preset remus --out ${CMAKE_BINARY_DIR}/test-output/cli-simulate-bad
+  STDERR "remus")
+auvmag_cli_test(simulate_sentry EXIT 0
+  ARGS -q simulate --preset sentry --seed 3 --out ${CMAKE_BINARY_DIR}/test-output/cli-simulate
+  STDOUT "wrote .*: [0-9]+ samples at 10 Hz, 2024-05-01T09:00:00.000Z to .*manoeuvre   spins ")
+auvmag_cli_test(simulate_bad_start EXIT 2 ARGS simulate --preset sentry --start yesterday --out ${CMAKE_BINARY_DIR}/test-output/cli-simulate-bad
+  STDERR "ISO 8601")
+
+# `auvmag calibrate` and `auvmag fom detect` (core/calibration). MagNav's record has f_ref but
+# no position; its straight flight cannot determine a full calibration, and the report says so.
+set(MAGNAV ${DATA}/magnav/sgl_flux_a.csv)
+set(MAGNAV_FOM 2020-06-29T16:00:00Z/2020-06-29T16:01:39.9Z)
+set(CAL_OUT ${CMAKE_BINARY_DIR}/test-output)
+auvmag_cli_test(calibrate_help EXIT 0 ARGS calibrate --help
+  STDOUT "--fom.*--reference.*--strategy.*joint.*best.*--out")
+auvmag_cli_test(calibrate_magnav_column EXIT 0
+  ARGS -q calibrate ${MAGNAV} --fom ${MAGNAV_FOM} --reference column --out ${CAL_OUT}/cli_magnav_params.json
+  STDOUT "reference +column.*1000 +252\\.3[0-9] -> +[0-9.]+.*not determined by.*held at their prior.*wrote")
+auvmag_cli_test(calibrate_magnav_igrf_needs_position EXIT 1
+  ARGS -q calibrate ${MAGNAV} --fom ${MAGNAV_FOM} --out ${CAL_OUT}/cli_unused.json
+  STDERR "the log has no lat/lon/depth: use --reference column with an f_ref column")
+auvmag_cli_test(calibrate_fom_outside_log EXIT 1
+  ARGS -q calibrate ${MAGNAV} --fom 2020-06-29T17:00:00Z/2020-06-29T17:05:00Z --reference column
+       --out ${CAL_OUT}/cli_unused.json
+  STDERR "outside the log, which spans 2020-06-29T16:00:00.000Z to 2020-06-29T16:01:39.900Z")
+auvmag_cli_test(calibrate_too_few_samples EXIT 1
+  ARGS -q calibrate ${MAGNAV} --fom 2020-06-29T16:00:00Z/2020-06-29T16:00:02Z --reference column
+       --out ${CAL_OUT}/cli_unused.json
+  STDERR "holds only 21 usable samples.*at least 50")
+auvmag_cli_test(calibrate_bad_interval EXIT 1
+  ARGS -q calibrate ${MAGNAV} --fom 2020-06-29T16:00:00Z --reference column --out ${CAL_OUT}/cli_unused.json
+  STDERR "START/END")
+auvmag_cli_test(calibrate_bad_reference EXIT 2
+  ARGS calibrate ${MAGNAV} --fom ${MAGNAV_FOM} --reference wmm --out ${CAL_OUT}/cli_unused.json)
+auvmag_cli_test(calibrate_missing_fom EXIT 2 ARGS calibrate ${MAGNAV} --out ${CAL_OUT}/cli_unused.json)
+auvmag_cli_test(fom_detect_magnav EXIT 0 ARGS -q fom detect ${MAGNAV} --json ${CAL_OUT}/cli_fom.json
+  STDOUT "^0 candidate manoeuvres\n")
+auvmag_cli_test(fom_needs_detect EXIT 2 ARGS fom)
+
+# Bad dive logs (tests/data/io/bad): refused with exit status 1 and a message naming
+# file:line:column, never a crash or a hang.
+set(BAD ${DATA}/io/bad)
+foreach(case_and_regex
+    "empty|empty\\.csv:1:1: empty file"
+    "header_only|header_only\\.csv:1: header only"
+    "missing_column|missing_column\\.csv:1: missing required column mag_z"
+    "binary_garbage|binary_garbage\\.bin:1:1: binary content"
+    "nul_in_data|nul_in_data\\.csv:3:28: binary content"
+    "all_rows_skipped|all_rows_skipped\\.csv:2:5: nothing usable"
+    "semicolon_decimal_comma|semicolon_decimal_comma\\.csv:2:2: .*--format layout\\.json")
+  string(REPLACE "|" ";" parts "${case_and_regex}")
+  list(GET parts 0 case)
+  list(GET parts 1 regex)
+  set(file ${BAD}/${case}.csv)
+  if(case STREQUAL "binary_garbage")
+    set(file ${BAD}/${case}.bin)
+  endif()
+  auvmag_cli_test(info_refuses_${case} EXIT 1 ARGS -q info ${file} STDERR "${regex}")
+endforeach()
+
+# Row-level problems (SPEC §1): the row is skipped, counted and reported with its place;
+# with --strict the same problem refuses the log.
+foreach(case_and_place
+    "non_numeric|3:5 \\(non-numeric value"
+    "wrong_field_count|3:7 \\(wrong number of fields"
+    "truncated_last_line|4:4 \\(truncated last line"
+    "duplicate_time|4:1 \\(duplicated timestamp"
+    "backwards_time|4:1 \\(timestamp goes backwards"
+    "latitude_out_of_range|3:2 \\(latitude \"95.0\" outside"
+    "nan_value|3:6 \\(value \"nan\" for mag_y")
+  string(REPLACE "|" ";" parts "${case_and_place}")
+  list(GET parts 0 case)
+  list(GET parts 1 place)
+  auvmag_cli_test(info_skips_${case} EXIT 0 ARGS -q info ${BAD}/${case}.csv
+    STDOUT "skipped: first at [^\n]*${case}\\.csv:${place}")
+  string(REGEX REPLACE " \\\\\\(.*" "" line_col "${place}")
+  auvmag_cli_test(info_strict_${case} EXIT 1 ARGS -q info --strict ${BAD}/${case}.csv
+    STDERR "${case}\\.csv:${line_col}: .*strict mode")
+endforeach()
+
+# A semicolon-separated file with decimal points is read, saying the delimiter was detected.
+auvmag_cli_test(info_detects_semicolon EXIT 0 ARGS -q info ${BAD}/semicolon.csv
+  STDOUT "samples +2\n.*delimiter ';' detected")
+
+# A 5 MB line: generated at test time (not committed), refused naming the line, no hang.
+add_test(NAME cli/make_long_line_log
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_BINARY_DIR}/test-output/long_line.csv
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/make_long_line.cmake)
+set_tests_properties(cli/make_long_line_log PROPERTIES FIXTURES_SETUP long_line)
+auvmag_cli_test(info_refuses_5MB_line EXIT 1 ARGS -q info ${CMAKE_BINARY_DIR}/test-output/long_line.csv
+  STDERR "long_line\\.csv:3:1048577: line is longer than the 1048576 bytes allowed")
+set_tests_properties(cli/info_refuses_5MB_line PROPERTIES FIXTURES_REQUIRED long_line)

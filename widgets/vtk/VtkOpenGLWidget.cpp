@@ -176,8 +176,8 @@ void VtkOpenGLWidget::setPointerInfo(const QPointF& position, Qt::KeyboardModifi
   interactor_->SetAltKey((modifiers & Qt::AltModifier) ? 1 : 0);
 }
 
-void VtkOpenGLWidget::mousePressEvent(QMouseEvent* event) {
-  setPointerInfo(event->position(), event->modifiers());
+void VtkOpenGLWidget::pressButton(QMouseEvent* event, int repeat) {
+  setPointerInfo(event->position(), event->modifiers(), repeat);
   switch (event->button()) {
     case Qt::LeftButton: interactor_->LeftButtonPressEvent(); break;
     case Qt::MiddleButton: interactor_->MiddleButtonPressEvent(); break;
@@ -187,16 +187,10 @@ void VtkOpenGLWidget::mousePressEvent(QMouseEvent* event) {
   event->accept();
 }
 
-void VtkOpenGLWidget::mouseDoubleClickEvent(QMouseEvent* event) {
-  setPointerInfo(event->position(), event->modifiers(), 1);
-  switch (event->button()) {
-    case Qt::LeftButton: interactor_->LeftButtonPressEvent(); break;
-    case Qt::MiddleButton: interactor_->MiddleButtonPressEvent(); break;
-    case Qt::RightButton: interactor_->RightButtonPressEvent(); break;
-    default: break;
-  }
-  event->accept();
-}
+void VtkOpenGLWidget::mousePressEvent(QMouseEvent* event) { pressButton(event, 0); }
+
+// VTK recognises a double click as a press with repeat count 1.
+void VtkOpenGLWidget::mouseDoubleClickEvent(QMouseEvent* event) { pressButton(event, 1); }
 
 void VtkOpenGLWidget::mouseReleaseEvent(QMouseEvent* event) {
   setPointerInfo(event->position(), event->modifiers());

@@ -59,6 +59,7 @@ class VtkOpenGLWidget : public QOpenGLWidget {
   /// Device pixels: VTK works in framebuffer pixels, Qt events in device-independent ones.
   int toDevice(double logical) const;
   void setPointerInfo(const QPointF& position, Qt::KeyboardModifiers modifiers, int repeat = 0);
+  void pressButton(QMouseEvent* event, int repeat);
 
   vtkNew<vtkGenericOpenGLRenderWindow> render_window_;
   vtkNew<vtkGenericRenderWindowInteractor> interactor_;
