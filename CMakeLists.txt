@@ -24,6 +24,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
 find_package(FastFloat REQUIRED)
 find_package(GeographicLib REQUIRED)
+find_package(Ceres REQUIRED)
 # Debian's GeographicLib ships only a Find module with variables: wrap it once.
 add_library(auvmag_geographiclib INTERFACE)
 target_include_directories(auvmag_geographiclib SYSTEM INTERFACE ${GeographicLib_INCLUDE_DIRS})

@@ -3,7 +3,8 @@
 add_library(auvmag_core STATIC
   common/error.cpp common/error.hpp
   common/progress.cpp common/progress.hpp
-  common/time.cpp common/time.hpp)
+  common/time.cpp common/time.hpp
+  common/atomic_file.cpp common/atomic_file.hpp)
 add_library(auvmag::core ALIAS auvmag_core)
 target_include_directories(auvmag_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(auvmag_core PRIVATE
@@ -17,3 +18,5 @@ target_compile_definitions(auvmag_core PUBLIC
 
 add_subdirectory(io)
 add_subdirectory(geomag)
+add_subdirectory(calibration)
+add_subdirectory(simulation)

@@ -11,6 +11,7 @@ packages=(
   catch2 nlohmann-json3-dev libcli11-dev libfast-float-dev libfftw3-dev libbenchmark-dev
   clang libclang-rt-14-dev
   xvfb xauth libgl1-mesa-dri
+  python3-scipy python3-numpy
 )
 
 sudo=""

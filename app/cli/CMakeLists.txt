@@ -3,7 +3,10 @@ add_executable(auvmag
   terminal_progress.cpp terminal_progress.hpp
   verbs.hpp
   verb_info.cpp
-  verb_igrf.cpp)
+  verb_igrf.cpp
+  verb_simulate.cpp
+  verb_calibrate.cpp
+  verb_fom.cpp)
 target_link_libraries(auvmag PRIVATE auvmag::core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(auvmag PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS auvmag RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

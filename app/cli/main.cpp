@@ -32,6 +32,12 @@ int main(int argc, char** argv) {
       auvmag::cli::addInfoVerb);
   add("igrf", "IGRF-14 field at a place and time: north east down total (nT)",
       auvmag::cli::addIgrfVerb);
+  add("simulate", "Synthetic AUV dive with known truth (log.csv, truth.json, truth.csv)",
+      auvmag::cli::addSimulateVerb);
+  add("fom", "Calibration manoeuvres: `fom detect` finds candidates in a dive log",
+      auvmag::cli::addFomVerb);
+  add("calibrate", "Fits the 9-parameter scalar calibration on manoeuvres and writes params.json",
+      auvmag::cli::addCalibrateVerb);
 
   try {
     app.parse(argc, argv);

@@ -18,5 +18,9 @@ using Runner = std::function<void()>;
 
 Runner addInfoVerb(CLI::App& app, const GlobalOptions& global);
 Runner addIgrfVerb(CLI::App& app, const GlobalOptions& global);
+Runner addSimulateVerb(CLI::App& app, const GlobalOptions& global);
+Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global);
+/// `fom` with its sub-verb `detect`.
+Runner addFomVerb(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace auvmag::cli

@@ -1,6 +1,8 @@
 add_subdirectory(common)
 add_subdirectory(io)
 add_subdirectory(geomag)
+add_subdirectory(calibration)
+add_subdirectory(simulation)
 
 # core/ must stay GUI-free: no Qt Widgets, no VTK (after QGIS's forbidden-include test).
 add_test(NAME core/no_gui_in_core

@@ -1,0 +1,178 @@
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "calibration/fom.hpp"
+#include "calibration/fom_quality.hpp"
+#include "calibration/multi_fom.hpp"
+#include "calibration/params_json.hpp"
+#include "common/error.hpp"
+#include "common/time.hpp"
+#include "io/dive_log.hpp"
+#include "terminal_progress.hpp"
+#include "verbs.hpp"
+
+namespace auvmag::cli {
+namespace {
+
+namespace cal = auvmag::calibration;
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+struct CalibrateArgs {
+  std::vector<std::string> logs;
+  io::ReadOptions read;
+  std::vector<std::string> foms;
+  std::string reference = "igrf";
+  std::string loss = "none";
+  double huber_nT = 5.0;
+  std::string strategy = "joint";
+  std::string out;
+};
+
+std::string pct(double v) {
+  if (!std::isfinite(v)) return "    -";
+  char b[32];
+  std::snprintf(b, sizeof b, "%5.1f", v);
+  return b;
+}
+
+std::string num(double v, const char* f) {
+  if (!std::isfinite(v)) return "-";
+  char b[48];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+void printQuality(const std::vector<cal::FomQuality>& quality) {
+  std::printf("FoM quality  duration_s  heading_deg  footprint_m  pitch_deg        roll_deg"
+              "         igrf_nT/m  sphere_%%\n");
+  for (std::size_t i = 0; i < quality.size(); ++i) {
+    const auto& q = quality[i];
+    std::printf("%4zu         %10.1f  %11.0f  %11s  %-15s  %-15s  %9s  %7.1f\n", i + 1,
+                q.duration_s, q.heading_coverage_deg,
+                q.has_position ? num(q.footprint_m, "%.0f").c_str() : "-",
+                (num(q.pitch_min_deg, "%.1f") + " to " + num(q.pitch_max_deg, "%.1f")).c_str(),
+                (num(q.roll_min_deg, "%.1f") + " to " + num(q.roll_max_deg, "%.1f")).c_str(),
+                num(q.igrf_gradient_nT_per_m, "%.4f").c_str(), 100.0 * q.sphere_coverage);
+  }
+  std::printf("\n");
+}
+
+void printReport(const cal::MultiFomResult& r, const std::vector<cal::TimeInterval>& intervals,
+                 cal::Reference reference) {
+  std::printf("reference   %s\n", cal::referenceName(reference).c_str());
+  std::printf("solution    %s%s\n", r.final_source.c_str(),
+              r.final_source == "joint" && r.per_fom.size() > 1
+                  ? (" over " + std::to_string(r.used.size()) + " FoMs").c_str()
+                  : "");
+  std::printf("\n FoM  start                     end                       samples"
+              "  std raw -> cal (nT)   p2p raw -> cal (nT)  heading effect removed %%\n");
+  for (std::size_t i = 0; i < intervals.size(); ++i) {
+    const cal::ResidualStats& s = r.final_stats[i];
+    std::printf("%4zu  %s  %s  %7zu  %8.2f -> %7.2f   %8.1f -> %7.1f  %s%s\n", i + 1,
+                formatIsoTime(intervals[i].start_s, 3).c_str(),
+                formatIsoTime(intervals[i].end_s, 3).c_str(), s.samples, s.std_raw_nT,
+                s.std_cal_nT, s.p2p_raw_nT, s.p2p_cal_nT, pct(s.heading_effect_removed_pct).c_str(),
+                r.per_fom[i].flagged ? "  (flagged)" : "");
+  }
+  const cal::FitResult& f = r.final_fit;
+  const auto v = f.params.vector(), sd = f.sigma.vector();
+  std::printf("\nparameters (± one sigma)%s\n", r.per_fom.size() > 1 ? "      per FoM:" : "");
+  for (int k = 0; k < 9; ++k) {
+    const double scale = (k >= 3 && k < 6) ? kRadToDeg : 1.0;
+    const char* unit = k < 3 ? "   " : (k < 6 ? "deg" : "nT ");
+    std::printf("  %-3s %12.6f ± %-10.6f %s", cal::Olsen9::kNames[k], v[k] * scale,
+                sd[k] * scale, unit);
+    if (r.per_fom.size() > 1) {
+      for (const auto& pf : r.per_fom) std::printf(" %12.6f", pf.fit.params.vector()[k] * scale);
+    }
+    std::printf("%s\n", f.observability.held[k] ? "  (held)" : "");
+  }
+  std::printf("  %s\n", f.briefReport().c_str());
+  if (r.per_fom.size() > 1) {
+    std::printf("\ncross-validation: STD (nT) of F_cal - F_ref, row = calibrated on, column = "
+                "applied to\n");
+    for (int i = 0; i < r.cross_std_nT.rows(); ++i) {
+      std::printf("  FoM %-3d", i + 1);
+      for (int j = 0; j < r.cross_std_nT.cols(); ++j) std::printf(" %9.2f", r.cross_std_nT(i, j));
+      std::printf("%s\n", i == r.selected ? "  <- best on the others" : "");
+    }
+  }
+  std::vector<std::string> warnings = f.warnings;
+  warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+  if (!warnings.empty()) std::printf("\nwarnings\n");
+  for (const auto& w : warnings) std::printf("  - %s\n", w.c_str());
+}
+
+}  // namespace
+
+Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<CalibrateArgs>();
+  app.footer(
+      "Fits the 9-parameter scalar calibration (SPEC section 3: S, u, O of Olsen et al. 2003) on "
+      "the named manoeuvres against the IGRF-14 or the log's f_ref column, and writes "
+      "params.json.\nStrategies with several --fom: 'joint' (default) fits all FoMs not "
+      "flagged as inconsistent together; 'best' takes the FoM whose own fit gives the lowest "
+      "mean STD on the other FoMs. Each FoM's own fit, the cross-validation matrix and the "
+      "selected FoM are always written (per_fom, cross_validation, selected).");
+  app.add_option("LOG", args->logs, "Dive log CSV files (SPEC section 1)")->required();
+  app.add_option("--fom", args->foms,
+                 "Calibration manoeuvre START/END (ISO 8601 UTC); repeat for several")
+      ->required()
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--reference", args->reference,
+                 "Reference total field: igrf (IGRF-14 at lat/lon/-depth/time) or column (f_ref)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"igrf", "column"}));
+  app.add_option("--loss", args->loss, "Robust loss: none or huber")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"none", "huber"}));
+  app.add_option("--huber-nT", args->huber_nT, "Huber scale (nT): larger residuals count linearly")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--strategy", args->strategy, "With several FoMs: joint or best (see above)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"joint", "best"}));
+  app.add_option("--format", args->read.format_file,
+                 "Format file (JSON) mapping this layout's columns to auvmag's");
+  app.add_option("--max-gap", args->read.max_gap_s,
+                 "Longest gap (s) in a secondary stream bridged by interpolation")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--out", args->out, "params.json to write")->required();
+  return [args, &global] {
+    std::vector<cal::TimeInterval> intervals;
+    for (const auto& text : args->foms) intervals.push_back(cal::parseInterval(text));
+    const cal::Reference reference =
+        args->reference == "column" ? cal::Reference::Column : cal::Reference::Igrf;
+    cal::FitOptions options;
+    options.loss = args->loss == "huber" ? cal::RobustLoss::Huber : cal::RobustLoss::None;
+    options.huber_scale_nT = args->huber_nT;
+
+    TerminalProgress bar(global.quiet);
+    const io::DiveLog log = io::readDiveLog(args->logs, args->read, &bar.progress());
+    std::vector<cal::FitSamples> samples;
+    std::vector<cal::FomQuality> quality;
+    for (const auto& interval : intervals) {
+      samples.push_back(cal::extractSamples(log, interval, reference, options.min_samples));
+      quality.push_back(cal::assessFom(log, interval));
+    }
+    const cal::MultiFomResult result = cal::calibrateFoms(
+        samples, options, cal::parseStrategy(args->strategy), &bar.progress());
+    bar.finish();
+    for (const auto& w : log.report.warnings) std::fprintf(stderr, "log: %s\n", w.c_str());
+    printQuality(quality);
+    printReport(result, intervals, reference);
+    if (!result.final_fit.isSolutionUsable()) {
+      throw Error("the calibration failed: " + result.final_fit.message + "; nothing written");
+    }
+    cal::writeParamsJson(args->out, result, intervals, reference, log.report.files, &quality);
+    std::printf("\nwrote %s\n", args->out.c_str());
+  };
+}
+
+}  // namespace auvmag::cli

@@ -1,0 +1,55 @@
+#pragma once
+// What makes a calibration manoeuvre good (Oehler et al. 2024 §3): short, over a small
+// footprint where the main field is nearly constant, with headings all round and the
+// attitude varied. Measured before fitting, for `calibrate` and `fom detect`.
+
+#include <array>
+#include <cstddef>
+#include <string>
+
+#include "calibration/fom.hpp"
+#include "io/dive_log.hpp"
+
+namespace auvmag::calibration {
+
+struct FomQuality {
+  TimeInterval interval;
+  std::size_t samples = 0;
+  double duration_s = 0;
+
+  bool has_position = false;
+  /// Extent of the track in a local east/north plane about its first point (m), and the
+  /// diagonal of that box (the footprint).
+  double extent_east_m = 0, extent_north_m = 0, footprint_m = 0;
+  double depth_min_m = 0, depth_max_m = 0;
+
+  /// "heading" (the log's column) or "mag_xy" (the direction of the measured horizontal
+  /// field in the sensor frame, when the log has no heading: same coverage, rotated).
+  std::string heading_source;
+  /// Samples per 10° heading bin, bin b = [10b, 10b + 10).
+  std::array<std::size_t, 36> heading_histogram{};
+  /// 10° × the number of non-empty bins.
+  double heading_coverage_deg = 0;
+
+  /// NaN when the log has no such column.
+  double pitch_min_deg = 0, pitch_max_deg = 0, roll_min_deg = 0, roll_max_deg = 0;
+
+  /// IGRF-14 total field across the footprint at the mean depth and the middle time: range
+  /// over the box's corners (nT) and the horizontal gradient at its centre (nT/m). NaN
+  /// without position.
+  double igrf_range_nT = 0, igrf_gradient_nT_per_m = 0;
+
+  /// Field directions in the sensor frame (see Observability).
+  double sphere_coverage = 0, max_angle_from_mean_deg = 0;
+};
+
+/// Quality of the samples [begin, end) of `log` (indices).
+FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t end);
+/// Quality of the samples of `log` inside `interval`. Throws Error if none is.
+FomQuality assessFom(const io::DiveLog& log, const TimeInterval& interval);
+
+/// Heading of sample i for coverage purposes (degrees in [0, 360), NaN if unknown), from the
+/// heading column or else from mag_x/mag_y.
+double coverageHeading(const io::DiveLog& log, std::size_t i);
+
+}  // namespace auvmag::calibration

@@ -1,0 +1,96 @@
+// End to end on the simulator's presets (after Oehler et al. 2024, Table 1): calibrate on the
+// manoeuvre the preset flew, against the IGRF (the manoeuvre is flown away from the anomalies
+// and at the time the external variation is zero), then apply the calibration to the whole
+// dive and compare with the true total field (which includes anomalies and diurnal variation:
+// the calibration must not absorb or distort them).
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "common/time.hpp"
+
+#include "calibration/fom.hpp"
+#include "calibration/fom_detect.hpp"
+#include "calibration/multi_fom.hpp"
+#include "simulation/presets.hpp"
+#include "simulation/simulator.hpp"
+
+using namespace auvmag::calibration;
+
+namespace {
+
+struct Expect {
+  const char* preset;
+  double raw_std_nT;      ///< Oehler et al. 2024 Table 1, raw STD over the manoeuvre
+  double max_cal_std_nT;  ///< after calibration, over the manoeuvre
+};
+
+double stdOf(const std::vector<double>& d) {
+  double mean = 0;
+  for (double v : d) mean += v;
+  mean /= d.size();
+  double ss = 0;
+  for (double v : d) ss += (v - mean) * (v - mean);
+  return std::sqrt(ss / (d.size() - 1));
+}
+
+}  // namespace
+
+TEST_CASE("presets: the calibration on the manoeuvre holds over the whole dive") {
+  for (const Expect e : {Expect{"nemosens", 40.0, 2.0}, Expect{"sentry", 100.0, 6.0},
+                         Expect{"hugin", 120.0, 6.0}}) {
+    DYNAMIC_SECTION(e.preset) {
+      const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset(e.preset), 11);
+      REQUIRE_FALSE(dive.truth.foms.empty());
+      std::vector<FitSamples> foms;
+      for (const auto& f : dive.truth.foms) {
+        foms.push_back(extractSamples(dive.log, {f.start_s, f.end_s}, Reference::Igrf));
+      }
+      const MultiFomResult r = calibrateFoms(foms, {}, Strategy::Joint);
+      const FitResult& fit = r.final_fit;
+      std::string warnings;
+      for (const auto& w : fit.warnings) warnings += "\n  " + w;
+      INFO(e.preset << ": " << fit.briefReport() << warnings);
+      REQUIRE(fit.isSolutionUsable());
+
+      const ResidualStats& st = r.final_stats[0];
+      INFO("FoM STD raw " << st.std_raw_nT << " nT -> cal " << st.std_cal_nT << " nT");
+      REQUIRE(st.std_raw_nT == Approx(e.raw_std_nT).epsilon(0.3));
+      REQUIRE(st.std_cal_nT < e.max_cal_std_nT);
+
+      std::vector<double> d;
+      const auto& log = dive.log;
+      for (std::size_t i = 0; i < log.size(); ++i) {
+        const Eigen::Vector3d h(log.mag_x_nT[i], log.mag_y_nT[i], log.mag_z_nT[i]);
+        const double f_true = dive.truth.f_true_nT[i];
+        if (h.allFinite() && std::isfinite(f_true)) d.push_back(fit.params.calibratedTotal(h) - f_true);
+      }
+      const double dive_std = stdOf(d);
+      INFO("whole dive: STD(F_cal - F_true) " << dive_std << " nT, noise floor "
+                                              << dive.truth.noise_floor_nT << " nT");
+      REQUIRE(d.size() > log.size() * 9 / 10);
+      REQUIRE(dive_std <= 1.3 * dive.truth.noise_floor_nT);
+    }
+  }
+}
+
+TEST_CASE("presets: fom detect finds the manoeuvre flown, and only it") {
+  for (const char* name : {"nemosens", "sentry", "hugin"}) {
+    DYNAMIC_SECTION(name) {
+      const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset(name), 11);
+      const auto& truth = dive.truth.foms.at(0);
+      const auto found = detectFoms(dive.log);
+      REQUIRE_FALSE(found.empty());
+      for (const auto& q : found) {
+        INFO(auvmag::formatIsoTime(q.interval.start_s) << " to " << auvmag::formatIsoTime(q.interval.end_s));
+        // Within the flown manoeuvre but for the turn towards the survey that may follow it.
+        const double overlap_s = std::min(q.interval.end_s, truth.end_s) -
+                                 std::max(q.interval.start_s, truth.start_s);
+        REQUIRE(overlap_s >= 0.95 * q.duration_s);
+        REQUIRE(q.heading_coverage_deg >= 300.0);
+        REQUIRE(q.footprint_m <= 200.0);
+      }
+    }
+  }
+}
