@@ -1,18 +1,28 @@
-# auvmag::core: pure C++ (no Qt Widgets, no VTK; tests/core/no_gui_in_core checks it).
-# Each concern folder adds its sources to this one library with target_sources().
-add_library(auvmag_core STATIC
-  common/error.cpp common/error.hpp
-  common/progress.cpp common/progress.hpp
-  common/time.cpp common/time.hpp
-  common/atomic_file.cpp common/atomic_file.hpp)
-add_library(auvmag::core ALIAS auvmag_core)
-target_include_directories(auvmag_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(auvmag_core PRIVATE
-  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow>)
-target_link_libraries(auvmag_core
-  PUBLIC Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json FastFloat::fast_float GeographicLib::GeographicLib)
-target_compile_definitions(auvmag_core PUBLIC
+# auvmag::core: pure C++ (no Qt, no VTK; tests/core/no_gui_in_core checks it), one static
+# library per concern folder so that the layering is visible and enforced by the linker:
+#   common <- io, geomag <- calibration <- simulation.
+# auvmag::core is all of them, which is what the CLI and the workstation link.
+
+# auvmag_core_library(<concern> SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
+function(auvmag_core_library concern)
+  cmake_parse_arguments(L "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  set(target auvmag_${concern})
+  add_library(${target} STATIC ${L_SOURCES})
+  add_library(auvmag::${concern} ALIAS ${target})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/core)
+  target_compile_options(${target} PRIVATE
+    $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow>)
+  target_link_libraries(${target} PUBLIC ${L_PUBLIC_LIBS} PRIVATE ${L_PRIVATE_LIBS})
+endfunction()
+
+auvmag_core_library(common
+  SOURCES
+    common/error.cpp common/error.hpp
+    common/progress.cpp common/progress.hpp
+    common/time.cpp common/time.hpp
+    common/atomic_file.cpp common/atomic_file.hpp
+  PUBLIC_LIBS Eigen3::Eigen)
+target_compile_definitions(auvmag_common PUBLIC
   AUVMAG_VERSION="${PROJECT_VERSION}"
   AUVMAG_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/auvmag")
 
@@ -20,3 +30,8 @@ add_subdirectory(io)
 add_subdirectory(geomag)
 add_subdirectory(calibration)
 add_subdirectory(simulation)
+
+add_library(auvmag_core INTERFACE)
+add_library(auvmag::core ALIAS auvmag_core)
+target_link_libraries(auvmag_core INTERFACE
+  auvmag_common auvmag_io auvmag_geomag auvmag_calibration auvmag_simulation)

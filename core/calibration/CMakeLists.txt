@@ -1,4 +1,5 @@
-target_sources(auvmag_core PRIVATE
+auvmag_core_library(calibration
+  SOURCES
   olsen9.cpp olsen9.hpp
   olsen9_cost.cpp olsen9_cost.hpp
   fit.cpp fit.hpp
@@ -6,6 +7,7 @@ target_sources(auvmag_core PRIVATE
   fom_quality.cpp fom_quality.hpp
   fom_detect.cpp fom_detect.hpp
   multi_fom.cpp multi_fom.hpp
-  params_json.cpp params_json.hpp)
-# Ceres is public: olsen9_cost.hpp derives from ceres::CostFunction (GradientChecker tests).
-target_link_libraries(auvmag_core PUBLIC Ceres::ceres)
+  params_json.cpp params_json.hpp
+  # Ceres is public: olsen9_cost.hpp derives from ceres::CostFunction (GradientChecker tests).
+  PUBLIC_LIBS auvmag_io auvmag_geomag Ceres::ceres
+  PRIVATE_LIBS nlohmann_json::nlohmann_json GeographicLib::GeographicLib)

@@ -19,7 +19,9 @@ while(igrf14_pos LESS igrf14_length)
 endwhile()
 configure_file(igrf14_table.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/igrf14_table.cpp" @ONLY)
 
-target_sources(auvmag_core PRIVATE
-  coefficients.cpp coefficients.hpp
-  igrf.cpp igrf.hpp
-  "${CMAKE_CURRENT_BINARY_DIR}/igrf14_table.cpp")
+auvmag_core_library(geomag
+  SOURCES
+    coefficients.cpp coefficients.hpp
+    igrf.cpp igrf.hpp
+    "${CMAKE_CURRENT_BINARY_DIR}/igrf14_table.cpp"
+  PUBLIC_LIBS auvmag_common)

@@ -1,6 +1,9 @@
-target_sources(auvmag_core PRIVATE
+auvmag_core_library(io
+  SOURCES
   csv_tokenizer.cpp csv_tokenizer.hpp
   dive_log.cpp dive_log.hpp
   file_parser.cpp file_parser.hpp
   format_spec.cpp format_spec.hpp
-  resample.cpp resample.hpp)
+  resample.cpp resample.hpp
+  PUBLIC_LIBS auvmag_common
+  PRIVATE_LIBS nlohmann_json::nlohmann_json FastFloat::fast_float)
