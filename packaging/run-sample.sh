@@ -13,3 +13,19 @@ echo
 echo "== auvmag igrf at the survey's centre, 30 m deep, at the start of the dive"
 echo "   north east down total (nT)"
 "$auvmag" igrf 43.0505 5.9518 -30 2024-05-01T09:00:00Z
+
+echo
+echo "== auvmag simulate: the nemosens survey with known truth (figure-8 FoM, 10 Hz)"
+work=$build/sample-run
+rm -rf "$work"
+"$auvmag" -q simulate --preset nemosens --seed 1 --out "$work/nemosens"
+echo
+echo "== auvmag fom detect: candidate manoeuvres found in the whole dive"
+"$auvmag" -q fom detect "$work/nemosens/log.csv" --json "$work/nemosens/fom_candidates.json"
+echo
+echo "== auvmag calibrate on the simulated figure-8 (interval from truth.json), against the IGRF"
+fom=$(python3 -c 'import json,sys; f=json.load(open(sys.argv[1]))["foms"][0]; print(f["start"] + "/" + f["end"])' \
+  "$work/nemosens/truth.json")
+"$auvmag" -q calibrate "$work/nemosens/log.csv" --fom "$fom" --out "$work/nemosens/params.json"
+echo
+echo "Products are in $work/nemosens (log.csv, truth.json, params.json)."

@@ -13,8 +13,8 @@ std::vector<FomQuality> detectFoms(const io::DiveLog& log, const DetectOptions& 
     throw Error("the heading coverage to reach must be in (0, 360] degrees");
   }
   if (!(options.max_duration_s > 0.0) || !(options.max_footprint_m > 0.0) ||
-      !(options.step_s > 0.0)) {
-    throw Error("the duration, footprint and step of fom detect must be positive");
+      !(options.step_s > 0.0) || !(options.merge_gap_s >= 0.0)) {
+    throw Error("the duration, footprint, step and merge gap of fom detect must be positive");
   }
   if (log.heading_deg.empty() && log.mag_x_nT.empty()) {
     throw Error("the log has neither heading nor mag_x/mag_y: no heading coverage to measure");
@@ -58,8 +58,21 @@ std::vector<FomQuality> detectFoms(const io::DiveLog& log, const DetectOptions& 
     }
     if (bin[i] >= 0 && --count[bin[i]] == 0) --occupied;
   }
+  std::vector<std::pair<std::size_t, std::size_t>> manoeuvres;
   std::vector<FomQuality> out;
-  for (const auto& [a, b] : candidates) out.push_back(assessSamples(log, a, b));
+  for (const auto& [a, b] : candidates) {
+    if (!out.empty() && log.time_s[a] - log.time_s[manoeuvres.back().second - 1] <=
+                            options.merge_gap_s) {
+      FomQuality joined = assessSamples(log, manoeuvres.back().first, b);
+      if (!joined.has_position || joined.footprint_m <= options.max_footprint_m) {
+        manoeuvres.back().second = b;
+        out.back() = std::move(joined);
+        continue;
+      }
+    }
+    manoeuvres.push_back({a, b});
+    out.push_back(assessSamples(log, a, b));
+  }
   return out;
 }
 

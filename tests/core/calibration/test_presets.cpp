@@ -75,19 +75,21 @@ TEST_CASE("presets: the calibration on the manoeuvre holds over the whole dive")
   }
 }
 
-TEST_CASE("presets: fom detect finds the manoeuvre flown, and only it") {
+TEST_CASE("presets: fom detect finds the manoeuvre flown as one, and only it") {
   for (const char* name : {"nemosens", "sentry", "hugin"}) {
     DYNAMIC_SECTION(name) {
       const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset(name), 11);
       const auto& truth = dive.truth.foms.at(0);
       const auto found = detectFoms(dive.log);
-      REQUIRE_FALSE(found.empty());
+      // A figure-8's two circles, or consecutive spins, are one manoeuvre.
+      REQUIRE(found.size() == 1);
       for (const auto& q : found) {
         INFO(auvmag::formatIsoTime(q.interval.start_s) << " to " << auvmag::formatIsoTime(q.interval.end_s));
         // Within the flown manoeuvre but for the turn towards the survey that may follow it.
         const double overlap_s = std::min(q.interval.end_s, truth.end_s) -
                                  std::max(q.interval.start_s, truth.start_s);
         REQUIRE(overlap_s >= 0.95 * q.duration_s);
+        REQUIRE(overlap_s >= 0.8 * (truth.end_s - truth.start_s));
         REQUIRE(q.heading_coverage_deg >= 300.0);
         REQUIRE(q.footprint_m <= 200.0);
       }
