@@ -12,7 +12,8 @@
 namespace auvmag::calibration {
 namespace {
 
-using nlohmann::json;
+// Insertion order, so the SPEC keys come first as a reader expects them.
+using json = nlohmann::ordered_json;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadToDeg = 180.0 / kPi;
 
