@@ -153,3 +153,23 @@ set_tests_properties(cli/make_long_line_log PROPERTIES FIXTURES_SETUP long_line)
 auvmag_cli_test(info_refuses_5MB_line EXIT 1 ARGS -q info ${CMAKE_BINARY_DIR}/test-output/long_line.csv
   STDERR "long_line\\.csv:3:1048577: line is longer than the 1048576 bytes allowed")
 set_tests_properties(cli/info_refuses_5MB_line PROPERTIES FIXTURES_REQUIRED long_line)
+
+# The paper's reductions through the command line (Oehler et al. 2024, Table 1): each preset
+# simulated, calibrated on its FoM against the IGRF, params.json checked key by key.
+foreach(spec "nemosens|30|50|2" "sentry|75|125|6" "hugin|90|150|6")
+  string(REPLACE "|" ";" spec "${spec}")
+  list(GET spec 0 preset)
+  list(GET spec 1 raw_min)
+  list(GET spec 2 raw_max)
+  list(GET spec 3 cal_max)
+  set(extra "")
+  if(preset STREQUAL "sentry")
+    set(extra "-DWARNING_REGEX=S3 and O3 \\(vertical sensitivity and offset\\) are not determined")
+  endif()
+  add_test(NAME cli/calibrate_preset_${preset}
+    COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag> -DPRESET=${preset}
+            -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-preset-${preset}
+            -DRAW_MIN=${raw_min} -DRAW_MAX=${raw_max} -DCAL_MAX=${cal_max} ${extra}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/preset_chain.cmake)
+  set_tests_properties(cli/calibrate_preset_${preset} PROPERTIES TIMEOUT 300)
+endforeach()
