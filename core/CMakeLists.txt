@@ -21,6 +21,7 @@ auvmag_core_library(common
     common/progress.cpp common/progress.hpp
     common/time.cpp common/time.hpp
     common/atomic_file.cpp common/atomic_file.hpp
+    common/statistics.cpp common/statistics.hpp
   PUBLIC_LIBS Eigen3::Eigen)
 target_compile_definitions(auvmag_common PUBLIC
   AUVMAG_VERSION="${PROJECT_VERSION}"

@@ -1,6 +1,7 @@
 add_executable(auvmag
   main.cpp
   terminal_progress.cpp terminal_progress.hpp
+  read_options.cpp read_options.hpp
   verbs.hpp
   verb_info.cpp
   verb_igrf.cpp

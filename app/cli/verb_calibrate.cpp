@@ -12,6 +12,7 @@
 #include "common/error.hpp"
 #include "common/time.hpp"
 #include "io/dive_log.hpp"
+#include "read_options.hpp"
 #include "terminal_progress.hpp"
 #include "verbs.hpp"
 
@@ -137,12 +138,7 @@ Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global) {
   app.add_option("--strategy", args->strategy, "With several FoMs: joint or best (see above)")
       ->capture_default_str()
       ->check(CLI::IsMember({"joint", "best"}));
-  app.add_option("--format", args->read.format_file,
-                 "Format file (JSON) mapping this layout's columns to auvmag's");
-  app.add_option("--max-gap", args->read.max_gap_s,
-                 "Longest gap (s) in a secondary stream bridged by interpolation")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  addReadOptions(app, args->read);
   app.add_option("--out", args->out, "params.json to write")->required();
   return [args, &global] {
     std::vector<cal::TimeInterval> intervals;

@@ -11,6 +11,7 @@
 #include "common/atomic_file.hpp"
 #include "common/time.hpp"
 #include "io/dive_log.hpp"
+#include "read_options.hpp"
 #include "terminal_progress.hpp"
 #include "verbs.hpp"
 
@@ -61,12 +62,11 @@ Runner addFomVerb(CLI::App& app, const GlobalOptions& global) {
   detect->add_option("--step", args->detect.step_s, "Spacing of the windows' starts (s)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  detect->add_option("--format", args->read.format_file,
-                     "Format file (JSON) mapping this layout's columns to auvmag's");
-  detect->add_option("--max-gap", args->read.max_gap_s,
-                     "Longest gap (s) in a secondary stream bridged by interpolation")
+  detect->add_option("--merge-gap", args->detect.merge_gap_s,
+                     "Candidates this close (s) that fit the footprint together are one manoeuvre")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::NonNegativeNumber);
+  addReadOptions(*detect, args->read);
   return [args, detect, &global] {
     if (!detect->parsed()) return;
     TerminalProgress bar(global.quiet);

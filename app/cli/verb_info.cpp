@@ -7,6 +7,7 @@
 #include "common/atomic_file.hpp"
 #include "common/time.hpp"
 #include "io/dive_log.hpp"
+#include "read_options.hpp"
 #include "terminal_progress.hpp"
 #include "verbs.hpp"
 
@@ -85,14 +86,7 @@ void printSummary(const io::DiveLog& log, const io::LogSummary& s) {
 Runner addInfoVerb(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<InfoArgs>();
   app.add_option("LOG", args->logs, "Dive log CSV files (SPEC section 1)")->required();
-  app.add_option("--format", args->read.format_file,
-                 "Format file (JSON) mapping this layout's columns to auvmag's");
-  app.add_option("--max-gap", args->read.max_gap_s,
-                 "Longest gap (s) in a secondary stream bridged by interpolation")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  app.add_flag("--strict", args->read.strict,
-               "Refuse the log at the first bad row instead of skipping and counting it");
+  addReadOptions(app, args->read);
   app.add_option("--json", args->json_path, "Also write the summary as JSON to this file");
   return [args, &global] {
     TerminalProgress bar(global.quiet);

@@ -15,6 +15,7 @@
 
 #include "calibration/olsen9_cost.hpp"
 #include "common/error.hpp"
+#include "common/statistics.hpp"
 
 namespace auvmag::calibration {
 namespace {
@@ -314,22 +315,6 @@ bool isAbsurd(const Vector9& theta, int k) {
   if (k < 3) return std::abs(v - 1.0) > kAbsurdS;
   if (k < 6) return std::abs(v) > kAbsurdU_rad;
   return std::abs(v) > kAbsurdO_nT;
-}
-
-double sampleStd(const std::vector<double>& d) {
-  if (d.size() < 2) return std::numeric_limits<double>::quiet_NaN();
-  double mean = 0;
-  for (double v : d) mean += v;
-  mean /= d.size();
-  double ss = 0;
-  for (double v : d) ss += (v - mean) * (v - mean);
-  return std::sqrt(ss / (d.size() - 1));
-}
-
-double peakToPeak(const std::vector<double>& d) {
-  if (d.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto [lo, hi] = std::minmax_element(d.begin(), d.end());
-  return *hi - *lo;
 }
 
 double headingEffect(const std::vector<double>& d, const std::vector<double>& heading_deg) {

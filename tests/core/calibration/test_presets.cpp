@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/statistics.hpp"
 #include "common/time.hpp"
 
 #include "calibration/fom.hpp"
@@ -25,15 +26,6 @@ struct Expect {
   double raw_std_nT;      ///< Oehler et al. 2024 Table 1, raw STD over the manoeuvre
   double max_cal_std_nT;  ///< after calibration, over the manoeuvre
 };
-
-double stdOf(const std::vector<double>& d) {
-  double mean = 0;
-  for (double v : d) mean += v;
-  mean /= d.size();
-  double ss = 0;
-  for (double v : d) ss += (v - mean) * (v - mean);
-  return std::sqrt(ss / (d.size() - 1));
-}
 
 }  // namespace
 
@@ -66,7 +58,7 @@ TEST_CASE("presets: the calibration on the manoeuvre holds over the whole dive")
         const double f_true = dive.truth.f_true_nT[i];
         if (h.allFinite() && std::isfinite(f_true)) d.push_back(fit.params.calibratedTotal(h) - f_true);
       }
-      const double dive_std = stdOf(d);
+      const double dive_std = auvmag::sampleStd(d);
       INFO("whole dive: STD(F_cal - F_true) " << dive_std << " nT, noise floor "
                                               << dive.truth.noise_floor_nT << " nT");
       REQUIRE(d.size() > log.size() * 9 / 10);

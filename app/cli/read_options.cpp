@@ -1,0 +1,18 @@
+#include "read_options.hpp"
+
+#include <CLI/CLI.hpp>
+
+namespace auvmag::cli {
+
+void addReadOptions(CLI::App& app, io::ReadOptions& options) {
+  app.add_option("--format", options.format_file,
+                 "Format file (JSON) mapping this layout's columns to auvmag's");
+  app.add_option("--max-gap", options.max_gap_s,
+                 "Longest gap (s) in a secondary stream bridged by interpolation")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--strict", options.strict,
+               "Refuse the log at the first bad row instead of skipping and counting it");
+}
+
+}  // namespace auvmag::cli
