@@ -36,3 +36,11 @@ add_library(auvmag_core INTERFACE)
 add_library(auvmag::core ALIAS auvmag_core)
 target_link_libraries(auvmag_core INTERFACE
   auvmag_common auvmag_io auvmag_geomag auvmag_calibration auvmag_simulation)
+
+# The survey chain, concern by concern, as each lands.
+foreach(concern processing crossovers gridding export)
+  add_subdirectory(${concern})
+  if(TARGET auvmag_${concern})
+    target_link_libraries(auvmag_core INTERFACE auvmag_${concern})
+  endif()
+endforeach()

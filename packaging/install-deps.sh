@@ -12,6 +12,7 @@ packages=(
   clang libclang-rt-14-dev
   xvfb xauth libgl1-mesa-dri
   python3-scipy python3-numpy
+  gmt gdal-bin
 )
 
 sudo=""

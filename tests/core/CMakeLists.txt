@@ -3,6 +3,10 @@ add_subdirectory(io)
 add_subdirectory(geomag)
 add_subdirectory(calibration)
 add_subdirectory(simulation)
+add_subdirectory(processing)
+add_subdirectory(crossovers)
+add_subdirectory(gridding)
+add_subdirectory(export)
 
 # core/ must stay GUI-free: no Qt Widgets, no VTK (after QGIS's forbidden-include test).
 add_test(NAME core/no_gui_in_core
