@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <regex>
 #include <string>
 
 #include "common/error.hpp"
@@ -22,11 +23,8 @@ struct IgrfArgs {
 // official igrf14syn test values are given that way.
 double decimalYearArgument(const std::string& text) {
   if (const auto t = parseIsoTime(text)) return decimalYear(*t);
-  char* end = nullptr;
-  const double year = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() && *end == '\0' && text.find_first_not_of("0123456789.") ==
-      std::string::npos && text.size() >= 4 && text.size() <= 12)
-    return year;
+  static const std::regex kDecimalYear("[0-9]{4}(\\.[0-9]+)?");
+  if (std::regex_match(text, kDecimalYear)) return std::stod(text);
   throw Error("TIME '" + text +
               "' is neither an ISO 8601 UTC time (2024-05-01T10:00:00Z) nor a decimal year");
 }
