@@ -1,1 +1,9 @@
-# filled by the concern's implementation
+auvmag_core_library(processing
+  SOURCES
+  processed_csv.cpp processed_csv.hpp
+  butterworth.cpp butterworth.hpp
+  profiles.cpp profiles.hpp
+  iaga2002.cpp iaga2002.hpp
+  process.cpp process.hpp
+  PUBLIC_LIBS auvmag_calibration auvmag_io auvmag_geomag
+  PRIVATE_LIBS FastFloat::fast_float)

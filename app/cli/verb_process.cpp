@@ -1,0 +1,103 @@
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calibration/params_json.hpp"
+#include "common/error.hpp"
+#include "io/dive_log.hpp"
+#include "processing/iaga2002.hpp"
+#include "processing/process.hpp"
+#include "read_options.hpp"
+#include "terminal_progress.hpp"
+#include "verbs.hpp"
+
+namespace auvmag::cli {
+namespace {
+
+struct ProcessArgs {
+  std::vector<std::string> logs;
+  io::ReadOptions read;
+  std::string params;
+  processing::ProcessOptions options;
+  std::string base_station;
+  std::string out;
+};
+
+double seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace
+
+Runner addProcessVerb(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<ProcessArgs>();
+  app.footer(
+      "Applies params.json's calibration to every sample (tmi_cal), adds the IGRF-14 total "
+      "field (igrf_f), low-passes tmi_cal with a zero-phase Butterworth (tmi_filt; segments "
+      "split at time gaps and NaN), takes the profiles from the log's line column or finds "
+      "them as straight runs of steady course, and writes anomaly = tmi_filt - igrf_f - the "
+      "profile's median of the same (SPEC section 4). --base-station subtracts an IAGA-2002 "
+      "observatory's variation about its mean (column base_var).");
+  app.add_option("LOG", args->logs, "Dive log CSV files (SPEC section 1)")->required();
+  app.add_option("--params", args->params, "params.json from `auvmag calibrate`")->required();
+  app.add_option("--lowpass", args->options.filter.cutoff_Hz, "Low-pass cutoff (Hz)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--order", args->options.filter.order,
+                 "Butterworth order (the forward-backward pass doubles it)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 20));
+  app.add_option("--base-station", args->base_station,
+                 "IAGA-2002 file of a base station for the external-field correction");
+  app.add_flag("--detect-profiles", args->options.detect_profiles,
+               "Find profiles from the track even when the log has a line column");
+  addReadOptions(app, args->read);
+  app.add_option("--out", args->out, "processed.csv to write")->required();
+  return [args, &global] {
+    const auto t_start = std::chrono::steady_clock::now();
+    const calibration::CalibrationParams params = calibration::readParamsJson(args->params);
+    std::optional<processing::BaseStationSeries> base;
+    if (!args->base_station.empty()) {
+      base = processing::readIaga2002(args->base_station);
+      args->options.base_station = &*base;
+    }
+    TerminalProgress bar(global.quiet);
+    auto t0 = std::chrono::steady_clock::now();
+    const io::DiveLog log = io::readDiveLog(args->logs, args->read, &bar.progress());
+    const double read_s = seconds(t0);
+    processing::ProcessResult result =
+        processing::processLog(log, params, args->options, &bar.progress());
+    t0 = std::chrono::steady_clock::now();
+    processing::writeProcessedCsv(args->out, result.survey);
+    const double write_s = seconds(t0);
+    bar.finish();
+    for (const auto& w : log.report.warnings) std::fprintf(stderr, "log: %s\n", w.c_str());
+
+    const auto& r = result.report;
+    const auto& f = r.filter;
+    std::printf("samples     %zu at %.2f Hz\n", r.samples, f.sample_rate_Hz);
+    std::printf("profiles    %zu (%s), %zu samples on them\n", r.profiles,
+                r.profiles_from_log ? "from the log's line column" : "found from the track",
+                r.samples_on_profiles);
+    std::printf("filter      Butterworth order %d (x2 forward-backward), cutoff %.3f Hz, "
+                "%zu segments, %zu filtered\n",
+                args->options.filter.order, args->options.filter.cutoff_Hz, f.segments,
+                f.filtered_segments);
+    if (base) {
+      std::printf("base        %s (%s), %zu records\n", base->station.c_str(),
+                  base->components.c_str(), base->time_s.size());
+    }
+    std::printf("timing      read %.2f s", read_s);
+    for (const auto& [stage, s] : r.stage_s) std::printf(", %s %.2f s", stage.c_str(), s);
+    std::printf(", write %.2f s, total %.2f s\n", write_s, seconds(t_start));
+    if (!r.warnings.empty()) std::printf("warnings\n");
+    for (const auto& w : r.warnings) std::printf("  - %s\n", w.c_str());
+    std::printf("wrote %s\n", args->out.c_str());
+  };
+}
+
+}  // namespace auvmag::cli

@@ -1,0 +1,48 @@
+#pragma once
+// Upward continuation of a total-field anomaly (Blakely 1995, "Potential Theory in Gravity and
+// Magnetic Applications", §12.1): a field harmonic above its sources, known on a level surface,
+// is known on any higher level surface; in the wavenumber domain the step up by h multiplies each
+// Fourier component by exp(−|k| h). This is how an AUV map is compared with a surface survey.
+//
+// Downward continuation (h < 0) multiplies by exp(+|k| h), amplifying noise without bound, so it
+// is refused with an Error rather than offered with an arbitrary low-pass.
+
+#include <vector>
+
+#include "common/progress.hpp"
+#include "gridding/grid.hpp"
+
+namespace auvmag::continuation {
+
+/// What is taken out before the FFT and put back after it. A constant and a plane are harmonic
+/// and continue to themselves; removing them leaves a residual that tapers to zero in the
+/// padding without a step.
+enum class Detrend { Mean, Plane };
+
+struct ContinuationOptions {
+  Detrend detrend = Detrend::Plane;
+  /// Padding on each side of the data, at least this many continuation heights (and at least
+  /// half the data's extent), so that the kernel's spread (its half-width is about h) never
+  /// wraps round the periodic FFT domain into the data.
+  double pad_heights = 8.0;
+};
+
+/// The grid continued `height_m` (≥ 0, metres) up, away from the sources. No-data cells (NaN)
+/// are filled from their neighbours for the FFT and are NaN again in the result. Height 0
+/// returns the grid unchanged. Throws Error for a negative or non-finite height, an empty or
+/// inconsistent grid, infinite values or a grid without data; Cancelled through `progress`.
+gridding::Grid continueUpward(const gridding::Grid& grid, double height_m,
+                              const ContinuationOptions& options = {},
+                              const Progress* progress = nullptr);
+
+/// A profile continued `height_m` up under the 2D assumption (the field does not vary across
+/// the track, so exp(−|k| h) applies to the along-track wavenumber alone). `distance_m` is the
+/// along-track distance, strictly increasing; samples may be irregular (they are resampled to
+/// the median spacing and the result interpolated back to them). NaN values are ignored and
+/// stay NaN. Throws Error for mismatched lengths, non-increasing distances, fewer than two
+/// values or a negative or non-finite height.
+std::vector<double> continueProfileUpward(const std::vector<double>& distance_m,
+                                          const std::vector<double>& value, double height_m,
+                                          const ContinuationOptions& options = {});
+
+}  // namespace auvmag::continuation

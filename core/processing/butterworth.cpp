@@ -1,0 +1,169 @@
+#include "processing/butterworth.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+
+#include "common/error.hpp"
+
+namespace auvmag::processing {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Steady-state transposed direct form II state of a section for a unit constant input.
+void steadyState(const Biquad& s, double& z1, double& z2) {
+  const double gain = (s.b0 + s.b1 + s.b2) / (1.0 + s.a1 + s.a2);
+  z2 = s.b2 - s.a2 * gain;
+  z1 = gain - s.b0;
+}
+
+double dcGain(const Biquad& s) { return (s.b0 + s.b1 + s.b2) / (1.0 + s.a1 + s.a2); }
+
+// One pass of the cascade over x (in place), each section started at its steady state for the
+// constant x[0] (scipy's sosfilt_zi scaled by x[0]).
+void filterPass(const std::vector<Biquad>& sections, std::vector<double>& x) {
+  double level = x.front();
+  for (const Biquad& s : sections) {
+    double z1, z2;
+    steadyState(s, z1, z2);
+    z1 *= level;
+    z2 *= level;
+    for (double& v : x) {
+      const double in = v;
+      const double y = s.b0 * in + z1;
+      z1 = s.b1 * in - s.a1 * y + z2;
+      z2 = s.b2 * in - s.a2 * y;
+      v = y;
+    }
+    level *= dcGain(s);
+  }
+}
+
+}  // namespace
+
+std::vector<Biquad> butterworthLowPass(int order, double cutoff_Hz, double sample_rate_Hz) {
+  if (order < 1 || order > 20) {
+    throw Error("Butterworth order " + std::to_string(order) + " is outside 1..20");
+  }
+  if (!(sample_rate_Hz > 0) || !(cutoff_Hz > 0) || !(cutoff_Hz < 0.5 * sample_rate_Hz)) {
+    throw Error("low-pass cutoff " + std::to_string(cutoff_Hz) +
+                " Hz must lie between 0 and the Nyquist frequency " +
+                std::to_string(0.5 * sample_rate_Hz) + " Hz");
+  }
+  // Pre-warped analogue cutoff in units of 2·fs, so that the bilinear map is z = (1+s)/(1−s).
+  const double k = std::tan(kPi * cutoff_Hz / sample_rate_Hz);
+  std::vector<Biquad> sections;
+  if (order % 2 == 1) {
+    const double zp = (1.0 - k) / (1.0 + k);  // the real pole s = −k mapped
+    Biquad s;
+    s.a1 = -zp;
+    const double g = (1.0 + s.a1) / 2.0;
+    s.b0 = g;
+    s.b1 = g;
+    sections.push_back(s);
+  }
+  for (int m = 0; m < order / 2; ++m) {
+    // Analogue pole pair k·exp(±i θ), θ on the left half circle.
+    const double theta = kPi / 2.0 + kPi * (2.0 * m + 1.0) / (2.0 * order);
+    const std::complex<double> sp = k * std::polar(1.0, theta);
+    const std::complex<double> zp = (1.0 + sp) / (1.0 - sp);
+    Biquad s;
+    s.a1 = -2.0 * zp.real();
+    s.a2 = std::norm(zp);
+    const double g = (1.0 + s.a1 + s.a2) / 4.0;  // two zeros at z = −1, unit DC gain
+    s.b0 = g;
+    s.b1 = 2.0 * g;
+    s.b2 = g;
+    sections.push_back(s);
+  }
+  return sections;
+}
+
+double butterworthGain(int order, double cutoff_Hz, double sample_rate_Hz, double frequency_Hz) {
+  const double r = std::tan(kPi * frequency_Hz / sample_rate_Hz) /
+                   std::tan(kPi * cutoff_Hz / sample_rate_Hz);
+  return 1.0 / std::sqrt(1.0 + std::pow(r, 2.0 * order));
+}
+
+std::size_t filtfiltPadding(const std::vector<Biquad>& sections) {
+  std::size_t first_order = 0;
+  for (const Biquad& s : sections) first_order += (s.b2 == 0.0 && s.a2 == 0.0) ? 1 : 0;
+  return 3 * (2 * sections.size() + 1 - first_order);
+}
+
+bool filtfilt(const std::vector<Biquad>& sections, std::vector<double>& x) {
+  const std::size_t pad = filtfiltPadding(sections);
+  const std::size_t n = x.size();
+  if (n <= pad) return false;
+  // Odd reflection about the end values: 2·x[0] − x[pad..1], x, 2·x[n−1] − x[n−2..n−1−pad].
+  std::vector<double> ext(n + 2 * pad);
+  for (std::size_t i = 0; i < pad; ++i) ext[i] = 2.0 * x[0] - x[pad - i];
+  std::copy(x.begin(), x.end(), ext.begin() + static_cast<std::ptrdiff_t>(pad));
+  for (std::size_t i = 0; i < pad; ++i) ext[pad + n + i] = 2.0 * x[n - 1] - x[n - 2 - i];
+  filterPass(sections, ext);
+  std::reverse(ext.begin(), ext.end());
+  filterPass(sections, ext);
+  std::reverse(ext.begin(), ext.end());
+  std::copy(ext.begin() + static_cast<std::ptrdiff_t>(pad),
+            ext.begin() + static_cast<std::ptrdiff_t>(pad + n), x.begin());
+  return true;
+}
+
+std::vector<double> lowPassSegments(const std::vector<double>& time_s,
+                                    const std::vector<double>& values,
+                                    const FilterOptions& options, FilterReport* report) {
+  if (time_s.size() != values.size()) throw Error("low-pass: times and values differ in length");
+  FilterReport local;
+  FilterReport& rep = report ? *report : local;
+  rep = FilterReport{};
+  const std::size_t n = values.size();
+  std::vector<double> out = values;
+  if (n < 2) return out;
+  std::vector<double> dt;
+  dt.reserve(n - 1);
+  for (std::size_t i = 1; i < n; ++i) {
+    const double d = time_s[i] - time_s[i - 1];
+    if (std::isfinite(d) && d > 0) dt.push_back(d);
+  }
+  if (dt.empty()) throw Error("low-pass: the series has no increasing times");
+  std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
+  const double interval_s = dt[dt.size() / 2];
+  rep.sample_rate_Hz = 1.0 / interval_s;
+  const auto sections = butterworthLowPass(options.order, options.cutoff_Hz, rep.sample_rate_Hz);
+  const double max_step_s = options.max_gap_intervals * interval_s;
+
+  std::vector<double> segment;
+  std::size_t i = 0;
+  while (i < n) {
+    if (!std::isfinite(values[i]) || !std::isfinite(time_s[i])) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i + 1;
+    while (j < n && std::isfinite(values[j]) && std::isfinite(time_s[j]) &&
+           time_s[j] - time_s[j - 1] <= max_step_s) {
+      ++j;
+    }
+    segment.assign(values.begin() + static_cast<std::ptrdiff_t>(i),
+                   values.begin() + static_cast<std::ptrdiff_t>(j));
+    ++rep.segments;
+    if (filtfilt(sections, segment)) {
+      ++rep.filtered_segments;
+      std::copy(segment.begin(), segment.end(), out.begin() + static_cast<std::ptrdiff_t>(i));
+    } else {
+      rep.unfiltered_samples += j - i;
+    }
+    i = j;
+  }
+  if (rep.unfiltered_samples > 0) {
+    rep.warnings.push_back(std::to_string(rep.segments - rep.filtered_segments) + " of " +
+                           std::to_string(rep.segments) + " segments (" +
+                           std::to_string(rep.unfiltered_samples) + " samples) too short to " +
+                           "low-pass (at most " + std::to_string(filtfiltPadding(sections)) +
+                           " samples): kept unfiltered");
+  }
+  return out;
+}
+
+}  // namespace auvmag::processing

@@ -1,0 +1,159 @@
+#include "processing/process.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "common/error.hpp"
+#include "common/time.hpp"
+#include "geomag/igrf.hpp"
+
+namespace auvmag::processing {
+
+void applyCalibration(const io::DiveLog& log, const calibration::Olsen9& params,
+                      std::vector<double>& tmi_raw_nT, std::vector<double>& tmi_cal_nT) {
+  const std::size_t n = log.size();
+  if (log.mag_x_nT.size() != n || log.mag_y_nT.size() != n || log.mag_z_nT.size() != n) {
+    throw Error("the log has no mag_x, mag_y, mag_z channels to calibrate");
+  }
+  tmi_raw_nT.resize(n);
+  tmi_cal_nT.resize(n);
+  // P⁻¹S⁻¹ once, instead of the per-call solve in Olsen9::calibratedTotal.
+  const Eigen::Matrix3d inv = params.SP().inverse();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d h(log.mag_x_nT[i], log.mag_y_nT[i], log.mag_z_nT[i]);
+    tmi_raw_nT[i] = h.norm();
+    tmi_cal_nT[i] = (inv * (h - params.O_nT)).norm();
+  }
+}
+
+std::vector<double> igrfTotal(const io::DiveLog& log) {
+  const std::size_t n = log.size();
+  if (!log.hasPosition() || log.depth_m.size() != n) {
+    throw Error("the log has no lat/lon/depth: the IGRF reference and the anomaly need a position");
+  }
+  std::vector<geomag::GeodeticPoint> points;
+  std::vector<double> years;
+  std::vector<std::size_t> where;
+  points.reserve(n);
+  years.reserve(n);
+  where.reserve(n);
+  // decimalYear once per day boundary pair: within one UTC year it is linear in time.
+  double year_start = NAN, year_end = NAN, year0 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double lat = log.lat_deg[i], lon = log.lon_deg[i], depth = log.depth_m[i];
+    const double t = log.time_s[i];
+    if (!std::isfinite(lat) || !std::isfinite(lon) || !std::isfinite(depth) || std::abs(lat) > 90) {
+      continue;
+    }
+    if (!(t >= year_start && t < year_end)) {
+      const double y = std::floor(decimalYear(t));
+      year0 = y;
+      year_start = unixFromCivil(static_cast<int>(y), 1, 1);
+      year_end = unixFromCivil(static_cast<int>(y) + 1, 1, 1);
+    }
+    points.push_back({lat, lon, -depth});
+    years.push_back(year0 + (t - year_start) / (year_end - year_start));
+    where.push_back(i);
+  }
+  std::vector<double> out(n, NAN);
+  if (points.empty()) return out;
+  const std::vector<double> f = geomag::Igrf::igrf14().totalField(points, years);
+  for (std::size_t k = 0; k < where.size(); ++k) out[where[k]] = f[k];
+  return out;
+}
+
+std::vector<double> levelByProfile(const std::vector<double>& value,
+                                   const std::vector<std::int32_t>& line, std::size_t profiles) {
+  const std::size_t n = value.size();
+  std::vector<std::vector<double>> per(profiles);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (line[i] >= 0 && std::isfinite(value[i])) per[static_cast<std::size_t>(line[i])].push_back(value[i]);
+  }
+  std::vector<double> median(profiles, NAN);
+  for (std::size_t p = 0; p < profiles; ++p) {
+    auto& v = per[p];
+    if (v.empty()) continue;
+    const std::size_t mid = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
+    double m = v[mid];
+    if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid)));
+    median[p] = m;
+  }
+  std::vector<double> out(n, NAN);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (line[i] >= 0) out[i] = value[i] - median[static_cast<std::size_t>(line[i])];
+  }
+  return out;
+}
+
+ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationParams& params,
+                         const ProcessOptions& options, const Progress* progress) {
+  using Clock = std::chrono::steady_clock;
+  ProcessResult result;
+  ProcessReport& rep = result.report;
+  ProcessedSurvey& s = result.survey;
+  const std::size_t n = log.size();
+  rep.samples = n;
+  if (n == 0) throw Error("the log has no samples");
+  auto stage = [&](const char* name, double fraction, auto&& work) {
+    if (progress) progress->update(fraction, name);
+    const auto t0 = Clock::now();
+    work();
+    rep.stage_s.emplace_back(name, std::chrono::duration<double>(Clock::now() - t0).count());
+  };
+
+  std::vector<double> raw, cal, filt, igrf, base_var;
+  stage("calibrate", 0.0, [&] { applyCalibration(log, params.params, raw, cal); });
+  stage("igrf", 0.15, [&] { igrf = igrfTotal(log); });
+  stage("filter", 0.5, [&] {
+    filt = lowPassSegments(log.time_s, cal, options.filter, &rep.filter);
+  });
+  rep.warnings.insert(rep.warnings.end(), rep.filter.warnings.begin(), rep.filter.warnings.end());
+  Profiles prof;
+  stage("profiles", 0.7, [&] {
+    if (options.detect_profiles) {
+      if (!log.hasPosition()) throw Error("profile detection needs lat/lon");
+      prof = detectProfiles(log.time_s, log.lat_deg, log.lon_deg, log.pitch_deg, options.profiles);
+    } else {
+      prof = profilesOf(log, options.profiles);
+    }
+  });
+  rep.profiles = prof.names.size();
+  rep.profiles_from_log = prof.from_log;
+  for (std::int32_t l : prof.line) rep.samples_on_profiles += l >= 0 ? 1 : 0;
+  if (rep.profiles == 0) rep.warnings.push_back("no profile found: the anomaly column is empty");
+
+  std::vector<double> anomaly;
+  stage("level", 0.85, [&] {
+    std::vector<double> residual(n);
+    if (options.base_station) {
+      ExternalCorrection c = externalCorrection(*options.base_station, log.time_s);
+      rep.warnings.insert(rep.warnings.end(), c.warnings.begin(), c.warnings.end());
+      base_var = std::move(c.variation_nT);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      residual[i] = filt[i] - igrf[i] - (base_var.empty() ? 0.0 : base_var[i]);
+    }
+    anomaly = levelByProfile(residual, prof.line, prof.names.size());
+  });
+
+  s.time_s = log.time_s;
+  s.lat_deg = log.lat_deg;
+  s.lon_deg = log.lon_deg;
+  s.depth_m = log.depth_m;
+  s.line = std::move(prof.line);
+  s.line_names = std::move(prof.names);
+  s.field_names = {"tmi_raw", "tmi_cal", "tmi_filt", "igrf_f", "anomaly"};
+  s.fields = {std::move(raw), std::move(cal), std::move(filt), std::move(igrf), std::move(anomaly)};
+  if (!base_var.empty()) {
+    s.field_names.push_back("base_var");
+    s.fields.push_back(std::move(base_var));
+  }
+  if (progress) progress->update(1.0, "processed");
+  return result;
+}
+
+}  // namespace auvmag::processing

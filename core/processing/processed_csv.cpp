@@ -1,0 +1,257 @@
+#include "processing/processed_csv.hpp"
+
+#include <fast_float/fast_float.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <unordered_map>
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/time.hpp"
+#include "io/csv_tokenizer.hpp"
+
+namespace auvmag::processing {
+namespace {
+
+// SPEC §4 columns, in order; the five after `line` are the leading numeric fields.
+constexpr const char* kLeading[] = {"time", "lat", "lon", "depth", "line"};
+constexpr const char* kSpecFields[] = {"tmi_raw", "tmi_cal", "tmi_filt", "igrf_f", "anomaly"};
+
+bool parseNumber(std::string_view text, double& out) {
+  const char* first = text.data();
+  const char* last = first + text.size();
+  if (first < last && *first == '+') ++first;
+  if (first == last) return false;
+  const auto r = fast_float::from_chars(first, last, out);
+  return r.ec == std::errc() && r.ptr == last;
+}
+
+// Appends `v` with `decimals` fixed decimals; nothing (an empty cell) for NaN.
+void appendNumber(std::string& out, double v, int decimals) {
+  if (!std::isfinite(v)) return;
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  out.append(buf, r.ptr);
+}
+
+// Text of a cell that CSV must quote (a line name holding a comma or a quote).
+std::string csvCell(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string q = "\"";
+  for (char c : text) {
+    if (c == '"') q += '"';
+    q += c;
+  }
+  return q + '"';
+}
+
+}  // namespace
+
+const std::vector<double>& ProcessedSurvey::field(const std::string& name) const {
+  for (std::size_t k = 0; k < field_names.size(); ++k) {
+    if (field_names[k] == name) return fields[k];
+  }
+  std::string known;
+  for (const auto& f : field_names) known += (known.empty() ? "" : ", ") + f;
+  throw Error("no field \"" + name + "\" in the processed survey (fields: " + known + ")");
+}
+
+ProcessedSurvey readProcessedCsv(const std::string& path) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!file) throw Error("cannot open " + path);
+  io::LineReader reader(file.get(), path);
+
+  std::optional<io::TextLine> header;
+  while ((header = reader.next())) {
+    const std::string_view t = io::trim(header->text);
+    if (!t.empty() && t.front() != '#') break;
+  }
+  if (!header) throw InputError(path, 0, 0, "empty file: no header row");
+  if (header->too_long) throw InputError(path, header->number, 0, "header line too long");
+
+  std::vector<io::Field> cells;
+  io::splitFields(header->text, ',', cells);
+  std::unordered_map<std::string, std::size_t> index;
+  std::vector<std::string> names;
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const std::string name = io::toLower(io::unquote(cells[c]));
+    if (name.empty()) throw InputError(path, header->number, c + 1, "empty column name");
+    if (!index.emplace(name, c).second) {
+      throw InputError(path, header->number, c + 1, "duplicate column \"" + name + "\"");
+    }
+    names.push_back(name);
+  }
+  auto require = [&](const std::string& name) {
+    const auto it = index.find(name);
+    if (it == index.end()) {
+      throw InputError(path, header->number, 0, "missing column \"" + name + "\" (SPEC §4)");
+    }
+    return it->second;
+  };
+  const std::size_t c_time = require("time"), c_lat = require("lat"), c_lon = require("lon"),
+                    c_depth = require("depth"), c_line = require("line");
+
+  ProcessedSurvey s;
+  // Field columns: the SPEC five first, then the extra columns in file order.
+  std::vector<std::size_t> field_col;
+  for (const char* f : kSpecFields) {
+    field_col.push_back(require(f));
+    s.field_names.push_back(f);
+  }
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    bool known = false;
+    for (const char* n : kLeading) known = known || names[c] == n;
+    for (const char* n : kSpecFields) known = known || names[c] == n;
+    if (!known) {
+      field_col.push_back(c);
+      s.field_names.push_back(names[c]);
+    }
+  }
+  s.fields.resize(field_col.size());
+  std::unordered_map<std::string, std::int32_t> line_index;
+
+  while (auto line = reader.next()) {
+    if (line->too_long) throw InputError(path, line->number, 0, "line too long");
+    if (io::trim(line->text).empty()) continue;
+    io::splitFields(line->text, ',', cells);
+    if (cells.size() != names.size()) {
+      throw InputError(path, line->number, std::min(cells.size(), names.size()) + 1,
+                       std::to_string(cells.size()) + " fields, the header has " +
+                           std::to_string(names.size()));
+    }
+    auto number = [&](std::size_t c, bool allow_empty) {
+      const std::string_view t = cells[c].text;
+      double v = NAN;
+      if (t.empty() && allow_empty) return v;
+      if (!parseNumber(t, v)) {
+        throw InputError(path, line->number, c + 1,
+                         "\"" + std::string(t.substr(0, 40)) + "\" in column " + names[c] +
+                             " is not a number");
+      }
+      return v;
+    };
+    const std::string_view tt = cells[c_time].text;
+    double t = NAN;
+    if (!parseNumber(tt, t)) {
+      const auto iso = parseIsoTime(tt);
+      if (!iso) {
+        throw InputError(path, line->number, c_time + 1,
+                         "\"" + std::string(tt.substr(0, 40)) + "\" is not an ISO 8601 time");
+      }
+      t = *iso;
+    }
+    s.time_s.push_back(t);
+    s.lat_deg.push_back(number(c_lat, true));
+    s.lon_deg.push_back(number(c_lon, true));
+    s.depth_m.push_back(number(c_depth, true));
+    const std::string name = io::unquote(cells[c_line]);
+    if (name.empty()) {
+      s.line.push_back(-1);
+    } else {
+      const auto [it, added] =
+          line_index.emplace(name, static_cast<std::int32_t>(s.line_names.size()));
+      if (added) s.line_names.push_back(name);
+      s.line.push_back(it->second);
+    }
+    for (std::size_t k = 0; k < field_col.size(); ++k) {
+      s.fields[k].push_back(number(field_col[k], true));
+    }
+  }
+  return s;
+}
+
+void writeProcessedCsv(const std::string& path, const ProcessedSurvey& survey) {
+  const std::size_t n = survey.size();
+  auto check = [&](std::size_t size, const std::string& what) {
+    if (size != n) {
+      throw Error("processed survey: " + what + " has " + std::to_string(size) +
+                  " values for " + std::to_string(n) + " samples");
+    }
+  };
+  check(survey.lat_deg.size(), "lat");
+  check(survey.lon_deg.size(), "lon");
+  check(survey.depth_m.size(), "depth");
+  check(survey.line.size(), "line");
+  if (survey.fields.size() != survey.field_names.size()) {
+    throw Error("processed survey: field names and fields differ in number");
+  }
+  for (std::size_t k = 0; k < survey.fields.size(); ++k) check(survey.fields[k].size(), survey.field_names[k]);
+  // SPEC §4 order: the five SPEC fields first (wherever they are held), then the others.
+  std::vector<std::size_t> order;
+  for (const char* f : kSpecFields) {
+    bool found = false;
+    for (std::size_t k = 0; k < survey.field_names.size() && !found; ++k) {
+      if (survey.field_names[k] == f) {
+        order.push_back(k);
+        found = true;
+      }
+    }
+    if (!found) throw Error(std::string("processed survey has no field ") + f);
+  }
+  for (std::size_t k = 0; k < survey.field_names.size(); ++k) {
+    bool spec = false;
+    for (const char* f : kSpecFields) spec = spec || survey.field_names[k] == f;
+    if (!spec) order.push_back(k);
+  }
+  std::vector<std::string> line_cells;
+  for (const auto& name : survey.line_names) line_cells.push_back(csvCell(name));
+
+  writeFileAtomically(path, [&](std::ostream& os) {
+    std::string buf = "time,lat,lon,depth,line";
+    for (std::size_t k : order) buf += "," + csvCell(survey.field_names[k]);
+    buf += '\n';
+    // Cached date-and-minute prefix: formatting the whole time of every row is the slowest
+    // part of the write.
+    double prefix_minute = NAN;
+    std::string prefix;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = survey.time_s[i];
+      if (std::isfinite(t)) {
+        // Round to the millisecond first so 59.9996 s carries into the next minute.
+        const double t_ms = std::round(t * 1000.0) / 1000.0;
+        const double minute = std::floor(t_ms / 60.0);
+        if (minute != prefix_minute) {
+          prefix_minute = minute;
+          const std::string full = formatIsoTime(minute * 60.0, 3);
+          prefix = full.substr(0, full.size() - 7);  // "YYYY-MM-DDThh:mm:"
+        }
+        char sec[16];
+        std::snprintf(sec, sizeof sec, "%06.3fZ", t_ms - minute * 60.0);
+        buf += prefix;
+        buf += sec;
+      }
+      buf += ',';
+      appendNumber(buf, survey.lat_deg[i], 8);
+      buf += ',';
+      appendNumber(buf, survey.lon_deg[i], 8);
+      buf += ',';
+      appendNumber(buf, survey.depth_m[i], 3);
+      buf += ',';
+      const std::int32_t l = survey.line[i];
+      if (l >= 0) {
+        if (static_cast<std::size_t>(l) >= line_cells.size()) {
+          throw Error("processed survey: line index " + std::to_string(l) + " at sample " +
+                      std::to_string(i) + " has no name");
+        }
+        buf += line_cells[static_cast<std::size_t>(l)];
+      }
+      for (std::size_t k : order) {
+        buf += ',';
+        appendNumber(buf, survey.fields[k][i], 3);
+      }
+      buf += '\n';
+      if (buf.size() > (1u << 20)) {
+        os.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+        buf.clear();
+      }
+    }
+    os.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+  });
+}
+
+}  // namespace auvmag::processing

@@ -1,0 +1,135 @@
+#include "processing/profiles.hpp"
+
+#include <cmath>
+
+#include "common/error.hpp"
+
+namespace auvmag::processing {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+constexpr double kEarthRadius_m = 6371008.8;
+
+}  // namespace
+
+Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<double>& lat_deg,
+                        const std::vector<double>& lon_deg, const std::vector<double>& pitch_deg,
+                        const ProfileOptions& options) {
+  const std::size_t n = time_s.size();
+  if (lat_deg.size() != n || lon_deg.size() != n) {
+    throw Error("profile detection needs lat and lon for every sample");
+  }
+  if (!pitch_deg.empty() && pitch_deg.size() != n) throw Error("profile detection: pitch has the wrong length");
+  Profiles p;
+  p.line.assign(n, -1);
+  // Local east/north metres about the first fix: the distortion over a survey of a few km is
+  // far below what matters for straightness.
+  double lat0 = NAN, lon0 = NAN;
+  for (std::size_t i = 0; i < n && !std::isfinite(lat0); ++i) {
+    if (std::isfinite(lat_deg[i]) && std::isfinite(lon_deg[i])) {
+      lat0 = lat_deg[i];
+      lon0 = lon_deg[i];
+    }
+  }
+  if (!std::isfinite(lat0)) return p;
+  const double kx = kEarthRadius_m * std::cos(lat0 * kDegToRad) * kDegToRad;
+  const double ky = kEarthRadius_m * kDegToRad;
+  std::vector<double> x(n), y(n);
+  std::vector<bool> ok(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = (lon_deg[i] - lon0) * kx;
+    y[i] = (lat_deg[i] - lat0) * ky;
+    ok[i] = std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(time_s[i]);
+  }
+  // Contiguous blocks (no gap, no missing fix); the course is formed only within a block.
+  std::vector<std::size_t> block(n, 0);
+  std::size_t b = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!ok[i] || (i > 0 && (!ok[i - 1] || time_s[i] - time_s[i - 1] > options.max_gap_s))) ++b;
+    block[i] = b;
+  }
+  // Course unit vector per sample: from the sample half a baseline behind to the one half a
+  // baseline ahead (two pointers along the cumulative distance).
+  std::vector<double> dist(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i) {
+    dist[i] = dist[i - 1] + (ok[i] && ok[i - 1] ? std::hypot(x[i] - x[i - 1], y[i] - y[i - 1]) : 0.0);
+  }
+  const double half = 0.5 * options.course_baseline_m;
+  std::vector<double> ce(n, NAN), cn(n, NAN);
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!ok[i]) continue;
+    if (lo > i) lo = i;
+    while (lo < i && (block[lo] != block[i] || dist[i] - dist[lo] > half)) ++lo;
+    if (hi < i) hi = i;
+    while (hi + 1 < n && block[hi + 1] == block[i] && dist[hi] - dist[i] < half) ++hi;
+    const double de = x[hi] - x[lo], dn = y[hi] - y[lo];
+    const double len = std::hypot(de, dn);
+    if (len >= 0.5 * options.course_baseline_m) {
+      ce[i] = de / len;
+      cn[i] = dn / len;
+    }
+  }
+  const double cos_spread = std::cos(options.max_spread_deg * kDegToRad);
+  auto accept = [&](std::size_t first, std::size_t last) {
+    // Trim the ends that deviate from the final mean course (the run may have begun in the
+    // last degrees of a turn), then apply the length and duration thresholds.
+    double se = 0, sn = 0;
+    for (std::size_t k = first; k <= last; ++k) {
+      se += ce[k];
+      sn += cn[k];
+    }
+    const double norm = std::hypot(se, sn);
+    se /= norm;
+    sn /= norm;
+    while (first < last && ce[first] * se + cn[first] * sn < cos_spread) ++first;
+    while (last > first && ce[last] * se + cn[last] * sn < cos_spread) --last;
+    const double length = std::hypot(x[last] - x[first], y[last] - y[first]);
+    if (length < options.min_length_m || time_s[last] - time_s[first] < options.min_duration_s) {
+      return;
+    }
+    const auto id = static_cast<std::int32_t>(p.names.size());
+    p.names.push_back("P" + std::to_string(id + 1));
+    for (std::size_t k = first; k <= last; ++k) p.line[k] = id;
+  };
+  // NaN pitch does not end a run: pitch is a side channel, the track is the evidence.
+  auto level = [&](std::size_t k) {
+    return pitch_deg.empty() || !(std::abs(pitch_deg[k]) > options.max_pitch_deg);
+  };
+  std::size_t i = 0;
+  while (i < n) {
+    if (!std::isfinite(ce[i]) || !level(i)) {
+      ++i;
+      continue;
+    }
+    double se = ce[i], sn = cn[i];
+    std::size_t j = i + 1;
+    while (j < n && std::isfinite(ce[j]) && block[j] == block[i] && level(j)) {
+      const double norm = std::hypot(se, sn);
+      if ((ce[j] * se + cn[j] * sn) / norm < cos_spread) break;
+      se += ce[j];
+      sn += cn[j];
+      ++j;
+    }
+    accept(i, j - 1);
+    i = j;
+  }
+  return p;
+}
+
+Profiles profilesOf(const io::DiveLog& log, const ProfileOptions& options) {
+  if (!log.line.empty()) {
+    Profiles p;
+    p.line = log.line;
+    p.names = log.line_names;
+    p.from_log = true;
+    return p;
+  }
+  if (!log.hasPosition()) {
+    throw Error("the log has neither a line column nor lat/lon: profiles cannot be found");
+  }
+  return detectProfiles(log.time_s, log.lat_deg, log.lon_deg, log.pitch_deg, options);
+}
+
+}  // namespace auvmag::processing

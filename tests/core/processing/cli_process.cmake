@@ -1,0 +1,42 @@
+# `auvmag process` on the real binary: simulate nemosens -> calibrate on the simulated FoM ->
+# process -> processed.csv with the SPEC §4 header, one row per sample, the 13 simulated
+# profiles; bad input exits 1, bad usage 2.   -DAUVMAG=path -DOUT=dir -DIAGA=file
+cmake_minimum_required(VERSION 3.25)
+file(REMOVE_RECURSE "${OUT}")
+function(run expect)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  TIMEOUT 300)
+  if(NOT rc EQUAL expect)
+    message(FATAL_ERROR "${ARGN}\nexit ${rc}, expected ${expect}\n${out}\n${err}")
+  endif()
+  set(stdout "${out}" PARENT_SCOPE)
+  set(stderr "${err}" PARENT_SCOPE)
+endfunction()
+
+run(0 ${AUVMAG} -q simulate --preset nemosens --seed 5 --out ${OUT})
+file(READ "${OUT}/truth.json" truth)
+string(JSON start GET "${truth}" foms 0 start)
+string(JSON end GET "${truth}" foms 0 end)
+run(0 ${AUVMAG} -q calibrate ${OUT}/log.csv --fom ${start}/${end} --out ${OUT}/params.json)
+run(0 ${AUVMAG} -q process ${OUT}/log.csv --params ${OUT}/params.json --out ${OUT}/processed.csv)
+if(NOT stdout MATCHES "samples +36534 at 10.00 Hz" OR NOT stdout MATCHES "profiles +13 \\(from the log")
+  message(FATAL_ERROR "summary:\n${stdout}")
+endif()
+file(STRINGS "${OUT}/processed.csv" rows)
+list(LENGTH rows n)
+list(GET rows 0 header)
+if(NOT header STREQUAL "time,lat,lon,depth,line,tmi_raw,tmi_cal,tmi_filt,igrf_f,anomaly" OR
+   NOT n EQUAL 36535)
+  message(FATAL_ERROR "header '${header}', ${n} lines")
+endif()
+run(0 ${AUVMAG} -q process ${OUT}/log.csv --params ${OUT}/params.json --detect-profiles
+    --base-station ${IAGA} --out ${OUT}/processed_base.csv)
+if(NOT stdout MATCHES "found from the track" OR NOT stdout MATCHES "outside the base station TST")
+  message(FATAL_ERROR "summary:\n${stdout}")
+endif()
+run(1 ${AUVMAG} -q process ${OUT}/log.csv --params ${OUT}/missing.json --out ${OUT}/x.csv)
+run(1 ${AUVMAG} -q process ${OUT}/log.csv --params ${OUT}/params.json --lowpass 7 --out ${OUT}/x.csv)
+if(NOT stderr MATCHES "Nyquist" OR EXISTS "${OUT}/x.csv")
+  message(FATAL_ERROR "stderr: ${stderr}")
+endif()
+run(2 ${AUVMAG} -q process ${OUT}/log.csv --params ${OUT}/params.json --order 0 --out ${OUT}/x.csv)
