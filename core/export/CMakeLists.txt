@@ -1,1 +1,7 @@
-# filled by the concern's implementation
+auvmag_core_library(export
+  SOURCES
+    gdal_support.cpp gdal_support.hpp
+    geotiff.cpp geotiff.hpp
+    geopackage.cpp geopackage.hpp
+  PUBLIC_LIBS auvmag_gridding
+  PRIVATE_LIBS GDAL::GDAL)

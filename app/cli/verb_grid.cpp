@@ -1,0 +1,124 @@
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "common/error.hpp"
+#include "export/geopackage.hpp"
+#include "export/geotiff.hpp"
+#include "gridding/interpolate.hpp"
+#include "processing/processed_csv.hpp"
+#include "terminal_progress.hpp"
+#include "verbs.hpp"
+
+namespace auvmag::cli {
+namespace {
+
+struct GridArgs {
+  std::string processed;
+  std::string field = "anomaly";
+  double cell_m = 0;
+  std::string method = "natural-neighbour";
+  double max_distance_m = 0;
+  std::string out;
+  std::string gpkg;
+  std::string crossovers;
+  std::string gpkg_crs = "wgs84";
+  std::size_t gpkg_sample_step = 0;
+};
+
+void printGrid(const gridding::Grid& g, const gridding::GridOptions& options, std::size_t samples) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::size_t filled = 0;
+  for (double v : g.values) {
+    if (!std::isfinite(v)) continue;
+    ++filled;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  std::printf("samples     %zu with a position and a value\n", samples);
+  std::printf("grid        %d x %d cells of %g m (%s, max distance %g m)\n", g.cols, g.rows,
+              g.cell_m, gridding::methodName(options.method).c_str(), options.maxDistance_m());
+  std::printf("zone        UTM %d%s (EPSG:%d)\n", g.utm_zone, g.northern ? "N" : "S", g.epsg());
+  std::printf("extent      west %.2f east %.2f south %.2f north %.2f m\n", g.west_m,
+              g.west_m + g.cols * g.cell_m, g.north_m - g.rows * g.cell_m, g.north_m);
+  if (filled > 0) {
+    std::printf("values      %.3f to %.3f nT\n", lo, hi);
+  } else {
+    std::printf("values      none\n");
+  }
+  std::printf("filled      %zu of %zu cells (%.1f %%)\n", filled, g.values.size(),
+              100.0 * static_cast<double>(filled) / static_cast<double>(g.values.size()));
+}
+
+}  // namespace
+
+Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<GridArgs>();
+  app.footer(
+      "Grids a field of processed.csv (SPEC section 4) to a GeoTIFF (SPEC section 6): one "
+      "Float32 band in nT, in the UTM zone of the survey's centre, square cells, nodata "
+      "(-99999) outside the samples' hull and farther than --max-distance from every sample.\n"
+      "--gpkg also writes the tracks (one line per profile), optionally every Nth sample "
+      "(--gpkg-samples) and the crossovers (--crossovers crossovers.csv) as GeoPackage layers.");
+  app.add_option("PROCESSED", args->processed, "processed.csv (SPEC section 4)")->required();
+  app.add_option("--field", args->field, "Column to grid")->capture_default_str();
+  app.add_option("--cell", args->cell_m, "Cell size (m)")->required()->check(CLI::PositiveNumber);
+  app.add_option("--method", args->method, "natural-neighbour (Sibson) or linear (Delaunay)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"natural-neighbour", "linear"}));
+  app.add_option("--max-distance", args->max_distance_m,
+                 "Cells farther than this from every sample are nodata (m; default 3 x cell)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--out", args->out, "GeoTIFF to write")->required();
+  app.add_option("--gpkg", args->gpkg, "GeoPackage to write as well (tracks, samples, crossovers)");
+  app.add_option("--crossovers", args->crossovers, "crossovers.csv to add to the GeoPackage")
+      ->check(CLI::ExistingFile);
+  app.add_option("--gpkg-crs", args->gpkg_crs,
+                 "GeoPackage coordinates: wgs84 or utm (the grid's zone)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"wgs84", "utm"}));
+  app.add_option("--gpkg-samples", args->gpkg_sample_step,
+                 "Also write every Nth sample as points (0: none)")
+      ->capture_default_str();
+  return [args, &global] {
+    if (!args->crossovers.empty() && args->gpkg.empty()) {
+      throw Error("--crossovers needs --gpkg: the crossovers go into the GeoPackage");
+    }
+    gridding::GridOptions options;
+    options.cell_m = args->cell_m;
+    options.method = gridding::parseMethod(args->method);
+    options.max_distance_m = args->max_distance_m;
+
+    const processing::ProcessedSurvey survey = processing::readProcessedCsv(args->processed);
+    const std::vector<double>& values = survey.field(args->field);
+    std::size_t usable = 0;
+    for (std::size_t i = 0; i < survey.size(); ++i) {
+      usable += std::isfinite(survey.lat_deg[i]) && std::isfinite(survey.lon_deg[i]) &&
+                std::isfinite(values[i]);
+    }
+    std::vector<exporting::CrossoverRecord> crossovers;
+    if (!args->crossovers.empty()) crossovers = exporting::readCrossoversCsv(args->crossovers);
+
+    TerminalProgress bar(global.quiet);
+    const gridding::Grid grid =
+        gridding::gridGeographic(survey.lat_deg, survey.lon_deg, values, options, &bar.progress());
+    exporting::writeGeoTiff(args->out, grid, {args->field, "nT"});
+    if (!args->gpkg.empty()) {
+      exporting::GeoPackageOptions gpkg;
+      gpkg.epsg = args->gpkg_crs == "utm" ? grid.epsg() : 4326;
+      gpkg.sample_step = args->gpkg_sample_step;
+      exporting::writeGeoPackage(args->gpkg, survey,
+                                 args->crossovers.empty() ? nullptr : &crossovers, gpkg,
+                                 &bar.progress());
+    }
+    bar.finish();
+    printGrid(grid, options, usable);
+    std::printf("wrote %s\n", args->out.c_str());
+    if (!args->gpkg.empty()) std::printf("wrote %s\n", args->gpkg.c_str());
+  };
+}
+
+}  // namespace auvmag::cli

@@ -1,0 +1,57 @@
+#include "export/gdal_support.hpp"
+
+#include <gdal_priv.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <mutex>
+
+#include "common/error.hpp"
+
+namespace auvmag::exporting {
+
+void ensureGdalRegistered() {
+  static std::once_flag once;
+  std::call_once(once, [] { GDALAllRegister(); });
+}
+
+std::string lastGdalError() {
+  const char* message = CPLGetLastErrorMsg();
+  return message && *message ? message : "unknown GDAL error";
+}
+
+GdalDataset::~GdalDataset() { close(); }
+
+CPLErr GdalDataset::close() {
+  if (!dataset_) return CE_None;
+  CPLErrorReset();
+  GDALClose(dataset_);
+  dataset_ = nullptr;
+  return CPLGetLastErrorType() >= CE_Failure ? CE_Failure : CE_None;
+}
+
+std::string temporaryPath(const std::string& path, const std::string& suffix) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path dir =
+      target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw Error("cannot write " + path + ": no folder " + dir.string());
+  }
+  return (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()) + suffix))
+      .string();
+}
+
+void renameOver(const std::string& tmp, const std::string& path) {
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw Error("cannot write " + path + ": " + ec.message());
+}
+
+void removeQuietly(const std::string& path) {
+  std::error_code ignored;
+  std::filesystem::remove(path, ignored);
+  std::filesystem::remove(path + ".aux.xml", ignored);
+}
+
+}  // namespace auvmag::exporting

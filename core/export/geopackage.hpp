@@ -1,0 +1,44 @@
+#pragma once
+// The survey as vector layers of one GeoPackage (OGR "GPKG"), for QGIS next to the GeoTIFF:
+//   tracks      one LineString per profile: line, samples, start, end, mean_<field> per field
+//   samples     points (optional, every Nth sample): time, line and every field
+//   crossovers  points with the SPEC §5 columns
+// In WGS 84 (EPSG:4326, x = lon, y = lat) or in a WGS 84 / UTM zone (326zz / 327zz).
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "processing/processed_csv.hpp"
+
+namespace auvmag {
+class Progress;
+}
+
+namespace auvmag::exporting {
+
+/// One row of crossovers.csv (SPEC §5).
+struct CrossoverRecord {
+  double time_a_s = 0, time_b_s = 0;  ///< Unix seconds, UTC
+  std::string line_a, line_b;
+  double lat_deg = 0, lon_deg = 0;
+  double value_a = 0, value_b = 0, difference = 0;  ///< nT
+};
+
+/// Reads crossovers.csv (SPEC §5 columns by name, any order; times ISO 8601 or Unix seconds).
+/// Throws InputError (file:line:column) on a malformed file or a missing column.
+std::vector<CrossoverRecord> readCrossoversCsv(const std::string& path);
+
+struct GeoPackageOptions {
+  int epsg = 4326;              ///< 4326 or a WGS 84 / UTM code 32601–32660, 32701–32760
+  std::size_t sample_step = 0;  ///< 0: no samples layer; N: every Nth sample
+};
+
+/// Writes the layers atomically (temporary file beside `path`, then renamed). The crossovers
+/// layer is written only when `crossovers` is not null. Throws Error naming the path; Cancelled
+/// from progress.
+void writeGeoPackage(const std::string& path, const processing::ProcessedSurvey& survey,
+                     const std::vector<CrossoverRecord>* crossovers,
+                     const GeoPackageOptions& options = {}, const Progress* progress = nullptr);
+
+}  // namespace auvmag::exporting

@@ -1,0 +1,53 @@
+#pragma once
+// Scattered samples (UTM easting/northing, value) to a regular Grid: natural neighbour
+// (Sibson 1981) or linear interpolation on the samples' Delaunay triangulation (CGAL). Neither
+// extrapolates: cells outside the samples' convex hull, and cells whose centre is farther than
+// max_distance_m from every sample, are NaN (no data, SPEC §6).
+
+#include <string>
+#include <vector>
+
+#include "gridding/grid.hpp"
+
+namespace auvmag {
+class Progress;
+}
+
+namespace auvmag::gridding {
+
+enum class Method {
+  NaturalNeighbour,  ///< Sibson coordinates: C¹ away from the samples, exact on linear fields
+  Linear,            ///< barycentric on the Delaunay triangle (what `gdal_grid -a linear` does)
+};
+
+/// "natural-neighbour" / "linear" (the `--method` words); throws Error on any other word.
+Method parseMethod(const std::string& word);
+std::string methodName(Method method);
+
+struct GridOptions {
+  double cell_m = 1.0;
+  Method method = Method::NaturalNeighbour;
+  /// Cells whose centre is farther than this from every sample are NaN; ≤ 0 or NaN means the
+  /// SPEC §6 default of 3 × cell_m.
+  double max_distance_m = 0.0;
+
+  double maxDistance_m() const;
+};
+
+/// Grids the samples. The extent is the bounding box of the usable samples snapped outwards to
+/// whole multiples of cell_m (so grids of one survey at one cell size line up). Samples with a
+/// NaN coordinate or value are skipped; samples at the same position are averaged. The
+/// returned Grid has utm_zone 0: the caller, who knows the projection, sets it.
+/// Throws Error when fewer than three non-collinear positions remain or the grid would be
+/// unreasonably large for the cell; Cancelled (between rows) when progress is cancelled.
+Grid gridPoints(const std::vector<double>& east_m, const std::vector<double>& north_m,
+                const std::vector<double>& value, const GridOptions& options,
+                const Progress* progress = nullptr);
+
+/// Projects WGS84 samples into the UTM zone of the survey's centre (utm.hpp) and grids them;
+/// the Grid carries that zone.
+Grid gridGeographic(const std::vector<double>& lat_deg, const std::vector<double>& lon_deg,
+                    const std::vector<double>& value, const GridOptions& options,
+                    const Progress* progress = nullptr);
+
+}  // namespace auvmag::gridding

@@ -1,0 +1,164 @@
+#include <gdal_priv.h>
+#include <ogrsf_frmts.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "common/error.hpp"
+#include "export/geopackage.hpp"
+#include "gridding/utm.hpp"
+
+using namespace auvmag;
+
+namespace {
+
+const std::string kDir = AUVMAG_TEST_OUTPUT_DIR "/export_geopackage";
+
+/// Two profiles of 50 samples (lines "L1" northward, "7" eastward) and 10 samples on none.
+processing::ProcessedSurvey sampleSurvey() {
+  processing::ProcessedSurvey s;
+  s.line_names = {"L1", "7"};
+  s.field_names = {"tmi_filt", "anomaly"};
+  s.fields.resize(2);
+  for (int i = 0; i < 110; ++i) {
+    s.time_s.push_back(1714554000.0 + 0.1 * i);
+    const int line = i < 50 ? 0 : (i < 100 ? 1 : -1);
+    s.lat_deg.push_back(43.0 + (line == 0 ? 1e-5 * i : 0.0));
+    s.lon_deg.push_back(6.0 + (line == 1 ? 1e-5 * (i - 50) : 0.0));
+    s.depth_m.push_back(30.0);
+    s.line.push_back(line);
+    s.fields[0].push_back(47000.0 + i);
+    s.fields[1].push_back(line == 0 ? 2.0 : (line == 1 ? -4.0 : std::nan("")));
+  }
+  return s;
+}
+
+std::vector<exporting::CrossoverRecord> sampleCrossovers() {
+  return {{1714554000.5, 1714554006.0, "L1", "7", 43.0, 6.0, 2.0, -4.0, 6.0},
+          {1714554001.0, 1714554007.0, "L1", "7", 43.00001, 6.00001, 1.5, -3.5, 5.0}};
+}
+
+std::string freshPath(const std::string& name) {
+  std::filesystem::create_directories(kDir);
+  const std::string path = kDir + "/" + name;
+  std::filesystem::remove(path);
+  return path;
+}
+
+GDALDataset* openVector(const std::string& path) {
+  GDALAllRegister();
+  return static_cast<GDALDataset*>(
+      GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
+}
+
+}  // namespace
+
+TEST_CASE("GeoPackage layers and feature counts read back through OGR (WGS 84)") {
+  const std::string path = freshPath("survey.gpkg");
+  const auto crossovers = sampleCrossovers();
+  exporting::GeoPackageOptions options;
+  options.sample_step = 5;
+  exporting::writeGeoPackage(path, sampleSurvey(), &crossovers, options);
+
+  GDALDataset* ds = openVector(path);
+  REQUIRE(ds != nullptr);
+  CHECK(std::string(ds->GetDriver()->GetDescription()) == "GPKG");
+  CHECK(ds->GetLayerCount() == 3);
+
+  OGRLayer* tracks = ds->GetLayerByName("tracks");
+  REQUIRE(tracks != nullptr);
+  CHECK(tracks->GetFeatureCount() == 2);
+  CHECK(std::string(tracks->GetSpatialRef()->GetAuthorityCode(nullptr)) == "4326");
+  tracks->ResetReading();
+  OGRFeature* f = tracks->GetNextFeature();
+  REQUIRE(f != nullptr);
+  CHECK(std::string(f->GetFieldAsString("line")) == "L1");
+  CHECK(f->GetFieldAsInteger64("samples") == 50);
+  CHECK(f->GetFieldAsDouble("mean_anomaly") == 2.0);
+  CHECK(f->GetFieldAsDouble("mean_tmi_filt") == Approx(47024.5));  // mean of 47000..47049
+  CHECK(std::string(f->GetFieldAsString("start")) == "2024-05-01T09:00:00.000Z");
+  const auto* line = f->GetGeometryRef()->toLineString();
+  REQUIRE(line->getNumPoints() == 50);
+  CHECK(line->getX(0) == Approx(6.0));  // x = longitude
+  CHECK(line->getY(49) == Approx(43.00049));
+  OGRFeature::DestroyFeature(f);
+
+  OGRLayer* samples = ds->GetLayerByName("samples");
+  REQUIRE(samples != nullptr);
+  CHECK(samples->GetFeatureCount() == 22);  // every 5th of 110
+
+  OGRLayer* xo = ds->GetLayerByName("crossovers");
+  REQUIRE(xo != nullptr);
+  CHECK(xo->GetFeatureCount() == 2);
+  xo->ResetReading();
+  f = xo->GetNextFeature();
+  REQUIRE(f != nullptr);
+  CHECK(f->GetFieldAsDouble("difference") == 6.0);
+  CHECK(std::string(f->GetFieldAsString("line_b")) == "7");
+  CHECK(std::string(f->GetFieldAsString("time_a")) == "2024-05-01T09:00:00.500Z");
+  OGRFeature::DestroyFeature(f);
+  GDALClose(ds);
+}
+
+TEST_CASE("GeoPackage in the UTM zone, without samples and crossovers") {
+  const std::string path = freshPath("utm.gpkg");
+  exporting::GeoPackageOptions options;
+  options.epsg = 32632;
+  exporting::writeGeoPackage(path, sampleSurvey(), nullptr, options);
+  GDALDataset* ds = openVector(path);
+  REQUIRE(ds != nullptr);
+  CHECK(ds->GetLayerCount() == 1);
+  OGRLayer* tracks = ds->GetLayerByName("tracks");
+  REQUIRE(tracks != nullptr);
+  CHECK(std::string(tracks->GetSpatialRef()->GetAuthorityCode(nullptr)) == "32632");
+  tracks->ResetReading();
+  OGRFeature* f = tracks->GetNextFeature();
+  REQUIRE(f != nullptr);
+  double e = 0, n = 0;
+  gridding::toUtm(gridding::UtmZone{32, true}, 43.0, 6.0, e, n);
+  const auto* line = f->GetGeometryRef()->toLineString();
+  CHECK(line->getX(0) == Approx(e).margin(1e-6));
+  CHECK(line->getY(0) == Approx(n).margin(1e-6));
+  OGRFeature::DestroyFeature(f);
+  GDALClose(ds);
+  CHECK_THROWS_AS(exporting::writeGeoPackage(freshPath("bad.gpkg"), sampleSurvey(), nullptr,
+                                             exporting::GeoPackageOptions{3857, 0}),
+                  Error);
+}
+
+TEST_CASE("crossovers.csv is read by column name, bad rows name file, line and column") {
+  const std::string path = freshPath("crossovers.csv");
+  {
+    std::ofstream out(path);
+    out << "time_a,time_b,line_a,line_b,lat,lon,value_a,value_b,difference\n"
+           "2024-05-01T09:00:00.500Z,2024-05-01T09:00:06Z,L1,7,43.0,6.0,2.0,-4.0,6.0\n"
+           "1714554001,1714554007,L1,7,43.00001,6.00001,1.5,-3.5,5.0\n";
+  }
+  const auto rows = exporting::readCrossoversCsv(path);
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0].time_a_s == 1714554000.5);
+  CHECK(rows[0].line_b == "7");
+  CHECK(rows[1].time_b_s == 1714554007.0);
+  CHECK(rows[1].difference == 5.0);
+  {
+    std::ofstream out(path);
+    out << "time_a,time_b,line_a,line_b,lat,lon,value_a,value_b,difference\n"
+           "1714554001,1714554007,L1,7,43.0,6.0,2.0,oops,6.0\n";
+  }
+  try {
+    exporting::readCrossoversCsv(path);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.line() == 2);
+    CHECK(e.column() == 8);
+    CHECK(e.file() == path);
+  }
+  {
+    std::ofstream out(path);
+    out << "time_a,time_b,line_a,line_b,lat,lon,value_a,value_b\n";
+  }
+  CHECK_THROWS_AS(exporting::readCrossoversCsv(path), InputError);
+}
