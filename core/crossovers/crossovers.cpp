@@ -1,0 +1,306 @@
+#include "crossovers/crossovers.hpp"
+
+#include <GeographicLib/TransverseMercator.hpp>
+#include <GeographicLib/UTMUPS.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <limits>
+
+#include "common/error.hpp"
+
+namespace auvmag::crossovers {
+namespace {
+
+/// Samples projected to metres about the survey's centre (centring keeps the intersection
+/// arithmetic well away from the 500 km false easting's rounding).
+struct Plane {
+  std::vector<double> x_m, y_m;
+};
+
+bool onProfile(const TrackColumns& c, std::size_t i) {
+  return (*c.line)[i] >= 0 && std::isfinite((*c.lat_deg)[i]) && std::isfinite((*c.lon_deg)[i]) &&
+         std::isfinite((*c.time_s)[i]);
+}
+
+Plane project(const TrackColumns& c, const Progress* progress) {
+  const std::size_t n = c.time_s->size();
+  double lat_lo = 90, lat_hi = -90, lon_lo = 180, lon_hi = -180;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!onProfile(c, i)) continue;
+    lat_lo = std::min(lat_lo, (*c.lat_deg)[i]);
+    lat_hi = std::max(lat_hi, (*c.lat_deg)[i]);
+    lon_lo = std::min(lon_lo, (*c.lon_deg)[i]);
+    lon_hi = std::max(lon_hi, (*c.lon_deg)[i]);
+  }
+  Plane p;
+  p.x_m.assign(n, std::numeric_limits<double>::quiet_NaN());
+  p.y_m.assign(n, std::numeric_limits<double>::quiet_NaN());
+  if (lat_lo > lat_hi) return p;
+  if (lat_lo < -90 || lat_hi > 90) throw Error("crossovers: latitude outside ±90°");
+  const double lat_c = 0.5 * (lat_lo + lat_hi), lon_c = 0.5 * (lon_lo + lon_hi);
+  const int zone = GeographicLib::UTMUPS::StandardZone(lat_c, lon_c);
+  // UPS zone 0 near the poles: the transverse Mercator about the centre still keeps the tracks
+  // straight over a survey's extent.
+  const double lon0 = zone > 0 ? 6.0 * zone - 183.0 : lon_c;
+  const GeographicLib::TransverseMercator& tm = GeographicLib::TransverseMercator::UTM();
+  double x0 = 0, y0 = 0, gamma = 0, k = 0;
+  tm.Forward(lon0, lat_c, lon_c, x0, y0, gamma, k);
+  // The exact projection costs a quarter of a microsecond a sample, most of the crossover time
+  // of a survey. Consecutive samples are close, so each is carried from the last exactly
+  // projected one (a knot) by the projection's Jacobian there; the neglected second-order term,
+  // |d|² tan(lat) / 2R, stays below 1 µm while the knot is within kKnotDeg.
+  constexpr double kKnotDeg = 2e-5;  // ≈ 2 m
+  constexpr double kStepDeg = 1e-6;  // finite-difference step of the Jacobian
+  double knot_lat = std::numeric_limits<double>::quiet_NaN(), knot_lon = knot_lat;
+  double kx = 0, ky = 0, dx_dlat = 0, dy_dlat = 0, dx_dlon = 0, dy_dlon = 0;
+  const std::size_t chunk = 1 << 16;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i % chunk == 0 && progress) progress->update(0.3 * double(i) / double(n), "projecting");
+    if (!onProfile(c, i)) continue;
+    const double lat = (*c.lat_deg)[i], lon = (*c.lon_deg)[i];
+    if (!(std::abs(lat - knot_lat) + std::abs(lon - knot_lon) < kKnotDeg)) {
+      knot_lat = lat;
+      knot_lon = lon;
+      double x1 = 0, y1 = 0;
+      tm.Forward(lon0, lat, lon, kx, ky, gamma, k);
+      const double lat1 = lat + (lat > 0 ? -kStepDeg : kStepDeg);  // stays within ±90°
+      tm.Forward(lon0, lat1, lon, x1, y1, gamma, k);
+      dx_dlat = (x1 - kx) / (lat1 - lat);
+      dy_dlat = (y1 - ky) / (lat1 - lat);
+      tm.Forward(lon0, lat, lon + kStepDeg, x1, y1, gamma, k);
+      dx_dlon = (x1 - kx) / kStepDeg;
+      dy_dlon = (y1 - ky) / kStepDeg;
+    }
+    const double dlat = lat - knot_lat, dlon = lon - knot_lon;
+    p.x_m[i] = kx + dx_dlat * dlat + dx_dlon * dlon - x0;
+    p.y_m[i] = ky + dy_dlat * dlat + dy_dlon * dlon - y0;
+  }
+  return p;
+}
+
+/// Cell index range of a segment's bounding box.
+struct CellBox {
+  std::int64_t ix0, iy0, ix1, iy1;
+};
+
+struct Grid {
+  double x_min = 0, y_min = 0, cell_m = 1;
+  std::int64_t nx = 1, ny = 1;
+
+  std::int64_t cx(double x) const {
+    return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((x - x_min) / cell_m)), 0,
+                                    nx - 1);
+  }
+  std::int64_t cy(double y) const {
+    return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((y - y_min) / cell_m)), 0,
+                                    ny - 1);
+  }
+};
+
+double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
+
+/// Below this sine of their angle (0.06°) two segments are taken as parallel: a crossing that
+/// grazing is ill-conditioned (its place along the tracks moves by metres per millimetre of
+/// position noise), and two collinear profiles would otherwise "cross" wherever the rounding of
+/// their positions (1e-8° in a CSV is about a millimetre) makes their segments meet.
+constexpr double kMinSinAngle = 1e-3;
+
+/// Parameters within the projection's error (below a micrometre on segments of decimetres to
+/// metres) of a segment's end are put on it, so that a crossing through a sample is seen as the
+/// end of one segment and the start of the next, never as both or neither.
+double snapToEnds(double s) {
+  constexpr double kEps = 1e-6;
+  if (std::abs(s) < kEps) return 0.0;
+  if (std::abs(s - 1.0) < kEps) return 1.0;
+  return s;
+}
+
+}  // namespace
+
+CrossoverResult findCrossovers(const TrackColumns& c, const std::string& field_name,
+                               const Progress* progress) {
+  if (!c.time_s || !c.lat_deg || !c.lon_deg || !c.line || !c.line_names || !c.value) {
+    throw Error("crossovers: a column is missing");
+  }
+  const std::size_t n = c.time_s->size();
+  if (c.lat_deg->size() != n || c.lon_deg->size() != n || c.line->size() != n ||
+      c.value->size() != n) {
+    throw Error("crossovers: time, lat, lon, line and " + field_name +
+                " must have the same number of samples");
+  }
+  for (std::int32_t id : *c.line) {
+    if (id >= static_cast<std::int32_t>(c.line_names->size())) {
+      throw Error("crossovers: a line id has no name (" + std::to_string(id) + ")");
+    }
+  }
+  if (n > std::numeric_limits<std::uint32_t>::max()) throw Error("crossovers: too many samples");
+
+  CrossoverResult result;
+  result.field = field_name;
+  result.line_names = *c.line_names;
+
+  Plane plane;
+  try {
+    plane = project(c, progress);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {  // GeographicLib::GeographicErr
+    throw Error(std::string("crossovers: cannot project the positions: ") + e.what());
+  }
+  const std::vector<double>& x = plane.x_m;
+  const std::vector<double>& y = plane.y_m;
+  const std::vector<std::int32_t>& line = *c.line;
+
+  // Segment k joins samples seg[k] and seg[k] + 1 of the same profile.
+  std::vector<std::uint32_t> seg;
+  seg.reserve(n);
+  double x_min = std::numeric_limits<double>::infinity(), y_min = x_min;
+  double x_max = -x_min, y_max = -x_min, length_sum_m = 0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (line[i] < 0 || line[i + 1] != line[i] || !std::isfinite(x[i]) ||
+        !std::isfinite(x[i + 1])) {
+      continue;
+    }
+    seg.push_back(static_cast<std::uint32_t>(i));
+    x_min = std::min({x_min, x[i], x[i + 1]});
+    x_max = std::max({x_max, x[i], x[i + 1]});
+    y_min = std::min({y_min, y[i], y[i + 1]});
+    y_max = std::max({y_max, y[i], y[i + 1]});
+    const double dx = x[i + 1] - x[i], dy = y[i + 1] - y[i];
+    length_sum_m += std::sqrt(dx * dx + dy * dy);
+  }
+  if (seg.empty()) return result;
+
+  // About one segment per cell and cells a few segments long: a bucket then holds a handful
+  // of segments, and only buckets where profiles meet hold segments of two of them.
+  Grid grid;
+  grid.x_min = x_min;
+  grid.y_min = y_min;
+  const double width_m = std::max(x_max - x_min, 1e-3), height_m = std::max(y_max - y_min, 1e-3);
+  const double nseg = static_cast<double>(seg.size());
+  constexpr double kMaxCellsPerAxis = 8192;
+  grid.cell_m = std::max({std::sqrt(width_m * height_m / nseg), 4.0 * length_sum_m / nseg,
+                          width_m / kMaxCellsPerAxis, height_m / kMaxCellsPerAxis, 1e-6});
+  grid.nx = static_cast<std::int64_t>(width_m / grid.cell_m) + 1;
+  grid.ny = static_cast<std::int64_t>(height_m / grid.cell_m) + 1;
+
+  auto box = [&](std::uint32_t i) {
+    return CellBox{grid.cx(std::min(x[i], x[i + 1])), grid.cy(std::min(y[i], y[i + 1])),
+                   grid.cx(std::max(x[i], x[i + 1])), grid.cy(std::max(y[i], y[i + 1]))};
+  };
+
+  // Buckets in compressed rows: counts, prefix sums, then the segment ids.
+  const std::size_t ncells = static_cast<std::size_t>(grid.nx * grid.ny);
+  std::vector<std::uint32_t> start(ncells + 1, 0);
+  for (std::uint32_t i : seg) {
+    const CellBox b = box(i);
+    for (std::int64_t iy = b.iy0; iy <= b.iy1; ++iy)
+      for (std::int64_t ix = b.ix0; ix <= b.ix1; ++ix) ++start[iy * grid.nx + ix + 1];
+  }
+  for (std::size_t k = 0; k < ncells; ++k) start[k + 1] += start[k];
+  std::vector<std::uint32_t> bucket(start[ncells]);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::uint32_t i : seg) {
+      const CellBox b = box(i);
+      for (std::int64_t iy = b.iy0; iy <= b.iy1; ++iy)
+        for (std::int64_t ix = b.ix0; ix <= b.ix1; ++ix) bucket[fill[iy * grid.nx + ix]++] = i;
+    }
+  }
+  if (progress) progress->update(0.5, "intersecting");
+
+  // A segment's parameter range is [0, 1) so that a crossing at a shared sample is found once,
+  // except on a profile's last segment, which keeps its end point.
+  auto lastOfRun = [&](std::uint32_t i) {
+    return i + 2 >= n || line[i + 2] != line[i] || !std::isfinite(x[i + 2]);
+  };
+  const std::vector<double>& t = *c.time_s;
+  const std::vector<double>& v = *c.value;
+  const std::vector<double>& lat = *c.lat_deg;
+  const std::vector<double>& lon = *c.lon_deg;
+
+  const std::size_t report_every = std::max<std::size_t>(ncells / 20, 1);
+  for (std::size_t cell = 0; cell < ncells; ++cell) {
+    if (cell % report_every == 0 && progress) {
+      progress->update(0.5 + 0.5 * double(cell) / double(ncells), "intersecting");
+    }
+    const std::uint32_t lo = start[cell], hi = start[cell + 1];
+    if (hi - lo < 2) continue;
+    const auto cell_x = static_cast<std::int64_t>(cell) % grid.nx;
+    const auto cell_y = static_cast<std::int64_t>(cell) / grid.nx;
+    for (std::uint32_t p = lo; p < hi; ++p) {
+      for (std::uint32_t q = p + 1; q < hi; ++q) {
+        std::uint32_t i = bucket[p], j = bucket[q];
+        if (line[i] == line[j]) continue;
+        if (line[i] > line[j]) std::swap(i, j);
+        const CellBox bi = box(i), bj = box(j);
+        // A pair sharing several cells is examined only in the first cell both boxes cover.
+        if (std::max(bi.ix0, bj.ix0) != cell_x || std::max(bi.iy0, bj.iy0) != cell_y) continue;
+        const double rx = x[i + 1] - x[i], ry = y[i + 1] - y[i];
+        const double sx = x[j + 1] - x[j], sy = y[j + 1] - y[j];
+        const double denom = cross(rx, ry, sx, sy);
+        if (!(denom * denom >
+              kMinSinAngle * kMinSinAngle * (rx * rx + ry * ry) * (sx * sx + sy * sy))) {
+          continue;
+        }
+        const double qx = x[j] - x[i], qy = y[j] - y[i];
+        const double ta = snapToEnds(cross(qx, qy, sx, sy) / denom);
+        const double tb = snapToEnds(cross(qx, qy, rx, ry) / denom);
+        if (ta < 0 || tb < 0) continue;
+        if (ta >= 1 && !(ta == 1 && lastOfRun(i))) continue;
+        if (tb >= 1 && !(tb == 1 && lastOfRun(j))) continue;
+        const double va = v[i] + ta * (v[i + 1] - v[i]);
+        const double vb = v[j] + tb * (v[j + 1] - v[j]);
+        if (!std::isfinite(va) || !std::isfinite(vb)) {
+          ++result.skipped_nan;
+          continue;
+        }
+        Crossing xo;
+        xo.time_a_s = t[i] + ta * (t[i + 1] - t[i]);
+        xo.time_b_s = t[j] + tb * (t[j + 1] - t[j]);
+        xo.line_a = line[i];
+        xo.line_b = line[j];
+        xo.lat_deg = lat[i] + ta * (lat[i + 1] - lat[i]);
+        xo.lon_deg = lon[i] + ta * (lon[i + 1] - lon[i]);
+        xo.value_a = va;
+        xo.value_b = vb;
+        result.crossings.push_back(xo);
+      }
+    }
+  }
+  std::sort(result.crossings.begin(), result.crossings.end(),
+            [](const Crossing& a, const Crossing& b) {
+              if (a.line_a != b.line_a) return a.line_a < b.line_a;
+              if (a.line_b != b.line_b) return a.line_b < b.line_b;
+              return a.time_a_s < b.time_a_s;
+            });
+  if (progress) progress->update(1.0, "intersecting");
+  return result;
+}
+
+CrossoverResult findCrossovers(const processing::ProcessedSurvey& survey, const std::string& field,
+                               const Progress* progress) {
+  const std::vector<double>* values = nullptr;
+  if (field == "depth") values = &survey.depth_m;
+  for (std::size_t k = 0; k < survey.field_names.size() && !values; ++k) {
+    if (survey.field_names[k] == field) values = &survey.fields[k];
+  }
+  if (!values) {
+    std::string known = "depth";
+    for (const auto& name : survey.field_names) known += ", " + name;
+    throw Error("crossovers: no field \"" + field + "\" (there are: " + known + ")");
+  }
+  TrackColumns columns;
+  columns.time_s = &survey.time_s;
+  columns.lat_deg = &survey.lat_deg;
+  columns.lon_deg = &survey.lon_deg;
+  columns.line = &survey.line;
+  columns.line_names = &survey.line_names;
+  columns.value = values;
+  return findCrossovers(columns, field, progress);
+}
+
+}  // namespace auvmag::crossovers
