@@ -22,6 +22,7 @@ auvmag_core_library(common
     common/time.cpp common/time.hpp
     common/atomic_file.cpp common/atomic_file.hpp
     common/statistics.cpp common/statistics.hpp
+    common/text_position.cpp common/text_position.hpp
   PUBLIC_LIBS Eigen3::Eigen)
 target_compile_definitions(auvmag_common PUBLIC
   AUVMAG_VERSION="${PROJECT_VERSION}"
@@ -32,15 +33,16 @@ add_subdirectory(geomag)
 add_subdirectory(calibration)
 add_subdirectory(simulation)
 
+add_subdirectory(processing)
+add_subdirectory(crossovers)
+add_subdirectory(gridding)
+add_subdirectory(export)
+add_subdirectory(continuation)
+add_subdirectory(project)
+
 add_library(auvmag_core INTERFACE)
 add_library(auvmag::core ALIAS auvmag_core)
 target_link_libraries(auvmag_core INTERFACE
-  auvmag_common auvmag_io auvmag_geomag auvmag_calibration auvmag_simulation)
-
-# The survey chain, concern by concern, as each lands.
-foreach(concern processing crossovers gridding export)
-  add_subdirectory(${concern})
-  if(TARGET auvmag_${concern})
-    target_link_libraries(auvmag_core INTERFACE auvmag_${concern})
-  endif()
-endforeach()
+  auvmag_common auvmag_io auvmag_geomag auvmag_calibration auvmag_simulation
+  auvmag_processing auvmag_crossovers auvmag_gridding auvmag_export auvmag_continuation
+  auvmag_project)

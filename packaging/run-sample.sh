@@ -22,10 +22,20 @@ rm -rf "$work"
 echo
 echo "== auvmag fom detect: candidate manoeuvres found in the whole dive"
 "$auvmag" -q fom detect "$work/nemosens/log.csv" --json "$work/nemosens/fom_candidates.json"
-echo
-echo "== auvmag calibrate on the simulated figure-8 (interval from truth.json), against the IGRF"
+
+# The project names the figure-8 the simulator flew (truth.json) and every product.
 fom=$(python3 -c 'import json,sys; f=json.load(open(sys.argv[1]))["foms"][0]; print(f["start"] + "/" + f["end"])' \
   "$work/nemosens/truth.json")
-"$auvmag" -q calibrate "$work/nemosens/log.csv" --fom "$fom" --out "$work/nemosens/params.json"
+cat > "$work/project.json" <<JSON
+{
+  "logs": ["nemosens/log.csv"],
+  "calibration": {"foms": ["$fom"], "reference": "igrf", "strategy": "joint"},
+  "processing": {"lowpass_Hz": 0.3, "order": 3},
+  "crossovers": {"fields": ["tmi_raw", "tmi_cal", "tmi_filt", "anomaly"]},
+  "grid": {"field": "anomaly", "cell_m": 1.5, "method": "natural-neighbour"},
+  "outputs": {"dir": "out"}
+}
+JSON
 echo
-echo "Products are in $work/nemosens (log.csv, truth.json, params.json)."
+echo "== auvmag run: calibrate, process, crossovers, grid, GeoTIFF and GeoPackage ($work/project.json)"
+"$auvmag" -q run "$work/project.json"

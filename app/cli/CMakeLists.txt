@@ -7,7 +7,12 @@ add_executable(auvmag
   verb_igrf.cpp
   verb_simulate.cpp
   verb_calibrate.cpp
-  verb_fom.cpp)
+  verb_process.cpp
+  verb_continue.cpp
+  verb_crossovers.cpp
+  verb_fom.cpp
+  verb_grid.cpp
+  verb_run.cpp)
 target_link_libraries(auvmag PRIVATE auvmag::core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(auvmag PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS auvmag RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

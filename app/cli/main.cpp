@@ -38,6 +38,16 @@ int main(int argc, char** argv) {
       auvmag::cli::addFomVerb);
   add("calibrate", "Fits the 9-parameter scalar calibration on manoeuvres and writes params.json",
       auvmag::cli::addCalibrateVerb);
+  add("process", "Applies the calibration, low-passes, finds profiles and writes processed.csv",
+      auvmag::cli::addProcessVerb);
+  add("crossovers", "Crossover differences of a field between profiles and their statistics",
+      auvmag::cli::addCrossoversVerb);
+  add("grid", "Grids a field of processed.csv to a GeoTIFF (and a GeoPackage of the tracks)",
+      auvmag::cli::addGridVerb);
+  add("continue", "Upward continuation of a GeoTIFF grid by a height (FFT)",
+      auvmag::cli::addContinueVerb);
+  add("run", "The whole chain from a project file: calibrate, process, crossovers, grid",
+      auvmag::cli::addRunVerb);
 
   try {
     app.parse(argc, argv);

@@ -20,7 +20,12 @@ Runner addInfoVerb(CLI::App& app, const GlobalOptions& global);
 Runner addIgrfVerb(CLI::App& app, const GlobalOptions& global);
 Runner addSimulateVerb(CLI::App& app, const GlobalOptions& global);
 Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global);
+Runner addProcessVerb(CLI::App& app, const GlobalOptions& global);
+Runner addContinueVerb(CLI::App& app, const GlobalOptions& global);
+Runner addCrossoversVerb(CLI::App& app, const GlobalOptions& global);
 /// `fom` with its sub-verb `detect`.
 Runner addFomVerb(CLI::App& app, const GlobalOptions& global);
+Runner addGridVerb(CLI::App& app, const GlobalOptions& global);
+Runner addRunVerb(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace auvmag::cli

@@ -7,6 +7,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/text_position.hpp"
 #include "common/time.hpp"
 
 namespace auvmag::calibration {
@@ -234,16 +235,8 @@ CalibrationParams parseParamsJson(const std::string& text, const std::string& na
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
-    // Byte offset to line and column for the message.
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
+    std::size_t line = 0, column = 0;
+    lineColumnAt(text, e.byte > 0 ? e.byte - 1 : 0, line, column);
     throw InputError(name, line, column, "not valid JSON");
   }
   if (!j.is_object()) throw InputError(name, 0, 0, "expected a JSON object");

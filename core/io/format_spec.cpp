@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
+#include "common/text_position.hpp"
 #include "io/csv_tokenizer.hpp"
 
 namespace auvmag::io {
@@ -13,20 +14,6 @@ constexpr std::array<std::string_view, kChannelCount> kNames = {
     "roll", "mag_x", "mag_y", "mag_z", "line",     "temp",    "f_ref"};
 
 using json = nlohmann::json;
-
-// nlohmann reports a byte count; users need line and column.
-void lineColumnAt(std::string_view text, std::size_t byte, std::size_t& line, std::size_t& col) {
-  line = 1;
-  col = 1;
-  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-}
 
 // The DOM has no positions, so a bad key is located by its first quoted occurrence after the
 // enclosing key (good enough for hand-written layout files).

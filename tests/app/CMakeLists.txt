@@ -29,7 +29,9 @@ endfunction()
 
 auvmag_cli_test(version EXIT 0 ARGS --version STDOUT "^auvmag ${PROJECT_VERSION}\n$")
 # Only working verbs are listed.
-auvmag_cli_test(help EXIT 0 ARGS --help STDOUT "info.*igrf.*fom.*calibrate" NOT_STDOUT "process|grid")
+auvmag_cli_test(help EXIT 0 ARGS --help
+  STDOUT "info.*igrf.*simulate.*fom.*calibrate.*process.*crossovers.*grid.*continue.*run"
+  NOT_STDOUT "report")
 auvmag_cli_test(no_verb EXIT 2 ARGS "" STDERR "subcommand")
 auvmag_cli_test(unknown_verb EXIT 2 ARGS frobnicate)
 auvmag_cli_test(igrf_help EXIT 0 ARGS igrf --help STDOUT "LAT.*LON.*HEIGHT_M.*TIME")
@@ -173,3 +175,9 @@ foreach(spec "nemosens|30|50|2" "sentry|75|125|6" "hugin|90|150|6")
             -P ${CMAKE_CURRENT_SOURCE_DIR}/preset_chain.cmake)
   set_tests_properties(cli/calibrate_preset_${preset} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# auvmag run (the whole chain is tested in tests/core/project): bad project files.
+auvmag_cli_test(run_unknown_key EXIT 1 ARGS run ${DATA}/project/unknown_key.json
+  STDERR "unknown_key\\.json:3:3: key \"gird\": unknown key")
+auvmag_cli_test(run_missing_project EXIT 1 ARGS run ${DATA}/project/nope.json STDERR "nope\\.json")
+auvmag_cli_test(run_no_project EXIT 2 ARGS run)

@@ -7,8 +7,10 @@ add_subdirectory(processing)
 add_subdirectory(crossovers)
 add_subdirectory(gridding)
 add_subdirectory(export)
+add_subdirectory(continuation)
 
 # core/ must stay GUI-free: no Qt Widgets, no VTK (after QGIS's forbidden-include test).
 add_test(NAME core/no_gui_in_core
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${CMAKE_SOURCE_DIR}/core
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_gui.cmake)
+add_subdirectory(project)

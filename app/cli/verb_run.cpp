@@ -1,0 +1,67 @@
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "common/time.hpp"
+#include "project/project.hpp"
+#include "terminal_progress.hpp"
+#include "verbs.hpp"
+
+namespace auvmag::cli {
+namespace {
+
+// The paper's Table 1: per FoM, max heading effect and STD against the reference, before/after.
+void printCalibrationTable(const project::RunReport& r) {
+  std::printf("\nCalibration (Oehler et al. 2024 Table 1 style), solution: %s\n",
+              r.calibration.final_source.c_str());
+  std::printf(" FoM  %-24s %-24s  heading effect raw -> cal (nT)   STD raw -> cal (nT)\n",
+              "start", "end");
+  for (std::size_t i = 0; i < r.foms.size(); ++i) {
+    const auto& s = r.calibration.final_stats[i];
+    std::printf(" %3zu  %-24s %-24s  %9.1f -> %6.1f               %7.2f -> %5.2f\n", i + 1,
+                formatIsoTime(r.foms[i].start_s).c_str(), formatIsoTime(r.foms[i].end_s).c_str(),
+                s.heading_effect_raw_nT, s.heading_effect_cal_nT, s.std_raw_nT, s.std_cal_nT);
+  }
+}
+
+// The paper's Table 2: crossover differences per field.
+void printCrossoverTable(const project::Project& p, const project::RunReport& r) {
+  std::printf("\nCrossovers (Oehler et al. 2024 Table 2 style)\n");
+  std::printf(" %-10s %6s %10s %12s %10s\n", "field", "count", "STD (nT)", "max |d| (nT)",
+              "mean (nT)");
+  for (std::size_t i = 0; i < r.crossovers.size(); ++i) {
+    const auto& s = r.crossovers[i].summary;
+    std::printf(" %-10s %6zu %10.2f %12.2f %10.2f\n", p.crossover_fields[i].c_str(), s.count,
+                s.std_nT, s.max_abs_nT, s.mean_nT);
+  }
+}
+
+}  // namespace
+
+Runner addRunVerb(CLI::App& app, const GlobalOptions& global) {
+  auto path = std::make_shared<std::string>();
+  app.add_option("PROJECT", *path, "Project file (JSON; see the README, \"Project files\")")
+      ->required();
+  app.footer(
+      "Runs read -> calibrate -> process -> crossovers -> grid -> GeoTIFF and GeoPackage, writing\n"
+      "every product the project names into its output folder.");
+  return [path, &global] {
+    const project::Project p = project::readProject(*path);
+    TerminalProgress bar(global.quiet);
+    const project::RunReport r = project::runProject(p, &bar.progress());
+    bar.finish();
+    for (const auto& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    for (const auto& w : r.calibration.final_fit.warnings)
+      std::fprintf(stderr, "warning: %s\n", w.c_str());
+    std::printf("%zu samples, %zu profiles (%s)\n", r.processing.samples, r.processing.profiles,
+                r.processing.profiles_from_log ? "from the log's line column" : "found from the track");
+    printCalibrationTable(r);
+    printCrossoverTable(p, r);
+    std::printf("\ngrid %d x %d cells of %.2f m, EPSG:%d\n", r.grid_cols, r.grid_rows, p.cell_m,
+                r.grid_epsg);
+    for (const auto& f : r.written) std::printf("wrote %s\n", f.c_str());
+  };
+}
+
+}  // namespace auvmag::cli

@@ -1,0 +1,75 @@
+#pragma once
+// A survey project (project.json): which logs, which manoeuvres, which options, which products.
+// `auvmag run project.json` and the workstation's File ▸ Save Project both use this one format,
+// documented in the README ("Project files"). Relative paths are relative to the project file.
+
+#include <string>
+#include <vector>
+
+#include "calibration/fom.hpp"
+#include "calibration/multi_fom.hpp"
+#include "crossovers/statistics.hpp"
+#include "io/dive_log.hpp"
+#include "processing/process.hpp"
+
+namespace auvmag {
+class Progress;
+}
+
+namespace auvmag::project {
+
+struct Project {
+  std::string path;  ///< the project file itself (for messages and relative paths)
+  std::vector<std::string> logs;
+  io::ReadOptions read;
+
+  // Calibration.
+  std::vector<calibration::TimeInterval> foms;  ///< empty with detect_foms: found by fom detect
+  bool detect_foms = false;
+  calibration::Reference reference = calibration::Reference::Igrf;
+  calibration::FitOptions fit;
+  calibration::Strategy strategy = calibration::Strategy::Joint;
+
+  // Processing.
+  processing::ProcessOptions process;
+  std::string base_station;  ///< IAGA-2002 file, empty = none
+
+  // Crossovers: one table per field (the paper's Table 2 is raw / calibrated / filtered).
+  std::vector<std::string> crossover_fields{"tmi_raw", "tmi_cal", "tmi_filt", "anomaly"};
+
+  // Grid.
+  std::string grid_field = "anomaly";
+  double cell_m = 1.5;
+  std::string grid_method = "natural-neighbour";
+  double max_distance_m = 0;  ///< 0 = 3 × cell
+
+  // Products (absolute after readProject); an empty path is not written.
+  std::string out_dir;
+  std::string params_json, processed_csv, crossovers_csv, crossovers_summary_json, grid_tif,
+      geopackage;
+};
+
+/// Reads and checks project.json. Throws InputError naming the file and the key.
+Project readProject(const std::string& path);
+
+struct CrossoverTable {
+  crossovers::CrossoverSummary summary;
+  std::vector<crossovers::ProfileCrossoverStats> per_profile;
+};
+
+struct RunReport {
+  std::vector<calibration::TimeInterval> foms;
+  calibration::MultiFomResult calibration;
+  processing::ProcessReport processing;
+  std::vector<CrossoverTable> crossovers;  ///< one per Project::crossover_fields entry
+  int grid_cols = 0, grid_rows = 0, grid_epsg = 0;
+  std::vector<std::string> written;  ///< every product, in the order written
+  std::vector<std::string> warnings;
+};
+
+/// The whole chain: read → calibrate → process → crossovers → grid → GeoTIFF/GeoPackage.
+/// Every product is written atomically; progress is reported per stage and Cancel stops it
+/// between and within stages, leaving the products of the stages already done.
+RunReport runProject(const Project& project, const Progress* progress = nullptr);
+
+}  // namespace auvmag::project

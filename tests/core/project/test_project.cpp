@@ -1,0 +1,111 @@
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "common/error.hpp"
+#include "common/time.hpp"
+#include "export/geotiff.hpp"
+#include "processing/processed_csv.hpp"
+#include "project/project.hpp"
+#include "simulation/presets.hpp"
+#include "simulation/simulator.hpp"
+#include "simulation/write.hpp"
+
+namespace fs = std::filesystem;
+using auvmag::project::readProject;
+
+namespace {
+
+fs::path freshDir(const char* name) {
+  const fs::path dir = fs::path(AUVMAG_TEST_OUTPUT_DIR) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path writeProject(const fs::path& dir, const std::string& text) {
+  const fs::path p = dir / "project.json";
+  std::ofstream(p) << text;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("project files: defaults, relative paths and products") {
+  const fs::path dir = freshDir("project_read");
+  const auto p = readProject(writeProject(dir, R"({
+    "logs": ["dive/log.csv"],
+    "calibration": {"foms": ["2024-05-01T09:02:13.300Z/2024-05-01T09:05:42.700Z"]},
+    "grid": {"cell_m": 2.0, "method": "linear"},
+    "outputs": {"dir": "products", "geopackage": ""}
+  })").string());
+  REQUIRE(p.logs == std::vector<std::string>{(dir / "dive/log.csv").string()});
+  REQUIRE(p.foms.size() == 1);
+  REQUIRE(p.foms[0].start_s == auvmag::parseIsoTime("2024-05-01T09:02:13.300Z").value());
+  REQUIRE(p.cell_m == 2.0);
+  REQUIRE(p.grid_method == "linear");
+  REQUIRE(p.process.filter.order == 3);
+  REQUIRE(p.process.filter.cutoff_Hz == 0.3);
+  REQUIRE(p.params_json == (dir / "products/params.json").string());
+  REQUIRE(p.grid_tif == (dir / "products/anomaly.tif").string());
+  REQUIRE(p.geopackage.empty());
+}
+
+TEST_CASE("project files: mistakes are named with their key, line and column") {
+  const fs::path dir = freshDir("project_bad");
+  auto message = [&](const std::string& text) {
+    try {
+      readProject(writeProject(dir, text).string());
+    } catch (const auvmag::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  REQUIRE_THAT(message("{\"logs\": [\"a.csv\"],\n  \"grdi\": {}}"),
+               Catch::Contains("project.json:2:3: key \"grdi\": unknown key"));
+  REQUIRE_THAT(message("{\"logs\": []}"), Catch::Contains("key \"logs\": a project needs"));
+  REQUIRE_THAT(message("{\"logs\": [\"a.csv\"], \"calibration\": {\"foms\": [\"yesterday\"]}}"),
+               Catch::Contains("key \"calibration.foms\""));
+  REQUIRE_THAT(message("{\"logs\": [\"a.csv\"], \"calibration\": {\"foms\": \"detect\"},\n"
+                       " \"grid\": {\"cell_m\": -1}}"),
+               Catch::Contains("project.json:2:11: key \"grid.cell_m\": must be between"));
+  REQUIRE_THAT(message("{\"logs\": [\"a.csv\"],"), Catch::Contains("project.json:1:"));
+}
+
+TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
+  const fs::path dir = freshDir("project_run");
+  const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset("nemosens"), 11);
+  auvmag::simulation::writeSimulation(dive, (dir / "dive").string());
+  const auto& fom = dive.truth.foms.at(0);
+  const auto p = readProject(writeProject(dir, R"({"logs": ["dive/log.csv"],
+    "calibration": {"foms": [")" + auvmag::formatIsoTime(fom.start_s, 3) + "/" +
+                                                       auvmag::formatIsoTime(fom.end_s, 3) +
+                                                       R"("]}, "outputs": {"dir": "out"}})")
+                             .string());
+  const auto report = auvmag::project::runProject(p);
+
+  REQUIRE(report.written.size() == 6);
+  for (const auto& f : report.written) REQUIRE(fs::file_size(f) > 0);
+  // Table 1: the FoM's STD against the IGRF, raw and calibrated.
+  REQUIRE(report.calibration.final_stats.at(0).std_raw_nT > 30.0);
+  REQUIRE(report.calibration.final_stats.at(0).std_cal_nT < 2.0);
+  // Table 2: every tie line crosses every survey line once (10 × 3), and the crossover STD falls
+  // from raw to calibrated and filtered.
+  REQUIRE(report.crossovers.size() == 4);
+  const auto& raw = report.crossovers[0].summary;
+  const auto& filt = report.crossovers[2].summary;
+  REQUIRE(raw.count == 30);
+  REQUIRE(filt.count == 30);
+  REQUIRE(filt.std_nT < 3.0);
+  REQUIRE(raw.std_nT > 3.0 * filt.std_nT);
+  // The grid: EPSG of WGS 84 / UTM 31N (5.95° E), 1.5 m cells, the wreck's anomaly in it.
+  const auto grid = auvmag::exporting::readGeoTiff(p.grid_tif);
+  REQUIRE(grid.epsg() == 32631);
+  REQUIRE(grid.cell_m == 1.5);
+  double peak = 0;
+  for (double v : grid.values)
+    if (std::isfinite(v)) peak = std::max(peak, std::abs(v));
+  REQUIRE(peak > 100.0);
+  const auto survey = auvmag::processing::readProcessedCsv(p.processed_csv);
+  REQUIRE(survey.size() == dive.log.size());
+}
