@@ -181,3 +181,9 @@ auvmag_cli_test(run_unknown_key EXIT 1 ARGS run ${DATA}/project/unknown_key.json
   STDERR "unknown_key\\.json:3:3: key \"gird\": unknown key")
 auvmag_cli_test(run_missing_project EXIT 1 ARGS run ${DATA}/project/nope.json STDERR "nope\\.json")
 auvmag_cli_test(run_no_project EXIT 2 ARGS run)
+
+# simulate -> calibrate -> process -> crossovers -> grid -> continue through the real binary.
+add_test(NAME cli/chain_of_verbs
+  COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
+          -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-chain -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_chain.cmake)
+set_tests_properties(cli/chain_of_verbs PROPERTIES TIMEOUT 300)

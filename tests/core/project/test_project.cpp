@@ -1,10 +1,13 @@
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "common/error.hpp"
 #include "common/time.hpp"
 #include "export/geotiff.hpp"
+#include "gridding/utm.hpp"
 #include "processing/processed_csv.hpp"
 #include "project/project.hpp"
 #include "simulation/presets.hpp"
@@ -102,10 +105,25 @@ TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
   const auto grid = auvmag::exporting::readGeoTiff(p.grid_tif);
   REQUIRE(grid.epsg() == 32631);
   REQUIRE(grid.cell_m == 1.5);
-  double peak = 0;
-  for (double v : grid.values)
-    if (std::isfinite(v)) peak = std::max(peak, std::abs(v));
-  REQUIRE(peak > 100.0);
+  // Near the wreck (within 10 m of it) the grid holds its hundreds of nT.
+  const auto wreck = std::find_if(dive.truth.dipoles.begin(), dive.truth.dipoles.end(),
+                                  [](const auto& d) { return d.kind == "wreck"; });
+  REQUIRE(wreck != dive.truth.dipoles.end());
+  double wreck_east_m = 0, wreck_north_m = 0;
+  auvmag::gridding::toUtm({grid.utm_zone, grid.northern}, wreck->lat_deg, wreck->lon_deg,
+                          wreck_east_m, wreck_north_m);
+  double peak_near_wreck_nT = 0;
+  for (int row = 0; row < grid.rows; ++row) {
+    for (int col = 0; col < grid.cols; ++col) {
+      const double v = grid.at(col, row);
+      if (std::isfinite(v) && std::hypot(grid.centreEast(col) - wreck_east_m,
+                                         grid.centreNorth(row) - wreck_north_m) < 10.0) {
+        peak_near_wreck_nT = std::max(peak_near_wreck_nT, std::abs(v));
+      }
+    }
+  }
+  INFO("peak within 10 m of the wreck: " << peak_near_wreck_nT << " nT");
+  REQUIRE(peak_near_wreck_nT > 100.0);
   const auto survey = auvmag::processing::readProcessedCsv(p.processed_csv);
   REQUIRE(survey.size() == dive.log.size());
 }

@@ -1,0 +1,76 @@
+# The verbs one after the other on the real binary, as a user would chain them:
+# simulate -> calibrate -> process -> crossovers -> grid (+ GeoPackage) -> continue,
+# checking each product (gdalinfo reads the GeoTIFFs).   -DAUVMAG=path -DOUT=dir
+cmake_minimum_required(VERSION 3.25)
+file(REMOVE_RECURSE "${OUT}")
+function(run expect)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  TIMEOUT 300)
+  if(NOT rc EQUAL expect)
+    message(FATAL_ERROR "${ARGN}\nexit ${rc}, expected ${expect}\n${out}\n${err}")
+  endif()
+  set(stdout "${out}" PARENT_SCOPE)
+  set(stderr "${err}" PARENT_SCOPE)
+endfunction()
+
+run(0 ${AUVMAG} -q simulate --preset nemosens --seed 5 --out ${OUT})
+file(READ "${OUT}/truth.json" truth)
+string(JSON start GET "${truth}" foms 0 start)
+string(JSON end GET "${truth}" foms 0 end)
+run(0 ${AUVMAG} -q calibrate ${OUT}/log.csv --fom ${start}/${end} --out ${OUT}/params.json)
+run(0 ${AUVMAG} -q process ${OUT}/log.csv --params ${OUT}/params.json --out ${OUT}/processed.csv)
+
+# 10 survey lines x 3 tie lines cross 30 times; raw differences are far larger than filtered.
+foreach(field tmi_raw tmi_filt)
+  run(0 ${AUVMAG} -q crossovers ${OUT}/processed.csv --field ${field}
+      --summary ${OUT}/summary_${field}.json --out ${OUT}/crossovers_${field}.csv)
+  file(READ "${OUT}/summary_${field}.json" summary)
+  string(JSON count_${field} GET "${summary}" count)
+  string(JSON std_${field} GET "${summary}" std_nT)
+  string(JSON f GET "${summary}" field)
+  string(JSON max_abs GET "${summary}" max_abs_nT)
+  string(JSON mean GET "${summary}" mean_nT)
+  if(NOT f STREQUAL field OR NOT count_${field} EQUAL 30)
+    message(FATAL_ERROR "summary ${summary}")
+  endif()
+endforeach()
+if(NOT std_tmi_filt LESS 3 OR NOT std_tmi_raw GREATER 6)
+  message(FATAL_ERROR "crossover STD raw ${std_tmi_raw}, filtered ${std_tmi_filt}")
+endif()
+file(STRINGS "${OUT}/crossovers_tmi_filt.csv" rows)
+list(GET rows 0 header)
+list(LENGTH rows n)
+if(NOT header STREQUAL "time_a,time_b,line_a,line_b,lat,lon,value_a,value_b,difference" OR
+   NOT n EQUAL 31)
+  message(FATAL_ERROR "crossovers.csv: '${header}', ${n} lines")
+endif()
+
+# The grid: WGS 84 / UTM 31N (5.95 E), 1.5 m cells, as gdalinfo reads it.
+run(0 ${AUVMAG} -q grid ${OUT}/processed.csv --cell 1.5 --out ${OUT}/anomaly.tif
+    --gpkg ${OUT}/survey.gpkg --crossovers ${OUT}/crossovers_tmi_filt.csv)
+foreach(tif anomaly anomaly_up10)
+  if(tif STREQUAL "anomaly_up10")
+    run(0 ${AUVMAG} -q continue ${OUT}/anomaly.tif --height 10 --out ${OUT}/anomaly_up10.tif)
+  endif()
+  run(0 gdalinfo -json -stats ${OUT}/${tif}.tif)
+  string(JSON srs GET "${stdout}" coordinateSystem wkt)
+  string(JSON dx GET "${stdout}" geoTransform 1)
+  string(JSON dy GET "${stdout}" geoTransform 5)
+  string(JSON type GET "${stdout}" bands 0 type)
+  string(JSON nodata GET "${stdout}" bands 0 noDataValue)
+  if(NOT srs MATCHES "UTM zone 31N" OR NOT srs MATCHES "ID\\[\"EPSG\",32631\\]\\]$" OR
+     NOT dx EQUAL 1.5 OR NOT dy EQUAL -1.5 OR NOT type STREQUAL "Float32" OR
+     NOT nodata EQUAL -99999)
+    message(FATAL_ERROR "${tif}.tif: ${dx} ${dy} ${type} ${nodata}\n${srs}")
+  endif()
+  string(JSON max GET "${stdout}" bands 0 maximum)
+  set(max_${tif} ${max})
+endforeach()
+# The wreck's hundreds of nT, smaller 10 m higher up.
+if(NOT max_anomaly GREATER 100 OR NOT max_anomaly_up10 LESS max_anomaly)
+  message(FATAL_ERROR "grid maxima ${max_anomaly} and ${max_anomaly_up10} nT")
+endif()
+run(0 ogrinfo -so -al ${OUT}/survey.gpkg)
+if(NOT stdout MATCHES "Layer name: tracks" OR NOT stdout MATCHES "Layer name: crossovers\n.*Feature Count: 30")
+  message(FATAL_ERROR "GeoPackage:\n${stdout}")
+endif()
