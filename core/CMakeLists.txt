@@ -23,6 +23,7 @@ auvmag_core_library(common
     common/atomic_file.cpp common/atomic_file.hpp
     common/statistics.cpp common/statistics.hpp
     common/text_position.cpp common/text_position.hpp
+    common/json_text.hpp
   PUBLIC_LIBS Eigen3::Eigen)
 target_compile_definitions(auvmag_common PUBLIC
   AUVMAG_VERSION="${PROJECT_VERSION}"

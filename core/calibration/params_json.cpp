@@ -7,7 +7,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
-#include "common/text_position.hpp"
+#include "common/json_text.hpp"
 #include "common/time.hpp"
 
 namespace auvmag::calibration {
@@ -231,14 +231,7 @@ void writeParamsJson(const std::string& path, const MultiFomResult& result,
 }
 
 CalibrationParams parseParamsJson(const std::string& text, const std::string& name) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    std::size_t line = 0, column = 0;
-    lineColumnAt(text, e.byte > 0 ? e.byte - 1 : 0, line, column);
-    throw InputError(name, line, column, "not valid JSON");
-  }
+  const json j = parseJsonText<json>(text, name);
   if (!j.is_object()) throw InputError(name, 0, 0, "expected a JSON object");
   const json& model = require(j, name, "model");
   if (!model.is_string() || model.get<std::string>() != "olsen9") {

@@ -12,6 +12,7 @@
 #include "calibration/params_json.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/json_text.hpp"
 #include "common/progress.hpp"
 #include "common/text_position.hpp"
 #include "crossovers/crossovers.hpp"
@@ -139,16 +140,7 @@ Project readProject(const std::string& path) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    std::size_t line = 0, column = 0;
-    lineColumnAt(text, e.byte > 0 ? e.byte - 1 : 0, line, column);
-    throw InputError(path, line, column, "not valid JSON");
-  } catch (const json::exception& e) {
-    throw InputError(path, 0, 0, std::string("not valid JSON: ") + e.what());
-  }
+  const json j = parseJsonText<json>(text, path);
   const Reader r(text, path);
   r.onlyKeys(j, "", {"logs", "format", "max_gap_s", "strict", "calibration", "processing",
                      "crossovers", "grid", "outputs"});

@@ -3,15 +3,7 @@
 # checking each product (gdalinfo reads the GeoTIFFs).   -DAUVMAG=path -DOUT=dir
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE "${OUT}")
-function(run expect)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  TIMEOUT 300)
-  if(NOT rc EQUAL expect)
-    message(FATAL_ERROR "${ARGN}\nexit ${rc}, expected ${expect}\n${out}\n${err}")
-  endif()
-  set(stdout "${out}" PARENT_SCOPE)
-  set(stderr "${err}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
 
 run(0 ${AUVMAG} -q simulate --preset nemosens --seed 5 --out ${OUT})
 file(READ "${OUT}/truth.json" truth)

@@ -1,0 +1,26 @@
+#pragma once
+// Parsing a JSON file's text with a message that names the file, line and column. A template
+// over the JSON type (nlohmann::json or ordered_json) so that core/common needs no JSON library.
+
+#include <string>
+
+#include "common/error.hpp"
+#include "common/text_position.hpp"
+
+namespace auvmag {
+
+/// Json::parse(text); a syntax error, or a number the parser cannot hold, becomes InputError.
+template <class Json>
+Json parseJsonText(const std::string& text, const std::string& file) {
+  try {
+    return Json::parse(text);
+  } catch (const typename Json::parse_error& e) {
+    std::size_t line = 0, column = 0;
+    lineColumnAt(text, e.byte > 0 ? e.byte - 1 : 0, line, column);
+    throw InputError(file, line, column, "not valid JSON");
+  } catch (const typename Json::exception& e) {
+    throw InputError(file, 0, 0, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+}  // namespace auvmag
