@@ -1,5 +1,7 @@
 #include "processing/profiles.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "common/error.hpp"
@@ -10,6 +12,92 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr double kEarthRadius_m = 6371008.8;
+
+}  // namespace
+
+namespace {
+
+struct StraightRun {
+  std::size_t first, last;
+  double axis_deg;  ///< direction of travel modulo 180° (a line and its reciprocal agree)
+  double length_m;
+  double x0_m, y0_m, x1_m, y1_m;  ///< end points, local east/north
+};
+
+bool cross(const StraightRun& a, const StraightRun& b) {
+  auto side = [](double ax, double ay, double bx, double by, double px, double py) {
+    return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
+  };
+  const double d1 = side(a.x0_m, a.y0_m, a.x1_m, a.y1_m, b.x0_m, b.y0_m);
+  const double d2 = side(a.x0_m, a.y0_m, a.x1_m, a.y1_m, b.x1_m, b.y1_m);
+  const double d3 = side(b.x0_m, b.y0_m, b.x1_m, b.y1_m, a.x0_m, a.y0_m);
+  const double d4 = side(b.x0_m, b.y0_m, b.x1_m, b.y1_m, a.x1_m, a.y1_m);
+  return d1 * d2 < 0 && d3 * d4 < 0;
+}
+
+double axisDistance(double a_deg, double b_deg) {
+  const double d = std::fmod(std::abs(a_deg - b_deg), 180.0);
+  return std::min(d, 180.0 - d);
+}
+
+// The axis (0–179°, 1° steps) along which the most run length lies, among `runs` farther than
+// `away_deg` from `avoid_deg`; NaN when there is none.
+double dominantAxis(const std::vector<StraightRun>& runs, double tolerance_deg, double avoid_deg,
+                    double away_deg) {
+  double best = NAN, best_length = 0;
+  for (int axis = 0; axis < 180; ++axis) {
+    if (std::isfinite(avoid_deg) && axisDistance(axis, avoid_deg) <= away_deg) continue;
+    double length = 0;
+    for (const auto& r : runs) {
+      if (axisDistance(r.axis_deg, axis) <= tolerance_deg) length += r.length_m;
+    }
+    if (length > best_length) {
+      best_length = length;
+      best = axis;
+    }
+  }
+  return best;
+}
+
+// A survey is flown along two axes (lines and tie lines); straight transits and the short legs
+// joining one line to the next run along neither, are far shorter than the lines of their
+// axis, or (when there are tie lines) cross no run of the other axis, so they are not profiles.
+std::vector<StraightRun> onSurveyAxes(const std::vector<StraightRun>& runs,
+                                      const ProfileOptions& options) {
+  const double tol = options.axis_tolerance_deg;
+  const double lines_axis = dominantAxis(runs, tol, NAN, 0.0);
+  const double ties_axis = dominantAxis(runs, tol, lines_axis, 4.0 * tol);
+  std::array<std::vector<StraightRun>, 2> on_axis;
+  for (int a = 0; a < 2; ++a) {
+    const double axis = a == 0 ? lines_axis : ties_axis;
+    if (!std::isfinite(axis)) continue;
+    std::vector<double> lengths;
+    for (const auto& r : runs) {
+      if (axisDistance(r.axis_deg, axis) <= tol) lengths.push_back(r.length_m);
+    }
+    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+    const double median_m = lengths[lengths.size() / 2];
+    for (const auto& r : runs) {
+      if (axisDistance(r.axis_deg, axis) <= tol &&
+          r.length_m >= options.min_length_fraction * median_m) {
+        on_axis[a].push_back(r);
+      }
+    }
+  }
+  std::vector<StraightRun> kept;
+  for (int a = 0; a < 2; ++a) {
+    const auto& others = on_axis[1 - a];
+    for (const auto& r : on_axis[a]) {
+      if (others.empty() || std::any_of(others.begin(), others.end(),
+                                        [&](const StraightRun& o) { return cross(r, o); })) {
+        kept.push_back(r);
+      }
+    }
+  }
+  std::sort(kept.begin(), kept.end(),
+            [](const StraightRun& a, const StraightRun& b) { return a.first < b.first; });
+  return kept;
+}
 
 }  // namespace
 
@@ -72,6 +160,7 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
     }
   }
   const double cos_spread = std::cos(options.max_spread_deg * kDegToRad);
+  std::vector<StraightRun> runs;
   auto accept = [&](std::size_t first, std::size_t last) {
     // Trim the ends that deviate from the final mean course (the run may have begun in the
     // last degrees of a turn), then apply the length and duration thresholds.
@@ -89,9 +178,9 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
     if (length < options.min_length_m || time_s[last] - time_s[first] < options.min_duration_s) {
       return;
     }
-    const auto id = static_cast<std::int32_t>(p.names.size());
-    p.names.push_back("P" + std::to_string(id + 1));
-    for (std::size_t k = first; k <= last; ++k) p.line[k] = id;
+    const double axis = std::fmod(std::atan2(x[last] - x[first], y[last] - y[first]) / kDegToRad +
+                                      360.0, 180.0);
+    runs.push_back({first, last, axis, length, x[first], y[first], x[last], y[last]});
   };
   // NaN pitch does not end a run: pitch is a side channel, the track is the evidence.
   auto level = [&](std::size_t k) {
@@ -114,6 +203,12 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
     }
     accept(i, j - 1);
     i = j;
+  }
+  if (options.survey_axes_only) runs = onSurveyAxes(runs, options);
+  for (const StraightRun& run : runs) {
+    const auto id = static_cast<std::int32_t>(p.names.size());
+    p.names.push_back("P" + std::to_string(id + 1));
+    for (std::size_t k = run.first; k <= run.last; ++k) p.line[k] = id;
   }
   return p;
 }

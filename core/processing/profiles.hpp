@@ -7,8 +7,11 @@
 // turns, calibration manoeuvres (circles and figure-8s turn continuously) and short transits;
 // where the log has pitch, a sample pitched more than max_pitch_deg also ends a run, since
 // survey lines are flown level and the straight legs of a calibration square climb and dive.
-// Straight transits and the legs joining tie lines are straight runs too: they are found as
-// profiles unless the log's line column says otherwise.
+// Straight transits and the legs joining tie lines are straight runs too; with
+// survey_axes_only (the default) only runs along the survey's two axes (the directions holding
+// the most run length: the lines, and the tie lines at least 4 × axis_tolerance_deg away) and
+// at least min_length_fraction of the median length along their axis are profiles, and where
+// there are tie lines, only runs that cross a run of the other axis.
 
 #include <cstdint>
 #include <string>
@@ -27,6 +30,9 @@ struct ProfileOptions {
   double course_baseline_m = 6.0;
   double max_gap_s = 2.0;  ///< a time step longer than this ends a run
   double max_pitch_deg = 10.0;
+  bool survey_axes_only = true;
+  double axis_tolerance_deg = 6.0;    ///< a run's direction (modulo 180°) from its axis
+  double min_length_fraction = 0.5;   ///< of the median run length along the same axis
 };
 
 struct Profiles {

@@ -61,7 +61,8 @@ TEST_CASE("process: the nemosens anomaly matches the truth within 2 nT RMS") {
       const ProcessedSurvey& s = r.survey;
       REQUIRE(s.size() == n);
       CHECK(r.report.profiles_from_log == !detect);
-      CHECK(r.report.profiles == (detect ? 18u : dive.truth.lines.size()));
+      // Every line and tie line, and nothing else, whether from the log or found from the track.
+      CHECK(r.report.profiles == dive.truth.lines.size());
       CHECK(r.report.filter.sample_rate_Hz == Approx(10.0));
       CHECK(r.report.filter.unfiltered_samples == 0);
       REQUIRE(r.report.stage_s.size() == 5);

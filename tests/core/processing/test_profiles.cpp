@@ -48,9 +48,9 @@ TEST_CASE("profiles: every simulated line and tie line is found, none in the man
         CHECK(in_fom == 0);
       }
       // Each detected profile is one true line (no profile runs through a turn into the next
-      // line) or lies wholly off the lines: the straight transits to and from the manoeuvre
-      // and the legs joining the tie lines, which are straight runs as well (nemosens: 2
-      // transits + 3 joining legs).
+      // line). The straight transits to and from the manoeuvre and the legs joining the tie
+      // lines are straight runs too, but off the survey's axes or far shorter than its lines,
+      // so none is a profile.
       std::size_t extra = 0;
       for (std::size_t k = 0; k < p.names.size(); ++k) {
         std::map<std::int32_t, std::size_t> truth_hits;
@@ -71,8 +71,8 @@ TEST_CASE("profiles: every simulated line and tie line is found, none in the man
       }
       INFO(name << ": " << p.names.size() << " detected, " << dive.truth.lines.size()
                 << " true lines, " << extra << " off the lines");
-      CHECK(p.names.size() == dive.truth.lines.size() + extra);
-      CHECK(extra <= 5);
+      CHECK(extra == 0);
+      CHECK(p.names.size() == dive.truth.lines.size());
     }
   }
 }
