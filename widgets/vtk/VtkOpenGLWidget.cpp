@@ -247,25 +247,25 @@ const char* keySym(int key) {
 
 }  // namespace
 
-void VtkOpenGLWidget::keyPressEvent(QKeyEvent* event) {
+void VtkOpenGLWidget::setKeyInfo(QKeyEvent* event) {
   const QByteArray text = event->text().toLatin1();
   const char key_code = text.isEmpty() ? '\0' : text.at(0);
   const char* sym = keySym(event->key());
+  // VTK copies the key symbol, so `text` may go out of scope afterwards.
   interactor_->SetKeyEventInformation((event->modifiers() & Qt::ControlModifier) ? 1 : 0,
                                       (event->modifiers() & Qt::ShiftModifier) ? 1 : 0, key_code,
                                       event->count(), sym ? sym : text.constData());
+}
+
+void VtkOpenGLWidget::keyPressEvent(QKeyEvent* event) {
+  setKeyInfo(event);
   interactor_->KeyPressEvent();
   interactor_->CharEvent();
   event->accept();
 }
 
 void VtkOpenGLWidget::keyReleaseEvent(QKeyEvent* event) {
-  const QByteArray text = event->text().toLatin1();
-  const char key_code = text.isEmpty() ? '\0' : text.at(0);
-  const char* sym = keySym(event->key());
-  interactor_->SetKeyEventInformation((event->modifiers() & Qt::ControlModifier) ? 1 : 0,
-                                      (event->modifiers() & Qt::ShiftModifier) ? 1 : 0, key_code,
-                                      event->count(), sym ? sym : text.constData());
+  setKeyInfo(event);
   interactor_->KeyReleaseEvent();
   event->accept();
 }

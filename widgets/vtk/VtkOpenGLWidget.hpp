@@ -60,6 +60,7 @@ class VtkOpenGLWidget : public QOpenGLWidget {
   int toDevice(double logical) const;
   void setPointerInfo(const QPointF& position, Qt::KeyboardModifiers modifiers, int repeat = 0);
   void pressButton(QMouseEvent* event, int repeat);
+  void setKeyInfo(QKeyEvent* event);
 
   vtkNew<vtkGenericOpenGLRenderWindow> render_window_;
   vtkNew<vtkGenericRenderWindowInteractor> interactor_;
