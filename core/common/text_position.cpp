@@ -15,4 +15,16 @@ void lineColumnAt(std::string_view text, std::size_t byte, std::size_t& line, st
   }
 }
 
+std::vector<TextField> splitWhitespace(std::string_view line) {
+  std::vector<TextField> fields;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+    if (i > start) fields.push_back({line.substr(start, i - start), start + 1});
+  }
+  return fields;
+}
+
 }  // namespace auvmag

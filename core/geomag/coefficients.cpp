@@ -7,26 +7,10 @@
 #include <optional>
 
 #include "common/error.hpp"
+#include "common/text_position.hpp"
 
 namespace auvmag::geomag {
 namespace {
-
-struct Token {
-  std::string_view text;
-  std::size_t column = 0;  // 1-based
-};
-
-std::vector<Token> splitFields(std::string_view line) {
-  std::vector<Token> tokens;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-    const std::size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
-    if (i > start) tokens.push_back({line.substr(start, i - start), start + 1});
-  }
-  return tokens;
-}
 
 std::optional<double> toDouble(std::string_view s) {
   double v = 0;
@@ -80,7 +64,7 @@ CoefficientTable parseCoefficientTable(std::string_view text, const std::string&
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
 
-    const auto fields = splitFields(line);
+    const auto fields = splitWhitespace(line);
     if (fields.empty() || fields[0].text[0] == '#') continue;
     const std::string_view kind = fields[0].text;
     if (kind == "c/s") continue;  // column labels (IGRF/DGRF/SV), informative only
@@ -161,7 +145,7 @@ CoefficientTable parseCoefficientTable(std::string_view text, const std::string&
                            std::to_string(fields.size() - 3));
     }
     for (std::size_t e = 0; e < expected; ++e) {
-      const Token& f = fields[3 + e];
+      const TextField& f = fields[3 + e];
       const auto value = toDouble(f.text);
       if (!value)
         throw InputError(name, line_no, f.column,

@@ -9,28 +9,12 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/text_position.hpp"
 #include "common/time.hpp"
 #include "io/csv_tokenizer.hpp"
 
 namespace auvmag::processing {
 namespace {
-
-struct Token {
-  std::string_view text;
-  std::size_t column = 0;  ///< 1-based character column
-};
-
-std::vector<Token> splitWhitespace(std::string_view line) {
-  std::vector<Token> out;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-    const std::size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
-    if (i > start) out.push_back({line.substr(start, i - start), start + 1});
-  }
-  return out;
-}
 
 bool parseNumber(std::string_view t, double& out) {
   const char* first = t.data();
