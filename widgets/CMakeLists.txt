@@ -1,22 +1,26 @@
-# auvmag::widgets: the Qt6 views over auvmag::core (VTK map view, job runner, summary panel).
-add_library(auvmag_widgets STATIC
-  vtk/VtkOpenGLWidget.cpp vtk/VtkOpenGLWidget.hpp
-  map/LocalProjection.cpp map/LocalProjection.hpp
-  map/LogChannels.cpp map/LogChannels.hpp
-  map/TrackMapView.cpp map/TrackMapView.hpp
-  jobs/Job.cpp jobs/Job.hpp
-  summary/LogSummaryWidget.cpp summary/LogSummaryWidget.hpp)
+# auvmag::widgets: the Qt6 views over auvmag::core, one static library per concern folder (as in
+# core/), so that each view builds and is tested on its own:
+#   vtk (the QOpenGLWidget bridge) <- map; plots; jobs; summary; calibration; crossovers;
+#   processing. auvmag::widgets is all of them, which is what the workstation links.
+
+# auvmag_widgets_library(<concern> SOURCES ... [LIBS ...])
+function(auvmag_widgets_library concern)
+  cmake_parse_arguments(L "" "" "SOURCES;LIBS" ${ARGN})
+  set(target auvmag_widgets_${concern})
+  add_library(${target} STATIC ${L_SOURCES})
+  add_library(auvmag::widgets_${concern} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES AUTOMOC ON)
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
+  target_compile_options(${target} PRIVATE
+    $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+  target_link_libraries(${target} PUBLIC auvmag::core Qt6::Core Qt6::Gui Qt6::Widgets ${L_LIBS})
+endfunction()
+
+add_library(auvmag_widgets INTERFACE)
 add_library(auvmag::widgets ALIAS auvmag_widgets)
-set_target_properties(auvmag_widgets PROPERTIES AUTOMOC ON)
-target_include_directories(auvmag_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(auvmag_widgets PRIVATE
-  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
-target_link_libraries(auvmag_widgets
-  PUBLIC auvmag::core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
-         VTK::CommonCore VTK::CommonDataModel VTK::CommonColor VTK::RenderingCore
-         VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType
-         VTK::InteractionStyle)
-# The object factories (OpenGL2 render window, FreeType text) register through autoinit; every
-# executable linking auvmag::widgets inherits the definitions.
-vtk_module_autoinit(TARGETS auvmag_widgets MODULES
-  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+foreach(concern vtk map plots jobs summary calibration crossovers processing)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${concern}/CMakeLists.txt)
+    add_subdirectory(${concern})
+    target_link_libraries(auvmag_widgets INTERFACE auvmag::widgets_${concern})
+  endif()
+endforeach()

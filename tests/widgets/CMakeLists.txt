@@ -3,7 +3,7 @@
 
 auvmag_add_test(widgets/job OWN_MAIN
   SOURCES test_job.cpp
-  LIBS auvmag::widgets Qt6::Test)
+  LIBS auvmag::widgets_jobs Qt6::Test)
 
 auvmag_add_test(widgets/workstation GUI OWN_MAIN
   SOURCES test_workstation.cpp

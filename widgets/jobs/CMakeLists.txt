@@ -1,0 +1,1 @@
+auvmag_widgets_library(jobs SOURCES Job.cpp Job.hpp)

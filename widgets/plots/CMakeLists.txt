@@ -1,0 +1,3 @@
+auvmag_widgets_library(plots
+  SOURCES
+    AxisTicks.cpp AxisTicks.hpp)

@@ -1,0 +1,1 @@
+auvmag_widgets_library(summary SOURCES LogSummaryWidget.cpp LogSummaryWidget.hpp)
