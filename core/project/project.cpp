@@ -142,8 +142,8 @@ Project readProject(const std::string& path) {
   const std::string text = buffer.str();
   const json j = parseJsonText<json>(text, path);
   const Reader r(text, path);
-  r.onlyKeys(j, "", {"logs", "format", "max_gap_s", "strict", "calibration", "processing",
-                     "crossovers", "grid", "outputs"});
+  r.onlyKeys(j, "", {"logs", "format", "max_gap_s", "strict", "targets", "calibration",
+                     "processing", "crossovers", "grid", "outputs"});
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
 
   Project p;
@@ -153,10 +153,19 @@ Project readProject(const std::string& path) {
   p.read.format_file = resolve(base, r.string(j, "", "format", ""));
   p.read.max_gap_s = r.number(j, "", "max_gap_s", p.read.max_gap_s, 1e-6, 1e6);
   p.read.strict = r.boolean(j, "", "strict", false);
+  p.targets = resolve(base, r.string(j, "", "targets", ""));
 
   const json empty = json::object();
   const json& cal = j.contains("calibration") ? j["calibration"] : empty;
-  r.onlyKeys(cal, "calibration", {"foms", "reference", "loss", "huber_nT", "strategy"});
+  r.onlyKeys(cal, "calibration",
+             {"foms", "unused_foms", "reference", "loss", "huber_nT", "strategy"});
+  for (const auto& text_interval : r.strings(cal, "calibration", "unused_foms")) {
+    try {
+      p.unused_foms.push_back(calibration::parseInterval(text_interval));
+    } catch (const Error& e) {
+      r.bad("calibration.unused_foms", e.what());
+    }
+  }
   if (cal.contains("foms") && cal["foms"].is_string()) {
     if (cal["foms"].get<std::string>() != "detect") {
       r.bad("calibration.foms", "expected a list of \"START/END\" intervals or \"detect\"");
@@ -231,6 +240,81 @@ Project readProject(const std::string& path) {
   p.grid_tif = product("grid", "anomaly.tif");
   p.geopackage = product("geopackage", "survey.gpkg");
   return p;
+}
+
+namespace {
+
+std::string relativeTo(const fs::path& base, const std::string& p) {
+  if (p.empty()) return p;
+  const fs::path relative = fs::path(p).lexically_relative(base);
+  return relative.empty() ? p : relative.generic_string();
+}
+
+}  // namespace
+
+std::string projectJsonText(const Project& p, const std::string& project_path) {
+  const fs::path base = fs::absolute(fs::path(project_path)).parent_path();
+  const auto rel = [&](const std::string& path) {
+    return path.empty() ? path : relativeTo(base, fs::absolute(path).lexically_normal().string());
+  };
+  using ordered = nlohmann::ordered_json;
+  ordered j;
+  j["logs"] = ordered::array();
+  for (const auto& log : p.logs) j["logs"].push_back(rel(log));
+  if (!p.read.format_file.empty()) j["format"] = rel(p.read.format_file);
+  j["max_gap_s"] = p.read.max_gap_s;
+  j["strict"] = p.read.strict;
+  if (!p.targets.empty()) j["targets"] = rel(p.targets);
+
+  ordered cal;
+  if (p.detect_foms) {
+    cal["foms"] = "detect";
+  } else {
+    cal["foms"] = ordered::array();
+    for (const auto& f : p.foms) cal["foms"].push_back(calibration::formatInterval(f));
+  }
+  if (!p.unused_foms.empty()) {
+    cal["unused_foms"] = ordered::array();
+    for (const auto& f : p.unused_foms) cal["unused_foms"].push_back(calibration::formatInterval(f));
+  }
+  cal["reference"] = p.reference == calibration::Reference::Column ? "column" : "igrf";
+  cal["loss"] = p.fit.loss == calibration::RobustLoss::Huber ? "huber" : "none";
+  cal["huber_nT"] = p.fit.huber_scale_nT;
+  cal["strategy"] = calibration::strategyName(p.strategy);
+  j["calibration"] = cal;
+
+  ordered proc;
+  proc["lowpass_Hz"] = p.process.filter.cutoff_Hz;
+  proc["order"] = p.process.filter.order;
+  proc["detect_profiles"] = p.process.detect_profiles;
+  if (!p.base_station.empty()) proc["base_station"] = rel(p.base_station);
+  j["processing"] = proc;
+
+  j["crossovers"]["fields"] = p.crossover_fields;
+  j["grid"] = {{"field", p.grid_field},
+               {"cell_m", p.cell_m},
+               {"method", p.grid_method},
+               {"max_distance_m", p.max_distance_m}};
+
+  const fs::path out_dir = fs::absolute(p.out_dir.empty() ? base / "out" : fs::path(p.out_dir));
+  ordered out;
+  out["dir"] = relativeTo(base, out_dir.lexically_normal().string());
+  const auto product = [&](const char* key, const std::string& path) {
+    out[key] = path.empty() ? std::string() : relativeTo(out_dir, fs::absolute(path).lexically_normal().string());
+  };
+  product("params", p.params_json);
+  product("processed", p.processed_csv);
+  product("crossovers", p.crossovers_csv);
+  product("crossovers_summary", p.crossovers_summary_json);
+  product("grid", p.grid_tif);
+  product("geopackage", p.geopackage);
+  j["outputs"] = out;
+  return j.dump(2) + "\n";
+}
+
+void writeProject(const Project& project, const std::string& project_path) {
+  const std::string text = projectJsonText(project, project_path);
+  writeFileAtomically(project_path, [&](std::ostream& out) { out << text; });
 }
 
 RunReport runProject(const Project& p, const Progress* progress) {

@@ -25,6 +25,9 @@ struct Project {
 
   // Calibration.
   std::vector<calibration::TimeInterval> foms;  ///< empty with detect_foms: found by fom detect
+  /// Manoeuvres the analyst marked but left out of the calibration (the workstation keeps them
+  /// so a reopened project shows the same candidates); `auvmag run` ignores them.
+  std::vector<calibration::TimeInterval> unused_foms;
   bool detect_foms = false;
   calibration::Reference reference = calibration::Reference::Igrf;
   calibration::FitOptions fit;
@@ -43,6 +46,9 @@ struct Project {
   std::string grid_method = "natural-neighbour";
   double max_distance_m = 0;  ///< 0 = 3 × cell
 
+  /// CSV of known targets (name, lat, lon) shown on the maps; empty = none.
+  std::string targets;
+
   // Products (absolute after readProject); an empty path is not written.
   std::string out_dir;
   std::string params_json, processed_csv, crossovers_csv, crossovers_summary_json, grid_tif,
@@ -51,6 +57,13 @@ struct Project {
 
 /// Reads and checks project.json. Throws InputError naming the file and the key.
 Project readProject(const std::string& path);
+
+/// The project as project.json text: every key written, paths relative to the directory of
+/// `project_path` (products relative to the output folder), so readProject of the text saved
+/// at project_path gives the same Project back.
+std::string projectJsonText(const Project& project, const std::string& project_path);
+/// Writes projectJsonText atomically (temporary file, then rename). Throws Error on failure.
+void writeProject(const Project& project, const std::string& project_path);
 
 struct CrossoverTable {
   crossovers::CrossoverSummary summary;

@@ -26,7 +26,7 @@ fs::path freshDir(const char* name) {
   return dir;
 }
 
-fs::path writeProject(const fs::path& dir, const std::string& text) {
+fs::path writeText(const fs::path& dir, const std::string& text) {
   const fs::path p = dir / "project.json";
   std::ofstream(p) << text;
   return p;
@@ -36,7 +36,7 @@ fs::path writeProject(const fs::path& dir, const std::string& text) {
 
 TEST_CASE("project files: defaults, relative paths and products") {
   const fs::path dir = freshDir("project_read");
-  const auto p = readProject(writeProject(dir, R"({
+  const auto p = readProject(writeText(dir, R"({
     "logs": ["dive/log.csv"],
     "calibration": {"foms": ["2024-05-01T09:02:13.300Z/2024-05-01T09:05:42.700Z"]},
     "grid": {"cell_m": 2.0, "method": "linear"},
@@ -54,11 +54,81 @@ TEST_CASE("project files: defaults, relative paths and products") {
   REQUIRE(p.geopackage.empty());
 }
 
+TEST_CASE("project files: what writeProject saves, readProject reads back") {
+  const fs::path dir = freshDir("project_write");
+  fs::create_directories(dir / "logs");
+  auvmag::project::Project p;
+  p.logs = {(dir / "logs/nav.csv").string(), (dir / "logs/mag.csv").string()};
+  p.read.format_file = (dir / "layout.json").string();
+  p.read.max_gap_s = 3.5;
+  p.targets = (dir / "targets.csv").string();
+  p.foms = {auvmag::calibration::parseInterval("2024-05-01T09:02:13.300Z/2024-05-01T09:05:42.700Z"),
+            auvmag::calibration::parseInterval("2024-05-01T12:00:00Z/2024-05-01T12:04:00Z")};
+  p.unused_foms = {auvmag::calibration::parseInterval("2024-05-01T10:00:00Z/2024-05-01T10:01:00Z")};
+  p.reference = auvmag::calibration::Reference::Column;
+  p.fit.loss = auvmag::calibration::RobustLoss::Huber;
+  p.fit.huber_scale_nT = 7.5;
+  p.strategy = auvmag::calibration::Strategy::Best;
+  p.process.filter.cutoff_Hz = 0.45;
+  p.process.filter.order = 4;
+  p.process.detect_profiles = true;
+  p.crossover_fields = {"tmi_cal", "anomaly"};
+  p.grid_field = "tmi_filt";
+  p.cell_m = 2.0;
+  p.grid_method = "linear";
+  p.max_distance_m = 9;
+  p.out_dir = (dir / "products").string();
+  p.params_json = (dir / "products/cal/params.json").string();
+  p.processed_csv = (dir / "products/processed.csv").string();
+  p.grid_tif = (dir / "products/tmi.tif").string();
+
+  const fs::path path = dir / "saved.json";
+  auvmag::project::writeProject(p, path.string());
+  const std::string text = [&] {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  CHECK(text.find("\"logs/nav.csv\"") != std::string::npos);  // relative to the project
+  CHECK(text.find("\"cal/params.json\"") != std::string::npos);  // relative to outputs.dir
+
+  const auto q = readProject(path.string());
+  CHECK(q.logs == p.logs);
+  CHECK(q.read.format_file == p.read.format_file);
+  CHECK(q.read.max_gap_s == 3.5);
+  CHECK(q.targets == p.targets);
+  REQUIRE(q.foms.size() == 2);
+  CHECK(q.foms[0].start_s == Approx(p.foms[0].start_s).margin(1e-6));
+  CHECK(q.foms[1].end_s == Approx(p.foms[1].end_s).margin(1e-6));
+  REQUIRE(q.unused_foms.size() == 1);
+  CHECK(q.unused_foms[0].start_s == Approx(p.unused_foms[0].start_s).margin(1e-6));
+  CHECK(q.reference == auvmag::calibration::Reference::Column);
+  CHECK(q.fit.loss == auvmag::calibration::RobustLoss::Huber);
+  CHECK(q.fit.huber_scale_nT == 7.5);
+  CHECK(q.strategy == auvmag::calibration::Strategy::Best);
+  CHECK(q.process.filter.cutoff_Hz == 0.45);
+  CHECK(q.process.filter.order == 4);
+  CHECK(q.process.detect_profiles);
+  CHECK(q.crossover_fields == p.crossover_fields);
+  CHECK(q.grid_field == "tmi_filt");
+  CHECK(q.cell_m == 2.0);
+  CHECK(q.grid_method == "linear");
+  CHECK(q.max_distance_m == 9);
+  CHECK(q.out_dir == p.out_dir);
+  CHECK(q.params_json == p.params_json);
+  CHECK(q.processed_csv == p.processed_csv);
+  CHECK(q.grid_tif == p.grid_tif);
+  CHECK(q.crossovers_csv.empty());  // an empty product stays unwritten
+  CHECK(q.geopackage.empty());
+
+  // Saving the read project again gives the same text.
+  CHECK(auvmag::project::projectJsonText(q, path.string()) == text);
+}
+
 TEST_CASE("project files: mistakes are named with their key, line and column") {
   const fs::path dir = freshDir("project_bad");
   auto message = [&](const std::string& text) {
     try {
-      readProject(writeProject(dir, text).string());
+      readProject(writeText(dir, text).string());
     } catch (const auvmag::InputError& e) {
       return std::string(e.what());
     }
@@ -80,7 +150,7 @@ TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
   const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset("nemosens"), 11);
   auvmag::simulation::writeSimulation(dive, (dir / "dive").string());
   const auto& fom = dive.truth.foms.at(0);
-  const auto p = readProject(writeProject(dir, R"({"logs": ["dive/log.csv"],
+  const auto p = readProject(writeText(dir, R"({"logs": ["dive/log.csv"],
     "calibration": {"foms": [")" + auvmag::formatIsoTime(fom.start_s, 3) + "/" +
                                                        auvmag::formatIsoTime(fom.end_s, 3) +
                                                        R"("]}, "outputs": {"dir": "out"}})")
