@@ -179,10 +179,7 @@ Project readProject(const std::string& path) {
         r.bad("calibration.foms", e.what());
       }
     }
-    if (p.foms.empty()) {
-      r.bad("calibration.foms", "name the calibration manoeuvres (\"START/END\", ISO 8601) or "
-                                "use \"detect\"");
-    }
+
   }
   const std::string reference = r.string(cal, "calibration", "reference", "igrf");
   if (reference != "igrf" && reference != "column") {
@@ -329,6 +326,10 @@ RunReport runProject(const Project& p, const Progress* progress) {
 
   // Calibrate.
   if (progress) progress->update(0.25, "calibrating");
+  if (p.foms.empty() && !p.detect_foms) {
+    throw Error(p.path + ": calibration.foms names no manoeuvre: list the intervals "
+                         "(\"START/END\", ISO 8601) or use \"detect\"");
+  }
   report.foms = p.foms;
   if (p.detect_foms) {
     for (const auto& q : calibration::detectFoms(log)) report.foms.push_back(q.interval);

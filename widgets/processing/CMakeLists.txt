@@ -1,0 +1,1 @@
+auvmag_widgets_library(processing SOURCES ProcessOptionsWidget.cpp ProcessOptionsWidget.hpp)

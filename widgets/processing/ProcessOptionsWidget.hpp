@@ -1,0 +1,65 @@
+#pragma once
+// The processing settings of a survey (SPEC §2 `process` and `grid`): low-pass cutoff and
+// order, where the profiles come from, and the grid. The workstation reads them into the
+// project and, while "live preview" is on, filters the visible range as they change.
+
+#include <QString>
+#include <QWidget>
+
+#include "processing/process.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QSpinBox;
+
+namespace auvmag::widgets {
+
+struct GridSettings {
+  QString field = QStringLiteral("anomaly");
+  double cell_m = 1.5;
+  QString method = QStringLiteral("natural-neighbour");
+  double max_distance_m = 0;  ///< 0 = 3 × cell
+};
+
+class ProcessOptionsWidget : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ProcessOptionsWidget(QWidget* parent = nullptr);
+
+  processing::ProcessOptions processOptions() const;
+  void setProcessOptions(const processing::ProcessOptions& options);
+  GridSettings gridSettings() const;
+  void setGridSettings(const GridSettings& settings);
+  bool previewEnabled() const;
+  /// The sample rate the filter response text refers to (Hz); 0 hides it.
+  void setSampleRate(double rate_Hz);
+
+  QDoubleSpinBox* cutoffBox() const { return cutoff_; }
+  QSpinBox* orderBox() const { return order_; }
+
+ signals:
+  /// Any setting changed by the user or by a setter.
+  void optionsChanged();
+
+ private:
+  void updateResponseText();
+
+  QDoubleSpinBox* cutoff_ = nullptr;
+  QSpinBox* order_ = nullptr;
+  QLabel* response_ = nullptr;
+  QCheckBox* preview_ = nullptr;
+  QCheckBox* detect_profiles_ = nullptr;
+  QDoubleSpinBox* min_length_ = nullptr;
+  QDoubleSpinBox* max_spread_ = nullptr;
+  QCheckBox* survey_axes_ = nullptr;
+  QComboBox* grid_field_ = nullptr;
+  QDoubleSpinBox* cell_ = nullptr;
+  QComboBox* method_ = nullptr;
+  QDoubleSpinBox* max_distance_ = nullptr;
+  double rate_Hz_ = 0;
+};
+
+}  // namespace auvmag::widgets
