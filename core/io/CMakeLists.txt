@@ -5,5 +5,6 @@ auvmag_core_library(io
   file_parser.cpp file_parser.hpp
   format_spec.cpp format_spec.hpp
   resample.cpp resample.hpp
+  targets.cpp targets.hpp
   PUBLIC_LIBS auvmag_common
   PRIVATE_LIBS nlohmann_json::nlohmann_json FastFloat::fast_float)

@@ -1,0 +1,313 @@
+#include "map/TrackView3D.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCubeAxesActor.h>
+#include <vtkDoubleArray.h>
+#include <vtkLookupTable.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+namespace auvmag::widgets {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPi = 3.14159265358979323846;
+const std::array<double, 3> kBackground{0.13, 0.15, 0.18};
+const std::array<double, 3> kForeground{0.92, 0.93, 0.95};
+
+// Deep is dark: viridis reversed, so the shallow legs are bright (as they would look from the
+// surface) and the colour bar reads top (shallow) to bottom (deep) with the depth axis.
+vtkSmartPointer<vtkLookupTable> makeDepthTable() {
+  static const double stops[8][3] = {
+      {0x44, 0x01, 0x54}, {0x46, 0x32, 0x7e}, {0x36, 0x5c, 0x8d}, {0x27, 0x7f, 0x8e},
+      {0x1f, 0xa1, 0x87}, {0x4a, 0xc1, 0x6d}, {0xa0, 0xda, 0x39}, {0xfd, 0xe7, 0x25}};
+  auto lut = vtkSmartPointer<vtkLookupTable>::New();
+  const int n = 256;
+  lut->SetNumberOfTableValues(n);
+  for (int i = 0; i < n; ++i) {
+    const double t = 7.0 * (n - 1 - i) / (n - 1);
+    const int k = std::min(6, static_cast<int>(t));
+    const double w = t - k;
+    double rgb[3];
+    for (int c = 0; c < 3; ++c) rgb[c] = ((1 - w) * stops[k][c] + w * stops[k + 1][c]) / 255.0;
+    lut->SetTableValue(i, rgb[0], rgb[1], rgb[2], 1.0);
+  }
+  lut->Build();
+  return lut;
+}
+
+}  // namespace
+
+struct TrackView3D::Scene {
+  std::shared_ptr<const io::DiveLog> log;
+  LocalProjection projection;
+  double exaggeration = 5;
+  std::array<double, 2> depth_range{kNaN, kNaN};
+  std::vector<std::array<double, 3>> points;  ///< per sample, NaN without position or depth
+
+  vtkNew<vtkPolyData> track;
+  vtkNew<vtkPolyDataMapper> track_mapper;
+  vtkNew<vtkActor> track_actor;
+  vtkNew<vtkPolyData> seabed;
+  vtkNew<vtkPolyDataMapper> seabed_mapper;
+  vtkNew<vtkActor> seabed_actor;
+  vtkSmartPointer<vtkLookupTable> lut = makeDepthTable();
+  vtkNew<vtkScalarBarActor> colour_bar;
+  vtkNew<vtkCubeAxesActor> axes;
+  vtkNew<vtkTextActor> empty_label;
+};
+
+TrackView3D::TrackView3D(QWidget* parent) : VtkOpenGLWidget(parent), scene_(new Scene) {
+  Scene& s = *scene_;
+  vtkRenderer* ren = renderer();
+  ren->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
+
+  s.track_mapper->SetInputData(s.track);
+  s.track_mapper->SetLookupTable(s.lut);
+  s.track_mapper->UseLookupTableScalarRangeOn();
+  s.track_mapper->SetScalarModeToUsePointData();
+  s.track_actor->SetMapper(s.track_mapper);
+  s.track_actor->GetProperty()->SetLineWidth(3.0f);
+  s.track_actor->GetProperty()->LightingOff();
+  ren->AddActor(s.track_actor);
+
+  s.seabed_mapper->SetInputData(s.seabed);
+  s.seabed_mapper->ScalarVisibilityOff();
+  s.seabed_actor->SetMapper(s.seabed_mapper);
+  s.seabed_actor->GetProperty()->SetColor(0.78, 0.62, 0.42);
+  s.seabed_actor->GetProperty()->SetLineWidth(2.0f);
+  s.seabed_actor->GetProperty()->LightingOff();
+  ren->AddActor(s.seabed_actor);
+
+  s.colour_bar->SetLookupTable(s.lut);
+  s.colour_bar->SetTitle(tr("depth (m)").toUtf8().constData());
+  s.colour_bar->SetNumberOfLabels(5);
+  s.colour_bar->SetLabelFormat("%-.4g");
+  s.colour_bar->SetMaximumWidthInPixels(90);
+  s.colour_bar->SetBarRatio(0.25);
+  s.colour_bar->GetPositionCoordinate()->SetValue(0.90, 0.20);
+  s.colour_bar->SetWidth(0.09);
+  s.colour_bar->SetHeight(0.60);
+  s.colour_bar->UnconstrainedFontSizeOn();
+  for (vtkTextProperty* text : {s.colour_bar->GetTitleTextProperty(),
+                                s.colour_bar->GetLabelTextProperty()}) {
+    text->SetColor(kForeground[0], kForeground[1], kForeground[2]);
+    text->SetFontFamilyToArial();
+    text->ShadowOff();
+    text->ItalicOff();
+  }
+  s.colour_bar->GetTitleTextProperty()->SetFontSize(15);
+  s.colour_bar->GetLabelTextProperty()->SetFontSize(13);
+  ren->AddActor2D(s.colour_bar);
+
+  s.axes->SetCamera(ren->GetActiveCamera());
+  s.axes->SetXTitle(tr("east (m)").toUtf8().constData());
+  s.axes->SetYTitle(tr("north (m)").toUtf8().constData());
+  s.axes->SetZTitle(tr("height (m)").toUtf8().constData());
+  s.axes->SetFlyModeToOuterEdges();
+  s.axes->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
+  s.axes->DrawXGridlinesOn();
+  s.axes->DrawYGridlinesOn();
+  s.axes->DrawZGridlinesOn();
+  for (int axis = 0; axis < 3; ++axis) {
+    s.axes->GetTitleTextProperty(axis)->SetColor(kForeground[0], kForeground[1], kForeground[2]);
+    s.axes->GetLabelTextProperty(axis)->SetColor(kForeground[0], kForeground[1], kForeground[2]);
+  }
+  for (vtkProperty* p : {s.axes->GetXAxesLinesProperty(), s.axes->GetYAxesLinesProperty(),
+                         s.axes->GetZAxesLinesProperty()})
+    p->SetColor(0.7, 0.72, 0.76);
+  for (vtkProperty* p : {s.axes->GetXAxesGridlinesProperty(), s.axes->GetYAxesGridlinesProperty(),
+                         s.axes->GetZAxesGridlinesProperty()})
+    p->SetColor(0.32, 0.35, 0.40);
+  ren->AddActor(s.axes);
+
+  s.empty_label->SetInput(tr("Open a dive log with positions and depth to see it in 3D")
+                              .toUtf8()
+                              .constData());
+  s.empty_label->GetTextProperty()->SetColor(0.62, 0.65, 0.70);
+  s.empty_label->GetTextProperty()->SetFontSize(16);
+  s.empty_label->GetTextProperty()->SetFontFamilyToArial();
+  s.empty_label->GetTextProperty()->SetJustificationToCentered();
+  s.empty_label->GetTextProperty()->SetVerticalJustificationToCentered();
+  s.empty_label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  s.empty_label->GetPositionCoordinate()->SetValue(0.5, 0.5);
+  ren->AddActor2D(s.empty_label);
+
+  rebuild();
+}
+
+TrackView3D::~TrackView3D() = default;
+
+const std::shared_ptr<const io::DiveLog>& TrackView3D::log() const { return scene_->log; }
+double TrackView3D::verticalExaggeration() const { return scene_->exaggeration; }
+const LocalProjection& TrackView3D::projection() const { return scene_->projection; }
+std::array<double, 2> TrackView3D::depthRange() const { return scene_->depth_range; }
+std::array<double, 3> TrackView3D::backgroundColour() { return kBackground; }
+
+std::array<double, 3> TrackView3D::scenePoint(std::size_t sample) const {
+  if (sample >= scene_->points.size()) return {kNaN, kNaN, kNaN};
+  return scene_->points[sample];
+}
+
+void TrackView3D::setLog(std::shared_ptr<const io::DiveLog> log) {
+  scene_->log = std::move(log);
+  rebuild();
+  resetCamera();
+}
+
+void TrackView3D::setVerticalExaggeration(double factor) {
+  if (!(factor > 0) || !std::isfinite(factor))
+    throw std::invalid_argument("the vertical exaggeration must be a positive number");
+  scene_->exaggeration = factor;
+  rebuild();
+  resetCamera();
+}
+
+void TrackView3D::rebuild() {
+  Scene& s = *scene_;
+  const io::DiveLog* log = s.log.get();
+  s.points.clear();
+  s.depth_range = {kNaN, kNaN};
+  auto track_points = vtkSmartPointer<vtkPoints>::New();
+  track_points->SetDataTypeToDouble();
+  auto track_lines = vtkSmartPointer<vtkCellArray>::New();
+  auto depths = vtkSmartPointer<vtkDoubleArray>::New();
+  auto seabed_points = vtkSmartPointer<vtkPoints>::New();
+  seabed_points->SetDataTypeToDouble();
+  auto seabed_lines = vtkSmartPointer<vtkCellArray>::New();
+  double z_min_m = std::numeric_limits<double>::infinity(), z_max_m = -z_min_m;
+
+  const bool usable = log && log->hasPosition() && log->depth_m.size() == log->size();
+  if (usable) {
+    double lat_min = std::numeric_limits<double>::infinity(), lat_max = -lat_min;
+    double lon_min = lat_min, lon_max = -lat_min;
+    for (std::size_t i = 0; i < log->size(); ++i) {
+      if (!std::isfinite(log->lat_deg[i]) || !std::isfinite(log->lon_deg[i])) continue;
+      lat_min = std::min(lat_min, log->lat_deg[i]);
+      lat_max = std::max(lat_max, log->lat_deg[i]);
+      lon_min = std::min(lon_min, log->lon_deg[i]);
+      lon_max = std::max(lon_max, log->lon_deg[i]);
+    }
+    if (lat_min <= lat_max) s.projection = {0.5 * (lat_min + lat_max), 0.5 * (lon_min + lon_max)};
+    const bool has_altitude = log->altitude_m.size() == log->size();
+    std::vector<vtkIdType> track_run, seabed_run;
+    // A sample without position, depth (or altitude, for the seabed) breaks its line.
+    auto flush = [](std::vector<vtkIdType>& run, vtkCellArray* lines) {
+      if (run.size() >= 2) lines->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
+      run.clear();
+    };
+    s.points.assign(log->size(), {kNaN, kNaN, kNaN});
+    for (std::size_t i = 0; i < log->size(); ++i) {
+      const double lat = log->lat_deg[i], lon = log->lon_deg[i], depth = log->depth_m[i];
+      if (!std::isfinite(lat) || !std::isfinite(lon) || !std::isfinite(depth)) {
+        flush(track_run, track_lines);
+        flush(seabed_run, seabed_lines);
+        continue;
+      }
+      const auto en = s.projection.toLocal(lat, lon);
+      s.points[i] = {en.east_m, en.north_m, -depth * s.exaggeration};
+      track_run.push_back(track_points->InsertNextPoint(s.points[i].data()));
+      depths->InsertNextValue(depth);
+      z_min_m = std::min(z_min_m, -depth);
+      z_max_m = std::max(z_max_m, -depth);
+      const double altitude = has_altitude ? log->altitude_m[i] : kNaN;
+      if (std::isfinite(altitude)) {
+        const double bottom = -(depth + altitude);
+        seabed_run.push_back(
+            seabed_points->InsertNextPoint(en.east_m, en.north_m, bottom * s.exaggeration));
+        z_min_m = std::min(z_min_m, bottom);
+      } else {
+        flush(seabed_run, seabed_lines);
+      }
+    }
+    flush(track_run, track_lines);
+    flush(seabed_run, seabed_lines);
+  }
+  s.track->SetPoints(track_points);
+  s.track->SetLines(track_lines);
+  s.track->GetPointData()->SetScalars(depths);
+  s.track->Modified();
+  s.seabed->SetPoints(seabed_points);
+  s.seabed->SetLines(seabed_lines);
+  s.seabed->Modified();
+
+  const bool has_track = track_lines->GetNumberOfCells() > 0;
+  if (has_track) {
+    double range[2];
+    depths->GetRange(range);
+    s.depth_range = {range[0], range[1]};
+    s.lut->SetTableRange(range[0], range[1] > range[0] ? range[1] : range[0] + 1e-6);
+    double bounds[6];
+    s.track->GetBounds(bounds);
+    if (seabed_points->GetNumberOfPoints() > 0) {
+      double seabed_bounds[6];
+      s.seabed->GetBounds(seabed_bounds);
+      for (int k = 0; k < 6; k += 2) {
+        bounds[k] = std::min(bounds[k], seabed_bounds[k]);
+        bounds[k + 1] = std::max(bounds[k + 1], seabed_bounds[k + 1]);
+      }
+    }
+    // The box is exaggerated, the labels are not: the z axis reads true heights.
+    s.axes->SetBounds(bounds);
+    s.axes->SetXAxisRange(bounds[0], bounds[1]);
+    s.axes->SetYAxisRange(bounds[2], bounds[3]);
+    s.axes->SetZAxisRange(z_min_m, z_max_m > z_min_m ? z_max_m : z_min_m + 1e-6);
+  }
+  s.track_actor->SetVisibility(has_track);
+  s.seabed_actor->SetVisibility(has_track && s.seabed->GetNumberOfLines() > 0);
+  s.axes->SetVisibility(has_track);
+  s.colour_bar->SetVisibility(has_track);
+  s.empty_label->SetVisibility(!has_track);
+  requestRender();
+}
+
+void TrackView3D::resetCamera() {
+  vtkRenderer* ren = renderer();
+  vtkCamera* camera = ren->GetActiveCamera();
+  // Looking north and down at 35° from the south-west, the usual view of a dive block.
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(-0.45, -1.0, 0.8);
+  camera->SetViewUp(0, 0, 1);
+  double bounds[6];
+  if (scene_->track_actor->GetVisibility()) {
+    scene_->axes->GetBounds(bounds);
+    ren->ResetCamera(bounds);
+  } else {
+    ren->ResetCamera();
+  }
+  // Room for the axis labels and, on the right, the colour bar.
+  camera->Zoom(0.9);
+  double focal[3], position[3], right[3], up[3], direction[3];
+  camera->GetFocalPoint(focal);
+  camera->GetPosition(position);
+  camera->GetViewUp(up);
+  camera->GetDirectionOfProjection(direction);
+  right[0] = direction[1] * up[2] - direction[2] * up[1];
+  right[1] = direction[2] * up[0] - direction[0] * up[2];
+  right[2] = direction[0] * up[1] - direction[1] * up[0];
+  const double shift = 0.06 * camera->GetDistance() * std::tan(camera->GetViewAngle() * kPi / 360);
+  for (int k = 0; k < 3; ++k) {
+    focal[k] += shift * right[k];
+    position[k] += shift * right[k];
+  }
+  camera->SetFocalPoint(focal);
+  camera->SetPosition(position);
+  ren->ResetCameraClippingRange();
+  requestRender();
+}
+
+}  // namespace auvmag::widgets
