@@ -1,0 +1,530 @@
+// widgets/plots: MinMaxDecimator is exact against a brute-force scan, per-column extents and gaps
+// are right, and TimeSeriesView maps time/pixels, pans, zooms, selects and draws the series where
+// the numbers say it should be.
+
+#define CATCH_CONFIG_RUNNER
+#include <QApplication>
+#include <QDir>
+#include <QImage>
+#include <QSignalSpy>
+#include <QTest>
+#include <QWheelEvent>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "plots/MinMaxDecimator.hpp"
+#include "plots/TimeSeriesView.hpp"
+
+using auvmag::widgets::ColumnExtent;
+using auvmag::widgets::MinMax;
+using auvmag::widgets::MinMaxDecimator;
+using auvmag::widgets::PixelColumns;
+using auvmag::widgets::TimeSeriesView;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kT0 = 1781000000.0;  // 2026-06-09 10:13:20 UTC
+
+MinMax bruteForce(const std::vector<double>& v, std::size_t begin, std::size_t end) {
+  MinMax r;
+  for (std::size_t i = begin; i < end && i < v.size(); ++i) {
+    if (!std::isfinite(v[i])) continue;
+    if (r.count == 0 || v[i] < r.min) r.min = v[i];
+    if (r.count == 0 || v[i] > r.max) r.max = v[i];
+    ++r.count;
+  }
+  return r;
+}
+
+bool sameValue(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+
+std::shared_ptr<std::vector<double>> times(std::size_t n, double rate_Hz, double t0_s = kT0) {
+  auto t = std::make_shared<std::vector<double>>(n);
+  for (std::size_t i = 0; i < n; ++i) (*t)[i] = t0_s + static_cast<double>(i) / rate_Hz;
+  return t;
+}
+
+std::shared_ptr<std::vector<double>> sine(const std::vector<double>& t, double period_s,
+                                          double amplitude = 1, double offset = 0) {
+  auto v = std::make_shared<std::vector<double>>(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i)
+    (*v)[i] = offset + amplitude * std::sin(2 * M_PI * (t[i] - kT0) / period_s);
+  return v;
+}
+
+bool isColour(QRgb pixel, const QColor& c) {
+  return qRed(pixel) == c.red() && qGreen(pixel) == c.green() && qBlue(pixel) == c.blue();
+}
+
+QImage render(TimeSeriesView& view) {
+  QImage image(view.size(), QImage::Format_ARGB32_Premultiplied);
+  image.fill(Qt::white);
+  view.render(&image);
+  return image;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  QApplication app(argc, argv);
+  return Catch::Session().run(argc, argv);
+}
+
+TEST_CASE("MinMaxDecimator range queries equal a brute-force scan") {
+  std::mt19937_64 rng(20261213);
+  std::normal_distribution<double> noise(0.0, 30.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::size_t n = 100003;  // not a multiple of the block size
+  std::vector<double> v(n);
+  double walk = 48000;
+  for (std::size_t i = 0; i < n; ++i) {
+    walk += noise(rng) * 0.1;
+    v[i] = walk + noise(rng);
+  }
+  // NaN runs of 1 … 400 samples, some spanning several blocks.
+  for (int run = 0; run < 300; ++run) {
+    const auto start = static_cast<std::size_t>(u(rng) * n);
+    const auto length = 1 + static_cast<std::size_t>(u(rng) * u(rng) * 400);
+    for (std::size_t i = start; i < std::min(n, start + length); ++i) v[i] = kNaN;
+  }
+  const MinMaxDecimator decimator(v);
+  REQUIRE(decimator.size() == n);
+
+  std::size_t mismatches = 0;
+  std::size_t empty_ranges = 0;
+  for (int q = 0; q < 10000; ++q) {
+    auto a = static_cast<std::size_t>(u(rng) * (n + 1));
+    // Mix long ranges with short ones that start and end inside one block.
+    const auto length = q % 3 == 0 ? static_cast<std::size_t>(u(rng) * 40)
+                                   : static_cast<std::size_t>(u(rng) * (n + 1));
+    const std::size_t b = std::min(n, a + length);
+    const MinMax fast = decimator.range(a, b);
+    const MinMax slow = bruteForce(v, a, b);
+    if (slow.count == 0) ++empty_ranges;
+    std::size_t first = MinMaxDecimator::npos, last = MinMaxDecimator::npos;
+    for (std::size_t i = a; i < b; ++i)
+      if (std::isfinite(v[i])) {
+        if (first == MinMaxDecimator::npos) first = i;
+        last = i;
+      }
+    if (!sameValue(fast.min, slow.min) || !sameValue(fast.max, slow.max) ||
+        fast.count != slow.count || decimator.finiteCount(a, b) != slow.count ||
+        decimator.firstFinite(a, b) != first || decimator.lastFinite(a, b) != last)
+      ++mismatches;
+  }
+  CHECK(mismatches == 0);
+  CHECK(empty_ranges > 0);  // some queries fell inside NaN runs
+
+  const MinMax whole = decimator.range(0, n);
+  const MinMax expected = bruteForce(v, 0, n);
+  CHECK(whole.min == expected.min);
+  CHECK(whole.max == expected.max);
+  CHECK(whole.count == expected.count);
+  CHECK(decimator.range(0, n + 1000).count == expected.count);  // clamped to the series
+  CHECK(decimator.range(500, 500).count == 0);
+  CHECK(std::isnan(decimator.range(500, 500).min));
+}
+
+TEST_CASE("MinMaxDecimator on empty and all-NaN series") {
+  const std::vector<double> empty;
+  const MinMaxDecimator e(empty);
+  CHECK(e.range(0, 10).count == 0);
+  CHECK(e.firstFinite(0, 10) == MinMaxDecimator::npos);
+  const std::vector<double> nans(1000, kNaN);
+  const MinMaxDecimator d(nans);
+  CHECK(d.range(0, 1000).count == 0);
+  CHECK(std::isnan(d.range(0, 1000).max));
+  CHECK(d.firstFinite(0, 1000) == MinMaxDecimator::npos);
+  CHECK(d.lastFinite(0, 1000) == MinMaxDecimator::npos);
+}
+
+TEST_CASE("per-column extents equal a brute-force scan of each column") {
+  const auto t = times(20000, 10.0);
+  const auto v = sine(*t, 37.0, 12.5, 100.0);
+  const MinMaxDecimator decimator(*v);
+  const PixelColumns columns{kT0 + 13.37, 1.7, 1000};  // 17 samples a column, unaligned
+  const std::vector<ColumnExtent> ext = auvmag::widgets::columnExtents(*t, decimator, columns, 0.5);
+  REQUIRE(ext.size() == 1000);
+  std::size_t mismatches = 0;
+  for (int c = 0; c < columns.columns; ++c) {
+    const double a = columns.t0_s + c * columns.seconds_per_column;
+    const double b = columns.t0_s + (c + 1) * columns.seconds_per_column;
+    std::vector<double> in;
+    for (std::size_t i = 0; i < t->size(); ++i)
+      if ((*t)[i] >= a && (*t)[i] < b) in.push_back((*v)[i]);
+    const ColumnExtent& e = ext[static_cast<std::size_t>(c)];
+    const MinMax slow = bruteForce(in, 0, in.size());
+    if (e.count != in.size() || e.min != slow.min || e.max != slow.max || e.first != in.front() ||
+        e.last != in.back() || e.joins_previous != (c > 0))
+      ++mismatches;
+  }
+  CHECK(mismatches == 0);
+  CHECK(ext[0].count == 17);
+}
+
+TEST_CASE("per-column extents mark empty columns and break lines at time gaps and NaN") {
+  // 10 Hz, then a 20 s gap after sample 999; NaN at samples 1500 … 1519.
+  auto t = times(3000, 10.0);
+  for (std::size_t i = 1000; i < t->size(); ++i) (*t)[i] += 20.0;
+  std::vector<double> v(t->size(), 1.0);
+  for (std::size_t i = 1500; i < 1520; ++i) v[i] = kNaN;
+  const MinMaxDecimator decimator(v);
+  const double gap_s = 5 * auvmag::widgets::medianInterval(*t);
+  CHECK(gap_s == Approx(0.5));
+  // One column per second from kT0.
+  const PixelColumns columns{kT0, 1.0, 320};
+  const auto ext = auvmag::widgets::columnExtents(*t, decimator, columns, gap_s);
+  CHECK(ext[99].count == 10);
+  CHECK(ext[99].joins_previous);
+  for (int c = 100; c < 120; ++c) {  // inside the time gap: nothing to draw
+    CHECK(ext[static_cast<std::size_t>(c)].count == 0);
+    CHECK(std::isnan(ext[static_cast<std::size_t>(c)].min));
+  }
+  CHECK(ext[120].count == 10);
+  CHECK_FALSE(ext[120].joins_previous);  // across the 20 s gap
+  CHECK(ext[121].joins_previous);
+  // Samples 1500 … 1519 (times +150 … +152 s after the gap shift → columns 170, 171) are NaN.
+  CHECK(ext[170].count == 0);
+  CHECK(ext[171].count == 0);
+  CHECK_FALSE(ext[172].joins_previous);  // the line does not bridge the NaN run
+  CHECK(ext[173].joins_previous);
+
+  CHECK(auvmag::widgets::samplesJoin(*t, 10, 11, gap_s));
+  CHECK_FALSE(auvmag::widgets::samplesJoin(*t, 999, 1000, gap_s));
+  CHECK_FALSE(auvmag::widgets::samplesJoin(*t, 10, 12, gap_s));
+}
+
+TEST_CASE("TimeSeriesView time/pixel mapping, ranges and autoscale") {
+  TimeSeriesView view;
+  view.resize(1000, 600);
+  const int p0 = view.addPanel(QStringLiteral("TMI"), QStringLiteral("nT"));
+  const int p1 = view.addPanel(QStringLiteral("Depth"), QStringLiteral("m"));
+  CHECK(view.panelCount() == 2);
+  const auto t = times(6000, 10.0);  // 600 s
+  const auto v = sine(*t, 100.0, 50.0, 48000.0);
+  const int s0 = view.addSeries(p0, QStringLiteral("F"), t, v, QColor(200, 0, 0));
+  view.addSeries(p1, QStringLiteral("depth"), t, sine(*t, 600.0, 10.0, 100.0), QColor(0, 0, 200));
+  CHECK(view.seriesCount() == 2);
+  CHECK(s0 == 0);
+  // The first series shows the whole data range.
+  CHECK(view.timeRange().first == kT0);
+  CHECK(view.timeRange().second == t->back());
+  CHECK(view.dataTimeRange().second == t->back());
+
+  view.setTimeRange(kT0 + 100, kT0 + 160);
+  for (double x : {view.panelRect(0).left(), 333.3, view.panelRect(0).right()})
+    CHECK(view.xForTime(view.timeAtX(x)) == Approx(x).margin(1e-6));
+  CHECK(view.timeAtX(view.panelRect(0).left()) == Approx(kT0 + 100).margin(1e-6));
+  CHECK(view.timeAtX(view.panelRect(0).right()) == Approx(kT0 + 160).margin(1e-6));
+  CHECK(view.timeAxisRect().left() == view.panelRect(1).left());
+  CHECK(view.timeAxisRect().top() >= view.panelRect(1).bottom());
+  CHECK(view.panelRect(0).bottom() < view.panelRect(1).top());
+
+  view.centreOn(kT0 + 300);
+  CHECK(view.timeRange().first == Approx(kT0 + 270));
+  CHECK(view.timeRange().second == Approx(kT0 + 330));
+
+  view.setTimeRange(kT0 + 10, kT0 + 10.1);  // below the 0.5 s minimum: widened about the middle
+  CHECK(view.timeRange().second - view.timeRange().first == Approx(0.5));
+  CHECK(0.5 * (view.timeRange().first + view.timeRange().second) == Approx(kT0 + 10.05));
+
+  // Autoscale over the visible samples, 5 % margin: one full period in view spans ±50 nT.
+  view.setTimeRange(kT0, kT0 + 100);
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t i = 0; i < t->size(); ++i)
+    if ((*t)[i] <= kT0 + 100) lo = std::min(lo, (*v)[i]), hi = std::max(hi, (*v)[i]);
+  const auto [y0, y1] = view.valueRange(p0);
+  CHECK(y0 == Approx(lo - 0.05 * (hi - lo)));
+  CHECK(y1 == Approx(hi + 0.05 * (hi - lo)));
+  view.setValueRange(p0, 47000, 49000);
+  CHECK(view.valueRange(p0).first == 47000);
+  view.resetView();
+  CHECK(view.valueRange(p0).first == Approx(lo - 0.05 * (hi - lo)));
+  CHECK(view.timeRange().first == kT0);
+  CHECK(view.timeRange().second == t->back());
+
+  // A live preview replaces the values (NaN outside its range); hidden series do not autoscale.
+  auto preview = std::make_shared<std::vector<double>>(t->size(), kNaN);
+  for (std::size_t i = 0; i < 1000; ++i) (*preview)[i] = 47000.0 + static_cast<double>(i % 7);
+  view.setSeriesValues(s0, preview);
+  CHECK(view.valueRange(p0).first == Approx(47000 - 0.05 * 6));
+  CHECK(view.valueRange(p0).second == Approx(47006 + 0.05 * 6));
+  view.setSeriesVisible(s0, false);
+  CHECK(view.valueRange(p0) == std::make_pair(0.0, 1.0));  // nothing visible in the panel
+  view.setSeriesVisible(s0, true);
+
+  CHECK_THROWS_AS(view.addSeries(5, QStringLiteral("x"), t, v, Qt::red), std::invalid_argument);
+  CHECK_THROWS_AS(view.setSeriesValues(0, std::make_shared<std::vector<double>>(3, 1.0)),
+                  std::invalid_argument);
+  auto backwards = std::make_shared<std::vector<double>>(std::vector<double>{3, 2, 1});
+  CHECK_THROWS_AS(view.addSeries(0, QStringLiteral("x"), backwards,
+                                 std::make_shared<std::vector<double>>(3, 1.0), Qt::red),
+                  std::invalid_argument);
+  view.clear();
+  CHECK(view.panelCount() == 0);
+  CHECK(view.seriesCount() == 0);
+  CHECK(std::isnan(view.dataTimeRange().first));
+}
+
+TEST_CASE("TimeSeriesView mouse: select on the ruler, pan, wheel zoom, interval click") {
+  TimeSeriesView view;
+  view.resize(1000, 500);
+  view.addPanel(QStringLiteral("TMI"), QStringLiteral("nT"));
+  const auto t = times(6000, 10.0);
+  view.addSeries(0, QStringLiteral("F"), t, sine(*t, 100.0), QColor(200, 0, 0));
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  view.setTimeRange(kT0 + 100, kT0 + 300);
+  const double seconds_per_px = 200.0 / view.panelRect(0).width();
+
+  SECTION("a drag on the time axis ruler selects that time range") {
+    QSignalSpy selected(&view, &TimeSeriesView::rangeSelected);
+    const int y = static_cast<int>(view.timeAxisRect().center().y());
+    const int x1 = 300, x2 = 620;
+    QTest::mousePress(&view, Qt::LeftButton, {}, QPoint(x1, y));
+    QTest::mouseMove(&view, QPoint(450, y));
+    QTest::mouseMove(&view, QPoint(x2, y));
+    QTest::mouseRelease(&view, Qt::LeftButton, {}, QPoint(x2, y));
+    REQUIRE(selected.count() == 1);
+    CHECK(selected.at(0).at(0).toDouble() == Approx(view.timeAtX(x1)).margin(seconds_per_px));
+    CHECK(selected.at(0).at(1).toDouble() == Approx(view.timeAtX(x2)).margin(seconds_per_px));
+    CHECK(view.timeRange().first == kT0 + 100);  // selecting does not pan
+
+    // Right to left gives the same ordered range; a 2 px drag selects nothing.
+    QTest::mousePress(&view, Qt::LeftButton, {}, QPoint(x2, y));
+    QTest::mouseMove(&view, QPoint(x1, y));
+    QTest::mouseRelease(&view, Qt::LeftButton, {}, QPoint(x1, y));
+    REQUIRE(selected.count() == 2);
+    CHECK(selected.at(1).at(0).toDouble() == Approx(view.timeAtX(x1)).margin(seconds_per_px));
+    QTest::mousePress(&view, Qt::LeftButton, {}, QPoint(500, y));
+    QTest::mouseMove(&view, QPoint(502, y));
+    QTest::mouseRelease(&view, Qt::LeftButton, {}, QPoint(502, y));
+    CHECK(selected.count() == 2);
+  }
+
+  SECTION("Shift+drag in a panel selects") {
+    QSignalSpy selected(&view, &TimeSeriesView::rangeSelected);
+    const int y = static_cast<int>(view.panelRect(0).center().y());
+    QTest::mousePress(&view, Qt::LeftButton, Qt::ShiftModifier, QPoint(200, y));
+    QTest::mouseMove(&view, QPoint(400, y));
+    QTest::mouseRelease(&view, Qt::LeftButton, Qt::ShiftModifier, QPoint(400, y));
+    REQUIRE(selected.count() == 1);
+    CHECK(selected.at(0).at(0).toDouble() == Approx(view.timeAtX(200)).margin(seconds_per_px));
+    CHECK(selected.at(0).at(1).toDouble() == Approx(view.timeAtX(400)).margin(seconds_per_px));
+    CHECK(view.timeRange().first == kT0 + 100);
+  }
+
+  SECTION("a drag in a panel pans by the dragged distance") {
+    QSignalSpy changed(&view, &TimeSeriesView::timeRangeChanged);
+    const int y = static_cast<int>(view.panelRect(0).center().y());
+    QTest::mousePress(&view, Qt::LeftButton, {}, QPoint(600, y));
+    QTest::mouseMove(&view, QPoint(500, y));
+    QTest::mouseMove(&view, QPoint(450, y));
+    QTest::mouseRelease(&view, Qt::LeftButton, {}, QPoint(450, y));
+    // Dragging 150 px left moves the view 150 px of time later.
+    CHECK(view.timeRange().first == Approx(kT0 + 100 + 150 * seconds_per_px));
+    CHECK(view.timeRange().second == Approx(kT0 + 300 + 150 * seconds_per_px));
+    CHECK(changed.count() >= 1);
+  }
+
+  SECTION("the wheel zooms time about the cursor") {
+    const QPointF at(700, view.panelRect(0).center().y());
+    const double before = view.timeAtX(at.x());
+    QWheelEvent wheel(at, view.mapToGlobal(at), QPoint(), QPoint(0, 240), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(&view, &wheel);
+    CHECK(view.timeRange().second - view.timeRange().first == Approx(200 * 0.8 * 0.8));
+    CHECK(view.timeAtX(at.x()) == Approx(before).margin(1e-6));
+
+    // Ctrl+wheel zooms the panel's values, keeping the value under the cursor; double-click resets.
+    const auto auto_range = view.valueRange(0);
+    QWheelEvent ctrl_wheel(at, view.mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton,
+                           Qt::ControlModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(&view, &ctrl_wheel);
+    const auto zoomed = view.valueRange(0);
+    CHECK(zoomed.second - zoomed.first == Approx(0.8 * (auto_range.second - auto_range.first)));
+    QTest::mouseDClick(&view, Qt::LeftButton, {}, at.toPoint());
+    CHECK(view.valueRange(0).first == Approx(auto_range.first));
+  }
+
+  SECTION("hovering reports the time under the pointer") {
+    QSignalSpy moved(&view, &TimeSeriesView::cursorMoved);
+    QTest::mouseMove(&view, QPoint(480, static_cast<int>(view.panelRect(0).center().y())));
+    REQUIRE(moved.count() >= 1);
+    CHECK(moved.last().at(0).toDouble() == Approx(view.timeAtX(480)).margin(1e-6));
+    CHECK(view.timeRange().first == kT0 + 100);
+  }
+
+  SECTION("a click inside a shaded interval reports it; a click outside does not") {
+    view.setIntervals({{kT0 + 120, kT0 + 150, QColor(0, 0, 255), QStringLiteral("FoM 1"), false},
+                       {kT0 + 200, kT0 + 260, QColor(0, 160, 0), QStringLiteral("FoM 2"), true}});
+    QSignalSpy clicked(&view, &TimeSeriesView::intervalClicked);
+    const int y = static_cast<int>(view.panelRect(0).center().y());
+    QTest::mouseClick(&view, Qt::LeftButton, {}, QPoint(qRound(view.xForTime(kT0 + 230)), y));
+    REQUIRE(clicked.count() == 1);
+    CHECK(clicked.at(0).at(0).toInt() == 1);
+    QTest::mouseClick(&view, Qt::LeftButton, {}, QPoint(qRound(view.xForTime(kT0 + 180)), y));
+    CHECK(clicked.count() == 1);
+    QTest::mouseClick(&view, Qt::LeftButton, {}, QPoint(qRound(view.xForTime(kT0 + 130)), y));
+    REQUIRE(clicked.count() == 2);
+    CHECK(clicked.at(1).at(0).toInt() == 0);
+  }
+}
+
+TEST_CASE("TimeSeriesView draws each column's min/max at the right rows") {
+  TimeSeriesView view;
+  view.resize(900, 400);
+  view.addPanel(QStringLiteral("Signal"), QString());
+  const QColor red(220, 0, 0);
+  const auto t = times(30000, 10.0);  // 3000 s, ~4 samples a pixel column
+  const auto v = sine(*t, 400.0);
+  view.addSeries(0, QStringLiteral("sine"), t, v, red);
+  view.setValueRange(0, -1.25, 1.25);
+  const QRectF r = view.panelRect(0);
+  const QImage image = render(view);
+  const auto [t0, t1] = view.timeRange();
+  const double seconds_per_column = (t1 - t0) / std::ceil(r.width());
+
+  int checked = 0;
+  // Columns clear of the legend (top right) where the sine is steep and where it turns.
+  for (int c : {5, 60, 150, 222, 333, 400, 500}) {
+    const int x = static_cast<int>(r.left()) + c;
+    const double a = t0 + c * seconds_per_column;
+    const double b = a + seconds_per_column;
+    double lo = 1e9, hi = -1e9;
+    for (std::size_t i = 0; i < t->size(); ++i)
+      if ((*t)[i] >= a && (*t)[i] < b) lo = std::min(lo, (*v)[i]), hi = std::max(hi, (*v)[i]);
+    int top = -1, bottom = -1;
+    for (int y = static_cast<int>(r.top()); y < static_cast<int>(r.bottom()); ++y)
+      if (isColour(image.pixel(x, y), red)) {
+        if (top < 0) top = y;
+        bottom = y;
+      }
+    INFO("column " << c << " expected rows " << view.yForValue(0, hi) << " … "
+                   << view.yForValue(0, lo) << ", drawn " << top << " … " << bottom);
+    REQUIRE(top >= 0);
+    // The joins to the neighbouring columns may extend a column by up to half their step.
+    const double step_px = std::abs(view.yForValue(0, hi) - view.yForValue(0, lo)) + 2.5;
+    CHECK(top >= view.yForValue(0, hi) - step_px);
+    CHECK(top <= view.yForValue(0, hi) + 1.5);
+    CHECK(bottom >= view.yForValue(0, lo) - 1.5);
+    CHECK(bottom <= view.yForValue(0, lo) + step_px);
+    ++checked;
+  }
+  CHECK(checked == 7);
+  // A repaint for the cursor reuses the columns: hiding the cursor again gives the same image.
+  view.setCursorTime(t0 + 1000);
+  CHECK(render(view) != image);
+  view.setCursorTime(kNaN);
+  CHECK(render(view) == image);
+
+  // Nothing of the series colour far from the curve in a steep column.
+  const int x = static_cast<int>(r.left()) + 60;
+  const double tc = t0 + 60.5 * seconds_per_column;
+  const double y_expected = view.yForValue(0, std::sin(2 * M_PI * (tc - kT0) / 400.0));
+  int stray = 0;
+  for (int y = static_cast<int>(r.top()); y < static_cast<int>(r.bottom()); ++y)
+    if (isColour(image.pixel(x, y), red) && std::abs(y - y_expected) > 8) ++stray;
+  CHECK(stray == 0);
+}
+
+TEST_CASE("TimeSeriesView shades intervals across every panel and draws sparse data as points") {
+  TimeSeriesView view;
+  view.resize(800, 500);
+  view.addPanel(QStringLiteral("A"), QString());
+  view.addPanel(QStringLiteral("B"), QString());
+  const auto t = times(40, 0.1);  // 40 samples, 10 s apart: sparse at this width
+  const QColor green(0, 150, 0);
+  view.addSeries(0, QStringLiteral("flat"), t, std::make_shared<std::vector<double>>(40, 2.0),
+                 green);
+  view.addSeries(1, QStringLiteral("flat"), t, std::make_shared<std::vector<double>>(40, 5.0),
+                 green);
+  view.setIntervals({{kT0 + 100, kT0 + 150, QColor(0, 0, 255), QStringLiteral("FoM"), false}});
+  const QImage image = render(view);
+  for (int p = 0; p < 2; ++p) {
+    const QRectF r = view.panelRect(p);
+    const int y = static_cast<int>(r.top() + 0.75 * r.height());  // below the flat line
+    const QRgb inside = image.pixel(qRound(view.xForTime(kT0 + 125)), y);
+    const QRgb outside = image.pixel(qRound(view.xForTime(kT0 + 200)), y);
+    CHECK(qBlue(inside) > qRed(inside) + 40);
+    CHECK(qBlue(outside) == qRed(outside));
+    // The constant series sits in the middle of its autoscaled range, with a dot per sample.
+    const int y_line = qRound(view.yForValue(p, p == 0 ? 2.0 : 5.0));
+    CHECK(std::abs(y_line - r.center().y()) <= 1);
+    const QRgb dot = image.pixel(qRound(view.xForTime(kT0 + 50)), y_line);
+    CHECK(qGreen(dot) > 100);
+    CHECK(qRed(dot) < 60);
+  }
+}
+
+TEST_CASE("TimeSeriesView screenshot of a dive") {
+  TimeSeriesView view;
+  view.resize(1400, 950);
+  const auto t = times(36000, 10.0);  // one hour at 10 Hz
+  const std::size_t n = t->size();
+  auto raw = std::make_shared<std::vector<double>>(n);
+  auto cal = std::make_shared<std::vector<double>>(n);
+  auto igrf = std::make_shared<std::vector<double>>(n);
+  auto residual = std::make_shared<std::vector<double>>(n);
+  auto heading = std::make_shared<std::vector<double>>(n);
+  auto pitch = std::make_shared<std::vector<double>>(n);
+  auto roll = std::make_shared<std::vector<double>>(n);
+  auto depth = std::make_shared<std::vector<double>>(n);
+  auto altitude = std::make_shared<std::vector<double>>(n);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = (*t)[i] - kT0;
+    const double line_heading = std::fmod(std::floor(s / 600.0), 2.0) == 0 ? 45.0 : 225.0;
+    (*heading)[i] = line_heading + 3 * std::sin(s / 30.0);
+    const double anomaly = 40 * std::exp(-std::pow((std::fmod(s, 600.0) - 300) / 60.0, 2));
+    (*igrf)[i] = 48120 + 0.004 * s;
+    (*cal)[i] = (*igrf)[i] + anomaly + 0.8 * noise(rng);
+    (*raw)[i] = (*cal)[i] + 35 * std::cos((*heading)[i] * M_PI / 180) + 120;
+    (*residual)[i] = (*cal)[i] - (*igrf)[i];
+    (*pitch)[i] = 2 * std::sin(s / 17.0) + 0.3 * noise(rng);
+    (*roll)[i] = 1.5 * std::sin(s / 11.0) + 0.3 * noise(rng);
+    (*depth)[i] = std::min(s / 2.0, 80.0) + 0.5 * std::sin(s / 90.0);
+    (*altitude)[i] = std::max(5.0, 120 - (*depth)[i]) + noise(rng) * 0.2;
+  }
+  for (std::size_t i = 15000; i < 15600; ++i) (*altitude)[i] = kNaN;  // DVL lost bottom lock
+  int p = view.addPanel(view.tr("TMI"), QStringLiteral("nT"));
+  view.addSeries(p, view.tr("raw"), t, raw, TimeSeriesView::defaultColour(7));
+  view.addSeries(p, view.tr("calibrated"), t, cal, TimeSeriesView::defaultColour(0));
+  view.addSeries(p, view.tr("IGRF"), t, igrf, TimeSeriesView::defaultColour(1));
+  p = view.addPanel(view.tr("F − IGRF"), QStringLiteral("nT"));
+  view.addSeries(p, view.tr("residual"), t, residual, TimeSeriesView::defaultColour(0));
+  p = view.addPanel(view.tr("Heading"), QStringLiteral("°"));
+  view.addSeries(p, view.tr("heading"), t, heading, TimeSeriesView::defaultColour(4));
+  p = view.addPanel(view.tr("Attitude"), QStringLiteral("°"));
+  view.addSeries(p, view.tr("pitch"), t, pitch, TimeSeriesView::defaultColour(2));
+  view.addSeries(p, view.tr("roll"), t, roll, TimeSeriesView::defaultColour(3));
+  p = view.addPanel(view.tr("Depth / altitude"), QStringLiteral("m"));
+  view.addSeries(p, view.tr("depth"), t, depth, TimeSeriesView::defaultColour(0));
+  view.addSeries(p, view.tr("altitude"), t, altitude, TimeSeriesView::defaultColour(5));
+  view.setIntervals({{kT0 + 400, kT0 + 700, QColor(31, 119, 180), QStringLiteral("FoM 1"), false},
+                     {kT0 + 2400, kT0 + 2900, QColor(44, 160, 44), QStringLiteral("FoM 2"), true}});
+  view.setCursorTime(kT0 + 1800);
+  REQUIRE(view.panelCount() == 5);
+  REQUIRE(view.seriesCount() == 9);
+  const QImage image = render(view);
+  REQUIRE(QDir().mkpath(QStringLiteral(AUVMAG_TEST_OUTPUT_DIR "/screenshots")));
+  REQUIRE(image.save(QStringLiteral(AUVMAG_TEST_OUTPUT_DIR "/screenshots/time_series.png")));
+  // The altitude gap is not bridged: the altitude colour is absent from its columns.
+  const QRectF r = view.panelRect(p);
+  const int x_gap = qRound(view.xForTime(kT0 + 1530));
+  int altitude_pixels = 0;
+  for (int y = static_cast<int>(r.top()); y < static_cast<int>(r.bottom()); ++y)
+    if (isColour(image.pixel(x_gap, y), TimeSeriesView::defaultColour(5))) ++altitude_pixels;
+  CHECK(altitude_pixels == 0);
+  const int x_data = qRound(view.xForTime(kT0 + 1400));
+  for (int y = static_cast<int>(r.top()); y < static_cast<int>(r.bottom()); ++y)
+    if (isColour(image.pixel(x_data, y), TimeSeriesView::defaultColour(5))) ++altitude_pixels;
+  CHECK(altitude_pixels > 0);
+}
