@@ -1,0 +1,4 @@
+auvmag_widgets_library(crossovers
+  SOURCES
+    CrossoverReviewWidget.cpp CrossoverReviewWidget.hpp
+    CrossoverTableModel.cpp CrossoverTableModel.hpp)
