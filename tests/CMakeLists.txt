@@ -30,19 +30,24 @@ function(auvmag_add_test name)
   endif()
 endfunction()
 
-# auvmag_add_benchmark(<name> SOURCES ... [LIBS ...]): a Google Benchmark executable bench_<name>;
-# `cmake --build build --target bench` runs them all. Benchmarks are never ctest tests.
+# auvmag_add_benchmark(<name> SOURCES ... [LIBS ...] [GUI]): a Google Benchmark executable
+# bench_<name>; `cmake --build build --target bench` runs them all (GUI ones under xvfb-run).
+# Benchmarks are never ctest tests.
 add_custom_target(bench)
 function(auvmag_add_benchmark name)
-  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(B "GUI" "" "SOURCES;LIBS" ${ARGN})
   add_executable(bench_${name} ${B_SOURCES})
   target_link_libraries(bench_${name} PRIVATE benchmark::benchmark ${B_LIBS})
   target_compile_definitions(bench_${name} PRIVATE
     AUVMAG_TEST_DATA_DIR="${AUVMAG_TEST_DATA_DIR}"
     AUVMAG_BENCH_WORK_DIR="${CMAKE_BINARY_DIR}/bench-work")
   # add_custom_command(TARGET bench ...) is refused from subdirectories: one run target each.
+  set(display)
+  if(B_GUI)
+    set(display xvfb-run -a -s "-screen 0 1600x1000x24")
+  endif()
   add_custom_target(run_bench_${name}
-    COMMAND bench_${name} --benchmark_counters_tabular=true
+    COMMAND ${display} $<TARGET_FILE:bench_${name}> --benchmark_counters_tabular=true
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR} VERBATIM)
   add_dependencies(bench run_bench_${name})
 endfunction()

@@ -1,6 +1,8 @@
 # auvmag-workstation: the GUI. The window lives in a library so the GUI tests drive the same
 # MainWindow the executable shows.
-add_library(auvmag_workstation_ui STATIC MainWindow.cpp MainWindow.hpp)
+add_library(auvmag_workstation_ui STATIC
+  MainWindow.cpp MainWindow.hpp
+  SurveyDocument.cpp SurveyDocument.hpp)
 add_library(auvmag::workstation_ui ALIAS auvmag_workstation_ui)
 set_target_properties(auvmag_workstation_ui PROPERTIES AUTOMOC ON)
 target_include_directories(auvmag_workstation_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,23 +1,39 @@
 #pragma once
-// The workstation's main window: a dive log's track in the centre, its summary in a dock,
-// loading on a worker thread with progress and Cancel in the status bar.
+// The workstation's main window. The analyst's path through it: open a dive (or a project),
+// pick the calibration manoeuvres in the time series (drag on the time axis), on the map
+// (lasso) or with the detector, fit and compare, process and review the crossovers, grid, and
+// export. Every long step is a Job on a worker thread calling the same core function as the
+// CLI; the window only wires the views in widgets/ to the SurveyDocument.
 
 #include <QMainWindow>
 #include <QStringList>
+#include <functional>
 #include <memory>
 
-#include "io/dive_log.hpp"
+#include "SurveyDocument.hpp"
+#include "io/targets.hpp"
+#include "jobs/Job.hpp"
 
+class QAction;
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QMenu;
 class QProgressBar;
 class QPushButton;
+class QTabWidget;
+class QTimer;
 
 namespace auvmag::widgets {
-class Job;
+class CalibrationResultWidget;
+class CrossoverReviewWidget;
+class FomListWidget;
+class FomQualityWidget;
 class LogSummaryWidget;
+class ProcessOptionsWidget;
+class TimeSeriesView;
 class TrackMapView;
+class TrackView3D;
 }  // namespace auvmag::widgets
 
 namespace auvmag::workstation {
@@ -29,22 +45,69 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  /// Starts loading `paths` as one dive log (cancelling a load in progress). Returns at once;
-  /// the outcome arrives through loadJob()'s signals and logLoaded().
+  /// Starts loading `paths` as one dive log (cancelling a job in progress). Returns at once;
+  /// the outcome arrives through currentJob()'s signals and logLoaded().
   void openFiles(const QStringList& paths, const QString& format_file = {});
+  /// Reads project.json and loads its logs with its FoMs and settings. False (with an error
+  /// dialog) when the project file is wrong.
+  bool openProject(const QString& path);
+  /// Writes the project atomically; false (with an error dialog) on failure.
+  bool saveProject(const QString& path);
 
-  /// The current or last load job; nullptr before the first load.
-  widgets::Job* loadJob() const;
-  std::shared_ptr<const io::DiveLog> log() const;
-  widgets::TrackMapView* trackView() const;
-  widgets::LogSummaryWidget* summaryWidget() const;
-  QComboBox* colourCombo() const;
+  // Survey steps, each a job (no-ops with a status message when their input is missing).
+  void detectFoms();
+  void fitCalibration();
+  void processSurvey();
+  void computeGrid();
+
+  // Exports (atomic writes through core); false with an error dialog on failure.
+  bool exportGeoTiff(const QString& path);
+  bool exportGeoPackage(const QString& path);
+  bool exportProcessedCsv(const QString& path);
+  bool exportParams(const QString& path);
+  /// PNG of the view on screen in the map tabs or the time series.
+  bool exportViewImage(QWidget* view, const QString& path);
+  bool loadTargets(const QString& path);
+
+  // Autosave and recovery after a crash.
+  QString autosavePath() const;
+  void autosaveNow();
+  bool hasRecoverableAutosave() const;
+  bool recoverAutosave();
+
+  /// Questions to the user (unsaved changes, recovery) are skipped when off (tests, scripts).
+  void setInteractive(bool interactive) { interactive_ = interactive; }
+
+  /// The current or last job; nullptr before the first.
+  widgets::Job* currentJob() const { return job_.get(); }
+  SurveyDocument* document() const { return document_; }
+  std::shared_ptr<const io::DiveLog> log() const { return document_->log(); }
+  widgets::TrackMapView* trackView() const { return map_; }
+  widgets::TrackMapView* rawMap() const { return raw_map_; }
+  widgets::TrackMapView* calibratedMap() const { return cal_map_; }
+  widgets::TrackView3D* view3D() const { return view_3d_; }
+  widgets::TimeSeriesView* timeSeries() const { return series_; }
+  widgets::FomListWidget* fomList() const { return fom_list_; }
+  widgets::FomQualityWidget* fomQuality() const { return fom_quality_; }
+  widgets::CalibrationResultWidget* calibrationWidget() const { return calibration_view_; }
+  widgets::CrossoverReviewWidget* crossoverWidget() const { return crossover_view_; }
+  widgets::ProcessOptionsWidget* processOptions() const { return process_options_; }
+  widgets::LogSummaryWidget* summaryWidget() const { return summary_; }
+  QComboBox* colourCombo() const { return colour_combo_; }
+  QTabWidget* mapTabs() const { return map_tabs_; }
+  QAction* undoAction() const { return undo_action_; }
+  QAction* redoAction() const { return redo_action_; }
 
   static constexpr int kMaxRecent = 8;
+  static constexpr int kAutosaveInterval_ms = 60'000;
 
  signals:
   /// The log of the last successful load is shown.
   void logLoaded();
+  void calibrationFinished();
+  void processingFinished();
+  void gridFinished();
+  void fomsDetected(int count);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -52,28 +115,82 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* event) override;
 
  private:
+  void createViews();
+  void createDocks();
   void createActions();
-  void openDialog(bool ask_for_format);
-  void onLoadSucceeded(const QStringList& paths, const QString& format_file,
-                       const std::shared_ptr<io::DiveLog>& result);
-  void onLoadFailed(const QString& message);
-  void onLoadCancelled();
+  void connectViews();
+  void startJob(const QString& description, widgets::Job::Work work, std::function<void()> on_success);
   void setBusy(bool busy);
+  void showError(const QString& title, const QString& text, const QString& details);
+  void loadDive(const QStringList& paths, const QString& format_file,
+                std::shared_ptr<const project::Project> project);
+  void openDialog(bool ask_for_format);
   void rememberRecent(const QStringList& paths, const QString& format_file);
   void rebuildRecentMenu();
   void refillColourCombo();
 
-  widgets::TrackMapView* view_ = nullptr;
+  void showDive();
+  void showFoms();
+  void showCalibration();
+  void showProcessed();
+  void showGrid();
+  void updatePreview();
+  void markSideViewsStale();
+  void refreshSideViews();
+  void updateTitle();
+  void updateActions();
+  void onRangeSelected(double start_s, double end_s);
+  void onLasso(const std::vector<std::size_t>& samples);
+  void onCursorTime(double time_s);
+  void onCrossoverActivated(double time_s, double lat_deg, double lon_deg);
+  void pushSettings();
+  bool maybeSave();
+
+  SurveyDocument* document_ = nullptr;
+
+  widgets::TimeSeriesView* series_ = nullptr;
+  QTabWidget* map_tabs_ = nullptr;
+  widgets::TrackMapView* map_ = nullptr;
+  widgets::TrackMapView* raw_map_ = nullptr;
+  widgets::TrackMapView* cal_map_ = nullptr;
+  widgets::TrackView3D* view_3d_ = nullptr;
+  widgets::FomListWidget* fom_list_ = nullptr;
+  widgets::FomQualityWidget* fom_quality_ = nullptr;
+  widgets::CalibrationResultWidget* calibration_view_ = nullptr;
+  widgets::CrossoverReviewWidget* crossover_view_ = nullptr;
+  widgets::ProcessOptionsWidget* process_options_ = nullptr;
   widgets::LogSummaryWidget* summary_ = nullptr;
   QComboBox* colour_combo_ = nullptr;
+  QComboBox* strategy_combo_ = nullptr;
+  QDoubleSpinBox* saturation_ = nullptr;
+
   QMenu* recent_menu_ = nullptr;
+  QAction* undo_action_ = nullptr;
+  QAction* redo_action_ = nullptr;
+  QAction* lasso_action_ = nullptr;
+  QList<QAction*> needs_dive_;  ///< enabled with a dive and no job running
+  QAction* fit_action_ = nullptr;
+  QAction* process_action_ = nullptr;
+  QAction* grid_action_ = nullptr;
+  QList<QAction*> needs_processed_, needs_grid_, needs_calibration_;
+
   QLabel* status_samples_ = nullptr;
   QLabel* status_cursor_ = nullptr;
   QLabel* status_stage_ = nullptr;
   QProgressBar* progress_bar_ = nullptr;
   QPushButton* cancel_button_ = nullptr;
   std::unique_ptr<widgets::Job> job_;
-  std::shared_ptr<const io::DiveLog> log_;
+
+  QTimer* autosave_timer_ = nullptr;
+  QTimer* preview_timer_ = nullptr;
+  bool interactive_ = true;
+  bool filling_settings_ = false;
+  bool compare_stale_ = true, view3d_stale_ = true;
+  std::vector<io::Target> targets_;  ///< views being set from the document, not by the user
+
+  // Time-series ids of the series that change after the load.
+  int series_tmi_cal_ = -1, series_residual_cal_ = -1, series_preview_ = -1, series_anomaly_ = -1;
+  int panel_total_ = -1, panel_residual_ = -1, panel_anomaly_ = -1;
 };
 
 }  // namespace auvmag::workstation

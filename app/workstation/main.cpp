@@ -1,7 +1,11 @@
-// auvmag-workstation: the GUI over auvmag::core. `auvmag-workstation [--format FILE] [LOG...]`
+// auvmag-workstation: the GUI over auvmag::core.
+//   auvmag-workstation [--format FILE] [LOG...]   opens a dive log
+//   auvmag-workstation PROJECT.json               opens a project (what `auvmag run` reads)
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFile>
+#include <QMessageBox>
 #include <QSurfaceFormat>
 #include <cstring>
 
@@ -11,12 +15,14 @@
 namespace {
 
 void describe(QCommandLineParser& parser, const QCommandLineOption& format_option) {
-  parser.setApplicationDescription(QObject::tr("View AUV magnetometer dive logs."));
+  parser.setApplicationDescription(
+      QObject::tr("Calibrate AUV magnetometer dive logs and map their magnetic anomalies."));
   parser.addHelpOption();
   parser.addVersionOption();
   parser.addOption(format_option);
-  parser.addPositionalArgument(QStringLiteral("logs"), QObject::tr("CSV files of one dive log."),
-                               QObject::tr("[LOG...]"));
+  parser.addPositionalArgument(QStringLiteral("logs"),
+                               QObject::tr("CSV files of one dive log, or a project file (.json)."),
+                               QObject::tr("[LOG...|PROJECT]"));
 }
 
 bool onlyAsksForInformation(int argc, char** argv) {
@@ -58,7 +64,22 @@ int main(int argc, char** argv) {
 
   auvmag::workstation::MainWindow window;
   window.show();
-  if (!parser.positionalArguments().isEmpty())
-    window.openFiles(parser.positionalArguments(), parser.value(format_option));
+  const QStringList arguments = parser.positionalArguments();
+  if (window.hasRecoverableAutosave()) {
+    // The last session ended without closing the window (a crash or a kill): offer its work.
+    const auto answer = QMessageBox::question(
+        &window, QObject::tr("Recover Unsaved Work"),
+        QObject::tr("The last session ended unexpectedly. Recover its unsaved project?"),
+        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+    if (answer == QMessageBox::Yes) {
+      window.recoverAutosave();
+      return app.exec();
+    }
+    QFile::remove(window.autosavePath());
+  }
+  if (arguments.size() == 1 && arguments.front().endsWith(QStringLiteral(".json"), Qt::CaseInsensitive))
+    window.openProject(arguments.front());
+  else if (!arguments.isEmpty())
+    window.openFiles(arguments, parser.value(format_option));
   return app.exec();
 }

@@ -115,16 +115,6 @@ std::string resolve(const fs::path& base, const std::string& p) {
   return (path.is_absolute() ? path : base / path).lexically_normal().string();
 }
 
-std::vector<exporting::CrossoverRecord> records(const crossovers::CrossoverResult& r) {
-  std::vector<exporting::CrossoverRecord> out;
-  out.reserve(r.crossings.size());
-  for (const auto& c : r.crossings) {
-    out.push_back({c.time_a_s, c.time_b_s, r.line_names[c.line_a], r.line_names[c.line_b],
-                   c.lat_deg, c.lon_deg, c.value_a, c.value_b, c.difference()});
-  }
-  return out;
-}
-
 // Progress of one stage mapped onto its share [from, to) of the whole run.
 Progress stageProgress(const Progress* whole, double from, double to) {
   return Progress([whole, from, to](double f, const std::string& stage) {
@@ -248,6 +238,16 @@ std::string relativeTo(const fs::path& base, const std::string& p) {
 }
 
 }  // namespace
+
+std::vector<exporting::CrossoverRecord> crossoverRecords(const crossovers::CrossoverResult& r) {
+  std::vector<exporting::CrossoverRecord> out;
+  out.reserve(r.crossings.size());
+  for (const auto& c : r.crossings) {
+    out.push_back({c.time_a_s, c.time_b_s, r.line_names[c.line_a], r.line_names[c.line_b],
+                   c.lat_deg, c.lon_deg, c.value_a, c.value_b, c.difference()});
+  }
+  return out;
+}
 
 std::string projectJsonText(const Project& p, const std::string& project_path) {
   const fs::path base = fs::absolute(fs::path(project_path)).parent_path();
@@ -423,7 +423,7 @@ RunReport runProject(const Project& p, const Progress* progress) {
   }
   if (!p.geopackage.empty()) {
     if (progress) progress->update(0.95, "writing GeoPackage");
-    const auto rows = records(grid_field_crossings);
+    const auto rows = crossoverRecords(grid_field_crossings);
     exporting::GeoPackageOptions gpkg;
     gpkg.epsg = grid.epsg();
     exporting::writeGeoPackage(p.geopackage, processed.survey, &rows, gpkg);

@@ -9,6 +9,7 @@
 #include "calibration/fom.hpp"
 #include "calibration/multi_fom.hpp"
 #include "crossovers/statistics.hpp"
+#include "export/geopackage.hpp"
 #include "io/dive_log.hpp"
 #include "processing/process.hpp"
 
@@ -64,6 +65,9 @@ Project readProject(const std::string& path);
 std::string projectJsonText(const Project& project, const std::string& project_path);
 /// Writes projectJsonText atomically (temporary file, then rename). Throws Error on failure.
 void writeProject(const Project& project, const std::string& project_path);
+
+/// The crossings as GeoPackage records (profile names instead of indices).
+std::vector<exporting::CrossoverRecord> crossoverRecords(const crossovers::CrossoverResult& result);
 
 struct CrossoverTable {
   crossovers::CrossoverSummary summary;

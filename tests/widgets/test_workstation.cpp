@@ -173,9 +173,9 @@ std::shared_ptr<auvmag::io::DiveLog> lTrackLog() {
 
 bool loadAndWait(MainWindow& window, const QStringList& paths) {
   window.openFiles(paths);
-  REQUIRE(window.loadJob() != nullptr);
-  QSignalSpy succeeded(window.loadJob(), &Job::succeeded);
-  QSignalSpy failed(window.loadJob(), &Job::failed);
+  REQUIRE(window.currentJob() != nullptr);
+  QSignalSpy succeeded(window.currentJob(), &Job::succeeded);
+  QSignalSpy failed(window.currentJob(), &Job::failed);
   const bool ok = succeeded.wait(60000);
   if (!ok && !failed.isEmpty()) FAIL_CHECK(failed.at(0).at(0).toString().toStdString());
   return ok;
@@ -284,7 +284,7 @@ TEST_CASE("Cancelling a large load gives cancelled() and the window stays respon
   REQUIRE(QTest::qWaitForWindowExposed(&window));
 
   window.openFiles({big});
-  Job* job = window.loadJob();
+  Job* job = window.currentJob();
   REQUIRE(job != nullptr);
   QSignalSpy cancelled(job, &Job::cancelled);
   QSignalSpy succeeded(job, &Job::succeeded);
@@ -301,7 +301,7 @@ TEST_CASE("Cancelling a large load gives cancelled() and the window stays respon
   CHECK(clock.elapsed() < 100);
   REQUIRE(job->isRunning());
 
-  auto* cancel = window.findChild<QPushButton*>(QStringLiteral("cancelLoadButton"));
+  auto* cancel = window.findChild<QPushButton*>(QStringLiteral("cancelJobButton"));
   REQUIRE(cancel != nullptr);
   REQUIRE(cancel->isVisible());
   QTest::mouseClick(cancel, Qt::LeftButton);
@@ -327,7 +327,7 @@ TEST_CASE("A malformed file gives failed() naming the file and line, shown in a 
   window.show();
   REQUIRE(QTest::qWaitForWindowExposed(&window));
   window.openFiles({path});
-  QSignalSpy failed(window.loadJob(), &Job::failed);
+  QSignalSpy failed(window.currentJob(), &Job::failed);
   REQUIRE(failed.wait(20000));
   const QString message = failed.at(0).at(0).toString();
   INFO(message.toStdString());
@@ -336,7 +336,7 @@ TEST_CASE("A malformed file gives failed() naming the file and line, shown in a 
 
   QMessageBox* box = nullptr;
   for (QMessageBox* b : window.findChildren<QMessageBox*>())
-    if (b->objectName() == QStringLiteral("loadErrorBox")) box = b;
+    if (b->objectName() == QStringLiteral("errorBox")) box = b;
   REQUIRE(box != nullptr);
   CHECK(box->isVisible());
   CHECK(box->informativeText() == message);
@@ -490,8 +490,8 @@ TEST_CASE("Files dropped on the window are loaded; recent files and layout go to
   CHECK(enter.isAccepted());
   QDropEvent drop(QPointF(inside), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(&window, &drop);
-  REQUIRE(window.loadJob() != nullptr);
-  QSignalSpy succeeded(window.loadJob(), &Job::succeeded);
+  REQUIRE(window.currentJob() != nullptr);
+  QSignalSpy succeeded(window.currentJob(), &Job::succeeded);
   REQUIRE(succeeded.wait(20000));
   CHECK(window.log()->size() == static_cast<std::size_t>(kSamples));
 

@@ -4,6 +4,11 @@
 #include <QMetaObject>
 #include <QThread>
 #include <exception>
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
 
 #include "common/error.hpp"
 #include "common/progress.hpp"
@@ -62,6 +67,12 @@ void Job::reportProgress(double fraction, const std::string& stage) {
 // Runs on the worker thread. Every outcome is posted to this object's thread; an exception
 // never escapes into QThread (that would terminate the process).
 void Job::run() {
+#ifdef __linux__
+  // Linux ignores QThread priorities: a nice value on this thread alone makes the scheduler
+  // prefer the GUI thread when both want the CPU (weight 1024 against 423), so the window keeps
+  // answering on 2 cores, while the job still gets a fair share against other programs.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 4);
+#endif
   enum class Outcome { Succeeded, Failed, Cancelled } outcome = Outcome::Succeeded;
   QString message;
   try {

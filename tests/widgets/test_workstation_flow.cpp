@@ -1,0 +1,489 @@
+// The analyst's path through the workstation, driven as a user would (mouse drags on the
+// time axis and the map, the toolbar's steps, the Cancel button) on simulated dives whose
+// truth is known: the FoM picked by a drag fits to exactly what `auvmag calibrate` gives on
+// the same interval; processing finds the preset's 30 crossings; the grid exports to a GeoTIFF
+// that reads back; a project saves and reopens to the same state; autosave recovers; a fit on
+// a day-long dive can be cancelled while the event loop keeps answering within 100 ms.
+// Screenshots of every main view go to test-output/screenshots.
+
+#define CATCH_CONFIG_RUNNER
+#include <catch2/catch.hpp>
+
+#include <QAbstractItemView>
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QMouseEvent>
+#include <QProcess>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTableView>
+#include <QTableWidget>
+#include <QTabWidget>
+#include <QTest>
+#include <QTimer>
+#include <QUndoStack>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <vtkCamera.h>
+#include <vtkCoordinate.h>
+#include <vtkRenderer.h>
+
+#include "MainWindow.hpp"
+#include "calibration/CalibrationResultWidget.hpp"
+#include "calibration/FomListWidget.hpp"
+#include "crossovers/CrossoverReviewWidget.hpp"
+#include "export/geotiff.hpp"
+#include "map/TrackMapView.hpp"
+#include "plots/TimeSeriesView.hpp"
+#include "processing/ProcessOptionsWidget.hpp"
+#include "processing/processed_csv.hpp"
+#include "project/project.hpp"
+#include "simulation/presets.hpp"
+#include "simulation/simulator.hpp"
+#include "simulation/write.hpp"
+
+namespace fs = std::filesystem;
+using auvmag::workstation::MainWindow;
+using nlohmann::json;
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(auvmag::widgets::VtkOpenGLWidget::vtkSurfaceFormat());
+  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+  QApplication app(argc, argv);
+  QStandardPaths::setTestModeEnabled(true);
+  QApplication::setOrganizationName(QStringLiteral("auvmag"));
+  QApplication::setApplicationName(QStringLiteral("auvmag-workstation-flow-test"));
+  return Catch::Session().run(argc, argv);
+}
+
+namespace {
+
+const QString kScreenshotDir = QStringLiteral(AUVMAG_TEST_OUTPUT_DIR "/screenshots");
+
+struct SimulatedFiles {
+  fs::path dir, log;
+  auvmag::calibration::TimeInterval fom;  ///< the manoeuvre the simulator flew
+};
+
+const SimulatedFiles& nemosens() {
+  static const SimulatedFiles files = [] {
+    SimulatedFiles f;
+    f.dir = fs::path(AUVMAG_TEST_OUTPUT_DIR) / "workstation_flow" / "nemosens";
+    fs::remove_all(f.dir);
+    fs::create_directories(f.dir);
+    const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset("nemosens"), 11);
+    auvmag::simulation::writeSimulation(dive, f.dir.string());
+    f.log = f.dir / "log.csv";
+    f.fom = {dive.truth.foms.front().start_s, dive.truth.foms.front().end_s};
+    return f;
+  }();
+  return files;
+}
+
+void saveScreenshot(QWidget* widget, const QString& name) {
+  QDir().mkpath(kScreenshotDir);
+  QApplication::processEvents();
+  const QImage image = widget->grab().toImage();
+  REQUIRE(image.save(kScreenshotDir + QLatin1Char('/') + name));
+}
+
+// A press, moves and release with the button held, as a mouse drag delivers them.
+void drag(QWidget* widget, const std::vector<QPointF>& path, Qt::KeyboardModifiers modifiers = {}) {
+  const auto send = [&](QEvent::Type type, const QPointF& p, Qt::MouseButtons buttons) {
+    QMouseEvent event(type, p, widget->mapToGlobal(p), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton,
+                      buttons, modifiers);
+    QApplication::sendEvent(widget, &event);
+  };
+  send(QEvent::MouseButtonPress, path.front(), Qt::LeftButton);
+  for (std::size_t i = 1; i < path.size(); ++i) send(QEvent::MouseMove, path[i], Qt::LeftButton);
+  send(QEvent::MouseButtonRelease, path.back(), Qt::NoButton);
+  QApplication::processEvents();
+}
+
+void showAndWait(MainWindow& window) {
+  window.setInteractive(false);
+  window.resize(1600, 1000);
+  window.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&window));
+}
+
+void openAndWait(MainWindow& window, const fs::path& log) {
+  QSignalSpy loaded(&window, &MainWindow::logLoaded);
+  window.openFiles({QString::fromStdString(log.string())});
+  REQUIRE(loaded.wait(60000));
+}
+
+json readJson(const fs::path& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+// The FoM picked by dragging over the manoeuvre on the time-axis ruler.
+void pickByDrag(MainWindow& window, const auvmag::calibration::TimeInterval& fom) {
+  auvmag::widgets::TimeSeriesView* ts = window.timeSeries();
+  ts->setTimeRange(fom.start_s - 30, fom.end_s + 30);
+  const QRectF axis = ts->timeAxisRect();
+  const double y = axis.center().y();
+  const double x1 = std::round(ts->xForTime(fom.start_s)), x2 = std::round(ts->xForTime(fom.end_s));
+  drag(ts, {{x1, y}, {0.5 * (x1 + x2), y}, {x2, y}});
+}
+
+}  // namespace
+
+TEST_CASE("From a raw dive to a calibrated anomaly map and a GeoTIFF, without the command line") {
+  const SimulatedFiles& sim = nemosens();
+  MainWindow window;
+  showAndWait(window);
+  openAndWait(window, sim.log);
+  auvmag::workstation::SurveyDocument& doc = *window.document();
+  REQUIRE(window.timeSeries()->panelCount() >= 5);
+  saveScreenshot(&window, QStringLiteral("workstation_loaded.png"));
+
+  // Pick the manoeuvre with a drag on the time axis.
+  pickByDrag(window, sim.fom);
+  REQUIRE(doc.foms().size() == 1);
+  const auto picked = doc.foms().front().interval;
+  const double px_s = 1.0 / (window.timeSeries()->xForTime(1.0) - window.timeSeries()->xForTime(0.0));
+  CHECK(std::abs(picked.start_s - sim.fom.start_s) <= 1.5 * px_s);
+  CHECK(std::abs(picked.end_s - sim.fom.end_s) <= 1.5 * px_s);
+  CHECK(doc.foms().front().has_quality);
+  CHECK(doc.foms().front().quality.heading_coverage_deg >= 350);
+  CHECK(window.timeSeries()->intervals().size() == 1);
+
+  // Every edit undoes and redoes.
+  window.undoAction()->trigger();
+  CHECK(doc.foms().empty());
+  window.redoAction()->trigger();
+  REQUIRE(doc.foms().size() == 1);
+  CHECK(doc.foms().front().interval.start_s == picked.start_s);
+  window.fomList()->setCurrentFom(0);
+  saveScreenshot(&window, QStringLiteral("workstation_fom.png"));
+
+  // Fit in the workstation and with the CLI on the same interval.
+  QSignalSpy calibrated(&window, &MainWindow::calibrationFinished);
+  window.fitCalibration();
+  REQUIRE(calibrated.wait(60000));
+  REQUIRE(doc.calibration() != nullptr);
+
+  const fs::path cli_params = sim.dir / "cli_params.json";
+  QProcess cli;
+  cli.start(QStringLiteral(AUVMAG_CLI),
+            {QStringLiteral("-q"), QStringLiteral("calibrate"), QString::fromStdString(sim.log.string()),
+             QStringLiteral("--fom"), QString::fromStdString(auvmag::calibration::formatInterval(picked)),
+             QStringLiteral("--out"), QString::fromStdString(cli_params.string())});
+  REQUIRE(cli.waitForFinished(120000));
+  REQUIRE(cli.exitCode() == 0);
+  const json expected = readJson(cli_params);
+
+  QTableWidget* table = window.calibrationWidget()->parametersTable();
+  REQUIRE(table->rowCount() == 9);
+  const char* keys[] = {"S", "u_deg", "O_nT"};
+  for (int row = 0; row < 9; ++row) {
+    const double value = expected[keys[row / 3]][row % 3].get<double>();
+    const double sigma = expected["sigma"][keys[row / 3]][row % 3].get<double>();
+    INFO("parameter row " << row);
+    CHECK(table->item(row, 0)->data(Qt::UserRole).toDouble() == Approx(value).epsilon(1e-12).margin(1e-12));
+    CHECK(table->item(row, 0)->data(Qt::UserRole + 1).toDouble() == Approx(sigma).epsilon(1e-9).margin(1e-12));
+    const int decimals = row < 3 ? 6 : row < 6 ? 4 : 2;
+    CHECK(table->item(row, 0)->text().startsWith(QString::number(value, 'f', decimals)));
+  }
+  // The exported params.json carries the same numbers as the CLI's.
+  const fs::path gui_params = sim.dir / "gui_params.json";
+  REQUIRE(window.exportParams(QString::fromStdString(gui_params.string())));
+  const json exported = readJson(gui_params);
+  for (const char* key : keys) {
+    CHECK(exported[key] == expected[key]);
+    CHECK(exported["sigma"][key] == expected["sigma"][key]);
+  }
+  CHECK(exported["foms"][0]["std_cal_nT"] == expected["foms"][0]["std_cal_nT"]);
+  CHECK(expected["foms"][0]["std_cal_nT"].get<double>() < 2.0);  // the paper's 40 → 2 nT
+  window.calibrationWidget()->tabs()->setCurrentIndex(0);
+  saveScreenshot(&window, QStringLiteral("workstation_calibrated.png"));
+  saveScreenshot(window.calibrationWidget(), QStringLiteral("workstation_calibration_dock.png"));
+
+  // Process: the preset's 10 lines and 3 tie lines cross 30 times.
+  QSignalSpy processed(&window, &MainWindow::processingFinished);
+  window.processSurvey();
+  REQUIRE(processed.wait(120000));
+  REQUIRE(doc.processed() != nullptr);
+  const auvmag::crossovers::CrossoverResult* anomaly = nullptr;
+  for (const auto& r : doc.processed()->crossovers)
+    if (r.field == "anomaly") anomaly = &r;
+  REQUIRE(anomaly != nullptr);
+  CHECK(anomaly->crossings.size() == 30);
+
+  // A click on the largest crossover centres the plots and the map on it.
+  auvmag::widgets::CrossoverReviewWidget* review = window.crossoverWidget();
+  review->setCurrentField(QStringLiteral("anomaly"));
+  QTableView* xo_table = review->table();
+  REQUIRE(xo_table->model()->rowCount() == 30);
+  const auto largest = *std::max_element(
+      anomaly->crossings.begin(), anomaly->crossings.end(),
+      [](const auto& a, const auto& b) { return std::abs(a.difference()) < std::abs(b.difference()); });
+  QSignalSpy activated(review, &auvmag::widgets::CrossoverReviewWidget::crossoverActivated);
+  const QRect cell = xo_table->visualRect(xo_table->model()->index(0, 1));
+  QTest::mouseClick(xo_table->viewport(), Qt::LeftButton, {}, cell.center());
+  REQUIRE(activated.count() >= 1);
+  const auto [t0, t1] = window.timeSeries()->timeRange();
+  CHECK(0.5 * (t0 + t1) == Approx(largest.time_a_s).margin(0.01));
+  CHECK(window.timeSeries()->cursorTime() == Approx(largest.time_a_s).margin(1e-6));
+  CHECK(window.mapTabs()->currentWidget() == window.trackView());
+  saveScreenshot(&window, QStringLiteral("workstation_crossovers.png"));
+
+  // Grid and export.
+  QSignalSpy gridded(&window, &MainWindow::gridFinished);
+  window.computeGrid();
+  REQUIRE(gridded.wait(120000));
+  REQUIRE(doc.grid() != nullptr);
+  const auvmag::gridding::Grid& grid = *doc.grid();
+  CHECK(grid.epsg() == 32631);
+  CHECK(grid.cell_m == 1.5);
+  window.trackView()->resetCamera();
+  saveScreenshot(&window, QStringLiteral("workstation_grid.png"));
+
+  const fs::path tif = sim.dir / "anomaly.tif";
+  REQUIRE(window.exportGeoTiff(QString::fromStdString(tif.string())));
+  const auvmag::gridding::Grid back = auvmag::exporting::readGeoTiff(tif.string());
+  CHECK(back.cols == grid.cols);
+  CHECK(back.rows == grid.rows);
+  CHECK(back.epsg() == grid.epsg());
+  CHECK(back.west_m == grid.west_m);
+  std::size_t finite = 0, same = 0;
+  for (std::size_t i = 0; i < grid.values.size(); ++i) {
+    if (!std::isfinite(grid.values[i])) continue;
+    ++finite;
+    if (std::abs(back.values[i] - grid.values[i]) < 1e-3) ++same;
+  }
+  CHECK(finite > 10000);
+  CHECK(same == finite);
+
+  const fs::path csv = sim.dir / "processed.csv";
+  REQUIRE(window.exportProcessedCsv(QString::fromStdString(csv.string())));
+  CHECK(auvmag::processing::readProcessedCsv(csv.string()).size() == doc.log()->size());
+  REQUIRE(window.exportGeoPackage(QString::fromStdString((sim.dir / "survey.gpkg").string())));
+  CHECK(fs::file_size(sim.dir / "survey.gpkg") > 10000);
+
+  // The raw and calibrated maps side by side, linked, and the 3D view.
+  window.mapTabs()->setCurrentIndex(1);
+  window.rawMap()->resetCamera();
+  saveScreenshot(&window, QStringLiteral("workstation_compare.png"));
+  CHECK(window.rawMap()->renderer()->GetActiveCamera() == window.calibratedMap()->renderer()->GetActiveCamera());
+  window.mapTabs()->setCurrentIndex(2);
+  saveScreenshot(&window, QStringLiteral("workstation_3d.png"));
+  const fs::path png = sim.dir / "view.png";
+  REQUIRE(window.exportViewImage(window.trackView(), QString::fromStdString(png.string())));
+  CHECK(QImage(QString::fromStdString(png.string())).width() > 100);
+}
+
+TEST_CASE("A lasso round the manoeuvre on the map adds it; the detector proposes it too") {
+  const SimulatedFiles& sim = nemosens();
+  MainWindow window;
+  showAndWait(window);
+  openAndWait(window, sim.log);
+  auto log = window.log();
+  auvmag::widgets::TrackMapView* map = window.trackView();
+  window.mapTabs()->setCurrentWidget(map);
+  map->resetCamera();
+  QApplication::processEvents();
+
+  // The manoeuvre's bounding box, in widget pixels through the map's camera.
+  const auto& t = log->time_s;
+  vtkNew<vtkCoordinate> coordinate;
+  coordinate->SetCoordinateSystemToWorld();
+  const double ratio = map->devicePixelRatioF();
+  const auto pixel = [&](std::size_t i) {
+    const auto en = map->projection().toLocal(log->lat_deg[i], log->lon_deg[i]);
+    coordinate->SetValue(en.east_m, en.north_m, 0);
+    const double* d = coordinate->GetComputedDoubleDisplayValue(map->renderer());
+    return QPointF(d[0] / ratio, (map->height() * ratio - d[1]) / ratio);
+  };
+  const std::size_t first = std::lower_bound(t.begin(), t.end(), sim.fom.start_s) - t.begin();
+  const std::size_t last = std::upper_bound(t.begin(), t.end(), sim.fom.end_s) - t.begin() - 1;
+  double left = 1e9, right = -1e9, top = 1e9, bottom = -1e9;
+  for (std::size_t i = first; i <= last; ++i) {
+    const QPointF p = pixel(i);
+    left = std::min(left, p.x()), right = std::max(right, p.x());
+    top = std::min(top, p.y()), bottom = std::max(bottom, p.y());
+  }
+  QRectF box(QPointF(left, top), QPointF(right, bottom));
+  REQUIRE(box.width() > 5);
+  box.adjust(-4, -4, 4, 4);
+  map->setLassoMode(true);
+  QSignalSpy lassoed(map, &auvmag::widgets::TrackMapView::lassoSelected);
+  drag(map, {box.topLeft(), box.topRight(), box.bottomRight(), box.bottomLeft(), box.topLeft()});
+  REQUIRE(lassoed.count() == 1);
+  REQUIRE(window.document()->foms().size() == 1);
+  const auto lasso = window.document()->foms().front();
+  CHECK(lasso.origin == QStringLiteral("lasso"));
+  // The FoM is the longest run of the lassoed samples without a break of more than 2 s: the
+  // manoeuvre with the approach that lies inside the box too.
+  const auto inside = lassoed.front().front().value<std::vector<std::size_t>>();
+  REQUIRE(inside.size() > last - first);
+  std::size_t run_start = 0, best_start = 0, best_end = 0;
+  for (std::size_t k = 1; k <= inside.size(); ++k) {
+    if (k < inside.size() && t[inside[k]] - t[inside[k - 1]] <= 2.0) continue;
+    if (t[inside[k - 1]] - t[inside[run_start]] > t[inside[best_end]] - t[inside[best_start]]) {
+      best_start = run_start;
+      best_end = k - 1;
+    }
+    run_start = k;
+  }
+  CHECK(lasso.interval.start_s == Approx(t[inside[best_start]]).margin(1e-3));
+  CHECK(lasso.interval.end_s == Approx(t[inside[best_end]]).margin(1e-3));
+  CHECK(lasso.interval.start_s <= sim.fom.start_s + 0.1);
+  CHECK(lasso.interval.end_s >= sim.fom.end_s - 0.1);
+  CHECK(lasso.interval.end_s - lasso.interval.start_s < 2 * (sim.fom.end_s - sim.fom.start_s));
+
+  window.undoAction()->trigger();
+  REQUIRE(window.document()->foms().empty());
+  QSignalSpy detected(&window, &MainWindow::fomsDetected);
+  window.detectFoms();
+  REQUIRE(detected.wait(60000));
+  REQUIRE(detected.front().front().toInt() >= 1);
+  const auto& found = window.document()->foms().front();
+  CHECK(found.origin == QStringLiteral("detected"));
+  const double overlap = std::min(found.interval.end_s, sim.fom.end_s) - std::max(found.interval.start_s, sim.fom.start_s);
+  CHECK(overlap > 0.8 * (sim.fom.end_s - sim.fom.start_s));
+}
+
+TEST_CASE("A saved project reopens to the same state; autosave recovers after a crash") {
+  const SimulatedFiles& sim = nemosens();
+  const fs::path project = sim.dir / "session" / "survey.json";
+  fs::create_directories(project.parent_path());
+  {
+    std::ofstream(sim.dir / "session" / "targets.csv") << "name,lat,lon\nwreck,43.0512,5.9533\n";
+  }
+  std::vector<auvmag::widgets::FomRow> saved;
+  {
+    MainWindow window;
+    showAndWait(window);
+    openAndWait(window, sim.log);
+    pickByDrag(window, sim.fom);
+    REQUIRE(window.document()->addFoms({{sim.fom.end_s + 100, sim.fom.end_s + 160}}, QStringLiteral("picked"), true));
+    window.fomList()->table()->item(1, 0)->setCheckState(Qt::Unchecked);  // leave the second out
+    QApplication::processEvents();
+    REQUIRE(window.document()->foms().size() == 2);
+    CHECK_FALSE(window.document()->foms()[1].used);
+    window.processOptions()->cutoffBox()->setValue(0.4);
+    window.processOptions()->orderBox()->setValue(4);
+    window.findChild<QComboBox*>(QStringLiteral("strategyCombo"))->setCurrentIndex(1);
+    REQUIRE(window.loadTargets(QString::fromStdString((sim.dir / "session" / "targets.csv").string())));
+    CHECK(window.document()->isModified());
+    REQUIRE(window.saveProject(QString::fromStdString(project.string())));
+    CHECK_FALSE(window.document()->isModified());
+    saved = window.document()->foms();
+
+    // A later edit, autosaved, then the window "crashes" (is destroyed without closing).
+    REQUIRE(window.document()->addFoms({{sim.fom.end_s + 300, sim.fom.end_s + 330}}, QStringLiteral("picked")));
+    window.autosaveNow();
+    CHECK(window.hasRecoverableAutosave());
+  }
+  // What `auvmag run` reads.
+  const auvmag::project::Project p = auvmag::project::readProject(project.string());
+  CHECK(p.foms.size() == 1);
+  CHECK(p.unused_foms.size() == 1);
+  CHECK(p.process.filter.cutoff_Hz == 0.4);
+  CHECK(p.strategy == auvmag::calibration::Strategy::Best);
+
+  {
+    MainWindow window;
+    showAndWait(window);
+    QSignalSpy loaded(&window, &MainWindow::logLoaded);
+    REQUIRE(window.openProject(QString::fromStdString(project.string())));
+    REQUIRE(loaded.wait(60000));
+    const auto& foms = window.document()->foms();
+    REQUIRE(foms.size() == saved.size());
+    for (std::size_t i = 0; i < foms.size(); ++i) {
+      CHECK(foms[i].interval.start_s == Approx(saved[i].interval.start_s).margin(1e-6));
+      CHECK(foms[i].interval.end_s == Approx(saved[i].interval.end_s).margin(1e-6));
+      CHECK(foms[i].used == saved[i].used);
+      CHECK(foms[i].has_quality);
+    }
+    CHECK(window.processOptions()->cutoffBox()->value() == 0.4);
+    CHECK(window.processOptions()->orderBox()->value() == 4);
+    CHECK(window.findChild<QComboBox*>(QStringLiteral("strategyCombo"))->currentIndex() == 1);
+    CHECK(window.trackView()->targets().size() == 1);
+    CHECK(window.document()->projectPath() == QFileInfo(QString::fromStdString(project.string())).absoluteFilePath());
+    CHECK_FALSE(window.document()->isModified());
+
+    // Recovery brings back the autosaved third FoM, as unsaved changes to the project.
+    REQUIRE(window.hasRecoverableAutosave());
+    QSignalSpy recovered(&window, &MainWindow::logLoaded);
+    REQUIRE(window.recoverAutosave());
+    REQUIRE(recovered.wait(60000));
+    CHECK(window.document()->foms().size() == 3);
+    CHECK(window.document()->isModified());
+    CHECK(window.document()->projectPath() == QFileInfo(QString::fromStdString(project.string())).absoluteFilePath());
+    window.close();  // a clean exit leaves nothing to recover
+    CHECK_FALSE(window.hasRecoverableAutosave());
+  }
+}
+
+TEST_CASE("Cancelling a fit on a day-long dive: the window answers within 100 ms throughout") {
+  const fs::path dir = fs::path(AUVMAG_TEST_OUTPUT_DIR) / "workstation_flow" / "day";
+  const fs::path log = dir / "log.csv";
+  if (!fs::exists(log)) {
+    fs::create_directories(dir);
+    auvmag::simulation::SimulationConfig config = auvmag::simulation::preset("nemosens");
+    config.survey.lines = 60;
+    config.survey.line_length_m = 1700;
+    config.survey.tie_lines = 6;
+    const auto dive = auvmag::simulation::simulate(config, 7);
+    std::ofstream out(log);
+    auvmag::simulation::writeLogCsv(dive, out);
+  }
+  MainWindow window;
+  showAndWait(window);
+  openAndWait(window, log);
+  QTest::qWait(1500);  // the first draw of the dive is done (the load-and-draw benchmark times it)
+  const auto& t = window.log()->time_s;
+  REQUIRE(t.size() > 700000);
+  const double third = (t.back() - t.front()) / 3;
+  REQUIRE(window.document()->addFoms({{t.front(), t.front() + third},
+                                      {t.front() + third, t.front() + 2 * third},
+                                      {t.front() + 2 * third, t.back()}},
+                                     QStringLiteral("picked")));
+  window.fitCalibration();
+  auvmag::widgets::Job* job = window.currentJob();
+  REQUIRE(job != nullptr);
+  QSignalSpy cancelled(job, &auvmag::widgets::Job::cancelled);
+
+  // The event loop's answer time while the fit runs: a 20 ms timer's largest late arrival.
+  QElapsedTimer clock;
+  clock.start();
+  qint64 last_ms = 0, worst_gap_ms = 0;
+  QTimer ticker;
+  ticker.setInterval(20);
+  QObject::connect(&ticker, &QTimer::timeout, [&] {
+    const qint64 now = clock.elapsed();
+    worst_gap_ms = std::max(worst_gap_ms, now - last_ms);
+    last_ms = now;
+  });
+  ticker.start();
+  while (clock.elapsed() < 600 && job->isRunning()) QTest::qWait(5);
+  REQUIRE(job->isRunning());  // the fit is still working: the measurement is of a busy window
+  CHECK(worst_gap_ms < 100);
+
+  auto* cancel = window.findChild<QPushButton*>(QStringLiteral("cancelJobButton"));
+  REQUIRE(cancel != nullptr);
+  REQUIRE(cancel->isVisible());
+  const qint64 cancel_at = clock.elapsed();
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  REQUIRE(cancelled.wait(30000));
+  const qint64 cancel_ms = clock.elapsed() - cancel_at;
+  ticker.stop();
+  CHECK(worst_gap_ms < 100);
+  INFO("cancel took " << cancel_ms << " ms, worst event-loop gap " << worst_gap_ms << " ms");
+  CHECK(cancel_ms < 5000);
+  CHECK(window.document()->calibration() == nullptr);
+  CHECK_FALSE(cancel->isVisible());
+}
