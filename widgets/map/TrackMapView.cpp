@@ -4,6 +4,7 @@
 #include <QtGlobal>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <stdexcept>
@@ -271,6 +272,8 @@ struct TrackMapView::Scene {
 
   /// Per-sample east/north (NaN without position), for the lasso.
   std::vector<double> sample_east_m, sample_north_m;
+  /// The sample each drawn track point shows (the track is thinned for drawing).
+  std::vector<std::uint32_t> drawn_samples;
   bool track_visible = true;
 
   struct ExtraChannel {
@@ -622,8 +625,9 @@ bool TrackMapView::setColourChannel(const QString& name) {
 
 void TrackMapView::rebuildTrack() {
   Scene& s = *scene_;
+  // Float positions: local metres within a few kilometres need no more than 0.1 mm.
   auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
+  points->SetDataTypeToFloat();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
   auto end_points = vtkSmartPointer<vtkPoints>::New();
   auto end_verts = vtkSmartPointer<vtkCellArray>::New();
@@ -657,31 +661,43 @@ void TrackMapView::rebuildTrack() {
     s.sample_east_m.assign(log->size(), kNaN);
     s.sample_north_m.assign(log->size(), kNaN);
 
-    // Every sample is a point so that the colour array lines up with the samples; a sample
-    // without a position breaks the line instead of joining across the gap.
-    points->SetNumberOfPoints(static_cast<vtkIdType>(log->size()));
+    s.extent_m = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                  std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (std::size_t i = 0; i < log->size(); ++i) {
+      const double lat = log->lat_deg[i], lon = log->lon_deg[i];
+      if (!std::isfinite(lat) || !std::isfinite(lon)) continue;
+      const auto en = s.projection.toLocal(lat, lon);
+      s.sample_east_m[i] = en.east_m;
+      s.sample_north_m[i] = en.north_m;
+      s.extent_m = {std::min(s.extent_m[0], en.east_m), std::max(s.extent_m[1], en.east_m),
+                    std::min(s.extent_m[2], en.north_m), std::max(s.extent_m[3], en.north_m)};
+    }
+    // A drawn point at most every 1/2000 of the track's extent: a day-long dive has ~10^6
+    // samples 0.15 m apart, far more than a screen shows, and each drawn segment costs the GL
+    // (software rasterisers bin every one). Run ends are always kept, and a sample without a
+    // position breaks the line instead of joining across the gap.
+    const double spacing_m =
+        std::hypot(s.extent_m[1] - s.extent_m[0], s.extent_m[3] - s.extent_m[2]) / 2000.0;
+    s.drawn_samples.clear();
     std::vector<vtkIdType> run;
     auto flush = [&] {
       if (run.size() >= 2) lines->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
       run.clear();
     };
     vtkIdType first = -1, last = -1;
-    s.extent_m = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-                  std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    double kept_e = kNaN, kept_n = kNaN;
     for (std::size_t i = 0; i < log->size(); ++i) {
-      const double lat = log->lat_deg[i], lon = log->lon_deg[i];
-      const auto id = static_cast<vtkIdType>(i);
-      if (!std::isfinite(lat) || !std::isfinite(lon)) {
-        points->SetPoint(id, 0, 0, 0);
+      const double e = s.sample_east_m[i], n = s.sample_north_m[i];
+      if (!std::isfinite(e)) {
         flush();
         continue;
       }
-      const auto en = s.projection.toLocal(lat, lon);
-      points->SetPoint(id, en.east_m, en.north_m, 0);
-      s.sample_east_m[i] = en.east_m;
-      s.sample_north_m[i] = en.north_m;
-      s.extent_m = {std::min(s.extent_m[0], en.east_m), std::max(s.extent_m[1], en.east_m),
-                    std::min(s.extent_m[2], en.north_m), std::max(s.extent_m[3], en.north_m)};
+      const bool run_end = i + 1 == log->size() || !std::isfinite(s.sample_east_m[i + 1]);
+      if (!run.empty() && !run_end && std::hypot(e - kept_e, n - kept_n) < spacing_m) continue;
+      const vtkIdType id = points->InsertNextPoint(e, n, 0);
+      s.drawn_samples.push_back(static_cast<std::uint32_t>(i));
+      kept_e = e;
+      kept_n = n;
       run.push_back(id);
       if (first < 0) first = id;
       last = id;
@@ -728,9 +744,9 @@ void TrackMapView::recolour() {
   }
   auto scalars = vtkSmartPointer<vtkDoubleArray>::New();
   scalars->SetName(s.channel.toUtf8().constData());
-  scalars->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-  for (std::size_t i = 0; i < values.size(); ++i)
-    scalars->SetValue(static_cast<vtkIdType>(i), values[i]);
+  scalars->SetNumberOfValues(static_cast<vtkIdType>(s.drawn_samples.size()));
+  for (std::size_t k = 0; k < s.drawn_samples.size(); ++k)
+    scalars->SetValue(static_cast<vtkIdType>(k), values[s.drawn_samples[k]]);
   s.track->GetPointData()->SetScalars(scalars);
   s.track->Modified();
   s.track_mapper->ScalarVisibilityOn();
