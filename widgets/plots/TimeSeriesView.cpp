@@ -173,6 +173,15 @@ void TimeSeriesView::setSeriesValues(int series,
   update();
 }
 
+std::shared_ptr<const std::vector<double>> TimeSeriesView::seriesValues(int series) const {
+  if (series < 0 || series >= seriesCount()) return nullptr;
+  return series_[static_cast<std::size_t>(series)].values;
+}
+
+bool TimeSeriesView::isSeriesVisible(int series) const {
+  return series >= 0 && series < seriesCount() && series_[static_cast<std::size_t>(series)].visible;
+}
+
 void TimeSeriesView::setSeriesVisible(int series, bool visible) {
   if (series < 0 || series >= seriesCount()) return;
   series_[static_cast<std::size_t>(series)].visible = visible;

@@ -48,6 +48,9 @@ class TimeSeriesView : public QWidget {
   /// Throws std::invalid_argument if the length differs from the series' times.
   void setSeriesValues(int series, std::shared_ptr<const std::vector<double>> values);
   void setSeriesVisible(int series, bool visible);
+  /// The values a series shows (null for an unknown id), and whether it is drawn.
+  std::shared_ptr<const std::vector<double>> seriesValues(int series) const;
+  bool isSeriesVisible(int series) const;
   int seriesCount() const;
 
   /// Clamps to a minimum span of 0.5 s (about the middle); ignores non-finite times.
