@@ -40,10 +40,11 @@ add_subdirectory(gridding)
 add_subdirectory(export)
 add_subdirectory(continuation)
 add_subdirectory(project)
+add_subdirectory(report)
 
 add_library(auvmag_core INTERFACE)
 add_library(auvmag::core ALIAS auvmag_core)
 target_link_libraries(auvmag_core INTERFACE
   auvmag_common auvmag_io auvmag_geomag auvmag_calibration auvmag_simulation
   auvmag_processing auvmag_crossovers auvmag_gridding auvmag_export auvmag_continuation
-  auvmag_project)
+  auvmag_project auvmag_report)

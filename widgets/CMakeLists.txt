@@ -1,7 +1,7 @@
 # auvmag::widgets: the Qt6 views over auvmag::core, one static library per concern folder (as in
 # core/), so that each view builds and is tested on its own:
-#   vtk (the QOpenGLWidget bridge) <- map; plots; jobs; summary; calibration; crossovers;
-#   processing. auvmag::widgets is all of them, which is what the workstation links.
+#   vtk (the QOpenGLWidget bridge) <- map; plots <- calibration, report; jobs; summary;
+#   crossovers; processing. auvmag::widgets is all of them, which is what the workstation links.
 
 # auvmag_widgets_library(<concern> SOURCES ... [LIBS ...])
 function(auvmag_widgets_library concern)
@@ -18,9 +18,7 @@ endfunction()
 
 add_library(auvmag_widgets INTERFACE)
 add_library(auvmag::widgets ALIAS auvmag_widgets)
-foreach(concern vtk map plots jobs summary calibration crossovers processing)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${concern}/CMakeLists.txt)
-    add_subdirectory(${concern})
-    target_link_libraries(auvmag_widgets INTERFACE auvmag::widgets_${concern})
-  endif()
+foreach(concern vtk map plots jobs summary calibration crossovers processing report)
+  add_subdirectory(${concern})
+  target_link_libraries(auvmag_widgets INTERFACE auvmag::widgets_${concern})
 endforeach()

@@ -12,7 +12,9 @@ add_executable(auvmag
   verb_crossovers.cpp
   verb_fom.cpp
   verb_grid.cpp
-  verb_run.cpp)
-target_link_libraries(auvmag PRIVATE auvmag::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+  verb_run.cpp
+  verb_report.cpp)
+target_link_libraries(auvmag PRIVATE auvmag::core auvmag::widgets_report CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
 target_compile_options(auvmag PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS auvmag RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

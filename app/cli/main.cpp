@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
       auvmag::cli::addContinueVerb);
   add("run", "The whole chain from a project file: calibrate, process, crossovers, grid",
       auvmag::cli::addRunVerb);
+  add("report", "The client QA report (PDF) of a project: runs its chain, then draws the pages",
+      auvmag::cli::addReportVerb);
 
   try {
     app.parse(argc, argv);

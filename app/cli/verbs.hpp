@@ -27,5 +27,7 @@ Runner addCrossoversVerb(CLI::App& app, const GlobalOptions& global);
 Runner addFomVerb(CLI::App& app, const GlobalOptions& global);
 Runner addGridVerb(CLI::App& app, const GlobalOptions& global);
 Runner addRunVerb(CLI::App& app, const GlobalOptions& global);
+/// `report PROJECT --out FILE`: the chain of `run`, then the client QA report as a PDF.
+Runner addReportVerb(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace auvmag::cli

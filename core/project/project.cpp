@@ -321,7 +321,7 @@ RunReport runProject(const Project& p, const Progress* progress) {
   if (ec) throw Error("cannot create the output folder " + p.out_dir + ": " + ec.message());
 
   const Progress read_progress = stageProgress(progress, 0.0, 0.25);
-  const io::DiveLog log = io::readDiveLog(p.logs, p.read, &read_progress);
+  io::DiveLog log = io::readDiveLog(p.logs, p.read, &read_progress);
   report.warnings = log.report.warnings;
 
   // Calibrate.
@@ -365,7 +365,7 @@ RunReport runProject(const Project& p, const Progress* progress) {
     options.base_station = &base;
   }
   const Progress process_progress = stageProgress(progress, 0.35, 0.6);
-  const processing::ProcessResult processed =
+  processing::ProcessResult processed =
       processing::processLog(log, params, options, &process_progress);
   report.processing = processed.report;
   report.warnings.insert(report.warnings.end(), processed.report.warnings.begin(),
@@ -409,7 +409,7 @@ RunReport runProject(const Project& p, const Progress* progress) {
   grid_options.method = gridding::parseMethod(p.grid_method);
   grid_options.max_distance_m = p.max_distance_m;
   const Progress grid_progress = stageProgress(progress, 0.7, 0.95);
-  const gridding::Grid grid =
+  gridding::Grid grid =
       gridding::gridGeographic(processed.survey.lat_deg, processed.survey.lon_deg,
                                processed.survey.field(p.grid_field), grid_options, &grid_progress);
   report.grid_cols = grid.cols;
@@ -430,6 +430,12 @@ RunReport runProject(const Project& p, const Progress* progress) {
     report.written.push_back(p.geopackage);
   }
   if (progress) progress->update(1.0, "done");
+  report.log = std::move(log);
+  report.fom_samples = std::move(samples);
+  report.fom_quality = std::move(quality);
+  report.params_json_text = params_text;
+  report.survey = std::move(processed.survey);
+  report.grid = std::move(grid);
   return report;
 }
 

@@ -10,6 +10,7 @@
 #include "calibration/multi_fom.hpp"
 #include "crossovers/statistics.hpp"
 #include "export/geopackage.hpp"
+#include "gridding/grid.hpp"
 #include "io/dive_log.hpp"
 #include "processing/process.hpp"
 
@@ -82,6 +83,15 @@ struct RunReport {
   int grid_cols = 0, grid_rows = 0, grid_epsg = 0;
   std::vector<std::string> written;  ///< every product, in the order written
   std::vector<std::string> warnings;
+
+  // What the chain worked on, kept for the QA report (core/report) so it shows the very
+  // numbers of the products.
+  io::DiveLog log;
+  std::vector<calibration::FitSamples> fom_samples;   ///< one per foms entry
+  std::vector<calibration::FomQuality> fom_quality;   ///< one per foms entry
+  std::string params_json_text;                       ///< params.json as written
+  processing::ProcessedSurvey survey;                 ///< processed.csv as written
+  gridding::Grid grid;                                ///< the grid of Project::grid_field
 };
 
 /// The whole chain: read → calibrate → process → crossovers → grid → GeoTIFF/GeoPackage.

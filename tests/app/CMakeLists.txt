@@ -30,8 +30,7 @@ endfunction()
 auvmag_cli_test(version EXIT 0 ARGS --version STDOUT "^auvmag ${PROJECT_VERSION}\n$")
 # Only working verbs are listed.
 auvmag_cli_test(help EXIT 0 ARGS --help
-  STDOUT "info.*igrf.*simulate.*fom.*calibrate.*process.*crossovers.*grid.*continue.*run"
-  NOT_STDOUT "report")
+  STDOUT "info.*igrf.*simulate.*fom.*calibrate.*process.*crossovers.*grid.*continue.*run.*report")
 auvmag_cli_test(no_verb EXIT 2 ARGS "" STDERR "subcommand")
 auvmag_cli_test(unknown_verb EXIT 2 ARGS frobnicate)
 auvmag_cli_test(igrf_help EXIT 0 ARGS igrf --help STDOUT "LAT.*LON.*HEIGHT_M.*TIME")
@@ -187,3 +186,17 @@ add_test(NAME cli/chain_of_verbs
   COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
           -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-chain -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_chain.cmake)
 set_tests_properties(cli/chain_of_verbs PROPERTIES TIMEOUT 300)
+
+# auvmag report: the client QA report of a simulated survey, read back with poppler-utils.
+add_test(NAME cli/report_pdf
+  COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag> -DVERSION=${PROJECT_VERSION}
+          -DOUT=${CMAKE_BINARY_DIR}/test-output/report -P ${CMAKE_CURRENT_SOURCE_DIR}/report_pdf.cmake)
+set_tests_properties(cli/report_pdf PROPERTIES TIMEOUT 300)
+auvmag_cli_test(report_help EXIT 0 ARGS report --help STDOUT "PROJECT.*--out")
+auvmag_cli_test(report_unknown_key EXIT 1
+  ARGS report ${DATA}/project/unknown_key.json --out ${CMAKE_BINARY_DIR}/test-output/unused.pdf
+  STDERR "unknown_key\\.json:3:3: key \"gird\": unknown key")
+auvmag_cli_test(report_no_out EXIT 2 ARGS report ${DATA}/project/unknown_key.json)
+auvmag_cli_test(report_out_folder_missing EXIT 1
+  ARGS report ${DATA}/project/unknown_key.json --out ${CMAKE_BINARY_DIR}/test-output/no-such-folder/r.pdf
+  STDERR "no-such-folder/r\\.pdf: the folder .*no-such-folder does not exist")

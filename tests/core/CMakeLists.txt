@@ -14,3 +14,4 @@ add_test(NAME core/no_gui_in_core
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${CMAKE_SOURCE_DIR}/core
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_gui.cmake)
 add_subdirectory(project)
+add_subdirectory(report)

@@ -1,0 +1,5 @@
+auvmag_core_library(report
+  SOURCES
+    report.cpp report.hpp
+  PUBLIC_LIBS auvmag_project auvmag_io auvmag_gridding
+  PRIVATE_LIBS auvmag_processing auvmag_crossovers nlohmann_json::nlohmann_json)

@@ -1,0 +1,250 @@
+#include "report/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iterator>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <tuple>
+
+#include "common/progress.hpp"
+#include "crossovers/crossovers.hpp"
+#include "gridding/interpolate.hpp"
+#include "gridding/utm.hpp"
+#include "processing/process.hpp"
+
+namespace auvmag::report {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double valueAt(const std::vector<double>& channel, std::size_t i) {
+  return channel.empty() ? kNaN : channel[i];
+}
+
+FomSeries fomSeries(const project::RunReport& run, const calibration::Olsen9& params,
+                    std::size_t index, const gridding::UtmZone* zone) {
+  const io::DiveLog& log = run.log;
+  FomSeries s;
+  s.interval = run.foms[index];
+  s.quality = run.fom_quality[index];
+  const auto first = std::lower_bound(log.time_s.begin(), log.time_s.end(), s.interval.start_s);
+  const auto last = std::upper_bound(first, log.time_s.end(), s.interval.end_s);
+  double east0_m = kNaN, north0_m = kNaN;
+  for (auto it = first; it != last; ++it) {
+    const auto i = static_cast<std::size_t>(it - log.time_s.begin());
+    s.time_s.push_back(log.time_s[i]);
+    double east_m = kNaN, north_m = kNaN;
+    const double lat = valueAt(log.lat_deg, i), lon = valueAt(log.lon_deg, i);
+    if (zone && std::isfinite(lat) && std::isfinite(lon)) {
+      gridding::toUtm(*zone, lat, lon, east_m, north_m);
+      if (!std::isfinite(east0_m)) {
+        east0_m = east_m;
+        north0_m = north_m;
+      }
+    }
+    s.east_m.push_back(east_m - east0_m);
+    s.north_m.push_back(north_m - north0_m);
+    s.heading_deg.push_back(valueAt(log.heading_deg, i));
+    s.pitch_deg.push_back(valueAt(log.pitch_deg, i));
+    s.roll_deg.push_back(valueAt(log.roll_deg, i));
+  }
+  const calibration::FitSamples& samples = run.fom_samples[index];
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    s.residual_time_s.push_back(samples.time_s.empty() ? kNaN : samples.time_s[k]);
+    s.residual_raw_nT.push_back(samples.h_mes_nT[k].norm() - samples.f_ref_nT[k]);
+    s.residual_cal_nT.push_back(params.calibratedTotal(samples.h_mes_nT[k]) - samples.f_ref_nT[k]);
+  }
+  const calibration::ResidualStats& stats = run.calibration.final_stats[index];
+  s.heading_effect_raw_nT = stats.heading_effect_raw_nT;
+  s.heading_effect_cal_nT = stats.heading_effect_cal_nT;
+  return s;
+}
+
+void flatten(const nlohmann::ordered_json& j, const std::string& key,
+             std::vector<std::pair<std::string, std::string>>& out) {
+  if (j.is_object()) {
+    for (const auto& item : j.items()) {
+      flatten(item.value(), key.empty() ? item.key() : key + "." + item.key(), out);
+    }
+    return;
+  }
+  if (j.is_array()) {
+    const bool scalars = std::none_of(j.begin(), j.end(),
+                                      [](const auto& v) { return v.is_object() || v.is_array(); });
+    if (!scalars) {
+      for (std::size_t i = 0; i < j.size(); ++i) flatten(j[i], key + "." + std::to_string(i), out);
+      return;
+    }
+    std::string joined = "[";
+    for (std::size_t i = 0; i < j.size(); ++i) joined += (i ? ", " : "") + j[i].dump();
+    out.emplace_back(key, joined + "]");
+    return;
+  }
+  out.emplace_back(key, j.dump());
+}
+
+class WarningList {
+ public:
+  void add(WarningSource source, const std::vector<std::string>& texts, int fom = 0) {
+    for (const auto& t : texts) {
+      if (seen_.insert(t).second) list_.push_back({source, fom, t});
+    }
+  }
+  std::vector<Warning> take() { return std::move(list_); }
+
+ private:
+  std::set<std::string> seen_;
+  std::vector<Warning> list_;
+};
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> flattenJson(const std::string& json_text) {
+  std::vector<std::pair<std::string, std::string>> out;
+  flatten(nlohmann::ordered_json::parse(json_text), "", out);
+  return out;
+}
+
+std::pair<double, double> quantileRange(const std::vector<const gridding::Grid*>& grids, double lo,
+                                        double hi) {
+  std::vector<double> v;
+  for (const gridding::Grid* g : grids) {
+    std::copy_if(g->values.begin(), g->values.end(), std::back_inserter(v),
+                 [](double x) { return std::isfinite(x); });
+  }
+  if (v.empty()) return {kNaN, kNaN};
+  std::sort(v.begin(), v.end());
+  const auto quantile = [&v](double q) {
+    const double at = std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1);
+    const auto below = static_cast<std::size_t>(std::floor(at));
+    const std::size_t above = std::min(below + 1, v.size() - 1);
+    return v[below] + (at - static_cast<double>(below)) * (v[above] - v[below]);
+  };
+  return {quantile(lo), quantile(hi)};
+}
+
+ReportData buildReport(const project::Project& p, const Progress* progress) {
+  // The chain takes most of the time; the raw-anomaly grid is the one extra stage.
+  const Progress run_progress([progress](double f, const std::string& stage) {
+    // runProject's own "done" is not the end of the report's work.
+    if (progress) progress->update(0.8 * f, stage == "done" ? "crossover differences" : stage);
+  });
+  // A bad targets file is refused before the long work.
+  const std::vector<io::Target> targets =
+      p.targets.empty() ? std::vector<io::Target>{} : io::readTargetsCsv(p.targets);
+  project::RunReport run = project::runProject(p, &run_progress);
+
+  ReportData r;
+  r.software_version = AUVMAG_VERSION;
+  r.project_path = p.path;
+  const fs::path project_file(p.path);
+  r.survey_name = project_file.stem().string();
+  if (r.survey_name == "project") {
+    const std::string folder = fs::absolute(project_file).parent_path().filename().string();
+    if (!folder.empty()) r.survey_name = folder;
+  }
+  r.log_files = run.log.report.files;
+  r.samples = run.log.size();
+  if (!run.log.time_s.empty()) {
+    r.start_s = run.log.time_s.front();
+    r.end_s = run.log.time_s.back();
+  }
+  r.lat_min_deg = r.lon_min_deg = std::numeric_limits<double>::infinity();
+  r.lat_max_deg = r.lon_max_deg = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < run.log.lat_deg.size() && run.log.hasPosition(); ++i) {
+    if (!std::isfinite(run.log.lat_deg[i]) || !std::isfinite(run.log.lon_deg[i])) continue;
+    r.lat_min_deg = std::min(r.lat_min_deg, run.log.lat_deg[i]);
+    r.lat_max_deg = std::max(r.lat_max_deg, run.log.lat_deg[i]);
+    r.lon_min_deg = std::min(r.lon_min_deg, run.log.lon_deg[i]);
+    r.lon_max_deg = std::max(r.lon_max_deg, run.log.lon_deg[i]);
+  }
+  if (!std::isfinite(r.lat_min_deg))
+    r.lat_min_deg = r.lat_max_deg = r.lon_min_deg = r.lon_max_deg = kNaN;
+  r.settings = flattenJson(project::projectJsonText(p, p.path));
+  r.project = p;
+
+  r.params = calibration::parseParamsJson(run.params_json_text,
+                                          p.params_json.empty() ? "params" : p.params_json);
+  const gridding::UtmZone zone{run.grid.utm_zone, run.grid.northern};
+  for (std::size_t i = 0; i < run.foms.size(); ++i) {
+    FomSeries s = fomSeries(run, r.params.params, i, run.log.hasPosition() ? &zone : nullptr);
+    if (i < r.params.foms.size()) s.record = r.params.foms[i];
+    r.foms.push_back(std::move(s));
+  }
+  r.processing = run.processing;
+  r.calibration = run.calibration;
+
+  if (progress) progress->update(0.8, "crossover differences");
+  for (std::size_t i = 0; i < p.crossover_fields.size(); ++i) {
+    CrossoverField x;
+    x.field = p.crossover_fields[i];
+    x.summary = run.crossovers[i].summary;
+    for (const auto& c : crossovers::findCrossovers(run.survey, x.field).crossings) {
+      x.differences_nT.push_back(c.difference());
+    }
+    r.crossovers.push_back(std::move(x));
+  }
+
+  gridding::GridOptions grid_options;
+  grid_options.cell_m = p.cell_m;
+  grid_options.method = gridding::parseMethod(p.grid_method);
+  grid_options.max_distance_m = p.max_distance_m;
+  const auto gridStage = [&](double from, double to) {
+    return Progress([progress, from, to](double f, const std::string&) {
+      if (progress) progress->update(from + f * (to - from), "gridding the anomaly maps");
+    });
+  };
+  const std::vector<double>& tmi_raw = run.survey.field("tmi_raw");
+  const std::vector<double>& igrf = run.survey.field("igrf_f");
+  std::vector<double> raw_minus_igrf(tmi_raw.size());
+  for (std::size_t i = 0; i < tmi_raw.size(); ++i) raw_minus_igrf[i] = tmi_raw[i] - igrf[i];
+  const std::vector<double> raw_anomaly =
+      processing::levelByProfile(raw_minus_igrf, run.survey.line, run.survey.line_names.size());
+  const Progress raw_progress = gridStage(0.82, 0.98);
+  r.raw_map = {"tmi_raw - igrf_f, levelled",
+               gridding::gridGeographic(run.survey.lat_deg, run.survey.lon_deg, raw_anomaly,
+                                        grid_options, &raw_progress)};
+  if (p.grid_field == "anomaly") {
+    r.calibrated_map = {"anomaly", std::move(run.grid)};
+  } else {
+    const Progress cal_progress = gridStage(0.98, 0.99);
+    r.calibrated_map = {"anomaly", gridding::gridGeographic(run.survey.lat_deg, run.survey.lon_deg,
+                                                            run.survey.field("anomaly"),
+                                                            grid_options, &cal_progress)};
+  }
+  std::tie(r.colour_lo_nT, r.colour_hi_nT) =
+      quantileRange({&r.raw_map.grid, &r.calibrated_map.grid}, 0.02, 0.98);
+
+  const gridding::UtmZone map_zone{r.calibrated_map.grid.utm_zone, r.calibrated_map.grid.northern};
+  for (const io::Target& t : targets) {
+    MapTarget m{t, 0, 0};
+    gridding::toUtm(map_zone, t.lat_deg, t.lon_deg, m.east_m, m.north_m);
+    r.targets.push_back(std::move(m));
+  }
+
+  WarningList warnings;
+  warnings.add(WarningSource::Log, run.log.report.warnings);
+  warnings.add(WarningSource::Calibration, r.params.warnings);
+  for (std::size_t i = 0; i < run.calibration.per_fom.size(); ++i) {
+    warnings.add(WarningSource::Fom, run.calibration.per_fom[i].fit.warnings,
+                 static_cast<int>(i + 1));
+  }
+  warnings.add(WarningSource::Processing, run.processing.warnings);
+  for (const auto& x : r.crossovers) {
+    if (x.summary.skipped_nan > 0) {
+      warnings.add(WarningSource::Crossovers,
+                   {std::to_string(x.summary.skipped_nan) + " crossings of " + x.field +
+                    " left out: the field is empty (NaN) there"});
+    }
+  }
+  r.warnings = warnings.take();
+  r.written = run.written;
+  if (progress) progress->update(1.0, "report data");
+  return r;
+}
+
+}  // namespace auvmag::report
