@@ -1,6 +1,7 @@
 #include "MainWindow.hpp"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -22,6 +23,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSaveFile>
+#include <QScrollArea>
 #include <QScreen>
 #include <QSettings>
 #include <QSplitter>
@@ -33,7 +35,12 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
+#include "Language.hpp"
 #include "calibration/CalibrationResultWidget.hpp"
 #include "calibration/FomListWidget.hpp"
 #include "calibration/FomQualityWidget.hpp"
@@ -52,6 +59,8 @@
 #include "map/TrackView3D.hpp"
 #include "plots/TimeSeriesView.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
+#include "report/ReportPdf.hpp"
+#include "report/report.hpp"
 #include "summary/LogSummaryWidget.hpp"
 
 namespace auvmag::workstation {
@@ -62,6 +71,9 @@ const QString kGeometryKey = QStringLiteral("mainWindow/geometry");
 const QString kStateKey = QStringLiteral("mainWindow/state");
 const QString kLastDirKey = QStringLiteral("lastDirectory");
 const QString kAutosaveProjectKey = QStringLiteral("autosave/projectPath");
+const QString kSplitterKey = QStringLiteral("mainWindow/centre");
+// Bumped whenever the docks move, so an older saved layout is not forced on the new one.
+constexpr int kLayoutVersion = 2;
 
 using Series = std::shared_ptr<const std::vector<double>>;
 
@@ -148,7 +160,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   const QRect available = screen() ? screen()->availableGeometry() : QRect(0, 0, 1600, 1000);
   resize(QSize(1500, 940).boundedTo(available.size() * 0.95));
   restoreGeometry(settings.value(kGeometryKey).toByteArray());
-  restoreState(settings.value(kStateKey).toByteArray());
+  restoreState(settings.value(kStateKey).toByteArray(), kLayoutVersion);
+  centre_sizes_ = settings.value(kSplitterKey).toByteArray();
   rebuildRecentMenu();
   updateActions();
 }
@@ -191,13 +204,13 @@ void MainWindow::createViews() {
   map_tabs_->addTab(view_3d_, tr("3D"));
   connect(map_tabs_, &QTabWidget::currentChanged, this, &MainWindow::refreshSideViews);
 
-  auto* centre = new QSplitter(Qt::Horizontal, this);
-  centre->addWidget(series_);
-  centre->addWidget(map_tabs_);
-  centre->setStretchFactor(0, 3);
-  centre->setStretchFactor(1, 2);
-  centre->setSizes({600, 420});
-  setCentralWidget(centre);
+  centre_ = new QSplitter(Qt::Horizontal, this);
+  centre_->setObjectName(QStringLiteral("centreSplitter"));
+  centre_->addWidget(series_);
+  centre_->addWidget(map_tabs_);
+  centre_->setStretchFactor(0, 3);
+  centre_->setStretchFactor(1, 2);
+  setCentralWidget(centre_);
 }
 
 void MainWindow::createDocks() {
@@ -227,7 +240,12 @@ void MainWindow::createDocks() {
   foms_layout->addWidget(hint);
   foms_layout->addWidget(fom_list_, 2);
   foms_layout->addLayout(fit_row);
-  foms_layout->addWidget(fom_quality_, 3);
+  // The quality sheet scrolls rather than widening the dock (the time series needs the room).
+  auto* quality_scroll = new QScrollArea(foms);
+  quality_scroll->setWidget(fom_quality_);
+  quality_scroll->setWidgetResizable(true);
+  quality_scroll->setFrameShape(QFrame::NoFrame);
+  foms_layout->addWidget(quality_scroll, 3);
   QDockWidget* fom_dock = dock(foms, tr("Calibration manoeuvres"), QStringLiteral("fomDock"),
                                Qt::LeftDockWidgetArea);
 
@@ -237,7 +255,7 @@ void MainWindow::createDocks() {
 
   process_options_ = new widgets::ProcessOptionsWidget(this);
   QDockWidget* process_dock = dock(process_options_, tr("Processing"), QStringLiteral("processingDock"),
-                                   Qt::RightDockWidgetArea);
+                                   Qt::LeftDockWidgetArea);
 
   crossover_view_ = new widgets::CrossoverReviewWidget(this);
   QDockWidget* xo_dock = dock(crossover_view_, tr("Crossovers"), QStringLiteral("crossoverDock"),
@@ -245,13 +263,16 @@ void MainWindow::createDocks() {
 
   summary_ = new widgets::LogSummaryWidget(this);
   QDockWidget* summary_dock = dock(summary_, tr("Summary"), QStringLiteral("summaryDock"),
-                                   Qt::RightDockWidgetArea);
-  tabifyDockWidget(summary_dock, process_dock);
+                                   Qt::LeftDockWidgetArea);
+  // One column of tabs on the left (manoeuvres, processing, summary) and the result tables
+  // below, so the time series and the map share the full width.
+  tabifyDockWidget(fom_dock, process_dock);
+  tabifyDockWidget(fom_dock, summary_dock);
   tabifyDockWidget(cal_dock, xo_dock);
-  summary_dock->raise();
+  fom_dock->raise();
   cal_dock->raise();
-  resizeDocks({fom_dock, summary_dock}, {310, 290}, Qt::Horizontal);
-  resizeDocks({cal_dock}, {230}, Qt::Vertical);
+  resizeDocks({fom_dock}, {340}, Qt::Horizontal);
+  resizeDocks({cal_dock}, {240}, Qt::Vertical);
 }
 
 void MainWindow::createActions() {
@@ -312,6 +333,15 @@ void MainWindow::createActions() {
                                &MainWindow::exportProcessedCsv);
   QAction* params = export_action(tr("Calibration &params.json…"), tr("JSON (*.json)"),
                                   QStringLiteral(".json"), &MainWindow::exportParams);
+  QAction* report = exports->addAction(tr("Client QA &Report (PDF)…"), this, [this] {
+    const QString base = QFileInfo(document_->projectPath()).absolutePath();
+    QString path = QFileDialog::getSaveFileName(this, tr("Client QA Report"), base, tr("PDF (*.pdf)"));
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".pdf");
+    writeReport(path);
+  });
+  report->setStatusTip(tr("Runs the saved project's whole chain, as auvmag report does, and writes the PDF"));
+  needs_dive_ << report;
   needs_grid_ << tif;
   needs_processed_ << gpkg << csv;
   needs_calibration_ << params;
@@ -361,6 +391,30 @@ void MainWindow::createActions() {
   fit_views->setShortcut(Qt::Key_Home);
   view->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+  view->addSeparator();
+  // Qt cannot retranslate a window already built: a new language applies at the next start.
+  QMenu* language_menu = view->addMenu(tr("&Language"));
+  language_menu->setObjectName(QStringLiteral("languageMenu"));
+  auto* languages = new QActionGroup(language_menu);
+  // Each language is named in itself, so that anyone can find theirs.
+  const std::pair<QString, QString> language_choices[] = {
+      {QStringLiteral("system"), tr("&System Language")},
+      {QStringLiteral("en"), QStringLiteral("&English")},
+      {QStringLiteral("fr"), QStringLiteral("&Français")}};
+  for (const auto& [code, label] : language_choices) {
+    QAction* choice = language_menu->addAction(label);
+    choice->setCheckable(true);
+    choice->setChecked(code == languageSetting());
+    choice->setData(code);
+    choice->setStatusTip(tr("The language changes at the next start of the workstation"));
+    languages->addAction(choice);
+    connect(choice, &QAction::triggered, this, [this, code = code] {
+      setLanguageSetting(code);
+      statusBar()->showMessage(tr("The language changes at the next start of the workstation"), 8000);
+    });
+  }
+  language_menu->addSeparator();
+  language_menu->addAction(tr("Applies at the next start"))->setEnabled(false);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About auvmag workstation"), this, [this] {
@@ -477,6 +531,11 @@ void MainWindow::startJob(const QString& description, widgets::Job::Work work,
   connect(job_.get(), &widgets::Job::succeeded, this, [this, on_success = std::move(on_success)] {
     setBusy(false);
     on_success();
+#ifdef __GLIBC__
+    // A job's transient buffers (a 100 MB file being parsed) leave freed pages in the worker's
+    // malloc arena; hand them back so the window holds only what it shows.
+    malloc_trim(0);
+#endif
   });
   connect(job_.get(), &widgets::Job::failed, this, [this, description](const QString& message) {
     setBusy(false);
@@ -878,24 +937,32 @@ void MainWindow::computeGrid() {
 // ----------------------------------------------------------------------------------------------
 // Exports
 
-bool MainWindow::exportGeoTiff(const QString& path) {
-  if (!document_->grid()) return false;
+bool MainWindow::writeProduct(const QString& title, const QString& failure, const QString& path,
+                              const std::function<void()>& write) {
   try {
-    exporting::GeoTiffOptions options;
-    options.band_description = document_->gridField().toStdString();
-    exporting::writeGeoTiff(path.toStdString(), *document_->grid(), options);
+    write();
   } catch (const std::exception& e) {
-    showError(tr("Export GeoTIFF"), tr("The GeoTIFF could not be written."), QString::fromUtf8(e.what()));
+    showError(title, failure, QString::fromUtf8(e.what()));
     return false;
   }
   statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
   return true;
 }
 
+bool MainWindow::exportGeoTiff(const QString& path) {
+  const auto grid = document_->grid();
+  if (!grid) return false;
+  return writeProduct(tr("Export GeoTIFF"), tr("The GeoTIFF could not be written."), path, [&] {
+    exporting::GeoTiffOptions options;
+    options.band_description = document_->gridField().toStdString();
+    exporting::writeGeoTiff(path.toStdString(), *grid, options);
+  });
+}
+
 bool MainWindow::exportGeoPackage(const QString& path) {
   const auto processed = document_->processed();
   if (!processed) return false;
-  try {
+  return writeProduct(tr("Export GeoPackage"), tr("The GeoPackage could not be written."), path, [&] {
     const std::string field = document_->settings().grid_field;
     std::vector<exporting::CrossoverRecord> records;
     for (const auto& r : processed->crossovers)
@@ -903,37 +970,48 @@ bool MainWindow::exportGeoPackage(const QString& path) {
     exporting::GeoPackageOptions options;
     if (document_->grid()) options.epsg = document_->grid()->epsg();
     exporting::writeGeoPackage(path.toStdString(), processed->processed.survey, &records, options);
-  } catch (const std::exception& e) {
-    showError(tr("Export GeoPackage"), tr("The GeoPackage could not be written."), QString::fromUtf8(e.what()));
-    return false;
-  }
-  statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
-  return true;
+  });
 }
 
 bool MainWindow::exportProcessedCsv(const QString& path) {
   const auto processed = document_->processed();
   if (!processed) return false;
-  try {
+  return writeProduct(tr("Export Processed CSV"), tr("The CSV could not be written."), path, [&] {
     processing::writeProcessedCsv(path.toStdString(), processed->processed.survey);
-  } catch (const std::exception& e) {
-    showError(tr("Export Processed CSV"), tr("The CSV could not be written."), QString::fromUtf8(e.what()));
-    return false;
-  }
-  statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
-  return true;
+  });
 }
 
 bool MainWindow::exportParams(const QString& path) {
   const auto cal = document_->calibration();
   if (!cal) return false;
-  try {
+  return writeProduct(tr("Export params.json"), tr("The calibration could not be written."), path, [&] {
     writeFileAtomically(path.toStdString(), [&](std::ostream& out) { out << cal->params_json_text; });
-  } catch (const std::exception& e) {
-    showError(tr("Export params.json"), tr("The calibration could not be written."), QString::fromUtf8(e.what()));
+  });
+}
+
+bool MainWindow::writeReport(const QString& pdf_path) {
+  // The report is of the project as saved (what `auvmag report` would read), so that the PDF
+  // from the workstation and from the command line are the same document.
+  if (document_->projectPath().isEmpty() || document_->isModified()) {
+    statusBar()->showMessage(tr("Save the project first: the report is of the saved project"), 8000);
     return false;
   }
-  statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
+  std::shared_ptr<const project::Project> project;
+  try {
+    project = std::make_shared<const project::Project>(
+        project::readProject(document_->projectPath().toStdString()));
+  } catch (const std::exception& e) {
+    showError(tr("Client QA Report"), tr("The project could not be read."), QString::fromUtf8(e.what()));
+    return false;
+  }
+  auto data = std::make_shared<report::ReportData>();
+  startJob(tr("Writing the QA report"),
+           [project, data](const Progress& progress) { *data = report::buildReport(*project, &progress); },
+           [this, data, pdf_path] {
+             if (writeProduct(tr("Client QA Report"), tr("The report could not be written."), pdf_path,
+                              [&] { widgets::renderReportPdf(*data, pdf_path); }))
+               emit reportFinished(pdf_path);
+           });
   return true;
 }
 
@@ -973,12 +1051,13 @@ void MainWindow::showDive() {
   const io::DiveLog& l = dive->log;
   const Series time(dive, &l.time_s);
   const QString ref_name = dive->reference == calibration::Reference::Igrf ? tr("IGRF-14") : tr("f_ref");
-  panel_total_ = series_->addPanel(tr("Total field"), tr("nT"));
+  panel_total_ = series_->addPanel(tr("TMI"), tr("nT"));
   series_->addSeries(panel_total_, tr("raw TMI"), time, dive->tmi_raw_nT, widgets::TimeSeriesView::defaultColour(0));
   if (dive->reference_nT) {
     series_->addSeries(panel_total_, ref_name, time, dive->reference_nT, QColor(90, 90, 90));
-    panel_residual_ = series_->addPanel(tr("F − %1").arg(ref_name), tr("nT"));
-    series_->addSeries(panel_residual_, tr("raw"), time, difference(*dive->tmi_raw_nT, *dive->reference_nT),
+    panel_residual_ = series_->addPanel(tr("F − ref."), tr("nT"));
+    series_->addSeries(panel_residual_, tr("raw − %1").arg(ref_name), time,
+                       difference(*dive->tmi_raw_nT, *dive->reference_nT),
                        widgets::TimeSeriesView::defaultColour(0));
   } else {
     panel_residual_ = -1;
@@ -988,14 +1067,14 @@ void MainWindow::showDive() {
                        widgets::TimeSeriesView::defaultColour(2));
   }
   if (!l.pitch_deg.empty() || !l.roll_deg.empty()) {
-    const int panel = series_->addPanel(tr("Pitch and roll"), tr("°"));
+    const int panel = series_->addPanel(tr("Attitude"), tr("°"));
     if (const Series s = channel(dive, l.pitch_deg))
       series_->addSeries(panel, tr("pitch"), time, s, widgets::TimeSeriesView::defaultColour(3));
     if (const Series s = channel(dive, l.roll_deg))
       series_->addSeries(panel, tr("roll"), time, s, widgets::TimeSeriesView::defaultColour(4));
   }
   if (!l.depth_m.empty() || !l.altitude_m.empty()) {
-    const int panel = series_->addPanel(tr("Depth and altitude"), tr("m"));
+    const int panel = series_->addPanel(tr("Depth"), tr("m"));
     if (const Series s = channel(dive, l.depth_m))
       series_->addSeries(panel, tr("depth"), time, s, widgets::TimeSeriesView::defaultColour(5));
     if (const Series s = channel(dive, l.altitude_m))
@@ -1295,6 +1374,17 @@ void MainWindow::rebuildRecentMenu() {
   }
 }
 
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (centre_laid_out_) return;
+  centre_laid_out_ = true;
+  // The time series gets the larger share: it is where the analyst picks and compares.
+  if (centre_sizes_.isEmpty() || !centre_->restoreState(centre_sizes_)) {
+    const int width = std::max(600, centre_->width());
+    centre_->setSizes({width * 58 / 100, width * 42 / 100});
+  }
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (!maybeSave()) {
     event->ignore();
@@ -1302,7 +1392,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   }
   QSettings settings;
   settings.setValue(kGeometryKey, saveGeometry());
-  settings.setValue(kStateKey, saveState());
+  settings.setValue(kStateKey, saveState(kLayoutVersion));
+  settings.setValue(kSplitterKey, centre_->saveState());
   if (job_) job_->cancel();
   // A clean exit leaves nothing to recover.
   QFile::remove(autosavePath());

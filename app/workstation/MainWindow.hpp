@@ -21,6 +21,7 @@ class QLabel;
 class QMenu;
 class QProgressBar;
 class QPushButton;
+class QSplitter;
 class QTabWidget;
 class QTimer;
 
@@ -68,6 +69,9 @@ class MainWindow : public QMainWindow {
   /// PNG of the view on screen in the map tabs or the time series.
   bool exportViewImage(QWidget* view, const QString& path);
   bool loadTargets(const QString& path);
+  /// The client QA report of the saved project (the chain of `auvmag report`, on a worker),
+  /// then its PDF; reportFinished() follows. False when the project is unsaved.
+  bool writeReport(const QString& pdf_path);
 
   // Autosave and recovery after a crash.
   QString autosavePath() const;
@@ -96,6 +100,8 @@ class MainWindow : public QMainWindow {
   QComboBox* colourCombo() const { return colour_combo_; }
   QTabWidget* mapTabs() const { return map_tabs_; }
   QAction* undoAction() const { return undo_action_; }
+  /// Time-series id of the filtered-residual preview (−1 before a fit).
+  int previewSeries() const { return series_preview_; }
   QAction* redoAction() const { return redo_action_; }
 
   static constexpr int kMaxRecent = 8;
@@ -108,9 +114,11 @@ class MainWindow : public QMainWindow {
   void processingFinished();
   void gridFinished();
   void fomsDetected(int count);
+  void reportFinished(const QString& pdf_path);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
@@ -122,6 +130,9 @@ class MainWindow : public QMainWindow {
   void startJob(const QString& description, widgets::Job::Work work, std::function<void()> on_success);
   void setBusy(bool busy);
   void showError(const QString& title, const QString& text, const QString& details);
+  /// Runs `write` (an atomic core writer); its exception becomes an error dialog.
+  bool writeProduct(const QString& title, const QString& failure, const QString& path,
+                    const std::function<void()>& write);
   void loadDive(const QStringList& paths, const QString& format_file,
                 std::shared_ptr<const project::Project> project);
   void openDialog(bool ask_for_format);
@@ -150,6 +161,9 @@ class MainWindow : public QMainWindow {
 
   widgets::TimeSeriesView* series_ = nullptr;
   QTabWidget* map_tabs_ = nullptr;
+  QSplitter* centre_ = nullptr;
+  QByteArray centre_sizes_;
+  bool centre_laid_out_ = false;
   widgets::TrackMapView* map_ = nullptr;
   widgets::TrackMapView* raw_map_ = nullptr;
   widgets::TrackMapView* cal_map_ = nullptr;

@@ -16,14 +16,11 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <malloc.h>
 
 #include "MainWindow.hpp"
 #include "map/TrackMapView.hpp"
 #include "plots/TimeSeriesView.hpp"
-#include "simulation/presets.hpp"
-#include "simulation/simulator.hpp"
-#include "simulation/write.hpp"
+#include "workstation_testing.hpp"
 
 namespace fs = std::filesystem;
 using auvmag::workstation::MainWindow;
@@ -32,18 +29,8 @@ namespace {
 
 const std::string& dayLog() {
   static const std::string path = [] {
-    const fs::path dir = fs::path(AUVMAG_BENCH_WORK_DIR) / "workstation_day";
-    const fs::path log = dir / "log.csv";
-    if (!fs::exists(log)) {
-      fs::create_directories(dir);
-      auvmag::simulation::SimulationConfig config = auvmag::simulation::preset("nemosens");
-      config.survey.lines = 60;
-      config.survey.line_length_m = 1700;
-      config.survey.tie_lines = 6;
-      const auto dive = auvmag::simulation::simulate(config, 7);
-      std::ofstream out(log);
-      auvmag::simulation::writeLogCsv(dive, out);
-    }
+    const fs::path log = fs::path(AUVMAG_BENCH_WORK_DIR) / "workstation_day" / "log.csv";
+    auvmag::testing::writeDayLongDive(log);
     return log.string();
   }();
   return path;
@@ -65,12 +52,14 @@ void drawAll(MainWindow& window) {
   window.trackView()->renderImage();
 }
 
-std::unique_ptr<MainWindow> openWindow(double* seconds = nullptr) {
+std::unique_ptr<MainWindow> openWindow(double* seconds = nullptr, double* empty_MB = nullptr) {
   auto window = std::make_unique<MainWindow>();
   window->setInteractive(false);
   window->resize(1600, 1000);
   window->show();
   QTest::qWaitForWindowExposed(window.get());
+  drawAll(*window);
+  if (empty_MB) *empty_MB = statusMB("VmRSS");
   QSignalSpy loaded(window.get(), &MainWindow::logLoaded);
   QElapsedTimer clock;
   clock.start();
@@ -87,14 +76,14 @@ void BM_OpenAndDraw(benchmark::State& state) {
   double samples = 0;
   bool first = true;
   for (auto _ : state) {
-    double seconds = 0;
-    auto window = openWindow(&seconds);
+    double seconds = 0, empty_MB = 0;
+    auto window = openWindow(&seconds, &empty_MB);
     state.SetIterationTime(seconds);
     samples = static_cast<double>(window->log()->size());
     if (first) {  // the process has held one dive only: what a user's session costs
+      state.counters["empty_window_MB"] = empty_MB;
       state.counters["rss_MB"] = statusMB("VmRSS");
-      malloc_trim(0);
-      state.counters["trim_MB"] = statusMB("VmRSS");
+      state.counters["dive_MB"] = statusMB("VmRSS") - empty_MB;
       state.counters["peak_MB"] = statusMB("VmHWM");
       first = false;
     }
@@ -142,12 +131,9 @@ BENCHMARK(BM_TimeSeriesFrame)->Arg(1000)->Arg(100)->Arg(10)->Unit(benchmark::kMi
 }  // namespace
 
 int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(auvmag::widgets::VtkOpenGLWidget::vtkSurfaceFormat());
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+  auvmag::testing::prepareVtkApplication();
   QApplication app(argc, argv);
-  QStandardPaths::setTestModeEnabled(true);
-  QApplication::setOrganizationName(QStringLiteral("auvmag"));
-  QApplication::setApplicationName(QStringLiteral("auvmag-workstation-bench"));
+  auvmag::testing::useTestSettings("auvmag-workstation-bench");
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   frame_window.reset();  // before the QApplication goes

@@ -41,19 +41,16 @@
 #include "jobs/Job.hpp"
 #include "map/TrackMapView.hpp"
 #include "summary/LogSummaryWidget.hpp"
+#include "workstation_testing.hpp"
 
 using auvmag::widgets::Job;
 using auvmag::widgets::TrackMapView;
 using auvmag::workstation::MainWindow;
 
 int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(auvmag::widgets::VtkOpenGLWidget::vtkSurfaceFormat());
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+  auvmag::testing::prepareVtkApplication();
   QApplication app(argc, argv);
-  // Keep the user's recent files and window layout out of the tests (and vice versa).
-  QStandardPaths::setTestModeEnabled(true);
-  QApplication::setOrganizationName(QStringLiteral("auvmag"));
-  QApplication::setApplicationName(QStringLiteral("auvmag-workstation-test"));
+  auvmag::testing::useTestSettings("auvmag-workstation-test");
   return Catch::Session().run(argc, argv);
 }
 

@@ -45,23 +45,22 @@
 #include "map/TrackMapView.hpp"
 #include "plots/TimeSeriesView.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
+#include "processing/butterworth.hpp"
 #include "processing/processed_csv.hpp"
 #include "project/project.hpp"
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
 #include "simulation/write.hpp"
+#include "workstation_testing.hpp"
 
 namespace fs = std::filesystem;
 using auvmag::workstation::MainWindow;
 using nlohmann::json;
 
 int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(auvmag::widgets::VtkOpenGLWidget::vtkSurfaceFormat());
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+  auvmag::testing::prepareVtkApplication();
   QApplication app(argc, argv);
-  QStandardPaths::setTestModeEnabled(true);
-  QApplication::setOrganizationName(QStringLiteral("auvmag"));
-  QApplication::setApplicationName(QStringLiteral("auvmag-workstation-flow-test"));
+  auvmag::testing::useTestSettings("auvmag-workstation-flow-test");
   return Catch::Session().run(argc, argv);
 }
 
@@ -208,6 +207,35 @@ TEST_CASE("From a raw dive to a calibrated anomaly map and a GeoTIFF, without th
   CHECK(expected["foms"][0]["std_cal_nT"].get<double>() < 2.0);  // the paper's 40 → 2 nT
   window.calibrationWidget()->tabs()->setCurrentIndex(0);
   saveScreenshot(&window, QStringLiteral("workstation_calibrated.png"));
+
+  // Live preview: the filtered residual over the visible range follows the filter settings and
+  // matches the filter run over the whole dive (the preview pads its range against the
+  // filter's start-up), here 5 minutes into the survey lines.
+  const auto& log_time = doc.log()->time_s;
+  const double mid_s = sim.fom.end_s + 0.5 * (log_time.back() - sim.fom.end_s);
+  window.timeSeries()->setTimeRange(mid_s - 150, mid_s + 150);
+  window.processOptions()->cutoffBox()->setValue(0.25);
+  QTest::qWait(400);
+  REQUIRE(window.previewSeries() >= 0);
+  CHECK(window.timeSeries()->isSeriesVisible(window.previewSeries()));
+  const auto preview = window.timeSeries()->seriesValues(window.previewSeries());
+  auvmag::processing::FilterOptions filter;
+  filter.cutoff_Hz = 0.25;
+  const std::vector<double> whole =
+      auvmag::processing::lowPassSegments(log_time, *doc.calibration()->tmi_cal_nT, filter);
+  const auto& reference = *doc.dive()->reference_nT;
+  std::size_t compared = 0;
+  double worst_nT = 0;
+  for (std::size_t i = 0; i < log_time.size(); ++i) {
+    if (log_time[i] < mid_s - 150 || log_time[i] > mid_s + 150) continue;
+    REQUIRE(std::isfinite((*preview)[i]));
+    worst_nT = std::max(worst_nT, std::abs((*preview)[i] - (whole[i] - reference[i])));
+    ++compared;
+  }
+  CHECK(compared > 2500);
+  CHECK(worst_nT < 0.01);
+  // Outside the padded range the preview draws nothing.
+  CHECK(std::isnan((*preview)[0]));
   saveScreenshot(window.calibrationWidget(), QStringLiteral("workstation_calibration_dock.png"));
 
   // Process: the preset's 10 lines and 3 tie lines cross 30 times.
@@ -426,21 +454,43 @@ TEST_CASE("A saved project reopens to the same state; autosave recovers after a 
     window.close();  // a clean exit leaves nothing to recover
     CHECK_FALSE(window.hasRecoverableAutosave());
   }
+  {
+    // The client report from the workstation is the CLI's `auvmag report` of the same project.
+    MainWindow window;
+    showAndWait(window);
+    QSignalSpy loaded(&window, &MainWindow::logLoaded);
+    REQUIRE(window.openProject(QString::fromStdString(project.string())));
+    REQUIRE(loaded.wait(60000));
+    const fs::path gui_pdf = sim.dir / "session" / "gui_report.pdf";
+    QSignalSpy reported(&window, &MainWindow::reportFinished);
+    REQUIRE(window.writeReport(QString::fromStdString(gui_pdf.string())));
+    REQUIRE(reported.wait(120000));
+    const fs::path cli_pdf = sim.dir / "session" / "cli_report.pdf";
+    QProcess cli;
+    cli.start(QStringLiteral(AUVMAG_CLI), {QStringLiteral("-q"), QStringLiteral("report"),
+                                           QString::fromStdString(project.string()), QStringLiteral("--out"),
+                                           QString::fromStdString(cli_pdf.string())});
+    REQUIRE(cli.waitForFinished(120000));
+    REQUIRE(cli.exitCode() == 0);
+    const auto text = [](const fs::path& pdf) {
+      QProcess to_text;
+      to_text.start(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), QString::fromStdString(pdf.string()),
+                                                  QStringLiteral("-")});
+      REQUIRE(to_text.waitForFinished(60000));
+      QStringList lines = QString::fromUtf8(to_text.readAllStandardOutput()).split(QLatin1Char('\n'));
+      lines.removeIf([](const QString& l) { return l.contains(QStringLiteral("Report generated")); });
+      return lines;
+    };
+    const QStringList gui_text = text(gui_pdf), cli_text = text(cli_pdf);
+    CHECK(gui_text.size() > 100);
+    CHECK(gui_text == cli_text);
+  }
 }
 
 TEST_CASE("Cancelling a fit on a day-long dive: the window answers within 100 ms throughout") {
   const fs::path dir = fs::path(AUVMAG_TEST_OUTPUT_DIR) / "workstation_flow" / "day";
   const fs::path log = dir / "log.csv";
-  if (!fs::exists(log)) {
-    fs::create_directories(dir);
-    auvmag::simulation::SimulationConfig config = auvmag::simulation::preset("nemosens");
-    config.survey.lines = 60;
-    config.survey.line_length_m = 1700;
-    config.survey.tie_lines = 6;
-    const auto dive = auvmag::simulation::simulate(config, 7);
-    std::ofstream out(log);
-    auvmag::simulation::writeLogCsv(dive, out);
-  }
+  auvmag::testing::writeDayLongDive(log);
   MainWindow window;
   showAndWait(window);
   openAndWait(window, log);

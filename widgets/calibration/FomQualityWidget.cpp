@@ -2,7 +2,9 @@
 
 #include <QFormLayout>
 #include <QGroupBox>
-#include <QHBoxLayout>
+#include <QBoxLayout>
+#include <QVBoxLayout>
+#include <QResizeEvent>
 #include <QLabel>
 #include <QLocale>
 #include <cmath>
@@ -24,7 +26,8 @@ QString hms(double seconds) {
 }  // namespace
 
 FomQualityWidget::FomQualityWidget(QWidget* parent) : QWidget(parent) {
-  auto* layout = new QHBoxLayout(this);
+  layout_ = new QBoxLayout(QBoxLayout::LeftToRight, this);
+  QBoxLayout* layout = layout_;
   auto* box = new QGroupBox(tr("Calibration manoeuvre"), this);
   auto* form = new QFormLayout(box);
   form->setLabelAlignment(Qt::AlignRight);
@@ -53,6 +56,12 @@ FomQualityWidget::FomQualityWidget(QWidget* parent) : QWidget(parent) {
   rose_layout->addWidget(rose_);
   layout->addWidget(rose_box, 2);
   clear();
+}
+
+void FomQualityWidget::resizeEvent(QResizeEvent* event) {
+  // Side by side when there is room, the rose under the figures in a narrow dock.
+  layout_->setDirection(event->size().width() < 560 ? QBoxLayout::TopToBottom : QBoxLayout::LeftToRight);
+  QWidget::resizeEvent(event);
 }
 
 void FomQualityWidget::addField(QFormLayout* form, const QString& key, const QString& label) {

@@ -7,6 +7,7 @@
 
 #include "calibration/fom_quality.hpp"
 
+class QBoxLayout;
 class QFormLayout;
 class QLabel;
 
@@ -29,12 +30,16 @@ class FomQualityWidget : public QWidget {
   QString valueText(const QString& key) const;
   HeadingRoseWidget* headingRose() const { return rose_; }
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
   void addField(QFormLayout* form, const QString& key, const QString& label);
   void set(const QString& key, const QString& text);
 
   QList<QPair<QString, QLabel*>> fields_;
   HeadingRoseWidget* rose_ = nullptr;
+  QBoxLayout* layout_ = nullptr;
 };
 
 }  // namespace auvmag::widgets
