@@ -2,10 +2,14 @@
 # MainWindow the executable shows.
 add_library(auvmag_workstation_ui STATIC
   MainWindow.cpp MainWindow.hpp
+  Language.cpp Language.hpp
   SurveyDocument.cpp SurveyDocument.hpp)
 add_library(auvmag::workstation_ui ALIAS auvmag_workstation_ui)
 set_target_properties(auvmag_workstation_ui PROPERTIES AUTOMOC ON)
 target_include_directories(auvmag_workstation_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(auvmag_workstation_ui PRIVATE
+  AUVMAG_INSTALL_DATADIR="${AUVMAG_INSTALL_DATADIR}"
+  AUVMAG_BUILD_TRANSLATIONS_DIR="${PROJECT_BINARY_DIR}/translations")
 target_compile_options(auvmag_workstation_ui PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 target_link_libraries(auvmag_workstation_ui PUBLIC auvmag::widgets Qt6::Widgets)

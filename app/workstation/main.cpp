@@ -9,6 +9,7 @@
 #include <QSurfaceFormat>
 #include <cstring>
 
+#include "Language.hpp"
 #include "MainWindow.hpp"
 #include "vtk/VtkOpenGLWidget.hpp"
 
@@ -25,6 +26,13 @@ void describe(QCommandLineParser& parser, const QCommandLineOption& format_optio
                                QObject::tr("[LOG...|PROJECT]"));
 }
 
+// Built after the translators are installed, so that its description is translated.
+QCommandLineOption formatOption() {
+  return QCommandLineOption(QStringLiteral("format"),
+                            QObject::tr("Format file describing the CSV layout."),
+                            QObject::tr("FILE"));
+}
+
 bool onlyAsksForInformation(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
     for (const char* flag : {"-h", "--help", "--help-all", "-v", "--version"})
@@ -35,16 +43,15 @@ bool onlyAsksForInformation(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  QCommandLineOption format_option(QStringLiteral("format"),
-                                   QObject::tr("Format file describing the CSV layout."),
-                                   QObject::tr("FILE"));
   // --help and --version must work without a display, so they get no GUI application.
   if (onlyAsksForInformation(argc, argv)) {
     QCoreApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("auvmag"));
     QCoreApplication::setApplicationName(QStringLiteral("auvmag-workstation"));
     QCoreApplication::setApplicationVersion(QStringLiteral(AUVMAG_VERSION));
+    auvmag::workstation::installTranslators(app, auvmag::workstation::languageSetting());
     QCommandLineParser parser;
-    describe(parser, format_option);
+    describe(parser, formatOption());
     parser.process(app);  // prints and exits
     return 0;
   }
@@ -56,8 +63,11 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName(QStringLiteral("auvmag"));
   QApplication::setApplicationName(QStringLiteral("auvmag-workstation"));
   QApplication::setApplicationVersion(QStringLiteral(AUVMAG_VERSION));
+  // The settings (organization and application names) hold the language chosen in View ▸ Language.
+  auvmag::workstation::installTranslators(app, auvmag::workstation::languageSetting());
   QApplication::setApplicationDisplayName(QObject::tr("auvmag workstation"));
 
+  const QCommandLineOption format_option = formatOption();
   QCommandLineParser parser;
   describe(parser, format_option);
   parser.process(app);

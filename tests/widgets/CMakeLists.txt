@@ -50,3 +50,13 @@ target_compile_definitions(bench_workstation PRIVATE AUVMAG_CLI="$<TARGET_FILE:a
 add_dependencies(bench_workstation auvmag)
 vtk_module_autoinit(TARGETS bench_workstation MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+# The French translation loaded as the workstation loads it (translations/auvmag_fr.ts).
+auvmag_add_test(widgets/translation_fr GUI OWN_MAIN
+  SOURCES test_translation_fr.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets)
+vtk_module_autoinit(TARGETS test_widgets_translation_fr MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+# widgets/report: the QA report's figure primitives and PDF pages (offscreen).
+auvmag_add_test(widgets/report_pdf OWN_MAIN SOURCES test_report_pdf.cpp LIBS auvmag::widgets_report)

@@ -1,0 +1,2621 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="fr">
+<context>
+    <name>CrossoverReviewWidget</name>
+    <message>
+        <location filename="../widgets/crossovers/CrossoverReviewWidget.cpp" line="+21"/>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+</context>
+<context>
+    <name>ParameterDisplay</name>
+    <message>
+        <location filename="../widgets/calibration/ParameterDisplay.cpp" line="+17"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nT</source>
+        <translation>nT</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <location filename="../app/workstation/main.cpp" line="+20"/>
+        <source>Calibrate AUV magnetometer dive logs and map their magnetic anomalies.</source>
+        <translation>Étalonner les magnétomètres des journaux de plongée d&apos;AUV et cartographier leurs anomalies magnétiques.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>CSV files of one dive log, or a project file (.json).</source>
+        <translation>Fichiers CSV d&apos;un journal de plongée, ou un fichier de projet (.json).</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>[LOG...|PROJECT]</source>
+        <translation>[JOURNAL...|PROJET]</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Format file describing the CSV layout.</source>
+        <translation>Fichier de format décrivant la structure du CSV.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>FILE</source>
+        <translation>FICHIER</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>auvmag workstation</source>
+        <translation>Station de travail auvmag</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Recover Unsaved Work</source>
+        <translation>Récupérer le travail non enregistré</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The last session ended unexpectedly. Recover its unsaved project?</source>
+        <translation>La dernière session s&apos;est terminée de façon inattendue. Récupérer son projet non enregistré&#xa0;?</translation>
+    </message>
+</context>
+<context>
+    <name>Report</name>
+    <message>
+        <location filename="../widgets/report/ReportPdf.cpp" line="+54"/>
+        <source>Raw anomaly map</source>
+        <translation>Carte de l&apos;anomalie brute</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Uncalibrated total field minus IGRF-14 (tmi_raw − igrf_f), levelled by the median of each profile.</source>
+        <translation>Champ total non étalonné moins l&apos;IGRF-14 (tmi_raw − igrf_f), nivelé par la médiane de chaque profil.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Calibrated anomaly map</source>
+        <translation>Carte de l&apos;anomalie étalonnée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Calibrated, low-passed total field minus IGRF-14, levelled by the median of each profile (the processed anomaly).</source>
+        <translation>Champ total étalonné et filtré passe-bas moins l&apos;IGRF-14, nivelé par la médiane de chaque profil (l&apos;anomalie traitée).</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>QA report — %1</source>
+        <translation>Rapport de contrôle qualité — %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+114"/>
+        <source>auvmag %1</source>
+        <translation>auvmag %1</translation>
+    </message>
+    <message>
+        <location line="-113"/>
+        <source>Page %1</source>
+        <translation>Page %1</translation>
+    </message>
+    <message>
+        <location line="+89"/>
+        <source>Summary</source>
+        <translation>Synthèse</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Magnetic survey QA report</source>
+        <translation>Rapport de contrôle qualité du levé magnétique</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Project file</source>
+        <translation>Fichier de projet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Survey dates (UTC)</source>
+        <translation>Dates du levé (UTC)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 to %2 (%3 h)</source>
+        <translation>du %1 au %2 (%3 h)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Area (WGS84)</source>
+        <translation>Zone (WGS84)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>latitude %1° to %2°, longitude %3° to %4°</source>
+        <translation>latitude de %1° à %2°, longitude de %3° à %4°</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Map extent (UTM, EPSG:%1)</source>
+        <translation>Emprise de la carte (UTM, EPSG:%1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>easting %1 to %2 m, northing %3 to %4 m</source>
+        <translation>abscisse de %1 à %2 m, ordonnée de %3 à %4 m</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+272"/>
+        <source>Samples</source>
+        <translation>Échantillons</translation>
+    </message>
+    <message>
+        <location line="-269"/>
+        <source>Sensor and navigation logs</source>
+        <translation>Journaux du capteur et de navigation</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Calibration model</source>
+        <translation>Modèle d&apos;étalonnage</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Olsen 9-parameter scalar calibration (S, u, O) against %1</source>
+        <translation>Étalonnage scalaire à 9 paramètres d&apos;Olsen (S, u, O) par rapport à %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+465"/>
+        <source>Calibration manoeuvres</source>
+        <translation>Manœuvres d&apos;étalonnage</translation>
+    </message>
+    <message>
+        <location line="-464"/>
+        <source>Software</source>
+        <translation>Logiciel</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Report generated (UTC)</source>
+        <translation>Rapport généré le (UTC)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Item</source>
+        <translation>Élément</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+7"/>
+        <location line="+146"/>
+        <source>Value</source>
+        <translation>Valeur</translation>
+    </message>
+    <message>
+        <location line="-151"/>
+        <source>Settings used</source>
+        <translation>Réglages utilisés</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Every key of the project file as it was run (paths relative to the project file).</source>
+        <translation>Chaque clé du fichier de projet telle qu&apos;exécutée (chemins relatifs au fichier de projet).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Setting</source>
+        <translation>Réglage</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Calibration manoeuvre %1</source>
+        <translation>Manœuvre d&apos;étalonnage %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Calibration manoeuvre %1 of %2</source>
+        <translation>Manœuvre d&apos;étalonnage %1 sur %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 to %2 (%3 s), %4 samples in the fit; heading coverage %5°; footprint %6 m; pitch %7° to %8°, roll %9° to %10°.</source>
+        <translation>De %1 à %2 (%3 s), %4 échantillons dans l&apos;ajustement&#xa0;; couverture en cap %5°&#xa0;; emprise %6 m&#xa0;; tangage de %7° à %8°, roulis de %9° à %10°.</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Track</source>
+        <translation>Trajectoire</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>East (m)</source>
+        <translation>Est (m)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>North (m)</source>
+        <translation>Nord (m)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>start</source>
+        <translation>début</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Heading (°)</source>
+        <translation>Cap (°)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pitch (°)</source>
+        <translation>Tangage (°)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Roll (°)</source>
+        <translation>Roulis (°)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+27"/>
+        <source>Time since start (s)</source>
+        <translation>Temps depuis le début (s)</translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <source>Before calibration</source>
+        <translation>Avant étalonnage</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>F − F_ref, raw (nT)</source>
+        <translation>F − F_ref, brut (nT)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>After calibration</source>
+        <translation>Après étalonnage</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>F − F_ref, calibrated (nT)</source>
+        <translation>F − F_ref, étalonné (nT)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1: STD %2 nT, peak-to-peak %3 nT</source>
+        <translation>%1&#xa0;: écart-type %2 nT, crête à crête %3 nT</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>STD %1 → %2 nT, peak-to-peak %3 → %4 nT, heading effect %5 → %6 nT (before → after calibration, final parameters).</source>
+        <translation>Écart-type %1 → %2 nT, crête à crête %3 → %4 nT, effet de cap %5 → %6 nT (avant → après étalonnage, paramètres finaux).</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+288"/>
+        <source>nT</source>
+        <translation>nT</translation>
+    </message>
+    <message>
+        <location line="-283"/>
+        <source>Calibration parameters</source>
+        <translation>Paramètres d&apos;étalonnage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Final calibration parameters</source>
+        <translation>Paramètres d&apos;étalonnage finaux</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Model H_mes = S·P·H + O (Olsen et al. 2003). Reference: %1. Solution: %2 (strategy %3). Residual STD %4 nT over %5 samples, %6 iterations (%7).</source>
+        <translation>Modèle H_mes = S·P·H + O (Olsen et al. 2003). Référence&#xa0;: %1. Solution&#xa0;: %2 (stratégie %3). Écart-type résiduel %4 nT sur %5 échantillons, %6 itérations (%7).</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>(none)</source>
+        <translation>(aucune)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not determined: held at its prior</source>
+        <translation>non déterminé&#xa0;: maintenu à sa valeur a priori</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>determined</source>
+        <translation>déterminé</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Parameter</source>
+        <translation>Paramètre</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>σ (1 sigma)</source>
+        <translation>σ (1 sigma)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Unit</source>
+        <translation>Unité</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Status</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Calibration warnings</source>
+        <translation>Avertissements de l&apos;étalonnage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>None.</source>
+        <translation>Aucun.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Parameter stability</source>
+        <translation>Stabilité des paramètres</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Parameters fitted on each manoeuvre</source>
+        <translation>Paramètres ajustés sur chaque manœuvre</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Each manoeuvre fitted on its own: value ± 1 σ per manoeuvre (red: flagged as inconsistent), the final solution as a dashed line (Oehler et al. 2024, Fig. 11).</source>
+        <translation>Chaque manœuvre ajustée seule&#xa0;: valeur ± 1 σ par manœuvre (en rouge&#xa0;: signalée comme incohérente), la solution finale en tirets (Oehler et al. 2024, fig. 11).</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <location line="+67"/>
+        <source>FoM</source>
+        <translation>FoM</translation>
+    </message>
+    <message>
+        <location line="-66"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Cross-validation</source>
+        <translation>Validation croisée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>STD of F_cal − F_ref (nT) on each manoeuvre (columns) with the parameters fitted on each manoeuvre (rows). Selected: FoM %1; final solution: %2.</source>
+        <translation>Écart-type de F_cal − F_ref (nT) sur chaque manœuvre (colonnes) avec les paramètres ajustés sur chaque manœuvre (lignes). Retenue&#xa0;: FoM %1&#xa0;; solution finale&#xa0;: %2.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Fitted on</source>
+        <translation>Ajusté sur</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>on FoM %1</source>
+        <translation>sur la FoM %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>FoM %1 (flagged)</source>
+        <translation>FoM %1 (signalée)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+303"/>
+        <source>FoM %1</source>
+        <translation>FoM %1</translation>
+    </message>
+    <message>
+        <location line="-296"/>
+        <source>FoM %1 flagged: %2</source>
+        <translation>FoM %1 signalée&#xa0;: %2</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Tables</source>
+        <translation>Tableaux</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Table 1: calibration manoeuvres</source>
+        <translation>Tableau 1&#xa0;: manœuvres d&apos;étalonnage</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+1"/>
+        <location line="+1"/>
+        <source>%1 → %2</source>
+        <translation>%1 → %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Start (UTC)</source>
+        <translation>Début (UTC)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Duration (s)</source>
+        <translation>Durée (s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max heading effect raw → cal (nT)</source>
+        <translation>Effet de cap max. brut → étalonné (nT)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>STD vs reference raw → cal (nT)</source>
+        <translation>Écart-type / référence brut → étalonné (nT)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Peak-to-peak raw → cal (nT)</source>
+        <translation>Crête à crête brut → étalonné (nT)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Table 2: crossover differences</source>
+        <translation>Tableau 2&#xa0;: écarts aux recoupements</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Field</source>
+        <translation>Champ</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+36"/>
+        <source>Crossings</source>
+        <translation>Recoupements</translation>
+    </message>
+    <message>
+        <location line="-36"/>
+        <source>STD (nT)</source>
+        <translation>Écart-type (nT)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Max |difference| (nT)</source>
+        <translation>|Écart| max. (nT)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mean (nT)</source>
+        <translation>Moyenne (nT)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Crossover differences</source>
+        <translation>Écarts aux recoupements</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>%1: %2 crossings, STD %3 nT</source>
+        <translation>%1&#xa0;: %2 recoupements, écart-type %3 nT</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Crossover difference (nT)</source>
+        <translation>Écart au recoupement (nT)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Colours saturate at the 2nd and 98th percentiles of both maps: %1 to %2 nT.</source>
+        <translation>Les couleurs saturent aux 2e et 98e centiles des deux cartes&#xa0;: de %1 à %2 nT.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>No grid.</source>
+        <translation>Pas de grille.</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Easting (m), UTM zone %1%2</source>
+        <translation>Abscisse (m), zone UTM %1%2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Northing (m)</source>
+        <translation>Ordonnée (m)</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>%1 × %2 cells of %3 m (EPSG:%4), gridded field %5; %6 targets. Arrow: UTM grid north.</source>
+        <translation>%1 × %2 mailles de %3 m (EPSG:%4), champ maillé %5&#xa0;; %6 cibles. Flèche&#xa0;: nord du quadrillage UTM.</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <location line="+1"/>
+        <source>Processing chain</source>
+        <translation>Chaîne de traitement</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>yes</source>
+        <translation>oui</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>no</source>
+        <translation>non</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Read the logs</source>
+        <translation>Lecture des journaux</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 files, %2 samples; streams interpolated onto the magnetometer times, gaps longer than %3 s left empty; strict: %4; format file: %5</source>
+        <translation>%1 fichiers, %2 échantillons&#xa0;; flux interpolés aux instants du magnétomètre, lacunes de plus de %3 s laissées vides&#xa0;; strict&#xa0;: %4&#xa0;; fichier de format&#xa0;: %5</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+11"/>
+        <location line="+18"/>
+        <source>none</source>
+        <translation>aucun</translation>
+    </message>
+    <message>
+        <location line="-25"/>
+        <source>%1 manoeuvres (%2)</source>
+        <translation>%1 manœuvres (%2)</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>1 manoeuvre (%1)</source>
+        <translation>1 manœuvre (%1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>detected in the log</source>
+        <translation>détectées dans le journal</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>listed in the project</source>
+        <translation>listées dans le projet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Calibration fit</source>
+        <translation>Ajustement de l&apos;étalonnage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Olsen 9 parameters by least squares against %1; loss %2 (Huber scale %3 nT); strategy %4; solution %5</source>
+        <translation>9 paramètres d&apos;Olsen par moindres carrés par rapport à %1&#xa0;; perte %2 (échelle de Huber %3 nT)&#xa0;; stratégie %4&#xa0;; solution %5</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Huber</source>
+        <translation>Huber</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Apply the calibration</source>
+        <translation>Application de l&apos;étalonnage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>H_cal = P⁻¹ S⁻¹ (H_mes − O) at every sample: tmi_raw = |H_mes|, tmi_cal = |H_cal|</source>
+        <translation>H_cal = P⁻¹ S⁻¹ (H_mes − O) en chaque échantillon&#xa0;: tmi_raw = |H_mes|, tmi_cal = |H_cal|</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reference field</source>
+        <translation>Champ de référence</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>IGRF-14 total intensity at each sample&apos;s position, depth and time (igrf_f)</source>
+        <translation>Intensité totale de l&apos;IGRF-14 à la position, l&apos;immersion et l&apos;heure de chaque échantillon (igrf_f)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Low-pass filter</source>
+        <translation>Filtre passe-bas</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>zero-phase Butterworth, order %1, cutoff %2 Hz, at %3 Hz sampling; %4 segments filtered, %5 samples left unfiltered (tmi_filt)</source>
+        <translation>Butterworth à phase nulle, ordre %1, coupure %2 Hz, échantillonnage à %3 Hz&#xa0;; %4 segments filtrés, %5 échantillons non filtrés (tmi_filt)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Base station</source>
+        <translation>Station de base</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>external variation from %1 subtracted</source>
+        <translation>variation externe d&apos;après %1 soustraite</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Profiles</source>
+        <translation>Profils</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 profiles (%2), %3 samples on profiles</source>
+        <translation>%1 profils (%2), %3 échantillons sur les profils</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the log&apos;s line column</source>
+        <translation>colonne line du journal</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>found from the track</source>
+        <translation>déterminés d&apos;après la trajectoire</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Levelling</source>
+        <translation>Nivellement</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>anomaly = tmi_filt − igrf_f − the median of the same over its profile</source>
+        <translation>anomalie = tmi_filt − igrf_f − la médiane de cette différence sur son profil</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+43"/>
+        <source>Crossovers</source>
+        <translation>Recoupements</translation>
+    </message>
+    <message>
+        <location line="-42"/>
+        <source>differences at every crossing of two profiles, for %1</source>
+        <translation>écarts à chaque recoupement de deux profils, pour %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Grid</source>
+        <translation>Grille</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 of %2, cells of %3 m, no data beyond %4 m from a sample, EPSG:%5, %6 × %7 cells</source>
+        <translation>%1 de %2, mailles de %3 m, pas de données au-delà de %4 m d&apos;un échantillon, EPSG:%5, %6 × %7 mailles</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Products</source>
+        <translation>Produits</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Step</source>
+        <translation>Étape</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>What</source>
+        <translation>Opération</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Parameters</source>
+        <translation>Paramètres</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Warnings</source>
+        <translation>Avertissements</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Every warning raised</source>
+        <translation>Tous les avertissements émis</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No warning was raised.</source>
+        <translation>Aucun avertissement n&apos;a été émis.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Logs</source>
+        <translation>Journaux</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Calibration</source>
+        <translation>Étalonnage</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Processing</source>
+        <translation>Traitement</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Stage</source>
+        <translation>Étape</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Warning</source>
+        <translation>Avertissement</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Magnetic survey QA report — %1</source>
+        <translation>Rapport de contrôle qualité du levé magnétique — %1</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::CalibrationResultWidget</name>
+    <message>
+        <location filename="../widgets/calibration/CalibrationResultWidget.cpp" line="+77"/>
+        <source>Parameters</source>
+        <translation>Paramètres</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stability</source>
+        <translation>Stabilité</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Each cell is the STD (nT) of F_cal − F_ref on the FoM of its column, calibrated with the parameters fitted on the FoM of its row. The diagonal (bold) is each FoM&apos;s own fit, about the noise; large values off the diagonal mean the FoMs disagree. Green is the lowest value, red three times it or more.</source>
+        <translation>Chaque cellule donne l&apos;écart-type (nT) de F_cal − F_ref sur la FoM de sa colonne, étalonnée avec les paramètres ajustés sur la FoM de sa ligne. La diagonale (en gras) est l&apos;ajustement propre de chaque FoM, de l&apos;ordre du bruit&#xa0;; de fortes valeurs hors diagonale signifient que les FoM sont en désaccord. Le vert marque la plus faible valeur, le rouge trois fois celle-ci ou plus.</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Cross-validation</source>
+        <translation>Validation croisée</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Warnings</source>
+        <translation>Avertissements</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>(held)</source>
+        <translation>(fixé)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>No calibration yet.</source>
+        <translation>Pas encore d&apos;étalonnage.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+182"/>
+        <source>No warnings</source>
+        <translation>Aucun avertissement</translation>
+    </message>
+    <message>
+        <location line="-161"/>
+        <source>Final (%1)</source>
+        <translation>Final (%1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+55"/>
+        <source>FoM %1</source>
+        <translation>FoM %1</translation>
+    </message>
+    <message>
+        <location line="-43"/>
+        <source>%1 ± %2</source>
+        <translation>%1 ± %2</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Not determined by this manoeuvre: held at the prior.</source>
+        <translation>Non déterminé par cette manœuvre&#xa0;: maintenu à sa valeur a priori.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>This FoM is flagged as inconsistent with the others.</source>
+        <translation>Cette FoM est signalée comme incohérente avec les autres.</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Interval (UTC)</source>
+        <translation>Intervalle (UTC)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Samples</source>
+        <translation>Échantillons</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>STD raw → cal (nT)
+final solution</source>
+        <translation>Écart-type brut → étalonné (nT)
+solution finale</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>P2P raw → cal (nT)
+final solution</source>
+        <translation>Crête à crête brut → étalonné (nT)
+solution finale</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>STD cal (nT)
+own fit</source>
+        <translation>Écart-type étalonné (nT)
+ajustement propre</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>P2P cal (nT)
+own fit</source>
+        <translation>Crête à crête étalonné (nT)
+ajustement propre</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Own fit</source>
+        <translation>Ajustement propre</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 → %2</source>
+        <translation>%1 → %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1
+%2</source>
+        <translation>%1
+%2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+4"/>
+        <location line="+3"/>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%1, %n iteration(s)</source>
+        <translation>
+            <numerusform>%1, %n itération</numerusform>
+            <numerusform>%1, %n itérations</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>joint fit over FoMs %1</source>
+        <translation>ajustement conjoint sur les FoM %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the fit of FoM %1</source>
+        <translation>l&apos;ajustement de la FoM %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>Final solution: %1 (strategy %2, reference %3). %4 after %n iteration(s); residual STD %5 nT over %6 samples.</source>
+        <translation>
+            <numerusform>Solution finale&#xa0;: %1 (stratégie %2, référence %3). %4 après %n itération&#xa0;; écart-type résiduel %5 nT sur %6 échantillons.</numerusform>
+            <numerusform>Solution finale&#xa0;: %1 (stratégie %2, référence %3). %4 après %n itérations&#xa0;; écart-type résiduel %5 nT sur %6 échantillons.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>fitted on FoM %1</source>
+        <translation>ajusté sur la FoM %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>on FoM %1</source>
+        <translation>sur la FoM %1</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>FoM %1 calibrated with its own fit</source>
+        <translation>FoM %1 étalonnée avec son propre ajustement</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>FoM %1 calibrated with the fit of FoM %2</source>
+        <translation>FoM %1 étalonnée avec l&apos;ajustement de la FoM %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Selected FoM: %1 (lowest mean STD on the other FoMs). FoMs in the final solution: %2.</source>
+        <translation>FoM retenue&#xa0;: %1 (plus faible écart-type moyen sur les autres FoM). FoM de la solution finale&#xa0;: %2.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+17"/>
+        <source>FoM %1: %2</source>
+        <translation>FoM %1&#xa0;: %2</translation>
+    </message>
+    <message>
+        <location line="-15"/>
+        <source>No FoM is flagged as inconsistent.</source>
+        <translation>Aucune FoM n&apos;est signalée comme incohérente.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Flagged as inconsistent:</source>
+        <translation>Signalées comme incohérentes&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Final fit: %1</source>
+        <translation>Ajustement final&#xa0;: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Warnings (%1)</source>
+        <translation>Avertissements (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::CrossoverReviewWidget</name>
+    <message>
+        <location filename="../widgets/crossovers/CrossoverReviewWidget.cpp" line="+8"/>
+        <source>Field:</source>
+        <translation>Champ&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>Profile</source>
+        <translation>Profil</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Mean (nT)</source>
+        <translation>Moyenne (nT)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>STD (nT)</source>
+        <translation>Écart-type (nT)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>RMS (nT)</source>
+        <translation>RMS (nT)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Differences seen from each profile: value on the profile − value on the other (GMT x2sys_report).</source>
+        <translation>Écarts vus de chaque profil&#xa0;: valeur sur le profil − valeur sur l&apos;autre (comme GMT x2sys_report).</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>No crossovers computed.</source>
+        <translation>Aucun recoupement calculé.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>%n crossing(s); STD %1 nT, mean %2 nT, max |diff| %3 nT</source>
+        <translation>
+            <numerusform>%n recoupement&#xa0;; écart-type %1 nT, moyenne %2 nT, |écart| max %3 nT</numerusform>
+            <numerusform>%n recoupements&#xa0;; écart-type %1 nT, moyenne %2 nT, |écart| max %3 nT</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>(%n left out where the field is NaN)</source>
+        <translation>
+            <numerusform>(%n écarté là où le champ vaut NaN)</numerusform>
+            <numerusform>(%n écartés là où le champ vaut NaN)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::CrossoverTableModel</name>
+    <message>
+        <location filename="../widgets/crossovers/CrossoverTableModel.cpp" line="+31"/>
+        <source>?</source>
+        <translation>?</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>#</source>
+        <translation>N°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Profile A</source>
+        <translation>Profil A</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Profile B</source>
+        <translation>Profil B</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time A (UTC)</source>
+        <translation>Heure A (UTC)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time B (UTC)</source>
+        <translation>Heure B (UTC)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Latitude (°)</source>
+        <translation>Latitude (°)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Longitude (°)</source>
+        <translation>Longitude (°)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Value A (nT)</source>
+        <translation>Valeur A (nT)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Value B (nT)</source>
+        <translation>Valeur B (nT)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A − B (nT)</source>
+        <translation>A − B (nT)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>|A − B| (nT)</source>
+        <translation>|A − B| (nT)</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::FomListWidget</name>
+    <message>
+        <location filename="../widgets/calibration/FomListWidget.cpp" line="+29"/>
+        <source>Use</source>
+        <translation>Utiliser</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Start (UTC)</source>
+        <translation>Début (UTC)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Duration</source>
+        <translation>Durée</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Footprint</source>
+        <translation>Emprise</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Headings</source>
+        <translation>Caps</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Source</source>
+        <translation>Origine</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Remove FoM</source>
+        <translation>Supprimer la FoM</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+3"/>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>FoM %1</source>
+        <translation>FoM %1</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::FomQualityWidget</name>
+    <message>
+        <location filename="../widgets/calibration/FomQualityWidget.cpp" line="+31"/>
+        <source>Calibration manoeuvre</source>
+        <translation>Manœuvre d&apos;étalonnage</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Start (UTC):</source>
+        <translation>Début (UTC)&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>End (UTC):</source>
+        <translation>Fin (UTC)&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Duration:</source>
+        <translation>Durée&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Samples:</source>
+        <translation>Échantillons&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Footprint:</source>
+        <translation>Emprise&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Extents:</source>
+        <translation>Étendue&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Depth:</source>
+        <translation>Immersion&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pitch:</source>
+        <translation>Tangage&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Roll:</source>
+        <translation>Roulis&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>IGRF range over footprint:</source>
+        <translation>Variation de l&apos;IGRF sur l&apos;emprise&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>IGRF horizontal gradient:</source>
+        <translation>Gradient horizontal de l&apos;IGRF&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Heading from:</source>
+        <translation>Source du cap&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Heading coverage:</source>
+        <translation>Couverture en cap&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Field directions (sphere):</source>
+        <translation>Directions du champ (sphère)&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max angle from mean:</source>
+        <translation>Angle max. à la moyenne&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Headings</source>
+        <translation>Caps</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <location line="+7"/>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>not in the log</source>
+        <translation>absent du journal</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 … %2 %3</source>
+        <translation>%1 … %2 %3</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 s (%2)</source>
+        <translation>%1 s (%2)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 m (diagonal)</source>
+        <translation>%1 m (diagonale)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 m east × %2 m north</source>
+        <translation>%1 m est × %2 m nord</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>no position in the log</source>
+        <translation>aucune position dans le journal</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+1"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 nT</source>
+        <translation>%1 nT</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 nT/m</source>
+        <translation>%1 nT/m</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>heading column</source>
+        <translation>colonne de cap</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>horizontal field direction (no heading column)</source>
+        <translation>direction du champ horizontal (pas de colonne de cap)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1° of 360°</source>
+        <translation>%1° sur 360°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 % of the cells</source>
+        <translation>%1 % des cellules</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::HeadingRoseWidget</name>
+    <message>
+        <location filename="../widgets/calibration/HeadingRoseWidget.cpp" line="+41"/>
+        <source>no heading data</source>
+        <translation>aucune donnée de cap</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1° of 360°</source>
+        <translation>%1° sur 360°</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>E</source>
+        <translation>E</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>S</source>
+        <translation>S</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>W</source>
+        <translation>O</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Heading coverage: %1</source>
+        <translation>Couverture en cap&#xa0;: %1</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::Job</name>
+    <message>
+        <location filename="../widgets/jobs/Job.cpp" line="+88"/>
+        <source>unknown error</source>
+        <translation>erreur inconnue</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::LogSummaryWidget</name>
+    <message>
+        <location filename="../widgets/summary/LogSummaryWidget.cpp" line="+37"/>
+        <source>Dive log</source>
+        <translation>Journal de plongée</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Files:</source>
+        <translation>Fichiers&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Samples:</source>
+        <translation>Échantillons&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rate:</source>
+        <translation>Cadence&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Start (UTC):</source>
+        <translation>Début (UTC)&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>End (UTC):</source>
+        <translation>Fin (UTC)&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Duration:</source>
+        <translation>Durée&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Columns:</source>
+        <translation>Colonnes&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time gaps:</source>
+        <translation>Lacunes temporelles&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Latitude:</source>
+        <translation>Latitude&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Longitude:</source>
+        <translation>Longitude&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Depth:</source>
+        <translation>Immersion&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rows skipped:</source>
+        <translation>Lignes ignorées&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+39"/>
+        <source>Warnings</source>
+        <translation>Avertissements</translation>
+    </message>
+    <message>
+        <location line="-4"/>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>none</source>
+        <translation>aucune</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n gap(s), %1 s in total</source>
+        <translation>
+            <numerusform>%n lacune, %1 s au total</numerusform>
+            <numerusform>%n lacunes, %1 s au total</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+1"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Warnings: none</source>
+        <translation>Avertissements&#xa0;: aucun</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Warnings (%1)</source>
+        <translation>Avertissements (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::ParameterStabilityChart</name>
+    <message>
+        <location filename="../widgets/calibration/ParameterStabilityChart.cpp" line="+104"/>
+        <source>No calibration result</source>
+        <translation>Aucun résultat d&apos;étalonnage</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>FoM fit ± 1σ</source>
+        <translation>Ajustement de la FoM ± 1σ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>flagged FoM</source>
+        <translation>FoM signalée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>held (not determined)</source>
+        <translation>fixé (non déterminé)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>final solution (%1)</source>
+        <translation>solution finale (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::ProcessOptionsWidget</name>
+    <message>
+        <location filename="../widgets/processing/ProcessOptionsWidget.cpp" line="+32"/>
+        <source>Low-pass filter (Butterworth, zero phase)</source>
+        <translation>Filtre passe-bas (Butterworth, phase nulle)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Live preview on the visible range</source>
+        <translation>Aperçu en direct sur l&apos;intervalle visible</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cutoff</source>
+        <translation>Fréquence de coupure</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Order</source>
+        <translation>Ordre</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Profiles</source>
+        <translation>Profils</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Find the profiles from the track (ignore the log&apos;s line column)</source>
+        <translation>Déterminer les profils à partir de la trajectoire (ignorer la colonne line du journal)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+13"/>
+        <location line="+4"/>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <location line="-16"/>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Only runs along the survey&apos;s two axes</source>
+        <translation>Seulement les segments le long des deux axes du levé</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Shortest profile</source>
+        <translation>Profil le plus court</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Course spread</source>
+        <translation>Dispersion de la route</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Grid</source>
+        <translation>Grille</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Natural neighbour (Sibson)</source>
+        <translation>Voisins naturels (Sibson)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Linear (Delaunay)</source>
+        <translation>Linéaire (Delaunay)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>3 × cell</source>
+        <translation>3 × maille</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Field</source>
+        <translation>Champ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cell size</source>
+        <translation>Taille de maille</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Method</source>
+        <translation>Méthode</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No data beyond</source>
+        <translation>Pas de données au-delà de</translation>
+    </message>
+    <message>
+        <location line="+78"/>
+        <source>The cutoff must be below the Nyquist frequency (%1 Hz).</source>
+        <translation>La fréquence de coupure doit être inférieure à la fréquence de Nyquist (%1 Hz).</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Gain (zero phase): %1 at 0.1 Hz, %2 at the cutoff, %3 at 1 Hz; sampled at %4 Hz.</source>
+        <translation>Gain (phase nulle)&#xa0;: %1 à 0,1 Hz, %2 à la coupure, %3 à 1 Hz&#xa0;; échantillonnage à %4 Hz.</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::TimeSeriesView</name>
+    <message>
+        <location filename="../widgets/plots/TimeSeriesView.cpp" line="+457"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+120"/>
+        <source>UTC %1</source>
+        <translation>UTC %1</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::TrackMapView</name>
+    <message>
+        <location filename="../widgets/map/TrackMapView.cpp" line="+236"/>
+        <source>%1 km</source>
+        <translation>%1 km</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+    <message>
+        <location line="+189"/>
+        <location line="+597"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location line="-579"/>
+        <source>Open a dive log (File ▸ Open…) or drop CSV files here</source>
+        <translation>Ouvrez un journal de plongée (Fichier ▸ Ouvrir…) ou déposez ici des fichiers CSV</translation>
+    </message>
+    <message>
+        <location line="+281"/>
+        <source>This log has no positions (lat, lon): no track to show</source>
+        <translation>Ce journal n&apos;a pas de positions (lat, lon)&#xa0;: aucune trajectoire à afficher</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <location line="+149"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>Δ%1 (nT)</source>
+        <translation>Δ%1 (nT)</translation>
+    </message>
+    <message>
+        <location line="+55"/>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1  |  UTM %2%3 %4 E %5 N</source>
+        <translation>%1  |  UTM %2%3 %4 E %5 N</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>S</source>
+        <translation>S</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::TrackView3D</name>
+    <message>
+        <location filename="../widgets/map/TrackView3D.cpp" line="+97"/>
+        <source>depth (m)</source>
+        <translation>immersion (m)</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>east (m)</source>
+        <translation>est (m)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>north (m)</source>
+        <translation>nord (m)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>height (m)</source>
+        <translation>hauteur (m)</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Open a dive log with positions and depth to see it in 3D</source>
+        <translation>Ouvrez un journal de plongée avec positions et immersion pour le voir en 3D</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::workstation::MainWindow</name>
+    <message>
+        <location filename="../app/workstation/MainWindow.cpp" line="+117"/>
+        <location line="+1151"/>
+        <source>auvmag workstation[*]</source>
+        <translation>Station de travail auvmag[*]</translation>
+    </message>
+    <message>
+        <location line="-1132"/>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stop the running job</source>
+        <translation>Arrêter la tâche en cours</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Cancelling…</source>
+        <translation>Annulation…</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Ready: open a dive log (File ▸ Open) or a project</source>
+        <translation>Prêt&#xa0;: ouvrez un journal de plongée (Fichier ▸ Ouvrir) ou un projet</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>Raw (|H| before calibration)</source>
+        <translation>Brut (|H| avant étalonnage)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Calibrated</source>
+        <translation>Étalonné</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Map</source>
+        <translation>Carte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Raw | Calibrated</source>
+        <translation>Brut | Étalonné</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>3D</source>
+        <translation>3D</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Drag on the time axis, lasso on the map, or detect, to add a FoM.</source>
+        <translation>Glissez sur l&apos;axe des temps, tracez un lasso sur la carte ou lancez la détection pour ajouter une FoM.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Joint fit of the FoMs used</source>
+        <translation>Ajustement conjoint des FoM utilisées</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Best single FoM</source>
+        <translation>Meilleure FoM seule</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Solution:</source>
+        <translation>Solution&#xa0;:</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Calibration manoeuvres</source>
+        <translation>Manœuvres d&apos;étalonnage</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Calibration</source>
+        <translation>Étalonnage</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Processing</source>
+        <translation>Traitement</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Crossovers</source>
+        <translation>Recoupements</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Summary</source>
+        <translation>Résumé</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&amp;File</source>
+        <translation>&amp;Fichier</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Open Dive Log…</source>
+        <translation>&amp;Ouvrir un journal de plongée…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open one or more CSV files of a dive log</source>
+        <translation>Ouvrir un ou plusieurs fichiers CSV d&apos;un journal de plongée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open with &amp;Format File…</source>
+        <translation>Ouvrir avec un &amp;fichier de format…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open CSV files in another layout, described by a format file</source>
+        <translation>Ouvrir des fichiers CSV d&apos;une autre structure, décrite par un fichier de format</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open &amp;Project…</source>
+        <translation>Ouvrir un &amp;projet…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+329"/>
+        <source>Open Project</source>
+        <translation>Ouvrir un projet</translation>
+    </message>
+    <message>
+        <location line="-327"/>
+        <source>Projects (*.json);;All files (*)</source>
+        <translation>Projets (*.json);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Open &amp;Recent</source>
+        <translation>Ouvrir un fichier &amp;récent</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Save Project</source>
+        <translation>&amp;Enregistrer le projet</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+6"/>
+        <location line="+386"/>
+        <location line="+20"/>
+        <source>Save Project</source>
+        <translation>Enregistrer le projet</translation>
+    </message>
+    <message>
+        <location line="-411"/>
+        <location line="+6"/>
+        <location line="+405"/>
+        <source>Projects (*.json)</source>
+        <translation>Projets (*.json)</translation>
+    </message>
+    <message>
+        <location line="-407"/>
+        <source>Save Project &amp;As…</source>
+        <translation>Enregistrer le projet &amp;sous…</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Load &amp;Targets…</source>
+        <translation>Charger des &amp;cibles…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Known Targets (name, lat, lon)</source>
+        <translation>Cibles connues (nom, lat, lon)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>Fichiers CSV (*.csv);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Export</source>
+        <translation>E&amp;xporter</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Grid as &amp;GeoTIFF…</source>
+        <translation>Grille en &amp;GeoTIFF…</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>GeoTIFF (*.tif)</source>
+        <translation>GeoTIFF (*.tif)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Survey as Geo&amp;Package…</source>
+        <translation>Levé en Geo&amp;Package…</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>GeoPackage (*.gpkg)</source>
+        <translation>GeoPackage (*.gpkg)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Processed CSV…</source>
+        <translation>CSV &amp;traité…</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Calibration &amp;params.json…</source>
+        <translation>Étalonnage en params.&amp;json…</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Client QA &amp;Report (PDF)…</source>
+        <translation>&amp;Rapport qualité client (PDF)…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+666"/>
+        <location line="+7"/>
+        <source>Client QA Report</source>
+        <translation>Rapport qualité client</translation>
+    </message>
+    <message>
+        <location line="-673"/>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Runs the saved project&apos;s whole chain, as auvmag report does, and writes the PDF</source>
+        <translation>Exécute toute la chaîne du projet enregistré, comme auvmag report, et écrit le PDF</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Image of the View…</source>
+        <translation>&amp;Image de la vue…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Image of the View</source>
+        <translation>Image de la vue</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>PNG (*.png)</source>
+        <translation>PNG (*.png)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Édition</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rétablir</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Survey</source>
+        <translation>&amp;Levé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Detect FoMs</source>
+        <translation>&amp;Détecter les FoM</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Find the calibration manoeuvres in the dive</source>
+        <translation>Rechercher les manœuvres d&apos;étalonnage dans la plongée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Lasso FoM on the Map</source>
+        <translation>FoM au &amp;lasso sur la carte</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Draw round a manoeuvre on the map to add it as a FoM</source>
+        <translation>Entourer une manœuvre sur la carte pour l&apos;ajouter comme FoM</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Fit Calibration</source>
+        <translation>&amp;Ajuster l&apos;étalonnage</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Process Survey</source>
+        <translation>&amp;Traiter le levé</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Grid</source>
+        <translation>&amp;Grille</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;View</source>
+        <translation>&amp;Affichage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Fit All Views</source>
+        <translation>&amp;Recadrer toutes les vues</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&amp;Language</source>
+        <translation>&amp;Langue</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;System Language</source>
+        <translation>Langue du &amp;système</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+4"/>
+        <source>The language changes at the next start of the workstation</source>
+        <translation>La langue change au prochain démarrage de la station de travail</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Applies at the next start</source>
+        <translation>S&apos;applique au prochain démarrage</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Aide</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;About auvmag workstation</source>
+        <translation>À &amp;propos de la station de travail auvmag</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>About auvmag workstation</source>
+        <translation>À propos de la station de travail auvmag</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;b&gt;auvmag workstation&lt;/b&gt; %1&lt;br&gt;AUV magnetometer calibration and magnetic anomaly mapping.&lt;br&gt;&lt;br&gt;Time series: drag pans, the wheel zooms, drag on the time axis adds a FoM. Map: drag pans, the wheel zooms, &apos;r&apos; or Home fits.</source>
+        <translation>&lt;b&gt;Station de travail auvmag&lt;/b&gt; %1&lt;br&gt;Étalonnage des magnétomètres d&apos;AUV et cartographie des anomalies magnétiques.&lt;br&gt;&lt;br&gt;Séries temporelles&#xa0;: un glisser déplace, la molette zoome, un glisser sur l&apos;axe des temps ajoute une FoM. Carte&#xa0;: un glisser déplace, la molette zoome, «&#xa0;r&#xa0;» ou Origine recadre.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Main</source>
+        <translation>Principale</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source> Colour by: </source>
+        <translation> Couleur selon&#xa0;: </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Channel that colours the track</source>
+        <translation>Voie qui colore la trajectoire</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> Saturate: </source>
+        <translation> Saturer&#xa0;: </translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> % each end</source>
+        <translation> % à chaque extrémité</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Share of the values clipped at each end of the colour scales</source>
+        <translation>Part des valeurs écrêtées à chaque extrémité des échelles de couleur</translation>
+    </message>
+    <message>
+        <location line="+84"/>
+        <source>%1 failed</source>
+        <translation>Échec&#xa0;: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 failed.</source>
+        <translation>Échec&#xa0;: %1.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 cancelled</source>
+        <translation>Annulé&#xa0;: %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1…</source>
+        <translation>%1…</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>Open Dive Log</source>
+        <translation>Ouvrir un journal de plongée</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>CSV files (*.csv *.txt);;All files (*)</source>
+        <translation>Fichiers CSV (*.csv *.txt);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Open Format File</source>
+        <translation>Ouvrir un fichier de format</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Format files (*.json);;All files (*)</source>
+        <translation>Fichiers de format (*.json);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <location line="+389"/>
+        <source>The project could not be read.</source>
+        <translation>Le projet n&apos;a pas pu être lu.</translation>
+    </message>
+    <message>
+        <location line="-373"/>
+        <source>Loading %1</source>
+        <translation>Chargement de %1</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>Loaded %1</source>
+        <translation>Chargé&#xa0;: %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>Loaded %1 with %n warning(s)</source>
+        <translation>
+            <numerusform>Chargé&#xa0;: %1, avec %n avertissement</numerusform>
+            <numerusform>Chargé&#xa0;: %1, avec %n avertissements</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>The project could not be saved.</source>
+        <translation>Le projet n&apos;a pas pu être enregistré.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Saved %1</source>
+        <translation>Enregistré&#xa0;: %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Unsaved Changes</source>
+        <translation>Modifications non enregistrées</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The project has unsaved changes. Save them first?</source>
+        <translation>Le projet comporte des modifications non enregistrées. Les enregistrer d&apos;abord&#xa0;?</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Autosave failed: %1</source>
+        <translation>Échec de l&apos;enregistrement automatique&#xa0;: %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+34"/>
+        <source>%n target(s) from %1</source>
+        <translation>
+            <numerusform>%n cible depuis %1</numerusform>
+            <numerusform>%n cibles depuis %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Load Targets</source>
+        <translation>Charger des cibles</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The targets could not be read.</source>
+        <translation>Les cibles n&apos;ont pas pu être lues.</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Detecting FoMs</source>
+        <translation>Détection des FoM</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>detected</source>
+        <translation>détectée</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n FoM candidate(s) found</source>
+        <translation>
+            <numerusform>%n FoM candidate trouvée</numerusform>
+            <numerusform>%n FoM candidates trouvées</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Tick at least one FoM to fit</source>
+        <translation>Cochez au moins une FoM à ajuster</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Fitting the calibration</source>
+        <translation>Ajustement de l&apos;étalonnage</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Calibrated: STD of F − reference on FoM 1 %1 → %2 nT</source>
+        <translation>Étalonné&#xa0;: écart-type de F − référence sur la FoM 1 %1 → %2 nT</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Fit the calibration first</source>
+        <translation>Ajustez d&apos;abord l&apos;étalonnage</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Processing the survey</source>
+        <translation>Traitement du levé</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Processed: %1 profiles</source>
+        <translation>Traité&#xa0;: %1 profils</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Process the survey first</source>
+        <translation>Traitez d&apos;abord le levé</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Gridding %1</source>
+        <translation>Maillage de %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Grid: %1 × %2 cells of %3 m, EPSG:%4</source>
+        <translation>Grille&#xa0;: %1 × %2 mailles de %3 m, EPSG:%4</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Export GeoTIFF</source>
+        <translation>Exporter en GeoTIFF</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The GeoTIFF could not be written.</source>
+        <translation>Le GeoTIFF n&apos;a pas pu être écrit.</translation>
+    </message>
+    <message>
+        <location line="-7"/>
+        <location line="+80"/>
+        <source>Wrote %1</source>
+        <translation>Écrit&#xa0;: %1</translation>
+    </message>
+    <message>
+        <location line="-63"/>
+        <source>Export GeoPackage</source>
+        <translation>Exporter en GeoPackage</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The GeoPackage could not be written.</source>
+        <translation>Le GeoPackage n&apos;a pas pu être écrit.</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Export Processed CSV</source>
+        <translation>Exporter le CSV traité</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The CSV could not be written.</source>
+        <translation>Le CSV n&apos;a pas pu être écrit.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Export params.json</source>
+        <translation>Exporter params.json</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The calibration could not be written.</source>
+        <translation>L&apos;étalonnage n&apos;a pas pu être écrit.</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>Export Image</source>
+        <translation>Exporter l&apos;image</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The image could not be written.</source>
+        <translation>L&apos;image n&apos;a pas pu être écrite.</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>IGRF-14</source>
+        <translation>IGRF-14</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>f_ref</source>
+        <translation>f_ref</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>F − ref.</source>
+        <translation>F − réf.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>raw − %1</source>
+        <translation>brut − %1</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Attitude</source>
+        <translation>Attitude</translation>
+    </message>
+    <message>
+        <location line="-16"/>
+        <location line="+4"/>
+        <location line="+84"/>
+        <location line="+50"/>
+        <location line="+8"/>
+        <location line="+31"/>
+        <location line="+2"/>
+        <location line="+7"/>
+        <location line="+4"/>
+        <location line="+15"/>
+        <source>nT</source>
+        <translation>nT</translation>
+    </message>
+    <message>
+        <location line="-263"/>
+        <source>Save the project first: the report is of the saved project</source>
+        <translation>Enregistrez d&apos;abord le projet : le rapport porte sur le projet enregistré</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Writing the QA report</source>
+        <translation>Rédaction du rapport qualité</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The report could not be written.</source>
+        <translation>Le rapport n&apos;a pas pu être écrit.</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>TMI</source>
+        <translation>Champ total</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>raw TMI</source>
+        <translation>champ total brut</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Heading</source>
+        <translation>Cap</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+4"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="-4"/>
+        <source>heading</source>
+        <translation>cap</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>pitch</source>
+        <translation>tangage</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>roll</source>
+        <translation>roulis</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Depth</source>
+        <translation>Immersion</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>depth</source>
+        <translation>immersion</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>altitude</source>
+        <translation>altitude</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 samples</source>
+        <translation>%1 échantillons</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>FoM %1</source>
+        <translation>FoM %1</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>calibrated TMI</source>
+        <translation>champ total étalonné</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>calibrated</source>
+        <translation>étalonné</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>filtered preview</source>
+        <translation>aperçu filtré</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>Preview: %1</source>
+        <translation>Aperçu&#xa0;: %1</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Anomaly</source>
+        <translation>Anomalie</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>anomaly</source>
+        <translation>anomalie</translation>
+    </message>
+    <message>
+        <location line="+67"/>
+        <source>%1[*] — auvmag workstation</source>
+        <translation>%1[*] — station de travail auvmag</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>picked</source>
+        <translation>pointée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No samples in that range</source>
+        <translation>Aucun échantillon dans cet intervalle</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>FoM added (%1 s); Ctrl+Z undoes</source>
+        <translation>FoM ajoutée (%1 s)&#xa0;; Ctrl+Z pour annuler</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>lasso</source>
+        <translation>lasso</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>FoM added from the lasso</source>
+        <translation>FoM ajoutée au lasso</translation>
+    </message>
+    <message>
+        <location line="+55"/>
+        <source>(none)</source>
+        <translation>(aucun)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Clear List</source>
+        <translation>Effacer la liste</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::workstation::SurveyDocument</name>
+    <message>
+        <location filename="../app/workstation/SurveyDocument.cpp" line="+103"/>
+        <source>Add FoM</source>
+        <translation>Ajouter une FoM</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+0"/>
+        <source>Add %n FoM(s)</source>
+        <translation>
+            <numerusform>Ajouter %n FoM</numerusform>
+            <numerusform>Ajouter %n FoM</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Remove FoM %1</source>
+        <translation>Supprimer la FoM %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Use FoM %1</source>
+        <translation>Utiliser la FoM %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Leave out FoM %1</source>
+        <translation>Écarter la FoM %1</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <location line="+1"/>
+        <source>project</source>
+        <translation>projet</translation>
+    </message>
+</context>
+</TS>
