@@ -46,7 +46,8 @@ endif()
 
 if(NOT AUVMAG_CORE_ONLY)
   find_package(CLI11 REQUIRED)
-  find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test)
+  find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test
+               LinguistTools)
   qt_standard_project_setup()
   find_package(VTK REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonColor FiltersSources FiltersGeneral
@@ -60,6 +61,8 @@ if(NOT AUVMAG_CORE_ONLY)
 
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(translations)
+  add_subdirectory(packaging)
 
   install(FILES resources/igrf14coeffs.txt DESTINATION ${AUVMAG_INSTALL_DATADIR})
   install(DIRECTORY resources/sample DESTINATION ${AUVMAG_INSTALL_DATADIR})

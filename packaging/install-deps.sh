@@ -12,7 +12,8 @@ packages=(
   clang libclang-rt-14-dev
   xvfb xauth libgl1-mesa-dri
   python3-scipy python3-numpy
-  gmt gdal-bin
+  gmt gdal-bin poppler-utils
+  dpkg-dev desktop-file-utils appstream
 )
 
 sudo=""

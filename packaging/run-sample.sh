@@ -39,3 +39,6 @@ JSON
 echo
 echo "== auvmag run: calibrate, process, crossovers, grid, GeoTIFF and GeoPackage ($work/project.json)"
 "$auvmag" -q run "$work/project.json"
+echo
+echo "== auvmag report: the client QA report of the same project ($work/out/report.pdf)"
+"$auvmag" -q report "$work/project.json" --out "$work/out/report.pdf"
