@@ -28,6 +28,8 @@ fom=$(python3 -c 'import json,sys; f=json.load(open(sys.argv[1]))["foms"][0]; pr
   "$work/nemosens/truth.json")
 cat > "$work/project.json" <<JSON
 {
+  "survey": {"name": "nemosens simulated survey", "client": "auvmag sample",
+             "vehicle": "NemoSens (simulated)", "sensor": "3-axis fluxgate (simulated)"},
   "logs": ["nemosens/log.csv"],
   "calibration": {"foms": ["$fom"], "reference": "igrf", "strategy": "joint"},
   "processing": {"lowpass_Hz": 0.3, "order": 3},

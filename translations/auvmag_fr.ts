@@ -99,12 +99,12 @@
     </message>
     <message>
         <location line="+9"/>
-        <location line="+114"/>
+        <location line="+119"/>
         <source>auvmag %1</source>
         <translation>auvmag %1</translation>
     </message>
     <message>
-        <location line="-113"/>
+        <location line="-118"/>
         <source>Page %1</source>
         <translation>Page %1</translation>
     </message>
@@ -119,7 +119,27 @@
         <translation>Rapport de contrôle qualité du levé magnétique</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
+        <source>not given in the project</source>
+        <translation>non renseigné dans le projet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Client</source>
+        <translation>Client</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Vehicle</source>
+        <translation>Véhicule</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Magnetometer</source>
+        <translation>Magnétomètre</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Project file</source>
         <translation>Fichier de projet</translation>
     </message>

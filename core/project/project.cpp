@@ -132,7 +132,7 @@ Project readProject(const std::string& path) {
   const std::string text = buffer.str();
   const json j = parseJsonText<json>(text, path);
   const Reader r(text, path);
-  r.onlyKeys(j, "", {"logs", "format", "max_gap_s", "strict", "targets", "calibration",
+  r.onlyKeys(j, "", {"survey", "logs", "format", "max_gap_s", "strict", "targets", "calibration",
                      "processing", "crossovers", "grid", "outputs"});
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
 
@@ -146,6 +146,10 @@ Project readProject(const std::string& path) {
   p.targets = resolve(base, r.string(j, "", "targets", ""));
 
   const json empty = json::object();
+  const json& survey = j.contains("survey") ? j["survey"] : empty;
+  r.onlyKeys(survey, "survey", {"name", "client", "vehicle", "sensor"});
+  p.survey = {r.string(survey, "survey", "name", ""), r.string(survey, "survey", "client", ""),
+              r.string(survey, "survey", "vehicle", ""), r.string(survey, "survey", "sensor", "")};
   const json& cal = j.contains("calibration") ? j["calibration"] : empty;
   r.onlyKeys(cal, "calibration",
              {"foms", "unused_foms", "reference", "loss", "huber_nT", "strategy"});
@@ -256,6 +260,12 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
   };
   using ordered = nlohmann::ordered_json;
   ordered j;
+  if (!p.survey.empty()) {
+    j["survey"] = {{"name", p.survey.name},
+                   {"client", p.survey.client},
+                   {"vehicle", p.survey.vehicle},
+                   {"sensor", p.survey.sensor}};
+  }
   j["logs"] = ordered::array();
   for (const auto& log : p.logs) j["logs"].push_back(rel(log));
   if (!p.read.format_file.empty()) j["format"] = rel(p.read.format_file);

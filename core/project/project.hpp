@@ -20,8 +20,15 @@ class Progress;
 
 namespace auvmag::project {
 
+/// Who and what the survey is for the client's report ("survey" in project.json); free text.
+struct SurveyInfo {
+  std::string name, client, vehicle, sensor;
+  bool empty() const { return name.empty() && client.empty() && vehicle.empty() && sensor.empty(); }
+};
+
 struct Project {
   std::string path;  ///< the project file itself (for messages and relative paths)
+  SurveyInfo survey;
   std::vector<std::string> logs;
   io::ReadOptions read;
 

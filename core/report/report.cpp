@@ -142,8 +142,8 @@ ReportData buildReport(const project::Project& p, const Progress* progress) {
   r.software_version = AUVMAG_VERSION;
   r.project_path = p.path;
   const fs::path project_file(p.path);
-  r.survey_name = project_file.stem().string();
-  if (r.survey_name == "project") {
+  r.survey_name = p.survey.name.empty() ? project_file.stem().string() : p.survey.name;
+  if (p.survey.name.empty() && r.survey_name == "project") {
     const std::string folder = fs::absolute(project_file).parent_path().filename().string();
     if (!folder.empty()) r.survey_name = folder;
   }

@@ -66,7 +66,8 @@ struct Warning {
 struct ReportData {
   std::string software_version;  ///< AUVMAG_VERSION
   std::string project_path;
-  std::string survey_name;  ///< the project file's name without extension
+  /// project.json's survey.name, else the project file's name without extension
+  std::string survey_name;
   std::vector<std::string> log_files;
   std::size_t samples = 0;
   double start_s = 0, end_s = 0;  ///< first and last sample (Unix seconds)

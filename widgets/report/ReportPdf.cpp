@@ -188,6 +188,11 @@ class Report {
     heading(qs(d_.survey_name), 14);
     const double hours = (d_.end_s - d_.start_s) / 3600.0;
     std::vector<QStringList> rows;
+    const project::SurveyInfo& survey = d_.project.survey;
+    const QString not_given = tr("not given in the project");
+    rows.push_back({tr("Client"), survey.client.empty() ? not_given : qs(survey.client)});
+    rows.push_back({tr("Vehicle"), survey.vehicle.empty() ? not_given : qs(survey.vehicle)});
+    rows.push_back({tr("Magnetometer"), survey.sensor.empty() ? not_given : qs(survey.sensor)});
     rows.push_back({tr("Project file"), qs(d_.project_path)});
     rows.push_back({tr("Survey dates (UTC)"),
                     tr("%1 to %2 (%3 h)").arg(iso(d_.start_s), iso(d_.end_s), num(hours, 2))});

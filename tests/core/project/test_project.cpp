@@ -58,6 +58,7 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   const fs::path dir = freshDir("project_write");
   fs::create_directories(dir / "logs");
   auvmag::project::Project p;
+  p.survey = {"Harbour approach 2024", "Port authority", "NemoSens AUV", "fluxgate 3-axis"};
   p.logs = {(dir / "logs/nav.csv").string(), (dir / "logs/mag.csv").string()};
   p.read.format_file = (dir / "layout.json").string();
   p.read.max_gap_s = 3.5;
@@ -92,6 +93,10 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   CHECK(text.find("\"cal/params.json\"") != std::string::npos);  // relative to outputs.dir
 
   const auto q = readProject(path.string());
+  CHECK(q.survey.name == p.survey.name);
+  CHECK(q.survey.client == p.survey.client);
+  CHECK(q.survey.vehicle == p.survey.vehicle);
+  CHECK(q.survey.sensor == p.survey.sensor);
   CHECK(q.logs == p.logs);
   CHECK(q.read.format_file == p.read.format_file);
   CHECK(q.read.max_gap_s == 3.5);
