@@ -1,10 +1,22 @@
 #include "io/csv_tokenizer.hpp"
 
 #include <cstring>
+#include <fast_float/fast_float.h>
+#include <system_error>
 
 #include "common/error.hpp"
 
 namespace auvmag::io {
+
+bool parseWholeNumber(std::string_view text, double& out) {
+  const char* first = text.data();
+  const char* last = first + text.size();
+  // fast_float, like from_chars, refuses a leading '+'.
+  if (first < last && *first == '+') ++first;
+  if (first == last) return false;
+  const auto r = fast_float::from_chars(first, last, out);
+  return r.ec == std::errc() && r.ptr == last;
+}
 
 namespace {
 

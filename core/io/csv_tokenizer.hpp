@@ -83,4 +83,8 @@ std::string_view trim(std::string_view text);
 /// ASCII lower case.
 std::string toLower(std::string_view text);
 
+/// The whole of `text` as a decimal number (a leading '+' allowed, as in exported tables);
+/// false for empty text, trailing characters or a number out of range.
+bool parseWholeNumber(std::string_view text, double& out);
+
 }  // namespace auvmag::io

@@ -1,6 +1,5 @@
 #include "io/targets.hpp"
 
-#include <fast_float/fast_float.h>
 
 #include <cmath>
 #include <cstdio>
@@ -23,15 +22,6 @@ bool isSkipped(std::string_view line) {
   return text.empty() || text.front() == '#';
 }
 
-bool parseNumber(std::string_view text, double& out) {
-  const char* first = text.data();
-  const char* last = first + text.size();
-  // fast_float, like from_chars, refuses a leading '+'.
-  if (first < last && *first == '+') ++first;
-  if (first == last) return false;
-  const auto r = fast_float::from_chars(first, last, out);
-  return r.ec == std::errc() && r.ptr == last && std::isfinite(out);
-}
 
 }  // namespace
 
@@ -81,7 +71,7 @@ std::vector<Target> readTargetsCsv(const std::string& path) {
     double* const value[2] = {&t.lat_deg, &t.lon_deg};
     for (int k = 1; k < 3; ++k) {
       const std::string text(trim(unquote(fields[column[k]])));
-      if (!parseNumber(text, *value[k - 1]))
+      if (!parseWholeNumber(text, *value[k - 1]) || !std::isfinite(*value[k - 1]))
         throw InputError(path, n, column[k] + 1,
                          std::string("bad number for ") + wanted[k] + ": \"" + text + "\"");
     }

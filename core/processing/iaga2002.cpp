@@ -1,6 +1,5 @@
 #include "processing/iaga2002.hpp"
 
-#include <fast_float/fast_float.h>
 
 #include <algorithm>
 #include <cctype>
@@ -16,13 +15,6 @@
 namespace auvmag::processing {
 namespace {
 
-bool parseNumber(std::string_view t, double& out) {
-  const char* first = t.data();
-  const char* last = first + t.size();
-  if (first < last && *first == '+') ++first;
-  const auto r = fast_float::from_chars(first, last, out);
-  return first != last && r.ec == std::errc() && r.ptr == last;
-}
 
 // 99999 (missing) and 88888 (not recorded), written with any number of decimals.
 bool isMissing(double v) { return v >= 88887.5; }
@@ -91,7 +83,7 @@ BaseStationSeries parseIaga2002(const std::string& text, const std::string& name
     }
     std::vector<double> v(value_count);
     for (std::size_t k = 0; k < value_count; ++k) {
-      if (!parseNumber(tokens[3 + k].text, v[k])) {
+      if (!io::parseWholeNumber(tokens[3 + k].text, v[k])) {
         throw InputError(name, line->number, tokens[3 + k].column,
                          "\"" + std::string(tokens[3 + k].text) + "\" is not a number");
       }

@@ -1,6 +1,5 @@
 #include "processing/processed_csv.hpp"
 
-#include <fast_float/fast_float.h>
 
 #include <algorithm>
 #include <charconv>
@@ -22,14 +21,6 @@ namespace {
 constexpr const char* kLeading[] = {"time", "lat", "lon", "depth", "line"};
 constexpr const char* kSpecFields[] = {"tmi_raw", "tmi_cal", "tmi_filt", "igrf_f", "anomaly"};
 
-bool parseNumber(std::string_view text, double& out) {
-  const char* first = text.data();
-  const char* last = first + text.size();
-  if (first < last && *first == '+') ++first;
-  if (first == last) return false;
-  const auto r = fast_float::from_chars(first, last, out);
-  return r.ec == std::errc() && r.ptr == last;
-}
 
 // Appends `v` with `decimals` fixed decimals; nothing (an empty cell) for NaN.
 void appendNumber(std::string& out, double v, int decimals) {
@@ -128,7 +119,7 @@ ProcessedSurvey readProcessedCsv(const std::string& path) {
       const std::string_view t = cells[c].text;
       double v = NAN;
       if (t.empty() && allow_empty) return v;
-      if (!parseNumber(t, v)) {
+      if (!io::parseWholeNumber(t, v)) {
         throw InputError(path, line->number, c + 1,
                          "\"" + std::string(t.substr(0, 40)) + "\" in column " + names[c] +
                              " is not a number");
@@ -137,7 +128,7 @@ ProcessedSurvey readProcessedCsv(const std::string& path) {
     };
     const std::string_view tt = cells[c_time].text;
     double t = NAN;
-    if (!parseNumber(tt, t)) {
+    if (!io::parseWholeNumber(tt, t)) {
       const auto iso = parseIsoTime(tt);
       if (!iso) {
         throw InputError(path, line->number, c_time + 1,
