@@ -37,8 +37,7 @@ Runner addReportVerb(CLI::App& app, const GlobalOptions& global) {
     const project::Project p = project::readProject(*path);
     TerminalProgress bar(global.quiet);
     // The chain is most of the work; drawing the pages is the last few per cent.
-    const Progress chain(
-        [&bar](double f, const std::string& stage) { bar.progress().update(0.95 * f, stage); });
+    const Progress chain = stageProgress(&bar.progress(), 0, 0.95);
     const report::ReportData data = report::buildReport(p, &chain);
     bar.progress().update(0.95, "writing the report");
     // Only this verb needs Qt (fonts, QPainter); offscreen so it runs without a display.

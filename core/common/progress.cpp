@@ -13,4 +13,10 @@ void Progress::checkCancelled() const {
   if (isCancelled()) throw Cancelled();
 }
 
+Progress stageProgress(const Progress* whole, double from, double to) {
+  return Progress([whole, from, to](double f, const std::string& stage) {
+    if (whole) whole->update(from + f * (to - from), stage);
+  });
+}
+
 }  // namespace auvmag

@@ -31,4 +31,9 @@ class Progress {
   std::atomic<bool> cancelled_{false};
 };
 
+/// A Progress for one stage of a longer job: its fractions map onto [from, to] of `whole`
+/// (null: reports nowhere). `whole` must outlive it; cancelling `whole` stops the stage at its
+/// next update(), which throws Cancelled.
+Progress stageProgress(const Progress* whole, double from, double to);
+
 }  // namespace auvmag

@@ -115,13 +115,6 @@ std::string resolve(const fs::path& base, const std::string& p) {
   return (path.is_absolute() ? path : base / path).lexically_normal().string();
 }
 
-// Progress of one stage mapped onto its share [from, to) of the whole run.
-Progress stageProgress(const Progress* whole, double from, double to) {
-  return Progress([whole, from, to](double f, const std::string& stage) {
-    if (whole) whole->update(from + f * (to - from), stage);
-  });
-}
-
 }  // namespace
 
 Project readProject(const std::string& path) {
