@@ -101,15 +101,6 @@ Series difference(const std::vector<double>& a, const std::vector<double>& b) {
   return out;
 }
 
-std::vector<double> toVector(const Series& s) { return s ? *s : std::vector<double>{}; }
-
-// Progress of one stage mapped onto its share [from, to) of a job; the parent's update()
-// throws Cancelled, so the stage stops when the job is cancelled.
-Progress stage(const Progress& whole, double from, double to) {
-  return Progress([&whole, from, to](double f, const std::string& text) {
-    whole.update(from + f * (to - from), text);
-  });
-}
 
 }  // namespace
 
@@ -630,7 +621,7 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format_file,
   startJob(
       tr("Loading %1").arg(displayNames(paths)),
       [files, options, dive](const Progress& progress) {
-        const Progress read = stage(progress, 0, 0.7);
+        const Progress read = stageProgress(&progress, 0, 0.7);
         dive->log = io::readDiveLog(files, options, &read);
         dive->paths = files;
         dive->format_file = options.format_file;
@@ -649,6 +640,7 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format_file,
           dive->reference_nT = std::make_shared<std::vector<double>>(log.f_ref_nT);
           dive->reference = calibration::Reference::Column;
         }
+        if (dive->reference_nT) dive->residual_raw_nT = difference(*raw, *dive->reference_nT);
       },
       [this, paths, format_file, dive, project] {
         if (project) {
@@ -847,6 +839,7 @@ void MainWindow::fitCalibration() {
         std::vector<double> raw, cal;
         processing::applyCalibration(dive->log, outcome->result.final_fit.params, raw, cal);
         outcome->tmi_cal_nT = std::make_shared<const std::vector<double>>(std::move(cal));
+        if (dive->reference_nT) outcome->residual_cal_nT = difference(*outcome->tmi_cal_nT, *dive->reference_nT);
       },
       [this, outcome] {
         document_->setCalibration(outcome);
@@ -881,12 +874,12 @@ void MainWindow::processSurvey() {
           base = processing::readIaga2002(settings.base_station);
           options.base_station = &base;
         }
-        const Progress process = stage(progress, 0, 0.8);
+        const Progress process = stageProgress(&progress, 0, 0.8);
         outcome->processed = processing::processLog(dive->log, params, options, &process);
         const processing::ProcessedSurvey& survey = outcome->processed.survey;
         for (std::size_t i = 0; i < settings.crossover_fields.size(); ++i) {
           const double from = 0.8 + 0.2 * double(i) / settings.crossover_fields.size();
-          const Progress xo = stage(progress, from, from + 0.2 / settings.crossover_fields.size());
+          const Progress xo = stageProgress(&progress, from, from + 0.2 / settings.crossover_fields.size());
           outcome->crossovers.push_back(crossovers::findCrossovers(survey, settings.crossover_fields[i], &xo));
         }
         const std::vector<double>& raw = survey.field("tmi_raw");
@@ -1056,8 +1049,7 @@ void MainWindow::showDive() {
   if (dive->reference_nT) {
     series_->addSeries(panel_total_, ref_name, time, dive->reference_nT, QColor(90, 90, 90));
     panel_residual_ = series_->addPanel(tr("F − ref."), tr("nT"));
-    series_->addSeries(panel_residual_, tr("raw − %1").arg(ref_name), time,
-                       difference(*dive->tmi_raw_nT, *dive->reference_nT),
+    series_->addSeries(panel_residual_, tr("raw − %1").arg(ref_name), time, dive->residual_raw_nT,
                        widgets::TimeSeriesView::defaultColour(0));
   } else {
     panel_residual_ = -1;
@@ -1125,8 +1117,8 @@ void MainWindow::showCalibration() {
     series_->setSeriesValues(series_tmi_cal_, cal->tmi_cal_nT);
     series_->setSeriesVisible(series_tmi_cal_, true);
   }
-  if (dive->reference_nT && panel_residual_ >= 0) {
-    const Series residual = difference(*cal->tmi_cal_nT, *dive->reference_nT);
+  if (cal->residual_cal_nT && panel_residual_ >= 0) {
+    const Series& residual = cal->residual_cal_nT;
     if (series_residual_cal_ < 0) {
       series_residual_cal_ = series_->addSeries(panel_residual_, tr("calibrated"), time, residual,
                                                 widgets::TimeSeriesView::defaultColour(1));
@@ -1236,13 +1228,11 @@ void MainWindow::refreshSideViews() {
         if (r.field == "tmi_raw") raw_map_->setCrossovers(r);
         if (r.field == "anomaly") cal_map_->setCrossovers(r);
       }
-    } else if (dive && dive->reference_nT) {
-      raw_map_->setExtraChannel(QStringLiteral("residual_raw"), tr("nT"),
-                                toVector(difference(*dive->tmi_raw_nT, *dive->reference_nT)));
+    } else if (dive && dive->residual_raw_nT) {
+      raw_map_->setExtraChannel(QStringLiteral("residual_raw"), tr("nT"), *dive->residual_raw_nT);
       raw_map_->setColourChannel(QStringLiteral("residual_raw"));
-      if (cal) {
-        cal_map_->setExtraChannel(QStringLiteral("residual_cal"), tr("nT"),
-                                  toVector(difference(*cal->tmi_cal_nT, *dive->reference_nT)));
+      if (cal && cal->residual_cal_nT) {
+        cal_map_->setExtraChannel(QStringLiteral("residual_cal"), tr("nT"), *cal->residual_cal_nT);
         cal_map_->setColourChannel(QStringLiteral("residual_cal"));
       }
     }

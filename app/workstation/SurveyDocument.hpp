@@ -31,6 +31,7 @@ struct LoadedDive {
   /// Reference total field per sample: IGRF-14 (with position) or the f_ref column; null
   /// when the log has neither.
   std::shared_ptr<const std::vector<double>> reference_nT;
+  std::shared_ptr<const std::vector<double>> residual_raw_nT;  ///< tmi_raw − reference, or null
   calibration::Reference reference = calibration::Reference::Igrf;
 };
 
@@ -40,6 +41,7 @@ struct CalibrationOutcome {
   std::vector<calibration::FomQuality> quality;
   calibration::Reference reference = calibration::Reference::Igrf;
   std::shared_ptr<const std::vector<double>> tmi_cal_nT;  ///< the final fit on every sample
+  std::shared_ptr<const std::vector<double>> residual_cal_nT;  ///< tmi_cal − reference, or null
   /// params.json of this outcome (SPEC §3): what is exported and what processing reads, so
   /// the workstation processes with exactly what `auvmag process` would.
   std::string params_json_text;
