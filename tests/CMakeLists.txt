@@ -19,6 +19,7 @@ function(auvmag_add_test name)
     target_sources(${target} PRIVATE $<TARGET_OBJECTS:auvmag_catch_main>)
   endif()
   target_link_libraries(${target} PRIVATE Catch2::Catch2 ${T_LIBS})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   target_compile_definitions(${target} PRIVATE
     AUVMAG_TEST_DATA_DIR="${AUVMAG_TEST_DATA_DIR}"
     AUVMAG_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")

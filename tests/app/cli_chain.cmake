@@ -5,12 +5,7 @@ cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE "${OUT}")
 include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
 
-run(0 ${AUVMAG} -q simulate --preset nemosens --seed 5 --out ${OUT})
-file(READ "${OUT}/truth.json" truth)
-string(JSON start GET "${truth}" foms 0 start)
-string(JSON end GET "${truth}" foms 0 end)
-run(0 ${AUVMAG} -q calibrate ${OUT}/log.csv --fom ${start}/${end} --out ${OUT}/params.json)
-run(0 ${AUVMAG} -q process ${OUT}/log.csv --params ${OUT}/params.json --out ${OUT}/processed.csv)
+simulate_and_process(${OUT})
 
 # 10 survey lines x 3 tie lines cross 30 times; raw differences are far larger than filtered.
 foreach(field tmi_raw tmi_filt)

@@ -12,6 +12,7 @@
 #include "common/error.hpp"
 #include "report/ReportFigures.hpp"
 #include "report/ReportPdf.hpp"
+#include "test_output.hpp"
 
 namespace figures = auvmag::widgets::figures;
 namespace fs = std::filesystem;
@@ -121,9 +122,7 @@ int pdfPages(const QString& path) {
 }  // namespace
 
 TEST_CASE("renderReportPdf: one page per manoeuvre plus seven, replacing the file whole") {
-  const fs::path dir = fs::path(AUVMAG_TEST_OUTPUT_DIR) / "widgets_report";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = auvmag::testing::freshOutputDir("widgets_report");
   const QString path = QString::fromStdString((dir / "report.pdf").string());
   auvmag::widgets::renderReportPdf(handMadeReport(1), path);
   REQUIRE(pdfPages(path) == 8);

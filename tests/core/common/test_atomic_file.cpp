@@ -5,6 +5,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "test_output.hpp"
 
 namespace fs = std::filesystem;
 
@@ -16,20 +17,13 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-fs::path freshDir(const char* name) {
-  const fs::path dir = fs::path(AUVMAG_TEST_OUTPUT_DIR) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 std::size_t entries(const fs::path& dir) {
   return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), {}));
 }
 }  // namespace
 
 TEST_CASE("a completed write replaces the file") {
-  const fs::path dir = freshDir("atomic_ok");
+  const fs::path dir = auvmag::testing::freshOutputDir("atomic_ok");
   const fs::path target = dir / "out.txt";
   { std::ofstream(target) << "old"; }
   auvmag::writeFileAtomically(target.string(), [](std::ostream& out) { out << "new content\n"; });
@@ -38,7 +32,7 @@ TEST_CASE("a completed write replaces the file") {
 }
 
 TEST_CASE("a write that throws leaves the old file and no temporary behind") {
-  const fs::path dir = freshDir("atomic_fail");
+  const fs::path dir = auvmag::testing::freshOutputDir("atomic_fail");
   const fs::path target = dir / "out.txt";
   { std::ofstream(target) << "old"; }
   REQUIRE_THROWS_AS(auvmag::writeFileAtomically(target.string(),

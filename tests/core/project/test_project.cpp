@@ -13,18 +13,12 @@
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
 #include "simulation/write.hpp"
+#include "test_output.hpp"
 
 namespace fs = std::filesystem;
 using auvmag::project::readProject;
 
 namespace {
-
-fs::path freshDir(const char* name) {
-  const fs::path dir = fs::path(AUVMAG_TEST_OUTPUT_DIR) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 fs::path writeText(const fs::path& dir, const std::string& text) {
   const fs::path p = dir / "project.json";
@@ -35,7 +29,7 @@ fs::path writeText(const fs::path& dir, const std::string& text) {
 }  // namespace
 
 TEST_CASE("project files: defaults, relative paths and products") {
-  const fs::path dir = freshDir("project_read");
+  const fs::path dir = auvmag::testing::freshOutputDir("project_read");
   const auto p = readProject(writeText(dir, R"({
     "logs": ["dive/log.csv"],
     "calibration": {"foms": ["2024-05-01T09:02:13.300Z/2024-05-01T09:05:42.700Z"]},
@@ -55,7 +49,7 @@ TEST_CASE("project files: defaults, relative paths and products") {
 }
 
 TEST_CASE("project files: what writeProject saves, readProject reads back") {
-  const fs::path dir = freshDir("project_write");
+  const fs::path dir = auvmag::testing::freshOutputDir("project_write");
   fs::create_directories(dir / "logs");
   auvmag::project::Project p;
   p.survey = {"Harbour approach 2024", "Port authority", "NemoSens AUV", "fluxgate 3-axis"};
@@ -130,7 +124,7 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
 }
 
 TEST_CASE("project files: mistakes are named with their key, line and column") {
-  const fs::path dir = freshDir("project_bad");
+  const fs::path dir = auvmag::testing::freshOutputDir("project_bad");
   auto message = [&](const std::string& text) {
     try {
       readProject(writeText(dir, text).string());
@@ -151,7 +145,7 @@ TEST_CASE("project files: mistakes are named with their key, line and column") {
 }
 
 TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
-  const fs::path dir = freshDir("project_run");
+  const fs::path dir = auvmag::testing::freshOutputDir("project_run");
   const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset("nemosens"), 11);
   auvmag::simulation::writeSimulation(dive, (dir / "dive").string());
   const auto& fom = dive.truth.foms.at(0);

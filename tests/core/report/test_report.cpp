@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "calibration/params_json.hpp"
 #include "common/error.hpp"
@@ -15,6 +16,7 @@
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
 #include "simulation/write.hpp"
+#include "test_output.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::WithinAbs;
@@ -22,11 +24,31 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 
-fs::path freshDir(const char* name) {
-  const fs::path dir = fs::path(AUVMAG_TEST_OUTPUT_DIR) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+// The project of a simulated survey written in `dir` (its log in dive/), calibrated on the
+// simulated FoM; targets.csv only when given.
+auvmag::project::Project writeSimulatedProject(const fs::path& dir,
+                                               const auvmag::simulation::SimulatedDive& dive,
+                                               const std::string& targets_csv) {
+  auvmag::simulation::writeSimulation(dive, (dir / "dive").string());
+  const auto& fom = dive.truth.foms.at(0);
+  std::string targets;
+  if (!targets_csv.empty()) {
+    std::ofstream(dir / "targets.csv") << targets_csv;
+    targets = R"("targets": "targets.csv", )";
+  }
+  std::ofstream(dir / "project.json")
+      << R"({"logs": ["dive/log.csv"], )" + targets + R"("calibration": {"foms": [")" +
+             auvmag::formatIsoTime(fom.start_s, 3) + "/" + auvmag::formatIsoTime(fom.end_s, 3) +
+             R"("]}, "outputs": {"dir": "out"}})";
+  return auvmag::project::readProject((dir / "project.json").string());
+}
+
+// A survey of `preset` simulated afresh (seed 11) and its project.
+auvmag::project::Project simulatedProject(const char* name, const char* preset,
+                                          const std::string& targets_csv) {
+  return writeSimulatedProject(auvmag::testing::freshOutputDir(name),
+                               auvmag::simulation::simulate(auvmag::simulation::preset(preset), 11),
+                               targets_csv);
 }
 
 }  // namespace
@@ -60,25 +82,16 @@ TEST_CASE("flattenJson: dotted keys in the text's order, scalar lists joined") {
 }
 
 TEST_CASE("buildReport on the nemosens survey: the numbers of params.json and the crossovers") {
-  const fs::path dir = freshDir("report_build");
+  const fs::path dir = auvmag::testing::freshOutputDir("report_build");
   const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset("nemosens"), 11);
-  auvmag::simulation::writeSimulation(dive, (dir / "dive").string());
   const auto& fom = dive.truth.foms.at(0);
   const auto wreck = std::find_if(dive.truth.dipoles.begin(), dive.truth.dipoles.end(),
                                   [](const auto& d) { return d.kind == "wreck"; });
   REQUIRE(wreck != dive.truth.dipoles.end());
-  {
-    std::ofstream targets(dir / "targets.csv");
-    targets.precision(10);
-    targets << "name,lat,lon\nwreck," << wreck->lat_deg << "," << wreck->lon_deg << "\n";
-  }
-  {
-    std::ofstream(dir / "project.json") << R"({"logs": ["dive/log.csv"], "targets": "targets.csv",
-    "calibration": {"foms": [")" + auvmag::formatIsoTime(fom.start_s, 3) +
-                                               "/" + auvmag::formatIsoTime(fom.end_s, 3) +
-                                               R"("]}, "outputs": {"dir": "out"}})";
-  }
-  const auto project = auvmag::project::readProject((dir / "project.json").string());
+  std::ostringstream targets;
+  targets.precision(10);
+  targets << "name,lat,lon\nwreck," << wreck->lat_deg << "," << wreck->lon_deg << "\n";
+  const auto project = writeSimulatedProject(dir, dive, targets.str());
   const auvmag::report::ReportData r = auvmag::report::buildReport(project);
 
   REQUIRE(r.software_version == AUVMAG_VERSION);
@@ -186,28 +199,6 @@ TEST_CASE("buildReport on the nemosens survey: the numbers of params.json and th
   REQUIRE(peak_nT > 100.0);
 }
 
-namespace {
-
-// A simulated survey and its project (calibrated on the simulated FoM), targets.csv optional.
-auvmag::project::Project simulatedProject(const char* name, const char* preset,
-                                          const std::string& targets_csv) {
-  const fs::path dir = freshDir(name);
-  const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset(preset), 11);
-  auvmag::simulation::writeSimulation(dive, (dir / "dive").string());
-  const auto& fom = dive.truth.foms.at(0);
-  std::string targets;
-  if (!targets_csv.empty()) {
-    std::ofstream(dir / "targets.csv") << targets_csv;
-    targets = R"("targets": "targets.csv", )";
-  }
-  std::ofstream(dir / "project.json")
-      << R"({"logs": ["dive/log.csv"], )" + targets + R"("calibration": {"foms": [")" +
-             auvmag::formatIsoTime(fom.start_s, 3) + "/" + auvmag::formatIsoTime(fom.end_s, 3) +
-             R"("]}, "outputs": {"dir": "out"}})";
-  return auvmag::project::readProject((dir / "project.json").string());
-}
-
-}  // namespace
 
 TEST_CASE("buildReport refuses a bad targets file naming its line") {
   const auto project =
