@@ -39,6 +39,7 @@ add_subdirectory(crossovers)
 add_subdirectory(gridding)
 add_subdirectory(export)
 add_subdirectory(continuation)
+add_subdirectory(pipeline)
 add_subdirectory(project)
 add_subdirectory(report)
 
@@ -47,4 +48,4 @@ add_library(auvmag::core ALIAS auvmag_core)
 target_link_libraries(auvmag_core INTERFACE
   auvmag_common auvmag_io auvmag_geomag auvmag_calibration auvmag_simulation
   auvmag_processing auvmag_crossovers auvmag_gridding auvmag_export auvmag_continuation
-  auvmag_project auvmag_report)
+  auvmag_pipeline auvmag_project auvmag_report)

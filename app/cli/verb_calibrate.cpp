@@ -1,17 +1,16 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "calibration/fom.hpp"
-#include "calibration/fom_quality.hpp"
-#include "calibration/multi_fom.hpp"
-#include "calibration/params_json.hpp"
-#include "common/error.hpp"
+#include "common/atomic_file.hpp"
 #include "common/time.hpp"
 #include "io/dive_log.hpp"
+#include "pipeline/calibrate.hpp"
 #include "read_options.hpp"
 #include "terminal_progress.hpp"
 #include "verbs.hpp"
@@ -26,10 +25,7 @@ struct CalibrateArgs {
   std::vector<std::string> logs;
   io::ReadOptions read;
   std::vector<std::string> foms;
-  std::string reference = "igrf";
-  std::string loss = "none";
-  double huber_nT = 5.0;
-  std::string strategy = "joint";
+  pipeline::CalibrationSettings settings;
   std::string out;
 };
 
@@ -65,8 +61,8 @@ void printQuality(const std::vector<cal::FomQuality>& quality) {
 void printReport(const cal::MultiFomResult& r, const std::vector<cal::TimeInterval>& intervals,
                  cal::Reference reference) {
   std::printf("reference   %s\n", cal::referenceName(reference).c_str());
-  std::printf("solution    %s%s\n", r.final_source.c_str(),
-              r.final_source == "joint" && r.per_fom.size() > 1
+  std::printf("solution    %s%s\n", cal::solutionName(r).c_str(),
+              r.solution == cal::Solution::Joint && r.per_fom.size() > 1
                   ? (" over " + std::to_string(r.used.size()) + " FoMs").c_str()
                   : "");
   std::printf("\n FoM  start                     end                       samples"
@@ -125,48 +121,39 @@ Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global) {
       ->required()
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  app.add_option("--reference", args->reference,
+  pipeline::CalibrationSettings& s = args->settings;
+  app.add_option("--reference", s.reference,
                  "Reference total field: igrf (IGRF-14 at lat/lon/-depth/time) or column (f_ref)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"igrf", "column"}));
-  app.add_option("--loss", args->loss, "Robust loss: none or huber")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"none", "huber"}));
-  app.add_option("--huber-nT", args->huber_nT, "Huber scale (nT): larger residuals count linearly")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, cal::Reference>{{"igrf", cal::Reference::Igrf},
+                                                {"column", cal::Reference::Column}}))
+      ->default_str("igrf");
+  app.add_option("--loss", s.fit.loss, "Robust loss: none or huber")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, cal::RobustLoss>{
+          {"none", cal::RobustLoss::None}, {"huber", cal::RobustLoss::Huber}}))
+      ->default_str("none");
+  app.add_option("--huber-nT", s.fit.huber_nT, "Huber scale (nT): larger residuals count linearly")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_option("--strategy", args->strategy, "With several FoMs: joint or best (see above)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"joint", "best"}));
+  app.add_option("--strategy", s.strategy, "With several FoMs: joint or best (see above)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, cal::Strategy>{
+          {"joint", cal::Strategy::Joint}, {"best", cal::Strategy::Best}}))
+      ->default_str("joint");
   addReadOptions(app, args->read);
   app.add_option("--out", args->out, "params.json to write")->required();
   return [args, &global] {
-    std::vector<cal::TimeInterval> intervals;
-    for (const auto& text : args->foms) intervals.push_back(cal::parseInterval(text));
-    const cal::Reference reference =
-        args->reference == "column" ? cal::Reference::Column : cal::Reference::Igrf;
-    cal::FitOptions options;
-    options.loss = args->loss == "huber" ? cal::RobustLoss::Huber : cal::RobustLoss::None;
-    options.huber_scale_nT = args->huber_nT;
+    pipeline::CalibrationSettings settings = args->settings;
+    for (const auto& text : args->foms) settings.foms.push_back(cal::parseInterval(text));
 
     TerminalProgress bar(global.quiet);
     const io::DiveLog log = io::readDiveLog(args->logs, args->read, &bar.progress());
-    std::vector<cal::FitSamples> samples;
-    std::vector<cal::FomQuality> quality;
-    for (const auto& interval : intervals) {
-      samples.push_back(cal::extractSamples(log, interval, reference, options.min_samples));
-      quality.push_back(cal::assessFom(log, interval));
-    }
-    const cal::MultiFomResult result = cal::calibrateFoms(
-        samples, options, cal::parseStrategy(args->strategy), &bar.progress());
+    const pipeline::CalibrationOutcome outcome =
+        pipeline::calibrate(log, settings, &bar.progress());
     bar.finish();
     for (const auto& w : log.report.warnings) std::fprintf(stderr, "log: %s\n", w.c_str());
-    printQuality(quality);
-    printReport(result, intervals, reference);
-    if (!result.final_fit.isSolutionUsable()) {
-      throw Error("the calibration failed: " + result.final_fit.message + "; nothing written");
-    }
-    cal::writeParamsJson(args->out, result, intervals, reference, log.report.files, &quality);
+    printQuality(outcome.quality);
+    printReport(outcome.result, outcome.foms, outcome.reference);
+    writeFileAtomically(args->out, [&](std::ostream& o) { o << outcome.params_json_text; });
     std::printf("\nwrote %s\n", args->out.c_str());
   };
 }

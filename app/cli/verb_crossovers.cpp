@@ -4,8 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "crossovers/crossovers.hpp"
-#include "crossovers/statistics.hpp"
+#include "pipeline/crossovers.hpp"
 #include "processing/processed_csv.hpp"
 #include "terminal_progress.hpp"
 #include "verbs.hpp"
@@ -69,12 +68,14 @@ Runner addCrossoversVerb(CLI::App& app, const GlobalOptions& global) {
   return [args, &global] {
     TerminalProgress bar(global.quiet);
     const processing::ProcessedSurvey survey = processing::readProcessedCsv(args->input);
-    const xo::CrossoverResult result = xo::findCrossovers(survey, args->field, &bar.progress());
+    const pipeline::CrossoverOutcome outcome =
+        pipeline::analyseCrossovers(survey, {{args->field}}, &bar.progress());
     bar.finish();
-    const xo::CrossoverSummary summary = xo::summarize(result);
-    const auto profiles = xo::perProfile(result);
+    const pipeline::CrossoverTable& table = outcome.tables.front();
+    const xo::CrossoverSummary& summary = table.summary;
+    const auto& profiles = table.per_profile;
     printReport(summary, profiles);
-    xo::writeCrossoversCsv(args->out, result);
+    xo::writeCrossoversCsv(args->out, table.result);
     std::printf("\nwrote %s\n", args->out.c_str());
     if (!args->summary.empty()) {
       xo::writeSummaryJson(args->summary, summary);

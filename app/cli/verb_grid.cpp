@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -9,6 +10,7 @@
 #include "export/geopackage.hpp"
 #include "export/geotiff.hpp"
 #include "gridding/interpolate.hpp"
+#include "pipeline/grid.hpp"
 #include "processing/processed_csv.hpp"
 #include "terminal_progress.hpp"
 #include "verbs.hpp"
@@ -18,10 +20,7 @@ namespace {
 
 struct GridArgs {
   std::string processed;
-  std::string field = "anomaly";
-  double cell_m = 0;
-  std::string method = "natural-neighbour";
-  double max_distance_m = 0;
+  pipeline::GridSettings settings;
   std::string out;
   std::string gpkg;
   std::string crossovers;
@@ -64,12 +63,17 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
       "--gpkg also writes the tracks (one line per profile), optionally every Nth sample "
       "(--gpkg-samples) and the crossovers (--crossovers crossovers.csv) as GeoPackage layers.");
   app.add_option("PROCESSED", args->processed, "processed.csv (SPEC section 4)")->required();
-  app.add_option("--field", args->field, "Column to grid")->capture_default_str();
-  app.add_option("--cell", args->cell_m, "Cell size (m)")->required()->check(CLI::PositiveNumber);
-  app.add_option("--method", args->method, "natural-neighbour (Sibson) or linear (Delaunay)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"natural-neighbour", "linear"}));
-  app.add_option("--max-distance", args->max_distance_m,
+  gridding::GridOptions& options = args->settings.options;
+  app.add_option("--field", args->settings.field, "Column to grid")->capture_default_str();
+  app.add_option("--cell", options.cell_m, "Cell size (m)")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--method", options.method, "natural-neighbour (Sibson) or linear (Delaunay)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, gridding::Method>{
+          {"natural-neighbour", gridding::Method::NaturalNeighbour},
+          {"linear", gridding::Method::Linear}}))
+      ->default_str("natural-neighbour");
+  app.add_option("--max-distance", options.max_distance_m,
                  "Cells farther than this from every sample are nodata (m; default 3 x cell)")
       ->check(CLI::PositiveNumber);
   app.add_option("--out", args->out, "GeoTIFF to write")->required();
@@ -87,13 +91,9 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
     if (!args->crossovers.empty() && args->gpkg.empty()) {
       throw Error("--crossovers needs --gpkg: the crossovers go into the GeoPackage");
     }
-    gridding::GridOptions options;
-    options.cell_m = args->cell_m;
-    options.method = gridding::parseMethod(args->method);
-    options.max_distance_m = args->max_distance_m;
-
+    const pipeline::GridSettings& settings = args->settings;
     const processing::ProcessedSurvey survey = processing::readProcessedCsv(args->processed);
-    const std::vector<double>& values = survey.field(args->field);
+    const std::vector<double>& values = survey.field(settings.field);
     std::size_t usable = 0;
     for (std::size_t i = 0; i < survey.size(); ++i) {
       usable += std::isfinite(survey.lat_deg[i]) && std::isfinite(survey.lon_deg[i]) &&
@@ -103,9 +103,8 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
     if (!args->crossovers.empty()) crossovers = exporting::readCrossoversCsv(args->crossovers);
 
     TerminalProgress bar(global.quiet);
-    const gridding::Grid grid =
-        gridding::gridGeographic(survey.lat_deg, survey.lon_deg, values, options, &bar.progress());
-    exporting::writeGeoTiff(args->out, grid, {args->field, "nT"});
+    const gridding::Grid grid = pipeline::grid(survey, values, settings.options, &bar.progress());
+    exporting::writeGeoTiff(args->out, grid, {settings.field, "nT"});
     if (!args->gpkg.empty()) {
       exporting::GeoPackageOptions gpkg;
       gpkg.epsg = args->gpkg_crs == "utm" ? grid.epsg() : 4326;
@@ -115,7 +114,7 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
                                  &bar.progress());
     }
     bar.finish();
-    printGrid(grid, options, usable);
+    printGrid(grid, settings.options, usable);
     std::printf("wrote %s\n", args->out.c_str());
     if (!args->gpkg.empty()) std::printf("wrote %s\n", args->gpkg.c_str());
   };

@@ -2,15 +2,12 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "calibration/params_json.hpp"
-#include "common/error.hpp"
 #include "io/dive_log.hpp"
-#include "processing/iaga2002.hpp"
-#include "processing/process.hpp"
+#include "pipeline/process.hpp"
 #include "read_options.hpp"
 #include "terminal_progress.hpp"
 #include "verbs.hpp"
@@ -22,8 +19,7 @@ struct ProcessArgs {
   std::vector<std::string> logs;
   io::ReadOptions read;
   std::string params;
-  processing::ProcessOptions options;
-  std::string base_station;
+  pipeline::ProcessSettings settings;
   std::string out;
 };
 
@@ -44,33 +40,31 @@ Runner addProcessVerb(CLI::App& app, const GlobalOptions& global) {
       "observatory's variation about its mean (column base_var).");
   app.add_option("LOG", args->logs, "Dive log CSV files (SPEC section 1)")->required();
   app.add_option("--params", args->params, "params.json from `auvmag calibrate`")->required();
-  app.add_option("--lowpass", args->options.filter.cutoff_Hz, "Low-pass cutoff (Hz)")
+  processing::ProcessOptions& options = args->settings.options;
+  app.add_option("--lowpass", options.filter.lowpass_Hz, "Low-pass cutoff (Hz)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_option("--order", args->options.filter.order,
+  app.add_option("--order", options.filter.order,
                  "Butterworth order (the forward-backward pass doubles it)")
       ->capture_default_str()
       ->check(CLI::Range(1, 20));
-  app.add_option("--base-station", args->base_station,
+  app.add_option("--base-station", args->settings.base_station,
                  "IAGA-2002 file of a base station for the external-field correction");
-  app.add_flag("--detect-profiles", args->options.detect_profiles,
+  app.add_flag("--detect-profiles", options.detect_profiles,
                "Find profiles from the track even when the log has a line column");
   addReadOptions(app, args->read);
   app.add_option("--out", args->out, "processed.csv to write")->required();
   return [args, &global] {
+    const processing::ProcessOptions& options = args->settings.options;
     const auto t_start = std::chrono::steady_clock::now();
     const calibration::CalibrationParams params = calibration::readParamsJson(args->params);
-    std::optional<processing::BaseStationSeries> base;
-    if (!args->base_station.empty()) {
-      base = processing::readIaga2002(args->base_station);
-      args->options.base_station = &*base;
-    }
     TerminalProgress bar(global.quiet);
     auto t0 = std::chrono::steady_clock::now();
     const io::DiveLog log = io::readDiveLog(args->logs, args->read, &bar.progress());
     const double read_s = seconds(t0);
-    processing::ProcessResult result =
-        processing::processLog(log, params, args->options, &bar.progress());
+    const pipeline::ProcessOutcome outcome =
+        pipeline::process(log, params, args->settings, &bar.progress());
+    const processing::ProcessResult& result = outcome.processed;
     t0 = std::chrono::steady_clock::now();
     processing::writeProcessedCsv(args->out, result.survey);
     const double write_s = seconds(t0);
@@ -85,11 +79,11 @@ Runner addProcessVerb(CLI::App& app, const GlobalOptions& global) {
                 r.samples_on_profiles);
     std::printf("filter      Butterworth order %d (x2 forward-backward), cutoff %.3f Hz, "
                 "%zu segments, %zu filtered\n",
-                args->options.filter.order, args->options.filter.cutoff_Hz, f.segments,
-                f.filtered_segments);
-    if (base) {
-      std::printf("base        %s (%s), %zu records\n", base->station.c_str(),
-                  base->components.c_str(), base->time_s.size());
+                options.filter.order, options.filter.lowpass_Hz, f.segments, f.filtered_segments);
+    if (!args->settings.base_station.empty()) {
+      const processing::BaseStationSeries& base = outcome.base_station;
+      std::printf("base        %s (%s), %zu records\n", base.station.c_str(),
+                  base.components.c_str(), base.time_s.size());
     }
     std::printf("timing      read %.2f s", read_s);
     for (const auto& [stage, s] : r.stage_s) std::printf(", %s %.2f s", stage.c_str(), s);

@@ -5,6 +5,7 @@
 
 #include "common/time.hpp"
 #include "project/project.hpp"
+#include "project/run.hpp"
 #include "terminal_progress.hpp"
 #include "verbs.hpp"
 
@@ -12,28 +13,28 @@ namespace auvmag::cli {
 namespace {
 
 // The paper's Table 1: per FoM, max heading effect and STD against the reference, before/after.
-void printCalibrationTable(const project::RunReport& r) {
+void printCalibrationTable(const pipeline::CalibrationOutcome& c) {
   std::printf("\nCalibration (Oehler et al. 2024 Table 1 style), solution: %s\n",
-              r.calibration.final_source.c_str());
+              calibration::solutionName(c.result).c_str());
   std::printf(" FoM  %-24s %-24s  heading effect raw -> cal (nT)   STD raw -> cal (nT)\n",
               "start", "end");
-  for (std::size_t i = 0; i < r.foms.size(); ++i) {
-    const auto& s = r.calibration.final_stats[i];
+  for (std::size_t i = 0; i < c.foms.size(); ++i) {
+    const auto& s = c.result.final_stats[i];
     std::printf(" %3zu  %-24s %-24s  %9.1f -> %6.1f               %7.2f -> %5.2f\n", i + 1,
-                formatIsoTime(r.foms[i].start_s).c_str(), formatIsoTime(r.foms[i].end_s).c_str(),
+                formatIsoTime(c.foms[i].start_s).c_str(), formatIsoTime(c.foms[i].end_s).c_str(),
                 s.heading_effect_raw_nT, s.heading_effect_cal_nT, s.std_raw_nT, s.std_cal_nT);
   }
 }
 
 // The paper's Table 2: crossover differences per field.
-void printCrossoverTable(const project::Project& p, const project::RunReport& r) {
+void printCrossoverTable(const pipeline::CrossoverOutcome& crossovers) {
   std::printf("\nCrossovers (Oehler et al. 2024 Table 2 style)\n");
   std::printf(" %-10s %6s %10s %12s %10s\n", "field", "count", "STD (nT)", "max |d| (nT)",
               "mean (nT)");
-  for (std::size_t i = 0; i < r.crossovers.size(); ++i) {
-    const auto& s = r.crossovers[i].summary;
-    std::printf(" %-10s %6zu %10.2f %12.2f %10.2f\n", p.crossover_fields[i].c_str(), s.count,
-                s.std_nT, s.max_abs_nT, s.mean_nT);
+  for (const auto& table : crossovers.tables) {
+    const auto& s = table.summary;
+    std::printf(" %-10s %6zu %10.2f %12.2f %10.2f\n", s.field.c_str(), s.count, s.std_nT,
+                s.max_abs_nT, s.mean_nT);
   }
 }
 
@@ -52,14 +53,16 @@ Runner addRunVerb(CLI::App& app, const GlobalOptions& global) {
     const project::RunReport r = project::runProject(p, &bar.progress());
     bar.finish();
     for (const auto& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-    for (const auto& w : r.calibration.final_fit.warnings)
+    for (const auto& w : r.calibration.result.final_fit.warnings)
       std::fprintf(stderr, "warning: %s\n", w.c_str());
-    std::printf("%zu samples, %zu profiles (%s)\n", r.processing.samples, r.processing.profiles,
-                r.processing.profiles_from_log ? "from the log's line column" : "found from the track");
-    printCalibrationTable(r);
-    printCrossoverTable(p, r);
-    std::printf("\ngrid %d x %d cells of %.2f m, EPSG:%d\n", r.grid_cols, r.grid_rows, p.cell_m,
-                r.grid_epsg);
+    const processing::ProcessReport& processed = r.processing.processed.report;
+    std::printf("%zu samples, %zu profiles (%s)\n", processed.samples, processed.profiles,
+                processed.profiles_from_log ? "from the log's line column"
+                                            : "found from the track");
+    printCalibrationTable(r.calibration);
+    printCrossoverTable(r.crossovers);
+    std::printf("\ngrid %d x %d cells of %.2f m, EPSG:%d\n", r.grid.cols, r.grid.rows,
+                r.grid.cell_m, r.grid.epsg());
     for (const auto& f : r.written) std::printf("wrote %s\n", f.c_str());
   };
 }

@@ -52,13 +52,14 @@
 #include "crossovers/CrossoverReviewWidget.hpp"
 #include "export/geopackage.hpp"
 #include "export/geotiff.hpp"
-#include "gridding/interpolate.hpp"
 #include "io/targets.hpp"
 #include "map/LogChannels.hpp"
 #include "map/TrackMapView.hpp"
 #include "map/TrackView3D.hpp"
+#include "pipeline/grid.hpp"
 #include "plots/TimeSeriesView.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
+#include "project/run.hpp"
 #include "report/ReportPdf.hpp"
 #include "report/report.hpp"
 #include "summary/LogSummaryWidget.hpp"
@@ -646,11 +647,9 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format_file,
         if (project) {
           document_->applyProject(*project);
           filling_settings_ = true;
-          process_options_->setProcessOptions(project->process);
-          process_options_->setGridSettings({QString::fromStdString(project->grid_field), project->cell_m,
-                                             QString::fromStdString(project->grid_method),
-                                             project->max_distance_m});
-          strategy_combo_->setCurrentIndex(project->strategy == calibration::Strategy::Best ? 1 : 0);
+          process_options_->setProcessOptions(project->processing.options);
+          process_options_->setGridSettings(project->grid);
+          strategy_combo_->setCurrentIndex(project->calibration.strategy == calibration::Strategy::Best ? 1 : 0);
           filling_settings_ = false;
         } else {
           document_->setProjectPath(QString());
@@ -770,13 +769,9 @@ bool MainWindow::loadTargets(const QString& path) {
 void MainWindow::pushSettings() {
   if (filling_settings_) return;
   project::Project p = document_->settings();
-  p.process = process_options_->processOptions();
-  const widgets::GridSettings g = process_options_->gridSettings();
-  p.grid_field = g.field.toStdString();
-  p.cell_m = g.cell_m;
-  p.grid_method = g.method.toStdString();
-  p.max_distance_m = g.max_distance_m;
-  p.strategy = calibration::parseStrategy(strategy_combo_->currentData().toString().toStdString());
+  p.processing.options = process_options_->processOptions();
+  p.grid = process_options_->gridSettings();
+  p.calibration.strategy = calibration::parseStrategy(strategy_combo_->currentData().toString().toStdString());
   document_->setSettings(p);
 }
 
@@ -819,22 +814,11 @@ void MainWindow::fitCalibration() {
   startJob(
       tr("Fitting the calibration"),
       [dive, intervals, settings, outcome](const Progress& progress) {
-        std::vector<calibration::FitSamples> samples;
-        for (std::size_t i = 0; i < intervals.size(); ++i) {
-          progress.update(0, "reading FoM " + std::to_string(i + 1));
-          samples.push_back(calibration::extractSamples(dive->log, intervals[i], settings.reference,
-                                                        settings.fit.min_samples));
-          outcome->quality.push_back(calibration::assessFom(dive->log, intervals[i]));
-        }
-        // The fit gets the job's own Progress: Ceres polls its cancel flag between iterations.
-        outcome->result = calibration::calibrateFoms(samples, settings.fit, settings.strategy, &progress);
-        if (!outcome->result.final_fit.isSolutionUsable()) {
-          throw Error("the calibration failed: " + outcome->result.final_fit.message);
-        }
-        outcome->intervals = intervals;
-        outcome->reference = settings.reference;
-        outcome->params_json_text = calibration::paramsJsonText(
-            outcome->result, intervals, settings.reference, dive->paths, &outcome->quality);
+        pipeline::CalibrationSettings step = settings.calibration;
+        step.foms = intervals;
+        step.detect_foms = false;
+        static_cast<pipeline::CalibrationOutcome&>(*outcome) =
+            pipeline::calibrate(dive->log, step, &progress);
         progress.update(1, "applying the calibration");
         std::vector<double> raw, cal;
         processing::applyCalibration(dive->log, outcome->result.final_fit.params, raw, cal);
@@ -866,28 +850,12 @@ void MainWindow::processSurvey() {
   startJob(
       tr("Processing the survey"),
       [dive, cal, settings, outcome](const Progress& progress) {
-        const calibration::CalibrationParams params =
-            calibration::parseParamsJson(cal->params_json_text, "params.json");
-        processing::ProcessOptions options = settings.process;
-        processing::BaseStationSeries base;
-        if (!settings.base_station.empty()) {
-          base = processing::readIaga2002(settings.base_station);
-          options.base_station = &base;
-        }
         const Progress process = stageProgress(&progress, 0, 0.8);
-        outcome->processed = processing::processLog(dive->log, params, options, &process);
-        const processing::ProcessedSurvey& survey = outcome->processed.survey;
-        for (std::size_t i = 0; i < settings.crossover_fields.size(); ++i) {
-          const double from = 0.8 + 0.2 * double(i) / settings.crossover_fields.size();
-          const Progress xo = stageProgress(&progress, from, from + 0.2 / settings.crossover_fields.size());
-          outcome->crossovers.push_back(crossovers::findCrossovers(survey, settings.crossover_fields[i], &xo));
-        }
-        const std::vector<double>& raw = survey.field("tmi_raw");
-        const std::vector<double>& igrf = survey.field("igrf_f");
-        std::vector<double> residual(raw.size());
-        for (std::size_t i = 0; i < raw.size(); ++i) residual[i] = raw[i] - igrf[i];
-        outcome->anomaly_raw_nT = std::make_shared<const std::vector<double>>(
-            processing::levelByProfile(residual, survey.line, survey.line_names.size()));
+        static_cast<pipeline::ProcessOutcome&>(*outcome) =
+            pipeline::process(dive->log, cal->params, settings.processing, &process);
+        const Progress crossovers = stageProgress(&progress, 0.8, 1.0);
+        outcome->crossovers =
+            pipeline::analyseCrossovers(outcome->processed.survey, settings.crossovers, &crossovers);
       },
       [this, outcome] {
         document_->setProcessed(outcome);
@@ -905,17 +873,11 @@ void MainWindow::computeGrid() {
   const project::Project settings = document_->settings();
   auto grid = std::make_shared<gridding::Grid>();
   startJob(
-      tr("Gridding %1").arg(QString::fromStdString(settings.grid_field)),
+      tr("Gridding %1").arg(QString::fromStdString(settings.grid.field)),
       [processed, settings, grid](const Progress& progress) {
-        gridding::GridOptions options;
-        options.cell_m = settings.cell_m;
-        options.method = gridding::parseMethod(settings.grid_method);
-        options.max_distance_m = settings.max_distance_m;
-        const auto& survey = processed->processed.survey;
-        *grid = gridding::gridGeographic(survey.lat_deg, survey.lon_deg, survey.field(settings.grid_field),
-                                         options, &progress);
+        *grid = pipeline::grid(processed->processed.survey, settings.grid, &progress);
       },
-      [this, grid, field = QString::fromStdString(settings.grid_field)] {
+      [this, grid, field = QString::fromStdString(settings.grid.field)] {
         document_->setGrid(grid, field);
         statusBar()->showMessage(tr("Grid: %1 × %2 cells of %3 m, EPSG:%4")
                                      .arg(grid->cols)
@@ -956,10 +918,9 @@ bool MainWindow::exportGeoPackage(const QString& path) {
   const auto processed = document_->processed();
   if (!processed) return false;
   return writeProduct(tr("Export GeoPackage"), tr("The GeoPackage could not be written."), path, [&] {
-    const std::string field = document_->settings().grid_field;
     std::vector<exporting::CrossoverRecord> records;
-    for (const auto& r : processed->crossovers)
-      if (r.field == field) records = project::crossoverRecords(r);
+    if (const auto* table = processed->crossovers.find(document_->settings().grid.field))
+      records = project::crossoverRecords(table->result);
     exporting::GeoPackageOptions options;
     if (document_->grid()) options.epsg = document_->grid()->epsg();
     exporting::writeGeoPackage(path.toStdString(), processed->processed.survey, &records, options);
@@ -1108,7 +1069,7 @@ void MainWindow::showCalibration() {
     updateActions();
     return;
   }
-  calibration_view_->setResult(cal->result, cal->intervals, cal->reference);
+  calibration_view_->setResult(cal->result, cal->foms, cal->reference);
   const Series time(dive, &dive->log.time_s);
   if (series_tmi_cal_ < 0) {
     series_tmi_cal_ = series_->addSeries(panel_total_, tr("calibrated TMI"), time, cal->tmi_cal_nT,
@@ -1150,7 +1111,7 @@ void MainWindow::updatePreview() {
   const auto& t = dive->log.time_s;
   const auto [t0, t1] = series_->timeRange();
   // Pad the visible range so the filter's start-up transient falls outside it.
-  const double pad_s = std::max(20.0, 10.0 / options.filter.cutoff_Hz);
+  const double pad_s = std::max(20.0, 10.0 / options.filter.lowpass_Hz);
   const std::size_t begin = std::lower_bound(t.begin(), t.end(), t0 - pad_s) - t.begin();
   const std::size_t end = std::upper_bound(t.begin(), t.end(), t1 + pad_s) - t.begin();
   auto preview = std::make_shared<std::vector<double>>(t.size(), NAN);
@@ -1179,13 +1140,12 @@ void MainWindow::showProcessed() {
     return;
   }
   const auto& survey = processed->processed.survey;
-  crossover_view_->setResults(processed->crossovers);
+  crossover_view_->setResults(processed->crossovers.tables);
   for (const char* f : {"tmi_filt", "anomaly"}) {
     map_->setExtraChannel(QString::fromLatin1(f), tr("nT"), survey.field(f));
   }
   map_->setColourChannel(QStringLiteral("anomaly"));
-  for (const auto& r : processed->crossovers)
-    if (r.field == "anomaly") map_->setCrossovers(r);
+  if (const auto* anomaly = processed->crossovers.find("anomaly")) map_->setCrossovers(anomaly->result);
   const Series time(dive, &dive->log.time_s);
   const Series anomaly = std::make_shared<const std::vector<double>>(survey.field("anomaly"));
   if (panel_anomaly_ < 0) {
@@ -1220,14 +1180,13 @@ void MainWindow::refreshSideViews() {
     const auto cal = document_->calibration();
     const auto processed = document_->processed();
     if (processed) {
-      raw_map_->setExtraChannel(QStringLiteral("anomaly_raw"), tr("nT"), *processed->anomaly_raw_nT);
+      raw_map_->setExtraChannel(QStringLiteral("anomaly_raw"), tr("nT"), processed->anomaly_raw_nT);
       raw_map_->setColourChannel(QStringLiteral("anomaly_raw"));
       cal_map_->setExtraChannel(QStringLiteral("anomaly"), tr("nT"), processed->processed.survey.field("anomaly"));
       cal_map_->setColourChannel(QStringLiteral("anomaly"));
-      for (const auto& r : processed->crossovers) {
-        if (r.field == "tmi_raw") raw_map_->setCrossovers(r);
-        if (r.field == "anomaly") cal_map_->setCrossovers(r);
-      }
+      if (const auto* raw = processed->crossovers.find("tmi_raw")) raw_map_->setCrossovers(raw->result);
+      if (const auto* anomaly = processed->crossovers.find("anomaly"))
+        cal_map_->setCrossovers(anomaly->result);
     } else if (dive && dive->residual_raw_nT) {
       raw_map_->setExtraChannel(QStringLiteral("residual_raw"), tr("nT"), *dive->residual_raw_nT);
       raw_map_->setColourChannel(QStringLiteral("residual_raw"));

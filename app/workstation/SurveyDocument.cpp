@@ -52,7 +52,7 @@ void SurveyDocument::setDive(std::shared_ptr<const LoadedDive> dive, bool keep_f
   if (dive_) {
     settings_.logs = dive_->paths;
     settings_.read.format_file = dive_->format_file;
-    settings_.reference = dive_->reference;
+    settings_.calibration.reference = dive_->reference;
   }
   emit diveChanged();
   emit fomsChanged();
@@ -138,7 +138,7 @@ void SurveyDocument::setSettings(const project::Project& settings) {
   settings_ = settings;
   settings_.logs = logs;
   settings_.read.format_file = format;
-  settings_.foms.clear();
+  settings_.calibration.foms.clear();
   settings_.unused_foms.clear();
   markModified();
   emit settingsChanged();
@@ -146,21 +146,21 @@ void SurveyDocument::setSettings(const project::Project& settings) {
 
 project::Project SurveyDocument::toProject() const {
   project::Project p = settings_;
-  p.foms.clear();
+  p.calibration.foms.clear();
   p.unused_foms.clear();
-  p.detect_foms = false;
-  for (const FomEntry& f : foms_) (f.used ? p.foms : p.unused_foms).push_back(f.interval);
+  p.calibration.detect_foms = false;
+  for (const FomEntry& f : foms_) (f.used ? p.calibration.foms : p.unused_foms).push_back(f.interval);
   return p;
 }
 
 void SurveyDocument::applyProject(const project::Project& project) {
   settings_ = project;
-  settings_.foms.clear();
+  settings_.calibration.foms.clear();
   settings_.unused_foms.clear();
-  settings_.detect_foms = false;
+  settings_.calibration.detect_foms = false;
   undo_.clear();
   foms_.clear();
-  for (const auto& f : project.foms) foms_.push_back(makeEntry(f, tr("project"), true));
+  for (const auto& f : project.calibration.foms) foms_.push_back(makeEntry(f, tr("project"), true));
   for (const auto& f : project.unused_foms) foms_.push_back(makeEntry(f, tr("project"), false));
   std::stable_sort(foms_.begin(), foms_.end(), [](const FomEntry& a, const FomEntry& b) {
     return a.interval.start_s < b.interval.start_s;

@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "calibration/FomListWidget.hpp"
-#include "calibration/multi_fom.hpp"
-#include "crossovers/crossovers.hpp"
 #include "gridding/grid.hpp"
 #include "io/dive_log.hpp"
-#include "processing/process.hpp"
+#include "pipeline/calibrate.hpp"
+#include "pipeline/crossovers.hpp"
+#include "pipeline/process.hpp"
 #include "project/project.hpp"
 
 namespace auvmag::workstation {
@@ -35,24 +35,17 @@ struct LoadedDive {
   calibration::Reference reference = calibration::Reference::Igrf;
 };
 
-struct CalibrationOutcome {
-  calibration::MultiFomResult result;
-  std::vector<calibration::TimeInterval> intervals;  ///< the FoMs fitted, in order
-  std::vector<calibration::FomQuality> quality;
-  calibration::Reference reference = calibration::Reference::Igrf;
+/// The calibration step's outcome (what `auvmag calibrate` computes and exports as
+/// params.json), with the final fit applied to every sample for the plots.
+struct CalibrationOutcome : pipeline::CalibrationOutcome {
   std::shared_ptr<const std::vector<double>> tmi_cal_nT;  ///< the final fit on every sample
   std::shared_ptr<const std::vector<double>> residual_cal_nT;  ///< tmi_cal − reference, or null
-  /// params.json of this outcome (SPEC §3): what is exported and what processing reads, so
-  /// the workstation processes with exactly what `auvmag process` would.
-  std::string params_json_text;
 };
 
-struct ProcessOutcome {
-  processing::ProcessResult processed;
-  std::vector<crossovers::CrossoverResult> crossovers;  ///< one per Project::crossover_fields
-  /// tmi_raw − igrf_f levelled by profile as the anomaly is: the uncalibrated map the paper
-  /// sets beside the calibrated one.
-  std::shared_ptr<const std::vector<double>> anomaly_raw_nT;
+/// The processing step's outcome (processed.csv and the levelled raw anomaly) and the
+/// crossover step's on it.
+struct ProcessOutcome : pipeline::ProcessOutcome {
+  pipeline::CrossoverOutcome crossovers;  ///< one table per Project::crossovers.fields
 };
 
 class SurveyDocument : public QObject {

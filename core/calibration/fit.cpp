@@ -187,7 +187,7 @@ bool informationCovariance(const FitSamples& s, const FitOptions& options, const
                            const Vector9& theta, Matrix9& covariance) {
   Matrix9 info = JtJ;
   if (options.loss == RobustLoss::Huber) {
-    const double c = options.huber_scale_nT;
+    const double c = options.huber_nT;
     info = normalMatrix(s, theta, [c](double r) {
       const double a = std::abs(r);
       return a > c ? c / a : 1.0;
@@ -211,7 +211,7 @@ SolveOutcome solve(const FitSamples& s, const FitOptions& options, const std::ve
   for (std::size_t i = 0; i < n; i += chunk) {
     const std::size_t count = std::min(chunk, n - i);
     ceres::LossFunction* loss = options.loss == RobustLoss::Huber
-                                    ? new ceres::HuberLoss(options.huber_scale_nT)
+                                    ? new ceres::HuberLoss(options.huber_nT)
                                     : nullptr;
     problem.AddResidualBlock(new Olsen9Cost(&s.h_mes_nT[i], &s.f_ref_nT[i], count), loss,
                              theta.data());
@@ -519,7 +519,7 @@ ResidualStats residualStats(const FitSamples& samples, const Olsen9& params) {
 
 FitResult fitOlsen9(const FitSamples& samples, const FitOptions& options,
                     const Progress* progress) {
-  if (options.loss == RobustLoss::Huber && !(options.huber_scale_nT > 0.0)) {
+  if (options.loss == RobustLoss::Huber && !(options.huber_nT > 0.0)) {
     throw Error("the Huber scale must be a positive number of nT");
   }
   if (!(options.observability_limit > 0.0) || !(options.sigma_floor_nT > 0.0)) {

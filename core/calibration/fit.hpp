@@ -40,7 +40,7 @@ enum class RobustLoss { None, Huber };
 struct FitOptions {
   RobustLoss loss = RobustLoss::None;
   /// Huber scale (nT): residuals larger than this count linearly.
-  double huber_scale_nT = 5.0;
+  double huber_nT = 5.0;
   /// Start of the iterations and value the undetermined combinations are held at.
   Olsen9 prior{};
   /// Observability rule: in parameters scaled by kEffectScale (changes that each alter a

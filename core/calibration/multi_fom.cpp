@@ -76,6 +76,10 @@ std::string strategyName(Strategy strategy) {
   return strategy == Strategy::Joint ? "joint" : "best";
 }
 
+std::string solutionName(const MultiFomResult& result) {
+  return result.solution == Solution::Joint ? "joint" : "fom " + std::to_string(result.selected + 1);
+}
+
 MultiFomResult calibrateFoms(const std::vector<FitSamples>& foms, const FitOptions& options,
                              Strategy strategy, const Progress* progress) {
   if (foms.empty()) throw Error("no FoM to calibrate on: give at least one --fom START/END");
@@ -119,7 +123,7 @@ MultiFomResult calibrateFoms(const std::vector<FitSamples>& foms, const FitOptio
   if (n == 1 || strategy == Strategy::Best) {
     out.final_fit = out.per_fom[out.selected].fit;
     out.used = {out.selected};
-    out.final_source = "fom " + std::to_string(out.selected + 1);
+    out.solution = Solution::OneFom;
   } else {
     FitSamples joint;
     for (int i = 0; i < n; ++i) {
@@ -133,7 +137,7 @@ MultiFomResult calibrateFoms(const std::vector<FitSamples>& foms, const FitOptio
     }
     if (progress != nullptr) progress->update(double(n) / (n + 1), "joint fit");
     out.final_fit = fitOlsen9(joint, options, progress);
-    out.final_source = "joint";
+    out.solution = Solution::Joint;
   }
   for (int i = 0; i < n; ++i) out.final_stats.push_back(residualStats(foms[i], out.final_fit.params));
   return out;

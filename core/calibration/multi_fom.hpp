@@ -21,6 +21,12 @@ enum class Strategy {
 Strategy parseStrategy(const std::string& text);
 std::string strategyName(Strategy strategy);
 
+/// Where MultiFomResult::final_fit comes from.
+enum class Solution {
+  Joint,   ///< one fit over the `used` FoMs
+  OneFom,  ///< the fit of FoM `selected` alone
+};
+
 struct FomFit {
   FitResult fit;        ///< this FoM alone
   ResidualStats stats;  ///< its own calibration on its own samples
@@ -36,14 +42,16 @@ struct MultiFomResult {
   /// FoM with the lowest mean cross_std_nT over the other FoMs (0 with a single FoM).
   int selected = 0;
   Strategy strategy = Strategy::Joint;
-  /// "joint" (over `used` FoMs) or "fom N" (1-based): where `final_fit` comes from.
-  std::string final_source;
+  Solution solution = Solution::Joint;
   std::vector<int> used;  ///< FoMs (0-based) in the final solution
   FitResult final_fit;
   /// The final parameters on each FoM (SPEC §3 `foms`).
   std::vector<ResidualStats> final_stats;
   std::vector<std::string> warnings;
 };
+
+/// "joint" or "fom N" (1-based): params.json's "solution" and how every view names it.
+std::string solutionName(const MultiFomResult& result);
 
 /// Fits every FoM, then the final solution by `strategy`. With one FoM both strategies give
 /// its own fit. Consistency rule (needs ≥ 3 FoMs): for each parameter the median and MAD over

@@ -195,7 +195,7 @@ std::string paramsJsonText(const MultiFomResult& result, const std::vector<TimeI
   j["software"] = {{"name", "auvmag"}, {"version", AUVMAG_VERSION}};
   j["inputs"] = inputs;
   j["strategy"] = strategyName(result.strategy);
-  j["solution"] = result.final_source;
+  j["solution"] = solutionName(result);
   j["used_foms"] = json::array();
   for (int i : result.used) j["used_foms"].push_back(i + 1);
   j["selected"] = result.selected + 1;

@@ -87,7 +87,9 @@ void writeCrossoversCsv(const std::string& path, const CrossoverResult& result) 
   });
 }
 
-void writeSummaryJson(const std::string& path, const CrossoverSummary& s) {
+namespace {
+
+nlohmann::ordered_json summaryJson(const CrossoverSummary& s) {
   nlohmann::ordered_json j;
   j["field"] = s.field;
   j["count"] = s.count;
@@ -95,7 +97,20 @@ void writeSummaryJson(const std::string& path, const CrossoverSummary& s) {
   j["max_abs_nT"] = number(s.max_abs_nT);
   j["mean_nT"] = number(s.mean_nT);
   j["skipped_nan"] = s.skipped_nan;
-  writeFileAtomically(path, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
+  return j;
+}
+
+}  // namespace
+
+void writeSummaryJson(const std::string& path, const CrossoverSummary& s) {
+  const std::string text = summaryJson(s).dump(2) + "\n";
+  writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+}
+
+std::string summariesJsonText(const std::vector<CrossoverSummary>& summaries) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const auto& s : summaries) list.push_back(summaryJson(s));
+  return list.dump(2) + "\n";
 }
 
 void writePerProfileCsv(const std::string& path, const std::vector<ProfileCrossoverStats>& stats) {

@@ -36,6 +36,8 @@ std::vector<ProfileCrossoverStats> perProfile(const CrossoverResult& result);
 void writeCrossoversCsv(const std::string& path, const CrossoverResult& result);
 /// The SPEC §5 summary JSON (plus "skipped_nan"); NaN statistics are written as null.
 void writeSummaryJson(const std::string& path, const CrossoverSummary& summary);
+/// A JSON list of those summaries, one per field (`auvmag run`'s crossovers_summary.json).
+std::string summariesJsonText(const std::vector<CrossoverSummary>& summaries);
 /// line,n,mean_nT,std_nT,rms_nT (empty cell for NaN), written atomically.
 void writePerProfileCsv(const std::string& path, const std::vector<ProfileCrossoverStats>& stats);
 

@@ -130,7 +130,7 @@ std::vector<double> lowPassSegments(const std::vector<double>& time_s,
   std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
   const double interval_s = dt[dt.size() / 2];
   rep.sample_rate_Hz = 1.0 / interval_s;
-  const auto sections = butterworthLowPass(options.order, options.cutoff_Hz, rep.sample_rate_Hz);
+  const auto sections = butterworthLowPass(options.order, options.lowpass_Hz, rep.sample_rate_Hz);
   const double max_step_s = options.max_gap_intervals * interval_s;
 
   std::vector<double> segment;

@@ -35,7 +35,7 @@ bool filtfilt(const std::vector<Biquad>& sections, std::vector<double>& x);
 
 struct FilterOptions {
   int order = 3;
-  double cutoff_Hz = 0.3;
+  double lowpass_Hz = 0.3;
   /// A time step longer than this many median sample intervals splits the series.
   double max_gap_intervals = 2.5;
 };

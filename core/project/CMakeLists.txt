@@ -1,5 +1,6 @@
 auvmag_core_library(project
   SOURCES
     project.cpp project.hpp
-  PUBLIC_LIBS auvmag_calibration auvmag_processing auvmag_crossovers
-  PRIVATE_LIBS auvmag_gridding auvmag_export nlohmann_json::nlohmann_json)
+    run.cpp run.hpp
+  PUBLIC_LIBS auvmag_pipeline auvmag_export
+  PRIVATE_LIBS nlohmann_json::nlohmann_json)

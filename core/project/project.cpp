@@ -1,26 +1,16 @@
 #include "project/project.hpp"
 
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
-#include "calibration/fom_detect.hpp"
-#include "calibration/fom_quality.hpp"
-#include "calibration/params_json.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/json_text.hpp"
-#include "common/progress.hpp"
 #include "common/text_position.hpp"
-#include "crossovers/crossovers.hpp"
-#include "export/geopackage.hpp"
-#include "export/geotiff.hpp"
 #include "gridding/interpolate.hpp"
-#include "processing/iaga2002.hpp"
-#include "processing/processed_csv.hpp"
 
 namespace auvmag::project {
 namespace {
@@ -157,11 +147,11 @@ Project readProject(const std::string& path) {
     if (cal["foms"].get<std::string>() != "detect") {
       r.bad("calibration.foms", "expected a list of \"START/END\" intervals or \"detect\"");
     }
-    p.detect_foms = true;
+    p.calibration.detect_foms = true;
   } else {
     for (const auto& text_interval : r.strings(cal, "calibration", "foms")) {
       try {
-        p.foms.push_back(calibration::parseInterval(text_interval));
+        p.calibration.foms.push_back(calibration::parseInterval(text_interval));
       } catch (const Error& e) {
         r.bad("calibration.foms", e.what());
       }
@@ -172,41 +162,42 @@ Project readProject(const std::string& path) {
   if (reference != "igrf" && reference != "column") {
     r.bad("calibration.reference", "expected \"igrf\" or \"column\"");
   }
-  p.reference = reference == "column" ? calibration::Reference::Column : calibration::Reference::Igrf;
+  p.calibration.reference = reference == "column" ? calibration::Reference::Column : calibration::Reference::Igrf;
   const std::string loss = r.string(cal, "calibration", "loss", "none");
   if (loss != "none" && loss != "huber") r.bad("calibration.loss", "expected \"none\" or \"huber\"");
-  p.fit.loss = loss == "huber" ? calibration::RobustLoss::Huber : calibration::RobustLoss::None;
-  p.fit.huber_scale_nT = r.number(cal, "calibration", "huber_nT", p.fit.huber_scale_nT, 1e-6, 1e6);
+  p.calibration.fit.loss = loss == "huber" ? calibration::RobustLoss::Huber : calibration::RobustLoss::None;
+  p.calibration.fit.huber_nT =
+      r.number(cal, "calibration", "huber_nT", p.calibration.fit.huber_nT, 1e-6, 1e6);
   try {
-    p.strategy = calibration::parseStrategy(r.string(cal, "calibration", "strategy", "joint"));
+    p.calibration.strategy = calibration::parseStrategy(r.string(cal, "calibration", "strategy", "joint"));
   } catch (const Error& e) {
     r.bad("calibration.strategy", e.what());
   }
 
   const json& proc = j.contains("processing") ? j["processing"] : empty;
   r.onlyKeys(proc, "processing", {"lowpass_Hz", "order", "detect_profiles", "base_station"});
-  p.process.filter.cutoff_Hz =
-      r.number(proc, "processing", "lowpass_Hz", p.process.filter.cutoff_Hz, 1e-6, 1e3);
-  p.process.filter.order =
-      static_cast<int>(r.number(proc, "processing", "order", p.process.filter.order, 1, 10));
-  p.process.detect_profiles = r.boolean(proc, "processing", "detect_profiles", false);
-  p.base_station = resolve(base, r.string(proc, "processing", "base_station", ""));
+  processing::FilterOptions& filter = p.processing.options.filter;
+  filter.lowpass_Hz = r.number(proc, "processing", "lowpass_Hz", filter.lowpass_Hz, 1e-6, 1e3);
+  filter.order = static_cast<int>(r.number(proc, "processing", "order", filter.order, 1, 10));
+  p.processing.options.detect_profiles = r.boolean(proc, "processing", "detect_profiles", false);
+  p.processing.base_station = resolve(base, r.string(proc, "processing", "base_station", ""));
 
   const json& xo = j.contains("crossovers") ? j["crossovers"] : empty;
   r.onlyKeys(xo, "crossovers", {"fields"});
-  if (xo.contains("fields")) p.crossover_fields = r.strings(xo, "crossovers", "fields");
+  if (xo.contains("fields")) p.crossovers.fields = r.strings(xo, "crossovers", "fields");
 
   const json& grid = j.contains("grid") ? j["grid"] : empty;
   r.onlyKeys(grid, "grid", {"field", "cell_m", "method", "max_distance_m"});
-  p.grid_field = r.string(grid, "grid", "field", p.grid_field);
-  p.cell_m = r.number(grid, "grid", "cell_m", p.cell_m, 0.01, 1e5);
-  p.grid_method = r.string(grid, "grid", "method", p.grid_method);
+  gridding::GridOptions& g = p.grid.options;
+  p.grid.field = r.string(grid, "grid", "field", p.grid.field);
+  g.cell_m = r.number(grid, "grid", "cell_m", g.cell_m, 0.01, 1e5);
   try {
-    gridding::parseMethod(p.grid_method);
+    g.method = gridding::parseMethod(
+        r.string(grid, "grid", "method", gridding::methodName(g.method)));
   } catch (const Error& e) {
     r.bad("grid.method", e.what());
   }
-  p.max_distance_m = r.number(grid, "grid", "max_distance_m", 0.0, 0.0, 1e6);
+  g.max_distance_m = r.number(grid, "grid", "max_distance_m", 0.0, 0.0, 1e6);
 
   const json& out = j.contains("outputs") ? j["outputs"] : empty;
   r.onlyKeys(out, "outputs", {"dir", "params", "processed", "crossovers", "crossovers_summary",
@@ -236,16 +227,6 @@ std::string relativeTo(const fs::path& base, const std::string& p) {
 
 }  // namespace
 
-std::vector<exporting::CrossoverRecord> crossoverRecords(const crossovers::CrossoverResult& r) {
-  std::vector<exporting::CrossoverRecord> out;
-  out.reserve(r.crossings.size());
-  for (const auto& c : r.crossings) {
-    out.push_back({c.time_a_s, c.time_b_s, r.line_names[c.line_a], r.line_names[c.line_b],
-                   c.lat_deg, c.lon_deg, c.value_a, c.value_b, c.difference()});
-  }
-  return out;
-}
-
 std::string projectJsonText(const Project& p, const std::string& project_path) {
   const fs::path base = fs::absolute(fs::path(project_path)).parent_path();
   const auto rel = [&](const std::string& path) {
@@ -267,34 +248,34 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
   if (!p.targets.empty()) j["targets"] = rel(p.targets);
 
   ordered cal;
-  if (p.detect_foms) {
+  if (p.calibration.detect_foms) {
     cal["foms"] = "detect";
   } else {
     cal["foms"] = ordered::array();
-    for (const auto& f : p.foms) cal["foms"].push_back(calibration::formatInterval(f));
+    for (const auto& f : p.calibration.foms) cal["foms"].push_back(calibration::formatInterval(f));
   }
   if (!p.unused_foms.empty()) {
     cal["unused_foms"] = ordered::array();
     for (const auto& f : p.unused_foms) cal["unused_foms"].push_back(calibration::formatInterval(f));
   }
-  cal["reference"] = p.reference == calibration::Reference::Column ? "column" : "igrf";
-  cal["loss"] = p.fit.loss == calibration::RobustLoss::Huber ? "huber" : "none";
-  cal["huber_nT"] = p.fit.huber_scale_nT;
-  cal["strategy"] = calibration::strategyName(p.strategy);
+  cal["reference"] = p.calibration.reference == calibration::Reference::Column ? "column" : "igrf";
+  cal["loss"] = p.calibration.fit.loss == calibration::RobustLoss::Huber ? "huber" : "none";
+  cal["huber_nT"] = p.calibration.fit.huber_nT;
+  cal["strategy"] = calibration::strategyName(p.calibration.strategy);
   j["calibration"] = cal;
 
   ordered proc;
-  proc["lowpass_Hz"] = p.process.filter.cutoff_Hz;
-  proc["order"] = p.process.filter.order;
-  proc["detect_profiles"] = p.process.detect_profiles;
-  if (!p.base_station.empty()) proc["base_station"] = rel(p.base_station);
+  proc["lowpass_Hz"] = p.processing.options.filter.lowpass_Hz;
+  proc["order"] = p.processing.options.filter.order;
+  proc["detect_profiles"] = p.processing.options.detect_profiles;
+  if (!p.processing.base_station.empty()) proc["base_station"] = rel(p.processing.base_station);
   j["processing"] = proc;
 
-  j["crossovers"]["fields"] = p.crossover_fields;
-  j["grid"] = {{"field", p.grid_field},
-               {"cell_m", p.cell_m},
-               {"method", p.grid_method},
-               {"max_distance_m", p.max_distance_m}};
+  j["crossovers"]["fields"] = p.crossovers.fields;
+  j["grid"] = {{"field", p.grid.field},
+               {"cell_m", p.grid.options.cell_m},
+               {"method", gridding::methodName(p.grid.options.method)},
+               {"max_distance_m", p.grid.options.max_distance_m}};
 
   const fs::path out_dir = fs::absolute(p.out_dir.empty() ? base / "out" : fs::path(p.out_dir));
   ordered out;
@@ -315,131 +296,6 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
 void writeProject(const Project& project, const std::string& project_path) {
   const std::string text = projectJsonText(project, project_path);
   writeFileAtomically(project_path, [&](std::ostream& out) { out << text; });
-}
-
-RunReport runProject(const Project& p, const Progress* progress) {
-  RunReport report;
-  std::error_code ec;
-  fs::create_directories(p.out_dir, ec);
-  if (ec) throw Error("cannot create the output folder " + p.out_dir + ": " + ec.message());
-
-  const Progress read_progress = stageProgress(progress, 0.0, 0.25);
-  io::DiveLog log = io::readDiveLog(p.logs, p.read, &read_progress);
-  report.warnings = log.report.warnings;
-
-  // Calibrate.
-  if (progress) progress->update(0.25, "calibrating");
-  if (p.foms.empty() && !p.detect_foms) {
-    throw Error(p.path + ": calibration.foms names no manoeuvre: list the intervals "
-                         "(\"START/END\", ISO 8601) or use \"detect\"");
-  }
-  report.foms = p.foms;
-  if (p.detect_foms) {
-    for (const auto& q : calibration::detectFoms(log)) report.foms.push_back(q.interval);
-    if (report.foms.empty()) {
-      throw Error(p.path + ": calibration.foms is \"detect\" but no manoeuvre was found in the "
-                           "logs; name the intervals instead");
-    }
-  }
-  std::vector<calibration::FitSamples> samples;
-  std::vector<calibration::FomQuality> quality;
-  for (const auto& interval : report.foms) {
-    samples.push_back(calibration::extractSamples(log, interval, p.reference, p.fit.min_samples));
-    quality.push_back(calibration::assessFom(log, interval));
-  }
-  report.calibration = calibration::calibrateFoms(samples, p.fit, p.strategy, progress);
-  if (!report.calibration.final_fit.isSolutionUsable()) {
-    throw Error("the calibration failed: " + report.calibration.final_fit.message);
-  }
-  const std::string params_text = calibration::paramsJsonText(
-      report.calibration, report.foms, p.reference, log.report.files, &quality);
-  if (!p.params_json.empty()) {
-    writeFileAtomically(p.params_json, [&](std::ostream& o) { o << params_text; });
-    report.written.push_back(p.params_json);
-  }
-  const calibration::CalibrationParams params =
-      calibration::parseParamsJson(params_text, p.params_json.empty() ? "params" : p.params_json);
-
-  // Process.
-  processing::BaseStationSeries base;
-  processing::ProcessOptions options = p.process;
-  if (!p.base_station.empty()) {
-    base = processing::readIaga2002(p.base_station);
-    options.base_station = &base;
-  }
-  const Progress process_progress = stageProgress(progress, 0.35, 0.6);
-  processing::ProcessResult processed =
-      processing::processLog(log, params, options, &process_progress);
-  report.processing = processed.report;
-  report.warnings.insert(report.warnings.end(), processed.report.warnings.begin(),
-                         processed.report.warnings.end());
-  if (!p.processed_csv.empty()) {
-    if (progress) progress->update(0.6, "writing processed.csv");
-    processing::writeProcessedCsv(p.processed_csv, processed.survey);
-    report.written.push_back(p.processed_csv);
-  }
-
-  // Crossovers, one table per field; the CSV and the GeoPackage layer are of the grid's field.
-  if (progress) progress->update(0.65, "crossovers");
-  crossovers::CrossoverResult grid_field_crossings;
-  json summaries = json::array();
-  for (const auto& field : p.crossover_fields) {
-    crossovers::CrossoverResult result = crossovers::findCrossovers(processed.survey, field);
-    CrossoverTable table{crossovers::summarize(result), crossovers::perProfile(result)};
-    const auto& s = table.summary;
-    auto finite = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-    summaries.push_back({{"field", field}, {"count", s.count}, {"std_nT", finite(s.std_nT)},
-                         {"max_abs_nT", finite(s.max_abs_nT)}, {"mean_nT", finite(s.mean_nT)}});
-    report.crossovers.push_back(std::move(table));
-    if (field == p.grid_field) grid_field_crossings = std::move(result);
-  }
-  if (grid_field_crossings.field.empty()) {
-    grid_field_crossings = crossovers::findCrossovers(processed.survey, p.grid_field);
-  }
-  if (!p.crossovers_csv.empty()) {
-    crossovers::writeCrossoversCsv(p.crossovers_csv, grid_field_crossings);
-    report.written.push_back(p.crossovers_csv);
-  }
-  if (!p.crossovers_summary_json.empty()) {
-    const std::string text = summaries.dump(2) + "\n";
-    writeFileAtomically(p.crossovers_summary_json, [&](std::ostream& o) { o << text; });
-    report.written.push_back(p.crossovers_summary_json);
-  }
-
-  // Grid and GIS products.
-  gridding::GridOptions grid_options;
-  grid_options.cell_m = p.cell_m;
-  grid_options.method = gridding::parseMethod(p.grid_method);
-  grid_options.max_distance_m = p.max_distance_m;
-  const Progress grid_progress = stageProgress(progress, 0.7, 0.95);
-  gridding::Grid grid =
-      gridding::gridGeographic(processed.survey.lat_deg, processed.survey.lon_deg,
-                               processed.survey.field(p.grid_field), grid_options, &grid_progress);
-  report.grid_cols = grid.cols;
-  report.grid_rows = grid.rows;
-  report.grid_epsg = grid.epsg();
-  if (!p.grid_tif.empty()) {
-    exporting::GeoTiffOptions tiff;
-    tiff.band_description = p.grid_field;
-    exporting::writeGeoTiff(p.grid_tif, grid, tiff);
-    report.written.push_back(p.grid_tif);
-  }
-  if (!p.geopackage.empty()) {
-    if (progress) progress->update(0.95, "writing GeoPackage");
-    const auto rows = crossoverRecords(grid_field_crossings);
-    exporting::GeoPackageOptions gpkg;
-    gpkg.epsg = grid.epsg();
-    exporting::writeGeoPackage(p.geopackage, processed.survey, &rows, gpkg);
-    report.written.push_back(p.geopackage);
-  }
-  if (progress) progress->update(1.0, "done");
-  report.log = std::move(log);
-  report.fom_samples = std::move(samples);
-  report.fom_quality = std::move(quality);
-  report.params_json_text = params_text;
-  report.survey = std::move(processed.survey);
-  report.grid = std::move(grid);
-  return report;
 }
 
 }  // namespace auvmag::project

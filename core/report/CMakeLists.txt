@@ -2,4 +2,4 @@ auvmag_core_library(report
   SOURCES
     report.cpp report.hpp
   PUBLIC_LIBS auvmag_project auvmag_io auvmag_gridding
-  PRIVATE_LIBS auvmag_processing auvmag_crossovers nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS auvmag_pipeline nlohmann_json::nlohmann_json)

@@ -10,10 +10,9 @@
 #include <tuple>
 
 #include "common/progress.hpp"
-#include "crossovers/crossovers.hpp"
-#include "gridding/interpolate.hpp"
 #include "gridding/utm.hpp"
-#include "processing/process.hpp"
+#include "pipeline/grid.hpp"
+#include "project/run.hpp"
 
 namespace auvmag::report {
 namespace {
@@ -29,8 +28,8 @@ FomSeries fomSeries(const project::RunReport& run, const calibration::Olsen9& pa
                     std::size_t index, const gridding::UtmZone* zone) {
   const io::DiveLog& log = run.log;
   FomSeries s;
-  s.interval = run.foms[index];
-  s.quality = run.fom_quality[index];
+  s.interval = run.calibration.foms[index];
+  s.quality = run.calibration.quality[index];
   const auto first = std::lower_bound(log.time_s.begin(), log.time_s.end(), s.interval.start_s);
   const auto last = std::upper_bound(first, log.time_s.end(), s.interval.end_s);
   double east0_m = kNaN, north0_m = kNaN;
@@ -52,13 +51,13 @@ FomSeries fomSeries(const project::RunReport& run, const calibration::Olsen9& pa
     s.pitch_deg.push_back(valueAt(log.pitch_deg, i));
     s.roll_deg.push_back(valueAt(log.roll_deg, i));
   }
-  const calibration::FitSamples& samples = run.fom_samples[index];
+  const calibration::FitSamples& samples = run.calibration.samples[index];
   for (std::size_t k = 0; k < samples.size(); ++k) {
     s.residual_time_s.push_back(samples.time_s.empty() ? kNaN : samples.time_s[k]);
     s.residual_raw_nT.push_back(samples.h_mes_nT[k].norm() - samples.f_ref_nT[k]);
     s.residual_cal_nT.push_back(params.calibratedTotal(samples.h_mes_nT[k]) - samples.f_ref_nT[k]);
   }
-  const calibration::ResidualStats& stats = run.calibration.final_stats[index];
+  const calibration::ResidualStats& stats = run.calibration.result.final_stats[index];
   s.heading_effect_raw_nT = stats.heading_effect_raw_nT;
   s.heading_effect_cal_nT = stats.heading_effect_cal_nT;
   return s;
@@ -131,7 +130,7 @@ ReportData buildReport(const project::Project& p, const Progress* progress) {
   // The chain takes most of the time; the raw-anomaly grid is the one extra stage.
   const Progress run_progress([progress](double f, const std::string& stage) {
     // runProject's own "done" is not the end of the report's work.
-    if (progress) progress->update(0.8 * f, stage == "done" ? "crossover differences" : stage);
+    if (progress) progress->update(0.8 * f, stage == "done" ? "gridding the anomaly maps" : stage);
   });
   // A bad targets file is refused before the long work.
   const std::vector<io::Target> targets =
@@ -167,54 +166,39 @@ ReportData buildReport(const project::Project& p, const Progress* progress) {
   r.settings = flattenJson(project::projectJsonText(p, p.path));
   r.project = p;
 
-  r.params = calibration::parseParamsJson(run.params_json_text,
-                                          p.params_json.empty() ? "params" : p.params_json);
+  r.params = run.calibration.params;
   const gridding::UtmZone zone{run.grid.utm_zone, run.grid.northern};
-  for (std::size_t i = 0; i < run.foms.size(); ++i) {
+  for (std::size_t i = 0; i < run.calibration.foms.size(); ++i) {
     FomSeries s = fomSeries(run, r.params.params, i, run.log.hasPosition() ? &zone : nullptr);
     if (i < r.params.foms.size()) s.record = r.params.foms[i];
     r.foms.push_back(std::move(s));
   }
-  r.processing = run.processing;
-  r.calibration = run.calibration;
-
-  if (progress) progress->update(0.8, "crossover differences");
-  for (std::size_t i = 0; i < p.crossover_fields.size(); ++i) {
+  r.processing = run.processing.processed.report;
+  r.calibration = run.calibration.result;
+  for (const pipeline::CrossoverTable& table : run.crossovers.tables) {
     CrossoverField x;
-    x.field = p.crossover_fields[i];
-    x.summary = run.crossovers[i].summary;
-    for (const auto& c : crossovers::findCrossovers(run.survey, x.field).crossings) {
-      x.differences_nT.push_back(c.difference());
-    }
+    x.field = table.result.field;
+    x.summary = table.summary;
+    for (const auto& c : table.result.crossings) x.differences_nT.push_back(c.difference());
     r.crossovers.push_back(std::move(x));
   }
 
-  gridding::GridOptions grid_options;
-  grid_options.cell_m = p.cell_m;
-  grid_options.method = gridding::parseMethod(p.grid_method);
-  grid_options.max_distance_m = p.max_distance_m;
+  const processing::ProcessedSurvey& survey = run.processing.processed.survey;
+  const gridding::GridOptions& grid_options = p.grid.options;
   const auto gridStage = [&](double from, double to) {
     return Progress([progress, from, to](double f, const std::string&) {
       if (progress) progress->update(from + f * (to - from), "gridding the anomaly maps");
     });
   };
-  const std::vector<double>& tmi_raw = run.survey.field("tmi_raw");
-  const std::vector<double>& igrf = run.survey.field("igrf_f");
-  std::vector<double> raw_minus_igrf(tmi_raw.size());
-  for (std::size_t i = 0; i < tmi_raw.size(); ++i) raw_minus_igrf[i] = tmi_raw[i] - igrf[i];
-  const std::vector<double> raw_anomaly =
-      processing::levelByProfile(raw_minus_igrf, run.survey.line, run.survey.line_names.size());
   const Progress raw_progress = gridStage(0.82, 0.98);
   r.raw_map = {"tmi_raw - igrf_f, levelled",
-               gridding::gridGeographic(run.survey.lat_deg, run.survey.lon_deg, raw_anomaly,
-                                        grid_options, &raw_progress)};
-  if (p.grid_field == "anomaly") {
+               pipeline::grid(survey, run.processing.anomaly_raw_nT, grid_options, &raw_progress)};
+  if (p.grid.field == "anomaly") {
     r.calibrated_map = {"anomaly", std::move(run.grid)};
   } else {
     const Progress cal_progress = gridStage(0.98, 0.99);
-    r.calibrated_map = {"anomaly", gridding::gridGeographic(run.survey.lat_deg, run.survey.lon_deg,
-                                                            run.survey.field("anomaly"),
-                                                            grid_options, &cal_progress)};
+    r.calibrated_map = {"anomaly", pipeline::grid(survey, survey.field("anomaly"), grid_options,
+                                                  &cal_progress)};
   }
   std::tie(r.colour_lo_nT, r.colour_hi_nT) =
       quantileRange({&r.raw_map.grid, &r.calibrated_map.grid}, 0.02, 0.98);
@@ -229,11 +213,11 @@ ReportData buildReport(const project::Project& p, const Progress* progress) {
   WarningList warnings;
   warnings.add(WarningSource::Log, run.log.report.warnings);
   warnings.add(WarningSource::Calibration, r.params.warnings);
-  for (std::size_t i = 0; i < run.calibration.per_fom.size(); ++i) {
-    warnings.add(WarningSource::Fom, run.calibration.per_fom[i].fit.warnings,
+  for (std::size_t i = 0; i < run.calibration.result.per_fom.size(); ++i) {
+    warnings.add(WarningSource::Fom, run.calibration.result.per_fom[i].fit.warnings,
                  static_cast<int>(i + 1));
   }
-  warnings.add(WarningSource::Processing, run.processing.warnings);
+  warnings.add(WarningSource::Processing, r.processing.warnings);
   for (const auto& x : r.crossovers) {
     if (x.summary.skipped_nan > 0) {
       warnings.add(WarningSource::Crossovers,

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "calibration/params_json.hpp"
+#include "crossovers/statistics.hpp"
 #include "gridding/grid.hpp"
 #include "io/targets.hpp"
 #include "project/project.hpp"

@@ -13,5 +13,6 @@ add_subdirectory(continuation)
 add_test(NAME core/no_gui_in_core
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${CMAKE_SOURCE_DIR}/core
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_gui.cmake)
+add_subdirectory(pipeline)
 add_subdirectory(project)
 add_subdirectory(report)

@@ -161,7 +161,7 @@ TEST_CASE("parameters table holds exactly the params.json values, rounded as spe
   REQUIRE(table->rowCount() == 9);
   REQUIRE(table->columnCount() == 4);
   REQUIRE(table->horizontalHeaderItem(0)->text() ==
-          QStringLiteral("Final (%1)").arg(QString::fromStdString(r.final_source)));
+          QStringLiteral("Final (%1)").arg(QString::fromStdString(calibration::solutionName(r))));
   REQUIRE(table->horizontalHeaderItem(3)->text() == QStringLiteral("FoM 3"));
   REQUIRE(table->verticalHeaderItem(3)->text() == QStringLiteral("u1 (°)"));
   REQUIRE(table->verticalHeaderItem(8)->text() == QStringLiteral("O3 (nT)"));
@@ -369,7 +369,8 @@ TEST_CASE("FoM quality widget shows the numbers of a FomQuality") {
 TEST_CASE("crossover review: sorted by |difference|, per-profile statistics, selection signal") {
   CrossoverReviewWidget widget;
   widget.resize(900, 600);
-  widget.setResults({handMadeCrossovers("tmi_cal"), handMadeCrossovers("anomaly")});
+  widget.setResults({pipeline::tabulate(handMadeCrossovers("tmi_cal")),
+                     pipeline::tabulate(handMadeCrossovers("anomaly"))});
   REQUIRE(widget.currentField() == QStringLiteral("tmi_cal"));
   REQUIRE(widget.findChild<QComboBox*>(QStringLiteral("fieldCombo")) != nullptr);
 
@@ -429,7 +430,7 @@ TEST_CASE("crossover review: sorted by |difference|, per-profile statistics, sel
   // Another field: a different result shown, the unknown field ignored.
   crossovers::CrossoverResult anomaly = handMadeCrossovers("anomaly");
   anomaly.crossings.pop_back();
-  widget.setResults({handMadeCrossovers("tmi_cal"), anomaly});
+  widget.setResults({pipeline::tabulate(handMadeCrossovers("tmi_cal")), pipeline::tabulate(anomaly)});
   widget.setCurrentField(QStringLiteral("anomaly"));
   REQUIRE(widget.currentField() == QStringLiteral("anomaly"));
   REQUIRE(widget.table()->model()->rowCount() == 3);
@@ -467,7 +468,8 @@ TEST_CASE("level spins leave parameters undetermined: they are marked held, thei
               r.final_fit.observability.held[k]);
   }
   // "fom 1" is the final solution: its fit's warnings are listed once, under FoM 1.
-  REQUIRE(r.final_source == "fom 1");
+  REQUIRE(r.solution == calibration::Solution::OneFom);
+  REQUIRE(calibration::solutionName(r) == "fom 1");
   const auto* solution = widget.findChild<QLabel*>(QStringLiteral("solutionLabel"));
   REQUIRE(solution->text().startsWith(QStringLiteral("Final solution: the fit of FoM 1 (strategy joint, reference IGRF-14).")));
   REQUIRE_FALSE(r.final_fit.warnings.empty());

@@ -220,7 +220,7 @@ TEST_CASE("From a raw dive to a calibrated anomaly map and a GeoTIFF, without th
   CHECK(window.timeSeries()->isSeriesVisible(window.previewSeries()));
   const auto preview = window.timeSeries()->seriesValues(window.previewSeries());
   auvmag::processing::FilterOptions filter;
-  filter.cutoff_Hz = 0.25;
+  filter.lowpass_Hz = 0.25;
   const std::vector<double> whole =
       auvmag::processing::lowPassSegments(log_time, *doc.calibration()->tmi_cal_nT, filter);
   const auto& reference = *doc.dive()->reference_nT;
@@ -243,10 +243,9 @@ TEST_CASE("From a raw dive to a calibrated anomaly map and a GeoTIFF, without th
   window.processSurvey();
   REQUIRE(processed.wait(120000));
   REQUIRE(doc.processed() != nullptr);
-  const auvmag::crossovers::CrossoverResult* anomaly = nullptr;
-  for (const auto& r : doc.processed()->crossovers)
-    if (r.field == "anomaly") anomaly = &r;
-  REQUIRE(anomaly != nullptr);
+  const auto* anomaly_table = doc.processed()->crossovers.find("anomaly");
+  REQUIRE(anomaly_table != nullptr);
+  const auvmag::crossovers::CrossoverResult* anomaly = &anomaly_table->result;
   CHECK(anomaly->crossings.size() == 30);
 
   // A click on the largest crossover centres the plots and the map on it.
@@ -417,10 +416,10 @@ TEST_CASE("A saved project reopens to the same state; autosave recovers after a 
   }
   // What `auvmag run` reads.
   const auvmag::project::Project p = auvmag::project::readProject(project.string());
-  CHECK(p.foms.size() == 1);
+  CHECK(p.calibration.foms.size() == 1);
   CHECK(p.unused_foms.size() == 1);
-  CHECK(p.process.filter.cutoff_Hz == 0.4);
-  CHECK(p.strategy == auvmag::calibration::Strategy::Best);
+  CHECK(p.processing.options.filter.lowpass_Hz == 0.4);
+  CHECK(p.calibration.strategy == auvmag::calibration::Strategy::Best);
 
   {
     MainWindow window;

@@ -155,7 +155,7 @@ void CalibrationResultWidget::fillParameters(const calibration::MultiFomResult& 
   const int n = static_cast<int>(result.per_fom.size());
   parameters_->setRowCount(calibration::Olsen9::kSize);
   parameters_->setColumnCount(1 + n);
-  QStringList columns{tr("Final (%1)").arg(QString::fromStdString(result.final_source))};
+  QStringList columns{tr("Final (%1)").arg(QString::fromStdString(calibration::solutionName(result)))};
   for (int i = 0; i < n; ++i) columns << tr("FoM %1").arg(i + 1);
   parameters_->setHorizontalHeaderLabels(columns);
   QStringList rows;
@@ -238,11 +238,9 @@ void CalibrationResultWidget::fillStatistics(const calibration::MultiFomResult& 
   }
 
   const calibration::FitResult& fit = result.final_fit;
-  // final_source is "joint" or "fom N" (multi_fom.hpp).
-  const QString source =
-      result.final_source == "joint"
-          ? tr("joint fit over FoMs %1").arg(fomList(result.used))
-          : tr("the fit of FoM %1").arg(QString::fromStdString(result.final_source).section(QLatin1Char(' '), 1));
+  const QString source = result.solution == calibration::Solution::Joint
+                             ? tr("joint fit over FoMs %1").arg(fomList(result.used))
+                             : tr("the fit of FoM %1").arg(result.selected + 1);
   solution_->setText(
       tr("Final solution: %1 (strategy %2, reference %3). %4 after %n iteration(s); residual "
          "STD %5 nT over %6 samples.",
@@ -307,8 +305,9 @@ void CalibrationResultWidget::fillCrossValidation(const calibration::MultiFomRes
 
 void CalibrationResultWidget::fillWarnings(const calibration::MultiFomResult& result) {
   for (const std::string& w : result.warnings) warnings_->addItem(QString::fromStdString(w));
-  // With "fom N" the final fit is that FoM's fit: its warnings are listed once, under it.
-  if (result.final_source == "joint") {
+  // With a single FoM's solution the final fit is that FoM's fit: its warnings are listed
+  // once, under it.
+  if (result.solution == calibration::Solution::Joint) {
     for (const std::string& w : result.final_fit.warnings)
       warnings_->addItem(tr("Final fit: %1").arg(QString::fromStdString(w)));
   }

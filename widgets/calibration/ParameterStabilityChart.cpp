@@ -58,7 +58,7 @@ void ParameterStabilityChart::setData(const std::vector<QString>& fom_labels,
     }
     final_value_[k] = parameterDisplayValue(result.final_fit.params, k);
   }
-  final_source_ = QString::fromStdString(result.final_source);
+  final_source_ = QString::fromStdString(calibration::solutionName(result));
   has_data_ = n > 0;
   update();
 }

@@ -80,18 +80,19 @@ CrossoverReviewWidget::CrossoverReviewWidget(QWidget* parent) : QWidget(parent) 
   setResults({});
 }
 
-void CrossoverReviewWidget::setResults(const std::vector<crossovers::CrossoverResult>& per_field) {
-  results_ = per_field;
+void CrossoverReviewWidget::setResults(const std::vector<pipeline::CrossoverTable>& per_field) {
+  tables_ = per_field;
   const QSignalBlocker block(field_combo_);
   field_combo_->clear();
-  for (const auto& r : results_) field_combo_->addItem(QString::fromStdString(r.field));
-  field_combo_->setEnabled(!results_.empty());
-  showField(results_.empty() ? -1 : 0);
+  for (const auto& t : tables_) field_combo_->addItem(QString::fromStdString(t.result.field));
+  field_combo_->setEnabled(!tables_.empty());
+  showField(tables_.empty() ? -1 : 0);
 }
 
 QString CrossoverReviewWidget::currentField() const {
   const int i = field_combo_->currentIndex();
-  return i < 0 ? QString() : QString::fromStdString(results_[static_cast<std::size_t>(i)].field);
+  return i < 0 ? QString()
+               : QString::fromStdString(tables_[static_cast<std::size_t>(i)].result.field);
 }
 
 void CrossoverReviewWidget::setCurrentField(const QString& field) {
@@ -103,15 +104,15 @@ QString CrossoverReviewWidget::summaryText() const { return summary_label_->text
 
 void CrossoverReviewWidget::showField(int index) {
   profiles_->setRowCount(0);
-  if (index < 0 || static_cast<std::size_t>(index) >= results_.size()) {
+  if (index < 0 || static_cast<std::size_t>(index) >= tables_.size()) {
     model_->setResult({});
     summary_ = {};
     summary_label_->setText(tr("No crossovers computed."));
     return;
   }
-  const crossovers::CrossoverResult& result = results_[static_cast<std::size_t>(index)];
-  model_->setResult(result);
-  summary_ = crossovers::summarize(result);
+  const pipeline::CrossoverTable& table = tables_[static_cast<std::size_t>(index)];
+  model_->setResult(table.result);
+  summary_ = table.summary;
   QString text = tr("%n crossing(s); STD %1 nT, mean %2 nT, max |diff| %3 nT", nullptr,
                     static_cast<int>(summary_.count))
                      .arg(nT(summary_.std_nT), nT(summary_.mean_nT), nT(summary_.max_abs_nT));
@@ -120,7 +121,7 @@ void CrossoverReviewWidget::showField(int index) {
                                   static_cast<int>(summary_.skipped_nan));
   summary_label_->setText(text);
 
-  const std::vector<crossovers::ProfileCrossoverStats> stats = crossovers::perProfile(result);
+  const std::vector<crossovers::ProfileCrossoverStats>& stats = table.per_profile;
   profiles_->setRowCount(static_cast<int>(stats.size()));
   for (int row = 0; row < static_cast<int>(stats.size()); ++row) {
     const auto& s = stats[static_cast<std::size_t>(row)];

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "crossovers/CrossoverTableModel.hpp"
-#include "crossovers/statistics.hpp"
+#include "pipeline/crossovers.hpp"
 
 class QComboBox;
 class QLabel;
@@ -25,8 +25,9 @@ class CrossoverReviewWidget : public QWidget {
  public:
   explicit CrossoverReviewWidget(QWidget* parent = nullptr);
 
-  /// One result per field; the first becomes current. An empty vector clears the view.
-  void setResults(const std::vector<crossovers::CrossoverResult>& per_field);
+  /// One table per field (pipeline::analyseCrossovers); the first becomes current. An empty
+  /// vector clears the view.
+  void setResults(const std::vector<pipeline::CrossoverTable>& per_field);
 
   QTableView* table() const { return table_; }
   /// Per-profile statistics of the current field: profile, n, mean, STD, RMS (numbers also
@@ -37,7 +38,7 @@ class CrossoverReviewWidget : public QWidget {
   QString currentField() const;
   /// Shows `field` if one of the results is for it (otherwise nothing changes).
   void setCurrentField(const QString& field);
-  /// Statistics of the current field (summarize / perProfile of crossovers/statistics.hpp).
+  /// Statistics of the current field, as the crossover step computed them.
   const crossovers::CrossoverSummary& currentSummary() const { return summary_; }
 
  signals:
@@ -48,7 +49,7 @@ class CrossoverReviewWidget : public QWidget {
   void showField(int index);
   void emitForProxyRow(int proxy_row);
 
-  std::vector<crossovers::CrossoverResult> results_;
+  std::vector<pipeline::CrossoverTable> tables_;
   crossovers::CrossoverSummary summary_;
   QComboBox* field_combo_ = nullptr;
   QLabel* summary_label_ = nullptr;

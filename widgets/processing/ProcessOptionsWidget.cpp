@@ -64,8 +64,9 @@ ProcessOptionsWidget::ProcessOptionsWidget(QWidget* parent) : QWidget(parent) {
   for (const char* f : {"anomaly", "tmi_filt", "tmi_cal", "tmi_raw"}) grid_field_->addItem(QString::fromLatin1(f));
   cell_ = spin(0.1, 1000, 0.5, 2, tr(" m"));
   method_ = new QComboBox;
-  method_->addItem(tr("Natural neighbour (Sibson)"), QStringLiteral("natural-neighbour"));
-  method_->addItem(tr("Linear (Delaunay)"), QStringLiteral("linear"));
+  method_->addItem(tr("Natural neighbour (Sibson)"),
+                   static_cast<int>(gridding::Method::NaturalNeighbour));
+  method_->addItem(tr("Linear (Delaunay)"), static_cast<int>(gridding::Method::Linear));
   max_distance_ = spin(0, 1e4, 0.5, 2, tr(" m"));
   max_distance_->setSpecialValueText(tr("3 × cell"));
   grid_form->addRow(tr("Field"), grid_field_);
@@ -95,7 +96,7 @@ ProcessOptionsWidget::ProcessOptionsWidget(QWidget* parent) : QWidget(parent) {
 
 processing::ProcessOptions ProcessOptionsWidget::processOptions() const {
   processing::ProcessOptions o;
-  o.filter.cutoff_Hz = cutoff_->value();
+  o.filter.lowpass_Hz = cutoff_->value();
   o.filter.order = order_->value();
   o.detect_profiles = detect_profiles_->isChecked();
   o.profiles.min_length_m = min_length_->value();
@@ -108,7 +109,7 @@ void ProcessOptionsWidget::setProcessOptions(const processing::ProcessOptions& o
   {
     const QSignalBlocker b1(cutoff_), b2(order_), b3(detect_profiles_), b4(min_length_),
         b5(max_spread_), b6(survey_axes_);
-    cutoff_->setValue(o.filter.cutoff_Hz);
+    cutoff_->setValue(o.filter.lowpass_Hz);
     order_->setValue(o.filter.order);
     detect_profiles_->setChecked(o.detect_profiles);
     min_length_->setValue(o.profiles.min_length_m);
@@ -119,23 +120,29 @@ void ProcessOptionsWidget::setProcessOptions(const processing::ProcessOptions& o
   emit optionsChanged();
 }
 
-GridSettings ProcessOptionsWidget::gridSettings() const {
-  return {grid_field_->currentText(), cell_->value(), method_->currentData().toString(),
-          max_distance_->value()};
+pipeline::GridSettings ProcessOptionsWidget::gridSettings() const {
+  pipeline::GridSettings s;
+  s.field = grid_field_->currentText().toStdString();
+  s.options.cell_m = cell_->value();
+  s.options.method = static_cast<gridding::Method>(method_->currentData().toInt());
+  s.options.max_distance_m = max_distance_->value();
+  return s;
 }
 
-void ProcessOptionsWidget::setGridSettings(const GridSettings& s) {
+void ProcessOptionsWidget::setGridSettings(const pipeline::GridSettings& s) {
   {
     const QSignalBlocker b1(grid_field_), b2(cell_), b3(method_), b4(max_distance_);
-    int field = grid_field_->findText(s.field);
+    const QString name = QString::fromStdString(s.field);
+    int field = grid_field_->findText(name);
     if (field < 0) {
-      grid_field_->addItem(s.field);
+      grid_field_->addItem(name);
       field = grid_field_->count() - 1;
     }
     grid_field_->setCurrentIndex(field);
-    cell_->setValue(s.cell_m);
-    method_->setCurrentIndex(std::max(0, method_->findData(s.method)));
-    max_distance_->setValue(s.max_distance_m);
+    cell_->setValue(s.options.cell_m);
+    method_->setCurrentIndex(
+        std::max(0, method_->findData(static_cast<int>(s.options.method))));
+    max_distance_->setValue(s.options.max_distance_m);
   }
   emit optionsChanged();
 }

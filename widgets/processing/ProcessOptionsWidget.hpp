@@ -6,6 +6,7 @@
 #include <QString>
 #include <QWidget>
 
+#include "pipeline/settings.hpp"
 #include "processing/process.hpp"
 
 class QCheckBox;
@@ -16,13 +17,6 @@ class QSpinBox;
 
 namespace auvmag::widgets {
 
-struct GridSettings {
-  QString field = QStringLiteral("anomaly");
-  double cell_m = 1.5;
-  QString method = QStringLiteral("natural-neighbour");
-  double max_distance_m = 0;  ///< 0 = 3 × cell
-};
-
 class ProcessOptionsWidget : public QWidget {
   Q_OBJECT
 
@@ -31,8 +25,8 @@ class ProcessOptionsWidget : public QWidget {
 
   processing::ProcessOptions processOptions() const;
   void setProcessOptions(const processing::ProcessOptions& options);
-  GridSettings gridSettings() const;
-  void setGridSettings(const GridSettings& settings);
+  pipeline::GridSettings gridSettings() const;
+  void setGridSettings(const pipeline::GridSettings& settings);
   bool previewEnabled() const;
   /// The sample rate the filter response text refers to (Hz); 0 hides it.
   void setSampleRate(double rate_Hz);

@@ -352,7 +352,7 @@ class Report {
     const auto& fit = d_.calibration.final_fit;
     paragraph(tr("Model H_mes = S·P·H + O (Olsen et al. 2003). Reference: %1. Solution: %2 "
                  "(strategy %3). Residual STD %4 nT over %5 samples, %6 iterations (%7).")
-                  .arg(qs(d_.params.reference), qs(d_.calibration.final_source),
+                  .arg(qs(d_.params.reference), qs(calibration::solutionName(d_.calibration)),
                        qs(calibration::strategyName(d_.calibration.strategy)),
                        num(fit.residual_std_nT, 2))
                   .arg(fit.samples)
@@ -436,7 +436,7 @@ class Report {
     paragraph(tr("STD of F_cal − F_ref (nT) on each manoeuvre (columns) with the parameters "
                  "fitted on each manoeuvre (rows). Selected: FoM %1; final solution: %2.")
                   .arg(d_.calibration.selected + 1)
-                  .arg(qs(d_.calibration.final_source)),
+                  .arg(qs(calibration::solutionName(d_.calibration))),
               8);
     QStringList header{tr("Fitted on")};
     std::vector<double> widths{30};
@@ -679,15 +679,15 @@ class Report {
         {QStringLiteral("2"), tr("Calibration manoeuvres"),
          (d_.foms.size() == 1 ? tr("1 manoeuvre (%1)")
                               : tr("%1 manoeuvres (%2)").arg(d_.foms.size()))
-             .arg(p.detect_foms ? tr("detected in the log") : tr("listed in the project"))});
+             .arg(p.calibration.detect_foms ? tr("detected in the log") : tr("listed in the project"))});
     rows.push_back(
         {QStringLiteral("3"), tr("Calibration fit"),
          tr("Olsen 9 parameters by least squares against %1; loss %2 (Huber scale %3 nT); "
             "strategy %4; solution %5")
              .arg(qs(d_.params.reference),
-                  p.fit.loss == calibration::RobustLoss::Huber ? tr("Huber") : tr("none"),
-                  num(p.fit.huber_scale_nT, 2), qs(calibration::strategyName(p.strategy)),
-                  qs(d_.calibration.final_source))});
+                  p.calibration.fit.loss == calibration::RobustLoss::Huber ? tr("Huber") : tr("none"),
+                  num(p.calibration.fit.huber_nT, 2), qs(calibration::strategyName(p.calibration.strategy)),
+                  qs(calibration::solutionName(d_.calibration)))});
     rows.push_back(
         {QStringLiteral("4"), tr("Apply the calibration"),
          tr("H_cal = P⁻¹ S⁻¹ (H_mes − O) at every sample: tmi_raw = |H_mes|, tmi_cal = |H_cal|")});
@@ -697,14 +697,14 @@ class Report {
     rows.push_back({QStringLiteral("6"), tr("Low-pass filter"),
                     tr("zero-phase Butterworth, order %1, cutoff %2 Hz, at %3 Hz sampling; %4 "
                        "segments filtered, %5 samples left unfiltered (tmi_filt)")
-                        .arg(p.process.filter.order)
-                        .arg(num(p.process.filter.cutoff_Hz, 3), num(pr.filter.sample_rate_Hz, 2))
+                        .arg(p.processing.options.filter.order)
+                        .arg(num(p.processing.options.filter.lowpass_Hz, 3), num(pr.filter.sample_rate_Hz, 2))
                         .arg(pr.filter.filtered_segments)
                         .arg(pr.filter.unfiltered_samples)});
     rows.push_back({QStringLiteral("7"), tr("Base station"),
-                    p.base_station.empty()
+                    p.processing.base_station.empty()
                         ? tr("none")
-                        : tr("external variation from %1 subtracted").arg(qs(p.base_station))});
+                        : tr("external variation from %1 subtracted").arg(qs(p.processing.base_station))});
     rows.push_back(
         {QStringLiteral("8"), tr("Profiles"),
          tr("%1 profiles (%2), %3 samples on profiles")
@@ -714,7 +714,7 @@ class Report {
     rows.push_back({QStringLiteral("9"), tr("Levelling"),
                     tr("anomaly = tmi_filt − igrf_f − the median of the same over its profile")});
     QStringList fields;
-    for (const auto& f : p.crossover_fields) fields << qs(f);
+    for (const auto& f : p.crossovers.fields) fields << qs(f);
     rows.push_back({QStringLiteral("10"), tr("Crossovers"),
                     tr("differences at every crossing of two profiles, for %1")
                         .arg(fields.join(QStringLiteral(", ")))});
@@ -722,8 +722,8 @@ class Report {
     rows.push_back(
         {QStringLiteral("11"), tr("Grid"),
          tr("%1 of %2, cells of %3 m, no data beyond %4 m from a sample, EPSG:%5, %6 × %7 cells")
-             .arg(qs(p.grid_method), qs(p.grid_field), num(p.cell_m, 2),
-                  num(p.max_distance_m > 0 ? p.max_distance_m : 3 * p.cell_m, 2))
+             .arg(qs(gridding::methodName(p.grid.options.method)), qs(p.grid.field), num(p.grid.options.cell_m, 2),
+                  num(p.grid.options.maxDistance_m(), 2))
              .arg(g.epsg())
              .arg(g.cols)
              .arg(g.rows)});

@@ -137,7 +137,7 @@ TEST_CASE("the Huber loss resists spikes that pull the plain fit off") {
   for (std::size_t i = 0; i < s.size(); i += 40) s.f_ref_nT[i] += 800.0;
   FitOptions huber;
   huber.loss = RobustLoss::Huber;
-  huber.huber_scale_nT = 3.0;
+  huber.huber_nT = 3.0;
   const FitResult robust = fitOlsen9(s, huber);
   const FitResult plain = fitOlsen9(s);
   REQUIRE(robust.isSolutionUsable());
@@ -195,7 +195,7 @@ TEST_CASE("the information-matrix covariance agrees with ceres::Covariance") {
       const FitSamples s = makeSamples(g, 2000, truth, 1.5, 61);
       FitOptions fast, reference;
       fast.loss = reference.loss = loss;
-      fast.huber_scale_nT = reference.huber_scale_nT = 2.0;
+      fast.huber_nT = reference.huber_nT = 2.0;
       reference.covariance_method = FitOptions::CovarianceMethod::Ceres;
       const FitResult a = fitOlsen9(s, fast), b = fitOlsen9(s, reference);
       REQUIRE(a.has_covariance);

@@ -35,7 +35,8 @@ TEST_CASE("several FoMs: cross-validation, the odd one flagged, joint and best s
   REQUIRE(joint.selected >= 0);
   REQUIRE(joint.selected < 3);
 
-  REQUIRE(joint.final_source == "joint");
+  REQUIRE(joint.solution == Solution::Joint);
+  REQUIRE(solutionName(joint) == "joint");
   REQUIRE(joint.used == std::vector<int>{0, 1, 2});
   REQUIRE(joint.final_fit.samples == 9000);
   REQUIRE((joint.final_fit.params.O_nT - truth.O_nT).norm() < 2.0);
@@ -44,7 +45,8 @@ TEST_CASE("several FoMs: cross-validation, the odd one flagged, joint and best s
   REQUIRE(joint.final_stats[3].std_cal_nT > 20.0);
 
   const MultiFomResult best = calibrateFoms(foms, {}, Strategy::Best);
-  REQUIRE(best.final_source == "fom " + std::to_string(best.selected + 1));
+  REQUIRE(best.solution == Solution::OneFom);
+  REQUIRE(solutionName(best) == "fom " + std::to_string(best.selected + 1));
   REQUIRE(best.final_fit.samples == 3000);
   REQUIRE(best.final_fit.params.vector() == best.per_fom[best.selected].fit.params.vector());
 }
@@ -52,7 +54,8 @@ TEST_CASE("several FoMs: cross-validation, the odd one flagged, joint and best s
 TEST_CASE("one FoM: its own fit is the solution whatever the strategy") {
   const std::vector<FitSamples> one = {makeSamples(Geometry::FullSphere, 1000, trueParams(), 0.0, 41)};
   const MultiFomResult r = calibrateFoms(one, {}, Strategy::Joint);
-  REQUIRE(r.final_source == "fom 1");
+  REQUIRE(r.solution == Solution::OneFom);
+  REQUIRE(solutionName(r) == "fom 1");
   REQUIRE(r.cross_std_nT.rows() == 1);
   REQUIRE((r.final_fit.params.vector() - trueParams().vector()).head<6>().cwiseAbs().maxCoeff() < 1e-6);
   REQUIRE_THROWS_AS(calibrateFoms({}, {}, Strategy::Joint), auvmag::Error);

@@ -10,6 +10,7 @@
 #include "gridding/utm.hpp"
 #include "processing/processed_csv.hpp"
 #include "project/project.hpp"
+#include "project/run.hpp"
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
 #include "simulation/write.hpp"
@@ -37,12 +38,12 @@ TEST_CASE("project files: defaults, relative paths and products") {
     "outputs": {"dir": "products", "geopackage": ""}
   })").string());
   REQUIRE(p.logs == std::vector<std::string>{(dir / "dive/log.csv").string()});
-  REQUIRE(p.foms.size() == 1);
-  REQUIRE(p.foms[0].start_s == auvmag::parseIsoTime("2024-05-01T09:02:13.300Z").value());
-  REQUIRE(p.cell_m == 2.0);
-  REQUIRE(p.grid_method == "linear");
-  REQUIRE(p.process.filter.order == 3);
-  REQUIRE(p.process.filter.cutoff_Hz == 0.3);
+  REQUIRE(p.calibration.foms.size() == 1);
+  REQUIRE(p.calibration.foms[0].start_s == auvmag::parseIsoTime("2024-05-01T09:02:13.300Z").value());
+  REQUIRE(p.grid.options.cell_m == 2.0);
+  REQUIRE(p.grid.options.method == auvmag::gridding::Method::Linear);
+  REQUIRE(p.processing.options.filter.order == 3);
+  REQUIRE(p.processing.options.filter.lowpass_Hz == 0.3);
   REQUIRE(p.params_json == (dir / "products/params.json").string());
   REQUIRE(p.grid_tif == (dir / "products/anomaly.tif").string());
   REQUIRE(p.geopackage.empty());
@@ -57,21 +58,21 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   p.read.format_file = (dir / "layout.json").string();
   p.read.max_gap_s = 3.5;
   p.targets = (dir / "targets.csv").string();
-  p.foms = {auvmag::calibration::parseInterval("2024-05-01T09:02:13.300Z/2024-05-01T09:05:42.700Z"),
+  p.calibration.foms = {auvmag::calibration::parseInterval("2024-05-01T09:02:13.300Z/2024-05-01T09:05:42.700Z"),
             auvmag::calibration::parseInterval("2024-05-01T12:00:00Z/2024-05-01T12:04:00Z")};
   p.unused_foms = {auvmag::calibration::parseInterval("2024-05-01T10:00:00Z/2024-05-01T10:01:00Z")};
-  p.reference = auvmag::calibration::Reference::Column;
-  p.fit.loss = auvmag::calibration::RobustLoss::Huber;
-  p.fit.huber_scale_nT = 7.5;
-  p.strategy = auvmag::calibration::Strategy::Best;
-  p.process.filter.cutoff_Hz = 0.45;
-  p.process.filter.order = 4;
-  p.process.detect_profiles = true;
-  p.crossover_fields = {"tmi_cal", "anomaly"};
-  p.grid_field = "tmi_filt";
-  p.cell_m = 2.0;
-  p.grid_method = "linear";
-  p.max_distance_m = 9;
+  p.calibration.reference = auvmag::calibration::Reference::Column;
+  p.calibration.fit.loss = auvmag::calibration::RobustLoss::Huber;
+  p.calibration.fit.huber_nT = 7.5;
+  p.calibration.strategy = auvmag::calibration::Strategy::Best;
+  p.processing.options.filter.lowpass_Hz = 0.45;
+  p.processing.options.filter.order = 4;
+  p.processing.options.detect_profiles = true;
+  p.crossovers.fields = {"tmi_cal", "anomaly"};
+  p.grid.field = "tmi_filt";
+  p.grid.options.cell_m = 2.0;
+  p.grid.options.method = auvmag::gridding::Method::Linear;
+  p.grid.options.max_distance_m = 9;
   p.out_dir = (dir / "products").string();
   p.params_json = (dir / "products/cal/params.json").string();
   p.processed_csv = (dir / "products/processed.csv").string();
@@ -95,23 +96,23 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   CHECK(q.read.format_file == p.read.format_file);
   CHECK(q.read.max_gap_s == 3.5);
   CHECK(q.targets == p.targets);
-  REQUIRE(q.foms.size() == 2);
-  CHECK(q.foms[0].start_s == Approx(p.foms[0].start_s).margin(1e-6));
-  CHECK(q.foms[1].end_s == Approx(p.foms[1].end_s).margin(1e-6));
+  REQUIRE(q.calibration.foms.size() == 2);
+  CHECK(q.calibration.foms[0].start_s == Approx(p.calibration.foms[0].start_s).margin(1e-6));
+  CHECK(q.calibration.foms[1].end_s == Approx(p.calibration.foms[1].end_s).margin(1e-6));
   REQUIRE(q.unused_foms.size() == 1);
   CHECK(q.unused_foms[0].start_s == Approx(p.unused_foms[0].start_s).margin(1e-6));
-  CHECK(q.reference == auvmag::calibration::Reference::Column);
-  CHECK(q.fit.loss == auvmag::calibration::RobustLoss::Huber);
-  CHECK(q.fit.huber_scale_nT == 7.5);
-  CHECK(q.strategy == auvmag::calibration::Strategy::Best);
-  CHECK(q.process.filter.cutoff_Hz == 0.45);
-  CHECK(q.process.filter.order == 4);
-  CHECK(q.process.detect_profiles);
-  CHECK(q.crossover_fields == p.crossover_fields);
-  CHECK(q.grid_field == "tmi_filt");
-  CHECK(q.cell_m == 2.0);
-  CHECK(q.grid_method == "linear");
-  CHECK(q.max_distance_m == 9);
+  CHECK(q.calibration.reference == auvmag::calibration::Reference::Column);
+  CHECK(q.calibration.fit.loss == auvmag::calibration::RobustLoss::Huber);
+  CHECK(q.calibration.fit.huber_nT == 7.5);
+  CHECK(q.calibration.strategy == auvmag::calibration::Strategy::Best);
+  CHECK(q.processing.options.filter.lowpass_Hz == 0.45);
+  CHECK(q.processing.options.filter.order == 4);
+  CHECK(q.processing.options.detect_profiles);
+  CHECK(q.crossovers.fields == p.crossovers.fields);
+  CHECK(q.grid.field == "tmi_filt");
+  CHECK(q.grid.options.cell_m == 2.0);
+  CHECK(q.grid.options.method == auvmag::gridding::Method::Linear);
+  CHECK(q.grid.options.max_distance_m == 9);
   CHECK(q.out_dir == p.out_dir);
   CHECK(q.params_json == p.params_json);
   CHECK(q.processed_csv == p.processed_csv);
@@ -159,13 +160,13 @@ TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
   REQUIRE(report.written.size() == 6);
   for (const auto& f : report.written) REQUIRE(fs::file_size(f) > 0);
   // Table 1: the FoM's STD against the IGRF, raw and calibrated.
-  REQUIRE(report.calibration.final_stats.at(0).std_raw_nT > 30.0);
-  REQUIRE(report.calibration.final_stats.at(0).std_cal_nT < 2.0);
+  REQUIRE(report.calibration.result.final_stats.at(0).std_raw_nT > 30.0);
+  REQUIRE(report.calibration.result.final_stats.at(0).std_cal_nT < 2.0);
   // Table 2: every tie line crosses every survey line once (10 × 3), and the crossover STD falls
   // from raw to calibrated and filtered.
-  REQUIRE(report.crossovers.size() == 4);
-  const auto& raw = report.crossovers[0].summary;
-  const auto& filt = report.crossovers[2].summary;
+  REQUIRE(report.crossovers.tables.size() == 4);
+  const auto& raw = report.crossovers.tables[0].summary;
+  const auto& filt = report.crossovers.tables[2].summary;
   REQUIRE(raw.count == 30);
   REQUIRE(filt.count == 30);
   REQUIRE(filt.std_nT < 3.0);

@@ -1,0 +1,8 @@
+auvmag_core_library(pipeline
+  SOURCES
+    settings.hpp
+    calibrate.cpp calibrate.hpp
+    process.cpp process.hpp
+    crossovers.cpp crossovers.hpp
+    grid.cpp grid.hpp
+  PUBLIC_LIBS auvmag_calibration auvmag_processing auvmag_crossovers auvmag_gridding)

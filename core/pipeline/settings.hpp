@@ -1,0 +1,45 @@
+#pragma once
+// The settings of each step of the chain, as project.json groups them (docs/spec.md §7):
+// every entry point (auvmag run, the CLI verbs, the workstation) fills these and calls the
+// step functions of core/pipeline, so one setting has one name and one meaning everywhere.
+
+#include <string>
+#include <vector>
+
+#include "calibration/fom.hpp"
+#include "calibration/multi_fom.hpp"
+#include "gridding/interpolate.hpp"
+#include "processing/process.hpp"
+
+namespace auvmag::pipeline {
+
+/// project.json "calibration"; `auvmag calibrate`.
+struct CalibrationSettings {
+  /// The manoeuvres to fit; with detect_foms, those `fom detect` finds are added.
+  std::vector<calibration::TimeInterval> foms;
+  bool detect_foms = false;
+  calibration::Reference reference = calibration::Reference::Igrf;
+  calibration::FitOptions fit;
+  calibration::Strategy strategy = calibration::Strategy::Joint;
+};
+
+/// project.json "processing"; `auvmag process`. options.base_station is set by the step from
+/// base_station, never by the caller.
+struct ProcessSettings {
+  processing::ProcessOptions options;
+  std::string base_station;  ///< IAGA-2002 file, empty = none
+};
+
+/// project.json "crossovers"; `auvmag crossovers --field`.
+struct CrossoverSettings {
+  /// One table per field (the paper's Table 2 is raw / calibrated / filtered).
+  std::vector<std::string> fields{"tmi_raw", "tmi_cal", "tmi_filt", "anomaly"};
+};
+
+/// project.json "grid"; `auvmag grid`.
+struct GridSettings {
+  std::string field = "anomaly";
+  gridding::GridOptions options{1.5};  ///< ~1.5 m cells, as Oehler et al. 2024 grid
+};
+
+}  // namespace auvmag::pipeline

@@ -1,0 +1,100 @@
+#include "project/run.hpp"
+
+#include <filesystem>
+#include <system_error>
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/progress.hpp"
+#include "export/geotiff.hpp"
+#include "pipeline/grid.hpp"
+#include "processing/processed_csv.hpp"
+
+namespace auvmag::project {
+namespace {
+
+void writeText(const std::string& path, const std::string& text) {
+  writeFileAtomically(path, [&](std::ostream& o) { o << text; });
+}
+
+void writeGridProducts(const Project& p, RunReport& report, const Progress* progress) {
+  if (!p.grid_tif.empty()) {
+    exporting::GeoTiffOptions tiff;
+    tiff.band_description = p.grid.field;
+    exporting::writeGeoTiff(p.grid_tif, report.grid, tiff);
+    report.written.push_back(p.grid_tif);
+  }
+  if (!p.geopackage.empty()) {
+    if (progress) progress->update(0.95, "writing GeoPackage");
+    const auto rows = crossoverRecords(report.grid_field_crossings);
+    exporting::GeoPackageOptions gpkg;
+    gpkg.epsg = report.grid.epsg();
+    exporting::writeGeoPackage(p.geopackage, report.processing.processed.survey, &rows, gpkg);
+    report.written.push_back(p.geopackage);
+  }
+}
+
+}  // namespace
+
+std::vector<exporting::CrossoverRecord> crossoverRecords(const crossovers::CrossoverResult& r) {
+  std::vector<exporting::CrossoverRecord> out;
+  out.reserve(r.crossings.size());
+  for (const auto& c : r.crossings) {
+    out.push_back({c.time_a_s, c.time_b_s, r.line_names[c.line_a], r.line_names[c.line_b],
+                   c.lat_deg, c.lon_deg, c.value_a, c.value_b, c.difference()});
+  }
+  return out;
+}
+
+RunReport runProject(const Project& p, const Progress* progress) {
+  pipeline::requireFoms(p.calibration, p.path);
+  RunReport report;
+  std::error_code ec;
+  std::filesystem::create_directories(p.out_dir, ec);
+  if (ec) throw Error("cannot create the output folder " + p.out_dir + ": " + ec.message());
+
+  const Progress read_progress = stageProgress(progress, 0.0, 0.25);
+  report.log = io::readDiveLog(p.logs, p.read, &read_progress);
+  report.warnings = report.log.report.warnings;
+
+  if (progress) progress->update(0.25, "calibrating");
+  report.calibration = pipeline::calibrate(report.log, p.calibration, progress);
+  if (!p.params_json.empty()) {
+    writeText(p.params_json, report.calibration.params_json_text);
+    report.written.push_back(p.params_json);
+  }
+
+  const Progress process_progress = stageProgress(progress, 0.35, 0.6);
+  report.processing =
+      pipeline::process(report.log, report.calibration.params, p.processing, &process_progress);
+  const processing::ProcessedSurvey& survey = report.processing.processed.survey;
+  const auto& process_warnings = report.processing.processed.report.warnings;
+  report.warnings.insert(report.warnings.end(), process_warnings.begin(), process_warnings.end());
+  if (!p.processed_csv.empty()) {
+    if (progress) progress->update(0.6, "writing processed.csv");
+    processing::writeProcessedCsv(p.processed_csv, survey);
+    report.written.push_back(p.processed_csv);
+  }
+
+  const Progress crossover_progress = stageProgress(progress, 0.6, 0.7);
+  report.crossovers = pipeline::analyseCrossovers(survey, p.crossovers, &crossover_progress);
+  const pipeline::CrossoverTable* grid_table = report.crossovers.find(p.grid.field);
+  report.grid_field_crossings = grid_table ? grid_table->result
+                                           : crossovers::findCrossovers(survey, p.grid.field);
+  if (!p.crossovers_csv.empty()) {
+    crossovers::writeCrossoversCsv(p.crossovers_csv, report.grid_field_crossings);
+    report.written.push_back(p.crossovers_csv);
+  }
+  if (!p.crossovers_summary_json.empty()) {
+    writeText(p.crossovers_summary_json, report.crossovers.summariesJsonText());
+    report.written.push_back(p.crossovers_summary_json);
+  }
+
+  const Progress grid_progress = stageProgress(progress, 0.7, 0.95);
+  report.grid = pipeline::grid(survey, p.grid, &grid_progress);
+  writeGridProducts(p, report, progress);
+  if (progress) progress->update(1.0, "done");
+  return report;
+}
+
+}  // namespace auvmag::project

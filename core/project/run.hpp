@@ -1,0 +1,43 @@
+#pragma once
+// `auvmag run project.json`: the steps of core/pipeline in order, each product written as
+// soon as its step is done. The outcomes are kept so that the QA report (core/report) shows
+// the very numbers of the products, without computing any of them again.
+
+#include <string>
+#include <vector>
+
+#include "export/geopackage.hpp"
+#include "gridding/grid.hpp"
+#include "io/dive_log.hpp"
+#include "pipeline/calibrate.hpp"
+#include "pipeline/crossovers.hpp"
+#include "pipeline/process.hpp"
+#include "project/project.hpp"
+
+namespace auvmag {
+class Progress;
+}
+
+namespace auvmag::project {
+
+struct RunReport {
+  io::DiveLog log;
+  pipeline::CalibrationOutcome calibration;
+  pipeline::ProcessOutcome processing;
+  pipeline::CrossoverOutcome crossovers;  ///< one table per Project::crossovers.fields entry
+  /// The crossings of the grid's field: crossovers.csv and the GeoPackage layer.
+  crossovers::CrossoverResult grid_field_crossings;
+  gridding::Grid grid;                    ///< of Project::grid.field
+  std::vector<std::string> written;       ///< every product, in the order written
+  std::vector<std::string> warnings;      ///< the log's and processing's
+};
+
+/// The whole chain: read → calibrate → process → crossovers → grid → GeoTIFF/GeoPackage.
+/// Every product is written atomically; progress is reported per stage and Cancel stops it
+/// between and within stages, leaving the products of the stages already done.
+RunReport runProject(const Project& project, const Progress* progress = nullptr);
+
+/// The crossings as GeoPackage records (profile names instead of indices).
+std::vector<exporting::CrossoverRecord> crossoverRecords(const crossovers::CrossoverResult& result);
+
+}  // namespace auvmag::project
