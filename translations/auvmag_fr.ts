@@ -73,7 +73,7 @@
 <context>
     <name>Report</name>
     <message>
-        <location filename="../widgets/report/ReportPdf.cpp" line="+54"/>
+        <location filename="../widgets/render/ReportPdf.cpp" line="+54"/>
         <source>Raw anomaly map</source>
         <translation>Carte de l&apos;anomalie brute</translation>
     </message>

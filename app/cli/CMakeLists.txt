@@ -14,7 +14,7 @@ add_executable(auvmag
   verb_grid.cpp
   verb_run.cpp
   verb_report.cpp)
-target_link_libraries(auvmag PRIVATE auvmag::core auvmag::widgets_report CLI11::CLI11
+target_link_libraries(auvmag PRIVATE auvmag::core auvmag::render CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 target_compile_options(auvmag PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS auvmag RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

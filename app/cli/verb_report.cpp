@@ -9,7 +9,7 @@
 
 #include "common/error.hpp"
 #include "project/project.hpp"
-#include "report/ReportPdf.hpp"
+#include "render/ReportPdf.hpp"
 #include "report/report.hpp"
 #include "terminal_progress.hpp"
 #include "verbs.hpp"

@@ -59,7 +59,7 @@
 #include "map/TrackView3D.hpp"
 #include "plots/TimeSeriesView.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
-#include "report/ReportPdf.hpp"
+#include "render/ReportPdf.hpp"
 #include "report/report.hpp"
 #include "summary/LogSummaryWidget.hpp"
 

@@ -3,7 +3,7 @@
 // whole chain run once through project::runProject, and everything the report shows gathered
 // from what that run computed (Oehler et al. 2024: Figs 4, 8, 10 per manoeuvre, Fig. 11 and
 // the cross-validation, Tables 1 and 2, the raw and calibrated anomaly maps). No drawing here:
-// widgets/report renders it; the numbers are those of the products the run wrote.
+// widgets/render renders it; the numbers are those of the products the run wrote.
 
 #include <cstddef>
 #include <string>

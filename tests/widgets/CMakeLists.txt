@@ -58,5 +58,5 @@ auvmag_add_test(widgets/translation_fr GUI OWN_MAIN
 vtk_module_autoinit(TARGETS test_widgets_translation_fr MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
 
-# widgets/report: the QA report's figure primitives and PDF pages (offscreen).
-auvmag_add_test(widgets/report_pdf OWN_MAIN SOURCES test_report_pdf.cpp LIBS auvmag::widgets_report)
+# widgets/render: the QA report's figure primitives and PDF pages (offscreen).
+auvmag_add_test(widgets/report_pdf OWN_MAIN SOURCES test_report_pdf.cpp LIBS auvmag::render)

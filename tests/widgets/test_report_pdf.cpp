@@ -1,4 +1,4 @@
-// widgets/report: the figure primitives' numbers, and renderReportPdf on a hand-made report
+// widgets/render: the figure primitives' numbers, and renderReportPdf on a hand-made report
 // (one page per manoeuvre plus seven) written atomically.
 
 #define CATCH_CONFIG_RUNNER
@@ -10,8 +10,8 @@
 #include <filesystem>
 
 #include "common/error.hpp"
-#include "report/ReportFigures.hpp"
-#include "report/ReportPdf.hpp"
+#include "render/ReportFigures.hpp"
+#include "render/ReportPdf.hpp"
 #include "test_output.hpp"
 
 namespace figures = auvmag::widgets::figures;

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "calibration/ParameterDisplay.hpp"
-#include "plots/AxisTicks.hpp"
+#include "render/AxisTicks.hpp"
 
 namespace auvmag::widgets {
 namespace {

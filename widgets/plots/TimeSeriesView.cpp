@@ -13,8 +13,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "plots/AxisTicks.hpp"
 #include "plots/MinMaxDecimator.hpp"
+#include "render/AxisTicks.hpp"
 
 namespace auvmag::widgets {
 namespace {

@@ -1,4 +1,4 @@
-#include "plots/AxisTicks.hpp"
+#include "render/AxisTicks.hpp"
 
 #include <array>
 #include <algorithm>

@@ -1,11 +1,11 @@
-#include "report/ReportFigures.hpp"
+#include "render/ReportFigures.hpp"
 
 #include <QPainterPath>
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-#include "plots/AxisTicks.hpp"
+#include "render/AxisTicks.hpp"
 
 namespace auvmag::widgets::figures {
 

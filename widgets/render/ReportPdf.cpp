@@ -1,4 +1,4 @@
-#include "report/ReportPdf.hpp"
+#include "render/ReportPdf.hpp"
 
 #include <QCoreApplication>
 #include <QDateTime>
@@ -15,8 +15,8 @@
 #include "common/error.hpp"
 #include "common/statistics.hpp"
 #include "common/time.hpp"
-#include "plots/AxisTicks.hpp"
-#include "report/ReportFigures.hpp"
+#include "render/AxisTicks.hpp"
+#include "render/ReportFigures.hpp"
 
 namespace auvmag::widgets {
 namespace {

@@ -1,0 +1,12 @@
+# auvmag::render: pictures drawn with QPainter on any paint device, without a widget: the QA
+# report's PDF and its figures, and the axis ticks the plots share. Qt GUI only, so the CLI's
+# `report` verb links no Qt Widgets (tests/app: cli/links_no_qt_widgets checks it).
+add_library(auvmag_render STATIC
+  AxisTicks.cpp AxisTicks.hpp
+  ReportFigures.cpp ReportFigures.hpp
+  ReportPdf.cpp ReportPdf.hpp)
+add_library(auvmag::render ALIAS auvmag_render)
+target_include_directories(auvmag_render PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
+target_compile_options(auvmag_render PRIVATE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+target_link_libraries(auvmag_render PUBLIC auvmag::core Qt6::Gui)
