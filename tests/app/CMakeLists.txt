@@ -200,3 +200,13 @@ auvmag_cli_test(report_no_out EXIT 2 ARGS report ${DATA}/project/unknown_key.jso
 auvmag_cli_test(report_out_folder_missing EXIT 1
   ARGS report ${DATA}/project/unknown_key.json --out ${CMAKE_BINARY_DIR}/test-output/no-such-folder/r.pdf
   STDERR "no-such-folder/r\\.pdf: the folder .*no-such-folder does not exist")
+
+# The CLI links Qt GUI for the report and never Qt Widgets (widgets/render is QtGui only).
+if(CMAKE_GENERATOR STREQUAL "Ninja")
+  set(link_rules "${CMAKE_BINARY_DIR}/build.ninja")
+else()
+  set(link_rules "${CMAKE_BINARY_DIR}/app/cli/CMakeFiles/auvmag.dir/link.txt")
+endif()
+add_test(NAME cli/links_no_qt_widgets
+  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:auvmag> -DBUILD_DIR=${CMAKE_BINARY_DIR}
+          -DLINK_RULES=${link_rules} -P ${CMAKE_CURRENT_SOURCE_DIR}/links_no_qt_widgets.cmake)
