@@ -73,7 +73,7 @@
 <context>
     <name>Report</name>
     <message>
-        <location filename="../widgets/render/ReportPdf.cpp" line="+54"/>
+        <location filename="../../widgets/render/ReportMapChapter.cpp" line="+32"/>
         <source>Raw anomaly map</source>
         <translation>Carte de l&apos;anomalie brute</translation>
     </message>
@@ -93,23 +93,23 @@
         <translation>Champ total étalonné et filtré passe-bas moins l&apos;IGRF-14, nivelé par la médiane de chaque profil (l&apos;anomalie traitée).</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location filename="../../widgets/render/ReportPage.cpp" line="+48"/>
         <source>QA report — %1</source>
         <translation>Rapport de contrôle qualité — %1</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <location line="+119"/>
+        <location line="+7"/>
+        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="+58"/>
         <source>auvmag %1</source>
         <translation>auvmag %1</translation>
     </message>
     <message>
-        <location line="-118"/>
+        <location line="+1"/>
         <source>Page %1</source>
         <translation>Page %1</translation>
     </message>
     <message>
-        <location line="+89"/>
+        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="-41"/>
         <source>Summary</source>
         <translation>Synthèse</translation>
     </message>
@@ -119,7 +119,7 @@
         <translation>Rapport de contrôle qualité du levé magnétique</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+17"/>
         <source>not given in the project</source>
         <translation>non renseigné dans le projet</translation>
     </message>
@@ -174,13 +174,13 @@
         <translation>abscisse de %1 à %2 m, ordonnée de %3 à %4 m</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <location line="+272"/>
+        <location filename="../../widgets/render/ReportTablesChapter.cpp" line="+48"/>
+        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="+3"/>
         <source>Samples</source>
         <translation>Échantillons</translation>
     </message>
     <message>
-        <location line="-269"/>
+        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="+3"/>
         <source>Sensor and navigation logs</source>
         <translation>Journaux du capteur et de navigation</translation>
     </message>
@@ -195,13 +195,13 @@
         <translation>Étalonnage scalaire à 9 paramètres d&apos;Olsen (S, u, O) par rapport à %1</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <location line="+465"/>
+        <location filename="../../widgets/render/ReportChainChapter.cpp" line="+40"/>
+        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="+2"/>
         <source>Calibration manoeuvres</source>
         <translation>Manœuvres d&apos;étalonnage</translation>
     </message>
     <message>
-        <location line="-464"/>
+        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>Software</source>
         <translation>Logiciel</translation>
     </message>
@@ -211,19 +211,19 @@
         <translation>Rapport généré le (UTC)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-40"/>
         <source>Item</source>
         <translation>Élément</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location filename="../../widgets/render/ReportParametersChapter.cpp" line="+40"/>
+        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="+0"/>
         <location line="+7"/>
-        <location line="+146"/>
         <source>Value</source>
         <translation>Valeur</translation>
     </message>
     <message>
-        <location line="-151"/>
+        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="-5"/>
         <source>Settings used</source>
         <translation>Réglages utilisés</translation>
     </message>
@@ -238,7 +238,7 @@
         <translation>Réglage</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location filename="../../widgets/render/ReportFomChapter.cpp" line="+31"/>
         <source>Calibration manoeuvre %1</source>
         <translation>Manœuvre d&apos;étalonnage %1</translation>
     </message>
@@ -253,7 +253,7 @@
         <translation>De %1 à %2 (%3 s), %4 échantillons dans l&apos;ajustement&#xa0;; couverture en cap %5°&#xa0;; emprise %6 m&#xa0;; tangage de %7° à %8°, roulis de %9° à %10°.</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+35"/>
         <source>Track</source>
         <translation>Trajectoire</translation>
     </message>
@@ -273,7 +273,7 @@
         <translation>début</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Heading (°)</source>
         <translation>Cap (°)</translation>
     </message>
@@ -288,13 +288,13 @@
         <translation>Roulis (°)</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <location line="+27"/>
+        <location line="+8"/>
+        <location line="+30"/>
         <source>Time since start (s)</source>
         <translation>Temps depuis le début (s)</translation>
     </message>
     <message>
-        <location line="-13"/>
+        <location line="-15"/>
         <source>Before calibration</source>
         <translation>Avant étalonnage</translation>
     </message>
@@ -314,28 +314,28 @@
         <translation>F − F_ref, étalonné (nT)</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>%1: STD %2 nT, peak-to-peak %3 nT</source>
         <translation>%1&#xa0;: écart-type %2 nT, crête à crête %3 nT</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-78"/>
         <source>STD %1 → %2 nT, peak-to-peak %3 → %4 nT, heading effect %5 → %6 nT (before → after calibration, final parameters).</source>
         <translation>Écart-type %1 → %2 nT, crête à crête %3 → %4 nT, effet de cap %5 → %6 nT (avant → après étalonnage, paramètres finaux).</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location filename="../../widgets/render/ReportParametersChapter.cpp" line="+16"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <location line="+288"/>
+        <location filename="../../widgets/render/ReportMapChapter.cpp" line="+134"/>
+        <location filename="../../widgets/render/ReportParametersChapter.cpp" line="+1"/>
         <source>nT</source>
         <translation>nT</translation>
     </message>
     <message>
-        <location line="-283"/>
+        <location filename="../../widgets/render/ReportParametersChapter.cpp" line="-38"/>
         <source>Calibration parameters</source>
         <translation>Paramètres d&apos;étalonnage</translation>
     </message>
@@ -395,7 +395,7 @@
         <translation>Aucun.</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location filename="../../widgets/render/ReportStabilityChapter.cpp" line="+24"/>
         <source>Parameter stability</source>
         <translation>Stabilité des paramètres</translation>
     </message>
@@ -410,13 +410,13 @@
         <translation>Chaque manœuvre ajustée seule&#xa0;: valeur ± 1 σ par manœuvre (en rouge&#xa0;: signalée comme incohérente), la solution finale en tirets (Oehler et al. 2024, fig. 11).</translation>
     </message>
     <message>
-        <location line="+28"/>
-        <location line="+67"/>
+        <location line="+36"/>
+        <location filename="../../widgets/render/ReportTablesChapter.cpp" line="+0"/>
         <source>FoM</source>
         <translation>FoM</translation>
     </message>
     <message>
-        <location line="-66"/>
+        <location line="+1"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
@@ -446,23 +446,23 @@
         <translation>FoM %1 (signalée)</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <location line="+303"/>
+        <location filename="../../widgets/render/ReportChainChapter.cpp" line="+82"/>
+        <location filename="../../widgets/render/ReportStabilityChapter.cpp" line="+1"/>
         <source>FoM %1</source>
         <translation>FoM %1</translation>
     </message>
     <message>
-        <location line="-296"/>
+        <location filename="../../widgets/render/ReportStabilityChapter.cpp" line="+7"/>
         <source>FoM %1 flagged: %2</source>
         <translation>FoM %1 signalée&#xa0;: %2</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location filename="../../widgets/render/ReportTablesChapter.cpp" line="-24"/>
         <source>Tables</source>
         <translation>Tableaux</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+13"/>
         <source>Table 1: calibration manoeuvres</source>
         <translation>Tableau 1&#xa0;: manœuvres d&apos;étalonnage</translation>
     </message>
@@ -499,7 +499,7 @@
         <translation>Crête à crête brut → étalonné (nT)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>Table 2: crossover differences</source>
         <translation>Tableau 2&#xa0;: écarts aux recoupements</translation>
     </message>
@@ -530,12 +530,12 @@
         <translation>Moyenne (nT)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-35"/>
         <source>Crossover differences</source>
         <translation>Écarts aux recoupements</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+55"/>
         <source>%1: %2 crossings, STD %3 nT</source>
         <translation>%1&#xa0;: %2 recoupements, écart-type %3 nT</translation>
     </message>
@@ -545,7 +545,7 @@
         <translation>Écart au recoupement (nT)</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location filename="../../widgets/render/ReportMapChapter.cpp" line="-122"/>
         <source>Colours saturate at the 2nd and 98th percentiles of both maps: %1 to %2 nT.</source>
         <translation>Les couleurs saturent aux 2e et 98e centiles des deux cartes&#xa0;: de %1 à %2 nT.</translation>
     </message>
@@ -555,7 +555,7 @@
         <translation>Pas de grille.</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+37"/>
         <source>Easting (m), UTM zone %1%2</source>
         <translation>Abscisse (m), zone UTM %1%2</translation>
     </message>
@@ -565,28 +565,28 @@
         <translation>Ordonnée (m)</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+34"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+21"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="-76"/>
         <source>%1 × %2 cells of %3 m (EPSG:%4), gridded field %5; %6 targets. Arrow: UTM grid north.</source>
         <translation>%1 × %2 mailles de %3 m (EPSG:%4), champ maillé %5&#xa0;; %6 cibles. Flèche&#xa0;: nord du quadrillage UTM.</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location filename="../../widgets/render/ReportChainChapter.cpp" line="-104"/>
         <location line="+1"/>
         <source>Processing chain</source>
         <translation>Chaîne de traitement</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+12"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
@@ -596,7 +596,7 @@
         <translation>non</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Read the logs</source>
         <translation>Lecture des journaux</translation>
     </message>
@@ -608,12 +608,12 @@
     <message>
         <location line="+5"/>
         <location line="+11"/>
-        <location line="+18"/>
+        <location line="+24"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location line="-25"/>
+        <location line="-31"/>
         <source>%1 manoeuvres (%2)</source>
         <translation>%1 manœuvres (%2)</translation>
     </message>
@@ -648,7 +648,7 @@
         <translation>Huber</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+10"/>
         <source>Apply the calibration</source>
         <translation>Application de l&apos;étalonnage</translation>
     </message>
@@ -719,12 +719,12 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+43"/>
+        <location line="+41"/>
         <source>Crossovers</source>
         <translation>Recoupements</translation>
     </message>
     <message>
-        <location line="-42"/>
+        <location line="-40"/>
         <source>differences at every crossing of two profiles, for %1</source>
         <translation>écarts à chaque recoupement de deux profils, pour %1</translation>
     </message>
@@ -744,7 +744,7 @@
         <translation>Produits</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-76"/>
         <source>Step</source>
         <translation>Étape</translation>
     </message>
@@ -759,7 +759,7 @@
         <translation>Paramètres</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+81"/>
         <source>Warnings</source>
         <translation>Avertissements</translation>
     </message>
@@ -774,22 +774,22 @@
         <translation>Aucun avertissement n&apos;a été émis.</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+11"/>
         <source>Logs</source>
         <translation>Journaux</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Calibration</source>
         <translation>Étalonnage</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+4"/>
         <source>Processing</source>
         <translation>Traitement</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="-12"/>
         <source>Stage</source>
         <translation>Étape</translation>
     </message>
@@ -799,7 +799,7 @@
         <translation>Avertissement</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location filename="../../widgets/render/ReportPdf.cpp" line="+41"/>
         <source>Magnetic survey QA report — %1</source>
         <translation>Rapport de contrôle qualité du levé magnétique — %1</translation>
     </message>

@@ -4,7 +4,16 @@
 add_library(auvmag_render STATIC
   AxisTicks.cpp AxisTicks.hpp
   ReportFigures.cpp ReportFigures.hpp
-  ReportPdf.cpp ReportPdf.hpp)
+  ReportPdf.cpp ReportPdf.hpp
+  ReportPage.cpp ReportPage.hpp
+  ReportChapters.hpp
+  ReportTitleChapter.cpp
+  ReportFomChapter.cpp
+  ReportParametersChapter.cpp
+  ReportStabilityChapter.cpp
+  ReportTablesChapter.cpp
+  ReportMapChapter.cpp
+  ReportChainChapter.cpp)
 add_library(auvmag::render ALIAS auvmag_render)
 target_include_directories(auvmag_render PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
 target_compile_options(auvmag_render PRIVATE

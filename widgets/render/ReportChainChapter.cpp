@@ -1,0 +1,141 @@
+// How the products were made, step by step with the parameters used, then every warning the
+// run raised, so that the client can repeat the processing and knows its caveats.
+
+#include "calibration/fit.hpp"
+#include "calibration/multi_fom.hpp"
+#include "render/ReportChapters.hpp"
+
+namespace auvmag::widgets::report_pdf {
+namespace {
+
+class ChainChapter {
+  Q_DECLARE_TR_FUNCTIONS(Report)
+
+ public:
+  ChainChapter(ReportPage& page, const report::ReportData& data) : page_(page), d_(data) {}
+
+  void draw() {
+    page_.newPage(tr("Processing chain"));
+    page_.heading(tr("Processing chain"));
+    std::vector<QStringList> rows;
+    calibrationSteps(rows);
+    processingSteps(rows);
+    page_.table({tr("Step"), tr("What"), tr("Parameters")}, rows, {12, 40, 128}, 8.5);
+    warnings();
+  }
+
+ private:
+  // Steps 1 to 3: reading the logs, finding the manoeuvres, fitting on them.
+  void calibrationSteps(std::vector<QStringList>& rows) const {
+    const project::Project& p = d_.project;
+    const auto yes_no = [](bool b) { return b ? tr("yes") : tr("no"); };
+    rows.push_back({QStringLiteral("1"), tr("Read the logs"),
+                    tr("%1 files, %2 samples; streams interpolated onto the magnetometer times, "
+                       "gaps longer than %3 s left empty; strict: %4; format file: %5")
+                        .arg(d_.log_files.size())
+                        .arg(d_.samples)
+                        .arg(num(p.read.max_gap_s, 2), yes_no(p.read.strict),
+                             p.read.format_file.empty() ? tr("none") : qs(p.read.format_file))});
+    rows.push_back(
+        {QStringLiteral("2"), tr("Calibration manoeuvres"),
+         (d_.foms.size() == 1 ? tr("1 manoeuvre (%1)")
+                              : tr("%1 manoeuvres (%2)").arg(d_.foms.size()))
+             .arg(p.detect_foms ? tr("detected in the log") : tr("listed in the project"))});
+    rows.push_back(
+        {QStringLiteral("3"), tr("Calibration fit"),
+         tr("Olsen 9 parameters by least squares against %1; loss %2 (Huber scale %3 nT); "
+            "strategy %4; solution %5")
+             .arg(qs(d_.params.reference),
+                  p.fit.loss == calibration::RobustLoss::Huber ? tr("Huber") : tr("none"),
+                  num(p.fit.huber_scale_nT, 2), qs(calibration::strategyName(p.strategy)),
+                  qs(d_.calibration.final_source))});
+  }
+
+  // Steps 4 to 12: from the calibrated field to the written products.
+  void processingSteps(std::vector<QStringList>& rows) const {
+    const project::Project& p = d_.project;
+    const auto& pr = d_.processing;
+    rows.push_back(
+        {QStringLiteral("4"), tr("Apply the calibration"),
+         tr("H_cal = P⁻¹ S⁻¹ (H_mes − O) at every sample: tmi_raw = |H_mes|, tmi_cal = |H_cal|")});
+    rows.push_back(
+        {QStringLiteral("5"), tr("Reference field"),
+         tr("IGRF-14 total intensity at each sample's position, depth and time (igrf_f)")});
+    rows.push_back({QStringLiteral("6"), tr("Low-pass filter"),
+                    tr("zero-phase Butterworth, order %1, cutoff %2 Hz, at %3 Hz sampling; %4 "
+                       "segments filtered, %5 samples left unfiltered (tmi_filt)")
+                        .arg(p.process.filter.order)
+                        .arg(num(p.process.filter.cutoff_Hz, 3), num(pr.filter.sample_rate_Hz, 2))
+                        .arg(pr.filter.filtered_segments)
+                        .arg(pr.filter.unfiltered_samples)});
+    rows.push_back({QStringLiteral("7"), tr("Base station"),
+                    p.base_station.empty()
+                        ? tr("none")
+                        : tr("external variation from %1 subtracted").arg(qs(p.base_station))});
+    rows.push_back(
+        {QStringLiteral("8"), tr("Profiles"),
+         tr("%1 profiles (%2), %3 samples on profiles")
+             .arg(pr.profiles)
+             .arg(pr.profiles_from_log ? tr("the log's line column") : tr("found from the track"))
+             .arg(pr.samples_on_profiles)});
+    rows.push_back({QStringLiteral("9"), tr("Levelling"),
+                    tr("anomaly = tmi_filt − igrf_f − the median of the same over its profile")});
+    QStringList fields;
+    for (const auto& f : p.crossover_fields) fields << qs(f);
+    rows.push_back({QStringLiteral("10"), tr("Crossovers"),
+                    tr("differences at every crossing of two profiles, for %1")
+                        .arg(fields.join(QStringLiteral(", ")))});
+    const auto& g = d_.calibrated_map.grid;
+    rows.push_back(
+        {QStringLiteral("11"), tr("Grid"),
+         tr("%1 of %2, cells of %3 m, no data beyond %4 m from a sample, EPSG:%5, %6 × %7 cells")
+             .arg(qs(p.grid_method), qs(p.grid_field), num(p.cell_m, 2),
+                  num(p.max_distance_m > 0 ? p.max_distance_m : 3 * p.cell_m, 2))
+             .arg(g.epsg())
+             .arg(g.cols)
+             .arg(g.rows)});
+    QStringList written;
+    for (const auto& w : d_.written) written << qs(w);
+    rows.push_back({QStringLiteral("12"), tr("Products"), written.join(QStringLiteral("\n"))});
+  }
+
+  // On the chain's page, continued on new pages when long.
+  void warnings() {
+    page_.setSection(tr("Warnings"));
+    page_.heading(tr("Every warning raised"));
+    if (d_.warnings.empty()) {
+      page_.paragraph(tr("No warning was raised."));
+      return;
+    }
+    std::vector<QStringList> rows;
+    for (const auto& w : d_.warnings) rows.push_back({stage(w), qs(w.text)});
+    page_.table({tr("Stage"), tr("Warning")}, rows, {30, 150}, 8.5);
+  }
+
+  static QString stage(const report::Warning& w) {
+    switch (w.source) {
+      case report::WarningSource::Log:
+        return tr("Logs");
+      case report::WarningSource::Calibration:
+        return tr("Calibration");
+      case report::WarningSource::Fom:
+        return tr("FoM %1").arg(w.fom);
+      case report::WarningSource::Processing:
+        return tr("Processing");
+      case report::WarningSource::Crossovers:
+        return tr("Crossovers");
+    }
+    return QString();
+  }
+
+  ReportPage& page_;
+  const report::ReportData& d_;
+};
+
+}  // namespace
+
+void drawChainChapter(ReportPage& page, const report::ReportData& data) {
+  ChainChapter(page, data).draw();
+}
+
+}  // namespace auvmag::widgets::report_pdf

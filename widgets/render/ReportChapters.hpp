@@ -1,0 +1,42 @@
+#pragma once
+// The chapters of the QA report, in the order renderReportPdf draws them, one source file each
+// (ReportTitleChapter.cpp, ReportFomChapter.cpp, ...). Each starts on a new page of `page`
+// except the warnings, which follow the processing chain.
+
+#include <QString>
+#include <cstddef>
+#include <vector>
+
+#include "calibration/olsen9.hpp"
+#include "render/ReportPage.hpp"
+#include "report/report.hpp"
+
+namespace auvmag::widgets::report_pdf {
+
+/// The survey, its logs and software, then every setting of the project file.
+void drawTitleChapter(ReportPage& page, const report::ReportData& data);
+/// Manoeuvre `index`: track, attitude, and the residual before and after calibration.
+void drawFomChapter(ReportPage& page, const report::ReportData& data, std::size_t index);
+/// The final parameters with their uncertainties, and the calibration's warnings.
+void drawParametersChapter(ReportPage& page, const report::ReportData& data);
+/// Every parameter fitted on each manoeuvre (Fig. 11), and the cross-validation table.
+void drawStabilityChapter(ReportPage& page, const report::ReportData& data);
+/// Tables 1 (manoeuvres) and 2 (crossovers), and a histogram of each field's differences.
+void drawTablesChapter(ReportPage& page, const report::ReportData& data);
+/// The raw, then the calibrated anomaly map, with targets, scale, north and colour bar.
+void drawMapChapters(ReportPage& page, const report::ReportData& data);
+/// The processing chain step by step, then every warning raised.
+void drawChainChapter(ReportPage& page, const report::ReportData& data);
+
+/// One of the nine Olsen parameters as the report prints it (u in degrees).
+struct ReportParameter {
+  QString name, unit;
+  int decimals;
+  double value, sigma;
+};
+
+/// S1..S3, u1..u3 and O1..O3 of `params`, with their 1σ from `sigma`.
+std::vector<ReportParameter> reportParameters(const calibration::Olsen9& params,
+                                              const calibration::Olsen9& sigma);
+
+}  // namespace auvmag::widgets::report_pdf

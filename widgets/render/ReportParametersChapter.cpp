@@ -1,0 +1,73 @@
+// The final calibration parameters with their uncertainties, and which the data left undetermined.
+
+#include "calibration/fit.hpp"
+#include "calibration/multi_fom.hpp"
+#include "render/ReportChapters.hpp"
+
+namespace auvmag::widgets::report_pdf {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+class ParametersChapter {
+  Q_DECLARE_TR_FUNCTIONS(Report)
+
+ public:
+  ParametersChapter(ReportPage& page, const report::ReportData& data) : page_(page), d_(data) {}
+
+  void draw() {
+    page_.newPage(tr("Calibration parameters"));
+    page_.heading(tr("Final calibration parameters"));
+    const auto& fit = d_.calibration.final_fit;
+    page_.paragraph(tr("Model H_mes = S·P·H + O (Olsen et al. 2003). Reference: %1. Solution: %2 "
+                       "(strategy %3). Residual STD %4 nT over %5 samples, %6 iterations (%7).")
+                        .arg(qs(d_.params.reference), qs(d_.calibration.final_source),
+                             qs(calibration::strategyName(d_.calibration.strategy)),
+                             num(fit.residual_std_nT, 2))
+                        .arg(fit.samples)
+                        .arg(fit.iterations)
+                        .arg(qs(calibration::toString(fit.termination))),
+                    8.5);
+    std::vector<QStringList> rows;
+    const auto list = reportParameters(d_.params.params, d_.params.sigma);
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const ReportParameter& p = list[k];
+      const bool held = fit.observability.held[k];
+      rows.push_back({p.name, num(p.value, p.decimals), num(p.sigma, p.decimals),
+                      p.unit.isEmpty() ? tr("(none)") : p.unit,
+                      held ? tr("not determined: held at its prior") : tr("determined")});
+    }
+    page_.table({tr("Parameter"), tr("Value"), tr("σ (1 sigma)"), tr("Unit"), tr("Status")}, rows,
+                {25, 35, 35, 20, 65}, 9);
+    page_.heading(tr("Calibration warnings"), 11);
+    if (d_.params.warnings.empty()) page_.paragraph(tr("None."));
+    for (const auto& w : d_.params.warnings) page_.paragraph(QStringLiteral("• ") + qs(w), 8.5);
+  }
+
+ private:
+  ReportPage& page_;
+  const report::ReportData& d_;
+};
+
+}  // namespace
+
+std::vector<ReportParameter> reportParameters(const calibration::Olsen9& params,
+                                              const calibration::Olsen9& sigma) {
+  const QString degrees = QCoreApplication::translate("Report", "°");
+  const QString nanotesla = QCoreApplication::translate("Report", "nT");
+  std::vector<ReportParameter> out;
+  for (int k = 0; k < 3; ++k)
+    out.push_back({QStringLiteral("S%1").arg(k + 1), QString(), 6, params.S[k], sigma.S[k]});
+  for (int k = 0; k < 3; ++k)
+    out.push_back({QStringLiteral("u%1").arg(k + 1), degrees, 4, params.u_rad[k] * kRadToDeg,
+                   sigma.u_rad[k] * kRadToDeg});
+  for (int k = 0; k < 3; ++k)
+    out.push_back({QStringLiteral("O%1").arg(k + 1), nanotesla, 2, params.O_nT[k], sigma.O_nT[k]});
+  return out;
+}
+
+void drawParametersChapter(ReportPage& page, const report::ReportData& data) {
+  ParametersChapter(page, data).draw();
+}
+
+}  // namespace auvmag::widgets::report_pdf

@@ -1,0 +1,74 @@
+// The report's first pages: what was surveyed, with what, when and where, and the settings run.
+
+#include <QDateTime>
+
+#include "render/ReportChapters.hpp"
+
+namespace auvmag::widgets::report_pdf {
+namespace {
+
+class TitleChapter {
+  Q_DECLARE_TR_FUNCTIONS(Report)
+
+ public:
+  TitleChapter(ReportPage& page, const report::ReportData& data) : page_(page), d_(data) {}
+
+  void draw() {
+    page_.newPage(tr("Summary"));
+    page_.heading(tr("Magnetic survey QA report"), 20);
+    page_.heading(qs(d_.survey_name), 14);
+    page_.table({tr("Item"), tr("Value")}, summaryRows(), {45, 135}, 8.5);
+
+    page_.heading(tr("Settings used"), 12);
+    page_.paragraph(
+        tr("Every key of the project file as it was run (paths relative to the project file)."), 8);
+    std::vector<QStringList> settings;
+    for (const auto& [key, value] : d_.settings) settings.push_back({qs(key), qs(value)});
+    page_.table({tr("Setting"), tr("Value")}, settings, {60, 120}, 8);
+  }
+
+ private:
+  std::vector<QStringList> summaryRows() const {
+    const double hours = (d_.end_s - d_.start_s) / 3600.0;
+    std::vector<QStringList> rows;
+    const project::SurveyInfo& survey = d_.project.survey;
+    const QString not_given = tr("not given in the project");
+    rows.push_back({tr("Client"), survey.client.empty() ? not_given : qs(survey.client)});
+    rows.push_back({tr("Vehicle"), survey.vehicle.empty() ? not_given : qs(survey.vehicle)});
+    rows.push_back({tr("Magnetometer"), survey.sensor.empty() ? not_given : qs(survey.sensor)});
+    rows.push_back({tr("Project file"), qs(d_.project_path)});
+    rows.push_back({tr("Survey dates (UTC)"),
+                    tr("%1 to %2 (%3 h)").arg(iso(d_.start_s), iso(d_.end_s), num(hours, 2))});
+    rows.push_back({tr("Area (WGS84)"), tr("latitude %1° to %2°, longitude %3° to %4°")
+                                            .arg(num(d_.lat_min_deg, 6), num(d_.lat_max_deg, 6),
+                                                 num(d_.lon_min_deg, 6), num(d_.lon_max_deg, 6))});
+    const auto& g = d_.calibrated_map.grid;
+    rows.push_back({tr("Map extent (UTM, EPSG:%1)").arg(g.epsg()),
+                    tr("easting %1 to %2 m, northing %3 to %4 m")
+                        .arg(num(g.west_m, 1), num(g.west_m + g.cols * g.cell_m, 1),
+                             num(g.north_m - g.rows * g.cell_m, 1), num(g.north_m, 1))});
+    rows.push_back({tr("Samples"), QString::number(d_.samples)});
+    QStringList files;
+    for (const auto& f : d_.log_files) files << qs(f);
+    rows.push_back({tr("Sensor and navigation logs"), files.join(QStringLiteral("\n"))});
+    rows.push_back(
+        {tr("Calibration model"), tr("Olsen 9-parameter scalar calibration (S, u, O) against %1")
+                                      .arg(qs(d_.params.reference))});
+    rows.push_back({tr("Calibration manoeuvres"), QString::number(d_.foms.size())});
+    rows.push_back({tr("Software"), tr("auvmag %1").arg(qs(d_.software_version))});
+    rows.push_back(
+        {tr("Report generated (UTC)"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate)});
+    return rows;
+  }
+
+  ReportPage& page_;
+  const report::ReportData& d_;
+};
+
+}  // namespace
+
+void drawTitleChapter(ReportPage& page, const report::ReportData& data) {
+  TitleChapter(page, data).draw();
+}
+
+}  // namespace auvmag::widgets::report_pdf
