@@ -1,8 +1,8 @@
 #pragma once
-// The page toolkit of the QA report (ReportPdf.cpp draws the chapters with it): A4 pages at
-// 300 dpi with a running header and footer, a cursor down the content box, and text blocks and
-// tables that continue on a new page when the current one is full. Text goes through
-// QCoreApplication::translate with the context "Report".
+// The page toolkit the QA report's chapters (ReportChapters.hpp) draw with: A4 pages at 300 dpi
+// with a running header and footer, a cursor down the content box, and text blocks and tables
+// that continue on a new page when the current one is full. Text goes through
+// QCoreApplication::translate with the context "Report", as in the chapters.
 
 #include <QCoreApplication>
 #include <QFont>
