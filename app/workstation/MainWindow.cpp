@@ -60,7 +60,7 @@
 #include "plots/TimeSeriesView.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
 #include "project/run.hpp"
-#include "report/ReportPdf.hpp"
+#include "render/ReportPdf.hpp"
 #include "report/report.hpp"
 #include "summary/LogSummaryWidget.hpp"
 
