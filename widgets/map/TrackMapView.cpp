@@ -1186,8 +1186,8 @@ void TrackMapView::updateSymbols(bool visible) {
     const double x = size_px[0] - 36 * dpr, tip = size_px[1] - 30 * dpr;
     const double base = tip - 32 * dpr, half = 9 * dpr, notch = base + 9 * dpr;
     polygon(points, fill, outline, {{x, tip}, {x - half, base}, {x, notch}, {x + half, base}});
-    for (vtkPolyData* data : {s.north_arrow.fill.Get(), s.north_arrow.outline.Get()})
-      data->SetPoints(points);
+    for (vtkPolyData* polydata : {s.north_arrow.fill.Get(), s.north_arrow.outline.Get()})
+      polydata->SetPoints(points);
     s.north_arrow.fill->SetPolys(fill);
     s.north_arrow.outline->SetLines(outline);
     s.north_arrow.fill->Modified();
@@ -1212,8 +1212,8 @@ void TrackMapView::updateSymbols(bool visible) {
       label->GetTextProperty()->SetFontSize(static_cast<int>(13 * dpr));
       label->SetDisplayPosition(static_cast<int>(p[0] + r + 3 * dpr), static_cast<int>(p[1]));
     }
-    for (vtkPolyData* data : {s.target_symbols.fill.Get(), s.target_symbols.outline.Get()})
-      data->SetPoints(points);
+    for (vtkPolyData* polydata : {s.target_symbols.fill.Get(), s.target_symbols.outline.Get()})
+      polydata->SetPoints(points);
     s.target_symbols.fill->SetPolys(fill);
     s.target_symbols.outline->SetLines(outline);
     s.target_symbols.fill->Modified();
@@ -1242,8 +1242,8 @@ void TrackMapView::updateSymbols(bool visible) {
                  {p[0] + dx * inner - ox, p[1] + dy * inner - oy}});
       }
     }
-    for (vtkPolyData* data : {s.marker.fill.Get(), s.marker.outline.Get()})
-      data->SetPoints(points);
+    for (vtkPolyData* polydata : {s.marker.fill.Get(), s.marker.outline.Get()})
+      polydata->SetPoints(points);
     s.marker.fill->SetPolys(fill);
     s.marker.outline->SetLines(outline);
     s.marker.fill->Modified();
