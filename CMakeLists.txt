@@ -36,7 +36,16 @@ target_link_libraries(auvmag_geographiclib INTERFACE ${GeographicLib_LIBRARIES})
 add_library(GeographicLib::GeographicLib ALIAS auvmag_geographiclib)
 
 set(AUVMAG_RESOURCE_DIR "${CMAKE_SOURCE_DIR}/resources")
+# The one data folder, relative to the install prefix: the install() destination of the
+# resources and translations, and (core/CMakeLists.txt) the compile definition of the same name,
+# from which the workstation finds its translations at <bindir>/../${AUVMAG_INSTALL_DATADIR}.
+# Relative, not absolute, so that an unpacked package runs from any root (packaging/deb_install).
 set(AUVMAG_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/auvmag")
+
+# The warnings of all first-party code, one set for every target: each links it PRIVATE.
+add_library(auvmag_warnings INTERFACE)
+target_compile_options(auvmag_warnings INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow>)
 
 add_subdirectory(core)
 

@@ -10,9 +10,7 @@ function(auvmag_core_library concern)
   add_library(${target} STATIC ${L_SOURCES})
   add_library(auvmag::${concern} ALIAS ${target})
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/core)
-  target_compile_options(${target} PRIVATE
-    $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow>)
-  target_link_libraries(${target} PUBLIC ${L_PUBLIC_LIBS} PRIVATE ${L_PRIVATE_LIBS})
+  target_link_libraries(${target} PUBLIC ${L_PUBLIC_LIBS} PRIVATE ${L_PRIVATE_LIBS} auvmag_warnings)
 endfunction()
 
 auvmag_core_library(common
@@ -25,9 +23,11 @@ auvmag_core_library(common
     common/text_position.cpp common/text_position.hpp
     common/json_text.hpp
   PUBLIC_LIBS Eigen3::Eigen)
+# The version and the data folder (relative to the install prefix, see ../CMakeLists.txt), for
+# every target that links the core.
 target_compile_definitions(auvmag_common PUBLIC
   AUVMAG_VERSION="${PROJECT_VERSION}"
-  AUVMAG_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/auvmag")
+  AUVMAG_INSTALL_DATADIR="${AUVMAG_INSTALL_DATADIR}")
 
 add_subdirectory(io)
 add_subdirectory(geomag)

@@ -11,8 +11,7 @@ function(auvmag_widgets_library concern)
   add_library(auvmag::widgets_${concern} ALIAS ${target})
   set_target_properties(${target} PROPERTIES AUTOMOC ON)
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
-  target_compile_options(${target} PRIVATE
-    $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+  target_link_libraries(${target} PRIVATE auvmag_warnings)
   target_link_libraries(${target} PUBLIC auvmag::core Qt6::Core Qt6::Gui Qt6::Widgets ${L_LIBS})
 endfunction()
 

@@ -16,5 +16,5 @@ add_executable(auvmag
   verb_report.cpp)
 target_link_libraries(auvmag PRIVATE auvmag::core auvmag::widgets_report CLI11::CLI11
                       nlohmann_json::nlohmann_json)
-target_compile_options(auvmag PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(auvmag PRIVATE auvmag_warnings)
 install(TARGETS auvmag RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

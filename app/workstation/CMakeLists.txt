@@ -8,15 +8,13 @@ add_library(auvmag::workstation_ui ALIAS auvmag_workstation_ui)
 set_target_properties(auvmag_workstation_ui PROPERTIES AUTOMOC ON)
 target_include_directories(auvmag_workstation_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(auvmag_workstation_ui PRIVATE
-  AUVMAG_INSTALL_DATADIR="${AUVMAG_INSTALL_DATADIR}"
   AUVMAG_BUILD_TRANSLATIONS_DIR="${PROJECT_BINARY_DIR}/translations")
-target_compile_options(auvmag_workstation_ui PRIVATE
-  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
-target_link_libraries(auvmag_workstation_ui PUBLIC auvmag::widgets Qt6::Widgets)
+target_link_libraries(auvmag_workstation_ui PUBLIC auvmag::widgets Qt6::Widgets
+                      PRIVATE auvmag_warnings)
 
 add_executable(auvmag-workstation main.cpp)
 set_target_properties(auvmag-workstation PROPERTIES AUTOMOC ON)
-target_link_libraries(auvmag-workstation PRIVATE auvmag::workstation_ui)
+target_link_libraries(auvmag-workstation PRIVATE auvmag::workstation_ui auvmag_warnings)
 vtk_module_autoinit(TARGETS auvmag-workstation MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
 install(TARGETS auvmag-workstation RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
