@@ -6,7 +6,7 @@ set(AUVMAG_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Catch2's main compiled once, shared by every test executable.
 add_library(auvmag_catch_main OBJECT catch_main.cpp)
-target_link_libraries(auvmag_catch_main PUBLIC Catch2::Catch2)
+target_link_libraries(auvmag_catch_main PUBLIC Catch2::Catch2 PRIVATE auvmag_warnings)
 
 # auvmag_add_test(<module/name> SOURCES ... [LIBS ...] [GUI] [OWN_MAIN])
 #   GUI: needs a display (VTK/OpenGL); runs under xvfb-run and is registered as one ctest test.
@@ -18,7 +18,7 @@ function(auvmag_add_test name)
   if(NOT T_OWN_MAIN)
     target_sources(${target} PRIVATE $<TARGET_OBJECTS:auvmag_catch_main>)
   endif()
-  target_link_libraries(${target} PRIVATE Catch2::Catch2 ${T_LIBS})
+  target_link_libraries(${target} PRIVATE Catch2::Catch2 ${T_LIBS} auvmag_warnings)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   target_compile_definitions(${target} PRIVATE
     AUVMAG_TEST_DATA_DIR="${AUVMAG_TEST_DATA_DIR}"
@@ -38,7 +38,7 @@ add_custom_target(bench)
 function(auvmag_add_benchmark name)
   cmake_parse_arguments(B "GUI" "" "SOURCES;LIBS" ${ARGN})
   add_executable(bench_${name} ${B_SOURCES})
-  target_link_libraries(bench_${name} PRIVATE benchmark::benchmark ${B_LIBS})
+  target_link_libraries(bench_${name} PRIVATE benchmark::benchmark ${B_LIBS} auvmag_warnings)
   target_compile_definitions(bench_${name} PRIVATE
     AUVMAG_TEST_DATA_DIR="${AUVMAG_TEST_DATA_DIR}"
     AUVMAG_BENCH_WORK_DIR="${CMAKE_BINARY_DIR}/bench-work")

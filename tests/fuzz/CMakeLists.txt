@@ -11,6 +11,6 @@ foreach(lib auvmag_common auvmag_io)
 endforeach()
 
 add_executable(fuzz_csv_reader fuzz_csv_reader.cpp)
-target_link_libraries(fuzz_csv_reader PRIVATE auvmag::io)
+target_link_libraries(fuzz_csv_reader PRIVATE auvmag::io auvmag_warnings)
 target_compile_options(fuzz_csv_reader PRIVATE -fsanitize=fuzzer ${auvmag_sanitizers})
 target_link_options(fuzz_csv_reader PRIVATE -fsanitize=fuzzer ${auvmag_sanitizers})

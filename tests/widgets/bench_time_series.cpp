@@ -50,7 +50,8 @@ const Data& data() {
         (*v)[i] =
             100 * s + 20 * std::sin(static_cast<double>(i) / (500.0 + 37 * s)) + walk + noise(rng);
       }
-      for (std::size_t i = 200000 + 1000 * s; i < 203000 + 1000 * s; ++i)
+      const std::size_t gap_start = 200000 + 1000 * static_cast<std::size_t>(s);
+      for (std::size_t i = gap_start; i < gap_start + 3000; ++i)
         (*v)[i] = std::numeric_limits<double>::quiet_NaN();
       out.values.push_back(v);
       // Panels 0, 2 and 5 hold two series each, like TMI, attitude and depth/altitude.

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <stdexcept>
 
 #include "MainWindow.hpp"
 #include "map/TrackMapView.hpp"
@@ -57,7 +58,9 @@ std::unique_ptr<MainWindow> openWindow(double* seconds = nullptr, double* empty_
   window->setInteractive(false);
   window->resize(1600, 1000);
   window->show();
-  QTest::qWaitForWindowExposed(window.get());
+  if (!QTest::qWaitForWindowExposed(window.get())) {
+    throw std::runtime_error("the workstation window was never exposed: nothing to measure");
+  }
   drawAll(*window);
   if (empty_MB) *empty_MB = statusMB("VmRSS");
   QSignalSpy loaded(window.get(), &MainWindow::logLoaded);

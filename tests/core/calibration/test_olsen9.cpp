@@ -53,7 +53,7 @@ TEST_CASE("an affine distortion is an Olsen model for the total field") {
       0.005, -0.02, 1.01;
   const Eigen::Vector3d o(50.0, -80.0, 120.0);
   const Olsen9 q = Olsen9::fromAffine(M, o);
-  for (const Eigen::Vector3d h : {Eigen::Vector3d(23600, 1150, 39800), Eigen::Vector3d(-30000, 2e4, 1e3),
+  for (const Eigen::Vector3d& h : {Eigen::Vector3d(23600, 1150, 39800), Eigen::Vector3d(-30000, 2e4, 1e3),
                                   Eigen::Vector3d(0, 0, -48000)}) {
     REQUIRE(q.calibratedTotal(M * h + o) == Approx(h.norm()).epsilon(1e-13));
   }

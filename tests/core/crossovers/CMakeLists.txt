@@ -9,4 +9,4 @@ auvmag_add_benchmark(crossovers SOURCES bench_crossovers.cpp bench_survey.hpp
 # `auvmag crossovers` and one x y z track per profile for GMT's x2sys_cross.
 add_executable(bench_crossovers_write_survey bench_write_survey.cpp bench_survey.hpp)
 target_link_libraries(bench_crossovers_write_survey PRIVATE auvmag::core
-  GeographicLib::GeographicLib)
+  GeographicLib::GeographicLib auvmag_warnings)

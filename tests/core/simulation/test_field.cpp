@@ -46,7 +46,7 @@ TEST_CASE("a dipole set adds its dipoles and drops only what is below the cutoff
   c.position_ned_m = {40, -30, 61};
   c.moment_ned_Am2 = {2, 1, 3};
   const DipoleSet set({a, c}, -500, 500, -500, 500);
-  for (const Eigen::Vector3d p :
+  for (const Eigen::Vector3d& p :
        {Eigen::Vector3d(1, 2, 55), Eigen::Vector3d(38, -29, 57), Eigen::Vector3d(-200, 300, 50)}) {
     const Eigen::Vector3d direct = dipoleField_nT(a.moment_ned_Am2, p - a.position_ned_m) +
                                    dipoleField_nT(c.moment_ned_Am2, p - c.position_ned_m);
