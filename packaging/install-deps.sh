@@ -9,7 +9,7 @@ packages=(
   libqt6opengl6-dev libgl-dev libvtk9-dev mpi-default-dev
   libeigen3-dev libceres-dev libgeographiclib-dev libgdal-dev libcgal-dev
   catch2 nlohmann-json3-dev libcli11-dev libfast-float-dev libfftw3-dev libbenchmark-dev
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
   xvfb xauth libgl1-mesa-dri
   python3-scipy python3-numpy
   gmt gdal-bin poppler-utils
