@@ -75,4 +75,7 @@ if(NOT AUVMAG_CORE_ONLY)
 
   install(FILES resources/igrf14coeffs.txt DESTINATION ${AUVMAG_INSTALL_DATADIR})
   install(DIRECTORY resources/sample DESTINATION ${AUVMAG_INSTALL_DATADIR})
+  # The interface messages cite (docs/spec.md), and the provenance and attribution of the data
+  # installed with it (docs/data.md: the IGRF-14 coefficients are CC BY 4.0).
+  install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 endif()

@@ -1,5 +1,5 @@
 // IGRF-14 synthesis against published values (tests/data/igrf/, provenance in
-// /work/shared/data/igrf/README.md): igrf14syn's own output for 2000 random points (geodetic
+// docs/data.md §4): igrf14syn's own output for 2000 random points (geodetic
 // and geocentric input, via SatelliteToolboxGeomagneticField.jl), pyIGRF's test values and
 // the NOAA NCEI calculator (via Harmonica).
 #include <catch2/catch.hpp>
