@@ -1,5 +1,5 @@
 # Command-line tests in the manner of GeographicLib's tools tests: the real `auvmag` binary on
-# published values and on bad input, checking the exit status (SPEC §2: 1 bad data, 2 usage).
+# published values and on bad input, checking the exit status (docs/spec.md §13).
 set(RUN_CLI ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 set(DATA ${AUVMAG_TEST_DATA_DIR})
 set(SAMPLE ${CMAKE_SOURCE_DIR}/resources/sample)
@@ -122,7 +122,7 @@ foreach(case_and_regex
   auvmag_cli_test(info_refuses_${case} EXIT 1 ARGS -q info ${file} STDERR "${regex}")
 endforeach()
 
-# Row-level problems (SPEC §1): the row is skipped, counted and reported with its place;
+# Row-level problems (docs/spec.md §1): the row is skipped, counted and reported with its place;
 # with --strict the same problem refuses the log.
 foreach(case_and_place
     "non_numeric|3:5 \\(non-numeric value"

@@ -1,4 +1,4 @@
-# simulate -> calibrate on the simulated FoM -> params.json as SPEC §3, for one preset.
+# simulate -> calibrate on the simulated FoM -> params.json as docs/spec.md §3, for one preset.
 #   -DAUVMAG=path -DPRESET=name -DOUT=dir -DRAW_MIN=nT -DRAW_MAX=nT -DCAL_MAX=nT
 #   [-DWARNING_REGEX=re]  a warning that must be there (e.g. the vertical terms on sentry)
 cmake_minimum_required(VERSION 3.25)

@@ -1,5 +1,5 @@
 # `auvmag process` on the real binary: simulate nemosens -> calibrate on the simulated FoM ->
-# process -> processed.csv with the SPEC §4 header, one row per sample, the 13 simulated
+# process -> processed.csv with the docs/spec.md §4 header, one row per sample, the 13 simulated
 # profiles; bad input exits 1, bad usage 2.   -DAUVMAG=path -DOUT=dir -DIAGA=file
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE "${OUT}")
