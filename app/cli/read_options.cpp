@@ -5,7 +5,7 @@
 namespace auvmag::cli {
 
 void addReadOptions(CLI::App& app, io::ReadOptions& options) {
-  app.add_option("--format", options.format_file,
+  app.add_option("--format", options.format,
                  "Format file (JSON) mapping this layout's columns to auvmag's");
   app.add_option("--max-gap", options.max_gap_s,
                  "Longest gap (s) in a secondary stream bridged by interpolation")

@@ -63,7 +63,7 @@ void printReport(const cal::MultiFomResult& r, const std::vector<cal::TimeInterv
   std::printf("reference   %s\n", cal::referenceName(reference).c_str());
   std::printf("solution    %s%s\n", cal::solutionName(r).c_str(),
               r.solution == cal::Solution::Joint && r.per_fom.size() > 1
-                  ? (" over " + std::to_string(r.used.size()) + " FoMs").c_str()
+                  ? (" over " + std::to_string(r.used_foms.size()) + " FoMs").c_str()
                   : "");
   std::printf("\n FoM  start                     end                       samples"
               "  std raw -> cal (nT)   p2p raw -> cal (nT)  heading effect removed %%\n");

@@ -18,7 +18,7 @@ struct CrossoversArgs {
   std::string input;
   std::string field = "anomaly";
   std::string summary;
-  std::string per_line;
+  std::string per_profile;
   std::string out;
 };
 
@@ -62,7 +62,7 @@ Runner addCrossoversVerb(CLI::App& app, const GlobalOptions& global) {
       ->capture_default_str();
   app.add_option("--summary", args->summary,
                  "JSON to write: field, count, std_nT, max_abs_nT, mean_nT, skipped_nan");
-  app.add_option("--per-line", args->per_line,
+  app.add_option("--per-profile,--per-line", args->per_profile,
                  "CSV to write: line,n,mean_nT,std_nT,rms_nT per profile");
   app.add_option("--out", args->out, "crossovers.csv to write")->required();
   return [args, &global] {
@@ -81,9 +81,9 @@ Runner addCrossoversVerb(CLI::App& app, const GlobalOptions& global) {
       xo::writeSummaryJson(args->summary, summary);
       std::printf("wrote %s\n", args->summary.c_str());
     }
-    if (!args->per_line.empty()) {
-      xo::writePerProfileCsv(args->per_line, profiles);
-      std::printf("wrote %s\n", args->per_line.c_str());
+    if (!args->per_profile.empty()) {
+      xo::writePerProfileCsv(args->per_profile, profiles);
+      std::printf("wrote %s\n", args->per_profile.c_str());
     }
   };
 }

@@ -47,7 +47,7 @@ Runner addFomVerb(CLI::App& app, const GlobalOptions& global) {
   detect->add_option("LOG", args->logs, "Dive log CSV files (SPEC section 1)")->required();
   detect->add_option("--json", args->json_path,
                      "Write the candidates as a JSON list (start, end, heading_coverage_deg, ...)");
-  detect->add_option("--min-coverage", args->detect.min_heading_coverage_deg,
+  detect->add_option("--min-coverage", args->detect.min_coverage_deg,
                      "Heading coverage to reach (degrees, 10-degree bins)")
       ->capture_default_str()
       ->check(CLI::Range(10.0, 360.0));

@@ -61,7 +61,7 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
       "Float32 band in nT, in the UTM zone of the survey's centre, square cells, nodata "
       "(-99999) outside the samples' hull and farther than --max-distance from every sample.\n"
       "--gpkg also writes the tracks (one line per profile), optionally every Nth sample "
-      "(--gpkg-samples) and the crossovers (--crossovers crossovers.csv) as GeoPackage layers.");
+      "(--gpkg-sample-step) and the crossovers (--crossovers crossovers.csv) as GeoPackage layers.");
   app.add_option("PROCESSED", args->processed, "processed.csv (SPEC section 4)")->required();
   gridding::GridOptions& options = args->settings.options;
   app.add_option("--field", args->settings.field, "Column to grid")->capture_default_str();
@@ -84,7 +84,7 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
                  "GeoPackage coordinates: wgs84 or utm (the grid's zone)")
       ->capture_default_str()
       ->check(CLI::IsMember({"wgs84", "utm"}));
-  app.add_option("--gpkg-samples", args->gpkg_sample_step,
+  app.add_option("--gpkg-sample-step,--gpkg-samples", args->gpkg_sample_step,
                  "Also write every Nth sample as points (0: none)")
       ->capture_default_str();
   return [args, &global] {

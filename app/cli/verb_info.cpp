@@ -39,7 +39,7 @@ nlohmann::json summaryJson(const io::DiveLog& log, const io::LogSummary& s) {
   j["duration_s"] = s.end_s - s.start_s;
   j["columns"] = s.columns;
   j["gaps"] = nlohmann::json::array();
-  for (const auto& [a, b] : s.time_gaps)
+  for (const auto& [a, b] : s.gaps)
     j["gaps"].push_back({{"start", formatIsoTime(a, 6)}, {"end", formatIsoTime(b, 6)},
                          {"duration_s", b - a}});
   if (s.has_bbox) {
@@ -62,11 +62,11 @@ void printSummary(const io::DiveLog& log, const io::LogSummary& s) {
   std::printf("time span   %s to %s (%.3f s)\n", formatIsoTime(s.start_s, 3).c_str(),
               formatIsoTime(s.end_s, 3).c_str(), s.end_s - s.start_s);
   std::printf("columns     %s\n", join(s.columns, ", ").c_str());
-  if (s.time_gaps.empty()) {
+  if (s.gaps.empty()) {
     std::printf("gaps        none\n");
   } else {
-    std::printf("gaps        %zu\n", s.time_gaps.size());
-    for (const auto& [a, b] : s.time_gaps)
+    std::printf("gaps        %zu\n", s.gaps.size());
+    for (const auto& [a, b] : s.gaps)
       std::printf("            %s to %s (%.3f s)\n", formatIsoTime(a, 3).c_str(),
                   formatIsoTime(b, 3).c_str(), b - a);
   }

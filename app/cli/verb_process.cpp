@@ -40,17 +40,17 @@ Runner addProcessVerb(CLI::App& app, const GlobalOptions& global) {
       "observatory's variation about its mean (column base_var).");
   app.add_option("LOG", args->logs, "Dive log CSV files (SPEC section 1)")->required();
   app.add_option("--params", args->params, "params.json from `auvmag calibrate`")->required();
-  processing::ProcessOptions& options = args->settings.options;
-  app.add_option("--lowpass", options.filter.lowpass_Hz, "Low-pass cutoff (Hz)")
+  processing::ProcessOptions& process_options = args->settings.options;
+  app.add_option("--lowpass", process_options.filter.lowpass_Hz, "Low-pass cutoff (Hz)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_option("--order", options.filter.order,
+  app.add_option("--order", process_options.filter.order,
                  "Butterworth order (the forward-backward pass doubles it)")
       ->capture_default_str()
       ->check(CLI::Range(1, 20));
   app.add_option("--base-station", args->settings.base_station,
                  "IAGA-2002 file of a base station for the external-field correction");
-  app.add_flag("--detect-profiles", options.detect_profiles,
+  app.add_flag("--detect-profiles", process_options.detect_profiles,
                "Find profiles from the track even when the log has a line column");
   addReadOptions(app, args->read);
   app.add_option("--out", args->out, "processed.csv to write")->required();

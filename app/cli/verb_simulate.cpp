@@ -69,7 +69,7 @@ Runner addSimulateVerb(CLI::App& app, const GlobalOptions& global) {
     if (args->line_spacing_m) config.survey.line_spacing_m = *args->line_spacing_m;
     if (args->lat_deg) config.origin_lat_deg = *args->lat_deg;
     if (args->lon_deg) config.origin_lon_deg = *args->lon_deg;
-    if (!args->start.empty()) config.start_unix_s = *parseIsoTime(args->start);
+    if (!args->start.empty()) config.start_s = *parseIsoTime(args->start);
     config.scalar_reference.enabled = args->f_ref;
 
     TerminalProgress bar(global.quiet);

@@ -583,19 +583,19 @@ void MainWindow::openDialog(bool ask_for_format) {
       this, tr("Open Dive Log"), dir, tr("CSV files (*.csv *.txt);;All files (*)"));
   if (paths.isEmpty()) return;
   settings.setValue(kLastDirKey, QFileInfo(paths.front()).absolutePath());
-  QString format_file;
+  QString format;
   if (ask_for_format) {
-    format_file = QFileDialog::getOpenFileName(this, tr("Open Format File"),
+    format = QFileDialog::getOpenFileName(this, tr("Open Format File"),
                                                QFileInfo(paths.front()).absolutePath(),
                                                tr("Format files (*.json);;All files (*)"));
-    if (format_file.isEmpty()) return;
+    if (format.isEmpty()) return;
   }
-  openFiles(paths, format_file);
+  openFiles(paths, format);
 }
 
-void MainWindow::openFiles(const QStringList& paths, const QString& format_file) {
+void MainWindow::openFiles(const QStringList& paths, const QString& format) {
   if (paths.isEmpty() || !maybeSave()) return;
-  loadDive(paths, format_file, nullptr);
+  loadDive(paths, format, nullptr);
 }
 
 bool MainWindow::openProject(const QString& path) {
@@ -608,16 +608,16 @@ bool MainWindow::openProject(const QString& path) {
     return false;
   }
   QSettings().setValue(kLastDirKey, QFileInfo(path).absolutePath());
-  loadDive(toQStringList(project->logs), QString::fromStdString(project->read.format_file), project);
+  loadDive(toQStringList(project->logs), QString::fromStdString(project->read.format), project);
   return true;
 }
 
-void MainWindow::loadDive(const QStringList& paths, const QString& format_file,
+void MainWindow::loadDive(const QStringList& paths, const QString& format,
                           std::shared_ptr<const project::Project> project) {
   std::vector<std::string> files;
   for (const QString& p : paths) files.push_back(QFileInfo(p).absoluteFilePath().toStdString());
   io::ReadOptions options = project ? project->read : io::ReadOptions{};
-  options.format_file = format_file.isEmpty() ? std::string() : QFileInfo(format_file).absoluteFilePath().toStdString();
+  options.format = format.isEmpty() ? std::string() : QFileInfo(format).absoluteFilePath().toStdString();
   auto dive = std::make_shared<LoadedDive>();
   startJob(
       tr("Loading %1").arg(displayNames(paths)),
@@ -625,7 +625,7 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format_file,
         const Progress read = stageProgress(&progress, 0, 0.7);
         dive->log = io::readDiveLog(files, options, &read);
         dive->paths = files;
-        dive->format_file = options.format_file;
+        dive->format = options.format;
         const io::DiveLog& log = dive->log;
         progress.update(0.7, "total field");
         auto raw = std::make_shared<std::vector<double>>(log.size());
@@ -643,7 +643,7 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format_file,
         }
         if (dive->reference_nT) dive->residual_raw_nT = difference(*raw, *dive->reference_nT);
       },
-      [this, paths, format_file, dive, project] {
+      [this, paths, format, dive, project] {
         if (project) {
           document_->applyProject(*project);
           filling_settings_ = true;
@@ -658,7 +658,7 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format_file,
         document_->setDive(dive, project != nullptr);
         if (project && !project->targets.empty()) loadTargets(QString::fromStdString(project->targets));
         document_->setUnmodified();
-        rememberRecent(paths, format_file);
+        rememberRecent(paths, format);
         const std::size_t warnings = dive->log.report.warnings.size();
         statusBar()->showMessage(warnings == 0 ? tr("Loaded %1").arg(displayNames(paths))
                                                : tr("Loaded %1 with %n warning(s)", nullptr,
@@ -673,7 +673,7 @@ bool MainWindow::saveProject(const QString& path) {
   project::Project p = document_->toProject();
   p.path = path.toStdString();
   const QString base = QFileInfo(path).absolutePath();
-  if (p.out_dir.empty()) p.out_dir = QDir(base).filePath(QStringLiteral("out")).toStdString();
+  if (p.outputs.dir.empty()) p.outputs.dir = QDir(base).filePath(QStringLiteral("out")).toStdString();
   try {
     project::writeProject(p, path.toStdString());
   } catch (const std::exception& e) {
@@ -712,11 +712,11 @@ void MainWindow::autosaveNow() {
   QDir().mkpath(QFileInfo(path).absolutePath());
   project::Project p = document_->toProject();
   p.path = path.toStdString();
-  if (p.out_dir.empty()) {
+  if (p.outputs.dir.empty()) {
     const QString base = document_->projectPath().isEmpty()
                              ? QFileInfo(QString::fromStdString(p.logs.front())).absolutePath()
                              : QFileInfo(document_->projectPath()).absolutePath();
-    p.out_dir = QDir(base).filePath(QStringLiteral("out")).toStdString();
+    p.outputs.dir = QDir(base).filePath(QStringLiteral("out")).toStdString();
   }
   try {
     project::writeProject(p, path.toStdString());
@@ -1280,10 +1280,10 @@ void MainWindow::onCrossoverActivated(double time_s, double lat_deg, double lon_
 // ----------------------------------------------------------------------------------------------
 // Window events and recent files
 
-void MainWindow::rememberRecent(const QStringList& paths, const QString& format_file) {
+void MainWindow::rememberRecent(const QStringList& paths, const QString& format) {
   QStringList entry;
   for (const QString& p : paths) entry << QFileInfo(p).absoluteFilePath();
-  if (!format_file.isEmpty()) entry << QStringLiteral("--format=") + QFileInfo(format_file).absoluteFilePath();
+  if (!format.isEmpty()) entry << QStringLiteral("--format=") + QFileInfo(format).absoluteFilePath();
   QSettings settings;
   QVariantList recent = settings.value(kRecentKey).toList();
   recent.removeAll(QVariant(entry));
@@ -1298,10 +1298,10 @@ void MainWindow::rebuildRecentMenu() {
   const QVariantList recent = QSettings().value(kRecentKey).toList();
   for (const QVariant& v : recent) {
     QStringList paths = v.toStringList();
-    QString format_file;
+    QString format;
     for (auto it = paths.begin(); it != paths.end();) {
       if (it->startsWith(QStringLiteral("--format="))) {
-        format_file = it->mid(9);
+        format = it->mid(9);
         it = paths.erase(it);
       } else {
         ++it;
@@ -1309,7 +1309,7 @@ void MainWindow::rebuildRecentMenu() {
     }
     if (paths.isEmpty()) continue;
     QAction* action = recent_menu_->addAction(displayNames(paths), this,
-                                              [this, paths, format_file] { openFiles(paths, format_file); });
+                                              [this, paths, format] { openFiles(paths, format); });
     action->setToolTip(paths.join(QLatin1Char('\n')));
   }
   if (recent_menu_->isEmpty()) {

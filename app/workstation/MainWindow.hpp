@@ -48,7 +48,7 @@ class MainWindow : public QMainWindow {
 
   /// Starts loading `paths` as one dive log (cancelling a job in progress). Returns at once;
   /// the outcome arrives through currentJob()'s signals and logLoaded().
-  void openFiles(const QStringList& paths, const QString& format_file = {});
+  void openFiles(const QStringList& paths, const QString& format = {});
   /// Reads project.json and loads its logs with its FoMs and settings. False (with an error
   /// dialog) when the project file is wrong.
   bool openProject(const QString& path);
@@ -133,10 +133,10 @@ class MainWindow : public QMainWindow {
   /// Runs `write` (an atomic core writer); its exception becomes an error dialog.
   bool writeProduct(const QString& title, const QString& failure, const QString& path,
                     const std::function<void()>& write);
-  void loadDive(const QStringList& paths, const QString& format_file,
+  void loadDive(const QStringList& paths, const QString& format,
                 std::shared_ptr<const project::Project> project);
   void openDialog(bool ask_for_format);
-  void rememberRecent(const QStringList& paths, const QString& format_file);
+  void rememberRecent(const QStringList& paths, const QString& format);
   void rebuildRecentMenu();
   void refillColourCombo();
 

@@ -51,7 +51,7 @@ void SurveyDocument::setDive(std::shared_ptr<const LoadedDive> dive, bool keep_f
   }
   if (dive_) {
     settings_.logs = dive_->paths;
-    settings_.read.format_file = dive_->format_file;
+    settings_.read.format = dive_->format;
     settings_.calibration.reference = dive_->reference;
   }
   emit diveChanged();
@@ -134,10 +134,10 @@ void SurveyDocument::replaceFoms(std::vector<FomEntry> foms) {
 
 void SurveyDocument::setSettings(const project::Project& settings) {
   const std::vector<std::string> logs = settings_.logs;
-  const std::string format = settings_.read.format_file;
+  const std::string format = settings_.read.format;
   settings_ = settings;
   settings_.logs = logs;
-  settings_.read.format_file = format;
+  settings_.read.format = format;
   settings_.calibration.foms.clear();
   settings_.unused_foms.clear();
   markModified();

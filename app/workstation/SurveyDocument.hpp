@@ -26,7 +26,7 @@ using FomEntry = widgets::FomRow;
 struct LoadedDive {
   io::DiveLog log;
   std::vector<std::string> paths;
-  std::string format_file;
+  std::string format;
   std::shared_ptr<const std::vector<double>> tmi_raw_nT;  ///< |H_mes|
   /// Reference total field per sample: IGRF-14 (with position) or the f_ref column; null
   /// when the log has neither.

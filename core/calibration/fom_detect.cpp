@@ -9,7 +9,7 @@ namespace auvmag::calibration {
 
 std::vector<FomQuality> detectFoms(const io::DiveLog& log, const DetectOptions& options,
                                    const Progress* progress) {
-  if (!(options.min_heading_coverage_deg > 0.0 && options.min_heading_coverage_deg <= 360.0)) {
+  if (!(options.min_coverage_deg > 0.0 && options.min_coverage_deg <= 360.0)) {
     throw Error("the heading coverage to reach must be in (0, 360] degrees");
   }
   if (!(options.max_duration_s > 0.0) || !(options.max_footprint_m > 0.0) ||
@@ -20,7 +20,7 @@ std::vector<FomQuality> detectFoms(const io::DiveLog& log, const DetectOptions& 
     throw Error("the log has neither heading nor mag_x/mag_y: no heading coverage to measure");
   }
   const std::size_t n = log.size();
-  const int bins_needed = static_cast<int>(std::ceil(options.min_heading_coverage_deg / 10.0 - 1e-9));
+  const int bins_needed = static_cast<int>(std::ceil(options.min_coverage_deg / 10.0 - 1e-9));
   std::vector<int> bin(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
     const double h = coverageHeading(log, i);

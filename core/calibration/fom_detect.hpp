@@ -11,7 +11,7 @@
 namespace auvmag::calibration {
 
 struct DetectOptions {
-  double min_heading_coverage_deg = 300.0;  ///< 10° bins visited
+  double min_coverage_deg = 300.0;  ///< 10° bins visited
   double max_duration_s = 300.0;            ///< the window that reaches the coverage
   double max_footprint_m = 200.0;           ///< its footprint (ignored without position)
   double step_s = 5.0;                      ///< spacing of the windows' starts

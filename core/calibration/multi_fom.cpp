@@ -122,18 +122,18 @@ MultiFomResult calibrateFoms(const std::vector<FitSamples>& foms, const FitOptio
 
   if (n == 1 || strategy == Strategy::Best) {
     out.final_fit = out.per_fom[out.selected].fit;
-    out.used = {out.selected};
+    out.used_foms = {out.selected};
     out.solution = Solution::OneFom;
   } else {
     FitSamples joint;
     for (int i = 0; i < n; ++i) {
       if (out.per_fom[i].flagged) continue;
-      if (out.used.empty()) {
+      if (out.used_foms.empty()) {
         joint = foms[i];
       } else {
         joint.append(foms[i]);
       }
-      out.used.push_back(i);
+      out.used_foms.push_back(i);
     }
     if (progress != nullptr) progress->update(double(n) / (n + 1), "joint fit");
     out.final_fit = fitOlsen9(joint, options, progress);

@@ -43,7 +43,7 @@ struct MultiFomResult {
   int selected = 0;
   Strategy strategy = Strategy::Joint;
   Solution solution = Solution::Joint;
-  std::vector<int> used;  ///< FoMs (0-based) in the final solution
+  std::vector<int> used_foms;  ///< FoMs (0-based) in the final solution (params.json used_foms)
   FitResult final_fit;
   /// The final parameters on each FoM (SPEC §3 `foms`).
   std::vector<ResidualStats> final_stats;

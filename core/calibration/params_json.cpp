@@ -197,7 +197,7 @@ std::string paramsJsonText(const MultiFomResult& result, const std::vector<TimeI
   j["strategy"] = strategyName(result.strategy);
   j["solution"] = solutionName(result);
   j["used_foms"] = json::array();
-  for (int i : result.used) j["used_foms"].push_back(i + 1);
+  for (int i : result.used_foms) j["used_foms"].push_back(i + 1);
   j["selected"] = result.selected + 1;
   j["per_fom"] = json::array();
   for (std::size_t i = 0; i < result.per_fom.size(); ++i) {

@@ -73,9 +73,9 @@ std::string readSmallFile(const std::string& path) {
 
 FormatSpec loadFormat(const ReadOptions& options, const TextInput* format) {
   if (format) return parseFormatSpec(format->text, format->name);
-  if (options.format_file.empty()) return FormatSpec::spec();
-  const std::string text = readSmallFile(options.format_file);
-  return parseFormatSpec(text, options.format_file);
+  if (options.format.empty()) return FormatSpec::spec();
+  const std::string text = readSmallFile(options.format);
+  return parseFormatSpec(text, options.format);
 }
 
 void appendOrDropOverlap(Stream& s, ParsedFile& f, IssueLog& issues) {
@@ -316,7 +316,7 @@ LogSummary summarize(const DiveLog& log, double max_gap_s) {
   for (std::size_t i = 1; i < log.size(); ++i) {
     const double d = log.time_s[i] - log.time_s[i - 1];
     dt.push_back(d);
-    if (d > max_gap_s) s.time_gaps.emplace_back(log.time_s[i - 1], log.time_s[i]);
+    if (d > max_gap_s) s.gaps.emplace_back(log.time_s[i - 1], log.time_s[i]);
   }
   if (!dt.empty()) {
     auto mid = dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2);

@@ -72,7 +72,7 @@ struct ReadOptions {
   /// A gap longer than this in a non-magnetometer stream leaves NaN (seconds).
   double max_gap_s = 2.0;
   /// Path of a format file (SPEC §1 "--format layout.json"); empty = SPEC layout.
-  std::string format_file;
+  std::string format;
   /// Throw InputError at the first row-level problem instead of skipping the row.
   bool strict = false;
 };
@@ -92,7 +92,7 @@ DiveLog readDiveLog(const std::vector<std::string>& paths, const ReadOptions& op
                     const Progress* progress = nullptr);
 
 /// readDiveLog on text already in memory (tests, fuzzing, network sources). `format`, when
-/// given, is the format file's name and JSON text and takes precedence over options.format_file.
+/// given, is the format file's name and JSON text and takes precedence over options.format.
 DiveLog readDiveLogFromBuffers(const std::vector<TextInput>& files,
                                const ReadOptions& options = {},
                                const Progress* progress = nullptr,
@@ -105,7 +105,7 @@ struct LogSummary {
   double start_s = 0, end_s = 0;
   std::vector<std::string> columns;
   /// Gaps in the sample times longer than max_gap_s (start, end Unix seconds).
-  std::vector<std::pair<double, double>> time_gaps;
+  std::vector<std::pair<double, double>> gaps;
   bool has_bbox = false;
   double lat_min_deg = 0, lat_max_deg = 0, lon_min_deg = 0, lon_max_deg = 0;
   double depth_min_m = 0, depth_max_m = 0;

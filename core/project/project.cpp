@@ -123,7 +123,7 @@ Project readProject(const std::string& path) {
   p.path = path;
   for (const auto& log : r.strings(j, "", "logs")) p.logs.push_back(resolve(base, log));
   if (p.logs.empty()) r.bad("logs", "a project needs at least one dive log");
-  p.read.format_file = resolve(base, r.string(j, "", "format", ""));
+  p.read.format = resolve(base, r.string(j, "", "format", ""));
   p.read.max_gap_s = r.number(j, "", "max_gap_s", p.read.max_gap_s, 1e-6, 1e6);
   p.read.strict = r.boolean(j, "", "strict", false);
   p.targets = resolve(base, r.string(j, "", "targets", ""));
@@ -202,18 +202,18 @@ Project readProject(const std::string& path) {
   const json& out = j.contains("outputs") ? j["outputs"] : empty;
   r.onlyKeys(out, "outputs", {"dir", "params", "processed", "crossovers", "crossovers_summary",
                               "grid", "geopackage"});
-  p.out_dir = resolve(base, r.string(out, "outputs", "dir", "out"));
-  const fs::path dir(p.out_dir);
+  p.outputs.dir = resolve(base, r.string(out, "outputs", "dir", "out"));
+  const fs::path dir(p.outputs.dir);
   auto product = [&](const char* key, const char* fallback) {
     const std::string name = r.string(out, "outputs", key, fallback);
     return name.empty() ? name : resolve(dir, name);
   };
-  p.params_json = product("params", "params.json");
-  p.processed_csv = product("processed", "processed.csv");
-  p.crossovers_csv = product("crossovers", "crossovers.csv");
-  p.crossovers_summary_json = product("crossovers_summary", "crossovers_summary.json");
-  p.grid_tif = product("grid", "anomaly.tif");
-  p.geopackage = product("geopackage", "survey.gpkg");
+  p.outputs.params = product("params", "params.json");
+  p.outputs.processed = product("processed", "processed.csv");
+  p.outputs.crossovers = product("crossovers", "crossovers.csv");
+  p.outputs.crossovers_summary = product("crossovers_summary", "crossovers_summary.json");
+  p.outputs.grid = product("grid", "anomaly.tif");
+  p.outputs.geopackage = product("geopackage", "survey.gpkg");
   return p;
 }
 
@@ -242,7 +242,7 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
   }
   j["logs"] = ordered::array();
   for (const auto& log : p.logs) j["logs"].push_back(rel(log));
-  if (!p.read.format_file.empty()) j["format"] = rel(p.read.format_file);
+  if (!p.read.format.empty()) j["format"] = rel(p.read.format);
   j["max_gap_s"] = p.read.max_gap_s;
   j["strict"] = p.read.strict;
   if (!p.targets.empty()) j["targets"] = rel(p.targets);
@@ -277,18 +277,18 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
                {"method", gridding::methodName(p.grid.options.method)},
                {"max_distance_m", p.grid.options.max_distance_m}};
 
-  const fs::path out_dir = fs::absolute(p.out_dir.empty() ? base / "out" : fs::path(p.out_dir));
+  const fs::path out_dir = fs::absolute(p.outputs.dir.empty() ? base / "out" : fs::path(p.outputs.dir));
   ordered out;
   out["dir"] = relativeTo(base, out_dir.lexically_normal().string());
   const auto product = [&](const char* key, const std::string& path) {
     out[key] = path.empty() ? std::string() : relativeTo(out_dir, fs::absolute(path).lexically_normal().string());
   };
-  product("params", p.params_json);
-  product("processed", p.processed_csv);
-  product("crossovers", p.crossovers_csv);
-  product("crossovers_summary", p.crossovers_summary_json);
-  product("grid", p.grid_tif);
-  product("geopackage", p.geopackage);
+  product("params", p.outputs.params);
+  product("processed", p.outputs.processed);
+  product("crossovers", p.outputs.crossovers);
+  product("crossovers_summary", p.outputs.crossovers_summary);
+  product("grid", p.outputs.grid);
+  product("geopackage", p.outputs.geopackage);
   j["outputs"] = out;
   return j.dump(2) + "\n";
 }

@@ -36,10 +36,12 @@ struct Project {
   /// CSV of known targets (name, lat, lon) shown on the maps; empty = none.
   std::string targets;
 
-  // Products (absolute after readProject); an empty path is not written.
-  std::string out_dir;
-  std::string params_json, processed_csv, crossovers_csv, crossovers_summary_json, grid_tif,
-      geopackage;
+  /// project.json "outputs": the products, absolute after readProject; an empty path is not
+  /// written.
+  struct Outputs {
+    std::string dir;
+    std::string params, processed, crossovers, crossovers_summary, grid, geopackage;
+  } outputs;
 };
 
 /// Reads and checks project.json. Throws InputError naming the file and the key.

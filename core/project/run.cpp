@@ -18,19 +18,19 @@ void writeText(const std::string& path, const std::string& text) {
 }
 
 void writeGridProducts(const Project& p, RunReport& report, const Progress* progress) {
-  if (!p.grid_tif.empty()) {
+  if (!p.outputs.grid.empty()) {
     exporting::GeoTiffOptions tiff;
     tiff.band_description = p.grid.field;
-    exporting::writeGeoTiff(p.grid_tif, report.grid, tiff);
-    report.written.push_back(p.grid_tif);
+    exporting::writeGeoTiff(p.outputs.grid, report.grid, tiff);
+    report.written.push_back(p.outputs.grid);
   }
-  if (!p.geopackage.empty()) {
+  if (!p.outputs.geopackage.empty()) {
     if (progress) progress->update(0.95, "writing GeoPackage");
     const auto rows = crossoverRecords(report.grid_field_crossings);
     exporting::GeoPackageOptions gpkg;
     gpkg.epsg = report.grid.epsg();
-    exporting::writeGeoPackage(p.geopackage, report.processing.processed.survey, &rows, gpkg);
-    report.written.push_back(p.geopackage);
+    exporting::writeGeoPackage(p.outputs.geopackage, report.processing.processed.survey, &rows, gpkg);
+    report.written.push_back(p.outputs.geopackage);
   }
 }
 
@@ -50,8 +50,8 @@ RunReport runProject(const Project& p, const Progress* progress) {
   pipeline::requireFoms(p.calibration, p.path);
   RunReport report;
   std::error_code ec;
-  std::filesystem::create_directories(p.out_dir, ec);
-  if (ec) throw Error("cannot create the output folder " + p.out_dir + ": " + ec.message());
+  std::filesystem::create_directories(p.outputs.dir, ec);
+  if (ec) throw Error("cannot create the output folder " + p.outputs.dir + ": " + ec.message());
 
   const Progress read_progress = stageProgress(progress, 0.0, 0.25);
   report.log = io::readDiveLog(p.logs, p.read, &read_progress);
@@ -59,9 +59,9 @@ RunReport runProject(const Project& p, const Progress* progress) {
 
   if (progress) progress->update(0.25, "calibrating");
   report.calibration = pipeline::calibrate(report.log, p.calibration, progress);
-  if (!p.params_json.empty()) {
-    writeText(p.params_json, report.calibration.params_json_text);
-    report.written.push_back(p.params_json);
+  if (!p.outputs.params.empty()) {
+    writeText(p.outputs.params, report.calibration.params_json_text);
+    report.written.push_back(p.outputs.params);
   }
 
   const Progress process_progress = stageProgress(progress, 0.35, 0.6);
@@ -70,10 +70,10 @@ RunReport runProject(const Project& p, const Progress* progress) {
   const processing::ProcessedSurvey& survey = report.processing.processed.survey;
   const auto& process_warnings = report.processing.processed.report.warnings;
   report.warnings.insert(report.warnings.end(), process_warnings.begin(), process_warnings.end());
-  if (!p.processed_csv.empty()) {
+  if (!p.outputs.processed.empty()) {
     if (progress) progress->update(0.6, "writing processed.csv");
-    processing::writeProcessedCsv(p.processed_csv, survey);
-    report.written.push_back(p.processed_csv);
+    processing::writeProcessedCsv(p.outputs.processed, survey);
+    report.written.push_back(p.outputs.processed);
   }
 
   const Progress crossover_progress = stageProgress(progress, 0.6, 0.7);
@@ -81,13 +81,13 @@ RunReport runProject(const Project& p, const Progress* progress) {
   const pipeline::CrossoverTable* grid_table = report.crossovers.find(p.grid.field);
   report.grid_field_crossings = grid_table ? grid_table->result
                                            : crossovers::findCrossovers(survey, p.grid.field);
-  if (!p.crossovers_csv.empty()) {
-    crossovers::writeCrossoversCsv(p.crossovers_csv, report.grid_field_crossings);
-    report.written.push_back(p.crossovers_csv);
+  if (!p.outputs.crossovers.empty()) {
+    crossovers::writeCrossoversCsv(p.outputs.crossovers, report.grid_field_crossings);
+    report.written.push_back(p.outputs.crossovers);
   }
-  if (!p.crossovers_summary_json.empty()) {
-    writeText(p.crossovers_summary_json, report.crossovers.summariesJsonText());
-    report.written.push_back(p.crossovers_summary_json);
+  if (!p.outputs.crossovers_summary.empty()) {
+    writeText(p.outputs.crossovers_summary, report.crossovers.summariesJsonText());
+    report.written.push_back(p.outputs.crossovers_summary);
   }
 
   const Progress grid_progress = stageProgress(progress, 0.7, 0.95);

@@ -116,7 +116,7 @@ SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
   io::DiveLog& log = dive.log;
   log.time_s.resize(n);
   for (std::size_t i = 0; i < n; ++i)
-    log.time_s[i] = config.start_unix_s + static_cast<double>(i) / rate;
+    log.time_s[i] = config.start_s + static_cast<double>(i) / rate;
 
   // --- Depth: seabed-following at the phase's altitude, constant in the manoeuvre (plus the
   // climbs and dives of the squares), then smoothed to the vehicle's response time.

@@ -239,7 +239,7 @@ void CalibrationResultWidget::fillStatistics(const calibration::MultiFomResult& 
 
   const calibration::FitResult& fit = result.final_fit;
   const QString source = result.solution == calibration::Solution::Joint
-                             ? tr("joint fit over FoMs %1").arg(fomList(result.used))
+                             ? tr("joint fit over FoMs %1").arg(fomList(result.used_foms))
                              : tr("the fit of FoM %1").arg(result.selected + 1);
   solution_->setText(
       tr("Final solution: %1 (strategy %2, reference %3). %4 after %n iteration(s); residual "
@@ -290,7 +290,7 @@ void CalibrationResultWidget::fillCrossValidation(const calibration::MultiFomRes
   QString text = tr("Selected FoM: %1 (lowest mean STD on the other FoMs). FoMs in the final "
                     "solution: %2.")
                      .arg(result.selected + 1)
-                     .arg(fomList(result.used));
+                     .arg(fomList(result.used_foms));
   int flagged = 0;
   for (std::size_t i = 0; i < result.per_fom.size(); ++i) {
     if (!result.per_fom[i].flagged) continue;

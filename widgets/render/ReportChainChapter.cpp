@@ -35,7 +35,7 @@ class ChainChapter {
                         .arg(d_.log_files.size())
                         .arg(d_.samples)
                         .arg(num(p.read.max_gap_s, 2), yes_no(p.read.strict),
-                             p.read.format_file.empty() ? tr("none") : qs(p.read.format_file))});
+                             p.read.format.empty() ? tr("none") : qs(p.read.format))});
     rows.push_back(
         {QStringLiteral("2"), tr("Calibration manoeuvres"),
          (d_.foms.size() == 1 ? tr("1 manoeuvre (%1)")

@@ -118,11 +118,11 @@ void LogSummaryWidget::setLog(std::shared_ptr<const io::DiveLog> log) {
     column_lines << columns.mid(i, 4).join(QStringLiteral(", "));
   set(QStringLiteral("columns"), column_lines.join(QStringLiteral(",\n")));
   double gap_total_s = 0;
-  for (const auto& [start_s, end_s] : summary.time_gaps) gap_total_s += end_s - start_s;
+  for (const auto& [start_s, end_s] : summary.gaps) gap_total_s += end_s - start_s;
   set(QStringLiteral("gaps"),
-      summary.time_gaps.empty()
+      summary.gaps.empty()
           ? tr("none")
-          : tr("%n gap(s), %1 s in total", nullptr, static_cast<int>(summary.time_gaps.size()))
+          : tr("%n gap(s), %1 s in total", nullptr, static_cast<int>(summary.gaps.size()))
                 .arg(locale.toString(gap_total_s, 'f', 1)));
   if (summary.has_bbox) {
     set(QStringLiteral("latitude"), range(summary.lat_min_deg, summary.lat_max_deg, 6, tr("°")));

@@ -216,7 +216,8 @@ TEST_CASE("sigma is calibrated: over 40 noisy manoeuvres (error/sigma)² average
   const int runs = 40;
   for (int seed = 100; seed < 100 + runs; ++seed) {
     const FitResult r = fitOlsen9(makeSamples(Geometry::Figure8, 3000, truth, 2.0, seed));
-    const auto z = (r.params.vector() - truth.vector()).cwiseQuotient(r.sigma.vector());
+    const Eigen::Matrix<double, 9, 1> z =
+        (r.params.vector() - truth.vector()).cwiseQuotient(r.sigma.vector());
     sum += z.cwiseProduct(z);
   }
   for (int k = 0; k < 9; ++k) {

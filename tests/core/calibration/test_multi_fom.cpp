@@ -37,7 +37,7 @@ TEST_CASE("several FoMs: cross-validation, the odd one flagged, joint and best s
 
   REQUIRE(joint.solution == Solution::Joint);
   REQUIRE(solutionName(joint) == "joint");
-  REQUIRE(joint.used == std::vector<int>{0, 1, 2});
+  REQUIRE(joint.used_foms == std::vector<int>{0, 1, 2});
   REQUIRE(joint.final_fit.samples == 9000);
   REQUIRE((joint.final_fit.params.O_nT - truth.O_nT).norm() < 2.0);
   REQUIRE(joint.final_stats.size() == 4);

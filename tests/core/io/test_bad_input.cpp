@@ -158,7 +158,7 @@ TEST_CASE("Bad format files name the format file, line, column and key") {
   auto refused = [](const std::string& format, Where where, const std::string& part) {
     INFO(format);
     ReadOptions options;
-    options.format_file = kBad + format;
+    options.format = kBad + format;
     try {
       readDiveLog({kBad + "semicolon.csv"}, options);
       FAIL("no exception");

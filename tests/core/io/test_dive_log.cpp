@@ -169,7 +169,7 @@ TEST_CASE("Multi-file: streams, interpolation, angles, labels and gaps") {
   CHECK(s.lon_max_deg == Approx(5.0198).margin(1e-9));
   CHECK(s.depth_min_m == Approx(10.0));
   CHECK(s.depth_max_m == Approx(19.9).margin(1e-6));
-  CHECK(s.time_gaps.empty());
+  CHECK(s.gaps.empty());
 }
 
 TEST_CASE("A longer max_gap_s bridges the navigation gap") {
@@ -212,7 +212,7 @@ TEST_CASE("Two streams with magnetometer columns are ambiguous") {
 
 TEST_CASE("Format file: names, scale, offset, decimal comma, unix ms") {
   ReadOptions options;
-  options.format_file = kData + "foreign_format.json";
+  options.format = kData + "foreign_format.json";
   const DiveLog log = readDiveLog({kData + "foreign.csv"}, options);
   REQUIRE(log.size() == 2);
   CHECK(log.time_s[0] == Approx(kT0 + 0.0005).epsilon(1e-15));
@@ -274,9 +274,9 @@ TEST_CASE("summarize: median rate, time gaps, bounding box ignoring NaN") {
   const LogSummary s = summarize(log, 2.0);
   CHECK(s.samples == 6);
   CHECK(s.rate_Hz == Approx(2.0));
-  REQUIRE(s.time_gaps.size() == 1);
-  CHECK(s.time_gaps[0].first == 1.5);
-  CHECK(s.time_gaps[0].second == 5.0);
+  REQUIRE(s.gaps.size() == 1);
+  CHECK(s.gaps[0].first == 1.5);
+  CHECK(s.gaps[0].second == 5.0);
   CHECK(s.has_bbox);
   CHECK(s.lat_min_deg == 9);
   CHECK(s.lat_max_deg == 12);  // lat 11 has no lon: still the max is 12

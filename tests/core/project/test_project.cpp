@@ -44,9 +44,9 @@ TEST_CASE("project files: defaults, relative paths and products") {
   REQUIRE(p.grid.options.method == auvmag::gridding::Method::Linear);
   REQUIRE(p.processing.options.filter.order == 3);
   REQUIRE(p.processing.options.filter.lowpass_Hz == 0.3);
-  REQUIRE(p.params_json == (dir / "products/params.json").string());
-  REQUIRE(p.grid_tif == (dir / "products/anomaly.tif").string());
-  REQUIRE(p.geopackage.empty());
+  REQUIRE(p.outputs.params == (dir / "products/params.json").string());
+  REQUIRE(p.outputs.grid == (dir / "products/anomaly.tif").string());
+  REQUIRE(p.outputs.geopackage.empty());
 }
 
 TEST_CASE("project files: what writeProject saves, readProject reads back") {
@@ -55,7 +55,7 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   auvmag::project::Project p;
   p.survey = {"Harbour approach 2024", "Port authority", "NemoSens AUV", "fluxgate 3-axis"};
   p.logs = {(dir / "logs/nav.csv").string(), (dir / "logs/mag.csv").string()};
-  p.read.format_file = (dir / "layout.json").string();
+  p.read.format = (dir / "layout.json").string();
   p.read.max_gap_s = 3.5;
   p.targets = (dir / "targets.csv").string();
   p.calibration.foms = {auvmag::calibration::parseInterval("2024-05-01T09:02:13.300Z/2024-05-01T09:05:42.700Z"),
@@ -73,10 +73,10 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   p.grid.options.cell_m = 2.0;
   p.grid.options.method = auvmag::gridding::Method::Linear;
   p.grid.options.max_distance_m = 9;
-  p.out_dir = (dir / "products").string();
-  p.params_json = (dir / "products/cal/params.json").string();
-  p.processed_csv = (dir / "products/processed.csv").string();
-  p.grid_tif = (dir / "products/tmi.tif").string();
+  p.outputs.dir = (dir / "products").string();
+  p.outputs.params = (dir / "products/cal/params.json").string();
+  p.outputs.processed = (dir / "products/processed.csv").string();
+  p.outputs.grid = (dir / "products/tmi.tif").string();
 
   const fs::path path = dir / "saved.json";
   auvmag::project::writeProject(p, path.string());
@@ -93,7 +93,7 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   CHECK(q.survey.vehicle == p.survey.vehicle);
   CHECK(q.survey.sensor == p.survey.sensor);
   CHECK(q.logs == p.logs);
-  CHECK(q.read.format_file == p.read.format_file);
+  CHECK(q.read.format == p.read.format);
   CHECK(q.read.max_gap_s == 3.5);
   CHECK(q.targets == p.targets);
   REQUIRE(q.calibration.foms.size() == 2);
@@ -113,12 +113,12 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   CHECK(q.grid.options.cell_m == 2.0);
   CHECK(q.grid.options.method == auvmag::gridding::Method::Linear);
   CHECK(q.grid.options.max_distance_m == 9);
-  CHECK(q.out_dir == p.out_dir);
-  CHECK(q.params_json == p.params_json);
-  CHECK(q.processed_csv == p.processed_csv);
-  CHECK(q.grid_tif == p.grid_tif);
-  CHECK(q.crossovers_csv.empty());  // an empty product stays unwritten
-  CHECK(q.geopackage.empty());
+  CHECK(q.outputs.dir == p.outputs.dir);
+  CHECK(q.outputs.params == p.outputs.params);
+  CHECK(q.outputs.processed == p.outputs.processed);
+  CHECK(q.outputs.grid == p.outputs.grid);
+  CHECK(q.outputs.crossovers.empty());  // an empty product stays unwritten
+  CHECK(q.outputs.geopackage.empty());
 
   // Saving the read project again gives the same text.
   CHECK(auvmag::project::projectJsonText(q, path.string()) == text);
@@ -172,7 +172,7 @@ TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
   REQUIRE(filt.std_nT < 3.0);
   REQUIRE(raw.std_nT > 3.0 * filt.std_nT);
   // The grid: EPSG of WGS 84 / UTM 31N (5.95° E), 1.5 m cells, the wreck's anomaly in it.
-  const auto grid = auvmag::exporting::readGeoTiff(p.grid_tif);
+  const auto grid = auvmag::exporting::readGeoTiff(p.outputs.grid);
   REQUIRE(grid.epsg() == 32631);
   REQUIRE(grid.cell_m == 1.5);
   // Near the wreck (within 10 m of it) the grid holds its hundreds of nT.
@@ -194,6 +194,6 @@ TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
   }
   INFO("peak within 10 m of the wreck: " << peak_near_wreck_nT << " nT");
   REQUIRE(peak_near_wreck_nT > 100.0);
-  const auto survey = auvmag::processing::readProcessedCsv(p.processed_csv);
+  const auto survey = auvmag::processing::readProcessedCsv(p.outputs.processed);
   REQUIRE(survey.size() == dive.log.size());
 }

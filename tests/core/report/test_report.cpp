@@ -116,7 +116,7 @@ TEST_CASE("buildReport on the nemosens survey: the numbers of params.json and th
   REQUIRE(setting("crossovers.fields") == R"(["tmi_raw", "tmi_cal", "tmi_filt", "anomaly"])");
 
   // Table 1 and the per-FoM figures: the numbers of params.json, and the series behind them.
-  const auto params = auvmag::calibration::readParamsJson(project.params_json);
+  const auto params = auvmag::calibration::readParamsJson(project.outputs.params);
   REQUIRE(r.params.params.S == params.params.S);
   REQUIRE(r.params.params.O_nT == params.params.O_nT);
   REQUIRE(r.foms.size() == 1);
@@ -144,7 +144,7 @@ TEST_CASE("buildReport on the nemosens survey: the numbers of params.json and th
   REQUIRE(std::isfinite(f.pitch_deg.front()));
 
   // Table 2: the numbers of crossovers_summary.json, and the differences behind them.
-  std::ifstream summary_file(project.crossovers_summary_json);
+  std::ifstream summary_file(project.outputs.crossovers_summary);
   const auto summary = nlohmann::json::parse(summary_file);
   REQUIRE(r.crossovers.size() == 4);
   for (std::size_t i = 0; i < 4; ++i) {
@@ -231,5 +231,5 @@ TEST_CASE("buildReport on the sentry survey lists the undetermined vertical para
   const auto same = std::count_if(r.warnings.begin(), r.warnings.end(),
                                   [&](const auto& w) { return w.text == it->text; });
   REQUIRE(same == 1);
-  REQUIRE(r.params.warnings == auvmag::calibration::readParamsJson(project.params_json).warnings);
+  REQUIRE(r.params.warnings == auvmag::calibration::readParamsJson(project.outputs.params).warnings);
 }
