@@ -1,5 +1,6 @@
 # Tests mirror the source tree: tests/core/<concern>/ for core/<concern>/, tests/app/ for the
-# CLI, tests/widgets/ for the views. Each test executable is registered as "<module>/<name>".
+# CLI, tests/widgets/<concern>/ for widgets/<concern>/ and tests/widgets/workstation/ for
+# app/workstation. Each test executable is registered as "<module>/<name>".
 include(Catch)
 
 set(AUVMAG_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")

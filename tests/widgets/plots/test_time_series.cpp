@@ -4,7 +4,6 @@
 
 #define CATCH_CONFIG_RUNNER
 #include <QApplication>
-#include <QDir>
 #include <QImage>
 #include <QSignalSpy>
 #include <QTest>
@@ -18,6 +17,7 @@
 
 #include "plots/MinMaxDecimator.hpp"
 #include "plots/TimeSeriesView.hpp"
+#include "test_output.hpp"
 
 using auvmag::widgets::ColumnExtent;
 using auvmag::widgets::MinMax;
@@ -514,8 +514,8 @@ TEST_CASE("TimeSeriesView screenshot of a dive") {
   REQUIRE(view.panelCount() == 5);
   REQUIRE(view.seriesCount() == 9);
   const QImage image = render(view);
-  REQUIRE(QDir().mkpath(QStringLiteral(AUVMAG_TEST_OUTPUT_DIR "/screenshots")));
-  REQUIRE(image.save(QStringLiteral(AUVMAG_TEST_OUTPUT_DIR "/screenshots/time_series.png")));
+  const auto shots = auvmag::testing::freshOutputDir("screenshots/time_series");
+  REQUIRE(image.save(QString::fromStdString((shots / "time_series.png").string())));
   // The altitude gap is not bridged: the altitude colour is absent from its columns.
   const QRectF r = view.panelRect(p);
   const int x_gap = qRound(view.xForTime(kT0 + 1530));

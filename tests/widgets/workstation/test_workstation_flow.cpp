@@ -12,10 +12,10 @@
 #include <QAbstractItemView>
 #include <QApplication>
 #include <QComboBox>
-#include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QMouseEvent>
 #include <QProcess>
 #include <QPushButton>
@@ -51,6 +51,7 @@
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
 #include "simulation/write.hpp"
+#include "test_output.hpp"
 #include "workstation_testing.hpp"
 
 namespace fs = std::filesystem;
@@ -66,7 +67,11 @@ int main(int argc, char** argv) {
 
 namespace {
 
-const QString kScreenshotDir = QStringLiteral(AUVMAG_TEST_OUTPUT_DIR "/screenshots");
+// The test cases run in one process: the folder is emptied once, at its first use.
+QString screenshotPath(const QString& name) {
+  static const fs::path dir = auvmag::testing::freshOutputDir("screenshots/workstation_flow");
+  return QString::fromStdString(dir.string()) + QLatin1Char('/') + name;
+}
 
 struct SimulatedFiles {
   fs::path dir, log;
@@ -76,9 +81,7 @@ struct SimulatedFiles {
 const SimulatedFiles& nemosens() {
   static const SimulatedFiles files = [] {
     SimulatedFiles f;
-    f.dir = fs::path(AUVMAG_TEST_OUTPUT_DIR) / "workstation_flow" / "nemosens";
-    fs::remove_all(f.dir);
-    fs::create_directories(f.dir);
+    f.dir = auvmag::testing::freshOutputDir("workstation_flow/nemosens");
     const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset("nemosens"), 11);
     auvmag::simulation::writeSimulation(dive, f.dir.string());
     f.log = f.dir / "log.csv";
@@ -89,10 +92,9 @@ const SimulatedFiles& nemosens() {
 }
 
 void saveScreenshot(QWidget* widget, const QString& name) {
-  QDir().mkpath(kScreenshotDir);
   QApplication::processEvents();
   const QImage image = widget->grab().toImage();
-  REQUIRE(image.save(kScreenshotDir + QLatin1Char('/') + name));
+  REQUIRE(image.save(screenshotPath(name)));
 }
 
 // A press, moves and release with the button held, as a mouse drag delivers them.
@@ -213,10 +215,13 @@ TEST_CASE("From a raw dive to a calibrated anomaly map and a GeoTIFF, without th
   // filter's start-up), here 5 minutes into the survey lines.
   const auto& log_time = doc.log()->time_s;
   const double mid_s = sim.fom.end_s + 0.5 * (log_time.back() - sim.fom.end_s);
+  REQUIRE(window.previewSeries() >= 0);
   window.timeSeries()->setTimeRange(mid_s - 150, mid_s + 150);
   window.processOptions()->cutoffBox()->setValue(0.25);
-  QTest::qWait(400);
-  REQUIRE(window.previewSeries() >= 0);
+  // The preview is recomputed once the settings rest, into a new array.
+  const auto stale_preview = window.timeSeries()->seriesValues(window.previewSeries());
+  REQUIRE(QTest::qWaitFor(
+      [&] { return window.timeSeries()->seriesValues(window.previewSeries()) != stale_preview; }, 5000));
   CHECK(window.timeSeries()->isSeriesVisible(window.previewSeries()));
   const auto preview = window.timeSeries()->seriesValues(window.previewSeries());
   auvmag::processing::FilterOptions filter;
@@ -494,7 +499,12 @@ TEST_CASE("Cancelling a fit on a day-long dive: the window answers within 100 ms
   MainWindow window;
   showAndWait(window);
   openAndWait(window, log);
-  QTest::qWait(1500);  // the first draw of the dive is done (the load-and-draw benchmark times it)
+  // Let the draws of the dive end before measuring (the load-and-draw benchmark times them):
+  // a frame, then none for 300 ms.
+  QSignalSpy drawn(window.trackView(), &QOpenGLWidget::frameSwapped);
+  REQUIRE(drawn.wait(30000));
+  int later_frames = 0;
+  while (drawn.wait(300)) REQUIRE(++later_frames < 50);
   const auto& t = window.log()->time_s;
   REQUIRE(t.size() > 700000);
   const double third = (t.back() - t.front()) / 3;

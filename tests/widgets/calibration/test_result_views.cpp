@@ -1,23 +1,19 @@
-// widgets/calibration and widgets/crossovers: the result views show exactly what the core
-// computed. Calibration inputs are real: the nemosens preset flown with three figure-8s,
-// each a FoM, fitted with calibrateFoms; the tables are compared with params.json's text.
+// widgets/calibration: the result views show exactly what the core computed. Calibration
+// inputs are real: the nemosens preset flown with three figure-8s, each a FoM, fitted with
+// calibrateFoms; the tables are compared with params.json's text.
 
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
 #include <QApplication>
-#include <QComboBox>
-#include <QDir>
 #include <QImage>
 #include <QLabel>
 #include <QListWidget>
 #include <QLocale>
-#include <QSignalSpy>
-#include <QSortFilterProxyModel>
 #include <QTabWidget>
-#include <QTableView>
 #include <QTableWidget>
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "calibration/CalibrationResultWidget.hpp"
@@ -28,10 +24,9 @@
 #include "calibration/fom_quality.hpp"
 #include "calibration/multi_fom.hpp"
 #include "calibration/params_json.hpp"
-#include "crossovers/CrossoverReviewWidget.hpp"
-#include "crossovers/CrossoverTableModel.hpp"
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
+#include "test_output.hpp"
 
 using namespace auvmag;
 using namespace auvmag::widgets;
@@ -46,10 +41,9 @@ int main(int argc, char** argv) {
 
 namespace {
 
-QString screenshotPath(const char* name) {
-  const QString dir = QStringLiteral(AUVMAG_TEST_OUTPUT_DIR "/screenshots");
-  QDir().mkpath(dir);
-  return dir + QLatin1Char('/') + QLatin1String(name);
+// Each test case runs as a ctest test of its own, so each has its own screenshot folder.
+QString screenshotPath(const std::filesystem::path& dir, const char* name) {
+  return QString::fromStdString((dir / name).string());
 }
 
 struct Calibrated {
@@ -121,29 +115,6 @@ std::pair<int, int> barPixelsLeftRight(const std::array<std::size_t, 36>& bins) 
   return {left, right};
 }
 
-crossovers::Crossing crossing(double t_s, int a, int b, double value_a, double value_b) {
-  crossovers::Crossing c;
-  c.time_a_s = t_s;
-  c.time_b_s = t_s + 600;
-  c.line_a = a;
-  c.line_b = b;
-  c.lat_deg = 43.05 + (t_s - 1714555000) * 1e-6;
-  c.lon_deg = 5.95;
-  c.value_a = value_a;
-  c.value_b = value_b;
-  return c;
-}
-
-// Differences 1, −5, 3, −2 nT (SPEC §5: value_a − value_b).
-crossovers::CrossoverResult handMadeCrossovers(const std::string& field) {
-  crossovers::CrossoverResult r;
-  r.field = field;
-  r.line_names = {"L1", "L2", "L3"};
-  r.crossings = {crossing(1714555000, 0, 1, 101, 100), crossing(1714555100, 0, 2, 95, 100),
-                 crossing(1714555200, 1, 2, 103, 100), crossing(1714555300, 0, 1, 98, 100)};
-  return r;
-}
-
 }  // namespace
 
 TEST_CASE("parameters table holds exactly the params.json values, rounded as specified") {
@@ -204,12 +175,13 @@ TEST_CASE("parameters table holds exactly the params.json values, rounded as spe
       expected_warnings << QStringLiteral("FoM %1: %2").arg(i + 1).arg(QString::fromStdString(w));
   REQUIRE(widget.warnings() == expected_warnings);
 
+  const auto shots = auvmag::testing::freshOutputDir("screenshots/calibration_parameters");
   widget.tabs()->setCurrentIndex(0);
-  REQUIRE(widget.grab().save(screenshotPath("calibration_parameters.png")));
+  REQUIRE(widget.grab().save(screenshotPath(shots, "calibration_parameters.png")));
   widget.tabs()->setCurrentIndex(1);
-  REQUIRE(widget.grab().save(screenshotPath("calibration_stability.png")));
+  REQUIRE(widget.grab().save(screenshotPath(shots, "calibration_stability.png")));
   widget.tabs()->setCurrentIndex(2);
-  REQUIRE(widget.grab().save(screenshotPath("calibration_crossvalidation.png")));
+  REQUIRE(widget.grab().save(screenshotPath(shots, "calibration_crossvalidation.png")));
 
   widget.clear();
   REQUIRE(widget.parametersTable()->rowCount() == 0);
@@ -360,86 +332,11 @@ TEST_CASE("FoM quality widget shows the numbers of a FomQuality") {
   REQUIRE(widget.valueText(QStringLiteral("footprint")).startsWith(QString::number(real.footprint_m, 'f', 1)));
   REQUIRE(widget.valueText(QStringLiteral("samples")) == QString::number(real.samples));
   REQUIRE(widget.headingRose()->histogram() == real.heading_histogram);
-  REQUIRE(widget.grab().save(screenshotPath("fom_quality.png")));
+  const auto shots = auvmag::testing::freshOutputDir("screenshots/fom_quality");
+  REQUIRE(widget.grab().save(screenshotPath(shots, "fom_quality.png")));
 
   widget.clear();
   REQUIRE(widget.valueText(QStringLiteral("duration")) == QStringLiteral("—"));
-}
-
-TEST_CASE("crossover review: sorted by |difference|, per-profile statistics, selection signal") {
-  CrossoverReviewWidget widget;
-  widget.resize(900, 600);
-  widget.setResults({handMadeCrossovers("tmi_cal"), handMadeCrossovers("anomaly")});
-  REQUIRE(widget.currentField() == QStringLiteral("tmi_cal"));
-  REQUIRE(widget.findChild<QComboBox*>(QStringLiteral("fieldCombo")) != nullptr);
-
-  QAbstractItemModel* model = widget.table()->model();
-  REQUIRE(model->rowCount() == 4);
-  const int abs_col = CrossoverTableModel::AbsDifference;
-  const double expected_abs[] = {5, 3, 2, 1};
-  for (int row = 0; row < 4; ++row)
-    REQUIRE(model->data(model->index(row, abs_col), Qt::UserRole).toDouble() == expected_abs[row]);
-  REQUIRE(model->data(model->index(0, abs_col)).toString() == QStringLiteral("5.00"));
-  REQUIRE(model->data(model->index(0, CrossoverTableModel::Number)).toInt() == 2);
-  REQUIRE(model->data(model->index(0, CrossoverTableModel::ProfileB)).toString() == QStringLiteral("L3"));
-
-  // Numeric, not textual, order: "-2.00" sorts before "-5.00" as text.
-  widget.table()->sortByColumn(CrossoverTableModel::Difference, Qt::AscendingOrder);
-  const double expected_diff[] = {-5, -2, 1, 3};
-  for (int row = 0; row < 4; ++row)
-    REQUIRE(model->data(model->index(row, CrossoverTableModel::Difference), Qt::UserRole).toDouble() ==
-            expected_diff[row]);
-
-  // Summary of 1, −5, 3, −2: mean −0.75, sample STD 3.5, max |diff| 5.
-  REQUIRE(widget.currentSummary().count == 4);
-  REQUIRE(widget.currentSummary().mean_nT == Approx(-0.75));
-  REQUIRE(widget.currentSummary().std_nT == Approx(3.5));
-  REQUIRE(widget.summaryText() == QStringLiteral("4 crossing(s); STD 3.50 nT, mean -0.75 nT, max |diff| 5.00 nT"));
-
-  // Per profile (value on it − value on the other): L1 sees 1, −5, −2; L2 −1, 3, 2; L3 5, −3.
-  QTableWidget* profiles = widget.profileTable();
-  REQUIRE(profiles->rowCount() == 3);
-  struct Expected { const char* line; int n; double mean, std, rms; };
-  const Expected expected[] = {{"L1", 3, -2.0, 3.0, std::sqrt(10.0)},
-                               {"L2", 3, 4.0 / 3.0, std::sqrt(13.0 / 3.0), std::sqrt(14.0 / 3.0)},
-                               {"L3", 2, 1.0, std::sqrt(32.0), std::sqrt(17.0)}};
-  for (int row = 0; row < 3; ++row) {
-    const Expected& e = expected[row];
-    REQUIRE(profiles->item(row, 0)->text() == QLatin1String(e.line));
-    REQUIRE(profiles->item(row, 1)->data(Qt::UserRole).toInt() == e.n);
-    REQUIRE(profiles->item(row, 2)->data(Qt::UserRole).toDouble() == Approx(e.mean));
-    REQUIRE(profiles->item(row, 3)->data(Qt::UserRole).toDouble() == Approx(e.std));
-    REQUIRE(profiles->item(row, 4)->data(Qt::UserRole).toDouble() == Approx(e.rms));
-  }
-  REQUIRE(profiles->item(0, 3)->text() == QStringLiteral("3.00"));
-
-  // Back to the default order; selecting row 2 (|−2|) emits crossing 4 of the result.
-  widget.table()->sortByColumn(abs_col, Qt::DescendingOrder);
-  QSignalSpy spy(&widget, &CrossoverReviewWidget::crossoverActivated);
-  widget.table()->selectRow(2);
-  REQUIRE(spy.count() == 1);
-  const auto emitted = spy.at(0).at(0).value<crossovers::Crossing>();
-  const crossovers::Crossing& fourth = handMadeCrossovers("tmi_cal").crossings[3];
-  REQUIRE(emitted.time_a_s == fourth.time_a_s);
-  REQUIRE(emitted.line_a == fourth.line_a);
-  REQUIRE(emitted.line_b == fourth.line_b);
-  REQUIRE(emitted.difference() == -2.0);
-  REQUIRE(widget.grab().save(screenshotPath("crossovers.png")));
-
-  // Another field: a different result shown, the unknown field ignored.
-  crossovers::CrossoverResult anomaly = handMadeCrossovers("anomaly");
-  anomaly.crossings.pop_back();
-  widget.setResults({handMadeCrossovers("tmi_cal"), anomaly});
-  widget.setCurrentField(QStringLiteral("anomaly"));
-  REQUIRE(widget.currentField() == QStringLiteral("anomaly"));
-  REQUIRE(widget.table()->model()->rowCount() == 3);
-  REQUIRE(widget.currentSummary().count == 3);
-  widget.setCurrentField(QStringLiteral("depth"));
-  REQUIRE(widget.currentField() == QStringLiteral("anomaly"));
-
-  widget.setResults({});
-  REQUIRE(widget.currentField().isEmpty());
-  REQUIRE(widget.table()->model()->rowCount() == 0);
 }
 
 TEST_CASE("level spins leave parameters undetermined: they are marked held, their warnings listed") {
@@ -476,8 +373,9 @@ TEST_CASE("level spins leave parameters undetermined: they are marked held, thei
   for (const auto& w : r.final_fit.warnings) expected << QStringLiteral("FoM 1: %1").arg(QString::fromStdString(w));
   REQUIRE(widget.warnings() == expected);
   widget.resize(900, 600);
+  const auto shots = auvmag::testing::freshOutputDir("screenshots/calibration_held");
   widget.tabs()->setCurrentIndex(3);
-  REQUIRE(widget.grab().save(screenshotPath("calibration_warnings.png")));
+  REQUIRE(widget.grab().save(screenshotPath(shots, "calibration_warnings.png")));
   widget.tabs()->setCurrentIndex(0);
-  REQUIRE(widget.grab().save(screenshotPath("calibration_parameters_held.png")));
+  REQUIRE(widget.grab().save(screenshotPath(shots, "calibration_parameters_held.png")));
 }

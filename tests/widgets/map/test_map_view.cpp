@@ -9,13 +9,13 @@
 #include <GeographicLib/LocalCartesian.hpp>
 #include <GeographicLib/UTMUPS.hpp>
 #include <QApplication>
-#include <QDir>
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QTest>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -28,6 +28,7 @@
 #include "gridding/utm.hpp"
 #include "map/TrackMapView.hpp"
 #include "map/TrackView3D.hpp"
+#include "test_output.hpp"
 
 using auvmag::widgets::TrackMapView;
 using auvmag::widgets::TrackView3D;
@@ -42,7 +43,12 @@ int main(int argc, char** argv) {
 
 namespace {
 
-const QString kScreenshotDir = QStringLiteral(AUVMAG_TEST_OUTPUT_DIR "/screenshots");
+// The test cases run in one process: the folder is emptied once, at its first use.
+QString screenshotPath(const char* name) {
+  static const std::filesystem::path dir = auvmag::testing::freshOutputDir("screenshots/map_view");
+  return QString::fromStdString((dir / name).string());
+}
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A lawnmower survey: five 400 m lines running east and west at north = 0, 50 … 200 m from
@@ -422,8 +428,7 @@ TEST_CASE("Screenshot: a field-coloured track over a grid, with targets and cros
   CHECK(image.size() == view.size() * view.devicePixelRatio());
   CHECK(nonBackground(image.convertToFormat(QImage::Format_RGB32),
                       TrackMapView::backgroundColour()) > 100000);
-  QDir().mkpath(kScreenshotDir);
-  REQUIRE(image.save(kScreenshotDir + QStringLiteral("/map_grid.png")));
+  REQUIRE(image.save(screenshotPath("map_grid.png")));
 }
 
 TEST_CASE("The lasso selects exactly the samples inside the drawn polygon, in order") {
@@ -643,8 +648,7 @@ TEST_CASE("The 3D view puts the track at −depth × exaggeration and the seabed
       brown = brown || (qRed(c) > 150 && qRed(c) > qBlue(c) + 50);
     }
   CHECK(brown);
-  QDir().mkpath(kScreenshotDir);
-  REQUIRE(image.save(kScreenshotDir + QStringLiteral("/map_3d.png")));
+  REQUIRE(image.save(screenshotPath("map_3d.png")));
 
   view.setLog(nullptr);
   CHECK(std::isnan(view.depthRange()[0]));

@@ -8,7 +8,6 @@
 #include <GeographicLib/LocalCartesian.hpp>
 #include <QApplication>
 #include <QComboBox>
-#include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QMessageBox>
@@ -25,6 +24,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -41,6 +41,7 @@
 #include "jobs/Job.hpp"
 #include "map/TrackMapView.hpp"
 #include "summary/LogSummaryWidget.hpp"
+#include "test_output.hpp"
 #include "workstation_testing.hpp"
 
 using auvmag::widgets::Job;
@@ -56,8 +57,16 @@ int main(int argc, char** argv) {
 
 namespace {
 
-const QString kOutputDir = QStringLiteral(AUVMAG_TEST_OUTPUT_DIR "/widgets");
-const QString kScreenshotDir = QStringLiteral(AUVMAG_TEST_OUTPUT_DIR "/screenshots");
+// The test cases run in one process: each folder is emptied once, at its first use.
+QString outputPath(const QString& name) {
+  static const std::filesystem::path dir = auvmag::testing::freshOutputDir("workstation");
+  return QString::fromStdString(dir.string()) + QLatin1Char('/') + name;
+}
+
+QString screenshotPath(const QString& name) {
+  static const std::filesystem::path dir = auvmag::testing::freshOutputDir("screenshots/workstation");
+  return QString::fromStdString(dir.string()) + QLatin1Char('/') + name;
+}
 
 // The L-shaped test dive: 400 m east along the first leg, then 300 m north, 10 Hz, depth
 // 10 → 60 m linearly. Positions from GeographicLib's exact local-Cartesian inverse.
@@ -84,10 +93,9 @@ std::vector<TrackPoint> lTrack() {
 }
 
 QString writeLTrackCsv() {
-  QDir().mkpath(kOutputDir);
-  const QString path = kOutputDir + QStringLiteral("/l_track.csv");
+  const QString path = outputPath(QStringLiteral("l_track.csv"));
   std::ofstream out(path.toStdString());
-  out << "# L-shaped test dive written by tests/widgets/test_workstation.cpp\n";
+  out << "# L-shaped test dive written by tests/widgets/workstation/test_workstation.cpp\n";
   out << "time,lat,lon,depth,mag_x,mag_y,mag_z\n";
   char row[256];
   const std::vector<TrackPoint> track = lTrack();
@@ -101,8 +109,7 @@ QString writeLTrackCsv() {
 }
 
 QString writeLargeCsv(int rows) {
-  QDir().mkpath(kOutputDir);
-  const QString path = kOutputDir + QStringLiteral("/large_%1.csv").arg(rows);
+  const QString path = outputPath(QStringLiteral("large_%1.csv").arg(rows));
   std::string text = "time,lat,lon,depth,heading,mag_x,mag_y,mag_z\n";
   text.reserve(static_cast<std::size_t>(rows) * 80);
   char row[256];
@@ -143,8 +150,10 @@ bool drawnNear(const QImage& image, QPoint p, int radius) {
   return false;
 }
 
-// The whole window as a user sees it: widgets from grab(), the GL view from its framebuffer.
+// The whole window as a user sees it: widgets from grab(), the GL view from its framebuffer,
+// once the layout requests the window has posted (status bar, docks) are done.
 QImage grabWindow(MainWindow& window) {
+  QApplication::processEvents();
   QImage shot = window.grab().toImage().convertToFormat(QImage::Format_RGB32);
   TrackMapView* view = window.trackView();
   QPainter painter(&shot);
@@ -212,8 +221,7 @@ TEST_CASE("An opened dive log's L-shaped track is drawn at its projected positio
   CHECK(b.east_m - corner.east_m == Approx(0.0).margin(0.05));
 
   const QImage image = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
-  QDir().mkpath(kScreenshotDir);
-  REQUIRE(image.save(kScreenshotDir + QStringLiteral("/track_view.png")));
+  REQUIRE(image.save(screenshotPath(QStringLiteral("track_view.png"))));
   REQUIRE(image.width() >= 400);
 
   // Every 10th sample's pixel (±2 px for the 3 px line) is drawn.
@@ -268,9 +276,7 @@ TEST_CASE("An opened dive log's L-shaped track is drawn at its projected positio
   CHECK(view.colourRange()[1] == Approx(0.1 * (kSamples - 1)).margin(1e-6));
   window.colourCombo()->setCurrentIndex(window.colourCombo()->findData(QStringLiteral("depth")));
 
-  // Let the posted layout requests (status bar, dock) run before the window is grabbed.
-  QTest::qWait(100);
-  REQUIRE(grabWindow(window).save(kScreenshotDir + QStringLiteral("/workstation_l_track.png")));
+  REQUIRE(grabWindow(window).save(screenshotPath(QStringLiteral("workstation_l_track.png"))));
 }
 
 TEST_CASE("Cancelling a large load gives cancelled() and the window stays responsive") {
@@ -312,8 +318,7 @@ TEST_CASE("Cancelling a large load gives cancelled() and the window stays respon
 }
 
 TEST_CASE("A malformed file gives failed() naming the file and line, shown in a message box") {
-  QDir().mkpath(kOutputDir);
-  const QString path = kOutputDir + QStringLiteral("/broken_mag.csv");
+  const QString path = outputPath(QStringLiteral("broken_mag.csv"));
   {
     std::ofstream out(path.toStdString());
     out << "time,lat,lon,depth,mag_x,mag_y,mag_z\n"
@@ -467,9 +472,7 @@ TEST_CASE("The bundled two-stream sample dive opens and is drawn (README screens
       if (colourDistance(image.pixel(x, y), bg) > 60) ++drawn;
   INFO("drawn pixels: " << drawn);
   CHECK(drawn > 3000);
-  QTest::qWait(100);  // let posted layout requests run before the grab
-  QDir().mkpath(kScreenshotDir);
-  REQUIRE(grabWindow(window).save(kScreenshotDir + QStringLiteral("/workstation.png")));
+  REQUIRE(grabWindow(window).save(screenshotPath(QStringLiteral("workstation.png"))));
 }
 
 TEST_CASE("Files dropped on the window are loaded; recent files and layout go to QSettings") {

@@ -1,0 +1,32 @@
+# app/workstation: the real MainWindow under xvfb-run. Registered as widgets/<name> with the
+# other GUI tests (`ctest -L gui`).
+auvmag_add_test(widgets/workstation GUI OWN_MAIN
+  SOURCES test_workstation.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+target_compile_definitions(test_widgets_workstation PRIVATE
+  AUVMAG_SAMPLE_DIR="${AUVMAG_RESOURCE_DIR}/sample")
+vtk_module_autoinit(TARGETS test_widgets_workstation MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+auvmag_add_test(widgets/workstation_flow GUI OWN_MAIN
+  SOURCES test_workstation_flow.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test nlohmann_json::nlohmann_json)
+target_compile_definitions(test_widgets_workstation_flow PRIVATE AUVMAG_CLI="$<TARGET_FILE:auvmag>")
+add_dependencies(test_widgets_workstation_flow auvmag)
+vtk_module_autoinit(TARGETS test_widgets_workstation_flow MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+auvmag_add_benchmark(workstation GUI
+  SOURCES bench_workstation.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+target_compile_definitions(bench_workstation PRIVATE AUVMAG_CLI="$<TARGET_FILE:auvmag>")
+add_dependencies(bench_workstation auvmag)
+vtk_module_autoinit(TARGETS bench_workstation MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+# The French translation loaded as the workstation loads it (translations/auvmag_fr.ts).
+auvmag_add_test(widgets/translation_fr GUI OWN_MAIN
+  SOURCES test_translation_fr.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets)
+vtk_module_autoinit(TARGETS test_widgets_translation_fr MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
