@@ -2,7 +2,8 @@ auvmag_core_library(calibration
   SOURCES
   olsen9.cpp olsen9.hpp
   olsen9_cost.cpp olsen9_cost.hpp
-  fit.cpp fit.hpp
+  fit.cpp fit.hpp fit_internal.hpp
+  fit_observability.cpp fit_covariance.cpp
   fom.cpp fom.hpp
   fom_quality.cpp fom_quality.hpp
   fom_detect.cpp fom_detect.hpp
