@@ -2,14 +2,11 @@
 // inputs are real: the nemosens preset flown with three figure-8s, each a FoM, fitted with
 // calibrateFoms; the tables are compared with params.json's text.
 
-#define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
-#include <QApplication>
 #include <QImage>
 #include <QLabel>
 #include <QListWidget>
-#include <QLocale>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <cmath>
@@ -30,14 +27,6 @@
 
 using namespace auvmag;
 using namespace auvmag::widgets;
-
-int main(int argc, char** argv) {
-  qputenv("QT_QPA_PLATFORM", "offscreen");
-  QApplication app(argc, argv);
-  // Fixed number formatting, whatever the machine's locale.
-  QLocale::setDefault(QLocale::c());
-  return Catch::Session().run(argc, argv);
-}
 
 namespace {
 

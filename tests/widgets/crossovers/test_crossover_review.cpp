@@ -1,16 +1,12 @@
 // widgets/crossovers: the crossover review shows exactly the crossings and statistics of the
 // core's CrossoverResult (SPEC §5), on hand-made crossings whose numbers are known.
 
-#define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
-
 #include <QAbstractItemModel>
-#include <QApplication>
 #include <QComboBox>
-#include <QLocale>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTableWidget>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "crossovers/CrossoverReviewWidget.hpp"
@@ -19,14 +15,6 @@
 
 using namespace auvmag;
 using namespace auvmag::widgets;
-
-int main(int argc, char** argv) {
-  qputenv("QT_QPA_PLATFORM", "offscreen");
-  QApplication app(argc, argv);
-  // Fixed number formatting, whatever the machine's locale.
-  QLocale::setDefault(QLocale::c());
-  return Catch::Session().run(argc, argv);
-}
 
 namespace {
 
@@ -70,25 +58,32 @@ TEST_CASE("crossover review: sorted by |difference|, per-profile statistics, sel
     REQUIRE(model->data(model->index(row, abs_col), Qt::UserRole).toDouble() == expected_abs[row]);
   REQUIRE(model->data(model->index(0, abs_col)).toString() == QStringLiteral("5.00"));
   REQUIRE(model->data(model->index(0, CrossoverTableModel::Number)).toInt() == 2);
-  REQUIRE(model->data(model->index(0, CrossoverTableModel::ProfileB)).toString() == QStringLiteral("L3"));
+  REQUIRE(model->data(model->index(0, CrossoverTableModel::ProfileB)).toString() ==
+          QStringLiteral("L3"));
 
   // Numeric, not textual, order: "-2.00" sorts before "-5.00" as text.
   widget.table()->sortByColumn(CrossoverTableModel::Difference, Qt::AscendingOrder);
   const double expected_diff[] = {-5, -2, 1, 3};
   for (int row = 0; row < 4; ++row)
-    REQUIRE(model->data(model->index(row, CrossoverTableModel::Difference), Qt::UserRole).toDouble() ==
-            expected_diff[row]);
+    REQUIRE(
+        model->data(model->index(row, CrossoverTableModel::Difference), Qt::UserRole).toDouble() ==
+        expected_diff[row]);
 
   // Summary of 1, −5, 3, −2: mean −0.75, sample STD 3.5, max |diff| 5.
   REQUIRE(widget.currentSummary().count == 4);
   REQUIRE(widget.currentSummary().mean_nT == Approx(-0.75));
   REQUIRE(widget.currentSummary().std_nT == Approx(3.5));
-  REQUIRE(widget.summaryText() == QStringLiteral("4 crossing(s); STD 3.50 nT, mean -0.75 nT, max |diff| 5.00 nT"));
+  REQUIRE(widget.summaryText() ==
+          QStringLiteral("4 crossing(s); STD 3.50 nT, mean -0.75 nT, max |diff| 5.00 nT"));
 
   // Per profile (value on it − value on the other): L1 sees 1, −5, −2; L2 −1, 3, 2; L3 5, −3.
   QTableWidget* profiles = widget.profileTable();
   REQUIRE(profiles->rowCount() == 3);
-  struct Expected { const char* line; int n; double mean, std, rms; };
+  struct Expected {
+    const char* line;
+    int n;
+    double mean, std, rms;
+  };
   const Expected expected[] = {{"L1", 3, -2.0, 3.0, std::sqrt(10.0)},
                                {"L2", 3, 4.0 / 3.0, std::sqrt(13.0 / 3.0), std::sqrt(14.0 / 3.0)},
                                {"L3", 2, 1.0, std::sqrt(32.0), std::sqrt(17.0)}};
