@@ -3,6 +3,7 @@ auvmag_widgets_library(map
     LocalProjection.cpp LocalProjection.hpp
     LogChannels.cpp LogChannels.hpp
     MapGeometry.cpp MapGeometry.hpp
-    TrackMapView.cpp TrackMapView.hpp
+    TrackMapView.cpp TrackMapView.hpp TrackMapScene.cpp TrackMapScene.hpp
+    TrackMapInteraction.cpp TrackMapOverlays.cpp MapColourBars.cpp MapColourBars.hpp
     TrackView3D.cpp TrackView3D.hpp
   LIBS auvmag::widgets_vtk)

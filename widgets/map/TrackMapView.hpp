@@ -21,6 +21,8 @@
 
 namespace auvmag::widgets {
 
+struct TrackMapScene;
+
 class TrackMapView : public VtkOpenGLWidget {
   Q_OBJECT
 
@@ -130,6 +132,11 @@ class TrackMapView : public VtkOpenGLWidget {
   void leaveEvent(QEvent* event) override;
 
  private:
+  // Construction: the renderer's props, in the order they draw in, then the navigation.
+  void addWorldActors();
+  void addColourBars();
+  void addScreenActors();
+  void installInteractorStyle();
   void rebuildTrack();
   void recolour();
   void rebuildGrid();
@@ -145,7 +152,7 @@ class TrackMapView : public VtkOpenGLWidget {
   void observeCamera();
   void forgetCamera();
 
-  struct Scene;
+  using Scene = TrackMapScene;
   std::unique_ptr<Scene> scene_;
 };
 

@@ -1,0 +1,396 @@
+// TrackMapView's world actors, in local east/north metres: the grid under everything, the track
+// (thinned for drawing) with its halo and end markers, the crossovers over it, the targets'
+// labels and the lasso.
+
+#include "map/TrackMapScene.hpp"
+
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkPointData.h>
+#include <vtkProperty.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "gridding/utm.hpp"
+
+namespace auvmag::widgets {
+namespace {
+
+// The projection centred on the positions' bounding box, each sample's east/north and the
+// track's extent.
+void projectSamples(TrackMapScene& s, const io::DiveLog& log) {
+  double lat_min = std::numeric_limits<double>::infinity(), lat_max = -lat_min;
+  double lon_min = lat_min, lon_max = -lat_min;
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    const double lat = log.lat_deg[i], lon = log.lon_deg[i];
+    if (!std::isfinite(lat) || !std::isfinite(lon)) continue;
+    lat_min = std::min(lat_min, lat);
+    lat_max = std::max(lat_max, lat);
+    lon_min = std::min(lon_min, lon);
+    lon_max = std::max(lon_max, lon);
+  }
+  if (lat_min <= lat_max) s.projection = {0.5 * (lat_min + lat_max), 0.5 * (lon_min + lon_max)};
+  s.sample_east_m.assign(log.size(), kNaN);
+  s.sample_north_m.assign(log.size(), kNaN);
+
+  s.extent_m = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    const double lat = log.lat_deg[i], lon = log.lon_deg[i];
+    if (!std::isfinite(lat) || !std::isfinite(lon)) continue;
+    const auto en = s.projection.toLocal(lat, lon);
+    s.sample_east_m[i] = en.east_m;
+    s.sample_north_m[i] = en.north_m;
+    s.extent_m = {std::min(s.extent_m[0], en.east_m), std::max(s.extent_m[1], en.east_m),
+                  std::min(s.extent_m[2], en.north_m), std::max(s.extent_m[3], en.north_m)};
+  }
+}
+
+// The positioned samples as polylines thinned for drawing (s.drawn_samples); the ids of the
+// first and last drawn point, −1 without any.
+std::pair<vtkIdType, vtkIdType> thinTrack(TrackMapScene& s, const io::DiveLog& log,
+                                          vtkPoints* points, vtkCellArray* lines) {
+  // A drawn point at most every 1/2000 of the track's extent: a day-long dive has ~10^6
+  // samples 0.15 m apart, far more than a screen shows, and each drawn segment costs the GL
+  // (software rasterisers bin every one). Run ends are always kept, and a sample without a
+  // position breaks the line instead of joining across the gap.
+  const double spacing_m =
+      std::hypot(s.extent_m[1] - s.extent_m[0], s.extent_m[3] - s.extent_m[2]) / 2000.0;
+  s.drawn_samples.clear();
+  std::vector<vtkIdType> run;
+  auto flush = [&] {
+    if (run.size() >= 2) lines->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
+    run.clear();
+  };
+  vtkIdType first = -1, last = -1;
+  double kept_e = kNaN, kept_n = kNaN;
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    const double e = s.sample_east_m[i], n = s.sample_north_m[i];
+    if (!std::isfinite(e)) {
+      flush();
+      continue;
+    }
+    const bool run_end = i + 1 == log.size() || !std::isfinite(s.sample_east_m[i + 1]);
+    if (!run.empty() && !run_end && std::hypot(e - kept_e, n - kept_n) < spacing_m) continue;
+    const vtkIdType id = points->InsertNextPoint(e, n, 0);
+    s.drawn_samples.push_back(static_cast<std::uint32_t>(i));
+    kept_e = e;
+    kept_n = n;
+    run.push_back(id);
+    if (first < 0) first = id;
+    last = id;
+  }
+  flush();
+  return {first, last};
+}
+
+// The grid's (cols + 1) × (rows + 1) cell corners in the map's projection, and its extent.
+void projectGridCorners(TrackMapScene& s, const gridding::Grid& g, vtkPoints* points) {
+  // Cell corners go UTM -> lat/lon -> the map's projection, so the cells land where the map's
+  // own positions are, whatever the two projections' difference in scale and rotation. Only
+  // every kStep-th corner is projected exactly and the others interpolated bilinearly: over
+  // kStep cells the composed map departs from bilinear by about (kStep cell)^2 / (8 R), under
+  // a millimetre for cells below 100 m, and the exact projection dominates the cost.
+  constexpr int kStep = 8;
+  const gridding::UtmZone zone{g.utm_zone, g.northern};
+  const int nx = g.cols + 1, ny = g.rows + 1;
+  auto exact = [&](int c, int r) {
+    double lat, lon;
+    gridding::fromUtm(zone, g.west_m + c * g.cell_m, g.north_m - r * g.cell_m, lat, lon);
+    return s.projection.toLocal(lat, lon);
+  };
+  // The lattice of exactly projected corners: columns/rows 0, kStep, 2 kStep, … and the last.
+  std::vector<int> lattice_c, lattice_r;
+  for (int c = 0; c < nx; c += kStep) lattice_c.push_back(c);
+  if (lattice_c.back() != nx - 1) lattice_c.push_back(nx - 1);
+  for (int r = 0; r < ny; r += kStep) lattice_r.push_back(r);
+  if (lattice_r.back() != ny - 1) lattice_r.push_back(ny - 1);
+  std::vector<LocalProjection::EastNorth> node(lattice_c.size() * lattice_r.size());
+  for (std::size_t j = 0; j < lattice_r.size(); ++j)
+    for (std::size_t i = 0; i < lattice_c.size(); ++i)
+      node[j * lattice_c.size() + i] = exact(lattice_c[i], lattice_r[j]);
+  points->SetNumberOfPoints(static_cast<vtkIdType>(nx) * ny);
+  s.grid_extent_m = {
+      std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+      std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (int r = 0; r < ny; ++r)
+    for (int c = 0; c < nx; ++c) {
+      const std::size_t i = std::min<std::size_t>(c / kStep, lattice_c.size() - 2);
+      const std::size_t j = std::min<std::size_t>(r / kStep, lattice_r.size() - 2);
+      const std::size_t i1 = std::min(i + 1, lattice_c.size() - 1);
+      const std::size_t j1 = std::min(j + 1, lattice_r.size() - 1);
+      const double u =
+          i1 == i ? 0.0 : static_cast<double>(c - lattice_c[i]) / (lattice_c[i1] - lattice_c[i]);
+      const double v =
+          j1 == j ? 0.0 : static_cast<double>(r - lattice_r[j]) / (lattice_r[j1] - lattice_r[j]);
+      const std::size_t w = lattice_c.size();
+      const auto& a = node[j * w + i];
+      const auto& b = node[j * w + i1];
+      const auto& d = node[j1 * w + i];
+      const auto& e = node[j1 * w + i1];
+      const LocalProjection::EastNorth en{
+          (1 - v) * ((1 - u) * a.east_m + u * b.east_m) + v * ((1 - u) * d.east_m + u * e.east_m),
+          (1 - v) * ((1 - u) * a.north_m + u * b.north_m) +
+              v * ((1 - u) * d.north_m + u * e.north_m)};
+      points->SetPoint(static_cast<vtkIdType>(r) * nx + c, en.east_m, en.north_m, -1);
+      s.grid_extent_m = {
+          std::min(s.grid_extent_m[0], en.east_m), std::max(s.grid_extent_m[1], en.east_m),
+          std::min(s.grid_extent_m[2], en.north_m), std::max(s.grid_extent_m[3], en.north_m)};
+    }
+}
+
+}  // namespace
+
+void TrackMapView::addWorldActors() {
+  Scene& s = *scene_;
+  vtkRenderer* ren = renderer();
+  // The grid lies under everything (z = -1) and is added first.
+  s.grid_mapper->SetInputData(s.grid_cells);
+  s.grid_mapper->SetLookupTable(s.grid_lut);
+  s.grid_mapper->SetScalarModeToUseCellData();
+  s.grid_mapper->UseLookupTableScalarRangeOn();
+  s.grid_mapper->ScalarVisibilityOn();
+  s.grid_actor->SetMapper(s.grid_mapper);
+  s.grid_actor->GetProperty()->LightingOff();
+  s.grid_actor->VisibilityOff();
+  ren->AddActor(s.grid_actor);
+
+  s.halo_mapper->SetInputData(s.track);
+  s.halo_mapper->ScalarVisibilityOff();
+  s.halo_actor->SetMapper(s.halo_mapper);
+  s.halo_actor->GetProperty()->SetColor(0.40, 0.43, 0.48);
+  s.halo_actor->GetProperty()->SetLineWidth(6.0f);
+  s.halo_actor->GetProperty()->LightingOff();
+  ren->AddActor(s.halo_actor);  // first, so that the track draws over it at equal depth
+
+  s.track_mapper->SetInputData(s.track);
+  s.track_mapper->SetLookupTable(s.lut);
+  s.track_mapper->SetScalarModeToUsePointData();
+  s.track_mapper->UseLookupTableScalarRangeOff();
+  s.track_mapper->ScalarVisibilityOn();
+  s.track_mapper->InterpolateScalarsBeforeMappingOn();
+  s.track_actor->SetMapper(s.track_mapper);
+  s.track_actor->GetProperty()->SetLineWidth(3.0f);
+  s.track_actor->GetProperty()->LightingOff();
+  ren->AddActor(s.track_actor);
+
+  s.ends_mapper->SetInputData(s.ends);
+  s.ends_mapper->SetScalarModeToUsePointData();
+  s.ends_mapper->SetColorModeToDirectScalars();
+  s.ends_actor->SetMapper(s.ends_mapper);
+  s.ends_actor->GetProperty()->SetPointSize(11.0f);
+  s.ends_actor->GetProperty()->RenderPointsAsSpheresOn();
+  s.ends_actor->GetProperty()->LightingOff();
+  ren->AddActor(s.ends_actor);
+
+  // Crossovers at z = 2, over the track: a dark square behind a coloured one.
+  s.crossover_outline_mapper->SetInputData(s.crossover_points);
+  s.crossover_outline_mapper->ScalarVisibilityOff();
+  s.crossover_outline_actor->SetMapper(s.crossover_outline_mapper);
+  s.crossover_outline_actor->GetProperty()->SetColor(kOutline[0], kOutline[1], kOutline[2]);
+  s.crossover_outline_actor->GetProperty()->LightingOff();
+  s.crossover_outline_actor->SetPosition(0, 0, -0.1);
+  s.crossover_mapper->SetInputData(s.crossover_points);
+  s.crossover_mapper->SetLookupTable(s.crossover_lut);
+  s.crossover_mapper->SetScalarModeToUsePointData();
+  s.crossover_mapper->UseLookupTableScalarRangeOn();
+  s.crossover_actor->SetMapper(s.crossover_mapper);
+  s.crossover_actor->GetProperty()->LightingOff();
+  ren->AddActor(s.crossover_outline_actor);
+  ren->AddActor(s.crossover_actor);
+
+  s.lasso_mapper->SetInputData(s.lasso_line);
+  s.lasso_mapper->ScalarVisibilityOff();
+  s.lasso_actor->SetMapper(s.lasso_mapper);
+  s.lasso_actor->GetProperty()->SetColor(1.0, 0.92, 0.25);
+  s.lasso_actor->GetProperty()->SetLineWidth(2.0f);
+  s.lasso_actor->GetProperty()->LightingOff();
+  s.lasso_actor->VisibilityOff();
+  ren->AddActor(s.lasso_actor);
+}
+
+void TrackMapView::rebuildTrack() {
+  Scene& s = *scene_;
+  // Float positions: local metres within a few kilometres need no more than 0.1 mm.
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToFloat();
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  auto end_points = vtkSmartPointer<vtkPoints>::New();
+  auto end_verts = vtkSmartPointer<vtkCellArray>::New();
+  auto end_colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  end_colours->SetNumberOfComponents(3);
+
+  const io::DiveLog* log = s.log.get();
+  s.extent_m = {1, 0, 1, 0};
+  s.sample_east_m.clear();
+  s.sample_north_m.clear();
+  const bool has_track = log && log->hasPosition();
+  if (!has_track && s.grid) {
+    const gridding::Grid& g = *s.grid;
+    double lat, lon;
+    gridding::fromUtm({g.utm_zone, g.northern}, g.west_m + 0.5 * g.cols * g.cell_m,
+                      g.north_m - 0.5 * g.rows * g.cell_m, lat, lon);
+    s.projection = {lat, lon};
+  }
+  if (has_track) {
+    projectSamples(s, *log);
+    const auto [first, last] = thinTrack(s, *log, points, lines);
+    if (first >= 0) {
+      const unsigned char start_rgb[3] = {46, 204, 113}, end_rgb[3] = {231, 76, 60};
+      double p[3];
+      for (auto [id, rgb] : {std::pair{first, start_rgb}, std::pair{last, end_rgb}}) {
+        points->GetPoint(id, p);
+        p[2] = 1;  // in front of the track (the camera looks down from +z)
+        const vtkIdType vid = end_points->InsertNextPoint(p);
+        end_verts->InsertNextCell(1, &vid);
+        end_colours->InsertNextTypedTuple(rgb);
+      }
+    }
+  }
+  s.track->SetPoints(points);
+  s.track->SetLines(lines);
+  s.ends->SetPoints(end_points);
+  s.ends->SetVerts(end_verts);
+  s.ends->GetPointData()->SetScalars(end_colours);
+  s.ends->Modified();
+  s.empty_label->SetVisibility(!s.hasContent());
+  if (log && !has_track)
+    s.empty_label->SetInput(
+        tr("This log has no positions (lat, lon): no track to show").toUtf8().constData());
+  recolour();
+}
+
+void TrackMapView::recolour() {
+  Scene& s = *scene_;
+  s.range = {kNaN, kNaN};
+  std::vector<double> values;
+  QString unit;
+  if (s.log && s.log->hasPosition()) values = s.valuesOf(s.channel, &unit);
+  if (values.empty()) {
+    s.track->GetPointData()->SetScalars(nullptr);
+    s.track_mapper->ScalarVisibilityOff();
+    s.track_actor->GetProperty()->SetColor(kForeground[0], kForeground[1], kForeground[2]);
+    s.track->Modified();
+    layoutColourBars();
+    return;
+  }
+  auto scalars = vtkSmartPointer<vtkDoubleArray>::New();
+  scalars->SetName(s.channel.toUtf8().constData());
+  scalars->SetNumberOfValues(static_cast<vtkIdType>(s.drawn_samples.size()));
+  for (std::size_t k = 0; k < s.drawn_samples.size(); ++k)
+    scalars->SetValue(static_cast<vtkIdType>(k), values[s.drawn_samples[k]]);
+  s.track->GetPointData()->SetScalars(scalars);
+  s.track->Modified();
+  s.track_mapper->ScalarVisibilityOn();
+  s.range = percentileRange(values, s.saturation_low_pct, s.saturation_high_pct);
+  setTableRange(s.lut, s.range[0], s.range[1]);
+  s.track_mapper->SetScalarRange(s.lut->GetTableRange());
+  const QString title = unit.isEmpty() ? s.channel : tr("%1 (%2)").arg(s.channel, unit);
+  s.colour_bar->SetTitle(title.toUtf8().constData());
+  layoutColourBars();
+}
+
+void TrackMapView::rebuildGrid() {
+  Scene& s = *scene_;
+  s.grid_extent_m = {1, 0, 1, 0};
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  auto quads = vtkSmartPointer<vtkCellArray>::New();
+  auto scalars = vtkSmartPointer<vtkDoubleArray>::New();
+  const gridding::Grid* g = s.grid.get();
+  if (g && g->cols > 0 && g->rows > 0 &&
+      g->values.size() == static_cast<std::size_t>(g->cols) * static_cast<std::size_t>(g->rows)) {
+    projectGridCorners(s, *g, points);
+    const int nx = g->cols + 1;
+    // NaN cells get no quad, so the map shows through them.
+    for (int r = 0; r < g->rows; ++r)
+      for (int c = 0; c < g->cols; ++c) {
+        const double v = g->at(c, r);
+        if (!std::isfinite(v)) continue;
+        const vtkIdType a = static_cast<vtkIdType>(r) * nx + c;
+        const vtkIdType ids[4] = {a, a + 1, a + nx + 1, a + nx};
+        quads->InsertNextCell(4, ids);
+        scalars->InsertNextValue(v);
+      }
+  }
+  s.grid_cells->SetPoints(points);
+  s.grid_cells->SetPolys(quads);
+  s.grid_cells->GetCellData()->SetScalars(scalars);
+  s.grid_cells->Modified();
+  s.grid_actor->SetVisibility(quads->GetNumberOfCells() > 0);
+  updateGridRange();
+}
+
+// The colour range alone: a new saturation must not re-project every cell corner.
+void TrackMapView::updateGridRange() {
+  Scene& s = *scene_;
+  s.grid_range = {kNaN, kNaN};
+  if (s.grid_actor->GetVisibility())
+    s.grid_range = percentileRange(s.grid->values, s.saturation_low_pct, s.saturation_high_pct);
+  setTableRange(s.grid_lut, s.grid_range[0], s.grid_range[1]);
+  const QString title =
+      s.grid_unit.isEmpty() ? s.grid_field : tr("%1 (%2)").arg(s.grid_field, s.grid_unit);
+  s.grid_bar->SetTitle(title.toUtf8().constData());
+  layoutColourBars();
+}
+
+void TrackMapView::rebuildCrossovers() {
+  Scene& s = *scene_;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  auto differences = vtkSmartPointer<vtkDoubleArray>::New();
+  std::vector<double> all;
+  for (const crossovers::Crossing& c : s.crossings) {
+    all.push_back(c.difference());
+    const auto en = s.projection.toLocal(c.lat_deg, c.lon_deg);
+    const vtkIdType id = points->InsertNextPoint(en.east_m, en.north_m, 2);
+    verts->InsertNextCell(1, &id);
+    differences->InsertNextValue(c.difference());
+  }
+  const auto range = percentileRange(all, s.saturation_low_pct, s.saturation_high_pct);
+  // Symmetric, so that white is "no difference" and the sign reads as red or blue.
+  const double half = std::max(std::abs(range[0]), std::abs(range[1]));
+  s.crossover_range =
+      std::isfinite(half) ? std::array<double, 2>{-half, half} : std::array<double, 2>{kNaN, kNaN};
+  setTableRange(s.crossover_lut, s.crossover_range[0], s.crossover_range[1]);
+  s.crossover_points->SetPoints(points);
+  s.crossover_points->SetVerts(verts);
+  s.crossover_points->GetPointData()->SetScalars(differences);
+  s.crossover_points->Modified();
+  const double dpr = devicePixelRatioF();
+  s.crossover_actor->GetProperty()->SetPointSize(static_cast<float>(10 * dpr));
+  s.crossover_outline_actor->GetProperty()->SetPointSize(static_cast<float>(14 * dpr));
+  const bool visible = !s.crossings.empty();
+  s.crossover_actor->SetVisibility(visible);
+  s.crossover_outline_actor->SetVisibility(visible);
+  s.crossover_bar->SetTitle(tr("Δ%1 (nT)").arg(s.crossover_field).toUtf8().constData());
+  layoutColourBars();
+}
+
+void TrackMapView::rebuildTargets() {
+  Scene& s = *scene_;
+  for (vtkTextActor* label : s.target_labels) renderer()->RemoveActor2D(label);
+  s.target_labels.clear();
+  for (const io::Target& t : s.targets) {
+    auto label = vtkSmartPointer<vtkTextActor>::New();
+    label->SetInput(t.name.c_str());
+    vtkTextProperty* text = label->GetTextProperty();
+    text->SetColor(kForeground[0], kForeground[1], kForeground[2]);
+    text->SetFontFamilyToArial();
+    text->BoldOn();
+    text->ShadowOn();
+    text->SetVerticalJustificationToCentered();
+    renderer()->AddActor2D(label);
+    s.target_labels.push_back(label);
+  }
+}
+
+}  // namespace auvmag::widgets

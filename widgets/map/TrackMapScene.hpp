@@ -1,0 +1,182 @@
+#pragma once
+// TrackMapView's state and VTK pipeline (its private Scene), shared by the files that make up
+// the view: TrackMapView.cpp (the interface, the camera), TrackMapScene.cpp (track, grid,
+// crossovers, targets), MapColourBars.cpp (lookup tables and colour bars),
+// TrackMapOverlays.cpp (north arrow, scale bar, symbols) and TrackMapInteraction.cpp
+// (navigation, lasso, the map point under the cursor). Only widgets/map includes it.
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+
+#include <QString>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "map/LogChannels.hpp"
+#include "map/MapColourBars.hpp"
+#include "map/MapGeometry.hpp"
+#include "map/TrackMapView.hpp"
+
+namespace auvmag::widgets {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const std::array<double, 3> kBackground{0.13, 0.15, 0.18};
+const std::array<double, 3> kForeground{0.92, 0.93, 0.95};
+const std::array<double, 3> kTargetColour{0.96, 0.30, 0.92};
+const std::array<double, 3> kMarkerColour{1.00, 0.60, 0.05};
+const std::array<double, 3> kOutline{0.05, 0.05, 0.07};
+
+// A 2D overlay in display pixels drawn as a filled shape with a dark outline.
+struct ScreenShape {
+  vtkNew<vtkPolyData> fill;
+  vtkNew<vtkPolyDataMapper2D> fill_mapper;
+  vtkNew<vtkActor2D> fill_actor;
+  vtkNew<vtkPolyData> outline;
+  vtkNew<vtkPolyDataMapper2D> outline_mapper;
+  vtkNew<vtkActor2D> outline_actor;
+
+  void setUp(vtkRenderer* ren, const std::array<double, 3>& colour, float outline_width) {
+    fill_mapper->SetInputData(fill);
+    fill_actor->SetMapper(fill_mapper);
+    fill_actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+    outline_mapper->SetInputData(outline);
+    outline_actor->SetMapper(outline_mapper);
+    outline_actor->GetProperty()->SetColor(kOutline[0], kOutline[1], kOutline[2]);
+    outline_actor->GetProperty()->SetLineWidth(outline_width);
+    ren->AddActor2D(fill_actor);
+    ren->AddActor2D(outline_actor);
+  }
+  void setVisible(bool visible) {
+    fill_actor->SetVisibility(visible);
+    outline_actor->SetVisibility(visible);
+  }
+  /// Polygons as filled cells and as closed outlines over the same points.
+  void setGeometry(vtkPoints* points, vtkCellArray* polygons, vtkCellArray* outlines) {
+    for (vtkPolyData* data : {fill.Get(), outline.Get()}) data->SetPoints(points);
+    fill->SetPolys(polygons);
+    outline->SetLines(outlines);
+    fill->Modified();
+    outline->Modified();
+  }
+};
+
+struct TrackMapScene {
+  std::shared_ptr<const io::DiveLog> log;
+  LocalProjection projection;
+  std::vector<ChannelInfo> channels;
+  QString channel;
+  std::array<double, 2> range{kNaN, kNaN};
+  bool fit_on_resize = true;  ///< until the user navigates, a resize refits the track
+  /// east min, east max, north min, north max of the positioned samples (min > max: none)
+  std::array<double, 4> extent_m{1, 0, 1, 0};
+
+  vtkNew<vtkPolyData> track;
+  vtkNew<vtkPolyDataMapper> track_mapper;
+  vtkNew<vtkActor> track_actor;
+  /// A wider neutral line under the track, so both ends of the colour map stand out from
+  /// the background (the dark viridis end would otherwise merge with it).
+  vtkNew<vtkPolyDataMapper> halo_mapper;
+  vtkNew<vtkActor> halo_actor;
+  vtkSmartPointer<vtkLookupTable> lut = makeViridis();
+  vtkNew<vtkScalarBarActor> colour_bar;
+
+  vtkNew<vtkPolyData> ends;  ///< start (green) and end (red) markers
+  vtkNew<vtkPolyDataMapper> ends_mapper;
+  vtkNew<vtkActor> ends_actor;
+
+  vtkNew<vtkPolyData> scale_bar;
+  vtkNew<vtkPolyDataMapper2D> scale_bar_mapper;
+  vtkNew<vtkActor2D> scale_bar_actor;
+  vtkNew<vtkTextActor> scale_label;
+  vtkNew<vtkTextActor> empty_label;
+
+  /// Per-sample east/north (NaN without position), for the lasso.
+  std::vector<double> sample_east_m, sample_north_m;
+  /// The sample each drawn track point shows (the track is thinned for drawing).
+  std::vector<std::uint32_t> drawn_samples;
+  bool track_visible = true;
+
+  struct ExtraChannel {
+    QString name, unit;
+    std::vector<double> values;
+  };
+  std::vector<ExtraChannel> extras;
+  double saturation_low_pct = 0, saturation_high_pct = 100;
+
+  std::shared_ptr<const gridding::Grid> grid;
+  QString grid_field, grid_unit;
+  std::array<double, 2> grid_range{kNaN, kNaN};
+  std::array<double, 4> grid_extent_m{1, 0, 1, 0};
+  vtkNew<vtkPolyData> grid_cells;
+  vtkNew<vtkPolyDataMapper> grid_mapper;
+  vtkNew<vtkActor> grid_actor;
+  vtkSmartPointer<vtkLookupTable> grid_lut = makeCoolWarm();
+  vtkNew<vtkScalarBarActor> grid_bar;
+
+  std::vector<crossovers::Crossing> crossings;
+  QString crossover_field;
+  std::array<double, 2> crossover_range{kNaN, kNaN};
+  vtkNew<vtkPolyData> crossover_points;
+  vtkNew<vtkPolyDataMapper> crossover_mapper;
+  vtkNew<vtkActor> crossover_actor;
+  vtkNew<vtkPolyDataMapper> crossover_outline_mapper;
+  vtkNew<vtkActor> crossover_outline_actor;
+  vtkSmartPointer<vtkLookupTable> crossover_lut = makeCoolWarm();
+  vtkNew<vtkScalarBarActor> crossover_bar;
+
+  std::vector<io::Target> targets;
+  ScreenShape target_symbols;
+  std::vector<vtkSmartPointer<vtkTextActor>> target_labels;
+
+  double marker_lat_deg = kNaN, marker_lon_deg = kNaN;
+  ScreenShape marker;
+  ScreenShape north_arrow;
+  vtkNew<vtkTextActor> north_label;
+
+  bool lasso_mode = false, lasso_active = false;
+  std::vector<MapPoint> lasso;
+  vtkNew<vtkPolyData> lasso_line;
+  vtkNew<vtkPolyDataMapper> lasso_mapper;
+  vtkNew<vtkActor> lasso_actor;
+
+  vtkSmartPointer<vtkCamera> observed_camera;
+  unsigned long camera_observer = 0;
+  bool painting = false;
+
+  /// Values of the named channel, extra channels first (empty if none has it).
+  std::vector<double> valuesOf(const QString& name, QString* unit) const {
+    for (const ExtraChannel& e : extras)
+      if (e.name == name) {
+        if (unit) *unit = e.unit;
+        return e.values;
+      }
+    if (!log) return {};
+    for (const ChannelInfo& c : channels)
+      if (QString::fromStdString(c.name) == name) {
+        if (unit) *unit = QString::fromStdString(c.unit);
+        return channelValues(*log, c.name);
+      }
+    return {};
+  }
+  bool hasContent() const {
+    return (log && log->hasPosition()) || grid || !crossings.empty() || !targets.empty();
+  }
+};
+
+}  // namespace auvmag::widgets
