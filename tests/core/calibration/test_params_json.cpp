@@ -6,6 +6,7 @@
 #include "calibration/params_json.hpp"
 #include "common/error.hpp"
 #include "synthetic_fom.hpp"
+#include "test_output.hpp"
 
 using namespace auvmag::calibration;
 using namespace auvmag::calibration::testing;
@@ -17,7 +18,10 @@ MultiFomResult twoFoms(std::vector<TimeInterval>& intervals) {
   intervals = {{1.7e9, 1.7e9 + 100.0}, {1.7e9 + 200.0, 1.7e9 + 300.0}};
   return calibrateFoms(foms, {}, Strategy::Joint);
 }
-std::string path(const char* name) { return std::string(AUVMAG_TEST_OUTPUT_DIR) + "/" + name; }
+// A folder per file: the test cases run as separate, possibly parallel, ctest tests.
+std::string path(const std::string& name) {
+  return (auvmag::testing::freshOutputDir("calibration_params_json/" + name) / name).string();
+}
 }  // namespace
 
 TEST_CASE("params.json holds the SPEC keys and round-trips through the reader") {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "crossovers/statistics.hpp"
+#include "test_output.hpp"
 
 namespace xo = auvmag::crossovers;
 
@@ -67,7 +68,7 @@ TEST_CASE("per profile: differences signed as seen from the profile") {
 }
 
 TEST_CASE("crossovers.csv, summary JSON and the per-profile table") {
-  const std::string dir = AUVMAG_TEST_OUTPUT_DIR;
+  const std::string dir = auvmag::testing::freshOutputDir("crossovers_statistics").string();
   const xo::CrossoverResult r = threeCrossings();
   xo::writeCrossoversCsv(dir + "/crossovers_three.csv", r);
   const std::string csv = slurp(dir + "/crossovers_three.csv");

@@ -10,12 +10,12 @@
 #include "common/error.hpp"
 #include "export/geopackage.hpp"
 #include "gridding/utm.hpp"
+#include "test_output.hpp"
 
 using namespace auvmag;
 
 namespace {
 
-const std::string kDir = AUVMAG_TEST_OUTPUT_DIR "/export_geopackage";
 
 /// Two profiles of 50 samples (lines "L1" northward, "7" eastward) and 10 samples on none.
 processing::ProcessedSurvey sampleSurvey() {
@@ -41,11 +41,9 @@ std::vector<exporting::CrossoverRecord> sampleCrossovers() {
           {1714554001.0, 1714554007.0, "L1", "7", 43.00001, 6.00001, 1.5, -3.5, 5.0}};
 }
 
+// A folder per file: the test cases run as separate, possibly parallel, ctest tests.
 std::string freshPath(const std::string& name) {
-  std::filesystem::create_directories(kDir);
-  const std::string path = kDir + "/" + name;
-  std::filesystem::remove(path);
-  return path;
+  return (auvmag::testing::freshOutputDir("export_geopackage/" + name) / name).string();
 }
 
 GDALDataset* openVector(const std::string& path) {

@@ -11,13 +11,13 @@
 #include "common/error.hpp"
 #include "export/geotiff.hpp"
 #include "gridding/utm.hpp"
+#include "test_output.hpp"
 
 using namespace auvmag;
 using gridding::Grid;
 
 namespace {
 
-const std::string kDir = AUVMAG_TEST_OUTPUT_DIR "/export_geotiff";
 
 /// 7 × 5 cells of 2.5 m in zone 32N near 43N 6E; value = 10·col − row, one NaN cell.
 Grid sampleGrid(int zone = 32, bool northern = true, double west = 255460.0,
@@ -38,11 +38,9 @@ Grid sampleGrid(int zone = 32, bool northern = true, double west = 255460.0,
   return g;
 }
 
+// A folder per file: the test cases run as separate, possibly parallel, ctest tests.
 std::string freshPath(const std::string& name) {
-  std::filesystem::create_directories(kDir);
-  const std::string path = kDir + "/" + name;
-  std::filesystem::remove(path);
-  return path;
+  return (auvmag::testing::freshOutputDir("export_geotiff/" + name) / name).string();
 }
 
 std::string run(const std::string& cmd) {
@@ -107,7 +105,8 @@ TEST_CASE("GeoTIFF round trip through GDAL: EPSG, geotransform, nodata, Float32,
   CHECK(std::string(band->GetMetadataItem("STATISTICS_MAXIMUM")) == "60.25");
   GDALClose(ds);
   CHECK_FALSE(std::filesystem::exists(path + ".aux.xml"));
-  for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
     CHECK(entry.path().filename().string().find(".tmp-") == std::string::npos);
   }
 
@@ -161,7 +160,7 @@ TEST_CASE("gdalinfo puts the GeoTIFF at the right place") {
 }
 
 TEST_CASE("a GeoTIFF that cannot be written leaves nothing behind and names the path") {
-  const std::string path = kDir + "/no/such/dir/map.tif";
+  const std::string path = freshPath("unwritable") + "/no/such/dir/map.tif";
   try {
     exporting::writeGeoTiff(path, sampleGrid());
     FAIL("no error");
@@ -170,7 +169,8 @@ TEST_CASE("a GeoTIFF that cannot be written leaves nothing behind and names the 
   }
   Grid zoneless = sampleGrid();
   zoneless.utm_zone = 0;
-  CHECK_THROWS_AS(exporting::writeGeoTiff(freshPath("zoneless.tif"), zoneless), Error);
-  CHECK_FALSE(std::filesystem::exists(kDir + "/zoneless.tif"));
-  CHECK_THROWS_AS(exporting::readGeoTiff(kDir + "/missing.tif"), Error);
+  const std::string zoneless_path = freshPath("zoneless.tif");
+  CHECK_THROWS_AS(exporting::writeGeoTiff(zoneless_path, zoneless), Error);
+  CHECK_FALSE(std::filesystem::exists(zoneless_path));
+  CHECK_THROWS_AS(exporting::readGeoTiff(freshPath("missing.tif")), Error);
 }

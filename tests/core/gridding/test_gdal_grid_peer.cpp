@@ -11,6 +11,7 @@
 
 #include "gdal_grid_peer.hpp"
 #include "gridding/interpolate.hpp"
+#include "test_output.hpp"
 
 using namespace auvmag::gridding;
 
@@ -37,7 +38,7 @@ TEST_CASE("natural neighbour and linear agree with gdal_grid -a linear") {
   o.method = Method::Linear;
   const Grid lin = gridPoints(e, n, v, o);
 
-  const std::string dir = AUVMAG_TEST_OUTPUT_DIR "/gridding_gdal_grid_peer";
+  const std::string dir = auvmag::testing::freshOutputDir("gridding_gdal_grid_peer").string();
   const auto points = auvmag::test::writePeerPoints(dir, e, n, v);
   const std::string out = dir + "/gdal_linear.tif";
   REQUIRE(std::system(auvmag::test::gdalGridCommand(points, nn, out).c_str()) == 0);

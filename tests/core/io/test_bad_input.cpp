@@ -8,6 +8,7 @@
 
 #include "common/error.hpp"
 #include "io/dive_log.hpp"
+#include "test_output.hpp"
 
 using namespace auvmag;
 using namespace auvmag::io;
@@ -99,7 +100,7 @@ TEST_CASE("File-level refusals name line and column") {
 }
 
 TEST_CASE("A 5 MB line is refused, naming the line, without reading it as a record") {
-  const std::string path = std::string(AUVMAG_TEST_OUTPUT_DIR) + "/io_long_line.csv";
+  const std::string path = (auvmag::testing::freshOutputDir("io_long_line") / "long_line.csv").string();
   {
     std::ofstream out(path, std::ios::binary);
     out << "time,mag_x,mag_y,mag_z\n2022-10-12T09:00:00Z,1,2,3\n";

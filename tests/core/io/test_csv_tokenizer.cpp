@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/csv_tokenizer.hpp"
+#include "test_output.hpp"
 
 using namespace auvmag::io;
 
@@ -63,7 +64,7 @@ TEST_CASE("LineReader: BOM, CRLF, last line without newline") {
 }
 
 TEST_CASE("LineReader streaming a file gives the same lines across block boundaries") {
-  const std::string path = std::string(AUVMAG_TEST_OUTPUT_DIR) + "/io_blocks.txt";
+  const std::string path = (auvmag::testing::freshOutputDir("io_blocks") / "blocks.txt").string();
   std::string text;
   for (int i = 0; text.size() < 9'500'000; ++i)
     text += std::string(static_cast<std::size_t>(i % 997), 'a' + i % 26) + (i % 3 ? "\r\n" : "\n");

@@ -8,15 +8,16 @@
 
 #include "common/error.hpp"
 #include "io/targets.hpp"
+#include "test_output.hpp"
 
 using namespace auvmag;
 using Catch::Matchers::Contains;
 
 namespace {
 
+// A folder per file: the test cases run as separate, possibly parallel, ctest tests.
 std::string writeFile(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::path(AUVMAG_TEST_OUTPUT_DIR) / "io_targets";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = auvmag::testing::freshOutputDir("io_targets/" + name);
   const std::string path = (dir / name).string();
   std::ofstream(path, std::ios::binary) << text;
   return path;
@@ -86,7 +87,7 @@ TEST_CASE("Bad targets files are refused with file, line and column") {
   expectRefused("lon_range.csv", "name,lat,lon\nA,5,-200\n", 2, 3, "longitude out of range");
   expectRefused("short_row.csv", "name,lat,lon\nA,5\n", 2, 3, "missing field 'lon'");
   expectRefused("empty_name.csv", "lat,lon,name\n1,2,\"\"\n", 2, 3, "empty target name");
-  const std::string absent = std::string(AUVMAG_TEST_OUTPUT_DIR) + "/io_targets/absent.csv";
-  std::filesystem::remove(absent);
+  const std::string absent =
+      (auvmag::testing::freshOutputDir("io_targets/absent") / "absent.csv").string();
   CHECK_THROWS_WITH(io::readTargetsCsv(absent), Contains(absent) && Contains("cannot open"));
 }

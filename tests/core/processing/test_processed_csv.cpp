@@ -8,12 +8,16 @@
 #include "common/error.hpp"
 #include "common/time.hpp"
 #include "processing/processed_csv.hpp"
+#include "test_output.hpp"
 
 using namespace auvmag::processing;
 
 namespace {
 
-const std::string kDir = AUVMAG_TEST_OUTPUT_DIR;
+// A folder per file: the test cases run as separate, possibly parallel, ctest tests.
+std::string freshPath(const std::string& name) {
+  return (auvmag::testing::freshOutputDir("processing_csv/" + name) / name).string();
+}
 
 ProcessedSurvey sample() {
   ProcessedSurvey s;
@@ -49,7 +53,7 @@ void write(const std::string& path, const std::string& text) { std::ofstream(pat
 }  // namespace
 
 TEST_CASE("processed_csv: SPEC column order, ISO times, empty cells") {
-  const std::string path = kDir + "/processed_order.csv";
+  const std::string path = freshPath("processed_order.csv");
   writeProcessedCsv(path, sample());
   std::istringstream in(slurp(path));
   std::string header, r0, r1, r2, r3;
@@ -69,7 +73,7 @@ TEST_CASE("processed_csv: SPEC column order, ISO times, empty cells") {
 }
 
 TEST_CASE("processed_csv: round trip") {
-  const std::string path = kDir + "/processed_round_trip.csv";
+  const std::string path = freshPath("processed_round_trip.csv");
   const ProcessedSurvey a = sample();
   writeProcessedCsv(path, a);
   const ProcessedSurvey b = readProcessedCsv(path);
@@ -94,7 +98,7 @@ TEST_CASE("processed_csv: round trip") {
 }
 
 TEST_CASE("processed_csv: extra columns and numeric times are read, bad files are located") {
-  const std::string ok = kDir + "/processed_extra.csv";
+  const std::string ok = freshPath("processed_extra.csv");
   write(ok, "# comment\nTime,lat,lon,depth,line,tmi_raw,tmi_cal,tmi_filt,igrf_f,anomaly,alt\n"
             "1714554000.5,43,6,50,A,1,2,3,4,5,7.5\n");
   const ProcessedSurvey s = readProcessedCsv(ok);
@@ -104,7 +108,7 @@ TEST_CASE("processed_csv: extra columns and numeric times are read, bad files ar
   CHECK(s.line_names == std::vector<std::string>{"A"});
 
   auto fails = [](const std::string& text, std::size_t line, std::size_t column) {
-    const std::string path = kDir + "/processed_bad.csv";
+    const std::string path = freshPath("processed_bad.csv");
     write(path, text);
     try {
       readProcessedCsv(path);
@@ -122,5 +126,5 @@ TEST_CASE("processed_csv: extra columns and numeric times are read, bad files ar
   fails(h + "2024-05-01T09:00:00Z,43,6,50,A,1,2,3,4\n", 2, 10);
   fails(h + "2024-13-01T09:00:00Z,43,6,50,A,1,2,3,4,5\n", 2, 1);
   fails("", 0, 0);
-  CHECK_THROWS_AS(readProcessedCsv(kDir + "/does_not_exist.csv"), auvmag::Error);
+  CHECK_THROWS_AS(readProcessedCsv(freshPath("does_not_exist.csv")), auvmag::Error);
 }

@@ -13,6 +13,7 @@
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
 #include "simulation/write.hpp"
+#include "test_output.hpp"
 
 using namespace auvmag;
 using namespace auvmag::simulation;
@@ -57,7 +58,7 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 std::filesystem::path outputDir(const std::string& name) {
-  return std::filesystem::path(AUVMAG_TEST_OUTPUT_DIR) / "simulation" / name;
+  return auvmag::testing::freshOutputDir("simulation/" + name);
 }
 
 }  // namespace
@@ -67,15 +68,17 @@ TEST_CASE("the same seed gives byte-identical files and another seed other noise
   const SimulatedDive a = simulate(c, 42);
   const SimulatedDive b = simulate(c, 42);
   const SimulatedDive other = simulate(c, 43);
-  writeSimulation(a, outputDir("seed42a").string());
-  writeSimulation(b, outputDir("seed42b").string());
-  writeSimulation(other, outputDir("seed43").string());
+  const std::filesystem::path dir_a = outputDir("seed42a"), dir_b = outputDir("seed42b"),
+                              dir_other = outputDir("seed43");
+  writeSimulation(a, dir_a.string());
+  writeSimulation(b, dir_b.string());
+  writeSimulation(other, dir_other.string());
   for (const char* file : {"log.csv", "truth.json", "truth.csv"}) {
-    const std::string ta = slurp(outputDir("seed42a") / file);
+    const std::string ta = slurp(dir_a / file);
     REQUIRE(ta.size() > 1000);
-    REQUIRE(ta == slurp(outputDir("seed42b") / file));
+    REQUIRE(ta == slurp(dir_b / file));
   }
-  REQUIRE(slurp(outputDir("seed42a") / "log.csv") != slurp(outputDir("seed43") / "log.csv"));
+  REQUIRE(slurp(dir_a / "log.csv") != slurp(dir_other / "log.csv"));
   // Only the noise differs: the track and the truth are the same.
   REQUIRE(a.log.lat_deg == other.log.lat_deg);
   REQUIRE(a.truth.f_true_nT == other.truth.f_true_nT);
@@ -318,8 +321,9 @@ TEST_CASE("an optional scalar reference gives f_ref without changing the vector 
 
 TEST_CASE("log.csv reads back through the SPEC section 1 reader") {
   const SimulatedDive& d = dive("sentry");
-  writeSimulation(d, outputDir("sentry").string());
-  const io::DiveLog back = io::readDiveLog({(outputDir("sentry") / "log.csv").string()});
+  const std::filesystem::path dir = outputDir("sentry");
+  writeSimulation(d, dir.string());
+  const io::DiveLog back = io::readDiveLog({(dir / "log.csv").string()});
   REQUIRE(back.report.rows_skipped == 0);
   REQUIRE(back.size() == d.log.size());
   REQUIRE(back.line_names.size() == d.log.line_names.size());
@@ -333,7 +337,7 @@ TEST_CASE("log.csv reads back through the SPEC section 1 reader") {
     if (back.line[i] >= 0)
       REQUIRE(back.line_names[back.line[i]] == d.log.line_names[d.log.line[i]]);
   }
-  const std::string truth_csv = slurp(outputDir("sentry") / "truth.csv");
+  const std::string truth_csv = slurp(dir / "truth.csv");
   REQUIRE(truth_csv.rfind("time,f_true_nT,igrf_f_nT,anomaly_nT,diurnal_nT\n", 0) == 0);
 }
 
