@@ -3,7 +3,9 @@
 add_library(auvmag_workstation_ui STATIC
   MainWindow.cpp MainWindow.hpp
   Language.cpp Language.hpp
-  SurveyDocument.cpp SurveyDocument.hpp)
+  ProjectSession.cpp ProjectSession.hpp
+  SurveyDocument.cpp SurveyDocument.hpp
+  SurveyProducts.cpp SurveyProducts.hpp)
 add_library(auvmag::workstation_ui ALIAS auvmag_workstation_ui)
 set_target_properties(auvmag_workstation_ui PROPERTIES AUTOMOC ON)
 target_include_directories(auvmag_workstation_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,23 @@
+#pragma once
+// The products the workstation exports from the document's results, written by the core
+// writers `auvmag run` uses for the same products, so a failed write leaves no file. Each
+// needs its step's result in the document and throws what the writer throws.
+
+#include <string>
+
+namespace auvmag::workstation {
+
+class SurveyDocument;
+
+namespace products {
+
+/// The grid, its band named after the gridded field.
+void writeGeoTiff(const SurveyDocument& document, const std::string& path);
+/// The tracks and the crossovers of the grid's field, in the grid's UTM zone once there is one.
+void writeGeoPackage(const SurveyDocument& document, const std::string& path);
+void writeProcessedCsv(const SurveyDocument& document, const std::string& path);
+/// The calibration's params.json as the fit produced it.
+void writeParams(const SurveyDocument& document, const std::string& path);
+
+}  // namespace products
+}  // namespace auvmag::workstation
