@@ -2,6 +2,13 @@
 # MainWindow the executable shows.
 add_library(auvmag_workstation_ui STATIC
   MainWindow.cpp MainWindow.hpp
+  MainWindowActions.cpp MainWindowActions.hpp
+  MainWindowDisplay.cpp
+  MainWindowExports.cpp
+  MainWindowJobs.cpp
+  MainWindowProject.cpp
+  MainWindowShared.hpp
+  MainWindowViews.cpp
   Language.cpp Language.hpp
   ProjectSession.cpp ProjectSession.hpp
   SurveyDocument.cpp SurveyDocument.hpp

@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 
+#include "MainWindowActions.hpp"
 #include "SurveyDocument.hpp"
 #include "io/targets.hpp"
 #include "jobs/Job.hpp"
@@ -38,6 +39,8 @@ class TrackView3D;
 }  // namespace auvmag::widgets
 
 namespace auvmag::workstation {
+
+class ProjectSession;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -99,10 +102,10 @@ class MainWindow : public QMainWindow {
   widgets::LogSummaryWidget* summaryWidget() const { return summary_; }
   QComboBox* colourCombo() const { return colour_combo_; }
   QTabWidget* mapTabs() const { return map_tabs_; }
-  QAction* undoAction() const { return undo_action_; }
+  QAction* undoAction() const { return actions_.undo; }
   /// Time-series id of the filtered-residual preview (−1 before a fit).
   int previewSeries() const { return series_preview_; }
-  QAction* redoAction() const { return redo_action_; }
+  QAction* redoAction() const { return actions_.redo; }
 
   static constexpr int kMaxRecent = 8;
   static constexpr int kAutosaveInterval_ms = 60'000;
@@ -123,23 +126,30 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* event) override;
 
  private:
+  // Views and docks, and what the analyst does in them (MainWindowViews.cpp).
   void createViews();
   void createDocks();
-  void createActions();
   void connectViews();
-  void startJob(const QString& description, widgets::Job::Work work, std::function<void()> on_success);
-  void setBusy(bool busy);
-  void showError(const QString& title, const QString& text, const QString& details);
-  /// Runs `write` (an atomic core writer); its exception becomes an error dialog.
-  bool writeProduct(const QString& title, const QString& failure, const QString& path,
-                    const std::function<void()>& write);
-  void loadDive(const QStringList& paths, const QString& format_file,
-                std::shared_ptr<const project::Project> project);
-  void openDialog(bool ask_for_format);
+  void onRangeSelected(double start_s, double end_s);
+  void onLasso(const std::vector<std::size_t>& samples);
+  void onCursorTime(double time_s);
+  void onCrossoverActivated(double time_s, double lat_deg, double lon_deg);
+
+  // Menus, toolbar, recent files (MainWindowActions.cpp).
+  void createActions();
+  void createFileMenu();
+  void createExportMenu(QMenu* file);
+  void createEditMenu();
+  void createSurveyMenu();
+  void createViewMenu();
+  void createHelpMenu();
+  void createToolBar();
+  void updateActions();
   void rememberRecent(const QStringList& paths, const QString& format_file);
   void rebuildRecentMenu();
   void refillColourCombo();
 
+  // The document in the views (MainWindowDisplay.cpp).
   void showDive();
   void showFoms();
   void showCalibration();
@@ -149,15 +159,30 @@ class MainWindow : public QMainWindow {
   void markSideViewsStale();
   void refreshSideViews();
   void updateTitle();
-  void updateActions();
-  void onRangeSelected(double start_s, double end_s);
-  void onLasso(const std::vector<std::size_t>& samples);
-  void onCursorTime(double time_s);
-  void onCrossoverActivated(double time_s, double lat_deg, double lon_deg);
-  void pushSettings();
+
+  // Jobs (MainWindowJobs.cpp).
+  void startJob(const QString& description, widgets::Job::Work work,
+                std::function<void()> on_success);
+  void setBusy(bool busy);
+  void loadDive(const QStringList& paths, const QString& format_file,
+                std::shared_ptr<const project::Project> project);
+
+  // Opening, saving, settings (MainWindowProject.cpp).
+  void openDialog(bool ask_for_format);
   bool maybeSave();
+  void pushSettings();
+
+  /// Runs `write` (an atomic core writer); its exception becomes an error dialog
+  /// (MainWindowExports.cpp).
+  bool writeProduct(const QString& title, const QString& failure, const QString& path,
+                    const std::function<void()>& write);
+
+  void createStatusBar();
+  void showError(const QString& title, const QString& text, const QString& details);
 
   SurveyDocument* document_ = nullptr;
+  ProjectSession* session_ = nullptr;
+  WindowActions actions_;
 
   widgets::TimeSeriesView* series_ = nullptr;
   QTabWidget* map_tabs_ = nullptr;
@@ -178,16 +203,6 @@ class MainWindow : public QMainWindow {
   QComboBox* strategy_combo_ = nullptr;
   QDoubleSpinBox* saturation_ = nullptr;
 
-  QMenu* recent_menu_ = nullptr;
-  QAction* undo_action_ = nullptr;
-  QAction* redo_action_ = nullptr;
-  QAction* lasso_action_ = nullptr;
-  QList<QAction*> needs_dive_;  ///< enabled with a dive and no job running
-  QAction* fit_action_ = nullptr;
-  QAction* process_action_ = nullptr;
-  QAction* grid_action_ = nullptr;
-  QList<QAction*> needs_processed_, needs_grid_, needs_calibration_;
-
   QLabel* status_samples_ = nullptr;
   QLabel* status_cursor_ = nullptr;
   QLabel* status_stage_ = nullptr;
@@ -195,12 +210,11 @@ class MainWindow : public QMainWindow {
   QPushButton* cancel_button_ = nullptr;
   std::unique_ptr<widgets::Job> job_;
 
-  QTimer* autosave_timer_ = nullptr;
   QTimer* preview_timer_ = nullptr;
   bool interactive_ = true;
-  bool filling_settings_ = false;
+  bool filling_settings_ = false;  ///< views being set from the document, not by the user
   bool compare_stale_ = true, view3d_stale_ = true;
-  std::vector<io::Target> targets_;  ///< views being set from the document, not by the user
+  std::vector<io::Target> targets_;
 
   // Time-series ids of the series that change after the load.
   int series_tmi_cal_ = -1, series_residual_cal_ = -1, series_preview_ = -1, series_anomaly_ = -1;

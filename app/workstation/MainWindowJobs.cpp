@@ -1,0 +1,256 @@
+#include <QComboBox>
+#include <QFileInfo>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QStatusBar>
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
+#include "MainWindow.hpp"
+#include "MainWindowShared.hpp"
+#include "calibration/fom_detect.hpp"
+#include "common/progress.hpp"
+#include "pipeline/calibrate.hpp"
+#include "pipeline/crossovers.hpp"
+#include "pipeline/grid.hpp"
+#include "pipeline/process.hpp"
+#include "processing/ProcessOptionsWidget.hpp"
+
+namespace auvmag::workstation {
+namespace {
+
+std::shared_ptr<const std::vector<double>> difference(const std::vector<double>& a,
+                                                      const std::vector<double>& b) {
+  auto out = std::make_shared<std::vector<double>>(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) (*out)[i] = a[i] - b[i];
+  return out;
+}
+
+}  // namespace
+
+void MainWindow::startJob(const QString& description, widgets::Job::Work work,
+                          std::function<void()> on_success) {
+  if (job_) {
+    disconnect(job_.get(), nullptr, this, nullptr);
+    job_.reset();  // cancels and waits for the worker
+  }
+  job_ = std::make_unique<widgets::Job>(std::move(work));
+  connect(job_.get(), &widgets::Job::progress, this, [this](double fraction, const QString& text) {
+    progress_bar_->setValue(static_cast<int>(fraction * 1000));
+    status_stage_->setText(text);
+  });
+  connect(job_.get(), &widgets::Job::succeeded, this, [this, on_success = std::move(on_success)] {
+    setBusy(false);
+    on_success();
+#ifdef __GLIBC__
+    // A job's transient buffers (a 100 MB file being parsed) leave freed pages in the worker's
+    // malloc arena; hand them back so the window holds only what it shows.
+    malloc_trim(0);
+#endif
+  });
+  connect(job_.get(), &widgets::Job::failed, this, [this, description](const QString& message) {
+    setBusy(false);
+    statusBar()->showMessage(tr("%1 failed").arg(description), 8000);
+    showError(description, tr("%1 failed.").arg(description), message);
+  });
+  connect(job_.get(), &widgets::Job::cancelled, this, [this, description] {
+    setBusy(false);
+    statusBar()->showMessage(tr("%1 cancelled").arg(description), 5000);
+  });
+  setBusy(true);
+  status_stage_->setText(tr("%1…").arg(description));
+  job_->start();
+}
+
+void MainWindow::setBusy(bool busy) {
+  progress_bar_->setVisible(busy);
+  cancel_button_->setVisible(busy);
+  cancel_button_->setEnabled(busy);
+  progress_bar_->setValue(0);
+  if (!busy) status_stage_->clear();
+  updateActions();
+}
+
+void MainWindow::loadDive(const QStringList& paths, const QString& format_file,
+                          std::shared_ptr<const project::Project> project) {
+  std::vector<std::string> files;
+  for (const QString& p : paths) files.push_back(QFileInfo(p).absoluteFilePath().toStdString());
+  io::ReadOptions options = project ? project->read : io::ReadOptions{};
+  options.format_file = format_file.isEmpty()
+                            ? std::string()
+                            : QFileInfo(format_file).absoluteFilePath().toStdString();
+  auto dive = std::make_shared<LoadedDive>();
+  startJob(
+      tr("Loading %1").arg(displayNames(paths)),
+      [files, options, dive](const Progress& progress) {
+        const Progress read = stageProgress(&progress, 0, 0.7);
+        dive->log = io::readDiveLog(files, options, &read);
+        dive->paths = files;
+        dive->format_file = options.format_file;
+        const io::DiveLog& log = dive->log;
+        progress.update(0.7, "total field");
+        auto raw = std::make_shared<std::vector<double>>(log.size());
+        for (std::size_t i = 0; i < log.size(); ++i)
+          (*raw)[i] =
+              std::sqrt(log.mag_x_nT[i] * log.mag_x_nT[i] + log.mag_y_nT[i] * log.mag_y_nT[i] +
+                        log.mag_z_nT[i] * log.mag_z_nT[i]);
+        dive->tmi_raw_nT = raw;
+        progress.update(0.75, "IGRF-14 at every sample");
+        if (log.hasPosition() && !log.depth_m.empty()) {
+          dive->reference_nT = std::make_shared<std::vector<double>>(processing::igrfTotal(log));
+          dive->reference = calibration::Reference::Igrf;
+        } else if (!log.f_ref_nT.empty()) {
+          dive->reference_nT = std::make_shared<std::vector<double>>(log.f_ref_nT);
+          dive->reference = calibration::Reference::Column;
+        }
+        if (dive->reference_nT) dive->residual_raw_nT = difference(*raw, *dive->reference_nT);
+      },
+      [this, paths, format_file, dive, project] {
+        if (project) {
+          document_->applyProject(*project);
+          filling_settings_ = true;
+          process_options_->setProcessOptions(project->processing.options);
+          process_options_->setGridSettings(project->grid);
+          strategy_combo_->setCurrentIndex(
+              project->calibration.strategy == calibration::Strategy::Best ? 1 : 0);
+          filling_settings_ = false;
+        } else {
+          document_->setProjectPath(QString());
+          pushSettings();
+        }
+        document_->setDive(dive, project != nullptr);
+        if (project && !project->targets.empty())
+          loadTargets(QString::fromStdString(project->targets));
+        document_->setUnmodified();
+        rememberRecent(paths, format_file);
+        const std::size_t warnings = dive->log.report.warnings.size();
+        statusBar()->showMessage(
+            warnings == 0 ? tr("Loaded %1").arg(displayNames(paths))
+                          : tr("Loaded %1 with %n warning(s)", nullptr, static_cast<int>(warnings))
+                                .arg(displayNames(paths)),
+            8000);
+        emit logLoaded();
+      });
+}
+
+void MainWindow::detectFoms() {
+  const auto dive = document_->dive();
+  if (!dive) return;
+  auto found = std::make_shared<std::vector<calibration::FomQuality>>();
+  startJob(
+      tr("Detecting FoMs"),
+      [dive, found](const Progress& progress) {
+        *found = calibration::detectFoms(dive->log, {}, &progress);
+      },
+      [this, found] {
+        std::vector<calibration::TimeInterval> intervals;
+        for (const auto& q : *found) {
+          // A candidate already listed (same start within a second) is not proposed again.
+          const bool known = std::any_of(
+              document_->foms().begin(), document_->foms().end(), [&](const FomEntry& f) {
+                return std::abs(f.interval.start_s - q.interval.start_s) < 1.0;
+              });
+          if (!known) intervals.push_back(q.interval);
+        }
+        if (!intervals.empty()) document_->addFoms(intervals, tr("detected"));
+        statusBar()->showMessage(
+            tr("%n FoM candidate(s) found", nullptr, static_cast<int>(found->size())), 8000);
+        emit fomsDetected(static_cast<int>(intervals.size()));
+      });
+}
+
+void MainWindow::fitCalibration() {
+  const auto dive = document_->dive();
+  const auto intervals = document_->usedFoms();
+  if (!dive || intervals.empty()) {
+    statusBar()->showMessage(tr("Tick at least one FoM to fit"), 5000);
+    return;
+  }
+  const project::Project settings = document_->settings();
+  auto outcome = std::make_shared<CalibrationOutcome>();
+  startJob(
+      tr("Fitting the calibration"),
+      [dive, intervals, settings, outcome](const Progress& progress) {
+        pipeline::CalibrationSettings step = settings.calibration;
+        step.foms = intervals;
+        step.detect_foms = false;
+        static_cast<pipeline::CalibrationOutcome&>(*outcome) =
+            pipeline::calibrate(dive->log, step, &progress);
+        progress.update(1, "applying the calibration");
+        std::vector<double> raw, cal;
+        processing::applyCalibration(dive->log, outcome->result.final_fit.params, raw, cal);
+        outcome->tmi_cal_nT = std::make_shared<const std::vector<double>>(std::move(cal));
+        if (dive->reference_nT)
+          outcome->residual_cal_nT = difference(*outcome->tmi_cal_nT, *dive->reference_nT);
+      },
+      [this, outcome] {
+        document_->setCalibration(outcome);
+        const auto& stats = outcome->result.final_stats;
+        if (!stats.empty()) {
+          statusBar()->showMessage(tr("Calibrated: STD of F − reference on FoM 1 %1 → %2 nT")
+                                       .arg(stats.front().std_raw_nT, 0, 'f', 2)
+                                       .arg(stats.front().std_cal_nT, 0, 'f', 2),
+                                   10000);
+        }
+        emit calibrationFinished();
+      });
+}
+
+void MainWindow::processSurvey() {
+  const auto dive = document_->dive();
+  const auto cal = document_->calibration();
+  if (!dive || !cal) {
+    statusBar()->showMessage(tr("Fit the calibration first"), 5000);
+    return;
+  }
+  const project::Project settings = document_->settings();
+  auto outcome = std::make_shared<ProcessOutcome>();
+  startJob(
+      tr("Processing the survey"),
+      [dive, cal, settings, outcome](const Progress& progress) {
+        const Progress process = stageProgress(&progress, 0, 0.8);
+        static_cast<pipeline::ProcessOutcome&>(*outcome) =
+            pipeline::process(dive->log, cal->params, settings.processing, &process);
+        const Progress crossovers = stageProgress(&progress, 0.8, 1.0);
+        outcome->crossovers = pipeline::analyseCrossovers(outcome->processed.survey,
+                                                          settings.crossovers, &crossovers);
+      },
+      [this, outcome] {
+        document_->setProcessed(outcome);
+        statusBar()->showMessage(
+            tr("Processed: %1 profiles").arg(outcome->processed.report.profiles), 8000);
+        emit processingFinished();
+      });
+}
+
+void MainWindow::computeGrid() {
+  const auto processed = document_->processed();
+  if (!processed) {
+    statusBar()->showMessage(tr("Process the survey first"), 5000);
+    return;
+  }
+  const project::Project settings = document_->settings();
+  auto grid = std::make_shared<gridding::Grid>();
+  startJob(
+      tr("Gridding %1").arg(QString::fromStdString(settings.grid.field)),
+      [processed, settings, grid](const Progress& progress) {
+        *grid = pipeline::grid(processed->processed.survey, settings.grid, &progress);
+      },
+      [this, grid, field = QString::fromStdString(settings.grid.field)] {
+        document_->setGrid(grid, field);
+        statusBar()->showMessage(tr("Grid: %1 × %2 cells of %3 m, EPSG:%4")
+                                     .arg(grid->cols)
+                                     .arg(grid->rows)
+                                     .arg(grid->cell_m)
+                                     .arg(grid->epsg()),
+                                 8000);
+        emit gridFinished();
+      });
+}
+
+}  // namespace auvmag::workstation
