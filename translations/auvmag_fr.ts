@@ -73,7 +73,7 @@
 <context>
     <name>Report</name>
     <message>
-        <location filename="../../widgets/render/ReportMapChapter.cpp" line="+32"/>
+        <location filename="../widgets/render/ReportMapChapter.cpp" line="+32"/>
         <source>Raw anomaly map</source>
         <translation>Carte de l&apos;anomalie brute</translation>
     </message>
@@ -93,13 +93,13 @@
         <translation>Champ total étalonné et filtré passe-bas moins l&apos;IGRF-14, nivelé par la médiane de chaque profil (l&apos;anomalie traitée).</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportPage.cpp" line="+48"/>
+        <location filename="../widgets/render/ReportPage.cpp" line="+48"/>
         <source>QA report — %1</source>
         <translation>Rapport de contrôle qualité — %1</translation>
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="+58"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+58"/>
         <source>auvmag %1</source>
         <translation>auvmag %1</translation>
     </message>
@@ -109,7 +109,7 @@
         <translation>Page %1</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="-41"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="-41"/>
         <source>Summary</source>
         <translation>Synthèse</translation>
     </message>
@@ -174,13 +174,13 @@
         <translation>abscisse de %1 à %2 m, ordonnée de %3 à %4 m</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportTablesChapter.cpp" line="+48"/>
-        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="+3"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="+48"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+3"/>
         <source>Samples</source>
         <translation>Échantillons</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="+3"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+3"/>
         <source>Sensor and navigation logs</source>
         <translation>Journaux du capteur et de navigation</translation>
     </message>
@@ -195,13 +195,13 @@
         <translation>Étalonnage scalaire à 9 paramètres d&apos;Olsen (S, u, O) par rapport à %1</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportChainChapter.cpp" line="+40"/>
-        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="+2"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+40"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+2"/>
         <source>Calibration manoeuvres</source>
         <translation>Manœuvres d&apos;étalonnage</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="+1"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>Software</source>
         <translation>Logiciel</translation>
     </message>
@@ -216,14 +216,14 @@
         <translation>Élément</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportParametersChapter.cpp" line="+40"/>
-        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="+0"/>
+        <location filename="../widgets/render/ReportParametersChapter.cpp" line="+40"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+0"/>
         <location line="+7"/>
         <source>Value</source>
         <translation>Valeur</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportTitleChapter.cpp" line="-5"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="-5"/>
         <source>Settings used</source>
         <translation>Réglages utilisés</translation>
     </message>
@@ -238,7 +238,7 @@
         <translation>Réglage</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportFomChapter.cpp" line="+31"/>
+        <location filename="../widgets/render/ReportFomChapter.cpp" line="+31"/>
         <source>Calibration manoeuvre %1</source>
         <translation>Manœuvre d&apos;étalonnage %1</translation>
     </message>
@@ -324,18 +324,18 @@
         <translation>Écart-type %1 → %2 nT, crête à crête %3 → %4 nT, effet de cap %5 → %6 nT (avant → après étalonnage, paramètres finaux).</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportParametersChapter.cpp" line="+16"/>
+        <location filename="../widgets/render/ReportParametersChapter.cpp" line="+16"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportMapChapter.cpp" line="+134"/>
-        <location filename="../../widgets/render/ReportParametersChapter.cpp" line="+1"/>
+        <location filename="../widgets/render/ReportMapChapter.cpp" line="+134"/>
+        <location filename="../widgets/render/ReportParametersChapter.cpp" line="+1"/>
         <source>nT</source>
         <translation>nT</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportParametersChapter.cpp" line="-38"/>
+        <location filename="../widgets/render/ReportParametersChapter.cpp" line="-38"/>
         <source>Calibration parameters</source>
         <translation>Paramètres d&apos;étalonnage</translation>
     </message>
@@ -395,7 +395,7 @@
         <translation>Aucun.</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportStabilityChapter.cpp" line="+24"/>
+        <location filename="../widgets/render/ReportStabilityChapter.cpp" line="+24"/>
         <source>Parameter stability</source>
         <translation>Stabilité des paramètres</translation>
     </message>
@@ -411,7 +411,7 @@
     </message>
     <message>
         <location line="+36"/>
-        <location filename="../../widgets/render/ReportTablesChapter.cpp" line="+0"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="+0"/>
         <source>FoM</source>
         <translation>FoM</translation>
     </message>
@@ -446,18 +446,18 @@
         <translation>FoM %1 (signalée)</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportChainChapter.cpp" line="+82"/>
-        <location filename="../../widgets/render/ReportStabilityChapter.cpp" line="+1"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+82"/>
+        <location filename="../widgets/render/ReportStabilityChapter.cpp" line="+1"/>
         <source>FoM %1</source>
         <translation>FoM %1</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportStabilityChapter.cpp" line="+7"/>
+        <location filename="../widgets/render/ReportStabilityChapter.cpp" line="+7"/>
         <source>FoM %1 flagged: %2</source>
         <translation>FoM %1 signalée&#xa0;: %2</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportTablesChapter.cpp" line="-24"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="-24"/>
         <source>Tables</source>
         <translation>Tableaux</translation>
     </message>
@@ -545,7 +545,7 @@
         <translation>Écart au recoupement (nT)</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportMapChapter.cpp" line="-122"/>
+        <location filename="../widgets/render/ReportMapChapter.cpp" line="-122"/>
         <source>Colours saturate at the 2nd and 98th percentiles of both maps: %1 to %2 nT.</source>
         <translation>Les couleurs saturent aux 2e et 98e centiles des deux cartes&#xa0;: de %1 à %2 nT.</translation>
     </message>
@@ -580,7 +580,7 @@
         <translation>%1 × %2 mailles de %3 m (EPSG:%4), champ maillé %5&#xa0;; %6 cibles. Flèche&#xa0;: nord du quadrillage UTM.</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportChainChapter.cpp" line="-104"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="-104"/>
         <location line="+1"/>
         <source>Processing chain</source>
         <translation>Chaîne de traitement</translation>
@@ -799,7 +799,7 @@
         <translation>Avertissement</translation>
     </message>
     <message>
-        <location filename="../../widgets/render/ReportPdf.cpp" line="+41"/>
+        <location filename="../widgets/render/ReportPdf.cpp" line="+41"/>
         <source>Magnetic survey QA report — %1</source>
         <translation>Rapport de contrôle qualité du levé magnétique — %1</translation>
     </message>
@@ -843,12 +843,12 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+182"/>
+        <location line="+181"/>
         <source>No warnings</source>
         <translation>Aucun avertissement</translation>
     </message>
     <message>
-        <location line="-161"/>
+        <location line="-160"/>
         <source>Final (%1)</source>
         <translation>Final (%1)</translation>
     </message>
@@ -944,7 +944,7 @@ ajustement propre</translation>
         </translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+7"/>
         <source>joint fit over FoMs %1</source>
         <translation>ajustement conjoint sur les FoM %1</translation>
     </message>
@@ -988,12 +988,12 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+8"/>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>FoM %1: %2</source>
         <translation>FoM %1&#xa0;: %2</translation>
     </message>
     <message>
-        <location line="-15"/>
+        <location line="-16"/>
         <source>No FoM is flagged as inconsistent.</source>
         <translation>Aucune FoM n&apos;est signalée comme incohérente.</translation>
     </message>
@@ -1003,7 +1003,7 @@ ajustement propre</translation>
         <translation>Signalées comme incohérentes&#xa0;:</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Final fit: %1</source>
         <translation>Ajustement final&#xa0;: %1</translation>
     </message>
@@ -1051,7 +1051,7 @@ ajustement propre</translation>
         <translation>Écarts vus de chaque profil&#xa0;: valeur sur le profil − valeur sur l&apos;autre (comme GMT x2sys_report).</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+44"/>
         <source>No crossovers computed.</source>
         <translation>Aucun recoupement calculé.</translation>
     </message>
@@ -1601,12 +1601,12 @@ ajustement propre</translation>
     <message>
         <location line="+1"/>
         <location line="+13"/>
-        <location line="+4"/>
+        <location line="+5"/>
         <source> m</source>
         <translation> m</translation>
     </message>
     <message>
-        <location line="-16"/>
+        <location line="-17"/>
         <source> °</source>
         <translation> °</translation>
     </message>
@@ -1636,7 +1636,7 @@ ajustement propre</translation>
         <translation>Voisins naturels (Sibson)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Linear (Delaunay)</source>
         <translation>Linéaire (Delaunay)</translation>
     </message>
@@ -1666,7 +1666,7 @@ ajustement propre</translation>
         <translation>Pas de données au-delà de</translation>
     </message>
     <message>
-        <location line="+78"/>
+        <location line="+84"/>
         <source>The cutoff must be below the Nyquist frequency (%1 Hz).</source>
         <translation>La fréquence de coupure doit être inférieure à la fréquence de Nyquist (%1 Hz).</translation>
     </message>
@@ -1780,13 +1780,13 @@ ajustement propre</translation>
 <context>
     <name>auvmag::workstation::MainWindow</name>
     <message>
-        <location filename="../app/workstation/MainWindow.cpp" line="+117"/>
-        <location line="+1151"/>
+        <location filename="../app/workstation/MainWindow.cpp" line="+32"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+274"/>
         <source>auvmag workstation[*]</source>
         <translation>Station de travail auvmag[*]</translation>
     </message>
     <message>
-        <location line="-1132"/>
+        <location line="+45"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
@@ -1801,12 +1801,12 @@ ajustement propre</translation>
         <translation>Annulation…</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="-36"/>
         <source>Ready: open a dive log (File ▸ Open) or a project</source>
         <translation>Prêt&#xa0;: ouvrez un journal de plongée (Fichier ▸ Ouvrir) ou un projet</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location filename="../app/workstation/MainWindowViews.cpp" line="+44"/>
         <source>Raw (|H| before calibration)</source>
         <translation>Brut (|H| avant étalonnage)</translation>
     </message>
@@ -1831,7 +1831,7 @@ ajustement propre</translation>
         <translation>3D</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>Drag on the time axis, lasso on the map, or detect, to add a FoM.</source>
         <translation>Glissez sur l&apos;axe des temps, tracez un lasso sur la carte ou lancez la détection pour ajouter une FoM.</translation>
     </message>
@@ -1851,12 +1851,12 @@ ajustement propre</translation>
         <translation>Solution&#xa0;:</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Calibration manoeuvres</source>
         <translation>Manœuvres d&apos;étalonnage</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Calibration</source>
         <translation>Étalonnage</translation>
     </message>
@@ -1871,12 +1871,12 @@ ajustement propre</translation>
         <translation>Recoupements</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Summary</source>
         <translation>Résumé</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location filename="../app/workstation/MainWindowActions.cpp" line="+56"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
@@ -1907,12 +1907,12 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+329"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="+47"/>
         <source>Open Project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location line="-327"/>
+        <location line="+2"/>
         <source>Projects (*.json);;All files (*)</source>
         <translation>Projets (*.json);;Tous les fichiers (*)</translation>
     </message>
@@ -1928,21 +1928,21 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+6"/>
-        <location line="+386"/>
-        <location line="+20"/>
+        <location line="+8"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="+14"/>
+        <location line="+19"/>
         <source>Save Project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location line="-411"/>
+        <location line="-6"/>
         <location line="+6"/>
-        <location line="+405"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="+0"/>
         <source>Projects (*.json)</source>
         <translation>Projets (*.json)</translation>
     </message>
     <message>
-        <location line="-407"/>
+        <location line="-2"/>
         <source>Save Project &amp;As…</source>
         <translation>Enregistrer le projet &amp;sous…</translation>
     </message>
@@ -1962,7 +1962,7 @@ ajustement propre</translation>
         <translation>Fichiers CSV (*.csv);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+11"/>
         <source>&amp;Export</source>
         <translation>E&amp;xporter</translation>
     </message>
@@ -2012,19 +2012,19 @@ ajustement propre</translation>
         <translation>&amp;Rapport qualité client (PDF)…</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <location line="+666"/>
-        <location line="+7"/>
+        <location line="+3"/>
+        <location filename="../app/workstation/MainWindowExports.cpp" line="+66"/>
+        <location line="+11"/>
         <source>Client QA Report</source>
         <translation>Rapport qualité client</translation>
     </message>
     <message>
-        <location line="-673"/>
+        <location line="+0"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Runs the saved project&apos;s whole chain, as auvmag report does, and writes the PDF</source>
         <translation>Exécute toute la chaîne du projet enregistré, comme auvmag report, et écrit le PDF</translation>
     </message>
@@ -2034,7 +2034,7 @@ ajustement propre</translation>
         <translation>&amp;Image de la vue…</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Image of the View</source>
         <translation>Image de la vue</translation>
     </message>
@@ -2044,12 +2044,12 @@ ajustement propre</translation>
         <translation>PNG (*.png)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-42"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+51"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
@@ -2064,7 +2064,7 @@ ajustement propre</translation>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
         <source>&amp;Survey</source>
         <translation>&amp;Levé</translation>
     </message>
@@ -2104,7 +2104,7 @@ ajustement propre</translation>
         <translation>&amp;Grille</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+8"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
@@ -2130,12 +2130,12 @@ ajustement propre</translation>
         <translation>La langue change au prochain démarrage de la station de travail</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Applies at the next start</source>
         <translation>S&apos;applique au prochain démarrage</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
@@ -2155,12 +2155,12 @@ ajustement propre</translation>
         <translation>&lt;b&gt;Station de travail auvmag&lt;/b&gt; %1&lt;br&gt;Étalonnage des magnétomètres d&apos;AUV et cartographie des anomalies magnétiques.&lt;br&gt;&lt;br&gt;Séries temporelles&#xa0;: un glisser déplace, la molette zoome, un glisser sur l&apos;axe des temps ajoute une FoM. Carte&#xa0;: un glisser déplace, la molette zoome, «&#xa0;r&#xa0;» ou Origine recadre.</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>Main</source>
         <translation>Principale</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source> Colour by: </source>
         <translation> Couleur selon&#xa0;: </translation>
     </message>
@@ -2185,7 +2185,7 @@ ajustement propre</translation>
         <translation>Part des valeurs écrêtées à chaque extrémité des échelles de couleur</translation>
     </message>
     <message>
-        <location line="+84"/>
+        <location filename="../app/workstation/MainWindowJobs.cpp" line="+58"/>
         <source>%1 failed</source>
         <translation>Échec&#xa0;: %1</translation>
     </message>
@@ -2205,7 +2205,7 @@ ajustement propre</translation>
         <translation>%1…</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="-57"/>
         <source>Open Dive Log</source>
         <translation>Ouvrir un journal de plongée</translation>
     </message>
@@ -2225,18 +2225,18 @@ ajustement propre</translation>
         <translation>Fichiers de format (*.json);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location line="+17"/>
-        <location line="+389"/>
+        <location filename="../app/workstation/MainWindowExports.cpp" line="-11"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="+17"/>
         <source>The project could not be read.</source>
         <translation>Le projet n&apos;a pas pu être lu.</translation>
     </message>
     <message>
-        <location line="-373"/>
+        <location filename="../app/workstation/MainWindowJobs.cpp" line="+23"/>
         <source>Loading %1</source>
         <translation>Chargement de %1</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+44"/>
         <source>Loaded %1</source>
         <translation>Chargé&#xa0;: %1</translation>
     </message>
@@ -2249,12 +2249,12 @@ ajustement propre</translation>
         </translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="+14"/>
         <source>The project could not be saved.</source>
         <translation>Le projet n&apos;a pas pu être enregistré.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+4"/>
         <source>Saved %1</source>
         <translation>Enregistré&#xa0;: %1</translation>
     </message>
@@ -2269,12 +2269,12 @@ ajustement propre</translation>
         <translation>Le projet comporte des modifications non enregistrées. Les enregistrer d&apos;abord&#xa0;?</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location filename="../app/workstation/MainWindow.cpp" line="+4"/>
         <source>Autosave failed: %1</source>
         <translation>Échec de l&apos;enregistrement automatique&#xa0;: %1</translation>
     </message>
     <message numerus="yes">
-        <location line="+34"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="+48"/>
         <source>%n target(s) from %1</source>
         <translation>
             <numerusform>%n cible depuis %1</numerusform>
@@ -2292,7 +2292,7 @@ ajustement propre</translation>
         <translation>Les cibles n&apos;ont pas pu être lues.</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location filename="../app/workstation/MainWindowJobs.cpp" line="+12"/>
         <source>Detecting FoMs</source>
         <translation>Détection des FoM</translation>
     </message>
@@ -2302,7 +2302,7 @@ ajustement propre</translation>
         <translation>détectée</translation>
     </message>
     <message numerus="yes">
-        <location line="+1"/>
+        <location line="+2"/>
         <source>%n FoM candidate(s) found</source>
         <translation>
             <numerusform>%n FoM candidate trouvée</numerusform>
@@ -2320,7 +2320,7 @@ ajustement propre</translation>
         <translation>Ajustement de l&apos;étalonnage</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+18"/>
         <source>Calibrated: STD of F − reference on FoM 1 %1 → %2 nT</source>
         <translation>Étalonné&#xa0;: écart-type de F − référence sur la FoM 1 %1 → %2 nT</translation>
     </message>
@@ -2335,7 +2335,7 @@ ajustement propre</translation>
         <translation>Traitement du levé</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+12"/>
         <source>Processed: %1 profiles</source>
         <translation>Traité&#xa0;: %1 profils</translation>
     </message>
@@ -2350,12 +2350,12 @@ ajustement propre</translation>
         <translation>Maillage de %1</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+6"/>
         <source>Grid: %1 × %2 cells of %3 m, EPSG:%4</source>
         <translation>Grille&#xa0;: %1 × %2 mailles de %3 m, EPSG:%4</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location filename="../app/workstation/MainWindowExports.cpp" line="-35"/>
         <source>Export GeoTIFF</source>
         <translation>Exporter en GeoTIFF</translation>
     </message>
@@ -2365,13 +2365,13 @@ ajustement propre</translation>
         <translation>Le GeoTIFF n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location line="-7"/>
-        <location line="+80"/>
+        <location line="-6"/>
+        <location line="+73"/>
         <source>Wrote %1</source>
         <translation>Écrit&#xa0;: %1</translation>
     </message>
     <message>
-        <location line="-63"/>
+        <location line="-61"/>
         <source>Export GeoPackage</source>
         <translation>Exporter en GeoPackage</translation>
     </message>
@@ -2381,7 +2381,7 @@ ajustement propre</translation>
         <translation>Le GeoPackage n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+6"/>
         <source>Export Processed CSV</source>
         <translation>Exporter le CSV traité</translation>
     </message>
@@ -2391,7 +2391,7 @@ ajustement propre</translation>
         <translation>Le CSV n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+6"/>
         <source>Export params.json</source>
         <translation>Exporter params.json</translation>
     </message>
@@ -2401,7 +2401,7 @@ ajustement propre</translation>
         <translation>L&apos;étalonnage n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+46"/>
         <source>Export Image</source>
         <translation>Exporter l&apos;image</translation>
     </message>
@@ -2411,7 +2411,7 @@ ajustement propre</translation>
         <translation>L&apos;image n&apos;a pas pu être écrite.</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-219"/>
         <source>IGRF-14</source>
         <translation>IGRF-14</translation>
     </message>
@@ -2421,7 +2421,7 @@ ajustement propre</translation>
         <translation>f_ref</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>F − ref.</source>
         <translation>F − réf.</translation>
     </message>
@@ -2431,41 +2431,41 @@ ajustement propre</translation>
         <translation>brut − %1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>Attitude</source>
         <translation>Attitude</translation>
     </message>
     <message>
         <location line="-16"/>
-        <location line="+4"/>
+        <location line="+5"/>
         <location line="+84"/>
-        <location line="+50"/>
+        <location line="+53"/>
         <location line="+8"/>
         <location line="+31"/>
         <location line="+2"/>
-        <location line="+7"/>
-        <location line="+4"/>
-        <location line="+15"/>
+        <location line="+8"/>
+        <location line="+3"/>
+        <location line="+14"/>
         <source>nT</source>
         <translation>nT</translation>
     </message>
     <message>
-        <location line="-263"/>
+        <location filename="../app/workstation/MainWindowExports.cpp" line="-38"/>
         <source>Save the project first: the report is of the saved project</source>
         <translation>Enregistrez d&apos;abord le projet : le rapport porte sur le projet enregistré</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+15"/>
         <source>Writing the QA report</source>
         <translation>Rédaction du rapport qualité</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>The report could not be written.</source>
         <translation>Le rapport n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-208"/>
         <source>TMI</source>
         <translation>Champ total</translation>
     </message>
@@ -2521,7 +2521,7 @@ ajustement propre</translation>
         <translation>altitude</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>%1 samples</source>
         <translation>%1 échantillons</translation>
     </message>
@@ -2541,12 +2541,12 @@ ajustement propre</translation>
         <translation>étalonné</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>filtered preview</source>
         <translation>aperçu filtré</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+41"/>
         <source>Preview: %1</source>
         <translation>Aperçu&#xa0;: %1</translation>
     </message>
@@ -2561,12 +2561,12 @@ ajustement propre</translation>
         <translation>anomalie</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+68"/>
         <source>%1[*] — auvmag workstation</source>
         <translation>%1[*] — station de travail auvmag</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location filename="../app/workstation/MainWindowViews.cpp" line="+71"/>
         <source>picked</source>
         <translation>pointée</translation>
     </message>
@@ -2581,7 +2581,7 @@ ajustement propre</translation>
         <translation>FoM ajoutée (%1 s)&#xa0;; Ctrl+Z pour annuler</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>lasso</source>
         <translation>lasso</translation>
     </message>
@@ -2591,7 +2591,7 @@ ajustement propre</translation>
         <translation>FoM ajoutée au lasso</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location filename="../app/workstation/MainWindowActions.cpp" line="+51"/>
         <source>(none)</source>
         <translation>(aucun)</translation>
     </message>
