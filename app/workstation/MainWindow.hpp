@@ -172,11 +172,12 @@ class MainWindow : public QMainWindow {
   bool maybeSave();
   void pushSettings();
 
-  /// Runs `write` (an atomic core writer); its exception becomes an error dialog
-  /// (MainWindowExports.cpp).
+  // Exports (MainWindowExports.cpp).
+  /// Runs `write` (an atomic core writer); its exception becomes an error dialog.
   bool writeProduct(const QString& title, const QString& failure, const QString& path,
                     const std::function<void()>& write);
 
+  // The window itself (MainWindow.cpp).
   void createStatusBar();
   void showError(const QString& title, const QString& text, const QString& details);
 
