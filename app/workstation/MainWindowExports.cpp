@@ -67,15 +67,15 @@ bool MainWindow::writeReport(const QString& pdf_path) {
               QString::fromUtf8(e.what()));
     return false;
   }
-  auto data = std::make_shared<report::ReportData>();
+  auto report_data = std::make_shared<report::ReportData>();
   startJob(
       tr("Writing the QA report"),
-      [project, data](const Progress& progress) {
-        *data = report::buildReport(*project, &progress);
+      [project, report_data](const Progress& progress) {
+        *report_data = report::buildReport(*project, &progress);
       },
-      [this, data, pdf_path] {
+      [this, report_data, pdf_path] {
         if (writeProduct(tr("Client QA Report"), tr("The report could not be written."), pdf_path,
-                         [&] { widgets::renderReportPdf(*data, pdf_path); }))
+                         [&] { widgets::renderReportPdf(*report_data, pdf_path); }))
           emit reportFinished(pdf_path);
       });
   return true;

@@ -93,7 +93,15 @@ auvmag::report::ReportData handMadeReport(int foms) {
     d.foms.push_back(f);
     d.calibration.per_fom.emplace_back();
   }
-  d.crossovers.push_back({"anomaly", {"anomaly", 3, 1.0, 1.5, 0.1, 0}, {-1.5, 0.2, 1.0}});
+  auvmag::report::CrossoverField crossings;
+  crossings.field = "anomaly";
+  crossings.summary.field = "anomaly";
+  crossings.summary.count = 3;
+  crossings.summary.std_nT = 1.0;
+  crossings.summary.max_abs_nT = 1.5;
+  crossings.summary.mean_nT = 0.1;
+  crossings.differences_nT = {-1.5, 0.2, 1.0};
+  d.crossovers.push_back(crossings);
   auto& grid = d.calibrated_map.grid;
   grid.utm_zone = 31;
   grid.west_m = 740500;
