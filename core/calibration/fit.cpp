@@ -16,14 +16,13 @@
 #include "calibration/olsen9_cost.hpp"
 #include "common/error.hpp"
 #include "common/statistics.hpp"
+#include "common/units.hpp"
 
 namespace auvmag::calibration {
 namespace {
 
 using Vector9 = Eigen::Matrix<double, 9, 1>;
 using Matrix9 = Eigen::Matrix<double, 9, 9>;
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 // Samples per residual block without a robust loss: large blocks keep Ceres' per-block
 // overhead negligible; the loss needs one block per sample because Ceres applies it to a
@@ -33,8 +32,8 @@ constexpr std::size_t kChunk = 1024;
 // Limits beyond which a parameter is absurd for a working magnetometer on a vehicle (the
 // fit warns and holds it at the prior), and the wider box Ceres may search in (which also
 // keeps the model defined: sin²u2 + sin²u3 < 1).
-constexpr double kAbsurdS = 0.2, kAbsurdU_rad = 10.0 * kDeg, kAbsurdO_nT = 20000.0;
-constexpr double kBoundS = 0.3, kBoundU_rad = 15.0 * kDeg, kBoundO_nT = 30000.0;
+constexpr double kAbsurdS = 0.2, kAbsurdU_rad = degToRad(10.0), kAbsurdO_nT = 20000.0;
+constexpr double kBoundS = 0.3, kBoundU_rad = degToRad(15.0), kBoundO_nT = 30000.0;
 
 // A component of a held direction at least this large relative to its largest (the direction
 // is a unit vector in the effect-scaled parameters) names its parameter in the warning.
@@ -495,7 +494,7 @@ void directionCoverage(const std::vector<Eigen::Vector3d>& h_nT, double& coverag
     const double norm = h.norm();
     if (norm > 0.0) min_dot = std::min(min_dot, mean.dot(h / norm));
   }
-  max_angle_from_mean_deg = std::acos(std::clamp(min_dot, -1.0, 1.0)) / kDeg;
+  max_angle_from_mean_deg = radToDeg(std::acos(std::clamp(min_dot, -1.0, 1.0)));
 }
 
 ResidualStats residualStats(const FitSamples& samples, const Olsen9& params) {

@@ -7,13 +7,12 @@
 
 #include "common/error.hpp"
 #include "common/time.hpp"
+#include "common/units.hpp"
 #include "geomag/igrf.hpp"
 
 namespace auvmag::calibration {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 // Mean Earth radius (IUGG): the local equirectangular projection is exact to well under a
 // metre over the few hundred metres of a manoeuvre.
 constexpr double kEarthRadius_m = 6371008.8;
@@ -38,7 +37,7 @@ double coverageHeading(const io::DiveLog& log, std::size_t i) {
   if (!log.heading_deg.empty()) {
     h = log.heading_deg[i];
   } else if (!log.mag_x_nT.empty()) {
-    h = std::atan2(log.mag_y_nT[i], log.mag_x_nT[i]) / kDeg;
+    h = radToDeg(std::atan2(log.mag_y_nT[i], log.mag_x_nT[i]));
   }
   if (!std::isfinite(h)) return kNaN;
   h = std::fmod(h, 360.0);
@@ -76,8 +75,8 @@ FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t 
     if (std::isfinite(lat_lo) && std::isfinite(lon_lo)) {
       q.has_position = true;
       const double lat0 = 0.5 * (lat_lo + lat_hi), lon0 = 0.5 * (lon_lo + lon_hi);
-      q.extent_north_m = (lat_hi - lat_lo) * kDeg * kEarthRadius_m;
-      q.extent_east_m = (lon_hi - lon_lo) * kDeg * kEarthRadius_m * std::cos(lat0 * kDeg);
+      q.extent_north_m = degToRad(lat_hi - lat_lo) * kEarthRadius_m;
+      q.extent_east_m = degToRad(lon_hi - lon_lo) * kEarthRadius_m * std::cos(degToRad(lat0));
       q.footprint_m = std::hypot(q.extent_east_m, q.extent_north_m);
       const double depth =
           std::isfinite(q.depth_min_m) ? 0.5 * (q.depth_min_m + q.depth_max_m) : 0.0;
@@ -85,8 +84,8 @@ FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t 
       const auto& igrf = geomag::Igrf::igrf14();
       if (year >= igrf.firstYear() && year <= igrf.lastYear()) {
         const double step_m = 100.0;
-        const double dlat = step_m / kEarthRadius_m / kDeg;
-        const double dlon = dlat / std::cos(lat0 * kDeg);
+        const double dlat = radToDeg(step_m / kEarthRadius_m);
+        const double dlon = dlat / std::cos(degToRad(lat0));
         const std::vector<geomag::GeodeticPoint> points = {
             {lat_lo, lon_lo, -depth},      {lat_lo, lon_hi, -depth},
             {lat_hi, lon_lo, -depth},      {lat_hi, lon_hi, -depth},

@@ -12,11 +12,11 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "common/units.hpp"
 
 namespace auvmag::continuation {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Beyond this many padded cells (1 GiB of doubles) the request is a mistake, not a map.
 constexpr std::size_t kMaxPaddedCells = std::size_t{1} << 27;
 constexpr int kMinPad = 8;

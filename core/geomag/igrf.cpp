@@ -7,12 +7,11 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/units.hpp"
 
 namespace auvmag::geomag {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
 // WGS84 semi-axes squared (km²).
 constexpr double kWgs84A_km = 6378.137;
 constexpr double kWgs84F = 1.0 / 298.257223563;
@@ -141,7 +140,7 @@ Spherical toSpherical(const GeodeticPoint& p) {
   requireFinite(p.lon_deg, "longitude");
   requireFinite(p.height_m, "height");
   const double h_km = p.height_m * 1e-3;
-  const double lat = p.lat_deg * kDegToRad;
+  const double lat = degToRad(p.lat_deg);
   // Geodetic colatitude: cosθ = sin(lat), sinθ = cos(lat); exact 0 at the poles.
   const double ct = std::sin(lat);
   const double st = std::abs(p.lat_deg) == 90.0 ? 0.0 : std::cos(lat);
@@ -190,7 +189,7 @@ void formAt(const Segment& s, double t_yr, Coefficients& c) {
 
 FieldNED geodeticField(const Coefficients& c, const GeodeticPoint& p) {
   const Spherical s = toSpherical(p);
-  const double lon = p.lon_deg * kDegToRad;
+  const double lon = degToRad(p.lon_deg);
   const Geocentric b = synthesize(c, s.radius_km, s.cos_theta, s.sin_theta, std::cos(lon),
                                   std::sin(lon));
   return withTotal(b.x_nT * s.cd + b.z_nT * s.sd, b.y_nT, b.z_nT * s.cd - b.x_nT * s.sd);
@@ -282,8 +281,8 @@ FieldNED Igrf::fieldGeocentric(double radius_km, double geocentric_lat_deg, doub
   if (!(radius_km > 0) || !std::isfinite(radius_km))
     throw Error("IGRF: radius must be a positive number of km");
   const Coefficients c = coefficients(decimal_year);
-  const double lat = geocentric_lat_deg * kDegToRad;
-  const double lon = lon_deg * kDegToRad;
+  const double lat = degToRad(geocentric_lat_deg);
+  const double lon = degToRad(lon_deg);
   const double st = std::abs(geocentric_lat_deg) == 90.0 ? 0.0 : std::cos(lat);
   const Geocentric b = synthesize(c, radius_km, std::sin(lat), st, std::cos(lon), std::sin(lon));
   return withTotal(b.x_nT, b.y_nT, b.z_nT);

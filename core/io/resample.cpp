@@ -2,12 +2,9 @@
 
 #include <cmath>
 
+#include "common/units.hpp"
+
 namespace auvmag::io {
-namespace {
-
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-
-}  // namespace
 
 double wrap360(double deg) {
   double w = std::fmod(deg, 360.0);
@@ -60,10 +57,10 @@ std::vector<double> interpolateAngle(const std::vector<double>& source_deg,
     if (!b.valid()) continue;
     double deg = source_deg[b.index];
     if (b.w != 0) {
-      const double a0 = source_deg[b.index] * kDegToRad, a1 = source_deg[b.index + 1] * kDegToRad;
+      const double a0 = degToRad(source_deg[b.index]), a1 = degToRad(source_deg[b.index + 1]);
       const double c = (1 - b.w) * std::cos(a0) + b.w * std::cos(a1);
       const double s = (1 - b.w) * std::sin(a0) + b.w * std::sin(a1);
-      deg = std::atan2(s, c) / kDegToRad;
+      deg = radToDeg(std::atan2(s, c));
     }
     if (wrap_360) {
       deg = wrap360(deg);

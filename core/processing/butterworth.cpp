@@ -5,11 +5,10 @@
 #include <complex>
 
 #include "common/error.hpp"
+#include "common/units.hpp"
 
 namespace auvmag::processing {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Steady-state transposed direct form II state of a section for a unit constant input.
 void steadyState(const Biquad& s, double& z1, double& z2) {

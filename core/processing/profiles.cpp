@@ -5,12 +5,11 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/units.hpp"
 
 namespace auvmag::processing {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
 constexpr double kEarthRadius_m = 6371008.8;
 
 }  // namespace
@@ -121,8 +120,8 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
     }
   }
   if (!std::isfinite(lat0)) return p;
-  const double kx = kEarthRadius_m * std::cos(lat0 * kDegToRad) * kDegToRad;
-  const double ky = kEarthRadius_m * kDegToRad;
+  const double kx = degToRad(kEarthRadius_m * std::cos(degToRad(lat0)));
+  const double ky = degToRad(kEarthRadius_m);
   std::vector<double> x(n), y(n);
   std::vector<bool> ok(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -159,7 +158,7 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
       cn[i] = dn / len;
     }
   }
-  const double cos_spread = std::cos(options.max_spread_deg * kDegToRad);
+  const double cos_spread = std::cos(degToRad(options.max_spread_deg));
   std::vector<StraightRun> runs;
   auto accept = [&](std::size_t first, std::size_t last) {
     // Trim the ends that deviate from the final mean course (the run may have begun in the
@@ -178,7 +177,7 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
     if (length < options.min_length_m || time_s[last] - time_s[first] < options.min_duration_s) {
       return;
     }
-    const double axis = std::fmod(std::atan2(x[last] - x[first], y[last] - y[first]) / kDegToRad +
+    const double axis = std::fmod(radToDeg(std::atan2(x[last] - x[first], y[last] - y[first])) +
                                       360.0, 180.0);
     runs.push_back({first, last, axis, length, x[first], y[first], x[last], y[last]});
   };

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/units.hpp"
+
 namespace auvmag::simulation {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
 // μ0/(4π) in nT·m³/(A·m²).
 constexpr double kMu0Over4Pi = 100.0;
 constexpr double kCell_m = 25.0;
@@ -65,8 +65,8 @@ Eigen::Vector3d geologyField_nT(const std::vector<GeologyWave>& waves,
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
   for (const GeologyWave& w : waves) {
     const double k = 2 * kPi / w.wavelength_m;
-    const double kn = k * std::cos(w.azimuth_deg * kDegToRad);
-    const double ke = k * std::sin(w.azimuth_deg * kDegToRad);
+    const double kn = k * std::cos(degToRad(w.azimuth_deg));
+    const double ke = k * std::sin(degToRad(w.azimuth_deg));
     const double phase = kn * position_ned_m.x() + ke * position_ned_m.y() + w.phase_rad;
     // B = −∇V for V = (a/k)·e^{k·depth}·cos(phase).
     const double a = w.amplitude_nT * std::exp(k * position_ned_m.z());

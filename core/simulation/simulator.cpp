@@ -8,15 +8,13 @@
 
 #include "common/error.hpp"
 #include "common/time.hpp"
+#include "common/units.hpp"
 #include "geomag/igrf.hpp"
 #include "simulation/track.hpp"
 
 namespace auvmag::simulation {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
-constexpr double kRadToDeg = 180.0 / kPi;
 // Periods of the small attitude oscillations (s): incommensurate, so pitch and roll do not
 // lock together.
 constexpr double kPitchWobblePeriod_s = 9.0;
@@ -46,7 +44,7 @@ std::vector<double> smooth(const std::vector<double>& x, std::size_t window) {
 }
 
 double normalizedHeadingDeg(double heading_rad) {
-  double h = std::fmod(heading_rad * kRadToDeg, 360.0);
+  double h = std::fmod(radToDeg(heading_rad), 360.0);
   if (h < 0) h += 360.0;
   if (h >= 360.0) h = 0.0;
   return h;
@@ -129,7 +127,7 @@ SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
       config.fom.altitude_m;
   // Peak slope of −H/2·(1 − cos(2πs/L)) is H·π/L: H gives the planned peak pitch.
   const double dive_side_m = config.fom.side_m - 2 * config.fom.radius_m;
-  const double dive_height_m = std::tan(config.fom.pitch_deg * kDegToRad) * dive_side_m / kPi;
+  const double dive_height_m = std::tan(degToRad(config.fom.pitch_deg)) * dive_side_m / kPi;
   for (std::size_t i = 0; i < n;) {
     const Phase p = phaseOf(i);
     std::size_t j = i;
@@ -173,7 +171,7 @@ SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
   const double ripple_per_deg_m = config.vehicle.speed_mps * kPitchWobblePeriod_s / (2 * kPi);
   for (std::size_t i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) / rate;
-    depth[i] += std::tan(wobble_deg[i] * kDegToRad) * ripple_per_deg_m *
+    depth[i] += std::tan(degToRad(wobble_deg[i])) * ripple_per_deg_m *
                 std::sin(2 * kPi * t / kPitchWobblePeriod_s);
   }
 
@@ -191,7 +189,7 @@ SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
     const std::size_t a = i > 0 ? i - 1 : 0;
     const std::size_t b = std::min(n - 1, i + 1);
     const double run_m = static_cast<double>(b - a) * spacing_m;
-    log.pitch_deg[i] = b > a ? std::atan2(-(depth[b] - depth[a]), run_m) * kRadToDeg : 0.0;
+    log.pitch_deg[i] = b > a ? radToDeg(std::atan2(-(depth[b] - depth[a]), run_m)) : 0.0;
     log.roll_deg[i] =
         roll_smooth[i] + wobble_deg[i] * std::sin(2 * kPi * t / kRollWobblePeriod_s + 1.0);
   }
@@ -361,7 +359,7 @@ SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
     truth.diurnal_nT[i] = truth.f_true_nT[i] - f_internal;
 
     const Eigen::Matrix3d r =
-        bodyToNed(track.heading_rad[i], log.pitch_deg[i] * kDegToRad, log.roll_deg[i] * kDegToRad);
+        bodyToNed(track.heading_rad[i], degToRad(log.pitch_deg[i]), degToRad(log.roll_deg[i]));
     const Eigen::Vector3d h_body = r.transpose() * b_true;
     const Eigen::Vector3d clean = m_total * h_body + o_total;
     Eigen::Vector3d disturbance;

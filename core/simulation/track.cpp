@@ -5,12 +5,10 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "common/units.hpp"
 
 namespace auvmag::simulation {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
 
 double wrapTwoPi(double a) {
   double w = std::fmod(a, 2 * kPi);
@@ -165,10 +163,10 @@ DivePlan planDive(const SimulationConfig& config) {
   const double half_diagonal_m =
       0.5 * std::hypot(sv.line_length_m + 2 * sv.run_in_m, std::max(ties_run_m, 1.0));
   const double reach_m = fom_extent_m + fom.standoff_m + half_diagonal_m;
-  const Vec2 ne = unit(45 * kDegToRad);
+  const Vec2 ne = unit(degToRad(45));
   plan.survey_centre_north_m = plan.fom_centre.north_m + reach_m * ne.n;
   plan.survey_centre_east_m = plan.fom_centre.east_m + reach_m * ne.e;
-  const double az = sv.azimuth_deg * kDegToRad;
+  const double az = degToRad(sv.azimuth_deg);
   plan.along_north = std::cos(az);
   plan.along_east = std::sin(az);
   plan.across_north = std::cos(az + kPi / 2);

@@ -28,6 +28,7 @@
 #include "calibration/fom_quality.hpp"
 #include "calibration/multi_fom.hpp"
 #include "calibration/params_json.hpp"
+#include "common/units.hpp"
 #include "crossovers/CrossoverReviewWidget.hpp"
 #include "crossovers/CrossoverTableModel.hpp"
 #include "simulation/presets.hpp"
@@ -170,7 +171,7 @@ TEST_CASE("parameters table holds exactly the params.json values, rounded as spe
   for (int i = 0; i < 3; ++i) checkParameterColumn(table, 1 + i, j["per_fom"][i]);
 
   // Also against the core's doubles directly (u: rad × 180/π).
-  const double u2_deg = r.final_fit.params.u_rad[1] * (180.0 / 3.14159265358979323846);
+  const double u2_deg = auvmag::radToDeg(r.final_fit.params.u_rad[1]);
   REQUIRE(table->item(4, 0)->data(Qt::UserRole).toDouble() == u2_deg);
   REQUIRE(table->item(6, 2)->data(Qt::UserRole).toDouble() == r.per_fom[1].fit.params.O_nT[0]);
   REQUIRE(table->item(0, 3)->data(Qt::UserRole + 1).toDouble() == r.per_fom[2].fit.sigma.S[0]);

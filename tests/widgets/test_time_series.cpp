@@ -16,6 +16,7 @@
 #include <random>
 #include <vector>
 
+#include "common/units.hpp"
 #include "plots/MinMaxDecimator.hpp"
 #include "plots/TimeSeriesView.hpp"
 
@@ -53,7 +54,7 @@ std::shared_ptr<std::vector<double>> sine(const std::vector<double>& t, double p
                                           double amplitude = 1, double offset = 0) {
   auto v = std::make_shared<std::vector<double>>(t.size());
   for (std::size_t i = 0; i < t.size(); ++i)
-    (*v)[i] = offset + amplitude * std::sin(2 * M_PI * (t[i] - kT0) / period_s);
+    (*v)[i] = offset + amplitude * std::sin(2 * auvmag::kPi * (t[i] - kT0) / period_s);
   return v;
 }
 
@@ -427,7 +428,7 @@ TEST_CASE("TimeSeriesView draws each column's min/max at the right rows") {
   // Nothing of the series colour far from the curve in a steep column.
   const int x = static_cast<int>(r.left()) + 60;
   const double tc = t0 + 60.5 * seconds_per_column;
-  const double y_expected = view.yForValue(0, std::sin(2 * M_PI * (tc - kT0) / 400.0));
+  const double y_expected = view.yForValue(0, std::sin(2 * auvmag::kPi * (tc - kT0) / 400.0));
   int stray = 0;
   for (int y = static_cast<int>(r.top()); y < static_cast<int>(r.bottom()); ++y)
     if (isColour(image.pixel(x, y), red) && std::abs(y - y_expected) > 8) ++stray;
@@ -486,7 +487,7 @@ TEST_CASE("TimeSeriesView screenshot of a dive") {
     const double anomaly = 40 * std::exp(-std::pow((std::fmod(s, 600.0) - 300) / 60.0, 2));
     (*igrf)[i] = 48120 + 0.004 * s;
     (*cal)[i] = (*igrf)[i] + anomaly + 0.8 * noise(rng);
-    (*raw)[i] = (*cal)[i] + 35 * std::cos((*heading)[i] * M_PI / 180) + 120;
+    (*raw)[i] = (*cal)[i] + 35 * std::cos(auvmag::degToRad((*heading)[i])) + 120;
     (*residual)[i] = (*cal)[i] - (*igrf)[i];
     (*pitch)[i] = 2 * std::sin(s / 17.0) + 0.3 * noise(rng);
     (*roll)[i] = 1.5 * std::sin(s / 11.0) + 0.3 * noise(rng);

@@ -6,16 +6,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/units.hpp"
+
 namespace auvmag::widgets {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Qt angles run counter-clockwise from 3 o'clock; headings clockwise from north.
 double qtAngleDeg(double heading_deg) { return 90.0 - heading_deg; }
 
 QPointF polar(const QPointF& centre, double radius, double heading_deg) {
-  const double a = heading_deg * kPi / 180.0;
+  const double a = degToRad(heading_deg);
   return {centre.x() + radius * std::sin(a), centre.y() - radius * std::cos(a)};
 }
 

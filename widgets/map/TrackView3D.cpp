@@ -21,11 +21,12 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include "common/units.hpp"
+
 namespace auvmag::widgets {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPi = 3.14159265358979323846;
 const std::array<double, 3> kBackground{0.13, 0.15, 0.18};
 const std::array<double, 3> kForeground{0.92, 0.93, 0.95};
 
@@ -299,7 +300,8 @@ void TrackView3D::resetCamera() {
   right[0] = direction[1] * up[2] - direction[2] * up[1];
   right[1] = direction[2] * up[0] - direction[0] * up[2];
   right[2] = direction[0] * up[1] - direction[1] * up[0];
-  const double shift = 0.06 * camera->GetDistance() * std::tan(camera->GetViewAngle() * kPi / 360);
+  const double shift =
+      0.06 * camera->GetDistance() * std::tan(degToRad(0.5 * camera->GetViewAngle()));
   for (int k = 0; k < 3; ++k) {
     focal[k] += shift * right[k];
     position[k] += shift * right[k];

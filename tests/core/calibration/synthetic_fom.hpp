@@ -9,24 +9,23 @@
 
 #include "calibration/fit.hpp"
 #include "calibration/olsen9.hpp"
+#include "common/units.hpp"
 
 namespace auvmag::calibration::testing {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 /// A plausible vehicle-plus-sensor distortion (S, u, O of the size seen on AUVs).
 inline Olsen9 trueParams() {
   Olsen9 p;
   p.S = {1.021, 0.987, 1.008};
-  p.u_rad = {0.8 * kDeg, -0.5 * kDeg, 0.35 * kDeg};
+  p.u_rad = {degToRad(0.8), -degToRad(0.5), degToRad(0.35)};
   p.O_nT = {-310.0, 145.0, 220.0};
   return p;
 }
 
 /// Earth field in NED (nT): 48,000 nT total, inclination 60° (mid-latitudes).
 inline Eigen::Vector3d earthFieldNED() {
-  const double F = 48000.0, inc = 60.0 * kDeg, dec = 2.0 * kDeg;
+  const double F = 48000.0, inc = degToRad(60.0), dec = degToRad(2.0);
   return {F * std::cos(inc) * std::cos(dec), F * std::cos(inc) * std::sin(dec), F * std::sin(inc)};
 }
 
@@ -65,25 +64,25 @@ inline FitSamples makeSamples(Geometry g, std::size_t n, const Olsen9& truth, do
         break;
       case Geometry::LevelSpin:
         heading = 2 * kPi * 4 * t;
-        pitch = 1.0 * kDeg * gauss(rng);
-        roll = 1.0 * kDeg * gauss(rng);
+        pitch = degToRad(1.0) * gauss(rng);
+        roll = degToRad(1.0) * gauss(rng);
         break;
       case Geometry::SmallCap:
-        heading = 5.0 * kDeg * (2 * uni(rng) - 1);
-        pitch = 5.0 * kDeg * (2 * uni(rng) - 1);
-        roll = 5.0 * kDeg * (2 * uni(rng) - 1);
+        heading = degToRad(5.0) * (2 * uni(rng) - 1);
+        pitch = degToRad(5.0) * (2 * uni(rng) - 1);
+        roll = degToRad(5.0) * (2 * uni(rng) - 1);
         break;
       case Geometry::Figure8:
         heading = 2 * kPi * 6 * t;
-        pitch = 20.0 * kDeg * std::sin(2 * kPi * 17 * t);
-        roll = 25.0 * kDeg * std::sin(2 * kPi * 11 * t + 0.5);
+        pitch = degToRad(20.0) * std::sin(2 * kPi * 17 * t);
+        roll = degToRad(25.0) * std::sin(2 * kPi * 11 * t + 0.5);
         break;
     }
     const Eigen::Vector3d h = bodyField(h_ned, heading, pitch, roll);
     Eigen::Vector3d m = truth.measure(h);
     s.h_mes_nT.push_back(m);
     s.f_ref_nT.push_back(h_ned.norm() + noise_nT * gauss(rng));
-    double hd = std::fmod(heading / kDeg, 360.0);
+    double hd = std::fmod(radToDeg(heading), 360.0);
     if (hd < 0) hd += 360.0;
     s.heading_deg.push_back(hd);
   }

@@ -35,12 +35,12 @@ inline io::DiveLog makeLog(const std::vector<LogSegment>& segments, const Olsen9
     for (std::size_t i = 0; i < n; ++i, t += 0.1) {
       const double pitch = seg.pitch_amp_deg * std::sin(2 * kPi * t / 23.0);
       const double roll = seg.roll_amp_deg * std::sin(2 * kPi * t / 17.0 + 1.0);
-      const double lat = lat0 + north_m / R / kDeg;
-      const double lon = lon0 + east_m / (R * std::cos(lat0 * kDeg)) / kDeg;
+      const double lat = lat0 + radToDeg(north_m / R);
+      const double lon = lon0 + radToDeg(east_m / (R * std::cos(degToRad(lat0))));
       const double depth = 30.0;
       const geomag::FieldNED b = igrf.field({lat, lon, -depth}, decimalYear(t));
-      const Eigen::Vector3d h = bodyField({b.north_nT, b.east_nT, b.down_nT}, heading * kDeg,
-                                          pitch * kDeg, roll * kDeg);
+      const Eigen::Vector3d h = bodyField({b.north_nT, b.east_nT, b.down_nT}, degToRad(heading),
+                                          degToRad(pitch), degToRad(roll));
       const Eigen::Vector3d m = truth.measure(h) + noise_nT * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
       log.time_s.push_back(t);
       log.lat_deg.push_back(lat);
@@ -54,8 +54,8 @@ inline io::DiveLog makeLog(const std::vector<LogSegment>& segments, const Olsen9
       log.mag_y_nT.push_back(m.y());
       log.mag_z_nT.push_back(m.z());
       log.f_ref_nT.push_back(b.total_nT);
-      north_m += 0.1 * seg.speed_m_s * std::cos(heading * kDeg);
-      east_m += 0.1 * seg.speed_m_s * std::sin(heading * kDeg);
+      north_m += 0.1 * seg.speed_m_s * std::cos(degToRad(heading));
+      east_m += 0.1 * seg.speed_m_s * std::sin(degToRad(heading));
       heading += 0.1 * seg.heading_rate_deg_s;
     }
   }

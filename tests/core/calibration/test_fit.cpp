@@ -8,6 +8,7 @@
 #include "calibration/fit.hpp"
 #include "calibration/olsen9_cost.hpp"
 #include "common/error.hpp"
+#include "common/units.hpp"
 #include "synthetic_fom.hpp"
 
 using namespace auvmag::calibration;
@@ -127,7 +128,7 @@ TEST_CASE("a small cap of orientations leaves most parameters held, none absurd"
   REQUIRE(r.observability.max_angle_from_mean_deg < 15.0);
   const auto v = r.params.vector();
   for (int k = 0; k < 3; ++k) REQUIRE(std::abs(v[k] - 1.0) <= 0.2);
-  for (int k = 3; k < 6; ++k) REQUIRE(std::abs(v[k]) <= 10.0 * kDeg);
+  for (int k = 3; k < 6; ++k) REQUIRE(std::abs(v[k]) <= auvmag::degToRad(10.0));
   for (int k = 6; k < 9; ++k) REQUIRE(std::abs(v[k]) <= 20000.0);
 }
 

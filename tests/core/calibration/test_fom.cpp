@@ -7,6 +7,7 @@
 #include "calibration/fom_quality.hpp"
 #include "common/error.hpp"
 #include "common/time.hpp"
+#include "common/units.hpp"
 #include "synthetic_log.hpp"
 
 using namespace auvmag::calibration;
@@ -105,8 +106,8 @@ TEST_CASE("FoM quality: duration, footprint, heading coverage, attitude, IGRF gr
   REQUIRE(total == 1201);
   // A 0.5 m/s circle of 120 s: circumference 60 m, diameter 60/π = 19.1 m.
   REQUIRE(q.has_position);
-  REQUIRE(q.extent_north_m == Approx(60.0 / 3.14159265).epsilon(0.02));
-  REQUIRE(q.extent_east_m == Approx(60.0 / 3.14159265).epsilon(0.02));
+  REQUIRE(q.extent_north_m == Approx(60.0 / auvmag::kPi).epsilon(0.02));
+  REQUIRE(q.extent_east_m == Approx(60.0 / auvmag::kPi).epsilon(0.02));
   REQUIRE(q.pitch_max_deg == Approx(15.0).margin(0.1));
   REQUIRE(q.roll_min_deg == Approx(-20.0).margin(0.1));
   // Main-field gradient at mid-latitudes: a few nT/km.

@@ -6,6 +6,7 @@
 
 #include "calibration/fom.hpp"
 #include "calibration/fom_quality.hpp"
+#include "common/units.hpp"
 #include "io/dive_log.hpp"
 
 using namespace auvmag::calibration;
@@ -26,7 +27,7 @@ TEST_CASE("MagNav sgl_flux_a with --reference column: finite, plausible, warned"
   REQUIRE(v.allFinite());
   REQUIRE(sd.allFinite());
   for (int k = 0; k < 3; ++k) REQUIRE(std::abs(v[k] - 1.0) <= 0.2);
-  for (int k = 3; k < 6; ++k) REQUIRE(std::abs(v[k]) <= 10.0 * 3.14159265358979 / 180.0);
+  for (int k = 3; k < 6; ++k) REQUIRE(std::abs(v[k]) <= auvmag::degToRad(10.0));
   for (int k = 6; k < 9; ++k) REQUIRE(std::abs(v[k]) <= 20000.0);
   REQUIRE(r.observability.held_directions.size() >= 3);
   bool says_undetermined = false;

@@ -5,6 +5,7 @@
 
 #include "calibration/params_json.hpp"
 #include "common/error.hpp"
+#include "common/units.hpp"
 #include "synthetic_fom.hpp"
 
 using namespace auvmag::calibration;
@@ -46,7 +47,7 @@ TEST_CASE("params.json holds the SPEC keys and round-trips through the reader") 
   REQUIRE(j["cross_validation"]["std_nT"].size() == 2);
   REQUIRE(j["correlation"]["matrix"].size() == 9);
   REQUIRE(j["u_deg"][0].get<double>() ==
-          Approx(r.final_fit.params.u_rad[0] * 180.0 / kPi).epsilon(1e-12));
+          Approx(auvmag::radToDeg(r.final_fit.params.u_rad[0])).epsilon(1e-12));
 
   const CalibrationParams back = readParamsJson(file);
   REQUIRE((back.params.vector() - r.final_fit.params.vector()).cwiseAbs().maxCoeff() < 1e-12);

@@ -11,18 +11,19 @@
 #include <random>
 
 #include "common/error.hpp"
+#include "common/units.hpp"
 #include "continuation/upward.hpp"
 
 using namespace auvmag::continuation;
+using auvmag::degToRad;
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr double kMu0Over2Pi = 200.0;
 
 // Profile along north, line along east; main field inclination 60°, declination 2° (NED).
-const double kTn = std::cos(60 * kDeg) * std::cos(2 * kDeg);
-const double kTd = std::sin(60 * kDeg);
+const double kTn = std::cos(degToRad(60)) * std::cos(degToRad(2));
+const double kTd = std::sin(degToRad(60));
 
 // t̂·b at `above_m` above the profile's level, which is 5 m above the line at distance 37.3 m.
 // Only the north and down parts of the induced moment (40 A·m²/m) make a field.

@@ -11,19 +11,19 @@
 
 #include "common/error.hpp"
 #include "common/progress.hpp"
+#include "common/units.hpp"
 #include "continuation/upward.hpp"
 #include "simulation/field.hpp"
 
 using auvmag::gridding::Grid;
 using namespace auvmag::continuation;
+using auvmag::degToRad;
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
 // IGRF-like main-field direction (NED): inclination 60°, declination 2°.
 Eigen::Vector3d mainFieldDirection() {
-  const double inc = 60 * kDeg, dec = 2 * kDeg;
+  const double inc = degToRad(60), dec = degToRad(2);
   return {std::cos(inc) * std::cos(dec), std::cos(inc) * std::sin(dec), std::sin(inc)};
 }
 

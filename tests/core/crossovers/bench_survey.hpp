@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/units.hpp"
 #include "processing/processed_csv.hpp"
 
 namespace auvmag::bench {
@@ -30,7 +31,6 @@ struct BenchSurvey {
 };
 
 inline BenchSurvey makeBenchSurvey(const BenchSurveyPlan& plan) {
-  constexpr double kPi = 3.14159265358979323846;
   const auto& tm = GeographicLib::TransverseMercator::UTM();
   double x0 = 0, y0 = 0, g = 0, k = 0;
   tm.Forward(BenchSurvey::kCentralMeridian, 43.05, 5.95, x0, y0, g, k);

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "common/units.hpp"
 #include "geomag/coefficients.hpp"
 #include "geomag/igrf.hpp"
 
@@ -25,13 +26,13 @@ using auvmag::geomag::coefficientIndex;
 using auvmag::geomag::FieldNED;
 using auvmag::geomag::GeodeticPoint;
 using auvmag::geomag::Igrf;
+using auvmag::degToRad;
 
 namespace {
 
 constexpr std::size_t kSamples = 1'000'000;
 constexpr double kDay0_yr = 2024.0 + 170.0 / 366.0;  // 2024-06-19T00:00Z
 constexpr double kDay_yr = 1.0 / 366.0;
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 struct Survey {
   std::vector<GeodeticPoint> points;
@@ -173,7 +174,7 @@ struct Syn {
       }
     }
     const double a2 = 40680631.6, b2 = 40408296.0;
-    double ct = std::cos(colat_deg * kDegToRad), st = std::sin(colat_deg * kDegToRad);
+    double ct = std::cos(degToRad(colat_deg)), st = std::sin(degToRad(colat_deg));
     const double one = a2 * st * st, two = b2 * ct * ct, three = one + two, rho = std::sqrt(three);
     const double r = std::sqrt(alt_km * (alt_km + 2.0 * rho) + (a2 * one + b2 * two) / three);
     const double cd = (alt_km + rho) / r, sd = (a2 - b2) / rho * ct * st / r;
@@ -181,8 +182,8 @@ struct Syn {
     ct = ct * cd - st * sd;
     st = st * cd + ct0 * sd;
     std::vector<double> cl(nmx + 1), sl(nmx + 1), p(nc), q(nc);
-    cl[1] = std::cos(elong_deg * kDegToRad);
-    sl[1] = std::sin(elong_deg * kDegToRad);
+    cl[1] = std::cos(degToRad(elong_deg));
+    sl[1] = std::sin(degToRad(elong_deg));
     for (int m = 2; m <= nmx; ++m) {
       cl[m] = cl[m - 1] * cl[1] - sl[m - 1] * sl[1];
       sl[m] = sl[m - 1] * cl[1] + cl[m - 1] * sl[1];

@@ -8,6 +8,7 @@
 #include "common/error.hpp"
 #include "common/progress.hpp"
 #include "common/time.hpp"
+#include "common/units.hpp"
 #include "io/dive_log.hpp"
 
 using namespace auvmag;
@@ -124,8 +125,8 @@ TEST_CASE("Multi-file: streams, interpolation, angles, labels and gaps") {
   // Heading 350° at 0 s, 10° at 1 s: 0° at 0.5 s, not 180°.
   CHECK(log.heading_deg[5] == Approx(0.0).margin(1e-9));
   // 0.2 s: unit vectors (cos, sin) of −10° and +10° weighted 0.8/0.2.
-  const double ten = 10.0 * M_PI / 180.0;
-  const double expected = 360.0 + std::atan2(-0.6 * std::sin(ten), std::cos(ten)) * 180.0 / M_PI;
+  const double ten = auvmag::degToRad(10.0);
+  const double expected = 360.0 + auvmag::radToDeg(std::atan2(-0.6 * std::sin(ten), std::cos(ten)));
   // (Times near 1.7e9 s carry 0.24 µs of rounding: the weight is 0.2 to ~1e-6.)
   CHECK(log.heading_deg[2] == Approx(expected).margin(1e-4));
   CHECK(log.heading_deg[35] == Approx(0.0).margin(1e-9));

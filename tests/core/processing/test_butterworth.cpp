@@ -6,13 +6,13 @@
 #include <complex>
 #include <vector>
 
+#include "common/units.hpp"
 #include "processing/butterworth.hpp"
 
 using namespace auvmag::processing;
+using auvmag::kPi;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::vector<double> times(std::size_t n, double rate_Hz, double t0 = 1.7e9) {
   std::vector<double> t(n);

@@ -6,6 +6,7 @@
 #include <map>
 #include <vector>
 
+#include "common/units.hpp"
 #include "processing/profiles.hpp"
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
@@ -91,7 +92,7 @@ TEST_CASE("profiles: the log's line column wins, and a circle or a short run is 
     }
     log.time_s.push_back(1.7e9 + t);
     log.lat_deg.push_back(lat0 + n / m_per_deg);
-    log.lon_deg.push_back(lon0 + e / (m_per_deg * std::cos(lat0 * 3.14159265358979 / 180)));
+    log.lon_deg.push_back(lon0 + e / (m_per_deg * std::cos(auvmag::degToRad(lat0))));
   }
   const Profiles none = profilesOf(log);
   CHECK(none.names.empty());

@@ -2,14 +2,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "common/units.hpp"
 #include "simulation/field.hpp"
 
 using namespace auvmag::simulation;
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
-}  // namespace
+using auvmag::degToRad;
+using auvmag::kPi;
 
 TEST_CASE("dipole field on the axis is 2 mu0/(4 pi) m/r^3") {
   // 300 A·m² pointing down, 5 m below it: 2 · 1e-7 T·m/A · 300 A·m² / 125 m³ = 4.8e-7 T.
@@ -80,10 +78,10 @@ TEST_CASE("the geological trend is source-free and decays upwards") {
 
 TEST_CASE("body-to-NED rotation follows heading and pitch nose up and roll starboard down") {
   const Eigen::Vector3d x(1, 0, 0), y(0, 1, 0);
-  REQUIRE((bodyToNed(90 * kDeg, 0, 0) * x - Eigen::Vector3d(0, 1, 0)).norm() < 1e-15);
-  REQUIRE((bodyToNed(0, 10 * kDeg, 0) * x).z() == Approx(-std::sin(10 * kDeg)));
-  REQUIRE((bodyToNed(0, 0, 10 * kDeg) * y).z() == Approx(std::sin(10 * kDeg)));
-  const Eigen::Matrix3d r = bodyToNed(200 * kDeg, -15 * kDeg, 25 * kDeg);
+  REQUIRE((bodyToNed(degToRad(90), 0, 0) * x - Eigen::Vector3d(0, 1, 0)).norm() < 1e-15);
+  REQUIRE((bodyToNed(0, degToRad(10), 0) * x).z() == Approx(-std::sin(degToRad(10))));
+  REQUIRE((bodyToNed(0, 0, degToRad(10)) * y).z() == Approx(std::sin(degToRad(10))));
+  const Eigen::Matrix3d r = bodyToNed(degToRad(200), -degToRad(15), degToRad(25));
   REQUIRE((r * r.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-14);
   REQUIRE(r.determinant() == Approx(1.0));
 }

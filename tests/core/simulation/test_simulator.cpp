@@ -9,6 +9,7 @@
 
 #include "common/error.hpp"
 #include "common/time.hpp"
+#include "common/units.hpp"
 #include "io/dive_log.hpp"
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
@@ -229,7 +230,7 @@ TEST_CASE("the wreck gives hundreds of nT above it while the manoeuvre sees no a
     // Metres from degrees near 43° N (to 0.5 %, ample within a few metres of the wreck).
     const double dn = (d.log.lat_deg[i] - wreck->lat_deg) * 111132.0;
     const double de =
-        (d.log.lon_deg[i] - wreck->lon_deg) * 111132.0 * std::cos(43.05 * 3.14159265 / 180);
+        (d.log.lon_deg[i] - wreck->lon_deg) * 111132.0 * std::cos(auvmag::degToRad(43.05));
     const double dist = std::hypot(dn, de);
     nearest = std::min(nearest, dist);
     if (dist < 3.0) peak = std::max(peak, d.truth.anomaly_nT[i]);
@@ -260,7 +261,7 @@ TEST_CASE("truth.json holds the true Olsen parameters in params.json key style")
   for (int k = 0; k < 3; ++k) {
     REQUIRE(j.at("S").at(k).get<double>() == d.truth.olsen.S[k]);
     REQUIRE(j.at("u_deg").at(k).get<double>() ==
-            Approx(d.truth.olsen.u_rad[k] * 180 / 3.14159265358979323846));
+            Approx(auvmag::radToDeg(d.truth.olsen.u_rad[k])));
     REQUIRE(j.at("O_nT").at(k).get<double>() == d.truth.olsen.O_nT[k]);
     REQUIRE(j.at("vehicle").at("hard_iron_nT").at(k).get<double>() ==
             d.config.vehicle.hard_iron_nT[k]);

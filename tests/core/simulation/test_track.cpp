@@ -1,13 +1,14 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "common/units.hpp"
 #include "simulation/presets.hpp"
 #include "simulation/track.hpp"
 
 using namespace auvmag::simulation;
+using auvmag::kPi;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 double angleDiff(double a, double b) { return std::remainder(a - b, 2 * kPi); }
 
