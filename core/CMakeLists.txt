@@ -25,6 +25,7 @@ auvmag_core_library(common
     common/text_position.cpp common/text_position.hpp
     common/json_text.hpp
     common/units.hpp
+    common/format.cpp common/format.hpp
   PUBLIC_LIBS Eigen3::Eigen)
 target_compile_definitions(auvmag_common PUBLIC
   AUVMAG_VERSION="${PROJECT_VERSION}"

@@ -10,6 +10,7 @@
 #include "calibration/multi_fom.hpp"
 #include "calibration/params_json.hpp"
 #include "common/error.hpp"
+#include "common/format.hpp"
 #include "common/time.hpp"
 #include "io/dive_log.hpp"
 #include "read_options.hpp"
@@ -33,31 +34,19 @@ struct CalibrateArgs {
   std::string out;
 };
 
-std::string pct(double v) {
-  if (!std::isfinite(v)) return "    -";
-  char b[32];
-  std::snprintf(b, sizeof b, "%5.1f", v);
-  return b;
-}
-
-std::string num(double v, const char* f) {
-  if (!std::isfinite(v)) return "-";
-  char b[48];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-
 void printQuality(const std::vector<cal::FomQuality>& quality) {
   std::printf("FoM quality  duration_s  heading_deg  footprint_m  pitch_deg        roll_deg"
               "         igrf_nT/m  sphere_%%\n");
   for (std::size_t i = 0; i < quality.size(); ++i) {
     const auto& q = quality[i];
-    std::printf("%4zu         %10.1f  %11.0f  %11s  %-15s  %-15s  %9s  %7.1f\n", i + 1,
-                q.duration_s, q.heading_coverage_deg,
-                q.has_position ? num(q.footprint_m, "%.0f").c_str() : "-",
-                (num(q.pitch_min_deg, "%.1f") + " to " + num(q.pitch_max_deg, "%.1f")).c_str(),
-                (num(q.roll_min_deg, "%.1f") + " to " + num(q.roll_max_deg, "%.1f")).c_str(),
-                num(q.igrf_gradient_nT_per_m, "%.4f").c_str(), 100.0 * q.sphere_coverage);
+    std::printf(
+        "%4zu         %10.1f  %11.0f  %11s  %-15s  %-15s  %9s  %7.1f\n", i + 1, q.duration_s,
+        q.heading_coverage_deg, q.has_position ? formatFixed(q.footprint_m, 0, "-").c_str() : "-",
+        (formatFixed(q.pitch_min_deg, 1, "-") + " to " + formatFixed(q.pitch_max_deg, 1, "-"))
+            .c_str(),
+        (formatFixed(q.roll_min_deg, 1, "-") + " to " + formatFixed(q.roll_max_deg, 1, "-"))
+            .c_str(),
+        formatFixed(q.igrf_gradient_nT_per_m, 4, "-").c_str(), 100.0 * q.sphere_coverage);
   }
   std::printf("\n");
 }
@@ -73,10 +62,11 @@ void printReport(const cal::MultiFomResult& r, const std::vector<cal::TimeInterv
               "  std raw -> cal (nT)   p2p raw -> cal (nT)  heading effect removed %%\n");
   for (std::size_t i = 0; i < intervals.size(); ++i) {
     const cal::ResidualStats& s = r.final_stats[i];
-    std::printf("%4zu  %s  %s  %7zu  %8.2f -> %7.2f   %8.1f -> %7.1f  %s%s\n", i + 1,
+    std::printf("%4zu  %s  %s  %7zu  %8.2f -> %7.2f   %8.1f -> %7.1f  %5s%s\n", i + 1,
                 formatIsoTime(intervals[i].start_s, 3).c_str(),
-                formatIsoTime(intervals[i].end_s, 3).c_str(), s.samples, s.std_raw_nT,
-                s.std_cal_nT, s.p2p_raw_nT, s.p2p_cal_nT, pct(s.heading_effect_removed_pct).c_str(),
+                formatIsoTime(intervals[i].end_s, 3).c_str(), s.samples, s.std_raw_nT, s.std_cal_nT,
+                s.p2p_raw_nT, s.p2p_cal_nT,
+                formatFixed(s.heading_effect_removed_pct, 1, "-").c_str(),
                 r.per_fom[i].flagged ? "  (flagged)" : "");
   }
   const cal::FitResult& f = r.final_fit;

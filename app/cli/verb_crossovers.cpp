@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "common/format.hpp"
 #include "crossovers/crossovers.hpp"
 #include "crossovers/statistics.hpp"
 #include "processing/processed_csv.hpp"
@@ -23,25 +24,20 @@ struct CrossoversArgs {
   std::string out;
 };
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "-";
-  char b[48];
-  std::snprintf(b, sizeof b, "%.3f", v);
-  return b;
-}
-
 void printReport(const xo::CrossoverSummary& s,
                  const std::vector<xo::ProfileCrossoverStats>& profiles) {
   std::printf("field        %s\n", s.field.c_str());
   std::printf("crossings    %zu", s.count);
   if (s.skipped_nan > 0) std::printf("  (%zu more skipped: no value there)", s.skipped_nan);
   std::printf("\nstd          %s nT\nmax |diff|   %s nT\nmean         %s nT\n",
-              num(s.std_nT).c_str(), num(s.max_abs_nT).c_str(), num(s.mean_nT).c_str());
+              formatFixed(s.std_nT, 3, "-").c_str(), formatFixed(s.max_abs_nT, 3, "-").c_str(),
+              formatFixed(s.mean_nT, 3, "-").c_str());
   if (profiles.empty()) return;
   std::printf("\nprofile          n    mean_nT     std_nT     rms_nT\n");
   for (const auto& p : profiles) {
-    std::printf("%-12s %5zu %10s %10s %10s\n", p.line.c_str(), p.n, num(p.mean_nT).c_str(),
-                num(p.std_nT).c_str(), num(p.rms_nT).c_str());
+    std::printf("%-12s %5zu %10s %10s %10s\n", p.line.c_str(), p.n,
+                formatFixed(p.mean_nT, 3, "-").c_str(), formatFixed(p.std_nT, 3, "-").c_str(),
+                formatFixed(p.rms_nT, 3, "-").c_str());
   }
 }
 

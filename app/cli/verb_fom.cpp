@@ -9,6 +9,7 @@
 #include "calibration/fom_detect.hpp"
 #include "calibration/params_json.hpp"
 #include "common/atomic_file.hpp"
+#include "common/format.hpp"
 #include "common/time.hpp"
 #include "io/dive_log.hpp"
 #include "read_options.hpp"
@@ -26,13 +27,6 @@ struct FomArgs {
   cal::DetectOptions detect;
   std::string json_path;
 };
-
-std::string fmt(double v, const char* f) {
-  if (!std::isfinite(v)) return "-";
-  char b[48];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 }  // namespace
 
@@ -80,14 +74,16 @@ Runner addFomVerb(CLI::App& app, const GlobalOptions& global) {
     }
     for (std::size_t i = 0; i < found.size(); ++i) {
       const auto& q = found[i];
-      std::printf("%2zu  %s  %s  %5.0f  %11.0f  %11s  %-15s  %-15s  %9s  %7.1f\n", i + 1,
-                  formatIsoTime(q.interval.start_s, 3).c_str(),
-                  formatIsoTime(q.interval.end_s, 3).c_str(), q.duration_s,
-                  q.heading_coverage_deg,
-                  q.has_position ? fmt(q.footprint_m, "%.0f").c_str() : "-",
-                  (fmt(q.pitch_min_deg, "%.1f") + " to " + fmt(q.pitch_max_deg, "%.1f")).c_str(),
-                  (fmt(q.roll_min_deg, "%.1f") + " to " + fmt(q.roll_max_deg, "%.1f")).c_str(),
-                  fmt(q.igrf_gradient_nT_per_m, "%.4f").c_str(), 100.0 * q.sphere_coverage);
+      std::printf(
+          "%2zu  %s  %s  %5.0f  %11.0f  %11s  %-15s  %-15s  %9s  %7.1f\n", i + 1,
+          formatIsoTime(q.interval.start_s, 3).c_str(), formatIsoTime(q.interval.end_s, 3).c_str(),
+          q.duration_s, q.heading_coverage_deg,
+          q.has_position ? formatFixed(q.footprint_m, 0, "-").c_str() : "-",
+          (formatFixed(q.pitch_min_deg, 1, "-") + " to " + formatFixed(q.pitch_max_deg, 1, "-"))
+              .c_str(),
+          (formatFixed(q.roll_min_deg, 1, "-") + " to " + formatFixed(q.roll_max_deg, 1, "-"))
+              .c_str(),
+          formatFixed(q.igrf_gradient_nT_per_m, 4, "-").c_str(), 100.0 * q.sphere_coverage);
     }
     if (!found.empty() && found.front().heading_source == "mag_xy") {
       std::printf("(no heading column: coverage from the direction of mag_x/mag_y)\n");

@@ -18,11 +18,9 @@ using json = nlohmann::ordered_json;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadToDeg = 180.0 / kPi;
 
-// JSON has no NaN: unknown values are written as null.
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
 json vec3(const Eigen::Vector3d& v, double scale = 1.0) {
-  return json::array({number(v[0] * scale), number(v[1] * scale), number(v[2] * scale)});
+  return json::array({jsonNumber<json>(v[0] * scale), jsonNumber<json>(v[1] * scale),
+                      jsonNumber<json>(v[2] * scale)});
 }
 
 json paramsObject(const FitResult& fit) {
@@ -41,13 +39,13 @@ json statsObject(const TimeInterval& interval, const ResidualStats& st, std::siz
           {"end", formatIsoTime(interval.end_s, 3)},
           {"samples", st.samples},
           {"skipped_nan", skipped},
-          {"std_raw_nT", number(st.std_raw_nT)},
-          {"std_cal_nT", number(st.std_cal_nT)},
-          {"p2p_raw_nT", number(st.p2p_raw_nT)},
-          {"p2p_cal_nT", number(st.p2p_cal_nT)},
-          {"heading_effect_raw_nT", number(st.heading_effect_raw_nT)},
-          {"heading_effect_cal_nT", number(st.heading_effect_cal_nT)},
-          {"heading_effect_removed_pct", number(st.heading_effect_removed_pct)}};
+          {"std_raw_nT", jsonNumber<json>(st.std_raw_nT)},
+          {"std_cal_nT", jsonNumber<json>(st.std_cal_nT)},
+          {"p2p_raw_nT", jsonNumber<json>(st.p2p_raw_nT)},
+          {"p2p_cal_nT", jsonNumber<json>(st.p2p_cal_nT)},
+          {"heading_effect_raw_nT", jsonNumber<json>(st.heading_effect_raw_nT)},
+          {"heading_effect_cal_nT", jsonNumber<json>(st.heading_effect_cal_nT)},
+          {"heading_effect_removed_pct", jsonNumber<json>(st.heading_effect_removed_pct)}};
 }
 
 json solverObject(const FitResult& fit) {
@@ -58,9 +56,9 @@ json solverObject(const FitResult& fit) {
           {"brief_report", fit.briefReport()},
           {"samples", fit.samples},
           {"skipped_nan", fit.skipped_nan},
-          {"residual_std_nT", number(fit.residual_std_nT)},
-          {"initial_cost", number(fit.initial_cost)},
-          {"final_cost", number(fit.final_cost)},
+          {"residual_std_nT", jsonNumber<json>(fit.residual_std_nT)},
+          {"initial_cost", jsonNumber<json>(fit.initial_cost)},
+          {"final_cost", jsonNumber<json>(fit.final_cost)},
           {"solve_time_s", fit.solve_time_s}};
 }
 
@@ -70,8 +68,8 @@ json observabilityObject(const Observability& o) {
     if (o.held[k]) held.push_back(Olsen9::kNames[k]);
   }
   json sv = json::array(), cs = json::array();
-  for (double v : o.relative_singular_values) sv.push_back(number(v));
-  for (double v : o.combination_sigma) cs.push_back(number(v));
+  for (double v : o.relative_singular_values) sv.push_back(jsonNumber<json>(v));
+  for (double v : o.combination_sigma) cs.push_back(jsonNumber<json>(v));
   json scale = json::array();
   for (double v : Observability::kEffectScale) scale.push_back(v);
   json directions = json::array();
@@ -94,7 +92,7 @@ json matrix(const Eigen::MatrixXd& m) {
   json rows = json::array();
   for (int i = 0; i < m.rows(); ++i) {
     json row = json::array();
-    for (int j = 0; j < m.cols(); ++j) row.push_back(number(m(i, j)));
+    for (int j = 0; j < m.cols(); ++j) row.push_back(jsonNumber<json>(m(i, j)));
     rows.push_back(row);
   }
   return rows;
@@ -103,7 +101,7 @@ json matrix(const Eigen::MatrixXd& m) {
 json qualityObject(const FomQuality& q) {
   json hist = json::array();
   for (std::size_t c : q.heading_histogram) hist.push_back(c);
-  const auto positional = [&](double v) { return q.has_position ? number(v) : json(); };
+  const auto positional = [&](double v) { return q.has_position ? jsonNumber<json>(v) : json(); };
   return {{"start", formatIsoTime(q.interval.start_s, 3)},
           {"end", formatIsoTime(q.interval.end_s, 3)},
           {"heading_coverage_deg", q.heading_coverage_deg},
@@ -114,14 +112,14 @@ json qualityObject(const FomQuality& q) {
           {"footprint_m", positional(q.footprint_m)},
           {"extent_east_m", positional(q.extent_east_m)},
           {"extent_north_m", positional(q.extent_north_m)},
-          {"depth_min_m", number(q.depth_min_m)},
-          {"depth_max_m", number(q.depth_max_m)},
-          {"pitch_min_deg", number(q.pitch_min_deg)},
-          {"pitch_max_deg", number(q.pitch_max_deg)},
-          {"roll_min_deg", number(q.roll_min_deg)},
-          {"roll_max_deg", number(q.roll_max_deg)},
-          {"igrf_range_nT", number(q.igrf_range_nT)},
-          {"igrf_gradient_nT_per_m", number(q.igrf_gradient_nT_per_m)},
+          {"depth_min_m", jsonNumber<json>(q.depth_min_m)},
+          {"depth_max_m", jsonNumber<json>(q.depth_max_m)},
+          {"pitch_min_deg", jsonNumber<json>(q.pitch_min_deg)},
+          {"pitch_max_deg", jsonNumber<json>(q.pitch_max_deg)},
+          {"roll_min_deg", jsonNumber<json>(q.roll_min_deg)},
+          {"roll_max_deg", jsonNumber<json>(q.roll_max_deg)},
+          {"igrf_range_nT", jsonNumber<json>(q.igrf_range_nT)},
+          {"igrf_gradient_nT_per_m", jsonNumber<json>(q.igrf_gradient_nT_per_m)},
           {"sphere_coverage", q.sphere_coverage},
           {"max_angle_from_mean_deg", q.max_angle_from_mean_deg}};
 }
@@ -206,8 +204,8 @@ std::string paramsJsonText(const MultiFomResult& result, const std::vector<TimeI
     e["start"] = formatIsoTime(intervals[i].start_s, 3);
     e["end"] = formatIsoTime(intervals[i].end_s, 3);
     e["samples"] = f.fit.samples;
-    e["std_raw_nT"] = number(f.stats.std_raw_nT);
-    e["std_cal_nT"] = number(f.stats.std_cal_nT);
+    e["std_raw_nT"] = jsonNumber<json>(f.stats.std_raw_nT);
+    e["std_cal_nT"] = jsonNumber<json>(f.stats.std_cal_nT);
     e["flagged"] = f.flagged;
     e["flag_reason"] = f.flag_reason;
     e["warnings"] = f.fit.warnings;

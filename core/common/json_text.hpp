@@ -1,7 +1,9 @@
 #pragma once
-// Parsing a JSON file's text with a message that names the file, line and column. A template
-// over the JSON type (nlohmann::json or ordered_json) so that core/common needs no JSON library.
+// Parsing a JSON file's text with a message that names the file, line and column, and writing
+// a number that may be NaN. Templates over the JSON type (nlohmann::json or ordered_json) so that
+// core/common needs no JSON library.
 
+#include <cmath>
 #include <string>
 
 #include "common/error.hpp"
@@ -21,6 +23,12 @@ Json parseJsonText(const std::string& text, const std::string& file) {
   } catch (const typename Json::exception& e) {
     throw InputError(file, 0, 0, std::string("not valid JSON: ") + e.what());
   }
+}
+
+/// `v` as a JSON number, or null when it is NaN or infinite: JSON has no NaN.
+template <class Json>
+Json jsonNumber(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
 }
 
 }  // namespace auvmag

@@ -8,6 +8,8 @@
 #include <ostream>
 
 #include "common/atomic_file.hpp"
+#include "common/format.hpp"
+#include "common/json_text.hpp"
 #include "common/statistics.hpp"
 #include "common/time.hpp"
 
@@ -21,17 +23,6 @@ double mean(const std::vector<double>& d) {
   double s = 0;
   for (double v : d) s += v;
   return s / static_cast<double>(d.size());
-}
-
-nlohmann::ordered_json number(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
-}
-
-std::string cell(double v, const char* format) {
-  if (!std::isfinite(v)) return "";
-  char b[64];
-  std::snprintf(b, sizeof b, format, v);
-  return b;
 }
 
 }  // namespace
@@ -91,9 +82,9 @@ void writeSummaryJson(const std::string& path, const CrossoverSummary& s) {
   nlohmann::ordered_json j;
   j["field"] = s.field;
   j["count"] = s.count;
-  j["std_nT"] = number(s.std_nT);
-  j["max_abs_nT"] = number(s.max_abs_nT);
-  j["mean_nT"] = number(s.mean_nT);
+  j["std_nT"] = jsonNumber<nlohmann::ordered_json>(s.std_nT);
+  j["max_abs_nT"] = jsonNumber<nlohmann::ordered_json>(s.max_abs_nT);
+  j["mean_nT"] = jsonNumber<nlohmann::ordered_json>(s.mean_nT);
   j["skipped_nan"] = s.skipped_nan;
   writeFileAtomically(path, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
 }
@@ -102,8 +93,8 @@ void writePerProfileCsv(const std::string& path, const std::vector<ProfileCrosso
   writeFileAtomically(path, [&](std::ostream& out) {
     out << "line,n,mean_nT,std_nT,rms_nT\n";
     for (const auto& p : stats) {
-      out << p.line << ',' << p.n << ',' << cell(p.mean_nT, "%.6f") << ','
-          << cell(p.std_nT, "%.6f") << ',' << cell(p.rms_nT, "%.6f") << '\n';
+      out << p.line << ',' << p.n << ',' << formatFixed(p.mean_nT, 6) << ','
+          << formatFixed(p.std_nT, 6) << ',' << formatFixed(p.rms_nT, 6) << '\n';
     }
   });
 }

@@ -2,7 +2,6 @@
 
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -11,6 +10,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/format.hpp"
 #include "common/time.hpp"
 #include "io/csv_tokenizer.hpp"
 
@@ -20,15 +20,6 @@ namespace {
 // SPEC §4 columns, in order; the five after `line` are the leading numeric fields.
 constexpr const char* kLeading[] = {"time", "lat", "lon", "depth", "line"};
 constexpr const char* kSpecFields[] = {"tmi_raw", "tmi_cal", "tmi_filt", "igrf_f", "anomaly"};
-
-
-// Appends `v` with `decimals` fixed decimals; nothing (an empty cell) for NaN.
-void appendNumber(std::string& out, double v, int decimals) {
-  if (!std::isfinite(v)) return;
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
-  out.append(buf, r.ptr);
-}
 
 // Text of a cell that CSV must quote (a line name holding a comma or a quote).
 std::string csvCell(const std::string& text) {
@@ -217,11 +208,11 @@ void writeProcessedCsv(const std::string& path, const ProcessedSurvey& survey) {
         buf += sec;
       }
       buf += ',';
-      appendNumber(buf, survey.lat_deg[i], 8);
+      appendFixed(buf, survey.lat_deg[i], 8);
       buf += ',';
-      appendNumber(buf, survey.lon_deg[i], 8);
+      appendFixed(buf, survey.lon_deg[i], 8);
       buf += ',';
-      appendNumber(buf, survey.depth_m[i], 3);
+      appendFixed(buf, survey.depth_m[i], 3);
       buf += ',';
       const std::int32_t l = survey.line[i];
       if (l >= 0) {
@@ -233,7 +224,7 @@ void writeProcessedCsv(const std::string& path, const ProcessedSurvey& survey) {
       }
       for (std::size_t k : order) {
         buf += ',';
-        appendNumber(buf, survey.fields[k][i], 3);
+        appendFixed(buf, survey.fields[k][i], 3);
       }
       buf += '\n';
       if (buf.size() > (1u << 20)) {

@@ -387,9 +387,11 @@ RunReport runProject(const Project& p, const Progress* progress) {
     crossovers::CrossoverResult result = crossovers::findCrossovers(processed.survey, field);
     CrossoverTable table{crossovers::summarize(result), crossovers::perProfile(result)};
     const auto& s = table.summary;
-    auto finite = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-    summaries.push_back({{"field", field}, {"count", s.count}, {"std_nT", finite(s.std_nT)},
-                         {"max_abs_nT", finite(s.max_abs_nT)}, {"mean_nT", finite(s.mean_nT)}});
+    summaries.push_back({{"field", field},
+                         {"count", s.count},
+                         {"std_nT", jsonNumber<json>(s.std_nT)},
+                         {"max_abs_nT", jsonNumber<json>(s.max_abs_nT)},
+                         {"mean_nT", jsonNumber<json>(s.mean_nT)}});
     report.crossovers.push_back(std::move(table));
     if (field == p.grid_field) grid_field_crossings = std::move(result);
   }

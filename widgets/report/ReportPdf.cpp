@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/format.hpp"
 #include "common/statistics.hpp"
 #include "common/time.hpp"
 #include "plots/AxisTicks.hpp"
@@ -27,9 +28,7 @@ constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 
-QString num(double v, int decimals) {
-  return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("—");
-}
+QString num(double v, int decimals) { return qs(formatFixed(v, decimals, "—")); }
 
 QString iso(double t_s) { return qs(formatIsoTime(t_s, 1)); }
 
