@@ -300,12 +300,9 @@ double robustSigma(const FitSamples& s, const Vector9& theta) {
       if (index % stride == 0) r.push_back(chunk[i]);
     }
   });
-  const auto mid = r.begin() + r.size() / 2;
-  std::nth_element(r.begin(), mid, r.end());
-  const double median = *mid;
-  for (double& v : r) v = std::abs(v - median);
-  std::nth_element(r.begin(), mid, r.end());
-  return 1.4826 * *mid;
+  const double centre = upperMedian(r);
+  for (double& v : r) v = std::abs(v - centre);
+  return 1.4826 * upperMedian(std::move(r));
 }
 
 

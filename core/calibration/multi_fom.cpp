@@ -6,17 +6,10 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/statistics.hpp"
 
 namespace auvmag::calibration {
 namespace {
-
-double median(std::vector<double> v) {
-  const auto mid = v.begin() + v.size() / 2;
-  std::nth_element(v.begin(), mid, v.end());
-  double m = *mid;
-  if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), mid));
-  return m;
-}
 
 double floorFor(int k) {
   if (k < 3) return kFlagFloorS;
@@ -35,9 +28,7 @@ void flagInconsistent(std::vector<FomFit>& fits) {
     }
     if (values.size() < 3) continue;
     const double m = median(values);
-    std::vector<double> abs_dev;
-    for (double v : values) abs_dev.push_back(std::abs(v - m));
-    const double mad = 1.4826 * median(abs_dev);
+    const double mad = 1.4826 * medianAbsoluteDeviation(values);
     for (std::size_t i = 0; i < n; ++i) {
       if (fits[i].fit.observability.held[k]) continue;
       const double scale =

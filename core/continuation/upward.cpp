@@ -12,6 +12,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "common/statistics.hpp"
 #include "common/units.hpp"
 
 namespace auvmag::continuation {
@@ -317,8 +318,7 @@ std::vector<double> continueProfileUpward(const std::vector<double>& distance_m,
 
   std::vector<double> steps(d.size() - 1);
   for (std::size_t i = 0; i + 1 < d.size(); ++i) steps[i] = d[i + 1] - d[i];
-  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-  const double median_m = steps[steps.size() / 2];
+  const double median_m = upperMedian(std::move(steps));
   const double length_m = d.back() - d.front();
   const double samples = std::round(length_m / median_m) + 1;
   if (samples > static_cast<double>(kMaxPaddedCells) / 4) {

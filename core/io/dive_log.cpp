@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "common/error.hpp"
+#include "common/statistics.hpp"
 #include "common/time.hpp"
 #include "io/csv_tokenizer.hpp"
 #include "io/file_parser.hpp"
@@ -318,13 +319,8 @@ LogSummary summarize(const DiveLog& log, double max_gap_s) {
     dt.push_back(d);
     if (d > max_gap_s) s.time_gaps.emplace_back(log.time_s[i - 1], log.time_s[i]);
   }
-  if (!dt.empty()) {
-    auto mid = dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2);
-    std::nth_element(dt.begin(), mid, dt.end());
-    double median = *mid;
-    if (dt.size() % 2 == 0) median = (median + *std::max_element(dt.begin(), mid)) / 2;
-    if (median > 0) s.rate_Hz = 1.0 / median;
-  }
+  const double interval_s = median(std::move(dt));
+  if (interval_s > 0) s.rate_Hz = 1.0 / interval_s;
   auto range = [](const std::vector<double>& v, double& lo, double& hi) {
     lo = std::numeric_limits<double>::infinity();
     hi = -lo;

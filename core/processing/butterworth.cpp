@@ -5,6 +5,7 @@
 #include <complex>
 
 #include "common/error.hpp"
+#include "common/statistics.hpp"
 #include "common/units.hpp"
 
 namespace auvmag::processing {
@@ -126,8 +127,7 @@ std::vector<double> lowPassSegments(const std::vector<double>& time_s,
     if (std::isfinite(d) && d > 0) dt.push_back(d);
   }
   if (dt.empty()) throw Error("low-pass: the series has no increasing times");
-  std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
-  const double interval_s = dt[dt.size() / 2];
+  const double interval_s = upperMedian(std::move(dt));
   rep.sample_rate_Hz = 1.0 / interval_s;
   const auto sections = butterworthLowPass(options.order, options.cutoff_Hz, rep.sample_rate_Hz);
   const double max_step_s = options.max_gap_intervals * interval_s;

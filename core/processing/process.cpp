@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/statistics.hpp"
 #include "common/time.hpp"
 #include "geomag/igrf.hpp"
 
@@ -72,19 +73,11 @@ std::vector<double> levelByProfile(const std::vector<double>& value,
   for (std::size_t i = 0; i < n; ++i) {
     if (line[i] >= 0 && std::isfinite(value[i])) per[static_cast<std::size_t>(line[i])].push_back(value[i]);
   }
-  std::vector<double> median(profiles, NAN);
-  for (std::size_t p = 0; p < profiles; ++p) {
-    auto& v = per[p];
-    if (v.empty()) continue;
-    const std::size_t mid = v.size() / 2;
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
-    double m = v[mid];
-    if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid)));
-    median[p] = m;
-  }
+  std::vector<double> level(profiles);
+  for (std::size_t p = 0; p < profiles; ++p) level[p] = median(std::move(per[p]));
   std::vector<double> out(n, NAN);
   for (std::size_t i = 0; i < n; ++i) {
-    if (line[i] >= 0) out[i] = value[i] - median[static_cast<std::size_t>(line[i])];
+    if (line[i] >= 0) out[i] = value[i] - level[static_cast<std::size_t>(line[i])];
   }
   return out;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/statistics.hpp"
 #include "common/units.hpp"
 
 namespace auvmag::processing {
@@ -74,8 +75,7 @@ std::vector<StraightRun> onSurveyAxes(const std::vector<StraightRun>& runs,
     for (const auto& r : runs) {
       if (axisDistance(r.axis_deg, axis) <= tol) lengths.push_back(r.length_m);
     }
-    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-    const double median_m = lengths[lengths.size() / 2];
+    const double median_m = upperMedian(std::move(lengths));
     for (const auto& r : runs) {
       if (axisDistance(r.axis_deg, axis) <= tol &&
           r.length_m >= options.min_length_fraction * median_m) {

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "common/progress.hpp"
+#include "common/statistics.hpp"
 #include "crossovers/crossovers.hpp"
 #include "gridding/interpolate.hpp"
 #include "gridding/utm.hpp"
@@ -117,14 +118,7 @@ std::pair<double, double> quantileRange(const std::vector<const gridding::Grid*>
                  [](double x) { return std::isfinite(x); });
   }
   if (v.empty()) return {kNaN, kNaN};
-  std::sort(v.begin(), v.end());
-  const auto quantile = [&v](double q) {
-    const double at = std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1);
-    const auto below = static_cast<std::size_t>(std::floor(at));
-    const std::size_t above = std::min(below + 1, v.size() - 1);
-    return v[below] + (at - static_cast<double>(below)) * (v[above] - v[below]);
-  };
-  return {quantile(lo), quantile(hi)};
+  return {quantile(v, lo), quantile(std::move(v), hi)};
 }
 
 ReportData buildReport(const project::Project& p, const Progress* progress) {

@@ -5,19 +5,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/statistics.hpp"
+
 namespace auvmag::widgets {
-namespace {
-
-double interpolatedOrderStatistic(const std::vector<double>& sorted, double pct) {
-  const double rank = pct / 100.0 * static_cast<double>(sorted.size() - 1);
-  const auto below = static_cast<std::size_t>(std::floor(rank));
-  const std::size_t above = std::min(below + 1, sorted.size() - 1);
-  const double w = rank - static_cast<double>(below);
-  return (1 - w) * sorted[below] + w * sorted[above];
-}
-
-}  // namespace
-
 std::array<double, 2> percentileRange(const std::vector<double>& values, double low_pct,
                                       double high_pct) {
   if (!(0 <= low_pct && low_pct <= high_pct && high_pct <= 100))
@@ -30,8 +20,7 @@ std::array<double, 2> percentileRange(const std::vector<double>& values, double 
     const double nan = std::numeric_limits<double>::quiet_NaN();
     return {nan, nan};
   }
-  std::sort(finite.begin(), finite.end());
-  return {interpolatedOrderStatistic(finite, low_pct), interpolatedOrderStatistic(finite, high_pct)};
+  return {quantile(finite, low_pct / 100.0), quantile(std::move(finite), high_pct / 100.0)};
 }
 
 bool insidePolygon(const std::vector<MapPoint>& polygon, double east_m, double north_m) {

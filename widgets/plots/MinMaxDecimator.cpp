@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/statistics.hpp"
+
 namespace auvmag::widgets {
 namespace {
 
@@ -234,9 +236,7 @@ double medianInterval(const std::vector<double>& time_s) {
   if (time_s.size() < 2) return std::numeric_limits<double>::quiet_NaN();
   std::vector<double> dt(time_s.size() - 1);
   for (std::size_t i = 1; i < time_s.size(); ++i) dt[i - 1] = time_s[i] - time_s[i - 1];
-  const auto mid = dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2);
-  std::nth_element(dt.begin(), mid, dt.end());
-  return *mid;
+  return upperMedian(std::move(dt));
 }
 
 }  // namespace auvmag::widgets
