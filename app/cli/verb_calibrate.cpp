@@ -8,6 +8,7 @@
 #include "calibration/fom.hpp"
 #include "calibration/fom_quality.hpp"
 #include "calibration/multi_fom.hpp"
+#include "calibration/olsen9_units.hpp"
 #include "calibration/params_json.hpp"
 #include "common/error.hpp"
 #include "common/format.hpp"
@@ -21,7 +22,6 @@ namespace auvmag::cli {
 namespace {
 
 namespace cal = auvmag::calibration;
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 struct CalibrateArgs {
   std::vector<std::string> logs;
@@ -70,15 +70,13 @@ void printReport(const cal::MultiFomResult& r, const std::vector<cal::TimeInterv
                 r.per_fom[i].flagged ? "  (flagged)" : "");
   }
   const cal::FitResult& f = r.final_fit;
-  const auto v = f.params.vector(), sd = f.sigma.vector();
   std::printf("\nparameters (± one sigma)%s\n", r.per_fom.size() > 1 ? "      per FoM:" : "");
   for (int k = 0; k < 9; ++k) {
-    const double scale = (k >= 3 && k < 6) ? kRadToDeg : 1.0;
-    const char* unit = k < 3 ? "   " : (k < 6 ? "deg" : "nT ");
-    std::printf("  %-3s %12.6f ± %-10.6f %s", cal::Olsen9::kNames[k], v[k] * scale,
-                sd[k] * scale, unit);
+    std::printf("  %-3s %12.6f ± %-10.6f %-3s", cal::Olsen9::kNames[k],
+                cal::displayValue(f.params, k), cal::displayValue(f.sigma, k),
+                cal::displayUnit(k));
     if (r.per_fom.size() > 1) {
-      for (const auto& pf : r.per_fom) std::printf(" %12.6f", pf.fit.params.vector()[k] * scale);
+      for (const auto& pf : r.per_fom) std::printf(" %12.6f", cal::displayValue(pf.fit.params, k));
     }
     std::printf("%s\n", f.observability.held[k] ? "  (held)" : "");
   }

@@ -2,6 +2,7 @@ auvmag_core_library(calibration
   SOURCES
   olsen9.cpp olsen9.hpp
   olsen9_cost.cpp olsen9_cost.hpp
+  olsen9_units.cpp olsen9_units.hpp
   fit.cpp fit.hpp
   fom.cpp fom.hpp
   fom_quality.cpp fom_quality.hpp

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "calibration/olsen9_units.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/json_text.hpp"
@@ -15,22 +16,9 @@ namespace {
 
 // Insertion order, so the SPEC keys come first as a reader expects them.
 using json = nlohmann::ordered_json;
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadToDeg = 180.0 / kPi;
-
-json vec3(const Eigen::Vector3d& v, double scale = 1.0) {
-  return json::array({jsonNumber<json>(v[0] * scale), jsonNumber<json>(v[1] * scale),
-                      jsonNumber<json>(v[2] * scale)});
-}
-
 json paramsObject(const FitResult& fit) {
-  json j;
-  j["S"] = vec3(fit.params.S);
-  j["u_deg"] = vec3(fit.params.u_rad, kRadToDeg);
-  j["O_nT"] = vec3(fit.params.O_nT);
-  j["sigma"] = {{"S", vec3(fit.sigma.S)},
-                {"u_deg", vec3(fit.sigma.u_rad, kRadToDeg)},
-                {"O_nT", vec3(fit.sigma.O_nT)}};
+  json j = displayJson<json>(fit.params);
+  j["sigma"] = displayJson<json>(fit.sigma);
   return j;
 }
 
@@ -151,6 +139,16 @@ Eigen::Vector3d readVec3(const json& j, const std::string& name, const std::stri
   return v;
 }
 
+// The groups "S", "u_deg" and "O_nT" of `j`; `prefix` completes their names in messages.
+Olsen9 readDisplayGroups(const json& j, const std::string& name, const std::string& prefix) {
+  Eigen::Matrix<double, 9, 1> values;
+  for (int group = 0; group < Olsen9::kSize; group += 3) {
+    const std::string key = prefix + displayGroup(group);
+    values.segment<3>(group) = readVec3(require(j, name, key), name, key);
+  }
+  return fromDisplayValues(values);
+}
+
 double optionalNumber(const json& j, const char* key) {
   const auto it = j.find(key);
   if (it == j.end() || !it->is_number()) return std::numeric_limits<double>::quiet_NaN();
@@ -236,9 +234,7 @@ CalibrationParams parseParamsJson(const std::string& text, const std::string& na
     bad(name, "model", "expected \"olsen9\"");
   }
   CalibrationParams c;
-  c.params.S = readVec3(require(j, name, "S"), name, "S");
-  c.params.u_rad = readVec3(require(j, name, "u_deg"), name, "u_deg") / kRadToDeg;
-  c.params.O_nT = readVec3(require(j, name, "O_nT"), name, "O_nT");
+  c.params = readDisplayGroups(j, name, "");
   for (int k = 0; k < 3; ++k) {
     if (!(c.params.S[k] > 0.0)) bad(name, "S", "sensitivities must be positive");
   }
@@ -246,9 +242,7 @@ CalibrationParams parseParamsJson(const std::string& text, const std::string& na
   if (!(s2 * s2 + s3 * s3 < 1.0)) bad(name, "u_deg", "sin²u2 + sin²u3 must be below 1");
   const json& sigma = require(j, name, "sigma");
   if (!sigma.is_object()) bad(name, "sigma", "expected an object with S, u_deg, O_nT");
-  c.sigma.S = readVec3(require(sigma, name, "sigma.S"), name, "sigma.S");
-  c.sigma.u_rad = readVec3(require(sigma, name, "sigma.u_deg"), name, "sigma.u_deg") / kRadToDeg;
-  c.sigma.O_nT = readVec3(require(sigma, name, "sigma.O_nT"), name, "sigma.O_nT");
+  c.sigma = readDisplayGroups(sigma, name, "sigma.");
   const json& reference = require(j, name, "reference");
   if (!reference.is_string() ||
       (reference.get<std::string>() != "IGRF-14" && reference.get<std::string>() != "column")) {

@@ -2,12 +2,12 @@
 
 #include <cmath>
 
+#include "calibration/olsen9_units.hpp"
 #include "common/error.hpp"
 
 namespace auvmag::simulation {
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 // What every preset shares: the site, the buried sources and the external field.
 SimulationConfig common() {
@@ -29,11 +29,9 @@ SimulationConfig common() {
 
 calibration::Olsen9 sensor(double s1, double s2, double s3, double u1_deg, double u2_deg,
                            double u3_deg, double o1_nT, double o2_nT, double o3_nT) {
-  calibration::Olsen9 o;
-  o.S = {s1, s2, s3};
-  o.u_rad = Eigen::Vector3d(u1_deg, u2_deg, u3_deg) * kDegToRad;
-  o.O_nT = {o1_nT, o2_nT, o3_nT};
-  return o;
+  Eigen::Matrix<double, 9, 1> values;
+  values << s1, s2, s3, u1_deg, u2_deg, u3_deg, o1_nT, o2_nT, o3_nT;
+  return calibration::fromDisplayValues(values);
 }
 
 Eigen::Matrix3d matrix(double a00, double a01, double a02, double a10, double a11, double a12,

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "calibration/olsen9_units.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/time.hpp"
@@ -13,7 +14,6 @@ namespace auvmag::simulation {
 namespace {
 
 using Json = nlohmann::ordered_json;
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 // Rows are assembled in a buffer and flushed in large blocks: a day-long dive has ~10⁷ fields.
 class RowWriter {
@@ -48,10 +48,6 @@ Json mat(const Eigen::Matrix3d& m) {
   Json rows = Json::array();
   for (int r = 0; r < 3; ++r) rows.push_back(Json::array({m(r, 0), m(r, 1), m(r, 2)}));
   return rows;
-}
-
-Json olsenJson(const calibration::Olsen9& o) {
-  return Json{{"S", vec(o.S)}, {"u_deg", vec(o.u_rad * kRadToDeg)}, {"O_nT", vec(o.O_nT)}};
 }
 
 void reportRow(const Progress* progress, std::size_t i, std::size_t n, const char* stage) {
@@ -148,14 +144,12 @@ std::string truthJson(const SimulatedDive& dive) {
 
   // The parameters a perfect scalar calibration recovers, as in params.json (SPEC §3).
   j["model"] = "olsen9";
-  j["S"] = vec(t.olsen.S);
-  j["u_deg"] = vec(t.olsen.u_rad * kRadToDeg);
-  j["O_nT"] = vec(t.olsen.O_nT);
+  j.update(calibration::displayJson<Json>(t.olsen));
   j["vehicle"] = {{"speed_mps", c.vehicle.speed_mps},
                   {"soft_iron", mat(c.vehicle.soft_iron)},
                   {"hard_iron_nT", vec(c.vehicle.hard_iron_nT)},
                   {"model", "H_mes = S P ((I + soft_iron) H_body + hard_iron_nT) + O + noise"}};
-  j["sensor"] = olsenJson(c.sensor.olsen);
+  j["sensor"] = calibration::displayJson<Json>(c.sensor.olsen);
   Json tones = Json::array();
   for (std::size_t k = 0; k < c.sensor.tones.size(); ++k)
     tones.push_back({{"frequency_Hz", c.sensor.tones[k].frequency_Hz},

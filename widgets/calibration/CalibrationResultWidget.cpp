@@ -12,6 +12,7 @@
 
 #include "calibration/ParameterDisplay.hpp"
 #include "calibration/ParameterStabilityChart.hpp"
+#include "calibration/olsen9_units.hpp"
 #include "common/time.hpp"
 
 namespace auvmag::widgets {
@@ -165,9 +166,9 @@ void CalibrationResultWidget::fillParameters(const calibration::MultiFomResult& 
   const QLocale locale;
   const QColor held_background(255, 243, 205);
   auto cell = [&](const calibration::FitResult& fit, int k, bool flagged) {
-    const double value = parameterDisplayValue(fit.params, k);
-    const double sigma = parameterDisplayValue(fit.sigma, k);
-    const int decimals = parameterDecimals(k);
+    const double value = calibration::displayValue(fit.params, k);
+    const double sigma = calibration::displayValue(fit.sigma, k);
+    const int decimals = calibration::displayDecimals(k);
     QString text = tr("%1 ± %2").arg(locale.toString(value, 'f', decimals),
                                      locale.toString(sigma, 'f', decimals));
     const bool held = fit.observability.held[k];

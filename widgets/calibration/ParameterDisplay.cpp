@@ -2,15 +2,9 @@
 
 #include <QCoreApplication>
 
+#include "calibration/olsen9.hpp"
+
 namespace auvmag::widgets {
-
-double parameterDisplayValue(const calibration::Olsen9& p, int k) {
-  if (k < 3) return p.S[k];
-  if (k < 6) return p.u_rad[k - 3] * kRadToDeg;
-  return p.O_nT[k - 6];
-}
-
-int parameterDecimals(int k) { return k < 3 ? 6 : (k < 6 ? 4 : 2); }
 
 QString parameterUnit(int k) {
   if (k < 3) return {};

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "calibration/ParameterDisplay.hpp"
+#include "calibration/olsen9_units.hpp"
 #include "plots/AxisTicks.hpp"
 
 namespace auvmag::widgets {
@@ -52,11 +53,11 @@ void ParameterStabilityChart::setData(const std::vector<QString>& fom_labels,
   for (std::size_t i = labels_.size(); i < n; ++i) labels_.push_back(QString::number(i + 1));
   for (int k = 0; k < calibration::Olsen9::kSize; ++k) {
     for (const calibration::FomFit& f : result.per_fom) {
-      points_[k].push_back({parameterDisplayValue(f.fit.params, k),
-                            parameterDisplayValue(f.fit.sigma, k),
+      points_[k].push_back({calibration::displayValue(f.fit.params, k),
+                            calibration::displayValue(f.fit.sigma, k),
                             f.flagged, f.fit.observability.held[k]});
     }
-    final_value_[k] = parameterDisplayValue(result.final_fit.params, k);
+    final_value_[k] = calibration::displayValue(result.final_fit.params, k);
   }
   final_source_ = QString::fromStdString(result.final_source);
   has_data_ = n > 0;

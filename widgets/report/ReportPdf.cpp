@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "calibration/olsen9_units.hpp"
 #include "common/error.hpp"
 #include "common/format.hpp"
 #include "common/statistics.hpp"
@@ -24,7 +25,6 @@ namespace {
 
 using figures::Axes;
 constexpr double kDpi = 300;
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 
@@ -334,14 +334,12 @@ class Report {
 
   std::vector<Parameter> parameters(const calibration::Olsen9& p,
                                     const calibration::Olsen9& s) const {
+    const QString units[] = {QString(), tr("°"), tr("nT")};
     std::vector<Parameter> out;
-    for (int k = 0; k < 3; ++k)
-      out.push_back({QStringLiteral("S%1").arg(k + 1), QString(), 6, p.S[k], s.S[k]});
-    for (int k = 0; k < 3; ++k)
-      out.push_back({QStringLiteral("u%1").arg(k + 1), tr("°"), 4, p.u_rad[k] * kRadToDeg,
-                     s.u_rad[k] * kRadToDeg});
-    for (int k = 0; k < 3; ++k)
-      out.push_back({QStringLiteral("O%1").arg(k + 1), tr("nT"), 2, p.O_nT[k], s.O_nT[k]});
+    for (int k = 0; k < calibration::Olsen9::kSize; ++k)
+      out.push_back({QString::fromLatin1(calibration::Olsen9::kNames[k]), units[k / 3],
+                     calibration::displayDecimals(k), calibration::displayValue(p, k),
+                     calibration::displayValue(s, k)});
     return out;
   }
 
