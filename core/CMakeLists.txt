@@ -1,6 +1,6 @@
 # auvmag::core: pure C++ (no Qt, no VTK; tests/core/no_gui_in_core checks it), one static
 # library per concern folder so that the layering is visible and enforced by the linker:
-#   common <- io, geomag <- calibration <- simulation.
+#   common <- io, geomag, geodesy <- calibration <- simulation; common <- display.
 # auvmag::core is all of them, which is what the CLI and the workstation link.
 
 # auvmag_core_library(<concern> SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
@@ -33,6 +33,8 @@ target_compile_definitions(auvmag_common PUBLIC
 
 add_subdirectory(io)
 add_subdirectory(geomag)
+add_subdirectory(geodesy)
+add_subdirectory(display)
 add_subdirectory(calibration)
 add_subdirectory(simulation)
 
@@ -47,6 +49,6 @@ add_subdirectory(report)
 add_library(auvmag_core INTERFACE)
 add_library(auvmag::core ALIAS auvmag_core)
 target_link_libraries(auvmag_core INTERFACE
-  auvmag_common auvmag_io auvmag_geomag auvmag_calibration auvmag_simulation
-  auvmag_processing auvmag_crossovers auvmag_gridding auvmag_export auvmag_continuation
-  auvmag_project auvmag_report)
+  auvmag_common auvmag_io auvmag_geomag auvmag_geodesy auvmag_display auvmag_calibration
+  auvmag_simulation auvmag_processing auvmag_crossovers auvmag_gridding auvmag_export
+  auvmag_continuation auvmag_project auvmag_report)

@@ -54,7 +54,6 @@
 #include "export/geotiff.hpp"
 #include "gridding/interpolate.hpp"
 #include "io/targets.hpp"
-#include "map/LogChannels.hpp"
 #include "map/TrackMapView.hpp"
 #include "map/TrackView3D.hpp"
 #include "plots/TimeSeriesView.hpp"

@@ -4,6 +4,7 @@ auvmag_core_library(io
   dive_log.cpp dive_log.hpp
   file_parser.cpp file_parser.hpp
   format_spec.cpp format_spec.hpp
+  log_channels.cpp log_channels.hpp
   resample.cpp resample.hpp
   targets.cpp targets.hpp
   PUBLIC_LIBS auvmag_common

@@ -18,7 +18,6 @@ auvmag_add_test(widgets/map_view GUI OWN_MAIN
   LIBS auvmag::widgets_map GeographicLib::GeographicLib Qt6::Test)
 vtk_module_autoinit(TARGETS test_widgets_map_view MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
-auvmag_add_test(widgets/map_geometry SOURCES test_map_geometry.cpp LIBS auvmag::widgets_map)
 auvmag_add_benchmark(map_grid SOURCES bench_map_grid.cpp LIBS auvmag::widgets_map)
 vtk_module_autoinit(TARGETS bench_map_grid MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
@@ -35,7 +34,7 @@ auvmag_add_test(widgets/result_views OWN_MAIN
   SOURCES test_result_views.cpp
   LIBS auvmag::widgets_calibration auvmag::widgets_crossovers Qt6::Test nlohmann_json::nlohmann_json)
 
-# widgets/plots: decimator exactness, TimeSeriesView geometry, mouse and rendering (offscreen).
+# widgets/plots: TimeSeriesView geometry, mouse and rendering (offscreen).
 auvmag_add_test(widgets/time_series OWN_MAIN
   SOURCES test_time_series.cpp
   LIBS auvmag::widgets_plots Qt6::Test)

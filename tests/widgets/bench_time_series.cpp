@@ -15,12 +15,12 @@
 #include <random>
 #include <vector>
 
-#include "plots/MinMaxDecimator.hpp"
+#include "display/min_max_decimator.hpp"
 #include "plots/TimeSeriesView.hpp"
 
 namespace {
 
-using auvmag::widgets::MinMaxDecimator;
+using auvmag::display::MinMaxDecimator;
 using auvmag::widgets::TimeSeriesView;
 
 constexpr std::size_t kSamples = 750000;

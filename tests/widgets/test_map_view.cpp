@@ -157,7 +157,7 @@ TestGrid makeGrid() {
 }
 
 // A grid point (UTM, m) in the map's local coordinates, through GeographicLib's UTM inverse.
-auvmag::widgets::LocalProjection::EastNorth gridPointLocal(const TrackMapView& view,
+auvmag::geodesy::LocalProjection::EastNorth gridPointLocal(const TrackMapView& view,
                                                            const TestGrid& t, double east_m,
                                                            double north_m) {
   double lat, lon;

@@ -36,11 +36,20 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "common/error.hpp"
+#include "display/map_geometry.hpp"
 #include "gridding/utm.hpp"
-#include "map/LogChannels.hpp"
-#include "map/MapGeometry.hpp"
+#include "io/log_channels.hpp"
 
 namespace auvmag::widgets {
+
+using display::MapPoint;
+using display::percentileRange;
+using display::pointsInside;
+using geodesy::LocalProjection;
+using io::ChannelInfo;
+using io::channelValues;
+using io::numericChannels;
+
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

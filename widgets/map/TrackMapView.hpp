@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "crossovers/crossovers.hpp"
+#include "geodesy/local_projection.hpp"
 #include "gridding/grid.hpp"
 #include "io/dive_log.hpp"
 #include "io/targets.hpp"
-#include "map/LocalProjection.hpp"
 #include "vtk/VtkOpenGLWidget.hpp"
 
 namespace auvmag::widgets {
@@ -104,10 +104,10 @@ class TrackMapView : public VtkOpenGLWidget {
   QImage renderImage();
 
   /// The projection of the current log (centred on its position bounding box).
-  const LocalProjection& projection() const;
+  const geodesy::LocalProjection& projection() const;
   static std::array<double, 3> backgroundColour();
   /// The map point under a widget position (device-independent pixels, origin top left).
-  LocalProjection::EastNorth mapPointAt(const QPointF& position) const;
+  geodesy::LocalProjection::EastNorth mapPointAt(const QPointF& position) const;
 
  public slots:
   /// Fits the whole track into the view.

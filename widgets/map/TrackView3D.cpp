@@ -24,6 +24,9 @@
 #include "common/units.hpp"
 
 namespace auvmag::widgets {
+
+using geodesy::LocalProjection;
+
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

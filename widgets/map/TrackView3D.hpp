@@ -8,8 +8,8 @@
 #include <array>
 #include <memory>
 
+#include "geodesy/local_projection.hpp"
 #include "io/dive_log.hpp"
-#include "map/LocalProjection.hpp"
 #include "vtk/VtkOpenGLWidget.hpp"
 
 namespace auvmag::widgets {
@@ -28,7 +28,7 @@ class TrackView3D : public VtkOpenGLWidget {
   void setVerticalExaggeration(double factor);
   double verticalExaggeration() const;
 
-  const LocalProjection& projection() const;
+  const geodesy::LocalProjection& projection() const;
   /// The scene point (east, north, up × exaggeration in m) of a sample; NaN when the sample has
   /// no position or depth.
   std::array<double, 3> scenePoint(std::size_t sample) const;

@@ -13,10 +13,19 @@
 #include <stdexcept>
 #include <string>
 
+#include "display/min_max_decimator.hpp"
 #include "plots/AxisTicks.hpp"
-#include "plots/MinMaxDecimator.hpp"
 
 namespace auvmag::widgets {
+
+using display::ColumnExtent;
+using display::columnBoundaries;
+using display::columnExtents;
+using display::medianInterval;
+using display::MinMax;
+using display::MinMaxDecimator;
+using display::PixelColumns;
+using display::samplesJoin;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

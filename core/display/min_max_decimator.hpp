@@ -1,13 +1,13 @@
 #pragma once
 // Min/max decimation for time-series plots (the PlotJuggler approach): a pixel column shows the
 // extreme values of the samples it covers, so a dive of ~10^6 samples draws ~one vertical line per
-// column instead of every point, and no spike is lost. Qt-free.
+// column instead of every point, and no spike is lost.
 
 #include <cstddef>
 #include <limits>
 #include <vector>
 
-namespace auvmag::widgets {
+namespace auvmag::display {
 
 /// Extremes of the finite samples of a range; min and max are NaN when count is 0.
 struct MinMax {
@@ -98,4 +98,4 @@ bool samplesJoin(const std::vector<double>& time_s, std::size_t i, std::size_t j
 /// Median spacing of a sorted time vector (NaN for fewer than two samples).
 double medianInterval(const std::vector<double>& time_s);
 
-}  // namespace auvmag::widgets
+}  // namespace auvmag::display

@@ -1,12 +1,12 @@
 #pragma once
-// The numeric channels of a DiveLog the views can show, with their units.
+// The numeric channels of a DiveLog a view can show, with their units.
 
 #include <string>
 #include <vector>
 
 #include "io/dive_log.hpp"
 
-namespace auvmag::widgets {
+namespace auvmag::io {
 
 struct ChannelInfo {
   std::string name;  ///< SPEC §1 spelling, or a derived name ("mag_total")
@@ -15,9 +15,9 @@ struct ChannelInfo {
 
 /// Channels present in the log, in SPEC order. "time" is shown as seconds since the first
 /// sample; "mag_total" is |(mag_x, mag_y, mag_z)|, present when all three components are.
-std::vector<ChannelInfo> numericChannels(const io::DiveLog& log);
+std::vector<ChannelInfo> numericChannels(const DiveLog& log);
 
 /// One value per sample (NaN where the channel has none); empty if the log has no such channel.
-std::vector<double> channelValues(const io::DiveLog& log, const std::string& name);
+std::vector<double> channelValues(const DiveLog& log, const std::string& name);
 
-}  // namespace auvmag::widgets
+}  // namespace auvmag::io

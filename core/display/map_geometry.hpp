@@ -1,11 +1,11 @@
 #pragma once
-// The Qt-free numerics of the map views: saturated colour ranges and lasso hit tests.
+// The numerics of the map views: saturated colour ranges and lasso hit tests.
 
 #include <array>
 #include <cstddef>
 #include <vector>
 
-namespace auvmag::widgets {
+namespace auvmag::display {
 
 /// The low_pct and high_pct percentiles (0 … 100) of the finite values, linearly interpolated
 /// between order statistics (NumPy's default): (0, 100) is (min, max). NaN, NaN when no value
@@ -28,4 +28,4 @@ std::vector<std::size_t> pointsInside(const std::vector<MapPoint>& polygon,
                                       const std::vector<double>& east_m,
                                       const std::vector<double>& north_m);
 
-}  // namespace auvmag::widgets
+}  // namespace auvmag::display

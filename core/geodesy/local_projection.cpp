@@ -1,8 +1,8 @@
-#include "map/LocalProjection.hpp"
+#include "geodesy/local_projection.hpp"
 
 #include <cmath>
 
-namespace auvmag::widgets {
+namespace auvmag::geodesy {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -37,4 +37,4 @@ LocalProjection::LatLon LocalProjection::toGeographic(double east_m, double nort
   return {lat0_deg + north_m / r.meridian_m * 180 / kPi, std::remainder(lon_deg, 360.0)};
 }
 
-}  // namespace auvmag::widgets
+}  // namespace auvmag::geodesy

@@ -3,7 +3,7 @@
 // projection with the WGS84 radii of curvature at the centre. Good to well under 0.1 % over a
 // few kilometres, which is what a single dive covers; the map products use UTM instead.
 
-namespace auvmag::widgets {
+namespace auvmag::geodesy {
 
 struct LocalProjection {
   double lat0_deg = 0;
@@ -24,4 +24,4 @@ struct LocalProjection {
   LatLon toGeographic(double east_m, double north_m) const;
 };
 
-}  // namespace auvmag::widgets
+}  // namespace auvmag::geodesy

@@ -1,11 +1,11 @@
-#include "plots/MinMaxDecimator.hpp"
+#include "display/min_max_decimator.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "common/statistics.hpp"
 
-namespace auvmag::widgets {
+namespace auvmag::display {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -239,4 +239,4 @@ double medianInterval(const std::vector<double>& time_s) {
   return upperMedian(std::move(dt));
 }
 
-}  // namespace auvmag::widgets
+}  // namespace auvmag::display

@@ -1,4 +1,4 @@
-#include "map/MapGeometry.hpp"
+#include "display/map_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "common/statistics.hpp"
 
-namespace auvmag::widgets {
+namespace auvmag::display {
 std::array<double, 2> percentileRange(const std::vector<double>& values, double low_pct,
                                       double high_pct) {
   if (!(0 <= low_pct && low_pct <= high_pct && high_pct <= 100))
@@ -52,4 +52,4 @@ std::vector<std::size_t> pointsInside(const std::vector<MapPoint>& polygon,
   return inside;
 }
 
-}  // namespace auvmag::widgets
+}  // namespace auvmag::display

@@ -1,32 +1,32 @@
-#include "map/LogChannels.hpp"
+#include "io/log_channels.hpp"
 
 #include <cmath>
 
-namespace auvmag::widgets {
+namespace auvmag::io {
 namespace {
 
 struct StoredChannel {
   const char* name;
   const char* unit;
-  std::vector<double> io::DiveLog::*member;
+  std::vector<double> DiveLog::*member;
 };
 
 const StoredChannel kStored[] = {
-    {"lat", "°", &io::DiveLog::lat_deg},         {"lon", "°", &io::DiveLog::lon_deg},
-    {"depth", "m", &io::DiveLog::depth_m},       {"altitude", "m", &io::DiveLog::altitude_m},
-    {"heading", "°", &io::DiveLog::heading_deg}, {"pitch", "°", &io::DiveLog::pitch_deg},
-    {"roll", "°", &io::DiveLog::roll_deg},       {"mag_x", "nT", &io::DiveLog::mag_x_nT},
-    {"mag_y", "nT", &io::DiveLog::mag_y_nT},     {"mag_z", "nT", &io::DiveLog::mag_z_nT},
-    {"temp", "°C", &io::DiveLog::temp_degC},     {"f_ref", "nT", &io::DiveLog::f_ref_nT},
+    {"lat", "°", &DiveLog::lat_deg},         {"lon", "°", &DiveLog::lon_deg},
+    {"depth", "m", &DiveLog::depth_m},       {"altitude", "m", &DiveLog::altitude_m},
+    {"heading", "°", &DiveLog::heading_deg}, {"pitch", "°", &DiveLog::pitch_deg},
+    {"roll", "°", &DiveLog::roll_deg},       {"mag_x", "nT", &DiveLog::mag_x_nT},
+    {"mag_y", "nT", &DiveLog::mag_y_nT},     {"mag_z", "nT", &DiveLog::mag_z_nT},
+    {"temp", "°C", &DiveLog::temp_degC},     {"f_ref", "nT", &DiveLog::f_ref_nT},
 };
 
-bool hasVectorField(const io::DiveLog& log) {
+bool hasVectorField(const DiveLog& log) {
   return !log.mag_x_nT.empty() && !log.mag_y_nT.empty() && !log.mag_z_nT.empty();
 }
 
 }  // namespace
 
-std::vector<ChannelInfo> numericChannels(const io::DiveLog& log) {
+std::vector<ChannelInfo> numericChannels(const DiveLog& log) {
   std::vector<ChannelInfo> channels;
   if (log.size() == 0) return channels;
   channels.push_back({"time", "s"});
@@ -37,7 +37,7 @@ std::vector<ChannelInfo> numericChannels(const io::DiveLog& log) {
   return channels;
 }
 
-std::vector<double> channelValues(const io::DiveLog& log, const std::string& name) {
+std::vector<double> channelValues(const DiveLog& log, const std::string& name) {
   if (log.size() == 0) return {};
   if (name == "time") {
     std::vector<double> elapsed_s(log.size());
@@ -62,4 +62,4 @@ std::vector<double> channelValues(const io::DiveLog& log, const std::string& nam
   return {};
 }
 
-}  // namespace auvmag::widgets
+}  // namespace auvmag::io

@@ -1,4 +1,4 @@
-// The map's Qt-free numerics: saturation percentiles (NumPy's linear interpolation) and the
+// The map's numerics: saturation percentiles (NumPy's linear interpolation) and the
 // lasso's even-odd point-in-polygon rule.
 #include <catch2/catch.hpp>
 
@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "map/MapGeometry.hpp"
+#include "display/map_geometry.hpp"
 
-using namespace auvmag::widgets;
+using namespace auvmag::display;
 
 TEST_CASE("Percentiles interpolate linearly between order statistics, ignoring NaN") {
   const double nan = std::numeric_limits<double>::quiet_NaN();

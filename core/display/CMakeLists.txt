@@ -1,0 +1,5 @@
+auvmag_core_library(display
+  SOURCES
+    min_max_decimator.cpp min_max_decimator.hpp
+    map_geometry.cpp map_geometry.hpp
+  PUBLIC_LIBS auvmag_common)

@@ -1,0 +1,4 @@
+auvmag_core_library(geodesy
+  SOURCES
+    local_projection.cpp local_projection.hpp
+  PUBLIC_LIBS auvmag_common)
