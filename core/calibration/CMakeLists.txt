@@ -11,4 +11,4 @@ auvmag_core_library(calibration
   params_json.cpp params_json.hpp
   # Ceres is public: olsen9_cost.hpp derives from ceres::CostFunction (GradientChecker tests).
   PUBLIC_LIBS auvmag_io auvmag_geomag Ceres::ceres
-  PRIVATE_LIBS nlohmann_json::nlohmann_json GeographicLib::GeographicLib)
+  PRIVATE_LIBS auvmag_geodesy nlohmann_json::nlohmann_json)

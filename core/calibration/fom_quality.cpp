@@ -8,14 +8,12 @@
 #include "common/error.hpp"
 #include "common/time.hpp"
 #include "common/units.hpp"
+#include "geodesy/local_projection.hpp"
 #include "geomag/igrf.hpp"
 
 namespace auvmag::calibration {
 namespace {
 
-// Mean Earth radius (IUGG): the local equirectangular projection is exact to well under a
-// metre over the few hundred metres of a manoeuvre.
-constexpr double kEarthRadius_m = 6371008.8;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void range(const std::vector<double>& v, std::size_t begin, std::size_t end, double& lo,
@@ -75,8 +73,9 @@ FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t 
     if (std::isfinite(lat_lo) && std::isfinite(lon_lo)) {
       q.has_position = true;
       const double lat0 = 0.5 * (lat_lo + lat_hi), lon0 = 0.5 * (lon_lo + lon_hi);
-      q.extent_north_m = degToRad(lat_hi - lat_lo) * kEarthRadius_m;
-      q.extent_east_m = degToRad(lon_hi - lon_lo) * kEarthRadius_m * std::cos(degToRad(lat0));
+      const geodesy::LocalProjection local(lat0, lon0);
+      q.extent_north_m = local.toLocal(lat_hi, lon0).north_m - local.toLocal(lat_lo, lon0).north_m;
+      q.extent_east_m = local.toLocal(lat0, lon_hi).east_m - local.toLocal(lat0, lon_lo).east_m;
       q.footprint_m = std::hypot(q.extent_east_m, q.extent_north_m);
       const double depth =
           std::isfinite(q.depth_min_m) ? 0.5 * (q.depth_min_m + q.depth_max_m) : 0.0;
@@ -84,13 +83,17 @@ FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t 
       const auto& igrf = geomag::Igrf::igrf14();
       if (year >= igrf.firstYear() && year <= igrf.lastYear()) {
         const double step_m = 100.0;
-        const double dlat = radToDeg(step_m / kEarthRadius_m);
-        const double dlon = dlat / std::cos(degToRad(lat0));
+        const auto north = local.toGeographic(0, step_m), south = local.toGeographic(0, -step_m);
+        const auto east = local.toGeographic(step_m, 0), west = local.toGeographic(-step_m, 0);
         const std::vector<geomag::GeodeticPoint> points = {
-            {lat_lo, lon_lo, -depth},      {lat_lo, lon_hi, -depth},
-            {lat_hi, lon_lo, -depth},      {lat_hi, lon_hi, -depth},
-            {lat0 + dlat, lon0, -depth},   {lat0 - dlat, lon0, -depth},
-            {lat0, lon0 + dlon, -depth},   {lat0, lon0 - dlon, -depth}};
+            {lat_lo, lon_lo, -depth},
+            {lat_lo, lon_hi, -depth},
+            {lat_hi, lon_lo, -depth},
+            {lat_hi, lon_hi, -depth},
+            {north.lat_deg, north.lon_deg, -depth},
+            {south.lat_deg, south.lon_deg, -depth},
+            {east.lat_deg, east.lon_deg, -depth},
+            {west.lat_deg, west.lon_deg, -depth}};
         const std::vector<double> f = igrf.totalField(points, {year});
         q.igrf_range_nT = *std::max_element(f.begin(), f.begin() + 4) -
                           *std::min_element(f.begin(), f.begin() + 4);

@@ -18,8 +18,8 @@ struct FomQuality {
   double duration_s = 0;
 
   bool has_position = false;
-  /// Extent of the track in a local east/north plane about its first point (m), and the
-  /// diagonal of that box (the footprint).
+  /// Extent of the track's latitude/longitude box in local east/north metres about its centre
+  /// (geodesy::LocalProjection), and the diagonal of that box (the footprint).
   double extent_east_m = 0, extent_north_m = 0, footprint_m = 0;
   double depth_min_m = 0, depth_max_m = 0;
 

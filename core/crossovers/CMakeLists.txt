@@ -3,4 +3,4 @@ auvmag_core_library(crossovers
   crossovers.cpp crossovers.hpp
   statistics.cpp statistics.hpp
   PUBLIC_LIBS auvmag_processing
-  PRIVATE_LIBS GeographicLib::GeographicLib nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS auvmag_geodesy nlohmann_json::nlohmann_json)

@@ -1,21 +1,17 @@
 #include "crossovers/crossovers.hpp"
 
-#include <GeographicLib/TransverseMercator.hpp>
-#include <GeographicLib/UTMUPS.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <exception>
 #include <limits>
 
 #include "common/error.hpp"
+#include "geodesy/local_projection.hpp"
 
 namespace auvmag::crossovers {
 namespace {
 
-/// Samples projected to metres about the survey's centre (centring keeps the intersection
-/// arithmetic well away from the 500 km false easting's rounding).
+/// Samples in local metres about the survey's centre; samples off the profiles are NaN.
 struct Plane {
   std::vector<double> x_m, y_m;
 };
@@ -27,57 +23,23 @@ bool onProfile(const TrackColumns& c, std::size_t i) {
 
 Plane project(const TrackColumns& c, const Progress* progress) {
   const std::size_t n = c.time_s->size();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> lat(n, nan), lon(n, nan);
   double lat_lo = 90, lat_hi = -90, lon_lo = 180, lon_hi = -180;
   for (std::size_t i = 0; i < n; ++i) {
     if (!onProfile(c, i)) continue;
-    lat_lo = std::min(lat_lo, (*c.lat_deg)[i]);
-    lat_hi = std::max(lat_hi, (*c.lat_deg)[i]);
-    lon_lo = std::min(lon_lo, (*c.lon_deg)[i]);
-    lon_hi = std::max(lon_hi, (*c.lon_deg)[i]);
+    lat[i] = (*c.lat_deg)[i];
+    lon[i] = (*c.lon_deg)[i];
+    lat_lo = std::min(lat_lo, lat[i]);
+    lat_hi = std::max(lat_hi, lat[i]);
+    lon_lo = std::min(lon_lo, lon[i]);
+    lon_hi = std::max(lon_hi, lon[i]);
   }
-  Plane p;
-  p.x_m.assign(n, std::numeric_limits<double>::quiet_NaN());
-  p.y_m.assign(n, std::numeric_limits<double>::quiet_NaN());
-  if (lat_lo > lat_hi) return p;
   if (lat_lo < -90 || lat_hi > 90) throw Error("crossovers: latitude outside ±90°");
-  const double lat_c = 0.5 * (lat_lo + lat_hi), lon_c = 0.5 * (lon_lo + lon_hi);
-  const int zone = GeographicLib::UTMUPS::StandardZone(lat_c, lon_c);
-  // UPS zone 0 near the poles: the transverse Mercator about the centre still keeps the tracks
-  // straight over a survey's extent.
-  const double lon0 = zone > 0 ? 6.0 * zone - 183.0 : lon_c;
-  const GeographicLib::TransverseMercator& tm = GeographicLib::TransverseMercator::UTM();
-  double x0 = 0, y0 = 0, gamma = 0, k = 0;
-  tm.Forward(lon0, lat_c, lon_c, x0, y0, gamma, k);
-  // The exact projection costs a quarter of a microsecond a sample, most of the crossover time
-  // of a survey. Consecutive samples are close, so each is carried from the last exactly
-  // projected one (a knot) by the projection's Jacobian there; the neglected second-order term,
-  // |d|² tan(lat) / 2R, stays below 1 µm while the knot is within kKnotDeg.
-  constexpr double kKnotDeg = 2e-5;  // ≈ 2 m
-  constexpr double kStepDeg = 1e-6;  // finite-difference step of the Jacobian
-  double knot_lat = std::numeric_limits<double>::quiet_NaN(), knot_lon = knot_lat;
-  double kx = 0, ky = 0, dx_dlat = 0, dy_dlat = 0, dx_dlon = 0, dy_dlon = 0;
-  const std::size_t chunk = 1 << 16;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i % chunk == 0 && progress) progress->update(0.3 * double(i) / double(n), "projecting");
-    if (!onProfile(c, i)) continue;
-    const double lat = (*c.lat_deg)[i], lon = (*c.lon_deg)[i];
-    if (!(std::abs(lat - knot_lat) + std::abs(lon - knot_lon) < kKnotDeg)) {
-      knot_lat = lat;
-      knot_lon = lon;
-      double x1 = 0, y1 = 0;
-      tm.Forward(lon0, lat, lon, kx, ky, gamma, k);
-      const double lat1 = lat + (lat > 0 ? -kStepDeg : kStepDeg);  // stays within ±90°
-      tm.Forward(lon0, lat1, lon, x1, y1, gamma, k);
-      dx_dlat = (x1 - kx) / (lat1 - lat);
-      dy_dlat = (y1 - ky) / (lat1 - lat);
-      tm.Forward(lon0, lat, lon + kStepDeg, x1, y1, gamma, k);
-      dx_dlon = (x1 - kx) / kStepDeg;
-      dy_dlon = (y1 - ky) / kStepDeg;
-    }
-    const double dlat = lat - knot_lat, dlon = lon - knot_lon;
-    p.x_m[i] = kx + dx_dlat * dlat + dx_dlon * dlon - x0;
-    p.y_m[i] = ky + dy_dlat * dlat + dy_dlon * dlon - y0;
-  }
+  Plane p;
+  const geodesy::LocalProjection local(0.5 * (lat_lo + lat_hi), 0.5 * (lon_lo + lon_hi));
+  const Progress stage = stageProgress(progress, 0.0, 0.3);
+  local.toLocal(lat, lon, p.x_m, p.y_m, &stage);
   return p;
 }
 
@@ -142,14 +104,7 @@ CrossoverResult findCrossovers(const TrackColumns& c, const std::string& field_n
   result.field = field_name;
   result.line_names = *c.line_names;
 
-  Plane plane;
-  try {
-    plane = project(c, progress);
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception& e) {  // GeographicLib::GeographicErr
-    throw Error(std::string("crossovers: cannot project the positions: ") + e.what());
-  }
+  const Plane plane = project(c, progress);
   const std::vector<double>& x = plane.x_m;
   const std::vector<double>& y = plane.y_m;
   const std::vector<std::int32_t>& line = *c.line;

@@ -3,8 +3,8 @@
 // of the seabed was measured twice, so the difference of the two values measures what the
 // processing left uncorrected (levelling, heading effect, diurnal variation, noise).
 //
-// Geometry: positions are projected with the transverse Mercator projection of the UTM zone of
-// the survey's centre (GeographicLib, continuous across the equator), each profile becomes the
+// Geometry: positions are projected to local metres about the survey's centre
+// (geodesy::LocalProjection, continuous across the equator), each profile becomes the
 // polyline through its consecutive samples, and the segments of different profiles are
 // intersected with the help of a uniform grid of buckets, so the cost grows with the number of
 // samples and crossings, not with the number of profile pairs.
@@ -55,8 +55,8 @@ struct TrackColumns {
 /// Every crossing of two different profiles. Consecutive samples of the same profile are joined
 /// by a segment; a crossing exactly at a sample is found once. Segments that are parallel or
 /// collinear give no crossing point (an overlap of two profiles is not a crossing). Throws Error
-/// for arrays of unequal length or positions the projection cannot take; reports progress and
-/// honours cancellation.
+/// for arrays of unequal length or latitudes beyond ±90°; reports progress and honours
+/// cancellation.
 CrossoverResult findCrossovers(const TrackColumns& columns, const std::string& field_name,
                                const Progress* progress = nullptr);
 

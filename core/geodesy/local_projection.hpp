@@ -1,14 +1,19 @@
 #pragma once
-// Latitude/longitude to local east/north metres around a centre point: an equirectangular
-// projection with the WGS84 radii of curvature at the centre. Good to well under 0.1 % over a
-// few kilometres, which is what a single dive covers; the map products use UTM instead.
+// Latitude/longitude to east/north metres about a centre point, for everything measured in
+// metres within one survey or manoeuvre: profile straightness and length, FoM footprints,
+// crossing geometry, the map views. A transverse Mercator projection of the WGS84 ellipsoid
+// (GeographicLib) with unit scale on the centre's meridian: distances are true to 1 + x²/2R²,
+// under 1e-6 within 9 km of that meridian, and straight tracks stay straight. The gridded
+// products use the survey's UTM zone instead (gridding/utm.hpp).
+
+#include <vector>
+
+#include "common/progress.hpp"
 
 namespace auvmag::geodesy {
 
-struct LocalProjection {
-  double lat0_deg = 0;
-  double lon0_deg = 0;
-
+class LocalProjection {
+ public:
   struct EastNorth {
     double east_m = 0;
     double north_m = 0;
@@ -19,9 +24,30 @@ struct LocalProjection {
     double lon_deg = 0;
   };
 
+  /// About (0°, 0°).
+  LocalProjection() = default;
+  /// About (lat0_deg, lon0_deg), which maps to (0, 0).
+  LocalProjection(double lat0_deg, double lon0_deg);
+
+  double lat0_deg() const { return lat0_deg_; }
+  double lon0_deg() const { return lon0_deg_; }
+
+  /// One point, exactly; across the antimeridian the short way round.
   EastNorth toLocal(double lat_deg, double lon_deg) const;
-  /// The inverse of toLocal (longitude in [-180, 180)).
+  /// The inverse of toLocal (longitude in [-180°, 180°]).
   LatLon toGeographic(double east_m, double north_m) const;
+
+  /// Every sample of a track (NaN positions give NaN), within 1 µm of toLocal at a fraction of
+  /// its cost: a sample is carried from the last exactly projected one, a few metres away at
+  /// most, by the projection's Jacobian there. Progress is reported as "projecting".
+  void toLocal(const std::vector<double>& lat_deg, const std::vector<double>& lon_deg,
+               std::vector<double>& east_m, std::vector<double>& north_m,
+               const Progress* progress = nullptr) const;
+
+ private:
+  double lat0_deg_ = 0;
+  double lon0_deg_ = 0;
+  double north0_m_ = 0;  ///< the centre's northing from the equator on its meridian
 };
 
 }  // namespace auvmag::geodesy

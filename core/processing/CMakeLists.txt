@@ -6,4 +6,4 @@ auvmag_core_library(processing
   iaga2002.cpp iaga2002.hpp
   process.cpp process.hpp
   PUBLIC_LIBS auvmag_calibration auvmag_io auvmag_geomag
-  PRIVATE_LIBS FastFloat::fast_float)
+  PRIVATE_LIBS auvmag_geodesy FastFloat::fast_float)

@@ -7,14 +7,9 @@
 #include "common/error.hpp"
 #include "common/statistics.hpp"
 #include "common/units.hpp"
+#include "geodesy/local_projection.hpp"
 
 namespace auvmag::processing {
-namespace {
-
-constexpr double kEarthRadius_m = 6371008.8;
-
-}  // namespace
-
 namespace {
 
 struct StraightRun {
@@ -110,8 +105,7 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
   if (!pitch_deg.empty() && pitch_deg.size() != n) throw Error("profile detection: pitch has the wrong length");
   Profiles p;
   p.line.assign(n, -1);
-  // Local east/north metres about the first fix: the distortion over a survey of a few km is
-  // far below what matters for straightness.
+  // Local east/north metres about the first fix.
   double lat0 = NAN, lon0 = NAN;
   for (std::size_t i = 0; i < n && !std::isfinite(lat0); ++i) {
     if (std::isfinite(lat_deg[i]) && std::isfinite(lon_deg[i])) {
@@ -120,13 +114,10 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
     }
   }
   if (!std::isfinite(lat0)) return p;
-  const double kx = degToRad(kEarthRadius_m * std::cos(degToRad(lat0)));
-  const double ky = degToRad(kEarthRadius_m);
-  std::vector<double> x(n), y(n);
+  std::vector<double> x, y;
+  geodesy::LocalProjection(lat0, lon0).toLocal(lat_deg, lon_deg, x, y);
   std::vector<bool> ok(n);
   for (std::size_t i = 0; i < n; ++i) {
-    x[i] = (lon_deg[i] - lon0) * kx;
-    y[i] = (lat_deg[i] - lat0) * ky;
     ok[i] = std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(time_s[i]);
   }
   // Contiguous blocks (no gap, no missing fix); the course is formed only within a block.

@@ -1,6 +1,7 @@
 add_subdirectory(common)
 add_subdirectory(io)
 add_subdirectory(geomag)
+add_subdirectory(geodesy)
 add_subdirectory(display)
 add_subdirectory(calibration)
 add_subdirectory(simulation)

@@ -567,13 +567,22 @@ TEST_CASE("Without a log the projection centres on the grid; coordinates read in
   GeographicLib::UTMUPS::Reverse(t.zone.zone, t.zone.northern,
                                  t.grid->west_m + 16 * t.grid->cell_m,
                                  t.grid->north_m - 13 * t.grid->cell_m, lat, lon);
-  CHECK(view.projection().lat0_deg == Approx(lat).margin(1e-9));
-  CHECK(view.projection().lon0_deg == Approx(lon).margin(1e-9));
+  CHECK(view.projection().lat0_deg() == Approx(lat).margin(1e-9));
+  CHECK(view.projection().lon0_deg() == Approx(lon).margin(1e-9));
   show(view, 700, 500);
   const QImage image = frame(view);
-  // The grid fills the fitted view: its centre cell is at about the map's centre.
+  // The grid fills the fitted view: its centre, the corner shared by cells 15–16 × 12–13 (where
+  // the pixel's colour is any of the four's), is the map's centre, and the centre of cell
+  // (16, 13) is within a cell of it in that cell's colour.
   const QPointF centre = toImage(view.renderer(), 0, 0, 0, image.height());
-  CHECK(colourDistance(image.pixel(rounded(centre)), view.gridColourOf(t.value(16, 13))) <= 6);
+  const auto cell = gridPointLocal(view, t, t.grid->centreEast(16), t.grid->centreNorth(13));
+  const QPointF cell_centre =
+      toImage(view.renderer(), cell.east_m, cell.north_m, 0, image.height());
+  const QPointF cell_east = toImage(view.renderer(), t.grid->cell_m, 0, 0, image.height());
+  CHECK(std::hypot(cell_centre.x() - centre.x(), cell_centre.y() - centre.y()) <
+        cell_east.x() - centre.x());
+  CHECK(colourDistance(image.pixel(rounded(cell_centre)), view.gridColourOf(t.value(16, 13))) <=
+        6);
   view.setGrid(nullptr, {}, {});
   CHECK(std::isnan(view.gridColourRange()[0]));
   const QImage cleared = frame(view);

@@ -667,17 +667,13 @@ void TrackMapView::rebuildTrack() {
       lon_max = std::max(lon_max, lon);
     }
     if (lat_min <= lat_max) s.projection = {0.5 * (lat_min + lat_max), 0.5 * (lon_min + lon_max)};
-    s.sample_east_m.assign(log->size(), kNaN);
-    s.sample_north_m.assign(log->size(), kNaN);
+    s.projection.toLocal(log->lat_deg, log->lon_deg, s.sample_east_m, s.sample_north_m);
 
     s.extent_m = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
                   std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
     for (std::size_t i = 0; i < log->size(); ++i) {
-      const double lat = log->lat_deg[i], lon = log->lon_deg[i];
-      if (!std::isfinite(lat) || !std::isfinite(lon)) continue;
-      const auto en = s.projection.toLocal(lat, lon);
-      s.sample_east_m[i] = en.east_m;
-      s.sample_north_m[i] = en.north_m;
+      const LocalProjection::EastNorth en{s.sample_east_m[i], s.sample_north_m[i]};
+      if (!std::isfinite(en.east_m)) continue;
       s.extent_m = {std::min(s.extent_m[0], en.east_m), std::max(s.extent_m[1], en.east_m),
                     std::min(s.extent_m[2], en.north_m), std::max(s.extent_m[3], en.north_m)};
     }

@@ -215,6 +215,8 @@ void TrackView3D::rebuild() {
       run.clear();
     };
     s.points.assign(log->size(), {kNaN, kNaN, kNaN});
+    std::vector<double> east_m, north_m;
+    s.projection.toLocal(log->lat_deg, log->lon_deg, east_m, north_m);
     for (std::size_t i = 0; i < log->size(); ++i) {
       const double lat = log->lat_deg[i], lon = log->lon_deg[i], depth = log->depth_m[i];
       if (!std::isfinite(lat) || !std::isfinite(lon) || !std::isfinite(depth)) {
@@ -222,8 +224,7 @@ void TrackView3D::rebuild() {
         flush(seabed_run, seabed_lines);
         continue;
       }
-      const auto en = s.projection.toLocal(lat, lon);
-      s.points[i] = {en.east_m, en.north_m, -depth * s.exaggeration};
+      s.points[i] = {east_m[i], north_m[i], -depth * s.exaggeration};
       track_run.push_back(track_points->InsertNextPoint(s.points[i].data()));
       depths->InsertNextValue(depth);
       z_min_m = std::min(z_min_m, -depth);
@@ -232,7 +233,7 @@ void TrackView3D::rebuild() {
       if (std::isfinite(altitude)) {
         const double bottom = -(depth + altitude);
         seabed_run.push_back(
-            seabed_points->InsertNextPoint(en.east_m, en.north_m, bottom * s.exaggeration));
+            seabed_points->InsertNextPoint(east_m[i], north_m[i], bottom * s.exaggeration));
         z_min_m = std::min(z_min_m, bottom);
       } else {
         flush(seabed_run, seabed_lines);
