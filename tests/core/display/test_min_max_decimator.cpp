@@ -4,22 +4,23 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <random>
 #include <vector>
 
-#include "common/units.hpp"
 #include "display/min_max_decimator.hpp"
+#include "test_series.hpp"
 
 using auvmag::display::ColumnExtent;
 using auvmag::display::MinMax;
 using auvmag::display::MinMaxDecimator;
 using auvmag::display::PixelColumns;
+using auvmag::testing::sine;
+using auvmag::testing::times;
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kT0 = 1781000000.0;  // 2026-06-09 10:13:20 UTC
+constexpr double kT0 = auvmag::testing::kSeriesT0_s;
 
 MinMax bruteForce(const std::vector<double>& v, std::size_t begin, std::size_t end) {
   MinMax r;
@@ -33,20 +34,6 @@ MinMax bruteForce(const std::vector<double>& v, std::size_t begin, std::size_t e
 }
 
 bool sameValue(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
-
-std::shared_ptr<std::vector<double>> times(std::size_t n, double rate_Hz, double t0_s = kT0) {
-  auto t = std::make_shared<std::vector<double>>(n);
-  for (std::size_t i = 0; i < n; ++i) (*t)[i] = t0_s + static_cast<double>(i) / rate_Hz;
-  return t;
-}
-
-std::shared_ptr<std::vector<double>> sine(const std::vector<double>& t, double period_s,
-                                          double amplitude = 1, double offset = 0) {
-  auto v = std::make_shared<std::vector<double>>(t.size());
-  for (std::size_t i = 0; i < t.size(); ++i)
-    (*v)[i] = offset + amplitude * std::sin(2 * auvmag::kPi * (t[i] - kT0) / period_s);
-  return v;
-}
 
 }  // namespace
 
