@@ -2,7 +2,6 @@
 
 #include <GeographicLib/Constants.hpp>
 #include <GeographicLib/TransverseMercator.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>

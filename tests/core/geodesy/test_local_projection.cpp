@@ -1,5 +1,4 @@
 #include <GeographicLib/Geodesic.hpp>
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
@@ -31,8 +30,7 @@ TEST_CASE("distances from the centre agree with GeographicLib's geodesics to 1e-
       INFO("distance " << distance_m << " m, azimuth " << azimuth_deg << "°");
       REQUIRE(std::hypot(en.east_m, en.north_m) == Approx(distance_m).epsilon(1e-6));
       REQUIRE(std::atan2(en.east_m, en.north_m) ==
-              Approx(std::remainder(auvmag::degToRad(azimuth_deg), 2 * auvmag::kPi))
-                  .margin(2e-4));
+              Approx(std::remainder(auvmag::degToRad(azimuth_deg), 2 * auvmag::kPi)).margin(2e-4));
     }
   }
 }
