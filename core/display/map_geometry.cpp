@@ -4,10 +4,12 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "common/statistics.hpp"
 
 namespace auvmag::display {
+
 std::array<double, 2> percentileRange(const std::vector<double>& values, double low_pct,
                                       double high_pct) {
   if (!(0 <= low_pct && low_pct <= high_pct && high_pct <= 100))
