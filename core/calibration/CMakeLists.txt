@@ -2,6 +2,7 @@ auvmag_core_library(calibration
   SOURCES
   olsen9.cpp olsen9.hpp
   olsen9_cost.cpp olsen9_cost.hpp
+  olsen9_units.cpp olsen9_units.hpp
   fit.cpp fit.hpp fit_internal.hpp
   fit_observability.cpp fit_covariance.cpp
   fom.cpp fom.hpp
@@ -11,4 +12,4 @@ auvmag_core_library(calibration
   params_json.cpp params_json.hpp
   # Ceres is public: olsen9_cost.hpp derives from ceres::CostFunction (GradientChecker tests).
   PUBLIC_LIBS auvmag_io auvmag_geomag Ceres::ceres
-  PRIVATE_LIBS nlohmann_json::nlohmann_json GeographicLib::GeographicLib)
+  PRIVATE_LIBS auvmag_geodesy nlohmann_json::nlohmann_json)

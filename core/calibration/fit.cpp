@@ -28,8 +28,8 @@ constexpr std::size_t kChunk = 1024;
 // Limits beyond which a parameter is absurd for a working magnetometer on a vehicle (the
 // fit warns and holds it at the prior), and the wider box Ceres may search in (which also
 // keeps the model defined: sin²u2 + sin²u3 < 1).
-constexpr double kAbsurdS = 0.2, kAbsurdU_rad = 10.0 * kDeg, kAbsurdO_nT = 20000.0;
-constexpr double kBoundS = 0.3, kBoundU_rad = 15.0 * kDeg, kBoundO_nT = 30000.0;
+constexpr double kAbsurdS = 0.2, kAbsurdU_rad = degToRad(10.0), kAbsurdO_nT = 20000.0;
+constexpr double kBoundS = 0.3, kBoundU_rad = degToRad(15.0), kBoundO_nT = 30000.0;
 
 // Holds the combination aᵀ(θ − θ0) at zero: residual w·aᵀ(θ − θ0). The weight is read through
 // a pointer so that the covariance can be formed with the prior's width instead of the weight

@@ -15,13 +15,12 @@
 #include "calibration/fit.hpp"
 #include "calibration/olsen9_cost.hpp"
 #include "common/error.hpp"
+#include "common/units.hpp"
 
 namespace auvmag::calibration::fit_detail {
 
 using Vector9 = Eigen::Matrix<double, 9, 1>;
 using Matrix9 = Eigen::Matrix<double, 9, 9>;
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 // Calls visit(residuals, jacobian_or_null, count) over runs of at most kVisitRows samples,
 // so that long manoeuvres never need an n × 9 matrix in memory (allocating and faulting in

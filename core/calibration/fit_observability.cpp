@@ -9,12 +9,11 @@
 #include <sstream>
 
 #include "calibration/fit_internal.hpp"
+#include "common/statistics.hpp"
 
 namespace auvmag::calibration {
 namespace {
 
-using fit_detail::kDeg;
-using fit_detail::kPi;
 
 // A component of a held direction at least this large relative to its largest (the direction
 // is a unit vector in the effect-scaled parameters) names its parameter in the warning.
@@ -98,7 +97,7 @@ void directionCoverage(const std::vector<Eigen::Vector3d>& h_nT, double& coverag
     const double norm = h.norm();
     if (norm > 0.0) min_dot = std::min(min_dot, mean.dot(h / norm));
   }
-  max_angle_from_mean_deg = std::acos(std::clamp(min_dot, -1.0, 1.0)) / kDeg;
+  max_angle_from_mean_deg = radToDeg(std::acos(std::clamp(min_dot, -1.0, 1.0)));
 }
 
 namespace fit_detail {
@@ -135,12 +134,9 @@ double robustSigma(const FitSamples& s, const Vector9& theta) {
       if (index % stride == 0) r.push_back(chunk[i]);
     }
   });
-  const auto mid = r.begin() + r.size() / 2;
-  std::nth_element(r.begin(), mid, r.end());
-  const double median = *mid;
-  for (double& v : r) v = std::abs(v - median);
-  std::nth_element(r.begin(), mid, r.end());
-  return 1.4826 * *mid;
+  const double centre = upperMedian(r);
+  for (double& v : r) v = std::abs(v - centre);
+  return 1.4826 * upperMedian(std::move(r));
 }
 
 void summariseObservability(const FitSamples& s, const Spectrum& sp, double sigma_eff,

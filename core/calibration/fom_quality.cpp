@@ -7,16 +7,13 @@
 
 #include "common/error.hpp"
 #include "common/time.hpp"
+#include "common/units.hpp"
+#include "geodesy/local_projection.hpp"
 #include "geomag/igrf.hpp"
 
 namespace auvmag::calibration {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
-// Mean Earth radius (IUGG): the local equirectangular projection is exact to well under a
-// metre over the few hundred metres of a manoeuvre.
-constexpr double kEarthRadius_m = 6371008.8;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void range(const std::vector<double>& v, std::size_t begin, std::size_t end, double& lo,
@@ -38,7 +35,7 @@ double coverageHeading(const io::DiveLog& log, std::size_t i) {
   if (!log.heading_deg.empty()) {
     h = log.heading_deg[i];
   } else if (!log.mag_x_nT.empty()) {
-    h = std::atan2(log.mag_y_nT[i], log.mag_x_nT[i]) / kDeg;
+    h = radToDeg(std::atan2(log.mag_y_nT[i], log.mag_x_nT[i]));
   }
   if (!std::isfinite(h)) return kNaN;
   h = std::fmod(h, 360.0);
@@ -76,8 +73,9 @@ FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t 
     if (std::isfinite(lat_lo) && std::isfinite(lon_lo)) {
       q.has_position = true;
       const double lat0 = 0.5 * (lat_lo + lat_hi), lon0 = 0.5 * (lon_lo + lon_hi);
-      q.extent_north_m = (lat_hi - lat_lo) * kDeg * kEarthRadius_m;
-      q.extent_east_m = (lon_hi - lon_lo) * kDeg * kEarthRadius_m * std::cos(lat0 * kDeg);
+      const geodesy::LocalProjection local(lat0, lon0);
+      q.extent_north_m = local.toLocal(lat_hi, lon0).north_m - local.toLocal(lat_lo, lon0).north_m;
+      q.extent_east_m = local.toLocal(lat0, lon_hi).east_m - local.toLocal(lat0, lon_lo).east_m;
       q.footprint_m = std::hypot(q.extent_east_m, q.extent_north_m);
       const double depth =
           std::isfinite(q.depth_min_m) ? 0.5 * (q.depth_min_m + q.depth_max_m) : 0.0;
@@ -85,13 +83,17 @@ FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t 
       const auto& igrf = geomag::Igrf::igrf14();
       if (year >= igrf.firstYear() && year <= igrf.lastYear()) {
         const double step_m = 100.0;
-        const double dlat = step_m / kEarthRadius_m / kDeg;
-        const double dlon = dlat / std::cos(lat0 * kDeg);
+        const auto north = local.toGeographic(0, step_m), south = local.toGeographic(0, -step_m);
+        const auto east = local.toGeographic(step_m, 0), west = local.toGeographic(-step_m, 0);
         const std::vector<geomag::GeodeticPoint> points = {
-            {lat_lo, lon_lo, -depth},      {lat_lo, lon_hi, -depth},
-            {lat_hi, lon_lo, -depth},      {lat_hi, lon_hi, -depth},
-            {lat0 + dlat, lon0, -depth},   {lat0 - dlat, lon0, -depth},
-            {lat0, lon0 + dlon, -depth},   {lat0, lon0 - dlon, -depth}};
+            {lat_lo, lon_lo, -depth},
+            {lat_lo, lon_hi, -depth},
+            {lat_hi, lon_lo, -depth},
+            {lat_hi, lon_hi, -depth},
+            {north.lat_deg, north.lon_deg, -depth},
+            {south.lat_deg, south.lon_deg, -depth},
+            {east.lat_deg, east.lon_deg, -depth},
+            {west.lat_deg, west.lon_deg, -depth}};
         const std::vector<double> f = igrf.totalField(points, {year});
         q.igrf_range_nT = *std::max_element(f.begin(), f.begin() + 4) -
                           *std::min_element(f.begin(), f.begin() + 4);

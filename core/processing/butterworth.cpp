@@ -5,11 +5,11 @@
 #include <complex>
 
 #include "common/error.hpp"
+#include "common/statistics.hpp"
+#include "common/units.hpp"
 
 namespace auvmag::processing {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Steady-state transposed direct form II state of a section for a unit constant input.
 void steadyState(const Biquad& s, double& z1, double& z2) {
@@ -127,8 +127,7 @@ std::vector<double> lowPassSegments(const std::vector<double>& time_s,
     if (std::isfinite(d) && d > 0) dt.push_back(d);
   }
   if (dt.empty()) throw Error("low-pass: the series has no increasing times");
-  std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
-  const double interval_s = dt[dt.size() / 2];
+  const double interval_s = upperMedian(std::move(dt));
   rep.sample_rate_Hz = 1.0 / interval_s;
   const auto sections = butterworthLowPass(options.order, options.lowpass_Hz, rep.sample_rate_Hz);
   const double max_step_s = options.max_gap_intervals * interval_s;

@@ -5,16 +5,11 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/statistics.hpp"
+#include "common/units.hpp"
+#include "geodesy/local_projection.hpp"
 
 namespace auvmag::processing {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
-constexpr double kEarthRadius_m = 6371008.8;
-
-}  // namespace
-
 namespace {
 
 struct StraightRun {
@@ -75,8 +70,7 @@ std::vector<StraightRun> onSurveyAxes(const std::vector<StraightRun>& runs,
     for (const auto& r : runs) {
       if (axisDistance(r.axis_deg, axis) <= tol) lengths.push_back(r.length_m);
     }
-    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-    const double median_m = lengths[lengths.size() / 2];
+    const double median_m = upperMedian(std::move(lengths));
     for (const auto& r : runs) {
       if (axisDistance(r.axis_deg, axis) <= tol &&
           r.length_m >= options.min_length_fraction * median_m) {
@@ -111,8 +105,7 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
   if (!pitch_deg.empty() && pitch_deg.size() != n) throw Error("profile detection: pitch has the wrong length");
   Profiles p;
   p.line.assign(n, -1);
-  // Local east/north metres about the first fix: the distortion over a survey of a few km is
-  // far below what matters for straightness.
+  // Local east/north metres about the first fix.
   double lat0 = NAN, lon0 = NAN;
   for (std::size_t i = 0; i < n && !std::isfinite(lat0); ++i) {
     if (std::isfinite(lat_deg[i]) && std::isfinite(lon_deg[i])) {
@@ -121,13 +114,10 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
     }
   }
   if (!std::isfinite(lat0)) return p;
-  const double kx = kEarthRadius_m * std::cos(lat0 * kDegToRad) * kDegToRad;
-  const double ky = kEarthRadius_m * kDegToRad;
-  std::vector<double> x(n), y(n);
+  std::vector<double> x, y;
+  geodesy::LocalProjection(lat0, lon0).toLocal(lat_deg, lon_deg, x, y);
   std::vector<bool> ok(n);
   for (std::size_t i = 0; i < n; ++i) {
-    x[i] = (lon_deg[i] - lon0) * kx;
-    y[i] = (lat_deg[i] - lat0) * ky;
     ok[i] = std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(time_s[i]);
   }
   // Contiguous blocks (no gap, no missing fix); the course is formed only within a block.
@@ -159,7 +149,7 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
       cn[i] = dn / len;
     }
   }
-  const double cos_spread = std::cos(options.max_spread_deg * kDegToRad);
+  const double cos_spread = std::cos(degToRad(options.max_spread_deg));
   std::vector<StraightRun> runs;
   auto accept = [&](std::size_t first, std::size_t last) {
     // Trim the ends that deviate from the final mean course (the run may have begun in the
@@ -178,7 +168,7 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
     if (length < options.min_length_m || time_s[last] - time_s[first] < options.min_duration_s) {
       return;
     }
-    const double axis = std::fmod(std::atan2(x[last] - x[first], y[last] - y[first]) / kDegToRad +
+    const double axis = std::fmod(radToDeg(std::atan2(x[last] - x[first], y[last] - y[first])) +
                                       360.0, 180.0);
     runs.push_back({first, last, axis, length, x[first], y[first], x[last], y[last]});
   };

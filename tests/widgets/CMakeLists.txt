@@ -7,7 +7,5 @@ add_subdirectory(calibration)
 add_subdirectory(crossovers)
 add_subdirectory(workstation)
 
-auvmag_add_test(widgets/map_geometry SOURCES test_map_geometry.cpp LIBS auvmag::widgets_map)
-
 # widgets/render: the QA report's figure primitives and PDF pages (offscreen).
 auvmag_add_test(widgets/report_pdf OWN_MAIN SOURCES test_report_pdf.cpp LIBS auvmag::render)

@@ -28,12 +28,20 @@
 #include <memory>
 #include <vector>
 
-#include "map/LogChannels.hpp"
+#include "display/map_geometry.hpp"
+#include "io/log_channels.hpp"
 #include "map/MapColourBars.hpp"
-#include "map/MapGeometry.hpp"
 #include "map/TrackMapView.hpp"
 
 namespace auvmag::widgets {
+
+using display::MapPoint;
+using display::percentileRange;
+using display::pointsInside;
+using geodesy::LocalProjection;
+using io::ChannelInfo;
+using io::channelValues;
+using io::numericChannels;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const std::array<double, 3> kBackground{0.13, 0.15, 0.18};

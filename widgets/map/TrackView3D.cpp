@@ -21,11 +21,15 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include "common/units.hpp"
+
 namespace auvmag::widgets {
+
+using geodesy::LocalProjection;
+
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPi = 3.14159265358979323846;
 const std::array<double, 3> kBackground{0.13, 0.15, 0.18};
 const std::array<double, 3> kForeground{0.92, 0.93, 0.95};
 
@@ -211,6 +215,8 @@ void TrackView3D::rebuild() {
       run.clear();
     };
     s.points.assign(log->size(), {kNaN, kNaN, kNaN});
+    std::vector<double> east_m, north_m;
+    s.projection.toLocal(log->lat_deg, log->lon_deg, east_m, north_m);
     for (std::size_t i = 0; i < log->size(); ++i) {
       const double lat = log->lat_deg[i], lon = log->lon_deg[i], depth = log->depth_m[i];
       if (!std::isfinite(lat) || !std::isfinite(lon) || !std::isfinite(depth)) {
@@ -218,8 +224,7 @@ void TrackView3D::rebuild() {
         flush(seabed_run, seabed_lines);
         continue;
       }
-      const auto en = s.projection.toLocal(lat, lon);
-      s.points[i] = {en.east_m, en.north_m, -depth * s.exaggeration};
+      s.points[i] = {east_m[i], north_m[i], -depth * s.exaggeration};
       track_run.push_back(track_points->InsertNextPoint(s.points[i].data()));
       depths->InsertNextValue(depth);
       z_min_m = std::min(z_min_m, -depth);
@@ -228,7 +233,7 @@ void TrackView3D::rebuild() {
       if (std::isfinite(altitude)) {
         const double bottom = -(depth + altitude);
         seabed_run.push_back(
-            seabed_points->InsertNextPoint(en.east_m, en.north_m, bottom * s.exaggeration));
+            seabed_points->InsertNextPoint(east_m[i], north_m[i], bottom * s.exaggeration));
         z_min_m = std::min(z_min_m, bottom);
       } else {
         flush(seabed_run, seabed_lines);
@@ -299,7 +304,8 @@ void TrackView3D::resetCamera() {
   right[0] = direction[1] * up[2] - direction[2] * up[1];
   right[1] = direction[2] * up[0] - direction[0] * up[2];
   right[2] = direction[0] * up[1] - direction[1] * up[0];
-  const double shift = 0.06 * camera->GetDistance() * std::tan(camera->GetViewAngle() * kPi / 360);
+  const double shift =
+      0.06 * camera->GetDistance() * std::tan(degToRad(0.5 * camera->GetViewAngle()));
   for (int k = 0; k < 3; ++k) {
     focal[k] += shift * right[k];
     position[k] += shift * right[k];

@@ -7,15 +7,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/format.hpp"
 #include "common/time.hpp"
 
 namespace auvmag::widgets::report_pdf {
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 
-QString num(double v, int decimals) {
-  return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("—");
-}
+QString num(double v, int decimals) { return qs(formatFixed(v, decimals, "—")); }
 
 QString iso(double t_s) { return qs(formatIsoTime(t_s, 1)); }
 

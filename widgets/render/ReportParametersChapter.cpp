@@ -2,12 +2,11 @@
 
 #include "calibration/fit.hpp"
 #include "calibration/multi_fom.hpp"
+#include "calibration/olsen9_units.hpp"
 #include "render/ReportChapters.hpp"
 
 namespace auvmag::widgets::report_pdf {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 class ParametersChapter {
   Q_DECLARE_TR_FUNCTIONS(Report)
@@ -55,14 +54,12 @@ std::vector<ReportParameter> reportParameters(const calibration::Olsen9& params,
                                               const calibration::Olsen9& sigma) {
   const QString degrees = QCoreApplication::translate("Report", "°");
   const QString nanotesla = QCoreApplication::translate("Report", "nT");
+  const QString units[] = {QString(), degrees, nanotesla};
   std::vector<ReportParameter> out;
-  for (int k = 0; k < 3; ++k)
-    out.push_back({QStringLiteral("S%1").arg(k + 1), QString(), 6, params.S[k], sigma.S[k]});
-  for (int k = 0; k < 3; ++k)
-    out.push_back({QStringLiteral("u%1").arg(k + 1), degrees, 4, params.u_rad[k] * kRadToDeg,
-                   sigma.u_rad[k] * kRadToDeg});
-  for (int k = 0; k < 3; ++k)
-    out.push_back({QStringLiteral("O%1").arg(k + 1), nanotesla, 2, params.O_nT[k], sigma.O_nT[k]});
+  for (int k = 0; k < calibration::Olsen9::kSize; ++k)
+    out.push_back({QString::fromLatin1(calibration::Olsen9::kNames[k]), units[k / 3],
+                   calibration::displayDecimals(k), calibration::displayValue(params, k),
+                   calibration::displayValue(sigma, k)});
   return out;
 }
 
