@@ -1,5 +1,5 @@
 // auvmag: the command line over auvmag::core. One program, one verb per step of the chain
-// (SPEC §2). Exit status: 0 success, 1 bad data or failed work, 2 usage error.
+// (docs/spec.md §2). Exit status: 0 success, 1 bad data or failed work, 2 usage error.
 
 #include <CLI/CLI.hpp>
 #include <cstdio>

@@ -1,5 +1,5 @@
 #pragma once
-// The dive-log options every verb that reads logs shares (SPEC §1: --format, --max-gap), so
+// The dive-log options every verb that reads logs shares (docs/spec.md §1: --format, --max-gap), so
 // they are spelled and documented the same everywhere.
 
 #include "io/dive_log.hpp"

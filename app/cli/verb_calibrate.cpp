@@ -97,13 +97,13 @@ void printReport(const cal::MultiFomResult& r, const std::vector<cal::TimeInterv
 Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<CalibrateArgs>();
   app.footer(
-      "Fits the 9-parameter scalar calibration (SPEC section 3: S, u, O of Olsen et al. 2003) on "
+      "Fits the 9-parameter scalar calibration (docs/spec.md §3: S, u, O of Olsen et al. 2003) on "
       "the named manoeuvres against the IGRF-14 or the log's f_ref column, and writes "
       "params.json.\nStrategies with several --fom: 'joint' (default) fits all FoMs not "
       "flagged as inconsistent together; 'best' takes the FoM whose own fit gives the lowest "
       "mean STD on the other FoMs. Each FoM's own fit, the cross-validation matrix and the "
       "selected FoM are always written (per_fom, cross_validation, selected).");
-  app.add_option("LOG", args->logs, "Dive log CSV files (SPEC section 1)")->required();
+  app.add_option("LOG", args->logs, "Dive log CSV files (docs/spec.md §1)")->required();
   app.add_option("--fom", args->foms,
                  "Calibration manoeuvre START/END (ISO 8601 UTC); repeat for several")
       ->required()

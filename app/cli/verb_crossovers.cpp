@@ -45,14 +45,14 @@ void printReport(const xo::CrossoverSummary& s,
 Runner addCrossoversVerb(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<CrossoversArgs>();
   app.footer(
-      "Finds every crossing of two different profiles of processed.csv (SPEC section 4) and "
-      "writes one row per crossing (SPEC section 5): the field interpolated along each profile "
+      "Finds every crossing of two different profiles of processed.csv (docs/spec.md §4) and "
+      "writes one row per crossing (docs/spec.md §5): the field interpolated along each profile "
       "at the crossing point, difference = value_a - value_b, where profile a is the one that "
       "comes first in the file. The default field, anomaly, is levelled per profile, so its "
       "crossover differences measure what the whole chain leaves; tmi_raw, tmi_cal and "
       "tmi_filt compare the stages before levelling. Per profile, n, mean, STD and RMS of the "
       "differences it takes part in are given as seen from that profile (as GMT x2sys_report).");
-  app.add_option("PROCESSED", args->input, "processed.csv (SPEC section 4)")->required();
+  app.add_option("PROCESSED", args->input, "processed.csv (docs/spec.md §4)")->required();
   app.add_option("--field", args->field,
                  "Numeric column compared: anomaly, tmi_raw, tmi_cal, tmi_filt, igrf_f, ...")
       ->capture_default_str();

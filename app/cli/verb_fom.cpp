@@ -38,7 +38,7 @@ Runner addFomVerb(CLI::App& app, const GlobalOptions& global) {
       "Candidate calibration manoeuvres: stretches where the heading covers at least "
       "--min-coverage degrees within --max-duration seconds over at most --max-footprint "
       "metres (overlapping windows merged)");
-  detect->add_option("LOG", args->logs, "Dive log CSV files (SPEC section 1)")->required();
+  detect->add_option("LOG", args->logs, "Dive log CSV files (docs/spec.md §1)")->required();
   detect->add_option("--json", args->json_path,
                      "Write the candidates as a JSON list (start, end, heading_coverage_deg, ...)");
   detect->add_option("--min-coverage", args->detect.min_coverage_deg,

@@ -57,12 +57,12 @@ void printGrid(const gridding::Grid& g, const gridding::GridOptions& options, st
 Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<GridArgs>();
   app.footer(
-      "Grids a field of processed.csv (SPEC section 4) to a GeoTIFF (SPEC section 6): one "
+      "Grids a field of processed.csv (docs/spec.md §4) to a GeoTIFF (docs/spec.md §6): one "
       "Float32 band in nT, in the UTM zone of the survey's centre, square cells, nodata "
       "(-99999) outside the samples' hull and farther than --max-distance from every sample.\n"
       "--gpkg also writes the tracks (one line per profile), optionally every Nth sample "
       "(--gpkg-sample-step) and the crossovers (--crossovers crossovers.csv) as GeoPackage layers.");
-  app.add_option("PROCESSED", args->processed, "processed.csv (SPEC section 4)")->required();
+  app.add_option("PROCESSED", args->processed, "processed.csv (docs/spec.md §4)")->required();
   gridding::GridOptions& options = args->settings.options;
   app.add_option("--field", args->settings.field, "Column to grid")->capture_default_str();
   app.add_option("--cell", options.cell_m, "Cell size (m)")

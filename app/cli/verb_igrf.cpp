@@ -19,7 +19,7 @@ struct IgrfArgs {
   std::string time;
 };
 
-// TIME is ISO 8601 (SPEC §2); a bare decimal year such as 2025.5 is also taken, as the
+// TIME is ISO 8601 (docs/spec.md §2); a bare decimal year such as 2025.5 is also taken, as the
 // official igrf14syn test values are given that way.
 double decimalYearArgument(const std::string& text) {
   if (const auto t = parseIsoTime(text)) return decimalYear(*t);

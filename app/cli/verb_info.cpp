@@ -85,7 +85,7 @@ void printSummary(const io::DiveLog& log, const io::LogSummary& s) {
 
 Runner addInfoVerb(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<InfoArgs>();
-  app.add_option("LOG", args->logs, "Dive log CSV files (SPEC section 1)")->required();
+  app.add_option("LOG", args->logs, "Dive log CSV files (docs/spec.md §1)")->required();
   addReadOptions(app, args->read);
   app.add_option("--json", args->json_path, "Also write the summary as JSON to this file");
   return [args, &global] {

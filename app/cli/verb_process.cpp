@@ -36,9 +36,9 @@ Runner addProcessVerb(CLI::App& app, const GlobalOptions& global) {
       "field (igrf_f), low-passes tmi_cal with a zero-phase Butterworth (tmi_filt; segments "
       "split at time gaps and NaN), takes the profiles from the log's line column or finds "
       "them as straight runs of steady course, and writes anomaly = tmi_filt - igrf_f - the "
-      "profile's median of the same (SPEC section 4). --base-station subtracts an IAGA-2002 "
+      "profile's median of the same (docs/spec.md §4). --base-station subtracts an IAGA-2002 "
       "observatory's variation about its mean (column base_var).");
-  app.add_option("LOG", args->logs, "Dive log CSV files (SPEC section 1)")->required();
+  app.add_option("LOG", args->logs, "Dive log CSV files (docs/spec.md §1)")->required();
   app.add_option("--params", args->params, "params.json from `auvmag calibrate`")->required();
   processing::ProcessOptions& process_options = args->settings.options;
   app.add_option("--lowpass", process_options.filter.lowpass_Hz, "Low-pass cutoff (Hz)")

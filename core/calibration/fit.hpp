@@ -1,5 +1,5 @@
 #pragma once
-// Least-squares fit of the Olsen9 model (SPEC §3) to total-field references, after Olsen et
+// Least-squares fit of the Olsen9 model (docs/spec.md §3) to total-field references, after Olsen et
 // al. 2003 and Munsch et al. 2007 as used by Oehler et al. 2024:
 //   minimise Σ ρ(r_i²),  r_i = F_ref,i − |P⁻¹ S⁻¹ (H_mes,i − O)|
 // with Ceres (Levenberg–Marquardt, analytic Jacobian), followed by the covariance at the
@@ -123,7 +123,7 @@ std::string toString(FitTermination t);
 FitResult fitOlsen9(const FitSamples& samples, const FitOptions& options = {},
                     const Progress* progress = nullptr);
 
-/// F − F_ref statistics of a set of samples under a calibration (the summaries of SPEC §3).
+/// F − F_ref statistics of a set of samples under a calibration (the summaries of docs/spec.md §3).
 struct ResidualStats {
   std::size_t samples = 0;
   double std_raw_nT = 0, std_cal_nT = 0;  ///< standard deviation of F − F_ref

@@ -1,7 +1,7 @@
 #pragma once
 // Calibration manoeuvres ("figures of merit", FoM) in a dive log: the time intervals named on
 // the command line and the samples they hold, with the reference total field of each sample
-// (SPEC §2 `calibrate`, §3).
+// (docs/spec.md §2 `calibrate`, §3).
 
 #include <string>
 #include <string_view>
@@ -17,7 +17,7 @@ struct TimeInterval {
   double end_s = 0;
 };
 
-/// Parses "START/END" (ISO 8601 UTC each, SPEC §2). Throws Error saying what is wrong.
+/// Parses "START/END" (ISO 8601 UTC each, docs/spec.md §2). Throws Error saying what is wrong.
 TimeInterval parseInterval(std::string_view text);
 /// "START/END" with millisecond ISO times.
 std::string formatInterval(const TimeInterval& interval);
@@ -27,7 +27,7 @@ enum class Reference {
   Column,  ///< the log's f_ref column (a scalar magnetometer)
 };
 
-/// "IGRF-14" or "column" (the params.json spelling, SPEC §3).
+/// "IGRF-14" or "column" (the params.json spelling, docs/spec.md §3).
 std::string referenceName(Reference reference);
 
 /// The samples of `log` in `interval`, with their reference field. Samples with NaN in a

@@ -1,5 +1,5 @@
 #pragma once
-// Finding calibration manoeuvres in a whole dive (SPEC §2 `fom detect`): stretches where the
+// Finding calibration manoeuvres in a whole dive (docs/spec.md §2 `fom detect`): stretches where the
 // heading goes all round within a few minutes over a small footprint.
 
 #include <vector>

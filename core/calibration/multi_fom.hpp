@@ -45,7 +45,7 @@ struct MultiFomResult {
   Solution solution = Solution::Joint;
   std::vector<int> used_foms;  ///< FoMs (0-based) in the final solution (params.json used_foms)
   FitResult final_fit;
-  /// The final parameters on each FoM (SPEC §3 `foms`).
+  /// The final parameters on each FoM (docs/spec.md §3 `foms`).
   std::vector<ResidualStats> final_stats;
   std::vector<std::string> warnings;
 };

@@ -1,5 +1,5 @@
 #pragma once
-// The 9-parameter scalar calibration model of SPEC §3 (Olsen et al. 2003, Ørsted):
+// The 9-parameter scalar calibration model of docs/spec.md §3 (Olsen et al. 2003, Ørsted):
 //   H_mes = S · P · H + O
 // H: the field in an orthogonal sensor-aligned frame (nT); S = diag(S1, S2, S3) sensitivities
 // (dimensionless); P the non-orthogonality matrix whose rows are the unit vectors of the three

@@ -1,5 +1,5 @@
 #pragma once
-// The residuals of the scalar calibration (SPEC §3) as a Ceres cost function with analytic
+// The residuals of the scalar calibration (docs/spec.md §3) as a Ceres cost function with analytic
 // derivatives: r_i = F_ref,i − |P⁻¹ S⁻¹ (H_mes,i − O)| over a run of samples, one parameter
 // block of 9 in Olsen9's order (S1 S2 S3 u1 u2 u3 O1 O2 O3; u in radians, O in nT). One cost
 // function covers many samples so that Ceres sees a few large residual blocks instead of tens of

@@ -14,7 +14,7 @@
 namespace auvmag::calibration {
 namespace {
 
-// Insertion order, so the SPEC keys come first as a reader expects them.
+// Insertion order, so the docs/spec.md §3 keys come first as a reader expects them.
 using json = nlohmann::ordered_json;
 json paramsObject(const FitResult& fit) {
   json j = displayJson<json>(fit.params);

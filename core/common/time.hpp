@@ -1,6 +1,6 @@
 #pragma once
 // UTC time handling. Times are carried as seconds since 1970-01-01T00:00:00Z in a double
-// (resolution about 0.25 µs for present-day dates, enough for the µs of SPEC §1). Leap seconds
+// (resolution about 0.25 µs for present-day dates, enough for the µs of docs/spec.md §1). Leap seconds
 // are ignored, as in POSIX time and in every dive log we read.
 
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// Crossover analysis (SPEC §5): where two different profiles of a survey cross, the same point
+// Crossover analysis (docs/spec.md §5): where two different profiles of a survey cross, the same point
 // of the seabed was measured twice, so the difference of the two values measures what the
 // processing left uncorrected (levelling, heading effect, diurnal variation, noise).
 //
@@ -11,7 +11,7 @@
 //
 // Order of the pair: profile a is the one that comes first in line_names (first flown in a
 // processed.csv), so difference = value_a − value_b has the same sign for every crossing of the
-// same two profiles. A profile never crosses itself (SPEC §5: two different profiles).
+// same two profiles. A profile never crosses itself (docs/spec.md §5: two different profiles).
 
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Crossover statistics: the survey-wide summary of SPEC §5 and, per profile, the table of
+// Crossover statistics: the survey-wide summary of docs/spec.md §5 and, per profile, the table of
 // GMT's x2sys_report (n, mean, STD, RMS of the differences a profile takes part in).
 
 #include <cstddef>
@@ -32,9 +32,9 @@ CrossoverSummary summarize(const CrossoverResult& result);
 /// One entry per profile with at least one crossing, in line_names order.
 std::vector<ProfileCrossoverStats> perProfile(const CrossoverResult& result);
 
-/// crossovers.csv (SPEC §5), written atomically; times ISO 8601 to the microsecond.
+/// crossovers.csv (docs/spec.md §5), written atomically; times ISO 8601 to the microsecond.
 void writeCrossoversCsv(const std::string& path, const CrossoverResult& result);
-/// The SPEC §5 summary JSON (plus "skipped_nan"); NaN statistics are written as null.
+/// The docs/spec.md §5 summary JSON (plus "skipped_nan"); NaN statistics are written as null.
 void writeSummaryJson(const std::string& path, const CrossoverSummary& summary);
 /// A JSON list of those summaries, one per field (`auvmag run`'s crossovers_summary.json).
 std::string summariesJsonText(const std::vector<CrossoverSummary>& summaries);

@@ -2,7 +2,7 @@
 // The survey as vector layers of one GeoPackage (OGR "GPKG"), for QGIS next to the GeoTIFF:
 //   tracks      one LineString per profile: line, samples, start, end, mean_<field> per field
 //   samples     points (optional, every Nth sample): time, line and every field
-//   crossovers  points with the SPEC §5 columns
+//   crossovers  points with the docs/spec.md §5 columns
 // In WGS 84 (EPSG:4326, x = lon, y = lat) or in a WGS 84 / UTM zone (326zz / 327zz).
 
 #include <cstddef>
@@ -17,7 +17,7 @@ class Progress;
 
 namespace auvmag::exporting {
 
-/// One row of crossovers.csv (SPEC §5).
+/// One row of crossovers.csv (docs/spec.md §5).
 struct CrossoverRecord {
   double time_a_s = 0, time_b_s = 0;  ///< Unix seconds, UTC
   std::string line_a, line_b;
@@ -25,7 +25,7 @@ struct CrossoverRecord {
   double value_a = 0, value_b = 0, difference = 0;  ///< nT
 };
 
-/// Reads crossovers.csv (SPEC §5 columns by name, any order; times ISO 8601 or Unix seconds).
+/// Reads crossovers.csv (docs/spec.md §5 columns by name, any order; times ISO 8601 or Unix seconds).
 /// Throws InputError (file:line:column) on a malformed file or a missing column.
 std::vector<CrossoverRecord> readCrossoversCsv(const std::string& path);
 

@@ -79,7 +79,7 @@ class Igrf {
   std::vector<FieldNED> field(const std::vector<GeodeticPoint>& points,
                               const std::vector<double>& decimal_years) const;
   /// Total intensity F (nT) at every point: the reference of the scalar calibration and of
-  /// the anomaly (SPEC §3, §4). Same arguments and errors as the vector field().
+  /// the anomaly (docs/spec.md §3, §4). Same arguments and errors as the vector field().
   std::vector<double> totalField(const std::vector<GeodeticPoint>& points,
                                  const std::vector<double>& decimal_years) const;
 

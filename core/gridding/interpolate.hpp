@@ -2,7 +2,7 @@
 // Scattered samples (UTM easting/northing, value) to a regular Grid: natural neighbour
 // (Sibson 1981) or linear interpolation on the samples' Delaunay triangulation (CGAL). Neither
 // extrapolates: cells outside the samples' convex hull, and cells whose centre is farther than
-// max_distance_m from every sample, are NaN (no data, SPEC §6).
+// max_distance_m from every sample, are NaN (no data, docs/spec.md §6).
 
 #include <string>
 #include <vector>
@@ -28,7 +28,7 @@ struct GridOptions {
   double cell_m = 1.0;
   Method method = Method::NaturalNeighbour;
   /// Cells whose centre is farther than this from every sample are NaN; ≤ 0 or NaN means the
-  /// SPEC §6 default of 3 × cell_m.
+  /// docs/spec.md §6 default of 3 × cell_m.
   double max_distance_m = 0.0;
 
   double maxDistance_m() const;

@@ -1,5 +1,5 @@
 #pragma once
-// The survey's UTM zone (SPEC §6: grids are in the UTM zone of the survey's centre) and the
+// The survey's UTM zone (docs/spec.md §6: grids are in the UTM zone of the survey's centre) and the
 // projection of every sample into that one zone, even samples across a zone boundary, so a
 // survey is never split between two coordinate systems.
 

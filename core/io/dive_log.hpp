@@ -1,5 +1,5 @@
 #pragma once
-// A dive log in memory (SPEC §1): every stream resampled onto the magnetometer's timestamps.
+// A dive log in memory (docs/spec.md §1): every stream resampled onto the magnetometer's timestamps.
 
 #include <cstddef>
 #include <cstdint>
@@ -64,14 +64,14 @@ struct DiveLog {
 
   std::size_t size() const { return time_s.size(); }
   bool hasPosition() const { return !lat_deg.empty() && !lon_deg.empty(); }
-  /// Names (SPEC §1 spelling) of the channels present, in SPEC order, "time" first.
+  /// Names (docs/spec.md §1 spelling) of the channels present, in §1 order, "time" first.
   std::vector<std::string> channelNames() const;
 };
 
 struct ReadOptions {
   /// A gap longer than this in a non-magnetometer stream leaves NaN (seconds).
   double max_gap_s = 2.0;
-  /// Path of a format file (SPEC §1 "--format layout.json"); empty = SPEC layout.
+  /// Path of a format file (docs/spec.md §1 "--format layout.json"); empty = §1 layout.
   std::string format;
   /// Throw InputError at the first row-level problem instead of skipping the row.
   bool strict = false;
@@ -98,7 +98,7 @@ DiveLog readDiveLogFromBuffers(const std::vector<TextInput>& files,
                                const Progress* progress = nullptr,
                                const TextInput* format = nullptr);
 
-/// What `auvmag info` prints (SPEC §2).
+/// What `auvmag info` prints (docs/spec.md §2).
 struct LogSummary {
   std::size_t samples = 0;
   double rate_Hz = 0;          ///< median sample rate

@@ -64,7 +64,7 @@ struct ParsedFile {
   std::size_t header_line = 0;
   std::size_t time_column = 0;  ///< 1-based field index of the time column
   std::string columns_found;    ///< the header's names, for messages
-  std::vector<Channel> channels;  ///< present channels other than time, in SPEC order
+  std::vector<Channel> channels;  ///< present channels other than time, in docs/spec.md §1 order
   std::size_t rows_read = 0;
   std::vector<double> time_s;
   std::array<std::vector<double>, kChannelCount> values;  ///< numeric channels

@@ -151,7 +151,7 @@ FormatSpec parseFormatSpec(std::string_view text, const std::string& source) {
       if (!value.is_object()) where.fail(key, "", "expected an object of channel: column");
       for (const auto& [ckey, cvalue] : value.items()) {
         const auto channel = channelFromName(toLower(ckey));
-        if (!channel) where.fail(ckey, "columns", "not a SPEC §1 channel (time, lat, lon, depth, "
+        if (!channel) where.fail(ckey, "columns", "not a docs/spec.md §1 channel (time, lat, lon, depth, "
                                  "altitude, heading, pitch, roll, mag_x, mag_y, mag_z, line, temp, f_ref)");
         const auto i = static_cast<std::size_t>(*channel);
         ColumnSpec spec;
@@ -185,8 +185,8 @@ FormatSpec parseFormatSpec(std::string_view text, const std::string& source) {
   if (f.delimiter != 0 && f.delimiter == f.decimal)
     where.fail("decimal", "", std::string("the decimal mark cannot be the delimiter '") + f.delimiter + "'");
   if (f.decimal == ',' && f.delimiter == 0) f.delimiter = ';';
-  // A channel renamed by the format file no longer answers to its SPEC name, and a custom name
-  // takes precedence over the SPEC name of another channel.
+  // A channel renamed by the format file no longer answers to its docs/spec.md §1 name, and a custom name
+  // takes precedence over the docs/spec.md §1 name of another channel.
   for (std::size_t i = 0; i < kChannelCount; ++i) {
     if (!named[i]) continue;
     for (std::size_t j = 0; j < kChannelCount; ++j)

@@ -1,6 +1,6 @@
 #pragma once
-// The layout of a dive-log file: which of the file's columns holds each SPEC §1 channel, with
-// what scale and offset, and how fields and decimals are written. The default is the SPEC
+// The layout of a dive-log file: which of the file's columns holds each docs/spec.md §1 channel, with
+// what scale and offset, and how fields and decimals are written. The default is the docs/spec.md §1
 // layout; a format file (`--format layout.json`) changes it.
 
 #include <array>
@@ -11,13 +11,13 @@
 
 namespace auvmag::io {
 
-/// The SPEC §1 channels, in SPEC order.
+/// The docs/spec.md §1 channels, in §1 order.
 enum class Channel : std::size_t {
   time, lat, lon, depth, altitude, heading, pitch, roll, mag_x, mag_y, mag_z, line, temp, f_ref
 };
 inline constexpr std::size_t kChannelCount = 14;
 
-/// SPEC §1 spelling ("mag_x").
+/// docs/spec.md §1 spelling ("mag_x").
 std::string_view channelName(Channel channel);
 /// The channel spelled `name` (already lower case), if any.
 std::optional<Channel> channelFromName(std::string_view name);
@@ -38,14 +38,14 @@ struct ColumnSpec {
 
 struct FormatSpec {
   std::array<ColumnSpec, kChannelCount> columns;
-  /// 0 = detect from the header (SPEC layout: ',').
+  /// 0 = detect from the header (docs/spec.md §1 layout: ',').
   char delimiter = 0;
   char decimal = '.';
   TimeFormat time_format = TimeFormat::automatic;
-  /// Where it came from ("" for the SPEC layout), for messages.
+  /// Where it came from ("" for the docs/spec.md §1 layout), for messages.
   std::string source;
 
-  /// The SPEC §1 layout: every channel under its own name, scale 1, offset 0.
+  /// The docs/spec.md §1 layout: every channel under its own name, scale 1, offset 0.
   static FormatSpec spec();
   /// The channel whose column is named `name` (lower case), if any.
   std::optional<Channel> channelForColumn(std::string_view name) const;

@@ -9,11 +9,11 @@
 namespace auvmag::io {
 
 struct ChannelInfo {
-  std::string name;  ///< SPEC §1 spelling, or a derived name ("mag_total")
+  std::string name;  ///< docs/spec.md §1 spelling, or a derived name ("mag_total")
   std::string unit;  ///< as printed next to values, e.g. "m", "nT", "°"
 };
 
-/// Channels present in the log, in SPEC order. "time" is shown as seconds since the first
+/// Channels present in the log, in docs/spec.md §1 order. "time" is shown as seconds since the first
 /// sample; "mag_total" is |(mag_x, mag_y, mag_z)|, present when all three components are.
 std::vector<ChannelInfo> numericChannels(const DiveLog& log);
 

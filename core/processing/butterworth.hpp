@@ -1,5 +1,5 @@
 #pragma once
-// Zero-phase digital Butterworth low-pass (SPEC §4 `tmi_filt`): designed by the bilinear
+// Zero-phase digital Butterworth low-pass (docs/spec.md §4 `tmi_filt`): designed by the bilinear
 // transform with the cutoff pre-warped, held as second-order sections (a cascade of biquads
 // stays accurate where one high-order polynomial loses digits at low cutoffs), and run forward
 // then backward as scipy.signal.sosfiltfilt(padtype='odd') does: odd reflection padding and

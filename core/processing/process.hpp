@@ -1,5 +1,5 @@
 #pragma once
-// `auvmag process` (SPEC §2, §4) as one core call: the calibration applied to every sample,
+// `auvmag process` (docs/spec.md §2, §4) as one core call: the calibration applied to every sample,
 // the IGRF at every sample, the zero-phase low-pass, the profiles, an optional base-station
 // correction and the per-profile levelling, giving the processed.csv table. The CLI, the
 // workstation and `auvmag run` all go through processLog.

@@ -17,7 +17,7 @@
 namespace auvmag::processing {
 namespace {
 
-// SPEC §4 columns, in order; the five after `line` are the leading numeric fields.
+// docs/spec.md §4 columns, in order; the five after `line` are the leading numeric fields.
 constexpr const char* kLeading[] = {"time", "lat", "lon", "depth", "line"};
 constexpr const char* kSpecFields[] = {"tmi_raw", "tmi_cal", "tmi_filt", "igrf_f", "anomaly"};
 
@@ -71,7 +71,7 @@ ProcessedSurvey readProcessedCsv(const std::string& path) {
   auto require = [&](const std::string& name) {
     const auto it = index.find(name);
     if (it == index.end()) {
-      throw InputError(path, header->number, 0, "missing column \"" + name + "\" (SPEC §4)");
+      throw InputError(path, header->number, 0, "missing column \"" + name + "\" (docs/spec.md §4)");
     }
     return it->second;
   };
@@ -79,7 +79,7 @@ ProcessedSurvey readProcessedCsv(const std::string& path) {
                     c_depth = require("depth"), c_line = require("line");
 
   ProcessedSurvey s;
-  // Field columns: the SPEC five first, then the extra columns in file order.
+  // Field columns: the five of docs/spec.md §4 first, then the extra columns in file order.
   std::vector<std::size_t> field_col;
   for (const char* f : kSpecFields) {
     field_col.push_back(require(f));
@@ -163,7 +163,7 @@ void writeProcessedCsv(const std::string& path, const ProcessedSurvey& survey) {
     throw Error("processed survey: field names and fields differ in number");
   }
   for (std::size_t k = 0; k < survey.fields.size(); ++k) check(survey.fields[k].size(), survey.field_names[k]);
-  // SPEC §4 order: the five SPEC fields first (wherever they are held), then the others.
+  // docs/spec.md §4 order: the five §4 fields first (wherever they are held), then the others.
   std::vector<std::size_t> order;
   for (const char* f : kSpecFields) {
     bool found = false;

@@ -1,5 +1,5 @@
 #pragma once
-// processed.csv (SPEC §4) in memory: what `process` writes and `crossovers`, `grid` and the
+// processed.csv (docs/spec.md §4) in memory: what `process` writes and `crossovers`, `grid` and the
 // workstation read. Columns in this order first: time,lat,lon,depth,line,tmi_raw,tmi_cal,
 // tmi_filt,igrf_f,anomaly; further numeric columns may follow.
 
@@ -27,9 +27,9 @@ struct ProcessedSurvey {
 };
 
 /// Reads processed.csv. Throws InputError (file:line:column) on a malformed file or a missing
-/// SPEC §4 column.
+/// docs/spec.md §4 column.
 ProcessedSurvey readProcessedCsv(const std::string& path);
-/// Writes processed.csv atomically (SPEC §4 column order, then the extra fields).
+/// Writes processed.csv atomically (docs/spec.md §4 column order, then the extra fields).
 void writeProcessedCsv(const std::string& path, const ProcessedSurvey& survey);
 
 }  // namespace auvmag::processing

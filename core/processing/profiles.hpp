@@ -1,5 +1,5 @@
 #pragma once
-// Survey profiles (SPEC §4 `line`): the log's own line column when it has one, otherwise the
+// Survey profiles (docs/spec.md §4 `line`): the log's own line column when it has one, otherwise the
 // straight runs of steady course found in the track. A run is a stretch of samples whose
 // course over ground (from the positions, so a crab angle does not matter) stays within
 // max_spread_deg of the run's mean course; a turn, a gap or a missing position ends it. Only

@@ -111,7 +111,7 @@ struct Tone {
   Eigen::Vector3d amplitude_nT = Eigen::Vector3d::Zero();
 };
 
-/// The fluxgate: H_mes = S·P·H + O (SPEC §3) plus white noise and tones.
+/// The fluxgate: H_mes = S·P·H + O (docs/spec.md §3) plus white noise and tones.
 struct SensorModel {
   calibration::Olsen9 olsen;
   Eigen::Vector3d noise_sigma_nT{1.0, 1.0, 1.0};
@@ -119,7 +119,7 @@ struct SensorModel {
   double temp_degC = 14.0;  ///< mean sensor temperature (a slow drift of ±0.3 °C is added)
 };
 
-/// An optional scalar reference magnetometer towed with the vehicle (SPEC §1 `f_ref`): the
+/// An optional scalar reference magnetometer towed with the vehicle (docs/spec.md §1 `f_ref`): the
 /// true total field plus white noise, for calibrations with `--reference column`.
 struct ScalarReference {
   bool enabled = false;

@@ -1,6 +1,6 @@
 #pragma once
-// A synthetic AUV dive with known truth (SPEC §2 `auvmag simulate`): the log a vehicle would
-// record (SPEC §1 channels) and everything that went into it, in memory.
+// A synthetic AUV dive with known truth (docs/spec.md §2 `auvmag simulate`): the log a vehicle would
+// record (docs/spec.md §1 channels) and everything that went into it, in memory.
 //
 // Measurement chain, per sample:
 //   B_ned   = B_igrf + B_dipoles + B_geology + d(t)·B̂_igrf        (true field, NED)
@@ -39,7 +39,7 @@ struct LineTruth {
 };
 
 struct SimulationTruth {
-  /// What a perfect scalar calibration recovers (SPEC §3 parameters).
+  /// What a perfect scalar calibration recovers (docs/spec.md §3 parameters).
   calibration::Olsen9 olsen;
   /// Expected STD (nT) of F_cal − F_true caused by the noise and tones alone, averaged over
   /// the attitudes of the dive: a perfect calibration reaches this and no lower.
@@ -62,7 +62,7 @@ struct SimulationTruth {
 struct SimulatedDive {
   SimulationConfig config;
   std::uint64_t seed = 0;
-  io::DiveLog log;  ///< SPEC §1 channels; f_ref only with SimulationConfig::scalar_reference
+  io::DiveLog log;  ///< docs/spec.md §1 channels; f_ref only with SimulationConfig::scalar_reference
   SimulationTruth truth;
 };
 

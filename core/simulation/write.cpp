@@ -142,7 +142,7 @@ std::string truthJson(const SimulatedDive& dive) {
                          {"end", formatIsoTime(f.end_s, 3)},
                          {"samples", f.last - f.first + 1}});
 
-  // The parameters a perfect scalar calibration recovers, as in params.json (SPEC §3).
+  // The parameters a perfect scalar calibration recovers, as in params.json (docs/spec.md §3).
   j["model"] = "olsen9";
   j.update(calibration::displayJson<Json>(t.olsen));
   j["vehicle"] = {{"speed_mps", c.vehicle.speed_mps},

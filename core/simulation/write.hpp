@@ -1,6 +1,6 @@
 #pragma once
-// Files of a simulated dive (SPEC §2 `auvmag simulate`), each written atomically:
-//   DIR/log.csv    the dive log in the SPEC §1 layout
+// Files of a simulated dive (docs/spec.md §2 `auvmag simulate`), each written atomically:
+//   DIR/log.csv    the dive log in the docs/spec.md §1 layout
 //   DIR/truth.json the parameters and sources behind it (true Olsen parameters in params.json
 //                  key style: S, u_deg, O_nT)
 //   DIR/truth.csv  per sample: time, f_true_nT, igrf_f_nT, anomaly_nT, diurnal_nT

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes the bundled sample dive: a navigation stream (5 Hz) and a magnetometer stream (10 Hz)
-in the SPEC section 1 layout, so that the two-file path of the reader is what the demo runs.
+in the docs/spec.md §1 layout, so that the two-file path of the reader is what the demo runs.
 
 A small AUV off Toulon dives, flies four 300 m survey lines and one tie line at 30 m depth and
 surfaces. The magnetometer sees a constant Earth field (close to IGRF-14 there in 2024: north

@@ -1,6 +1,6 @@
 // libFuzzer entry point for the dive-log reader. The input is split at lines "====" into
 // parts: with two or more parts the first is a format file (JSON) and the others are CSV
-// files; with one part it is one CSV file in the SPEC layout. A first line "!strict" turns on
+// files; with one part it is one CSV file in the docs/spec.md §1 layout. A first line "!strict" turns on
 // strict mode. Any auvmag::Error is an accepted outcome; anything else (a crash, a sanitizer
 // report, another exception) is a bug.
 #include <cstddef>

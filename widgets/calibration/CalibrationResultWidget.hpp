@@ -1,6 +1,6 @@
 #pragma once
 // The outcome of `calibrate` (calibration::MultiFomResult) for the workstation, in four tabs:
-// the parameters (final and per FoM, in params.json units, SPEC §3) with the residual
+// the parameters (final and per FoM, in params.json units, docs/spec.md §3) with the residual
 // statistics, their stability across FoMs (Oehler et al. 2024 Fig. 11), the cross-validation
 // matrix, and every warning.
 

@@ -1,6 +1,6 @@
 #pragma once
 // The labels of the nine Olsen parameters in the views, translated; their values and decimals
-// are calibration/olsen9_units.hpp's, the params.json units of SPEC §3.
+// are calibration/olsen9_units.hpp's, the params.json units of docs/spec.md §3.
 
 #include <QString>
 

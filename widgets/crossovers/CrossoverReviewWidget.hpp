@@ -1,5 +1,5 @@
 #pragma once
-// Crossover review (SPEC §5) for the workstation: per field (tmi_raw, tmi_cal, tmi_filt,
+// Crossover review (docs/spec.md §5) for the workstation: per field (tmi_raw, tmi_cal, tmi_filt,
 // anomaly, …) the summary, every crossing in a sortable table (largest |difference| first:
 // the crossings worth a look) and the per-profile statistics of x2sys_report. Selecting a
 // crossing emits it so the map and plots can centre on it.

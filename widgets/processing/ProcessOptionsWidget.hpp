@@ -1,5 +1,5 @@
 #pragma once
-// The processing settings of a survey (SPEC §2 `process` and `grid`): low-pass cutoff and
+// The processing settings of a survey (docs/spec.md §2 `process` and `grid`): low-pass cutoff and
 // order, where the profiles come from, and the grid. The workstation reads them into the
 // project and, while "live preview" is on, filters the visible range as they change.
 

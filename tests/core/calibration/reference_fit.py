@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Reference peer of bench_calibration_fit: the same Olsen9 fit (SPEC section 3) with
+"""Reference peer of bench_calibration_fit: the same Olsen9 fit (docs/spec.md §3) with
 scipy.optimize.least_squares(method='lm') and an analytic Jacobian, started like auvmag from
 the algebraic ellipsoid fit, on the samples the benchmark wrote (CSV: mag_x,mag_y,mag_z,f_ref
 in nT). Prints one JSON line: the fit time (start plus least_squares, not the CSV read), the

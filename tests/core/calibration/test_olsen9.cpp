@@ -16,7 +16,7 @@ Olsen9 sample() {
 }
 }  // namespace
 
-TEST_CASE("P has the unit-row lower-triangular form of SPEC section 3") {
+TEST_CASE("P has the unit-row lower-triangular form of docs/spec.md §3") {
   const Olsen9 p = sample();
   const Eigen::Matrix3d P = p.P();
   for (int i = 0; i < 3; ++i) REQUIRE(P.row(i).norm() == Approx(1.0).epsilon(1e-15));

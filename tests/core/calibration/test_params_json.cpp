@@ -25,7 +25,7 @@ std::string path(const std::string& name) {
 }
 }  // namespace
 
-TEST_CASE("params.json holds the SPEC keys and round-trips through the reader") {
+TEST_CASE("params.json holds the docs/spec.md §3 keys and round-trips through the reader") {
   std::vector<TimeInterval> intervals;
   const MultiFomResult r = twoFoms(intervals);
   const std::string file = path("calibration_params.json");

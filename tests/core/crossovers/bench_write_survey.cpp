@@ -1,5 +1,5 @@
 // Writes the crossover benchmark's survey (bench_survey.hpp) for bench_vs_x2sys.sh:
-//   DIR/processed.csv      SPEC §4 layout, for `auvmag crossovers`
+//   DIR/processed.csv      docs/spec.md §4 layout, for `auvmag crossovers`
 //   DIR/tracks/<line>.xo   one profile per file, "time x y z" (s from the survey start, UTM
 //                          zone 31 metres, nT), for GMT's x2sys_cross
 // Usage: bench_crossovers_write_survey DIR [LINES [TIES]]

@@ -1,4 +1,4 @@
-// Reading speed and memory of readDiveLog on a 750,000-row SPEC-layout log (~90 MB), against a
+// Reading speed and memory of readDiveLog on a 750,000-row docs/spec.md §1 log (~90 MB), against a
 // plain std::getline + split + std::stod reader of the same file (the ratio is what matters:
 // absolute numbers depend on the machine).
 #include <benchmark/benchmark.h>

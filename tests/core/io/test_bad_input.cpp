@@ -173,7 +173,7 @@ TEST_CASE("Bad format files name the format file, line, column and key") {
   };
   refused("format_syntax_error.json", {4, 3}, "not valid JSON");
   refused("format_unknown_key.json", {3, 3}, "key \"delimeter\": unknown key");
-  refused("format_unknown_channel.json", {4, 5}, "key \"mag_q\": not a SPEC §1 channel");
+  refused("format_unknown_channel.json", {4, 5}, "key \"mag_q\": not a docs/spec.md §1 channel");
   refused("format_bad_scale.json", {3, 29}, "key \"scale\": expected a number");
   refused("does_not_exist.json", {0, 0}, "cannot open");
 }

@@ -1,4 +1,4 @@
-// Reading SPEC §1 dive logs: values, times, layout variants, multi-file streams, format files.
+// Reading docs/spec.md §1 dive logs: values, times, layout variants, multi-file streams, format files.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -33,7 +33,7 @@ bool hasWarning(const DiveLog& log, const std::string& part) {
 
 }  // namespace
 
-TEST_CASE("SPEC layout variants: BOM, comments, CRLF, quotes, case, spaces, extra column") {
+TEST_CASE("docs/spec.md §1 layout variants: BOM, comments, CRLF, quotes, case, spaces, extra column") {
   const DiveLog log = readDiveLog({kData + "spec_variants.csv"});
   REQUIRE(log.size() == 3);
   // Microseconds survive: 0.100250 s after the first sample.
@@ -225,7 +225,7 @@ TEST_CASE("Format file: names, scale, offset, decimal comma, unix ms") {
   CHECK(log.report.rows_skipped == 0);
 }
 
-TEST_CASE("Format file given as text, and a renamed channel no longer answers to its SPEC name") {
+TEST_CASE("Format file given as text, and a renamed channel no longer answers to its docs/spec.md §1 name") {
   const TextInput format{"layout.json", R"({"columns": {"mag_x": "Bx"}, "time": "t"})"};
   const DiveLog log = readDiveLogFromBuffers(
       {{"m.csv", "t,Bx,mag_y,mag_z,mag_x\n10,1.5,2,3,99\n11,2.5,2,3,99\n"}}, {}, nullptr, &format);

@@ -17,7 +17,7 @@ std::vector<std::string> names(const std::vector<ChannelInfo>& channels) {
 
 }  // namespace
 
-TEST_CASE("numericChannels lists the log's channels in SPEC order with their units") {
+TEST_CASE("numericChannels lists the log's channels in docs/spec.md §1 order with their units") {
   DiveLog log;
   log.time_s = {100.0, 100.5, 101.0};
   log.depth_m = {10, 11, 12};

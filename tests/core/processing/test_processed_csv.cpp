@@ -1,4 +1,4 @@
-// processed.csv (SPEC §4): the column order, empty cells for NaN and for no profile, the
+// processed.csv (docs/spec.md §4): the column order, empty cells for NaN and for no profile, the
 // round trip of every value at the written precision, and bad files refused with a location.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -52,7 +52,7 @@ void write(const std::string& path, const std::string& text) { std::ofstream(pat
 
 }  // namespace
 
-TEST_CASE("processed_csv: SPEC column order, ISO times, empty cells") {
+TEST_CASE("processed_csv: docs/spec.md §4 column order, ISO times, empty cells") {
   const std::string path = freshPath("processed_order.csv");
   writeProcessedCsv(path, sample());
   std::istringstream in(slurp(path));

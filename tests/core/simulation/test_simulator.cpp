@@ -320,7 +320,7 @@ TEST_CASE("an optional scalar reference gives f_ref without changing the vector 
   REQUIRE(dive("hugin").log.f_ref_nT.empty());
 }
 
-TEST_CASE("log.csv reads back through the SPEC section 1 reader") {
+TEST_CASE("log.csv reads back through the docs/spec.md §1 reader") {
   const SimulatedDive& d = dive("sentry");
   const std::filesystem::path dir = outputDir("sentry");
   writeSimulation(d, dir.string());

@@ -1,5 +1,5 @@
 // widgets/crossovers: the crossover review shows exactly the crossings and statistics of the
-// core's CrossoverResult (SPEC §5), on hand-made crossings whose numbers are known.
+// core's CrossoverResult (docs/spec.md §5), on hand-made crossings whose numbers are known.
 
 #include <QAbstractItemModel>
 #include <QComboBox>
@@ -31,7 +31,7 @@ crossovers::Crossing crossing(double t_s, int a, int b, double value_a, double v
   return c;
 }
 
-// Differences 1, −5, 3, −2 nT (SPEC §5: value_a − value_b).
+// Differences 1, −5, 3, −2 nT (docs/spec.md §5: value_a − value_b).
 crossovers::CrossoverResult handMadeCrossovers(const std::string& field) {
   crossovers::CrossoverResult r;
   r.field = field;
