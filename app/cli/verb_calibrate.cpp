@@ -31,8 +31,9 @@ struct CalibrateArgs {
 };
 
 void printQuality(const std::vector<cal::FomQuality>& quality) {
-  std::printf("FoM quality  duration_s  heading_deg  footprint_m  pitch_deg        roll_deg"
-              "         igrf_nT/m  sphere_%%\n");
+  std::printf(
+      "FoM quality  duration_s  heading_deg  footprint_m  pitch_deg        roll_deg"
+      "         igrf_nT/m  sphere_%%\n");
   for (std::size_t i = 0; i < quality.size(); ++i) {
     const auto& q = quality[i];
     std::printf(
@@ -54,8 +55,9 @@ void printReport(const cal::MultiFomResult& r, const std::vector<cal::TimeInterv
               r.solution == cal::Solution::Joint && r.per_fom.size() > 1
                   ? (" over " + std::to_string(r.used_foms.size()) + " FoMs").c_str()
                   : "");
-  std::printf("\n FoM  start                     end                       samples"
-              "  std raw -> cal (nT)   p2p raw -> cal (nT)  heading effect removed %%\n");
+  std::printf(
+      "\n FoM  start                     end                       samples"
+      "  std raw -> cal (nT)   p2p raw -> cal (nT)  heading effect removed %%\n");
   for (std::size_t i = 0; i < intervals.size(); ++i) {
     const cal::ResidualStats& s = r.final_stats[i];
     std::printf("%4zu  %s  %s  %7zu  %8.2f -> %7.2f   %8.1f -> %7.1f  %5s%s\n", i + 1,
@@ -69,8 +71,7 @@ void printReport(const cal::MultiFomResult& r, const std::vector<cal::TimeInterv
   std::printf("\nparameters (± one sigma)%s\n", r.per_fom.size() > 1 ? "      per FoM:" : "");
   for (int k = 0; k < 9; ++k) {
     std::printf("  %-3s %12.6f ± %-10.6f %-3s", cal::Olsen9::kNames[k],
-                cal::displayValue(f.params, k), cal::displayValue(f.sigma, k),
-                cal::displayUnit(k));
+                cal::displayValue(f.params, k), cal::displayValue(f.sigma, k), cal::displayUnit(k));
     if (r.per_fom.size() > 1) {
       for (const auto& pf : r.per_fom) std::printf(" %12.6f", cal::displayValue(pf.fit.params, k));
     }
@@ -78,8 +79,9 @@ void printReport(const cal::MultiFomResult& r, const std::vector<cal::TimeInterv
   }
   std::printf("  %s\n", f.briefReport().c_str());
   if (r.per_fom.size() > 1) {
-    std::printf("\ncross-validation: STD (nT) of F_cal - F_ref, row = calibrated on, column = "
-                "applied to\n");
+    std::printf(
+        "\ncross-validation: STD (nT) of F_cal - F_ref, row = calibrated on, column = "
+        "applied to\n");
     for (int i = 0; i < r.cross_std_nT.rows(); ++i) {
       std::printf("  FoM %-3d", i + 1);
       for (int j = 0; j < r.cross_std_nT.cols(); ++j) std::printf(" %9.2f", r.cross_std_nT(i, j));
@@ -112,9 +114,8 @@ Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global) {
   pipeline::CalibrationSettings& s = args->settings;
   app.add_option("--reference", s.reference,
                  "Reference total field: igrf (IGRF-14 at lat/lon/-depth/time) or column (f_ref)")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, cal::Reference>{{"igrf", cal::Reference::Igrf},
-                                                {"column", cal::Reference::Column}}))
+      ->transform(CLI::CheckedTransformer(std::map<std::string, cal::Reference>{
+          {"igrf", cal::Reference::Igrf}, {"column", cal::Reference::Column}}))
       ->default_str("igrf");
   app.add_option("--loss", s.fit.loss, "Robust loss: none or huber")
       ->transform(CLI::CheckedTransformer(std::map<std::string, cal::RobustLoss>{

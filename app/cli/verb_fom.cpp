@@ -41,23 +41,27 @@ Runner addFomVerb(CLI::App& app, const GlobalOptions& global) {
   detect->add_option("LOG", args->logs, "Dive log CSV files (docs/spec.md §1)")->required();
   detect->add_option("--json", args->json_path,
                      "Write the candidates as a JSON list (start, end, heading_coverage_deg, ...)");
-  detect->add_option("--min-coverage", args->detect.min_coverage_deg,
-                     "Heading coverage to reach (degrees, 10-degree bins)")
+  detect
+      ->add_option("--min-coverage", args->detect.min_coverage_deg,
+                   "Heading coverage to reach (degrees, 10-degree bins)")
       ->capture_default_str()
       ->check(CLI::Range(10.0, 360.0));
-  detect->add_option("--max-duration", args->detect.max_duration_s,
-                     "Longest window that may reach the coverage (s)")
+  detect
+      ->add_option("--max-duration", args->detect.max_duration_s,
+                   "Longest window that may reach the coverage (s)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  detect->add_option("--max-footprint", args->detect.max_footprint_m,
-                     "Largest footprint (diagonal of the track's box, m)")
+  detect
+      ->add_option("--max-footprint", args->detect.max_footprint_m,
+                   "Largest footprint (diagonal of the track's box, m)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   detect->add_option("--step", args->detect.step_s, "Spacing of the windows' starts (s)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  detect->add_option("--merge-gap", args->detect.merge_gap_s,
-                     "Candidates this close (s) that fit the footprint together are one manoeuvre")
+  detect
+      ->add_option("--merge-gap", args->detect.merge_gap_s,
+                   "Candidates this close (s) that fit the footprint together are one manoeuvre")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   addReadOptions(*detect, args->read);
@@ -69,8 +73,9 @@ Runner addFomVerb(CLI::App& app, const GlobalOptions& global) {
     bar.finish();
     std::printf("%zu candidate manoeuvre%s\n", found.size(), found.size() == 1 ? "" : "s");
     if (!found.empty()) {
-      std::printf(" #  start                     end                       dur_s  heading_deg"
-                  "  footprint_m  pitch_deg        roll_deg         igrf_nT/m  sphere_%%\n");
+      std::printf(
+          " #  start                     end                       dur_s  heading_deg"
+          "  footprint_m  pitch_deg        roll_deg         igrf_nT/m  sphere_%%\n");
     }
     for (std::size_t i = 0; i < found.size(); ++i) {
       const auto& q = found[i];

@@ -61,13 +61,12 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
       "Float32 band in nT, in the UTM zone of the survey's centre, square cells, nodata "
       "(-99999) outside the samples' hull and farther than --max-distance from every sample.\n"
       "--gpkg also writes the tracks (one line per profile), optionally every Nth sample "
-      "(--gpkg-sample-step) and the crossovers (--crossovers crossovers.csv) as GeoPackage layers.");
+      "(--gpkg-sample-step) and the crossovers (--crossovers crossovers.csv) as GeoPackage "
+      "layers.");
   app.add_option("PROCESSED", args->processed, "processed.csv (docs/spec.md §4)")->required();
   gridding::GridOptions& options = args->settings.options;
   app.add_option("--field", args->settings.field, "Column to grid")->capture_default_str();
-  app.add_option("--cell", options.cell_m, "Cell size (m)")
-      ->required()
-      ->check(CLI::PositiveNumber);
+  app.add_option("--cell", options.cell_m, "Cell size (m)")->required()->check(CLI::PositiveNumber);
   app.add_option("--method", options.method, "natural-neighbour (Sibson) or linear (Delaunay)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, gridding::Method>{
           {"natural-neighbour", gridding::Method::NaturalNeighbour},

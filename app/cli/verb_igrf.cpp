@@ -42,8 +42,7 @@ Runner addIgrfVerb(CLI::App& app, const GlobalOptions&) {
   app.add_option("HEIGHT_M", args->height_m,
                  "Height above the WGS84 ellipsoid, metres (a dive sample's height is -depth)")
       ->required();
-  app.add_option("TIME", args->time, "UTC time, ISO 8601 (e.g. 2024-05-01T10:00:00Z)")
-      ->required();
+  app.add_option("TIME", args->time, "UTC time, ISO 8601 (e.g. 2024-05-01T10:00:00Z)")->required();
   app.footer(
       "Prints one line: north east down total, in nT, in the local geodetic frame.\n"
       "Example: auvmag igrf 43.1 6.0 -50 2024-05-01T10:00:00Z");

@@ -40,8 +40,8 @@ nlohmann::json summaryJson(const io::DiveLog& log, const io::LogSummary& s) {
   j["columns"] = s.columns;
   j["gaps"] = nlohmann::json::array();
   for (const auto& [a, b] : s.gaps)
-    j["gaps"].push_back({{"start", formatIsoTime(a, 6)}, {"end", formatIsoTime(b, 6)},
-                         {"duration_s", b - a}});
+    j["gaps"].push_back(
+        {{"start", formatIsoTime(a, 6)}, {"end", formatIsoTime(b, 6)}, {"duration_s", b - a}});
   if (s.has_bbox) {
     j["bbox"] = {{"lat_min_deg", s.lat_min_deg}, {"lat_max_deg", s.lat_max_deg},
                  {"lon_min_deg", s.lon_min_deg}, {"lon_max_deg", s.lon_max_deg},

@@ -77,9 +77,10 @@ Runner addProcessVerb(CLI::App& app, const GlobalOptions& global) {
     std::printf("profiles    %zu (%s), %zu samples on them\n", r.profiles,
                 r.profiles_from_log ? "from the log's line column" : "found from the track",
                 r.samples_on_profiles);
-    std::printf("filter      Butterworth order %d (x2 forward-backward), cutoff %.3f Hz, "
-                "%zu segments, %zu filtered\n",
-                options.filter.order, options.filter.lowpass_Hz, f.segments, f.filtered_segments);
+    std::printf(
+        "filter      Butterworth order %d (x2 forward-backward), cutoff %.3f Hz, "
+        "%zu segments, %zu filtered\n",
+        options.filter.order, options.filter.lowpass_Hz, f.segments, f.filtered_segments);
     if (!args->settings.base_station.empty()) {
       const processing::BaseStationSeries& base = outcome.base_station;
       std::printf("base        %s (%s), %zu records\n", base.station.c_str(),

@@ -16,8 +16,8 @@ namespace {
 void printCalibrationTable(const pipeline::CalibrationOutcome& c) {
   std::printf("\nCalibration (Oehler et al. 2024 Table 1 style), solution: %s\n",
               calibration::solutionName(c.result).c_str());
-  std::printf(" FoM  %-24s %-24s  heading effect raw -> cal (nT)   STD raw -> cal (nT)\n",
-              "start", "end");
+  std::printf(" FoM  %-24s %-24s  heading effect raw -> cal (nT)   STD raw -> cal (nT)\n", "start",
+              "end");
   for (std::size_t i = 0; i < c.foms.size(); ++i) {
     const auto& s = c.result.final_stats[i];
     std::printf(" %3zu  %-24s %-24s  %9.1f -> %6.1f               %7.2f -> %5.2f\n", i + 1,
@@ -56,9 +56,9 @@ Runner addRunVerb(CLI::App& app, const GlobalOptions& global) {
     for (const auto& w : r.calibration.result.final_fit.warnings)
       std::fprintf(stderr, "warning: %s\n", w.c_str());
     const processing::ProcessReport& processed = r.processing.processed.report;
-    std::printf("%zu samples, %zu profiles (%s)\n", processed.samples, processed.profiles,
-                processed.profiles_from_log ? "from the log's line column"
-                                            : "found from the track");
+    std::printf(
+        "%zu samples, %zu profiles (%s)\n", processed.samples, processed.profiles,
+        processed.profiles_from_log ? "from the log's line column" : "found from the track");
     printCalibrationTable(r.calibration);
     printCrossoverTable(r.crossovers);
     std::printf("\ngrid %d x %d cells of %.2f m, EPSG:%d\n", r.grid.cols, r.grid.rows,

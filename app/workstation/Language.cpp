@@ -29,8 +29,8 @@ QStringList translationDirectories() {
 
 QString installTranslators(QCoreApplication& app, const QString& language_setting) {
   if (language_setting == QLatin1String("en")) return QStringLiteral("en");
-  const QLocale locale = language_setting == QLatin1String("fr") ? QLocale(QLocale::French)
-                                                                 : QLocale::system();
+  const QLocale locale =
+      language_setting == QLatin1String("fr") ? QLocale(QLocale::French) : QLocale::system();
   // The application owns the translators: they must live as long as any window.
   auto* own = new QTranslator(&app);
   QString shown = QStringLiteral("en");
@@ -38,7 +38,8 @@ QString installTranslators(QCoreApplication& app, const QString& language_settin
     if (own->load(locale, QStringLiteral("auvmag"), QStringLiteral("_"), dir)) {
       QCoreApplication::installTranslator(own);
       const QString file_language = own->language();
-      shown = (file_language.isEmpty() ? locale.name() : file_language).section(QLatin1Char('_'), 0, 0);
+      shown =
+          (file_language.isEmpty() ? locale.name() : file_language).section(QLatin1Char('_'), 0, 0);
       break;
     }
   }

@@ -81,9 +81,8 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format,
   std::vector<std::string> files;
   for (const QString& p : paths) files.push_back(QFileInfo(p).absoluteFilePath().toStdString());
   io::ReadOptions options = project ? project->read : io::ReadOptions{};
-  options.format = format.isEmpty()
-                            ? std::string()
-                            : QFileInfo(format).absoluteFilePath().toStdString();
+  options.format =
+      format.isEmpty() ? std::string() : QFileInfo(format).absoluteFilePath().toStdString();
   auto dive = std::make_shared<LoadedDive>();
   startJob(
       tr("Loading %1").arg(displayNames(paths)),

@@ -26,8 +26,8 @@ void MainWindow::openDialog(bool ask_for_format) {
   QString format;
   if (ask_for_format) {
     format = QFileDialog::getOpenFileName(this, tr("Open Format File"),
-                                               QFileInfo(paths.front()).absolutePath(),
-                                               tr("Format files (*.json);;All files (*)"));
+                                          QFileInfo(paths.front()).absolutePath(),
+                                          tr("Format files (*.json);;All files (*)"));
     if (format.isEmpty()) return;
   }
   openFiles(paths, format);
@@ -49,8 +49,7 @@ bool MainWindow::openProject(const QString& path) {
     return false;
   }
   QSettings().setValue(kLastDirKey, QFileInfo(path).absolutePath());
-  loadDive(toQStringList(project->logs), QString::fromStdString(project->read.format),
-           project);
+  loadDive(toQStringList(project->logs), QString::fromStdString(project->read.format), project);
   return true;
 }
 

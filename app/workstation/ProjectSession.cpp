@@ -30,7 +30,8 @@ void ProjectSession::save(const QString& path) {
   project::Project p = document_->toProject();
   p.path = path.toStdString();
   const QString base = QFileInfo(path).absolutePath();
-  if (p.outputs.dir.empty()) p.outputs.dir = QDir(base).filePath(QStringLiteral("out")).toStdString();
+  if (p.outputs.dir.empty())
+    p.outputs.dir = QDir(base).filePath(QStringLiteral("out")).toStdString();
   project::writeProject(p, path.toStdString());
   document_->setProjectPath(QFileInfo(path).absoluteFilePath());
   document_->setUnmodified();

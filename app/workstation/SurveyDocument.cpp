@@ -14,7 +14,10 @@ class SurveyDocument::FomCommand : public QUndoCommand {
  public:
   FomCommand(SurveyDocument* document, std::vector<FomEntry> before, std::vector<FomEntry> after,
              const QString& text)
-      : QUndoCommand(text), document_(document), before_(std::move(before)), after_(std::move(after)) {}
+      : QUndoCommand(text),
+        document_(document),
+        before_(std::move(before)),
+        after_(std::move(after)) {}
   void redo() override { document_->replaceFoms(after_); }
   void undo() override { document_->replaceFoms(before_); }
 
@@ -99,9 +102,10 @@ bool SurveyDocument::addFoms(const std::vector<calibration::TimeInterval>& inter
   std::stable_sort(after.begin(), after.end(), [](const FomEntry& a, const FomEntry& b) {
     return a.interval.start_s < b.interval.start_s;
   });
-  undo_.push(new FomCommand(this, foms_, std::move(after),
-                            intervals.size() == 1 ? tr("Add FoM") : tr("Add %n FoM(s)", nullptr,
-                                                                       static_cast<int>(intervals.size()))));
+  undo_.push(new FomCommand(
+      this, foms_, std::move(after),
+      intervals.size() == 1 ? tr("Add FoM")
+                            : tr("Add %n FoM(s)", nullptr, static_cast<int>(intervals.size()))));
   return true;
 }
 
@@ -116,8 +120,9 @@ void SurveyDocument::setFomUsed(int index, bool used) {
   if (index < 0 || index >= static_cast<int>(foms_.size()) || foms_[index].used == used) return;
   std::vector<FomEntry> after = foms_;
   after[index].used = used;
-  undo_.push(new FomCommand(this, foms_, std::move(after),
-                            used ? tr("Use FoM %1").arg(index + 1) : tr("Leave out FoM %1").arg(index + 1)));
+  undo_.push(new FomCommand(
+      this, foms_, std::move(after),
+      used ? tr("Use FoM %1").arg(index + 1) : tr("Leave out FoM %1").arg(index + 1)));
 }
 
 std::vector<calibration::TimeInterval> SurveyDocument::usedFoms() const {
@@ -149,7 +154,8 @@ project::Project SurveyDocument::toProject() const {
   p.calibration.foms.clear();
   p.unused_foms.clear();
   p.calibration.detect_foms = false;
-  for (const FomEntry& f : foms_) (f.used ? p.calibration.foms : p.unused_foms).push_back(f.interval);
+  for (const FomEntry& f : foms_)
+    (f.used ? p.calibration.foms : p.unused_foms).push_back(f.interval);
   return p;
 }
 

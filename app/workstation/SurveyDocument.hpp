@@ -38,7 +38,7 @@ struct LoadedDive {
 /// The calibration step's outcome (what `auvmag calibrate` computes and exports as
 /// params.json), with the final fit applied to every sample for the plots.
 struct CalibrationOutcome : pipeline::CalibrationOutcome {
-  std::shared_ptr<const std::vector<double>> tmi_cal_nT;  ///< the final fit on every sample
+  std::shared_ptr<const std::vector<double>> tmi_cal_nT;       ///< the final fit on every sample
   std::shared_ptr<const std::vector<double>> residual_cal_nT;  ///< tmi_cal − reference, or null
 };
 
@@ -106,7 +106,8 @@ class SurveyDocument : public QObject {
  private:
   class FomCommand;
   void replaceFoms(std::vector<FomEntry> foms);
-  FomEntry makeEntry(const calibration::TimeInterval& interval, const QString& origin, bool used) const;
+  FomEntry makeEntry(const calibration::TimeInterval& interval, const QString& origin,
+                     bool used) const;
   void markModified();
 
   std::shared_ptr<const LoadedDive> dive_;

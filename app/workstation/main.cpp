@@ -87,7 +87,8 @@ int main(int argc, char** argv) {
     }
     QFile::remove(window.autosavePath());
   }
-  if (arguments.size() == 1 && arguments.front().endsWith(QStringLiteral(".json"), Qt::CaseInsensitive))
+  if (arguments.size() == 1 &&
+      arguments.front().endsWith(QStringLiteral(".json"), Qt::CaseInsensitive))
     window.openProject(arguments.front());
   else if (!arguments.isEmpty())
     window.openFiles(arguments, parser.value(format_option));

@@ -113,9 +113,8 @@ SolveOutcome solve(const FitSamples& s, const FitOptions& options, const std::ve
   const std::size_t chunk = options.loss == RobustLoss::Huber ? 1 : kChunk;
   for (std::size_t i = 0; i < n; i += chunk) {
     const std::size_t count = std::min(chunk, n - i);
-    ceres::LossFunction* loss = options.loss == RobustLoss::Huber
-                                    ? new ceres::HuberLoss(options.huber_nT)
-                                    : nullptr;
+    ceres::LossFunction* loss =
+        options.loss == RobustLoss::Huber ? new ceres::HuberLoss(options.huber_nT) : nullptr;
     problem.AddResidualBlock(new Olsen9Cost(&s.h_mes_nT[i], &s.f_ref_nT[i], count), loss,
                              theta.data());
   }
@@ -369,11 +368,17 @@ void setTermination(const ceres::Solver::Summary& summary, FitResult& result) {
   result.final_cost = summary.final_cost;
   result.message = summary.message;
   switch (summary.termination_type) {
-    case ceres::CONVERGENCE: result.termination = FitTermination::Convergence; break;
-    case ceres::NO_CONVERGENCE: result.termination = FitTermination::NoConvergence; break;
+    case ceres::CONVERGENCE:
+      result.termination = FitTermination::Convergence;
+      break;
+    case ceres::NO_CONVERGENCE:
+      result.termination = FitTermination::NoConvergence;
+      break;
     case ceres::USER_FAILURE:
     case ceres::USER_SUCCESS:
-    case ceres::FAILURE: result.termination = FitTermination::Failure; break;
+    case ceres::FAILURE:
+      result.termination = FitTermination::Failure;
+      break;
   }
   if (!summary.IsSolutionUsable()) result.termination = FitTermination::Failure;
 }
@@ -381,7 +386,8 @@ void setTermination(const ceres::Solver::Summary& summary, FitResult& result) {
 }  // namespace
 
 void FitSamples::append(const FitSamples& other) {
-  const bool with_heading = heading_deg.size() == size() && other.heading_deg.size() == other.size();
+  const bool with_heading =
+      heading_deg.size() == size() && other.heading_deg.size() == other.size();
   const bool with_time = time_s.size() == size() && other.time_s.size() == other.size();
   h_mes_nT.insert(h_mes_nT.end(), other.h_mes_nT.begin(), other.h_mes_nT.end());
   f_ref_nT.insert(f_ref_nT.end(), other.f_ref_nT.begin(), other.f_ref_nT.end());
@@ -400,17 +406,20 @@ void FitSamples::append(const FitSamples& other) {
 
 std::string toString(FitTermination t) {
   switch (t) {
-    case FitTermination::Convergence: return "CONVERGENCE";
-    case FitTermination::NoConvergence: return "NO_CONVERGENCE";
-    case FitTermination::Failure: return "FAILURE";
-    case FitTermination::Cancelled: return "CANCELLED";
+    case FitTermination::Convergence:
+      return "CONVERGENCE";
+    case FitTermination::NoConvergence:
+      return "NO_CONVERGENCE";
+    case FitTermination::Failure:
+      return "FAILURE";
+    case FitTermination::Cancelled:
+      return "CANCELLED";
   }
   return "FAILURE";
 }
 
 bool FitResult::isSolutionUsable() const {
-  return termination == FitTermination::Convergence ||
-         termination == FitTermination::NoConvergence;
+  return termination == FitTermination::Convergence || termination == FitTermination::NoConvergence;
 }
 
 std::string FitResult::briefReport() const {
@@ -441,7 +450,6 @@ ResidualStats residualStats(const FitSamples& samples, const Olsen9& params) {
       100.0 * (1.0 - st.heading_effect_cal_nT / st.heading_effect_raw_nT);
   return st;
 }
-
 
 FitResult fitOlsen9(const FitSamples& samples, const FitOptions& options,
                     const Progress* progress) {

@@ -74,7 +74,7 @@ struct Observability {
   std::vector<Eigen::Matrix<double, 9, 1>> held_directions;
   /// Scales of S1..O3: 2e-3, 2e-3 rad, 100 nT (each moves a component by ~100 nT in a
   /// 50,000 nT field).
-  static constexpr std::array<double, 9> kEffectScale = {2e-3, 2e-3, 2e-3, 2e-3, 2e-3,
+  static constexpr std::array<double, 9> kEffectScale = {2e-3, 2e-3,  2e-3,  2e-3, 2e-3,
                                                          2e-3, 100.0, 100.0, 100.0};
   /// Per parameter: true if it takes a main part in a held combination (|component| ≥ half
   /// the largest) or was held for being implausible.

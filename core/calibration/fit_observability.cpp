@@ -14,7 +14,6 @@
 namespace auvmag::calibration {
 namespace {
 
-
 // A component of a held direction at least this large relative to its largest (the direction
 // is a unit vector in the effect-scaled parameters) names its parameter in the warning.
 constexpr double kDominantComponent = 0.5;

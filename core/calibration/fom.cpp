@@ -33,16 +33,16 @@ std::string referenceName(Reference reference) {
   return reference == Reference::Igrf ? "IGRF-14" : "column";
 }
 
-FitSamples extractSamples(const io::DiveLog& log, const TimeInterval& interval,
-                          Reference reference, std::size_t min_samples) {
+FitSamples extractSamples(const io::DiveLog& log, const TimeInterval& interval, Reference reference,
+                          std::size_t min_samples) {
   const std::string name = formatInterval(interval);
   if (log.size() == 0) throw Error("the log holds no samples");
   const double first = log.time_s.front(), last = log.time_s.back();
   // Half a millisecond of slack: times on the command line are often copied rounded to ms.
   constexpr double slack_s = 5e-4;
   if (interval.start_s < first - slack_s || interval.end_s > last + slack_s) {
-    throw Error("the FoM " + name + " is outside the log, which spans " +
-                formatIsoTime(first, 3) + " to " + formatIsoTime(last, 3));
+    throw Error("the FoM " + name + " is outside the log, which spans " + formatIsoTime(first, 3) +
+                " to " + formatIsoTime(last, 3));
   }
   if (log.mag_x_nT.empty() || log.mag_y_nT.empty() || log.mag_z_nT.empty()) {
     throw Error("the log has no mag_x/mag_y/mag_z columns");

@@ -34,7 +34,7 @@ std::string referenceName(Reference reference);
 /// needed channel are left out and counted in FitSamples::skipped_nan. Throws Error for an
 /// interval outside the log, a missing channel ("the log has no lat/lon/depth: use
 /// --reference column with an f_ref column"), or fewer than `min_samples` usable samples.
-FitSamples extractSamples(const io::DiveLog& log, const TimeInterval& interval,
-                          Reference reference, std::size_t min_samples = 50);
+FitSamples extractSamples(const io::DiveLog& log, const TimeInterval& interval, Reference reference,
+                          std::size_t min_samples = 50);
 
 }  // namespace auvmag::calibration

@@ -42,8 +42,8 @@ std::vector<FomQuality> detectFoms(const io::DiveLog& log, const DetectOptions& 
     }
     // Only minimal windows (dropping sample i would lose a bin), so a transit before the turn
     // does not stretch the candidate.
-    const bool minimal = occupied >= bins_needed && bin[i] >= 0 && count[bin[i]] == 1 &&
-                         occupied == bins_needed;
+    const bool minimal =
+        occupied >= bins_needed && bin[i] >= 0 && count[bin[i]] == 1 && occupied == bins_needed;
     if (minimal && log.time_s[i] >= next_start_s &&
         log.time_s[j - 1] - log.time_s[i] <= options.max_duration_s) {
       next_start_s = log.time_s[i] + options.step_s;
@@ -61,8 +61,8 @@ std::vector<FomQuality> detectFoms(const io::DiveLog& log, const DetectOptions& 
   std::vector<std::pair<std::size_t, std::size_t>> manoeuvres;
   std::vector<FomQuality> out;
   for (const auto& [a, b] : candidates) {
-    if (!out.empty() && log.time_s[a] - log.time_s[manoeuvres.back().second - 1] <=
-                            options.merge_gap_s) {
+    if (!out.empty() &&
+        log.time_s[a] - log.time_s[manoeuvres.back().second - 1] <= options.merge_gap_s) {
       FomQuality joined = assessSamples(log, manoeuvres.back().first, b);
       if (!joined.has_position || joined.footprint_m <= options.max_footprint_m) {
         manoeuvres.back().second = b;

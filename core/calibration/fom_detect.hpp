@@ -1,6 +1,6 @@
 #pragma once
-// Finding calibration manoeuvres in a whole dive (docs/spec.md §2 `fom detect`): stretches where the
-// heading goes all round within a few minutes over a small footprint.
+// Finding calibration manoeuvres in a whole dive (docs/spec.md §2 `fom detect`): stretches where
+// the heading goes all round within a few minutes over a small footprint.
 
 #include <vector>
 
@@ -12,9 +12,9 @@ namespace auvmag::calibration {
 
 struct DetectOptions {
   double min_coverage_deg = 300.0;  ///< 10° bins visited
-  double max_duration_s = 300.0;            ///< the window that reaches the coverage
-  double max_footprint_m = 200.0;           ///< its footprint (ignored without position)
-  double step_s = 5.0;                      ///< spacing of the windows' starts
+  double max_duration_s = 300.0;    ///< the window that reaches the coverage
+  double max_footprint_m = 200.0;   ///< its footprint (ignored without position)
+  double step_s = 5.0;              ///< spacing of the windows' starts
   /// Candidates this close in time whose union still fits max_footprint_m are one manoeuvre:
   /// the two circles of a figure-8, or spins flown one after the other.
   double merge_gap_s = 30.0;

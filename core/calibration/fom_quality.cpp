@@ -85,20 +85,18 @@ FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t 
         const double step_m = 100.0;
         const auto north = local.toGeographic(0, step_m), south = local.toGeographic(0, -step_m);
         const auto east = local.toGeographic(step_m, 0), west = local.toGeographic(-step_m, 0);
-        const std::vector<geomag::GeodeticPoint> points = {
-            {lat_lo, lon_lo, -depth},
-            {lat_lo, lon_hi, -depth},
-            {lat_hi, lon_lo, -depth},
-            {lat_hi, lon_hi, -depth},
-            {north.lat_deg, north.lon_deg, -depth},
-            {south.lat_deg, south.lon_deg, -depth},
-            {east.lat_deg, east.lon_deg, -depth},
-            {west.lat_deg, west.lon_deg, -depth}};
+        const std::vector<geomag::GeodeticPoint> points = {{lat_lo, lon_lo, -depth},
+                                                           {lat_lo, lon_hi, -depth},
+                                                           {lat_hi, lon_lo, -depth},
+                                                           {lat_hi, lon_hi, -depth},
+                                                           {north.lat_deg, north.lon_deg, -depth},
+                                                           {south.lat_deg, south.lon_deg, -depth},
+                                                           {east.lat_deg, east.lon_deg, -depth},
+                                                           {west.lat_deg, west.lon_deg, -depth}};
         const std::vector<double> f = igrf.totalField(points, {year});
         q.igrf_range_nT = *std::max_element(f.begin(), f.begin() + 4) -
                           *std::min_element(f.begin(), f.begin() + 4);
-        q.igrf_gradient_nT_per_m =
-            std::hypot(f[4] - f[5], f[6] - f[7]) / (2.0 * step_m);
+        q.igrf_gradient_nT_per_m = std::hypot(f[4] - f[5], f[6] - f[7]) / (2.0 * step_m);
       }
     }
   }

@@ -31,8 +31,7 @@ void flagInconsistent(std::vector<FomFit>& fits) {
     const double mad = 1.4826 * medianAbsoluteDeviation(values);
     for (std::size_t i = 0; i < n; ++i) {
       if (fits[i].fit.observability.held[k]) continue;
-      const double scale =
-          std::max({mad, fits[i].fit.sigma.vector()[k], floorFor(k)});
+      const double scale = std::max({mad, fits[i].fit.sigma.vector()[k], floorFor(k)});
       dev(i, k) = std::abs(fits[i].fit.params.vector()[k] - m) / scale;
     }
   }
@@ -53,7 +52,9 @@ void flagInconsistent(std::vector<FomFit>& fits) {
   }
 }
 
-double calibratedStd(const FitSamples& s, const Olsen9& p) { return residualStats(s, p).std_cal_nT; }
+double calibratedStd(const FitSamples& s, const Olsen9& p) {
+  return residualStats(s, p).std_cal_nT;
+}
 
 }  // namespace
 
@@ -68,7 +69,8 @@ std::string strategyName(Strategy strategy) {
 }
 
 std::string solutionName(const MultiFomResult& result) {
-  return result.solution == Solution::Joint ? "joint" : "fom " + std::to_string(result.selected + 1);
+  return result.solution == Solution::Joint ? "joint"
+                                            : "fom " + std::to_string(result.selected + 1);
 }
 
 MultiFomResult calibrateFoms(const std::vector<FitSamples>& foms, const FitOptions& options,
@@ -78,7 +80,8 @@ MultiFomResult calibrateFoms(const std::vector<FitSamples>& foms, const FitOptio
   out.strategy = strategy;
   const int n = static_cast<int>(foms.size());
   for (int i = 0; i < n; ++i) {
-    if (progress != nullptr) progress->update(double(i) / (n + 1), "fitting FoM " + std::to_string(i + 1));
+    if (progress != nullptr)
+      progress->update(double(i) / (n + 1), "fitting FoM " + std::to_string(i + 1));
     FomFit f;
     f.fit = fitOlsen9(foms[i], options, progress);
     f.stats = residualStats(foms[i], f.fit.params);
@@ -86,7 +89,8 @@ MultiFomResult calibrateFoms(const std::vector<FitSamples>& foms, const FitOptio
   }
   out.cross_std_nT = Eigen::MatrixXd::Zero(n, n);
   for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) out.cross_std_nT(i, j) = calibratedStd(foms[j], out.per_fom[i].fit.params);
+    for (int j = 0; j < n; ++j)
+      out.cross_std_nT(i, j) = calibratedStd(foms[j], out.per_fom[i].fit.params);
   }
   flagInconsistent(out.per_fom);
 
@@ -130,7 +134,8 @@ MultiFomResult calibrateFoms(const std::vector<FitSamples>& foms, const FitOptio
     out.final_fit = fitOlsen9(joint, options, progress);
     out.solution = Solution::Joint;
   }
-  for (int i = 0; i < n; ++i) out.final_stats.push_back(residualStats(foms[i], out.final_fit.params));
+  for (int i = 0; i < n; ++i)
+    out.final_stats.push_back(residualStats(foms[i], out.final_fit.params));
   return out;
 }
 

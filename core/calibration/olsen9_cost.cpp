@@ -4,8 +4,7 @@
 
 namespace auvmag::calibration {
 
-Olsen9Cost::Olsen9Cost(const Eigen::Vector3d* h_mes_nT, const double* f_ref_nT,
-                       std::size_t count)
+Olsen9Cost::Olsen9Cost(const Eigen::Vector3d* h_mes_nT, const double* f_ref_nT, std::size_t count)
     : h_mes_nT_(h_mes_nT), f_ref_nT_(f_ref_nT), count_(count) {
   set_num_residuals(static_cast<int>(count));
   mutable_parameter_block_sizes()->push_back(9);

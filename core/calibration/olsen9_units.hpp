@@ -1,8 +1,8 @@
 #pragma once
-// The nine Olsen parameters in the units of params.json (docs/spec.md §3), the units every reader sees:
-// S unitless, u in degrees, O in nT, and a sigma alike. The CLI table, params.json, truth.json,
-// the report and the workstation's tables all convert here, so a value read off any of them
-// compares exactly with the file.
+// The nine Olsen parameters in the units of params.json (docs/spec.md §3), the units every reader
+// sees: S unitless, u in degrees, O in nT, and a sigma alike. The CLI table, params.json,
+// truth.json, the report and the workstation's tables all convert here, so a value read off any of
+// them compares exactly with the file.
 
 #include <Eigen/Core>
 #include <utility>

@@ -1,8 +1,8 @@
 #pragma once
-// params.json (docs/spec.md §3): the calibration written by `auvmag calibrate` and read by `process`.
-// The docs/spec.md §3 keys (model, S, u_deg, O_nT, sigma, reference, foms, warnings) hold the final
-// solution; extra keys carry the evidence: correlation, observability, solver, software,
-// strategy, per_fom (each FoM's own fit: the data of Oehler et al. 2024 Fig. 11),
+// params.json (docs/spec.md §3): the calibration written by `auvmag calibrate` and read by
+// `process`. The docs/spec.md §3 keys (model, S, u_deg, O_nT, sigma, reference, foms, warnings)
+// hold the final solution; extra keys carry the evidence: correlation, observability, solver,
+// software, strategy, per_fom (each FoM's own fit: the data of Oehler et al. 2024 Fig. 11),
 // cross_validation and selected.
 
 #include <string>

@@ -13,15 +13,13 @@
 
 namespace auvmag {
 
-void writeFileAtomically(const std::string& path,
-                         const std::function<void(std::ostream&)>& write) {
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::random_device rd;
-  const fs::path tmp =
-      dir / ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()) + "-" +
-             std::to_string(rd() % 1000000));
+  const fs::path tmp = dir / ("." + target.filename().string() + ".tmp-" +
+                              std::to_string(getpid()) + "-" + std::to_string(rd() % 1000000));
   try {
     {
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

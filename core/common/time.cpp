@@ -109,8 +109,8 @@ std::optional<double> parseIsoTime(std::string_view s) {
     }
   }
   if (pos != s.size()) return std::nullopt;
-  const double whole = static_cast<double>(daysFromCivil(year, month, day) * 86400 +
-                                           hour * 3600 + minute * 60 + second - offset_s);
+  const double whole = static_cast<double>(daysFromCivil(year, month, day) * 86400 + hour * 3600 +
+                                           minute * 60 + second - offset_s);
   return whole + fraction;
 }
 

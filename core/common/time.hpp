@@ -1,7 +1,7 @@
 #pragma once
 // UTC time handling. Times are carried as seconds since 1970-01-01T00:00:00Z in a double
-// (resolution about 0.25 µs for present-day dates, enough for the µs of docs/spec.md §1). Leap seconds
-// are ignored, as in POSIX time and in every dive log we read.
+// (resolution about 0.25 µs for present-day dates, enough for the µs of docs/spec.md §1). Leap
+// seconds are ignored, as in POSIX time and in every dive log we read.
 
 #include <optional>
 #include <string>

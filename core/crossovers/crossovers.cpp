@@ -115,8 +115,7 @@ CrossoverResult findCrossovers(const TrackColumns& c, const std::string& field_n
   double x_min = std::numeric_limits<double>::infinity(), y_min = x_min;
   double x_max = -x_min, y_max = -x_min, length_sum_m = 0;
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    if (line[i] < 0 || line[i + 1] != line[i] || !std::isfinite(x[i]) ||
-        !std::isfinite(x[i + 1])) {
+    if (line[i] < 0 || line[i + 1] != line[i] || !std::isfinite(x[i]) || !std::isfinite(x[i + 1])) {
       continue;
     }
     seg.push_back(static_cast<std::uint32_t>(i));

@@ -1,6 +1,6 @@
 #pragma once
-// Crossover analysis (docs/spec.md §5): where two different profiles of a survey cross, the same point
-// of the seabed was measured twice, so the difference of the two values measures what the
+// Crossover analysis (docs/spec.md §5): where two different profiles of a survey cross, the same
+// point of the seabed was measured twice, so the difference of the two values measures what the
 // processing left uncorrected (levelling, heading effect, diurnal variation, noise).
 //
 // Geometry: positions are projected to local metres about the survey's centre
@@ -24,7 +24,7 @@
 namespace auvmag::crossovers {
 
 struct Crossing {
-  double time_a_s = 0, time_b_s = 0;  ///< Unix seconds, interpolated along each profile
+  double time_a_s = 0, time_b_s = 0;      ///< Unix seconds, interpolated along each profile
   std::int32_t line_a = -1, line_b = -1;  ///< indices into CrossoverResult::line_names, a < b
   double lat_deg = 0, lon_deg = 0;        ///< WGS84, interpolated along profile a
   double value_a = 0, value_b = 0;        ///< the field on each profile at the crossing (nT)

@@ -1,10 +1,9 @@
 #include "crossovers/statistics.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <ostream>
 
 #include "common/atomic_file.hpp"
@@ -69,8 +68,8 @@ void writeCrossoversCsv(const std::string& path, const CrossoverResult& result) 
     for (const Crossing& x : result.crossings) {
       char nums[160];
       // 1e-9° ≈ 0.1 mm; nT to 1e-6 keeps the exact differences of synthetic data.
-      std::snprintf(nums, sizeof nums, "%.9f,%.9f,%.6f,%.6f,%.6f", x.lat_deg, x.lon_deg,
-                    x.value_a, x.value_b, x.difference());
+      std::snprintf(nums, sizeof nums, "%.9f,%.9f,%.6f,%.6f,%.6f", x.lat_deg, x.lon_deg, x.value_a,
+                    x.value_b, x.difference());
       out << formatIsoTime(x.time_a_s, 6) << ',' << formatIsoTime(x.time_b_s, 6) << ','
           << result.line_names[static_cast<std::size_t>(x.line_a)] << ','
           << result.line_names[static_cast<std::size_t>(x.line_b)] << ',' << nums << '\n';

@@ -25,8 +25,8 @@ struct CrossoverRecord {
   double value_a = 0, value_b = 0, difference = 0;  ///< nT
 };
 
-/// Reads crossovers.csv (docs/spec.md §5 columns by name, any order; times ISO 8601 or Unix seconds).
-/// Throws InputError (file:line:column) on a malformed file or a missing column.
+/// Reads crossovers.csv (docs/spec.md §5 columns by name, any order; times ISO 8601 or Unix
+/// seconds). Throws InputError (file:line:column) on a malformed file or a missing column.
 std::vector<CrossoverRecord> readCrossoversCsv(const std::string& path);
 
 struct GeoPackageOptions {

@@ -1,6 +1,6 @@
 #pragma once
-// Grids to GeoTIFF (docs/spec.md §6) through GDAL: one Float32 band in nT, the WGS 84 / UTM EPSG code,
-// the geotransform (west, cell, 0, north, 0, −cell), a nodata value, band statistics, DEFLATE
+// Grids to GeoTIFF (docs/spec.md §6) through GDAL: one Float32 band in nT, the WGS 84 / UTM EPSG
+// code, the geotransform (west, cell, 0, north, 0, −cell), a nodata value, band statistics, DEFLATE
 // compressed and tiled, so it opens in QGIS and GDAL at the right place and scale.
 
 #include <string>

@@ -84,15 +84,16 @@ CoefficientTable parseCoefficientTable(std::string_view text, const std::string&
         } else if (const auto span = svSpan(fields[k].text);
                    span && k + 1 == fields.size() && !table.epochs_yr.empty()) {
           if (span->first != table.epochs_yr.back())
-            throw InputError(name, line_no, fields[k].column,
-                             "SV column '" + std::string(fields[k].text) +
-                                 "' does not start at the last epoch");
+            throw InputError(
+                name, line_no, fields[k].column,
+                "SV column '" + std::string(fields[k].text) + "' does not start at the last epoch");
           have_sv = true;
           table.sv_end_yr = span->second;
         } else {
           throw InputError(name, line_no, fields[k].column,
                            "expected an epoch (e.g. 2025.0) or a final SV column (e.g. 2025-30), "
-                           "found '" + std::string(fields[k].text) + "'");
+                           "found '" +
+                               std::string(fields[k].text) + "'");
         }
       }
       if (table.epochs_yr.empty()) throw InputError(name, line_no, 4, "no epochs in the header");
@@ -131,15 +132,15 @@ CoefficientTable parseCoefficientTable(std::string_view text, const std::string&
     const std::string label =
         std::string(kind) + "(" + std::to_string(*n) + "," + std::to_string(*m) + ")";
     if (seen[k] != 0)
-      throw InputError(name, line_no, 1,
-                       "duplicate coefficient " + label + " (first on line " +
-                           std::to_string(seen[k]) + ")");
+      throw InputError(
+          name, line_no, 1,
+          "duplicate coefficient " + label + " (first on line " + std::to_string(seen[k]) + ")");
     seen[k] = line_no;
 
     const std::size_t expected = table.epochs_yr.size() + (have_sv ? 1 : 0);
     if (fields.size() - 3 != expected) {
-      const std::size_t column = fields.size() - 3 > expected ? fields[3 + expected].column
-                                                              : line.size() + 1;
+      const std::size_t column =
+          fields.size() - 3 > expected ? fields[3 + expected].column : line.size() + 1;
       throw InputError(name, line_no, column,
                        label + ": expected " + std::to_string(expected) + " values, found " +
                            std::to_string(fields.size() - 3));

@@ -65,8 +65,8 @@ struct Geocentric {
 // One Legendre recursion, summed as it goes. Besides P(n,m) and dP(n,m)/dθ it carries
 // S(n,m) = P(n,m)/sinθ (m ≥ 1), which obeys the same recursion in n and is seeded without a
 // division, so B_φ stays finite at the poles (where it is the limit along the meridian lon).
-Geocentric synthesize(const Coefficients& c, double radius_km, double cos_theta,
-                      double sin_theta, double cos_lon, double sin_lon) {
+Geocentric synthesize(const Coefficients& c, double radius_km, double cos_theta, double sin_theta,
+                      double cos_lon, double sin_lon) {
   const Recursion& rec = recursion();
   const int nmax = c.degree;
   std::array<double, kMaxDegree + 1> rn{};  // (a/r)^(n+2)
@@ -75,7 +75,7 @@ Geocentric synthesize(const Coefficients& c, double radius_km, double cos_theta,
   for (int n = 1; n <= nmax; ++n) rn[n] = rn[n - 1] * ratio;
 
   double x = 0, y = 0, z = 0;
-  double p_mm = 1, dp_mm = 0;  // P(m,m), dP(m,m)/dθ
+  double p_mm = 1, dp_mm = 0;   // P(m,m), dP(m,m)/dθ
   double cos_m = 1, sin_m = 0;  // cos(mλ), sin(mλ)
   for (int m = 0; m <= nmax; ++m) {
     double s_mm = 0;  // S(m,m)
@@ -190,8 +190,8 @@ void formAt(const Segment& s, double t_yr, Coefficients& c) {
 FieldNED geodeticField(const Coefficients& c, const GeodeticPoint& p) {
   const Spherical s = toSpherical(p);
   const double lon = degToRad(p.lon_deg);
-  const Geocentric b = synthesize(c, s.radius_km, s.cos_theta, s.sin_theta, std::cos(lon),
-                                  std::sin(lon));
+  const Geocentric b =
+      synthesize(c, s.radius_km, s.cos_theta, s.sin_theta, std::cos(lon), std::sin(lon));
   return withTotal(b.x_nT * s.cd + b.z_nT * s.sd, b.y_nT, b.z_nT * s.cd - b.x_nT * s.sd);
 }
 
@@ -219,7 +219,8 @@ Igrf Igrf::fromText(const std::string& text, const std::string& name) {
   table->last_yr = t.sv_end_yr;
   const std::size_t epochs = t.epochs_yr.size();
   std::vector<int> degree(epochs);
-  for (std::size_t e = 0; e < epochs; ++e) degree[e] = effectiveDegree(t.g_nT[e], t.h_nT[e], t.degree);
+  for (std::size_t e = 0; e < epochs; ++e)
+    degree[e] = effectiveDegree(t.g_nT[e], t.h_nT[e], t.degree);
   const std::vector<double> zero(kCoefficientCount, 0.0);
   for (std::size_t e = 0; e + 1 < epochs; ++e) {
     const double span = t.epochs_yr[e + 1] - t.epochs_yr[e];
@@ -239,8 +240,8 @@ Igrf Igrf::fromText(const std::string& text, const std::string& name) {
                                           std::max(degree.back(), sv_degree), t.g_nT.back(),
                                           t.h_nT.back(), t.g_sv_nT_per_yr, t.h_sv_nT_per_yr));
   } else if (epochs == 1) {
-    table->segments.push_back(makeSegment(t.epochs_yr[0], t.epochs_yr[0], degree[0], t.g_nT[0],
-                                          t.h_nT[0], zero, zero));
+    table->segments.push_back(
+        makeSegment(t.epochs_yr[0], t.epochs_yr[0], degree[0], t.g_nT[0], t.h_nT[0], zero, zero));
   }
   Igrf igrf;
   igrf.table_ = std::move(table);

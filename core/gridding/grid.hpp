@@ -10,11 +10,11 @@
 namespace auvmag::gridding {
 
 struct Grid {
-  int utm_zone = 0;     ///< 1–60
-  bool northern = true; ///< hemisphere (EPSG 326zz north, 327zz south)
-  double west_m = 0;    ///< easting of the grid's western edge (m)
-  double north_m = 0;   ///< northing of the grid's northern edge (m)
-  double cell_m = 1;    ///< cell size (m)
+  int utm_zone = 0;      ///< 1–60
+  bool northern = true;  ///< hemisphere (EPSG 326zz north, 327zz south)
+  double west_m = 0;     ///< easting of the grid's western edge (m)
+  double north_m = 0;    ///< northing of the grid's northern edge (m)
+  double cell_m = 1;     ///< cell size (m)
   int cols = 0, rows = 0;
   /// rows × cols values, row-major from the north; NaN = no data.
   std::vector<double> values;

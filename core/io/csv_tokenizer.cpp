@@ -1,7 +1,8 @@
 #include "io/csv_tokenizer.hpp"
 
-#include <cstring>
 #include <fast_float/fast_float.h>
+
+#include <cstring>
 #include <system_error>
 
 #include "common/error.hpp"
@@ -56,7 +57,8 @@ bool LineReader::refill() {
 std::optional<TextLine> LineReader::next() {
   if (!started_) {
     started_ = true;
-    while (data_.size() < 3 && refill()) {}
+    while (data_.size() < 3 && refill()) {
+    }
     if (data_.size() >= 3 && data_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;
   }
   while (true) {

@@ -20,8 +20,8 @@ inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
 /// LineReader::next().
 struct TextLine {
   std::string_view text;
-  std::size_t number = 0;      ///< 1-based line number
-  bool has_newline = false;    ///< false only for a last line that ends at end of input
+  std::size_t number = 0;    ///< 1-based line number
+  bool has_newline = false;  ///< false only for a last line that ends at end of input
   /// The line is longer than kMaxLineBytes; text holds only its first kMaxLineBytes bytes.
   bool too_long = false;
 };

@@ -23,11 +23,20 @@ namespace {
 using ChannelMember = std::vector<double> DiveLog::*;
 
 // The DiveLog member of each numeric channel (nullptr for time and line).
-constexpr std::array<ChannelMember, kChannelCount> kMembers = {
-    nullptr,           &DiveLog::lat_deg,   &DiveLog::lon_deg,    &DiveLog::depth_m,
-    &DiveLog::altitude_m, &DiveLog::heading_deg, &DiveLog::pitch_deg, &DiveLog::roll_deg,
-    &DiveLog::mag_x_nT, &DiveLog::mag_y_nT, &DiveLog::mag_z_nT,  nullptr,
-    &DiveLog::temp_degC, &DiveLog::f_ref_nT};
+constexpr std::array<ChannelMember, kChannelCount> kMembers = {nullptr,
+                                                               &DiveLog::lat_deg,
+                                                               &DiveLog::lon_deg,
+                                                               &DiveLog::depth_m,
+                                                               &DiveLog::altitude_m,
+                                                               &DiveLog::heading_deg,
+                                                               &DiveLog::pitch_deg,
+                                                               &DiveLog::roll_deg,
+                                                               &DiveLog::mag_x_nT,
+                                                               &DiveLog::mag_y_nT,
+                                                               &DiveLog::mag_z_nT,
+                                                               nullptr,
+                                                               &DiveLog::temp_degC,
+                                                               &DiveLog::f_ref_nT};
 
 constexpr double kReadShare = 0.9;  // of the progress bar; resampling takes the rest
 
@@ -102,8 +111,10 @@ void appendOrDropOverlap(Stream& s, ParsedFile& f, IssueLog& issues) {
   };
   append(s.time_s, f.time_s);
   for (Channel c : f.channels) {
-    if (c == Channel::line) append(s.line, f.line);
-    else append(s.values[static_cast<std::size_t>(c)], f.values[static_cast<std::size_t>(c)]);
+    if (c == Channel::line)
+      append(s.line, f.line);
+    else
+      append(s.values[static_cast<std::size_t>(c)], f.values[static_cast<std::size_t>(c)]);
   }
   f.line_number.clear();
   f.line_number.shrink_to_fit();
@@ -186,11 +197,11 @@ void reportGaps(const Stream& s, const std::vector<Bracket>& brackets,
                                 : "in a gap longer than " + seconds(max_gap_s) + " s";
       report.warnings.push_back(g.file + " (" + g.channels + "): no value for " +
                                 std::to_string(g.samples) + " samples from " +
-                                formatIsoTime(g.start_s) + " to " + formatIsoTime(g.end_s) +
-                                " (" + why + ")");
+                                formatIsoTime(g.start_s) + " to " + formatIsoTime(g.end_s) + " (" +
+                                why + ")");
     } else if (r == kWarned) {
-      report.warnings.push_back(g.file + " (" + g.channels + "): " +
-                                std::to_string(runs.size() - kWarned) + " more gaps");
+      report.warnings.push_back(g.file + " (" + g.channels +
+                                "): " + std::to_string(runs.size() - kWarned) + " more gaps");
     }
     report.gaps.push_back(std::move(g));
   }
@@ -225,9 +236,12 @@ DiveLog assemble(std::vector<ParsedFile>& files, const ReadOptions& options, Iss
       return;
     }
     std::vector<double>& out = log.*kMembers[i];
-    if (!brackets) out = std::move(s.values[i]);
-    else if (isAngle(c)) out = interpolateAngle(s.values[i], *brackets, c == Channel::heading);
-    else out = interpolateLinear(s.values[i], *brackets);
+    if (!brackets)
+      out = std::move(s.values[i]);
+    else if (isAngle(c))
+      out = interpolateAngle(s.values[i], *brackets, c == Channel::heading);
+    else
+      out = interpolateLinear(s.values[i], *brackets);
   };
   for (Channel c : mag.channels) take(mag, c, nullptr);
   for (Stream& s : streams) {
@@ -271,8 +285,8 @@ DiveLog readDiveLogFromBuffers(const std::vector<TextInput>& inputs, const ReadO
   std::vector<ParsedFile> files;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     LineReader lines(inputs[i].text);
-    files.push_back(parseLogFile(inputs[i].name, lines, inputs[i].text.size(), i, spec, issues,
-                                 names, bytes));
+    files.push_back(
+        parseLogFile(inputs[i].name, lines, inputs[i].text.size(), i, spec, issues, names, bytes));
     bytes.fileDone(inputs[i].text.size());
   }
   return assemble(files, options, issues, names, progress);

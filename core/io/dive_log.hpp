@@ -1,5 +1,6 @@
 #pragma once
-// A dive log in memory (docs/spec.md §1): every stream resampled onto the magnetometer's timestamps.
+// A dive log in memory (docs/spec.md §1): every stream resampled onto the magnetometer's
+// timestamps.
 
 #include <cstddef>
 #include <cstdint>
@@ -23,11 +24,11 @@ struct RecordIssue {
 /// Samples of the magnetometer stream for which another stream gave no value: outside that
 /// stream's time span, or inside one of its gaps longer than ReadOptions::max_gap_s.
 struct StreamGap {
-  std::string file;        ///< the stream's (first) file
-  std::string channels;    ///< comma-separated channel names of that stream
-  double start_s = 0;      ///< first sample time without a value (Unix seconds, UTC)
-  double end_s = 0;        ///< last sample time without a value
-  std::size_t samples = 0; ///< magnetometer samples that got NaN
+  std::string file;         ///< the stream's (first) file
+  std::string channels;     ///< comma-separated channel names of that stream
+  double start_s = 0;       ///< first sample time without a value (Unix seconds, UTC)
+  double end_s = 0;         ///< last sample time without a value
+  std::size_t samples = 0;  ///< magnetometer samples that got NaN
 };
 
 struct LoadReport {
@@ -55,7 +56,7 @@ struct DiveLog {
   std::vector<double> roll_deg;          ///< positive starboard down
   std::vector<double> mag_x_nT, mag_y_nT, mag_z_nT;  ///< sensor frame
   std::vector<double> temp_degC;
-  std::vector<double> f_ref_nT;          ///< scalar reference magnetometer
+  std::vector<double> f_ref_nT;  ///< scalar reference magnetometer
   /// Profile id per sample as an index into line_names; -1 = not on a profile. Empty if absent.
   std::vector<std::int32_t> line;
   std::vector<std::string> line_names;
@@ -93,15 +94,14 @@ DiveLog readDiveLog(const std::vector<std::string>& paths, const ReadOptions& op
 
 /// readDiveLog on text already in memory (tests, fuzzing, network sources). `format`, when
 /// given, is the format file's name and JSON text and takes precedence over options.format.
-DiveLog readDiveLogFromBuffers(const std::vector<TextInput>& files,
-                               const ReadOptions& options = {},
+DiveLog readDiveLogFromBuffers(const std::vector<TextInput>& files, const ReadOptions& options = {},
                                const Progress* progress = nullptr,
                                const TextInput* format = nullptr);
 
 /// What `auvmag info` prints (docs/spec.md §2).
 struct LogSummary {
   std::size_t samples = 0;
-  double rate_Hz = 0;          ///< median sample rate
+  double rate_Hz = 0;  ///< median sample rate
   double start_s = 0, end_s = 0;
   std::vector<std::string> columns;
   /// Gaps in the sample times longer than max_gap_s (start, end Unix seconds).

@@ -28,8 +28,9 @@ void IssueLog::skip(std::size_t file_index, const std::string& file, std::size_t
 
 const RecordIssue* IssueLog::first(std::size_t file_index) const {
   if (file_index >= files_.size() || files_[file_index].listed.empty()) return nullptr;
-  return &*std::min_element(files_[file_index].listed.begin(), files_[file_index].listed.end(),
-                            [](const RecordIssue& a, const RecordIssue& b) { return a.line < b.line; });
+  return &*std::min_element(
+      files_[file_index].listed.begin(), files_[file_index].listed.end(),
+      [](const RecordIssue& a, const RecordIssue& b) { return a.line < b.line; });
 }
 
 std::size_t IssueLog::skipped(std::size_t file_index) const {
@@ -42,10 +43,9 @@ void IssueLog::finish(LoadReport& report) {
     std::sort(f.listed.begin(), f.listed.end(),
               [](const RecordIssue& a, const RecordIssue& b) { return a.line < b.line; });
     const RecordIssue& first = f.listed.front();
-    report.warnings.push_back(std::to_string(f.count) + (f.count == 1 ? " row" : " rows") +
-                              " skipped: first at " +
-                              formatLocation(first.file, first.line, first.column) + " (" +
-                              first.reason + ")");
+    report.warnings.push_back(
+        std::to_string(f.count) + (f.count == 1 ? " row" : " rows") + " skipped: first at " +
+        formatLocation(first.file, first.line, first.column) + " (" + first.reason + ")");
     for (RecordIssue& issue : f.listed) {
       if (report.skipped.size() == LoadReport::kMaxListedIssues) break;
       report.skipped.push_back(std::move(issue));
@@ -115,10 +115,14 @@ std::string quoted(std::string_view text) {
 
 std::string delimiterName(char d) {
   switch (d) {
-    case '\t': return "tab";
-    case ';': return "';'";
-    case ',': return "','";
-    default: return std::string("'") + d + "'";
+    case '\t':
+      return "tab";
+    case ';':
+      return "';'";
+    case ',':
+      return "','";
+    default:
+      return std::string("'") + d + "'";
   }
 }
 
@@ -126,9 +130,10 @@ std::string delimiterName(char d) {
   const auto byte = static_cast<unsigned char>(line.text[at]);
   static const char* kHex = "0123456789ABCDEF";
   const std::string hex = {kHex[byte >> 4], kHex[byte & 15]};
-  throw InputError(file, line.number, at + 1,
-                   byte == 0 ? "binary content (NUL byte): not a CSV text file"
-                             : "binary content (byte 0x" + hex + " is not UTF-8 text): not a CSV text file");
+  throw InputError(
+      file, line.number, at + 1,
+      byte == 0 ? "binary content (NUL byte): not a CSV text file"
+                : "binary content (byte 0x" + hex + " is not UTF-8 text): not a CSV text file");
 }
 
 [[noreturn]] void refuseLongLine(const std::string& file, const TextLine& line) {
@@ -143,11 +148,15 @@ struct Column {
 
 class FileParser {
  public:
-  FileParser(const std::string& name, LineReader& lines, std::size_t size_bytes,
-             std::size_t index, const FormatSpec& format, IssueLog& issues, LineNames& names,
-             ByteProgress& progress)
-      : name_(name), size_bytes_(size_bytes), format_(format), issues_(issues), names_(names),
-        progress_(progress), lines_(lines) {
+  FileParser(const std::string& name, LineReader& lines, std::size_t size_bytes, std::size_t index,
+             const FormatSpec& format, IssueLog& issues, LineNames& names, ByteProgress& progress)
+      : name_(name),
+        size_bytes_(size_bytes),
+        format_(format),
+        issues_(issues),
+        names_(names),
+        progress_(progress),
+        lines_(lines) {
     out_.name = name;
     out_.index = index;
   }
@@ -213,8 +222,7 @@ class FileParser {
       const std::string& tname = format_.columns[time_index].name;
       std::string what = "missing required column time";
       if (tname != "time") what += " (named \"" + tname + "\" by " + format_.source + ")";
-      throw InputError(name_, header.number, 0,
-                       what + "; columns found: " + out_.columns_found);
+      throw InputError(name_, header.number, 0, what + "; columns found: " + out_.columns_found);
     }
     out_.time_column = seen[time_index];
     for (std::size_t c = 1; c < kChannelCount; ++c)
@@ -248,15 +256,19 @@ class FileParser {
   }
 
   void estimateRows(const TextLine& first) {
-    const std::size_t remaining = size_bytes_ > lines_.position() ? size_bytes_ - lines_.position() : 0;
+    const std::size_t remaining =
+        size_bytes_ > lines_.position() ? size_bytes_ - lines_.position() : 0;
     // Reserving address space costs no resident memory until rows are written, so a generous
     // estimate avoids the reallocations (and their 2× peaks) of growing vectors.
-    const std::size_t estimate = remaining / std::max<std::size_t>(first.text.size() / 2 + 1, 2) + 16;
+    const std::size_t estimate =
+        remaining / std::max<std::size_t>(first.text.size() / 2 + 1, 2) + 16;
     out_.time_s.reserve(estimate);
     out_.line_number.reserve(estimate);
     for (Channel c : out_.channels) {
-      if (c == Channel::line) out_.line.reserve(estimate);
-      else out_.values[static_cast<std::size_t>(c)].reserve(estimate);
+      if (c == Channel::line)
+        out_.line.reserve(estimate);
+      else
+        out_.values[static_cast<std::size_t>(c)].reserve(estimate);
     }
   }
 
@@ -264,8 +276,8 @@ class FileParser {
     time_format_ = format_.time_format;
     if (time_format_ != TimeFormat::automatic) return;
     double v = 0;
-    time_format_ = parseNumber(text, format_.decimal, v) ? TimeFormat::unix_seconds
-                                                         : TimeFormat::iso8601;
+    time_format_ =
+        parseNumber(text, format_.decimal, v) ? TimeFormat::unix_seconds : TimeFormat::iso8601;
   }
 
   void skip(const TextLine& line, std::size_t column, std::string reason) {
@@ -286,11 +298,13 @@ class FileParser {
     if (fields_.size() != expected) {
       const std::size_t column = std::min(fields_.size(), expected) + 1;
       if (!line.has_newline && fields_.size() < expected) {
-        skip(line, column, "truncated last line: " + std::to_string(fields_.size()) + " of " +
-                               std::to_string(expected) + " fields and no newline at end of file");
+        skip(line, column,
+             "truncated last line: " + std::to_string(fields_.size()) + " of " +
+                 std::to_string(expected) + " fields and no newline at end of file");
       } else {
-        skip(line, column, "wrong number of fields: " + std::to_string(fields_.size()) +
-                               " instead of " + std::to_string(expected));
+        skip(line, column,
+             "wrong number of fields: " + std::to_string(fields_.size()) + " instead of " +
+                 std::to_string(expected));
       }
       return false;
     }
@@ -322,7 +336,8 @@ class FileParser {
         return false;
       }
       if (!std::isfinite(v)) {
-        skip(line, i + 1, "value " + quoted(f.text) + " for " + channelLabel(i) + " is not a finite number");
+        skip(line, i + 1,
+             "value " + quoted(f.text) + " for " + channelLabel(i) + " is not a finite number");
         return false;
       }
       const ColumnSpec& spec = format_.columns[static_cast<std::size_t>(ch)];
@@ -358,13 +373,16 @@ class FileParser {
     if (time_format_ == TimeFormat::iso8601) {
       const auto parsed = parseIsoTime(f.text);
       if (!parsed) {
-        skip(line, i + 1, "time " + quoted(f.text) + " is not an ISO 8601 time (as in the file's first row)");
+        skip(line, i + 1,
+             "time " + quoted(f.text) + " is not an ISO 8601 time (as in the file's first row)");
         return false;
       }
       t = *parsed;
     } else {
       if (!parseNumber(f.text, format_.decimal, t) || !std::isfinite(t)) {
-        skip(line, i + 1, "time " + quoted(f.text) + " is not a number of Unix seconds (as in the file's first row)");
+        skip(line, i + 1,
+             "time " + quoted(f.text) +
+                 " is not a number of Unix seconds (as in the file's first row)");
         return false;
       }
       const ColumnSpec& spec = format_.columns[static_cast<std::size_t>(Channel::time)];
@@ -375,8 +393,9 @@ class FileParser {
       if (t == out_.time_s.back()) {
         skip(line, i + 1, "duplicated timestamp " + formatIsoTime(t, 6) + previous);
       } else {
-        skip(line, i + 1, "timestamp goes backwards: " + formatIsoTime(t, 6) + " after " +
-                              formatIsoTime(out_.time_s.back(), 6) + previous);
+        skip(line, i + 1,
+             "timestamp goes backwards: " + formatIsoTime(t, 6) + " after " +
+                 formatIsoTime(out_.time_s.back(), 6) + previous);
       }
       return false;
     }
@@ -390,7 +409,8 @@ class FileParser {
       progress_.at(lines_.position());
       if (line->too_long) refuseLongLine(name_, *line);
       if (const void* nul = std::memchr(line->text.data(), 0, line->text.size()))
-        refuseBinary(name_, *line, static_cast<std::size_t>(static_cast<const char*>(nul) - line->text.data()));
+        refuseBinary(name_, *line,
+                     static_cast<std::size_t>(static_cast<const char*>(nul) - line->text.data()));
       if (trim(line->text).empty()) continue;
       if (first) {
         estimateRows(*line);
@@ -401,8 +421,10 @@ class FileParser {
       out_.time_s.push_back(row_time_);
       out_.line_number.push_back(static_cast<std::uint32_t>(line->number));
       for (Channel c : out_.channels) {
-        if (c == Channel::line) out_.line.push_back(row_line_);
-        else out_.values[static_cast<std::size_t>(c)].push_back(row_[static_cast<std::size_t>(c)]);
+        if (c == Channel::line)
+          out_.line.push_back(row_line_);
+        else
+          out_.values[static_cast<std::size_t>(c)].push_back(row_[static_cast<std::size_t>(c)]);
       }
     }
     if (out_.rows_read == 0)

@@ -24,8 +24,8 @@ class IssueLog {
   explicit IssueLog(bool strict) : strict_(strict) {}
 
   /// Records that the row at file_index:line was skipped (throws InputError when strict).
-  void skip(std::size_t file_index, const std::string& file, std::size_t line,
-            std::size_t column, std::string reason);
+  void skip(std::size_t file_index, const std::string& file, std::size_t line, std::size_t column,
+            std::string reason);
   std::size_t skipped(std::size_t file_index) const;
   /// The earliest listed issue of that file, or nullptr.
   const RecordIssue* first(std::size_t file_index) const;
@@ -60,16 +60,16 @@ class LineNames {
 /// One file's accepted rows, column by column.
 struct ParsedFile {
   std::string name;
-  std::size_t index = 0;        ///< position in the list of inputs
+  std::size_t index = 0;  ///< position in the list of inputs
   std::size_t header_line = 0;
-  std::size_t time_column = 0;  ///< 1-based field index of the time column
-  std::string columns_found;    ///< the header's names, for messages
+  std::size_t time_column = 0;    ///< 1-based field index of the time column
+  std::string columns_found;      ///< the header's names, for messages
   std::vector<Channel> channels;  ///< present channels other than time, in docs/spec.md §1 order
   std::size_t rows_read = 0;
   std::vector<double> time_s;
   std::array<std::vector<double>, kChannelCount> values;  ///< numeric channels
-  std::vector<std::int32_t> line;                          ///< index into LineNames
-  std::vector<std::uint32_t> line_number;                  ///< source line of each row
+  std::vector<std::int32_t> line;                         ///< index into LineNames
+  std::vector<std::uint32_t> line_number;                 ///< source line of each row
   std::vector<std::string> warnings;
 
   bool has(Channel c) const;

@@ -46,7 +46,8 @@ char singleChar(const json& value, const std::string& key, const Locator& where,
   std::string s = value.get<std::string>();
   if (s == "tab" || s == "\\t") s = "\t";
   if (s.size() != 1 || allowed.find(s[0]) == std::string::npos)
-    where.fail(key, "", "expected one of " + allowed + ", got \"" + value.get<std::string>() + "\"");
+    where.fail(key, "",
+               "expected one of " + allowed + ", got \"" + value.get<std::string>() + "\"");
   return s[0];
 }
 
@@ -56,15 +57,15 @@ double number(const json& value, const std::string& key, std::string_view parent
   return value.get<double>();
 }
 
-void parseColumn(const json& value, const std::string& key, ColumnSpec& out,
-                 const Locator& where) {
+void parseColumn(const json& value, const std::string& key, ColumnSpec& out, const Locator& where) {
   if (value.is_string()) {
     out.name = toLower(trim(value.get<std::string>()));
     if (out.name.empty()) where.fail(key, "columns", "empty column name");
     return;
   }
   if (!value.is_object())
-    where.fail(key, "columns", "expected a column name or {\"name\": …, \"scale\": …, \"offset\": …}");
+    where.fail(key, "columns",
+               "expected a column name or {\"name\": …, \"scale\": …, \"offset\": …}");
   bool has_name = false;
   for (const auto& [k, v] : value.items()) {
     if (k == "name") {
@@ -151,8 +152,10 @@ FormatSpec parseFormatSpec(std::string_view text, const std::string& source) {
       if (!value.is_object()) where.fail(key, "", "expected an object of channel: column");
       for (const auto& [ckey, cvalue] : value.items()) {
         const auto channel = channelFromName(toLower(ckey));
-        if (!channel) where.fail(ckey, "columns", "not a docs/spec.md §1 channel (time, lat, lon, depth, "
-                                 "altitude, heading, pitch, roll, mag_x, mag_y, mag_z, line, temp, f_ref)");
+        if (!channel)
+          where.fail(ckey, "columns",
+                     "not a docs/spec.md §1 channel (time, lat, lon, depth, "
+                     "altitude, heading, pitch, roll, mag_x, mag_y, mag_z, line, temp, f_ref)");
         const auto i = static_cast<std::size_t>(*channel);
         ColumnSpec spec;
         parseColumn(cvalue, ckey, spec, where);
@@ -165,28 +168,34 @@ FormatSpec parseFormatSpec(std::string_view text, const std::string& source) {
       f.decimal = singleChar(value, key, where, ".,");
     } else if (key == "time") {
       auto& tc = f.columns[static_cast<std::size_t>(Channel::time)];
-      if (value.is_object() && value.contains("format")) f.time_format = timeFormat(value["format"], where);
+      if (value.is_object() && value.contains("format"))
+        f.time_format = timeFormat(value["format"], where);
       if (value.is_string() || (value.is_object() && value.contains("name"))) {
         parseColumn(value, key, tc, where);
         named[0] = true;
       } else if (value.is_object()) {
         for (const auto& [k, v] : value.items()) {
-          if (k == "scale") tc.scale = number(v, k, key, where);
-          else if (k == "offset") tc.offset = number(v, k, key, where);
-          else if (k != "format") where.fail(k, key, "unknown key (expected name, format, scale, offset)");
+          if (k == "scale")
+            tc.scale = number(v, k, key, where);
+          else if (k == "offset")
+            tc.offset = number(v, k, key, where);
+          else if (k != "format")
+            where.fail(k, key, "unknown key (expected name, format, scale, offset)");
         }
       } else {
-        where.fail(key, "", "expected a column name or {\"name\": …, \"format\": \"unix\"|\"iso\"}");
+        where.fail(key, "",
+                   "expected a column name or {\"name\": …, \"format\": \"unix\"|\"iso\"}");
       }
     } else {
       where.fail(key, "", "unknown key (expected columns, delimiter, decimal, time)");
     }
   }
   if (f.delimiter != 0 && f.delimiter == f.decimal)
-    where.fail("decimal", "", std::string("the decimal mark cannot be the delimiter '") + f.delimiter + "'");
+    where.fail("decimal", "",
+               std::string("the decimal mark cannot be the delimiter '") + f.delimiter + "'");
   if (f.decimal == ',' && f.delimiter == 0) f.delimiter = ';';
-  // A channel renamed by the format file no longer answers to its docs/spec.md §1 name, and a custom name
-  // takes precedence over the docs/spec.md §1 name of another channel.
+  // A channel renamed by the format file no longer answers to its docs/spec.md §1 name, and a
+  // custom name takes precedence over the docs/spec.md §1 name of another channel.
   for (std::size_t i = 0; i < kChannelCount; ++i) {
     if (!named[i]) continue;
     for (std::size_t j = 0; j < kChannelCount; ++j)
@@ -195,8 +204,9 @@ FormatSpec parseFormatSpec(std::string_view text, const std::string& source) {
   for (std::size_t i = 0; i < kChannelCount; ++i)
     for (std::size_t j = i + 1; j < kChannelCount; ++j)
       if (named[i] && named[j] && f.columns[i].name == f.columns[j].name)
-        where.fail(std::string(kNames[j]), "columns",
-                   "column \"" + f.columns[j].name + "\" is already mapped to " + std::string(kNames[i]));
+        where.fail(
+            std::string(kNames[j]), "columns",
+            "column \"" + f.columns[j].name + "\" is already mapped to " + std::string(kNames[i]));
   return f;
 }
 

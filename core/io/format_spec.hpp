@@ -1,7 +1,7 @@
 #pragma once
-// The layout of a dive-log file: which of the file's columns holds each docs/spec.md §1 channel, with
-// what scale and offset, and how fields and decimals are written. The default is the docs/spec.md §1
-// layout; a format file (`--format layout.json`) changes it.
+// The layout of a dive-log file: which of the file's columns holds each docs/spec.md §1 channel,
+// with what scale and offset, and how fields and decimals are written. The default is the
+// docs/spec.md §1 layout; a format file (`--format layout.json`) changes it.
 
 #include <array>
 #include <cstddef>
@@ -13,7 +13,20 @@ namespace auvmag::io {
 
 /// The docs/spec.md §1 channels, in §1 order.
 enum class Channel : std::size_t {
-  time, lat, lon, depth, altitude, heading, pitch, roll, mag_x, mag_y, mag_z, line, temp, f_ref
+  time,
+  lat,
+  lon,
+  depth,
+  altitude,
+  heading,
+  pitch,
+  roll,
+  mag_x,
+  mag_y,
+  mag_z,
+  line,
+  temp,
+  f_ref
 };
 inline constexpr std::size_t kChannelCount = 14;
 

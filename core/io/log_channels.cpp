@@ -48,9 +48,9 @@ std::vector<double> channelValues(const DiveLog& log, const std::string& name) {
     if (!hasVectorField(log)) return {};
     std::vector<double> total_nT(log.size());
     for (std::size_t i = 0; i < log.size(); ++i)
-      total_nT[i] = std::sqrt(log.mag_x_nT[i] * log.mag_x_nT[i] +
-                              log.mag_y_nT[i] * log.mag_y_nT[i] +
-                              log.mag_z_nT[i] * log.mag_z_nT[i]);
+      total_nT[i] =
+          std::sqrt(log.mag_x_nT[i] * log.mag_x_nT[i] + log.mag_y_nT[i] * log.mag_y_nT[i] +
+                    log.mag_z_nT[i] * log.mag_z_nT[i]);
     return total_nT;
   }
   for (const StoredChannel& c : kStored) {

@@ -13,8 +13,8 @@ struct ChannelInfo {
   std::string unit;  ///< as printed next to values, e.g. "m", "nT", "°"
 };
 
-/// Channels present in the log, in docs/spec.md §1 order. "time" is shown as seconds since the first
-/// sample; "mag_total" is |(mag_x, mag_y, mag_z)|, present when all three components are.
+/// Channels present in the log, in docs/spec.md §1 order. "time" is shown as seconds since the
+/// first sample; "mag_total" is |(mag_x, mag_y, mag_z)|, present when all three components are.
 std::vector<ChannelInfo> numericChannels(const DiveLog& log);
 
 /// One value per sample (NaN where the channel has none); empty if the log has no such channel.

@@ -1,6 +1,6 @@
 #pragma once
-// Interpolation of one stream onto another's timestamps (docs/spec.md §1): linear, angles through their
-// unit vectors, step for labels; no value outside the source span or across long gaps.
+// Interpolation of one stream onto another's timestamps (docs/spec.md §1): linear, angles through
+// their unit vectors, step for labels; no value outside the source span or across long gaps.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,6 +1,5 @@
 #include "io/targets.hpp"
 
-
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -21,7 +20,6 @@ bool isSkipped(std::string_view line) {
   const std::string_view text = trim(line);
   return text.empty() || text.front() == '#';
 }
-
 
 }  // namespace
 
@@ -51,9 +49,9 @@ std::vector<Target> readTargetsCsv(const std::string& path) {
   }
   for (int k = 0; k < 3; ++k)
     if (column[k] == std::string::npos)
-      throw InputError(path, header->number, 0,
-                       std::string("missing column '") + wanted[k] + "' (header has: " + found +
-                           ")");
+      throw InputError(
+          path, header->number, 0,
+          std::string("missing column '") + wanted[k] + "' (header has: " + found + ")");
 
   std::vector<Target> targets;
   while (std::optional<TextLine> line = lines.next()) {

@@ -23,8 +23,9 @@ CalibrationOutcome calibrate(const io::DiveLog& log, const CalibrationSettings& 
   if (settings.detect_foms) {
     for (const auto& q : calibration::detectFoms(log)) out.foms.push_back(q.interval);
     if (out.foms.empty()) {
-      throw Error("calibration.foms is \"detect\" but no manoeuvre was found in the logs; "
-                  "name the intervals instead");
+      throw Error(
+          "calibration.foms is \"detect\" but no manoeuvre was found in the logs; "
+          "name the intervals instead");
     }
   }
   for (std::size_t i = 0; i < out.foms.size(); ++i) {

@@ -19,9 +19,9 @@ class Progress;
 namespace auvmag::pipeline {
 
 struct CalibrationOutcome {
-  std::vector<calibration::TimeInterval> foms;       ///< fitted, listed then detected
-  std::vector<calibration::FitSamples> samples;      ///< one per foms entry
-  std::vector<calibration::FomQuality> quality;      ///< one per foms entry
+  std::vector<calibration::TimeInterval> foms;   ///< fitted, listed then detected
+  std::vector<calibration::FitSamples> samples;  ///< one per foms entry
+  std::vector<calibration::FomQuality> quality;  ///< one per foms entry
   calibration::MultiFomResult result;
   calibration::Reference reference = calibration::Reference::Igrf;
   /// params.json of this outcome, and the parameters read back from it: processing uses

@@ -4,9 +4,8 @@
 
 namespace auvmag::pipeline {
 
-gridding::Grid grid(const processing::ProcessedSurvey& survey,
-                    const std::vector<double>& values_nT, const gridding::GridOptions& options,
-                    const Progress* progress) {
+gridding::Grid grid(const processing::ProcessedSurvey& survey, const std::vector<double>& values_nT,
+                    const gridding::GridOptions& options, const Progress* progress) {
   return gridding::gridGeographic(survey.lat_deg, survey.lon_deg, values_nT, options, progress);
 }
 

@@ -16,9 +16,8 @@ class Progress;
 namespace auvmag::pipeline {
 
 /// Grids `values_nT` (one per sample of `survey`) with the settings' options.
-gridding::Grid grid(const processing::ProcessedSurvey& survey,
-                    const std::vector<double>& values_nT, const gridding::GridOptions& options,
-                    const Progress* progress = nullptr);
+gridding::Grid grid(const processing::ProcessedSurvey& survey, const std::vector<double>& values_nT,
+                    const gridding::GridOptions& options, const Progress* progress = nullptr);
 
 /// Grids the field settings.field of `survey`. Throws Error for a field it lacks.
 gridding::Grid grid(const processing::ProcessedSurvey& survey, const GridSettings& settings,

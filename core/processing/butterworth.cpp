@@ -81,8 +81,8 @@ std::vector<Biquad> butterworthLowPass(int order, double cutoff_Hz, double sampl
 }
 
 double butterworthGain(int order, double cutoff_Hz, double sample_rate_Hz, double frequency_Hz) {
-  const double r = std::tan(kPi * frequency_Hz / sample_rate_Hz) /
-                   std::tan(kPi * cutoff_Hz / sample_rate_Hz);
+  const double r =
+      std::tan(kPi * frequency_Hz / sample_rate_Hz) / std::tan(kPi * cutoff_Hz / sample_rate_Hz);
   return 1.0 / std::sqrt(1.0 + std::pow(r, 2.0 * order));
 }
 
@@ -111,8 +111,8 @@ bool filtfilt(const std::vector<Biquad>& sections, std::vector<double>& x) {
 }
 
 std::vector<double> lowPassSegments(const std::vector<double>& time_s,
-                                    const std::vector<double>& values,
-                                    const FilterOptions& options, FilterReport* report) {
+                                    const std::vector<double>& values, const FilterOptions& options,
+                                    FilterReport* report) {
   if (time_s.size() != values.size()) throw Error("low-pass: times and values differ in length");
   FilterReport local;
   FilterReport& rep = report ? *report : local;

@@ -54,7 +54,7 @@ struct FilterReport {
 /// short to filter is kept as it is (and counted in the report). Throws Error for a bad
 /// design or a cutoff at or above the Nyquist frequency of the data.
 std::vector<double> lowPassSegments(const std::vector<double>& time_s,
-                                    const std::vector<double>& values,
-                                    const FilterOptions& options, FilterReport* report = nullptr);
+                                    const std::vector<double>& values, const FilterOptions& options,
+                                    FilterReport* report = nullptr);
 
 }  // namespace auvmag::processing

@@ -1,6 +1,5 @@
 #include "processing/iaga2002.hpp"
 
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -14,7 +13,6 @@
 
 namespace auvmag::processing {
 namespace {
-
 
 // 99999 (missing) and 88888 (not recorded), written with any number of decimals.
 bool isMissing(double v) { return v >= 88887.5; }
@@ -41,7 +39,8 @@ BaseStationSeries parseIaga2002(const std::string& text, const std::string& name
         }
         value_count = tokens.size() - 3;
         for (std::size_t k = 3; k < tokens.size(); ++k) {
-          const char c = static_cast<char>(std::toupper(static_cast<unsigned char>(tokens[k].text.back())));
+          const char c =
+              static_cast<char>(std::toupper(static_cast<unsigned char>(tokens[k].text.back())));
           s.components += c;
           const int v = static_cast<int>(k - 3);
           if (c == 'X') ix = v;
@@ -51,9 +50,9 @@ BaseStationSeries parseIaga2002(const std::string& text, const std::string& name
           if (c == 'H') ih = v;
         }
         if (ifield < 0 && !(ix >= 0 && iy >= 0 && iz >= 0) && !(ih >= 0 && iz >= 0)) {
-          throw InputError(name, line->number, tokens[3].column,
-                           "elements " + s.components +
-                               " give no total field (need F, or X Y Z, or H Z)");
+          throw InputError(
+              name, line->number, tokens[3].column,
+              "elements " + s.components + " give no total field (need F, or X Y Z, or H Z)");
         }
         have_columns = true;
       } else if (tokens[0].text == "IAGA" && tokens.size() >= 3 && tokens[1].text == "CODE") {
@@ -67,9 +66,9 @@ BaseStationSeries parseIaga2002(const std::string& text, const std::string& name
     }
     const auto tokens = splitWhitespace(t);
     if (tokens.size() != 3 + value_count) {
-      throw InputError(name, line->number, tokens.empty() ? 1 : tokens.back().column,
-                       std::to_string(tokens.size()) + " fields, expected " +
-                           std::to_string(3 + value_count));
+      throw InputError(
+          name, line->number, tokens.empty() ? 1 : tokens.back().column,
+          std::to_string(tokens.size()) + " fields, expected " + std::to_string(3 + value_count));
     }
     const std::string stamp = std::string(tokens[0].text) + "T" + std::string(tokens[1].text) + "Z";
     const auto time = parseIsoTime(stamp);
@@ -152,7 +151,8 @@ ExternalCorrection externalCorrection(const BaseStationSeries& base,
   for (double v : c.variation_nT) c.outside += std::isfinite(v) ? 0 : 1;
   if (c.outside > 0) {
     c.warnings.push_back(std::to_string(c.outside) + " samples outside the base station " +
-                         base.station + " records (or across missing ones): no external-field "
+                         base.station +
+                         " records (or across missing ones): no external-field "
                          "correction, anomaly left empty");
   }
   return c;

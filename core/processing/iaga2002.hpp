@@ -12,9 +12,9 @@
 namespace auvmag::processing {
 
 struct BaseStationSeries {
-  std::string station;             ///< IAGA code
-  std::string components;          ///< e.g. "XYZF", "HDZF", from the column header
-  std::vector<double> time_s;      ///< Unix seconds, increasing
+  std::string station;         ///< IAGA code
+  std::string components;      ///< e.g. "XYZF", "HDZF", from the column header
+  std::vector<double> time_s;  ///< Unix seconds, increasing
   /// Total intensity (nT): the F column where it holds a value, else from the components
   /// (|XYZ| or √(H² + Z²)); NaN when neither.
   std::vector<double> total_nT;
@@ -31,8 +31,8 @@ struct ExternalCorrection {
   /// Per sample (nT): the base station's F minus its mean over the records used, interpolated
   /// linearly to the sample time; NaN outside the records' span or across missing records.
   std::vector<double> variation_nT;
-  double mean_nT = 0;           ///< the mean removed
-  std::size_t outside = 0;      ///< samples that got NaN
+  double mean_nT = 0;       ///< the mean removed
+  std::size_t outside = 0;  ///< samples that got NaN
   std::vector<std::string> warnings;
 };
 
@@ -41,7 +41,6 @@ struct ExternalCorrection {
 /// correction keeps the survey's level. Records further apart than max_step_s are not
 /// interpolated across.
 ExternalCorrection externalCorrection(const BaseStationSeries& base,
-                                      const std::vector<double>& time_s,
-                                      double max_step_s = 300.0);
+                                      const std::vector<double>& time_s, double max_step_s = 300.0);
 
 }  // namespace auvmag::processing

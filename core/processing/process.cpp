@@ -71,7 +71,8 @@ std::vector<double> levelByProfile(const std::vector<double>& value,
   const std::size_t n = value.size();
   std::vector<std::vector<double>> per(profiles);
   for (std::size_t i = 0; i < n; ++i) {
-    if (line[i] >= 0 && std::isfinite(value[i])) per[static_cast<std::size_t>(line[i])].push_back(value[i]);
+    if (line[i] >= 0 && std::isfinite(value[i]))
+      per[static_cast<std::size_t>(line[i])].push_back(value[i]);
   }
   std::vector<double> level(profiles);
   for (std::size_t p = 0; p < profiles; ++p) level[p] = median(std::move(per[p]));
@@ -101,9 +102,8 @@ ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationP
   std::vector<double> raw, cal, filt, igrf, base_var;
   stage("calibrate", 0.0, [&] { applyCalibration(log, params.params, raw, cal); });
   stage("igrf", 0.15, [&] { igrf = igrfTotal(log); });
-  stage("filter", 0.5, [&] {
-    filt = lowPassSegments(log.time_s, cal, options.filter, &rep.filter);
-  });
+  stage("filter", 0.5,
+        [&] { filt = lowPassSegments(log.time_s, cal, options.filter, &rep.filter); });
   rep.warnings.insert(rep.warnings.end(), rep.filter.warnings.begin(), rep.filter.warnings.end());
   Profiles prof;
   stage("profiles", 0.7, [&] {

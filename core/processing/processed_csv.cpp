@@ -1,6 +1,5 @@
 #include "processing/processed_csv.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -44,7 +43,8 @@ const std::vector<double>& ProcessedSurvey::field(const std::string& name) const
 }
 
 ProcessedSurvey readProcessedCsv(const std::string& path) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                       &std::fclose);
   if (!file) throw Error("cannot open " + path);
   io::LineReader reader(file.get(), path);
 
@@ -71,7 +71,8 @@ ProcessedSurvey readProcessedCsv(const std::string& path) {
   auto require = [&](const std::string& name) {
     const auto it = index.find(name);
     if (it == index.end()) {
-      throw InputError(path, header->number, 0, "missing column \"" + name + "\" (docs/spec.md §4)");
+      throw InputError(path, header->number, 0,
+                       "missing column \"" + name + "\" (docs/spec.md §4)");
     }
     return it->second;
   };
@@ -102,18 +103,18 @@ ProcessedSurvey readProcessedCsv(const std::string& path) {
     if (io::trim(line->text).empty()) continue;
     io::splitFields(line->text, ',', cells);
     if (cells.size() != names.size()) {
-      throw InputError(path, line->number, std::min(cells.size(), names.size()) + 1,
-                       std::to_string(cells.size()) + " fields, the header has " +
-                           std::to_string(names.size()));
+      throw InputError(
+          path, line->number, std::min(cells.size(), names.size()) + 1,
+          std::to_string(cells.size()) + " fields, the header has " + std::to_string(names.size()));
     }
     auto number = [&](std::size_t c, bool allow_empty) {
       const std::string_view t = cells[c].text;
       double v = NAN;
       if (t.empty() && allow_empty) return v;
       if (!io::parseWholeNumber(t, v)) {
-        throw InputError(path, line->number, c + 1,
-                         "\"" + std::string(t.substr(0, 40)) + "\" in column " + names[c] +
-                             " is not a number");
+        throw InputError(
+            path, line->number, c + 1,
+            "\"" + std::string(t.substr(0, 40)) + "\" in column " + names[c] + " is not a number");
       }
       return v;
     };
@@ -151,8 +152,8 @@ void writeProcessedCsv(const std::string& path, const ProcessedSurvey& survey) {
   const std::size_t n = survey.size();
   auto check = [&](std::size_t size, const std::string& what) {
     if (size != n) {
-      throw Error("processed survey: " + what + " has " + std::to_string(size) +
-                  " values for " + std::to_string(n) + " samples");
+      throw Error("processed survey: " + what + " has " + std::to_string(size) + " values for " +
+                  std::to_string(n) + " samples");
     }
   };
   check(survey.lat_deg.size(), "lat");
@@ -162,7 +163,8 @@ void writeProcessedCsv(const std::string& path, const ProcessedSurvey& survey) {
   if (survey.fields.size() != survey.field_names.size()) {
     throw Error("processed survey: field names and fields differ in number");
   }
-  for (std::size_t k = 0; k < survey.fields.size(); ++k) check(survey.fields[k].size(), survey.field_names[k]);
+  for (std::size_t k = 0; k < survey.fields.size(); ++k)
+    check(survey.fields[k].size(), survey.field_names[k]);
   // docs/spec.md §4 order: the five §4 fields first (wherever they are held), then the others.
   std::vector<std::size_t> order;
   for (const char* f : kSpecFields) {

@@ -10,9 +10,9 @@
 namespace auvmag::processing {
 
 struct ProcessedSurvey {
-  std::vector<double> time_s;          ///< Unix seconds, UTC
+  std::vector<double> time_s;            ///< Unix seconds, UTC
   std::vector<double> lat_deg, lon_deg;  ///< WGS84
-  std::vector<double> depth_m;         ///< positive down
+  std::vector<double> depth_m;           ///< positive down
   /// Profile per sample as an index into line_names; -1 = on no profile (empty `line`).
   std::vector<std::int32_t> line;
   std::vector<std::string> line_names;

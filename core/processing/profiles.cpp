@@ -102,7 +102,8 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
   if (lat_deg.size() != n || lon_deg.size() != n) {
     throw Error("profile detection needs lat and lon for every sample");
   }
-  if (!pitch_deg.empty() && pitch_deg.size() != n) throw Error("profile detection: pitch has the wrong length");
+  if (!pitch_deg.empty() && pitch_deg.size() != n)
+    throw Error("profile detection: pitch has the wrong length");
   Profiles p;
   p.line.assign(n, -1);
   // Local east/north metres about the first fix.
@@ -131,7 +132,8 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
   // baseline ahead (two pointers along the cumulative distance).
   std::vector<double> dist(n, 0.0);
   for (std::size_t i = 1; i < n; ++i) {
-    dist[i] = dist[i - 1] + (ok[i] && ok[i - 1] ? std::hypot(x[i] - x[i - 1], y[i] - y[i - 1]) : 0.0);
+    dist[i] =
+        dist[i - 1] + (ok[i] && ok[i - 1] ? std::hypot(x[i] - x[i - 1], y[i] - y[i - 1]) : 0.0);
   }
   const double half = 0.5 * options.course_baseline_m;
   std::vector<double> ce(n, NAN), cn(n, NAN);
@@ -168,8 +170,8 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
     if (length < options.min_length_m || time_s[last] - time_s[first] < options.min_duration_s) {
       return;
     }
-    const double axis = std::fmod(radToDeg(std::atan2(x[last] - x[first], y[last] - y[first])) +
-                                      360.0, 180.0);
+    const double axis =
+        std::fmod(radToDeg(std::atan2(x[last] - x[first], y[last] - y[first])) + 360.0, 180.0);
     runs.push_back({first, last, axis, length, x[first], y[first], x[last], y[last]});
   };
   // NaN pitch does not end a run: pitch is a side channel, the track is the evidence.

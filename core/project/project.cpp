@@ -58,8 +58,7 @@ class Reader {
     if (!o[key].is_number()) fail(text_, file_, join(parent, key), "expected a number");
     const double v = o[key].get<double>();
     if (!(v >= min && v <= max)) {
-      fail(text_, file_, join(parent, key),
-           "must be between " + trim(min) + " and " + trim(max));
+      fail(text_, file_, join(parent, key), "must be between " + trim(min) + " and " + trim(max));
     }
     return v;
   }
@@ -70,7 +69,8 @@ class Reader {
     return o[key].get<bool>();
   }
 
-  std::vector<std::string> strings(const json& o, const std::string& parent, const char* key) const {
+  std::vector<std::string> strings(const json& o, const std::string& parent,
+                                   const char* key) const {
     std::vector<std::string> out;
     if (!o.contains(key)) return out;
     if (!o[key].is_array()) fail(text_, file_, join(parent, key), "expected a list of strings");
@@ -115,8 +115,9 @@ Project readProject(const std::string& path) {
   const std::string text = buffer.str();
   const json j = parseJsonText<json>(text, path);
   const Reader r(text, path);
-  r.onlyKeys(j, "", {"survey", "logs", "format", "max_gap_s", "strict", "targets", "calibration",
-                     "processing", "crossovers", "grid", "outputs"});
+  r.onlyKeys(j, "",
+             {"survey", "logs", "format", "max_gap_s", "strict", "targets", "calibration",
+              "processing", "crossovers", "grid", "outputs"});
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
 
   Project p;
@@ -156,20 +157,23 @@ Project readProject(const std::string& path) {
         r.bad("calibration.foms", e.what());
       }
     }
-
   }
   const std::string reference = r.string(cal, "calibration", "reference", "igrf");
   if (reference != "igrf" && reference != "column") {
     r.bad("calibration.reference", "expected \"igrf\" or \"column\"");
   }
-  p.calibration.reference = reference == "column" ? calibration::Reference::Column : calibration::Reference::Igrf;
+  p.calibration.reference =
+      reference == "column" ? calibration::Reference::Column : calibration::Reference::Igrf;
   const std::string loss = r.string(cal, "calibration", "loss", "none");
-  if (loss != "none" && loss != "huber") r.bad("calibration.loss", "expected \"none\" or \"huber\"");
-  p.calibration.fit.loss = loss == "huber" ? calibration::RobustLoss::Huber : calibration::RobustLoss::None;
+  if (loss != "none" && loss != "huber")
+    r.bad("calibration.loss", "expected \"none\" or \"huber\"");
+  p.calibration.fit.loss =
+      loss == "huber" ? calibration::RobustLoss::Huber : calibration::RobustLoss::None;
   p.calibration.fit.huber_nT =
       r.number(cal, "calibration", "huber_nT", p.calibration.fit.huber_nT, 1e-6, 1e6);
   try {
-    p.calibration.strategy = calibration::parseStrategy(r.string(cal, "calibration", "strategy", "joint"));
+    p.calibration.strategy =
+        calibration::parseStrategy(r.string(cal, "calibration", "strategy", "joint"));
   } catch (const Error& e) {
     r.bad("calibration.strategy", e.what());
   }
@@ -192,16 +196,17 @@ Project readProject(const std::string& path) {
   p.grid.field = r.string(grid, "grid", "field", p.grid.field);
   g.cell_m = r.number(grid, "grid", "cell_m", g.cell_m, 0.01, 1e5);
   try {
-    g.method = gridding::parseMethod(
-        r.string(grid, "grid", "method", gridding::methodName(g.method)));
+    g.method =
+        gridding::parseMethod(r.string(grid, "grid", "method", gridding::methodName(g.method)));
   } catch (const Error& e) {
     r.bad("grid.method", e.what());
   }
   g.max_distance_m = r.number(grid, "grid", "max_distance_m", 0.0, 0.0, 1e6);
 
   const json& out = j.contains("outputs") ? j["outputs"] : empty;
-  r.onlyKeys(out, "outputs", {"dir", "params", "processed", "crossovers", "crossovers_summary",
-                              "grid", "geopackage"});
+  r.onlyKeys(
+      out, "outputs",
+      {"dir", "params", "processed", "crossovers", "crossovers_summary", "grid", "geopackage"});
   p.outputs.dir = resolve(base, r.string(out, "outputs", "dir", "out"));
   const fs::path dir(p.outputs.dir);
   auto product = [&](const char* key, const char* fallback) {
@@ -256,7 +261,8 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
   }
   if (!p.unused_foms.empty()) {
     cal["unused_foms"] = ordered::array();
-    for (const auto& f : p.unused_foms) cal["unused_foms"].push_back(calibration::formatInterval(f));
+    for (const auto& f : p.unused_foms)
+      cal["unused_foms"].push_back(calibration::formatInterval(f));
   }
   cal["reference"] = p.calibration.reference == calibration::Reference::Column ? "column" : "igrf";
   cal["loss"] = p.calibration.fit.loss == calibration::RobustLoss::Huber ? "huber" : "none";
@@ -277,11 +283,13 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
                {"method", gridding::methodName(p.grid.options.method)},
                {"max_distance_m", p.grid.options.max_distance_m}};
 
-  const fs::path out_dir = fs::absolute(p.outputs.dir.empty() ? base / "out" : fs::path(p.outputs.dir));
+  const fs::path out_dir =
+      fs::absolute(p.outputs.dir.empty() ? base / "out" : fs::path(p.outputs.dir));
   ordered out;
   out["dir"] = relativeTo(base, out_dir.lexically_normal().string());
   const auto product = [&](const char* key, const std::string& path) {
-    out[key] = path.empty() ? std::string() : relativeTo(out_dir, fs::absolute(path).lexically_normal().string());
+    out[key] = path.empty() ? std::string()
+                            : relativeTo(out_dir, fs::absolute(path).lexically_normal().string());
   };
   product("params", p.outputs.params);
   product("processed", p.outputs.processed);

@@ -29,7 +29,8 @@ void writeGridProducts(const Project& p, RunReport& report, const Progress* prog
     const auto rows = crossoverRecords(report.grid_field_crossings);
     exporting::GeoPackageOptions gpkg;
     gpkg.epsg = report.grid.epsg();
-    exporting::writeGeoPackage(p.outputs.geopackage, report.processing.processed.survey, &rows, gpkg);
+    exporting::writeGeoPackage(p.outputs.geopackage, report.processing.processed.survey, &rows,
+                               gpkg);
     report.written.push_back(p.outputs.geopackage);
   }
 }
@@ -79,8 +80,8 @@ RunReport runProject(const Project& p, const Progress* progress) {
   const Progress crossover_progress = stageProgress(progress, 0.6, 0.7);
   report.crossovers = pipeline::analyseCrossovers(survey, p.crossovers, &crossover_progress);
   const pipeline::CrossoverTable* grid_table = report.crossovers.find(p.grid.field);
-  report.grid_field_crossings = grid_table ? grid_table->result
-                                           : crossovers::findCrossovers(survey, p.grid.field);
+  report.grid_field_crossings =
+      grid_table ? grid_table->result : crossovers::findCrossovers(survey, p.grid.field);
   if (!p.outputs.crossovers.empty()) {
     crossovers::writeCrossoversCsv(p.outputs.crossovers, report.grid_field_crossings);
     report.written.push_back(p.outputs.crossovers);

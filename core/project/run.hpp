@@ -27,9 +27,9 @@ struct RunReport {
   pipeline::CrossoverOutcome crossovers;  ///< one table per Project::crossovers.fields entry
   /// The crossings of the grid's field: crossovers.csv and the GeoPackage layer.
   crossovers::CrossoverResult grid_field_crossings;
-  gridding::Grid grid;                    ///< of Project::grid.field
-  std::vector<std::string> written;       ///< every product, in the order written
-  std::vector<std::string> warnings;      ///< the log's and processing's
+  gridding::Grid grid;                ///< of Project::grid.field
+  std::vector<std::string> written;   ///< every product, in the order written
+  std::vector<std::string> warnings;  ///< the log's and processing's
 };
 
 /// The whole chain: read → calibrate → process → crossovers → grid → GeoTIFF/GeoPackage.

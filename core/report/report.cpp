@@ -191,8 +191,8 @@ ReportData buildReport(const project::Project& p, const Progress* progress) {
     r.calibrated_map = {"anomaly", std::move(run.grid)};
   } else {
     const Progress cal_progress = gridStage(0.98, 0.99);
-    r.calibrated_map = {"anomaly", pipeline::grid(survey, survey.field("anomaly"), grid_options,
-                                                  &cal_progress)};
+    r.calibrated_map = {
+        "anomaly", pipeline::grid(survey, survey.field("anomaly"), grid_options, &cal_progress)};
   }
   std::tie(r.colour_lo_nT, r.colour_hi_nT) =
       quantileRange({&r.raw_map.grid, &r.calibrated_map.grid}, 0.02, 0.98);

@@ -132,7 +132,7 @@ struct SimulationConfig {
   double origin_lat_deg = 43.05;  ///< start point and origin of the local frame (off Toulon)
   double origin_lon_deg = 5.95;
   double start_s = 1714554000;  ///< 2024-05-01T09:00:00Z
-  double smoothing_s = 4;            ///< attitude/depth response time of the vehicle
+  double smoothing_s = 4;       ///< attitude/depth response time of the vehicle
   FomPlan fom;
   SurveyPlan survey;
   SeabedModel seabed;

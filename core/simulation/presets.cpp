@@ -8,7 +8,6 @@
 namespace auvmag::simulation {
 namespace {
 
-
 // What every preset shares: the site, the buried sources and the external field.
 SimulationConfig common() {
   SimulationConfig c;

@@ -1,6 +1,6 @@
 #pragma once
-// A synthetic AUV dive with known truth (docs/spec.md §2 `auvmag simulate`): the log a vehicle would
-// record (docs/spec.md §1 channels) and everything that went into it, in memory.
+// A synthetic AUV dive with known truth (docs/spec.md §2 `auvmag simulate`): the log a vehicle
+// would record (docs/spec.md §1 channels) and everything that went into it, in memory.
 //
 // Measurement chain, per sample:
 //   B_ned   = B_igrf + B_dipoles + B_geology + d(t)·B̂_igrf        (true field, NED)
@@ -62,7 +62,8 @@ struct SimulationTruth {
 struct SimulatedDive {
   SimulationConfig config;
   std::uint64_t seed = 0;
-  io::DiveLog log;  ///< docs/spec.md §1 channels; f_ref only with SimulationConfig::scalar_reference
+  io::DiveLog
+      log;  ///< docs/spec.md §1 channels; f_ref only with SimulationConfig::scalar_reference
   SimulationTruth truth;
 };
 

@@ -1,8 +1,8 @@
 // libFuzzer entry point for the dive-log reader. The input is split at lines "====" into
 // parts: with two or more parts the first is a format file (JSON) and the others are CSV
-// files; with one part it is one CSV file in the docs/spec.md §1 layout. A first line "!strict" turns on
-// strict mode. Any auvmag::Error is an accepted outcome; anything else (a crash, a sanitizer
-// report, another exception) is a bug.
+// files; with one part it is one CSV file in the docs/spec.md §1 layout. A first line "!strict"
+// turns on strict mode. Any auvmag::Error is an accepted outcome; anything else (a crash, a
+// sanitizer report, another exception) is a bug.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -45,8 +45,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
     files.push_back({"part" + std::to_string(i) + ".csv", parts[i]});
   const auvmag::io::TextInput format{"layout.json", parts[0]};
   try {
-    const auvmag::io::DiveLog log =
-        auvmag::io::readDiveLogFromBuffers(files, options, nullptr, with_format ? &format : nullptr);
+    const auvmag::io::DiveLog log = auvmag::io::readDiveLogFromBuffers(
+        files, options, nullptr, with_format ? &format : nullptr);
     // The invariants every successful read promises.
     if (log.report.rows_skipped > log.report.rows_read) __builtin_trap();
     for (std::size_t i = 1; i < log.size(); ++i)

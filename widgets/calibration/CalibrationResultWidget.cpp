@@ -156,7 +156,8 @@ void CalibrationResultWidget::fillParameters(const calibration::MultiFomResult& 
   const int n = static_cast<int>(result.per_fom.size());
   parameters_->setRowCount(calibration::Olsen9::kSize);
   parameters_->setColumnCount(1 + n);
-  QStringList columns{tr("Final (%1)").arg(QString::fromStdString(calibration::solutionName(result)))};
+  QStringList columns{
+      tr("Final (%1)").arg(QString::fromStdString(calibration::solutionName(result)))};
   for (int i = 0; i < n; ++i) columns << tr("FoM %1").arg(i + 1);
   parameters_->setHorizontalHeaderLabels(columns);
   QStringList rows;
@@ -200,9 +201,9 @@ void CalibrationResultWidget::fillParameters(const calibration::MultiFomResult& 
   }
 }
 
-void CalibrationResultWidget::fillStatistics(const calibration::MultiFomResult& result,
-                                             const std::vector<calibration::TimeInterval>& intervals,
-                                             calibration::Reference reference) {
+void CalibrationResultWidget::fillStatistics(
+    const calibration::MultiFomResult& result,
+    const std::vector<calibration::TimeInterval>& intervals, calibration::Reference reference) {
   const QLocale locale;
   const int n = static_cast<int>(result.per_fom.size());
   stats_->setRowCount(n);
@@ -220,22 +221,30 @@ void CalibrationResultWidget::fillStatistics(const calibration::MultiFomResult& 
   for (int i = 0; i < n; ++i) {
     const calibration::FomFit& f = result.per_fom[i];
     const bool have_final = i < static_cast<int>(result.final_stats.size());
-    stats_->setItem(i, 0, readOnlyItem(i < static_cast<int>(intervals.size())
-                                           ? tr("%1\n%2").arg(QString::fromStdString(formatIsoTime(intervals[i].start_s, 3)),
-                                                              QString::fromStdString(formatIsoTime(intervals[i].end_s, 3)))
-                                           : tr("—")));
+    stats_->setItem(
+        i, 0,
+        readOnlyItem(
+            i < static_cast<int>(intervals.size())
+                ? tr("%1\n%2").arg(QString::fromStdString(formatIsoTime(intervals[i].start_s, 3)),
+                                   QString::fromStdString(formatIsoTime(intervals[i].end_s, 3)))
+                : tr("—")));
     stats_->setItem(i, 1, readOnlyItem(locale.toString(static_cast<qulonglong>(f.stats.samples))));
-    stats_->setItem(i, 2, readOnlyItem(have_final ? arrow(result.final_stats[i].std_raw_nT,
-                                                          result.final_stats[i].std_cal_nT)
-                                                  : tr("—")));
-    stats_->setItem(i, 3, readOnlyItem(have_final ? arrow(result.final_stats[i].p2p_raw_nT,
-                                                          result.final_stats[i].p2p_cal_nT)
-                                                  : tr("—")));
+    stats_->setItem(i, 2,
+                    readOnlyItem(have_final ? arrow(result.final_stats[i].std_raw_nT,
+                                                    result.final_stats[i].std_cal_nT)
+                                            : tr("—")));
+    stats_->setItem(i, 3,
+                    readOnlyItem(have_final ? arrow(result.final_stats[i].p2p_raw_nT,
+                                                    result.final_stats[i].p2p_cal_nT)
+                                            : tr("—")));
     stats_->setItem(i, 4, readOnlyItem(nT(f.stats.std_cal_nT)));
     stats_->setItem(i, 5, readOnlyItem(nT(f.stats.p2p_cal_nT)));
-    stats_->setItem(i, 6, readOnlyItem(tr("%1, %n iteration(s)", nullptr, f.fit.iterations)
-                                           .arg(QString::fromStdString(calibration::toString(f.fit.termination)))));
-    for (int c = 1; c < 6; ++c) stats_->item(i, c)->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    stats_->setItem(
+        i, 6,
+        readOnlyItem(tr("%1, %n iteration(s)", nullptr, f.fit.iterations)
+                         .arg(QString::fromStdString(calibration::toString(f.fit.termination)))));
+    for (int c = 1; c < 6; ++c)
+      stats_->item(i, c)->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   }
 
   const calibration::FitResult& fit = result.final_fit;
@@ -296,7 +305,8 @@ void CalibrationResultWidget::fillCrossValidation(const calibration::MultiFomRes
   for (std::size_t i = 0; i < result.per_fom.size(); ++i) {
     if (!result.per_fom[i].flagged) continue;
     ++flagged;
-    flagged_->addItem(tr("FoM %1: %2").arg(i + 1).arg(QString::fromStdString(result.per_fom[i].flag_reason)));
+    flagged_->addItem(
+        tr("FoM %1: %2").arg(i + 1).arg(QString::fromStdString(result.per_fom[i].flag_reason)));
   }
   text += QLatin1Char(' ') + (flagged == 0 ? tr("No FoM is flagged as inconsistent.")
                                            : tr("Flagged as inconsistent:"));

@@ -41,12 +41,12 @@ FomListWidget::FomListWidget(QWidget* parent) : QWidget(parent) {
     // Queued: the document answers with setFoms, which replaces this very item.
     const int row = item->row();
     const bool used = item->checkState() == Qt::Checked;
-    QMetaObject::invokeMethod(this, [this, row, used] { emit useToggled(row, used); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [this, row, used] { emit useToggled(row, used); }, Qt::QueuedConnection);
   });
-  connect(table_, &QTableWidget::currentCellChanged, this,
-          [this](int row, int, int previous, int) {
-            if (!filling_ && row != previous) emit currentFomChanged(row);
-          });
+  connect(table_, &QTableWidget::currentCellChanged, this, [this](int row, int, int previous, int) {
+    if (!filling_ && row != previous) emit currentFomChanged(row);
+  });
   // Delete removes the selected FoM (undoable in the document).
   auto* remove = new QAction(tr("Remove FoM"), table_);
   remove->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
@@ -71,14 +71,17 @@ void FomListWidget::setFoms(const std::vector<FomRow>& rows) {
     auto* start = new QTableWidgetItem(clock(row.interval.start_s));
     start->setToolTip(QString::fromStdString(calibration::formatInterval(row.interval)));
     table_->setItem(r, kStart, start);
-    table_->setItem(r, kDuration, new QTableWidgetItem(
-                                      tr("%1 s").arg(row.interval.end_s - row.interval.start_s, 0, 'f', 0)));
+    table_->setItem(
+        r, kDuration,
+        new QTableWidgetItem(tr("%1 s").arg(row.interval.end_s - row.interval.start_s, 0, 'f', 0)));
     const bool footprint = row.has_quality && row.quality.has_position;
-    table_->setItem(r, kFootprint, new QTableWidgetItem(
-                                       footprint ? tr("%1 m").arg(row.quality.footprint_m, 0, 'f', 0) : tr("–")));
-    table_->setItem(r, kCoverage, new QTableWidgetItem(
-                                      row.has_quality ? tr("%1°").arg(row.quality.heading_coverage_deg, 0, 'f', 0)
-                                                      : tr("–")));
+    table_->setItem(r, kFootprint,
+                    new QTableWidgetItem(
+                        footprint ? tr("%1 m").arg(row.quality.footprint_m, 0, 'f', 0) : tr("–")));
+    table_->setItem(r, kCoverage,
+                    new QTableWidgetItem(
+                        row.has_quality ? tr("%1°").arg(row.quality.heading_coverage_deg, 0, 'f', 0)
+                                        : tr("–")));
     table_->setItem(r, kOrigin, new QTableWidgetItem(row.origin));
     table_->setVerticalHeaderItem(r, new QTableWidgetItem(tr("FoM %1").arg(r + 1)));
   }

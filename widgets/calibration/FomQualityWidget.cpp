@@ -1,12 +1,12 @@
 #include "calibration/FomQualityWidget.hpp"
 
+#include <QBoxLayout>
 #include <QFormLayout>
 #include <QGroupBox>
-#include <QBoxLayout>
-#include <QVBoxLayout>
-#include <QResizeEvent>
 #include <QLabel>
 #include <QLocale>
+#include <QResizeEvent>
+#include <QVBoxLayout>
 #include <cmath>
 
 #include "calibration/HeadingRoseWidget.hpp"
@@ -60,7 +60,8 @@ FomQualityWidget::FomQualityWidget(QWidget* parent) : QWidget(parent) {
 
 void FomQualityWidget::resizeEvent(QResizeEvent* event) {
   // Side by side when there is room, the rose under the figures in a narrow dock.
-  layout_->setDirection(event->size().width() < 560 ? QBoxLayout::TopToBottom : QBoxLayout::LeftToRight);
+  layout_->setDirection(event->size().width() < 560 ? QBoxLayout::TopToBottom
+                                                    : QBoxLayout::LeftToRight);
   QWidget::resizeEvent(event);
 }
 
@@ -104,8 +105,8 @@ void FomQualityWidget::setQuality(const calibration::FomQuality& q) {
   set(QStringLiteral("samples"), locale.toString(static_cast<qulonglong>(q.samples)));
   if (q.has_position) {
     set(QStringLiteral("footprint"), tr("%1 m (diagonal)").arg(number(q.footprint_m, 1)));
-    set(QStringLiteral("extents"), tr("%1 m east × %2 m north")
-                                       .arg(number(q.extent_east_m, 1), number(q.extent_north_m, 1)));
+    set(QStringLiteral("extents"),
+        tr("%1 m east × %2 m north").arg(number(q.extent_east_m, 1), number(q.extent_north_m, 1)));
   } else {
     const QString no_position = tr("no position in the log");
     set(QStringLiteral("footprint"), no_position);
@@ -114,19 +115,19 @@ void FomQualityWidget::setQuality(const calibration::FomQuality& q) {
   set(QStringLiteral("depth"), range(q.depth_min_m, q.depth_max_m, 1, tr("m")));
   set(QStringLiteral("pitch"), range(q.pitch_min_deg, q.pitch_max_deg, 1, tr("°")));
   set(QStringLiteral("roll"), range(q.roll_min_deg, q.roll_max_deg, 1, tr("°")));
-  set(QStringLiteral("igrf_range"), std::isfinite(q.igrf_range_nT)
-                                        ? tr("%1 nT").arg(number(q.igrf_range_nT, 2))
-                                        : none);
+  set(QStringLiteral("igrf_range"),
+      std::isfinite(q.igrf_range_nT) ? tr("%1 nT").arg(number(q.igrf_range_nT, 2)) : none);
   set(QStringLiteral("igrf_gradient"), std::isfinite(q.igrf_gradient_nT_per_m)
                                            ? tr("%1 nT/m").arg(number(q.igrf_gradient_nT_per_m, 4))
                                            : none);
   const QString source = QString::fromStdString(q.heading_source);
-  set(QStringLiteral("heading_source"),
-      source == QLatin1String("heading")  ? tr("heading column")
-      : source == QLatin1String("mag_xy") ? tr("horizontal field direction (no heading column)")
-                                          : (source.isEmpty() ? none : source));
+  set(QStringLiteral("heading_source"), source == QLatin1String("heading") ? tr("heading column")
+                                        : source == QLatin1String("mag_xy")
+                                            ? tr("horizontal field direction (no heading column)")
+                                            : (source.isEmpty() ? none : source));
   set(QStringLiteral("heading_coverage"), tr("%1° of 360°").arg(number(q.heading_coverage_deg, 0)));
-  set(QStringLiteral("sphere_coverage"), tr("%1 % of the cells").arg(number(100.0 * q.sphere_coverage, 1)));
+  set(QStringLiteral("sphere_coverage"),
+      tr("%1 % of the cells").arg(number(100.0 * q.sphere_coverage, 1)));
   set(QStringLiteral("max_angle"), tr("%1°").arg(number(q.max_angle_from_mean_deg, 1)));
   rose_->setHistogram(q.heading_histogram);
 }

@@ -32,8 +32,8 @@ void HeadingRoseWidget::setHistogram(const std::array<std::size_t, 36>& samples_
 }
 
 double HeadingRoseWidget::coverageDeg() const {
-  return 10.0 * static_cast<double>(std::count_if(bins_.begin(), bins_.end(),
-                                                  [](std::size_t n) { return n > 0; }));
+  return 10.0 * static_cast<double>(
+                    std::count_if(bins_.begin(), bins_.end(), [](std::size_t n) { return n > 0; }));
 }
 
 QString HeadingRoseWidget::coverageText() const {
@@ -66,8 +66,7 @@ void HeadingRoseWidget::paintEvent(QPaintEvent*) {
   p.setBrush(palette().color(QPalette::Base));
   p.drawEllipse(disc);
   p.setBrush(Qt::NoBrush);
-  for (double f : {1.0 / 3.0, 2.0 / 3.0})
-    p.drawEllipse(centre, radius * f, radius * f);
+  for (double f : {1.0 / 3.0, 2.0 / 3.0}) p.drawEllipse(centre, radius * f, radius * f);
   for (int h = 0; h < 360; h += 30) p.drawLine(centre, polar(centre, radius, h));
 
   const std::size_t max_count = *std::max_element(bins_.begin(), bins_.end());

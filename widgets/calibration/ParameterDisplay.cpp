@@ -15,8 +15,9 @@ QString parameterUnit(int k) {
 QString parameterLabel(int k) {
   const QString name = QString::fromLatin1(calibration::Olsen9::kNames[k]);
   const QString unit = parameterUnit(k);
-  return unit.isEmpty() ? name
-                        : QCoreApplication::translate("ParameterDisplay", "%1 (%2)").arg(name, unit);
+  return unit.isEmpty()
+             ? name
+             : QCoreApplication::translate("ParameterDisplay", "%1 (%2)").arg(name, unit);
 }
 
 }  // namespace auvmag::widgets

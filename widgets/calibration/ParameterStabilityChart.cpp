@@ -54,8 +54,8 @@ void ParameterStabilityChart::setData(const std::vector<QString>& fom_labels,
   for (int k = 0; k < calibration::Olsen9::kSize; ++k) {
     for (const calibration::FomFit& f : result.per_fom) {
       points_[k].push_back({calibration::displayValue(f.fit.params, k),
-                            calibration::displayValue(f.fit.sigma, k),
-                            f.flagged, f.fit.observability.held[k]});
+                            calibration::displayValue(f.fit.sigma, k), f.flagged,
+                            f.fit.observability.held[k]});
     }
     final_value_[k] = calibration::displayValue(result.final_fit.params, k);
   }
@@ -158,13 +158,14 @@ void ParameterStabilityChart::paintEvent(QPaintEvent*) {
       p.setPen(QPen(grid, 1));
       p.drawLine(QPointF(plot.left(), y), QPointF(plot.right(), y));
       p.setPen(text);
-      p.drawText(QRectF(cell.left(), y - fm.height() / 2.0, plot.left() - cell.left() - 4, fm.height()),
-                 Qt::AlignRight | Qt::AlignVCenter, t.label);
+      p.drawText(
+          QRectF(cell.left(), y - fm.height() / 2.0, plot.left() - cell.left() - 4, fm.height()),
+          Qt::AlignRight | Qt::AlignVCenter, t.label);
     }
     for (std::size_t i = 0; i < n; ++i) {
       p.setPen(text);
-      p.drawText(QRectF(sx(i + 1.0) - 30, plot.bottom() + 2, 60, fm.height()), Qt::AlignHCenter | Qt::AlignTop,
-                 labels_[i]);
+      p.drawText(QRectF(sx(i + 1.0) - 30, plot.bottom() + 2, 60, fm.height()),
+                 Qt::AlignHCenter | Qt::AlignTop, labels_[i]);
     }
     p.setPen(QPen(palette().color(QPalette::Mid), 1));
     p.setBrush(Qt::NoBrush);
@@ -173,7 +174,8 @@ void ParameterStabilityChart::paintEvent(QPaintEvent*) {
     p.save();
     p.setClipRect(plot.adjusted(-1, -1, 1, 1));
     p.setPen(QPen(finalColor(), 2, Qt::DashLine));
-    p.drawLine(QPointF(plot.left(), sy(final_value_[k])), QPointF(plot.right(), sy(final_value_[k])));
+    p.drawLine(QPointF(plot.left(), sy(final_value_[k])),
+               QPointF(plot.right(), sy(final_value_[k])));
     for (std::size_t i = 0; i < n && i < points_[k].size(); ++i) {
       const Point& pt = points_[k][i];
       const QColor color = pt.flagged ? flaggedColor() : pointColor();

@@ -18,7 +18,8 @@ namespace auvmag::widgets {
 namespace {
 
 QString nT(double v) {
-  return std::isfinite(v) ? QLocale().toString(v, 'f', 2) : QCoreApplication::translate("CrossoverReviewWidget", "—");
+  return std::isfinite(v) ? QLocale().toString(v, 'f', 2)
+                          : QCoreApplication::translate("CrossoverReviewWidget", "—");
 }
 
 }  // namespace
@@ -63,8 +64,9 @@ CrossoverReviewWidget::CrossoverReviewWidget(QWidget* parent) : QWidget(parent) 
   profiles_->verticalHeader()->setVisible(false);
   profiles_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   profiles_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  profiles_->setToolTip(tr("Differences seen from each profile: value on the profile − value on "
-                           "the other (GMT x2sys_report)."));
+  profiles_->setToolTip(
+      tr("Differences seen from each profile: value on the profile − value on "
+         "the other (GMT x2sys_report)."));
   splitter->addWidget(profiles_);
   splitter->setStretchFactor(0, 3);
   splitter->setStretchFactor(1, 1);

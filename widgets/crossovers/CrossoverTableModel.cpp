@@ -37,7 +37,8 @@ QVariant CrossoverTableModel::data(const QModelIndex& index, int role) const {
   const crossovers::Crossing& c = crossing(index.row());
   const int column = index.column();
   if (role == Qt::TextAlignmentRole) {
-    const bool text_column = column == ProfileA || column == ProfileB || column == TimeA || column == TimeB;
+    const bool text_column =
+        column == ProfileA || column == ProfileB || column == TimeA || column == TimeB;
     return QVariant::fromValue(Qt::Alignment(text_column ? Qt::AlignLeft | Qt::AlignVCenter
                                                          : Qt::AlignRight | Qt::AlignVCenter));
   }
@@ -56,9 +57,11 @@ QVariant CrossoverTableModel::data(const QModelIndex& index, int role) const {
     case ProfileB:
       return lineName(c.line_b);
     case TimeA:
-      return sort ? QVariant(c.time_a_s) : QVariant(QString::fromStdString(formatIsoTime(c.time_a_s, 3)));
+      return sort ? QVariant(c.time_a_s)
+                  : QVariant(QString::fromStdString(formatIsoTime(c.time_a_s, 3)));
     case TimeB:
-      return sort ? QVariant(c.time_b_s) : QVariant(QString::fromStdString(formatIsoTime(c.time_b_s, 3)));
+      return sort ? QVariant(c.time_b_s)
+                  : QVariant(QString::fromStdString(formatIsoTime(c.time_b_s, 3)));
     case Latitude:
       return number(c.lat_deg, 6);
     case Longitude:
@@ -80,18 +83,30 @@ QVariant CrossoverTableModel::headerData(int section, Qt::Orientation orientatio
   if (role != Qt::DisplayRole) return {};
   if (orientation == Qt::Vertical) return section + 1;
   switch (section) {
-    case Number: return tr("#");
-    case ProfileA: return tr("Profile A");
-    case ProfileB: return tr("Profile B");
-    case TimeA: return tr("Time A (UTC)");
-    case TimeB: return tr("Time B (UTC)");
-    case Latitude: return tr("Latitude (°)");
-    case Longitude: return tr("Longitude (°)");
-    case ValueA: return tr("Value A (nT)");
-    case ValueB: return tr("Value B (nT)");
-    case Difference: return tr("A − B (nT)");
-    case AbsDifference: return tr("|A − B| (nT)");
-    default: return {};
+    case Number:
+      return tr("#");
+    case ProfileA:
+      return tr("Profile A");
+    case ProfileB:
+      return tr("Profile B");
+    case TimeA:
+      return tr("Time A (UTC)");
+    case TimeB:
+      return tr("Time B (UTC)");
+    case Latitude:
+      return tr("Latitude (°)");
+    case Longitude:
+      return tr("Longitude (°)");
+    case ValueA:
+      return tr("Value A (nT)");
+    case ValueB:
+      return tr("Value B (nT)");
+    case Difference:
+      return tr("A − B (nT)");
+    case AbsDifference:
+      return tr("|A − B| (nT)");
+    default:
+      return {};
   }
 }
 

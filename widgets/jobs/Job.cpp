@@ -54,8 +54,8 @@ bool Job::isFinished() const { return finished_; }
 
 void Job::reportProgress(double fraction, const std::string& stage) {
   const qint64 now_ms = monotonicMs();
-  if (stage == last_stage_ && last_report_ms_ >= 0 && now_ms - last_report_ms_ < kProgressInterval_ms &&
-      fraction < 1.0)
+  if (stage == last_stage_ && last_report_ms_ >= 0 &&
+      now_ms - last_report_ms_ < kProgressInterval_ms && fraction < 1.0)
     return;
   last_report_ms_ = now_ms;
   last_stage_ = stage;
@@ -92,9 +92,15 @@ void Job::run() {
       [this, outcome, message] {
         finished_ = true;
         switch (outcome) {
-          case Outcome::Succeeded: emit succeeded(); break;
-          case Outcome::Failed: emit failed(message); break;
-          case Outcome::Cancelled: emit cancelled(); break;
+          case Outcome::Succeeded:
+            emit succeeded();
+            break;
+          case Outcome::Failed:
+            emit failed(message);
+            break;
+          case Outcome::Cancelled:
+            emit cancelled();
+            break;
         }
         emit finished();
       },

@@ -1,12 +1,13 @@
 #include "map/TrackMapView.hpp"
 
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkRenderWindowInteractor.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
-#include <vtkRenderWindowInteractor.h>
 
 #include "common/error.hpp"
 #include "gridding/utm.hpp"
@@ -165,8 +166,9 @@ void TrackMapView::setLog(std::shared_ptr<const io::DiveLog> log) {
   const QStringList names = availableChannels();
   QString channel = s.channel;
   if (!names.contains(channel))
-    channel = names.contains(QStringLiteral("depth")) ? QStringLiteral("depth")
-                                                      : (names.isEmpty() ? QString() : names.front());
+    channel = names.contains(QStringLiteral("depth"))
+                  ? QStringLiteral("depth")
+                  : (names.isEmpty() ? QString() : names.front());
   const bool channel_changed = channel != s.channel;
   s.channel = channel;
   rebuildTrack();
@@ -277,8 +279,7 @@ void TrackMapView::centreOn(double lat_deg, double lon_deg) {
 
 QString TrackMapView::coordinateText(double lat_deg, double lon_deg) {
   if (!std::isfinite(lat_deg) || !std::isfinite(lon_deg)) return {};
-  const QString geographic =
-      tr("%1, %2").arg(lat_deg, 0, 'f', 6).arg(lon_deg, 0, 'f', 6);
+  const QString geographic = tr("%1, %2").arg(lat_deg, 0, 'f', 6).arg(lon_deg, 0, 'f', 6);
   try {
     const gridding::UtmZone zone = gridding::utmZoneAt(lat_deg, lon_deg);
     double east_m, north_m;
@@ -312,8 +313,7 @@ void TrackMapView::resetCamera() {
   const double height_m = std::max(bounds[3] - bounds[2], 1.0);
   const double aspect = height() > 0 ? static_cast<double>(width()) / height() : 1.5;
   // Keep the track clear of the colour bar (right 13 % of the view) and of the scale bar.
-  const double scale =
-      std::max({height_m / (2 * 0.80), width_m / (2 * 0.78 * aspect), 5.0});
+  const double scale = std::max({height_m / (2 * 0.80), width_m / (2 * 0.78 * aspect), 5.0});
   const double view_width_m = 2 * scale * aspect;
   const double cx = 0.5 * (bounds[0] + bounds[1]) + 0.065 * view_width_m;
   const double cy = 0.5 * (bounds[2] + bounds[3]) - 0.02 * 2 * scale;

@@ -1,10 +1,5 @@
 #include "map/TrackView3D.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-#include <stdexcept>
-#include <vector>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -21,6 +16,12 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
 #include "common/units.hpp"
 
 namespace auvmag::widgets {
@@ -36,9 +37,9 @@ const std::array<double, 3> kForeground{0.92, 0.93, 0.95};
 // Deep is dark: viridis reversed, so the shallow legs are bright (as they would look from the
 // surface) and the colour bar reads top (shallow) to bottom (deep) with the depth axis.
 vtkSmartPointer<vtkLookupTable> makeDepthTable() {
-  static const double stops[8][3] = {
-      {0x44, 0x01, 0x54}, {0x46, 0x32, 0x7e}, {0x36, 0x5c, 0x8d}, {0x27, 0x7f, 0x8e},
-      {0x1f, 0xa1, 0x87}, {0x4a, 0xc1, 0x6d}, {0xa0, 0xda, 0x39}, {0xfd, 0xe7, 0x25}};
+  static const double stops[8][3] = {{0x44, 0x01, 0x54}, {0x46, 0x32, 0x7e}, {0x36, 0x5c, 0x8d},
+                                     {0x27, 0x7f, 0x8e}, {0x1f, 0xa1, 0x87}, {0x4a, 0xc1, 0x6d},
+                                     {0xa0, 0xda, 0x39}, {0xfd, 0xe7, 0x25}};
   auto lut = vtkSmartPointer<vtkLookupTable>::New();
   const int n = 256;
   lut->SetNumberOfTableValues(n);
@@ -107,8 +108,8 @@ TrackView3D::TrackView3D(QWidget* parent) : VtkOpenGLWidget(parent), scene_(new 
   s.colour_bar->SetWidth(0.09);
   s.colour_bar->SetHeight(0.60);
   s.colour_bar->UnconstrainedFontSizeOn();
-  for (vtkTextProperty* text : {s.colour_bar->GetTitleTextProperty(),
-                                s.colour_bar->GetLabelTextProperty()}) {
+  for (vtkTextProperty* text :
+       {s.colour_bar->GetTitleTextProperty(), s.colour_bar->GetLabelTextProperty()}) {
     text->SetColor(kForeground[0], kForeground[1], kForeground[2]);
     text->SetFontFamilyToArial();
     text->ShadowOff();
@@ -139,9 +140,8 @@ TrackView3D::TrackView3D(QWidget* parent) : VtkOpenGLWidget(parent), scene_(new 
     p->SetColor(0.32, 0.35, 0.40);
   ren->AddActor(s.axes);
 
-  s.empty_label->SetInput(tr("Open a dive log with positions and depth to see it in 3D")
-                              .toUtf8()
-                              .constData());
+  s.empty_label->SetInput(
+      tr("Open a dive log with positions and depth to see it in 3D").toUtf8().constData());
   s.empty_label->GetTextProperty()->SetColor(0.62, 0.65, 0.70);
   s.empty_label->GetTextProperty()->SetFontSize(16);
   s.empty_label->GetTextProperty()->SetFontFamilyToArial();

@@ -18,8 +18,8 @@
 
 namespace auvmag::widgets {
 
-using display::ColumnExtent;
 using display::columnBoundaries;
+using display::ColumnExtent;
 using display::columnExtents;
 using display::medianInterval;
 using display::MinMax;

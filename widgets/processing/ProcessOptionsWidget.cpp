@@ -48,7 +48,8 @@ ProcessOptionsWidget::ProcessOptionsWidget(QWidget* parent) : QWidget(parent) {
 
   auto* profiles = new QGroupBox(tr("Profiles"));
   auto* profile_form = new QFormLayout(profiles);
-  detect_profiles_ = new QCheckBox(tr("Find the profiles from the track (ignore the log's line column)"));
+  detect_profiles_ =
+      new QCheckBox(tr("Find the profiles from the track (ignore the log's line column)"));
   min_length_ = spin(1, 1e5, 10, 0, tr(" m"));
   max_spread_ = spin(1, 45, 1, 1, tr(" °"));
   survey_axes_ = new QCheckBox(tr("Only runs along the survey's two axes"));
@@ -61,7 +62,8 @@ ProcessOptionsWidget::ProcessOptionsWidget(QWidget* parent) : QWidget(parent) {
   auto* grid = new QGroupBox(tr("Grid"));
   auto* grid_form = new QFormLayout(grid);
   grid_field_ = new QComboBox;
-  for (const char* f : {"anomaly", "tmi_filt", "tmi_cal", "tmi_raw"}) grid_field_->addItem(QString::fromLatin1(f));
+  for (const char* f : {"anomaly", "tmi_filt", "tmi_cal", "tmi_raw"})
+    grid_field_->addItem(QString::fromLatin1(f));
   cell_ = spin(0.1, 1000, 0.5, 2, tr(" m"));
   method_ = new QComboBox;
   method_->addItem(tr("Natural neighbour (Sibson)"),
@@ -86,7 +88,8 @@ ProcessOptionsWidget::ProcessOptionsWidget(QWidget* parent) : QWidget(parent) {
   connect(cutoff_, &QDoubleSpinBox::valueChanged, this, changed);
   connect(order_, &QSpinBox::valueChanged, this, changed);
   connect(preview_, &QCheckBox::toggled, this, changed);
-  for (QCheckBox* box : {detect_profiles_, survey_axes_}) connect(box, &QCheckBox::toggled, this, changed);
+  for (QCheckBox* box : {detect_profiles_, survey_axes_})
+    connect(box, &QCheckBox::toggled, this, changed);
   for (QDoubleSpinBox* box : {min_length_, max_spread_, cell_, max_distance_}) {
     connect(box, &QDoubleSpinBox::valueChanged, this, changed);
   }
@@ -140,8 +143,7 @@ void ProcessOptionsWidget::setGridSettings(const pipeline::GridSettings& s) {
     }
     grid_field_->setCurrentIndex(field);
     cell_->setValue(s.options.cell_m);
-    method_->setCurrentIndex(
-        std::max(0, method_->findData(static_cast<int>(s.options.method))));
+    method_->setCurrentIndex(std::max(0, method_->findData(static_cast<int>(s.options.method))));
     max_distance_->setValue(s.options.max_distance_m);
   }
   emit optionsChanged();
@@ -166,11 +168,12 @@ void ProcessOptionsWidget::updateResponseText() {
     const double g = processing::butterworthGain(order_->value(), cutoff_->value(), rate_Hz_, f_Hz);
     return g * g;
   };
-  response_->setText(tr("Gain (zero phase): %1 at 0.1 Hz, %2 at the cutoff, %3 at 1 Hz; sampled at %4 Hz.")
-                         .arg(gain(0.1), 0, 'f', 3)
-                         .arg(gain(cutoff_->value()), 0, 'f', 3)
-                         .arg(gain(1.0), 0, 'g', 2)
-                         .arg(rate_Hz_, 0, 'g', 3));
+  response_->setText(
+      tr("Gain (zero phase): %1 at 0.1 Hz, %2 at the cutoff, %3 at 1 Hz; sampled at %4 Hz.")
+          .arg(gain(0.1), 0, 'f', 3)
+          .arg(gain(cutoff_->value()), 0, 'f', 3)
+          .arg(gain(1.0), 0, 'g', 2)
+          .arg(rate_Hz_, 0, 'g', 3));
 }
 
 }  // namespace auvmag::widgets

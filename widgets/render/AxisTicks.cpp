@@ -1,7 +1,7 @@
 #include "render/AxisTicks.hpp"
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <ctime>
 
@@ -31,8 +31,8 @@ std::vector<Tick> valueTicks(double lo, double hi, int max_ticks) {
 std::vector<Tick> timeTicks(double t0_s, double t1_s, int max_ticks) {
   std::vector<Tick> ticks;
   if (!std::isfinite(t0_s) || !std::isfinite(t1_s) || t1_s <= t0_s || max_ticks < 2) return ticks;
-  static constexpr std::array<double, 20> kSteps{1,    2,    5,    10,    15,    30,   60,
-                                                 120,  300,  600,  900,   1800,  3600, 7200,
+  static constexpr std::array<double, 20> kSteps{1,     2,     5,     10,    15,     30,    60,
+                                                 120,   300,   600,   900,   1800,   3600,  7200,
                                                  10800, 21600, 43200, 86400, 172800, 604800};
   const double raw_step = (t1_s - t0_s) / (max_ticks - 1);
   double step = kSteps.back();

@@ -36,18 +36,20 @@ class ChainChapter {
                         .arg(d_.samples)
                         .arg(num(p.read.max_gap_s, 2), yes_no(p.read.strict),
                              p.read.format.empty() ? tr("none") : qs(p.read.format))});
-    rows.push_back(
-        {QStringLiteral("2"), tr("Calibration manoeuvres"),
-         (d_.foms.size() == 1 ? tr("1 manoeuvre (%1)")
-                              : tr("%1 manoeuvres (%2)").arg(d_.foms.size()))
-             .arg(p.calibration.detect_foms ? tr("detected in the log") : tr("listed in the project"))});
+    rows.push_back({QStringLiteral("2"), tr("Calibration manoeuvres"),
+                    (d_.foms.size() == 1 ? tr("1 manoeuvre (%1)")
+                                         : tr("%1 manoeuvres (%2)").arg(d_.foms.size()))
+                        .arg(p.calibration.detect_foms ? tr("detected in the log")
+                                                       : tr("listed in the project"))});
     rows.push_back(
         {QStringLiteral("3"), tr("Calibration fit"),
          tr("Olsen 9 parameters by least squares against %1; loss %2 (Huber scale %3 nT); "
             "strategy %4; solution %5")
              .arg(qs(d_.params.reference),
-                  p.calibration.fit.loss == calibration::RobustLoss::Huber ? tr("Huber") : tr("none"),
-                  num(p.calibration.fit.huber_nT, 2), qs(calibration::strategyName(p.calibration.strategy)),
+                  p.calibration.fit.loss == calibration::RobustLoss::Huber ? tr("Huber")
+                                                                           : tr("none"),
+                  num(p.calibration.fit.huber_nT, 2),
+                  qs(calibration::strategyName(p.calibration.strategy)),
                   qs(calibration::solutionName(d_.calibration)))});
   }
 
@@ -61,17 +63,19 @@ class ChainChapter {
     rows.push_back(
         {QStringLiteral("5"), tr("Reference field"),
          tr("IGRF-14 total intensity at each sample's position, depth and time (igrf_f)")});
-    rows.push_back({QStringLiteral("6"), tr("Low-pass filter"),
-                    tr("zero-phase Butterworth, order %1, cutoff %2 Hz, at %3 Hz sampling; %4 "
-                       "segments filtered, %5 samples left unfiltered (tmi_filt)")
-                        .arg(p.processing.options.filter.order)
-                        .arg(num(p.processing.options.filter.lowpass_Hz, 3), num(pr.filter.sample_rate_Hz, 2))
-                        .arg(pr.filter.filtered_segments)
-                        .arg(pr.filter.unfiltered_samples)});
-    rows.push_back({QStringLiteral("7"), tr("Base station"),
-                    p.processing.base_station.empty()
-                        ? tr("none")
-                        : tr("external variation from %1 subtracted").arg(qs(p.processing.base_station))});
+    rows.push_back(
+        {QStringLiteral("6"), tr("Low-pass filter"),
+         tr("zero-phase Butterworth, order %1, cutoff %2 Hz, at %3 Hz sampling; %4 "
+            "segments filtered, %5 samples left unfiltered (tmi_filt)")
+             .arg(p.processing.options.filter.order)
+             .arg(num(p.processing.options.filter.lowpass_Hz, 3), num(pr.filter.sample_rate_Hz, 2))
+             .arg(pr.filter.filtered_segments)
+             .arg(pr.filter.unfiltered_samples)});
+    rows.push_back(
+        {QStringLiteral("7"), tr("Base station"),
+         p.processing.base_station.empty()
+             ? tr("none")
+             : tr("external variation from %1 subtracted").arg(qs(p.processing.base_station))});
     rows.push_back(
         {QStringLiteral("8"), tr("Profiles"),
          tr("%1 profiles (%2), %3 samples on profiles")
@@ -89,8 +93,8 @@ class ChainChapter {
     rows.push_back(
         {QStringLiteral("11"), tr("Grid"),
          tr("%1 of %2, cells of %3 m, no data beyond %4 m from a sample, EPSG:%5, %6 × %7 cells")
-             .arg(qs(gridding::methodName(p.grid.options.method)), qs(p.grid.field), num(p.grid.options.cell_m, 2),
-                  num(p.grid.options.maxDistance_m(), 2))
+             .arg(qs(gridding::methodName(p.grid.options.method)), qs(p.grid.field),
+                  num(p.grid.options.cell_m, 2), num(p.grid.options.maxDistance_m(), 2))
              .arg(g.epsg())
              .arg(g.cols)
              .arg(g.rows)});

@@ -101,7 +101,8 @@ void LogSummaryWidget::setLog(std::shared_ptr<const io::DiveLog> log) {
       if (k == key) label->setText(text);
   };
   QStringList names;
-  for (const std::string& f : log->report.files) names << QFileInfo(QString::fromStdString(f)).fileName();
+  for (const std::string& f : log->report.files)
+    names << QFileInfo(QString::fromStdString(f)).fileName();
   set(QStringLiteral("files"), names.join(QStringLiteral(", ")));
   set(QStringLiteral("samples"), locale.toString(static_cast<qulonglong>(summary.samples)));
   set(QStringLiteral("rate"), tr("%1 Hz").arg(locale.toString(summary.rate_Hz, 'g', 4)));
@@ -129,13 +130,12 @@ void LogSummaryWidget::setLog(std::shared_ptr<const io::DiveLog> log) {
     set(QStringLiteral("longitude"), range(summary.lon_min_deg, summary.lon_max_deg, 6, tr("°")));
     set(QStringLiteral("depth"), range(summary.depth_min_m, summary.depth_max_m, 1, tr("m")));
   }
-  set(QStringLiteral("skipped"), locale.toString(static_cast<qulonglong>(log->report.rows_skipped)));
+  set(QStringLiteral("skipped"),
+      locale.toString(static_cast<qulonglong>(log->report.rows_skipped)));
 
-  for (const std::string& w : log->report.warnings)
-    warnings_->addItem(QString::fromStdString(w));
-  warnings_title_->setText(warnings_->count() == 0
-                               ? tr("Warnings: none")
-                               : tr("Warnings (%1)").arg(warnings_->count()));
+  for (const std::string& w : log->report.warnings) warnings_->addItem(QString::fromStdString(w));
+  warnings_title_->setText(warnings_->count() == 0 ? tr("Warnings: none")
+                                                   : tr("Warnings (%1)").arg(warnings_->count()));
   warnings_->setVisible(warnings_->count() > 0);
 }
 

@@ -1,13 +1,5 @@
 #include "vtk/VtkOpenGLWidget.hpp"
 
-#include <QKeyEvent>
-#include <QMouseEvent>
-#include <QOpenGLContext>
-#include <QOpenGLExtraFunctions>
-#include <QSurfaceFormat>
-#include <QTimer>
-#include <QWheelEvent>
-#include <cmath>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -16,6 +8,15 @@
 #include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <QWheelEvent>
+#include <cmath>
 
 namespace auvmag::widgets {
 namespace {
@@ -116,8 +117,8 @@ void VtkOpenGLWidget::onIsCurrent(void* call_data) {
 void VtkOpenGLWidget::initializeGL() {
   // A widget moved to another top-level window (e.g. a floating dock) gets a new context; VTK's
   // textures and buffers of the old one must be released while it is still current.
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this,
-          &VtkOpenGLWidget::releaseGraphics, Qt::UniqueConnection);
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &VtkOpenGLWidget::releaseGraphics,
+          Qt::UniqueConnection);
   render_window_->SetReadyForRendering(true);
   render_window_->OpenGLInitContext();
   render_window_->SetReadyForRendering(false);
@@ -179,10 +180,17 @@ void VtkOpenGLWidget::setPointerInfo(const QPointF& position, Qt::KeyboardModifi
 void VtkOpenGLWidget::pressButton(QMouseEvent* event, int repeat) {
   setPointerInfo(event->position(), event->modifiers(), repeat);
   switch (event->button()) {
-    case Qt::LeftButton: interactor_->LeftButtonPressEvent(); break;
-    case Qt::MiddleButton: interactor_->MiddleButtonPressEvent(); break;
-    case Qt::RightButton: interactor_->RightButtonPressEvent(); break;
-    default: break;
+    case Qt::LeftButton:
+      interactor_->LeftButtonPressEvent();
+      break;
+    case Qt::MiddleButton:
+      interactor_->MiddleButtonPressEvent();
+      break;
+    case Qt::RightButton:
+      interactor_->RightButtonPressEvent();
+      break;
+    default:
+      break;
   }
   event->accept();
 }
@@ -195,10 +203,17 @@ void VtkOpenGLWidget::mouseDoubleClickEvent(QMouseEvent* event) { pressButton(ev
 void VtkOpenGLWidget::mouseReleaseEvent(QMouseEvent* event) {
   setPointerInfo(event->position(), event->modifiers());
   switch (event->button()) {
-    case Qt::LeftButton: interactor_->LeftButtonReleaseEvent(); break;
-    case Qt::MiddleButton: interactor_->MiddleButtonReleaseEvent(); break;
-    case Qt::RightButton: interactor_->RightButtonReleaseEvent(); break;
-    default: break;
+    case Qt::LeftButton:
+      interactor_->LeftButtonReleaseEvent();
+      break;
+    case Qt::MiddleButton:
+      interactor_->MiddleButtonReleaseEvent();
+      break;
+    case Qt::RightButton:
+      interactor_->RightButtonReleaseEvent();
+      break;
+    default:
+      break;
   }
   event->accept();
 }
@@ -230,18 +245,30 @@ namespace {
 // The X11 keysym names VTK's styles test for; printable keys use their character.
 const char* keySym(int key) {
   switch (key) {
-    case Qt::Key_Left: return "Left";
-    case Qt::Key_Right: return "Right";
-    case Qt::Key_Up: return "Up";
-    case Qt::Key_Down: return "Down";
-    case Qt::Key_Escape: return "Escape";
-    case Qt::Key_Return: return "Return";
-    case Qt::Key_Space: return "space";
-    case Qt::Key_Plus: return "plus";
-    case Qt::Key_Minus: return "minus";
-    case Qt::Key_Shift: return "Shift_L";
-    case Qt::Key_Control: return "Control_L";
-    default: return nullptr;
+    case Qt::Key_Left:
+      return "Left";
+    case Qt::Key_Right:
+      return "Right";
+    case Qt::Key_Up:
+      return "Up";
+    case Qt::Key_Down:
+      return "Down";
+    case Qt::Key_Escape:
+      return "Escape";
+    case Qt::Key_Return:
+      return "Return";
+    case Qt::Key_Space:
+      return "space";
+    case Qt::Key_Plus:
+      return "plus";
+    case Qt::Key_Minus:
+      return "minus";
+    case Qt::Key_Shift:
+      return "Shift_L";
+    case Qt::Key_Control:
+      return "Control_L";
+    default:
+      return nullptr;
   }
 }
 

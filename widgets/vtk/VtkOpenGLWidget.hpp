@@ -3,9 +3,10 @@
 // only, so this bridge renders a vtkGenericOpenGLRenderWindow inside the widget's own context
 // and framebuffer and forwards Qt input to a vtkGenericRenderWindowInteractor.
 
+#include <vtkNew.h>
+
 #include <QHash>
 #include <QOpenGLWidget>
-#include <vtkNew.h>
 
 class QTimer;
 class vtkGenericOpenGLRenderWindow;

@@ -102,7 +102,8 @@ double runTimed(const std::string& cmd) {
 void BM_WholeCommandVsScript(benchmark::State& state) {
   const std::string dir = AUVMAG_BENCH_WORK_DIR;
   std::filesystem::create_directories(dir);
-  const std::string log = dir + "/calibration_fit_log.csv", csv = dir + "/calibration_fit_samples.csv";
+  const std::string log = dir + "/calibration_fit_log.csv",
+                    csv = dir + "/calibration_fit_samples.csv";
   {
     std::ofstream out(log), raw(csv);
     out << "time,mag_x,mag_y,mag_z,f_ref\n";
@@ -118,7 +119,8 @@ void BM_WholeCommandVsScript(benchmark::State& state) {
   }
   const std::string auvmag = std::string(AUVMAG_CLI) + " -q calibrate " + log +
                              " --fom 2024-05-01T09:00:00Z/2024-05-01T09:24:59.95Z"
-                             " --reference column --out " + dir + "/calibration_fit_params.json";
+                             " --reference column --out " +
+                             dir + "/calibration_fit_params.json";
   const std::string python = std::string("/usr/bin/python3 ") + AUVMAG_REFERENCE_FIT_PY + " " + csv;
   double best_auvmag = 1e300, best_python = 1e300;
   for (auto _ : state) {

@@ -13,7 +13,6 @@
 
 namespace auvmag::calibration::testing {
 
-
 /// A plausible vehicle-plus-sensor distortion (S, u, O of the size seen on AUVs).
 inline Olsen9 trueParams() {
   Olsen9 p;

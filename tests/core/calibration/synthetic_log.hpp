@@ -41,7 +41,8 @@ inline io::DiveLog makeLog(const std::vector<LogSegment>& segments, const Olsen9
       const geomag::FieldNED b = igrf.field({lat, lon, -depth}, decimalYear(t));
       const Eigen::Vector3d h = bodyField({b.north_nT, b.east_nT, b.down_nT}, degToRad(heading),
                                           degToRad(pitch), degToRad(roll));
-      const Eigen::Vector3d m = truth.measure(h) + noise_nT * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
+      const Eigen::Vector3d m =
+          truth.measure(h) + noise_nT * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
       log.time_s.push_back(t);
       log.lat_deg.push_back(lat);
       log.lon_deg.push_back(lon);

@@ -80,7 +80,8 @@ TEST_CASE("the analytic Jacobian matches finite differences (ceres::GradientChec
   const Olsen9Cost cost(s.h_mes_nT.data(), s.f_ref_nT.data(), s.size());
   ceres::NumericDiffOptions nd;
   nd.relative_step_size = 1e-7;
-  const ceres::GradientChecker checker(&cost, static_cast<std::vector<const ceres::Manifold*>*>(nullptr), nd);
+  const ceres::GradientChecker checker(
+      &cost, static_cast<std::vector<const ceres::Manifold*>*>(nullptr), nd);
   for (const Olsen9& at : {Olsen9{}, truth}) {
     Eigen::Matrix<double, 9, 1> theta = at.vector();
     // Non-zero angles so that every term of the derivative is exercised.
@@ -104,8 +105,9 @@ TEST_CASE("a level spin leaves the vertical terms undetermined: named and held a
   // The one combination a level spin cannot see: the vertical component against the overall
   // horizontal scale (|H|² = h² + z² fixes only one of them).
   REQUIRE(r.observability.held_directions.size() == 1);
-  REQUIRE(anyWarningContains(r, "S3 and O3 (vertical sensitivity and offset) are not determined "
-                                "by this manoeuvre: held at their prior"));
+  REQUIRE(anyWarningContains(r,
+                             "S3 and O3 (vertical sensitivity and offset) are not determined "
+                             "by this manoeuvre: held at their prior"));
   REQUIRE(r.observability.held[2]);
   REQUIRE(r.observability.held[8]);
   for (int k : {0, 1, 3, 4, 5, 6, 7}) REQUIRE(!r.observability.held[k]);

@@ -56,21 +56,23 @@ TEST_CASE("against the IGRF, a spin in a synthetic log recovers the true paramet
 TEST_CASE("extractSamples refuses what it cannot calibrate on, with clear messages") {
   const auto log = spinLog(trueParams());
   SECTION("an interval outside the log") {
-    REQUIRE_THROWS_WITH(extractSamples(log, {kStart + 600, kStart + 900}, Reference::Igrf),
-                        Catch::Contains("is outside the log, which spans 2024-05-01T09:00:00.000Z"));
+    REQUIRE_THROWS_WITH(
+        extractSamples(log, {kStart + 600, kStart + 900}, Reference::Igrf),
+        Catch::Contains("is outside the log, which spans 2024-05-01T09:00:00.000Z"));
   }
   SECTION("too few samples") {
-    REQUIRE_THROWS_WITH(extractSamples(log, {kStart + 10, kStart + 13}, Reference::Igrf),
-                        Catch::Contains("holds only 31 usable samples") &&
-                            Catch::Contains("at least 50"));
+    REQUIRE_THROWS_WITH(
+        extractSamples(log, {kStart + 10, kStart + 13}, Reference::Igrf),
+        Catch::Contains("holds only 31 usable samples") && Catch::Contains("at least 50"));
   }
   SECTION("no position with the IGRF reference") {
     auto no_pos = log;
     no_pos.lat_deg.clear();
     no_pos.lon_deg.clear();
     no_pos.depth_m.clear();
-    REQUIRE_THROWS_WITH(extractSamples(no_pos, {kStart + 300, kStart + 420}, Reference::Igrf),
-                        "the log has no lat/lon/depth: use --reference column with an f_ref column");
+    REQUIRE_THROWS_WITH(
+        extractSamples(no_pos, {kStart + 300, kStart + 420}, Reference::Igrf),
+        "the log has no lat/lon/depth: use --reference column with an f_ref column");
     // ... while the f_ref column still works.
     REQUIRE(extractSamples(no_pos, {kStart + 300, kStart + 420}, Reference::Column).size() == 1201);
   }
@@ -125,7 +127,8 @@ TEST_CASE("fom detect finds the spin and nothing in the transits") {
   const auto found = detectFoms(log);
   REQUIRE(found.size() == 1);
   const FomQuality& q = found[0];
-  INFO(auvmag::formatIsoTime(q.interval.start_s) << " to " << auvmag::formatIsoTime(q.interval.end_s));
+  INFO(auvmag::formatIsoTime(q.interval.start_s)
+       << " to " << auvmag::formatIsoTime(q.interval.end_s));
   // 300° of heading at 3 °/s take 100 s; windows starting up to 20 s into the spin also
   // reach it, so the merged candidate spans about the whole spin.
   REQUIRE(q.interval.start_s >= kStart + 295.0);

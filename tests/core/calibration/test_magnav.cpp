@@ -12,7 +12,8 @@
 using namespace auvmag::calibration;
 
 TEST_CASE("MagNav sgl_flux_a with --reference column: finite, plausible, warned") {
-  const auto log = auvmag::io::readDiveLog({std::string(AUVMAG_TEST_DATA_DIR) + "/magnav/sgl_flux_a.csv"});
+  const auto log =
+      auvmag::io::readDiveLog({std::string(AUVMAG_TEST_DATA_DIR) + "/magnav/sgl_flux_a.csv"});
   REQUIRE(log.size() == 1000);
   const TimeInterval all{log.time_s.front(), log.time_s.back()};
   REQUIRE_THROWS_WITH(extractSamples(log, all, Reference::Igrf),
@@ -31,7 +32,8 @@ TEST_CASE("MagNav sgl_flux_a with --reference column: finite, plausible, warned"
   for (int k = 6; k < 9; ++k) REQUIRE(std::abs(v[k]) <= 20000.0);
   REQUIRE(r.observability.held_directions.size() >= 3);
   bool says_undetermined = false;
-  for (const auto& w : r.warnings) says_undetermined |= w.find("not determined") != std::string::npos;
+  for (const auto& w : r.warnings)
+    says_undetermined |= w.find("not determined") != std::string::npos;
   REQUIRE(says_undetermined);
   REQUIRE(r.observability.sphere_coverage < 0.1);
   // The calibration still removes most of the raw misfit on this record (252 -> 61 nT).

@@ -13,7 +13,8 @@ TEST_CASE("several FoMs: cross-validation, the odd one flagged, joint and best s
   // The vehicle's permanent field changed (a payload swapped): all three offsets move.
   odd.O_nT += Eigen::Vector3d(180.0, -150.0, 120.0);
   std::vector<FitSamples> foms;
-  for (unsigned seed : {31u, 32u, 33u}) foms.push_back(makeSamples(Geometry::Figure8, 3000, truth, 1.0, seed));
+  for (unsigned seed : {31u, 32u, 33u})
+    foms.push_back(makeSamples(Geometry::Figure8, 3000, truth, 1.0, seed));
   foms.push_back(makeSamples(Geometry::Figure8, 3000, odd, 1.0, 34));
 
   const MultiFomResult joint = calibrateFoms(foms, {}, Strategy::Joint);
@@ -52,12 +53,14 @@ TEST_CASE("several FoMs: cross-validation, the odd one flagged, joint and best s
 }
 
 TEST_CASE("one FoM: its own fit is the solution whatever the strategy") {
-  const std::vector<FitSamples> one = {makeSamples(Geometry::FullSphere, 1000, trueParams(), 0.0, 41)};
+  const std::vector<FitSamples> one = {
+      makeSamples(Geometry::FullSphere, 1000, trueParams(), 0.0, 41)};
   const MultiFomResult r = calibrateFoms(one, {}, Strategy::Joint);
   REQUIRE(r.solution == Solution::OneFom);
   REQUIRE(solutionName(r) == "fom 1");
   REQUIRE(r.cross_std_nT.rows() == 1);
-  REQUIRE((r.final_fit.params.vector() - trueParams().vector()).head<6>().cwiseAbs().maxCoeff() < 1e-6);
+  REQUIRE((r.final_fit.params.vector() - trueParams().vector()).head<6>().cwiseAbs().maxCoeff() <
+          1e-6);
   REQUIRE_THROWS_AS(calibrateFoms({}, {}, Strategy::Joint), auvmag::Error);
   REQUIRE_THROWS_AS(parseStrategy("median"), auvmag::Error);
 }

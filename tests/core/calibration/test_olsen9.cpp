@@ -39,10 +39,9 @@ TEST_CASE("calibrate inverts measure") {
 TEST_CASE("an affine distortion is an Olsen model for the total field") {
   const Olsen9 truth = sample();
   // A rotation of the sensor triad does not change |H|, so M = S·P·R must give back S, u, O.
-  const Eigen::Matrix3d R =
-      (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(-0.2, Eigen::Vector3d(1, 1, 0).normalized()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(-0.2, Eigen::Vector3d(1, 1, 0).normalized()))
+                                .toRotationMatrix();
   const Olsen9 p = Olsen9::fromAffine(truth.SP() * R, truth.O_nT);
   REQUIRE((p.vector() - truth.vector()).cwiseAbs().maxCoeff() < 1e-12);
 
@@ -53,8 +52,9 @@ TEST_CASE("an affine distortion is an Olsen model for the total field") {
       0.005, -0.02, 1.01;
   const Eigen::Vector3d o(50.0, -80.0, 120.0);
   const Olsen9 q = Olsen9::fromAffine(M, o);
-  for (const Eigen::Vector3d& h : {Eigen::Vector3d(23600, 1150, 39800), Eigen::Vector3d(-30000, 2e4, 1e3),
-                                  Eigen::Vector3d(0, 0, -48000)}) {
+  for (const Eigen::Vector3d& h :
+       {Eigen::Vector3d(23600, 1150, 39800), Eigen::Vector3d(-30000, 2e4, 1e3),
+        Eigen::Vector3d(0, 0, -48000)}) {
     REQUIRE(q.calibratedTotal(M * h + o) == Approx(h.norm()).epsilon(1e-13));
   }
 }

@@ -74,14 +74,16 @@ TEST_CASE("the params.json reader names the file and the key") {
     t.replace(t.find(from), from.size(), to);
     return t;
   };
-  REQUIRE_THROWS_WITH(parseParamsJson(replace(R"("model":"olsen9")", R"("model":"tl18")"), "p.json"),
-                      "p.json: key \"model\": expected \"olsen9\"");
+  REQUIRE_THROWS_WITH(
+      parseParamsJson(replace(R"("model":"olsen9")", R"("model":"tl18")"), "p.json"),
+      "p.json: key \"model\": expected \"olsen9\"");
   REQUIRE_THROWS_WITH(parseParamsJson(replace(R"("S":[1,1,1])", R"("S":[1,1])"), "p.json"),
                       "p.json: key \"S\": expected an array of 3 numbers");
   REQUIRE_THROWS_WITH(parseParamsJson(replace(R"("S":[0,0,0],"u)", R"("u)"), "p.json"),
                       "p.json: key \"sigma.S\": missing");
-  REQUIRE_THROWS_WITH(parseParamsJson(replace(R"("reference":"column")", R"("reference":"wmm")"), "p.json"),
-                      Catch::Contains("key \"reference\""));
+  REQUIRE_THROWS_WITH(
+      parseParamsJson(replace(R"("reference":"column")", R"("reference":"wmm")"), "p.json"),
+      Catch::Contains("key \"reference\""));
   REQUIRE_THROWS_WITH(parseParamsJson(replace("2024-01-01T00:05:00Z", "soon"), "p.json"),
                       "p.json: key \"foms[0].end\": expected an ISO 8601 time");
   REQUIRE_THROWS_WITH(parseParamsJson(replace(R"("S":[1,1,1])", R"("S":[1,-1,1])"), "p.json"),

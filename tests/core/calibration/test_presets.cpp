@@ -3,17 +3,16 @@
 // and at the time the external variation is zero), then apply the calibration to the whole
 // dive and compare with the true total field (which includes anomalies and diurnal variation:
 // the calibration must not absorb or distort them).
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
-
-#include "common/statistics.hpp"
-#include "common/time.hpp"
 
 #include "calibration/fom.hpp"
 #include "calibration/fom_detect.hpp"
 #include "calibration/multi_fom.hpp"
+#include "common/statistics.hpp"
+#include "common/time.hpp"
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
 
@@ -30,8 +29,8 @@ struct Expect {
 }  // namespace
 
 TEST_CASE("presets: the calibration on the manoeuvre holds over the whole dive") {
-  for (const Expect e : {Expect{"nemosens", 40.0, 2.0}, Expect{"sentry", 100.0, 6.0},
-                         Expect{"hugin", 120.0, 6.0}}) {
+  for (const Expect e :
+       {Expect{"nemosens", 40.0, 2.0}, Expect{"sentry", 100.0, 6.0}, Expect{"hugin", 120.0, 6.0}}) {
     DYNAMIC_SECTION(e.preset) {
       const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset(e.preset), 11);
       REQUIRE_FALSE(dive.truth.foms.empty());
@@ -56,7 +55,8 @@ TEST_CASE("presets: the calibration on the manoeuvre holds over the whole dive")
       for (std::size_t i = 0; i < log.size(); ++i) {
         const Eigen::Vector3d h(log.mag_x_nT[i], log.mag_y_nT[i], log.mag_z_nT[i]);
         const double f_true = dive.truth.f_true_nT[i];
-        if (h.allFinite() && std::isfinite(f_true)) d.push_back(fit.params.calibratedTotal(h) - f_true);
+        if (h.allFinite() && std::isfinite(f_true))
+          d.push_back(fit.params.calibratedTotal(h) - f_true);
       }
       const double dive_std = auvmag::sampleStd(d);
       INFO("whole dive: STD(F_cal - F_true) " << dive_std << " nT, noise floor "
@@ -76,10 +76,11 @@ TEST_CASE("presets: fom detect finds the manoeuvre flown as one, and only it") {
       // A figure-8's two circles, or consecutive spins, are one manoeuvre.
       REQUIRE(found.size() == 1);
       for (const auto& q : found) {
-        INFO(auvmag::formatIsoTime(q.interval.start_s) << " to " << auvmag::formatIsoTime(q.interval.end_s));
+        INFO(auvmag::formatIsoTime(q.interval.start_s)
+             << " to " << auvmag::formatIsoTime(q.interval.end_s));
         // Within the flown manoeuvre but for the turn towards the survey that may follow it.
-        const double overlap_s = std::min(q.interval.end_s, truth.end_s) -
-                                 std::max(q.interval.start_s, truth.start_s);
+        const double overlap_s =
+            std::min(q.interval.end_s, truth.end_s) - std::max(q.interval.start_s, truth.start_s);
         REQUIRE(overlap_s >= 0.95 * q.duration_s);
         REQUIRE(overlap_s >= 0.8 * (truth.end_s - truth.start_s));
         REQUIRE(q.heading_coverage_deg >= 300.0);

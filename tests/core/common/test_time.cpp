@@ -26,9 +26,9 @@ TEST_CASE("microseconds survive a round trip") {
 }
 
 TEST_CASE("impossible or malformed times are refused") {
-  for (const char* bad : {"", "2023-02-29", "2022-13-01", "2022-10-12T24:00:00Z", "2022-10-12T09:60",
-                          "2022-10-12T09:00:00.Z", "2022/10/12", "1665565200", "2022-10-12T09:00:00Zjunk",
-                          "2022-10-1"}) {
+  for (const char* bad : {"", "2023-02-29", "2022-13-01", "2022-10-12T24:00:00Z",
+                          "2022-10-12T09:60", "2022-10-12T09:00:00.Z", "2022/10/12", "1665565200",
+                          "2022-10-12T09:00:00Zjunk", "2022-10-1"}) {
     INFO(bad);
     REQUIRE_FALSE(parseIsoTime(bad).has_value());
   }
@@ -37,7 +37,8 @@ TEST_CASE("impossible or malformed times are refused") {
 TEST_CASE("decimal year counts the elapsed fraction of the calendar year") {
   REQUIRE(decimalYear(parseIsoTime("2020-01-01T00:00:00Z").value()) == 2020.0);
   // 2020 is a leap year: 2 July 00:00 is day 183 of 366.
-  REQUIRE(decimalYear(parseIsoTime("2020-07-02T00:00:00Z").value()) == Approx(2020.5).epsilon(1e-12));
+  REQUIRE(decimalYear(parseIsoTime("2020-07-02T00:00:00Z").value()) ==
+          Approx(2020.5).epsilon(1e-12));
   REQUIRE(decimalYear(parseIsoTime("2019-12-31T23:59:59Z").value()) ==
           Approx(2020.0 - 1.0 / (365.0 * 86400.0)).epsilon(1e-13));
   REQUIRE(decimalYear(parseIsoTime("1900-01-01T00:00:00Z").value()) == 1900.0);

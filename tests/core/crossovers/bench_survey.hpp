@@ -5,7 +5,6 @@
 // offset. Positions are placed in the UTM zone 31 plane and converted to lat/lon, so the same
 // tracks can be written in UTM metres for GMT.
 #include <GeographicLib/TransverseMercator.hpp>
-
 #include <cmath>
 #include <string>
 #include <vector>
@@ -25,8 +24,8 @@ struct BenchSurveyPlan {
 };
 
 struct BenchSurvey {
-  processing::ProcessedSurvey survey;      ///< one field, "anomaly"
-  std::vector<double> x_m, y_m;            ///< UTM zone 31 easting, northing per sample
+  processing::ProcessedSurvey survey;  ///< one field, "anomaly"
+  std::vector<double> x_m, y_m;        ///< UTM zone 31 easting, northing per sample
   static constexpr double kCentralMeridian = 3.0;
 };
 

@@ -1,7 +1,6 @@
 // Crossing detection on hand-worked geometry (positions placed in the UTM plane the detector
 // projects to, so the expected crossings are known exactly) and on a simulated survey.
 #include <GeographicLib/TransverseMercator.hpp>
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
@@ -143,9 +142,9 @@ TEST_CASE("a profile never crosses itself; crossing another twice gives two rows
 TEST_CASE("parallel, collinear and degenerate segments give no crossing and no crash") {
   SurveyBuilder b;
   b.straight("A", kT0, 0, 0, 100, 0, 0);
-  b.straight("B", kT0 + 200, 50, 0, 150, 0, 0);  // collinear, overlapping A
+  b.straight("B", kT0 + 200, 50, 0, 150, 0, 0);   // collinear, overlapping A
   b.straight("C", kT0 + 400, 0, 10, 100, 10, 0);  // parallel
-  const std::int32_t d = b.lineId("D");             // one point, sampled repeatedly
+  const std::int32_t d = b.lineId("D");           // one point, sampled repeatedly
   for (int k = 0; k < 5; ++k) b.add(kT0 + 600 + k, 20, 5, d, 0);
   const xo::CrossoverResult r = xo::findCrossovers(b.s, "anomaly");
   CHECK(r.crossings.empty());
@@ -154,7 +153,7 @@ TEST_CASE("parallel, collinear and degenerate segments give no crossing and no c
 
 TEST_CASE("a crossing exactly at a sample of both profiles is found once") {
   SurveyBuilder b;
-  b.straight("A", kT0, -30, 0, 30, 0, 1);   // samples at east = −30 + 1.5 k: 0 is one of them
+  b.straight("A", kT0, -30, 0, 30, 0, 1);  // samples at east = −30 + 1.5 k: 0 is one of them
   b.straight("B", kT0 + 100, 0, -15, 0, 15, 0);  // north = 0 is a sample too
   const xo::CrossoverResult r = xo::findCrossovers(b.s, "anomaly");
   REQUIRE(r.crossings.size() == 1);

@@ -89,7 +89,8 @@ TEST_CASE("crossovers.csv, summary JSON and the per-profile table") {
   CHECK(nlohmann::json::parse(slurp(dir + "/crossovers_none.json")).at("std_nT").is_null());
 
   xo::writePerProfileCsv(dir + "/crossovers_lines.csv", xo::perProfile(r));
-  CHECK(slurp(dir + "/crossovers_lines.csv").rfind("line,n,mean_nT,std_nT,rms_nT\n"
-                                                  "L1,2,3.500000,2.121320,3.807887\n",
-                                                  0) == 0);
+  CHECK(slurp(dir + "/crossovers_lines.csv")
+            .rfind("line,n,mean_nT,std_nT,rms_nT\n"
+                   "L1,2,3.500000,2.121320,3.807887\n",
+                   0) == 0);
 }

@@ -1,7 +1,6 @@
 // The map's numerics: saturation percentiles (NumPy's linear interpolation) and the
 // lasso's even-odd point-in-polygon rule.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -35,7 +34,8 @@ TEST_CASE("Even-odd rule: a square, a concave U and a self-crossing bow tie") {
   CHECK_FALSE(insidePolygon(square, 11, 5));
   CHECK_FALSE(insidePolygon(square, 5, -0.1));
   // A U open to the north: the notch 4 … 6 east above 2 north is outside.
-  const std::vector<MapPoint> u{{0, 0}, {10, 0}, {10, 10}, {6, 10}, {6, 2}, {4, 2}, {4, 10}, {0, 10}};
+  const std::vector<MapPoint> u{{0, 0}, {10, 0}, {10, 10}, {6, 10},
+                                {6, 2}, {4, 2},  {4, 10},  {0, 10}};
   CHECK(insidePolygon(u, 2, 8));
   CHECK(insidePolygon(u, 8, 8));
   CHECK_FALSE(insidePolygon(u, 5, 8));

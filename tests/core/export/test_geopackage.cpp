@@ -16,7 +16,6 @@ using namespace auvmag;
 
 namespace {
 
-
 /// Two profiles of 50 samples (lines "L1" northward, "7" eastward) and 10 samples on none.
 processing::ProcessedSurvey sampleSurvey() {
   processing::ProcessedSurvey s;

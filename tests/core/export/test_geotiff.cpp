@@ -18,7 +18,6 @@ using gridding::Grid;
 
 namespace {
 
-
 /// 7 × 5 cells of 2.5 m in zone 32N near 43N 6E; value = 10·col − row, one NaN cell.
 Grid sampleGrid(int zone = 32, bool northern = true, double west = 255460.0,
                 double north = 4765030.0) {

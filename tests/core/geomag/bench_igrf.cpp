@@ -10,7 +10,6 @@
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/SphericalEngine.hpp>
 #include <GeographicLib/SphericalHarmonic.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -21,12 +20,12 @@
 #include "geomag/coefficients.hpp"
 #include "geomag/igrf.hpp"
 
-using auvmag::geomag::Coefficients;
+using auvmag::degToRad;
 using auvmag::geomag::coefficientIndex;
+using auvmag::geomag::Coefficients;
 using auvmag::geomag::FieldNED;
 using auvmag::geomag::GeodeticPoint;
 using auvmag::geomag::Igrf;
-using auvmag::degToRad;
 
 namespace {
 
@@ -118,7 +117,8 @@ void BM_GeographicLib_SphericalHarmonic(benchmark::State& state) {
       if (m > 0) S[k - (N + 1)] = c.h_nT[coefficientIndex(n, m)];
     }
   const double a_km = Igrf::kReferenceRadius_km;
-  const GeographicLib::SphericalHarmonic harm(C, S, N, a_km, GeographicLib::SphericalHarmonic::SCHMIDT);
+  const GeographicLib::SphericalHarmonic harm(C, S, N, a_km,
+                                              GeographicLib::SphericalHarmonic::SCHMIDT);
   const GeographicLib::Geocentric& earth = GeographicLib::Geocentric::WGS84();
   std::vector<FieldNED> out(s.points.size());
   std::vector<double> M(9);
@@ -147,7 +147,8 @@ struct Syn {
   std::vector<std::vector<double>> g, h;
   std::vector<double> gsv, hsv;
   Syn() {
-    const auto t = auvmag::geomag::parseCoefficientTable(auvmag::geomag::igrf14TableText(), "IGRF-14");
+    const auto t =
+        auvmag::geomag::parseCoefficientTable(auvmag::geomag::igrf14TableText(), "IGRF-14");
     epochs = t.epochs_yr;
     g = t.g_nT;
     h = t.h_nT;

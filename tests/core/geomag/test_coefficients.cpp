@@ -1,7 +1,6 @@
 // The igrfNNcoeffs.txt parser: the compiled-in table, a file on disk, and malformed tables
 // that must be refused with the line and column of the fault.
 #include <catch2/catch.hpp>
-
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -95,9 +94,11 @@ TEST_CASE("fromFile reads a table and fromText evaluates it like the compiled-in
 }
 
 TEST_CASE("malformed tables name line and column") {
-  expectInputError(withLine(5, "g  1  1  -1451.37  -14x0.3 10.0"), 5, 20, "not a number: '-14x0.3'");
+  expectInputError(withLine(5, "g  1  1  -1451.37  -14x0.3 10.0"), 5, 20,
+                   "not a number: '-14x0.3'");
   expectInputError(withLine(5, "g  1  1  -1451.37  -1410.3"), 5, 27, "expected 3 values, found 2");
-  expectInputError(withLine(5, "g  1  1  -1451.37  -1410.3 10.0 7"), 5, 33, "expected 3 values, found 4");
+  expectInputError(withLine(5, "g  1  1  -1451.37  -1410.3 10.0 7"), 5, 33,
+                   "expected 3 values, found 4");
   expectInputError(withLine(5, "g 14  1  -1451.37  -1410.3 10.0"), 5, 3, "degree");
   expectInputError(withLine(5, "g  1  2  -1451.37  -1410.3 10.0"), 5, 7, "order");
   expectInputError(withLine(6, "h  1  0   4653.35   4545.5 -21.5"), 6, 7, "order");
@@ -105,12 +106,14 @@ TEST_CASE("malformed tables name line and column") {
   expectInputError(withLine(6, "g  1  0   4653.35   4545.5 -21.5"), 6, 1,
                    "duplicate coefficient g(1,0) (first on line 4)");
   expectInputError(withLine(3, "g/h n m 2020.0 2020.0 2025-30"), 3, 16, "epochs must increase");
-  expectInputError(withLine(3, "g/h n m 2020.0 2025.0 2020-25"), 3, 23, "does not start at the last epoch");
+  expectInputError(withLine(3, "g/h n m 2020.0 2025.0 2020-25"), 3, 23,
+                   "does not start at the last epoch");
   expectInputError(withLine(3, "g/h n m 2020.0 abc 2025-30"), 3, 16, "found 'abc'");
   expectInputError(withLine(3, "# no header"), 4, 1, "before the 'g/h n m' header");
   expectInputError(withLine(9, "# h(2,1) dropped"), 0, 0, "missing coefficient h(2,1)");
   expectInputError("# only comments\n", 1, 0, "no 'g/h n m' header");
   expectInputError("g/h n m 2020.0\n", 1, 0, "no coefficient rows");
   // Igrf::fromText reports the same error.
-  CHECK_THROWS_AS(Igrf::fromText(withLine(7, "g  2  0  -2499.78  nan -11.2"), "bad.txt"), InputError);
+  CHECK_THROWS_AS(Igrf::fromText(withLine(7, "g  2  0  -2499.78  nan -11.2"), "bad.txt"),
+                  InputError);
 }

@@ -2,13 +2,11 @@
 // docs/data.md §4): igrf14syn's own output for 2000 random points (geodetic
 // and geocentric input, via SatelliteToolboxGeomagneticField.jl), pyIGRF's test values and
 // the NOAA NCEI calculator (via Harmonica).
-#include <catch2/catch.hpp>
-
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/SphericalEngine.hpp>
 #include <GeographicLib/SphericalHarmonic.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -47,8 +45,8 @@ struct MaxError {
   std::string report() const {
     std::ostringstream s;
     s.precision(4);
-    s << "max |error| nT: X " << x << ", Y " << y << ", Z " << z << ", F " << f
-      << " (worst row " << worst_row << ")";
+    s << "max |error| nT: X " << x << ", Y " << y << ", Z " << z << ", F " << f << " (worst row "
+      << worst_row << ")";
     return s.str();
   }
 };
@@ -88,8 +86,8 @@ std::vector<SynRow> readSynFile(const std::string& file) {
   while (std::getline(in, text)) {
     ++line;
     std::istringstream s(text);
-    REQUIRE(static_cast<bool>(s >> r.year >> r.alt_or_radius_km >> r.colat_deg >> r.lon_deg >> r.x >>
-                              r.y >> r.z >> r.f));
+    REQUIRE(static_cast<bool>(s >> r.year >> r.alt_or_radius_km >> r.colat_deg >> r.lon_deg >>
+                              r.x >> r.y >> r.z >> r.f));
     r.line = line;
     rows.push_back(r);
   }
@@ -169,12 +167,14 @@ TEST_CASE("reference_values.csv: pyIGRF, NOAA calculator and igrf14syn rows") {
     const auto v = splitCsv(text);
     REQUIRE(v.size() == header.size());
     ++rows;
-    const double year = v[kind] == "calendar_date" ? decimalYearOfDate(v[date]) : std::stod(v[date]);
+    const double year =
+        v[kind] == "calendar_date" ? decimalYearOfDate(v[date]) : std::stod(v[date]);
     const bool geodetic = v[sys] == "geodetic_wgs84";
     REQUIRE((geodetic || v[sys] == "geocentric"));
     const FieldNED b =
-        geodetic ? igrf.field({std::stod(v[lat]), std::stod(v[lon]), std::stod(v[alt]) * 1e3}, year)
-                 : igrf.fieldGeocentric(std::stod(v[rad]), std::stod(v[lat]), std::stod(v[lon]), year);
+        geodetic
+            ? igrf.field({std::stod(v[lat]), std::stod(v[lon]), std::stod(v[alt]) * 1e3}, year)
+            : igrf.fieldGeocentric(std::stod(v[rad]), std::stod(v[lat]), std::stod(v[lon]), year);
     const double f_ref = v[cf].empty() ? std::nan("") : std::stod(v[cf]);
     const std::string& row = v[id];
     const int set = row.rfind("pyigrf-", 0) == 0         ? 0
@@ -234,7 +234,8 @@ TEST_CASE("years outside 1900.0–2030.0 are refused with the valid range") {
   for (double year : {1899.999, 2030.001, 2035.0, -1.0, std::nan("")}) {
     INFO(year);
     REQUIRE_THROWS_AS(igrf.field(p, year), auvmag::Error);
-    REQUIRE_THROWS_WITH(igrf.field(p, year), Catch::Matchers::Contains("valid from 1900.0 to 2030.0"));
+    REQUIRE_THROWS_WITH(igrf.field(p, year),
+                        Catch::Matchers::Contains("valid from 1900.0 to 2030.0"));
     REQUIRE_THROWS_AS(igrf.fieldGeocentric(6371.2, 43.0, 6.0, year), auvmag::Error);
     REQUIRE_THROWS_AS(igrf.field(std::vector<GeodeticPoint>{p, p}, {2020.0, year}), auvmag::Error);
   }
@@ -248,8 +249,9 @@ TEST_CASE("years outside 1900.0–2030.0 are refused with the valid range") {
 TEST_CASE("the field is continuous across epochs") {
   const Igrf& igrf = Igrf::igrf14();
   for (double epoch : {2020.0, 2025.0, 1995.0, 2000.0}) {
-    for (const GeodeticPoint& p : {GeodeticPoint{43.0, 6.0, -200.0}, GeodeticPoint{-60.0, 140.0, 0.0},
-                                   GeodeticPoint{80.0, -100.0, 0.0}}) {
+    for (const GeodeticPoint& p :
+         {GeodeticPoint{43.0, 6.0, -200.0}, GeodeticPoint{-60.0, 140.0, 0.0},
+          GeodeticPoint{80.0, -100.0, 0.0}}) {
       const FieldNED before = igrf.field(p, epoch - 0.001);
       const FieldNED at = igrf.field(p, epoch);
       // Secular variation is below ~200 nT/yr: at most 0.2 nT in 0.001 yr, plus rounding.
@@ -261,7 +263,8 @@ TEST_CASE("the field is continuous across epochs") {
       // The model is linear on [epoch − 5, epoch]: approaching the epoch, the last 0.001 yr
       // step equals the one before it unless the value jumps at the epoch.
       const FieldNED before2 = igrf.field(p, epoch - 0.002);
-      CHECK(std::abs((at.north_nT - before.north_nT) - (before.north_nT - before2.north_nT)) < 1e-6);
+      CHECK(std::abs((at.north_nT - before.north_nT) - (before.north_nT - before2.north_nT)) <
+            1e-6);
       CHECK(std::abs((at.east_nT - before.east_nT) - (before.east_nT - before2.east_nT)) < 1e-6);
       CHECK(std::abs((at.down_nT - before.down_nT) - (before.down_nT - before2.down_nT)) < 1e-6);
     }
@@ -296,7 +299,8 @@ TEST_CASE("the poles give finite, continuous values") {
     // components rotate with λ, so their magnitude is the same for every λ.
     const FieldNED a = igrf.field({sign * 90.0, 0.0, 0.0}, 2024.5);
     const FieldNED b = igrf.field({sign * 90.0, 90.0, 0.0}, 2024.5);
-    CHECK(std::hypot(a.north_nT, a.east_nT) == Approx(std::hypot(b.north_nT, b.east_nT)).margin(1e-6));
+    CHECK(std::hypot(a.north_nT, a.east_nT) ==
+          Approx(std::hypot(b.north_nT, b.east_nT)).margin(1e-6));
   }
 }
 
@@ -316,11 +320,11 @@ TEST_CASE("the vector overload equals the single-point one") {
   double max_diff_nT = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const FieldNED single = igrf.field(points[i], years[i]);
-    max_diff_nT = std::max({max_diff_nT, std::abs(many[i].north_nT - single.north_nT),
-                            std::abs(many[i].east_nT - single.east_nT),
-                            std::abs(many[i].down_nT - single.down_nT),
-                            std::abs(totals[i] - single.total_nT),
-                            std::abs(one_time[i].total_nT - igrf.field(points[i], 2024.3).total_nT)});
+    max_diff_nT =
+        std::max({max_diff_nT, std::abs(many[i].north_nT - single.north_nT),
+                  std::abs(many[i].east_nT - single.east_nT),
+                  std::abs(many[i].down_nT - single.down_nT), std::abs(totals[i] - single.total_nT),
+                  std::abs(one_time[i].total_nT - igrf.field(points[i], 2024.3).total_nT)});
   }
   INFO("max difference " << max_diff_nT << " nT");
   CHECK(max_diff_nT < 1e-9);
@@ -359,10 +363,10 @@ TEST_CASE("agrees with GeographicLib::SphericalHarmonic over the globe") {
       harm(x * 1e-3, y * 1e-3, z * 1e-3, gx, gy, gz);
       const double bx = -a_km * gx, by = -a_km * gy, bz = -a_km * gz;
       const FieldNED b = igrf.field(p, year);
-      max_diff_nT = std::max({max_diff_nT,
-                              std::abs(b.east_nT - (M[0] * bx + M[3] * by + M[6] * bz)),
-                              std::abs(b.north_nT - (M[1] * bx + M[4] * by + M[7] * bz)),
-                              std::abs(b.down_nT + (M[2] * bx + M[5] * by + M[8] * bz))});
+      max_diff_nT =
+          std::max({max_diff_nT, std::abs(b.east_nT - (M[0] * bx + M[3] * by + M[6] * bz)),
+                    std::abs(b.north_nT - (M[1] * bx + M[4] * by + M[7] * bz)),
+                    std::abs(b.down_nT + (M[2] * bx + M[5] * by + M[8] * bz))});
     }
   }
   INFO("max difference from GeographicLib " << max_diff_nT << " nT");

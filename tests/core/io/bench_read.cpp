@@ -40,8 +40,7 @@ std::string benchLog() {
                  5.9 + 2e-7 * static_cast<double>(i % 5000), 50 + 5 * std::sin(s * 0.01),
                  20 + 2 * std::cos(s * 0.01), std::fmod(s * 0.7, 360.0), 2 * std::sin(s * 0.1),
                  3 * std::cos(s * 0.13), 20000 + 300 * std::sin(s * 0.02),
-                 -1500 + 200 * std::cos(s * 0.03), 42000 + 100 * std::sin(s * 0.05),
-                 i / 20000);
+                 -1500 + 200 * std::cos(s * 0.03), 42000 + 100 * std::sin(s * 0.05), i / 20000);
   }
   std::fclose(f);
   std::filesystem::rename(tmp, path);
@@ -80,8 +79,8 @@ void BM_readDiveLog(benchmark::State& state) {
   }
   state.counters["rows/s"] = benchmark::Counter(static_cast<double>(rows) * state.iterations(),
                                                 benchmark::Counter::kIsRate);
-  state.counters["MB/s"] = benchmark::Counter(bytes * state.iterations() / 1e6,
-                                              benchmark::Counter::kIsRate);
+  state.counters["MB/s"] =
+      benchmark::Counter(bytes * state.iterations() / 1e6, benchmark::Counter::kIsRate);
   state.SetBytesProcessed(static_cast<std::int64_t>(bytes) * state.iterations());
   state.counters["file_MB"] = bytes / 1e6;
   state.counters["peak_MB"] = peak_growth_kb * 1024 / 1e6;
@@ -115,8 +114,8 @@ void BM_getlineStodReference(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<std::int64_t>(bytes) * state.iterations());
   state.counters["rows/s"] = benchmark::Counter(static_cast<double>(rows) * state.iterations(),
                                                 benchmark::Counter::kIsRate);
-  state.counters["MB/s"] = benchmark::Counter(bytes * state.iterations() / 1e6,
-                                              benchmark::Counter::kIsRate);
+  state.counters["MB/s"] =
+      benchmark::Counter(bytes * state.iterations() / 1e6, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_getlineStodReference)->Unit(benchmark::kMillisecond)->Iterations(1);
 

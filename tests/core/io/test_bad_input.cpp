@@ -1,7 +1,6 @@
 // Every bad-input case of the issue: file-level refusals with file, line and column, and
 // row-level skips that are counted and located. The files are reused by the CLI tests.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -35,14 +34,13 @@ void expectRefused(const std::string& file, Where where, const std::string& part
     CHECK(e.line() == where.line);
     CHECK(e.column() == where.column);
     CHECK_THAT(e.reason(), Contains(part));
-    CHECK_THAT(std::string(e.what()),
-               Contains(kBad + file + ":" + std::to_string(where.line)));
+    CHECK_THAT(std::string(e.what()), Contains(kBad + file + ":" + std::to_string(where.line)));
   }
 }
 
 // Reads `file` expecting `skipped` rows skipped, the first at `where`, with `part` in reason.
-DiveLog expectSkipped(const std::string& file, std::size_t kept, std::size_t skipped,
-                      Where where, const std::string& part) {
+DiveLog expectSkipped(const std::string& file, std::size_t kept, std::size_t skipped, Where where,
+                      const std::string& part) {
   INFO(file);
   DiveLog log = readDiveLog({kBad + file});
   CHECK(log.size() == kept);
@@ -100,7 +98,8 @@ TEST_CASE("File-level refusals name line and column") {
 }
 
 TEST_CASE("A 5 MB line is refused, naming the line, without reading it as a record") {
-  const std::string path = (auvmag::testing::freshOutputDir("io_long_line") / "long_line.csv").string();
+  const std::string path =
+      (auvmag::testing::freshOutputDir("io_long_line") / "long_line.csv").string();
   {
     std::ofstream out(path, std::ios::binary);
     out << "time,mag_x,mag_y,mag_z\n2022-10-12T09:00:00Z,1,2,3\n";
@@ -142,7 +141,8 @@ TEST_CASE("Row-level problems are skipped, counted and located") {
                 "2022-10-12T09:00:00.200000Z (line 3)");
   expectSkipped("latitude_out_of_range.csv", 2, 1, {3, 2}, "latitude \"95.0\" outside ±90°");
   expectSkipped("longitude_out_of_range.csv", 2, 1, {3, 3}, "longitude \"400.0\" outside ±360°");
-  const DiveLog nan = expectSkipped("nan_value.csv", 2, 2, {3, 6}, "\"nan\" for mag_y is not a finite number");
+  const DiveLog nan =
+      expectSkipped("nan_value.csv", 2, 2, {3, 6}, "\"nan\" for mag_y is not a finite number");
   CHECK(nan.report.skipped[1].line == 4);
   CHECK(nan.report.skipped[1].column == 7);
   CHECK_THAT(nan.report.skipped[1].reason, Contains("\"inf\" for mag_z"));
@@ -180,7 +180,8 @@ TEST_CASE("Bad format files name the format file, line, column and key") {
 
 // Found by tests/fuzz: nlohmann throws out_of_range (not parse_error) for this while parsing.
 TEST_CASE("A number too large for a double in a format file is located") {
-  const TextInput format{"layout.json", "{\n  \"columns\": {\"mag_x\": {\"name\": \"Bx\", \"scale\": 1E99999}}}"};
+  const TextInput format{"layout.json",
+                         "{\n  \"columns\": {\"mag_x\": {\"name\": \"Bx\", \"scale\": 1E99999}}}"};
   try {
     readDiveLogFromBuffers({{"m.csv", "time,Bx,mag_y,mag_z\n1,2,3,4\n"}}, {}, nullptr, &format);
     FAIL("no exception");

@@ -1,6 +1,5 @@
 // Line and field splitting: quotes, whitespace, CRLF, BOM, UTF-8 checks, block refills.
 #include <catch2/catch.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -41,7 +40,7 @@ TEST_CASE("detectDelimiter and findInvalidText") {
   CHECK(!findInvalidText("plain ASCII, Ørsted, 45°"));
   CHECK(findInvalidText("ab\xff").value() == 2);
   CHECK(findInvalidText(std::string_view("a\0b", 3)).value() == 1);
-  CHECK(findInvalidText("\xC0\xAF").value() == 0);      // overlong '/'
+  CHECK(findInvalidText("\xC0\xAF").value() == 0);       // overlong '/'
   CHECK(findInvalidText("x\xED\xA0\x80").value() == 1);  // UTF-16 surrogate
   CHECK(findInvalidText("\xE2\x82").value() == 0);       // cut short
 }

@@ -1,6 +1,6 @@
-// Reading docs/spec.md §1 dive logs: values, times, layout variants, multi-file streams, format files.
+// Reading docs/spec.md §1 dive logs: values, times, layout variants, multi-file streams, format
+// files.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <string>
 #include <vector>
@@ -33,7 +33,8 @@ bool hasWarning(const DiveLog& log, const std::string& part) {
 
 }  // namespace
 
-TEST_CASE("docs/spec.md §1 layout variants: BOM, comments, CRLF, quotes, case, spaces, extra column") {
+TEST_CASE(
+    "docs/spec.md §1 layout variants: BOM, comments, CRLF, quotes, case, spaces, extra column") {
   const DiveLog log = readDiveLog({kData + "spec_variants.csv"});
   REQUIRE(log.size() == 3);
   // Microseconds survive: 0.100250 s after the first sample.
@@ -60,13 +61,14 @@ TEST_CASE("docs/spec.md §1 layout variants: BOM, comments, CRLF, quotes, case, 
   CHECK(log.report.rows_read == 3);
   CHECK(log.report.rows_skipped == 0);
   CHECK(hasWarning(log, "ignored unknown columns: sound_speed"));
-  CHECK(log.channelNames() ==
-        std::vector<std::string>{"time", "lat", "lon", "depth", "altitude", "heading", "pitch",
-                                 "roll", "mag_x", "mag_y", "mag_z", "line", "temp", "f_ref"});
+  CHECK(log.channelNames() == std::vector<std::string>{"time", "lat", "lon", "depth", "altitude",
+                                                       "heading", "pitch", "roll", "mag_x", "mag_y",
+                                                       "mag_z", "line", "temp", "f_ref"});
 }
 
 TEST_CASE("Unix-second times keep sub-millisecond resolution") {
-  const DiveLog log = readText("time,mag_x,mag_y,mag_z\n1665565200.000125,1,2,3\n1665565200.000250,4,5,6\n");
+  const DiveLog log =
+      readText("time,mag_x,mag_y,mag_z\n1665565200.000125,1,2,3\n1665565200.000250,4,5,6\n");
   REQUIRE(log.size() == 2);
   CHECK(std::llround((log.time_s[0] - kT0) * 1e6) == 125);
   CHECK(std::llround((log.time_s[1] - kT0) * 1e6) == 250);
@@ -76,7 +78,8 @@ TEST_CASE("Unix-second times keep sub-millisecond resolution") {
 
 TEST_CASE("Time format is detected per file") {
   const DiveLog log = readDiveLogFromBuffers(
-      {{"mag.csv", "time,mag_x,mag_y,mag_z\n2022-10-12T09:00:00Z,1,2,3\n2022-10-12T09:00:01Z,1,2,3\n"},
+      {{"mag.csv",
+        "time,mag_x,mag_y,mag_z\n2022-10-12T09:00:00Z,1,2,3\n2022-10-12T09:00:01Z,1,2,3\n"},
        {"nav.csv", "time,depth\n1665565200,10\n1665565201,20\n"}});
   REQUIRE(log.size() == 2);
   CHECK(log.depth_m[0] == 10);
@@ -159,7 +162,8 @@ TEST_CASE("Multi-file: streams, interpolation, angles, labels and gaps") {
   CHECK(att.channels == "heading,pitch,roll");
   CHECK(att.samples == 4);
   CHECK(att.start_s == Approx(kT0 + 9.6).epsilon(1e-15));
-  CHECK(hasWarning(log, "no value for 39 samples from 2022-10-12T09:00:04.100Z to 2022-10-12T09:00:07.900Z"));
+  CHECK(hasWarning(
+      log, "no value for 39 samples from 2022-10-12T09:00:04.100Z to 2022-10-12T09:00:07.900Z"));
   CHECK(hasWarning(log, "outside its time span"));
 
   const LogSummary s = summarize(log);
@@ -176,17 +180,17 @@ TEST_CASE("Multi-file: streams, interpolation, angles, labels and gaps") {
 TEST_CASE("A longer max_gap_s bridges the navigation gap") {
   ReadOptions options;
   options.max_gap_s = 5;
-  const DiveLog log = readDiveLog({kData + "multi/mag.csv", kData + "multi/nav_a.csv",
-                                   kData + "multi/nav_b.csv"}, options);
+  const DiveLog log = readDiveLog(
+      {kData + "multi/mag.csv", kData + "multi/nav_a.csv", kData + "multi/nav_b.csv"}, options);
   // 6 s lies halfway between 4 s (depth 14) and 8 s (depth 18).
   CHECK(log.depth_m[60] == Approx(16.0));
   CHECK(log.report.gaps.empty());
 }
 
 TEST_CASE("Files of one stream that overlap: rows not after the previous file are skipped") {
-  const DiveLog log = readDiveLogFromBuffers(
-      {{"a.csv", "time,mag_x,mag_y,mag_z\n1,1,1,1\n2,2,2,2\n3,3,3,3\n"},
-       {"b.csv", "time,mag_x,mag_y,mag_z\n2.5,9,9,9\n3,9,9,9\n4,4,4,4\n"}});
+  const DiveLog log =
+      readDiveLogFromBuffers({{"a.csv", "time,mag_x,mag_y,mag_z\n1,1,1,1\n2,2,2,2\n3,3,3,3\n"},
+                              {"b.csv", "time,mag_x,mag_y,mag_z\n2.5,9,9,9\n3,9,9,9\n4,4,4,4\n"}});
   // The stream is a then b (first times 1 s, 2.5 s); b's rows at or before a's end (3 s) go.
   REQUIRE(log.size() == 4);
   CHECK(log.time_s == std::vector<double>{1, 2, 3, 4});
@@ -220,12 +224,14 @@ TEST_CASE("Format file: names, scale, offset, decimal comma, unix ms") {
   CHECK(std::llround((log.time_s[1] - kT0) * 1e6) == 100500);
   CHECK(log.mag_x_nT[0] == Approx(20500.0));        // 20,5 µT × 1000
   CHECK(log.mag_y_nT[0] == Approx(-1250.0 + 5.0));  // −1,25 µT × 1000 + 5
-  CHECK(log.mag_z_nT[1] == Approx(40.25));           // plain name: no scale
+  CHECK(log.mag_z_nT[1] == Approx(40.25));          // plain name: no scale
   CHECK(log.depth_m[1] == Approx(12.75));
   CHECK(log.report.rows_skipped == 0);
 }
 
-TEST_CASE("Format file given as text, and a renamed channel no longer answers to its docs/spec.md §1 name") {
+TEST_CASE(
+    "Format file given as text, and a renamed channel no longer answers to its docs/spec.md §1 "
+    "name") {
   const TextInput format{"layout.json", R"({"columns": {"mag_x": "Bx"}, "time": "t"})"};
   const DiveLog log = readDiveLogFromBuffers(
       {{"m.csv", "t,Bx,mag_y,mag_z,mag_x\n10,1.5,2,3,99\n11,2.5,2,3,99\n"}}, {}, nullptr, &format);
@@ -285,5 +291,6 @@ TEST_CASE("summarize: median rate, time gaps, bounding box ignoring NaN") {
   CHECK(s.lon_max_deg == 22);  // lon 30 has no lat
   CHECK(s.depth_min_m == 4);
   CHECK(s.depth_max_m == 8);
-  CHECK(s.columns == std::vector<std::string>{"time", "lat", "lon", "depth", "mag_x", "mag_y", "mag_z"});
+  CHECK(s.columns ==
+        std::vector<std::string>{"time", "lat", "lon", "depth", "mag_x", "mag_y", "mag_z"});
 }

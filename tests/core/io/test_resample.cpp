@@ -1,6 +1,5 @@
 // Interpolation onto sample times: linear, angles through unit vectors, step labels, gaps.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "io/resample.hpp"
@@ -18,7 +17,7 @@ TEST_CASE("bracketTimes: inside, exact, outside and across a long gap") {
   CHECK(b[2].w == 0.25);
   CHECK(b[3].index == 2);  // exactly on the sample before the gap
   CHECK(b[3].w == 0);
-  CHECK(!b[4].valid());    // inside the 4 s gap
+  CHECK(!b[4].valid());  // inside the 4 s gap
   CHECK(b[5].index == 3);
   CHECK(b[6].w == 0.5);
   CHECK(b[7].index == 4);  // the last sample

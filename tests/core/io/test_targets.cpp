@@ -1,7 +1,6 @@
 // The known-targets CSV: columns found by name in any order and case, comments and extra
 // columns skipped, and every refusal located at its file, line and column.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <string>

@@ -107,8 +107,8 @@ TEST_CASE("calibrate step: manoeuvres named, detected, or neither") {
   const pipeline::CalibrationOutcome out = pipeline::calibrate(log, detect);
   REQUIRE(out.foms.size() == 1);
   const auto& truth = nemosens().truth.foms.at(0);
-  const double overlap_s = std::min(out.foms[0].end_s, truth.end_s) -
-                           std::max(out.foms[0].start_s, truth.start_s);
+  const double overlap_s =
+      std::min(out.foms[0].end_s, truth.end_s) - std::max(out.foms[0].start_s, truth.start_s);
   CHECK(overlap_s > 0.8 * (truth.end_s - truth.start_s));
 }
 

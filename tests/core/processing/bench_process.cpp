@@ -51,7 +51,8 @@ const Inputs& inputs() {
       foms.push_back(auvmag::calibration::extractSamples(dive.log, intervals.back(),
                                                          auvmag::calibration::Reference::Igrf));
     }
-    const auto r = auvmag::calibration::calibrateFoms(foms, {}, auvmag::calibration::Strategy::Joint);
+    const auto r =
+        auvmag::calibration::calibrateFoms(foms, {}, auvmag::calibration::Strategy::Joint);
     auvmag::calibration::writeParamsJson(p.params, r, intervals,
                                          auvmag::calibration::Reference::Igrf, {p.log});
     fs::rename(p.log + ".part", p.log);
@@ -86,7 +87,12 @@ void BM_ProcessEndToEnd(benchmark::State& state) {
   state.counters["profiles"] = static_cast<double>(profiles);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * samples));
 }
-BENCHMARK(BM_ProcessEndToEnd)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_ProcessEndToEnd)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -90,7 +90,8 @@ TEST_CASE("butterworth: a tone below the cutoff passes unchanged and in phase") 
   const auto t = times(n, 10);
   const double f = 0.05;  // 20 s period: a 30 m anomaly at 1.5 m/s
   std::vector<double> x(n);
-  for (std::size_t i = 0; i < n; ++i) x[i] = 48000 + 20 * std::sin(2 * kPi * f * (t[i] - t[0]) + 0.4);
+  for (std::size_t i = 0; i < n; ++i)
+    x[i] = 48000 + 20 * std::sin(2 * kPi * f * (t[i] - t[0]) + 0.4);
   FilterOptions o;
   FilterReport rep;
   const auto y = lowPassSegments(t, x, o, &rep);
@@ -112,7 +113,8 @@ TEST_CASE("butterworth: a tone below the cutoff passes unchanged and in phase") 
   double max_err = 0, max_edge_err = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double e = std::abs(y[i] - x[i]);
-    (i < 50 || i >= n - 50 ? max_edge_err : max_err) = std::max(i < 50 || i >= n - 50 ? max_edge_err : max_err, e);
+    (i < 50 || i >= n - 50 ? max_edge_err : max_err) =
+        std::max(i < 50 || i >= n - 50 ? max_edge_err : max_err, e);
   }
   CHECK(max_err < 0.1);
   CHECK(max_edge_err < 0.5);

@@ -26,7 +26,8 @@ TEST_CASE("iaga2002: the header, the elements and the missing values") {
   for (std::size_t k = 0; k < 11; ++k) {
     INFO("record " << k);
     // 09:04 has F = 99999 (missing): F comes from |XYZ| (Z rounded to 0.01 nT: ±0.01 nT).
-    CHECK(s.total_nT[k] == Approx(47000.0 + 0.5 * static_cast<double>(k)).margin(k == 4 ? 0.01 : 1e-9));
+    CHECK(s.total_nT[k] ==
+          Approx(47000.0 + 0.5 * static_cast<double>(k)).margin(k == 4 ? 0.01 : 1e-9));
   }
 }
 
@@ -72,7 +73,8 @@ TEST_CASE("iaga2002: malformed files are refused with file, line and column") {
   fails(head + "2024-05-01 09:00:00.000 122  23000.00    800.00  40980.00\n", 3, 50);
   fails(head + "2024-05-01 09:00:00.000 122  23000.00    8x0.00  40980.00  47000.00\n", 3, 42);
   fails(head + "2024-05-01 25:00:00.000 122  23000.00    800.00  40980.00  47000.00\n", 3, 1);
-  fails(head + "2024-05-01 09:01:00.000 122  1 2 3 4\n2024-05-01 09:00:00.000 122  1 2 3 4\n", 4, 1);
+  fails(head + "2024-05-01 09:01:00.000 122  1 2 3 4\n2024-05-01 09:00:00.000 122  1 2 3 4\n", 4,
+        1);
   fails("2024-05-01 09:00:00.000 122  1 2 3 4\n", 1, 1);
   fails(" Format IAGA-2002 |\nDATE       TIME         DOY     TSTD      TSTI   |\n", 2, 33);
   CHECK_THROWS_AS(parseIaga2002(head, "b.iaga"), auvmag::InputError);

@@ -35,8 +35,8 @@ double rms(const std::vector<double>& a, const std::vector<double>& b, std::size
 calibration::CalibrationParams calibrateOnTruthFom(const simulation::SimulatedDive& dive) {
   std::vector<calibration::FitSamples> foms;
   for (const auto& f : dive.truth.foms) {
-    foms.push_back(calibration::extractSamples(dive.log, {f.start_s, f.end_s},
-                                               calibration::Reference::Igrf));
+    foms.push_back(
+        calibration::extractSamples(dive.log, {f.start_s, f.end_s}, calibration::Reference::Igrf));
   }
   const auto r = calibration::calibrateFoms(foms, {}, calibration::Strategy::Joint);
   REQUIRE(r.final_fit.isSolutionUsable());
@@ -71,7 +71,8 @@ TEST_CASE("process: the nemosens anomaly matches the truth within 2 nT RMS") {
       double cal_max = 0;
       for (std::size_t i = 0; i < n; i += 7) {
         const Eigen::Vector3d h(dive.log.mag_x_nT[i], dive.log.mag_y_nT[i], dive.log.mag_z_nT[i]);
-        cal_max = std::max(cal_max, std::abs(s.field("tmi_cal")[i] - params.params.calibratedTotal(h)));
+        cal_max =
+            std::max(cal_max, std::abs(s.field("tmi_cal")[i] - params.params.calibratedTotal(h)));
         REQUIRE(s.field("tmi_raw")[i] == Approx(h.norm()).margin(1e-9));
       }
       CHECK(cal_max < 1e-8);
@@ -97,12 +98,15 @@ TEST_CASE("process: the nemosens anomaly matches the truth within 2 nT RMS") {
       const double err_raw = rms(s.field("anomaly"), truth_unfiltered, &count_raw);
       // Calibrated but unfiltered: noise and thruster tones left in.
       std::vector<double> cal_residual(n);
-      for (std::size_t i = 0; i < n; ++i) cal_residual[i] = s.field("tmi_cal")[i] - s.field("igrf_f")[i];
+      for (std::size_t i = 0; i < n; ++i)
+        cal_residual[i] = s.field("tmi_cal")[i] - s.field("igrf_f")[i];
       std::size_t count_cal = 0;
-      const double err_cal = rms(levelByProfile(cal_residual, s.line, s.line_names.size()), truth_unfiltered, &count_cal);
-      WARN((detect ? "detected" : "log") << " profiles: anomaly RMS vs filtered truth " << err
-                << " nT over " << count << " samples; vs unfiltered truth " << err_raw
-                << " nT; unfiltered tmi_cal vs unfiltered truth " << err_cal << " nT");
+      const double err_cal = rms(levelByProfile(cal_residual, s.line, s.line_names.size()),
+                                 truth_unfiltered, &count_cal);
+      WARN((detect ? "detected" : "log")
+           << " profiles: anomaly RMS vs filtered truth " << err << " nT over " << count
+           << " samples; vs unfiltered truth " << err_raw
+           << " nT; unfiltered tmi_cal vs unfiltered truth " << err_cal << " nT");
       CHECK(count == r.report.samples_on_profiles);
       CHECK(count > n / 2);
       CHECK(err < 2.0);
@@ -150,6 +154,7 @@ TEST_CASE("process: a base station outside the dive leaves the anomaly empty, wi
   }
   CHECK(covered == 6001);
   bool warned = false;
-  for (const auto& w : r.report.warnings) warned = warned || w.find("base station TST") != std::string::npos;
+  for (const auto& w : r.report.warnings)
+    warned = warned || w.find("base station TST") != std::string::npos;
   CHECK(warned);
 }

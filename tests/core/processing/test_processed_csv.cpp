@@ -63,12 +63,14 @@ TEST_CASE("processed_csv: docs/spec.md §4 column order, ISO times, empty cells"
   std::getline(in, r2);
   std::getline(in, r3);
   CHECK(header == "time,lat,lon,depth,line,tmi_raw,tmi_cal,tmi_filt,igrf_f,anomaly,base_var");
-  CHECK(r0 == "2024-05-01T09:00:59.900Z,43.05123457,-5.95123457,55.250,,47001.123,47000.000,"
-              "47000.500,46990.000,,0.100");
+  CHECK(r0 ==
+        "2024-05-01T09:00:59.900Z,43.05123457,-5.95123457,55.250,,47001.123,47000.000,"
+        "47000.500,46990.000,,0.100");
   // 59.9 s + 0.1 s carries into the next minute.
   CHECK(r1.rfind("2024-05-01T09:01:00.000Z,", 0) == 0);
-  CHECK(r2 == "2024-05-01T09:01:00.100Z,,-5.95123657,57.250,L1,47003.500,,47002.500,46990.200,"
-              "1.250,0.300");
+  CHECK(r2 ==
+        "2024-05-01T09:01:00.100Z,,-5.95123657,57.250,L1,47003.500,,47002.500,46990.200,"
+        "1.250,0.300");
   CHECK(r3.find(",\"tie, 2\",") != std::string::npos);
 }
 
@@ -99,8 +101,9 @@ TEST_CASE("processed_csv: round trip") {
 
 TEST_CASE("processed_csv: extra columns and numeric times are read, bad files are located") {
   const std::string ok = freshPath("processed_extra.csv");
-  write(ok, "# comment\nTime,lat,lon,depth,line,tmi_raw,tmi_cal,tmi_filt,igrf_f,anomaly,alt\n"
-            "1714554000.5,43,6,50,A,1,2,3,4,5,7.5\n");
+  write(ok,
+        "# comment\nTime,lat,lon,depth,line,tmi_raw,tmi_cal,tmi_filt,igrf_f,anomaly,alt\n"
+        "1714554000.5,43,6,50,A,1,2,3,4,5,7.5\n");
   const ProcessedSurvey s = readProcessedCsv(ok);
   REQUIRE(s.size() == 1);
   CHECK(s.time_s[0] == 1714554000.5);

@@ -36,10 +36,12 @@ TEST_CASE("project files: defaults, relative paths and products") {
     "calibration": {"foms": ["2024-05-01T09:02:13.300Z/2024-05-01T09:05:42.700Z"]},
     "grid": {"cell_m": 2.0, "method": "linear"},
     "outputs": {"dir": "products", "geopackage": ""}
-  })").string());
+  })")
+                                 .string());
   REQUIRE(p.logs == std::vector<std::string>{(dir / "dive/log.csv").string()});
   REQUIRE(p.calibration.foms.size() == 1);
-  REQUIRE(p.calibration.foms[0].start_s == auvmag::parseIsoTime("2024-05-01T09:02:13.300Z").value());
+  REQUIRE(p.calibration.foms[0].start_s ==
+          auvmag::parseIsoTime("2024-05-01T09:02:13.300Z").value());
   REQUIRE(p.grid.options.cell_m == 2.0);
   REQUIRE(p.grid.options.method == auvmag::gridding::Method::Linear);
   REQUIRE(p.processing.options.filter.order == 3);
@@ -58,8 +60,9 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   p.read.format = (dir / "layout.json").string();
   p.read.max_gap_s = 3.5;
   p.targets = (dir / "targets.csv").string();
-  p.calibration.foms = {auvmag::calibration::parseInterval("2024-05-01T09:02:13.300Z/2024-05-01T09:05:42.700Z"),
-            auvmag::calibration::parseInterval("2024-05-01T12:00:00Z/2024-05-01T12:04:00Z")};
+  p.calibration.foms = {
+      auvmag::calibration::parseInterval("2024-05-01T09:02:13.300Z/2024-05-01T09:05:42.700Z"),
+      auvmag::calibration::parseInterval("2024-05-01T12:00:00Z/2024-05-01T12:04:00Z")};
   p.unused_foms = {auvmag::calibration::parseInterval("2024-05-01T10:00:00Z/2024-05-01T10:01:00Z")};
   p.calibration.reference = auvmag::calibration::Reference::Column;
   p.calibration.fit.loss = auvmag::calibration::RobustLoss::Huber;
@@ -84,7 +87,7 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
     std::ifstream in(path);
     return std::string(std::istreambuf_iterator<char>(in), {});
   }();
-  CHECK(text.find("\"logs/nav.csv\"") != std::string::npos);  // relative to the project
+  CHECK(text.find("\"logs/nav.csv\"") != std::string::npos);     // relative to the project
   CHECK(text.find("\"cal/params.json\"") != std::string::npos);  // relative to outputs.dir
 
   const auto q = readProject(path.string());
@@ -151,10 +154,10 @@ TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
   auvmag::simulation::writeSimulation(dive, (dir / "dive").string());
   const auto& fom = dive.truth.foms.at(0);
   const auto p = readProject(writeText(dir, R"({"logs": ["dive/log.csv"],
-    "calibration": {"foms": [")" + auvmag::formatIsoTime(fom.start_s, 3) + "/" +
-                                                       auvmag::formatIsoTime(fom.end_s, 3) +
-                                                       R"("]}, "outputs": {"dir": "out"}})")
-                             .string());
+    "calibration": {"foms": [")" + auvmag::formatIsoTime(fom.start_s, 3) +
+                                                "/" + auvmag::formatIsoTime(fom.end_s, 3) +
+                                                R"("]}, "outputs": {"dir": "out"}})")
+                                 .string());
   const auto report = auvmag::project::runProject(p);
 
   REQUIRE(report.written.size() == 6);

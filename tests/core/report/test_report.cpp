@@ -199,7 +199,6 @@ TEST_CASE("buildReport on the nemosens survey: the numbers of params.json and th
   REQUIRE(peak_nT > 100.0);
 }
 
-
 TEST_CASE("buildReport refuses a bad targets file naming its line") {
   const auto project =
       simulatedProject("report_bad_targets", "nemosens", "name,lat,lon\nwreck,95,5.9\n");
@@ -231,5 +230,6 @@ TEST_CASE("buildReport on the sentry survey lists the undetermined vertical para
   const auto same = std::count_if(r.warnings.begin(), r.warnings.end(),
                                   [&](const auto& w) { return w.text == it->text; });
   REQUIRE(same == 1);
-  REQUIRE(r.params.warnings == auvmag::calibration::readParamsJson(project.outputs.params).warnings);
+  REQUIRE(r.params.warnings ==
+          auvmag::calibration::readParamsJson(project.outputs.params).warnings);
 }

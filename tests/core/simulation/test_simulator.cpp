@@ -263,8 +263,7 @@ TEST_CASE("truth.json holds the true Olsen parameters in params.json key style")
   REQUIRE(j.at("sample_rate_Hz") == 20.0);
   for (int k = 0; k < 3; ++k) {
     REQUIRE(j.at("S").at(k).get<double>() == d.truth.olsen.S[k]);
-    REQUIRE(j.at("u_deg").at(k).get<double>() ==
-            Approx(auvmag::radToDeg(d.truth.olsen.u_rad[k])));
+    REQUIRE(j.at("u_deg").at(k).get<double>() == Approx(auvmag::radToDeg(d.truth.olsen.u_rad[k])));
     REQUIRE(j.at("O_nT").at(k).get<double>() == d.truth.olsen.O_nT[k]);
     REQUIRE(j.at("vehicle").at("hard_iron_nT").at(k).get<double>() ==
             d.config.vehicle.hard_iron_nT[k]);

@@ -2,13 +2,12 @@
 // inputs are real: the nemosens preset flown with three figure-8s, each a FoM, fitted with
 // calibrateFoms; the tables are compared with params.json's text.
 
-#include <catch2/catch.hpp>
-
 #include <QImage>
 #include <QLabel>
 #include <QListWidget>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -74,8 +73,8 @@ void checkParameterColumn(const QTableWidget* table, int column, const nlohmann:
     REQUIRE(item != nullptr);
     REQUIRE(item->data(Qt::UserRole).toDouble() == value.get<double>());
     REQUIRE(item->data(Qt::UserRole + 1).toDouble() == sigma.get<double>());
-    const QString expected = QStringLiteral("%1 ± %2")
-                                 .arg(QString::number(value.get<double>(), 'f', decimals[k / 3]),
+    const QString expected =
+        QStringLiteral("%1 ± %2").arg(QString::number(value.get<double>(), 'f', decimals[k / 3]),
                                       QString::number(sigma.get<double>(), 'f', decimals[k / 3]));
     REQUIRE(item->text().startsWith(expected));
     REQUIRE(item->text().endsWith(CalibrationResultWidget::heldMarker()) ==
@@ -97,7 +96,8 @@ std::pair<int, int> barPixelsLeftRight(const std::array<std::size_t, 36>& bins) 
     for (int x = 0; x < image.width(); ++x) {
       const QColor c = image.pixelColor(x, y);
       if (std::abs(c.red() - bar.red()) + std::abs(c.green() - bar.green()) +
-              std::abs(c.blue() - bar.blue()) > 12)
+              std::abs(c.blue() - bar.blue()) >
+          12)
         continue;
       (x < image.width() / 2 ? left : right) += 1;
     }
@@ -146,10 +146,12 @@ TEST_CASE("parameters table holds exactly the params.json values, rounded as spe
   REQUIRE(stats->rowCount() == 3);
   for (int i = 0; i < 3; ++i) {
     const auto& st = r.final_stats[i];
-    REQUIRE(stats->item(i, 2)->text() == QStringLiteral("%1 → %2").arg(QString::number(st.std_raw_nT, 'f', 2),
-                                                                        QString::number(st.std_cal_nT, 'f', 2)));
-    REQUIRE(stats->item(i, 3)->text() == QStringLiteral("%1 → %2").arg(QString::number(st.p2p_raw_nT, 'f', 2),
-                                                                        QString::number(st.p2p_cal_nT, 'f', 2)));
+    REQUIRE(stats->item(i, 2)->text() ==
+            QStringLiteral("%1 → %2").arg(QString::number(st.std_raw_nT, 'f', 2),
+                                          QString::number(st.std_cal_nT, 'f', 2)));
+    REQUIRE(stats->item(i, 3)->text() ==
+            QStringLiteral("%1 → %2").arg(QString::number(st.p2p_raw_nT, 'f', 2),
+                                          QString::number(st.p2p_cal_nT, 'f', 2)));
   }
   // The nemosens raw scatter is about 40 nT (Oehler et al. 2024 Table 1); calibrated near noise.
   REQUIRE(r.final_stats[0].std_raw_nT > 25.0);
@@ -208,7 +210,8 @@ TEST_CASE("a flagged FoM and its reason are shown, in the warnings and the cross
   r.warnings.push_back("FoM 3 is inconsistent with the others: O1 and O2 deviate");
   CalibrationResultWidget widget;
   widget.setResult(r, calibrated().intervals, calibration::Reference::Igrf);
-  REQUIRE(widget.warnings().contains(QStringLiteral("FoM 3 is inconsistent with the others: O1 and O2 deviate")));
+  REQUIRE(widget.warnings().contains(
+      QStringLiteral("FoM 3 is inconsistent with the others: O1 and O2 deviate")));
   const auto* flagged = widget.findChild<QListWidget*>(QStringLiteral("flaggedList"));
   REQUIRE(flagged != nullptr);
   REQUIRE(flagged->count() == 1);
@@ -297,14 +300,16 @@ TEST_CASE("FoM quality widget shows the numbers of a FomQuality") {
   REQUIRE(widget.valueText(QStringLiteral("duration")) == QStringLiteral("612.3 s (0:10:12)"));
   REQUIRE(widget.valueText(QStringLiteral("samples")) == QStringLiteral("6124"));
   REQUIRE(widget.valueText(QStringLiteral("footprint")) == QStringLiteral("115.4 m (diagonal)"));
-  REQUIRE(widget.valueText(QStringLiteral("extents")) == QStringLiteral("51.2 m east × 103.4 m north"));
+  REQUIRE(widget.valueText(QStringLiteral("extents")) ==
+          QStringLiteral("51.2 m east × 103.4 m north"));
   REQUIRE(widget.valueText(QStringLiteral("depth")) == QStringLiteral("12.0 … 14.5 m"));
   REQUIRE(widget.valueText(QStringLiteral("pitch")) == QStringLiteral("-3.2 … 4.1 °"));
   REQUIRE(widget.valueText(QStringLiteral("roll")) == QStringLiteral("-25.3 … 25.1 °"));
   REQUIRE(widget.valueText(QStringLiteral("igrf_range")) == QStringLiteral("0.83 nT"));
   REQUIRE(widget.valueText(QStringLiteral("igrf_gradient")) == QStringLiteral("0.0042 nT/m"));
   REQUIRE(widget.valueText(QStringLiteral("heading_coverage")) == QStringLiteral("330° of 360°"));
-  REQUIRE(widget.valueText(QStringLiteral("sphere_coverage")) == QStringLiteral("12.5 % of the cells"));
+  REQUIRE(widget.valueText(QStringLiteral("sphere_coverage")) ==
+          QStringLiteral("12.5 % of the cells"));
   REQUIRE(widget.valueText(QStringLiteral("max_angle")) == QStringLiteral("62.5°"));
   REQUIRE(widget.headingRose()->coverageText() == QStringLiteral("330° of 360°"));
   REQUIRE(widget.valueText(QStringLiteral("nonsense")).isEmpty());
@@ -318,8 +323,10 @@ TEST_CASE("FoM quality widget shows the numbers of a FomQuality") {
   const Calibrated& c = calibrated();
   const calibration::FomQuality real = calibration::assessFom(c.dive.log, c.intervals[0]);
   widget.setQuality(real);
-  REQUIRE(widget.valueText(QStringLiteral("duration")).startsWith(QString::number(real.duration_s, 'f', 1)));
-  REQUIRE(widget.valueText(QStringLiteral("footprint")).startsWith(QString::number(real.footprint_m, 'f', 1)));
+  REQUIRE(widget.valueText(QStringLiteral("duration"))
+              .startsWith(QString::number(real.duration_s, 'f', 1)));
+  REQUIRE(widget.valueText(QStringLiteral("footprint"))
+              .startsWith(QString::number(real.footprint_m, 'f', 1)));
   REQUIRE(widget.valueText(QStringLiteral("samples")) == QString::number(real.samples));
   REQUIRE(widget.headingRose()->histogram() == real.heading_histogram);
   const auto shots = auvmag::testing::freshOutputDir("screenshots/fom_quality");
@@ -329,7 +336,8 @@ TEST_CASE("FoM quality widget shows the numbers of a FomQuality") {
   REQUIRE(widget.valueText(QStringLiteral("duration")) == QStringLiteral("—"));
 }
 
-TEST_CASE("level spins leave parameters undetermined: they are marked held, their warnings listed") {
+TEST_CASE(
+    "level spins leave parameters undetermined: they are marked held, their warnings listed") {
   // Sentry preset (Oehler et al. 2024): level spins barely tilt the sensor, so the vertical
   // combinations are not determined by the manoeuvre.
   const auto dive = simulation::simulate(simulation::preset("sentry"), 11);
@@ -357,11 +365,13 @@ TEST_CASE("level spins leave parameters undetermined: they are marked held, thei
   REQUIRE(r.solution == calibration::Solution::OneFom);
   REQUIRE(calibration::solutionName(r) == "fom 1");
   const auto* solution = widget.findChild<QLabel*>(QStringLiteral("solutionLabel"));
-  REQUIRE(solution->text().startsWith(QStringLiteral("Final solution: the fit of FoM 1 (strategy joint, reference IGRF-14).")));
+  REQUIRE(solution->text().startsWith(
+      QStringLiteral("Final solution: the fit of FoM 1 (strategy joint, reference IGRF-14).")));
   REQUIRE_FALSE(r.final_fit.warnings.empty());
   QStringList expected;
   for (const auto& w : r.warnings) expected << QString::fromStdString(w);
-  for (const auto& w : r.final_fit.warnings) expected << QStringLiteral("FoM 1: %1").arg(QString::fromStdString(w));
+  for (const auto& w : r.final_fit.warnings)
+    expected << QStringLiteral("FoM 1: %1").arg(QString::fromStdString(w));
   REQUIRE(widget.warnings() == expected);
   widget.resize(900, 600);
   const auto shots = auvmag::testing::freshOutputDir("screenshots/calibration_held");

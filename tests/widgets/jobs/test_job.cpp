@@ -2,12 +2,11 @@
 // exception becomes failed(), auvmag::Cancelled becomes cancelled(); the destructor cancels.
 
 #define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
-
 #include <QCoreApplication>
 #include <QSignalSpy>
 #include <QThread>
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <thread>
 

@@ -43,8 +43,8 @@ void BM_SetGrid(benchmark::State& state) {
     benchmark::DoNotOptimize(view().gridColourRange());
   }
   state.counters["cells"] = static_cast<double>(grid->values.size());
-  state.counters["cells/s"] = benchmark::Counter(
-      static_cast<double>(grid->values.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["cells/s"] = benchmark::Counter(static_cast<double>(grid->values.size()),
+                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_SetGrid)->Arg(100)->Arg(400)->Arg(1000)->Unit(benchmark::kMillisecond);
 

@@ -4,7 +4,10 @@
 // probed in the grabbed framebuffer at the positions the view's own camera projects to.
 
 #define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
+#include <vtkCamera.h>
+#include <vtkCoordinate.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
 
 #include <GeographicLib/LocalCartesian.hpp>
 #include <GeographicLib/UTMUPS.hpp>
@@ -14,15 +17,12 @@
 #include <QSurfaceFormat>
 #include <QTest>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <memory>
 #include <vector>
-#include <vtkCamera.h>
-#include <vtkCoordinate.h>
-#include <vtkNew.h>
-#include <vtkRenderer.h>
 
 #include "common/error.hpp"
 #include "gridding/utm.hpp"
@@ -250,7 +250,7 @@ TEST_CASE("A UTM grid is drawn cell by cell where its coordinates say, in its co
   CHECK(edges == 23);
   CHECK(max_edge_error_px < 2.0);
   WARN("grid edge position error: max " << max_edge_error_px << " px over " << edges
-                                         << " edges; worst cell colour distance " << worst);
+                                        << " edges; worst cell colour distance " << worst);
 }
 
 TEST_CASE("Saturation percentiles clip the track's and the grid's colour ranges") {
@@ -353,12 +353,15 @@ TEST_CASE("Crossovers, targets and the marker are drawn at their positions in th
                      << qGreen(rgb) << "," << qBlue(rgb));
     CHECK(colourDistance(rgb, view.crossoverColourOf(differences_nT[k])) <= 6);
     // The 10 px square is there 3 px off centre too, and its dark outline 6 px off.
-    CHECK(colourDistance(image.pixel(p + QPoint(3, -3)), view.crossoverColourOf(differences_nT[k])) <= 6);
+    CHECK(colourDistance(image.pixel(p + QPoint(3, -3)),
+                         view.crossoverColourOf(differences_nT[k])) <= 6);
     CHECK(colourDistance(image.pixel(p + QPoint(6, 0)), {0.05, 0.05, 0.07}) <= 12);
   }
   // The colours differ: negative is blue, positive red.
-  const QRgb negative = image.pixel(rounded(pixelOf(view, latLon(100, 25)[0], latLon(100, 25)[1], image)));
-  const QRgb positive = image.pixel(rounded(pixelOf(view, latLon(300, 125)[0], latLon(300, 125)[1], image)));
+  const QRgb negative =
+      image.pixel(rounded(pixelOf(view, latLon(100, 25)[0], latLon(100, 25)[1], image)));
+  const QRgb positive =
+      image.pixel(rounded(pixelOf(view, latLon(300, 125)[0], latLon(300, 125)[1], image)));
   CHECK(qBlue(negative) > qRed(negative) + 40);
   CHECK(qRed(positive) > qBlue(positive) + 40);
 
@@ -403,8 +406,10 @@ TEST_CASE("Screenshot: a field-coloured track over a grid, with targets and cros
   view.setLog(log);
   std::vector<double> anomaly(log->size());
   for (std::size_t i = 0; i < samples.size(); ++i)
-    anomaly[i] = 30 * std::exp(-(std::pow(samples[i].east_m - 220, 2) +
-                                 std::pow(samples[i].north_m - 110, 2)) / 8000.0);
+    anomaly[i] =
+        30 *
+        std::exp(-(std::pow(samples[i].east_m - 220, 2) + std::pow(samples[i].north_m - 110, 2)) /
+                 8000.0);
   view.setExtraChannel(QStringLiteral("anomaly"), QStringLiteral("nT"), anomaly);
   REQUIRE(view.setColourChannel(QStringLiteral("anomaly")));
   view.setSaturationPercentiles(1, 99);
@@ -528,8 +533,8 @@ TEST_CASE("Linked cameras: panning one view moves and repaints the other; centre
 
   // A wheel notch in the raw view zooms the calibrated one.
   const double scale = shared->GetParallelScale();
-  QWheelEvent wheel(QPointF(350, 250), raw.mapToGlobal(QPointF(350, 250)), QPoint(),
-                    QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QWheelEvent wheel(QPointF(350, 250), raw.mapToGlobal(QPointF(350, 250)), QPoint(), QPoint(0, 120),
+                    Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(&raw, &wheel);
   CHECK(calibrated.renderer()->GetActiveCamera()->GetParallelScale() == Approx(scale / 1.2));
 
@@ -569,8 +574,7 @@ TEST_CASE("Without a log the projection centres on the grid; coordinates read in
   TrackMapView view;
   view.setGrid(t.grid, QStringLiteral("anomaly"), QStringLiteral("nT"));
   double lat, lon;
-  GeographicLib::UTMUPS::Reverse(t.zone.zone, t.zone.northern,
-                                 t.grid->west_m + 16 * t.grid->cell_m,
+  GeographicLib::UTMUPS::Reverse(t.zone.zone, t.zone.northern, t.grid->west_m + 16 * t.grid->cell_m,
                                  t.grid->north_m - 13 * t.grid->cell_m, lat, lon);
   CHECK(view.projection().lat0_deg() == Approx(lat).margin(1e-9));
   CHECK(view.projection().lon0_deg() == Approx(lon).margin(1e-9));
@@ -586,8 +590,7 @@ TEST_CASE("Without a log the projection centres on the grid; coordinates read in
   const QPointF cell_east = toImage(view.renderer(), t.grid->cell_m, 0, 0, image.height());
   CHECK(std::hypot(cell_centre.x() - centre.x(), cell_centre.y() - centre.y()) <
         cell_east.x() - centre.x());
-  CHECK(colourDistance(image.pixel(rounded(cell_centre)), view.gridColourOf(t.value(16, 13))) <=
-        6);
+  CHECK(colourDistance(image.pixel(rounded(cell_centre)), view.gridColourOf(t.value(16, 13))) <= 6);
   view.setGrid(nullptr, {}, {});
   CHECK(std::isnan(view.gridColourRange()[0]));
   const QImage cleared = frame(view);
@@ -641,8 +644,9 @@ TEST_CASE("The 3D view puts the track at −depth × exaggeration and the seabed
     bool near = false;
     for (int dy = -2; dy <= 2 && !near; ++dy)
       for (int dx = -2; dx <= 2 && !near; ++dx)
-        near = image.rect().contains(px + QPoint(dx, dy)) &&
-               colourDistance(image.pixel(px + QPoint(dx, dy)), TrackView3D::backgroundColour()) > 60;
+        near =
+            image.rect().contains(px + QPoint(dx, dy)) &&
+            colourDistance(image.pixel(px + QPoint(dx, dy)), TrackView3D::backgroundColour()) > 60;
     if (near) ++drawn;
   }
   CHECK(checked == 23);

@@ -101,7 +101,8 @@ void BM_Peer_CliInfo(benchmark::State& state) {
     QElapsedTimer clock;
     clock.start();
     QProcess cli;
-    cli.start(QStringLiteral(AUVMAG_CLI), {QStringLiteral("info"), QString::fromStdString(dayLog())});
+    cli.start(QStringLiteral(AUVMAG_CLI),
+              {QStringLiteral("info"), QString::fromStdString(dayLog())});
     cli.waitForFinished(120000);
     state.SetIterationTime(clock.nsecsElapsed() * 1e-9);
     if (cli.exitCode() != 0) state.SkipWithError("auvmag info failed");

@@ -4,8 +4,6 @@
 // views, hence xvfb-run.
 
 #define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
-
 #include <QAction>
 #include <QApplication>
 #include <QMenu>
@@ -15,6 +13,7 @@
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTranslator>
+#include <catch2/catch.hpp>
 
 #include "Language.hpp"
 #include "MainWindow.hpp"
@@ -55,7 +54,8 @@ QAction* languageChoice(const QMenu& menu, const QString& code) {
 
 TEST_CASE("The French translation turns the workstation's menus French") {
   auvmag::workstation::setLanguageSetting(QStringLiteral("fr"));
-  REQUIRE(installTranslators(*qApp, auvmag::workstation::languageSetting()) == QStringLiteral("fr"));
+  REQUIRE(installTranslators(*qApp, auvmag::workstation::languageSetting()) ==
+          QStringLiteral("fr"));
   {
     MainWindow window;
     const QStringList titles = menuTitles(window);
@@ -80,12 +80,13 @@ TEST_CASE("The French translation turns the workstation's menus French") {
   }
   // French has one form for 0 and 1, another from 2 on.
   const auto candidates = [](int n) {
-    return QCoreApplication::translate("auvmag::workstation::MainWindow", "%n FoM candidate(s) found",
-                                       nullptr, n);
+    return QCoreApplication::translate("auvmag::workstation::MainWindow",
+                                       "%n FoM candidate(s) found", nullptr, n);
   };
   CHECK(candidates(1) == QString::fromUtf8("1 FoM candidate trouvée"));
   CHECK(candidates(3) == QString::fromUtf8("3 FoM candidates trouvées"));
-  CHECK(QCoreApplication::translate("auvmag::widgets::HeadingRoseWidget", "W") == QStringLiteral("O"));
+  CHECK(QCoreApplication::translate("auvmag::widgets::HeadingRoseWidget", "W") ==
+        QStringLiteral("O"));
   removeTranslators();
 }
 

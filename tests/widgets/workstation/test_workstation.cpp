@@ -3,39 +3,39 @@
 // reported with its location.
 
 #define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkCoordinate.h>
+#include <vtkNew.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
 
 #include <GeographicLib/LocalCartesian.hpp>
 #include <QApplication>
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QSettings>
-#include <QUrl>
 #include <QPainter>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QTimer>
+#include <QUrl>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
-#include <QEventLoop>
-#include <vtkCallbackCommand.h>
-#include <vtkCamera.h>
-#include <vtkCommand.h>
-#include <vtkRenderWindowInteractor.h>
-#include <vtkCoordinate.h>
-#include <vtkNew.h>
-#include <vtkRenderer.h>
 
 #include "MainWindow.hpp"
 #include "jobs/Job.hpp"
@@ -64,7 +64,8 @@ QString outputPath(const QString& name) {
 }
 
 QString screenshotPath(const QString& name) {
-  static const std::filesystem::path dir = auvmag::testing::freshOutputDir("screenshots/workstation");
+  static const std::filesystem::path dir =
+      auvmag::testing::freshOutputDir("screenshots/workstation");
   return QString::fromStdString(dir.string()) + QLatin1Char('/') + name;
 }
 
@@ -114,10 +115,10 @@ QString writeLargeCsv(int rows) {
   text.reserve(static_cast<std::size_t>(rows) * 80);
   char row[256];
   for (int i = 0; i < rows; ++i) {
-    const int n = std::snprintf(row, sizeof row, "%.2f,%.8f,%.8f,%.2f,%.1f,%.1f,%.1f,%.1f\n",
-                                kStartTime_s + 0.05 * i, kLat0_deg + 1e-6 * i, kLon0_deg + 1e-6 * i,
-                                20.0 + (i % 100) * 0.1, (i % 3600) * 0.1, 21000.0 + (i % 7),
-                                1500.0, 41000.0);
+    const int n =
+        std::snprintf(row, sizeof row, "%.2f,%.8f,%.8f,%.2f,%.1f,%.1f,%.1f,%.1f\n",
+                      kStartTime_s + 0.05 * i, kLat0_deg + 1e-6 * i, kLon0_deg + 1e-6 * i,
+                      20.0 + (i % 100) * 0.1, (i % 3600) * 0.1, 21000.0 + (i % 7), 1500.0, 41000.0);
     text.append(row, static_cast<std::size_t>(n));
   }
   std::ofstream(path.toStdString(), std::ios::binary) << text;
@@ -213,7 +214,8 @@ TEST_CASE("An opened dive log's L-shaped track is drawn at its projected positio
   // legs of 400 m and 300 m to within 5 cm.
   const std::vector<TrackPoint> track = lTrack();
   const auto a = view.projection().toLocal(track.front().lat_deg, track.front().lon_deg);
-  const auto corner = view.projection().toLocal(track[kEastSamples].lat_deg, track[kEastSamples].lon_deg);
+  const auto corner =
+      view.projection().toLocal(track[kEastSamples].lat_deg, track[kEastSamples].lon_deg);
   const auto b = view.projection().toLocal(track.back().lat_deg, track.back().lon_deg);
   CHECK(corner.east_m - a.east_m == Approx(400.0).margin(0.05));
   CHECK(corner.north_m - a.north_m == Approx(0.0).margin(0.05));
@@ -256,9 +258,11 @@ TEST_CASE("An opened dive log's L-shaped track is drawn at its projected positio
     }
   CHECK(background == probes);
 
-  // Colour follows depth along viridis: the shallow start is blue-purple, the deep end green-yellow.
+  // Colour follows depth along viridis: the shallow start is blue-purple, the deep end
+  // green-yellow.
   const auto early = view.projection().toLocal(track[15].lat_deg, track[15].lon_deg);
-  const auto late = view.projection().toLocal(track[kSamples - 15].lat_deg, track[kSamples - 15].lon_deg);
+  const auto late =
+      view.projection().toLocal(track[kSamples - 15].lat_deg, track[kSamples - 15].lon_deg);
   const QRgb early_rgb = image.pixel(toImage(view, early.east_m, early.north_m, image));
   const QRgb late_rgb = image.pixel(toImage(view, late.east_m, late.north_m, image));
   INFO("early " << qRed(early_rgb) << "," << qGreen(early_rgb) << "," << qBlue(early_rgb)
@@ -383,14 +387,16 @@ TEST_CASE("Map navigation: left drag pans, the wheel zooms about the cursor, 'r'
 
   // The pointer over the track's corner reports the corner's latitude and longitude.
   const std::vector<TrackPoint> track = lTrack();
-  const auto corner = view.projection().toLocal(track[kEastSamples].lat_deg, track[kEastSamples].lon_deg);
+  const auto corner =
+      view.projection().toLocal(track[kEastSamples].lat_deg, track[kEastSamples].lon_deg);
   vtkNew<vtkCoordinate> c;
   c->SetCoordinateSystemToWorld();
   c->SetValue(corner.east_m, corner.north_m, 0);
   const double* display = c->GetComputedDoubleDisplayValue(view.renderer());
   const double dpr = view.devicePixelRatioF();
-  const QPoint corner_px(static_cast<int>(std::lround(display[0] / dpr)),
-                         static_cast<int>(std::lround((view.height() * dpr - 1 - display[1]) / dpr)));
+  const QPoint corner_px(
+      static_cast<int>(std::lround(display[0] / dpr)),
+      static_cast<int>(std::lround((view.height() * dpr - 1 - display[1]) / dpr)));
   QSignalSpy moved(&view, &TrackMapView::cursorMoved);
   // Sent directly: without a button QTest moves the real (X server) cursor, asynchronously.
   QMouseEvent hover(QEvent::MouseMove, QPointF(corner_px), view.mapToGlobal(QPointF(corner_px)),
@@ -452,7 +458,8 @@ TEST_CASE("The bundled two-stream sample dive opens and is drawn (README screens
   window.resize(1360, 860);
   window.show();
   REQUIRE(QTest::qWaitForWindowExposed(&window));
-  REQUIRE(loadAndWait(window, {dir + QStringLiteral("/mag.csv"), dir + QStringLiteral("/nav.csv")}));
+  REQUIRE(
+      loadAndWait(window, {dir + QStringLiteral("/mag.csv"), dir + QStringLiteral("/nav.csv")}));
   // 12675 magnetometer samples at 10 Hz (as `auvmag info` reports for this sample).
   CHECK(window.log()->size() == 12675u);
   CHECK(window.trackView()->availableChannels().contains(QStringLiteral("altitude")));

@@ -7,7 +7,9 @@
 // Screenshots of every main view go to test-output/screenshots.
 
 #define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
+#include <vtkCamera.h>
+#include <vtkCoordinate.h>
+#include <vtkRenderer.h>
 
 #include <QAbstractItemView>
 #include <QApplication>
@@ -23,19 +25,17 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
+#include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
-#include <QTabWidget>
 #include <QTest>
 #include <QTimer>
 #include <QUndoStack>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <vtkCamera.h>
-#include <vtkCoordinate.h>
-#include <vtkRenderer.h>
 
 #include "MainWindow.hpp"
 #include "calibration/CalibrationResultWidget.hpp"
@@ -100,8 +100,9 @@ void saveScreenshot(QWidget* widget, const QString& name) {
 // A press, moves and release with the button held, as a mouse drag delivers them.
 void drag(QWidget* widget, const std::vector<QPointF>& path, Qt::KeyboardModifiers modifiers = {}) {
   const auto send = [&](QEvent::Type type, const QPointF& p, Qt::MouseButtons buttons) {
-    QMouseEvent event(type, p, widget->mapToGlobal(p), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton,
-                      buttons, modifiers);
+    QMouseEvent event(type, p, widget->mapToGlobal(p),
+                      type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons,
+                      modifiers);
     QApplication::sendEvent(widget, &event);
   };
   send(QEvent::MouseButtonPress, path.front(), Qt::LeftButton);
@@ -153,7 +154,8 @@ TEST_CASE("From a raw dive to a calibrated anomaly map and a GeoTIFF, without th
   pickByDrag(window, sim.fom);
   REQUIRE(doc.foms().size() == 1);
   const auto picked = doc.foms().front().interval;
-  const double px_s = 1.0 / (window.timeSeries()->xForTime(1.0) - window.timeSeries()->xForTime(0.0));
+  const double px_s =
+      1.0 / (window.timeSeries()->xForTime(1.0) - window.timeSeries()->xForTime(0.0));
   CHECK(std::abs(picked.start_s - sim.fom.start_s) <= 1.5 * px_s);
   CHECK(std::abs(picked.end_s - sim.fom.end_s) <= 1.5 * px_s);
   CHECK(doc.foms().front().has_quality);
@@ -177,10 +179,11 @@ TEST_CASE("From a raw dive to a calibrated anomaly map and a GeoTIFF, without th
 
   const fs::path cli_params = sim.dir / "cli_params.json";
   QProcess cli;
-  cli.start(QStringLiteral(AUVMAG_CLI),
-            {QStringLiteral("-q"), QStringLiteral("calibrate"), QString::fromStdString(sim.log.string()),
-             QStringLiteral("--fom"), QString::fromStdString(auvmag::calibration::formatInterval(picked)),
-             QStringLiteral("--out"), QString::fromStdString(cli_params.string())});
+  cli.start(
+      QStringLiteral(AUVMAG_CLI),
+      {QStringLiteral("-q"), QStringLiteral("calibrate"), QString::fromStdString(sim.log.string()),
+       QStringLiteral("--fom"), QString::fromStdString(auvmag::calibration::formatInterval(picked)),
+       QStringLiteral("--out"), QString::fromStdString(cli_params.string())});
   REQUIRE(cli.waitForFinished(120000));
   REQUIRE(cli.exitCode() == 0);
   const json expected = readJson(cli_params);
@@ -192,8 +195,10 @@ TEST_CASE("From a raw dive to a calibrated anomaly map and a GeoTIFF, without th
     const double value = expected[keys[row / 3]][row % 3].get<double>();
     const double sigma = expected["sigma"][keys[row / 3]][row % 3].get<double>();
     INFO("parameter row " << row);
-    CHECK(table->item(row, 0)->data(Qt::UserRole).toDouble() == Approx(value).epsilon(1e-12).margin(1e-12));
-    CHECK(table->item(row, 0)->data(Qt::UserRole + 1).toDouble() == Approx(sigma).epsilon(1e-9).margin(1e-12));
+    CHECK(table->item(row, 0)->data(Qt::UserRole).toDouble() ==
+          Approx(value).epsilon(1e-12).margin(1e-12));
+    CHECK(table->item(row, 0)->data(Qt::UserRole + 1).toDouble() ==
+          Approx(sigma).epsilon(1e-9).margin(1e-12));
     const int decimals = row < 3 ? 6 : row < 6 ? 4 : 2;
     CHECK(table->item(row, 0)->text().startsWith(QString::number(value, 'f', decimals)));
   }
@@ -221,7 +226,8 @@ TEST_CASE("From a raw dive to a calibrated anomaly map and a GeoTIFF, without th
   // The preview is recomputed once the settings rest, into a new array.
   const auto stale_preview = window.timeSeries()->seriesValues(window.previewSeries());
   REQUIRE(QTest::qWaitFor(
-      [&] { return window.timeSeries()->seriesValues(window.previewSeries()) != stale_preview; }, 5000));
+      [&] { return window.timeSeries()->seriesValues(window.previewSeries()) != stale_preview; },
+      5000));
   CHECK(window.timeSeries()->isSeriesVisible(window.previewSeries()));
   const auto preview = window.timeSeries()->seriesValues(window.previewSeries());
   auvmag::processing::FilterOptions filter;
@@ -259,8 +265,9 @@ TEST_CASE("From a raw dive to a calibrated anomaly map and a GeoTIFF, without th
   QTableView* xo_table = review->table();
   REQUIRE(xo_table->model()->rowCount() == 30);
   const auto largest = *std::max_element(
-      anomaly->crossings.begin(), anomaly->crossings.end(),
-      [](const auto& a, const auto& b) { return std::abs(a.difference()) < std::abs(b.difference()); });
+      anomaly->crossings.begin(), anomaly->crossings.end(), [](const auto& a, const auto& b) {
+        return std::abs(a.difference()) < std::abs(b.difference());
+      });
   QSignalSpy activated(review, &auvmag::widgets::CrossoverReviewWidget::crossoverActivated);
   const QRect cell = xo_table->visualRect(xo_table->model()->index(0, 1));
   QTest::mouseClick(xo_table->viewport(), Qt::LeftButton, {}, cell.center());
@@ -308,7 +315,8 @@ TEST_CASE("From a raw dive to a calibrated anomaly map and a GeoTIFF, without th
   window.mapTabs()->setCurrentIndex(1);
   window.rawMap()->resetCamera();
   saveScreenshot(&window, QStringLiteral("workstation_compare.png"));
-  CHECK(window.rawMap()->renderer()->GetActiveCamera() == window.calibratedMap()->renderer()->GetActiveCamera());
+  CHECK(window.rawMap()->renderer()->GetActiveCamera() ==
+        window.calibratedMap()->renderer()->GetActiveCamera());
   window.mapTabs()->setCurrentIndex(2);
   saveScreenshot(&window, QStringLiteral("workstation_3d.png"));
   const fs::path png = sim.dir / "view.png";
@@ -383,7 +391,8 @@ TEST_CASE("A lasso round the manoeuvre on the map adds it; the detector proposes
   REQUIRE(detected.front().front().toInt() >= 1);
   const auto& found = window.document()->foms().front();
   CHECK(found.origin == QStringLiteral("detected"));
-  const double overlap = std::min(found.interval.end_s, sim.fom.end_s) - std::max(found.interval.start_s, sim.fom.start_s);
+  const double overlap = std::min(found.interval.end_s, sim.fom.end_s) -
+                         std::max(found.interval.start_s, sim.fom.start_s);
   CHECK(overlap > 0.8 * (sim.fom.end_s - sim.fom.start_s));
 }
 
@@ -391,16 +400,15 @@ TEST_CASE("A saved project reopens to the same state; autosave recovers after a 
   const SimulatedFiles& sim = nemosens();
   const fs::path project = sim.dir / "session" / "survey.json";
   fs::create_directories(project.parent_path());
-  {
-    std::ofstream(sim.dir / "session" / "targets.csv") << "name,lat,lon\nwreck,43.0512,5.9533\n";
-  }
+  { std::ofstream(sim.dir / "session" / "targets.csv") << "name,lat,lon\nwreck,43.0512,5.9533\n"; }
   std::vector<auvmag::widgets::FomRow> saved;
   {
     MainWindow window;
     showAndWait(window);
     openAndWait(window, sim.log);
     pickByDrag(window, sim.fom);
-    REQUIRE(window.document()->addFoms({{sim.fom.end_s + 100, sim.fom.end_s + 160}}, QStringLiteral("picked"), true));
+    REQUIRE(window.document()->addFoms({{sim.fom.end_s + 100, sim.fom.end_s + 160}},
+                                       QStringLiteral("picked"), true));
     window.fomList()->table()->item(1, 0)->setCheckState(Qt::Unchecked);  // leave the second out
     QApplication::processEvents();
     REQUIRE(window.document()->foms().size() == 2);
@@ -408,14 +416,16 @@ TEST_CASE("A saved project reopens to the same state; autosave recovers after a 
     window.processOptions()->cutoffBox()->setValue(0.4);
     window.processOptions()->orderBox()->setValue(4);
     window.findChild<QComboBox*>(QStringLiteral("strategyCombo"))->setCurrentIndex(1);
-    REQUIRE(window.loadTargets(QString::fromStdString((sim.dir / "session" / "targets.csv").string())));
+    REQUIRE(
+        window.loadTargets(QString::fromStdString((sim.dir / "session" / "targets.csv").string())));
     CHECK(window.document()->isModified());
     REQUIRE(window.saveProject(QString::fromStdString(project.string())));
     CHECK_FALSE(window.document()->isModified());
     saved = window.document()->foms();
 
     // A later edit, autosaved, then the window "crashes" (is destroyed without closing).
-    REQUIRE(window.document()->addFoms({{sim.fom.end_s + 300, sim.fom.end_s + 330}}, QStringLiteral("picked")));
+    REQUIRE(window.document()->addFoms({{sim.fom.end_s + 300, sim.fom.end_s + 330}},
+                                       QStringLiteral("picked")));
     window.autosaveNow();
     CHECK(window.hasRecoverableAutosave());
   }
@@ -444,7 +454,8 @@ TEST_CASE("A saved project reopens to the same state; autosave recovers after a 
     CHECK(window.processOptions()->orderBox()->value() == 4);
     CHECK(window.findChild<QComboBox*>(QStringLiteral("strategyCombo"))->currentIndex() == 1);
     CHECK(window.trackView()->targets().size() == 1);
-    CHECK(window.document()->projectPath() == QFileInfo(QString::fromStdString(project.string())).absoluteFilePath());
+    CHECK(window.document()->projectPath() ==
+          QFileInfo(QString::fromStdString(project.string())).absoluteFilePath());
     CHECK_FALSE(window.document()->isModified());
 
     // Recovery brings back the autosaved third FoM, as unsaved changes to the project.
@@ -454,7 +465,8 @@ TEST_CASE("A saved project reopens to the same state; autosave recovers after a 
     REQUIRE(recovered.wait(60000));
     CHECK(window.document()->foms().size() == 3);
     CHECK(window.document()->isModified());
-    CHECK(window.document()->projectPath() == QFileInfo(QString::fromStdString(project.string())).absoluteFilePath());
+    CHECK(window.document()->projectPath() ==
+          QFileInfo(QString::fromStdString(project.string())).absoluteFilePath());
     window.close();  // a clean exit leaves nothing to recover
     CHECK_FALSE(window.hasRecoverableAutosave());
   }
@@ -471,18 +483,22 @@ TEST_CASE("A saved project reopens to the same state; autosave recovers after a 
     REQUIRE(reported.wait(120000));
     const fs::path cli_pdf = sim.dir / "session" / "cli_report.pdf";
     QProcess cli;
-    cli.start(QStringLiteral(AUVMAG_CLI), {QStringLiteral("-q"), QStringLiteral("report"),
-                                           QString::fromStdString(project.string()), QStringLiteral("--out"),
-                                           QString::fromStdString(cli_pdf.string())});
+    cli.start(
+        QStringLiteral(AUVMAG_CLI),
+        {QStringLiteral("-q"), QStringLiteral("report"), QString::fromStdString(project.string()),
+         QStringLiteral("--out"), QString::fromStdString(cli_pdf.string())});
     REQUIRE(cli.waitForFinished(120000));
     REQUIRE(cli.exitCode() == 0);
     const auto text = [](const fs::path& pdf) {
       QProcess to_text;
-      to_text.start(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), QString::fromStdString(pdf.string()),
-                                                  QStringLiteral("-")});
+      to_text.start(
+          QStringLiteral("pdftotext"),
+          {QStringLiteral("-layout"), QString::fromStdString(pdf.string()), QStringLiteral("-")});
       REQUIRE(to_text.waitForFinished(60000));
-      QStringList lines = QString::fromUtf8(to_text.readAllStandardOutput()).split(QLatin1Char('\n'));
-      lines.removeIf([](const QString& l) { return l.contains(QStringLiteral("Report generated")); });
+      QStringList lines =
+          QString::fromUtf8(to_text.readAllStandardOutput()).split(QLatin1Char('\n'));
+      lines.removeIf(
+          [](const QString& l) { return l.contains(QStringLiteral("Report generated")); });
       return lines;
     };
     const QStringList gui_text = text(gui_pdf), cli_text = text(cli_pdf);
