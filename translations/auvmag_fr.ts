@@ -4,7 +4,7 @@
 <context>
     <name>CrossoverReviewWidget</name>
     <message>
-        <location filename="../widgets/crossovers/CrossoverReviewWidget.cpp" line="+21"/>
+        <location filename="../widgets/crossovers/CrossoverReviewWidget.cpp" line="+22"/>
         <source>—</source>
         <translation>—</translation>
     </message>
@@ -12,7 +12,7 @@
 <context>
     <name>ParameterDisplay</name>
     <message>
-        <location filename="../widgets/calibration/ParameterDisplay.cpp" line="+17"/>
+        <location filename="../widgets/calibration/ParameterDisplay.cpp" line="+11"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -22,7 +22,7 @@
         <translation>nT</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
@@ -93,7 +93,7 @@
         <translation>Champ total étalonné et filtré passe-bas moins l&apos;IGRF-14, nivelé par la médiane de chaque profil (l&apos;anomalie traitée).</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportPage.cpp" line="+48"/>
+        <location filename="../widgets/render/ReportPage.cpp" line="+47"/>
         <source>QA report — %1</source>
         <translation>Rapport de contrôle qualité — %1</translation>
     </message>
@@ -195,7 +195,7 @@
         <translation>Étalonnage scalaire à 9 paramètres d&apos;Olsen (S, u, O) par rapport à %1</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportChainChapter.cpp" line="+40"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+39"/>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="+2"/>
         <source>Calibration manoeuvres</source>
         <translation>Manœuvres d&apos;étalonnage</translation>
@@ -216,7 +216,7 @@
         <translation>Élément</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportParametersChapter.cpp" line="+40"/>
+        <location filename="../widgets/render/ReportParametersChapter.cpp" line="+39"/>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="+0"/>
         <location line="+7"/>
         <source>Value</source>
@@ -446,7 +446,7 @@
         <translation>FoM %1 (signalée)</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportChainChapter.cpp" line="+82"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+87"/>
         <location filename="../widgets/render/ReportStabilityChapter.cpp" line="+1"/>
         <source>FoM %1</source>
         <translation>FoM %1</translation>
@@ -580,7 +580,7 @@
         <translation>%1 × %2 mailles de %3 m (EPSG:%4), champ maillé %5&#xa0;; %6 cibles. Flèche&#xa0;: nord du quadrillage UTM.</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportChainChapter.cpp" line="-104"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="-108"/>
         <location line="+1"/>
         <source>Processing chain</source>
         <translation>Chaîne de traitement</translation>
@@ -607,13 +607,13 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+11"/>
-        <location line="+24"/>
+        <location line="+12"/>
+        <location line="+27"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location line="-31"/>
+        <location line="-36"/>
         <source>%1 manoeuvres (%2)</source>
         <translation>%1 manœuvres (%2)</translation>
     </message>
@@ -628,7 +628,7 @@
         <translation>détectées dans le journal</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>listed in the project</source>
         <translation>listées dans le projet</translation>
     </message>
@@ -648,7 +648,7 @@
         <translation>Huber</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>Apply the calibration</source>
         <translation>Application de l&apos;étalonnage</translation>
     </message>
@@ -668,7 +668,7 @@
         <translation>Intensité totale de l&apos;IGRF-14 à la position, l&apos;immersion et l&apos;heure de chaque échantillon (igrf_f)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Low-pass filter</source>
         <translation>Filtre passe-bas</translation>
     </message>
@@ -678,7 +678,7 @@
         <translation>Butterworth à phase nulle, ordre %1, coupure %2 Hz, échantillonnage à %3 Hz&#xa0;; %4 segments filtrés, %5 échantillons non filtrés (tmi_filt)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Base station</source>
         <translation>Station de base</translation>
     </message>
@@ -744,7 +744,7 @@
         <translation>Produits</translation>
     </message>
     <message>
-        <location line="-76"/>
+        <location line="-80"/>
         <source>Step</source>
         <translation>Étape</translation>
     </message>
@@ -759,7 +759,7 @@
         <translation>Paramètres</translation>
     </message>
     <message>
-        <location line="+81"/>
+        <location line="+85"/>
         <source>Warnings</source>
         <translation>Avertissements</translation>
     </message>
@@ -807,7 +807,7 @@
 <context>
     <name>auvmag::widgets::CalibrationResultWidget</name>
     <message>
-        <location filename="../widgets/calibration/CalibrationResultWidget.cpp" line="+77"/>
+        <location filename="../widgets/calibration/CalibrationResultWidget.cpp" line="+78"/>
         <source>Parameters</source>
         <translation>Paramètres</translation>
     </message>
@@ -843,12 +843,12 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+181"/>
+        <location line="+191"/>
         <source>No warnings</source>
         <translation>Aucun avertissement</translation>
     </message>
     <message>
-        <location line="-160"/>
+        <location line="-169"/>
         <source>Final (%1)</source>
         <translation>Final (%1)</translation>
     </message>
@@ -922,7 +922,7 @@ ajustement propre</translation>
         <translation>%1 → %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+8"/>
         <source>%1
 %2</source>
         <translation>%1
@@ -930,13 +930,13 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+5"/>
         <location line="+4"/>
-        <location line="+3"/>
         <source>—</source>
         <translation>—</translation>
     </message>
     <message numerus="yes">
-        <location line="+3"/>
+        <location line="+5"/>
         <source>%1, %n iteration(s)</source>
         <translation>
             <numerusform>%1, %n itération</numerusform>
@@ -944,7 +944,7 @@ ajustement propre</translation>
         </translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>joint fit over FoMs %1</source>
         <translation>ajustement conjoint sur les FoM %1</translation>
     </message>
@@ -987,7 +987,7 @@ ajustement propre</translation>
         <translation>FoM retenue&#xa0;: %1 (plus faible écart-type moyen sur les autres FoM). FoM de la solution finale&#xa0;: %2.</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <location line="+18"/>
         <source>FoM %1: %2</source>
         <translation>FoM %1&#xa0;: %2</translation>
@@ -1046,7 +1046,7 @@ ajustement propre</translation>
         <translation>RMS (nT)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Differences seen from each profile: value on the profile − value on the other (GMT x2sys_report).</source>
         <translation>Écarts vus de chaque profil&#xa0;: valeur sur le profil − valeur sur l&apos;autre (comme GMT x2sys_report).</translation>
     </message>
@@ -1080,57 +1080,57 @@ ajustement propre</translation>
         <translation>?</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+56"/>
         <source>#</source>
         <translation>N°</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Profile A</source>
         <translation>Profil A</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Profile B</source>
         <translation>Profil B</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Time A (UTC)</source>
         <translation>Heure A (UTC)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Time B (UTC)</source>
         <translation>Heure B (UTC)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Latitude (°)</source>
         <translation>Latitude (°)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Longitude (°)</source>
         <translation>Longitude (°)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Value A (nT)</source>
         <translation>Valeur A (nT)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Value B (nT)</source>
         <translation>Valeur B (nT)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>A − B (nT)</source>
         <translation>A − B (nT)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>|A − B| (nT)</source>
         <translation>|A − B| (nT)</translation>
     </message>
@@ -1173,18 +1173,18 @@ ajustement propre</translation>
         <translation>Supprimer la FoM</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>–</source>
         <translation>–</translation>
     </message>
@@ -1287,7 +1287,7 @@ ajustement propre</translation>
         <translation>Caps</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <location line="+7"/>
         <source>—</source>
         <translation>—</translation>
@@ -1313,12 +1313,12 @@ ajustement propre</translation>
         <translation>%1 m (diagonale)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>%1 m east × %2 m north</source>
         <translation>%1 m est × %2 m nord</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>no position in the log</source>
         <translation>aucune position dans le journal</translation>
     </message>
@@ -1339,17 +1339,17 @@ ajustement propre</translation>
         <translation>%1 nT</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>%1 nT/m</source>
         <translation>%1 nT/m</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>heading column</source>
         <translation>colonne de cap</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>horizontal field direction (no heading column)</source>
         <translation>direction du champ horizontal (pas de colonne de cap)</translation>
     </message>
@@ -1359,7 +1359,7 @@ ajustement propre</translation>
         <translation>%1° sur 360°</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>%1 % of the cells</source>
         <translation>%1 % des cellules</translation>
     </message>
@@ -1382,7 +1382,7 @@ ajustement propre</translation>
         <translation>%1° sur 360°</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+51"/>
         <source>N</source>
         <translation>N</translation>
     </message>
@@ -1494,7 +1494,7 @@ ajustement propre</translation>
         <translation>—</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
@@ -1523,7 +1523,7 @@ ajustement propre</translation>
         <translation>m</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>Warnings: none</source>
         <translation>Avertissements&#xa0;: aucun</translation>
     </message>
@@ -1536,7 +1536,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::ParameterStabilityChart</name>
     <message>
-        <location filename="../widgets/calibration/ParameterStabilityChart.cpp" line="+104"/>
+        <location filename="../widgets/calibration/ParameterStabilityChart.cpp" line="+105"/>
         <source>No calibration result</source>
         <translation>Aucun résultat d&apos;étalonnage</translation>
     </message>
@@ -1594,19 +1594,19 @@ ajustement propre</translation>
         <translation>Profils</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Find the profiles from the track (ignore the log&apos;s line column)</source>
         <translation>Déterminer les profils à partir de la trajectoire (ignorer la colonne line du journal)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+13"/>
+        <location line="+14"/>
         <location line="+5"/>
         <source> m</source>
         <translation> m</translation>
     </message>
     <message>
-        <location line="-17"/>
+        <location line="-18"/>
         <source> °</source>
         <translation> °</translation>
     </message>
@@ -1631,7 +1631,7 @@ ajustement propre</translation>
         <translation>Grille</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Natural neighbour (Sibson)</source>
         <translation>Voisins naturels (Sibson)</translation>
     </message>
@@ -1671,7 +1671,7 @@ ajustement propre</translation>
         <translation>La fréquence de coupure doit être inférieure à la fréquence de Nyquist (%1 Hz).</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Gain (zero phase): %1 at 0.1 Hz, %2 at the cutoff, %3 at 1 Hz; sampled at %4 Hz.</source>
         <translation>Gain (phase nulle)&#xa0;: %1 à 0,1 Hz, %2 à la coupure, %3 à 1 Hz&#xa0;; échantillonnage à %4 Hz.</translation>
     </message>
@@ -1679,7 +1679,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::TimeSeriesView</name>
     <message>
-        <location filename="../widgets/plots/TimeSeriesView.cpp" line="+457"/>
+        <location filename="../widgets/plots/TimeSeriesView.cpp" line="+466"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
@@ -1692,7 +1692,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::TrackMapView</name>
     <message>
-        <location filename="../widgets/map/TrackMapView.cpp" line="+236"/>
+        <location filename="../widgets/map/TrackMapOverlays.cpp" line="+27"/>
         <source>%1 km</source>
         <translation>%1 km</translation>
     </message>
@@ -1707,34 +1707,34 @@ ajustement propre</translation>
         <translation>%1 cm</translation>
     </message>
     <message>
-        <location line="+189"/>
-        <location line="+597"/>
+        <location line="+89"/>
+        <location filename="../widgets/map/TrackMapView.cpp" line="+290"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location line="-579"/>
+        <location line="+19"/>
         <source>Open a dive log (File ▸ Open…) or drop CSV files here</source>
         <translation>Ouvrez un journal de plongée (Fichier ▸ Ouvrir…) ou déposez ici des fichiers CSV</translation>
     </message>
     <message>
-        <location line="+281"/>
+        <location filename="../widgets/map/TrackMapScene.cpp" line="+262"/>
         <source>This log has no positions (lat, lon): no track to show</source>
         <translation>Ce journal n&apos;a pas de positions (lat, lon)&#xa0;: aucune trajectoire à afficher</translation>
     </message>
     <message>
-        <location line="+30"/>
-        <location line="+149"/>
+        <location line="+29"/>
+        <location line="+44"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+35"/>
         <source>Δ%1 (nT)</source>
         <translation>Δ%1 (nT)</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location filename="../widgets/map/TrackMapView.cpp" line="-8"/>
         <source>%1, %2</source>
         <translation>%1, %2</translation>
     </message>
@@ -1752,7 +1752,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::TrackView3D</name>
     <message>
-        <location filename="../widgets/map/TrackView3D.cpp" line="+97"/>
+        <location filename="../widgets/map/TrackView3D.cpp" line="+102"/>
         <source>depth (m)</source>
         <translation>immersion (m)</translation>
     </message>
@@ -1772,7 +1772,7 @@ ajustement propre</translation>
         <translation>hauteur (m)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Open a dive log with positions and depth to see it in 3D</source>
         <translation>Ouvrez un journal de plongée avec positions et immersion pour le voir en 3D</translation>
     </message>
@@ -1781,7 +1781,7 @@ ajustement propre</translation>
     <name>auvmag::workstation::MainWindow</name>
     <message>
         <location filename="../app/workstation/MainWindow.cpp" line="+32"/>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+274"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+273"/>
         <source>auvmag workstation[*]</source>
         <translation>Station de travail auvmag[*]</translation>
     </message>
@@ -1929,7 +1929,7 @@ ajustement propre</translation>
     <message>
         <location line="+3"/>
         <location line="+8"/>
-        <location filename="../app/workstation/MainWindowProject.cpp" line="+14"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="+13"/>
         <location line="+19"/>
         <source>Save Project</source>
         <translation>Enregistrer le projet</translation>
@@ -2205,7 +2205,7 @@ ajustement propre</translation>
         <translation>%1…</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowProject.cpp" line="-57"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="-56"/>
         <source>Open Dive Log</source>
         <translation>Ouvrir un journal de plongée</translation>
     </message>
@@ -2231,7 +2231,7 @@ ajustement propre</translation>
         <translation>Le projet n&apos;a pas pu être lu.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowJobs.cpp" line="+23"/>
+        <location filename="../app/workstation/MainWindowJobs.cpp" line="+22"/>
         <source>Loading %1</source>
         <translation>Chargement de %1</translation>
     </message>
@@ -2249,7 +2249,7 @@ ajustement propre</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowProject.cpp" line="+14"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="+13"/>
         <source>The project could not be saved.</source>
         <translation>Le projet n&apos;a pas pu être enregistré.</translation>
     </message>
@@ -2604,12 +2604,12 @@ ajustement propre</translation>
 <context>
     <name>auvmag::workstation::SurveyDocument</name>
     <message>
-        <location filename="../app/workstation/SurveyDocument.cpp" line="+103"/>
+        <location filename="../app/workstation/SurveyDocument.cpp" line="+107"/>
         <source>Add FoM</source>
         <translation>Ajouter une FoM</translation>
     </message>
     <message numerus="yes">
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Add %n FoM(s)</source>
         <translation>
             <numerusform>Ajouter %n FoM</numerusform>
@@ -2617,12 +2617,12 @@ ajustement propre</translation>
         </translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>Remove FoM %1</source>
         <translation>Supprimer la FoM %1</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Use FoM %1</source>
         <translation>Utiliser la FoM %1</translation>
     </message>
@@ -2632,7 +2632,7 @@ ajustement propre</translation>
         <translation>Écarter la FoM %1</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+44"/>
         <location line="+1"/>
         <source>project</source>
         <translation>projet</translation>
