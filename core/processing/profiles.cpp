@@ -125,7 +125,7 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
   std::vector<std::size_t> block(n, 0);
   std::size_t b = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!ok[i] || (i > 0 && (!ok[i - 1] || time_s[i] - time_s[i - 1] > options.max_gap_s))) ++b;
+    if (!ok[i] || (i > 0 && (!ok[i - 1] || time_s[i] - time_s[i - 1] > options.max_step_s))) ++b;
     block[i] = b;
   }
   // Course unit vector per sample: from the sample half a baseline behind to the one half a

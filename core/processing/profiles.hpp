@@ -27,7 +27,7 @@ struct ProfileOptions {
   /// Course of a sample: direction of the displacement over this distance centred on it, so
   /// position noise of a few decimetres does not scatter it.
   double course_baseline_m = 6.0;
-  double max_gap_s = 2.0;  ///< a time step longer than this ends a run
+  double max_step_s = 2.0;  ///< a time step longer than this ends a run
   double max_pitch_deg = 10.0;
   bool survey_axes_only = true;
   double axis_tolerance_deg = 6.0;   ///< a run's direction (modulo 180°) from its axis
