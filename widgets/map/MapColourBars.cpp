@@ -16,7 +16,7 @@ namespace auvmag::widgets {
 
 // Viridis (matplotlib), eight evenly spaced stops: perceptually uniform and readable by
 // colour-blind users, unlike a rainbow.
-vtkSmartPointer<vtkLookupTable> makeViridis() {
+vtkSmartPointer<vtkLookupTable> makeViridis(bool reversed) {
   static const double stops[8][3] = {{0x44, 0x01, 0x54}, {0x46, 0x32, 0x7e}, {0x36, 0x5c, 0x8d},
                                      {0x27, 0x7f, 0x8e}, {0x1f, 0xa1, 0x87}, {0x4a, 0xc1, 0x6d},
                                      {0xa0, 0xda, 0x39}, {0xfd, 0xe7, 0x25}};
@@ -24,7 +24,7 @@ vtkSmartPointer<vtkLookupTable> makeViridis() {
   const int n = 256;
   lut->SetNumberOfTableValues(n);
   for (int i = 0; i < n; ++i) {
-    const double t = 7.0 * i / (n - 1);
+    const double t = 7.0 * (reversed ? n - 1 - i : i) / (n - 1);
     const int k = std::min(6, static_cast<int>(t));
     const double w = t - k;
     double rgb[3];
@@ -129,6 +129,17 @@ void TrackMapView::layoutColourBars() {
     shown[k]->GetPositionCoordinate()->SetValue(0.87, top - (k + 1) * slot);
     shown[k]->SetHeight(slot - gap);
   }
+}
+
+void styleEmptyNotice(vtkTextActor* label, const char* text) {
+  label->SetInput(text);
+  label->GetTextProperty()->SetColor(0.62, 0.65, 0.70);
+  label->GetTextProperty()->SetFontSize(16);
+  label->GetTextProperty()->SetFontFamilyToArial();
+  label->GetTextProperty()->SetJustificationToCentered();
+  label->GetTextProperty()->SetVerticalJustificationToCentered();
+  label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  label->GetPositionCoordinate()->SetValue(0.5, 0.5);
 }
 
 }  // namespace auvmag::widgets

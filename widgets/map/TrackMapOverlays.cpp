@@ -133,15 +133,9 @@ void TrackMapView::addScreenActors() {
   s.scale_label->GetTextProperty()->SetJustificationToCentered();
   ren->AddActor2D(s.scale_label);
 
-  s.empty_label->SetInput(
+  styleEmptyNotice(
+      s.empty_label,
       tr("Open a dive log (File ▸ Open…) or drop CSV files here").toUtf8().constData());
-  s.empty_label->GetTextProperty()->SetColor(0.62, 0.65, 0.70);
-  s.empty_label->GetTextProperty()->SetFontSize(16);
-  s.empty_label->GetTextProperty()->SetFontFamilyToArial();
-  s.empty_label->GetTextProperty()->SetJustificationToCentered();
-  s.empty_label->GetTextProperty()->SetVerticalJustificationToCentered();
-  s.empty_label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  s.empty_label->GetPositionCoordinate()->SetValue(0.5, 0.5);
   ren->AddActor2D(s.empty_label);
 }
 

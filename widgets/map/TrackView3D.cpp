@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "common/units.hpp"
+#include "map/MapColourBars.hpp"
 
 namespace auvmag::widgets {
 
@@ -33,27 +34,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const std::array<double, 3> kBackground{0.13, 0.15, 0.18};
 const std::array<double, 3> kForeground{0.92, 0.93, 0.95};
-
-// Deep is dark: viridis reversed, so the shallow legs are bright (as they would look from the
-// surface) and the colour bar reads top (shallow) to bottom (deep) with the depth axis.
-vtkSmartPointer<vtkLookupTable> makeDepthTable() {
-  static const double stops[8][3] = {{0x44, 0x01, 0x54}, {0x46, 0x32, 0x7e}, {0x36, 0x5c, 0x8d},
-                                     {0x27, 0x7f, 0x8e}, {0x1f, 0xa1, 0x87}, {0x4a, 0xc1, 0x6d},
-                                     {0xa0, 0xda, 0x39}, {0xfd, 0xe7, 0x25}};
-  auto lut = vtkSmartPointer<vtkLookupTable>::New();
-  const int n = 256;
-  lut->SetNumberOfTableValues(n);
-  for (int i = 0; i < n; ++i) {
-    const double t = 7.0 * (n - 1 - i) / (n - 1);
-    const int k = std::min(6, static_cast<int>(t));
-    const double w = t - k;
-    double rgb[3];
-    for (int c = 0; c < 3; ++c) rgb[c] = ((1 - w) * stops[k][c] + w * stops[k + 1][c]) / 255.0;
-    lut->SetTableValue(i, rgb[0], rgb[1], rgb[2], 1.0);
-  }
-  lut->Build();
-  return lut;
-}
 
 }  // namespace
 
@@ -70,7 +50,9 @@ struct TrackView3D::Scene {
   vtkNew<vtkPolyData> seabed;
   vtkNew<vtkPolyDataMapper> seabed_mapper;
   vtkNew<vtkActor> seabed_actor;
-  vtkSmartPointer<vtkLookupTable> lut = makeDepthTable();
+  // Deep is dark: viridis reversed, so the shallow legs are bright (as they would look from
+  // the surface) and the colour bar reads top (shallow) to bottom (deep) with the depth axis.
+  vtkSmartPointer<vtkLookupTable> lut = makeViridis(true);
   vtkNew<vtkScalarBarActor> colour_bar;
   vtkNew<vtkCubeAxesActor> axes;
   vtkNew<vtkTextActor> empty_label;
@@ -140,15 +122,9 @@ TrackView3D::TrackView3D(QWidget* parent) : VtkOpenGLWidget(parent), scene_(new 
     p->SetColor(0.32, 0.35, 0.40);
   ren->AddActor(s.axes);
 
-  s.empty_label->SetInput(
+  styleEmptyNotice(
+      s.empty_label,
       tr("Open a dive log with positions and depth to see it in 3D").toUtf8().constData());
-  s.empty_label->GetTextProperty()->SetColor(0.62, 0.65, 0.70);
-  s.empty_label->GetTextProperty()->SetFontSize(16);
-  s.empty_label->GetTextProperty()->SetFontFamilyToArial();
-  s.empty_label->GetTextProperty()->SetJustificationToCentered();
-  s.empty_label->GetTextProperty()->SetVerticalJustificationToCentered();
-  s.empty_label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  s.empty_label->GetPositionCoordinate()->SetValue(0.5, 0.5);
   ren->AddActor2D(s.empty_label);
 
   rebuild();
