@@ -18,13 +18,16 @@
 namespace auvmag::cli {
 namespace {
 
+/// The GeoPackage's coordinates: geographic, or the grid's own UTM zone.
+enum class GpkgCrs { Wgs84, Utm };
+
 struct GridArgs {
   std::string processed;
   pipeline::GridSettings settings;
   std::string out;
   std::string gpkg;
   std::string crossovers;
-  std::string gpkg_crs = "wgs84";
+  GpkgCrs gpkg_crs = GpkgCrs::Wgs84;
   std::size_t gpkg_sample_step = 0;
 };
 
@@ -81,8 +84,9 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::ExistingFile);
   app.add_option("--gpkg-crs", args->gpkg_crs,
                  "GeoPackage coordinates: wgs84 or utm (the grid's zone)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"wgs84", "utm"}));
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, GpkgCrs>{{"wgs84", GpkgCrs::Wgs84}, {"utm", GpkgCrs::Utm}}))
+      ->default_str("wgs84");
   app.add_option("--gpkg-sample-step,--gpkg-samples", args->gpkg_sample_step,
                  "Also write every Nth sample as points (0: none)")
       ->capture_default_str();
@@ -106,7 +110,7 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
     exporting::writeGeoTiff(args->out, grid, {settings.field, "nT"});
     if (!args->gpkg.empty()) {
       exporting::GeoPackageOptions gpkg;
-      gpkg.epsg = args->gpkg_crs == "utm" ? grid.epsg() : 4326;
+      gpkg.epsg = args->gpkg_crs == GpkgCrs::Utm ? grid.epsg() : 4326;
       gpkg.sample_step = args->gpkg_sample_step;
       exporting::writeGeoPackage(args->gpkg, survey,
                                  args->crossovers.empty() ? nullptr : &crossovers, gpkg,

@@ -107,6 +107,110 @@ std::string resolve(const fs::path& base, const std::string& p) {
 
 }  // namespace
 
+namespace {
+
+const json& section(const json& j, const char* key) {
+  static const json empty = json::object();
+  return j.contains(key) ? j[key] : empty;
+}
+
+std::vector<calibration::TimeInterval> readIntervals(const Reader& r, const json& cal,
+                                                     const char* key) {
+  std::vector<calibration::TimeInterval> out;
+  for (const auto& text_interval : r.strings(cal, "calibration", key)) {
+    try {
+      out.push_back(calibration::parseInterval(text_interval));
+    } catch (const Error& e) {
+      r.bad(std::string("calibration.") + key, e.what());
+    }
+  }
+  return out;
+}
+
+void readCalibration(const Reader& r, const json& j, Project& p) {
+  const json& cal = section(j, "calibration");
+  r.onlyKeys(cal, "calibration",
+             {"foms", "unused_foms", "reference", "loss", "huber_nT", "strategy"});
+  p.unused_foms = readIntervals(r, cal, "unused_foms");
+  if (cal.contains("foms") && cal["foms"].is_string()) {
+    if (cal["foms"].get<std::string>() != "detect") {
+      r.bad("calibration.foms", "expected a list of \"START/END\" intervals or \"detect\"");
+    }
+    p.calibration.detect_foms = true;
+  } else {
+    p.calibration.foms = readIntervals(r, cal, "foms");
+  }
+  const std::string reference = r.string(cal, "calibration", "reference", "igrf");
+  if (reference != "igrf" && reference != "column") {
+    r.bad("calibration.reference", "expected \"igrf\" or \"column\"");
+  }
+  p.calibration.reference =
+      reference == "column" ? calibration::Reference::Column : calibration::Reference::Igrf;
+  const std::string loss = r.string(cal, "calibration", "loss", "none");
+  if (loss != "none" && loss != "huber")
+    r.bad("calibration.loss", "expected \"none\" or \"huber\"");
+  p.calibration.fit.loss =
+      loss == "huber" ? calibration::RobustLoss::Huber : calibration::RobustLoss::None;
+  p.calibration.fit.huber_nT =
+      r.number(cal, "calibration", "huber_nT", p.calibration.fit.huber_nT, 1e-6, 1e6);
+  try {
+    p.calibration.strategy =
+        calibration::parseStrategy(r.string(cal, "calibration", "strategy", "joint"));
+  } catch (const Error& e) {
+    r.bad("calibration.strategy", e.what());
+  }
+}
+
+void readProcessing(const Reader& r, const json& j, const fs::path& base, Project& p) {
+  const json& proc = section(j, "processing");
+  r.onlyKeys(proc, "processing", {"lowpass_Hz", "order", "detect_profiles", "base_station"});
+  processing::FilterOptions& filter = p.processing.options.filter;
+  filter.lowpass_Hz = r.number(proc, "processing", "lowpass_Hz", filter.lowpass_Hz, 1e-6, 1e3);
+  filter.order = static_cast<int>(r.number(proc, "processing", "order", filter.order, 1, 10));
+  p.processing.options.detect_profiles = r.boolean(proc, "processing", "detect_profiles", false);
+  p.processing.base_station = resolve(base, r.string(proc, "processing", "base_station", ""));
+
+  const json& xo = section(j, "crossovers");
+  r.onlyKeys(xo, "crossovers", {"fields"});
+  if (xo.contains("fields")) p.crossovers.fields = r.strings(xo, "crossovers", "fields");
+}
+
+void readGrid(const Reader& r, const json& j, Project& p) {
+  const json& grid = section(j, "grid");
+  r.onlyKeys(grid, "grid", {"field", "cell_m", "method", "max_distance_m"});
+  gridding::GridOptions& g = p.grid.options;
+  p.grid.field = r.string(grid, "grid", "field", p.grid.field);
+  g.cell_m = r.number(grid, "grid", "cell_m", g.cell_m, 0.01, 1e5);
+  try {
+    g.method =
+        gridding::parseMethod(r.string(grid, "grid", "method", gridding::methodName(g.method)));
+  } catch (const Error& e) {
+    r.bad("grid.method", e.what());
+  }
+  g.max_distance_m = r.number(grid, "grid", "max_distance_m", 0.0, 0.0, 1e6);
+}
+
+void readOutputs(const Reader& r, const json& j, const fs::path& base, Project& p) {
+  const json& out = section(j, "outputs");
+  r.onlyKeys(
+      out, "outputs",
+      {"dir", "params", "processed", "crossovers", "crossovers_summary", "grid", "geopackage"});
+  p.outputs.dir = resolve(base, r.string(out, "outputs", "dir", "out"));
+  const fs::path dir(p.outputs.dir);
+  auto product = [&](const char* key, const char* fallback) {
+    const std::string name = r.string(out, "outputs", key, fallback);
+    return name.empty() ? name : resolve(dir, name);
+  };
+  p.outputs.params = product("params", "params.json");
+  p.outputs.processed = product("processed", "processed.csv");
+  p.outputs.crossovers = product("crossovers", "crossovers.csv");
+  p.outputs.crossovers_summary = product("crossovers_summary", "crossovers_summary.json");
+  p.outputs.grid = product("grid", "anomaly.tif");
+  p.outputs.geopackage = product("geopackage", "survey.gpkg");
+}
+
+}  // namespace
+
 Project readProject(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("cannot read the project file " + path);
@@ -129,96 +233,14 @@ Project readProject(const std::string& path) {
   p.read.strict = r.boolean(j, "", "strict", false);
   p.targets = resolve(base, r.string(j, "", "targets", ""));
 
-  const json empty = json::object();
-  const json& survey = j.contains("survey") ? j["survey"] : empty;
+  const json& survey = section(j, "survey");
   r.onlyKeys(survey, "survey", {"name", "client", "vehicle", "sensor"});
   p.survey = {r.string(survey, "survey", "name", ""), r.string(survey, "survey", "client", ""),
               r.string(survey, "survey", "vehicle", ""), r.string(survey, "survey", "sensor", "")};
-  const json& cal = j.contains("calibration") ? j["calibration"] : empty;
-  r.onlyKeys(cal, "calibration",
-             {"foms", "unused_foms", "reference", "loss", "huber_nT", "strategy"});
-  for (const auto& text_interval : r.strings(cal, "calibration", "unused_foms")) {
-    try {
-      p.unused_foms.push_back(calibration::parseInterval(text_interval));
-    } catch (const Error& e) {
-      r.bad("calibration.unused_foms", e.what());
-    }
-  }
-  if (cal.contains("foms") && cal["foms"].is_string()) {
-    if (cal["foms"].get<std::string>() != "detect") {
-      r.bad("calibration.foms", "expected a list of \"START/END\" intervals or \"detect\"");
-    }
-    p.calibration.detect_foms = true;
-  } else {
-    for (const auto& text_interval : r.strings(cal, "calibration", "foms")) {
-      try {
-        p.calibration.foms.push_back(calibration::parseInterval(text_interval));
-      } catch (const Error& e) {
-        r.bad("calibration.foms", e.what());
-      }
-    }
-  }
-  const std::string reference = r.string(cal, "calibration", "reference", "igrf");
-  if (reference != "igrf" && reference != "column") {
-    r.bad("calibration.reference", "expected \"igrf\" or \"column\"");
-  }
-  p.calibration.reference =
-      reference == "column" ? calibration::Reference::Column : calibration::Reference::Igrf;
-  const std::string loss = r.string(cal, "calibration", "loss", "none");
-  if (loss != "none" && loss != "huber")
-    r.bad("calibration.loss", "expected \"none\" or \"huber\"");
-  p.calibration.fit.loss =
-      loss == "huber" ? calibration::RobustLoss::Huber : calibration::RobustLoss::None;
-  p.calibration.fit.huber_nT =
-      r.number(cal, "calibration", "huber_nT", p.calibration.fit.huber_nT, 1e-6, 1e6);
-  try {
-    p.calibration.strategy =
-        calibration::parseStrategy(r.string(cal, "calibration", "strategy", "joint"));
-  } catch (const Error& e) {
-    r.bad("calibration.strategy", e.what());
-  }
-
-  const json& proc = j.contains("processing") ? j["processing"] : empty;
-  r.onlyKeys(proc, "processing", {"lowpass_Hz", "order", "detect_profiles", "base_station"});
-  processing::FilterOptions& filter = p.processing.options.filter;
-  filter.lowpass_Hz = r.number(proc, "processing", "lowpass_Hz", filter.lowpass_Hz, 1e-6, 1e3);
-  filter.order = static_cast<int>(r.number(proc, "processing", "order", filter.order, 1, 10));
-  p.processing.options.detect_profiles = r.boolean(proc, "processing", "detect_profiles", false);
-  p.processing.base_station = resolve(base, r.string(proc, "processing", "base_station", ""));
-
-  const json& xo = j.contains("crossovers") ? j["crossovers"] : empty;
-  r.onlyKeys(xo, "crossovers", {"fields"});
-  if (xo.contains("fields")) p.crossovers.fields = r.strings(xo, "crossovers", "fields");
-
-  const json& grid = j.contains("grid") ? j["grid"] : empty;
-  r.onlyKeys(grid, "grid", {"field", "cell_m", "method", "max_distance_m"});
-  gridding::GridOptions& g = p.grid.options;
-  p.grid.field = r.string(grid, "grid", "field", p.grid.field);
-  g.cell_m = r.number(grid, "grid", "cell_m", g.cell_m, 0.01, 1e5);
-  try {
-    g.method =
-        gridding::parseMethod(r.string(grid, "grid", "method", gridding::methodName(g.method)));
-  } catch (const Error& e) {
-    r.bad("grid.method", e.what());
-  }
-  g.max_distance_m = r.number(grid, "grid", "max_distance_m", 0.0, 0.0, 1e6);
-
-  const json& out = j.contains("outputs") ? j["outputs"] : empty;
-  r.onlyKeys(
-      out, "outputs",
-      {"dir", "params", "processed", "crossovers", "crossovers_summary", "grid", "geopackage"});
-  p.outputs.dir = resolve(base, r.string(out, "outputs", "dir", "out"));
-  const fs::path dir(p.outputs.dir);
-  auto product = [&](const char* key, const char* fallback) {
-    const std::string name = r.string(out, "outputs", key, fallback);
-    return name.empty() ? name : resolve(dir, name);
-  };
-  p.outputs.params = product("params", "params.json");
-  p.outputs.processed = product("processed", "processed.csv");
-  p.outputs.crossovers = product("crossovers", "crossovers.csv");
-  p.outputs.crossovers_summary = product("crossovers_summary", "crossovers_summary.json");
-  p.outputs.grid = product("grid", "anomaly.tif");
-  p.outputs.geopackage = product("geopackage", "survey.gpkg");
+  readCalibration(r, j, p);
+  readProcessing(r, j, base, p);
+  readGrid(r, j, p);
+  readOutputs(r, j, base, p);
   return p;
 }
 

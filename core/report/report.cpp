@@ -120,18 +120,10 @@ std::pair<double, double> quantileRange(const std::vector<const gridding::Grid*>
   return {quantile(v, lo), quantile(std::move(v), hi)};
 }
 
-ReportData buildReport(const project::Project& p, const Progress* progress) {
-  // The chain takes most of the time; the raw-anomaly grid is the one extra stage.
-  const Progress run_progress([progress](double f, const std::string& stage) {
-    // runProject's own "done" is not the end of the report's work.
-    if (progress) progress->update(0.8 * f, stage == "done" ? "gridding the anomaly maps" : stage);
-  });
-  // A bad targets file is refused before the long work.
-  const std::vector<io::Target> targets =
-      p.targets.empty() ? std::vector<io::Target>{} : io::readTargetsCsv(p.targets);
-  project::RunReport run = project::runProject(p, &run_progress);
+namespace {
 
-  ReportData r;
+// Title-page facts: the survey's name, its logs, time span and bounding box.
+void describeSurvey(const project::Project& p, const io::DiveLog& log, ReportData& r) {
   r.software_version = AUVMAG_VERSION;
   r.project_path = p.path;
   const fs::path project_file(p.path);
@@ -140,43 +132,31 @@ ReportData buildReport(const project::Project& p, const Progress* progress) {
     const std::string folder = fs::absolute(project_file).parent_path().filename().string();
     if (!folder.empty()) r.survey_name = folder;
   }
-  r.log_files = run.log.report.files;
-  r.samples = run.log.size();
-  if (!run.log.time_s.empty()) {
-    r.start_s = run.log.time_s.front();
-    r.end_s = run.log.time_s.back();
+  r.log_files = log.report.files;
+  r.samples = log.size();
+  if (!log.time_s.empty()) {
+    r.start_s = log.time_s.front();
+    r.end_s = log.time_s.back();
   }
   r.lat_min_deg = r.lon_min_deg = std::numeric_limits<double>::infinity();
   r.lat_max_deg = r.lon_max_deg = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < run.log.lat_deg.size() && run.log.hasPosition(); ++i) {
-    if (!std::isfinite(run.log.lat_deg[i]) || !std::isfinite(run.log.lon_deg[i])) continue;
-    r.lat_min_deg = std::min(r.lat_min_deg, run.log.lat_deg[i]);
-    r.lat_max_deg = std::max(r.lat_max_deg, run.log.lat_deg[i]);
-    r.lon_min_deg = std::min(r.lon_min_deg, run.log.lon_deg[i]);
-    r.lon_max_deg = std::max(r.lon_max_deg, run.log.lon_deg[i]);
+  for (std::size_t i = 0; i < log.lat_deg.size() && log.hasPosition(); ++i) {
+    if (!std::isfinite(log.lat_deg[i]) || !std::isfinite(log.lon_deg[i])) continue;
+    r.lat_min_deg = std::min(r.lat_min_deg, log.lat_deg[i]);
+    r.lat_max_deg = std::max(r.lat_max_deg, log.lat_deg[i]);
+    r.lon_min_deg = std::min(r.lon_min_deg, log.lon_deg[i]);
+    r.lon_max_deg = std::max(r.lon_max_deg, log.lon_deg[i]);
   }
   if (!std::isfinite(r.lat_min_deg))
     r.lat_min_deg = r.lat_max_deg = r.lon_min_deg = r.lon_max_deg = kNaN;
   r.settings = flattenJson(project::projectJsonText(p, p.path));
   r.project = p;
+}
 
-  r.params = run.calibration.params;
-  const gridding::UtmZone zone{run.grid.utm_zone, run.grid.northern};
-  for (std::size_t i = 0; i < run.calibration.foms.size(); ++i) {
-    FomSeries s = fomSeries(run, r.params.params, i, run.log.hasPosition() ? &zone : nullptr);
-    if (i < r.params.foms.size()) s.record = r.params.foms[i];
-    r.foms.push_back(std::move(s));
-  }
-  r.processing = run.processing.processed.report;
-  r.calibration = run.calibration.result;
-  for (const pipeline::CrossoverTable& table : run.crossovers.tables) {
-    CrossoverField x;
-    x.field = table.result.field;
-    x.summary = table.summary;
-    for (const auto& c : table.result.crossings) x.differences_nT.push_back(c.difference());
-    r.crossovers.push_back(std::move(x));
-  }
-
+// Raw and calibrated maps on the same options and extent rule, their shared colour range, and
+// the targets in their zone. The calibrated map is the run's own grid when it is the anomaly's.
+void gridMaps(const project::Project& p, project::RunReport& run,
+              const std::vector<io::Target>& targets, const Progress* progress, ReportData& r) {
   const processing::ProcessedSurvey& survey = run.processing.processed.survey;
   const gridding::GridOptions& grid_options = p.grid.options;
   const auto gridStage = [&](double from, double to) {
@@ -203,7 +183,9 @@ ReportData buildReport(const project::Project& p, const Progress* progress) {
     gridding::toUtm(map_zone, t.lat_deg, t.lon_deg, m.east_m, m.north_m);
     r.targets.push_back(std::move(m));
   }
+}
 
+std::vector<Warning> collectWarnings(const project::RunReport& run, const ReportData& r) {
   WarningList warnings;
   warnings.add(WarningSource::Log, run.log.report.warnings);
   warnings.add(WarningSource::Calibration, r.params.warnings);
@@ -219,7 +201,42 @@ ReportData buildReport(const project::Project& p, const Progress* progress) {
                     " left out: the field is empty (NaN) there"});
     }
   }
-  r.warnings = warnings.take();
+  return warnings.take();
+}
+
+}  // namespace
+
+ReportData buildReport(const project::Project& p, const Progress* progress) {
+  // The chain takes most of the time; the raw-anomaly grid is the one extra stage.
+  const Progress run_progress([progress](double f, const std::string& stage) {
+    // runProject's own "done" is not the end of the report's work.
+    if (progress) progress->update(0.8 * f, stage == "done" ? "gridding the anomaly maps" : stage);
+  });
+  // A bad targets file is refused before the long work.
+  const std::vector<io::Target> targets =
+      p.targets.empty() ? std::vector<io::Target>{} : io::readTargetsCsv(p.targets);
+  project::RunReport run = project::runProject(p, &run_progress);
+
+  ReportData r;
+  describeSurvey(p, run.log, r);
+  r.params = run.calibration.params;
+  const gridding::UtmZone zone{run.grid.utm_zone, run.grid.northern};
+  for (std::size_t i = 0; i < run.calibration.foms.size(); ++i) {
+    FomSeries s = fomSeries(run, r.params.params, i, run.log.hasPosition() ? &zone : nullptr);
+    if (i < r.params.foms.size()) s.record = r.params.foms[i];
+    r.foms.push_back(std::move(s));
+  }
+  r.processing = run.processing.processed.report;
+  r.calibration = run.calibration.result;
+  for (const pipeline::CrossoverTable& table : run.crossovers.tables) {
+    CrossoverField x;
+    x.field = table.result.field;
+    x.summary = table.summary;
+    for (const auto& c : table.result.crossings) x.differences_nT.push_back(c.difference());
+    r.crossovers.push_back(std::move(x));
+  }
+  gridMaps(p, run, targets, progress, r);
+  r.warnings = collectWarnings(run, r);
   r.written = run.written;
   if (progress) progress->update(1.0, "report data");
   return r;
