@@ -135,9 +135,9 @@ double DivePlan::lineOffset(int k) const {
   return line_count > 1 ? (k - 0.5 * (line_count - 1)) * (survey_width_m / (line_count - 1)) : 0.0;
 }
 
-DivePlan planDive(const SimulationConfig& config) {
-  const SurveyPlan& sv = config.survey;
-  const FomPlan& fom = config.fom;
+namespace {
+
+void checkPlan(const SurveyPlan& sv, const FomPlan& fom) {
   if (sv.lines < 1) throw Error("the survey needs at least one line");
   if (sv.tie_lines < 0) throw Error("the number of tie lines cannot be negative");
   if (!(sv.line_length_m > 0) || !(sv.line_spacing_m > 0) || !(sv.turn_radius_m > 0) ||
@@ -148,14 +148,14 @@ DivePlan planDive(const SimulationConfig& config) {
     throw Error(
         "the calibration manoeuvre needs a positive radius, at least one repeat and "
         "(squares) a side longer than two corner radii");
+}
 
-  DivePlan plan;
+// The manoeuvre is flown south of the start, the survey lies north-east of it beyond the
+// standoff, so the calibration sees no anomaly of the survey area.
+void placeSurvey(const SurveyPlan& sv, const FomPlan& fom, DivePlan& plan) {
   plan.line_count = sv.lines;
   plan.line_length_m = sv.line_length_m;
   plan.survey_width_m = (sv.lines - 1) * sv.line_spacing_m;
-
-  // The manoeuvre is flown south of the start, the survey lies north-east of it beyond the
-  // standoff, so the calibration sees no anomaly of the survey area.
   plan.fom_centre = {-150.0, 0.0, 0.0};
   const double fom_extent_m =
       fom.pattern == FomPattern::Squares ? std::sqrt(2.0) * fom.side_m : 2 * fom.radius_m;
@@ -171,50 +171,25 @@ DivePlan planDive(const SimulationConfig& config) {
   plan.along_east = std::sin(az);
   plan.across_north = std::cos(az + kPi / 2);
   plan.across_east = std::sin(az + kPi / 2);
+}
 
-  std::vector<Segment>& segs = plan.segments;
-  const double r = sv.turn_radius_m;
-  // Straight, steady runs into and out of the manoeuvre, long enough that the vehicle's
-  // attitude response to the transit's turns has died away inside it.
-  const double steady_m = 2 * config.smoothing_s * config.vehicle.speed_mps;
-  const Pose2 start{0.0, 0.0, kPi};
-  const Pose2 lead_in{plan.fom_centre.north_m - steady_m, plan.fom_centre.east_m,
-                      plan.fom_centre.heading_rad};
-  append(segs, dubinsPath(start, lead_in, r, Phase::Transit));
-  segs.push_back(straightSegment(lead_in, steady_m, Phase::Transit));
+// Appends segments to the plan, keeping the pose where the track so far ends.
+struct TrackBuilder {
+  DivePlan& plan;
+  const SurveyPlan& sv;
+  Pose2 p;
 
-  Pose2 p = plan.fom_centre;
-  auto add = [&](const Segment& s) {
-    segs.push_back(s);
+  void add(const Segment& s) {
+    plan.segments.push_back(s);
     p = s.end();
-  };
-  switch (fom.pattern) {
-    case FomPattern::FigureEight:
-      for (int i = 0; i < fom.repeats; ++i) {
-        add(arcSegment(p, +1, fom.radius_m, 2 * kPi, Phase::Fom, 0));
-        add(arcSegment(p, -1, fom.radius_m, 2 * kPi, Phase::Fom, 0));
-      }
-      break;
-    case FomPattern::Spins:
-      add(arcSegment(p, +1, fom.radius_m, 2 * kPi * fom.repeats, Phase::Fom, 0));
-      add(arcSegment(p, -1, fom.radius_m, 2 * kPi * fom.repeats, Phase::Fom, 0));
-      break;
-    case FomPattern::Squares:
-      for (int i = 0; i < 4 * fom.repeats; ++i) {
-        add(straightSegment(p, fom.side_m - 2 * fom.radius_m, Phase::Fom, 0));
-        add(arcSegment(p, +1, fom.radius_m, kPi / 2, Phase::Fom, 0));
-      }
-      break;
   }
 
-  add(straightSegment(p, steady_m, Phase::Transit));
-
   // A labelled straight with its unlabelled run-in and run-out, joined to the track so far.
-  auto profile = [&](const std::string& name, bool tie, double n0, double e0, double heading,
-                     double length_m, Phase join_phase, int group) {
+  void profile(const std::string& name, bool tie, double n0, double e0, double heading,
+               double length_m, Phase join_phase, int group) {
     const Vec2 u = unit(heading);
     const Pose2 run_in{n0 - sv.run_in_m * u.n, e0 - sv.run_in_m * u.e, heading};
-    append(segs, dubinsPath(p, run_in, r, join_phase));
+    append(plan.segments, dubinsPath(p, run_in, sv.turn_radius_m, join_phase));
     p = run_in;
     const Phase phase = tie ? Phase::Tie : Phase::Line;
     if (sv.run_in_m > 0) add(straightSegment(p, sv.run_in_m, join_phase));
@@ -222,8 +197,33 @@ DivePlan planDive(const SimulationConfig& config) {
     add(straightSegment(p, length_m, phase, group));
     plan.lines.push_back({name, tie, first, p});
     if (sv.run_in_m > 0) add(straightSegment(p, sv.run_in_m, Phase::Turn));
-  };
+  }
+};
 
+void addManoeuvre(const FomPlan& fom, TrackBuilder& b) {
+  switch (fom.pattern) {
+    case FomPattern::FigureEight:
+      for (int i = 0; i < fom.repeats; ++i) {
+        b.add(arcSegment(b.p, +1, fom.radius_m, 2 * kPi, Phase::Fom, 0));
+        b.add(arcSegment(b.p, -1, fom.radius_m, 2 * kPi, Phase::Fom, 0));
+      }
+      break;
+    case FomPattern::Spins:
+      b.add(arcSegment(b.p, +1, fom.radius_m, 2 * kPi * fom.repeats, Phase::Fom, 0));
+      b.add(arcSegment(b.p, -1, fom.radius_m, 2 * kPi * fom.repeats, Phase::Fom, 0));
+      break;
+    case FomPattern::Squares:
+      for (int i = 0; i < 4 * fom.repeats; ++i) {
+        b.add(straightSegment(b.p, fom.side_m - 2 * fom.radius_m, Phase::Fom, 0));
+        b.add(arcSegment(b.p, +1, fom.radius_m, kPi / 2, Phase::Fom, 0));
+      }
+      break;
+  }
+}
+
+void addSurveyLines(TrackBuilder& b, double az) {
+  const SurveyPlan& sv = b.sv;
+  const DivePlan& plan = b.plan;
   for (int k = 0; k < sv.lines; ++k) {
     const bool reversed = k % 2 == 1;
     const double heading = az + (reversed ? kPi : 0.0);
@@ -232,12 +232,16 @@ DivePlan planDive(const SimulationConfig& config) {
     const double n0 =
         plan.survey_centre_north_m + along0 * plan.along_north + off * plan.across_north;
     const double e0 = plan.survey_centre_east_m + along0 * plan.along_east + off * plan.across_east;
-    profile("L" + std::to_string(k + 1), false, n0, e0, heading, sv.line_length_m,
-            k == 0 ? Phase::Transit : Phase::Turn, k);
+    b.profile("L" + std::to_string(k + 1), false, n0, e0, heading, sv.line_length_m,
+              k == 0 ? Phase::Transit : Phase::Turn, k);
   }
+}
 
-  // Tie lines cross every line with half a spacing to spare at each end; they are flown from
-  // the end where the last line finished, alternating direction.
+// Tie lines cross every line with half a spacing to spare at each end; they are flown from
+// the end where the last line finished, alternating direction.
+void addTieLines(TrackBuilder& b, double az) {
+  const SurveyPlan& sv = b.sv;
+  const DivePlan& plan = b.plan;
   const bool last_forward = (sv.lines - 1) % 2 == 0;
   const double half_tie_m = 0.5 * (plan.survey_width_m + sv.line_spacing_m);
   for (int j = 0; j < sv.tie_lines; ++j) {
@@ -251,9 +255,36 @@ DivePlan planDive(const SimulationConfig& config) {
         plan.survey_centre_north_m + along * plan.along_north + across0 * plan.across_north;
     const double e0 =
         plan.survey_centre_east_m + along * plan.along_east + across0 * plan.across_east;
-    profile("T" + std::to_string(j + 1), true, n0, e0, heading, 2 * half_tie_m, Phase::Turn,
-            sv.lines + j);
+    b.profile("T" + std::to_string(j + 1), true, n0, e0, heading, 2 * half_tie_m, Phase::Turn,
+              sv.lines + j);
   }
+}
+
+}  // namespace
+
+DivePlan planDive(const SimulationConfig& config) {
+  const SurveyPlan& sv = config.survey;
+  const FomPlan& fom = config.fom;
+  checkPlan(sv, fom);
+
+  DivePlan plan;
+  placeSurvey(sv, fom, plan);
+
+  // Straight, steady runs into and out of the manoeuvre, long enough that the vehicle's
+  // attitude response to the transit's turns has died away inside it.
+  const double steady_m = 2 * config.smoothing_s * config.vehicle.speed_mps;
+  const Pose2 start{0.0, 0.0, kPi};
+  const Pose2 lead_in{plan.fom_centre.north_m - steady_m, plan.fom_centre.east_m,
+                      plan.fom_centre.heading_rad};
+  append(plan.segments, dubinsPath(start, lead_in, sv.turn_radius_m, Phase::Transit));
+  plan.segments.push_back(straightSegment(lead_in, steady_m, Phase::Transit));
+
+  TrackBuilder b{plan, sv, plan.fom_centre};
+  addManoeuvre(fom, b);
+  b.add(straightSegment(b.p, steady_m, Phase::Transit));
+  const double az = degToRad(sv.azimuth_deg);
+  addSurveyLines(b, az);
+  addTieLines(b, az);
   return plan;
 }
 
