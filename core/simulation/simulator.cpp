@@ -80,68 +80,54 @@ double phaseAltitude(const SimulationConfig& c, Phase p) {
   return p == Phase::Fom ? c.fom.altitude_m : c.survey.altitude_m;
 }
 
-}  // namespace
-
-calibration::Olsen9 equivalentOlsen(const SimulationConfig& config) {
-  const Eigen::Matrix3d sp = config.sensor.olsen.SP();
-  const Eigen::Matrix3d m = sp * (Eigen::Matrix3d::Identity() + config.vehicle.soft_iron);
-  const Eigen::Vector3d o = sp * config.vehicle.hard_iron_nT + config.sensor.olsen.O_nT;
-  return calibration::Olsen9::fromAffine(m, o);
+void report(const Progress* progress, double f, const char* stage) {
+  if (progress) progress->update(f, stage);
 }
 
-SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
-                       const Progress* progress) {
-  validate(config);
-  auto report = [&](double f, const char* stage) {
-    if (progress) progress->update(f, stage);
-  };
-  report(0.0, "planning the track");
+// The plan together with its samples: each sample's segment and phase.
+struct SampledPlan {
+  const DivePlan& plan;
+  const TrackSamples& track;
+  std::size_t size() const { return track.size(); }
+  const Segment& segmentOf(std::size_t i) const { return plan.segments[track.segment[i]]; }
+  Phase phaseOf(std::size_t i) const { return segmentOf(i).phase; }
+};
 
-  SimulatedDive dive;
-  dive.config = config;
-  dive.seed = seed;
-  SimulationTruth& truth = dive.truth;
-  truth.olsen = equivalentOlsen(config);
-
-  const DivePlan plan = planDive(config);
-  const double rate = config.sample_rate_Hz;
-  const double spacing_m = config.vehicle.speed_mps / rate;
-  const TrackSamples track = sampleTrack(plan, spacing_m);
-  const std::size_t n = track.size();
-  auto phaseOf = [&](std::size_t i) { return plan.segments[track.segment[i]].phase; };
-  auto segmentOf = [&](std::size_t i) -> const Segment& { return plan.segments[track.segment[i]]; };
-
-  io::DiveLog& log = dive.log;
-  log.time_s.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    log.time_s[i] = config.start_s + static_cast<double>(i) / rate;
-
-  // --- Depth: seabed-following at the phase's altitude, constant in the manoeuvre (plus the
-  // climbs and dives of the squares), then smoothed to the vehicle's response time.
-  report(0.05, "attitude and depth");
-  std::vector<double> seabed(n), depth_target(n);
-  for (std::size_t i = 0; i < n; ++i)
+std::vector<double> seabedAlong(const SimulationConfig& config, const TrackSamples& track) {
+  std::vector<double> seabed(track.size());
+  for (std::size_t i = 0; i < track.size(); ++i)
     seabed[i] = seabedDepth_m(config.seabed, track.north_m[i], track.east_m[i]);
+  return seabed;
+}
+
+// Seabed-following at the phase's altitude, constant in the manoeuvre (plus the climbs and
+// dives of the squares); the caller smooths it to the vehicle's response time.
+std::vector<double> depthTarget(const SimulationConfig& config, const SampledPlan& sp,
+                                const std::vector<double>& seabed) {
+  const std::size_t n = sp.size();
+  std::vector<double> depth_target(n);
   const double fom_depth_m =
-      seabedDepth_m(config.seabed, plan.fom_centre.north_m, plan.fom_centre.east_m) -
+      seabedDepth_m(config.seabed, sp.plan.fom_centre.north_m, sp.plan.fom_centre.east_m) -
       config.fom.altitude_m;
   // Peak slope of −H/2·(1 − cos(2πs/L)) is H·π/L: H gives the planned peak pitch.
   const double dive_side_m = config.fom.side_m - 2 * config.fom.radius_m;
   const double dive_height_m = std::tan(degToRad(config.fom.pitch_deg)) * dive_side_m / kPi;
   for (std::size_t i = 0; i < n;) {
-    const Phase p = phaseOf(i);
+    const Phase p = sp.phaseOf(i);
     std::size_t j = i;
-    while (j < n && phaseOf(j) == p) ++j;
+    while (j < n && sp.phaseOf(j) == p) ++j;
     for (std::size_t k = i; k < j; ++k) {
       if (p == Phase::Fom) {
         double d = fom_depth_m;
-        const Segment& s = segmentOf(k);
+        const Segment& s = sp.segmentOf(k);
         if (config.fom.pattern == FomPattern::Squares && s.turn == 0)
-          d -= 0.5 * dive_height_m * (1 - std::cos(2 * kPi * track.s_in_segment_m[k] / s.length_m));
+          d -= 0.5 * dive_height_m *
+               (1 - std::cos(2 * kPi * sp.track.s_in_segment_m[k] / s.length_m));
         depth_target[k] = d;
       } else if (p == Phase::Transit) {
-        const double from = i == 0 ? config.fom.altitude_m : phaseAltitude(config, phaseOf(i - 1));
-        const double to = j == n ? config.survey.altitude_m : phaseAltitude(config, phaseOf(j));
+        const double from =
+            i == 0 ? config.fom.altitude_m : phaseAltitude(config, sp.phaseOf(i - 1));
+        const double to = j == n ? config.survey.altitude_m : phaseAltitude(config, sp.phaseOf(j));
         const double f = static_cast<double>(k - i) / static_cast<double>(j - i);
         depth_target[k] = seabed[k] - (from + (to - from) * 0.5 * (1 - std::cos(kPi * f)));
       } else {
@@ -150,15 +136,22 @@ SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
     }
     i = j;
   }
-  const auto window =
-      static_cast<std::size_t>(std::max(1.0, std::round(config.smoothing_s * rate)));
-  std::vector<double> depth = smooth(depth_target, window);
+  return depth_target;
+}
 
-  // --- Small pitch and roll oscillations (pitch through a matching depth ripple, so depth
-  // and pitch stay consistent), with the amplitude of the phase, blended at phase changes.
+// Amplitude of the small pitch and roll oscillations and the banked roll in turns, with the
+// values of the phase, blended at phase changes.
+struct AttitudeShape {
+  std::vector<double> wobble_deg;
+  std::vector<double> roll_deg;
+};
+
+AttitudeShape attitudeShape(const SimulationConfig& config, const SampledPlan& sp,
+                            std::size_t window) {
+  const std::size_t n = sp.size();
   std::vector<double> wobble_deg(n), roll_target(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Segment& s = segmentOf(i);
+    const Segment& s = sp.segmentOf(i);
     const bool fom = s.phase == Phase::Fom;
     wobble_deg[i] = fom ? config.fom.wobble_deg : config.survey.wobble_deg;
     double bank = config.survey.turn_roll_deg;
@@ -166,15 +159,30 @@ SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
     if (fom && config.fom.pattern == FomPattern::Spins) bank = 0;
     roll_target[i] = s.turn * bank;
   }
-  wobble_deg = smooth(wobble_deg, window);
-  const std::vector<double> roll_smooth = smooth(roll_target, window);
+  AttitudeShape shape;
+  shape.wobble_deg = smooth(wobble_deg, window);
+  shape.roll_deg = smooth(roll_target, window);
+  return shape;
+}
+
+// Pitch oscillates through a matching depth ripple, so depth and pitch stay consistent.
+void addPitchRipple(const SimulationConfig& config, const std::vector<double>& wobble_deg,
+                    std::vector<double>& depth) {
+  const double rate = config.sample_rate_Hz;
   const double ripple_per_deg_m = config.vehicle.speed_mps * kPitchWobblePeriod_s / (2 * kPi);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < depth.size(); ++i) {
     const double t = static_cast<double>(i) / rate;
     depth[i] += std::tan(degToRad(wobble_deg[i])) * ripple_per_deg_m *
                 std::sin(2 * kPi * t / kPitchWobblePeriod_s);
   }
+}
 
+void logDepthAndAttitude(const SimulationConfig& config, const TrackSamples& track,
+                         const std::vector<double>& seabed, const std::vector<double>& depth,
+                         const AttitudeShape& shape, io::DiveLog& log) {
+  const std::size_t n = track.size();
+  const double rate = config.sample_rate_Hz;
+  const double spacing_m = config.vehicle.speed_mps / rate;
   if (*std::min_element(depth.begin(), depth.end()) < 1.0)
     throw Error("the seabed is too shallow for the planned altitudes: the vehicle would surface");
   log.depth_m = depth;
@@ -191,23 +199,33 @@ SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
     const double run_m = static_cast<double>(b - a) * spacing_m;
     log.pitch_deg[i] = b > a ? radToDeg(std::atan2(-(depth[b] - depth[a]), run_m)) : 0.0;
     log.roll_deg[i] =
-        roll_smooth[i] + wobble_deg[i] * std::sin(2 * kPi * t / kRollWobblePeriod_s + 1.0);
+        shape.roll_deg[i] + shape.wobble_deg[i] * std::sin(2 * kPi * t / kRollWobblePeriod_s + 1.0);
   }
+}
 
-  // --- Positions, profiles, manoeuvres.
-  const GeographicLib::LocalCartesian local(config.origin_lat_deg, config.origin_lon_deg, 0.0);
+void logPositions(const GeographicLib::LocalCartesian& local, const TrackSamples& track,
+                  const std::vector<double>& depth, io::DiveLog& log) {
+  const std::size_t n = track.size();
   log.lat_deg.resize(n);
   log.lon_deg.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     double h = 0;
     local.Reverse(track.east_m[i], track.north_m[i], -depth[i], log.lat_deg[i], log.lon_deg[i], h);
   }
+}
+
+// Marks the samples of every profile in the log and records where profiles and manoeuvres
+// begin and end.
+void labelProfiles(const SimulationConfig& config, const SampledPlan& sp, io::DiveLog& log,
+                   SimulationTruth& truth) {
+  const std::size_t n = sp.size();
+  const DivePlan& plan = sp.plan;
   log.line.assign(n, -1);
   for (const PlannedLine& l : plan.lines) log.line_names.push_back(l.name);
   truth.lines.resize(plan.lines.size());
   std::vector<bool> seen(plan.lines.size(), false);
   for (std::size_t i = 0; i < n; ++i) {
-    const Segment& s = segmentOf(i);
+    const Segment& s = sp.segmentOf(i);
     if (s.phase == Phase::Fom) {
       if (truth.foms.empty() || truth.foms.back().last + 1 != i) {
         truth.foms.push_back({fomKind(config.fom.pattern), log.time_s[i], log.time_s[i], i, i});
@@ -226,41 +244,30 @@ SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
       lt.start_s = log.time_s[i];
       lt.start_lat_deg = log.lat_deg[i];
       lt.start_lon_deg = log.lon_deg[i];
-      lt.start_north_m = track.north_m[i];
-      lt.start_east_m = track.east_m[i];
+      lt.start_north_m = sp.track.north_m[i];
+      lt.start_east_m = sp.track.east_m[i];
     }
     lt.end_s = log.time_s[i];
     lt.end_lat_deg = log.lat_deg[i];
     lt.end_lon_deg = log.lon_deg[i];
-    lt.end_north_m = track.north_m[i];
-    lt.end_east_m = track.east_m[i];
+    lt.end_north_m = sp.track.north_m[i];
+    lt.end_east_m = sp.track.east_m[i];
   }
+}
 
-  // --- Main field at every sample.
-  report(0.15, "IGRF-14");
-  const geomag::Igrf& igrf = geomag::Igrf::igrf14();
-  std::vector<geomag::GeodeticPoint> points(n);
-  std::vector<double> years(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    points[i] = {log.lat_deg[i], log.lon_deg[i], -depth[i]};
-    years[i] = decimalYear(log.time_s[i]);
-  }
-  const std::vector<geomag::FieldNED> main_field = igrf.field(points, years);
+// Buried sources are placed below the local seabed.
+void placeDipole(const SimulationConfig& config, const GeographicLib::LocalCartesian& local,
+                 Dipole d, double north_m, double east_m, double burial_m,
+                 std::vector<Dipole>& dipoles) {
+  d.position_ned_m = {north_m, east_m, seabedDepth_m(config.seabed, north_m, east_m) + burial_m};
+  double h = 0;
+  local.Reverse(east_m, north_m, -d.position_ned_m.z(), d.lat_deg, d.lon_deg, h);
+  dipoles.push_back(std::move(d));
+}
 
-  // --- Buried sources: induced moments along the main field over the survey.
-  report(0.45, "buried sources");
-  const geomag::FieldNED centre_field = igrf.field(
-      geomag::GeodeticPoint{log.lat_deg[n / 2], log.lon_deg[n / 2], -depth[n / 2]}, years[n / 2]);
-  const Eigen::Vector3d b_hat =
-      Eigen::Vector3d(centre_field.north_nT, centre_field.east_nT, centre_field.down_nT)
-          .normalized();
-  std::vector<Dipole> dipoles;
-  auto place = [&](Dipole d, double north_m, double east_m, double burial_m) {
-    d.position_ned_m = {north_m, east_m, seabedDepth_m(config.seabed, north_m, east_m) + burial_m};
-    double h = 0;
-    local.Reverse(east_m, north_m, -d.position_ned_m.z(), d.lat_deg, d.lon_deg, h);
-    dipoles.push_back(std::move(d));
-  };
+void addPointSources(const SimulationConfig& config, const DivePlan& plan,
+                     const GeographicLib::LocalCartesian& local, const Eigen::Vector3d& b_hat,
+                     std::vector<Dipole>& dipoles) {
   for (const PointSource& src : config.sources) {
     double north_m = 0, east_m = 0;
     plan.surveyPoint(src.along_fraction, src.across_fraction, north_m, east_m);
@@ -278,8 +285,13 @@ SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
     d.name = src.name;
     d.kind = src.name.rfind("wreck", 0) == 0 ? "wreck" : "object";
     d.moment_ned_Am2 = src.induced_Am2 * b_hat + src.remanent_ned_Am2;
-    place(d, north_m, east_m, src.burial_m);
+    placeDipole(config, local, d, north_m, east_m, src.burial_m, dipoles);
   }
+}
+
+void addCables(const SimulationConfig& config, const DivePlan& plan,
+               const GeographicLib::LocalCartesian& local, const Eigen::Vector3d& b_hat,
+               std::vector<Dipole>& dipoles) {
   for (const CableSource& cable : config.cables) {
     double n0 = 0, e0 = 0, n1 = 0, e1 = 0;
     plan.surveyPoint(cable.from_along, cable.from_across, n0, e0);
@@ -296,15 +308,17 @@ SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
       // The armour's magnetisation varies along the cable: periods of 17 and 23 dipoles.
       d.moment_ned_Am2 = cable.induced_Am2 * (1 + 0.3 * std::sin(2 * kPi * k / 17.0)) * b_hat +
                          cable.remanent_Am2 * std::cos(2 * kPi * k / 23.0 + 0.5) * along;
-      place(d, n0 + f * (n1 - n0), e0 + f * (e1 - e0), cable.burial_m);
+      placeDipole(config, local, d, n0 + f * (n1 - n0), e0 + f * (e1 - e0), cable.burial_m,
+                  dipoles);
     }
   }
-  const auto [nmin, nmax] = std::minmax_element(track.north_m.begin(), track.north_m.end());
-  const auto [emin, emax] = std::minmax_element(track.east_m.begin(), track.east_m.end());
-  const DipoleSet sources(dipoles, *nmin, *nmax, *emin, *emax);
-  truth.dipoles = std::move(dipoles);
+}
 
-  // The trend and the external variation are referred to the manoeuvre (see config.hpp).
+// The trend and the external variation are referred to the manoeuvre (see config.hpp).
+// Returns the external variation at the reference time.
+double referToManoeuvre(const SimulationConfig& config, const TrackSamples& track,
+                        const std::vector<double>& depth, const io::DiveLog& log,
+                        SimulationTruth& truth) {
   const std::size_t fom_first = truth.foms.empty() ? 0 : truth.foms.front().first;
   const std::size_t fom_last = truth.foms.empty() ? 0 : truth.foms.front().last;
   const std::size_t fom_mid = (fom_first + fom_last) / 2;
@@ -314,88 +328,222 @@ SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
   fom_centroid_m /= static_cast<double>(fom_last - fom_first + 1);
   truth.geology_reference_ned_nT = geologyField_nT(config.geology, fom_centroid_m);
   truth.diurnal_reference_s = log.time_s[fom_mid];
-  const double diurnal_reference_nT =
-      diurnal_nT(config.diurnal, log.time_s[fom_mid], log.lon_deg[fom_mid]);
+  return diurnal_nT(config.diurnal, log.time_s[fom_mid], log.lon_deg[fom_mid]);
+}
 
-  // --- Field, vehicle, sensor, noise.
-  report(0.5, "field and sensor");
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> uniform_phase(0.0, 2 * kPi);
-  for (std::size_t k = 0; k < config.sensor.tones.size(); ++k)
-    truth.tone_phase_rad.push_back(uniform_phase(rng));
-  std::normal_distribution<double> gauss(0.0, 1.0);
+// The field at every sample as the vehicle's sensor reads it, with its noise; one instance
+// draws all the vector noise from one generator, sample after sample.
+class SensorRun {
+ public:
+  SensorRun(const SimulationConfig& config, std::uint64_t seed, const TrackSamples& track,
+            const std::vector<double>& depth, const std::vector<geomag::FieldNED>& main_field,
+            const DipoleSet& sources, double diurnal_reference_nT, io::DiveLog& log,
+            SimulationTruth& truth)
+      : config_(config),
+        track_(track),
+        depth_(depth),
+        main_field_(main_field),
+        sources_(sources),
+        diurnal_reference_nT_(diurnal_reference_nT),
+        log_(log),
+        truth_(truth),
+        rng_(seed),
+        m_total_(config.sensor.olsen.SP() *
+                 (Eigen::Matrix3d::Identity() + config.vehicle.soft_iron)),
+        o_total_(config.sensor.olsen.SP() * config.vehicle.hard_iron_nT + config.sensor.olsen.O_nT),
+        // Noise maps into the calibrated frame through the equivalent model's inverse (S·P)⁻¹.
+        to_cal_(truth.olsen.SP().inverse()) {
+    std::uniform_real_distribution<double> uniform_phase(0.0, 2 * kPi);
+    for (std::size_t k = 0; k < config.sensor.tones.size(); ++k)
+      truth.tone_phase_rad.push_back(uniform_phase(rng_));
+    for (const Tone& t : config.sensor.tones) tone_cal_.push_back(to_cal_ * t.amplitude_nT);
+  }
 
-  const Eigen::Matrix3d sp = config.sensor.olsen.SP();
-  const Eigen::Matrix3d m_total = sp * (Eigen::Matrix3d::Identity() + config.vehicle.soft_iron);
-  const Eigen::Vector3d o_total = sp * config.vehicle.hard_iron_nT + config.sensor.olsen.O_nT;
-  // Noise maps into the calibrated frame through the equivalent model's inverse (S·P)⁻¹.
-  const Eigen::Matrix3d to_cal = truth.olsen.SP().inverse();
-  std::vector<Eigen::Vector3d> tone_cal;
-  for (const Tone& t : config.sensor.tones) tone_cal.push_back(to_cal * t.amplitude_nT);
+  void run(const Progress* progress) {
+    const std::size_t n = track_.size();
+    for (auto* v : {&truth_.f_true_nT, &truth_.igrf_f_nT, &truth_.anomaly_nT, &truth_.diurnal_nT,
+                    &truth_.clean_x_nT, &truth_.clean_y_nT, &truth_.clean_z_nT, &log_.mag_x_nT,
+                    &log_.mag_y_nT, &log_.mag_z_nT, &log_.temp_degC})
+      v->resize(n);
+    double floor_variance_sum = 0;
+    const std::size_t chunk = 8192;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i % chunk == 0)
+        report(progress, 0.5 + 0.5 * static_cast<double>(i) / n, "field and sensor");
+      floor_variance_sum += sample(i);
+    }
+    truth_.noise_floor_nT = std::sqrt(floor_variance_sum / static_cast<double>(n));
+  }
 
-  for (auto* v : {&truth.f_true_nT, &truth.igrf_f_nT, &truth.anomaly_nT, &truth.diurnal_nT,
-                  &truth.clean_x_nT, &truth.clean_y_nT, &truth.clean_z_nT, &log.mag_x_nT,
-                  &log.mag_y_nT, &log.mag_z_nT, &log.temp_degC})
-    v->resize(n);
-  double floor_variance_sum = 0;
-  const std::size_t chunk = 8192;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i % chunk == 0) report(0.5 + 0.5 * static_cast<double>(i) / n, "field and sensor");
-    const double t = static_cast<double>(i) / rate;
-    const geomag::FieldNED& f = main_field[i];
+  // The scalar reference continues with the normal distribution of the vector noise.
+  std::normal_distribution<double>& gauss() { return gauss_; }
+
+ private:
+  // Fills the sample's readings; returns its noise-floor variance.
+  double sample(std::size_t i) {
+    const double t = static_cast<double>(i) / config_.sample_rate_Hz;
+    const Eigen::Vector3d b_true = trueField(i);
+    const Eigen::Matrix3d r =
+        bodyToNed(track_.heading_rad[i], degToRad(log_.pitch_deg[i]), degToRad(log_.roll_deg[i]));
+    const Eigen::Vector3d h_body = r.transpose() * b_true;
+    const Eigen::Vector3d clean = m_total_ * h_body + o_total_;
+    const Eigen::Vector3d disturbance = sensorDisturbance(t);
+    truth_.clean_x_nT[i] = clean.x();
+    truth_.clean_y_nT[i] = clean.y();
+    truth_.clean_z_nT[i] = clean.z();
+    log_.mag_x_nT[i] = clean.x() + disturbance.x();
+    log_.mag_y_nT[i] = clean.y() + disturbance.y();
+    log_.mag_z_nT[i] = clean.z() + disturbance.z();
+    log_.temp_degC[i] =
+        config_.sensor.temp_degC + kTempDrift_degC * std::sin(2 * kPi * t / kTempDriftPeriod_s);
+    return floorVariance(clean);
+  }
+
+  // The true field vector (NED) at sample i; records its total-field parts in the truth.
+  Eigen::Vector3d trueField(std::size_t i) {
+    const geomag::FieldNED& f = main_field_[i];
     const Eigen::Vector3d b_igrf(f.north_nT, f.east_nT, f.down_nT);
-    const Eigen::Vector3d p(track.north_m[i], track.east_m[i], depth[i]);
-    const Eigen::Vector3d b_anom =
-        sources.field_nT(p) + geologyField_nT(config.geology, p) - truth.geology_reference_ned_nT;
+    const Eigen::Vector3d p(track_.north_m[i], track_.east_m[i], depth_[i]);
+    const Eigen::Vector3d b_anom = sources_.field_nT(p) + geologyField_nT(config_.geology, p) -
+                                   truth_.geology_reference_ned_nT;
     const Eigen::Vector3d b_internal = b_igrf + b_anom;
     const double external_nT =
-        diurnal_nT(config.diurnal, log.time_s[i], log.lon_deg[i]) - diurnal_reference_nT;
+        diurnal_nT(config_.diurnal, log_.time_s[i], log_.lon_deg[i]) - diurnal_reference_nT_;
     const Eigen::Vector3d b_true = b_internal + external_nT * b_igrf.normalized();
     const double f_igrf = b_igrf.norm();
     const double f_internal = b_internal.norm();
-    truth.igrf_f_nT[i] = f_igrf;
-    truth.anomaly_nT[i] = f_internal - f_igrf;
-    truth.f_true_nT[i] = b_true.norm();
-    truth.diurnal_nT[i] = truth.f_true_nT[i] - f_internal;
+    truth_.igrf_f_nT[i] = f_igrf;
+    truth_.anomaly_nT[i] = f_internal - f_igrf;
+    truth_.f_true_nT[i] = b_true.norm();
+    truth_.diurnal_nT[i] = truth_.f_true_nT[i] - f_internal;
+    return b_true;
+  }
 
-    const Eigen::Matrix3d r =
-        bodyToNed(track.heading_rad[i], degToRad(log.pitch_deg[i]), degToRad(log.roll_deg[i]));
-    const Eigen::Vector3d h_body = r.transpose() * b_true;
-    const Eigen::Vector3d clean = m_total * h_body + o_total;
+  Eigen::Vector3d sensorDisturbance(double t) {
+    const std::vector<Tone>& tones = config_.sensor.tones;
     Eigen::Vector3d disturbance;
-    for (int a = 0; a < 3; ++a) disturbance[a] = config.sensor.noise_sigma_nT[a] * gauss(rng);
-    for (std::size_t k = 0; k < config.sensor.tones.size(); ++k)
-      disturbance +=
-          config.sensor.tones[k].amplitude_nT *
-          std::sin(2 * kPi * config.sensor.tones[k].frequency_Hz * t + truth.tone_phase_rad[k]);
-    truth.clean_x_nT[i] = clean.x();
-    truth.clean_y_nT[i] = clean.y();
-    truth.clean_z_nT[i] = clean.z();
-    log.mag_x_nT[i] = clean.x() + disturbance.x();
-    log.mag_y_nT[i] = clean.y() + disturbance.y();
-    log.mag_z_nT[i] = clean.z() + disturbance.z();
-    log.temp_degC[i] =
-        config.sensor.temp_degC + kTempDrift_degC * std::sin(2 * kPi * t / kTempDriftPeriod_s);
+    for (int a = 0; a < 3; ++a) disturbance[a] = config_.sensor.noise_sigma_nT[a] * gauss_(rng_);
+    for (std::size_t k = 0; k < tones.size(); ++k)
+      disturbance += tones[k].amplitude_nT *
+                     std::sin(2 * kPi * tones[k].frequency_Hz * t + truth_.tone_phase_rad[k]);
+    return disturbance;
+  }
 
-    // To first order the total-field error is the calibrated disturbance along the field.
-    const Eigen::Vector3d g = truth.olsen.calibrate(clean).normalized();
+  // To first order the total-field error is the calibrated disturbance along the field.
+  double floorVariance(const Eigen::Vector3d& clean) const {
+    const Eigen::Vector3d g = truth_.olsen.calibrate(clean).normalized();
     double variance = 0;
     for (int a = 0; a < 3; ++a) {
-      const double proj = g.dot(to_cal.col(a)) * config.sensor.noise_sigma_nT[a];
+      const double proj = g.dot(to_cal_.col(a)) * config_.sensor.noise_sigma_nT[a];
       variance += proj * proj;
     }
-    for (const Eigen::Vector3d& tc : tone_cal) variance += 0.5 * g.dot(tc) * g.dot(tc);
-    floor_variance_sum += variance;
+    for (const Eigen::Vector3d& tc : tone_cal_) variance += 0.5 * g.dot(tc) * g.dot(tc);
+    return variance;
   }
-  truth.noise_floor_nT = std::sqrt(floor_variance_sum / static_cast<double>(n));
-  if (config.scalar_reference.enabled) {
-    // A generator of its own, so adding the reference leaves the vector noise unchanged.
-    std::mt19937_64 ref_rng(seed ^ 0x5ca1a5ef5ca1a5efULL);
-    log.f_ref_nT.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-      log.f_ref_nT[i] = truth.f_true_nT[i] + config.scalar_reference.sigma_nT * gauss(ref_rng);
+
+  const SimulationConfig& config_;
+  const TrackSamples& track_;
+  const std::vector<double>& depth_;
+  const std::vector<geomag::FieldNED>& main_field_;
+  const DipoleSet& sources_;
+  const double diurnal_reference_nT_;
+  io::DiveLog& log_;
+  SimulationTruth& truth_;
+  std::mt19937_64 rng_;
+  const Eigen::Matrix3d m_total_;
+  const Eigen::Vector3d o_total_;
+  const Eigen::Matrix3d to_cal_;
+  std::vector<Eigen::Vector3d> tone_cal_;
+  std::normal_distribution<double> gauss_{0.0, 1.0};
+};
+
+// A generator of its own, so adding the reference leaves the vector noise unchanged.
+void addScalarReference(const SimulationConfig& config, std::uint64_t seed,
+                        std::normal_distribution<double>& gauss, const SimulationTruth& truth,
+                        io::DiveLog& log) {
+  std::mt19937_64 ref_rng(seed ^ 0x5ca1a5ef5ca1a5efULL);
+  log.f_ref_nT.resize(truth.f_true_nT.size());
+  for (std::size_t i = 0; i < truth.f_true_nT.size(); ++i)
+    log.f_ref_nT[i] = truth.f_true_nT[i] + config.scalar_reference.sigma_nT * gauss(ref_rng);
+}
+
+}  // namespace
+
+calibration::Olsen9 equivalentOlsen(const SimulationConfig& config) {
+  const Eigen::Matrix3d sp = config.sensor.olsen.SP();
+  const Eigen::Matrix3d m = sp * (Eigen::Matrix3d::Identity() + config.vehicle.soft_iron);
+  const Eigen::Vector3d o = sp * config.vehicle.hard_iron_nT + config.sensor.olsen.O_nT;
+  return calibration::Olsen9::fromAffine(m, o);
+}
+
+SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
+                       const Progress* progress) {
+  validate(config);
+  report(progress, 0.0, "planning the track");
+
+  SimulatedDive dive;
+  dive.config = config;
+  dive.seed = seed;
+  SimulationTruth& truth = dive.truth;
+  truth.olsen = equivalentOlsen(config);
+
+  const DivePlan plan = planDive(config);
+  const double rate = config.sample_rate_Hz;
+  const double spacing_m = config.vehicle.speed_mps / rate;
+  const TrackSamples track = sampleTrack(plan, spacing_m);
+  const SampledPlan sampled{plan, track};
+  const std::size_t n = track.size();
+
+  io::DiveLog& log = dive.log;
+  log.time_s.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    log.time_s[i] = config.start_s + static_cast<double>(i) / rate;
+
+  report(progress, 0.05, "attitude and depth");
+  const std::vector<double> seabed = seabedAlong(config, track);
+  const auto window =
+      static_cast<std::size_t>(std::max(1.0, std::round(config.smoothing_s * rate)));
+  std::vector<double> depth = smooth(depthTarget(config, sampled, seabed), window);
+  const AttitudeShape shape = attitudeShape(config, sampled, window);
+  addPitchRipple(config, shape.wobble_deg, depth);
+  logDepthAndAttitude(config, track, seabed, depth, shape, log);
+
+  const GeographicLib::LocalCartesian local(config.origin_lat_deg, config.origin_lon_deg, 0.0);
+  logPositions(local, track, depth, log);
+  labelProfiles(config, sampled, log, truth);
+
+  report(progress, 0.15, "IGRF-14");
+  const geomag::Igrf& igrf = geomag::Igrf::igrf14();
+  std::vector<geomag::GeodeticPoint> points(n);
+  std::vector<double> years(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    points[i] = {log.lat_deg[i], log.lon_deg[i], -depth[i]};
+    years[i] = decimalYear(log.time_s[i]);
   }
-  report(1.0, "done");
+  const std::vector<geomag::FieldNED> main_field = igrf.field(points, years);
+
+  // Buried sources: induced moments along the main field over the survey.
+  report(progress, 0.45, "buried sources");
+  const geomag::FieldNED centre_field = igrf.field(
+      geomag::GeodeticPoint{log.lat_deg[n / 2], log.lon_deg[n / 2], -depth[n / 2]}, years[n / 2]);
+  const Eigen::Vector3d b_hat =
+      Eigen::Vector3d(centre_field.north_nT, centre_field.east_nT, centre_field.down_nT)
+          .normalized();
+  std::vector<Dipole> dipoles;
+  addPointSources(config, plan, local, b_hat, dipoles);
+  addCables(config, plan, local, b_hat, dipoles);
+  const auto [nmin, nmax] = std::minmax_element(track.north_m.begin(), track.north_m.end());
+  const auto [emin, emax] = std::minmax_element(track.east_m.begin(), track.east_m.end());
+  const DipoleSet sources(dipoles, *nmin, *nmax, *emin, *emax);
+  truth.dipoles = std::move(dipoles);
+  const double diurnal_reference_nT = referToManoeuvre(config, track, depth, log, truth);
+
+  report(progress, 0.5, "field and sensor");
+  SensorRun sensor(config, seed, track, depth, main_field, sources, diurnal_reference_nT, log,
+                   truth);
+  sensor.run(progress);
+  if (config.scalar_reference.enabled) addScalarReference(config, seed, sensor.gauss(), truth, log);
+  report(progress, 1.0, "done");
   return dive;
 }
 
