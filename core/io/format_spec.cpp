@@ -92,32 +92,9 @@ TimeFormat timeFormat(const json& value, const Locator& where) {
   where.fail("format", "time", "expected \"unix\", \"iso\" or \"auto\", got \"" + s + "\"");
 }
 
-}  // namespace
-
-std::string_view channelName(Channel channel) { return kNames[static_cast<std::size_t>(channel)]; }
-
-std::optional<Channel> channelFromName(std::string_view name) {
-  for (std::size_t i = 0; i < kChannelCount; ++i)
-    if (kNames[i] == name) return static_cast<Channel>(i);
-  return std::nullopt;
-}
-
-FormatSpec FormatSpec::spec() {
-  FormatSpec f;
-  for (std::size_t i = 0; i < kChannelCount; ++i) f.columns[i].name = std::string(kNames[i]);
-  return f;
-}
-
-std::optional<Channel> FormatSpec::channelForColumn(std::string_view name) const {
-  for (std::size_t i = 0; i < kChannelCount; ++i)
-    if (columns[i].name == name) return static_cast<Channel>(i);
-  return std::nullopt;
-}
-
-FormatSpec parseFormatSpec(std::string_view text, const std::string& source) {
-  json root;
+json parseJson(std::string_view text, const std::string& source) {
   try {
-    root = json::parse(text.begin(), text.end());
+    return json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
     std::size_t line = 0, col = 0;
     lineColumnAt(text, e.byte > 0 ? e.byte - 1 : 0, line, col);
@@ -141,61 +118,53 @@ FormatSpec parseFormatSpec(std::string_view text, const std::string& source) {
     if (colon != std::string::npos) what = what.substr(colon + 2);
     throw InputError(source, line, col, "format file: " + what);
   }
-  const Locator where(text, source);
-  if (!root.is_object()) throw InputError(source, 1, 1, "format file: expected a JSON object");
+}
 
-  FormatSpec f = FormatSpec::spec();
-  f.source = source;
-  std::array<bool, kChannelCount> named{};
-  for (const auto& [key, value] : root.items()) {
-    if (key == "columns") {
-      if (!value.is_object()) where.fail(key, "", "expected an object of channel: column");
-      for (const auto& [ckey, cvalue] : value.items()) {
-        const auto channel = channelFromName(toLower(ckey));
-        if (!channel)
-          where.fail(ckey, "columns",
-                     "not a docs/spec.md §1 channel (time, lat, lon, depth, "
-                     "altitude, heading, pitch, roll, mag_x, mag_y, mag_z, line, temp, f_ref)");
-        const auto i = static_cast<std::size_t>(*channel);
-        ColumnSpec spec;
-        parseColumn(cvalue, ckey, spec, where);
-        f.columns[i] = spec;
-        named[i] = true;
-      }
-    } else if (key == "delimiter") {
-      f.delimiter = singleChar(value, key, where, ",;\t| ");
-    } else if (key == "decimal") {
-      f.decimal = singleChar(value, key, where, ".,");
-    } else if (key == "time") {
-      auto& tc = f.columns[static_cast<std::size_t>(Channel::time)];
-      if (value.is_object() && value.contains("format"))
-        f.time_format = timeFormat(value["format"], where);
-      if (value.is_string() || (value.is_object() && value.contains("name"))) {
-        parseColumn(value, key, tc, where);
-        named[0] = true;
-      } else if (value.is_object()) {
-        for (const auto& [k, v] : value.items()) {
-          if (k == "scale")
-            tc.scale = number(v, k, key, where);
-          else if (k == "offset")
-            tc.offset = number(v, k, key, where);
-          else if (k != "format")
-            where.fail(k, key, "unknown key (expected name, format, scale, offset)");
-        }
-      } else {
-        where.fail(key, "",
-                   "expected a column name or {\"name\": …, \"format\": \"unix\"|\"iso\"}");
-      }
-    } else {
-      where.fail(key, "", "unknown key (expected columns, delimiter, decimal, time)");
-    }
+// `named` marks the channels whose column the format file names.
+using Named = std::array<bool, kChannelCount>;
+
+void parseColumns(const json& value, const std::string& key, const Locator& where, FormatSpec& f,
+                  Named& named) {
+  if (!value.is_object()) where.fail(key, "", "expected an object of channel: column");
+  for (const auto& [ckey, cvalue] : value.items()) {
+    const auto channel = channelFromName(toLower(ckey));
+    if (!channel)
+      where.fail(ckey, "columns",
+                 "not a docs/spec.md §1 channel (time, lat, lon, depth, "
+                 "altitude, heading, pitch, roll, mag_x, mag_y, mag_z, line, temp, f_ref)");
+    const auto i = static_cast<std::size_t>(*channel);
+    ColumnSpec spec;
+    parseColumn(cvalue, ckey, spec, where);
+    f.columns[i] = spec;
+    named[i] = true;
   }
-  if (f.delimiter != 0 && f.delimiter == f.decimal)
-    where.fail("decimal", "",
-               std::string("the decimal mark cannot be the delimiter '") + f.delimiter + "'");
-  if (f.decimal == ',' && f.delimiter == 0) f.delimiter = ';';
-  // A channel renamed by the format file no longer answers to its docs/spec.md §1 name, and a
-  // custom name takes precedence over the docs/spec.md §1 name of another channel.
+}
+
+void parseTime(const json& value, const std::string& key, const Locator& where, FormatSpec& f,
+               Named& named) {
+  auto& tc = f.columns[static_cast<std::size_t>(Channel::time)];
+  if (value.is_object() && value.contains("format"))
+    f.time_format = timeFormat(value["format"], where);
+  if (value.is_string() || (value.is_object() && value.contains("name"))) {
+    parseColumn(value, key, tc, where);
+    named[0] = true;
+  } else if (value.is_object()) {
+    for (const auto& [k, v] : value.items()) {
+      if (k == "scale")
+        tc.scale = number(v, k, key, where);
+      else if (k == "offset")
+        tc.offset = number(v, k, key, where);
+      else if (k != "format")
+        where.fail(k, key, "unknown key (expected name, format, scale, offset)");
+    }
+  } else {
+    where.fail(key, "", "expected a column name or {\"name\": …, \"format\": \"unix\"|\"iso\"}");
+  }
+}
+
+// A channel renamed by the format file no longer answers to its docs/spec.md §1 name, and a
+// custom name takes precedence over the docs/spec.md §1 name of another channel.
+void resolveColumnNames(FormatSpec& f, const Named& named, const Locator& where) {
   for (std::size_t i = 0; i < kChannelCount; ++i) {
     if (!named[i]) continue;
     for (std::size_t j = 0; j < kChannelCount; ++j)
@@ -207,6 +176,56 @@ FormatSpec parseFormatSpec(std::string_view text, const std::string& source) {
         where.fail(
             std::string(kNames[j]), "columns",
             "column \"" + f.columns[j].name + "\" is already mapped to " + std::string(kNames[i]));
+}
+
+}  // namespace
+
+std::string_view channelName(Channel channel) { return kNames[static_cast<std::size_t>(channel)]; }
+
+std::optional<Channel> channelFromName(std::string_view name) {
+  for (std::size_t i = 0; i < kChannelCount; ++i)
+    if (kNames[i] == name) return static_cast<Channel>(i);
+  return std::nullopt;
+}
+
+FormatSpec FormatSpec::spec() {
+  FormatSpec f;
+  for (std::size_t i = 0; i < kChannelCount; ++i) f.columns[i].name = std::string(kNames[i]);
+  return f;
+}
+
+std::optional<Channel> FormatSpec::channelForColumn(std::string_view name) const {
+  for (std::size_t i = 0; i < kChannelCount; ++i)
+    if (columns[i].name == name) return static_cast<Channel>(i);
+  return std::nullopt;
+}
+
+FormatSpec parseFormatSpec(std::string_view text, const std::string& source) {
+  const json root = parseJson(text, source);
+  const Locator where(text, source);
+  if (!root.is_object()) throw InputError(source, 1, 1, "format file: expected a JSON object");
+
+  FormatSpec f = FormatSpec::spec();
+  f.source = source;
+  Named named{};
+  for (const auto& [key, value] : root.items()) {
+    if (key == "columns") {
+      parseColumns(value, key, where, f, named);
+    } else if (key == "delimiter") {
+      f.delimiter = singleChar(value, key, where, ",;\t| ");
+    } else if (key == "decimal") {
+      f.decimal = singleChar(value, key, where, ".,");
+    } else if (key == "time") {
+      parseTime(value, key, where, f, named);
+    } else {
+      where.fail(key, "", "unknown key (expected columns, delimiter, decimal, time)");
+    }
+  }
+  if (f.delimiter != 0 && f.delimiter == f.decimal)
+    where.fail("decimal", "",
+               std::string("the decimal mark cannot be the delimiter '") + f.delimiter + "'");
+  if (f.decimal == ',' && f.delimiter == 0) f.delimiter = ';';
+  resolveColumnNames(f, named, where);
   return f;
 }
 
