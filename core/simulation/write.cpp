@@ -123,6 +123,70 @@ void writeTruthCsv(const SimulatedDive& dive, std::ostream& out, const Progress*
   w.flush();
 }
 
+namespace {
+
+Json fomsJson(const std::vector<FomInterval>& foms) {
+  Json out = Json::array();
+  for (const FomInterval& f : foms)
+    out.push_back({{"kind", f.kind},
+                   {"start", formatIsoTime(f.start_s, 3)},
+                   {"end", formatIsoTime(f.end_s, 3)},
+                   {"samples", f.last - f.first + 1}});
+  return out;
+}
+
+Json noiseJson(const SimulationConfig& c, const SimulationTruth& t) {
+  Json tones = Json::array();
+  for (std::size_t k = 0; k < c.sensor.tones.size(); ++k)
+    tones.push_back({{"frequency_Hz", c.sensor.tones[k].frequency_Hz},
+                     {"amplitude_nT", vec(c.sensor.tones[k].amplitude_nT)},
+                     {"phase_rad", t.tone_phase_rad[k]}});
+  return {{"sigma_nT", vec(c.sensor.noise_sigma_nT)}, {"tones", tones}};
+}
+
+Json dipolesJson(const std::vector<Dipole>& dipoles) {
+  Json out = Json::array();
+  for (const Dipole& d : dipoles)
+    out.push_back({{"name", d.name},
+                   {"kind", d.kind},
+                   {"lat_deg", d.lat_deg},
+                   {"lon_deg", d.lon_deg},
+                   {"depth_m", d.position_ned_m.z()},
+                   {"north_m", d.position_ned_m.x()},
+                   {"east_m", d.position_ned_m.y()},
+                   {"moment_ned_Am2", vec(d.moment_ned_Am2)}});
+  return out;
+}
+
+Json geologyJson(const std::vector<GeologyWave>& waves) {
+  Json out = Json::array();
+  for (const GeologyWave& g : waves)
+    out.push_back({{"wavelength_m", g.wavelength_m},
+                   {"azimuth_deg", g.azimuth_deg},
+                   {"amplitude_nT", g.amplitude_nT},
+                   {"phase_rad", g.phase_rad}});
+  return out;
+}
+
+Json linesJson(const std::vector<LineTruth>& lines) {
+  Json out = Json::array();
+  for (const LineTruth& l : lines)
+    out.push_back({{"name", l.name},
+                   {"kind", l.tie ? "tie" : "survey"},
+                   {"heading_deg", l.heading_deg},
+                   {"start",
+                    {{"time", formatIsoTime(l.start_s, 3)},
+                     {"lat_deg", l.start_lat_deg},
+                     {"lon_deg", l.start_lon_deg}}},
+                   {"end",
+                    {{"time", formatIsoTime(l.end_s, 3)},
+                     {"lat_deg", l.end_lat_deg},
+                     {"lon_deg", l.end_lon_deg}}}});
+  return out;
+}
+
+}  // namespace
+
 std::string truthJson(const SimulatedDive& dive) {
   const SimulationConfig& c = dive.config;
   const SimulationTruth& t = dive.truth;
@@ -135,12 +199,7 @@ std::string truthJson(const SimulatedDive& dive) {
   j["start"] = formatIsoTime(dive.log.time_s.front(), 3);
   j["end"] = formatIsoTime(dive.log.time_s.back(), 3);
   j["origin"] = {{"lat_deg", c.origin_lat_deg}, {"lon_deg", c.origin_lon_deg}};
-  j["foms"] = Json::array();
-  for (const FomInterval& f : t.foms)
-    j["foms"].push_back({{"kind", f.kind},
-                         {"start", formatIsoTime(f.start_s, 3)},
-                         {"end", formatIsoTime(f.end_s, 3)},
-                         {"samples", f.last - f.first + 1}});
+  j["foms"] = fomsJson(t.foms);
 
   // The parameters a perfect scalar calibration recovers, as in params.json (docs/spec.md §3).
   j["model"] = "olsen9";
@@ -150,53 +209,17 @@ std::string truthJson(const SimulatedDive& dive) {
                   {"hard_iron_nT", vec(c.vehicle.hard_iron_nT)},
                   {"model", "H_mes = S P ((I + soft_iron) H_body + hard_iron_nT) + O + noise"}};
   j["sensor"] = calibration::displayJson<Json>(c.sensor.olsen);
-  Json tones = Json::array();
-  for (std::size_t k = 0; k < c.sensor.tones.size(); ++k)
-    tones.push_back({{"frequency_Hz", c.sensor.tones[k].frequency_Hz},
-                     {"amplitude_nT", vec(c.sensor.tones[k].amplitude_nT)},
-                     {"phase_rad", t.tone_phase_rad[k]}});
-  j["noise"] = {{"sigma_nT", vec(c.sensor.noise_sigma_nT)}, {"tones", tones}};
+  j["noise"] = noiseJson(c, t);
   j["noise_floor_nT"] = t.noise_floor_nT;
-
-  Json dipoles = Json::array();
-  for (const Dipole& d : t.dipoles)
-    dipoles.push_back({{"name", d.name},
-                       {"kind", d.kind},
-                       {"lat_deg", d.lat_deg},
-                       {"lon_deg", d.lon_deg},
-                       {"depth_m", d.position_ned_m.z()},
-                       {"north_m", d.position_ned_m.x()},
-                       {"east_m", d.position_ned_m.y()},
-                       {"moment_ned_Am2", vec(d.moment_ned_Am2)}});
-  j["dipoles"] = dipoles;
-  Json geology = Json::array();
-  for (const GeologyWave& g : c.geology)
-    geology.push_back({{"wavelength_m", g.wavelength_m},
-                       {"azimuth_deg", g.azimuth_deg},
-                       {"amplitude_nT", g.amplitude_nT},
-                       {"phase_rad", g.phase_rad}});
-  j["geology"] = geology;
+  j["dipoles"] = dipolesJson(t.dipoles);
+  j["geology"] = geologyJson(c.geology);
   j["geology_reference_ned_nT"] = vec(t.geology_reference_ned_nT);
   j["diurnal"] = {{"amplitude_24h_nT", c.diurnal.amplitude_24h_nT},
                   {"amplitude_12h_nT", c.diurnal.amplitude_12h_nT},
                   {"zero_at", formatIsoTime(t.diurnal_reference_s, 3)}};
   if (c.scalar_reference.enabled)
     j["scalar_reference"] = {{"column", "f_ref"}, {"sigma_nT", c.scalar_reference.sigma_nT}};
-
-  Json lines = Json::array();
-  for (const LineTruth& l : t.lines)
-    lines.push_back({{"name", l.name},
-                     {"kind", l.tie ? "tie" : "survey"},
-                     {"heading_deg", l.heading_deg},
-                     {"start",
-                      {{"time", formatIsoTime(l.start_s, 3)},
-                       {"lat_deg", l.start_lat_deg},
-                       {"lon_deg", l.start_lon_deg}}},
-                     {"end",
-                      {{"time", formatIsoTime(l.end_s, 3)},
-                       {"lat_deg", l.end_lat_deg},
-                       {"lon_deg", l.end_lon_deg}}}});
-  j["lines"] = lines;
+  j["lines"] = linesJson(t.lines);
   j["survey"] = {{"lines", c.survey.lines},
                  {"line_length_m", c.survey.line_length_m},
                  {"line_spacing_m", c.survey.line_spacing_m},
