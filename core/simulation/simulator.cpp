@@ -375,7 +375,8 @@ class SensorRun {
     truth_.noise_floor_nT = std::sqrt(floor_variance_sum / static_cast<double>(n));
   }
 
-  // The scalar reference continues with the normal distribution of the vector noise.
+  // The scalar reference draws through this same distribution: it may hold a spare value left
+  // by the vector noise, which the reference's first draw takes.
   std::normal_distribution<double>& gauss() { return gauss_; }
 
  private:
