@@ -80,10 +80,7 @@ double snapToEnds(double s) {
   return s;
 }
 
-}  // namespace
-
-CrossoverResult findCrossovers(const TrackColumns& c, const std::string& field_name,
-                               const Progress* progress) {
+void checkColumns(const TrackColumns& c, const std::string& field_name) {
   if (!c.time_s || !c.lat_deg || !c.lon_deg || !c.line || !c.line_names || !c.value) {
     throw Error("crossovers: a column is missing");
   }
@@ -99,138 +96,197 @@ CrossoverResult findCrossovers(const TrackColumns& c, const std::string& field_n
     }
   }
   if (n > std::numeric_limits<std::uint32_t>::max()) throw Error("crossovers: too many samples");
+}
 
+/// The segments of the profiles and their extent.
+struct Segments {
+  /// Segment k joins samples first[k] and first[k] + 1 of the same profile.
+  std::vector<std::uint32_t> first;
+  double x_min, y_min, x_max, y_max, length_sum_m;
+};
+
+Segments findSegments(const Plane& plane, const std::vector<std::int32_t>& line) {
+  const std::vector<double>& x = plane.x_m;
+  const std::vector<double>& y = plane.y_m;
+  const std::size_t n = line.size();
+  Segments s;
+  s.first.reserve(n);
+  s.x_min = std::numeric_limits<double>::infinity();
+  s.y_min = s.x_min;
+  s.x_max = -s.x_min;
+  s.y_max = -s.x_min;
+  s.length_sum_m = 0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (line[i] < 0 || line[i + 1] != line[i] || !std::isfinite(x[i]) || !std::isfinite(x[i + 1])) {
+      continue;
+    }
+    s.first.push_back(static_cast<std::uint32_t>(i));
+    s.x_min = std::min({s.x_min, x[i], x[i + 1]});
+    s.x_max = std::max({s.x_max, x[i], x[i + 1]});
+    s.y_min = std::min({s.y_min, y[i], y[i + 1]});
+    s.y_max = std::max({s.y_max, y[i], y[i + 1]});
+    const double dx = x[i + 1] - x[i], dy = y[i + 1] - y[i];
+    s.length_sum_m += std::sqrt(dx * dx + dy * dy);
+  }
+  return s;
+}
+
+// About one segment per cell and cells a few segments long: a bucket then holds a handful
+// of segments, and only buckets where profiles meet hold segments of two of them.
+Grid gridOver(const Segments& s) {
+  Grid grid;
+  grid.x_min = s.x_min;
+  grid.y_min = s.y_min;
+  const double width_m = std::max(s.x_max - s.x_min, 1e-3);
+  const double height_m = std::max(s.y_max - s.y_min, 1e-3);
+  const double nseg = static_cast<double>(s.first.size());
+  constexpr double kMaxCellsPerAxis = 8192;
+  grid.cell_m = std::max({std::sqrt(width_m * height_m / nseg), 4.0 * s.length_sum_m / nseg,
+                          width_m / kMaxCellsPerAxis, height_m / kMaxCellsPerAxis, 1e-6});
+  grid.nx = static_cast<std::int64_t>(width_m / grid.cell_m) + 1;
+  grid.ny = static_cast<std::int64_t>(height_m / grid.cell_m) + 1;
+  return grid;
+}
+
+/// The projected samples, their profiles and the grid of cells their segments are put in.
+struct Tracks {
+  const std::vector<double>& x;
+  const std::vector<double>& y;
+  const std::vector<std::int32_t>& line;
+  std::size_t n;
+  Grid grid;
+
+  CellBox box(std::uint32_t i) const {
+    return CellBox{grid.cx(std::min(x[i], x[i + 1])), grid.cy(std::min(y[i], y[i + 1])),
+                   grid.cx(std::max(x[i], x[i + 1])), grid.cy(std::max(y[i], y[i + 1]))};
+  }
+
+  // A segment's parameter range is [0, 1) so that a crossing at a shared sample is found once,
+  // except on a profile's last segment, which keeps its end point.
+  bool lastOfRun(std::uint32_t i) const {
+    return i + 2 >= n || line[i + 2] != line[i] || !std::isfinite(x[i + 2]);
+  }
+};
+
+/// Buckets in compressed rows: counts, prefix sums, then the segment ids.
+struct Buckets {
+  std::vector<std::uint32_t> start, ids;
+};
+
+Buckets bucketSegments(const Tracks& tracks, const std::vector<std::uint32_t>& seg) {
+  const Grid& grid = tracks.grid;
+  const std::size_t ncells = static_cast<std::size_t>(grid.nx * grid.ny);
+  Buckets b;
+  std::vector<std::uint32_t>& start = b.start;
+  start.assign(ncells + 1, 0);
+  for (std::uint32_t i : seg) {
+    const CellBox box = tracks.box(i);
+    for (std::int64_t iy = box.iy0; iy <= box.iy1; ++iy)
+      for (std::int64_t ix = box.ix0; ix <= box.ix1; ++ix) ++start[iy * grid.nx + ix + 1];
+  }
+  for (std::size_t k = 0; k < ncells; ++k) start[k + 1] += start[k];
+  b.ids.resize(start[ncells]);
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::uint32_t i : seg) {
+    const CellBox box = tracks.box(i);
+    for (std::int64_t iy = box.iy0; iy <= box.iy1; ++iy)
+      for (std::int64_t ix = box.ix0; ix <= box.ix1; ++ix) b.ids[fill[iy * grid.nx + ix]++] = i;
+  }
+  return b;
+}
+
+// Adds the crossing of segment i (of the profile with the lower id) and segment j, if they cross.
+void intersect(const TrackColumns& c, const Tracks& tracks, std::uint32_t i, std::uint32_t j,
+               CrossoverResult& result) {
+  const std::vector<double>& x = tracks.x;
+  const std::vector<double>& y = tracks.y;
+  const double rx = x[i + 1] - x[i], ry = y[i + 1] - y[i];
+  const double sx = x[j + 1] - x[j], sy = y[j + 1] - y[j];
+  const double denom = cross(rx, ry, sx, sy);
+  if (!(denom * denom > kMinSinAngle * kMinSinAngle * (rx * rx + ry * ry) * (sx * sx + sy * sy))) {
+    return;
+  }
+  const double qx = x[j] - x[i], qy = y[j] - y[i];
+  const double ta = snapToEnds(cross(qx, qy, sx, sy) / denom);
+  const double tb = snapToEnds(cross(qx, qy, rx, ry) / denom);
+  if (ta < 0 || tb < 0) return;
+  if (ta >= 1 && !(ta == 1 && tracks.lastOfRun(i))) return;
+  if (tb >= 1 && !(tb == 1 && tracks.lastOfRun(j))) return;
+  const std::vector<double>& v = *c.value;
+  const double va = v[i] + ta * (v[i + 1] - v[i]);
+  const double vb = v[j] + tb * (v[j + 1] - v[j]);
+  if (!std::isfinite(va) || !std::isfinite(vb)) {
+    ++result.skipped_nan;
+    return;
+  }
+  const std::vector<double>& t = *c.time_s;
+  const std::vector<double>& lat = *c.lat_deg;
+  const std::vector<double>& lon = *c.lon_deg;
+  Crossing xo;
+  xo.time_a_s = t[i] + ta * (t[i + 1] - t[i]);
+  xo.time_b_s = t[j] + tb * (t[j + 1] - t[j]);
+  xo.line_a = tracks.line[i];
+  xo.line_b = tracks.line[j];
+  xo.lat_deg = lat[i] + ta * (lat[i + 1] - lat[i]);
+  xo.lon_deg = lon[i] + ta * (lon[i + 1] - lon[i]);
+  xo.value_a = va;
+  xo.value_b = vb;
+  result.crossings.push_back(xo);
+}
+
+void intersectCell(const TrackColumns& c, const Tracks& tracks, const Buckets& buckets,
+                   std::size_t cell, CrossoverResult& result) {
+  const std::uint32_t lo = buckets.start[cell], hi = buckets.start[cell + 1];
+  if (hi - lo < 2) return;
+  const std::vector<std::int32_t>& line = tracks.line;
+  const auto cell_x = static_cast<std::int64_t>(cell) % tracks.grid.nx;
+  const auto cell_y = static_cast<std::int64_t>(cell) / tracks.grid.nx;
+  for (std::uint32_t p = lo; p < hi; ++p) {
+    for (std::uint32_t q = p + 1; q < hi; ++q) {
+      std::uint32_t i = buckets.ids[p], j = buckets.ids[q];
+      if (line[i] == line[j]) continue;
+      if (line[i] > line[j]) std::swap(i, j);
+      const CellBox bi = tracks.box(i), bj = tracks.box(j);
+      // A pair sharing several cells is examined only in the first cell both boxes cover.
+      if (std::max(bi.ix0, bj.ix0) != cell_x || std::max(bi.iy0, bj.iy0) != cell_y) continue;
+      intersect(c, tracks, i, j, result);
+    }
+  }
+}
+
+void sortCrossings(std::vector<Crossing>& crossings) {
+  std::sort(crossings.begin(), crossings.end(), [](const Crossing& a, const Crossing& b) {
+    if (a.line_a != b.line_a) return a.line_a < b.line_a;
+    if (a.line_b != b.line_b) return a.line_b < b.line_b;
+    return a.time_a_s < b.time_a_s;
+  });
+}
+
+}  // namespace
+
+CrossoverResult findCrossovers(const TrackColumns& c, const std::string& field_name,
+                               const Progress* progress) {
+  checkColumns(c, field_name);
   CrossoverResult result;
   result.field = field_name;
   result.line_names = *c.line_names;
 
   const Plane plane = project(c, progress);
-  const std::vector<double>& x = plane.x_m;
-  const std::vector<double>& y = plane.y_m;
-  const std::vector<std::int32_t>& line = *c.line;
-
-  // Segment k joins samples seg[k] and seg[k] + 1 of the same profile.
-  std::vector<std::uint32_t> seg;
-  seg.reserve(n);
-  double x_min = std::numeric_limits<double>::infinity(), y_min = x_min;
-  double x_max = -x_min, y_max = -x_min, length_sum_m = 0;
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    if (line[i] < 0 || line[i + 1] != line[i] || !std::isfinite(x[i]) || !std::isfinite(x[i + 1])) {
-      continue;
-    }
-    seg.push_back(static_cast<std::uint32_t>(i));
-    x_min = std::min({x_min, x[i], x[i + 1]});
-    x_max = std::max({x_max, x[i], x[i + 1]});
-    y_min = std::min({y_min, y[i], y[i + 1]});
-    y_max = std::max({y_max, y[i], y[i + 1]});
-    const double dx = x[i + 1] - x[i], dy = y[i + 1] - y[i];
-    length_sum_m += std::sqrt(dx * dx + dy * dy);
-  }
-  if (seg.empty()) return result;
-
-  // About one segment per cell and cells a few segments long: a bucket then holds a handful
-  // of segments, and only buckets where profiles meet hold segments of two of them.
-  Grid grid;
-  grid.x_min = x_min;
-  grid.y_min = y_min;
-  const double width_m = std::max(x_max - x_min, 1e-3), height_m = std::max(y_max - y_min, 1e-3);
-  const double nseg = static_cast<double>(seg.size());
-  constexpr double kMaxCellsPerAxis = 8192;
-  grid.cell_m = std::max({std::sqrt(width_m * height_m / nseg), 4.0 * length_sum_m / nseg,
-                          width_m / kMaxCellsPerAxis, height_m / kMaxCellsPerAxis, 1e-6});
-  grid.nx = static_cast<std::int64_t>(width_m / grid.cell_m) + 1;
-  grid.ny = static_cast<std::int64_t>(height_m / grid.cell_m) + 1;
-
-  auto box = [&](std::uint32_t i) {
-    return CellBox{grid.cx(std::min(x[i], x[i + 1])), grid.cy(std::min(y[i], y[i + 1])),
-                   grid.cx(std::max(x[i], x[i + 1])), grid.cy(std::max(y[i], y[i + 1]))};
-  };
-
-  // Buckets in compressed rows: counts, prefix sums, then the segment ids.
-  const std::size_t ncells = static_cast<std::size_t>(grid.nx * grid.ny);
-  std::vector<std::uint32_t> start(ncells + 1, 0);
-  for (std::uint32_t i : seg) {
-    const CellBox b = box(i);
-    for (std::int64_t iy = b.iy0; iy <= b.iy1; ++iy)
-      for (std::int64_t ix = b.ix0; ix <= b.ix1; ++ix) ++start[iy * grid.nx + ix + 1];
-  }
-  for (std::size_t k = 0; k < ncells; ++k) start[k + 1] += start[k];
-  std::vector<std::uint32_t> bucket(start[ncells]);
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::uint32_t i : seg) {
-      const CellBox b = box(i);
-      for (std::int64_t iy = b.iy0; iy <= b.iy1; ++iy)
-        for (std::int64_t ix = b.ix0; ix <= b.ix1; ++ix) bucket[fill[iy * grid.nx + ix]++] = i;
-    }
-  }
+  const Segments segments = findSegments(plane, *c.line);
+  if (segments.first.empty()) return result;
+  const Tracks tracks{plane.x_m, plane.y_m, *c.line, c.time_s->size(), gridOver(segments)};
+  const Buckets buckets = bucketSegments(tracks, segments.first);
   if (progress) progress->update(0.5, "intersecting");
 
-  // A segment's parameter range is [0, 1) so that a crossing at a shared sample is found once,
-  // except on a profile's last segment, which keeps its end point.
-  auto lastOfRun = [&](std::uint32_t i) {
-    return i + 2 >= n || line[i + 2] != line[i] || !std::isfinite(x[i + 2]);
-  };
-  const std::vector<double>& t = *c.time_s;
-  const std::vector<double>& v = *c.value;
-  const std::vector<double>& lat = *c.lat_deg;
-  const std::vector<double>& lon = *c.lon_deg;
-
+  const std::size_t ncells = buckets.start.size() - 1;
   const std::size_t report_every = std::max<std::size_t>(ncells / 20, 1);
   for (std::size_t cell = 0; cell < ncells; ++cell) {
     if (cell % report_every == 0 && progress) {
       progress->update(0.5 + 0.5 * double(cell) / double(ncells), "intersecting");
     }
-    const std::uint32_t lo = start[cell], hi = start[cell + 1];
-    if (hi - lo < 2) continue;
-    const auto cell_x = static_cast<std::int64_t>(cell) % grid.nx;
-    const auto cell_y = static_cast<std::int64_t>(cell) / grid.nx;
-    for (std::uint32_t p = lo; p < hi; ++p) {
-      for (std::uint32_t q = p + 1; q < hi; ++q) {
-        std::uint32_t i = bucket[p], j = bucket[q];
-        if (line[i] == line[j]) continue;
-        if (line[i] > line[j]) std::swap(i, j);
-        const CellBox bi = box(i), bj = box(j);
-        // A pair sharing several cells is examined only in the first cell both boxes cover.
-        if (std::max(bi.ix0, bj.ix0) != cell_x || std::max(bi.iy0, bj.iy0) != cell_y) continue;
-        const double rx = x[i + 1] - x[i], ry = y[i + 1] - y[i];
-        const double sx = x[j + 1] - x[j], sy = y[j + 1] - y[j];
-        const double denom = cross(rx, ry, sx, sy);
-        if (!(denom * denom >
-              kMinSinAngle * kMinSinAngle * (rx * rx + ry * ry) * (sx * sx + sy * sy))) {
-          continue;
-        }
-        const double qx = x[j] - x[i], qy = y[j] - y[i];
-        const double ta = snapToEnds(cross(qx, qy, sx, sy) / denom);
-        const double tb = snapToEnds(cross(qx, qy, rx, ry) / denom);
-        if (ta < 0 || tb < 0) continue;
-        if (ta >= 1 && !(ta == 1 && lastOfRun(i))) continue;
-        if (tb >= 1 && !(tb == 1 && lastOfRun(j))) continue;
-        const double va = v[i] + ta * (v[i + 1] - v[i]);
-        const double vb = v[j] + tb * (v[j + 1] - v[j]);
-        if (!std::isfinite(va) || !std::isfinite(vb)) {
-          ++result.skipped_nan;
-          continue;
-        }
-        Crossing xo;
-        xo.time_a_s = t[i] + ta * (t[i + 1] - t[i]);
-        xo.time_b_s = t[j] + tb * (t[j + 1] - t[j]);
-        xo.line_a = line[i];
-        xo.line_b = line[j];
-        xo.lat_deg = lat[i] + ta * (lat[i + 1] - lat[i]);
-        xo.lon_deg = lon[i] + ta * (lon[i + 1] - lon[i]);
-        xo.value_a = va;
-        xo.value_b = vb;
-        result.crossings.push_back(xo);
-      }
-    }
+    intersectCell(c, tracks, buckets, cell, result);
   }
-  std::sort(result.crossings.begin(), result.crossings.end(),
-            [](const Crossing& a, const Crossing& b) {
-              if (a.line_a != b.line_a) return a.line_a < b.line_a;
-              if (a.line_b != b.line_b) return a.line_b < b.line_b;
-              return a.time_a_s < b.time_a_s;
-            });
+  sortCrossings(result.crossings);
   if (progress) progress->update(1.0, "intersecting");
   return result;
 }
