@@ -93,20 +93,18 @@ std::vector<StraightRun> onSurveyAxes(const std::vector<StraightRun>& runs,
   return kept;
 }
 
-}  // namespace
+/// The samples in local east/north metres, cut into contiguous blocks, with their course.
+struct Track {
+  std::vector<double> x, y;
+  std::vector<bool> ok;
+  std::vector<std::size_t> block;
+  std::vector<double> ce, cn;  ///< course unit vector, east and north; NaN where unknown
+};
 
-Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<double>& lat_deg,
-                        const std::vector<double>& lon_deg, const std::vector<double>& pitch_deg,
-                        const ProfileOptions& options) {
-  const std::size_t n = time_s.size();
-  if (lat_deg.size() != n || lon_deg.size() != n) {
-    throw Error("profile detection needs lat and lon for every sample");
-  }
-  if (!pitch_deg.empty() && pitch_deg.size() != n)
-    throw Error("profile detection: pitch has the wrong length");
-  Profiles p;
-  p.line.assign(n, -1);
-  // Local east/north metres about the first fix.
+// Local east/north metres about the first fix; false when there is no fix.
+bool projectAboutFirstFix(const std::vector<double>& lat_deg, const std::vector<double>& lon_deg,
+                          Track& track) {
+  const std::size_t n = lat_deg.size();
   double lat0 = NAN, lon0 = NAN;
   for (std::size_t i = 0; i < n && !std::isfinite(lat0); ++i) {
     if (std::isfinite(lat_deg[i]) && std::isfinite(lon_deg[i])) {
@@ -114,29 +112,45 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
       lon0 = lon_deg[i];
     }
   }
-  if (!std::isfinite(lat0)) return p;
-  std::vector<double> x, y;
-  geodesy::LocalProjection(lat0, lon0).toLocal(lat_deg, lon_deg, x, y);
-  std::vector<bool> ok(n);
+  if (!std::isfinite(lat0)) return false;
+  geodesy::LocalProjection(lat0, lon0).toLocal(lat_deg, lon_deg, track.x, track.y);
+  return true;
+}
+
+// Contiguous blocks (no gap, no missing fix); the course is formed only within a block.
+void splitIntoBlocks(const std::vector<double>& time_s, double max_step_s, Track& track) {
+  const std::size_t n = time_s.size();
+  const std::vector<double>& x = track.x;
+  const std::vector<double>& y = track.y;
+  std::vector<bool>& ok = track.ok;
+  ok.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     ok[i] = std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(time_s[i]);
   }
-  // Contiguous blocks (no gap, no missing fix); the course is formed only within a block.
-  std::vector<std::size_t> block(n, 0);
+  track.block.assign(n, 0);
   std::size_t b = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!ok[i] || (i > 0 && (!ok[i - 1] || time_s[i] - time_s[i - 1] > options.max_step_s))) ++b;
-    block[i] = b;
+    if (!ok[i] || (i > 0 && (!ok[i - 1] || time_s[i] - time_s[i - 1] > max_step_s))) ++b;
+    track.block[i] = b;
   }
-  // Course unit vector per sample: from the sample half a baseline behind to the one half a
-  // baseline ahead (two pointers along the cumulative distance).
+}
+
+// Course unit vector per sample: from the sample half a baseline behind to the one half a
+// baseline ahead (two pointers along the cumulative distance).
+void findCourses(double course_baseline_m, Track& track) {
+  const std::vector<double>& x = track.x;
+  const std::vector<double>& y = track.y;
+  const std::vector<bool>& ok = track.ok;
+  const std::vector<std::size_t>& block = track.block;
+  const std::size_t n = ok.size();
   std::vector<double> dist(n, 0.0);
   for (std::size_t i = 1; i < n; ++i) {
     dist[i] =
         dist[i - 1] + (ok[i] && ok[i - 1] ? std::hypot(x[i] - x[i - 1], y[i] - y[i - 1]) : 0.0);
   }
-  const double half = 0.5 * options.course_baseline_m;
-  std::vector<double> ce(n, NAN), cn(n, NAN);
+  const double half = 0.5 * course_baseline_m;
+  track.ce.assign(n, NAN);
+  track.cn.assign(n, NAN);
   std::size_t lo = 0, hi = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!ok[i]) continue;
@@ -146,34 +160,50 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
     while (hi + 1 < n && block[hi + 1] == block[i] && dist[hi] - dist[i] < half) ++hi;
     const double de = x[hi] - x[lo], dn = y[hi] - y[lo];
     const double len = std::hypot(de, dn);
-    if (len >= 0.5 * options.course_baseline_m) {
-      ce[i] = de / len;
-      cn[i] = dn / len;
+    if (len >= 0.5 * course_baseline_m) {
+      track.ce[i] = de / len;
+      track.cn[i] = dn / len;
     }
   }
+}
+
+// Trims the ends that deviate from the final mean course (the run may have begun in the last
+// degrees of a turn), then applies the length and duration thresholds.
+void acceptRun(const Track& track, const std::vector<double>& time_s, const ProfileOptions& options,
+               double cos_spread, std::size_t first, std::size_t last,
+               std::vector<StraightRun>& runs) {
+  const std::vector<double>& x = track.x;
+  const std::vector<double>& y = track.y;
+  const std::vector<double>& ce = track.ce;
+  const std::vector<double>& cn = track.cn;
+  double se = 0, sn = 0;
+  for (std::size_t k = first; k <= last; ++k) {
+    se += ce[k];
+    sn += cn[k];
+  }
+  const double norm = std::hypot(se, sn);
+  se /= norm;
+  sn /= norm;
+  while (first < last && ce[first] * se + cn[first] * sn < cos_spread) ++first;
+  while (last > first && ce[last] * se + cn[last] * sn < cos_spread) --last;
+  const double length = std::hypot(x[last] - x[first], y[last] - y[first]);
+  if (length < options.min_length_m || time_s[last] - time_s[first] < options.min_duration_s) {
+    return;
+  }
+  const double axis =
+      std::fmod(radToDeg(std::atan2(x[last] - x[first], y[last] - y[first])) + 360.0, 180.0);
+  runs.push_back({first, last, axis, length, x[first], y[first], x[last], y[last]});
+}
+
+std::vector<StraightRun> straightRuns(const Track& track, const std::vector<double>& time_s,
+                                      const std::vector<double>& pitch_deg,
+                                      const ProfileOptions& options) {
+  const std::vector<double>& ce = track.ce;
+  const std::vector<double>& cn = track.cn;
+  const std::vector<std::size_t>& block = track.block;
+  const std::size_t n = time_s.size();
   const double cos_spread = std::cos(degToRad(options.max_spread_deg));
   std::vector<StraightRun> runs;
-  auto accept = [&](std::size_t first, std::size_t last) {
-    // Trim the ends that deviate from the final mean course (the run may have begun in the
-    // last degrees of a turn), then apply the length and duration thresholds.
-    double se = 0, sn = 0;
-    for (std::size_t k = first; k <= last; ++k) {
-      se += ce[k];
-      sn += cn[k];
-    }
-    const double norm = std::hypot(se, sn);
-    se /= norm;
-    sn /= norm;
-    while (first < last && ce[first] * se + cn[first] * sn < cos_spread) ++first;
-    while (last > first && ce[last] * se + cn[last] * sn < cos_spread) --last;
-    const double length = std::hypot(x[last] - x[first], y[last] - y[first]);
-    if (length < options.min_length_m || time_s[last] - time_s[first] < options.min_duration_s) {
-      return;
-    }
-    const double axis =
-        std::fmod(radToDeg(std::atan2(x[last] - x[first], y[last] - y[first])) + 360.0, 180.0);
-    runs.push_back({first, last, axis, length, x[first], y[first], x[last], y[last]});
-  };
   // NaN pitch does not end a run: pitch is a side channel, the track is the evidence.
   auto level = [&](std::size_t k) {
     return pitch_deg.empty() || !(std::abs(pitch_deg[k]) > options.max_pitch_deg);
@@ -193,9 +223,30 @@ Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<dou
       sn += cn[j];
       ++j;
     }
-    accept(i, j - 1);
+    acceptRun(track, time_s, options, cos_spread, i, j - 1, runs);
     i = j;
   }
+  return runs;
+}
+
+}  // namespace
+
+Profiles detectProfiles(const std::vector<double>& time_s, const std::vector<double>& lat_deg,
+                        const std::vector<double>& lon_deg, const std::vector<double>& pitch_deg,
+                        const ProfileOptions& options) {
+  const std::size_t n = time_s.size();
+  if (lat_deg.size() != n || lon_deg.size() != n) {
+    throw Error("profile detection needs lat and lon for every sample");
+  }
+  if (!pitch_deg.empty() && pitch_deg.size() != n)
+    throw Error("profile detection: pitch has the wrong length");
+  Profiles p;
+  p.line.assign(n, -1);
+  Track track;
+  if (!projectAboutFirstFix(lat_deg, lon_deg, track)) return p;
+  splitIntoBlocks(time_s, options.max_step_s, track);
+  findCourses(options.course_baseline_m, track);
+  std::vector<StraightRun> runs = straightRuns(track, time_s, pitch_deg, options);
   if (options.survey_axes_only) runs = onSurveyAxes(runs, options);
   for (const StraightRun& run : runs) {
     const auto id = static_cast<std::int32_t>(p.names.size());
