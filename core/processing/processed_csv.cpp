@@ -31,6 +31,220 @@ std::string csvCell(const std::string& text) {
   return q + '"';
 }
 
+/// The header row: the lower-case column names and where each is.
+struct Header {
+  std::size_t number = 0;
+  std::vector<std::string> names;
+  std::unordered_map<std::string, std::size_t> index;
+
+  std::size_t require(const std::string& path, const std::string& name) const {
+    const auto it = index.find(name);
+    if (it == index.end()) {
+      throw InputError(path, number, 0, "missing column \"" + name + "\" (docs/spec.md §4)");
+    }
+    return it->second;
+  }
+};
+
+Header readHeader(io::LineReader& reader, const std::string& path, std::vector<io::Field>& cells) {
+  std::optional<io::TextLine> header;
+  while ((header = reader.next())) {
+    const std::string_view t = io::trim(header->text);
+    if (!t.empty() && t.front() != '#') break;
+  }
+  if (!header) throw InputError(path, 0, 0, "empty file: no header row");
+  if (header->too_long) throw InputError(path, header->number, 0, "header line too long");
+
+  Header h;
+  h.number = header->number;
+  io::splitFields(header->text, ',', cells);
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const std::string name = io::toLower(io::unquote(cells[c]));
+    if (name.empty()) throw InputError(path, header->number, c + 1, "empty column name");
+    if (!h.index.emplace(name, c).second) {
+      throw InputError(path, header->number, c + 1, "duplicate column \"" + name + "\"");
+    }
+    h.names.push_back(name);
+  }
+  return h;
+}
+
+/// Where the columns of docs/spec.md §4 and the survey's fields are in a row.
+struct Layout {
+  std::size_t time, lat, lon, depth, line;
+  std::vector<std::size_t> field_col;
+};
+
+// Field columns: the five of docs/spec.md §4 first, then the extra columns in file order.
+Layout layoutOf(const Header& header, const std::string& path, ProcessedSurvey& s) {
+  Layout l;
+  l.time = header.require(path, "time");
+  l.lat = header.require(path, "lat");
+  l.lon = header.require(path, "lon");
+  l.depth = header.require(path, "depth");
+  l.line = header.require(path, "line");
+  for (const char* f : kSpecFields) {
+    l.field_col.push_back(header.require(path, f));
+    s.field_names.push_back(f);
+  }
+  const std::vector<std::string>& names = header.names;
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    bool known = false;
+    for (const char* n : kLeading) known = known || names[c] == n;
+    for (const char* n : kSpecFields) known = known || names[c] == n;
+    if (!known) {
+      l.field_col.push_back(c);
+      s.field_names.push_back(names[c]);
+    }
+  }
+  return l;
+}
+
+/// One data row split into cells, read against the header.
+struct Row {
+  const std::vector<io::Field>& cells;
+  const Header& header;
+  const std::string& path;
+  std::size_t line_number;
+
+  double value(std::size_t c, bool allow_empty) const {
+    const std::string_view t = cells[c].text;
+    double v = NAN;
+    if (t.empty() && allow_empty) return v;
+    if (!io::parseWholeNumber(t, v)) {
+      throw InputError(path, line_number, c + 1,
+                       "\"" + std::string(t.substr(0, 40)) + "\" in column " + header.names[c] +
+                           " is not a number");
+    }
+    return v;
+  }
+};
+
+double timeOf(const Row& row, std::size_t c_time) {
+  const std::string_view tt = row.cells[c_time].text;
+  double t = NAN;
+  if (!io::parseWholeNumber(tt, t)) {
+    const auto iso = parseIsoTime(tt);
+    if (!iso) {
+      throw InputError(row.path, row.line_number, c_time + 1,
+                       "\"" + std::string(tt.substr(0, 40)) + "\" is not an ISO 8601 time");
+    }
+    t = *iso;
+  }
+  return t;
+}
+
+void appendRow(const Row& row, const Layout& l,
+               std::unordered_map<std::string, std::int32_t>& line_index, ProcessedSurvey& s) {
+  s.time_s.push_back(timeOf(row, l.time));
+  s.lat_deg.push_back(row.value(l.lat, true));
+  s.lon_deg.push_back(row.value(l.lon, true));
+  s.depth_m.push_back(row.value(l.depth, true));
+  const std::string name = io::unquote(row.cells[l.line]);
+  if (name.empty()) {
+    s.line.push_back(-1);
+  } else {
+    const auto [it, added] =
+        line_index.emplace(name, static_cast<std::int32_t>(s.line_names.size()));
+    if (added) s.line_names.push_back(name);
+    s.line.push_back(it->second);
+  }
+  for (std::size_t k = 0; k < l.field_col.size(); ++k) {
+    s.fields[k].push_back(row.value(l.field_col[k], true));
+  }
+}
+
+void checkSizes(const ProcessedSurvey& survey) {
+  const std::size_t n = survey.size();
+  auto check = [&](std::size_t size, const std::string& what) {
+    if (size != n) {
+      throw Error("processed survey: " + what + " has " + std::to_string(size) + " values for " +
+                  std::to_string(n) + " samples");
+    }
+  };
+  check(survey.lat_deg.size(), "lat");
+  check(survey.lon_deg.size(), "lon");
+  check(survey.depth_m.size(), "depth");
+  check(survey.line.size(), "line");
+  if (survey.fields.size() != survey.field_names.size()) {
+    throw Error("processed survey: field names and fields differ in number");
+  }
+  for (std::size_t k = 0; k < survey.fields.size(); ++k)
+    check(survey.fields[k].size(), survey.field_names[k]);
+}
+
+// docs/spec.md §4 order: the five §4 fields first (wherever they are held), then the others.
+std::vector<std::size_t> fieldOrder(const ProcessedSurvey& survey) {
+  std::vector<std::size_t> order;
+  for (const char* f : kSpecFields) {
+    bool found = false;
+    for (std::size_t k = 0; k < survey.field_names.size() && !found; ++k) {
+      if (survey.field_names[k] == f) {
+        order.push_back(k);
+        found = true;
+      }
+    }
+    if (!found) throw Error(std::string("processed survey has no field ") + f);
+  }
+  for (std::size_t k = 0; k < survey.field_names.size(); ++k) {
+    bool spec = false;
+    for (const char* f : kSpecFields) spec = spec || survey.field_names[k] == f;
+    if (!spec) order.push_back(k);
+  }
+  return order;
+}
+
+/// Writes times as ISO 8601 with a cached date-and-minute prefix: formatting the whole time of
+/// every row is the slowest part of the write.
+class TimeCell {
+ public:
+  void append(std::string& buf, double t) {
+    if (!std::isfinite(t)) return;
+    // Round to the millisecond first so 59.9996 s carries into the next minute.
+    const double t_ms = std::round(t * 1000.0) / 1000.0;
+    const double minute = std::floor(t_ms / 60.0);
+    if (minute != prefix_minute_) {
+      prefix_minute_ = minute;
+      const std::string full = formatIsoTime(minute * 60.0, 3);
+      prefix_ = full.substr(0, full.size() - 7);  // "YYYY-MM-DDThh:mm:"
+    }
+    char sec[16];
+    std::snprintf(sec, sizeof sec, "%06.3fZ", t_ms - minute * 60.0);
+    buf += prefix_;
+    buf += sec;
+  }
+
+ private:
+  double prefix_minute_ = NAN;
+  std::string prefix_;
+};
+
+// The row of sample i after its time cell.
+void appendSample(std::string& buf, const ProcessedSurvey& survey, std::size_t i,
+                  const std::vector<std::size_t>& order,
+                  const std::vector<std::string>& line_cells) {
+  buf += ',';
+  appendFixed(buf, survey.lat_deg[i], 8);
+  buf += ',';
+  appendFixed(buf, survey.lon_deg[i], 8);
+  buf += ',';
+  appendFixed(buf, survey.depth_m[i], 3);
+  buf += ',';
+  const std::int32_t l = survey.line[i];
+  if (l >= 0) {
+    if (static_cast<std::size_t>(l) >= line_cells.size()) {
+      throw Error("processed survey: line index " + std::to_string(l) + " at sample " +
+                  std::to_string(i) + " has no name");
+    }
+    buf += line_cells[static_cast<std::size_t>(l)];
+  }
+  for (std::size_t k : order) {
+    buf += ',';
+    appendFixed(buf, survey.fields[k][i], 3);
+  }
+  buf += '\n';
+}
+
 }  // namespace
 
 const std::vector<double>& ProcessedSurvey::field(const std::string& name) const {
@@ -48,56 +262,14 @@ ProcessedSurvey readProcessedCsv(const std::string& path) {
   if (!file) throw Error("cannot open " + path);
   io::LineReader reader(file.get(), path);
 
-  std::optional<io::TextLine> header;
-  while ((header = reader.next())) {
-    const std::string_view t = io::trim(header->text);
-    if (!t.empty() && t.front() != '#') break;
-  }
-  if (!header) throw InputError(path, 0, 0, "empty file: no header row");
-  if (header->too_long) throw InputError(path, header->number, 0, "header line too long");
-
   std::vector<io::Field> cells;
-  io::splitFields(header->text, ',', cells);
-  std::unordered_map<std::string, std::size_t> index;
-  std::vector<std::string> names;
-  for (std::size_t c = 0; c < cells.size(); ++c) {
-    const std::string name = io::toLower(io::unquote(cells[c]));
-    if (name.empty()) throw InputError(path, header->number, c + 1, "empty column name");
-    if (!index.emplace(name, c).second) {
-      throw InputError(path, header->number, c + 1, "duplicate column \"" + name + "\"");
-    }
-    names.push_back(name);
-  }
-  auto require = [&](const std::string& name) {
-    const auto it = index.find(name);
-    if (it == index.end()) {
-      throw InputError(path, header->number, 0,
-                       "missing column \"" + name + "\" (docs/spec.md §4)");
-    }
-    return it->second;
-  };
-  const std::size_t c_time = require("time"), c_lat = require("lat"), c_lon = require("lon"),
-                    c_depth = require("depth"), c_line = require("line");
-
+  const Header header = readHeader(reader, path, cells);
   ProcessedSurvey s;
-  // Field columns: the five of docs/spec.md §4 first, then the extra columns in file order.
-  std::vector<std::size_t> field_col;
-  for (const char* f : kSpecFields) {
-    field_col.push_back(require(f));
-    s.field_names.push_back(f);
-  }
-  for (std::size_t c = 0; c < names.size(); ++c) {
-    bool known = false;
-    for (const char* n : kLeading) known = known || names[c] == n;
-    for (const char* n : kSpecFields) known = known || names[c] == n;
-    if (!known) {
-      field_col.push_back(c);
-      s.field_names.push_back(names[c]);
-    }
-  }
-  s.fields.resize(field_col.size());
+  const Layout layout = layoutOf(header, path, s);
+  s.fields.resize(layout.field_col.size());
   std::unordered_map<std::string, std::int32_t> line_index;
 
+  const std::vector<std::string>& names = header.names;
   while (auto line = reader.next()) {
     if (line->too_long) throw InputError(path, line->number, 0, "line too long");
     if (io::trim(line->text).empty()) continue;
@@ -107,81 +279,15 @@ ProcessedSurvey readProcessedCsv(const std::string& path) {
           path, line->number, std::min(cells.size(), names.size()) + 1,
           std::to_string(cells.size()) + " fields, the header has " + std::to_string(names.size()));
     }
-    auto number = [&](std::size_t c, bool allow_empty) {
-      const std::string_view t = cells[c].text;
-      double v = NAN;
-      if (t.empty() && allow_empty) return v;
-      if (!io::parseWholeNumber(t, v)) {
-        throw InputError(
-            path, line->number, c + 1,
-            "\"" + std::string(t.substr(0, 40)) + "\" in column " + names[c] + " is not a number");
-      }
-      return v;
-    };
-    const std::string_view tt = cells[c_time].text;
-    double t = NAN;
-    if (!io::parseWholeNumber(tt, t)) {
-      const auto iso = parseIsoTime(tt);
-      if (!iso) {
-        throw InputError(path, line->number, c_time + 1,
-                         "\"" + std::string(tt.substr(0, 40)) + "\" is not an ISO 8601 time");
-      }
-      t = *iso;
-    }
-    s.time_s.push_back(t);
-    s.lat_deg.push_back(number(c_lat, true));
-    s.lon_deg.push_back(number(c_lon, true));
-    s.depth_m.push_back(number(c_depth, true));
-    const std::string name = io::unquote(cells[c_line]);
-    if (name.empty()) {
-      s.line.push_back(-1);
-    } else {
-      const auto [it, added] =
-          line_index.emplace(name, static_cast<std::int32_t>(s.line_names.size()));
-      if (added) s.line_names.push_back(name);
-      s.line.push_back(it->second);
-    }
-    for (std::size_t k = 0; k < field_col.size(); ++k) {
-      s.fields[k].push_back(number(field_col[k], true));
-    }
+    appendRow(Row{cells, header, path, line->number}, layout, line_index, s);
   }
   return s;
 }
 
 void writeProcessedCsv(const std::string& path, const ProcessedSurvey& survey) {
   const std::size_t n = survey.size();
-  auto check = [&](std::size_t size, const std::string& what) {
-    if (size != n) {
-      throw Error("processed survey: " + what + " has " + std::to_string(size) + " values for " +
-                  std::to_string(n) + " samples");
-    }
-  };
-  check(survey.lat_deg.size(), "lat");
-  check(survey.lon_deg.size(), "lon");
-  check(survey.depth_m.size(), "depth");
-  check(survey.line.size(), "line");
-  if (survey.fields.size() != survey.field_names.size()) {
-    throw Error("processed survey: field names and fields differ in number");
-  }
-  for (std::size_t k = 0; k < survey.fields.size(); ++k)
-    check(survey.fields[k].size(), survey.field_names[k]);
-  // docs/spec.md §4 order: the five §4 fields first (wherever they are held), then the others.
-  std::vector<std::size_t> order;
-  for (const char* f : kSpecFields) {
-    bool found = false;
-    for (std::size_t k = 0; k < survey.field_names.size() && !found; ++k) {
-      if (survey.field_names[k] == f) {
-        order.push_back(k);
-        found = true;
-      }
-    }
-    if (!found) throw Error(std::string("processed survey has no field ") + f);
-  }
-  for (std::size_t k = 0; k < survey.field_names.size(); ++k) {
-    bool spec = false;
-    for (const char* f : kSpecFields) spec = spec || survey.field_names[k] == f;
-    if (!spec) order.push_back(k);
-  }
+  checkSizes(survey);
+  const std::vector<std::size_t> order = fieldOrder(survey);
   std::vector<std::string> line_cells;
   for (const auto& name : survey.line_names) line_cells.push_back(csvCell(name));
 
@@ -189,46 +295,10 @@ void writeProcessedCsv(const std::string& path, const ProcessedSurvey& survey) {
     std::string buf = "time,lat,lon,depth,line";
     for (std::size_t k : order) buf += "," + csvCell(survey.field_names[k]);
     buf += '\n';
-    // Cached date-and-minute prefix: formatting the whole time of every row is the slowest
-    // part of the write.
-    double prefix_minute = NAN;
-    std::string prefix;
+    TimeCell time;
     for (std::size_t i = 0; i < n; ++i) {
-      const double t = survey.time_s[i];
-      if (std::isfinite(t)) {
-        // Round to the millisecond first so 59.9996 s carries into the next minute.
-        const double t_ms = std::round(t * 1000.0) / 1000.0;
-        const double minute = std::floor(t_ms / 60.0);
-        if (minute != prefix_minute) {
-          prefix_minute = minute;
-          const std::string full = formatIsoTime(minute * 60.0, 3);
-          prefix = full.substr(0, full.size() - 7);  // "YYYY-MM-DDThh:mm:"
-        }
-        char sec[16];
-        std::snprintf(sec, sizeof sec, "%06.3fZ", t_ms - minute * 60.0);
-        buf += prefix;
-        buf += sec;
-      }
-      buf += ',';
-      appendFixed(buf, survey.lat_deg[i], 8);
-      buf += ',';
-      appendFixed(buf, survey.lon_deg[i], 8);
-      buf += ',';
-      appendFixed(buf, survey.depth_m[i], 3);
-      buf += ',';
-      const std::int32_t l = survey.line[i];
-      if (l >= 0) {
-        if (static_cast<std::size_t>(l) >= line_cells.size()) {
-          throw Error("processed survey: line index " + std::to_string(l) + " at sample " +
-                      std::to_string(i) + " has no name");
-        }
-        buf += line_cells[static_cast<std::size_t>(l)];
-      }
-      for (std::size_t k : order) {
-        buf += ',';
-        appendFixed(buf, survey.fields[k][i], 3);
-      }
-      buf += '\n';
+      time.append(buf, survey.time_s[i]);
+      appendSample(buf, survey, i, order, line_cells);
       if (buf.size() > (1u << 20)) {
         os.write(buf.data(), static_cast<std::streamsize>(buf.size()));
         buf.clear();
