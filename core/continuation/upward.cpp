@@ -179,11 +179,43 @@ Eigen::Vector3d fitTrend(const std::vector<double>& x, const std::vector<double>
   return ata.completeOrthogonalDecomposition().solve(atb);
 }
 
-}  // namespace
+/// A real array, its half spectrum and the FFTW plans between them.
+class Transform {
+ public:
+  /// One dimension of n samples.
+  explicit Transform(int n) : real(n), spectrum(n / 2 + 1) {
+    std::lock_guard<std::mutex> lock(fftwPlannerMutex());
+    adopt(fftw_plan_dft_r2c_1d(n, real.data, spectrum.data, FFTW_ESTIMATE),
+          fftw_plan_dft_c2r_1d(n, spectrum.data, real.data, FFTW_ESTIMATE));
+  }
+  /// Two dimensions, rows x cols, row-major.
+  Transform(int rows, int cols)
+      : real(static_cast<std::size_t>(cols) * rows),
+        spectrum(static_cast<std::size_t>(rows) * (cols / 2 + 1)) {
+    std::lock_guard<std::mutex> lock(fftwPlannerMutex());
+    adopt(fftw_plan_dft_r2c_2d(rows, cols, real.data, spectrum.data, FFTW_ESTIMATE),
+          fftw_plan_dft_c2r_2d(rows, cols, spectrum.data, real.data, FFTW_ESTIMATE));
+  }
 
-gridding::Grid continueUpward(const gridding::Grid& grid, double height_m,
-                              const ContinuationOptions& options, const Progress* progress) {
-  checkHeight(height_m);
+  FftwBuffer<double> real;
+  FftwBuffer<fftw_complex> spectrum;
+  std::unique_ptr<FftwPlan> forward, inverse;
+
+ private:
+  // Called with the planner's lock held.
+  void adopt(fftw_plan f, fftw_plan b) {
+    if (f == nullptr || b == nullptr) {
+      if (f) fftw_destroy_plan(f);
+      if (b) fftw_destroy_plan(b);
+      throw Error("continuation: FFTW could not plan the transform");
+    }
+    forward.reset(new FftwPlan(f));
+    inverse.reset(new FftwPlan(b));
+  }
+};
+
+// Which cells hold data; throws on a grid that cannot be continued.
+std::vector<char> validCells(const gridding::Grid& grid) {
   if (grid.cols <= 0 || grid.rows <= 0) throw Error("continuation: the grid is empty");
   const std::size_t cells = static_cast<std::size_t>(grid.cols) * grid.rows;
   if (grid.values.size() != cells) {
@@ -205,46 +237,38 @@ gridding::Grid continueUpward(const gridding::Grid& grid, double height_m,
     any = any || valid[i];
   }
   if (!any) throw Error("continuation: the grid has no data");
-  if (height_m == 0) return grid;
+  return valid;
+}
 
-  if (progress) progress->update(0.0, "continuation: filling gaps");
+/// Values with their gaps filled and the trend removed; x and y in cells about the centre.
+struct Detrended {
+  std::vector<double> v, x, y;
+  Eigen::Vector3d trend;
+};
+
+Detrended detrendGrid(const gridding::Grid& grid, const std::vector<char>& valid, Detrend detrend) {
   const int cols = grid.cols, rows = grid.rows;
-  std::vector<double> v = grid.values;
-  fillGaps(v, cols, rows);
-
+  const std::size_t cells = valid.size();
+  Detrended d;
+  d.v = grid.values;
+  fillGaps(d.v, cols, rows);
   // Trend in cell units about the grid's centre, which keeps the normal equations well scaled.
-  std::vector<double> x(cells), y(cells);
+  d.x.resize(cells);
+  d.y.resize(cells);
   for (std::size_t i = 0; i < cells; ++i) {
-    x[i] = static_cast<double>(i % cols) - 0.5 * (cols - 1);
-    y[i] = static_cast<double>(i / cols) - 0.5 * (rows - 1);
+    d.x[i] = static_cast<double>(i % cols) - 0.5 * (cols - 1);
+    d.y[i] = static_cast<double>(i / cols) - 0.5 * (rows - 1);
   }
-  const Eigen::Vector3d trend = fitTrend(x, y, grid.values, valid, options.detrend);
-  for (std::size_t i = 0; i < cells; ++i) v[i] -= trend[0] + trend[1] * x[i] + trend[2] * y[i];
+  d.trend = fitTrend(d.x, d.y, grid.values, valid, detrend);
+  for (std::size_t i = 0; i < cells; ++i) {
+    d.v[i] -= d.trend[0] + d.trend[1] * d.x[i] + d.trend[2] * d.y[i];
+  }
+  return d;
+}
 
-  const double pad_cells = options.pad_heights * height_m / grid.cell_m;
-  const PaddedAxis ax(cols, pad_cells), ay(rows, pad_cells);
-  const std::size_t padded = static_cast<std::size_t>(ax.size) * ay.size;
-  if (padded > kMaxPaddedCells) {
-    throw Error("continuation: " + std::to_string(ax.size) + " x " + std::to_string(ay.size) +
-                " padded cells are too many; use a coarser grid or a smaller height");
-  }
-  const int half = ax.size / 2 + 1;
-  FftwBuffer<double> real(padded);
-  FftwBuffer<fftw_complex> spectrum(static_cast<std::size_t>(ay.size) * half);
-  std::unique_ptr<FftwPlan> forward, inverse;
-  {
-    std::lock_guard<std::mutex> lock(fftwPlannerMutex());
-    fftw_plan f = fftw_plan_dft_r2c_2d(ay.size, ax.size, real.data, spectrum.data, FFTW_ESTIMATE);
-    fftw_plan b = fftw_plan_dft_c2r_2d(ay.size, ax.size, spectrum.data, real.data, FFTW_ESTIMATE);
-    if (f == nullptr || b == nullptr) {
-      if (f) fftw_destroy_plan(f);
-      if (b) fftw_destroy_plan(b);
-      throw Error("continuation: FFTW could not plan the transform");
-    }
-    forward.reset(new FftwPlan(f));
-    inverse.reset(new FftwPlan(b));
-  }
-
+// The padded, tapered copy of the cols-wide grid v.
+void fillPadded(const PaddedAxis& ax, const PaddedAxis& ay, const std::vector<double>& v, int cols,
+                double* real) {
   std::vector<int> src_col(ax.size);
   std::vector<double> w_col(ax.size);
   for (int p = 0; p < ax.size; ++p) {
@@ -254,49 +278,58 @@ gridding::Grid continueUpward(const gridding::Grid& grid, double height_m,
   for (int pr = 0; pr < ay.size; ++pr) {
     const int r = ay.source(pr);
     const double wr = ay.weight(pr);
-    double* out = real.data + static_cast<std::size_t>(pr) * ax.size;
+    double* out = real + static_cast<std::size_t>(pr) * ax.size;
     const double* in = v.data() + static_cast<std::size_t>(r) * cols;
     for (int pc = 0; pc < ax.size; ++pc) out[pc] = wr * w_col[pc] * in[src_col[pc]];
   }
-  if (progress) progress->update(0.3, "continuation: FFT");
-  forward->execute();
+}
 
-  if (progress) progress->update(0.6, "continuation: filtering");
+// Multiplies the spectrum by exp(-|k| h), and by the 1/N the inverse FFT leaves out.
+void attenuateGrid(const PaddedAxis& ax, const PaddedAxis& ay, double cell_m, double height_m,
+                   fftw_complex* spectrum) {
+  const std::size_t padded = static_cast<std::size_t>(ax.size) * ay.size;
+  const int half = ax.size / 2 + 1;
   const double norm = 1.0 / static_cast<double>(padded);
   for (int i = 0; i < ay.size; ++i) {
-    const double ky = ay.wavenumber(i, grid.cell_m);
-    fftw_complex* row = spectrum.data + static_cast<std::size_t>(i) * half;
+    const double ky = ay.wavenumber(i, cell_m);
+    fftw_complex* row = spectrum + static_cast<std::size_t>(i) * half;
     for (int j = 0; j < half; ++j) {
-      const double kx = static_cast<double>(j) / (ax.size * grid.cell_m);
+      const double kx = static_cast<double>(j) / (ax.size * cell_m);
       const double gain = norm * std::exp(-2.0 * kPi * std::hypot(kx, ky) * height_m);
       row[j][0] *= gain;
       row[j][1] *= gain;
     }
   }
-  inverse->execute();
+}
 
+// The data window of the continued padded grid, with the trend added back.
+gridding::Grid withTrend(const gridding::Grid& grid, const PaddedAxis& ax, const PaddedAxis& ay,
+                         const double* real, const std::vector<char>& valid, const Detrended& d) {
+  const int cols = grid.cols, rows = grid.rows;
   gridding::Grid result = grid;
   for (int r = 0; r < rows; ++r) {
-    const double* in = real.data + static_cast<std::size_t>(r + ay.left) * ax.size + ax.left;
+    const double* in = real + static_cast<std::size_t>(r + ay.left) * ax.size + ax.left;
     for (int c = 0; c < cols; ++c) {
       const std::size_t i = static_cast<std::size_t>(r) * cols + c;
-      result.values[i] =
-          valid[i] ? in[c] + trend[0] + trend[1] * x[i] + trend[2] * y[i] : gridding::Grid::kNoData;
+      result.values[i] = valid[i] ? in[c] + d.trend[0] + d.trend[1] * d.x[i] + d.trend[2] * d.y[i]
+                                  : gridding::Grid::kNoData;
     }
   }
-  if (progress) progress->update(1.0, "continuation: done");
   return result;
 }
 
-std::vector<double> continueProfileUpward(const std::vector<double>& distance_m,
-                                          const std::vector<double>& value, double height_m,
-                                          const ContinuationOptions& options) {
-  checkHeight(height_m);
+/// The finite samples of a profile.
+struct ProfileSamples {
+  std::vector<double> d, f;
+};
+
+ProfileSamples profileSamples(const std::vector<double>& distance_m,
+                              const std::vector<double>& value) {
   if (distance_m.size() != value.size()) {
     throw Error("continuation: " + std::to_string(distance_m.size()) + " distances for " +
                 std::to_string(value.size()) + " values");
   }
-  std::vector<double> d, f;
+  ProfileSamples s;
   for (std::size_t i = 0; i < value.size(); ++i) {
     if (!std::isfinite(distance_m[i])) {
       throw Error("continuation: distance " + std::to_string(i + 1) + " is not a finite number");
@@ -309,13 +342,25 @@ std::vector<double> continueProfileUpward(const std::vector<double>& distance_m,
       throw Error("continuation: value " + std::to_string(i + 1) + " is infinite");
     }
     if (!std::isnan(value[i])) {
-      d.push_back(distance_m[i]);
-      f.push_back(value[i]);
+      s.d.push_back(distance_m[i]);
+      s.f.push_back(value[i]);
     }
   }
-  if (d.size() < 2) throw Error("continuation: a profile needs at least two values");
-  if (height_m == 0) return value;
+  if (s.d.size() < 2) throw Error("continuation: a profile needs at least two values");
+  return s;
+}
 
+/// A profile linearly resampled at n points dx_m apart, its trend about the centre removed.
+struct UniformProfile {
+  int n = 0;
+  double dx_m = 0;
+  std::vector<double> u, x;
+  Eigen::Vector3d trend;
+};
+
+UniformProfile resampleUniformly(const ProfileSamples& s, Detrend detrend) {
+  const std::vector<double>& d = s.d;
+  const std::vector<double>& f = s.f;
   std::vector<double> steps(d.size() - 1);
   for (std::size_t i = 0; i + 1 < d.size(); ++i) steps[i] = d[i + 1] - d[i];
   const double median_m = upperMedian(std::move(steps));
@@ -325,64 +370,107 @@ std::vector<double> continueProfileUpward(const std::vector<double>& distance_m,
     throw Error("continuation: a profile " + std::to_string(length_m) + " m long sampled every " +
                 std::to_string(median_m) + " m is too long");
   }
-  const int n = static_cast<int>(samples);
-  const double dx_m = length_m / (n - 1);
-
-  // Linear resampling onto the uniform spacing, then the trend about the profile's centre.
-  std::vector<double> u(n), x(n);
+  UniformProfile p;
+  p.n = static_cast<int>(samples);
+  const int n = p.n;
+  p.dx_m = length_m / (n - 1);
+  p.u.resize(n);
+  p.x.resize(n);
   std::size_t k = 0;
   for (int i = 0; i < n; ++i) {
-    const double s = d.front() + i * dx_m;
-    while (k + 2 < d.size() && d[k + 1] < s) ++k;
-    const double t = std::clamp((s - d[k]) / (d[k + 1] - d[k]), 0.0, 1.0);
-    u[i] = f[k] + t * (f[k + 1] - f[k]);
-    x[i] = i - 0.5 * (n - 1);
+    const double at = d.front() + i * p.dx_m;
+    while (k + 2 < d.size() && d[k + 1] < at) ++k;
+    const double t = std::clamp((at - d[k]) / (d[k + 1] - d[k]), 0.0, 1.0);
+    p.u[i] = f[k] + t * (f[k + 1] - f[k]);
+    p.x[i] = i - 0.5 * (n - 1);
   }
   const std::vector<double> y(n, 0.0);
-  const Eigen::Vector3d trend = fitTrend(x, y, u, std::vector<char>(n, 1), options.detrend);
-  for (int i = 0; i < n; ++i) u[i] -= trend[0] + trend[1] * x[i];
+  p.trend = fitTrend(p.x, y, p.u, std::vector<char>(n, 1), detrend);
+  for (int i = 0; i < n; ++i) p.u[i] -= p.trend[0] + p.trend[1] * p.x[i];
+  return p;
+}
 
-  const PaddedAxis axis(n, options.pad_heights * height_m / dx_m);
+// Continues p.u up by height_m in place and adds the trend back.
+void continueUniform(UniformProfile& p, double height_m, double pad_heights) {
+  const int n = p.n;
+  const PaddedAxis axis(n, pad_heights * height_m / p.dx_m);
   if (static_cast<std::size_t>(axis.size) > kMaxPaddedCells / 4) {
     throw Error("continuation: " + std::to_string(axis.size) +
                 " padded samples are too many; use a smaller height");
   }
   const int half = axis.size / 2 + 1;
-  FftwBuffer<double> real(axis.size);
-  FftwBuffer<fftw_complex> spectrum(half);
-  std::unique_ptr<FftwPlan> forward, inverse;
-  {
-    std::lock_guard<std::mutex> lock(fftwPlannerMutex());
-    fftw_plan fp = fftw_plan_dft_r2c_1d(axis.size, real.data, spectrum.data, FFTW_ESTIMATE);
-    fftw_plan bp = fftw_plan_dft_c2r_1d(axis.size, spectrum.data, real.data, FFTW_ESTIMATE);
-    if (fp == nullptr || bp == nullptr) {
-      if (fp) fftw_destroy_plan(fp);
-      if (bp) fftw_destroy_plan(bp);
-      throw Error("continuation: FFTW could not plan the transform");
-    }
-    forward.reset(new FftwPlan(fp));
-    inverse.reset(new FftwPlan(bp));
-  }
-  for (int p = 0; p < axis.size; ++p) real.data[p] = axis.weight(p) * u[axis.source(p)];
-  forward->execute();
+  Transform fft(axis.size);
+  for (int q = 0; q < axis.size; ++q) fft.real.data[q] = axis.weight(q) * p.u[axis.source(q)];
+  fft.forward->execute();
   for (int j = 0; j < half; ++j) {
-    const double kx = axis.wavenumber(j, dx_m);
+    const double kx = axis.wavenumber(j, p.dx_m);
     const double gain = std::exp(-2.0 * kPi * std::abs(kx) * height_m) / axis.size;
-    spectrum.data[j][0] *= gain;
-    spectrum.data[j][1] *= gain;
+    fft.spectrum.data[j][0] *= gain;
+    fft.spectrum.data[j][1] *= gain;
   }
-  inverse->execute();
-  for (int i = 0; i < n; ++i) u[i] = real.data[axis.left + i] + trend[0] + trend[1] * x[i];
+  fft.inverse->execute();
+  for (int i = 0; i < n; ++i) {
+    p.u[i] = fft.real.data[axis.left + i] + p.trend[0] + p.trend[1] * p.x[i];
+  }
+}
 
+// The continued profile interpolated back at the given distances of the finite values.
+std::vector<double> atDistances(const UniformProfile& p, double d0_m,
+                                const std::vector<double>& distance_m,
+                                const std::vector<double>& value) {
+  const std::vector<double>& u = p.u;
   std::vector<double> result(value.size(), gridding::Grid::kNoData);
   for (std::size_t i = 0; i < value.size(); ++i) {
     if (std::isnan(value[i])) continue;
-    const double s = (distance_m[i] - d.front()) / dx_m;
-    const int j = std::clamp(static_cast<int>(std::floor(s)), 0, n - 2);
+    const double s = (distance_m[i] - d0_m) / p.dx_m;
+    const int j = std::clamp(static_cast<int>(std::floor(s)), 0, p.n - 2);
     const double t = std::clamp(s - j, 0.0, 1.0);
     result[i] = u[j] + t * (u[j + 1] - u[j]);
   }
   return result;
+}
+
+}  // namespace
+
+gridding::Grid continueUpward(const gridding::Grid& grid, double height_m,
+                              const ContinuationOptions& options, const Progress* progress) {
+  checkHeight(height_m);
+  const std::vector<char> valid = validCells(grid);
+  if (height_m == 0) return grid;
+
+  if (progress) progress->update(0.0, "continuation: filling gaps");
+  const Detrended d = detrendGrid(grid, valid, options.detrend);
+
+  const double pad_cells = options.pad_heights * height_m / grid.cell_m;
+  const PaddedAxis ax(grid.cols, pad_cells), ay(grid.rows, pad_cells);
+  const std::size_t padded = static_cast<std::size_t>(ax.size) * ay.size;
+  if (padded > kMaxPaddedCells) {
+    throw Error("continuation: " + std::to_string(ax.size) + " x " + std::to_string(ay.size) +
+                " padded cells are too many; use a coarser grid or a smaller height");
+  }
+  Transform fft(ay.size, ax.size);
+  fillPadded(ax, ay, d.v, grid.cols, fft.real.data);
+  if (progress) progress->update(0.3, "continuation: FFT");
+  fft.forward->execute();
+
+  if (progress) progress->update(0.6, "continuation: filtering");
+  attenuateGrid(ax, ay, grid.cell_m, height_m, fft.spectrum.data);
+  fft.inverse->execute();
+
+  gridding::Grid result = withTrend(grid, ax, ay, fft.real.data, valid, d);
+  if (progress) progress->update(1.0, "continuation: done");
+  return result;
+}
+
+std::vector<double> continueProfileUpward(const std::vector<double>& distance_m,
+                                          const std::vector<double>& value, double height_m,
+                                          const ContinuationOptions& options) {
+  checkHeight(height_m);
+  const ProfileSamples samples = profileSamples(distance_m, value);
+  if (height_m == 0) return value;
+  UniformProfile profile = resampleUniformly(samples, options.detrend);
+  continueUniform(profile, height_m, options.pad_heights);
+  return atDistances(profile, samples.d.front(), distance_m, value);
 }
 
 }  // namespace auvmag::continuation
