@@ -11,6 +11,7 @@
 #include <QRectF>
 #include <QString>
 #include <QWidget>
+#include <cstddef>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -18,6 +19,8 @@
 class QPainter;
 
 namespace auvmag::widgets {
+
+struct Tick;
 
 class TimeSeriesView : public QWidget {
   Q_OBJECT
@@ -117,8 +120,24 @@ class TimeSeriesView : public QWidget {
   /// Zooms the time span by `factor` keeping `anchor_s` at the same x.
   void zoomTimeAbout(double anchor_s, double factor);
   void drawPanel(QPainter& painter, int panel, FrameCache& cache) const;
+  void drawPanelGrid(QPainter& painter, const QRectF& rect, std::pair<double, double> y_range,
+                     const std::vector<Tick>& value_ticks, const std::vector<Tick>& time_ticks,
+                     const QColor& grid) const;
+  void drawPanelIntervals(QPainter& painter, int panel, const QRectF& rect) const;
+  void drawPanelLegend(QPainter& painter, int panel, const QRectF& rect, const QColor& grid) const;
+  /// The frame, the value ticks and labels and the rotated title, outside the clip.
+  void drawPanelFrame(QPainter& painter, int panel, const QRectF& rect,
+                      std::pair<double, double> y_range,
+                      const std::vector<Tick>& value_ticks) const;
   void drawSeries(QPainter& painter, const Series& series, const QRectF& rect,
                   std::pair<double, double> y_range, FrameCache& cache) const;
+  /// Fewer samples than pixel columns: samples [begin, end) and one beyond each edge.
+  void drawSeriesSamples(QPainter& painter, const Series& series, const QRectF& rect,
+                         std::pair<double, double> y_range, std::size_t begin,
+                         std::size_t end) const;
+  /// More samples than pixel columns: the min/max of each column.
+  void drawSeriesColumns(QPainter& painter, const Series& series, const QRectF& rect,
+                         std::pair<double, double> y_range, FrameCache& cache) const;
   void drawIntervals(QPainter& painter) const;
   void drawTimeAxis(QPainter& painter) const;
 

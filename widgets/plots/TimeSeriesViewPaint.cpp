@@ -1,0 +1,324 @@
+#include <QDateTime>
+#include <QFontMetricsF>
+#include <QPainter>
+#include <QPolygonF>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "display/min_max_decimator.hpp"
+#include "plots/TimeSeriesView.hpp"
+#include "plots/TimeSeriesViewParts.hpp"
+#include "render/AxisTicks.hpp"
+
+// TimeSeriesView's painting: panels (grid, intervals, series, legend, value axis and title),
+// the time axis, the cursor and the selection band.
+
+namespace auvmag::widgets {
+
+using display::ColumnExtent;
+using display::columnExtents;
+using display::MinMaxDecimator;
+using display::PixelColumns;
+using display::samplesJoin;
+namespace {
+
+// Sparse data gets a dot per sample once samples are at least this far apart.
+constexpr double kDotSpacing_px = 4;
+
+// Screen y of a value in a panel.
+double panelY(const QRectF& r, std::pair<double, double> y_range, double v) {
+  return r.bottom() - (v - y_range.first) / (y_range.second - y_range.first) * r.height();
+}
+
+// Screen y of a value in a series' panel.
+struct SeriesY {
+  double bottom, lo, scale;
+  double operator()(double value) const { return bottom - (value - lo) * scale; }
+};
+
+// A run of joined points, drawn as a polyline (a point when alone) when it breaks.
+struct LineRun {
+  QPainter& painter;
+  QPolygonF points;
+  void flush() {
+    if (points.size() == 1) painter.drawPoint(points.front());
+    if (points.size() > 1) painter.drawPolyline(points);
+    points.clear();
+  }
+};
+
+}  // namespace
+
+// ---- painting --------------------------------------------------------------------------------
+
+void TimeSeriesView::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.fillRect(rect(), palette().window());
+  FrameCache cache;
+  cache.device_pixel_ratio = painter.device() ? painter.device()->devicePixelRatioF() : 1.0;
+  const int columns =
+      std::max(1, static_cast<int>(std::ceil(plotWidth() * cache.device_pixel_ratio)));
+  cache.columns = {t0_s_, (t1_s_ - t0_s_) / columns, columns};
+  for (int p = 0; p < panelCount(); ++p) drawPanel(painter, p, cache);
+  drawTimeAxis(painter);
+
+  const QRectF axis = timeAxisRect();
+  const double top = panelCount() > 0 ? panelRect(0).top() : axis.top();
+  const QRectF all(axis.left(), top, axis.width(), axis.bottom() - top);
+  painter.setClipRect(all);
+  if (std::isfinite(cursor_s_)) {
+    painter.setPen(QPen(palette().color(QPalette::WindowText), 1, Qt::DashLine));
+    const double x = xForTime(cursor_s_);
+    painter.drawLine(QPointF(x, top), QPointF(x, axis.top()));
+  }
+  if (drag_ == Drag::Select && moved_) {
+    QColor band = palette().color(QPalette::Highlight);
+    band.setAlpha(70);
+    const double x0 = std::min(press_position_.x(), drag_x_);
+    const double x1 = std::max(press_position_.x(), drag_x_);
+    painter.fillRect(QRectF(x0, top, x1 - x0, all.height()), band);
+  }
+}
+
+void TimeSeriesView::drawPanel(QPainter& painter, int panel, FrameCache& cache) const {
+  const QRectF r = panelRect(panel);
+  const auto y_range = valueRange(panel);
+  const QFontMetricsF fm(font());
+  QColor grid = palette().color(QPalette::Mid);
+  grid.setAlpha(90);
+
+  painter.fillRect(r, palette().base());
+  const int max_value_ticks = std::max(2, static_cast<int>(r.height() / (1.8 * fm.height())));
+  const std::vector<Tick> value_ticks = valueTicks(y_range.first, y_range.second, max_value_ticks);
+  const std::vector<Tick> time_ticks =
+      timeTicks(t0_s_, t1_s_, std::max(2, static_cast<int>(r.width() / 110)));
+
+  painter.setClipRect(r);
+  drawPanelGrid(painter, r, y_range, value_ticks, time_ticks, grid);
+  drawPanelIntervals(painter, panel, r);
+  for (const Series& s : series_)
+    if (s.panel == panel && s.visible) drawSeries(painter, s, r, y_range, cache);
+  drawPanelLegend(painter, panel, r, grid);
+  painter.setClipping(false);
+
+  drawPanelFrame(painter, panel, r, y_range, value_ticks);
+}
+
+void TimeSeriesView::drawPanelGrid(QPainter& painter, const QRectF& r,
+                                   std::pair<double, double> y_range,
+                                   const std::vector<Tick>& value_ticks,
+                                   const std::vector<Tick>& time_ticks, const QColor& grid) const {
+  painter.setPen(QPen(grid, 1));
+  for (const Tick& t : value_ticks) {
+    const double y = std::round(panelY(r, y_range, t.value)) + 0.5;
+    painter.drawLine(QPointF(r.left(), y), QPointF(r.right(), y));
+  }
+  for (const Tick& t : time_ticks) {
+    const double x = std::round(xForTime(t.value)) + 0.5;
+    painter.drawLine(QPointF(x, r.top()), QPointF(x, r.bottom()));
+  }
+}
+
+void TimeSeriesView::drawPanelIntervals(QPainter& painter, int panel, const QRectF& r) const {
+  const QFontMetricsF fm(font());
+  const QColor text = palette().color(QPalette::WindowText);
+  for (const Interval& iv : intervals_) {
+    const double x0 = xForTime(std::min(iv.start_s, iv.end_s));
+    const double x1 = xForTime(std::max(iv.start_s, iv.end_s));
+    if (x1 < r.left() || x0 > r.right()) continue;
+    QColor fill = iv.colour.isValid() ? iv.colour : palette().color(QPalette::Highlight);
+    fill.setAlpha(iv.selected ? 85 : 50);
+    painter.fillRect(QRectF(x0, r.top(), std::max(1.0, x1 - x0), r.height()), fill);
+    if (iv.selected) {
+      QColor edge = fill;
+      edge.setAlpha(255);
+      painter.setPen(QPen(edge, 1));
+      painter.drawLine(QPointF(x0, r.top()), QPointF(x0, r.bottom()));
+      painter.drawLine(QPointF(x1, r.top()), QPointF(x1, r.bottom()));
+    }
+    if (panel == 0 && !iv.label.isEmpty()) {
+      painter.setPen(text);
+      painter.drawText(QRectF(x0 + 3, r.top() + 2, std::max(0.0, x1 - x0 - 6), fm.height()),
+                       Qt::AlignLeft | Qt::AlignTop | Qt::TextSingleLine, iv.label);
+    }
+  }
+}
+
+void TimeSeriesView::drawPanelLegend(QPainter& painter, int panel, const QRectF& r,
+                                     const QColor& grid) const {
+  // Legend: one row, top right, over a translucent plate so the lines stay visible beneath.
+  const QFontMetricsF fm(font());
+  const QColor text = palette().color(QPalette::WindowText);
+  std::vector<const Series*> shown;
+  for (const Series& s : series_)
+    if (s.panel == panel && s.visible) shown.push_back(&s);
+  if (shown.empty()) return;
+  constexpr double swatch_px = 16;
+  double w = 8;
+  for (const Series* s : shown) w += swatch_px + 4 + fm.horizontalAdvance(s->name) + 10;
+  const QRectF plate(r.right() - w - 4, r.top() + 4, w, fm.height() + 4);
+  QColor base = palette().color(QPalette::Base);
+  base.setAlpha(210);
+  painter.setPen(QPen(grid, 1));
+  painter.setBrush(base);
+  painter.drawRect(plate);
+  painter.setBrush(Qt::NoBrush);
+  double x = plate.left() + 6;
+  const double y = plate.center().y();
+  for (const Series* s : shown) {
+    painter.setPen(QPen(s->colour, 2));
+    painter.drawLine(QPointF(x, y), QPointF(x + swatch_px, y));
+    x += swatch_px + 4;
+    painter.setPen(text);
+    const double tw = fm.horizontalAdvance(s->name);
+    painter.drawText(QRectF(x, plate.top(), tw + 2, plate.height()),
+                     Qt::AlignLeft | Qt::AlignVCenter, s->name);
+    x += tw + 10;
+  }
+}
+
+void TimeSeriesView::drawPanelFrame(QPainter& painter, int panel, const QRectF& r,
+                                    std::pair<double, double> y_range,
+                                    const std::vector<Tick>& value_ticks) const {
+  const Panel& p = panels_[static_cast<std::size_t>(panel)];
+  const QFontMetricsF fm(font());
+  const QColor text = palette().color(QPalette::WindowText);
+  painter.setPen(QPen(palette().color(QPalette::Mid), 1));
+  painter.drawRect(r.adjusted(-0.5, -0.5, 0.5, 0.5));
+  painter.setPen(text);
+  for (const Tick& t : value_ticks) {
+    const double y = panelY(r, y_range, t.value);
+    painter.drawLine(QPointF(r.left() - 4, y), QPointF(r.left(), y));
+    const QRectF label(0, y - fm.height() / 2, r.left() - 6, fm.height());
+    if (label.top() >= r.top() - fm.height() / 2 && label.bottom() <= r.bottom() + fm.height() / 2)
+      painter.drawText(label, Qt::AlignRight | Qt::AlignVCenter, t.label);
+  }
+  const QString title = p.unit.isEmpty() ? p.title : tr("%1 (%2)").arg(p.title, p.unit);
+  painter.save();
+  painter.translate(2, r.center().y());
+  painter.rotate(-90);
+  painter.drawText(QRectF(-r.height() / 2, 0, r.height(), fm.height()), Qt::AlignCenter, title);
+  painter.restore();
+}
+
+void TimeSeriesView::drawSeries(QPainter& painter, const Series& s, const QRectF& r,
+                                std::pair<double, double> y_range, FrameCache& cache) const {
+  if (s.time_s->empty()) return;
+  const auto [begin, end] = s.indexRange(t0_s_, t1_s_);
+  painter.setPen(QPen(s.colour, 1));
+  painter.setRenderHint(QPainter::Antialiasing, false);
+  if (end - begin <= static_cast<std::size_t>(cache.columns.columns))
+    drawSeriesSamples(painter, s, r, y_range, begin, end);
+  else
+    drawSeriesColumns(painter, s, r, y_range, cache);
+}
+
+void TimeSeriesView::drawSeriesSamples(QPainter& painter, const Series& s, const QRectF& r,
+                                       std::pair<double, double> y_range, std::size_t begin,
+                                       std::size_t end) const {
+  // Fewer samples than pixels: the real line, one sample beyond each edge so it reaches them.
+  const std::vector<double>& t = *s.time_s;
+  const std::vector<double>& v = *s.values;
+  const SeriesY y_of{r.bottom(), y_range.first, r.height() / (y_range.second - y_range.first)};
+  LineRun run{painter, {}};
+  const std::size_t from = begin > 0 ? begin - 1 : 0;
+  const std::size_t to = std::min(t.size(), end + 1);
+  std::size_t previous = MinMaxDecimator::npos;
+  std::vector<QPointF> dots;
+  for (std::size_t i = from; i < to; ++i) {
+    if (!std::isfinite(v[i])) continue;
+    if (previous == MinMaxDecimator::npos || !samplesJoin(t, previous, i, s.gap_s)) run.flush();
+    const QPointF point(xForTime(t[i]), y_of(v[i]));
+    run.points.append(point);
+    dots.push_back(point);
+    previous = i;
+  }
+  run.flush();
+  const double spacing_px = r.width() / std::max<std::size_t>(1, end - begin);
+  if (spacing_px >= kDotSpacing_px) {
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(s.colour);
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    for (const QPointF& d : dots) painter.drawEllipse(d, 2.0, 2.0);
+    painter.setBrush(Qt::NoBrush);
+    painter.setRenderHint(QPainter::Antialiasing, false);
+  }
+}
+
+void TimeSeriesView::drawSeriesColumns(QPainter& painter, const Series& s, const QRectF& r,
+                                       std::pair<double, double> y_range, FrameCache& cache) const {
+  // Min/max per device-pixel column: first → min → max → last at the column centre keeps every
+  // extreme and joins neighbouring columns like the underlying line would.
+  const std::vector<double>& t = *s.time_s;
+  const std::vector<double>& v = *s.values;
+  const SeriesY y_of{r.bottom(), y_range.first, r.height() / (y_range.second - y_range.first)};
+  const double device_pixel_ratio = cache.device_pixel_ratio;
+  LineRun run{painter, {}};
+  const PixelColumns& pixels = cache.columns;
+  if (s.cached_extents.empty() || s.cached_columns.t0_s != pixels.t0_s ||
+      s.cached_columns.seconds_per_column != pixels.seconds_per_column ||
+      s.cached_columns.columns != pixels.columns) {
+    s.cached_extents = columnExtents(t, *s.decimator, cache.boundariesFor(t), s.gap_s);
+    s.cached_columns = pixels;
+  }
+  const std::vector<ColumnExtent>& extents = s.cached_extents;
+  const std::size_t no_sample = MinMaxDecimator::npos;
+  std::size_t last_drawn = no_sample;
+  for (std::size_t c = 0; c < extents.size(); ++c) {
+    const ColumnExtent& e = extents[c];
+    if (e.count == 0) continue;
+    const double x = r.left() + (static_cast<double>(c) + 0.5) / device_pixel_ratio;
+    if (last_drawn == no_sample) {
+      const std::size_t i = e.first_index;
+      if (i > 0 && std::isfinite(v[i - 1]) && samplesJoin(t, i - 1, i, s.gap_s))
+        run.points.append(QPointF(xForTime(t[i - 1]), y_of(v[i - 1])));
+    } else if (!e.joins_previous) {
+      run.flush();
+    }
+    run.points.append(QPointF(x, y_of(e.first)));
+    run.points.append(QPointF(x, y_of(e.min)));
+    run.points.append(QPointF(x, y_of(e.max)));
+    run.points.append(QPointF(x, y_of(e.last)));
+    last_drawn = c;
+  }
+  if (last_drawn != no_sample) {
+    const std::size_t i = extents[last_drawn].last_index;
+    if (i + 1 < t.size() && std::isfinite(v[i + 1]) && samplesJoin(t, i, i + 1, s.gap_s))
+      run.points.append(QPointF(xForTime(t[i + 1]), y_of(v[i + 1])));
+  }
+  run.flush();
+}
+
+void TimeSeriesView::drawTimeAxis(QPainter& painter) const {
+  const QRectF axis = timeAxisRect();
+  const QFontMetricsF fm(font());
+  const QColor text = palette().color(QPalette::WindowText);
+  painter.setClipping(false);
+  for (const Interval& iv : intervals_) {
+    const double x0 = std::max(axis.left(), xForTime(std::min(iv.start_s, iv.end_s)));
+    const double x1 = std::min(axis.right(), xForTime(std::max(iv.start_s, iv.end_s)));
+    if (x1 <= x0) continue;
+    QColor fill = iv.colour.isValid() ? iv.colour : palette().color(QPalette::Highlight);
+    fill.setAlpha(iv.selected ? 160 : 90);
+    painter.fillRect(QRectF(x0, axis.top(), x1 - x0, 4), fill);
+  }
+  painter.setPen(text);
+  painter.drawLine(QPointF(axis.left(), axis.top() + 0.5), QPointF(axis.right(), axis.top() + 0.5));
+  const std::vector<Tick> ticks =
+      timeTicks(t0_s_, t1_s_, std::max(2, static_cast<int>(axis.width() / 110)));
+  for (const Tick& t : ticks) {
+    const double x = xForTime(t.value);
+    painter.drawLine(QPointF(x, axis.top()), QPointF(x, axis.top() + 5));
+    const double w = fm.horizontalAdvance(t.label) + 4;
+    const double left = std::clamp(x - w / 2, axis.left() - 20, axis.right() + 10 - w);
+    painter.drawText(QRectF(left, axis.top() + 6, w, fm.height()), Qt::AlignCenter, t.label);
+  }
+  const QDateTime start =
+      QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::floor(t0_s_ * 1000.0)), Qt::UTC);
+  painter.drawText(QRectF(axis.left(), axis.top() + 6 + fm.height(), axis.width(), fm.height()),
+                   Qt::AlignLeft | Qt::AlignVCenter,
+                   tr("UTC %1").arg(start.toString(QStringLiteral("yyyy-MM-dd"))));
+}
+
+}  // namespace auvmag::widgets
