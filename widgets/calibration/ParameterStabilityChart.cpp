@@ -20,6 +20,18 @@ void drawMarker(QPainter& p, const QPointF& at, const QColor& color, bool hollow
   p.drawEllipse(at, 3.5, 3.5);
 }
 
+// Widget coordinates of a plot: FoM i at x = i (1..n), the parameter's value range in y.
+struct CellScale {
+  CellScale(const QRectF& plot_rect, std::pair<double, double> y_range, std::size_t n)
+      : plot(plot_rect), y0(y_range.first), y1(y_range.second), x1(static_cast<double>(n) + 0.5) {}
+  double sx(double x) const { return plot.left() + (x - x0) / (x1 - x0) * plot.width(); }
+  double sy(double y) const { return plot.bottom() - (y - y0) / (y1 - y0) * plot.height(); }
+
+  QRectF plot;
+  double y0, y1;
+  double x0 = 0.5, x1;
+};
+
 }  // namespace
 
 ParameterStabilityChart::ParameterStabilityChart(QWidget* parent) : QWidget(parent) {
@@ -96,101 +108,107 @@ QRectF ParameterStabilityChart::plotRect(int k) const {
 void ParameterStabilityChart::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.setRenderHint(QPainter::Antialiasing);
-  const QFontMetrics fm(font());
-  const QColor text = palette().color(QPalette::WindowText);
-  const QColor grid = palette().color(QPalette::Midlight);
-
   if (!has_data_) {
-    p.setPen(text);
+    p.setPen(palette().color(QPalette::WindowText));
     p.drawText(rect(), Qt::AlignCenter, tr("No calibration result"));
     return;
   }
-
-  // Legend.
-  {
-    double x = 8;
-    const double y = (fm.height() + 10) / 2.0;
-    auto entry = [&](const QString& label) {
-      p.setPen(text);
-      p.drawText(QPointF(x + 12, y + fm.ascent() / 2.0 - 1), label);
-      x += 12 + fm.horizontalAdvance(label) + 18;
-    };
-    drawMarker(p, {x + 4, y}, pointColor(), false);
-    entry(tr("FoM fit ± 1σ"));
-    drawMarker(p, {x + 4, y}, flaggedColor(), false);
-    entry(tr("flagged FoM"));
-    drawMarker(p, {x + 4, y}, pointColor(), true);
-    entry(tr("held (not determined)"));
-    p.setPen(QPen(finalColor(), 2, Qt::DashLine));
-    p.drawLine(QPointF(x - 4, y), QPointF(x + 10, y));
-    entry(tr("final solution (%1)").arg(final_source_));
-  }
-
-  const std::size_t n = labels_.size();
+  drawLegend(p);
   for (int k = 0; k < calibration::Olsen9::kSize; ++k) {
-    const QRectF plot = plotRect(k);
-    const QRectF cell = cellRect(k);
-    const auto [y0, y1] = yRange(k);
-    const double x0 = 0.5, x1 = static_cast<double>(n) + 0.5;
-    auto sx = [&](double x) { return plot.left() + (x - x0) / (x1 - x0) * plot.width(); };
-    auto sy = [&, y0 = y0, y1 = y1](double y) {
-      return plot.bottom() - (y - y0) / (y1 - y0) * plot.height();
-    };
-
-    p.setPen(text);
-    QFont bold = font();
-    bold.setBold(true);
-    p.setFont(bold);
-    p.drawText(QRectF(plot.left(), cell.top() + 2, plot.width(), fm.height()), Qt::AlignCenter,
-               parameterLabel(k));
-    p.setFont(font());
-
-    // At least three labelled ticks where the height allows: a 1-2-5 step can leave only one
-    // inside a narrow range.
-    const int fit_ticks = static_cast<int>(plot.height() / (fm.height() + 4));
-    std::vector<Tick> ticks;
-    for (int m = std::max(2, std::min(kMaxYTicks, fit_ticks)); m <= std::max(2, fit_ticks); ++m) {
-      ticks = valueTicks(y0, y1, m);
-      if (ticks.size() >= 3) break;
-    }
-    for (const Tick& t : ticks) {
-      const double y = sy(t.value);
-      p.setPen(QPen(grid, 1));
-      p.drawLine(QPointF(plot.left(), y), QPointF(plot.right(), y));
-      p.setPen(text);
-      p.drawText(
-          QRectF(cell.left(), y - fm.height() / 2.0, plot.left() - cell.left() - 4, fm.height()),
-          Qt::AlignRight | Qt::AlignVCenter, t.label);
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      p.setPen(text);
-      p.drawText(QRectF(sx(i + 1.0) - 30, plot.bottom() + 2, 60, fm.height()),
-                 Qt::AlignHCenter | Qt::AlignTop, labels_[i]);
-    }
-    p.setPen(QPen(palette().color(QPalette::Mid), 1));
-    p.setBrush(Qt::NoBrush);
-    p.drawRect(plot);
-
-    p.save();
-    p.setClipRect(plot.adjusted(-1, -1, 1, 1));
-    p.setPen(QPen(finalColor(), 2, Qt::DashLine));
-    p.drawLine(QPointF(plot.left(), sy(final_value_[k])),
-               QPointF(plot.right(), sy(final_value_[k])));
-    for (std::size_t i = 0; i < n && i < points_[k].size(); ++i) {
-      const Point& pt = points_[k][i];
-      const QColor color = pt.flagged ? flaggedColor() : pointColor();
-      const double x = sx(i + 1.0);
-      if (std::isfinite(pt.sigma) && pt.sigma > 0) {
-        const double top = sy(pt.value + pt.sigma), bottom = sy(pt.value - pt.sigma);
-        p.setPen(QPen(color, 1.5));
-        p.drawLine(QPointF(x, top), QPointF(x, bottom));
-        p.drawLine(QPointF(x - 4, top), QPointF(x + 4, top));
-        p.drawLine(QPointF(x - 4, bottom), QPointF(x + 4, bottom));
-      }
-      drawMarker(p, {x, sy(pt.value)}, color, pt.held);
-    }
-    p.restore();
+    drawCellAxes(p, k);
+    drawCellPoints(p, k);
   }
+}
+
+void ParameterStabilityChart::drawLegend(QPainter& p) const {
+  const QFontMetrics fm(font());
+  const QColor text = palette().color(QPalette::WindowText);
+  double x = 8;
+  const double y = (fm.height() + 10) / 2.0;
+  auto entry = [&](const QString& label) {
+    p.setPen(text);
+    p.drawText(QPointF(x + 12, y + fm.ascent() / 2.0 - 1), label);
+    x += 12 + fm.horizontalAdvance(label) + 18;
+  };
+  drawMarker(p, {x + 4, y}, pointColor(), false);
+  entry(tr("FoM fit ± 1σ"));
+  drawMarker(p, {x + 4, y}, flaggedColor(), false);
+  entry(tr("flagged FoM"));
+  drawMarker(p, {x + 4, y}, pointColor(), true);
+  entry(tr("held (not determined)"));
+  p.setPen(QPen(finalColor(), 2, Qt::DashLine));
+  p.drawLine(QPointF(x - 4, y), QPointF(x + 10, y));
+  entry(tr("final solution (%1)").arg(final_source_));
+}
+
+void ParameterStabilityChart::drawCellAxes(QPainter& p, int k) const {
+  const QFontMetrics fm(font());
+  const QColor text = palette().color(QPalette::WindowText);
+  const QColor grid = palette().color(QPalette::Midlight);
+  const std::size_t n = labels_.size();
+  const QRectF cell = cellRect(k);
+  const CellScale m{plotRect(k), yRange(k), n};
+  const QRectF& plot = m.plot;
+
+  p.setPen(text);
+  QFont bold = font();
+  bold.setBold(true);
+  p.setFont(bold);
+  p.drawText(QRectF(plot.left(), cell.top() + 2, plot.width(), fm.height()), Qt::AlignCenter,
+             parameterLabel(k));
+  p.setFont(font());
+
+  // At least three labelled ticks where the height allows: a 1-2-5 step can leave only one
+  // inside a narrow range.
+  const int fit_ticks = static_cast<int>(plot.height() / (fm.height() + 4));
+  std::vector<Tick> ticks;
+  for (int max_ticks = std::max(2, std::min(kMaxYTicks, fit_ticks));
+       max_ticks <= std::max(2, fit_ticks); ++max_ticks) {
+    ticks = valueTicks(m.y0, m.y1, max_ticks);
+    if (ticks.size() >= 3) break;
+  }
+  for (const Tick& t : ticks) {
+    const double y = m.sy(t.value);
+    p.setPen(QPen(grid, 1));
+    p.drawLine(QPointF(plot.left(), y), QPointF(plot.right(), y));
+    p.setPen(text);
+    p.drawText(
+        QRectF(cell.left(), y - fm.height() / 2.0, plot.left() - cell.left() - 4, fm.height()),
+        Qt::AlignRight | Qt::AlignVCenter, t.label);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    p.setPen(text);
+    p.drawText(QRectF(m.sx(i + 1.0) - 30, plot.bottom() + 2, 60, fm.height()),
+               Qt::AlignHCenter | Qt::AlignTop, labels_[i]);
+  }
+  p.setPen(QPen(palette().color(QPalette::Mid), 1));
+  p.setBrush(Qt::NoBrush);
+  p.drawRect(plot);
+}
+
+void ParameterStabilityChart::drawCellPoints(QPainter& p, int k) const {
+  const std::size_t n = labels_.size();
+  const CellScale m{plotRect(k), yRange(k), n};
+  const QRectF& plot = m.plot;
+  p.save();
+  p.setClipRect(plot.adjusted(-1, -1, 1, 1));
+  p.setPen(QPen(finalColor(), 2, Qt::DashLine));
+  p.drawLine(QPointF(plot.left(), m.sy(final_value_[k])),
+             QPointF(plot.right(), m.sy(final_value_[k])));
+  for (std::size_t i = 0; i < n && i < points_[k].size(); ++i) {
+    const Point& pt = points_[k][i];
+    const QColor color = pt.flagged ? flaggedColor() : pointColor();
+    const double x = m.sx(i + 1.0);
+    if (std::isfinite(pt.sigma) && pt.sigma > 0) {
+      const double top = m.sy(pt.value + pt.sigma), bottom = m.sy(pt.value - pt.sigma);
+      p.setPen(QPen(color, 1.5));
+      p.drawLine(QPointF(x, top), QPointF(x, bottom));
+      p.drawLine(QPointF(x - 4, top), QPointF(x + 4, top));
+      p.drawLine(QPointF(x - 4, bottom), QPointF(x + 4, bottom));
+    }
+    drawMarker(p, {x, m.sy(pt.value)}, color, pt.held);
+  }
+  p.restore();
 }
 
 }  // namespace auvmag::widgets

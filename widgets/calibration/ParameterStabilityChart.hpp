@@ -11,6 +11,8 @@
 
 #include "calibration/multi_fom.hpp"
 
+class QPainter;
+
 namespace auvmag::widgets {
 
 class ParameterStabilityChart : public QWidget {
@@ -50,6 +52,11 @@ class ParameterStabilityChart : public QWidget {
   bool has_data_ = false;
 
   QRectF cellRect(int k) const;
+  void drawLegend(QPainter& p) const;
+  /// Parameter k's title, value ticks and grid, FoM labels and frame.
+  void drawCellAxes(QPainter& p, int k) const;
+  /// Parameter k's final value and per-FoM points with their error bars.
+  void drawCellPoints(QPainter& p, int k) const;
 };
 
 }  // namespace auvmag::widgets
