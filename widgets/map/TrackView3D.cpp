@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -34,6 +35,98 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const std::array<double, 3> kBackground{0.13, 0.15, 0.18};
 const std::array<double, 3> kForeground{0.92, 0.93, 0.95};
+
+// The track and seabed lines of a dive in scene coordinates, and the true heights they span.
+struct TrackGeometry {
+  TrackGeometry() {
+    track_points->SetDataTypeToDouble();
+    seabed_points->SetDataTypeToDouble();
+  }
+  vtkSmartPointer<vtkPoints> track_points = vtkSmartPointer<vtkPoints>::New();
+  vtkSmartPointer<vtkCellArray> track_lines = vtkSmartPointer<vtkCellArray>::New();
+  vtkSmartPointer<vtkDoubleArray> depths = vtkSmartPointer<vtkDoubleArray>::New();
+  vtkSmartPointer<vtkPoints> seabed_points = vtkSmartPointer<vtkPoints>::New();
+  vtkSmartPointer<vtkCellArray> seabed_lines = vtkSmartPointer<vtkCellArray>::New();
+  double z_min_m = std::numeric_limits<double>::infinity(), z_max_m = -z_min_m;
+};
+
+/// Centred on the middle of the log's positions; nothing without a position.
+std::optional<LocalProjection> centredProjection(const io::DiveLog& log) {
+  double lat_min = std::numeric_limits<double>::infinity(), lat_max = -lat_min;
+  double lon_min = lat_min, lon_max = -lat_min;
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    if (!std::isfinite(log.lat_deg[i]) || !std::isfinite(log.lon_deg[i])) continue;
+    lat_min = std::min(lat_min, log.lat_deg[i]);
+    lat_max = std::max(lat_max, log.lat_deg[i]);
+    lon_min = std::min(lon_min, log.lon_deg[i]);
+    lon_max = std::max(lon_max, log.lon_deg[i]);
+  }
+  if (lat_min <= lat_max)
+    return LocalProjection{0.5 * (lat_min + lat_max), 0.5 * (lon_min + lon_max)};
+  return std::nullopt;
+}
+
+/// The log (with position and depth) as lines; `points` gets each sample's scene point (NaN
+/// without position or depth).
+TrackGeometry trackGeometry(const io::DiveLog& log, const LocalProjection& projection,
+                            double exaggeration, std::vector<std::array<double, 3>>& points) {
+  TrackGeometry g;
+  const bool has_altitude = log.altitude_m.size() == log.size();
+  std::vector<vtkIdType> track_run, seabed_run;
+  // A sample without position, depth (or altitude, for the seabed) breaks its line.
+  auto flush = [](std::vector<vtkIdType>& run, vtkCellArray* lines) {
+    if (run.size() >= 2) lines->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
+    run.clear();
+  };
+  points.assign(log.size(), {kNaN, kNaN, kNaN});
+  std::vector<double> east_m, north_m;
+  projection.toLocal(log.lat_deg, log.lon_deg, east_m, north_m);
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    const double lat = log.lat_deg[i], lon = log.lon_deg[i], depth = log.depth_m[i];
+    if (!std::isfinite(lat) || !std::isfinite(lon) || !std::isfinite(depth)) {
+      flush(track_run, g.track_lines);
+      flush(seabed_run, g.seabed_lines);
+      continue;
+    }
+    points[i] = {east_m[i], north_m[i], -depth * exaggeration};
+    track_run.push_back(g.track_points->InsertNextPoint(points[i].data()));
+    g.depths->InsertNextValue(depth);
+    g.z_min_m = std::min(g.z_min_m, -depth);
+    g.z_max_m = std::max(g.z_max_m, -depth);
+    const double altitude = has_altitude ? log.altitude_m[i] : kNaN;
+    if (std::isfinite(altitude)) {
+      const double bottom = -(depth + altitude);
+      seabed_run.push_back(
+          g.seabed_points->InsertNextPoint(east_m[i], north_m[i], bottom * exaggeration));
+      g.z_min_m = std::min(g.z_min_m, bottom);
+    } else {
+      flush(seabed_run, g.seabed_lines);
+    }
+  }
+  flush(track_run, g.track_lines);
+  flush(seabed_run, g.seabed_lines);
+  return g;
+}
+
+/// The axes box around the track (and the seabed, if any); the box is exaggerated, the labels
+/// are not: the z axis reads true heights.
+void fitAxes(vtkCubeAxesActor* axes, vtkPolyData* track, vtkPolyData* seabed, double z_min_m,
+             double z_max_m) {
+  double bounds[6];
+  track->GetBounds(bounds);
+  if (seabed) {
+    double seabed_bounds[6];
+    seabed->GetBounds(seabed_bounds);
+    for (int k = 0; k < 6; k += 2) {
+      bounds[k] = std::min(bounds[k], seabed_bounds[k]);
+      bounds[k + 1] = std::max(bounds[k + 1], seabed_bounds[k + 1]);
+    }
+  }
+  axes->SetBounds(bounds);
+  axes->SetXAxisRange(bounds[0], bounds[1]);
+  axes->SetYAxisRange(bounds[2], bounds[3]);
+  axes->SetZAxisRange(z_min_m, z_max_m > z_min_m ? z_max_m : z_min_m + 1e-6);
+}
 
 }  // namespace
 
@@ -162,91 +255,30 @@ void TrackView3D::rebuild() {
   const io::DiveLog* log = s.log.get();
   s.points.clear();
   s.depth_range = {kNaN, kNaN};
-  auto track_points = vtkSmartPointer<vtkPoints>::New();
-  track_points->SetDataTypeToDouble();
-  auto track_lines = vtkSmartPointer<vtkCellArray>::New();
-  auto depths = vtkSmartPointer<vtkDoubleArray>::New();
-  auto seabed_points = vtkSmartPointer<vtkPoints>::New();
-  seabed_points->SetDataTypeToDouble();
-  auto seabed_lines = vtkSmartPointer<vtkCellArray>::New();
-  double z_min_m = std::numeric_limits<double>::infinity(), z_max_m = -z_min_m;
+  TrackGeometry g;
 
   const bool usable = log && log->hasPosition() && log->depth_m.size() == log->size();
   if (usable) {
-    double lat_min = std::numeric_limits<double>::infinity(), lat_max = -lat_min;
-    double lon_min = lat_min, lon_max = -lat_min;
-    for (std::size_t i = 0; i < log->size(); ++i) {
-      if (!std::isfinite(log->lat_deg[i]) || !std::isfinite(log->lon_deg[i])) continue;
-      lat_min = std::min(lat_min, log->lat_deg[i]);
-      lat_max = std::max(lat_max, log->lat_deg[i]);
-      lon_min = std::min(lon_min, log->lon_deg[i]);
-      lon_max = std::max(lon_max, log->lon_deg[i]);
-    }
-    if (lat_min <= lat_max) s.projection = {0.5 * (lat_min + lat_max), 0.5 * (lon_min + lon_max)};
-    const bool has_altitude = log->altitude_m.size() == log->size();
-    std::vector<vtkIdType> track_run, seabed_run;
-    // A sample without position, depth (or altitude, for the seabed) breaks its line.
-    auto flush = [](std::vector<vtkIdType>& run, vtkCellArray* lines) {
-      if (run.size() >= 2) lines->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
-      run.clear();
-    };
-    s.points.assign(log->size(), {kNaN, kNaN, kNaN});
-    std::vector<double> east_m, north_m;
-    s.projection.toLocal(log->lat_deg, log->lon_deg, east_m, north_m);
-    for (std::size_t i = 0; i < log->size(); ++i) {
-      const double lat = log->lat_deg[i], lon = log->lon_deg[i], depth = log->depth_m[i];
-      if (!std::isfinite(lat) || !std::isfinite(lon) || !std::isfinite(depth)) {
-        flush(track_run, track_lines);
-        flush(seabed_run, seabed_lines);
-        continue;
-      }
-      s.points[i] = {east_m[i], north_m[i], -depth * s.exaggeration};
-      track_run.push_back(track_points->InsertNextPoint(s.points[i].data()));
-      depths->InsertNextValue(depth);
-      z_min_m = std::min(z_min_m, -depth);
-      z_max_m = std::max(z_max_m, -depth);
-      const double altitude = has_altitude ? log->altitude_m[i] : kNaN;
-      if (std::isfinite(altitude)) {
-        const double bottom = -(depth + altitude);
-        seabed_run.push_back(
-            seabed_points->InsertNextPoint(east_m[i], north_m[i], bottom * s.exaggeration));
-        z_min_m = std::min(z_min_m, bottom);
-      } else {
-        flush(seabed_run, seabed_lines);
-      }
-    }
-    flush(track_run, track_lines);
-    flush(seabed_run, seabed_lines);
+    if (const std::optional<LocalProjection> centred = centredProjection(*log))
+      s.projection = *centred;
+    g = trackGeometry(*log, s.projection, s.exaggeration, s.points);
   }
-  s.track->SetPoints(track_points);
-  s.track->SetLines(track_lines);
-  s.track->GetPointData()->SetScalars(depths);
+  s.track->SetPoints(g.track_points);
+  s.track->SetLines(g.track_lines);
+  s.track->GetPointData()->SetScalars(g.depths);
   s.track->Modified();
-  s.seabed->SetPoints(seabed_points);
-  s.seabed->SetLines(seabed_lines);
+  s.seabed->SetPoints(g.seabed_points);
+  s.seabed->SetLines(g.seabed_lines);
   s.seabed->Modified();
 
-  const bool has_track = track_lines->GetNumberOfCells() > 0;
+  const bool has_track = g.track_lines->GetNumberOfCells() > 0;
   if (has_track) {
     double range[2];
-    depths->GetRange(range);
+    g.depths->GetRange(range);
     s.depth_range = {range[0], range[1]};
     s.lut->SetTableRange(range[0], range[1] > range[0] ? range[1] : range[0] + 1e-6);
-    double bounds[6];
-    s.track->GetBounds(bounds);
-    if (seabed_points->GetNumberOfPoints() > 0) {
-      double seabed_bounds[6];
-      s.seabed->GetBounds(seabed_bounds);
-      for (int k = 0; k < 6; k += 2) {
-        bounds[k] = std::min(bounds[k], seabed_bounds[k]);
-        bounds[k + 1] = std::max(bounds[k + 1], seabed_bounds[k + 1]);
-      }
-    }
-    // The box is exaggerated, the labels are not: the z axis reads true heights.
-    s.axes->SetBounds(bounds);
-    s.axes->SetXAxisRange(bounds[0], bounds[1]);
-    s.axes->SetYAxisRange(bounds[2], bounds[3]);
-    s.axes->SetZAxisRange(z_min_m, z_max_m > z_min_m ? z_max_m : z_min_m + 1e-6);
+    fitAxes(s.axes, s.track, g.seabed_points->GetNumberOfPoints() > 0 ? s.seabed.Get() : nullptr,
+            g.z_min_m, g.z_max_m);
   }
   s.track_actor->SetVisibility(has_track);
   s.seabed_actor->SetVisibility(has_track && s.seabed->GetNumberOfLines() > 0);
