@@ -1536,12 +1536,12 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::ParameterStabilityChart</name>
     <message>
-        <location filename="../widgets/calibration/ParameterStabilityChart.cpp" line="+105"/>
+        <location filename="../widgets/calibration/ParameterStabilityChart.cpp" line="+113"/>
         <source>No calibration result</source>
         <translation>Aucun résultat d&apos;étalonnage</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+21"/>
         <source>FoM fit ± 1σ</source>
         <translation>Ajustement de la FoM ± 1σ</translation>
     </message>
@@ -1679,12 +1679,12 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::TimeSeriesView</name>
     <message>
-        <location filename="../widgets/plots/TimeSeriesView.cpp" line="+466"/>
+        <location filename="../widgets/plots/TimeSeriesViewPaint.cpp" line="+197"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location line="+120"/>
+        <location line="+124"/>
         <source>UTC %1</source>
         <translation>UTC %1</translation>
     </message>
@@ -1713,7 +1713,7 @@ ajustement propre</translation>
         <translation>N</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>Open a dive log (File ▸ Open…) or drop CSV files here</source>
         <translation>Ouvrez un journal de plongée (Fichier ▸ Ouvrir…) ou déposez ici des fichiers CSV</translation>
     </message>
@@ -1752,7 +1752,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::TrackView3D</name>
     <message>
-        <location filename="../widgets/map/TrackView3D.cpp" line="+102"/>
+        <location filename="../widgets/map/TrackView3D.cpp" line="+177"/>
         <source>depth (m)</source>
         <translation>immersion (m)</translation>
     </message>
@@ -1772,7 +1772,7 @@ ajustement propre</translation>
         <translation>hauteur (m)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>Open a dive log with positions and depth to see it in 3D</source>
         <translation>Ouvrez un journal de plongée avec positions et immersion pour le voir en 3D</translation>
     </message>
