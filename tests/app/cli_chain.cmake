@@ -32,6 +32,19 @@ if(NOT header STREQUAL "time_a,time_b,line_a,line_b,lat,lon,value_a,value_b,diff
   message(FATAL_ERROR "crossovers.csv: '${header}', ${n} lines")
 endif()
 
+# --per-profile and its older spelling --per-line write the same table: 10 lines and 3 tie lines.
+foreach(spelling per-profile per-line)
+  run(0 ${AUVMAG} -q crossovers ${OUT}/processed.csv --${spelling} ${OUT}/${spelling}.csv
+      --out ${OUT}/crossovers_${spelling}.csv)
+  file(STRINGS "${OUT}/${spelling}.csv" rows_${spelling})
+endforeach()
+list(GET rows_per-profile 0 header)
+list(LENGTH rows_per-profile n)
+if(NOT rows_per-profile STREQUAL rows_per-line OR NOT header STREQUAL "line,n,mean_nT,std_nT,rms_nT"
+   OR NOT n EQUAL 14)
+  message(FATAL_ERROR "per-profile table: '${header}', ${n} lines")
+endif()
+
 # The grid: WGS 84 / UTM 31N (5.95 E), 1.5 m cells, as gdalinfo reads it.
 run(0 ${AUVMAG} -q grid ${OUT}/processed.csv --cell 1.5 --out ${OUT}/anomaly.tif
     --gpkg ${OUT}/survey.gpkg --crossovers ${OUT}/crossovers_tmi_filt.csv)
@@ -57,6 +70,15 @@ endforeach()
 if(NOT max_anomaly GREATER 100 OR NOT max_anomaly_up10 LESS max_anomaly)
   message(FATAL_ERROR "grid maxima ${max_anomaly} and ${max_anomaly_up10} nT")
 endif()
+# --gpkg-sample-step and its older spelling --gpkg-samples add the samples layer.
+foreach(spelling gpkg-sample-step gpkg-samples)
+  run(0 ${AUVMAG} -q grid ${OUT}/processed.csv --cell 6 --out ${OUT}/coarse_${spelling}.tif
+      --gpkg ${OUT}/${spelling}.gpkg --${spelling} 100)
+  run(0 ogrinfo -so ${OUT}/${spelling}.gpkg samples)
+  if(NOT stdout MATCHES "Layer name: samples")
+    message(FATAL_ERROR "--${spelling}: no samples layer\n${stdout}")
+  endif()
+endforeach()
 run(0 ogrinfo -so -al ${OUT}/survey.gpkg)
 if(NOT stdout MATCHES "Layer name: tracks" OR NOT stdout MATCHES "Layer name: crossovers\n.*Feature Count: 30")
   message(FATAL_ERROR "GeoPackage:\n${stdout}")
