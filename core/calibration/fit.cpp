@@ -25,12 +25,6 @@ namespace {
 // block's squared norm.
 constexpr std::size_t kChunk = 1024;
 
-// Limits beyond which a parameter is absurd for a working magnetometer on a vehicle (the
-// fit warns and holds it at the prior), and the wider box Ceres may search in (which also
-// keeps the model defined: sin²u2 + sin²u3 < 1).
-constexpr double kAbsurdS = 0.2, kAbsurdU_rad = degToRad(10.0), kAbsurdO_nT = 20000.0;
-constexpr double kBoundS = 0.3, kBoundU_rad = degToRad(15.0), kBoundO_nT = 30000.0;
-
 // Holds the combination aᵀ(θ − θ0) at zero: residual w·aᵀ(θ − θ0). The weight is read through
 // a pointer so that the covariance can be formed with the prior's width instead of the weight
 // that pinned the combination during the solve.
@@ -92,19 +86,13 @@ double rssAt(const FitSamples& s, const Vector9& theta) {
   return rss;
 }
 
-bool isAbsurd(const Vector9& theta, int k) {
-  const double v = theta[k];
-  if (k < 3) return std::abs(v - 1.0) > kAbsurdS;
-  if (k < 6) return std::abs(v) > kAbsurdU_rad;
-  return std::abs(v) > kAbsurdO_nT;
-}
-
 }  // namespace fit_detail
 
 namespace {
 
-SolveOutcome solve(const FitSamples& s, const FitOptions& options, const std::vector<Hold>& holds,
-                   double hold_weight, Vector9& theta, const Progress* progress) {
+SolveOutcome solve(const FitSamples& s, const FitOptions& options, const Plausibility& box,
+                   const std::vector<Hold>& holds, double hold_weight, Vector9& theta,
+                   const Progress* progress) {
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   problem_options.loss_function_ownership = ceres::TAKE_OWNERSHIP;
@@ -123,8 +111,8 @@ SolveOutcome solve(const FitSamples& s, const FitOptions& options, const std::ve
   for (const Hold& h : holds) {
     problem.AddResidualBlock(new PriorCost(h.a, theta0, &weight), nullptr, theta.data());
   }
-  const double lower[3] = {1.0 - kBoundS, -kBoundU_rad, -kBoundO_nT};
-  const double upper[3] = {1.0 + kBoundS, kBoundU_rad, kBoundO_nT};
+  const double lower[3] = {1.0 - box.s, -box.u_rad, -box.o_nT};
+  const double upper[3] = {1.0 + box.s, box.u_rad, box.o_nT};
   for (int k = 0; k < 9; ++k) {
     problem.SetParameterLowerBound(theta.data(), k, lower[k / 3]);
     problem.SetParameterUpperBound(theta.data(), k, upper[k / 3]);
@@ -196,7 +184,7 @@ double headingEffect(const std::vector<double>& d, const std::vector<double>& he
 // A ∝ M⁻ᵀM⁻¹, b = A o): the quadric is the design matrix's least singular vector, and F sets
 // its scale. Returns false where the manoeuvre does not determine the quadric (a second
 // small singular value, or not an ellipsoid); the iterations then start from the prior.
-bool algebraicStart(const FitSamples& s, Vector9& theta) {
+bool algebraicStart(const FitSamples& s, const Plausibility& absurd, Vector9& theta) {
   using Vector10 = Eigen::Matrix<double, 10, 1>;
   using Matrix10 = Eigen::Matrix<double, 10, 10>;
   // Centre and scale for conditioning: h' = (h − m)/k.
@@ -250,7 +238,7 @@ bool algebraicStart(const FitSamples& s, Vector9& theta) {
     return false;
   }
   for (int j = 0; j < 9; ++j) {
-    if (!std::isfinite(theta[j]) || isAbsurd(theta, j)) return false;
+    if (!std::isfinite(theta[j]) || isAbsurd(theta, j, absurd)) return false;
   }
   return true;
 }
@@ -266,11 +254,8 @@ void validateInputs(const FitSamples& samples, const FitOptions& options) {
   if (samples.f_ref_nT.size() != samples.h_mes_nT.size()) {
     throw Error("calibration samples: the reference and the vector have different lengths");
   }
-  const Vector9 theta0 = options.prior.vector();
-  for (int k = 0; k < 9; ++k) {
-    if (!std::isfinite(theta0[k]) || isAbsurd(theta0, k)) {
-      throw Error(std::string("the prior value of ") + Olsen9::kNames[k] + " is not plausible");
-    }
+  if (!(options.offset_limit_factor > 0.0)) {
+    throw Error("the offset limit factor must be a positive number");
   }
 }
 
@@ -299,6 +284,8 @@ const FitSamples& finiteSamples(const FitSamples& samples, FitSamples& filtered)
   return filtered;
 }
 
+// The plausibility limits follow the reference field, so the prior is judged once the
+// samples are known good.
 void validateUsableSamples(const FitSamples& s, const FitOptions& options) {
   for (double f : s.f_ref_nT) {
     if (!(f > 0.0)) {
@@ -310,6 +297,13 @@ void validateUsableSamples(const FitSamples& s, const FitOptions& options) {
                 std::to_string(s.skipped_nan) + " with NaN skipped): at least " +
                 std::to_string(options.min_samples) + " are needed");
   }
+  const Vector9 theta0 = options.prior.vector();
+  const Plausibility absurd = plausibility(s, options);
+  for (int k = 0; k < 9; ++k) {
+    if (!std::isfinite(theta0[k]) || isAbsurd(theta0, k, absurd)) {
+      throw Error(std::string("the prior value of ") + Olsen9::kNames[k] + " is not plausible");
+    }
+  }
 }
 
 // Solves, then holds at the prior every combination whose sigma the observability rule finds
@@ -319,9 +313,12 @@ HeldSolution solveWithHolds(const FitSamples& s, const FitOptions& options,
                             const Progress* progress, Observability& obs) {
   const Vector9 theta0 = options.prior.vector();
   HeldSolution h;
+  h.absurd = plausibility(s, options);
+  const Plausibility box = searchBox(h.absurd);
   h.theta = theta0;
-  if (!algebraicStart(s, h.theta)) h.theta = theta0;
-  h.outcome = solve(s, options, h.holds, 0.0, h.theta, progress);
+  if (!algebraicStart(s, h.absurd, h.theta)) h.theta = theta0;
+  h.start_offset_nT = h.theta.tail<3>();
+  h.outcome = solve(s, options, box, h.holds, 0.0, h.theta, progress);
   h.iterations = static_cast<int>(h.outcome.summary.iterations.size());
   h.initial_cost = h.outcome.summary.initial_cost;
   h.sigma_eff = options.sigma_floor_nT;
@@ -331,6 +328,7 @@ HeldSolution solveWithHolds(const FitSamples& s, const FitOptions& options,
     const double smax = h.sp.singular[0];
     h.sigma_eff = std::max(options.sigma_floor_nT, robustSigma(s, h.theta));
     h.sp_current = true;
+    h.ran_away = h.ran_away || sensitivitiesRanAway(h.theta, h.absurd);
     std::vector<Hold> next;
     obs.held_directions.clear();
     for (int k = 0; k < 9; ++k) {
@@ -344,7 +342,7 @@ HeldSolution solveWithHolds(const FitSamples& s, const FitOptions& options,
     bool new_absurd = false;
     if (round > 0 || next.empty()) {
       for (int k = 0; k < 9; ++k) {
-        if (isAbsurd(h.theta, k) && h.absurd_held.insert(k).second) new_absurd = true;
+        if (isAbsurd(h.theta, k, h.absurd) && h.absurd_held.insert(k).second) new_absurd = true;
       }
     }
     for (int k : h.absurd_held) {
@@ -357,7 +355,7 @@ HeldSolution solveWithHolds(const FitSamples& s, const FitOptions& options,
     // each hold is orthogonal (in the scaled parameters) to them.
     h.holds = next;
     h.theta = theta0;
-    h.outcome = solve(s, options, h.holds, smax, h.theta, progress);
+    h.outcome = solve(s, options, box, h.holds, smax, h.theta, progress);
     h.sp_current = false;
     h.iterations += static_cast<int>(h.outcome.summary.iterations.size());
   }
@@ -485,10 +483,11 @@ FitResult fitOlsen9(const FitSamples& samples, const FitOptions& options,
     h.sp_current = true;
   }
   addCovariance(s, options, h, sigma2, result);
-  summariseObservability(s, h.sp, h.sigma_eff, result.observability);
-  warnAboutHolds(h.absurd_held, result.observability, result.warnings);
+  summariseObservability(s, h.sp, h.sigma_eff, h.start_offset_nT, result.observability);
+  warnAboutHolds(h.absurd_held, h.absurd, result.observability, result.warnings);
+  if (h.ran_away) result.warnings.push_back(runAwayWarning());
   for (int k = 0; k < 9; ++k) {
-    if (isAbsurd(h.theta, k)) {
+    if (isAbsurd(h.theta, k, h.absurd)) {
       result.termination = FitTermination::Failure;
       result.message = std::string("implausible ") + Olsen9::kNames[k] + " even when held";
     }

@@ -50,6 +50,12 @@ struct FitOptions {
   /// noise-free data from claiming to determine everything.
   double observability_limit = 1.0;
   double sigma_floor_nT = 0.5;
+  /// Plausibility of the offsets, relative to the field: |O_k| up to this many times the
+  /// largest reference total field of the samples is plausible (hard-iron offsets of a MEMS
+  /// sensor near a battery or motor can exceed the Earth's field); beyond it an offset is held
+  /// at the prior, and Ceres searches up to 1.5 times as far. The sensitivities (|S − 1| ≤ 0.2)
+  /// and angles (|u| ≤ 10°) have fixed relative limits.
+  double offset_limit_factor = 3.0;
   int max_iterations = 100;
   std::size_t min_samples = 50;
   bool compute_covariance = true;
@@ -80,9 +86,11 @@ struct Observability {
   /// the largest) or was held for being implausible.
   std::array<bool, 9> held{};
   /// Fraction of the unit sphere's equal-area cells (kSphereCells of them) hit by the measured
-  /// field direction in the sensor frame.
+  /// field direction in the sensor frame, once the offsets of the fit's start (the algebraic
+  /// ellipsoid fit, else the prior) are removed.
   double sphere_coverage = 0;
-  /// Largest angle between a measured field direction and their mean direction (degrees).
+  /// Largest angle between a measured field direction and their mean direction (degrees), of the
+  /// same offset-corrected directions.
   double max_angle_from_mean_deg = 0;
   static constexpr int kSphereBands = 12;    ///< bands of equal height in z (equal area)
   static constexpr int kSphereSectors = 24;  ///< sectors of 15° in azimuth

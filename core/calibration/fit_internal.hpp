@@ -59,8 +59,24 @@ Matrix9 normalMatrix(const FitSamples& s, const Vector9& theta, Weight weight) {
 
 double rssAt(const FitSamples& s, const Vector9& theta);
 
-/// Beyond what a working magnetometer on a vehicle can have (|S − 1| 0.2, |u| 10°, |O| 20000 nT).
-bool isAbsurd(const Vector9& theta, int k);
+/// Limits of a plausible parameter (fit_bounds.cpp): |S − 1| ≤ s, |u| ≤ u_rad, |O| ≤ o_nT.
+struct Plausibility {
+  double s = 0, u_rad = 0, o_nT = 0;
+};
+/// What a working magnetometer on a vehicle can have: |S − 1| 0.2, |u| 10°, and offsets up to
+/// FitOptions::offset_limit_factor times the largest reference field of the samples.
+Plausibility plausibility(const FitSamples& s, const FitOptions& options);
+/// The wider box Ceres searches in.
+Plausibility searchBox(const Plausibility& absurd);
+bool isAbsurd(const Vector9& theta, int k, const Plausibility& p);
+/// "|S-1| 0.2, |u| 10 deg, |O| 92721 nT", for the warnings.
+std::string describeLimits(const Plausibility& p);
+/// The signature of the minimum at infinity that a constant reference allows (|H_cal| =
+/// |S⁻¹(H − O)| → |S⁻¹O| as S and O grow together, a constant that fits every sample): the
+/// sensitivities leave the band together, all on the same side of 1.
+bool sensitivitiesRanAway(const Vector9& theta, const Plausibility& p);
+/// Tells the user the fit ran towards that minimum and was kept within the band.
+std::string runAwayWarning();
 
 struct Hold {
   Vector9 a;  ///< combination in the original parameters
@@ -90,8 +106,11 @@ struct HeldSolution {
   SolveOutcome outcome;
   std::vector<Hold> holds;
   std::set<int> absurd_held;
-  int iterations = 0;       ///< of every solve
-  double initial_cost = 0;  ///< of the first solve
+  Plausibility absurd;    ///< the limits the fit judged plausibility by
+  bool ran_away = false;  ///< a solve showed sensitivitiesRanAway
+  Eigen::Vector3d start_offset_nT = Eigen::Vector3d::Zero();  ///< of the first solve's start
+  int iterations = 0;                                         ///< of every solve
+  double initial_cost = 0;                                    ///< of the first solve
   /// The observability analysis; sp_current says whether it is of theta (no solve since).
   Spectrum sp;
   bool sp_current = false;
@@ -99,13 +118,16 @@ struct HeldSolution {
 };
 
 /// Singular values, combination sigmas and direction coverage of obs at the solution.
+/// The coverage is of the field directions once start_offset_nT is removed: a hard-iron
+/// offset as large as the field pins the raw directions to a small cap however the sensor
+/// turned.
 void summariseObservability(const FitSamples& s, const Spectrum& sp, double sigma_eff,
-                            Observability& obs);
+                            const Eigen::Vector3d& start_offset_nT, Observability& obs);
 
 /// One warning per held direction (or one for all when most are held) and per implausible
 /// parameter; sets obs.held.
-void warnAboutHolds(const std::set<int>& absurd_held, Observability& obs,
-                    std::vector<std::string>& warnings);
+void warnAboutHolds(const std::set<int>& absurd_held, const Plausibility& absurd,
+                    Observability& obs, std::vector<std::string>& warnings);
 
 // The covariance treats a held combination as known to one effect-scale unit (2e-3 in S,
 // 2e-3 rad in u, 100 nT in O: the prior's width), so its sigma shows how little the manoeuvre

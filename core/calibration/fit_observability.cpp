@@ -139,7 +139,7 @@ double robustSigma(const FitSamples& s, const Vector9& theta) {
 }
 
 void summariseObservability(const FitSamples& s, const Spectrum& sp, double sigma_eff,
-                            Observability& obs) {
+                            const Eigen::Vector3d& start_offset_nT, Observability& obs) {
   obs.relative_singular_values.clear();
   obs.combination_sigma.clear();
   for (int k = 0; k < 9; ++k) {
@@ -148,11 +148,13 @@ void summariseObservability(const FitSamples& s, const Spectrum& sp, double sigm
     obs.combination_sigma.push_back(sp.singular[k] > 0 ? sigma_eff / sp.singular[k]
                                                        : std::numeric_limits<double>::infinity());
   }
-  directionCoverage(s.h_mes_nT, obs.sphere_coverage, obs.max_angle_from_mean_deg);
+  std::vector<Eigen::Vector3d> corrected(s.h_mes_nT);
+  for (auto& h : corrected) h -= start_offset_nT;
+  directionCoverage(corrected, obs.sphere_coverage, obs.max_angle_from_mean_deg);
 }
 
-void warnAboutHolds(const std::set<int>& absurd_held, Observability& obs,
-                    std::vector<std::string>& warnings) {
+void warnAboutHolds(const std::set<int>& absurd_held, const Plausibility& absurd,
+                    Observability& obs, std::vector<std::string>& warnings) {
   std::ostringstream cover;
   cover.precision(0);
   cover << std::fixed << "(field directions cover " << 100.0 * obs.sphere_coverage
@@ -187,8 +189,8 @@ void warnAboutHolds(const std::set<int>& absurd_held, Observability& obs,
   }
   for (int k : absurd_held) {
     warnings.push_back(std::string(Olsen9::kNames[k]) + " (" + describe(k) +
-                       ") came out implausible (beyond |S-1| 0.2, |u| 10 deg, |O| "
-                       "20000 nT): held at its prior");
+                       ") came out implausible (beyond " + describeLimits(absurd) +
+                       "): held at its prior");
   }
   for (int k = 0; k < 9; ++k) obs.held[k] = all_held.count(k) > 0 || absurd_held.count(k) > 0;
 }
