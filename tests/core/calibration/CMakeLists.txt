@@ -15,3 +15,4 @@ target_compile_definitions(bench_calibration_fit PRIVATE
   AUVMAG_CLI="$<TARGET_FILE:auvmag>")
 add_dependencies(bench_calibration_fit auvmag)
 auvmag_add_test(calibration/presets SOURCES test_presets.cpp LIBS auvmag::core)
+auvmag_add_test(calibration/real_records SOURCES test_real_records.cpp LIBS auvmag::core)
