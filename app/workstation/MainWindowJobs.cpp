@@ -149,10 +149,10 @@ void MainWindow::detectFoms() {
       [this, found] {
         std::vector<calibration::TimeInterval> intervals;
         for (const auto& q : *found) {
-          // A candidate already listed (same start within a second) is not proposed again.
+          // A candidate overlapping a listed FoM is that FoM again, or part of it.
           const bool known = std::any_of(
               document_->foms().begin(), document_->foms().end(), [&](const FomEntry& f) {
-                return std::abs(f.interval.start_s - q.interval.start_s) < 1.0;
+                return calibration::sharedSeconds(f.interval, q.interval) > 0.0;
               });
           if (!known) intervals.push_back(q.interval);
         }

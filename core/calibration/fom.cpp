@@ -1,5 +1,6 @@
 #include "calibration/fom.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.hpp"
@@ -7,6 +8,10 @@
 #include "geomag/igrf.hpp"
 
 namespace auvmag::calibration {
+
+double sharedSeconds(const TimeInterval& a, const TimeInterval& b) {
+  return std::max(0.0, std::min(a.end_s, b.end_s) - std::max(a.start_s, b.start_s));
+}
 
 TimeInterval parseInterval(std::string_view text) {
   const std::size_t slash = text.find('/');

@@ -17,6 +17,9 @@ struct TimeInterval {
   double end_s = 0;
 };
 
+/// Seconds the two intervals share (0 when they are disjoint or only touch).
+double sharedSeconds(const TimeInterval& a, const TimeInterval& b);
+
 /// Parses "START/END" (ISO 8601 UTC each, docs/spec.md §2). Throws Error saying what is wrong.
 TimeInterval parseInterval(std::string_view text);
 /// "START/END" with millisecond ISO times.

@@ -1,10 +1,41 @@
 #include "pipeline/calibrate.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "calibration/fom_detect.hpp"
 #include "common/error.hpp"
 #include "common/progress.hpp"
 
 namespace auvmag::pipeline {
+namespace {
+
+bool overlapsAny(const calibration::TimeInterval& interval,
+                 const std::vector<calibration::TimeInterval>& listed) {
+  return std::any_of(listed.begin(), listed.end(), [&](const calibration::TimeInterval& f) {
+    return calibration::sharedSeconds(interval, f) > 0.0;
+  });
+}
+
+// Samples two FoMs share enter the joint fit twice, weighting that stretch double.
+std::vector<std::string> overlapWarnings(const std::vector<calibration::TimeInterval>& foms) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < foms.size(); ++i) {
+    for (std::size_t j = i + 1; j < foms.size(); ++j) {
+      const double shared_s = calibration::sharedSeconds(foms[i], foms[j]);
+      if (shared_s <= 0.0) continue;
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "FoMs %zu and %zu overlap by %.1f s: their shared samples count twice in "
+                    "the joint fit",
+                    i + 1, j + 1, shared_s);
+      out.push_back(text);
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 void requireFoms(const CalibrationSettings& settings, const std::string& where) {
   if (settings.foms.empty() && !settings.detect_foms) {
@@ -21,7 +52,11 @@ CalibrationOutcome calibrate(const io::DiveLog& log, const CalibrationSettings& 
   out.reference = settings.reference;
   out.foms = settings.foms;
   if (settings.detect_foms) {
-    for (const auto& q : calibration::detectFoms(log)) out.foms.push_back(q.interval);
+    // A detected manoeuvre overlapping a listed one is that one again, or part of it.
+    const std::vector<calibration::TimeInterval> listed = out.foms;
+    for (const auto& q : calibration::detectFoms(log)) {
+      if (!overlapsAny(q.interval, listed)) out.foms.push_back(q.interval);
+    }
     if (out.foms.empty()) {
       throw Error(
           "calibration.foms is \"detect\" but no manoeuvre was found in the logs; "
@@ -39,6 +74,7 @@ CalibrationOutcome calibrate(const io::DiveLog& log, const CalibrationSettings& 
   if (!out.result.final_fit.isSolutionUsable()) {
     throw Error("the calibration failed: " + out.result.final_fit.message);
   }
+  for (std::string& w : overlapWarnings(out.foms)) out.result.warnings.push_back(std::move(w));
   out.params_json_text = calibration::paramsJsonText(out.result, out.foms, settings.reference,
                                                      log.report.files, &out.quality);
   out.params = calibration::parseParamsJson(out.params_json_text, "params.json");

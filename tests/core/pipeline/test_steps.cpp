@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 
@@ -110,6 +111,31 @@ TEST_CASE("calibrate step: manoeuvres named, detected, or neither") {
   const double overlap_s =
       std::min(out.foms[0].end_s, truth.end_s) - std::max(out.foms[0].start_s, truth.start_s);
   CHECK(overlap_s > 0.8 * (truth.end_s - truth.start_s));
+}
+
+TEST_CASE("calibrate step: overlapping manoeuvres are warned about, detected repeats skipped") {
+  const io::DiveLog& log = nemosens().log;
+  const auto& truth = nemosens().truth.foms.at(0);
+  const double half_s = 0.5 * (truth.end_s - truth.start_s);
+  CHECK(calibration::sharedSeconds({0, 10}, {4, 12}) == 6.0);
+  CHECK(calibration::sharedSeconds({4, 12}, {0, 10}) == 6.0);
+  CHECK(calibration::sharedSeconds({0, 10}, {10, 12}) == 0.0);
+  CHECK(calibration::sharedSeconds({0, 10}, {11, 12}) == 0.0);
+
+  pipeline::CalibrationSettings twice = onTruthFom();
+  twice.foms.push_back({truth.start_s + half_s, truth.end_s + half_s});
+  const pipeline::CalibrationOutcome out = pipeline::calibrate(log, twice);
+  char expected[120];
+  std::snprintf(expected, sizeof expected, "FoMs 1 and 2 overlap by %.1f s", half_s);
+  REQUIRE_THAT(out.result.warnings.back(), Catch::StartsWith(expected));
+  CHECK(out.params_json_text.find(expected) != std::string::npos);
+
+  pipeline::CalibrationSettings listed_and_detected = onTruthFom();
+  listed_and_detected.detect_foms = true;
+  const pipeline::CalibrationOutcome once = pipeline::calibrate(log, listed_and_detected);
+  REQUIRE(once.foms.size() == 1);
+  CHECK(once.foms[0].start_s == truth.start_s);
+  for (const auto& w : once.result.warnings) CHECK(w.find("overlap") == std::string::npos);
 }
 
 TEST_CASE("process step: the raw anomaly is tmi_raw - igrf_f less its profile's median") {
