@@ -346,8 +346,8 @@
     </message>
     <message>
         <location line="+2"/>
-        <source>Model H_mes = S·P·H + O (Olsen et al. 2003). Reference: %1. Solution: %2 (strategy %3). Residual STD %4 nT over %5 samples, %6 iterations (%7).</source>
-        <translation>Modèle H_mes = S·P·H + O (Olsen et al. 2003). Référence&#xa0;: %1. Solution&#xa0;: %2 (stratégie %3). Écart-type résiduel %4 nT sur %5 échantillons, %6 itérations (%7).</translation>
+        <source>Model H_mes = S·P·H + O (Olsen et al. 2003). Reference: %1. Solution: %2 (strategy %3). Residual RMS %4 nT over %5 samples, %6 iterations (%7).</source>
+        <translation>Modèle H_mes = S·P·H + O (Olsen et al. 2003). Référence&#xa0;: %1. Solution&#xa0;: %2 (stratégie %3). RMS résiduel %4 nT sur %5 échantillons, %6 itérations (%7).</translation>
     </message>
     <message>
         <location line="+15"/>
@@ -955,10 +955,10 @@ ajustement propre</translation>
     </message>
     <message numerus="yes">
         <location line="+2"/>
-        <source>Final solution: %1 (strategy %2, reference %3). %4 after %n iteration(s); residual STD %5 nT over %6 samples.</source>
+        <source>Final solution: %1 (strategy %2, reference %3). %4 after %n iteration(s); residual RMS %5 nT over %6 samples.</source>
         <translation>
-            <numerusform>Solution finale&#xa0;: %1 (stratégie %2, référence %3). %4 après %n itération&#xa0;; écart-type résiduel %5 nT sur %6 échantillons.</numerusform>
-            <numerusform>Solution finale&#xa0;: %1 (stratégie %2, référence %3). %4 après %n itérations&#xa0;; écart-type résiduel %5 nT sur %6 échantillons.</numerusform>
+            <numerusform>Solution finale&#xa0;: %1 (stratégie %2, référence %3). %4 après %n itération&#xa0;; RMS résiduel %5 nT sur %6 échantillons.</numerusform>
+            <numerusform>Solution finale&#xa0;: %1 (stratégie %2, référence %3). %4 après %n itérations&#xa0;; RMS résiduel %5 nT sur %6 échantillons.</numerusform>
         </translation>
     </message>
     <message>

@@ -420,12 +420,28 @@ bool FitResult::isSolutionUsable() const {
   return termination == FitTermination::Convergence || termination == FitTermination::NoConvergence;
 }
 
+// Plain words for the user: the solver's status names stay in params.json's "termination".
 std::string FitResult::briefReport() const {
   std::ostringstream s;
-  s << "Olsen9 fit: " << samples << " samples";
+  s << "Olsen9 fit on " << samples << " samples";
   if (skipped_nan > 0) s << " (" << skipped_nan << " NaN skipped)";
-  s << ", " << iterations << " iterations, residual std " << residual_std_nT << " nT, "
-    << toString(termination);
+  const std::string after =
+      " after " + std::to_string(iterations) + (iterations == 1 ? " iteration" : " iterations");
+  switch (termination) {
+    case FitTermination::Convergence:
+      s << ": converged" << after;
+      break;
+    case FitTermination::NoConvergence:
+      s << ": stopped" << after << " without converging";
+      break;
+    case FitTermination::Failure:
+      s << ": failed" << after;
+      break;
+    case FitTermination::Cancelled:
+      s << ": cancelled" << after;
+      break;
+  }
+  s << "; residual RMS " << residual_std_nT << " nT (sqrt(RSS / (n - 9)))";
   if (!message.empty()) s << " (" << message << ")";
   return s.str();
 }

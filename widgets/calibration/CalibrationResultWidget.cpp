@@ -253,7 +253,7 @@ void CalibrationResultWidget::fillStatistics(
                              : tr("the fit of FoM %1").arg(result.selected + 1);
   solution_->setText(
       tr("Final solution: %1 (strategy %2, reference %3). %4 after %n iteration(s); residual "
-         "STD %5 nT over %6 samples.",
+         "RMS %5 nT over %6 samples.",
          nullptr, fit.iterations)
           .arg(source, QString::fromStdString(calibration::strategyName(result.strategy)),
                QString::fromStdString(calibration::referenceName(reference)),

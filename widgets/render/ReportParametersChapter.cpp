@@ -19,7 +19,7 @@ class ParametersChapter {
     page_.heading(tr("Final calibration parameters"));
     const auto& fit = d_.calibration.final_fit;
     page_.paragraph(tr("Model H_mes = S·P·H + O (Olsen et al. 2003). Reference: %1. Solution: %2 "
-                       "(strategy %3). Residual STD %4 nT over %5 samples, %6 iterations (%7).")
+                       "(strategy %3). Residual RMS %4 nT over %5 samples, %6 iterations (%7).")
                         .arg(qs(d_.params.reference), qs(calibration::solutionName(d_.calibration)),
                              qs(calibration::strategyName(d_.calibration.strategy)),
                              num(fit.residual_std_nT, 2))

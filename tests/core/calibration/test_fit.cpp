@@ -35,6 +35,13 @@ TEST_CASE("noise-free full attitude coverage recovers the true parameters") {
   INFO(r.briefReport() << "\n" << allWarnings(r));
   REQUIRE(r.isSolutionUsable());
   REQUIRE(r.termination == FitTermination::Convergence);
+  // The summary says what happened in words, and names its statistic.
+  const std::string summary = r.briefReport();
+  CHECK_THAT(summary, Catch::StartsWith("Olsen9 fit on 2000 samples: converged after " +
+                                        std::to_string(r.iterations) + " iteration"));
+  CHECK_THAT(summary,
+             Catch::Contains("; residual RMS ") && Catch::Contains(" nT (sqrt(RSS / (n - 9)))"));
+  CHECK(summary.find("CONVERGENCE") == std::string::npos);
   const auto err = (r.params.vector() - truth.vector()).cwiseAbs();
   // S dimensionless, u radians: 1e-6; offsets in nT: 1e-6 relative to the 48,000 nT field.
   REQUIRE(err.head<6>().maxCoeff() < 1e-6);
