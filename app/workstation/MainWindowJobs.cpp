@@ -147,14 +147,11 @@ void MainWindow::detectFoms() {
         *found = calibration::detectFoms(dive->log, {}, &progress);
       },
       [this, found] {
-        std::vector<calibration::TimeInterval> intervals;
+        std::vector<calibration::TimeInterval> listed, intervals;
+        for (const FomEntry& f : document_->foms()) listed.push_back(f.interval);
+        // A candidate overlapping a listed FoM is that FoM again, or part of it.
         for (const auto& q : *found) {
-          // A candidate overlapping a listed FoM is that FoM again, or part of it.
-          const bool known = std::any_of(
-              document_->foms().begin(), document_->foms().end(), [&](const FomEntry& f) {
-                return calibration::sharedSeconds(f.interval, q.interval) > 0.0;
-              });
-          if (!known) intervals.push_back(q.interval);
+          if (!calibration::overlapsAny(q.interval, listed)) intervals.push_back(q.interval);
         }
         if (!intervals.empty()) document_->addFoms(intervals, tr("detected"));
         statusBar()->showMessage(

@@ -13,6 +13,11 @@ double sharedSeconds(const TimeInterval& a, const TimeInterval& b) {
   return std::max(0.0, std::min(a.end_s, b.end_s) - std::max(a.start_s, b.start_s));
 }
 
+bool overlapsAny(const TimeInterval& interval, const std::vector<TimeInterval>& listed) {
+  return std::any_of(listed.begin(), listed.end(),
+                     [&](const TimeInterval& f) { return sharedSeconds(interval, f) > 0.0; });
+}
+
 TimeInterval parseInterval(std::string_view text) {
   const std::size_t slash = text.find('/');
   if (slash == std::string_view::npos || text.find('/', slash + 1) != std::string_view::npos) {

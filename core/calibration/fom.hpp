@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "calibration/fit.hpp"
 #include "io/dive_log.hpp"
@@ -19,6 +20,8 @@ struct TimeInterval {
 
 /// Seconds the two intervals share (0 when they are disjoint or only touch).
 double sharedSeconds(const TimeInterval& a, const TimeInterval& b);
+/// Whether `interval` shares any time with one of `listed`.
+bool overlapsAny(const TimeInterval& interval, const std::vector<TimeInterval>& listed);
 
 /// Parses "START/END" (ISO 8601 UTC each, docs/spec.md §2). Throws Error saying what is wrong.
 TimeInterval parseInterval(std::string_view text);

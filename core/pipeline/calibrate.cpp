@@ -1,6 +1,5 @@
 #include "pipeline/calibrate.hpp"
 
-#include <algorithm>
 #include <cstdio>
 
 #include "calibration/fom_detect.hpp"
@@ -9,13 +8,6 @@
 
 namespace auvmag::pipeline {
 namespace {
-
-bool overlapsAny(const calibration::TimeInterval& interval,
-                 const std::vector<calibration::TimeInterval>& listed) {
-  return std::any_of(listed.begin(), listed.end(), [&](const calibration::TimeInterval& f) {
-    return calibration::sharedSeconds(interval, f) > 0.0;
-  });
-}
 
 // Samples two FoMs share enter the joint fit twice, weighting that stretch double.
 std::vector<std::string> overlapWarnings(const std::vector<calibration::TimeInterval>& foms) {
@@ -55,7 +47,7 @@ CalibrationOutcome calibrate(const io::DiveLog& log, const CalibrationSettings& 
     // A detected manoeuvre overlapping a listed one is that one again, or part of it.
     const std::vector<calibration::TimeInterval> listed = out.foms;
     for (const auto& q : calibration::detectFoms(log)) {
-      if (!overlapsAny(q.interval, listed)) out.foms.push_back(q.interval);
+      if (!calibration::overlapsAny(q.interval, listed)) out.foms.push_back(q.interval);
     }
     if (out.foms.empty()) {
       throw Error(
