@@ -5,6 +5,7 @@ auvmag_core_library(calibration
   olsen9_units.cpp olsen9_units.hpp
   fit.cpp fit.hpp fit_internal.hpp
   fit_observability.cpp fit_covariance.cpp fit_bounds.cpp
+  fit_quality.cpp fit_quality.hpp
   sphere_fit.cpp sphere_fit.hpp
   fom.cpp fom.hpp
   fom_quality.cpp fom_quality.hpp

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "calibration/fit_internal.hpp"
+#include "calibration/sphere_fit.hpp"
 #include "common/error.hpp"
 #include "common/statistics.hpp"
 
@@ -243,6 +244,20 @@ bool algebraicStart(const FitSamples& s, const Plausibility& absurd, Vector9& th
   return true;
 }
 
+// Where the ellipsoid is not determined (a rotation that leaves one axis's scale free), the
+// offsets of the offset-only fit still start the iterations near a large hard-iron offset.
+bool sphereStart(const FitSamples& s, const Plausibility& absurd, Vector9& theta) {
+  try {
+    theta.tail<3>() = fitOffsetOnly(s.h_mes_nT, s.f_ref_nT).offset_nT;
+  } catch (const Error&) {
+    return false;
+  }
+  for (int j = 6; j < 9; ++j) {
+    if (!std::isfinite(theta[j]) || isAbsurd(theta, j, absurd)) return false;
+  }
+  return true;
+}
+
 // Refuses options and a prior that no fit can honour, before any work.
 void validateInputs(const FitSamples& samples, const FitOptions& options) {
   if (options.loss == RobustLoss::Huber && !(options.huber_nT > 0.0)) {
@@ -256,6 +271,9 @@ void validateInputs(const FitSamples& samples, const FitOptions& options) {
   }
   if (!(options.offset_limit_factor > 0.0)) {
     throw Error("the offset limit factor must be a positive number");
+  }
+  if (!(options.poor_noise_factor > 0.0)) {
+    throw Error("the poor-noise factor of the quality verdict must be a positive number");
   }
 }
 
@@ -316,7 +334,10 @@ HeldSolution solveWithHolds(const FitSamples& s, const FitOptions& options,
   h.absurd = plausibility(s, options);
   const Plausibility box = searchBox(h.absurd);
   h.theta = theta0;
-  if (!algebraicStart(s, h.absurd, h.theta)) h.theta = theta0;
+  if (!algebraicStart(s, h.absurd, h.theta)) {
+    h.theta = theta0;
+    if (!sphereStart(s, h.absurd, h.theta)) h.theta = theta0;
+  }
   h.start_offset_nT = h.theta.tail<3>();
   h.outcome = solve(s, options, box, h.holds, 0.0, h.theta, progress);
   h.iterations = static_cast<int>(h.outcome.summary.iterations.size());
@@ -511,6 +532,7 @@ FitResult fitOlsen9(const FitSamples& samples, const FitOptions& options,
   if (!result.isSolutionUsable()) {
     result.warnings.push_back("the fit failed: " + result.message);
   }
+  result.quality = judgeFit(s, result, options);
   result.solve_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return result;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration/fit_quality.hpp"
 #include "calibration/olsen9.hpp"
 #include "common/progress.hpp"
 
@@ -56,6 +57,9 @@ struct FitOptions {
   /// at the prior, and Ceres searches up to 1.5 times as far. The sensitivities (|S − 1| ≤ 0.2)
   /// and angles (|u| ≤ 10°) have fixed relative limits.
   double offset_limit_factor = 3.0;
+  /// Verdict (fit_quality.hpp): a calibrated residual RMS above this many times the noise
+  /// estimated from the residual's sample-to-sample differences is at best poor.
+  double poor_noise_factor = 5.0;
   int max_iterations = 100;
   std::size_t min_samples = 50;
   bool compute_covariance = true;
@@ -118,6 +122,8 @@ struct FitResult {
   double solve_time_s = 0;
   /// Things the user must know: undetermined or absurd parameters, NaN samples, poor fit.
   std::vector<std::string> warnings;
+  /// Whether to apply it (judgeFit on the fitted samples).
+  FitQuality quality;
 
   bool isSolutionUsable() const;
   std::string briefReport() const;

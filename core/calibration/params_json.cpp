@@ -155,6 +155,41 @@ double optionalNumber(const json& j, const char* key) {
   return it->get<double>();
 }
 
+json verdictObject(const FitQuality& q) {
+  return {{"verdict", verdictName(q.verdict)},
+          {"reasons", q.reasons},
+          {"raw_rms_nT", jsonNumber<json>(q.raw_rms_nT)},
+          {"sphere_rms_nT", jsonNumber<json>(q.sphere_rms_nT)},
+          {"calibrated_rms_nT", jsonNumber<json>(q.calibrated_rms_nT)},
+          {"noise_nT", jsonNumber<json>(q.noise_nT)}};
+}
+
+// Optional: files written before the verdict existed have none.
+void readVerdict(const json& j, const std::string& name, CalibrationParams& c) {
+  const auto it = j.find("quality");
+  if (it == j.end()) return;
+  const json& q = *it;
+  if (!q.is_object()) bad(name, "quality", "expected an object with verdict and reasons");
+  const json& verdict = require(q, name, "quality.verdict");
+  if (!verdict.is_string()) bad(name, "quality.verdict", "expected good, poor or failed");
+  try {
+    c.quality.verdict = parseVerdict(verdict.get<std::string>());
+  } catch (const Error& e) {
+    bad(name, "quality.verdict", e.what());
+  }
+  const json& reasons = require(q, name, "quality.reasons");
+  if (!reasons.is_array()) bad(name, "quality.reasons", "expected an array of strings");
+  for (const auto& r : reasons) {
+    if (!r.is_string()) bad(name, "quality.reasons", "expected an array of strings");
+    c.quality.reasons.push_back(r.get<std::string>());
+  }
+  c.quality.raw_rms_nT = optionalNumber(q, "raw_rms_nT");
+  c.quality.sphere_rms_nT = optionalNumber(q, "sphere_rms_nT");
+  c.quality.calibrated_rms_nT = optionalNumber(q, "calibrated_rms_nT");
+  c.quality.noise_nT = optionalNumber(q, "noise_nT");
+  c.has_quality = true;
+}
+
 }  // namespace
 
 std::string fomQualityJsonText(const FomQuality& quality) { return qualityObject(quality).dump(2); }
@@ -184,6 +219,7 @@ std::string paramsJsonText(const MultiFomResult& result, const std::vector<TimeI
   std::vector<std::string> warnings = fit.warnings;
   warnings.insert(warnings.end(), result.warnings.begin(), result.warnings.end());
   j["warnings"] = warnings;
+  j["quality"] = verdictObject(fit.quality);
 
   j["correlation"] = {{"parameters", Olsen9::kNames}, {"matrix", matrix(fit.correlation)}};
   j["observability"] = observabilityObject(fit.observability);
@@ -207,6 +243,7 @@ std::string paramsJsonText(const MultiFomResult& result, const std::vector<TimeI
     e["flagged"] = f.flagged;
     e["flag_reason"] = f.flag_reason;
     e["warnings"] = f.fit.warnings;
+    e["quality"] = verdictObject(f.fit.quality);
     e["observability"] = observabilityObject(f.fit.observability);
     e["solver"] = solverObject(f.fit);
     j["per_fom"].push_back(e);
@@ -278,6 +315,7 @@ CalibrationParams parseParamsJson(const std::string& text, const std::string& na
     if (!w.is_string()) bad(name, "warnings", "expected an array of strings");
     c.warnings.push_back(w.get<std::string>());
   }
+  readVerdict(j, name, c);
   return c;
 }
 

@@ -30,6 +30,9 @@ struct CalibrationParams {
   std::string reference;  ///< "IGRF-14" or "column"
   std::vector<FomRecord> foms;
   std::vector<std::string> warnings;
+  /// The verdict; has_quality is false for files written before it existed.
+  FitQuality quality;
+  bool has_quality = false;
 };
 
 /// The JSON text of a calibration: `intervals` are the FoMs given to calibrateFoms (same

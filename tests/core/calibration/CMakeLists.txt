@@ -3,6 +3,7 @@ auvmag_add_test(calibration/olsen9_units SOURCES test_olsen9_units.cpp
   LIBS auvmag::core nlohmann_json::nlohmann_json)
 auvmag_add_test(calibration/fit SOURCES test_fit.cpp LIBS auvmag::core)
 auvmag_add_test(calibration/sphere_fit SOURCES test_sphere_fit.cpp LIBS auvmag::core)
+auvmag_add_test(calibration/fit_quality SOURCES test_fit_quality.cpp LIBS auvmag::core)
 auvmag_add_test(calibration/fom SOURCES test_fom.cpp LIBS auvmag::core)
 auvmag_add_test(calibration/multi_fom SOURCES test_multi_fom.cpp LIBS auvmag::core)
 auvmag_add_test(calibration/params_json SOURCES test_params_json.cpp

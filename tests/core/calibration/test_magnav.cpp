@@ -24,6 +24,16 @@ TEST_CASE("MagNav sgl_flux_a with --reference column: finite, plausible, warned"
   INFO(r.briefReport());
   for (const auto& w : r.warnings) INFO(w);
   REQUIRE(r.isSolutionUsable());
+  // A straight flight: poor, for the undetermined combinations and for a residual (39 nT RMS)
+  // 16 times the 2.5 nT noise of its sample-to-sample steps (the aircraft's own field is not an
+  // Olsen9 distortion), yet below the offset-only fit (41.3 nT).
+  REQUIRE(r.quality.verdict == Verdict::Poor);
+  REQUIRE(r.quality.reasons.size() == 2);
+  REQUIRE(r.quality.reasons[0].find("not determined by the manoeuvre") != std::string::npos);
+  REQUIRE(r.quality.reasons[1].find("times the sensor noise") != std::string::npos);
+  REQUIRE(r.quality.calibrated_rms_nT == Approx(39.06).margin(0.05));
+  REQUIRE(r.quality.sphere_rms_nT == Approx(41.32).margin(0.05));
+  REQUIRE(r.quality.noise_nT == Approx(2.48).margin(0.02));
   const auto v = r.params.vector(), sd = r.sigma.vector();
   REQUIRE(v.allFinite());
   REQUIRE(sd.allFinite());

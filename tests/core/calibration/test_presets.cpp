@@ -24,13 +24,16 @@ struct Expect {
   const char* preset;
   double raw_std_nT;      ///< Oehler et al. 2024 Table 1, raw STD over the manoeuvre
   double max_cal_std_nT;  ///< after calibration, over the manoeuvre
+  /// Sentry's level spins leave S3 and O3 undetermined (Oehler et al. 2024 §4.2): poor.
+  Verdict verdict;
 };
 
 }  // namespace
 
 TEST_CASE("presets: the calibration on the manoeuvre holds over the whole dive") {
   for (const Expect e :
-       {Expect{"nemosens", 40.0, 2.0}, Expect{"sentry", 100.0, 6.0}, Expect{"hugin", 120.0, 6.0}}) {
+       {Expect{"nemosens", 40.0, 2.0, Verdict::Good}, Expect{"sentry", 100.0, 6.0, Verdict::Poor},
+        Expect{"hugin", 120.0, 6.0, Verdict::Good}}) {
     DYNAMIC_SECTION(e.preset) {
       const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset(e.preset), 11);
       REQUIRE_FALSE(dive.truth.foms.empty());
@@ -44,6 +47,8 @@ TEST_CASE("presets: the calibration on the manoeuvre holds over the whole dive")
       for (const auto& w : fit.warnings) warnings += "\n  " + w;
       INFO(e.preset << ": " << fit.briefReport() << warnings);
       REQUIRE(fit.isSolutionUsable());
+      REQUIRE(fit.quality.verdict == e.verdict);
+      REQUIRE(fit.quality.calibrated_rms_nT < fit.quality.sphere_rms_nT);
 
       const ResidualStats& st = r.final_stats[0];
       INFO("FoM STD raw " << st.std_raw_nT << " nT -> cal " << st.std_cal_nT << " nT");

@@ -33,6 +33,14 @@ TEST_CASE("CK-Explorer rotation record: the physical solution, every combination
   const FitResult r = fitOlsen9(s);
   INFO(r.briefReport() << "\n" << allWarnings(r));
   REQUIRE(r.isSolutionUsable());
+  // Good: 388 nT against 818 nT for offsets alone and 29,485 nT uncalibrated, 1.9 times the
+  // 208 nT noise of this MEMS sensor's sample-to-sample steps.
+  REQUIRE(r.quality.verdict == Verdict::Good);
+  REQUIRE(r.quality.reasons.empty());
+  REQUIRE(r.quality.sphere_rms_nT == Approx(818.4).margin(1.0));
+  REQUIRE(r.quality.raw_rms_nT == Approx(29485).margin(5.0));
+  REQUIRE(r.quality.noise_nT == Approx(208.2).margin(1.0));
+  REQUIRE(r.quality.calibrated_rms_nT < 0.5 * r.quality.sphere_rms_nT);
   REQUIRE(r.observability.held_directions.empty());
   for (int k = 0; k < 9; ++k) REQUIRE_FALSE(r.observability.held[k]);
   // Once the offset is removed the directions cover most of the sphere (88–90 % by the
@@ -101,6 +109,9 @@ TEST_CASE("offsets beyond the limit relative to the field: refused start, run-aw
   }
   REQUIRE(says);
   for (int k = 0; k < 3; ++k) REQUIRE(std::abs(r.params.S[k] - 1.0) <= 0.3);
+  // O2 is beyond the limit for the offset-only baseline too, so the verdict rests on the holds
+  // and the residual against the noise: never good.
+  REQUIRE(r.quality.verdict != Verdict::Good);
 
   // The prior is judged by the same relative limit.
   options.prior.O_nT = {30000.0, 0.0, 0.0};
