@@ -104,7 +104,9 @@ Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global) {
       "params.json.\nStrategies with several --fom: 'joint' (default) fits all FoMs not "
       "flagged as inconsistent together; 'best' takes the FoM whose own fit gives the lowest "
       "mean STD on the other FoMs. Each FoM's own fit, the cross-validation matrix and the "
-      "selected FoM are always written (per_fom, cross_validation, selected).");
+      "selected FoM are always written (per_fom, cross_validation, selected).\nThe verdict "
+      "(docs/spec.md §3.7) is good, poor or failed; on failed nothing is written and the exit "
+      "status is 1, unless --accept-failed.");
   app.add_option("LOG", args->logs, "Dive log CSV files (docs/spec.md §1)")->required();
   app.add_option("--fom", args->foms,
                  "Calibration manoeuvre START/END (ISO 8601 UTC); repeat for several")
@@ -124,6 +126,16 @@ Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global) {
   app.add_option("--huber-nT", s.fit.huber_nT, "Huber scale (nT): larger residuals count linearly")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  app.add_option("--offset-limit-factor", s.fit.offset_limit_factor,
+                 "Offsets up to this many times the largest reference field are plausible")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--poor-noise-factor", s.fit.poor_noise_factor,
+                 "Verdict: a residual RMS above this many times the sensor noise is poor")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--accept-failed", s.accept_failed,
+               "Write params.json even when the verdict is failed (exit status 0)");
   app.add_option("--strategy", s.strategy, "With several FoMs: joint or best (see above)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, cal::Strategy>{
           {"joint", cal::Strategy::Joint}, {"best", cal::Strategy::Best}}))
@@ -142,6 +154,8 @@ Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global) {
     for (const auto& w : log.report.warnings) std::fprintf(stderr, "log: %s\n", w.c_str());
     printQuality(outcome.quality);
     printReport(outcome.result, outcome.foms, outcome.reference);
+    std::printf("\n%s\n", pipeline::verdictText(outcome.result.final_fit.quality).c_str());
+    pipeline::requireAcceptable(outcome, settings, "pass --accept-failed");
     writeFileAtomically(args->out, [&](std::ostream& o) { o << outcome.params_json_text; });
     std::printf("\nwrote %s\n", args->out.c_str());
   };

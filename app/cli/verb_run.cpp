@@ -24,6 +24,7 @@ void printCalibrationTable(const pipeline::CalibrationOutcome& c) {
                 formatIsoTime(c.foms[i].start_s).c_str(), formatIsoTime(c.foms[i].end_s).c_str(),
                 s.heading_effect_raw_nT, s.heading_effect_cal_nT, s.std_raw_nT, s.std_cal_nT);
   }
+  std::printf("%s\n", pipeline::verdictText(c.result.final_fit.quality).c_str());
 }
 
 // The paper's Table 2: crossover differences per field.

@@ -61,16 +61,11 @@ FitQuality judgeFit(const FitSamples& s, const FitResult& fit, const FitOptions&
   q.calibrated_rms_nT = std::sqrt(rss_cal / std::max(1.0, double(n) - 9.0));
   double rss_sphere = std::numeric_limits<double>::quiet_NaN();
   q.sphere_rms_nT = rss_sphere;
-  // A baseline needs a plausible offset (the fit's own limit): the offset-only fit of a
-  // manoeuvre that barely turns extrapolates to any offset, and beating that is no test.
-  double f_max = 0;
-  for (double f : s.f_ref_nT) f_max = std::max(f_max, f);
+  // The baseline takes any offset, even one beyond the fit's plausibility limit: a limit set
+  // too tight must show as a failure, not hide it.
   try {
-    const SphereFit sphere = fitOffsetOnly(s.h_mes_nT, s.f_ref_nT);
-    if (sphere.offset_nT.cwiseAbs().maxCoeff() <= options.offset_limit_factor * f_max) {
-      q.sphere_rms_nT = sphere.residual_rms_nT;
-      rss_sphere = q.sphere_rms_nT * q.sphere_rms_nT * std::max(1.0, double(n) - 3.0);
-    }
+    q.sphere_rms_nT = fitOffsetOnly(s.h_mes_nT, s.f_ref_nT).residual_rms_nT;
+    rss_sphere = q.sphere_rms_nT * q.sphere_rms_nT * std::max(1.0, double(n) - 3.0);
   } catch (const Error&) {
     // A rotation about one axis: no offset-only baseline, the observability warnings say why.
   }

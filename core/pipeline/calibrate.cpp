@@ -73,4 +73,19 @@ CalibrationOutcome calibrate(const io::DiveLog& log, const CalibrationSettings& 
   return out;
 }
 
+std::string verdictText(const calibration::FitQuality& quality) {
+  std::string text = "quality: " + calibration::verdictName(quality.verdict);
+  for (const auto& reason : quality.reasons) text += "\n  - " + reason;
+  return text;
+}
+
+void requireAcceptable(const CalibrationOutcome& outcome, const CalibrationSettings& settings,
+                       const std::string& how_to_accept) {
+  const calibration::FitQuality& quality = outcome.result.final_fit.quality;
+  if (quality.verdict != calibration::Verdict::Failed || settings.accept_failed) return;
+  throw Error("the calibration failed: " + quality.reasons.front() +
+              " (the verdict's other reasons and the warnings say more); nothing was written: " +
+              how_to_accept + " to write it anyway");
+}
+
 }  // namespace auvmag::pipeline

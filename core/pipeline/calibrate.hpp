@@ -40,4 +40,13 @@ void requireFoms(const CalibrationSettings& settings, const std::string& where);
 CalibrationOutcome calibrate(const io::DiveLog& log, const CalibrationSettings& settings,
                              const Progress* progress = nullptr);
 
+/// "quality: good", or the verdict and its reasons, one per line (the CLI's and the run's
+/// summary of the final solution's verdict).
+std::string verdictText(const calibration::FitQuality& quality);
+
+/// Throws Error with the verdict's reasons when it is failed and settings.accept_failed is
+/// not set; `how_to_accept` tells the user the switch (the CLI option or the project key).
+void requireAcceptable(const CalibrationOutcome& outcome, const CalibrationSettings& settings,
+                       const std::string& how_to_accept);
+
 }  // namespace auvmag::pipeline

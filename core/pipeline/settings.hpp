@@ -21,6 +21,9 @@ struct CalibrationSettings {
   calibration::Reference reference = calibration::Reference::Igrf;
   calibration::FitOptions fit;
   calibration::Strategy strategy = calibration::Strategy::Joint;
+  /// Apply and write a calibration whose verdict is failed (docs/spec.md §3.7) instead of
+  /// stopping: for inspecting it, never for a client's product.
+  bool accept_failed = false;
 };
 
 /// project.json "processing"; `auvmag process`. options.base_station is set by the step from

@@ -130,7 +130,8 @@ std::vector<calibration::TimeInterval> readIntervals(const Reader& r, const json
 void readCalibration(const Reader& r, const json& j, Project& p) {
   const json& cal = section(j, "calibration");
   r.onlyKeys(cal, "calibration",
-             {"foms", "unused_foms", "reference", "loss", "huber_nT", "strategy"});
+             {"foms", "unused_foms", "reference", "loss", "huber_nT", "strategy",
+              "offset_limit_factor", "poor_noise_factor", "accept_failed"});
   p.unused_foms = readIntervals(r, cal, "unused_foms");
   if (cal.contains("foms") && cal["foms"].is_string()) {
     if (cal["foms"].get<std::string>() != "detect") {
@@ -153,6 +154,12 @@ void readCalibration(const Reader& r, const json& j, Project& p) {
       loss == "huber" ? calibration::RobustLoss::Huber : calibration::RobustLoss::None;
   p.calibration.fit.huber_nT =
       r.number(cal, "calibration", "huber_nT", p.calibration.fit.huber_nT, 1e-6, 1e6);
+  calibration::FitOptions& fit = p.calibration.fit;
+  fit.offset_limit_factor =
+      r.number(cal, "calibration", "offset_limit_factor", fit.offset_limit_factor, 1e-3, 1e3);
+  fit.poor_noise_factor =
+      r.number(cal, "calibration", "poor_noise_factor", fit.poor_noise_factor, 1e-3, 1e6);
+  p.calibration.accept_failed = r.boolean(cal, "calibration", "accept_failed", false);
   try {
     p.calibration.strategy =
         calibration::parseStrategy(r.string(cal, "calibration", "strategy", "joint"));
@@ -290,6 +297,9 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
   cal["loss"] = p.calibration.fit.loss == calibration::RobustLoss::Huber ? "huber" : "none";
   cal["huber_nT"] = p.calibration.fit.huber_nT;
   cal["strategy"] = calibration::strategyName(p.calibration.strategy);
+  cal["offset_limit_factor"] = p.calibration.fit.offset_limit_factor;
+  cal["poor_noise_factor"] = p.calibration.fit.poor_noise_factor;
+  if (p.calibration.accept_failed) cal["accept_failed"] = true;
   j["calibration"] = cal;
 
   ordered proc;

@@ -60,6 +60,8 @@ RunReport runProject(const Project& p, const Progress* progress) {
 
   if (progress) progress->update(0.25, "calibrating");
   report.calibration = pipeline::calibrate(report.log, p.calibration, progress);
+  pipeline::requireAcceptable(report.calibration, p.calibration,
+                              "set \"accept_failed\": true in " + p.path + "'s calibration");
   if (!p.outputs.params.empty()) {
     writeText(p.outputs.params, report.calibration.params_json_text);
     report.written.push_back(p.outputs.params);

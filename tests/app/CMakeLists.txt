@@ -5,10 +5,13 @@ set(DATA ${AUVMAG_TEST_DATA_DIR})
 set(SAMPLE ${CMAKE_SOURCE_DIR}/resources/sample)
 
 # auvmag_cli_test(<name> EXIT n ARGS ... [STDOUT re] [STDERR re] [NOT_STDOUT re]
-#                 [NUMBERS n1 n2 ...] [TOLERANCE t])
+#                 [NUMBERS n1 n2 ...] [TOLERANCE t] [ABSENT file])
 function(auvmag_cli_test name)
-  cmake_parse_arguments(C "" "EXIT;STDOUT;STDERR;NOT_STDOUT;TOLERANCE" "ARGS;NUMBERS" ${ARGN})
+  cmake_parse_arguments(C "" "EXIT;STDOUT;STDERR;NOT_STDOUT;TOLERANCE;ABSENT" "ARGS;NUMBERS" ${ARGN})
   set(defs -DEXIT=${C_EXIT})
+  if(DEFINED C_ABSENT)
+    list(APPEND defs "-DABSENT=${C_ABSENT}")
+  endif()
   if(DEFINED C_STDOUT)
     list(APPEND defs "-DSTDOUT_REGEX=${C_STDOUT}")
   endif()
@@ -79,7 +82,26 @@ auvmag_cli_test(calibrate_help EXIT 0 ARGS calibrate --help
   STDOUT "--fom.*--reference.*--strategy.*joint.*best.*--out")
 auvmag_cli_test(calibrate_magnav_column EXIT 0
   ARGS -q calibrate ${MAGNAV} --fom ${MAGNAV_FOM} --reference column --out ${CAL_OUT}/cli_magnav_params.json
-  STDOUT "reference +column.*1000 +252\\.3[0-9] -> +[0-9.]+.*not determined by.*held at their prior.*wrote")
+  STDOUT "reference +column.*1000 +252\\.3[0-9] -> +[0-9.]+.*not determined by.*held at their prior.*quality: poor.*wrote")
+# The verdict (docs/spec.md §3.7) on the CK-Explorer rotation: good with the default offset
+# limit; with a limit of half the field the fit cannot reach the 39 uT offset, does worse than
+# offsets alone, and nothing is written unless --accept-failed.
+set(CK ${DATA}/real/ck_explorer_rotation/ck_acc_mag.csv)
+set(CK_FOM 2000-01-01T00:00:00Z/2000-01-01T00:01:59.99Z)
+auvmag_cli_test(calibrate_ck_good EXIT 0
+  ARGS -q calibrate ${CK} --fom ${CK_FOM} --reference column --out ${CAL_OUT}/cli_ck_params.json
+  STDOUT "quality: good[\n]+wrote")
+auvmag_cli_test(calibrate_ck_failed EXIT 1
+  ARGS -q calibrate ${CK} --fom ${CK_FOM} --reference column --offset-limit-factor 0.5
+       --out ${CAL_OUT}/cli_ck_failed.json
+  STDOUT "quality: failed\n  - the calibrated residual \\(RMS [0-9.]+ nT\\) is no better than fitting the offsets alone \\(RMS 818\\.4 nT\\)"
+  NOT_STDOUT "wrote"
+  STDERR "the calibration failed: .*pass --accept-failed to write it anyway"
+  ABSENT ${CAL_OUT}/cli_ck_failed.json)
+auvmag_cli_test(calibrate_ck_accept_failed EXIT 0
+  ARGS -q calibrate ${CK} --fom ${CK_FOM} --reference column --offset-limit-factor 0.5
+       --accept-failed --out ${CAL_OUT}/cli_ck_accepted.json
+  STDOUT "quality: failed.*wrote")
 auvmag_cli_test(calibrate_magnav_igrf_needs_position EXIT 1
   ARGS -q calibrate ${MAGNAV} --fom ${MAGNAV_FOM} --out ${CAL_OUT}/cli_unused.json
   STDERR "the log has no lat/lon/depth: use --reference column with an f_ref column")
