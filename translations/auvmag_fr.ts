@@ -10,6 +10,63 @@
     </message>
 </context>
 <context>
+    <name>FitWords</name>
+    <message numerus="yes">
+        <location filename="../widgets/render/FitWords.cpp" line="+9"/>
+        <source>converged after %n iteration(s)</source>
+        <translation>
+            <numerusform>a convergé après %n itération</numerusform>
+            <numerusform>a convergé après %n itérations</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>stopped after %n iteration(s) without converging</source>
+        <translation>
+            <numerusform>s’est arrêté après %n itération sans converger</numerusform>
+            <numerusform>s’est arrêté après %n itérations sans converger</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <location line="+6"/>
+        <source>failed after %n iteration(s)</source>
+        <translation>
+            <numerusform>a échoué après %n itération</numerusform>
+            <numerusform>a échoué après %n itérations</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="-3"/>
+        <source>cancelled after %n iteration(s)</source>
+        <translation>
+            <numerusform>a été annulé après %n itération</numerusform>
+            <numerusform>a été annulé après %n itérations</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>good</source>
+        <translation>bonne</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>poor</source>
+        <translation>médiocre</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>failed</source>
+        <translation>échec</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Quality: %1.</source>
+        <translation>Qualité : %1.</translation>
+    </message>
+</context>
+<context>
     <name>ParameterDisplay</name>
     <message>
         <location filename="../widgets/calibration/ParameterDisplay.cpp" line="+11"/>
@@ -216,7 +273,7 @@
         <translation>Élément</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportParametersChapter.cpp" line="+39"/>
+        <location filename="../widgets/render/ReportParametersChapter.cpp" line="+48"/>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="+0"/>
         <location line="+7"/>
         <source>Value</source>
@@ -335,7 +392,7 @@
         <translation>nT</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportParametersChapter.cpp" line="-38"/>
+        <location filename="../widgets/render/ReportParametersChapter.cpp" line="-46"/>
         <source>Calibration parameters</source>
         <translation>Paramètres d&apos;étalonnage</translation>
     </message>
@@ -346,11 +403,21 @@
     </message>
     <message>
         <location line="+2"/>
-        <source>Model H_mes = S·P·H + O (Olsen et al. 2003). Reference: %1. Solution: %2 (strategy %3). Residual RMS %4 nT over %5 samples, %6 iterations (%7).</source>
-        <translation>Modèle H_mes = S·P·H + O (Olsen et al. 2003). Référence&#xa0;: %1. Solution&#xa0;: %2 (stratégie %3). RMS résiduel %4 nT sur %5 échantillons, %6 itérations (%7).</translation>
+        <source>Model H_mes = S·P·H + O (Olsen et al. 2003). Reference: %1. Solution: %2 (strategy %3). Residual RMS %4 nT over %5 samples; the fit %6.</source>
+        <translation>Modèle H_mes = S·P·H + O (Olsen et al. 2003). Référence : %1. Solution : %2 (stratégie %3). Résidu RMS %4 nT sur %5 échantillons ; l’ajustement %6.</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+8"/>
+        <source>Quality verdict: %1</source>
+        <translation>Verdict de qualité : %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Residual RMS of F − F_ref: %1 nT uncalibrated, %2 nT with the offsets alone, %3 nT calibrated; sensor noise %4 nT (from sample-to-sample steps).</source>
+        <translation>Résidu RMS de F − F_ref : %1 nT sans calibration, %2 nT avec les seuls offsets, %3 nT calibré ; bruit du capteur %4 nT (d’après les pas d’un échantillon au suivant).</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>(none)</source>
         <translation>(aucune)</translation>
     </message>
@@ -807,7 +874,7 @@
 <context>
     <name>auvmag::widgets::CalibrationResultWidget</name>
     <message>
-        <location filename="../widgets/calibration/CalibrationResultWidget.cpp" line="+78"/>
+        <location filename="../widgets/calibration/CalibrationResultWidget.cpp" line="+84"/>
         <source>Parameters</source>
         <translation>Paramètres</translation>
     </message>
@@ -842,7 +909,7 @@
         <translation>Pas encore d&apos;étalonnage.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <location line="+191"/>
         <source>No warnings</source>
         <translation>Aucun avertissement</translation>
@@ -935,16 +1002,18 @@ ajustement propre</translation>
         <source>—</source>
         <translation>—</translation>
     </message>
-    <message numerus="yes">
+    <message>
         <location line="+5"/>
-        <source>%1, %n iteration(s)</source>
-        <translation>
-            <numerusform>%1, %n itération</numerusform>
-            <numerusform>%1, %n itérations</numerusform>
-        </translation>
+        <source>%1; %2</source>
+        <translation>%1 ; %2</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
+        <source>Final solution: %1 (strategy %2, reference %3): the fit %4; residual RMS %5 nT over %6 samples.</source>
+        <translation>Solution finale : %1 (stratégie %2, référence %3) : l’ajustement %4 ; résidu RMS %5 nT sur %6 échantillons.</translation>
+    </message>
+    <message>
+        <location line="-3"/>
         <source>joint fit over FoMs %1</source>
         <translation>ajustement conjoint sur les FoM %1</translation>
     </message>
@@ -953,16 +1022,8 @@ ajustement propre</translation>
         <source>the fit of FoM %1</source>
         <translation>l&apos;ajustement de la FoM %1</translation>
     </message>
-    <message numerus="yes">
-        <location line="+2"/>
-        <source>Final solution: %1 (strategy %2, reference %3). %4 after %n iteration(s); residual RMS %5 nT over %6 samples.</source>
-        <translation>
-            <numerusform>Solution finale&#xa0;: %1 (stratégie %2, référence %3). %4 après %n itération&#xa0;; RMS résiduel %5 nT sur %6 échantillons.</numerusform>
-            <numerusform>Solution finale&#xa0;: %1 (stratégie %2, référence %3). %4 après %n itérations&#xa0;; RMS résiduel %5 nT sur %6 échantillons.</numerusform>
-        </translation>
-    </message>
     <message>
-        <location line="+17"/>
+        <location line="+20"/>
         <source>fitted on FoM %1</source>
         <translation>ajusté sur la FoM %1</translation>
     </message>
@@ -2185,7 +2246,7 @@ ajustement propre</translation>
         <translation>Part des valeurs écrêtées à chaque extrémité des échelles de couleur</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowJobs.cpp" line="+58"/>
+        <location filename="../app/workstation/MainWindowJobs.cpp" line="+59"/>
         <source>%1 failed</source>
         <translation>Échec&#xa0;: %1</translation>
     </message>
@@ -2297,7 +2358,7 @@ ajustement propre</translation>
         <translation>Détection des FoM</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+11"/>
         <source>detected</source>
         <translation>détectée</translation>
     </message>
@@ -2320,12 +2381,12 @@ ajustement propre</translation>
         <translation>Ajustement de l&apos;étalonnage</translation>
     </message>
     <message>
-        <location line="+18"/>
-        <source>Calibrated: STD of F − reference on FoM 1 %1 → %2 nT</source>
-        <translation>Étalonné&#xa0;: écart-type de F − référence sur la FoM 1 %1 → %2 nT</translation>
+        <location line="+19"/>
+        <source>Calibrated (quality %1): STD of F − reference on FoM 1 %2 → %3 nT</source>
+        <translation>Calibré (qualité %1) : écart-type de F − référence sur la FoM 1 %2 → %3 nT</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Fit the calibration first</source>
         <translation>Ajustez d&apos;abord l&apos;étalonnage</translation>
     </message>

@@ -20,6 +20,7 @@
 #include "pipeline/grid.hpp"
 #include "pipeline/process.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
+#include "render/FitWords.hpp"
 
 namespace auvmag::workstation {
 namespace {
@@ -188,10 +189,12 @@ void MainWindow::fitCalibration() {
         document_->setCalibration(outcome);
         const auto& stats = outcome->result.final_stats;
         if (!stats.empty()) {
-          statusBar()->showMessage(tr("Calibrated: STD of F − reference on FoM 1 %1 → %2 nT")
-                                       .arg(stats.front().std_raw_nT, 0, 'f', 2)
-                                       .arg(stats.front().std_cal_nT, 0, 'f', 2),
-                                   10000);
+          statusBar()->showMessage(
+              tr("Calibrated (quality %1): STD of F − reference on FoM 1 %2 → %3 nT")
+                  .arg(widgets::verdictWord(outcome->result.final_fit.quality.verdict))
+                  .arg(stats.front().std_raw_nT, 0, 'f', 2)
+                  .arg(stats.front().std_cal_nT, 0, 'f', 2),
+              10000);
         }
         emit calibrationFinished();
       });

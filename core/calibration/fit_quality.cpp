@@ -86,7 +86,8 @@ FitQuality judgeFit(const FitSamples& s, const FitResult& fit, const FitOptions&
           "the calibrated residual (RMS " + nT(q.calibrated_rms_nT) +
               ") is worse than no calibration (RMS " + nT(q.raw_rms_nT) + ")");
   }
-  if (std::isfinite(rss_sphere) && rss_cal >= rss_sphere * (1.0 - 1e-9) && rss_cal > 1e-6 * double(n)) {
+  if (std::isfinite(rss_sphere) && rss_cal >= rss_sphere * (1.0 - 1e-9) &&
+      rss_cal > 1e-6 * double(n)) {
     lower(q, Verdict::Failed,
           "the calibrated residual (RMS " + nT(q.calibrated_rms_nT) +
               ") is no better than fitting the offsets alone (RMS " + nT(q.sphere_rms_nT) + ")");

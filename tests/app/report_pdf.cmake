@@ -151,6 +151,14 @@ if(NOT text MATCHES "${std_raw} → ${std_cal}")
   message(FATAL_ERROR "Table 1 STD ${std_raw} → ${std_cal} is not in the report")
 endif()
 
+# The verdict of params.json (docs/spec.md §3.7), and its calibrated residual RMS.
+string(JSON verdict GET "${params}" quality verdict)
+string(JSON cal_rms GET "${params}" quality calibrated_rms_nT)
+fixed(${cal_rms} 2 cal_rms)
+if(NOT text MATCHES "Quality verdict: ${verdict}" OR NOT text MATCHES "${cal_rms} nT")
+  message(FATAL_ERROR "the verdict '${verdict}' (${cal_rms} nT) is not in the report")
+endif()
+
 # Table 2: every row of crossovers_summary.json.
 file(READ "${OUT}/out/crossovers_summary.json" summary)
 string(JSON fields LENGTH "${summary}")

@@ -14,6 +14,7 @@
 #include "calibration/ParameterStabilityChart.hpp"
 #include "calibration/olsen9_units.hpp"
 #include "common/time.hpp"
+#include "render/FitWords.hpp"
 
 namespace auvmag::widgets {
 namespace {
@@ -71,6 +72,11 @@ CalibrationResultWidget::CalibrationResultWidget(QWidget* parent) : QWidget(pare
   solution_->setWordWrap(true);
   solution_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   params_layout->addWidget(solution_);
+  verdict_ = new QLabel(params_page);
+  verdict_->setObjectName(QStringLiteral("verdictLabel"));
+  verdict_->setWordWrap(true);
+  verdict_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  params_layout->addWidget(verdict_);
   stats_ = new QTableWidget(params_page);
   stats_->setObjectName(QStringLiteral("statisticsTable"));
   stats_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -131,6 +137,7 @@ void CalibrationResultWidget::clear() {
   cross_->setRowCount(0);
   cross_->setColumnCount(0);
   solution_->setText(tr("No calibration yet."));
+  verdict_->clear();
   selection_->clear();
   flagged_->clear();
   flagged_->setVisible(false);
@@ -241,8 +248,7 @@ void CalibrationResultWidget::fillStatistics(
     stats_->setItem(i, 5, readOnlyItem(nT(f.stats.p2p_cal_nT)));
     stats_->setItem(
         i, 6,
-        readOnlyItem(tr("%1, %n iteration(s)", nullptr, f.fit.iterations)
-                         .arg(QString::fromStdString(calibration::toString(f.fit.termination)))));
+        readOnlyItem(tr("%1; %2").arg(fitStatusText(f.fit), verdictWord(f.fit.quality.verdict))));
     for (int c = 1; c < 6; ++c)
       stats_->item(i, c)->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   }
@@ -252,14 +258,15 @@ void CalibrationResultWidget::fillStatistics(
                              ? tr("joint fit over FoMs %1").arg(fomList(result.used_foms))
                              : tr("the fit of FoM %1").arg(result.selected + 1);
   solution_->setText(
-      tr("Final solution: %1 (strategy %2, reference %3). %4 after %n iteration(s); residual "
-         "RMS %5 nT over %6 samples.",
-         nullptr, fit.iterations)
+      tr("Final solution: %1 (strategy %2, reference %3): the fit %4; residual RMS %5 nT over "
+         "%6 samples.")
           .arg(source, QString::fromStdString(calibration::strategyName(result.strategy)),
-               QString::fromStdString(calibration::referenceName(reference)),
-               QString::fromStdString(calibration::toString(fit.termination)),
+               QString::fromStdString(calibration::referenceName(reference)), fitStatusText(fit),
                locale.toString(fit.residual_std_nT, 'f', 2),
                locale.toString(static_cast<qulonglong>(fit.samples))));
+  verdict_->setText(verdictText(fit.quality));
+  verdict_->setStyleSheet(QStringLiteral("QLabel { color: %1; font-weight: bold; }")
+                              .arg(verdictColour(fit.quality.verdict).name()));
 }
 
 void CalibrationResultWidget::fillCrossValidation(const calibration::MultiFomResult& result) {

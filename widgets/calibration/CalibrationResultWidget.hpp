@@ -42,6 +42,8 @@ class CalibrationResultWidget : public QWidget {
   QTableWidget* statisticsTable() const { return stats_; }
   ParameterStabilityChart* stabilityChart() const { return chart_; }
   QTabWidget* tabs() const { return tabs_; }
+  /// The final solution's verdict and its reasons (docs/spec.md §3.7), coloured.
+  QLabel* verdictLabel() const { return verdict_; }
   /// Every warning shown (result.warnings, then the final fit's, then each FoM fit's).
   QStringList warnings() const;
 
@@ -60,6 +62,7 @@ class CalibrationResultWidget : public QWidget {
   QTableWidget* parameters_ = nullptr;
   QTableWidget* stats_ = nullptr;
   QLabel* solution_ = nullptr;
+  QLabel* verdict_ = nullptr;
   ParameterStabilityChart* chart_ = nullptr;
   QTableWidget* cross_ = nullptr;
   QLabel* selection_ = nullptr;

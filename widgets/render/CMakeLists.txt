@@ -3,6 +3,7 @@
 # `report` verb links no Qt Widgets (tests/app: cli/links_no_qt_widgets checks it).
 add_library(auvmag_render STATIC
   AxisTicks.cpp AxisTicks.hpp
+  FitWords.cpp FitWords.hpp
   ReportFigures.cpp ReportFigures.hpp
   ReportPdf.cpp ReportPdf.hpp
   ReportPage.cpp ReportPage.hpp

@@ -3,6 +3,7 @@
 #include "calibration/fit.hpp"
 #include "calibration/multi_fom.hpp"
 #include "calibration/olsen9_units.hpp"
+#include "render/FitWords.hpp"
 #include "render/ReportChapters.hpp"
 
 namespace auvmag::widgets::report_pdf {
@@ -19,14 +20,22 @@ class ParametersChapter {
     page_.heading(tr("Final calibration parameters"));
     const auto& fit = d_.calibration.final_fit;
     page_.paragraph(tr("Model H_mes = S·P·H + O (Olsen et al. 2003). Reference: %1. Solution: %2 "
-                       "(strategy %3). Residual RMS %4 nT over %5 samples, %6 iterations (%7).")
+                       "(strategy %3). Residual RMS %4 nT over %5 samples; the fit %6.")
                         .arg(qs(d_.params.reference), qs(calibration::solutionName(d_.calibration)),
                              qs(calibration::strategyName(d_.calibration.strategy)),
                              num(fit.residual_std_nT, 2))
                         .arg(fit.samples)
-                        .arg(fit.iterations)
-                        .arg(qs(calibration::toString(fit.termination))),
+                        .arg(fitStatusText(fit)),
                     8.5);
+    page_.heading(tr("Quality verdict: %1").arg(verdictWord(fit.quality.verdict)), 11);
+    page_.paragraph(
+        tr("Residual RMS of F − F_ref: %1 nT uncalibrated, %2 nT with the offsets alone, %3 nT "
+           "calibrated; sensor noise %4 nT (from sample-to-sample steps).")
+            .arg(num(fit.quality.raw_rms_nT, 1), num(fit.quality.sphere_rms_nT, 1),
+                 num(fit.quality.calibrated_rms_nT, 2), num(fit.quality.noise_nT, 2)),
+        8.5);
+    for (const auto& reason : fit.quality.reasons)
+      page_.paragraph(QStringLiteral("• ") + qs(reason), 8.5);
     std::vector<QStringList> rows;
     const auto list = reportParameters(d_.params.params, d_.params.sigma);
     for (std::size_t k = 0; k < list.size(); ++k) {

@@ -156,6 +156,12 @@ TEST_CASE("parameters table holds exactly the params.json values, rounded as spe
   // The nemosens raw scatter is about 40 nT (Oehler et al. 2024 Table 1); calibrated near noise.
   REQUIRE(r.final_stats[0].std_raw_nT > 25.0);
   REQUIRE(r.final_stats[0].std_cal_nT < 3.0);
+  REQUIRE(r.final_fit.quality.verdict == calibration::Verdict::Good);
+  REQUIRE(widget.verdictLabel()->text() == QStringLiteral("Quality: good."));
+  REQUIRE(stats->item(0, 6)->text() == QStringLiteral("converged after %1 iteration(s); %2")
+                                           .arg(r.per_fom[0].fit.iterations)
+                                           .arg(QString::fromStdString(calibration::verdictName(
+                                               r.per_fom[0].fit.quality.verdict))));
 
   // Warnings: result's, the joint fit's, every FoM fit's.
   QStringList expected_warnings;
@@ -365,8 +371,16 @@ TEST_CASE(
   REQUIRE(r.solution == calibration::Solution::OneFom);
   REQUIRE(calibration::solutionName(r) == "fom 1");
   const auto* solution = widget.findChild<QLabel*>(QStringLiteral("solutionLabel"));
-  REQUIRE(solution->text().startsWith(
-      QStringLiteral("Final solution: the fit of FoM 1 (strategy joint, reference IGRF-14).")));
+  REQUIRE(solution->text().startsWith(QStringLiteral(
+      "Final solution: the fit of FoM 1 (strategy joint, reference IGRF-14): the fit converged "
+      "after")));
+  REQUIRE_FALSE(solution->text().contains(QStringLiteral("CONVERGENCE")));
+  // The verdict the CLI prints, with its reasons: poor, for the held combinations.
+  REQUIRE(r.final_fit.quality.verdict == calibration::Verdict::Poor);
+  const QLabel* verdict = widget.verdictLabel();
+  REQUIRE(verdict->text().startsWith(QStringLiteral("Quality: poor. ")));
+  REQUIRE(verdict->text().contains(QString::fromStdString(r.final_fit.quality.reasons.front())));
+  REQUIRE(verdict->styleSheet().contains(QStringLiteral("#b36b00")));
   REQUIRE_FALSE(r.final_fit.warnings.empty());
   QStringList expected;
   for (const auto& w : r.warnings) expected << QString::fromStdString(w);
