@@ -19,6 +19,7 @@ auvmag_core_library(common
     common/progress.cpp common/progress.hpp
     common/time.cpp common/time.hpp
     common/atomic_file.cpp common/atomic_file.hpp
+    common/path_guard.cpp common/path_guard.hpp
     common/statistics.cpp common/statistics.hpp
     common/text_position.cpp common/text_position.hpp
     common/json_text.hpp

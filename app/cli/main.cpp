@@ -65,6 +65,9 @@ int main(int argc, char** argv) {
   } catch (const auvmag::Cancelled&) {
     std::fprintf(stderr, "auvmag: cancelled; no output was written\n");
     return 1;
+  } catch (const auvmag::UsageError& e) {
+    std::fprintf(stderr, "auvmag: error: %s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "auvmag: error: %s\n", e.what());
     return 1;

@@ -15,4 +15,12 @@ void addReadOptions(CLI::App& app, io::ReadOptions& options) {
                "Refuse the log at the first bad row instead of skipping and counting it");
 }
 
+std::vector<NamedPath> logInputs(const std::vector<std::string>& logs,
+                                 const io::ReadOptions& options) {
+  std::vector<NamedPath> in;
+  for (const auto& log : logs) in.push_back({log, "LOG"});
+  in.push_back({options.format, "--format"});
+  return in;
+}
+
 }  // namespace auvmag::cli

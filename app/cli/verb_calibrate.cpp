@@ -143,6 +143,7 @@ Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global) {
   addReadOptions(app, args->read);
   app.add_option("--out", args->out, "params.json to write")->required();
   return [args, &global] {
+    requireDistinctPaths(logInputs(args->logs, args->read), {{args->out, "--out"}});
     pipeline::CalibrationSettings settings = args->settings;
     for (const auto& text : args->foms) settings.foms.push_back(cal::parseInterval(text));
 

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "common/path_guard.hpp"
 #include "continuation/upward.hpp"
 #include "export/geotiff.hpp"
 #include "terminal_progress.hpp"
@@ -65,6 +66,7 @@ Runner addContinueVerb(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--out", args->out, "GeoTIFF to write")->required();
   return [args, &global] {
+    requireDistinctPaths({{args->input, "MAP"}}, {{args->out, "--out"}});
     continuation::ContinuationOptions options;
     options.detrend =
         args->detrend == "mean" ? continuation::Detrend::Mean : continuation::Detrend::Plane;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/format.hpp"
+#include "common/path_guard.hpp"
 #include "pipeline/crossovers.hpp"
 #include "processing/processed_csv.hpp"
 #include "terminal_progress.hpp"
@@ -62,6 +63,9 @@ Runner addCrossoversVerb(CLI::App& app, const GlobalOptions& global) {
                  "CSV to write: line,n,mean_nT,std_nT,rms_nT per profile");
   app.add_option("--out", args->out, "crossovers.csv to write")->required();
   return [args, &global] {
+    requireDistinctPaths(
+        {{args->input, "PROCESSED"}},
+        {{args->out, "--out"}, {args->summary, "--summary"}, {args->per_profile, "--per-profile"}});
     TerminalProgress bar(global.quiet);
     const processing::ProcessedSurvey survey = processing::readProcessedCsv(args->input);
     const pipeline::CrossoverOutcome outcome =

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "common/path_guard.hpp"
 #include "export/geopackage.hpp"
 #include "export/geotiff.hpp"
 #include "gridding/interpolate.hpp"
@@ -91,6 +92,8 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
                  "Also write every Nth sample as points (0: none)")
       ->capture_default_str();
   return [args, &global] {
+    requireDistinctPaths({{args->processed, "PROCESSED"}, {args->crossovers, "--crossovers"}},
+                         {{args->out, "--out"}, {args->gpkg, "--gpkg"}});
     if (!args->crossovers.empty() && args->gpkg.empty()) {
       throw Error("--crossovers needs --gpkg: the crossovers go into the GeoPackage");
     }

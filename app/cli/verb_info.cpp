@@ -89,6 +89,7 @@ Runner addInfoVerb(CLI::App& app, const GlobalOptions& global) {
   addReadOptions(app, args->read);
   app.add_option("--json", args->json_path, "Also write the summary as JSON to this file");
   return [args, &global] {
+    requireDistinctPaths(logInputs(args->logs, args->read), {{args->json_path, "--json"}});
     TerminalProgress bar(global.quiet);
     const io::DiveLog log = io::readDiveLog(args->logs, args->read, &bar.progress());
     bar.finish();

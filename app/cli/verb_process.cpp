@@ -55,6 +55,10 @@ Runner addProcessVerb(CLI::App& app, const GlobalOptions& global) {
   addReadOptions(app, args->read);
   app.add_option("--out", args->out, "processed.csv to write")->required();
   return [args, &global] {
+    std::vector<NamedPath> inputs = logInputs(args->logs, args->read);
+    inputs.push_back({args->params, "--params"});
+    inputs.push_back({args->settings.base_station, "--base-station"});
+    requireDistinctPaths(inputs, {{args->out, "--out"}});
     const processing::ProcessOptions& options = args->settings.options;
     const auto t_start = std::chrono::steady_clock::now();
     const calibration::CalibrationParams params = calibration::readParamsJson(args->params);

@@ -35,6 +35,9 @@ Runner addReportVerb(CLI::App& app, const GlobalOptions& global) {
       throw Error("cannot write " + *out + ": the folder " + folder.string() + " does not exist");
     }
     const project::Project p = project::readProject(*path);
+    std::vector<NamedPath> outputs = project::projectOutputs(p);
+    outputs.push_back({*out, "--out"});
+    requireDistinctPaths(project::projectInputs(p), outputs);
     TerminalProgress bar(global.quiet);
     // The chain is most of the work; drawing the pages is the last few per cent.
     const Progress chain = stageProgress(&bar.progress(), 0, 0.95);

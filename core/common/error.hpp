@@ -32,6 +32,13 @@ class InputError : public Error {
   std::string reason_;
 };
 
+/// A request that contradicts itself, found before any work: an output that is an input, two
+/// outputs with one name. The CLI exits with status 2, as for a usage error of the options.
+class UsageError : public Error {
+ public:
+  explicit UsageError(const std::string& message) : Error(message) {}
+};
+
 /// Thrown by long-running core functions when their cancel flag was raised.
 class Cancelled : public Error {
  public:

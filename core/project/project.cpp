@@ -338,4 +338,25 @@ void writeProject(const Project& project, const std::string& project_path) {
   writeFileAtomically(project_path, [&](std::ostream& out) { out << text; });
 }
 
+std::vector<NamedPath> projectInputs(const Project& p) {
+  std::vector<NamedPath> in{{p.path, "the project file"}};
+  for (std::size_t i = 0; i < p.logs.size(); ++i) {
+    in.push_back({p.logs[i], "logs[" + std::to_string(i) + "]"});
+  }
+  in.push_back({p.read.format, "format"});
+  in.push_back({p.processing.base_station, "processing.base_station"});
+  in.push_back({p.targets, "targets"});
+  return in;
+}
+
+std::vector<NamedPath> projectOutputs(const Project& p) {
+  const Project::Outputs& o = p.outputs;
+  return {{o.params, "outputs.params"},
+          {o.processed, "outputs.processed"},
+          {o.crossovers, "outputs.crossovers"},
+          {o.crossovers_summary, "outputs.crossovers_summary"},
+          {o.grid, "outputs.grid"},
+          {o.geopackage, "outputs.geopackage"}};
+}
+
 }  // namespace auvmag::project

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "calibration/fom.hpp"
+#include "common/path_guard.hpp"
 #include "io/dive_log.hpp"
 #include "pipeline/settings.hpp"
 
@@ -43,6 +44,11 @@ struct Project {
     std::string params, processed, crossovers, crossovers_summary, grid, geopackage;
   } outputs;
 };
+
+/// The files the project reads (the project file, logs, format, base station, targets) and
+/// the products it names, each with its project.json key, for requireDistinctPaths.
+std::vector<NamedPath> projectInputs(const Project& project);
+std::vector<NamedPath> projectOutputs(const Project& project);
 
 /// Reads and checks project.json. Throws InputError naming the file and the key.
 Project readProject(const std::string& path);

@@ -49,6 +49,7 @@ std::vector<exporting::CrossoverRecord> crossoverRecords(const crossovers::Cross
 
 RunReport runProject(const Project& p, const Progress* progress) {
   pipeline::requireFoms(p.calibration, p.path);
+  requireDistinctPaths(projectInputs(p), projectOutputs(p));
   RunReport report;
   std::error_code ec;
   std::filesystem::create_directories(p.outputs.dir, ec);
