@@ -23,6 +23,7 @@ struct SimulateArgs {
   std::optional<double> lat_deg, lon_deg;
   std::string start;
   bool f_ref = false;
+  bool no_attitude = false;
 };
 
 }  // namespace
@@ -57,6 +58,8 @@ Runner addSimulateVerb(CLI::App& app, const GlobalOptions& global) {
           "ISO8601"));
   app.add_flag("--f-ref", args->f_ref,
                "Add an f_ref column: the true total field as a scalar reference would read it");
+  app.add_flag("--no-attitude", args->no_attitude,
+               "Leave out the heading, pitch and roll columns (a magnetometer logged alone)");
   app.footer(
       "Example (a day-long dive of ~750,000 samples):\n"
       "  auvmag simulate --preset nemosens --seed 7 --lines 60 --line-length 1700 "
@@ -71,6 +74,7 @@ Runner addSimulateVerb(CLI::App& app, const GlobalOptions& global) {
     if (args->lon_deg) config.origin_lon_deg = *args->lon_deg;
     if (!args->start.empty()) config.start_s = *parseIsoTime(args->start);
     config.scalar_reference.enabled = args->f_ref;
+    config.attitude_columns = !args->no_attitude;
 
     TerminalProgress bar(global.quiet);
     const simulation::SimulatedDive dive =

@@ -143,6 +143,9 @@ struct SimulationConfig {
   std::vector<GeologyWave> geology;
   DiurnalModel diurnal;
   ScalarReference scalar_reference;
+  /// false: the log has no heading, pitch or roll (a magnetometer logged without the vehicle's
+  /// navigation), so manoeuvres must be found from the field alone.
+  bool attitude_columns = true;
 };
 
 }  // namespace auvmag::simulation

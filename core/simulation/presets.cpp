@@ -102,15 +102,62 @@ SimulationConfig hugin() {
   return c;
 }
 
+// Two coincident 40 m squares turned at the corners within a few samples (Bloomer et al.'s
+// HUGIN manoeuvre as logged): the headings are four clusters, not a filled circle.
+SimulationConfig squaresSharp() {
+  SimulationConfig c = hugin();
+  c.preset = "squares-sharp";
+  c.fom.side_m = 40;
+  c.fom.radius_m = 0.25;  // a quarter turn in ~0.4 m: 4 samples at 20 Hz and 2 m/s
+  return c;
+}
+
+// HUGIN's squares flown level: the same headings without the dives.
+SimulationConfig squaresLevel() {
+  SimulationConfig c = hugin();
+  c.preset = "squares-level";
+  c.fom.pitch_deg = 0;
+  return c;
+}
+
+// A small AUV with a MEMS magnetometer: hard-iron offsets of the size of the Earth's field
+// (the CK-Explorer record's were about (15, 39, −6) µT), sensitivities off by up to 3 %,
+// axes up to 4° off orthogonal, and a noise of tens of nT.
+SimulationConfig mems() {
+  SimulationConfig c = common();
+  c.preset = "mems";
+  c.sample_rate_Hz = 10;
+  c.vehicle.speed_mps = 1.2;
+  c.survey.line_length_m = 250;
+  c.fom.pattern = FomPattern::FigureEight;
+  c.fom.radius_m = 20;
+  c.fom.roll_deg = 20;
+  c.fom.wobble_deg = 0.5;
+  c.vehicle.hard_iron_nT = {140.0, -95.0, 110.0};
+  c.vehicle.soft_iron =
+      matrix(6.0e-4, 2.0e-4, -1.0e-4, 1.0e-4, -4.0e-4, 3.0e-4, -2.0e-4, 1.0e-4, 5.0e-4);
+  c.sensor.olsen = sensor(1.028, 0.971, 1.017, -3.6, 2.9, 3.9, 15200.0, 38900.0, -5900.0);
+  c.sensor.noise_sigma_nT = {30.0, 30.0, 35.0};
+  c.sensor.tones = {{1.9, {12.0, 8.0, 6.0}}};
+  return c;
+}
+
 }  // namespace
 
-std::vector<std::string> presetNames() { return {"nemosens", "sentry", "hugin"}; }
+std::vector<std::string> presetNames() {
+  return {"nemosens", "sentry", "hugin", "squares-sharp", "squares-level", "mems"};
+}
 
 SimulationConfig preset(const std::string& name) {
   if (name == "nemosens") return nemosens();
   if (name == "sentry") return sentry();
   if (name == "hugin") return hugin();
-  throw Error("unknown simulation preset '" + name + "' (known: nemosens, sentry, hugin)");
+  if (name == "squares-sharp") return squaresSharp();
+  if (name == "squares-level") return squaresLevel();
+  if (name == "mems") return mems();
+  std::string known;
+  for (const std::string& n : presetNames()) known += (known.empty() ? "" : ", ") + n;
+  throw Error("unknown simulation preset '" + name + "' (known: " + known + ")");
 }
 
 }  // namespace auvmag::simulation

@@ -11,7 +11,9 @@
 
 namespace auvmag::simulation {
 
-/// "nemosens", "sentry", "hugin".
+/// "nemosens", "sentry", "hugin"; "squares-sharp" (two coincident 40 m squares with ±20° dives
+/// and corners turned within a few samples), "squares-level" (HUGIN's squares without dives) and
+/// "mems" (a small AUV whose MEMS magnetometer has offsets of tens of µT, a figure-8).
 std::vector<std::string> presetNames();
 
 /// The named preset; throws Error naming the known presets for any other name.

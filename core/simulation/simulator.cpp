@@ -228,7 +228,8 @@ void labelProfiles(const SimulationConfig& config, const SampledPlan& sp, io::Di
     const Segment& s = sp.segmentOf(i);
     if (s.phase == Phase::Fom) {
       if (truth.foms.empty() || truth.foms.back().last + 1 != i) {
-        truth.foms.push_back({fomKind(config.fom.pattern), log.time_s[i], log.time_s[i], i, i});
+        truth.foms.push_back(
+            {fomKind(config.fom.pattern), config.fom.pattern, log.time_s[i], log.time_s[i], i, i});
       }
       truth.foms.back().last = i;
       truth.foms.back().end_s = log.time_s[i];
@@ -544,6 +545,12 @@ SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
                    truth);
   sensor.run(progress);
   if (config.scalar_reference.enabled) addScalarReference(config, seed, sensor.gauss(), truth, log);
+  // Dropped only now: the sensor saw the attitude whether or not the log records it.
+  if (!config.attitude_columns) {
+    log.heading_deg.clear();
+    log.pitch_deg.clear();
+    log.roll_deg.clear();
+  }
   report(progress, 1.0, "done");
   return dive;
 }

@@ -24,6 +24,7 @@ namespace auvmag::simulation {
 /// A calibration manoeuvre as flown: sample indices first..last inclusive.
 struct FomInterval {
   std::string kind;  ///< "figure-8", "spins", "squares"
+  FomPattern pattern = FomPattern::FigureEight;
   double start_s = 0, end_s = 0;
   std::size_t first = 0, last = 0;
 };

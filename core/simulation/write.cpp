@@ -62,9 +62,9 @@ void writeLogCsv(const SimulatedDive& dive, std::ostream& out, const Progress* p
   w.text("# auvmag simulate: preset " + dive.config.preset + ", seed " + std::to_string(dive.seed) +
          " (truth in truth.json and truth.csv)\n");
   const bool f_ref = !log.f_ref_nT.empty();
-  w.text(f_ref
-             ? "time,lat,lon,depth,altitude,heading,pitch,roll,mag_x,mag_y,mag_z,line,temp,f_ref\n"
-             : "time,lat,lon,depth,altitude,heading,pitch,roll,mag_x,mag_y,mag_z,line,temp\n");
+  const bool attitude = !log.heading_deg.empty();
+  w.text(std::string("time,lat,lon,depth,altitude,") + (attitude ? "heading,pitch,roll," : "") +
+         "mag_x,mag_y,mag_z,line,temp" + (f_ref ? ",f_ref\n" : "\n"));
   const std::size_t n = log.size();
   for (std::size_t i = 0; i < n; ++i) {
     reportRow(progress, i, n, "writing log.csv");
@@ -78,12 +78,14 @@ void writeLogCsv(const SimulatedDive& dive, std::ostream& out, const Progress* p
     w.comma();
     w.fixed(log.altitude_m[i], 3);
     w.comma();
-    w.fixed(log.heading_deg[i], 3);
-    w.comma();
-    w.fixed(log.pitch_deg[i], 3);
-    w.comma();
-    w.fixed(log.roll_deg[i], 3);
-    w.comma();
+    if (attitude) {
+      w.fixed(log.heading_deg[i], 3);
+      w.comma();
+      w.fixed(log.pitch_deg[i], 3);
+      w.comma();
+      w.fixed(log.roll_deg[i], 3);
+      w.comma();
+    }
     w.fixed(log.mag_x_nT[i], 3);
     w.comma();
     w.fixed(log.mag_y_nT[i], 3);

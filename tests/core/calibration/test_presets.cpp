@@ -30,7 +30,9 @@ struct Expect {
 
 TEST_CASE("presets: the calibration on the manoeuvre holds over the whole dive") {
   for (const Expect e :
-       {Expect{"nemosens", 40.0, 2.0}, Expect{"sentry", 100.0, 6.0}, Expect{"hugin", 120.0, 6.0}}) {
+       {Expect{"nemosens", 40.0, 2.0}, Expect{"sentry", 100.0, 6.0}, Expect{"hugin", 120.0, 6.0},
+        // Not in the table: offsets of tens of µT make the raw scatter that large.
+        Expect{"mems", 16500.0, 40.0}}) {
     DYNAMIC_SECTION(e.preset) {
       const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset(e.preset), 11);
       REQUIRE_FALSE(dive.truth.foms.empty());

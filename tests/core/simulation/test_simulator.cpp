@@ -149,14 +149,22 @@ TEST_CASE("the manoeuvres have the attitudes of their vehicles") {
   const auto [pitch_lo, pitch_hi] = range(dive("hugin"), dive("hugin").log.pitch_deg);
   REQUIRE(pitch_hi == Approx(20.0).margin(2.0));
   REQUIRE(pitch_lo == Approx(-20.0).margin(2.0));
-  // Every manoeuvre covers the full circle of headings.
+  // Every manoeuvre covers the full circle of headings, but squares with sharp corners.
   for (const std::string& name : presetNames()) {
     const SimulatedDive& d = dive(name);
     std::vector<bool> sector(36, false);
     for (std::size_t i = d.truth.foms[0].first; i <= d.truth.foms[0].last; ++i)
       sector[static_cast<int>(d.log.heading_deg[i] / 10)] = true;
-    // Squares fly four headings; the turns at the corners sweep the rest.
-    REQUIRE(std::count(sector.begin(), sector.end(), true) == 36);
+    const auto filled = std::count(sector.begin(), sector.end(), true);
+    INFO(name << ": " << filled << " of 36 sectors");
+    // Squares fly four headings; turns at the corners sweep the rest, or, turned within a few
+    // samples, leave most sectors empty.
+    if (name == "squares-sharp") {
+      REQUIRE(filled < 30);
+      for (int k = 0; k < 4; ++k) REQUIRE(sector[9 * k]);
+    } else {
+      REQUIRE(filled == 36);
+    }
   }
 }
 
