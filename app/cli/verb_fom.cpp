@@ -35,20 +35,34 @@ Runner addFomVerb(CLI::App& app, const GlobalOptions& global) {
   app.require_subcommand(1);
   CLI::App* detect = app.add_subcommand(
       "detect",
-      "Candidate calibration manoeuvres: stretches where the heading covers at least "
-      "--min-coverage degrees within --max-duration seconds over at most --max-footprint "
-      "metres (overlapping windows merged)");
+      "Candidate calibration manoeuvres: stretches of at most --max-duration seconds over at "
+      "most --max-footprint metres where the heading turns --min-turn degrees in one sense "
+      "and its samples leave no gap wider than 360 - --min-coverage degrees, or where the "
+      "offset-corrected field directions cover --min-sphere-coverage of the sphere "
+      "(overlapping windows merged)");
   detect->add_option("LOG", args->logs, "Dive log CSV files (docs/spec.md §1)")->required();
-  detect->add_option("--json", args->json_path,
-                     "Write the candidates as a JSON list (start, end, heading_coverage_deg, ...)");
+  detect->add_option(
+      "--json", args->json_path,
+      "Write the candidates as a JSON list (start, end, kind, heading_coverage_deg, ...)");
   detect
       ->add_option("--min-coverage", args->detect.min_coverage_deg,
-                   "Heading coverage to reach (degrees, 10-degree bins)")
+                   "Heading coverage to reach: 360 less the largest gap between the headings "
+                   "visited (degrees)")
       ->capture_default_str()
       ->check(CLI::Range(10.0, 360.0));
   detect
+      ->add_option("--min-turn", args->detect.min_turn_deg,
+                   "Turn to reach in one sense: range of the unwrapped heading (degrees)")
+      ->capture_default_str()
+      ->check(CLI::Range(10.0, 36000.0));
+  detect
+      ->add_option("--min-sphere-coverage", args->detect.min_sphere_coverage,
+                   "Or: share of the sphere the offset-corrected field directions cover (0-1)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 1.0));
+  detect
       ->add_option("--max-duration", args->detect.max_duration_s,
-                   "Longest window that may reach the coverage (s)")
+                   "Longest window that may meet the criteria (s)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   detect
@@ -74,15 +88,17 @@ Runner addFomVerb(CLI::App& app, const GlobalOptions& global) {
     std::printf("%zu candidate manoeuvre%s\n", found.size(), found.size() == 1 ? "" : "s");
     if (!found.empty()) {
       std::printf(
-          " #  start                     end                       dur_s  heading_deg"
-          "  footprint_m  pitch_deg        roll_deg         igrf_nT/m  sphere_%%\n");
+          " #  start                     end                       dur_s  kind     heading_deg"
+          "  gap_deg  turn_deg  footprint_m  pitch_deg        roll_deg         igrf_nT/m"
+          "  sphere_%%\n");
     }
     for (std::size_t i = 0; i < found.size(); ++i) {
       const auto& q = found[i];
       std::printf(
-          "%2zu  %s  %s  %5.0f  %11.0f  %11s  %-15s  %-15s  %9s  %7.1f\n", i + 1,
-          formatIsoTime(q.interval.start_s, 3).c_str(), formatIsoTime(q.interval.end_s, 3).c_str(),
-          q.duration_s, q.heading_coverage_deg,
+          "%2zu  %s  %s  %5.0f  %-7s  %11.0f  %7.0f  %8.0f  %11s  %-15s  %-15s  %9s  %7.1f\n",
+          i + 1, formatIsoTime(q.interval.start_s, 3).c_str(),
+          formatIsoTime(q.interval.end_s, 3).c_str(), q.duration_s, cal::fomKindName(q.kind),
+          q.heading_coverage_deg, q.heading_gap_deg, q.heading_turn_deg,
           q.has_position ? formatFixed(q.footprint_m, 0, "-").c_str() : "-",
           (formatFixed(q.pitch_min_deg, 1, "-") + " to " + formatFixed(q.pitch_max_deg, 1, "-"))
               .c_str(),
@@ -91,11 +107,25 @@ Runner addFomVerb(CLI::App& app, const GlobalOptions& global) {
           formatFixed(q.igrf_gradient_nT_per_m, 4, "-").c_str(), 100.0 * q.sphere_coverage);
     }
     if (!found.empty() && found.front().heading_source == "mag_xy") {
-      std::printf("(no heading column: coverage from the direction of mag_x/mag_y)\n");
+      const cal::OffsetMethod method = cal::estimateFieldOffset(log).method;
+      if (method == cal::OffsetMethod::None) {
+        std::printf(
+            "(no heading column: headings from the raw mag_x/mag_y, offset undetermined)\n");
+      } else {
+        std::printf(
+            "(no heading column: headings from mag_x/mag_y less the log's offset, a %s fit)\n",
+            cal::offsetMethodName(method));
+      }
     }
     if (!args->json_path.empty()) {
       nlohmann::json list = nlohmann::json::array();
-      for (const auto& q : found) list.push_back(nlohmann::json::parse(cal::fomQualityJsonText(q)));
+      for (const auto& q : found) {
+        nlohmann::json j = nlohmann::json::parse(cal::fomQualityJsonText(q));
+        j["kind"] = cal::fomKindName(q.kind);
+        j["heading_gap_deg"] = q.heading_gap_deg;
+        j["heading_turn_deg"] = q.heading_turn_deg;
+        list.push_back(std::move(j));
+      }
       const std::string text = list.dump(2) + "\n";
       writeFileAtomically(args->json_path, [&](std::ostream& out) { out << text; });
     }

@@ -7,6 +7,8 @@ auvmag_core_library(calibration
   fit_observability.cpp fit_covariance.cpp fit_bounds.cpp
   sphere_fit.cpp sphere_fit.hpp
   fom.cpp fom.hpp
+  fom_directions.cpp fom_directions.hpp
+  fom_kind.cpp fom_kind.hpp
   fom_quality.cpp fom_quality.hpp
   fom_detect.cpp fom_detect.hpp
   multi_fom.cpp multi_fom.hpp

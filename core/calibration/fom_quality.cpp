@@ -28,21 +28,35 @@ void range(const std::vector<double>& v, std::size_t begin, std::size_t end, dou
   if (lo > hi) lo = hi = kNaN;
 }
 
-}  // namespace
-
-double coverageHeading(const io::DiveLog& log, std::size_t i) {
-  double h = kNaN;
-  if (!log.heading_deg.empty()) {
-    h = log.heading_deg[i];
-  } else if (!log.mag_x_nT.empty()) {
-    h = radToDeg(std::atan2(log.mag_y_nT[i], log.mag_x_nT[i]));
+// Fills the heading histogram, coverage, gap and turn of q; returns the unwrapped headings.
+std::vector<double> measureHeadings(const io::DiveLog& log, std::size_t begin, std::size_t end,
+                                    const FieldOffset& offset, FomQuality& q) {
+  std::vector<double> unwrapped(end - begin, kNaN);
+  std::array<int, 360> visited{};
+  double previous = kNaN, held = kNaN, lo = kNaN, hi = kNaN;
+  for (std::size_t i = begin; i < end; ++i) {
+    const double h = coverageHeading(log, i, offset);
+    if (!std::isfinite(h)) continue;
+    ++q.heading_histogram[std::min<std::size_t>(35, std::size_t(h / 10.0))];
+    ++visited[std::min<std::size_t>(359, std::size_t(h))];
+    const double u = std::isnan(previous) ? h : previous + headingStep_deg(h, previous);
+    unwrapped[i - begin] = previous = u;
+    held = followWithPlay_deg(held, u);
+    lo = std::isnan(lo) ? held : std::min(lo, held);
+    hi = std::isnan(hi) ? held : std::max(hi, held);
   }
-  if (!std::isfinite(h)) return kNaN;
-  h = std::fmod(h, 360.0);
-  return h < 0 ? h + 360.0 : h;
+  q.heading_coverage_deg =
+      10.0 * std::count_if(q.heading_histogram.begin(), q.heading_histogram.end(),
+                           [](std::size_t c) { return c > 0; });
+  q.heading_gap_deg = largestGap_deg(visited);
+  q.heading_turn_deg = std::isnan(lo) ? 0.0 : hi - lo;
+  return unwrapped;
 }
 
-FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t end) {
+}  // namespace
+
+FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t end,
+                         const FieldOffset& offset) {
   FomQuality q;
   end = std::min(end, log.size());
   if (begin >= end) throw Error("the manoeuvre holds no samples");
@@ -51,13 +65,7 @@ FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t 
   q.duration_s = q.interval.end_s - q.interval.start_s;
 
   q.heading_source = log.heading_deg.empty() ? "mag_xy" : "heading";
-  for (std::size_t i = begin; i < end; ++i) {
-    const double h = coverageHeading(log, i);
-    if (std::isfinite(h)) ++q.heading_histogram[std::min<std::size_t>(35, std::size_t(h / 10.0))];
-  }
-  q.heading_coverage_deg =
-      10.0 * std::count_if(q.heading_histogram.begin(), q.heading_histogram.end(),
-                           [](std::size_t c) { return c > 0; });
+  const std::vector<double> unwrapped = measureHeadings(log, begin, end, offset, q);
 
   q.pitch_min_deg = q.pitch_max_deg = q.roll_min_deg = q.roll_max_deg = kNaN;
   if (!log.pitch_deg.empty()) range(log.pitch_deg, begin, end, q.pitch_min_deg, q.pitch_max_deg);
@@ -105,10 +113,11 @@ FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t 
   if (!log.mag_x_nT.empty()) {
     for (std::size_t i = begin; i < end; ++i) {
       const Eigen::Vector3d v(log.mag_x_nT[i], log.mag_y_nT[i], log.mag_z_nT[i]);
-      if (v.allFinite()) h.push_back(v);
+      if (v.allFinite()) h.push_back(v - offset.offset_nT);
     }
   }
   directionCoverage(h, q.sphere_coverage, q.max_angle_from_mean_deg);
+  q.kind = classifyFom(unwrapped, q.sphere_coverage);
   return q;
 }
 
@@ -120,7 +129,8 @@ FomQuality assessFom(const io::DiveLog& log, const TimeInterval& interval) {
   const auto last =
       std::upper_bound(log.time_s.begin(), log.time_s.end(), interval.end_s + slack_s);
   if (first >= last) throw Error("no sample of the log lies in " + formatInterval(interval));
-  return assessSamples(log, first - log.time_s.begin(), last - log.time_s.begin());
+  return assessSamples(log, first - log.time_s.begin(), last - log.time_s.begin(),
+                       estimateFieldOffset(log));
 }
 
 }  // namespace auvmag::calibration

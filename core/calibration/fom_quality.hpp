@@ -8,6 +8,8 @@
 #include <string>
 
 #include "calibration/fom.hpp"
+#include "calibration/fom_directions.hpp"
+#include "calibration/fom_kind.hpp"
 #include "io/dive_log.hpp"
 
 namespace auvmag::calibration {
@@ -23,13 +25,21 @@ struct FomQuality {
   double extent_east_m = 0, extent_north_m = 0, footprint_m = 0;
   double depth_min_m = 0, depth_max_m = 0;
 
-  /// "heading" (the log's column) or "mag_xy" (the direction of the measured horizontal
-  /// field in the sensor frame, when the log has no heading: same coverage, rotated).
+  /// "heading" (the log's column) or "mag_xy" (the direction of the horizontal field in the
+  /// sensor frame less the log's offset, when the log has no heading: coverageHeading).
   std::string heading_source;
   /// Samples per 10° heading bin, bin b = [10b, 10b + 10).
   std::array<std::size_t, 36> heading_histogram{};
   /// 10° × the number of non-empty bins.
   double heading_coverage_deg = 0;
+  /// Largest circular gap between the headings visited, in 1° bins (360 with none): small
+  /// when the headings go all round, even if corners are turned between two samples.
+  double heading_gap_deg = 360;
+  /// Range of the unwrapped heading followed through a play of kHeadingPlay_deg: how far it
+  /// turned in one sense (350 for a full turn from a steady heading).
+  double heading_turn_deg = 0;
+  /// The manoeuvre's shape (classifyFom).
+  FomKind kind = FomKind::Other;
 
   /// NaN when the log has no such column.
   double pitch_min_deg = 0, pitch_max_deg = 0, roll_min_deg = 0, roll_max_deg = 0;
@@ -39,17 +49,16 @@ struct FomQuality {
   /// without position.
   double igrf_range_nT = 0, igrf_gradient_nT_per_m = 0;
 
-  /// Field directions in the sensor frame (see Observability).
+  /// Field directions in the sensor frame less the log's offset (see Observability).
   double sphere_coverage = 0, max_angle_from_mean_deg = 0;
 };
 
-/// Quality of the samples [begin, end) of `log` (indices).
-FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t end);
-/// Quality of the samples of `log` inside `interval`. Throws Error if none is.
+/// Quality of the samples [begin, end) of `log` (indices), its field directions and headings
+/// corrected by `offset` (estimateFieldOffset of the whole log, computed once by the caller).
+FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t end,
+                         const FieldOffset& offset);
+/// Quality of the samples of `log` inside `interval`, with the log's offset. Throws Error if
+/// no sample is inside.
 FomQuality assessFom(const io::DiveLog& log, const TimeInterval& interval);
-
-/// Heading of sample i for coverage purposes (degrees in [0, 360), NaN if unknown), from the
-/// heading column or else from mag_x/mag_y.
-double coverageHeading(const io::DiveLog& log, std::size_t i);
 
 }  // namespace auvmag::calibration

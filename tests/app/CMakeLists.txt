@@ -100,6 +100,10 @@ auvmag_cli_test(calibrate_missing_fom EXIT 2 ARGS calibrate ${MAGNAV} --out ${CA
 auvmag_cli_test(fom_detect_magnav EXIT 0 ARGS -q fom detect ${MAGNAV} --json ${CAL_OUT}/cli_fom.json
   STDOUT "^0 candidate manoeuvres\n")
 auvmag_cli_test(fom_needs_detect EXIT 2 ARGS fom)
+add_test(NAME cli/fom_detect_kind_json
+  COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
+          -DCK=${DATA}/real/ck_explorer_rotation/ck_acc_mag.csv
+          -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-fom-detect -P ${CMAKE_CURRENT_SOURCE_DIR}/fom_detect_json.cmake)
 
 # Bad dive logs (tests/data/io/bad): refused with exit status 1 and a message naming
 # file:line:column, never a crash or a hang.

@@ -17,3 +17,4 @@ target_compile_definitions(bench_calibration_fit PRIVATE
 add_dependencies(bench_calibration_fit auvmag)
 auvmag_add_test(calibration/presets SOURCES test_presets.cpp LIBS auvmag::core)
 auvmag_add_test(calibration/real_records SOURCES test_real_records.cpp LIBS auvmag::core)
+auvmag_add_test(calibration/fom_detect SOURCES test_fom_detect.cpp LIBS auvmag::core)
