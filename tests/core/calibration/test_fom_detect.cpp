@@ -243,6 +243,15 @@ TEST_CASE("fom detect: the CK-Explorer rotation record is one manoeuvre of kind 
   REQUIRE(q.kind == FomKind::Other);
   // Offset-corrected directions cover ~90 % of the sphere (the raw ones a 20 % cap).
   REQUIRE(q.sphere_coverage > 0.85);
+  // By the sphere alone, the heading criterion out of reach.
+  DetectOptions sphere_only;
+  sphere_only.min_turn_deg = 36000.0;
+  const auto by_sphere = detectFoms(log, sphere_only);
+  REQUIRE(by_sphere.size() == 1);
+  REQUIRE(by_sphere[0].duration_s >= 0.8 * record_s);
+  sphere_only.min_sphere_coverage = 0.95;  // more than the record's ~89 %
+  REQUIRE(detectFoms(log, sphere_only).empty());
+
   const FomQuality whole = assessFom(log, {log.time_s.front(), log.time_s.back()});
   REQUIRE(whole.heading_source == "mag_xy");
   REQUIRE(whole.sphere_coverage > 0.85);
