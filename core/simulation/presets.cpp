@@ -122,7 +122,10 @@ SimulationConfig squaresLevel() {
 
 // A small AUV with a MEMS magnetometer: hard-iron offsets of the size of the Earth's field
 // (the CK-Explorer record's were about (15, 39, −6) µT), sensitivities off by up to 3 %,
-// axes up to 4° off orthogonal, and a noise of tens of nT.
+// axes up to 4° off orthogonal, and a noise of tens of nT. Against that noise a level
+// figure-8 leaves S3 and O3 undetermined (banked to 20°, one combination's sigma is 3 times the
+// limit), so the vehicle porpoises through it, pitch ±14°, banked to 25°: a steeper bank
+// would hide the turns from a heading taken from mag_x/mag_y when the log has no attitude.
 SimulationConfig mems() {
   SimulationConfig c = common();
   c.preset = "mems";
@@ -131,8 +134,8 @@ SimulationConfig mems() {
   c.survey.line_length_m = 250;
   c.fom.pattern = FomPattern::FigureEight;
   c.fom.radius_m = 20;
-  c.fom.roll_deg = 20;
-  c.fom.wobble_deg = 0.5;
+  c.fom.roll_deg = 25;
+  c.fom.wobble_deg = 14;
   c.vehicle.hard_iron_nT = {140.0, -95.0, 110.0};
   c.vehicle.soft_iron =
       matrix(6.0e-4, 2.0e-4, -1.0e-4, 1.0e-4, -4.0e-4, 3.0e-4, -2.0e-4, 1.0e-4, 5.0e-4);

@@ -35,7 +35,7 @@ TEST_CASE("presets: the calibration on the manoeuvre holds over the whole dive")
        {Expect{"nemosens", 40.0, 2.0, Verdict::Good}, Expect{"sentry", 100.0, 6.0, Verdict::Poor},
         Expect{"hugin", 120.0, 6.0, Verdict::Good},
         // Not in the table: offsets of tens of µT make the raw scatter that large.
-        Expect{"mems", 16500.0, 40.0, Verdict::Poor}}) {
+        Expect{"mems", 19700.0, 40.0, Verdict::Good}}) {
     DYNAMIC_SECTION(e.preset) {
       const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset(e.preset), 11);
       REQUIRE_FALSE(dive.truth.foms.empty());
@@ -69,7 +69,9 @@ TEST_CASE("presets: the calibration on the manoeuvre holds over the whole dive")
       INFO("whole dive: STD(F_cal - F_true) " << dive_std << " nT, noise floor "
                                               << dive.truth.noise_floor_nT << " nT");
       REQUIRE(d.size() > log.size() * 9 / 10);
-      REQUIRE(dive_std <= 1.3 * dive.truth.noise_floor_nT);
+      // The MEMS sensor's own noise dominates its floor, so the calibration must reach it.
+      REQUIRE(dive_std <=
+              (e.preset == std::string("mems") ? 1.1 : 1.3) * dive.truth.noise_floor_nT);
     }
   }
 }
