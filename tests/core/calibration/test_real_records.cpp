@@ -120,3 +120,27 @@ TEST_CASE("offsets beyond the limit relative to the field: refused start, run-aw
   options.offset_limit_factor = 0.0;
   REQUIRE_THROWS_WITH(fitOlsen9(s, options), "the offset limit factor must be a positive number");
 }
+
+// tests/data/real/fusion_ximu3 (docs/data.md): a hand-held x-IMU3 whose field directions stay
+// within 76° of their mean (14 % of the sphere), against a constant f_ref. Four combinations
+// are undetermined: the verdict is poor, and the fit still beats offsets alone.
+TEST_CASE("x-IMU3 hand-held record: poor, below the offset-only fit, never reported good") {
+  const auto log = auvmag::io::readDiveLog(
+      {std::string(AUVMAG_TEST_DATA_DIR) + "/real/fusion_ximu3/fusion_ximu3.csv"});
+  const TimeInterval all{log.time_s.front(), log.time_s.back()};
+  const FitSamples s = extractSamples(log, all, Reference::Column);
+  const FitResult r = fitOlsen9(s);
+  INFO(r.briefReport() << "\n" << allWarnings(r));
+  REQUIRE(r.isSolutionUsable());
+  REQUIRE(r.quality.verdict == Verdict::Poor);
+  REQUIRE(r.quality.reasons.front().find("4 of the 9 parameter combinations") == 0);
+  REQUIRE(r.quality.raw_rms_nT == Approx(3203.4).margin(1.0));
+  REQUIRE(r.quality.sphere_rms_nT == Approx(1517.7).margin(1.0));
+  REQUIRE(r.quality.calibrated_rms_nT < r.quality.sphere_rms_nT);
+  // The record repeats each reading until the next: the noise is taken between distinct
+  // readings, not zero.
+  REQUIRE(r.quality.noise_nT == Approx(353.9).margin(2.0));
+  const ResidualStats st = residualStats(s, r.params);
+  REQUIRE(st.std_raw_nT == Approx(2047.6).margin(1.0));
+  REQUIRE(st.std_cal_nT < 0.75 * st.std_raw_nT);
+}
