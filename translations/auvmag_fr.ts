@@ -65,6 +65,27 @@
         <source>Quality: %1.</source>
         <translation>Qualité : %1.</translation>
     </message>
+    <message>
+        <location line="+9"/>
+        <source>figure-8</source>
+        <translation>huit</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>spins</source>
+        <translation>tours sur place</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>squares</source>
+        <translation>carrés</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>other</source>
+        <translation>autre</translation>
+    </message>
 </context>
 <context>
     <name>ParameterDisplay</name>
@@ -1199,7 +1220,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::FomListWidget</name>
     <message>
-        <location filename="../widgets/calibration/FomListWidget.cpp" line="+29"/>
+        <location filename="../widgets/calibration/FomListWidget.cpp" line="+30"/>
         <source>Use</source>
         <translation>Utiliser</translation>
     </message>
@@ -1229,6 +1250,11 @@ ajustement propre</translation>
         <translation>Origine</translation>
     </message>
     <message>
+        <location line="+0"/>
+        <source>Kind</source>
+        <translation>Type</translation>
+    </message>
+    <message>
         <location line="+21"/>
         <source>Remove FoM</source>
         <translation>Supprimer la FoM</translation>
@@ -1246,16 +1272,17 @@ ajustement propre</translation>
     <message>
         <location line="+0"/>
         <location line="+4"/>
+        <location line="+2"/>
         <source>–</source>
         <translation>–</translation>
     </message>
     <message>
-        <location line="-1"/>
+        <location line="-3"/>
         <source>%1°</source>
         <translation>%1°</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>FoM %1</source>
         <translation>FoM %1</translation>
     </message>

@@ -7,11 +7,12 @@
 #include <QVBoxLayout>
 
 #include "common/time.hpp"
+#include "render/FitWords.hpp"
 
 namespace auvmag::widgets {
 namespace {
 
-enum Column { kUse, kStart, kDuration, kFootprint, kCoverage, kOrigin, kColumns };
+enum Column { kUse, kStart, kDuration, kFootprint, kCoverage, kKind, kOrigin, kColumns };
 
 QString clock(double t_s) {
   // "YYYY-MM-DDTHH:MM:SS.sssZ" → "HH:MM:SS" keeps the table narrow; the tooltip has it all.
@@ -27,7 +28,7 @@ FomListWidget::FomListWidget(QWidget* parent) : QWidget(parent) {
   table_ = new QTableWidget(0, kColumns, this);
   table_->setObjectName(QStringLiteral("fomTable"));
   table_->setHorizontalHeaderLabels({tr("Use"), tr("Start (UTC)"), tr("Duration"), tr("Footprint"),
-                                     tr("Headings"), tr("Source")});
+                                     tr("Headings"), tr("Kind"), tr("Source")});
   table_->verticalHeader()->setVisible(true);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -82,6 +83,8 @@ void FomListWidget::setFoms(const std::vector<FomRow>& rows) {
                     new QTableWidgetItem(
                         row.has_quality ? tr("%1°").arg(row.quality.heading_coverage_deg, 0, 'f', 0)
                                         : tr("–")));
+    table_->setItem(
+        r, kKind, new QTableWidgetItem(row.has_quality ? fomKindWord(row.quality.kind) : tr("–")));
     table_->setItem(r, kOrigin, new QTableWidgetItem(row.origin));
     table_->setVerticalHeaderItem(r, new QTableWidgetItem(tr("FoM %1").arg(r + 1)));
   }

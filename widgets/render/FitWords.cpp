@@ -42,6 +42,20 @@ QString verdictText(const calibration::FitQuality& quality) {
   return text;
 }
 
+QString fomKindWord(calibration::FomKind kind) {
+  switch (kind) {
+    case calibration::FomKind::FigureEight:
+      return QCoreApplication::translate("FitWords", "figure-8");
+    case calibration::FomKind::Spins:
+      return QCoreApplication::translate("FitWords", "spins");
+    case calibration::FomKind::Squares:
+      return QCoreApplication::translate("FitWords", "squares");
+    case calibration::FomKind::Other:
+      return QCoreApplication::translate("FitWords", "other");
+  }
+  return QCoreApplication::translate("FitWords", "other");
+}
+
 QColor verdictColour(calibration::Verdict verdict) {
   switch (verdict) {
     case calibration::Verdict::Good:

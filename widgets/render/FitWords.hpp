@@ -1,12 +1,13 @@
 #pragma once
-// The fit's outcome in the user's language, for the workstation and the QA report alike: the
-// solver's status as a plain phrase (Ceres' status names stay in params.json) and the
-// calibration's verdict (docs/spec.md §3.7).
+// The calibration in the user's language, for the workstation and the QA report alike: the
+// solver's status as a plain phrase (Ceres' status names stay in params.json), the
+// calibration's verdict (docs/spec.md §3.7) and the kind of manoeuvre.
 
 #include <QColor>
 #include <QString>
 
 #include "calibration/fit.hpp"
+#include "calibration/fom_kind.hpp"
 
 namespace auvmag::widgets {
 
@@ -17,6 +18,8 @@ QString verdictWord(calibration::Verdict verdict);
 /// "Quality: poor. <reason> <reason>" (the reasons are core's English sentences, as the
 /// warnings are).
 QString verdictText(const calibration::FitQuality& quality);
+/// "figure-8", "spins", "squares", "other", translated (fom detect's `kind`).
+QString fomKindWord(calibration::FomKind kind);
 /// Green, amber, red.
 QColor verdictColour(calibration::Verdict verdict);
 

@@ -27,6 +27,7 @@
 #include <QSurfaceFormat>
 #include <QTabWidget>
 #include <QTableView>
+#include <QLabel>
 #include <QTableWidget>
 #include <QTest>
 #include <QTimer>
@@ -394,6 +395,60 @@ TEST_CASE("A lasso round the manoeuvre on the map adds it; the detector proposes
   const double overlap = std::min(found.interval.end_s, sim.fom.end_s) -
                          std::max(found.interval.start_s, sim.fom.start_s);
   CHECK(overlap > 0.8 * (sim.fom.end_s - sim.fom.start_s));
+}
+
+// One preset per kind of manoeuvre (Oehler et al. 2024): the detector finds it, the FoM list
+// names its kind, and the fit's verdict is the CLI's. The screenshots are the README's
+// pictures of a good FoM of each kind.
+TEST_CASE("Each kind of manoeuvre is detected, named and judged in the workstation") {
+  struct Case {
+    const char* preset;
+    const char* kind;
+    auvmag::calibration::Verdict verdict;
+  };
+  for (const Case c : {Case{"nemosens", "figure-8", auvmag::calibration::Verdict::Good},
+                       Case{"sentry", "spins", auvmag::calibration::Verdict::Poor},
+                       Case{"hugin", "squares", auvmag::calibration::Verdict::Good}}) {
+    DYNAMIC_SECTION(c.preset) {
+      const fs::path dir =
+          auvmag::testing::freshOutputDir(std::string("workstation_kinds/") + c.preset);
+      const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset(c.preset), 11);
+      auvmag::simulation::writeSimulation(dive, dir.string());
+      const auto& truth = dive.truth.foms.front();
+      MainWindow window;
+      showAndWait(window);
+      openAndWait(window, dir / "log.csv");
+      QSignalSpy detected(&window, &MainWindow::fomsDetected);
+      window.detectFoms();
+      REQUIRE(detected.wait(60000));
+      REQUIRE(window.document()->foms().size() == 1);
+      const auto& found = window.document()->foms().front();
+      const double overlap = std::min(found.interval.end_s, truth.end_s) -
+                             std::max(found.interval.start_s, truth.start_s);
+      CHECK(overlap >= 0.8 * (truth.end_s - truth.start_s));
+      const auto* table = window.findChild<QTableWidget*>(QStringLiteral("fomTable"));
+      REQUIRE(table != nullptr);
+      int kind_column = -1;
+      for (int col = 0; col < table->columnCount(); ++col)
+        if (table->horizontalHeaderItem(col)->text() == QStringLiteral("Kind")) kind_column = col;
+      REQUIRE(kind_column >= 0);
+      CHECK(table->item(0, kind_column)->text() == QString::fromLatin1(c.kind));
+
+      QSignalSpy calibrated(&window, &MainWindow::calibrationFinished);
+      window.fitCalibration();
+      REQUIRE(calibrated.wait(60000));
+      const auto& quality = window.document()->calibration()->result.final_fit.quality;
+      CHECK(quality.verdict == c.verdict);
+      const QString verdict = window.calibrationWidget()->verdictLabel()->text();
+      CHECK(
+          verdict.startsWith(QStringLiteral("Quality: ") +
+                             QString::fromStdString(auvmag::calibration::verdictName(c.verdict))));
+      window.fomList()->setCurrentFom(0);
+      window.timeSeries()->setTimeRange(found.interval.start_s - 20, found.interval.end_s + 20);
+      saveScreenshot(&window,
+                     QStringLiteral("workstation_kind_%1.png").arg(QString::fromLatin1(c.kind)));
+    }
+  }
 }
 
 TEST_CASE("A saved project reopens to the same state; autosave recovers after a crash") {
