@@ -98,3 +98,18 @@ TEST_CASE("presets: fom detect finds the manoeuvre flown as one, and only it") {
     }
   }
 }
+
+TEST_CASE("presets: every preset calibrates below the offset-only fit, never failed") {
+  for (const std::string& name : auvmag::simulation::presetNames()) {
+    DYNAMIC_SECTION(name) {
+      const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset(name), 5);
+      const auto& f = dive.truth.foms.front();
+      const FitResult r =
+          fitOlsen9(extractSamples(dive.log, {f.start_s, f.end_s}, Reference::Igrf));
+      INFO(r.briefReport());
+      REQUIRE(r.quality.verdict != Verdict::Failed);
+      REQUIRE(r.quality.calibrated_rms_nT < r.quality.sphere_rms_nT);
+      REQUIRE(r.quality.calibrated_rms_nT < 1.5 * r.quality.noise_nT);
+    }
+  }
+}
