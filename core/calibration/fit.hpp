@@ -151,6 +151,10 @@ struct ResidualStats {
 /// raw: F = |H_mes|; cal: F = |H_cal| under `params`.
 ResidualStats residualStats(const FitSamples& samples, const Olsen9& params);
 
+/// The equal-area cell (0 … Observability::kSphereCells − 1) of the direction of h, or −1 for
+/// a zero or non-finite vector.
+int sphereCell(const Eigen::Vector3d& h);
+
 /// Equal-area sphere coverage and the largest angle from the mean direction, of the field
 /// directions in the sensor frame (see Observability).
 void directionCoverage(const std::vector<Eigen::Vector3d>& h_nT, double& coverage,

@@ -68,21 +68,27 @@ double binningAtan2(double y, double x) {
 
 }  // namespace
 
+int sphereCell(const Eigen::Vector3d& h) {
+  constexpr int bands = Observability::kSphereBands, sectors = Observability::kSphereSectors;
+  const double norm = h.norm();
+  if (!(norm > 0.0) || !std::isfinite(norm)) return -1;
+  const Eigen::Vector3d u = h / norm;
+  // Bands of equal height in z have equal area (Archimedes).
+  const int band = std::clamp(static_cast<int>((u.z() + 1.0) * 0.5 * bands), 0, bands - 1);
+  const double az = binningAtan2(u.y(), u.x()) + kPi;
+  const int sector = std::clamp(static_cast<int>(az / (2 * kPi) * sectors), 0, sectors - 1);
+  return band * sectors + sector;
+}
+
 void directionCoverage(const std::vector<Eigen::Vector3d>& h_nT, double& coverage,
                        double& max_angle_from_mean_deg) {
-  constexpr int bands = Observability::kSphereBands, sectors = Observability::kSphereSectors;
-  std::vector<char> hit(bands * sectors, 0);
+  std::vector<char> hit(Observability::kSphereCells, 0);
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& h : h_nT) {
-    const double norm = h.norm();
-    if (!(norm > 0.0)) continue;
-    const Eigen::Vector3d u = h / norm;
-    mean += u;
-    // Bands of equal height in z have equal area (Archimedes).
-    const int band = std::clamp(static_cast<int>((u.z() + 1.0) * 0.5 * bands), 0, bands - 1);
-    const double az = binningAtan2(u.y(), u.x()) + kPi;
-    const int sector = std::clamp(static_cast<int>(az / (2 * kPi) * sectors), 0, sectors - 1);
-    hit[band * sectors + sector] = 1;
+    const int cell = sphereCell(h);
+    if (cell < 0) continue;
+    mean += h.normalized();
+    hit[cell] = 1;
   }
   coverage = double(std::count(hit.begin(), hit.end(), 1)) / hit.size();
   max_angle_from_mean_deg = 0;

@@ -23,17 +23,6 @@ struct SampleDirection {
   int sphere_cell = -1;    ///< the equal-area cell of directionCoverage
 };
 
-int sphereCell(const Eigen::Vector3d& h) {
-  constexpr int bands = Observability::kSphereBands, sectors = Observability::kSphereSectors;
-  const double norm = h.norm();
-  if (!(norm > 0.0) || !std::isfinite(norm)) return -1;
-  const Eigen::Vector3d u = h / norm;
-  const int band = std::clamp(static_cast<int>((u.z() + 1.0) * 0.5 * bands), 0, bands - 1);
-  const double az = std::atan2(u.y(), u.x()) + kPi;
-  const int sector = std::clamp(static_cast<int>(az / (2 * kPi) * sectors), 0, sectors - 1);
-  return band * sectors + sector;
-}
-
 std::vector<SampleDirection> sampleDirections(const io::DiveLog& log, const FieldOffset& offset) {
   std::vector<SampleDirection> out(log.size());
   double previous = kNaN, held = kNaN;
