@@ -18,6 +18,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QProcess>
 #include <QPushButton>
@@ -27,7 +28,6 @@
 #include <QSurfaceFormat>
 #include <QTabWidget>
 #include <QTableView>
-#include <QLabel>
 #include <QTableWidget>
 #include <QTest>
 #include <QTimer>
