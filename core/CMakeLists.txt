@@ -22,7 +22,7 @@ auvmag_core_library(common
     common/path_guard.cpp common/path_guard.hpp
     common/statistics.cpp common/statistics.hpp
     common/text_position.cpp common/text_position.hpp
-    common/json_text.hpp
+    common/json_text.hpp common/json_duplicates.cpp
     common/units.hpp
     common/format.cpp common/format.hpp
   PUBLIC_LIBS Eigen3::Eigen)

@@ -10,6 +10,7 @@
 #include "common/error.hpp"
 #include "common/json_text.hpp"
 #include "common/time.hpp"
+#include "common/units.hpp"
 
 namespace auvmag::calibration {
 namespace {
@@ -274,6 +275,13 @@ CalibrationParams parseParamsJson(const std::string& text, const std::string& na
   c.params = readDisplayGroups(j, name, "");
   for (int k = 0; k < 3; ++k) {
     if (!(c.params.S[k] > 0.0)) bad(name, "S", "sensitivities must be positive");
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (!(std::abs(c.params.u_rad[k]) < 0.5 * kPi)) {
+      bad(name, "u_deg",
+          "non-orthogonality angles must lie within ±90° (u" + std::to_string(k + 1) + " is " +
+              std::to_string(radToDeg(c.params.u_rad[k])) + "°)");
+    }
   }
   const double s2 = std::sin(c.params.u_rad[1]), s3 = std::sin(c.params.u_rad[2]);
   if (!(s2 * s2 + s3 * s3 < 1.0)) bad(name, "u_deg", "sin²u2 + sin²u3 must be below 1");

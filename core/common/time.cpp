@@ -158,4 +158,18 @@ double decimalYear(double unix_s) {
   return y + (unix_s - start) / (end - start);
 }
 
+bool hasTimeZone(std::string_view text) {
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
+  if (text.empty()) return false;
+  if (text.back() == 'Z' || text.back() == 'z') return true;
+  // "±hh:mm" or "±hhmm" after the clock: the sign sits 5 or 6 characters from the end, past
+  // the date's own '-' signs (position 10 at the earliest).
+  for (std::size_t back : {6, 5, 3}) {
+    if (text.size() <= back + 10) continue;
+    const char sign = text[text.size() - back];
+    if (sign == '+' || sign == '-') return true;
+  }
+  return false;
+}
+
 }  // namespace auvmag

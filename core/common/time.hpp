@@ -13,6 +13,9 @@ namespace auvmag {
 /// optional "Z" or "±hh:mm" offset ('T' may be a space). Returns nullopt when the text is not
 /// such a time or names an impossible date (2023-02-30, 25:00).
 std::optional<double> parseIsoTime(std::string_view text);
+/// Whether an ISO 8601 time names its zone ("Z" or "±hh:mm" at the end); parseIsoTime reads
+/// one without as UTC, which a log in local time makes hours wrong.
+bool hasTimeZone(std::string_view text);
 
 /// "2022-10-12T09:00:00.100000Z" with `fraction_digits` decimals (0–6).
 std::string formatIsoTime(double unix_s, int fraction_digits = 3);

@@ -3,6 +3,7 @@ auvmag_core_library(io
   csv_tokenizer.cpp csv_tokenizer.hpp
   dive_log.cpp dive_log.hpp
   file_parser.cpp file_parser.hpp
+  plausibility.cpp plausibility.hpp
   format_spec.cpp format_spec.hpp
   log_channels.cpp log_channels.hpp
   resample.cpp resample.hpp

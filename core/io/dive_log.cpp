@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <sstream>
 
 #include "common/error.hpp"
 #include "common/statistics.hpp"
@@ -207,8 +208,36 @@ void reportGaps(const Stream& s, const std::vector<Bracket>& brackets,
   }
 }
 
+void validate(const ReadOptions& options) {
+  if (!(options.max_gap_s > 0)) throw Error("the maximum gap must be a positive number of seconds");
+  if (!(options.max_field_nT > 0)) throw Error("the largest plausible field must be positive (nT)");
+  if (!(options.max_skipped_pct >= 0 && options.max_skipped_pct <= 100)) {
+    throw Error("the share of rows that may be skipped must be 0 to 100 %");
+  }
+}
+
+// A file that loses more than a few rows is not the file the user thinks it is (another
+// layout, a unit error, corruption): refused, not processed from what is left.
+void refuseManySkipped(const std::vector<ParsedFile>& files, const ReadOptions& options,
+                       const IssueLog& issues) {
+  for (const ParsedFile& f : files) {
+    const std::size_t skipped = issues.skipped(f.index);
+    if (f.rows_read == 0 || skipped == 0) continue;
+    const double pct = 100.0 * double(skipped) / double(f.rows_read);
+    if (pct <= options.max_skipped_pct) continue;
+    const RecordIssue& first = *issues.first(f.index);
+    std::ostringstream s;
+    s.precision(3);
+    s << skipped << " of " << f.rows_read << " data rows (" << pct
+      << " %) were skipped, more than the " << options.max_skipped_pct
+      << " % allowed (--max-skipped); the first: " << first.reason;
+    throw InputError(f.name, first.line, first.column, s.str());
+  }
+}
+
 DiveLog assemble(std::vector<ParsedFile>& files, const ReadOptions& options, IssueLog& issues,
                  LineNames& names, const Progress* progress) {
+  refuseManySkipped(files, options, issues);
   DiveLog log;
   LoadReport& report = log.report;
   for (const ParsedFile& f : files) {
@@ -275,7 +304,7 @@ std::vector<std::string> DiveLog::channelNames() const {
 DiveLog readDiveLogFromBuffers(const std::vector<TextInput>& inputs, const ReadOptions& options,
                                const Progress* progress, const TextInput* format) {
   if (inputs.empty()) throw Error("no dive-log file given");
-  if (!(options.max_gap_s > 0)) throw Error("the maximum gap must be a positive number of seconds");
+  validate(options);
   const FormatSpec spec = loadFormat(options, format);
   std::size_t total = 0;
   for (const TextInput& in : inputs) total += in.text.size();
@@ -285,8 +314,8 @@ DiveLog readDiveLogFromBuffers(const std::vector<TextInput>& inputs, const ReadO
   std::vector<ParsedFile> files;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     LineReader lines(inputs[i].text);
-    files.push_back(
-        parseLogFile(inputs[i].name, lines, inputs[i].text.size(), i, spec, issues, names, bytes));
+    files.push_back(parseLogFile(inputs[i].name, lines, inputs[i].text.size(), options, i, spec,
+                                 issues, names, bytes));
     bytes.fileDone(inputs[i].text.size());
   }
   return assemble(files, options, issues, names, progress);
@@ -295,7 +324,7 @@ DiveLog readDiveLogFromBuffers(const std::vector<TextInput>& inputs, const ReadO
 DiveLog readDiveLog(const std::vector<std::string>& paths, const ReadOptions& options,
                     const Progress* progress) {
   if (paths.empty()) throw Error("no dive-log file given");
-  if (!(options.max_gap_s > 0)) throw Error("the maximum gap must be a positive number of seconds");
+  validate(options);
   const FormatSpec spec = loadFormat(options, nullptr);
   std::size_t total = 0;
   std::vector<std::size_t> sizes;
@@ -313,7 +342,8 @@ DiveLog readDiveLog(const std::vector<std::string>& paths, const ReadOptions& op
     // Streamed in blocks: memory holds the parsed columns, not the text.
     const FilePtr f = openFile(paths[i]);
     LineReader lines(f.get(), paths[i]);
-    files.push_back(parseLogFile(paths[i], lines, sizes[i], i, spec, issues, names, bytes));
+    files.push_back(
+        parseLogFile(paths[i], lines, sizes[i], options, i, spec, issues, names, bytes));
     bytes.fileDone(lines.position());
   }
   return assemble(files, options, issues, names, progress);

@@ -76,6 +76,10 @@ struct ReadOptions {
   std::string format;
   /// Throw InputError at the first row-level problem instead of skipping the row.
   bool strict = false;
+  /// Largest plausible |component| of the magnetometer, and f_ref (nT, docs/spec.md §1.7).
+  double max_field_nT = 1e6;
+  /// Share of a file's data rows (percent) that may be skipped before the read is refused.
+  double max_skipped_pct = 1.0;
 };
 
 /// A file's name (for messages) and its whole contents.

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <tuple>
 
 #include "common/error.hpp"
 #include "common/time.hpp"
 #include "io/csv_tokenizer.hpp"
+#include "io/plausibility.hpp"
 
 namespace auvmag::io {
 
@@ -148,10 +150,12 @@ struct Column {
 
 class FileParser {
  public:
-  FileParser(const std::string& name, LineReader& lines, std::size_t size_bytes, std::size_t index,
-             const FormatSpec& format, IssueLog& issues, LineNames& names, ByteProgress& progress)
+  FileParser(const std::string& name, LineReader& lines, std::size_t size_bytes,
+             const ReadOptions& options, std::size_t index, const FormatSpec& format,
+             IssueLog& issues, LineNames& names, ByteProgress& progress)
       : name_(name),
         size_bytes_(size_bytes),
+        options_(options),
         format_(format),
         issues_(issues),
         names_(names),
@@ -280,6 +284,21 @@ class FileParser {
         parseNumber(text, format_.decimal, v) ? TimeFormat::unix_seconds : TimeFormat::iso8601;
   }
 
+  // A whole column in the wrong unit is one mistake, not a million bad rows: refused at once.
+  void refuseTimeUnit(const TextLine& line, std::size_t i, std::string_view text, double t) {
+    if (t >= kEarliestTime_s && t < kLatestTime_s) return;
+    for (const auto& [factor, unit, scale] :
+         {std::tuple{1e-3, "milliseconds", "0.001"}, std::tuple{1e-6, "microseconds", "1e-6"}}) {
+      const double scaled = t * factor;
+      if (scaled >= kEarliestTime_s && scaled < kLatestTime_s) {
+        throw InputError(name_, line.number, i + 1,
+                         "time " + quoted(text) + " is not a plausible number of Unix seconds (" +
+                             formatIsoTime(scaled, 0) + " if it were Unix " + unit +
+                             "): give a format file whose time column has \"scale\": " + scale);
+      }
+    }
+  }
+
   void skip(const TextLine& line, std::size_t column, std::string reason) {
     issues_.skip(out_.index, name_, line.number, column, std::move(reason));
   }
@@ -342,12 +361,9 @@ class FileParser {
       }
       const ColumnSpec& spec = format_.columns[static_cast<std::size_t>(ch)];
       v = v * spec.scale + spec.offset;
-      if (channel == Channel::lat && std::abs(v) > 90) {
-        skip(line, i + 1, "latitude " + quoted(f.text) + " outside ±90°");
-        return false;
-      }
-      if (channel == Channel::lon && std::abs(v) > 360) {
-        skip(line, i + 1, "longitude " + quoted(f.text) + " outside ±360°");
+      const ValueRange range = plausibleRange(channel, options_.max_field_nT);
+      if (!(v >= range.lo && v <= range.hi)) {
+        skip(line, i + 1, implausibleMessage(channel, v, range));
         return false;
       }
       row_[static_cast<std::size_t>(ch)] = v;
@@ -378,6 +394,11 @@ class FileParser {
         return false;
       }
       t = *parsed;
+      if (out_.time_s.empty() && !hasTimeZone(f.text)) {
+        out_.warnings.push_back(formatLocation(name_, line.number, i + 1) + ": time " +
+                                quoted(f.text) +
+                                " names no zone (no Z or ±hh:mm): every time was read as UTC");
+      }
     } else {
       if (!parseNumber(f.text, format_.decimal, t) || !std::isfinite(t)) {
         skip(line, i + 1,
@@ -387,6 +408,12 @@ class FileParser {
       }
       const ColumnSpec& spec = format_.columns[static_cast<std::size_t>(Channel::time)];
       t = t * spec.scale + spec.offset;
+      if (out_.time_s.empty()) refuseTimeUnit(line, i, f.text, t);
+    }
+    if (!(t >= kEarliestTime_s && t < kLatestTime_s)) {
+      skip(line, i + 1,
+           "time " + quoted(f.text) + " is outside 1900-01-01 to 2100-01-01 (the IGRF's span)");
+      return false;
     }
     if (!out_.time_s.empty() && t <= out_.time_s.back()) {
       const std::string previous = " (line " + std::to_string(out_.line_number.back()) + ")";
@@ -439,6 +466,7 @@ class FileParser {
 
   const std::string& name_;
   std::size_t size_bytes_;
+  const ReadOptions& options_;
   const FormatSpec& format_;
   IssueLog& issues_;
   LineNames& names_;
@@ -461,9 +489,9 @@ class FileParser {
 }  // namespace
 
 ParsedFile parseLogFile(const std::string& name, LineReader& lines, std::size_t size_bytes,
-                        std::size_t index, const FormatSpec& format, IssueLog& issues,
-                        LineNames& names, ByteProgress& progress) {
-  return FileParser(name, lines, size_bytes, index, format, issues, names, progress).run();
+                        const ReadOptions& options, std::size_t index, const FormatSpec& format,
+                        IssueLog& issues, LineNames& names, ByteProgress& progress) {
+  return FileParser(name, lines, size_bytes, options, index, format, issues, names, progress).run();
 }
 
 }  // namespace auvmag::io

@@ -100,7 +100,7 @@ class ByteProgress {
 
 /// Parses the file `name` read through `lines`; size_bytes (0 if unknown) sizes the columns.
 ParsedFile parseLogFile(const std::string& name, LineReader& lines, std::size_t size_bytes,
-                        std::size_t index, const FormatSpec& format, IssueLog& issues,
-                        LineNames& names, ByteProgress& progress);
+                        const ReadOptions& options, std::size_t index, const FormatSpec& format,
+                        IssueLog& issues, LineNames& names, ByteProgress& progress);
 
 }  // namespace auvmag::io

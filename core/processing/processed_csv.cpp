@@ -280,6 +280,18 @@ ProcessedSurvey readProcessedCsv(const std::string& path) {
           std::to_string(cells.size()) + " fields, the header has " + std::to_string(names.size()));
     }
     appendRow(Row{cells, header, path, line->number}, layout, line_index, s);
+    // Crossings are found between consecutive samples of a profile: rows out of time order
+    // would join samples that are not neighbours and invent thousands of crossings.
+    const std::size_t n = s.time_s.size();
+    if (n >= 2 && s.time_s[n - 1] < s.time_s[n - 2]) {
+      throw InputError(path, line->number, layout.time + 1,
+                       "time " + formatIsoTime(s.time_s[n - 1], 3) +
+                           " is before the previous "
+                           "row's " +
+                           formatIsoTime(s.time_s[n - 2], 3) +
+                           ": processed.csv must be in time order, as `auvmag process` writes "
+                           "it; sort the rows by time");
+    }
   }
   return s;
 }

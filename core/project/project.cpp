@@ -227,8 +227,8 @@ Project readProject(const std::string& path) {
   const json j = parseJsonText<json>(text, path);
   const Reader r(text, path);
   r.onlyKeys(j, "",
-             {"survey", "logs", "format", "max_gap_s", "strict", "targets", "calibration",
-              "processing", "crossovers", "grid", "outputs"});
+             {"survey", "logs", "format", "max_gap_s", "max_field_nT", "max_skipped_pct", "strict",
+              "targets", "calibration", "processing", "crossovers", "grid", "outputs"});
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
 
   Project p;
@@ -237,6 +237,8 @@ Project readProject(const std::string& path) {
   if (p.logs.empty()) r.bad("logs", "a project needs at least one dive log");
   p.read.format = resolve(base, r.string(j, "", "format", ""));
   p.read.max_gap_s = r.number(j, "", "max_gap_s", p.read.max_gap_s, 1e-6, 1e6);
+  p.read.max_field_nT = r.number(j, "", "max_field_nT", p.read.max_field_nT, 1.0, 1e12);
+  p.read.max_skipped_pct = r.number(j, "", "max_skipped_pct", p.read.max_skipped_pct, 0.0, 100.0);
   p.read.strict = r.boolean(j, "", "strict", false);
   p.targets = resolve(base, r.string(j, "", "targets", ""));
 
@@ -278,6 +280,8 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
   for (const auto& log : p.logs) j["logs"].push_back(rel(log));
   if (!p.read.format.empty()) j["format"] = rel(p.read.format);
   j["max_gap_s"] = p.read.max_gap_s;
+  j["max_field_nT"] = p.read.max_field_nT;
+  j["max_skipped_pct"] = p.read.max_skipped_pct;
   j["strict"] = p.read.strict;
   if (!p.targets.empty()) j["targets"] = rel(p.targets);
 

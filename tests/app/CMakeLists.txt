@@ -156,13 +156,16 @@ foreach(case_and_place
     "truncated_last_line|4:4 \\(truncated last line"
     "duplicate_time|4:1 \\(duplicated timestamp"
     "backwards_time|4:1 \\(timestamp goes backwards"
-    "latitude_out_of_range|3:2 \\(latitude \"95.0\" outside"
+    "latitude_out_of_range|3:2 \\(lat 95 deg is outside the plausible -90 to 90"
     "nan_value|3:6 \\(value \"nan\" for mag_y")
   string(REPLACE "|" ";" parts "${case_and_place}")
   list(GET parts 0 case)
   list(GET parts 1 place)
-  auvmag_cli_test(info_skips_${case} EXIT 0 ARGS -q info ${BAD}/${case}.csv
+  # One bad row in a few is far beyond the 1 % a log may lose: refused unless allowed.
+  auvmag_cli_test(info_skips_${case} EXIT 0 ARGS -q info --max-skipped 100 ${BAD}/${case}.csv
     STDOUT "skipped: first at [^\n]*${case}\\.csv:${place}")
+  auvmag_cli_test(info_refuses_${case} EXIT 1 ARGS -q info ${BAD}/${case}.csv
+    STDERR "${case}\\.csv:[0-9]+:[0-9]+: [0-9]+ of [0-9]+ data rows \\([0-9.]+ %\\) were skipped, more than the 1 % allowed")
   string(REGEX REPLACE " \\\\\\(.*" "" line_col "${place}")
   auvmag_cli_test(info_strict_${case} EXIT 1 ARGS -q info --strict ${BAD}/${case}.csv
     STDERR "${case}\\.csv:${line_col}: .*strict mode")

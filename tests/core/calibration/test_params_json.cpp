@@ -88,6 +88,15 @@ TEST_CASE("the params.json reader names the file and the key") {
                       "p.json: key \"foms[0].end\": expected an ISO 8601 time");
   REQUIRE_THROWS_WITH(parseParamsJson(replace(R"("S":[1,1,1])", R"("S":[1,-1,1])"), "p.json"),
                       Catch::Contains("positive"));
+  // u2 = 95° passes sin²u2 + sin²u3 < 1 yet turns tmi_cal into hundreds of thousands of nT.
+  REQUIRE_THROWS_WITH(
+      parseParamsJson(replace(R"("u_deg":[0,0,0],"O)", R"("u_deg":[0,95,0],"O)"), "p.json"),
+      Catch::Contains("key \"u_deg\": non-orthogonality angles must lie within ±90° (u2 is "
+                      "95.000000°)"));
+  REQUIRE_THROWS_WITH(
+      parseParamsJson(replace(R"("model":"olsen9")", R"("model":"olsen9","model":"olsen9")"),
+                      "p.json"),
+      Catch::Contains("p.json:1:19: key \"model\" is given twice in one object"));
   try {
     parseParamsJson("{\n  \"model\": \"olsen9\",\n  \"S\": [1, 1,, 1]\n}", "p.json");
     FAIL("no exception");

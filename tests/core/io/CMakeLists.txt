@@ -1,5 +1,6 @@
 auvmag_add_test(io/dive_log SOURCES test_dive_log.cpp LIBS auvmag::core)
 auvmag_add_test(io/bad_input SOURCES test_bad_input.cpp LIBS auvmag::core)
+auvmag_add_test(io/plausibility SOURCES test_plausibility.cpp LIBS auvmag::core)
 auvmag_add_test(io/resample SOURCES test_resample.cpp LIBS auvmag::core)
 auvmag_add_test(io/csv_tokenizer SOURCES test_csv_tokenizer.cpp LIBS auvmag::core)
 auvmag_add_test(io/targets SOURCES test_targets.cpp LIBS auvmag::core)

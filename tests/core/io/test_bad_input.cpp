@@ -42,7 +42,10 @@ void expectRefused(const std::string& file, Where where, const std::string& part
 DiveLog expectSkipped(const std::string& file, std::size_t kept, std::size_t skipped, Where where,
                       const std::string& part) {
   INFO(file);
-  DiveLog log = readDiveLog({kBad + file});
+  // These files are a few rows with one bad: far above the share a real log may lose.
+  ReadOptions lenient;
+  lenient.max_skipped_pct = 100;
+  DiveLog log = readDiveLog({kBad + file}, lenient);
   CHECK(log.size() == kept);
   CHECK(log.report.rows_skipped == skipped);
   CHECK(log.report.rows_read == kept + skipped);
@@ -139,8 +142,10 @@ TEST_CASE("Row-level problems are skipped, counted and located") {
   expectSkipped("backwards_time.csv", 3, 1, {4, 1},
                 "timestamp goes backwards: 2022-10-12T09:00:00.100000Z after "
                 "2022-10-12T09:00:00.200000Z (line 3)");
-  expectSkipped("latitude_out_of_range.csv", 2, 1, {3, 2}, "latitude \"95.0\" outside ±90°");
-  expectSkipped("longitude_out_of_range.csv", 2, 1, {3, 3}, "longitude \"400.0\" outside ±360°");
+  expectSkipped("latitude_out_of_range.csv", 2, 1, {3, 2},
+                "lat 95 deg is outside the plausible -90 to 90 deg (latitude)");
+  expectSkipped("longitude_out_of_range.csv", 2, 1, {3, 3},
+                "lon 400 deg is outside the plausible -360 to 360 deg (longitude)");
   const DiveLog nan =
       expectSkipped("nan_value.csv", 2, 2, {3, 6}, "\"nan\" for mag_y is not a finite number");
   CHECK(nan.report.skipped[1].line == 4);
@@ -149,7 +154,9 @@ TEST_CASE("Row-level problems are skipped, counted and located") {
 }
 
 TEST_CASE("Skipped rows keep the values of the rows around them") {
-  const DiveLog log = readDiveLog({kBad + "non_numeric.csv"});
+  ReadOptions lenient;
+  lenient.max_skipped_pct = 100;
+  const DiveLog log = readDiveLog({kBad + "non_numeric.csv"}, lenient);
   REQUIRE(log.size() == 2);
   CHECK(log.mag_x_nT == std::vector<double>{20000, 20000});
   CHECK(log.time_s[1] - log.time_s[0] == Approx(0.2).margin(1e-6));

@@ -129,5 +129,9 @@ TEST_CASE("processed_csv: extra columns and numeric times are read, bad files ar
   fails(h + "2024-05-01T09:00:00Z,43,6,50,A,1,2,3,4\n", 2, 10);
   fails(h + "2024-13-01T09:00:00Z,43,6,50,A,1,2,3,4,5\n", 2, 1);
   fails("", 0, 0);
+  // Rows out of time order (a shuffled file) would join samples that are not neighbours.
+  fails(h + "2024-05-01T09:00:01Z,43,6,50,A,1,2,3,4,5\n2024-05-01T09:00:02Z,43,6,50,A,1,2,3,4,5\n"
+            "2024-05-01T09:00:00Z,43,6,50,A,1,2,3,4,5\n",
+        4, 1);
   CHECK_THROWS_AS(readProcessedCsv(freshPath("does_not_exist.csv")), auvmag::Error);
 }
