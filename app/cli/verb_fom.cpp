@@ -81,6 +81,7 @@ Runner addFomVerb(CLI::App& app, const GlobalOptions& global) {
   addReadOptions(*detect, args->read);
   return [args, detect, &global] {
     if (!detect->parsed()) return;
+    requireDistinctPaths(logInputs(args->logs, args->read), {{args->json_path, "--json"}});
     TerminalProgress bar(global.quiet);
     const io::DiveLog log = io::readDiveLog(args->logs, args->read, &bar.progress());
     const auto found = cal::detectFoms(log, args->detect, &bar.progress());

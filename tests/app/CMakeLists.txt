@@ -83,6 +83,30 @@ auvmag_cli_test(calibrate_help EXIT 0 ARGS calibrate --help
 auvmag_cli_test(calibrate_magnav_column EXIT 0
   ARGS -q calibrate ${MAGNAV} --fom ${MAGNAV_FOM} --reference column --out ${CAL_OUT}/cli_magnav_params.json
   STDOUT "reference +column.*1000 +252\\.3[0-9] -> +[0-9.]+.*not determined by.*held at their prior.*quality: poor.*wrote")
+# An output named like an input, or two outputs with one name, are refused before any reading
+# (exit 2, both named); the input is left as it was (issue 12 cases 1 and 2).
+set(GUARD ${CAL_OUT}/cli_path_guard)
+file(MAKE_DIRECTORY ${GUARD})
+configure_file(${MAGNAV} ${GUARD}/v.csv COPYONLY)
+auvmag_cli_test(process_out_over_log EXIT 2
+  ARGS -q process ${GUARD}/v.csv --params ${GUARD}/none.json --out ${GUARD}/./v.csv
+  STDERR "--out '[^']*/\\./v\\.csv' is the same file as the input LOG '[^']*/v\\.csv': writing it would destroy the input")
+auvmag_cli_test(calibrate_out_over_log EXIT 2
+  ARGS -q calibrate ${GUARD}/v.csv --fom ${MAGNAV_FOM} --reference column --out ${GUARD}/sub/../v.csv
+  STDERR "is the same file as the input LOG")
+auvmag_cli_test(fom_detect_json_over_log EXIT 2
+  ARGS -q fom detect ${GUARD}/v.csv --json ${GUARD}/v.csv STDERR "--json '.*' is the same file as the input LOG")
+auvmag_cli_test(grid_out_is_gpkg EXIT 2
+  ARGS -q grid ${GUARD}/p.csv --cell 1.5 --out ${GUARD}/g.tif --gpkg ${GUARD}/./g.tif
+  STDERR "--out '[^']*g\\.tif' and --gpkg '[^']*g\\.tif' name the same file: one product would replace the other")
+auvmag_cli_test(crossovers_summary_is_out EXIT 2
+  ARGS -q crossovers ${GUARD}/p.csv --out ${GUARD}/x.dat --summary ${GUARD}/x.dat
+  STDERR "--out .* and --summary .* name the same file")
+auvmag_cli_test(path_guard_left_the_log EXIT 0 ARGS -q info ${GUARD}/v.csv
+  STDOUT "samples +1000")
+set_tests_properties(cli/path_guard_left_the_log PROPERTIES
+  DEPENDS "cli/process_out_over_log;cli/calibrate_out_over_log;cli/fom_detect_json_over_log")
+
 # The verdict (docs/spec.md §3.7) on the CK-Explorer rotation: good with the default offset
 # limit; with a limit of half the field the fit cannot reach the 39 uT offset, does worse than
 # offsets alone, and nothing is written unless --accept-failed.
