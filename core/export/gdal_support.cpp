@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <mutex>
 
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
 
 namespace auvmag::exporting {
@@ -38,6 +39,8 @@ std::string temporaryPath(const std::string& path, const std::string& suffix) {
   if (!std::filesystem::is_directory(dir, ec)) {
     throw Error("cannot write " + path + ": no folder " + dir.string());
   }
+  // GDAL's drivers need a named file, which a killed writer leaves behind.
+  removeStaleTemporaries(path);
   return (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()) + suffix))
       .string();
 }

@@ -45,8 +45,9 @@ class GdalDataset {
   GDALDataset* dataset_;
 };
 
-/// "<dir>/.<name>.tmp-<pid><suffix>" beside `path` (suffix keeps the driver's extension).
-/// Throws Error naming path when its folder does not exist.
+/// "<dir>/.<name>.tmp-<pid><suffix>" beside `path` (suffix keeps the driver's extension), once
+/// the stale ones of killed writers are removed. Throws Error naming path when its folder does
+/// not exist.
 std::string temporaryPath(const std::string& path, const std::string& suffix);
 /// Renames tmp over path; throws Error naming path on failure.
 void renameOver(const std::string& tmp, const std::string& path);

@@ -1,5 +1,7 @@
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -7,6 +9,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "common/error.hpp"
 #include "export/geotiff.hpp"
@@ -172,4 +175,26 @@ TEST_CASE("a GeoTIFF that cannot be written leaves nothing behind and names the 
   CHECK_THROWS_AS(exporting::writeGeoTiff(zoneless_path, zoneless), Error);
   CHECK_FALSE(std::filesystem::exists(zoneless_path));
   CHECK_THROWS_AS(exporting::readGeoTiff(freshPath("missing.tif")), Error);
+}
+
+TEST_CASE("writeGeoTiff removes the temporaries a killed writer left, and leaves none itself") {
+  const std::string path = freshPath("stale.tif");
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  waitpid(child, nullptr, 0);
+  // What GDAL's GTiff driver leaves when the writer is killed mid-file.
+  const std::string stale = "." + std::filesystem::path(path).filename().string() + ".tmp-" +
+                            std::to_string(child) + ".tif";
+  for (const std::string& name : {stale, stale + ".aux.xml"}) {
+    std::FILE* f = std::fopen((dir / name).c_str(), "w");
+    REQUIRE(f != nullptr);
+    std::fclose(f);
+  }
+  exporting::writeGeoTiff(path, sampleGrid());
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    names.push_back(entry.path().filename().string());
+  }
+  REQUIRE(names == std::vector<std::string>{"stale.tif"});
 }
