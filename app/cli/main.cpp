@@ -1,11 +1,13 @@
 // auvmag: the command line over auvmag::core. One program, one verb per step of the chain
-// (docs/spec.md §2). Exit status: 0 success, 1 bad data or failed work, 2 usage error.
+// (docs/spec.md §2). Exit status: 0 success, 1 bad data or failed work, 2 usage error, 128 + the
+// signal's number when SIGINT, SIGTERM or SIGHUP cancelled the work.
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 
 #include "common/error.hpp"
+#include "terminal_progress.hpp"
 #include "verbs.hpp"
 
 int main(int argc, char** argv) {
@@ -64,7 +66,8 @@ int main(int argc, char** argv) {
     }
   } catch (const auvmag::Cancelled&) {
     std::fprintf(stderr, "auvmag: cancelled; no output was written\n");
-    return 1;
+    const int signal = auvmag::cli::cancellingSignal();
+    return signal != 0 ? 128 + signal : 1;
   } catch (const auvmag::UsageError& e) {
     std::fprintf(stderr, "auvmag: error: %s\n", e.what());
     return 2;

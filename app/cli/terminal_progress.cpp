@@ -2,34 +2,52 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstdio>
 
 namespace auvmag::cli {
 namespace {
 
-Progress* g_interruptible = nullptr;
+constexpr int kCancellingSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
-extern "C" void onInterrupt(int) {
-  // std::atomic<bool> is lock-free here, so setting it is async-signal-safe.
-  if (g_interruptible) g_interruptible->cancel();
+std::atomic<Progress*> g_interruptible{nullptr};
+volatile std::sig_atomic_t g_signal = 0;
+// Lock-free atomics are what a signal handler may touch.
+static_assert(std::atomic<Progress*>::is_always_lock_free &&
+              std::atomic<bool>::is_always_lock_free);
+
+extern "C" void onCancellingSignal(int signo) {
+  if (g_signal != 0) {
+    // A second signal: the work is not reaching its next progress check; stop at once, as
+    // the signal would without a handler (unnamed temporary files vanish with the process).
+    std::signal(signo, SIG_DFL);
+    std::raise(signo);
+    return;
+  }
+  g_signal = signo;
+  if (Progress* progress = g_interruptible.load()) progress->cancel();
+}
+
+void handleCancellingSignals(void (*handler)(int)) {
+  for (const int signo : kCancellingSignals) std::signal(signo, handler);
 }
 
 }  // namespace
+
+int cancellingSignal() { return g_signal; }
 
 TerminalProgress::TerminalProgress(bool quiet)
     : progress_([this](double f, const std::string& s) { report(f, s); }),
       quiet_(quiet),
       tty_(isatty(STDERR_FILENO) != 0) {
   g_interruptible = &progress_;
-  std::signal(SIGINT, onInterrupt);
-  std::signal(SIGTERM, onInterrupt);
+  handleCancellingSignals(onCancellingSignal);
 }
 
 TerminalProgress::~TerminalProgress() {
   finish();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  handleCancellingSignals(SIG_DFL);
   g_interruptible = nullptr;
 }
 

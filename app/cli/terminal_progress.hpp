@@ -1,7 +1,8 @@
 #pragma once
 // Progress on stderr for the CLI: a redrawn bar on a terminal, plain lines otherwise (logs, CI).
-// Ctrl-C raises the cancel flag of the Progress it owns, so a long verb stops cleanly and leaves
-// no half-written output.
+// SIGINT, SIGTERM and SIGHUP raise the cancel flag of the Progress it owns, so a long verb stops
+// cleanly at its next progress check, leaves no half-written output, and exits 128 + the
+// signal's number, as a shell reports a process the signal killed.
 
 #include <chrono>
 #include <string>
@@ -34,5 +35,8 @@ class TerminalProgress {
   std::chrono::steady_clock::time_point last_draw_{};
   bool drawn_ = false;
 };
+
+/// The signal that cancelled the work (SIGINT, SIGTERM or SIGHUP), 0 when none did.
+int cancellingSignal();
 
 }  // namespace auvmag::cli

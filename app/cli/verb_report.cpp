@@ -50,7 +50,7 @@ Runner addReportVerb(CLI::App& app, const GlobalOptions& global) {
     static char* argv[] = {name, nullptr};
     const QGuiApplication qt(argc, argv);
     widgets::renderReportPdf(data, QString::fromStdString(*out));
-    bar.progress().update(1.0, "done");
+    // No progress check after the last file is written: a signal then has nothing to cancel.
     bar.finish();
     for (const auto& w : data.warnings) std::fprintf(stderr, "warning: %s\n", w.text.c_str());
     for (const auto& f : data.written) std::printf("wrote %s\n", f.c_str());
