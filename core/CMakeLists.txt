@@ -25,7 +25,9 @@ auvmag_core_library(common
     common/json_text.hpp
     common/units.hpp
     common/format.cpp common/format.hpp
-  PUBLIC_LIBS Eigen3::Eigen)
+    common/sha256.cpp common/sha256.hpp
+  PUBLIC_LIBS Eigen3::Eigen
+  PRIVATE_LIBS OpenSSL::Crypto)
 # The version and the data folder (relative to the install prefix, see ../CMakeLists.txt), for
 # every target that links the core.
 target_compile_definitions(auvmag_common PUBLIC

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   qt6-base-dev qt6-base-dev-tools qt6-charts-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   libqt6opengl6-dev libgl-dev libvtk9-dev mpi-default-dev
-  libeigen3-dev libceres-dev libgeographiclib-dev libgdal-dev libcgal-dev
+  libssl-dev libeigen3-dev libceres-dev libgeographiclib-dev libgdal-dev libcgal-dev
   catch2 nlohmann-json3-dev libcli11-dev libfast-float-dev libfftw3-dev libbenchmark-dev
   clang libclang-rt-14-dev clang-format
   xvfb xauth libgl1-mesa-dri

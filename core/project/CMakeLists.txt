@@ -2,5 +2,6 @@ auvmag_core_library(project
   SOURCES
     project.cpp project.hpp
     run.cpp run.hpp
+    manifest.cpp manifest.hpp
   PUBLIC_LIBS auvmag_pipeline auvmag_export
   PRIVATE_LIBS nlohmann_json::nlohmann_json)

@@ -356,7 +356,8 @@ std::vector<NamedPath> projectOutputs(const Project& p) {
           {o.crossovers, "outputs.crossovers"},
           {o.crossovers_summary, "outputs.crossovers_summary"},
           {o.grid, "outputs.grid"},
-          {o.geopackage, "outputs.geopackage"}};
+          {o.geopackage, "outputs.geopackage"},
+          {(std::filesystem::path(o.dir) / "run.json").string(), "run.json in outputs.dir"}};
 }
 
 }  // namespace auvmag::project

@@ -1,14 +1,17 @@
 #include "project/run.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <system_error>
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/progress.hpp"
+#include "common/time.hpp"
 #include "export/geotiff.hpp"
 #include "pipeline/grid.hpp"
 #include "processing/processed_csv.hpp"
+#include "project/manifest.hpp"
 
 namespace auvmag::project {
 namespace {
@@ -47,14 +50,14 @@ std::vector<exporting::CrossoverRecord> crossoverRecords(const crossovers::Cross
   return out;
 }
 
-RunReport runProject(const Project& p, const Progress* progress) {
-  pipeline::requireFoms(p.calibration, p.path);
-  requireDistinctPaths(projectInputs(p), projectOutputs(p));
-  RunReport report;
-  std::error_code ec;
-  std::filesystem::create_directories(p.outputs.dir, ec);
-  if (ec) throw Error("cannot create the output folder " + p.outputs.dir + ": " + ec.message());
+namespace {
 
+std::string nowUtc() {
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  return formatIsoTime(std::chrono::duration<double>(now).count(), 0);
+}
+
+void runChain(const Project& p, RunReport& report, const Progress* progress) {
   const Progress read_progress = stageProgress(progress, 0.0, 0.25);
   report.log = io::readDiveLog(p.logs, p.read, &read_progress);
   report.warnings = report.log.report.warnings;
@@ -98,6 +101,50 @@ RunReport runProject(const Project& p, const Progress* progress) {
   report.grid = pipeline::grid(survey, p.grid, &grid_progress);
   writeGridProducts(p, report, progress);
   if (progress) progress->update(1.0, "done");
+}
+
+// The manifest of a run that stopped: its status and the products already written. Failing
+// to write it must not hide why the run stopped; run.json then still says "running".
+void recordStop(const Project& p, RunManifest& manifest, const RunReport& report,
+                const std::string& status, const std::string& error) noexcept {
+  try {
+    manifest.status = status;
+    manifest.error = error;
+    manifest.finished_utc = nowUtc();
+    for (const auto& f : report.written) manifest.products.push_back(describeProduct(p, f));
+    writeManifest(p, manifest);
+  } catch (...) {
+  }
+}
+
+}  // namespace
+
+RunReport runProject(const Project& p, const Progress* progress) {
+  pipeline::requireFoms(p.calibration, p.path);
+  requireDistinctPaths(projectInputs(p), projectOutputs(p));
+  std::error_code ec;
+  std::filesystem::create_directories(p.outputs.dir, ec);
+  if (ec) throw Error("cannot create the output folder " + p.outputs.dir + ": " + ec.message());
+
+  // Before any product is replaced: a reader of run.json never takes a mix for one run.
+  RunManifest manifest{"running", nowUtc(), "", "", describeInputs(p), {}};
+  writeManifest(p, manifest);
+  RunReport report;
+  try {
+    runChain(p, report, progress);
+  } catch (const Cancelled&) {
+    recordStop(p, manifest, report, "cancelled", "");
+    throw;
+  } catch (const std::exception& e) {
+    recordStop(p, manifest, report, "failed", e.what());
+    throw;
+  }
+  for (const auto& f : report.written) manifest.products.push_back(describeProduct(p, f));
+  manifest.status = "complete";
+  manifest.finished_utc = nowUtc();
+  // Last, so that "complete" is never said of products still to come.
+  writeManifest(p, manifest);
+  report.manifest = manifest;
   return report;
 }
 

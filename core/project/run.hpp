@@ -12,6 +12,7 @@
 #include "pipeline/calibrate.hpp"
 #include "pipeline/crossovers.hpp"
 #include "pipeline/process.hpp"
+#include "project/manifest.hpp"
 #include "project/project.hpp"
 
 namespace auvmag {
@@ -30,11 +31,13 @@ struct RunReport {
   gridding::Grid grid;                ///< of Project::grid.field
   std::vector<std::string> written;   ///< every product, in the order written
   std::vector<std::string> warnings;  ///< the log's and processing's
+  RunManifest manifest;               ///< run.json as written, status "complete"
 };
 
 /// The whole chain: read → calibrate → process → crossovers → grid → GeoTIFF/GeoPackage.
 /// Every product is written atomically; progress is reported per stage and Cancel stops it
-/// between and within stages, leaving the products of the stages already done.
+/// between and within stages, leaving the products of the stages already done. run.json
+/// (manifest.hpp) is written first, "running", and last, "complete" (or "cancelled", "failed").
 RunReport runProject(const Project& project, const Progress* progress = nullptr);
 
 /// The crossings as GeoPackage records (profile names instead of indices).

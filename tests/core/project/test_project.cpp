@@ -3,8 +3,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "common/error.hpp"
+#include "common/progress.hpp"
+#include "common/sha256.hpp"
 #include "common/time.hpp"
 #include "export/geotiff.hpp"
 #include "gridding/utm.hpp"
@@ -25,6 +29,13 @@ fs::path writeText(const fs::path& dir, const std::string& text) {
   const fs::path p = dir / "project.json";
   std::ofstream(p) << text;
   return p;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace
@@ -199,4 +210,43 @@ TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
   REQUIRE(peak_near_wreck_nT > 100.0);
   const auto survey = auvmag::processing::readProcessedCsv(p.outputs.processed);
   REQUIRE(survey.size() == dive.log.size());
+
+  // run.json, written last: every input and product by name, size and SHA-256 of its content.
+  const auto manifest = nlohmann::json::parse(slurp(dir / "out/run.json"));
+  REQUIRE(manifest["status"] == "complete");
+  REQUIRE(manifest["auvmag_version"] == AUVMAG_VERSION);
+  REQUIRE(manifest["settings"]["logs"][0] == "dive/log.csv");
+  REQUIRE(manifest["inputs"].size() == 2);
+  REQUIRE(manifest["inputs"][1]["role"] == "logs[0]");
+  REQUIRE(manifest["inputs"][1]["path"] == "dive/log.csv");
+  REQUIRE(manifest["inputs"][1]["size_bytes"] == fs::file_size(dir / "dive/log.csv"));
+  REQUIRE(manifest["inputs"][1]["sha256"] ==
+          auvmag::sha256FileHex((dir / "dive/log.csv").string()));
+  REQUIRE(manifest["products"].size() == report.written.size());
+  for (std::size_t i = 0; i < report.written.size(); ++i) {
+    const auto& product = manifest["products"][i];
+    REQUIRE(product["file"] == fs::path(report.written[i]).filename().string());
+    REQUIRE(product["size_bytes"] == fs::file_size(report.written[i]));
+    REQUIRE(product["sha256"] == auvmag::sha256FileHex(report.written[i]));
+  }
+  REQUIRE(manifest["products"][4]["role"] == "outputs.grid");
+  REQUIRE(manifest["started_utc"] <= manifest["finished_utc"]);
+
+  // Run again and cancel after processed.csv: run.json said "running" before the first stage
+  // and says "cancelled" at the end, listing only what this run wrote.
+  std::string status_at_start;
+  auvmag::Progress* self = nullptr;
+  auvmag::Progress cancelling([&](double, const std::string& stage) {
+    if (status_at_start.empty()) {
+      status_at_start = nlohmann::json::parse(slurp(dir / "out/run.json"))["status"];
+    }
+    if (stage == "writing processed.csv") self->cancel();
+  });
+  self = &cancelling;
+  REQUIRE_THROWS_AS(auvmag::project::runProject(p, &cancelling), auvmag::Cancelled);
+  REQUIRE(status_at_start == "running");
+  const auto stopped = nlohmann::json::parse(slurp(dir / "out/run.json"));
+  REQUIRE(stopped["status"] == "cancelled");
+  REQUIRE(stopped["products"].size() == 2);
+  REQUIRE(stopped["products"][1]["file"] == "processed.csv");
 }

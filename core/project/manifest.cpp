@@ -1,0 +1,81 @@
+#include "project/manifest.hpp"
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/sha256.hpp"
+
+namespace auvmag::project {
+namespace {
+
+namespace fs = std::filesystem;
+
+ManifestFile describe(const std::string& path, const std::string& role, const fs::path& base) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw Error("cannot read " + path + ": " + ec.message());
+  const fs::path absolute = fs::absolute(path).lexically_normal();
+  return {role, absolute.lexically_relative(base).generic_string(), absolute.filename().string(),
+          size, sha256FileHex(path)};
+}
+
+fs::path projectFolder(const Project& p) { return fs::absolute(p.path).parent_path(); }
+
+nlohmann::ordered_json filesJson(const std::vector<ManifestFile>& files) {
+  auto list = nlohmann::ordered_json::array();
+  for (const ManifestFile& f : files) {
+    list.push_back({{"role", f.role},
+                    {"path", f.path},
+                    {"file", f.file},
+                    {"size_bytes", f.size_bytes},
+                    {"sha256", f.sha256}});
+  }
+  return list;
+}
+
+}  // namespace
+
+std::string manifestPath(const Project& p) {
+  return (fs::path(p.outputs.dir) / "run.json").string();
+}
+
+std::vector<ManifestFile> describeInputs(const Project& p) {
+  std::vector<ManifestFile> files;
+  for (const NamedPath& input : projectInputs(p)) {
+    if (input.path.empty()) continue;
+    files.push_back(describe(input.path, input.role == "the project file" ? "project" : input.role,
+                             projectFolder(p)));
+  }
+  return files;
+}
+
+ManifestFile describeProduct(const Project& p, const std::string& path) {
+  std::string role;
+  for (const NamedPath& output : projectOutputs(p)) {
+    if (output.path == path) role = output.role;
+  }
+  return describe(path, role, fs::absolute(p.outputs.dir).lexically_normal());
+}
+
+std::string manifestJsonText(const Project& p, const RunManifest& m) {
+  nlohmann::ordered_json j;
+  j["status"] = m.status;
+  if (!m.error.empty()) j["error"] = m.error;
+  j["auvmag_version"] = AUVMAG_VERSION;
+  j["started_utc"] = m.started_utc;
+  j["finished_utc"] = nullptr;
+  if (!m.finished_utc.empty()) j["finished_utc"] = m.finished_utc;
+  j["inputs"] = filesJson(m.inputs);
+  j["products"] = filesJson(m.products);
+  j["settings"] = nlohmann::ordered_json::parse(projectJsonText(p, p.path));
+  return j.dump(2) + "\n";
+}
+
+void writeManifest(const Project& p, const RunManifest& m) {
+  const std::string text = manifestJsonText(p, m);
+  writeFileAtomically(manifestPath(p), [&](std::ostream& out) { out << text; });
+}
+
+}  // namespace auvmag::project

@@ -1,0 +1,47 @@
+#pragma once
+// run.json in the output folder: which inputs a run read and which products it wrote, each
+// with its size and SHA-256, the settings and the software, so that whoever holds the files can
+// tell which products belong together. A run writes it first with status "running" and last
+// with "complete" (or "cancelled", "failed"), so a run that stops half-way never leaves a
+// run.json vouching for products of an earlier run.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "project/project.hpp"
+
+namespace auvmag::project {
+
+struct ManifestFile {
+  std::string role;  ///< its project.json key: "project", "logs[0]", "format", "outputs.grid"…
+  /// Inputs: relative to the project file's folder, as the settings name them; products:
+  /// relative to outputs.dir.
+  std::string path;
+  std::string file;  ///< the file name alone
+  std::uintmax_t size_bytes = 0;
+  std::string sha256;  ///< 64 lower-case hex digits
+};
+
+struct RunManifest {
+  std::string status;                     ///< "running", "complete", "cancelled" or "failed"
+  std::string started_utc, finished_utc;  ///< ISO 8601; finished is empty while running
+  std::string error;                      ///< the message a failed run stopped with
+  std::vector<ManifestFile> inputs, products;
+};
+
+/// outputs.dir/run.json.
+std::string manifestPath(const Project& project);
+
+/// Every file the project reads (the project file, logs, format, base station, targets), hashed.
+/// Throws Error naming a file that cannot be read.
+std::vector<ManifestFile> describeInputs(const Project& project);
+/// A product the run wrote (its absolute path, one of projectOutputs), hashed.
+ManifestFile describeProduct(const Project& project, const std::string& path);
+
+/// run.json's text: the manifest, the settings as projectJsonText gives them, the version.
+std::string manifestJsonText(const Project& project, const RunManifest& manifest);
+/// Writes manifestJsonText atomically to manifestPath.
+void writeManifest(const Project& project, const RunManifest& manifest);
+
+}  // namespace auvmag::project
