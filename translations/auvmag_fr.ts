@@ -177,7 +177,7 @@
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+58"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+71"/>
         <source>auvmag %1</source>
         <translation>auvmag %1</translation>
     </message>
@@ -187,7 +187,7 @@
         <translation>Page %1</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="-41"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="-53"/>
         <source>Summary</source>
         <translation>Synthèse</translation>
     </message>
@@ -197,7 +197,32 @@
         <translation>Rapport de contrôle qualité du levé magnétique</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+4"/>
+        <source>Files</source>
+        <translation>Fichiers</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>What the run read and wrote, as run.json in the output folder lists them: a copy is the same file when its SHA-256 (sha256sum) is the one here.</source>
+        <translation>Ce que le traitement a lu et écrit, tel que run.json le liste dans le dossier de sortie : une copie est le même fichier quand son SHA-256 (sha256sum) est celui-ci.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>File</source>
+        <translation>Fichier</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Bytes</source>
+        <translation>Octets</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>SHA-256</source>
+        <translation>SHA-256</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>not given in the project</source>
         <translation>non renseigné dans le projet</translation>
     </message>
@@ -273,7 +298,7 @@
         <translation>Étalonnage scalaire à 9 paramètres d&apos;Olsen (S, u, O) par rapport à %1</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportChainChapter.cpp" line="+39"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+42"/>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="+2"/>
         <source>Calibration manoeuvres</source>
         <translation>Manœuvres d&apos;étalonnage</translation>
@@ -289,14 +314,14 @@
         <translation>Rapport généré le (UTC)</translation>
     </message>
     <message>
-        <location line="-40"/>
+        <location line="-52"/>
         <source>Item</source>
         <translation>Élément</translation>
     </message>
     <message>
         <location filename="../widgets/render/ReportParametersChapter.cpp" line="+48"/>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="+0"/>
-        <location line="+7"/>
+        <location line="+19"/>
         <source>Value</source>
         <translation>Valeur</translation>
     </message>
@@ -668,7 +693,7 @@
         <translation>%1 × %2 mailles de %3 m (EPSG:%4), champ maillé %5&#xa0;; %6 cibles. Flèche&#xa0;: nord du quadrillage UTM.</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportChainChapter.cpp" line="-108"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="-109"/>
         <location line="+1"/>
         <source>Processing chain</source>
         <translation>Chaîne de traitement</translation>
@@ -684,7 +709,7 @@
         <translation>non</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Read the logs</source>
         <translation>Lecture des journaux</translation>
     </message>
@@ -696,12 +721,12 @@
     <message>
         <location line="+5"/>
         <location line="+12"/>
-        <location line="+27"/>
+        <location line="+26"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location line="-36"/>
+        <location line="-35"/>
         <source>%1 manoeuvres (%2)</source>
         <translation>%1 manœuvres (%2)</translation>
     </message>
@@ -766,7 +791,7 @@
         <translation>Butterworth à phase nulle, ordre %1, coupure %2 Hz, échantillonnage à %3 Hz&#xa0;; %4 segments filtrés, %5 échantillons non filtrés (tmi_filt)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>Base station</source>
         <translation>Station de base</translation>
     </message>
@@ -776,7 +801,7 @@
         <translation>variation externe d&apos;après %1 soustraite</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Profiles</source>
         <translation>Profils</translation>
     </message>
@@ -832,7 +857,7 @@
         <translation>Produits</translation>
     </message>
     <message>
-        <location line="-80"/>
+        <location line="-81"/>
         <source>Step</source>
         <translation>Étape</translation>
     </message>
@@ -847,7 +872,7 @@
         <translation>Paramètres</translation>
     </message>
     <message>
-        <location line="+85"/>
+        <location line="+86"/>
         <source>Warnings</source>
         <translation>Avertissements</translation>
     </message>

@@ -238,6 +238,8 @@ ReportData buildReport(const project::Project& p, const Progress* progress) {
   gridMaps(p, run, targets, progress, r);
   r.warnings = collectWarnings(run, r);
   r.written = run.written;
+  r.inputs = run.manifest.inputs;
+  r.products = run.manifest.products;
   if (progress) progress->update(1.0, "report data");
   return r;
 }

@@ -14,6 +14,7 @@
 #include "crossovers/statistics.hpp"
 #include "gridding/grid.hpp"
 #include "io/targets.hpp"
+#include "project/manifest.hpp"
 #include "project/project.hpp"
 
 namespace auvmag {
@@ -97,7 +98,10 @@ struct ReportData {
   std::vector<MapTarget> targets;
 
   std::vector<std::string> written;  ///< the products the run wrote
-  std::vector<Warning> warnings;     ///< every warning raised, each once, in chain order
+  /// run.json's files, which the report names by file name and SHA-256, never by the
+  /// analyst's paths.
+  std::vector<project::ManifestFile> inputs, products;
+  std::vector<Warning> warnings;  ///< every warning raised, each once, in chain order
 };
 
 /// Runs the project's chain (writing the products it names, as `auvmag run` does) and gathers

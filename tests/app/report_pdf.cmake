@@ -97,9 +97,9 @@ file(WRITE "${OUT}/targets.csv" "${targets}")
 file(WRITE "${OUT}/project.json" "{\"logs\": [\"dive/log.csv\"], \"targets\": \"targets.csv\",
   \"calibration\": {\"foms\": [\"${start}/${end}\"]}, \"outputs\": {\"dir\": \"out\"}}\n")
 
-# Ctrl-C half a second in (the chain takes seconds): cancelled, exit 1, no report.
+# Ctrl-C half a second in (the chain takes seconds): cancelled, exit 130 (128 + SIGINT), no report.
 find_program(timeout_path timeout REQUIRED)
-run(1 ${timeout_path} --preserve-status -s INT 0.5 ${AUVMAG} report ${OUT}/project.json
+run(130 ${timeout_path} --preserve-status -s INT 0.5 ${AUVMAG} report ${OUT}/project.json
     --out ${OUT}/report.pdf)
 if(NOT stderr MATCHES "cancelled" OR EXISTS "${OUT}/report.pdf")
   message(FATAL_ERROR "Ctrl-C did not cancel the report:\n${stderr}")
@@ -112,8 +112,9 @@ endif()
 run(0 ${pdfinfo_path} ${OUT}/report.pdf)
 string(REGEX MATCH "Pages: +([0-9]+)" ignored "${stdout}")
 set(pages ${CMAKE_MATCH_1})
-# Title, 1 manoeuvre, parameters, stability, tables, 2 maps, chain and warnings.
-if(NOT pages EQUAL 8)
+# Title (summary and files, then the settings), 1 manoeuvre, parameters, stability, tables,
+# 2 maps, chain and warnings.
+if(NOT pages EQUAL 9)
   message(FATAL_ERROR "${pages} pages:\n${stdout}")
 endif()
 if(NOT stdout MATCHES "Page size: +59[45](\\.[0-9]*)? x 84[12](\\.[0-9]*)? pts \\(A4\\)")
@@ -179,6 +180,19 @@ foreach(i 0 1 2 3)
     message(FATAL_ERROR "Table 2 row '${row}' is not in the report")
   endif()
 endforeach()
+
+# The files by name and SHA-256 (as run.json lists them), never by the analyst's paths.
+file(SHA256 "${OUT}/dive/log.csv" log_sha256)
+file(SHA256 "${OUT}/out/params.json" params_sha256)
+foreach(sha ${log_sha256} ${params_sha256})
+  if(NOT text MATCHES "${sha}")
+    message(FATAL_ERROR "the SHA-256 ${sha} is not in the report")
+  endif()
+endforeach()
+string(FIND "${text}" "${OUT}" absolute_at)
+if(NOT absolute_at EQUAL -1 OR NOT text MATCHES "log\\.csv")
+  message(FATAL_ERROR "the report names ${OUT}/... or not log.csv:\n${text}")
+endif()
 
 # Units on the figures' axes, the targets on the maps, the software version.
 foreach(label "East \\(m\\)" "North \\(m\\)" "Heading \\(°\\)" "Pitch \\(°\\)" "Roll \\(°\\)"

@@ -1,6 +1,8 @@
 // How the products were made, step by step with the parameters used, then every warning the
 // run raised, so that the client can repeat the processing and knows its caveats.
 
+#include <QFileInfo>
+
 #include "calibration/fit.hpp"
 #include "calibration/multi_fom.hpp"
 #include "render/ReportChapters.hpp"
@@ -29,13 +31,14 @@ class ChainChapter {
   void calibrationSteps(std::vector<QStringList>& rows) const {
     const project::Project& p = d_.project;
     const auto yes_no = [](bool b) { return b ? tr("yes") : tr("no"); };
-    rows.push_back({QStringLiteral("1"), tr("Read the logs"),
-                    tr("%1 files, %2 samples; streams interpolated onto the magnetometer times, "
-                       "gaps longer than %3 s left empty; strict: %4; format file: %5")
-                        .arg(d_.log_files.size())
-                        .arg(d_.samples)
-                        .arg(num(p.read.max_gap_s, 2), yes_no(p.read.strict),
-                             p.read.format.empty() ? tr("none") : qs(p.read.format))});
+    rows.push_back(
+        {QStringLiteral("1"), tr("Read the logs"),
+         tr("%1 files, %2 samples; streams interpolated onto the magnetometer times, "
+            "gaps longer than %3 s left empty; strict: %4; format file: %5")
+             .arg(d_.log_files.size())
+             .arg(d_.samples)
+             .arg(num(p.read.max_gap_s, 2), yes_no(p.read.strict),
+                  p.read.format.empty() ? tr("none") : QFileInfo(qs(p.read.format)).fileName())});
     rows.push_back({QStringLiteral("2"), tr("Calibration manoeuvres"),
                     (d_.foms.size() == 1 ? tr("1 manoeuvre (%1)")
                                          : tr("%1 manoeuvres (%2)").arg(d_.foms.size()))
@@ -71,11 +74,11 @@ class ChainChapter {
              .arg(num(p.processing.options.filter.lowpass_Hz, 3), num(pr.filter.sample_rate_Hz, 2))
              .arg(pr.filter.filtered_segments)
              .arg(pr.filter.unfiltered_samples)});
-    rows.push_back(
-        {QStringLiteral("7"), tr("Base station"),
-         p.processing.base_station.empty()
-             ? tr("none")
-             : tr("external variation from %1 subtracted").arg(qs(p.processing.base_station))});
+    rows.push_back({QStringLiteral("7"), tr("Base station"),
+                    p.processing.base_station.empty()
+                        ? tr("none")
+                        : tr("external variation from %1 subtracted")
+                              .arg(QFileInfo(qs(p.processing.base_station)).fileName())});
     rows.push_back(
         {QStringLiteral("8"), tr("Profiles"),
          tr("%1 profiles (%2), %3 samples on profiles")
@@ -99,7 +102,7 @@ class ChainChapter {
              .arg(g.cols)
              .arg(g.rows)});
     QStringList written;
-    for (const auto& w : d_.written) written << qs(w);
+    for (const auto& w : d_.written) written << QFileInfo(qs(w)).fileName();
     rows.push_back({QStringLiteral("12"), tr("Products"), written.join(QStringLiteral("\n"))});
   }
 

@@ -1,6 +1,7 @@
 // The report's first pages: what was surveyed, with what, when and where, and the settings run.
 
 #include <QDateTime>
+#include <QFileInfo>
 
 #include "render/ReportChapters.hpp"
 
@@ -19,6 +20,18 @@ class TitleChapter {
     page_.heading(qs(d_.survey_name), 14);
     page_.table({tr("Item"), tr("Value")}, summaryRows(), {45, 135}, 8.5);
 
+    page_.heading(tr("Files"), 12);
+    page_.paragraph(tr("What the run read and wrote, as run.json in the output folder lists them: "
+                       "a copy is the same file when its SHA-256 (sha256sum) is the one here."),
+                    8);
+    std::vector<QStringList> files;
+    for (const auto* list : {&d_.inputs, &d_.products}) {
+      for (const project::ManifestFile& f : *list) {
+        files.push_back({qs(f.file), QString::number(f.size_bytes), qs(f.sha256)});
+      }
+    }
+    page_.table({tr("File"), tr("Bytes"), tr("SHA-256")}, files, {45, 22, 113}, 7.5);
+
     page_.heading(tr("Settings used"), 12);
     page_.paragraph(
         tr("Every key of the project file as it was run (paths relative to the project file)."), 8);
@@ -36,7 +49,7 @@ class TitleChapter {
     rows.push_back({tr("Client"), survey.client.empty() ? not_given : qs(survey.client)});
     rows.push_back({tr("Vehicle"), survey.vehicle.empty() ? not_given : qs(survey.vehicle)});
     rows.push_back({tr("Magnetometer"), survey.sensor.empty() ? not_given : qs(survey.sensor)});
-    rows.push_back({tr("Project file"), qs(d_.project_path)});
+    rows.push_back({tr("Project file"), QFileInfo(qs(d_.project_path)).fileName()});
     rows.push_back({tr("Survey dates (UTC)"),
                     tr("%1 to %2 (%3 h)").arg(iso(d_.start_s), iso(d_.end_s), num(hours, 2))});
     rows.push_back({tr("Area (WGS84)"), tr("latitude %1° to %2°, longitude %3° to %4°")
@@ -49,7 +62,7 @@ class TitleChapter {
                              num(g.north_m - g.rows * g.cell_m, 1), num(g.north_m, 1))});
     rows.push_back({tr("Samples"), QString::number(d_.samples)});
     QStringList files;
-    for (const auto& f : d_.log_files) files << qs(f);
+    for (const auto& f : d_.log_files) files << QFileInfo(qs(f)).fileName();
     rows.push_back({tr("Sensor and navigation logs"), files.join(QStringLiteral("\n"))});
     rows.push_back(
         {tr("Calibration model"), tr("Olsen 9-parameter scalar calibration (S, u, O) against %1")
