@@ -236,3 +236,9 @@ endif()
 add_test(NAME cli/links_no_qt_widgets
   COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:auvmag> -DBUILD_DIR=${CMAKE_BINARY_DIR}
           -DLINK_RULES=${link_rules} -P ${CMAKE_CURRENT_SOURCE_DIR}/links_no_qt_widgets.cmake)
+
+# SIGINT, SIGTERM, SIGHUP and kill -9 during `auvmag run`: exit status and what stays.
+add_test(NAME cli/signals
+  COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
+          -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-signals -P ${CMAKE_CURRENT_SOURCE_DIR}/signals.cmake)
+set_tests_properties(cli/signals PROPERTIES TIMEOUT 300)
