@@ -223,7 +223,10 @@ Project readProject(const std::string& path) {
   if (!in) throw Error("cannot read the project file " + path);
   std::stringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  return parseProject(buffer.str(), path);
+}
+
+Project parseProject(const std::string& text, const std::string& path) {
   const json j = parseJsonText<json>(text, path);
   const Reader r(text, path);
   r.onlyKeys(j, "",

@@ -52,6 +52,8 @@ std::vector<NamedPath> projectOutputs(const Project& project);
 
 /// Reads and checks project.json. Throws InputError naming the file and the key.
 Project readProject(const std::string& path);
+/// As readProject on text in memory; `path` places the relative paths and names the messages.
+Project parseProject(const std::string& text, const std::string& path);
 
 /// The project as project.json text: every key written, paths relative to the directory of
 /// `project_path` (products relative to the output folder), so readProject of the text saved

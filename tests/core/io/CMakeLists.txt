@@ -15,4 +15,5 @@ find_program(AUVMAG_CLANGXX clang++ REQUIRED)
 add_test(NAME io/fuzz_csv_reader
   COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_fuzz.sh ${CMAKE_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/fuzz-build 60)
-set_tests_properties(io/fuzz_csv_reader PROPERTIES LABELS fuzz TIMEOUT 600)
+set_tests_properties(io/fuzz_csv_reader PROPERTIES LABELS fuzz TIMEOUT 600
+  RESOURCE_LOCK fuzz-build)

@@ -1,1 +1,9 @@
 auvmag_add_test(project/project SOURCES test_project.cpp LIBS auvmag::core nlohmann_json::nlohmann_json)
+
+# One minute of libFuzzer on the params.json and project readers, in the clang build the dive-log
+# fuzzer uses (tests/fuzz/run_fuzz.sh); the lock keeps the two from configuring it at once.
+add_test(NAME project/fuzz_json_inputs
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_fuzz.sh ${CMAKE_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/fuzz-build 60 fuzz_json_inputs)
+set_tests_properties(project/fuzz_json_inputs PROPERTIES LABELS fuzz TIMEOUT 900
+  RESOURCE_LOCK fuzz-build)
