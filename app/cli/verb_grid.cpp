@@ -120,6 +120,8 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
                                  &bar.progress());
     }
     bar.finish();
+    const std::string sparse = gridding::coverageWarning(grid, settings.options);
+    if (!sparse.empty()) std::fprintf(stderr, "warning: %s\n", sparse.c_str());
     printGrid(grid, settings.options, usable);
     std::printf("wrote %s\n", args->out.c_str());
     if (!args->gpkg.empty()) std::printf("wrote %s\n", args->gpkg.c_str());

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "common/time.hpp"
+#include "gridding/interpolate.hpp"
 #include "project/project.hpp"
 #include "project/run.hpp"
 #include "terminal_progress.hpp"
@@ -56,6 +57,8 @@ Runner addRunVerb(CLI::App& app, const GlobalOptions& global) {
     for (const auto& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     for (const auto& w : r.calibration.result.final_fit.warnings)
       std::fprintf(stderr, "warning: %s\n", w.c_str());
+    const std::string sparse = gridding::coverageWarning(r.grid, p.grid.options);
+    if (!sparse.empty()) std::fprintf(stderr, "warning: %s\n", sparse.c_str());
     const processing::ProcessReport& processed = r.processing.processed.report;
     std::printf(
         "%zu samples, %zu profiles (%s)\n", processed.samples, processed.profiles,

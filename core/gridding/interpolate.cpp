@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <utility>
@@ -60,6 +61,33 @@ std::vector<std::pair<Point, double>> uniqueSamples(const std::vector<double>& e
   return samples;
 }
 
+/// The samples' extent across their principal axis (m): the width of the strip they lie in.
+double widthAcross(const std::vector<std::pair<Point, double>>& samples) {
+  double mean_x = 0, mean_y = 0;
+  for (const auto& s : samples) {
+    mean_x += s.first.x();
+    mean_y += s.first.y();
+  }
+  mean_x /= static_cast<double>(samples.size());
+  mean_y /= static_cast<double>(samples.size());
+  double sxx = 0, syy = 0, sxy = 0;
+  for (const auto& s : samples) {
+    const double dx = s.first.x() - mean_x, dy = s.first.y() - mean_y;
+    sxx += dx * dx;
+    syy += dy * dy;
+    sxy += dx * dy;
+  }
+  const double major_rad = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
+  const double across_x = -std::sin(major_rad), across_y = std::cos(major_rad);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& s : samples) {
+    const double d = (s.first.x() - mean_x) * across_x + (s.first.y() - mean_y) * across_y;
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+  }
+  return hi - lo;
+}
+
 /// Identity on CGAL's (vertex, coordinate) pairs, so natural_neighbor_coordinates_2 hands us
 /// vertices (with their value and point) rather than bare points.
 struct KeepVertex {
@@ -77,6 +105,10 @@ class Interpolator {
     return method_ == Method::NaturalNeighbour ? sibson(p) : linear(p);
   }
 
+  /// Cells left without a value for being farther than the maximum distance from every
+  /// sample (the others without one are outside the hull): what an empty grid's message says.
+  std::size_t tooFar() const { return too_far_; }
+
  private:
   // The nearest sample is always a natural neighbour (its Voronoi cell holds p), so the
   // distance test needs no separate nearest-vertex search.
@@ -92,7 +124,7 @@ class Interpolator {
       nearest_d2 = std::min(nearest_d2, CGAL::squared_distance(p, v->point()));
       sum += w * v->info();
     }
-    if (nearest_d2 > max_d2_) return kNaN;
+    if (nearest_d2 > max_d2_) return farFromSamples();
     return sum / result.second;
   }
 
@@ -103,7 +135,7 @@ class Interpolator {
     hint_ = f;
     if (lt == Delaunay::OUTSIDE_CONVEX_HULL || lt == Delaunay::OUTSIDE_AFFINE_HULL) return kNaN;
     const VertexHandle nearest = dt_.nearest_vertex(p, f);
-    if (CGAL::squared_distance(p, nearest->point()) > max_d2_) return kNaN;
+    if (CGAL::squared_distance(p, nearest->point()) > max_d2_) return farFromSamples();
     if (lt == Delaunay::VERTEX) return f->vertex(li)->info();
     if (dt_.is_infinite(f)) f = f->neighbor(li);  // on a hull edge: its finite side
     const Point& a = f->vertex(0)->point();
@@ -116,12 +148,42 @@ class Interpolator {
            wc * f->vertex(2)->info();
   }
 
+  double farFromSamples() {
+    ++too_far_;
+    return kNaN;
+  }
+
   const Delaunay& dt_;
   Method method_;
   double max_d2_;
+  std::size_t too_far_ = 0;
   FaceHandle hint_;
   std::vector<std::pair<VertexHandle, double>> neighbours_;
 };
+
+std::string metres(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, v < 1 ? "%.3f m" : "%g m", v);
+  return buf;
+}
+
+/// Why no cell got a value, and what to change: the two ways an accepted input gets there.
+[[noreturn]] void throwEmptyGrid(const GridOptions& options, bool some_cells_too_far) {
+  const std::string cell = metres(options.cell_m);
+  if (some_cells_too_far) {
+    throw Error("no cell of the grid has a value: the maximum distance " +
+                metres(options.maxDistance_m()) +
+                " (--max-distance, project key grid.max_distance_m) is too small for the " + cell +
+                " cell, no cell centre lies within it of a sample; raise it (the default is 3 x "
+                "the cell, " +
+                metres(3.0 * options.cell_m) + ")");
+  }
+  throw Error("no cell of the grid has a value: no centre of a " + cell +
+              " cell lies inside the samples' convex hull, so the samples lie on or near one "
+              "line (a single straight profile?); a " +
+              methodName(options.method) +
+              " grid needs samples spread in two directions: grid several profiles together");
+}
 
 }  // namespace
 
@@ -150,6 +212,14 @@ Grid gridPoints(const std::vector<double>& east_m, const std::vector<double>& no
   if (samples.size() < 3) {
     throw Error("only " + std::to_string(samples.size()) +
                 " samples with a position and a value: at least 3 are needed to grid");
+  }
+  // Narrower than a cell, the hull holds a few cell centres by chance: a line, not a map.
+  const double width_m = widthAcross(samples);
+  if (width_m < options.cell_m) {
+    throw Error("all samples lie within a strip " + metres(width_m) + " wide, narrower than the " +
+                metres(options.cell_m) + " cell (a single straight profile?): a " +
+                methodName(options.method) +
+                " grid needs samples spread in two directions; grid several profiles together");
   }
   double xmin = samples.front().first.x(), xmax = xmin;
   double ymin = samples.front().first.y(), ymax = ymin;
@@ -193,7 +263,25 @@ Grid gridPoints(const std::vector<double>& east_m, const std::vector<double>& no
     }
     if (progress) progress->update(static_cast<double>(row + 1) / grid.rows, "gridding");
   }
+  if (filledCells(grid) == 0) throwEmptyGrid(options, interpolator.tooFar() > 0);
   return grid;
+}
+
+std::size_t filledCells(const Grid& grid) {
+  return static_cast<std::size_t>(std::count_if(grid.values.begin(), grid.values.end(),
+                                                [](double v) { return std::isfinite(v); }));
+}
+
+std::string coverageWarning(const Grid& grid, const GridOptions& options) {
+  const double share =
+      static_cast<double>(filledCells(grid)) / static_cast<double>(grid.values.size());
+  if (share >= kSparseShare) return {};
+  char percent[32];
+  std::snprintf(percent, sizeof percent, "%.1f %%", 100.0 * share);
+  return "only " + std::string(percent) + " of the grid's " + std::to_string(grid.values.size()) +
+         " cells have a value (the rest lie outside the samples' hull or farther than " +
+         metres(options.maxDistance_m()) +
+         " from every sample): check --max-distance (grid.max_distance_m) and --cell";
 }
 
 Grid gridGeographic(const std::vector<double>& lat_deg, const std::vector<double>& lon_deg,

@@ -4,6 +4,7 @@
 // extrapolates: cells outside the samples' convex hull, and cells whose centre is farther than
 // max_distance_m from every sample, are NaN (no data, docs/spec.md §6).
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -38,11 +39,23 @@ struct GridOptions {
 /// whole multiples of cell_m (so grids of one survey at one cell size line up). Samples with a
 /// NaN coordinate or value are skipped; samples at the same position are averaged. The
 /// returned Grid has utm_zone 0: the caller, who knows the projection, sets it.
-/// Throws Error when fewer than three non-collinear positions remain or the grid would be
-/// unreasonably large for the cell; Cancelled (between rows) when progress is cancelled.
+/// Throws Error when fewer than three non-collinear positions remain, the grid would be
+/// unreasonably large for the cell, or no cell gets a value (samples along one line, or a
+/// max_distance_m too small for the cell: the message says which); Cancelled (between rows)
+/// when progress is cancelled.
 Grid gridPoints(const std::vector<double>& east_m, const std::vector<double>& north_m,
                 const std::vector<double>& value, const GridOptions& options,
                 const Progress* progress = nullptr);
+
+/// Cells of the grid with a value.
+std::size_t filledCells(const Grid& grid);
+
+/// Below this share of cells with a value a grid is mostly holes: worth a warning, as a
+/// too small max distance or too fine a cell is the usual cause (docs/spec.md §6).
+constexpr double kSparseShare = 0.05;
+
+/// The warning for a grid with fewer than kSparseShare of its cells filled; empty otherwise.
+std::string coverageWarning(const Grid& grid, const GridOptions& options);
 
 /// Projects WGS84 samples into the UTM zone of the survey's centre (utm.hpp) and grids them;
 /// the Grid carries that zone.

@@ -128,7 +128,7 @@ TEST_CASE("duplicate positions are averaged, NaN samples skipped") {
 }
 
 TEST_CASE("the extent is the bounding box snapped outwards to whole cells") {
-  const Grid g = gridPoints({3.3, 17.9, 10.0}, {-4.1, 5.2, 0.0}, {1, 2, 3}, GridOptions{2.0});
+  const Grid g = gridPoints({3.3, 17.9, 10.0}, {-4.1, 5.2, -3.0}, {1, 2, 3}, GridOptions{2.0});
   CHECK(g.west_m == 2.0);
   CHECK(g.cols == 8);  // 2 to 18
   CHECK(g.north_m == 6.0);
@@ -183,4 +183,49 @@ TEST_CASE("method words") {
   CHECK(parseMethod("natural-neighbour") == Method::NaturalNeighbour);
   CHECK(parseMethod("linear") == Method::Linear);
   CHECK_THROWS_AS(parseMethod("kriging"), auvmag::Error);
+}
+
+TEST_CASE("an empty grid is refused, saying why; a sparse one is warned about") {
+  // One straight profile with 2 cm of jitter across: a strip far narrower than the cell.
+  Samples line;
+  for (int i = 0; i < 100; ++i) {
+    line.e.push_back(kE0 + i);
+    line.n.push_back(kN0 + 0.5 * i + (i % 2 == 0 ? 0.02 : -0.02));
+    line.v.push_back(1.0);
+  }
+  REQUIRE_THROWS_WITH(gridPoints(line.e, line.n, line.v, GridOptions{1.5}),
+                      Catch::StartsWith("all samples lie within a strip 0.036 m wide, narrower "
+                                        "than the 1.5 m cell (a single straight profile?): a "
+                                        "natural-neighbour grid needs samples spread in two "
+                                        "directions"));
+  // Samples on a 10 m lattice, cell centres 5 m from every one of them.
+  Samples lattice;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) {
+      lattice.e.push_back(10.0 * i);
+      lattice.n.push_back(10.0 * j);
+      lattice.v.push_back(i + j);
+    }
+  }
+  GridOptions tiny{10.0};
+  tiny.max_distance_m = 4.0;
+  REQUIRE_THROWS_WITH(gridPoints(lattice.e, lattice.n, lattice.v, tiny),
+                      "no cell of the grid has a value: the maximum distance 4 m (--max-distance, "
+                      "project key grid.max_distance_m) is too small for the 10 m cell, no cell "
+                      "centre lies within it of a sample; raise it (the default is 3 x the cell, "
+                      "30 m)");
+  tiny.max_distance_m = 7.1;  // just above 5√2 m: every cell centre is that far from a sample
+  const Grid full = gridPoints(lattice.e, lattice.n, lattice.v, tiny);
+  CHECK(filledCells(full) == 16);
+  CHECK(coverageWarning(full, tiny).empty());
+  GridOptions fine{0.5};
+  // Only the cells touching a sample (centres 0.354 m away): 4 around each inner sample, 2
+  // beside each edge one, 1 at each corner, 64 of 80 x 80.
+  fine.max_distance_m = 0.4;
+  const Grid sparse = gridPoints(lattice.e, lattice.n, lattice.v, fine);
+  CHECK(filledCells(sparse) == 64);
+  CHECK(coverageWarning(sparse, fine) ==
+        "only 1.0 % of the grid's 6400 cells have a value (the rest lie outside the samples' "
+        "hull or farther than 0.400 m from every sample): check --max-distance "
+        "(grid.max_distance_m) and --cell");
 }
