@@ -54,11 +54,12 @@ Runner addProcessVerb(CLI::App& app, const GlobalOptions& global) {
                "Find profiles from the track even when the log has a line column");
   addReadOptions(app, args->read);
   app.add_option("--out", args->out, "processed.csv to write")->required();
-  return [args, &global] {
+  return [args, &global, &app] {
     std::vector<NamedPath> inputs = logInputs(args->logs, args->read);
     inputs.push_back({args->params, "--params"});
     inputs.push_back({args->settings.base_station, "--base-station"});
     requireDistinctPaths(inputs, {{args->out, "--out"}});
+    if (app.count("--lowpass") > 0) args->settings.options.filter.lowpass_origin = "--lowpass";
     const processing::ProcessOptions& options = args->settings.options;
     const auto t_start = std::chrono::steady_clock::now();
     const calibration::CalibrationParams params = calibration::readParamsJson(args->params);

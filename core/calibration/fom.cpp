@@ -102,7 +102,13 @@ FitSamples extractSamples(const io::DiveLog& log, const TimeInterval& interval, 
                 " with NaN skipped): at least " + std::to_string(min_samples) + " are needed");
   }
   if (reference == Reference::Igrf) {
-    s.f_ref_nT = geomag::Igrf::igrf14().totalField(points, years);
+    const geomag::Igrf& igrf = geomag::Igrf::igrf14();
+    // Times increase, so the FoM's first and last samples bound them all.
+    for (const double t : {s.time_s.front(), s.time_s.back()}) {
+      igrf.requireValidTime(
+          t, "the FoM " + name + " (IGRF reference; --reference column takes f_ref instead)");
+    }
+    s.f_ref_nT = igrf.totalField(points, years);
   }
   return s;
 }

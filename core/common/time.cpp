@@ -158,4 +158,11 @@ double decimalYear(double unix_s) {
   return y + (unix_s - start) / (end - start);
 }
 
+double unixFromDecimalYear(double decimal_year) {
+  const double year = std::floor(decimal_year);
+  const double start = unixFromCivil(static_cast<int>(year), 1, 1);
+  const double end = unixFromCivil(static_cast<int>(year) + 1, 1, 1);
+  return start + (decimal_year - year) * (end - start);
+}
+
 }  // namespace auvmag

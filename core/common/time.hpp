@@ -21,6 +21,9 @@ std::string formatIsoTime(double unix_s, int fraction_digits = 3);
 /// the time argument of the IGRF.
 double decimalYear(double unix_s);
 
+/// The inverse of decimalYear (2020.5 → 2020-07-02T00:00Z), to print a decimal year as a time.
+double unixFromDecimalYear(double decimal_year);
+
 /// Seconds since the epoch at 00:00 UTC on the given proleptic Gregorian date.
 double unixFromCivil(int year, int month, int day);
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/time.hpp"
 #include "common/units.hpp"
 
 namespace auvmag::geomag {
@@ -161,14 +162,21 @@ struct Igrf::Table {
   double first_yr = 0, last_yr = 0;
   std::vector<Segment> segments;  // contiguous, in time order
 
+  bool covers(double t_yr) const { return t_yr >= first_yr && t_yr <= last_yr; }
+
+  /// The exact time and the model's range as times: a rounded decimal year (2030.0000 for
+  /// 2030-01-01T00:00:01Z) hides how far outside a time is.
+  std::string outside(double unix_s) const {
+    char years[96];
+    std::snprintf(years, sizeof years, " (decimal years %.1f to %.1f)", first_yr, last_yr);
+    const std::string time = std::isfinite(unix_s) ? formatIsoTime(unix_s) : "a time of NaN";
+    return time + " is outside the range of " + name + ", valid from " +
+           formatIsoTime(unixFromDecimalYear(first_yr)) + " to " +
+           formatIsoTime(unixFromDecimalYear(last_yr)) + years;
+  }
+
   const Segment& at(double t_yr) const {
-    if (!(t_yr >= first_yr && t_yr <= last_yr)) {
-      char buf[256];
-      std::snprintf(buf, sizeof buf,
-                    "%s is valid from %.1f to %.1f (decimal years); %.4f is outside that range",
-                    name.c_str(), first_yr, last_yr, t_yr);
-      throw Error(buf);
-    }
+    if (!covers(t_yr)) throw Error(outside(unixFromDecimalYear(t_yr)));
     const auto it = std::upper_bound(segments.begin(), segments.end(), t_yr,
                                      [](double t, const Segment& s) { return t < s.t0_yr; });
     return *(it - 1);
@@ -260,6 +268,10 @@ Igrf Igrf::fromFile(const std::string& path) {
 const Igrf& Igrf::igrf14() {
   static const Igrf model = fromText(std::string(igrf14TableText()), "IGRF-14");
   return model;
+}
+
+void Igrf::requireValidTime(double unix_s, const std::string& what) const {
+  if (!table_->covers(decimalYear(unix_s))) throw Error(what + ": " + table_->outside(unix_s));
 }
 
 double Igrf::firstYear() const { return table_->first_yr; }

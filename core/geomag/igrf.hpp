@@ -60,6 +60,11 @@ class Igrf {
   double firstYear() const;  ///< first epoch (decimal year): 1900.0
   double lastYear() const;   ///< end of validity (decimal year): 2030.0 (last epoch + 5 yr SV)
 
+  /// Throws Error, its message starting with `what` (e.g. "the log's sample 12"), when the
+  /// time is outside [firstYear, lastYear]: for callers that know the exact time and where it
+  /// came from, which the decimal year of field() has lost.
+  void requireValidTime(double unix_s, const std::string& what) const;
+
   /// Coefficients at a decimal year: linear between epochs, last epoch + SV·(t − epoch) after
   /// it. Throws Error outside [firstYear, lastYear].
   Coefficients coefficients(double decimal_year) const;

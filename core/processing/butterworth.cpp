@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 
 #include "common/error.hpp"
 #include "common/statistics.hpp"
@@ -38,6 +39,25 @@ void filterPass(const std::vector<Biquad>& sections, std::vector<double>& x) {
     }
     level *= dcGain(s);
   }
+}
+
+std::string hertz(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g Hz", v);
+  return buf;
+}
+
+// Checked here rather than only in butterworthLowPass, because here the rate is the log's and
+// the message can say where the cutoff came from.
+void requireBelowNyquist(const FilterOptions& options, double sample_rate_Hz) {
+  const double nyquist_Hz = 0.5 * sample_rate_Hz;
+  if (options.lowpass_Hz < nyquist_Hz) return;
+  const std::string origin =
+      options.lowpass_origin.empty() ? "the default low-pass cutoff" : options.lowpass_origin;
+  throw Error(origin + ": the low-pass cutoff " + hertz(options.lowpass_Hz) +
+              " is not below the Nyquist frequency " + hertz(nyquist_Hz) +
+              " of the log (sampled at " + hertz(sample_rate_Hz) + "): lower it below " +
+              hertz(nyquist_Hz));
 }
 
 }  // namespace
@@ -129,6 +149,7 @@ std::vector<double> lowPassSegments(const std::vector<double>& time_s,
   if (dt.empty()) throw Error("low-pass: the series has no increasing times");
   const double interval_s = upperMedian(std::move(dt));
   rep.sample_rate_Hz = 1.0 / interval_s;
+  requireBelowNyquist(options, rep.sample_rate_Hz);
   const auto sections = butterworthLowPass(options.order, options.lowpass_Hz, rep.sample_rate_Hz);
   const double max_step_s = options.max_gap_intervals * interval_s;
 

@@ -36,6 +36,9 @@ bool filtfilt(const std::vector<Biquad>& sections, std::vector<double>& x);
 struct FilterOptions {
   int order = 3;
   double lowpass_Hz = 0.3;
+  /// Where lowpass_Hz was set, to start the message when it is above the log's Nyquist
+  /// frequency: "--lowpass", "run.json:9:5: key \"processing.lowpass_Hz\""; empty = default.
+  std::string lowpass_origin;
   /// A time step longer than this many median sample intervals splits the series.
   double max_gap_intervals = 2.5;
 };

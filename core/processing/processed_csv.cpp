@@ -134,11 +134,23 @@ double timeOf(const Row& row, std::size_t c_time) {
   return t;
 }
 
+/// A latitude or longitude cell, refused with its place when beyond ±limit_deg (a NaN is no
+/// position, which the readers allow).
+double coordinate(const Row& row, std::size_t c, double limit_deg) {
+  const double v = row.value(c, true);
+  if (std::abs(v) > limit_deg) {
+    throw InputError(row.path, row.line_number, c + 1,
+                     row.header.names[c] + " \"" + std::string(row.cells[c].text.substr(0, 40)) +
+                         "\" is outside ±" + std::to_string(static_cast<int>(limit_deg)) + "°");
+  }
+  return v;
+}
+
 void appendRow(const Row& row, const Layout& l,
                std::unordered_map<std::string, std::int32_t>& line_index, ProcessedSurvey& s) {
   s.time_s.push_back(timeOf(row, l.time));
-  s.lat_deg.push_back(row.value(l.lat, true));
-  s.lon_deg.push_back(row.value(l.lon, true));
+  s.lat_deg.push_back(coordinate(row, l.lat, 90.0));
+  s.lon_deg.push_back(coordinate(row, l.lon, 360.0));
   s.depth_m.push_back(row.value(l.depth, true));
   const std::string name = io::unquote(row.cells[l.line]);
   if (name.empty()) {

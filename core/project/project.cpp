@@ -19,12 +19,17 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 // A key's place in the text: its first quoted occurrence (the DOM keeps no positions).
-[[noreturn]] void fail(const std::string& text, const std::string& file, const std::string& key,
-                       const std::string& what) {
+void keyPlace(const std::string& text, const std::string& key, std::size_t& line,
+              std::size_t& column) {
   const std::string leaf = key.substr(key.rfind('.') + 1);
-  std::size_t line = 0, column = 0;
   const std::size_t at = text.find("\"" + leaf + "\"");
   if (at != std::string::npos) lineColumnAt(text, at, line, column);
+}
+
+[[noreturn]] void fail(const std::string& text, const std::string& file, const std::string& key,
+                       const std::string& what) {
+  std::size_t line = 0, column = 0;
+  keyPlace(text, key, line, column);
   throw InputError(file, line, column, "key \"" + key + "\": " + what);
 }
 
@@ -61,6 +66,13 @@ class Reader {
       fail(text_, file_, join(parent, key), "must be between " + trim(min) + " and " + trim(max));
     }
     return v;
+  }
+
+  /// "file:line:column: key \"a.b\"", for a value only later work can refuse.
+  std::string origin(const std::string& key) const {
+    std::size_t line = 0, column = 0;
+    keyPlace(text_, key, line, column);
+    return formatLocation(file_, line, column) + ": key \"" + key + "\"";
   }
 
   bool boolean(const json& o, const std::string& parent, const char* key, bool fallback) const {
@@ -173,6 +185,7 @@ void readProcessing(const Reader& r, const json& j, const fs::path& base, Projec
   r.onlyKeys(proc, "processing", {"lowpass_Hz", "order", "detect_profiles", "base_station"});
   processing::FilterOptions& filter = p.processing.options.filter;
   filter.lowpass_Hz = r.number(proc, "processing", "lowpass_Hz", filter.lowpass_Hz, 1e-6, 1e3);
+  if (proc.contains("lowpass_Hz")) filter.lowpass_origin = r.origin("processing.lowpass_Hz");
   filter.order = static_cast<int>(r.number(proc, "processing", "order", filter.order, 1, 10));
   p.processing.options.detect_profiles = r.boolean(proc, "processing", "detect_profiles", false);
   p.processing.base_station = resolve(base, r.string(proc, "processing", "base_station", ""));

@@ -89,8 +89,10 @@ TEST_CASE("fromFile reads a table and fromText evaluates it like the compiled-in
   CHECK(small.lastYear() == 2030.0);
   CHECK(small.coefficients(2030.0).g_nT[coefficientIndex(2, 2)] == Approx(1648.7 + 5 * 8.3));
   CHECK(small.coefficients(2030.0).degree == 2);
-  CHECK_THROWS_WITH(small.field({0, 0, 0}, 2019.0),
-                    Catch::Matchers::Contains("small.txt is valid from 2020.0 to 2030.0"));
+  CHECK_THROWS_WITH(
+      small.field({0, 0, 0}, 2019.0),
+      Catch::Matchers::EndsWith("small.txt, valid from 2020-01-01T00:00:00.000Z to "
+                                "2030-01-01T00:00:00.000Z (decimal years 2020.0 to 2030.0)"));
 }
 
 TEST_CASE("malformed tables name line and column") {

@@ -235,10 +235,21 @@ TEST_CASE("years outside 1900.0–2030.0 are refused with the valid range") {
     INFO(year);
     REQUIRE_THROWS_AS(igrf.field(p, year), auvmag::Error);
     REQUIRE_THROWS_WITH(igrf.field(p, year),
-                        Catch::Matchers::Contains("valid from 1900.0 to 2030.0"));
+                        Catch::Matchers::EndsWith(
+                            " is outside the range of IGRF-14, valid from 1900-01-01T00:00:00.000Z "
+                            "to 2030-01-01T00:00:00.000Z (decimal years 1900.0 to 2030.0)"));
     REQUIRE_THROWS_AS(igrf.fieldGeocentric(6371.2, 43.0, 6.0, year), auvmag::Error);
     REQUIRE_THROWS_AS(igrf.field(std::vector<GeodeticPoint>{p, p}, {2020.0, year}), auvmag::Error);
   }
+  // The exact time, not a decimal year rounded to 2030.0000.
+  REQUIRE_THROWS_WITH(igrf.field(p, 2030.00001),
+                      Catch::Matchers::StartsWith("2030-01-01T00:05:15.360Z is outside"));
+  const double one_second_late_s = auvmag::unixFromCivil(2030, 1, 1) + 1.0;
+  REQUIRE_THROWS_WITH(igrf.requireValidTime(one_second_late_s, "the log's sample 7 of 9"),
+                      "the log's sample 7 of 9: 2030-01-01T00:00:01.000Z is outside the range of "
+                      "IGRF-14, valid from 1900-01-01T00:00:00.000Z to 2030-01-01T00:00:00.000Z "
+                      "(decimal years 1900.0 to 2030.0)");
+  CHECK_NOTHROW(igrf.requireValidTime(auvmag::unixFromCivil(2030, 1, 1), "the end"));
   CHECK_NOTHROW(igrf.field(p, 1900.0));
   CHECK_NOTHROW(igrf.field(p, 2030.0));
   REQUIRE_THROWS_AS(igrf.field({90.5, 0.0, 0.0}, 2020.0), auvmag::Error);

@@ -8,6 +8,7 @@
 #include "common/time.hpp"
 #include "export/geotiff.hpp"
 #include "gridding/utm.hpp"
+#include "processing/butterworth.hpp"
 #include "processing/processed_csv.hpp"
 #include "project/project.hpp"
 #include "project/run.hpp"
@@ -199,4 +200,26 @@ TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
   REQUIRE(peak_near_wreck_nT > 100.0);
   const auto survey = auvmag::processing::readProcessedCsv(p.outputs.processed);
   REQUIRE(survey.size() == dive.log.size());
+}
+
+TEST_CASE("project files: a low-pass cutoff above the log's Nyquist names its key's place") {
+  const fs::path dir = auvmag::testing::freshOutputDir("project_lowpass");
+  const auvmag::project::Project p = readProject(
+      writeText(dir, "{\"logs\": [\"a.csv\"],\n  \"processing\": {\"lowpass_Hz\": 20}}").string());
+  const std::string project = (dir / "project.json").string();
+  REQUIRE(p.processing.options.filter.lowpass_origin ==
+          project + ":2:18: key \"processing.lowpass_Hz\"");
+  std::vector<double> time_s, value;
+  for (int i = 0; i < 100; ++i) {
+    time_s.push_back(0.1 * i);
+    value.push_back(1.0);
+  }
+  REQUIRE_THROWS_WITH(
+      auvmag::processing::lowPassSegments(time_s, value, p.processing.options.filter),
+      project +
+          ":2:18: key \"processing.lowpass_Hz\": the low-pass cutoff 20 Hz is not "
+          "below the Nyquist frequency 5 Hz of the log (sampled at 10 Hz): lower "
+          "it below 5 Hz");
+  CHECK(readProject(writeText(dir, "{\"logs\": [\"a.csv\"]}").string())
+            .processing.options.filter.lowpass_origin.empty());
 }
