@@ -20,6 +20,35 @@ std::string lastGdalError() {
   return message && *message ? message : "unknown GDAL error";
 }
 
+namespace {
+// GDAL's handler stack is per thread, so is the writer it belongs to.
+thread_local QuietGdalErrors* innermost_quiet = nullptr;
+}  // namespace
+
+QuietGdalErrors::QuietGdalErrors() : outer_(innermost_quiet) {
+  innermost_quiet = this;
+  CPLPushErrorHandlerEx(&QuietGdalErrors::record, this);
+}
+
+QuietGdalErrors::~QuietGdalErrors() {
+  CPLPopErrorHandler();
+  innermost_quiet = outer_;
+}
+
+void CPL_STDCALL QuietGdalErrors::record(CPLErr type, CPLErrorNum, const char* message) {
+  auto* self = static_cast<QuietGdalErrors*>(CPLGetErrorHandlerUserData());
+  if (self && type >= CE_Failure && self->first_failure_.empty() && message && *message) {
+    self->first_failure_ = message;
+  }
+}
+
+std::string firstGdalFailure() {
+  if (innermost_quiet && !innermost_quiet->first_failure_.empty()) {
+    return innermost_quiet->first_failure_;
+  }
+  return lastGdalError();
+}
+
 GdalDataset::~GdalDataset() { close(); }
 
 CPLErr GdalDataset::close() {

@@ -18,14 +18,26 @@ void ensureGdalRegistered();
 std::string lastGdalError();
 
 /// While alive, GDAL's errors are not printed to stderr: they reach the user once, through the
-/// Error our writers throw with lastGdalError() in it.
+/// Error our writers throw with lastGdalError() or firstGdalFailure() in it.
 class QuietGdalErrors {
  public:
-  QuietGdalErrors() { CPLPushErrorHandler(CPLQuietErrorHandler); }
-  ~QuietGdalErrors() { CPLPopErrorHandler(); }
+  QuietGdalErrors();
+  ~QuietGdalErrors();
   QuietGdalErrors(const QuietGdalErrors&) = delete;
   QuietGdalErrors& operator=(const QuietGdalErrors&) = delete;
+
+ private:
+  friend std::string firstGdalFailure();
+  static void CPL_STDCALL record(CPLErr type, CPLErrorNum number, const char* message);
+  QuietGdalErrors* outer_;
+  std::string first_failure_;
 };
+
+/// The first failure GDAL reported on this thread since the innermost live QuietGdalErrors was
+/// made, else lastGdalError(). After a failed write the first error is the cause (SQLite's
+/// "database or disk is full"), the later ones its consequences ("no such table:
+/// gpkg_geometry_columns").
+std::string firstGdalFailure();
 
 /// Owns a GDALDataset; close() flushes it and reports whether GDAL failed while doing so
 /// (GDALClose returns nothing in GDAL 3.6).

@@ -65,10 +65,16 @@ class Projector {
   gridding::UtmZone zone_;
 };
 
+/// A write that failed once the file existed: the first GDAL error is the cause, and a full
+/// disk the likeliest one (SQLite then fails on whatever table it reaches next).
+[[noreturn]] void failWriting(const std::string& path, const std::string& what = {}) {
+  throw Error("cannot write " + path + ": " + what + firstGdalFailure() + " (disk full?)");
+}
+
 OGRLayer* createLayer(GDALDataset& ds, const std::string& path, const char* name,
                       OGRSpatialReference& srs, OGRwkbGeometryType type) {
   OGRLayer* layer = ds.CreateLayer(name, &srs, type, nullptr);
-  if (!layer) throw Error("cannot write " + path + ": layer " + name + ": " + lastGdalError());
+  if (!layer) failWriting(path, "layer " + std::string(name) + ": ");
   return layer;
 }
 
@@ -76,7 +82,7 @@ void addField(OGRLayer* layer, const std::string& path, const std::string& name,
               OGRFieldType type) {
   OGRFieldDefn field(name.c_str(), type);
   if (layer->CreateField(&field) != OGRERR_NONE) {
-    throw Error("cannot write " + path + ": field " + name + ": " + lastGdalError());
+    failWriting(path, "field " + name + ": ");
   }
 }
 
@@ -89,9 +95,7 @@ void setReal(OGRFeature& f, const std::string& name, double v) {
 }
 
 void addFeature(OGRLayer* layer, OGRFeature& feature, const std::string& path) {
-  if (layer->CreateFeature(&feature) != OGRERR_NONE) {
-    throw Error("cannot write " + path + ": " + lastGdalError());
-  }
+  if (layer->CreateFeature(&feature) != OGRERR_NONE) failWriting(path);
 }
 
 void writeTracks(GDALDataset& ds, const std::string& path, OGRSpatialReference& srs,
@@ -287,18 +291,14 @@ void writeGeoPackage(const std::string& path, const processing::ProcessedSurvey&
     GdalDataset ds(driver->Create(tmp.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
     if (!ds) throw Error("cannot write " + path + ": " + lastGdalError());
     // One transaction: GeoPackage inserts are orders of magnitude faster batched.
-    if (ds->StartTransaction() != OGRERR_NONE) {
-      throw Error("cannot write " + path + ": " + lastGdalError());
-    }
+    if (ds->StartTransaction() != OGRERR_NONE) failWriting(path);
     if (progress) progress->update(0.0, "writing tracks");
     writeTracks(*ds.get(), path, srs, project, survey);
     if (options.sample_step > 0) {
       writeSamples(*ds.get(), path, srs, project, survey, options.sample_step, progress);
     }
     if (crossovers) writeCrossovers(*ds.get(), path, srs, project, *crossovers);
-    if (ds->CommitTransaction() != OGRERR_NONE || ds.close() != CE_None) {
-      throw Error("cannot write " + path + ": " + lastGdalError());
-    }
+    if (ds->CommitTransaction() != OGRERR_NONE || ds.close() != CE_None) failWriting(path);
     renameOver(tmp, path);
   } catch (...) {
     removeQuietly(tmp);

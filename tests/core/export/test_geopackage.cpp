@@ -1,8 +1,10 @@
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
+#include <sys/resource.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -158,4 +160,29 @@ TEST_CASE("crossovers.csv is read by column name, bad rows name file, line and c
     out << "time_a,time_b,line_a,line_b,lat,lon,value_a,value_b\n";
   }
   CHECK_THROWS_AS(exporting::readCrossoversCsv(path), InputError);
+}
+
+TEST_CASE("a GeoPackage write that runs out of space names the file and SQLite's cause") {
+  const std::string path = freshPath("full.gpkg");
+  // A file-size limit makes every write past 16 kB fail as on a full disk (EFBIG, not a signal).
+  struct rlimit saved {};
+  REQUIRE(getrlimit(RLIMIT_FSIZE, &saved) == 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  struct rlimit small = saved;
+  small.rlim_cur = 16 * 1024;
+  REQUIRE(setrlimit(RLIMIT_FSIZE, &small) == 0);
+  std::string message;
+  try {
+    exporting::GeoPackageOptions options;
+    options.sample_step = 1;
+    exporting::writeGeoPackage(path, sampleSurvey(), nullptr, options);
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, old_handler);
+  CHECK_THAT(message, Catch::StartsWith("cannot write " + path + ": "));
+  CHECK_THAT(message, Catch::EndsWith(" (disk full?)"));
+  CHECK_THAT(message, !Catch::Contains("no such table"));
+  CHECK_FALSE(std::filesystem::exists(path));
 }
