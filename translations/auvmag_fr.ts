@@ -108,12 +108,17 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workstation/main.cpp" line="+20"/>
+        <location filename="../app/workstation/main.cpp" line="+24"/>
+        <source>Quit as soon as the window is shown (a start-up check).</source>
+        <translation>Quitter dès que la fenêtre est affichée (vérification du démarrage).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Calibrate AUV magnetometer dive logs and map their magnetic anomalies.</source>
         <translation>Étalonner les magnétomètres des journaux de plongée d&apos;AUV et cartographier leurs anomalies magnétiques.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>CSV files of one dive log, or a project file (.json).</source>
         <translation>Fichiers CSV d&apos;un journal de plongée, ou un fichier de projet (.json).</translation>
     </message>
@@ -138,7 +143,12 @@
         <translation>Station de travail auvmag</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+11"/>
+        <source>the 3-D and map views need OpenGL 3.2: %1; start it on a desktop with OpenGL (Mesa&apos;s llvmpipe will do), or use the auvmag command line</source>
+        <translation>les vues 3D et carte exigent OpenGL 3.2 : %1 ; lancez-le sur un bureau doté d&apos;OpenGL (le llvmpipe de Mesa suffit) ou utilisez la ligne de commande auvmag</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>Recover Unsaved Work</source>
         <translation>Récupérer le travail non enregistré</translation>
     </message>
@@ -1863,6 +1873,29 @@ ajustement propre</translation>
         <location line="+20"/>
         <source>Open a dive log with positions and depth to see it in 3D</source>
         <translation>Ouvrez un journal de plongée avec positions et immersion pour le voir en 3D</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::VtkOpenGLWidget</name>
+    <message>
+        <location filename="../widgets/vtk/VtkOpenGLWidget.cpp" line="+64"/>
+        <source>the &quot;%1&quot; display platform cannot show OpenGL widgets</source>
+        <translation>la plateforme d&apos;affichage « %1 » ne peut pas afficher de widgets OpenGL</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>no OpenGL context can be created on the &quot;%1&quot; display platform</source>
+        <translation>aucun contexte OpenGL ne peut être créé sur la plateforme d&apos;affichage « %1 »</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the OpenGL context of the &quot;%1&quot; display platform cannot be used</source>
+        <translation>le contexte OpenGL de la plateforme d&apos;affichage « %1 » est inutilisable</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>the display offers OpenGL %1.%2 only</source>
+        <translation>l&apos;affichage n&apos;offre que OpenGL %1.%2</translation>
     </message>
 </context>
 <context>

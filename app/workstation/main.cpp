@@ -7,6 +7,8 @@
 #include <QFile>
 #include <QMessageBox>
 #include <QSurfaceFormat>
+#include <QTimer>
+#include <cstdio>
 #include <cstring>
 
 #include "Language.hpp"
@@ -15,12 +17,20 @@
 
 namespace {
 
+// A start-up check for tests and packaging: the window is built and shown, then the
+// application quits with status 0, leaving no dialog open.
+QCommandLineOption quitAfterStartOption() {
+  return QCommandLineOption(QStringLiteral("quit-after-start"),
+                            QObject::tr("Quit as soon as the window is shown (a start-up check)."));
+}
+
 void describe(QCommandLineParser& parser, const QCommandLineOption& format_option) {
   parser.setApplicationDescription(
       QObject::tr("Calibrate AUV magnetometer dive logs and map their magnetic anomalies."));
   parser.addHelpOption();
   parser.addVersionOption();
   parser.addOption(format_option);
+  parser.addOption(quitAfterStartOption());
   parser.addPositionalArgument(QStringLiteral("logs"),
                                QObject::tr("CSV files of one dive log, or a project file (.json)."),
                                QObject::tr("[LOG...|PROJECT]"));
@@ -72,8 +82,23 @@ int main(int argc, char** argv) {
   describe(parser, format_option);
   parser.process(app);
 
+  const QString gl_problem = auvmag::widgets::VtkOpenGLWidget::openGlProblem();
+  if (!gl_problem.isEmpty()) {
+    // Offscreen or without a GPU driver a message box cannot be shown either: stderr it is.
+    std::fprintf(stderr, "auvmag-workstation: error: %s\n",
+                 qPrintable(QObject::tr("the 3-D and map views need OpenGL 3.2: %1; start it on "
+                                        "a desktop with OpenGL (Mesa's llvmpipe will do), or use "
+                                        "the auvmag command line")
+                                .arg(gl_problem)));
+    return 1;
+  }
+
   auvmag::workstation::MainWindow window;
   window.show();
+  if (parser.isSet(quitAfterStartOption())) {
+    QTimer::singleShot(0, &app, &QCoreApplication::quit);
+    return app.exec();
+  }
   const QStringList arguments = parser.positionalArguments();
   if (window.hasRecoverableAutosave()) {
     // The last session ended without closing the window (a crash or a kill): offer its work.

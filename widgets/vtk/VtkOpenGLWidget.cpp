@@ -9,8 +9,10 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include <QGuiApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
 #include <QSurfaceFormat>
@@ -51,6 +53,35 @@ QSurfaceFormat VtkOpenGLWidget::vtkSurfaceFormat() {
   format.setStencilBufferSize(8);
   format.setSamples(0);
   return format;
+}
+
+QString VtkOpenGLWidget::openGlProblem() {
+  const QString platform = QGuiApplication::platformName();
+  // Qt's raster-only platforms may still create a context (GLX on a display) but cannot
+  // compose a QOpenGLWidget, and VTK crashes on its first frame there; Qt has no public
+  // query for that capability, so they are named.
+  if (platform == QStringLiteral("offscreen") || platform == QStringLiteral("minimal")) {
+    return tr("the \"%1\" display platform cannot show OpenGL widgets").arg(platform);
+  }
+  QOpenGLContext context;
+  context.setFormat(vtkSurfaceFormat());
+  if (!context.create()) {
+    return tr("no OpenGL context can be created on the \"%1\" display platform").arg(platform);
+  }
+  QOffscreenSurface surface;
+  surface.setFormat(context.format());
+  surface.create();
+  if (!surface.isValid() || !context.makeCurrent(&surface)) {
+    return tr("the OpenGL context of the \"%1\" display platform cannot be used").arg(platform);
+  }
+  const QSurfaceFormat got = context.format();
+  context.doneCurrent();
+  if (got.version() < qMakePair(3, 2)) {
+    return tr("the display offers OpenGL %1.%2 only")
+        .arg(got.majorVersion())
+        .arg(got.minorVersion());
+  }
+  return {};
 }
 
 VtkOpenGLWidget::VtkOpenGLWidget(QWidget* parent) : QOpenGLWidget(parent) {

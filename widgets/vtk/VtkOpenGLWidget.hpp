@@ -27,6 +27,11 @@ class VtkOpenGLWidget : public QOpenGLWidget {
   /// QSurfaceFormat::setDefaultFormat() before the QApplication is created.
   static QSurfaceFormat vtkSurfaceFormat();
 
+  /// Why VTK cannot render on this platform (no OpenGL context, or one older than 3.2), empty
+  /// when it can. Call it once the QApplication exists and before any VtkOpenGLWidget is made:
+  /// VTK crashes on a context that failed to be created.
+  static QString openGlProblem();
+
   vtkGenericOpenGLRenderWindow* renderWindow() const;
   vtkRenderWindowInteractor* interactor() const;
   /// The one renderer filling the widget.
