@@ -207,6 +207,47 @@ auvmag_cli_test(run_unknown_key EXIT 1 ARGS run ${DATA}/project/unknown_key.json
 auvmag_cli_test(run_missing_project EXIT 1 ARGS run ${DATA}/project/nope.json STDERR "nope\\.json")
 auvmag_cli_test(run_no_project EXIT 2 ARGS run)
 
+# Products with no value are refused (docs/spec.md §6.1), naming what to change; a grid mostly
+# of holes is written with a warning.
+set(PROCESSED ${DATA}/processing)
+set(GRID_OUT ${CMAKE_BINARY_DIR}/test-output)
+auvmag_cli_test(grid_refuses_one_profile EXIT 1
+  ARGS -q grid ${PROCESSED}/one_profile.csv --cell 1.5 --out ${GRID_OUT}/cli_one_profile.tif
+  STDERR "auvmag: error: all samples lie within a strip 0\\.041 m wide, narrower than the 1\\.5 m cell \\(a single straight profile\\?\\): a natural-neighbour grid needs samples spread in two directions; grid several profiles together\n$"
+  ABSENT ${GRID_OUT}/cli_one_profile.tif)
+auvmag_cli_test(grid_refuses_tiny_max_distance EXIT 1
+  ARGS -q grid ${PROCESSED}/four_lines.csv --cell 1.5 --max-distance 0.01 --out ${GRID_OUT}/cli_tiny.tif
+  STDERR "auvmag: error: no cell of the grid has a value: the maximum distance 0\\.010 m \\(--max-distance, project key grid\\.max_distance_m\\) is too small for the 1\\.5 m cell, no cell centre lies within it of a sample; raise it \\(the default is 3 x the cell, 4\\.5 m\\)\n$"
+  ABSENT ${GRID_OUT}/cli_tiny.tif)
+auvmag_cli_test(grid_warns_sparse EXIT 0
+  ARGS -q grid ${PROCESSED}/four_lines.csv --cell 1.5 --max-distance 0.3 --out ${GRID_OUT}/cli_sparse.tif
+  STDOUT "filled      26 of 902 cells \\(2\\.9 %\\)\nwrote "
+  STDERR "^warning: only 2\\.9 % of the grid's 902 cells have a value \\(the rest lie outside the samples' hull or farther than 0\\.300 m from every sample\\): check --max-distance \\(grid\\.max_distance_m\\) and --cell\n$")
+
+# Messages with their place: a latitude in processed.csv, a log beyond the IGRF's range.
+auvmag_cli_test(crossovers_refuses_latitude_91 EXIT 1
+  ARGS -q crossovers ${PROCESSED}/latitude_91.csv --out ${GRID_OUT}/cli_lat91.csv
+  STDERR "latitude_91\\.csv:4:2: lat \"91\\.00000000\" is outside ±90°\n$")
+auvmag_cli_test(calibrate_fom_after_igrf EXIT 1
+  ARGS -q calibrate ${DATA}/io/after_igrf.csv --fom 2031-01-01T00:00:00Z/2031-01-01T00:00:59Z
+       --out ${GRID_OUT}/cli_after_igrf.json
+  STDERR "the FoM 2031-01-01T00:00:00\\.000Z/2031-01-01T00:00:59\\.000Z \\(IGRF reference; --reference column takes f_ref instead\\): 2031-01-01T00:00:00\\.000Z is outside the range of IGRF-14, valid from 1900-01-01T00:00:00\\.000Z to 2030-01-01T00:00:00\\.000Z \\(decimal years 1900\\.0 to 2030\\.0\\)\n$")
+auvmag_cli_test(igrf_exact_time_after_2030 EXIT 1 ARGS igrf 0 0 0 2030-01-01T00:00:01Z
+  STDERR "^auvmag: error: 2030-01-01T00:00:01\\.000Z is outside the range of IGRF-14")
+
+# The workstation without OpenGL widgets (Qt's offscreen platform) says so and exits 1, never
+# crashing; --quit-after-start makes a start that works return at once.
+add_test(NAME cli/workstation_without_opengl
+  COMMAND ${CMAKE_COMMAND}
+          "-DCMD=${CMAKE_COMMAND};-E;env;--unset=DISPLAY;--unset=WAYLAND_DISPLAY;QT_QPA_PLATFORM=offscreen;$<TARGET_FILE:auvmag-workstation>;--quit-after-start"
+          -DEXIT=1
+          "-DSTDERR_REGEX=auvmag-workstation: error: the 3-D and map views need OpenGL 3\\.2: the \"offscreen\" display platform cannot show OpenGL widgets; start it on a desktop with OpenGL"
+          -P ${RUN_CLI})
+add_test(NAME cli/workstation_quit_after_start
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:auvmag-workstation>;--quit-after-start" -DEXIT=0
+          -P ${RUN_CLI})
+set_tests_properties(cli/workstation_quit_after_start PROPERTIES LABELS gui)
+
 # simulate -> calibrate -> process -> crossovers -> grid -> continue through the real binary.
 add_test(NAME cli/chain_of_verbs
   COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
