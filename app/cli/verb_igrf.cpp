@@ -41,7 +41,8 @@ Runner addIgrfVerb(CLI::App& app, const GlobalOptions&) {
       ->check(CLI::Range(-360.0, 360.0));
   app.add_option("HEIGHT_M", args->height_m,
                  "Height above the WGS84 ellipsoid, metres (a dive sample's height is -depth)")
-      ->required();
+      ->required()
+      ->check(CLI::Range(-20e3, 10000e3));
   app.add_option("TIME", args->time, "UTC time, ISO 8601 (e.g. 2024-05-01T10:00:00Z)")->required();
   app.footer(
       "Prints one line: north east down total, in nT, in the local geodetic frame.\n"

@@ -140,6 +140,17 @@ Spherical toSpherical(const GeodeticPoint& p) {
   requireLatitude(p.lat_deg);
   requireFinite(p.lon_deg, "longitude");
   requireFinite(p.height_m, "height");
+  // The model describes the field of the core seen from near the surface; the series diverges
+  // towards the centre, so a height of −7000 km (a sign or unit error) must not give 6e19 nT.
+  constexpr double kLowest_m = -20e3, kHighest_m = 10000e3;
+  if (!(p.height_m >= kLowest_m && p.height_m <= kHighest_m)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "IGRF: height %.1f m is outside the model's domain, -20 km to 10,000 km above "
+                  "the ellipsoid (a dive sample's height is -depth, in metres)",
+                  p.height_m);
+    throw Error(buf);
+  }
   const double h_km = p.height_m * 1e-3;
   const double lat = degToRad(p.lat_deg);
   // Geodetic colatitude: cosθ = sin(lat), sinθ = cos(lat); exact 0 at the poles.

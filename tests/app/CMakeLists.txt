@@ -51,6 +51,8 @@ auvmag_cli_test(igrf_before_1900 EXIT 1 ARGS igrf 0 0 0 1899-12-31 STDERR "1900.
 auvmag_cli_test(igrf_after_2030 EXIT 1 ARGS igrf 0 0 0 2030-06-01 STDERR "1900.*2030")
 auvmag_cli_test(igrf_bad_time EXIT 1 ARGS igrf 0 0 0 yesterday STDERR "ISO 8601")
 auvmag_cli_test(igrf_latitude_out_of_range EXIT 2 ARGS igrf 95 0 0 2024-01-01)
+auvmag_cli_test(igrf_height_out_of_range EXIT 2 ARGS igrf 43 5 -7000000 2024-01-01
+  STDERR "HEIGHT_M.*not in range")
 auvmag_cli_test(igrf_missing_argument EXIT 2 ARGS igrf 43 6 0)
 
 # `auvmag info` on the bundled two-stream sample (mag 10 Hz, nav 5 Hz; resources/sample).

@@ -383,3 +383,17 @@ TEST_CASE("agrees with GeographicLib::SphericalHarmonic over the globe") {
   INFO("max difference from GeographicLib " << max_diff_nT << " nT");
   CHECK(max_diff_nT < 1e-6);
 }
+
+TEST_CASE("heights outside -20 km to 10,000 km are refused, not extrapolated to 6e19 nT") {
+  const Igrf& igrf = Igrf::igrf14();
+  for (double h : {-7000e3, -20.001e3, 10000.001e3}) {
+    INFO(h);
+    REQUIRE_THROWS_WITH(igrf.field(GeodeticPoint{43.0, 6.0, h}, 2024.0),
+                        Catch::Matchers::Contains("is outside the model's domain, -20 km to "
+                                                  "10,000 km above the ellipsoid"));
+  }
+  // The edges themselves, a deep trench and a high satellite, are inside.
+  for (double h : {-20e3, -10935.0, 10000e3}) {
+    REQUIRE(igrf.field(GeodeticPoint{43.0, 6.0, h}, 2024.0).total_nT > 0.0);
+  }
+}
