@@ -48,6 +48,8 @@ struct Stream {
   std::vector<double> time_s;
   std::array<std::vector<double>, kChannelCount> values;
   std::vector<std::int32_t> line;
+  std::vector<std::uint32_t> source_line;
+  std::vector<std::uint16_t> source_file;
 
   const ParsedFile& first() const { return *files.front(); }
   bool hasMag() const { return std::any_of(channels.begin(), channels.end(), isMag); }
@@ -111,14 +113,15 @@ void appendOrDropOverlap(Stream& s, ParsedFile& f, IssueLog& issues) {
     from.shrink_to_fit();
   };
   append(s.time_s, f.time_s);
+  s.source_file.insert(s.source_file.end(), f.line_number.size() - first_kept,
+                       static_cast<std::uint16_t>(f.index));
+  append(s.source_line, f.line_number);
   for (Channel c : f.channels) {
     if (c == Channel::line)
       append(s.line, f.line);
     else
       append(s.values[static_cast<std::size_t>(c)], f.values[static_cast<std::size_t>(c)]);
   }
-  f.line_number.clear();
-  f.line_number.shrink_to_fit();
 }
 
 std::vector<Stream> groupStreams(std::vector<ParsedFile>& files, IssueLog& issues) {
@@ -251,6 +254,8 @@ DiveLog assemble(std::vector<ParsedFile>& files, const ReadOptions& options, Iss
 
   std::array<const Stream*, kChannelCount> source{};
   log.time_s = std::move(mag.time_s);
+  log.source_line = std::move(mag.source_line);
+  log.source_file = std::move(mag.source_file);
   auto take = [&](Stream& s, Channel c, const std::vector<Bracket>* brackets) {
     const auto i = static_cast<std::size_t>(c);
     if (source[i]) {
@@ -347,6 +352,12 @@ DiveLog readDiveLog(const std::vector<std::string>& paths, const ReadOptions& op
     bytes.fileDone(lines.position());
   }
   return assemble(files, options, issues, names, progress);
+}
+
+std::string DiveLog::sourcePlace(std::size_t i) const {
+  if (i >= source_line.size() || i >= source_file.size() || source_file[i] >= report.files.size())
+    return "";
+  return formatLocation(report.files[source_file[i]], source_line[i], 0);
 }
 
 LogSummary summarize(const DiveLog& log, double max_gap_s) {

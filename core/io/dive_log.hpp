@@ -62,6 +62,12 @@ struct DiveLog {
   std::vector<std::string> line_names;
 
   LoadReport report;
+  /// Where each sample was read: the magnetometer row's file (index into report.files) and
+  /// line. Empty for logs not read from files (the simulator's).
+  std::vector<std::uint32_t> source_line;
+  std::vector<std::uint16_t> source_file;
+  /// "file:line" of sample i, or "" when the log does not know it.
+  std::string sourcePlace(std::size_t i) const;
 
   std::size_t size() const { return time_s.size(); }
   bool hasPosition() const { return !lat_deg.empty() && !lon_deg.empty(); }

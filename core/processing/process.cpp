@@ -64,8 +64,10 @@ std::vector<double> igrfTotal(const io::DiveLog& log) {
   const geomag::Igrf& igrf = geomag::Igrf::igrf14();
   // Times increase, so the first and last samples used bound them all.
   for (const std::size_t i : {where.front(), where.back()}) {
-    igrf.requireValidTime(log.time_s[i], "the log's sample " + std::to_string(i + 1) + " of " +
-                                             std::to_string(n) + " (IGRF reference)");
+    const std::string place = log.sourcePlace(i);
+    igrf.requireValidTime(log.time_s[i], (place.empty() ? "" : place + ": ") + "the log's sample " +
+                                             std::to_string(i + 1) + " of " + std::to_string(n) +
+                                             " (IGRF reference)");
   }
   const std::vector<double> f = igrf.totalField(points, years);
   for (std::size_t k = 0; k < where.size(); ++k) out[where[k]] = f[k];

@@ -261,6 +261,11 @@ auvmag_cli_test(calibrate_fom_after_igrf EXIT 1
   ARGS -q calibrate ${DATA}/io/after_igrf.csv --fom 2031-01-01T00:00:00Z/2031-01-01T00:00:59Z
        --out ${GRID_OUT}/cli_after_igrf.json
   STDERR "the FoM 2031-01-01T00:00:00\\.000Z/2031-01-01T00:00:59\\.000Z \\(IGRF reference; --reference column takes f_ref instead\\): 2031-01-01T00:00:00\\.000Z is outside the range of IGRF-14, valid from 1900-01-01T00:00:00\\.000Z to 2030-01-01T00:00:00\\.000Z \\(decimal years 1900\\.0 to 2030\\.0\\)\n$")
+auvmag_cli_test(process_sample_after_igrf EXIT 1
+  ARGS -q process ${DATA}/io/after_igrf.csv --params ${DATA}/project/params_identity.json
+       --out ${GRID_OUT}/cli_after_igrf.csv
+  STDERR "after_igrf\\.csv:2: the log's sample 1 of 60 \\(IGRF reference\\): 2031-01-01T00:00:00\\.000Z is outside the range of IGRF-14"
+  ABSENT ${GRID_OUT}/cli_after_igrf.csv)
 auvmag_cli_test(igrf_exact_time_after_2030 EXIT 1 ARGS igrf 0 0 0 2030-01-01T00:00:01Z
   STDERR "^auvmag: error: 2030-01-01T00:00:01\\.000Z is outside the range of IGRF-14")
 

@@ -294,3 +294,20 @@ TEST_CASE("summarize: median rate, time gaps, bounding box ignoring NaN") {
   CHECK(s.columns ==
         std::vector<std::string>{"time", "lat", "lon", "depth", "mag_x", "mag_y", "mag_z"});
 }
+
+TEST_CASE("each sample knows the file and line it was read from, across files and overlaps") {
+  ReadOptions lenient;
+  lenient.max_skipped_pct = 100;
+  // b.csv starts with a row inside a.csv's span: dropped, so b's first sample is its line 3.
+  const DiveLog log = readDiveLogFromBuffers(
+      {{"b.csv", "time,mag_x,mag_y,mag_z\n2.5,1,1,1\n4,4,4,4\n5,5,5,5\n"},
+       {"a.csv", "# comment\ntime,mag_x,mag_y,mag_z\n1,1,1,1\n\n2,2,2,2\n3,3,3,3\n"}},
+      lenient);
+  REQUIRE(log.size() == 5);
+  CHECK(log.sourcePlace(0) == "a.csv:3");
+  CHECK(log.sourcePlace(1) == "a.csv:5");
+  CHECK(log.sourcePlace(2) == "a.csv:6");
+  CHECK(log.sourcePlace(3) == "b.csv:3");
+  CHECK(log.sourcePlace(4) == "b.csv:4");
+  CHECK(log.sourcePlace(5).empty());
+}
