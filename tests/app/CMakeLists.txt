@@ -104,10 +104,21 @@ auvmag_cli_test(grid_out_is_gpkg EXIT 2
 auvmag_cli_test(crossovers_summary_is_out EXIT 2
   ARGS -q crossovers ${GUARD}/p.csv --out ${GUARD}/x.dat --summary ${GUARD}/x.dat
   STDERR "--out .* and --summary .* name the same file")
+# A project whose products name its own log or the project file itself.
+file(WRITE ${GUARD}/over_log.json
+  "{\"logs\": [\"v.csv\"], \"calibration\": {\"foms\": \"detect\"},\n"
+  " \"outputs\": {\"dir\": \".\", \"processed\": \"v.csv\"}}\n")
+file(WRITE ${GUARD}/over_project.json
+  "{\"logs\": [\"v.csv\"], \"calibration\": {\"foms\": \"detect\"},\n"
+  " \"outputs\": {\"dir\": \".\", \"params\": \"over_project.json\"}}\n")
+auvmag_cli_test(run_processed_over_log EXIT 2 ARGS -q run ${GUARD}/over_log.json
+  STDERR "outputs.processed '[^']*v\\.csv' is the same file as the input logs\\[0\\]")
+auvmag_cli_test(run_params_over_project EXIT 2 ARGS -q run ${GUARD}/over_project.json
+  STDERR "outputs.params '[^']*over_project\\.json' is the same file as the input the project file")
 auvmag_cli_test(path_guard_left_the_log EXIT 0 ARGS -q info ${GUARD}/v.csv
   STDOUT "samples +1000")
 set_tests_properties(cli/path_guard_left_the_log PROPERTIES
-  DEPENDS "cli/process_out_over_log;cli/calibrate_out_over_log;cli/fom_detect_json_over_log")
+  DEPENDS "cli/process_out_over_log;cli/calibrate_out_over_log;cli/fom_detect_json_over_log;cli/run_processed_over_log")
 
 # The verdict (docs/spec.md §3.7) on the CK-Explorer rotation: good with the default offset
 # limit; with a limit of half the field the fit cannot reach the 39 uT offset, does worse than
