@@ -115,13 +115,13 @@ FitQuality judgeFit(const FitSamples& s, const FitResult& fit, const FitOptions&
   }
   const double noise = std::max(q.noise_nT, options.sigma_floor_nT);
   if (q.calibrated_rms_nT > options.poor_noise_factor * noise) {
-    std::ostringstream s;
-    s.precision(1);
-    s << std::fixed << "the calibrated residual (RMS " << nT(q.calibrated_rms_nT) << ") is "
-      << q.calibrated_rms_nT / noise << " times the sensor noise (" << nT(q.noise_nT)
-      << ", from sample-to-sample differences): the model leaves a "
-         "systematic error, or the reference does not describe the field at the sensor";
-    lower(q, Verdict::Poor, s.str());
+    std::ostringstream text;
+    text.precision(1);
+    text << std::fixed << "the calibrated residual (RMS " << nT(q.calibrated_rms_nT) << ") is "
+         << q.calibrated_rms_nT / noise << " times the sensor noise (" << nT(noise)
+         << ", from sample-to-sample differences): the model leaves a "
+            "systematic error, or the reference does not describe the field at the sensor";
+    lower(q, Verdict::Poor, text.str());
   }
   return q;
 }
