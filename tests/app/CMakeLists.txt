@@ -288,9 +288,10 @@ add_test(NAME cli/workstation_without_opengl
           -DEXIT=1
           "-DSTDERR_REGEX=auvmag-workstation: error: the 3-D and map views need OpenGL 3\\.2: the \"offscreen\" display platform cannot show OpenGL widgets; start it on a desktop with OpenGL"
           -P ${RUN_CLI})
+# Under xvfb-run, as every GUI test: CI has no display of its own.
 add_test(NAME cli/workstation_quit_after_start
-  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:auvmag-workstation>;--quit-after-start" -DEXIT=0
-          -P ${RUN_CLI})
+  COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" ${CMAKE_COMMAND}
+          "-DCMD=$<TARGET_FILE:auvmag-workstation>;--quit-after-start" -DEXIT=0 -P ${RUN_CLI})
 set_tests_properties(cli/workstation_quit_after_start PROPERTIES LABELS gui)
 
 # simulate -> calibrate -> process -> crossovers -> grid -> continue through the real binary.
