@@ -5,6 +5,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <ctime>
 
 namespace auvmag::cli {
 namespace {
@@ -17,14 +18,27 @@ volatile std::sig_atomic_t g_signal = 0;
 static_assert(std::atomic<Progress*>::is_always_lock_free &&
               std::atomic<bool>::is_always_lock_free);
 
+volatile std::sig_atomic_t g_first_signal_s = 0;
+
+// clock_gettime is async-signal-safe (POSIX.1-2008), std::chrono is not guaranteed to be.
+std::sig_atomic_t monotonicSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  return static_cast<std::sig_atomic_t>(now.tv_sec);
+}
+
 extern "C" void onCancellingSignal(int signo) {
   if (g_signal != 0) {
-    // A second signal: the work is not reaching its next progress check; stop at once, as
+    // `timeout` and a shell's job control may deliver one request twice (to the process and
+    // to its group): a repeat within 2 s is the same request.
+    if (monotonicSeconds() - g_first_signal_s < 2) return;
+    // A later signal: the work is not reaching its next progress check; stop at once, as
     // the signal would without a handler (unnamed temporary files vanish with the process).
     std::signal(signo, SIG_DFL);
     std::raise(signo);
     return;
   }
+  g_first_signal_s = monotonicSeconds();
   g_signal = signo;
   if (Progress* progress = g_interruptible.load()) progress->cancel();
 }
