@@ -3,14 +3,7 @@
 #   -DAUVMAG=path -DCK=path/to/ck_acc_mag.csv -DOUT=dir
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE "${OUT}")
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  TIMEOUT 300)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${ARGN}\nexit ${rc}\n${out}\n${err}")
-  endif()
-  set(stdout "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
 
 # One candidate in the JSON list `file`, with `kind` and `heading_source` as expected.
 function(expect_one file kind source)
@@ -24,19 +17,19 @@ function(expect_one file kind source)
   endif()
 endfunction()
 
-run(${AUVMAG} -q simulate --preset mems --no-attitude --seed 5 --out ${OUT}/mems)
+run(0 ${AUVMAG} -q simulate --preset mems --no-attitude --seed 5 --out ${OUT}/mems)
 file(STRINGS "${OUT}/mems/log.csv" header LIMIT_COUNT 2)
 list(GET header 1 columns)
 if(NOT columns STREQUAL "time,lat,lon,depth,altitude,mag_x,mag_y,mag_z,line,temp")
   message(FATAL_ERROR "--no-attitude wrote the columns ${columns}")
 endif()
-run(${AUVMAG} -q fom detect ${OUT}/mems/log.csv --json ${OUT}/mems/fom.json)
+run(0 ${AUVMAG} -q fom detect ${OUT}/mems/log.csv --json ${OUT}/mems/fom.json)
 if(NOT stdout MATCHES "1 candidate manoeuvre\n[^\n]* kind [^\n]*\n 1  [^ ]+  [^ ]+ +[0-9]+  figure8 ")
   message(FATAL_ERROR "the table lacks the kind column:\n${stdout}")
 endif()
 expect_one(${OUT}/mems/fom.json figure8 mag_xy)
 
-run(${AUVMAG} -q fom detect ${CK} --json ${OUT}/ck.json)
+run(0 ${AUVMAG} -q fom detect ${CK} --json ${OUT}/ck.json)
 expect_one(${OUT}/ck.json other mag_xy)
 file(READ "${OUT}/ck.json" ck)
 string(JSON coverage GET "${ck}" 0 sphere_coverage)

@@ -3,19 +3,13 @@
 #   [-DWARNING_REGEX=re]  a warning that must be there (e.g. the vertical terms on sentry)
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE "${OUT}")
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  TIMEOUT 300)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${ARGN}\nexit ${rc}\n${out}\n${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
 
-run(${AUVMAG} -q simulate --preset ${PRESET} --seed 5 --out ${OUT})
+run(0 ${AUVMAG} -q simulate --preset ${PRESET} --seed 5 --out ${OUT})
 file(READ "${OUT}/truth.json" truth)
 string(JSON start GET "${truth}" foms 0 start)
 string(JSON end GET "${truth}" foms 0 end)
-run(${AUVMAG} -q calibrate ${OUT}/log.csv --fom ${start}/${end} --out ${OUT}/params.json)
+run(0 ${AUVMAG} -q calibrate ${OUT}/log.csv --fom ${start}/${end} --out ${OUT}/params.json)
 
 file(READ "${OUT}/params.json" params)
 string(JSON model GET "${params}" model)
