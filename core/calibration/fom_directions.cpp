@@ -9,6 +9,7 @@
 #include "calibration/sphere_fit.hpp"
 #include "common/error.hpp"
 #include "common/units.hpp"
+#include "io/resample.hpp"
 
 namespace auvmag::calibration {
 namespace {
@@ -139,9 +140,7 @@ double coverageHeading(const io::DiveLog& log, std::size_t i, const FieldOffset&
     h = radToDeg(
         std::atan2(log.mag_y_nT[i] - offset.offset_nT.y(), log.mag_x_nT[i] - offset.offset_nT.x()));
   }
-  if (!std::isfinite(h)) return kNaN;
-  h = std::fmod(h, 360.0);
-  return h < 0 ? h + 360.0 : h;
+  return std::isfinite(h) ? io::wrap360(h) : kNaN;
 }
 
 }  // namespace auvmag::calibration

@@ -13,7 +13,6 @@ ValueRange plausibleRange(Channel channel, double max_field_nT) {
     case Channel::f_ref:
       return {0.0, max_field_nT, "nT", "a total field is positive; --max-field"};
     case Channel::depth:
-      return {-100.0, 11000.0, "m", "the deepest ocean is 10,935 m"};
     case Channel::altitude:
       return {-100.0, 11000.0, "m", "the deepest ocean is 10,935 m"};
     case Channel::heading:

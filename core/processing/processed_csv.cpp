@@ -12,6 +12,7 @@
 #include "common/format.hpp"
 #include "common/time.hpp"
 #include "io/csv_tokenizer.hpp"
+#include "io/plausibility.hpp"
 
 namespace auvmag::processing {
 namespace {
@@ -149,8 +150,9 @@ double coordinate(const Row& row, std::size_t c, double limit_deg) {
 void appendRow(const Row& row, const Layout& l,
                std::unordered_map<std::string, std::int32_t>& line_index, ProcessedSurvey& s) {
   s.time_s.push_back(timeOf(row, l.time));
-  s.lat_deg.push_back(coordinate(row, l.lat, 90.0));
-  s.lon_deg.push_back(coordinate(row, l.lon, 360.0));
+  // The dive-log reader's limits (io/plausibility), so both readers accept the same positions.
+  s.lat_deg.push_back(coordinate(row, l.lat, io::plausibleRange(io::Channel::lat, 0.0).hi));
+  s.lon_deg.push_back(coordinate(row, l.lon, io::plausibleRange(io::Channel::lon, 0.0).hi));
   s.depth_m.push_back(row.value(l.depth, true));
   const std::string name = io::unquote(row.cells[l.line]);
   if (name.empty()) {
