@@ -1,11 +1,14 @@
 #include "project/manifest.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/sha256.hpp"
+#include "common/time.hpp"
 
 namespace auvmag::project {
 namespace {
@@ -35,7 +38,46 @@ nlohmann::ordered_json filesJson(const std::vector<ManifestFile>& files) {
   return list;
 }
 
+nlohmann::ordered_json stepsJson(const std::vector<RecordedStep>& steps) {
+  auto list = nlohmann::ordered_json::array();
+  for (const RecordedStep& s : steps) {
+    list.push_back({{"step", stepName(s.step)},
+                    {"read_sha256", s.read_sha256},
+                    {"own_sha256", s.own_sha256},
+                    {"sha256", s.sha256},
+                    {"products", s.products}});
+  }
+  return list;
+}
+
 }  // namespace
+
+std::string utcNow() {
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  return formatIsoTime(std::chrono::duration<double>(now).count(), 0);
+}
+
+RecordedStep recordStep(const Project& p, const ProjectStamps& stamps, Step step) {
+  RecordedStep r{step, stamps.read_sha256, stamps.of(step).own_sha256, stamps.of(step).sha256, {}};
+  const fs::path dir = fs::absolute(p.outputs.dir).lexically_normal();
+  for (const auto& f : stepProducts(p, step))
+    r.products.push_back(
+        fs::absolute(f).lexically_normal().lexically_relative(dir).generic_string());
+  return r;
+}
+
+void recordProducts(const Project& p, const ProjectStamps& stamps,
+                    const std::vector<Step>& written) {
+  const std::vector<StepStatus> before = assessProducts(p, stamps, readRecordedSteps(p));
+  RunManifest m{"complete", utcNow(), utcNow(), "", describeInputs(p), {}, {}};
+  for (Step step : kSteps) {
+    const bool wrote = std::find(written.begin(), written.end(), step) != written.end();
+    if (!wrote && !before[static_cast<std::size_t>(step)].current()) continue;
+    m.steps.push_back(recordStep(p, stamps, step));
+    for (const auto& f : stepProducts(p, step)) m.products.push_back(describeProduct(p, f));
+  }
+  writeManifest(p, m);
+}
 
 std::string manifestPath(const Project& p) {
   return (fs::path(p.outputs.dir) / "run.json").string();
@@ -69,6 +111,7 @@ std::string manifestJsonText(const Project& p, const RunManifest& m) {
   if (!m.finished_utc.empty()) j["finished_utc"] = m.finished_utc;
   j["inputs"] = filesJson(m.inputs);
   j["products"] = filesJson(m.products);
+  if (!m.steps.empty()) j["steps"] = stepsJson(m.steps);
   j["settings"] = nlohmann::ordered_json::parse(projectJsonText(p, p.path));
   return j.dump(2) + "\n";
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "project/project.hpp"
+#include "project/staleness.hpp"
 
 namespace auvmag::project {
 
@@ -28,7 +29,12 @@ struct RunManifest {
   std::string started_utc, finished_utc;  ///< ISO 8601; finished is empty while running
   std::string error;                      ///< the message a failed run stopped with
   std::vector<ManifestFile> inputs, products;
+  /// The stamps each step's products were made with (staleness.hpp), for a complete run.
+  std::vector<RecordedStep> steps;
 };
+
+/// Now, ISO 8601 UTC to the second: run.json's started_utc and finished_utc.
+std::string utcNow();
 
 /// outputs.dir/run.json.
 std::string manifestPath(const Project& project);
@@ -38,6 +44,15 @@ std::string manifestPath(const Project& project);
 std::vector<ManifestFile> describeInputs(const Project& project);
 /// A product the run wrote (its absolute path, one of projectOutputs), hashed.
 ManifestFile describeProduct(const Project& project, const std::string& path);
+
+/// A step's record for run.json: `stamps`, and its products relative to outputs.dir.
+RecordedStep recordStep(const Project& project, const ProjectStamps& stamps, Step step);
+
+/// After the workstation wrote the products of `written` (made with `stamps`): run.json,
+/// "complete", records them and keeps the other steps whose products are still current, so
+/// that a reopened project finds them. Throws Error when a file cannot be read or written.
+void recordProducts(const Project& project, const ProjectStamps& stamps,
+                    const std::vector<Step>& written);
 
 /// run.json's text: the manifest, the settings as projectJsonText gives them, the version.
 std::string manifestJsonText(const Project& project, const RunManifest& manifest);

@@ -1,13 +1,11 @@
 #include "project/run.hpp"
 
-#include <chrono>
 #include <filesystem>
 #include <system_error>
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/progress.hpp"
-#include "common/time.hpp"
 #include "export/geotiff.hpp"
 #include "pipeline/grid.hpp"
 #include "processing/processed_csv.hpp"
@@ -51,11 +49,6 @@ std::vector<exporting::CrossoverRecord> crossoverRecords(const crossovers::Cross
 }
 
 namespace {
-
-std::string nowUtc() {
-  const auto now = std::chrono::system_clock::now().time_since_epoch();
-  return formatIsoTime(std::chrono::duration<double>(now).count(), 0);
-}
 
 void runChain(const Project& p, RunReport& report, const Progress* progress) {
   const Progress read_progress = stageProgress(progress, 0.0, 0.25);
@@ -110,7 +103,7 @@ void recordStop(const Project& p, RunManifest& manifest, const RunReport& report
   try {
     manifest.status = status;
     manifest.error = error;
-    manifest.finished_utc = nowUtc();
+    manifest.finished_utc = utcNow();
     for (const auto& f : report.written) manifest.products.push_back(describeProduct(p, f));
     writeManifest(p, manifest);
   } catch (...) {
@@ -127,7 +120,7 @@ RunReport runProject(const Project& p, const Progress* progress) {
   if (ec) throw Error("cannot create the output folder " + p.outputs.dir + ": " + ec.message());
 
   // Before any product is replaced: a reader of run.json never takes a mix for one run.
-  RunManifest manifest{"running", nowUtc(), "", "", describeInputs(p), {}};
+  RunManifest manifest{"running", utcNow(), "", "", describeInputs(p), {}, {}};
   writeManifest(p, manifest);
   RunReport report;
   try {
@@ -140,8 +133,14 @@ RunReport runProject(const Project& p, const Progress* progress) {
     throw;
   }
   for (const auto& f : report.written) manifest.products.push_back(describeProduct(p, f));
+  FileDigests digests;
+  const std::filesystem::path folder = std::filesystem::absolute(p.path).parent_path();
+  for (const ManifestFile& f : manifest.inputs)
+    digests[(folder / f.path).lexically_normal().string()] = f.sha256;
+  const ProjectStamps stamps = stampProject(p, digests);
+  for (Step step : kSteps) manifest.steps.push_back(recordStep(p, stamps, step));
   manifest.status = "complete";
-  manifest.finished_utc = nowUtc();
+  manifest.finished_utc = utcNow();
   // Last, so that "complete" is never said of products still to come.
   writeManifest(p, manifest);
   report.manifest = manifest;

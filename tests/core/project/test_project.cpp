@@ -16,6 +16,7 @@
 #include "processing/processed_csv.hpp"
 #include "project/project.hpp"
 #include "project/run.hpp"
+#include "project/staleness.hpp"
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
 #include "simulation/write.hpp"
@@ -232,6 +233,13 @@ TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
   }
   REQUIRE(manifest["products"][4]["role"] == "outputs.grid");
   REQUIRE(manifest["started_utc"] <= manifest["finished_utc"]);
+  // Its steps carry the stamps the workstation's Open compares: all four current right after.
+  const auto recorded = auvmag::project::readRecordedSteps(p);
+  REQUIRE(recorded.size() == 4);
+  REQUIRE(recorded[3].products == std::vector<std::string>{"anomaly.tif", "survey.gpkg"});
+  for (const auto& status :
+       auvmag::project::assessProducts(p, auvmag::project::stampProject(p), recorded))
+    REQUIRE(status.current());
 
   // Run again and cancel after processed.csv: run.json said "running" before the first stage
   // and says "cancelled" at the end, listing only what this run wrote.
