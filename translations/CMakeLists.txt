@@ -17,6 +17,8 @@ qt_add_translations(auvmag_workstation_ui
   SOURCES ${auvmag_translated_sources}
   LUPDATE_OPTIONS -locations relative -no-obsolete
   QM_FILES_OUTPUT_VARIABLE auvmag_qm_files)
+# `auvmag report --lang fr` loads the same file from the build tree when run uninstalled.
+add_dependencies(auvmag auvmag_workstation_ui_lrelease)
 install(FILES ${auvmag_qm_files} DESTINATION ${AUVMAG_INSTALL_DATADIR}/translations)
 
 # translations/fr_complete: lupdate on today's sources into a copy of auvmag_fr.ts must find

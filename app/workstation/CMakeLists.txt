@@ -16,8 +16,6 @@ add_library(auvmag_workstation_ui STATIC
 add_library(auvmag::workstation_ui ALIAS auvmag_workstation_ui)
 set_target_properties(auvmag_workstation_ui PROPERTIES AUTOMOC ON)
 target_include_directories(auvmag_workstation_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(auvmag_workstation_ui PRIVATE
-  AUVMAG_BUILD_TRANSLATIONS_DIR="${PROJECT_BINARY_DIR}/translations")
 target_link_libraries(auvmag_workstation_ui PUBLIC auvmag::widgets Qt6::Widgets
                       PRIVATE auvmag_warnings)
 

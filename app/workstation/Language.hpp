@@ -16,10 +16,6 @@ inline constexpr const char* kLanguageKey = "language";
 QString languageSetting();
 void setLanguageSetting(const QString& language);
 
-// Folders searched for auvmag_<lang>.qm, first match wins: the installed
-// <prefix>/share/auvmag/translations next to the binary's <prefix>/bin, then the build tree.
-QStringList translationDirectories();
-
 // Installs auvmag's translator and Qt's own (qtbase_<lang>.qm, for the standard dialogs) on
 // the application for the language setting. Returns the language code whose auvmag strings
 // are now shown ("en" when the setting or the system asks for a language not translated).

@@ -302,7 +302,7 @@ set_tests_properties(cli/chain_of_verbs PROPERTIES TIMEOUT 300)
 
 # auvmag report: the client QA report of a simulated survey, read back with poppler-utils.
 add_test(NAME cli/report_pdf
-  COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag> -DVERSION=${PROJECT_VERSION}
+  COMMAND ${CMAKE_COMMAND} -E env LC_ALL=C ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag> -DVERSION=${PROJECT_VERSION}
           -DOUT=${CMAKE_BINARY_DIR}/test-output/report -P ${CMAKE_CURRENT_SOURCE_DIR}/report_pdf.cmake)
 set_tests_properties(cli/report_pdf PROPERTIES TIMEOUT 300)
 auvmag_cli_test(report_help EXIT 0 ARGS report --help STDOUT "PROJECT.*--out")
@@ -310,9 +310,11 @@ auvmag_cli_test(report_unknown_key EXIT 1
   ARGS report ${DATA}/project/unknown_key.json --out ${CMAKE_BINARY_DIR}/test-output/unused.pdf
   STDERR "unknown_key\\.json:3:3: key \"gird\": unknown key")
 auvmag_cli_test(report_no_out EXIT 2 ARGS report ${DATA}/project/unknown_key.json)
-auvmag_cli_test(report_out_folder_missing EXIT 1
-  ARGS report ${DATA}/project/unknown_key.json --out ${CMAKE_BINARY_DIR}/test-output/no-such-folder/r.pdf
-  STDERR "no-such-folder/r\\.pdf: the folder .*no-such-folder does not exist")
+# A fresh project: out/ is made, every file written is listed, the report in French or English.
+add_test(NAME cli/report_fresh_fr
+  COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
+          -DOUT=${CMAKE_BINARY_DIR}/test-output/report-fresh -P ${CMAKE_CURRENT_SOURCE_DIR}/report_fresh_fr.cmake)
+set_tests_properties(cli/report_fresh_fr PROPERTIES TIMEOUT 300)
 
 # The CLI links Qt GUI for the report and never Qt Widgets (widgets/render is QtGui only).
 if(CMAKE_GENERATOR STREQUAL "Ninja")

@@ -14,9 +14,12 @@ add_library(auvmag_render STATIC
   ReportStabilityChapter.cpp
   ReportTablesChapter.cpp
   ReportMapChapter.cpp
-  ReportChainChapter.cpp)
+  ReportChainChapter.cpp
+  Translations.cpp Translations.hpp)
 add_library(auvmag::render ALIAS auvmag_render)
 target_include_directories(auvmag_render PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
 target_compile_options(auvmag_render PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+target_compile_definitions(auvmag_render PRIVATE
+  AUVMAG_BUILD_TRANSLATIONS_DIR="${PROJECT_BINARY_DIR}/translations")
 target_link_libraries(auvmag_render PUBLIC auvmag::core Qt6::Gui)
