@@ -81,6 +81,14 @@ class MainWindow : public QMainWindow {
   void autosaveNow();
   bool hasRecoverableAutosave() const;
   bool recoverAutosave();
+  /// The recovery question: whose work the autosave holds (the project, or "the unsaved dive
+  /// FILE") and when it was written.
+  QString recoveryQuestion() const;
+  /// What the last opened project's Open reloaded from outputs.dir and which steps are stale
+  /// (SessionRestore.hpp); empty when it holds no recorded product.
+  const QString& productsNotice() const { return products_notice_; }
+  /// The files the last QA report wrote: the chain's products, run.json, the PDF.
+  const QStringList& reportFiles() const { return report_files_; }
 
   /// Questions to the user (unsaved changes, recovery) are skipped when off (tests, scripts).
   void setInteractive(bool interactive) { interactive_ = interactive; }
@@ -118,6 +126,8 @@ class MainWindow : public QMainWindow {
   void gridFinished();
   void fomsDetected(int count);
   void reportFinished(const QString& pdf_path);
+  /// An opened project's current products are back in the document (productsNotice()).
+  void productsRestored();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -171,6 +181,11 @@ class MainWindow : public QMainWindow {
   void openDialog(bool ask_for_format);
   bool maybeSave();
   void pushSettings();
+  /// After a project's load: reloads its current products from outputs.dir, names the stale.
+  void restoreSession();
+  /// A product's file in the project's outputs.dir (ProjectSession::outputs()), whose folder
+  /// is made so that the save dialog opens in it.
+  QString proposedProductPath(const std::string& product_path) const;
 
   // Exports (MainWindowExports.cpp).
   /// Runs `write` (an atomic core writer); its exception becomes an error dialog.
@@ -216,6 +231,8 @@ class MainWindow : public QMainWindow {
   bool filling_settings_ = false;  ///< views being set from the document, not by the user
   bool compare_stale_ = true, view3d_stale_ = true;
   std::vector<io::Target> targets_;
+  QString products_notice_;
+  QStringList report_files_;
 
   // Time-series ids of the series that change after the load.
   int series_tmi_cal_ = -1, series_residual_cal_ = -1, series_preview_ = -1, series_anomaly_ = -1;

@@ -15,11 +15,13 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QToolBar>
+#include <filesystem>
 #include <utility>
 
 #include "Language.hpp"
 #include "MainWindow.hpp"
 #include "MainWindowShared.hpp"
+#include "ProjectSession.hpp"
 #include "map/TrackMapView.hpp"
 #include "plots/TimeSeriesView.hpp"
 
@@ -99,28 +101,34 @@ void MainWindow::createFileMenu() {
 
 void MainWindow::createExportMenu(QMenu* file) {
   QMenu* exports = file->addMenu(tr("&Export"));
+  // Each dialog proposes the product's file in out/, named as `auvmag run` names it.
+  using Product = std::string project::Project::Outputs::*;
   const auto export_action = [this, exports](const QString& text, const QString& filter,
-                                             const QString& suffix, auto write) {
-    return exports->addAction(text, this, [this, text, filter, suffix, write] {
-      const QString base = QFileInfo(document_->projectPath()).absolutePath();
-      QString path = QFileDialog::getSaveFileName(this, text, base, filter);
+                                             const QString& suffix, Product product, auto write) {
+    return exports->addAction(text, this, [this, text, filter, suffix, product, write] {
+      const QString proposed = proposedProductPath(session_->outputs().*product);
+      QString path = QFileDialog::getSaveFileName(this, text, proposed, filter);
       if (path.isEmpty()) return;
       if (QFileInfo(path).suffix().isEmpty()) path += suffix;
       (this->*write)(path);
     });
   };
+  using Outputs = project::Project::Outputs;
   QAction* tif = export_action(tr("Grid as &GeoTIFF…"), tr("GeoTIFF (*.tif)"),
-                               QStringLiteral(".tif"), &MainWindow::exportGeoTiff);
-  QAction* gpkg = export_action(tr("Survey as Geo&Package…"), tr("GeoPackage (*.gpkg)"),
-                                QStringLiteral(".gpkg"), &MainWindow::exportGeoPackage);
+                               QStringLiteral(".tif"), &Outputs::grid, &MainWindow::exportGeoTiff);
+  QAction* gpkg =
+      export_action(tr("Survey as Geo&Package…"), tr("GeoPackage (*.gpkg)"),
+                    QStringLiteral(".gpkg"), &Outputs::geopackage, &MainWindow::exportGeoPackage);
   QAction* csv = export_action(tr("&Processed CSV…"), tr("CSV (*.csv)"), QStringLiteral(".csv"),
-                               &MainWindow::exportProcessedCsv);
-  QAction* params = export_action(tr("Calibration &params.json…"), tr("JSON (*.json)"),
-                                  QStringLiteral(".json"), &MainWindow::exportParams);
+                               &Outputs::processed, &MainWindow::exportProcessedCsv);
+  QAction* params =
+      export_action(tr("Calibration &params.json…"), tr("JSON (*.json)"), QStringLiteral(".json"),
+                    &Outputs::params, &MainWindow::exportParams);
   QAction* report = exports->addAction(tr("Client QA &Report (PDF)…"), this, [this] {
-    const QString base = QFileInfo(document_->projectPath()).absolutePath();
+    const QString proposed = proposedProductPath(
+        (std::filesystem::path(session_->outputs().dir) / "report.pdf").string());
     QString path =
-        QFileDialog::getSaveFileName(this, tr("Client QA Report"), base, tr("PDF (*.pdf)"));
+        QFileDialog::getSaveFileName(this, tr("Client QA Report"), proposed, tr("PDF (*.pdf)"));
     if (path.isEmpty()) return;
     if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".pdf");
     writeReport(path);

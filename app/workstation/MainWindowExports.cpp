@@ -8,6 +8,7 @@
 #include "MainWindow.hpp"
 #include "SurveyProducts.hpp"
 #include "map/TrackMapView.hpp"
+#include "project/manifest.hpp"
 #include "project/project.hpp"
 #include "render/ReportPdf.hpp"
 #include "report/report.hpp"
@@ -73,10 +74,25 @@ bool MainWindow::writeReport(const QString& pdf_path) {
       [project, report_data](const Progress& progress) {
         *report_data = report::buildReport(*project, &progress);
       },
-      [this, report_data, pdf_path] {
-        if (writeProduct(tr("Client QA Report"), tr("The report could not be written."), pdf_path,
-                         [&] { widgets::renderReportPdf(*report_data, pdf_path); }))
-          emit reportFinished(pdf_path);
+      [this, report_data, pdf_path, manifest = project::manifestPath(*project)] {
+        if (!writeProduct(tr("Client QA Report"), tr("The report could not be written."), pdf_path,
+                          [&] { widgets::renderReportPdf(*report_data, pdf_path); }))
+          return;
+        // The chain rewrote the project's products: say which, as `auvmag report` prints them.
+        report_files_.clear();
+        QStringList names;
+        for (const auto& f : report_data->written) {
+          report_files_ << QString::fromStdString(f);
+          names << QFileInfo(report_files_.back()).fileName();
+        }
+        report_files_ << QString::fromStdString(manifest) << pdf_path;
+        names << QFileInfo(report_files_[report_files_.size() - 2]).fileName();
+        statusBar()->showMessage(
+            tr("Wrote %1 and, running the chain, %2 in %3")
+                .arg(QFileInfo(pdf_path).fileName(), names.join(QStringLiteral(", ")),
+                     QFileInfo(QString::fromStdString(manifest)).path()),
+            20000);
+        emit reportFinished(pdf_path);
       });
   return true;
 }

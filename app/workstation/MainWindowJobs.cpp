@@ -6,6 +6,7 @@
 #include <QStatusBar>
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <utility>
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -13,6 +14,7 @@
 
 #include "MainWindow.hpp"
 #include "MainWindowShared.hpp"
+#include "SessionRestore.hpp"
 #include "calibration/fom_detect.hpp"
 #include "common/progress.hpp"
 #include "pipeline/calibrate.hpp"
@@ -23,16 +25,6 @@
 #include "render/FitWords.hpp"
 
 namespace auvmag::workstation {
-namespace {
-
-std::shared_ptr<const std::vector<double>> difference(const std::vector<double>& a,
-                                                      const std::vector<double>& b) {
-  auto out = std::make_shared<std::vector<double>>(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) (*out)[i] = a[i] - b[i];
-  return out;
-}
-
-}  // namespace
 
 void MainWindow::startJob(const QString& description, widgets::Job::Work work,
                           std::function<void()> on_success) {
@@ -88,6 +80,11 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format,
   startJob(
       tr("Loading %1").arg(displayNames(paths)),
       [files, options, dive](const Progress& progress) {
+        // On the second core while the first parses: the stamps need the files' digests.
+        project::Project inputs;
+        inputs.logs = files;
+        inputs.read.format = options.format;
+        auto digests = std::async(std::launch::async, project::hashInputFiles, inputs);
         const Progress read = stageProgress(&progress, 0, 0.7);
         dive->log = io::readDiveLog(files, options, &read);
         dive->paths = files;
@@ -108,7 +105,8 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format,
           dive->reference_nT = std::make_shared<std::vector<double>>(log.f_ref_nT);
           dive->reference = calibration::Reference::Column;
         }
-        if (dive->reference_nT) dive->residual_raw_nT = difference(*raw, *dive->reference_nT);
+        if (dive->reference_nT) dive->residual_raw_nT = sampleDifference(*raw, *dive->reference_nT);
+        dive->digests = digests.get();
       },
       [this, paths, format, dive, project] {
         if (project) {
@@ -135,6 +133,7 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format,
                                 .arg(displayNames(paths)),
             8000);
         emit logLoaded();
+        if (project) restoreSession();
       });
 }
 
@@ -169,29 +168,20 @@ void MainWindow::fitCalibration() {
     return;
   }
   const project::Project settings = document_->settings();
-  auto outcome = std::make_shared<CalibrationOutcome>();
+  const std::string stamp = document_->stamps().of(project::Step::Calibration).sha256;
+  auto outcome = std::make_shared<std::shared_ptr<CalibrationOutcome>>();
   startJob(
       tr("Fitting the calibration"),
-      [dive, intervals, settings, outcome](const Progress& progress) {
-        pipeline::CalibrationSettings step = settings.calibration;
-        step.foms = intervals;
-        step.detect_foms = false;
-        static_cast<pipeline::CalibrationOutcome&>(*outcome) =
-            pipeline::calibrate(dive->log, step, &progress);
-        progress.update(1, "applying the calibration");
-        std::vector<double> raw, cal;
-        processing::applyCalibration(dive->log, outcome->result.final_fit.params, raw, cal);
-        outcome->tmi_cal_nT = std::make_shared<const std::vector<double>>(std::move(cal));
-        if (dive->reference_nT)
-          outcome->residual_cal_nT = difference(*outcome->tmi_cal_nT, *dive->reference_nT);
+      [dive, intervals, settings, stamp, outcome](const Progress& progress) {
+        *outcome = fitCalibrationOutcome(*dive, settings, intervals, stamp, progress);
       },
       [this, outcome] {
-        document_->setCalibration(outcome);
-        const auto& stats = outcome->result.final_stats;
+        document_->setCalibration(*outcome);
+        const auto& stats = (*outcome)->result.final_stats;
         if (!stats.empty()) {
           statusBar()->showMessage(
               tr("Calibrated (quality %1): STD of F − reference on FoM 1 %2 → %3 nT")
-                  .arg(widgets::verdictWord(outcome->result.final_fit.quality.verdict))
+                  .arg(widgets::verdictWord((*outcome)->result.final_fit.quality.verdict))
                   .arg(stats.front().std_raw_nT, 0, 'f', 2)
                   .arg(stats.front().std_cal_nT, 0, 'f', 2),
               10000);
@@ -209,15 +199,25 @@ void MainWindow::processSurvey() {
   }
   const project::Project settings = document_->settings();
   auto outcome = std::make_shared<ProcessOutcome>();
+  // Stamped only when made from the calibration the settings now give (staleness.hpp).
+  const project::ProjectStamps stamps = document_->stamps();
+  if (cal->stamp_sha256 == stamps.of(project::Step::Calibration).sha256) {
+    outcome->stamp_sha256 = stamps.of(project::Step::Processing).sha256;
+    outcome->crossovers_stamp_sha256 = stamps.of(project::Step::Crossovers).sha256;
+  }
   startJob(
       tr("Processing the survey"),
       [dive, cal, settings, outcome](const Progress& progress) {
         const Progress process = stageProgress(&progress, 0, 0.8);
+        const std::string stamp = outcome->stamp_sha256,
+                          crossovers_stamp = outcome->crossovers_stamp_sha256;
         static_cast<pipeline::ProcessOutcome&>(*outcome) =
             pipeline::process(dive->log, cal->params, settings.processing, &process);
         const Progress crossovers = stageProgress(&progress, 0.8, 1.0);
         outcome->crossovers = pipeline::analyseCrossovers(outcome->processed.survey,
                                                           settings.crossovers, &crossovers);
+        outcome->stamp_sha256 = stamp;
+        outcome->crossovers_stamp_sha256 = crossovers_stamp;
       },
       [this, outcome] {
         document_->setProcessed(outcome);
@@ -235,13 +235,17 @@ void MainWindow::computeGrid() {
   }
   const project::Project settings = document_->settings();
   auto grid = std::make_shared<gridding::Grid>();
+  const project::ProjectStamps stamps = document_->stamps();
+  const std::string stamp = processed->stamp_sha256 == stamps.of(project::Step::Processing).sha256
+                                ? stamps.of(project::Step::Grid).sha256
+                                : std::string();
   startJob(
       tr("Gridding %1").arg(QString::fromStdString(settings.grid.field)),
       [processed, settings, grid](const Progress& progress) {
         *grid = pipeline::grid(processed->processed.survey, settings.grid, &progress);
       },
-      [this, grid, field = QString::fromStdString(settings.grid.field)] {
-        document_->setGrid(grid, field);
+      [this, grid, stamp, field = QString::fromStdString(settings.grid.field)] {
+        document_->setGrid(grid, field, stamp);
         statusBar()->showMessage(tr("Grid: %1 × %2 cells of %3 m, EPSG:%4")
                                      .arg(grid->cols)
                                      .arg(grid->rows)

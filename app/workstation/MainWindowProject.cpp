@@ -1,6 +1,9 @@
 #include <QComboBox>
+#include <QDateTime>
+#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLocale>
 #include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
@@ -9,10 +12,13 @@
 #include "MainWindow.hpp"
 #include "MainWindowShared.hpp"
 #include "ProjectSession.hpp"
+#include "SessionRestore.hpp"
+#include "common/progress.hpp"
 #include "io/targets.hpp"
 #include "map/TrackMapView.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
 #include "project/project.hpp"
+#include "project/staleness.hpp"
 
 namespace auvmag::workstation {
 
@@ -86,6 +92,25 @@ void MainWindow::autosaveNow() { session_->autosave(); }
 
 bool MainWindow::hasRecoverableAutosave() const { return session_->hasAutosave(); }
 
+QString MainWindow::recoveryQuestion() const {
+  const QString original = session_->autosavedProjectPath();
+  QString whose = QFileInfo(original).fileName();
+  if (original.isEmpty()) {
+    QString log;
+    try {
+      const project::Project p = project::readProject(autosavePath().toStdString());
+      log = QFileInfo(QString::fromStdString(p.logs.front())).fileName();
+    } catch (const std::exception&) {
+      log = tr("(unreadable)");
+    }
+    whose = tr("the unsaved dive %1").arg(log);
+  }
+  const QDateTime when = QFileInfo(autosavePath()).lastModified();
+  return tr("The last session ended unexpectedly. Its unsaved work on %1 was autosaved at %2. "
+            "Recover it?")
+      .arg(whose, QLocale().toString(when, QLocale::ShortFormat));
+}
+
 bool MainWindow::recoverAutosave() {
   if (!hasRecoverableAutosave()) return false;
   const QString original = session_->autosavedProjectPath();
@@ -104,6 +129,51 @@ bool MainWindow::recoverAutosave() {
       },
       Qt::SingleShotConnection);
   return true;
+}
+
+void MainWindow::restoreSession() {
+  const auto dive = document_->dive();
+  project::Project p = document_->toProject();
+  p.outputs = session_->outputs();
+  products_notice_.clear();
+  const project::ProjectStamps stamps = document_->stamps();
+  std::vector<project::StepStatus> status;
+  try {
+    status = project::assessProducts(p, stamps, project::readRecordedSteps(p));
+  } catch (const std::exception& e) {
+    products_notice_ = tr("The products in %1 are not reloaded: %2")
+                           .arg(QString::fromStdString(p.outputs.dir), QString::fromUtf8(e.what()));
+    statusBar()->showMessage(products_notice_, 20000);
+    emit productsRestored();
+    return;
+  }
+  auto restored = std::make_shared<RestoredProducts>();
+  const auto finish = [this, restored, notice = stalenessNotice(p, status),
+                       grid_stamp = stamps.of(project::Step::Grid).sha256,
+                       field = QString::fromStdString(p.grid.field)] {
+    if (restored->calibration) document_->setCalibration(restored->calibration);
+    if (restored->processed) document_->setProcessed(restored->processed);
+    if (restored->grid) document_->setGrid(restored->grid, field, grid_stamp);
+    products_notice_ = notice;
+    if (!notice.isEmpty()) statusBar()->showMessage(notice, 20000);
+    emit productsRestored();
+  };
+  if (!dive || !status.front().current()) {
+    finish();
+    return;
+  }
+  startJob(
+      tr("Reloading the products"),
+      [dive, p, stamps, status, restored](const Progress& progress) {
+        *restored = restoreProducts(*dive, p, stamps, status, progress);
+      },
+      finish);
+}
+
+QString MainWindow::proposedProductPath(const std::string& product_path) const {
+  const QString path = QString::fromStdString(product_path);
+  QDir().mkpath(QFileInfo(path).absolutePath());
+  return path;
 }
 
 bool MainWindow::loadTargets(const QString& path) {

@@ -7,6 +7,8 @@
 #include <QString>
 #include <QTimer>
 
+#include "project/project.hpp"
+
 namespace auvmag::workstation {
 
 class SurveyDocument;
@@ -18,8 +20,15 @@ class ProjectSession : public QObject {
   ProjectSession(SurveyDocument* document, int autosave_interval_ms, QObject* parent = nullptr);
 
   /// Writes the document as the project `path` (outputs to out/ beside it unless the project
-  /// says otherwise) and makes it the document's saved project. Throws when it cannot.
+  /// says otherwise) and makes it the document's saved project; then the products of every
+  /// step the document holds current that outputs.dir does not already hold, and run.json
+  /// recording them (core project/staleness.hpp), so a reopened project reloads them.
+  /// Throws when it cannot.
   void save(const QString& path);
+
+  /// The project's products: its outputs, or the names `auvmag run` uses in out/ beside the
+  /// project file (beside the first log for a dive not saved yet; `project_path` when given).
+  project::Project::Outputs outputs(const QString& project_path = {}) const;
 
   QString autosavePath() const;
   bool hasAutosave() const;
@@ -33,6 +42,8 @@ class ProjectSession : public QObject {
   void autosaveFailed(const QString& message);
 
  private:
+  void writeCurrentProducts(const project::Project& project);
+
   SurveyDocument* document_;
   QTimer timer_;
 };

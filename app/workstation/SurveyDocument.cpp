@@ -206,10 +206,33 @@ void SurveyDocument::setProcessed(std::shared_ptr<const ProcessOutcome> outcome)
   emit processedChanged();
 }
 
-void SurveyDocument::setGrid(std::shared_ptr<const gridding::Grid> grid, const QString& field) {
+void SurveyDocument::setGrid(std::shared_ptr<const gridding::Grid> grid, const QString& field,
+                             const std::string& stamp_sha256) {
   grid_ = std::move(grid);
   grid_field_ = field;
+  grid_stamp_sha256_ = stamp_sha256;
   emit gridChanged();
+}
+
+project::ProjectStamps SurveyDocument::stamps() const {
+  return project::stampProject(toProject(), dive_ ? dive_->digests : project::FileDigests{});
+}
+
+std::vector<project::Step> SurveyDocument::currentSteps() const {
+  using project::Step;
+  const project::ProjectStamps now = stamps();
+  const auto current = [&](Step step, const std::string& stamp) {
+    return !stamp.empty() && stamp == now.of(step).sha256;
+  };
+  std::vector<Step> out;
+  if (calibration_ && current(Step::Calibration, calibration_->stamp_sha256))
+    out.push_back(Step::Calibration);
+  if (processed_ && current(Step::Processing, processed_->stamp_sha256))
+    out.push_back(Step::Processing);
+  if (processed_ && current(Step::Crossovers, processed_->crossovers_stamp_sha256))
+    out.push_back(Step::Crossovers);
+  if (grid_ && current(Step::Grid, grid_stamp_sha256_)) out.push_back(Step::Grid);
+  return out;
 }
 
 }  // namespace auvmag::workstation

@@ -17,6 +17,7 @@
 #include "pipeline/crossovers.hpp"
 #include "pipeline/process.hpp"
 #include "project/project.hpp"
+#include "project/staleness.hpp"
 
 namespace auvmag::workstation {
 
@@ -33,6 +34,8 @@ struct LoadedDive {
   std::shared_ptr<const std::vector<double>> reference_nT;
   std::shared_ptr<const std::vector<double>> residual_raw_nT;  ///< tmi_raw − reference, or null
   calibration::Reference reference = calibration::Reference::Igrf;
+  /// The logs' and format file's SHA-256, hashed once while loading, for the stamps.
+  project::FileDigests digests;
 };
 
 /// The calibration step's outcome (what `auvmag calibrate` computes and exports as
@@ -40,12 +43,16 @@ struct LoadedDive {
 struct CalibrationOutcome : pipeline::CalibrationOutcome {
   std::shared_ptr<const std::vector<double>> tmi_cal_nT;       ///< the final fit on every sample
   std::shared_ptr<const std::vector<double>> residual_cal_nT;  ///< tmi_cal − reference, or null
+  std::string stamp_sha256;  ///< the calibration step's stamp when fitted (staleness.hpp)
 };
 
 /// The processing step's outcome (processed.csv and the levelled raw anomaly) and the
 /// crossover step's on it.
 struct ProcessOutcome : pipeline::ProcessOutcome {
   pipeline::CrossoverOutcome crossovers;  ///< one table per Project::crossovers.fields
+  /// The processing and crossover steps' stamps when computed; empty when made from a
+  /// calibration that was no longer current.
+  std::string stamp_sha256, crossovers_stamp_sha256;
 };
 
 class SurveyDocument : public QObject {
@@ -76,6 +83,8 @@ class SurveyDocument : public QObject {
   void setSettings(const project::Project& settings);
   const QString& projectPath() const { return project_path_; }
   void setProjectPath(const QString& path) { project_path_ = path; }
+  /// The products' paths the saved project file now names (no change to the work itself).
+  void setOutputs(const project::Project::Outputs& outputs) { settings_.outputs = outputs; }
   /// The whole state as a Project (logs, FoMs used and unused, settings).
   project::Project toProject() const;
   /// Takes the settings and FoMs of `project` (the dive is loaded separately). Clears undo.
@@ -90,9 +99,16 @@ class SurveyDocument : public QObject {
   const std::shared_ptr<const CalibrationOutcome>& calibration() const { return calibration_; }
   void setProcessed(std::shared_ptr<const ProcessOutcome> outcome);
   const std::shared_ptr<const ProcessOutcome>& processed() const { return processed_; }
-  void setGrid(std::shared_ptr<const gridding::Grid> grid, const QString& field);
+  /// `stamp_sha256`: the grid step's stamp when computed (empty: not current).
+  void setGrid(std::shared_ptr<const gridding::Grid> grid, const QString& field,
+               const std::string& stamp_sha256 = {});
   const std::shared_ptr<const gridding::Grid>& grid() const { return grid_; }
   const QString& gridField() const { return grid_field_; }
+
+  /// The stamps of toProject() as it is now (the dive's files hashed at load).
+  project::ProjectStamps stamps() const;
+  /// The steps whose result the document holds, made from the settings as they are now.
+  std::vector<project::Step> currentSteps() const;
 
  signals:
   void diveChanged();
@@ -120,6 +136,7 @@ class SurveyDocument : public QObject {
   std::shared_ptr<const ProcessOutcome> processed_;
   std::shared_ptr<const gridding::Grid> grid_;
   QString grid_field_;
+  std::string grid_stamp_sha256_;
 };
 
 }  // namespace auvmag::workstation

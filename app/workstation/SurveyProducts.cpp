@@ -1,10 +1,12 @@
 #include "SurveyProducts.hpp"
 
+#include <filesystem>
 #include <ostream>
 #include <vector>
 
 #include "SurveyDocument.hpp"
 #include "common/atomic_file.hpp"
+#include "crossovers/statistics.hpp"
 #include "export/geopackage.hpp"
 #include "export/geotiff.hpp"
 #include "processing/processed_csv.hpp"
@@ -35,6 +37,50 @@ void writeProcessedCsv(const SurveyDocument& document, const std::string& path) 
 void writeParams(const SurveyDocument& document, const std::string& path) {
   const std::string& text = document.calibration()->params_json_text;
   writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+}
+
+namespace {
+
+void writeCrossovers(const SurveyDocument& document, const project::Project& p) {
+  const pipeline::CrossoverOutcome& outcome = document.processed()->crossovers;
+  if (!p.outputs.crossovers.empty()) {
+    const pipeline::CrossoverTable* table = outcome.find(p.grid.field);
+    crossovers::writeCrossoversCsv(
+        p.outputs.crossovers,
+        table ? table->result
+              : crossovers::findCrossovers(document.processed()->processed.survey, p.grid.field));
+  }
+  if (!p.outputs.crossovers_summary.empty()) {
+    const std::string text = outcome.summariesJsonText();
+    writeFileAtomically(p.outputs.crossovers_summary, [&](std::ostream& out) { out << text; });
+  }
+}
+
+}  // namespace
+
+void writeStepProducts(const SurveyDocument& document, const project::Project& p,
+                       project::Step step) {
+  std::filesystem::create_directories(p.outputs.dir);
+  const auto write = [](const std::string& path,
+                        void (*writer)(const SurveyDocument&, const std::string&),
+                        const SurveyDocument& d) {
+    if (!path.empty()) writer(d, path);
+  };
+  switch (step) {
+    case project::Step::Calibration:
+      write(p.outputs.params, writeParams, document);
+      break;
+    case project::Step::Processing:
+      write(p.outputs.processed, writeProcessedCsv, document);
+      break;
+    case project::Step::Crossovers:
+      writeCrossovers(document, p);
+      break;
+    case project::Step::Grid:
+      write(p.outputs.grid, writeGeoTiff, document);
+      write(p.outputs.geopackage, writeGeoPackage, document);
+      break;
+  }
 }
 
 }  // namespace auvmag::workstation::products

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "project/staleness.hpp"
+
 namespace auvmag::workstation {
 
 class SurveyDocument;
@@ -18,6 +20,12 @@ void writeGeoPackage(const SurveyDocument& document, const std::string& path);
 void writeProcessedCsv(const SurveyDocument& document, const std::string& path);
 /// The calibration's params.json as the fit produced it.
 void writeParams(const SurveyDocument& document, const std::string& path);
+
+/// The products of `step` under the names `project`'s outputs give them (project/run.cpp's
+/// set: params.json; processed.csv; crossovers.csv of the grid's field and
+/// crossovers_summary.json; the GeoTIFF and the GeoPackage), its folder made first.
+void writeStepProducts(const SurveyDocument& document, const project::Project& project,
+                       project::Step step);
 
 }  // namespace products
 }  // namespace auvmag::workstation

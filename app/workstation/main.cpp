@@ -102,15 +102,27 @@ int main(int argc, char** argv) {
   const QStringList arguments = parser.positionalArguments();
   if (window.hasRecoverableAutosave()) {
     // The last session ended without closing the window (a crash or a kill): offer its work.
-    const auto answer = QMessageBox::question(
-        &window, QObject::tr("Recover Unsaved Work"),
-        QObject::tr("The last session ended unexpectedly. Recover its unsaved project?"),
-        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-    if (answer == QMessageBox::Yes) {
-      window.recoverAutosave();
+    auto* box =
+        new QMessageBox(QMessageBox::Question, QObject::tr("Recover Unsaved Work"),
+                        window.recoveryQuestion(), QMessageBox::Yes | QMessageBox::No, &window);
+    box->setDefaultButton(QMessageBox::Yes);
+    const auto answered = [&window, box] {
+      if (box->standardButton(box->clickedButton()) == QMessageBox::Yes)
+        window.recoverAutosave();
+      else
+        QFile::remove(window.autosavePath());
+    };
+    if (arguments.isEmpty()) {
+      box->exec();
+      answered();
+      delete box;
       return app.exec();
     }
-    QFile::remove(window.autosavePath());
+    // The file asked for opens now; the question waits beside it, the autosave kept till then.
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setWindowModality(Qt::NonModal);
+    QObject::connect(box, &QMessageBox::finished, &window, answered);
+    box->show();
   }
   if (arguments.size() == 1 &&
       arguments.front().endsWith(QStringLiteral(".json"), Qt::CaseInsensitive))

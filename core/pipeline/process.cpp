@@ -1,8 +1,20 @@
 #include "pipeline/process.hpp"
 
 #include "common/progress.hpp"
+#include "processing/processed_csv.hpp"
 
 namespace auvmag::pipeline {
+namespace {
+
+std::vector<double> levelledRawAnomaly(const processing::ProcessedSurvey& survey) {
+  const std::vector<double>& raw = survey.field("tmi_raw");
+  const std::vector<double>& igrf = survey.field("igrf_f");
+  std::vector<double> residual(raw.size());
+  for (std::size_t i = 0; i < raw.size(); ++i) residual[i] = raw[i] - igrf[i];
+  return processing::levelByProfile(residual, survey.line, survey.line_names.size());
+}
+
+}  // namespace
 
 ProcessOutcome process(const io::DiveLog& log, const calibration::CalibrationParams& params,
                        const ProcessSettings& settings, const Progress* progress) {
@@ -14,12 +26,21 @@ ProcessOutcome process(const io::DiveLog& log, const calibration::CalibrationPar
     options.base_station = &out.base_station;
   }
   out.processed = processing::processLog(log, params, options, progress);
+  out.anomaly_raw_nT = levelledRawAnomaly(out.processed.survey);
+  return out;
+}
+
+ProcessOutcome reloadProcessed(const std::string& processed_csv, const ProcessSettings& settings) {
+  ProcessOutcome out;
+  if (!settings.base_station.empty())
+    out.base_station = processing::readIaga2002(settings.base_station);
+  out.processed.survey = processing::readProcessedCsv(processed_csv);
   const processing::ProcessedSurvey& survey = out.processed.survey;
-  const std::vector<double>& raw = survey.field("tmi_raw");
-  const std::vector<double>& igrf = survey.field("igrf_f");
-  std::vector<double> residual(raw.size());
-  for (std::size_t i = 0; i < raw.size(); ++i) residual[i] = raw[i] - igrf[i];
-  out.anomaly_raw_nT = processing::levelByProfile(residual, survey.line, survey.line_names.size());
+  processing::ProcessReport& report = out.processed.report;
+  report.samples = survey.size();
+  report.profiles = survey.line_names.size();
+  for (const std::int32_t line : survey.line) report.samples_on_profiles += line >= 0 ? 1 : 0;
+  out.anomaly_raw_nT = levelledRawAnomaly(survey);
   return out;
 }
 

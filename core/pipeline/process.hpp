@@ -5,6 +5,7 @@
 // sets beside the calibrated one. `auvmag process`, `auvmag run`, the report and the
 // workstation's processing job all call process().
 
+#include <string>
 #include <vector>
 
 #include "calibration/params_json.hpp"
@@ -30,5 +31,11 @@ struct ProcessOutcome {
 /// Throws what readIaga2002 and processLog throw; Cancelled on cancel.
 ProcessOutcome process(const io::DiveLog& log, const calibration::CalibrationParams& params,
                        const ProcessSettings& settings, const Progress* progress = nullptr);
+
+/// The outcome of an earlier process() from the processed.csv it wrote (the workstation's
+/// reopened project): the survey, the levelled raw anomaly from its tmi_raw and igrf_f, the
+/// report's sample and profile counts, and the base station of `settings`. Throws what
+/// readProcessedCsv and readIaga2002 throw.
+ProcessOutcome reloadProcessed(const std::string& processed_csv, const ProcessSettings& settings);
 
 }  // namespace auvmag::pipeline

@@ -217,19 +217,33 @@ void readOutputs(const Reader& r, const json& j, const fs::path& base, Project& 
       {"dir", "params", "processed", "crossovers", "crossovers_summary", "grid", "geopackage"});
   p.outputs.dir = resolve(base, r.string(out, "outputs", "dir", "out"));
   const fs::path dir(p.outputs.dir);
-  auto product = [&](const char* key, const char* fallback) {
+  const Project::Outputs standard = standardOutputs("");
+  auto product = [&](const char* key, const std::string& fallback) {
     const std::string name = r.string(out, "outputs", key, fallback);
     return name.empty() ? name : resolve(dir, name);
   };
-  p.outputs.params = product("params", "params.json");
-  p.outputs.processed = product("processed", "processed.csv");
-  p.outputs.crossovers = product("crossovers", "crossovers.csv");
-  p.outputs.crossovers_summary = product("crossovers_summary", "crossovers_summary.json");
-  p.outputs.grid = product("grid", "anomaly.tif");
-  p.outputs.geopackage = product("geopackage", "survey.gpkg");
+  p.outputs.params = product("params", standard.params);
+  p.outputs.processed = product("processed", standard.processed);
+  p.outputs.crossovers = product("crossovers", standard.crossovers);
+  p.outputs.crossovers_summary = product("crossovers_summary", standard.crossovers_summary);
+  p.outputs.grid = product("grid", standard.grid);
+  p.outputs.geopackage = product("geopackage", standard.geopackage);
 }
 
 }  // namespace
+
+Project::Outputs standardOutputs(const std::string& dir) {
+  const auto in = [&](const char* name) {
+    return dir.empty() ? std::string(name) : (fs::path(dir) / name).string();
+  };
+  return {dir,
+          in("params.json"),
+          in("processed.csv"),
+          in("crossovers.csv"),
+          in("crossovers_summary.json"),
+          in("anomaly.tif"),
+          in("survey.gpkg")};
+}
 
 Project readProject(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -45,6 +45,10 @@ struct Project {
   } outputs;
 };
 
+/// The products in `dir` under the names `auvmag run` gives them by default (params.json,
+/// processed.csv, crossovers.csv, crossovers_summary.json, anomaly.tif, survey.gpkg).
+Project::Outputs standardOutputs(const std::string& dir);
+
 /// The files the project reads (the project file, logs, format, base station, targets) and
 /// the products it names, each with its project.json key, for requireDistinctPaths.
 std::vector<NamedPath> projectInputs(const Project& project);

@@ -30,3 +30,10 @@ auvmag_add_test(widgets/translation_fr GUI OWN_MAIN
   LIBS auvmag::workstation_ui auvmag::widgets)
 vtk_module_autoinit(TARGETS test_widgets_translation_fr MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+# Save, close, reopen: the products come back from out/ without running; stale steps named.
+auvmag_add_test(widgets/session_restore GUI OWN_MAIN
+  SOURCES test_session_restore.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+vtk_module_autoinit(TARGETS test_widgets_session_restore MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)

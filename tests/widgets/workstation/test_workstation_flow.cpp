@@ -541,7 +541,8 @@ TEST_CASE("A saved project reopens to the same state; autosave recovers after a 
     cli.start(
         QStringLiteral(AUVMAG_CLI),
         {QStringLiteral("-q"), QStringLiteral("report"), QString::fromStdString(project.string()),
-         QStringLiteral("--out"), QString::fromStdString(cli_pdf.string())});
+         QStringLiteral("--out"), QString::fromStdString(cli_pdf.string()),
+         QStringLiteral("--lang"), QStringLiteral("en")});
     REQUIRE(cli.waitForFinished(120000));
     REQUIRE(cli.exitCode() == 0);
     const auto text = [](const fs::path& pdf) {
