@@ -152,11 +152,6 @@
         <source>Recover Unsaved Work</source>
         <translation>Récupérer le travail non enregistré</translation>
     </message>
-    <message>
-        <location line="+1"/>
-        <source>The last session ended unexpectedly. Recover its unsaved project?</source>
-        <translation>La dernière session s&apos;est terminée de façon inattendue. Récupérer son projet non enregistré&#xa0;?</translation>
-    </message>
 </context>
 <context>
     <name>Report</name>
@@ -1924,6 +1919,79 @@ ajustement propre</translation>
     </message>
 </context>
 <context>
+    <name>auvmag::workstation</name>
+    <message>
+        <location filename="../app/workstation/SessionRestore.cpp" line="+34"/>
+        <source>calibration</source>
+        <translation>étalonnage</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>processing</source>
+        <translation>traitement</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>crossovers</source>
+        <translation>croisements</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>grid</source>
+        <translation>grille</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>fit again</source>
+        <translation>ajuster à nouveau</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>process again</source>
+        <translation>traiter à nouveau</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>grid again</source>
+        <translation>mailler à nouveau</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>no %1 recorded: %2</source>
+        <translation>aucun %1 enregistré : %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 is missing: %2</source>
+        <translation>%1 est absent : %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the dive log changed since %1: %2</source>
+        <translation>le journal de plongée a changé depuis %1 : %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 settings changed since %2: %3</source>
+        <translation>réglages « %1 » modifiés depuis %2 : %3</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 was made from a stale %2: %3</source>
+        <translation>%1 a été produit avec un %2 périmé : %3</translation>
+    </message>
+    <message>
+        <location line="+84"/>
+        <source>Nothing reloaded from %1</source>
+        <translation>Rien rechargé depuis %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reloaded from %1: %2</source>
+        <translation>Rechargé depuis %1 : %2</translation>
+    </message>
+</context>
+<context>
     <name>auvmag::workstation::MainWindow</name>
     <message>
         <location filename="../app/workstation/MainWindow.cpp" line="+32"/>
@@ -2022,7 +2090,7 @@ ajustement propre</translation>
         <translation>Résumé</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowActions.cpp" line="+56"/>
+        <location filename="../app/workstation/MainWindowActions.cpp" line="+58"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
@@ -2053,7 +2121,7 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../app/workstation/MainWindowProject.cpp" line="+47"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="+53"/>
         <source>Open Project</source>
         <translation>Ouvrir un projet</translation>
     </message>
@@ -2113,7 +2181,7 @@ ajustement propre</translation>
         <translation>E&amp;xporter</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+14"/>
         <source>Grid as &amp;GeoTIFF…</source>
         <translation>Grille en &amp;GeoTIFF…</translation>
     </message>
@@ -2123,7 +2191,7 @@ ajustement propre</translation>
         <translation>GeoTIFF (*.tif)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Survey as Geo&amp;Package…</source>
         <translation>Levé en Geo&amp;Package…</translation>
     </message>
@@ -2143,7 +2211,7 @@ ajustement propre</translation>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Calibration &amp;params.json…</source>
         <translation>Étalonnage en params.&amp;json…</translation>
     </message>
@@ -2158,8 +2226,8 @@ ajustement propre</translation>
         <translation>&amp;Rapport qualité client (PDF)…</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <location filename="../app/workstation/MainWindowExports.cpp" line="+66"/>
+        <location line="+4"/>
+        <location filename="../app/workstation/MainWindowExports.cpp" line="+67"/>
         <location line="+11"/>
         <source>Client QA Report</source>
         <translation>Rapport qualité client</translation>
@@ -2190,12 +2258,12 @@ ajustement propre</translation>
         <translation>PNG (*.png)</translation>
     </message>
     <message>
-        <location line="-42"/>
+        <location line="-48"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+57"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
@@ -2331,7 +2399,7 @@ ajustement propre</translation>
         <translation>Part des valeurs écrêtées à chaque extrémité des échelles de couleur</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowJobs.cpp" line="+59"/>
+        <location filename="../app/workstation/MainWindowJobs.cpp" line="+51"/>
         <source>%1 failed</source>
         <translation>Échec&#xa0;: %1</translation>
     </message>
@@ -2371,8 +2439,33 @@ ajustement propre</translation>
         <translation>Fichiers de format (*.json);;Tous les fichiers (*)</translation>
     </message>
     <message>
+        <location line="+68"/>
+        <source>(unreadable)</source>
+        <translation>(illisible)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the unsaved dive %1</source>
+        <translation>la plongée non enregistrée %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The last session ended unexpectedly. Its unsaved work on %1 was autosaved at %2. Recover it?</source>
+        <translation>La dernière session s&apos;est terminée de façon inattendue. Son travail non enregistré sur %1 a été sauvegardé automatiquement le %2. Le récupérer ?</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>The products in %1 are not reloaded: %2</source>
+        <translation>Les produits de %1 ne sont pas rechargés : %2</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Reloading the products</source>
+        <translation>Rechargement des produits</translation>
+    </message>
+    <message>
         <location filename="../app/workstation/MainWindowExports.cpp" line="-11"/>
-        <location filename="../app/workstation/MainWindowProject.cpp" line="+17"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="-113"/>
         <source>The project could not be read.</source>
         <translation>Le projet n&apos;a pas pu être lu.</translation>
     </message>
@@ -2382,7 +2475,7 @@ ajustement propre</translation>
         <translation>Chargement de %1</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+50"/>
         <source>Loaded %1</source>
         <translation>Chargé&#xa0;: %1</translation>
     </message>
@@ -2420,7 +2513,7 @@ ajustement propre</translation>
         <translation>Échec de l&apos;enregistrement automatique&#xa0;: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/workstation/MainWindowProject.cpp" line="+48"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="+112"/>
         <source>%n target(s) from %1</source>
         <translation>
             <numerusform>%n cible depuis %1</numerusform>
@@ -2438,7 +2531,7 @@ ajustement propre</translation>
         <translation>Les cibles n&apos;ont pas pu être lues.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowJobs.cpp" line="+12"/>
+        <location filename="../app/workstation/MainWindowJobs.cpp" line="+13"/>
         <source>Detecting FoMs</source>
         <translation>Détection des FoM</translation>
     </message>
@@ -2461,12 +2554,12 @@ ajustement propre</translation>
         <translation>Cochez au moins une FoM à ajuster</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Fitting the calibration</source>
         <translation>Ajustement de l&apos;étalonnage</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+9"/>
         <source>Calibrated (quality %1): STD of F − reference on FoM 1 %2 → %3 nT</source>
         <translation>Calibré (qualité %1) : écart-type de F − référence sur la FoM 1 %2 → %3 nT</translation>
     </message>
@@ -2476,12 +2569,12 @@ ajustement propre</translation>
         <translation>Ajustez d&apos;abord l&apos;étalonnage</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+12"/>
         <source>Processing the survey</source>
         <translation>Traitement du levé</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+16"/>
         <source>Processed: %1 profiles</source>
         <translation>Traité&#xa0;: %1 profils</translation>
     </message>
@@ -2491,7 +2584,7 @@ ajustement propre</translation>
         <translation>Traitez d&apos;abord le levé</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+10"/>
         <source>Gridding %1</source>
         <translation>Maillage de %1</translation>
     </message>
@@ -2512,12 +2605,12 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="-6"/>
-        <location line="+73"/>
+        <location line="+88"/>
         <source>Wrote %1</source>
         <translation>Écrit&#xa0;: %1</translation>
     </message>
     <message>
-        <location line="-61"/>
+        <location line="-76"/>
         <source>Export GeoPackage</source>
         <translation>Exporter en GeoPackage</translation>
     </message>
@@ -2547,7 +2640,12 @@ ajustement propre</translation>
         <translation>L&apos;étalonnage n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+41"/>
+        <source>Wrote %1 and, running the chain, %2 in %3</source>
+        <translation>Écrit : %1 et, par la chaîne de traitement, %2 dans %3</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>Export Image</source>
         <translation>Exporter l&apos;image</translation>
     </message>
@@ -2596,7 +2694,7 @@ ajustement propre</translation>
         <translation>nT</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowExports.cpp" line="-38"/>
+        <location filename="../app/workstation/MainWindowExports.cpp" line="-53"/>
         <source>Save the project first: the report is of the saved project</source>
         <translation>Enregistrez d&apos;abord le projet : le rapport porte sur le projet enregistré</translation>
     </message>
