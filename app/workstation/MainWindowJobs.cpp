@@ -133,7 +133,9 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format,
                                 .arg(displayNames(paths)),
             8000);
         emit logLoaded();
-        if (project) restoreSession();
+        // Queued: this runs inside the load job's signal, and a new job replaces that one.
+        if (project)
+          QMetaObject::invokeMethod(this, &MainWindow::restoreSession, Qt::QueuedConnection);
       });
 }
 

@@ -37,3 +37,9 @@ auvmag_add_test(widgets/session_restore GUI OWN_MAIN
   LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
 vtk_module_autoinit(TARGETS test_widgets_session_restore MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+auvmag_add_benchmark(session_restore GUI
+  SOURCES bench_session_restore.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+vtk_module_autoinit(TARGETS bench_session_restore MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
