@@ -41,5 +41,7 @@ vtk_module_autoinit(TARGETS test_widgets_session_restore MODULES
 auvmag_add_benchmark(session_restore GUI
   SOURCES bench_session_restore.cpp
   LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+target_compile_definitions(bench_session_restore PRIVATE AUVMAG_CLI="$<TARGET_FILE:auvmag>")
+add_dependencies(bench_session_restore auvmag)
 vtk_module_autoinit(TARGETS bench_session_restore MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)

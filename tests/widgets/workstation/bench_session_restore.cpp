@@ -7,6 +7,7 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QProcess>
 #include <QSignalSpy>
 #include <QTest>
 #include <filesystem>
@@ -20,7 +21,6 @@
 #include "map/TrackMapView.hpp"
 #include "plots/TimeSeriesView.hpp"
 #include "project/project.hpp"
-#include "project/run.hpp"
 #include "workstation_testing.hpp"
 
 namespace fs = std::filesystem;
@@ -55,14 +55,19 @@ const fs::path& dayProject() {
       if (found.empty()) throw std::runtime_error("no manoeuvre in the day-long dive");
       p.calibration.foms = {found.front().interval};
       auvmag::project::writeProject(p, path.string());
-      auvmag::project::runProject(auvmag::project::readProject(path.string()));
+      // In its own process, so that the window's memory is measured alone.
+      QProcess run;
+      run.start(QStringLiteral(AUVMAG_CLI), {QStringLiteral("-q"), QStringLiteral("run"),
+                                             QString::fromStdString(path.string())});
+      if (!run.waitForFinished(-1) || run.exitCode() != 0)
+        throw std::runtime_error("auvmag run failed: " + run.readAllStandardError().toStdString());
     }
     return path;
   }();
   return project;
 }
 
-std::unique_ptr<MainWindow> reopen(double& seconds) {
+std::unique_ptr<MainWindow> reopen(double& seconds, double* load_s = nullptr) {
   auto window = std::make_unique<MainWindow>();
   window->setInteractive(false);
   window->resize(1600, 1000);
@@ -72,6 +77,9 @@ std::unique_ptr<MainWindow> reopen(double& seconds) {
   QSignalSpy restored(window.get(), &MainWindow::productsRestored);
   QElapsedTimer clock;
   clock.start();
+  QObject::connect(window.get(), &MainWindow::logLoaded, window.get(), [&clock, load_s] {
+    if (load_s) *load_s = clock.nsecsElapsed() * 1e-9;
+  });
   window->openProject(QString::fromStdString(dayProject().string()));
   if (!restored.wait(300000)) throw std::runtime_error("the products were never reloaded");
   window->timeSeries()->repaint();
@@ -84,9 +92,11 @@ std::unique_ptr<MainWindow> reopen(double& seconds) {
 void BM_ReopenDayProject(benchmark::State& state) {
   dayProject();
   for (auto _ : state) {
-    double seconds = 0;
-    auto window = reopen(seconds);
+    double seconds = 0, load_s = 0;
+    auto window = reopen(seconds, &load_s);
     state.SetIterationTime(seconds);
+    state.counters["log_loaded_s"] = load_s;
+    state.counters["products_back_s"] = seconds - load_s;
     state.counters["rss_MB"] = statusMB("VmRSS");
     state.counters["peak_MB"] = statusMB("VmHWM");
     state.counters["samples"] = window->document()->processed()->processed.survey.size();

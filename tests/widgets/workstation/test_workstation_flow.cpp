@@ -536,6 +536,9 @@ TEST_CASE("A saved project reopens to the same state; autosave recovers after a 
     QSignalSpy reported(&window, &MainWindow::reportFinished);
     REQUIRE(window.writeReport(QString::fromStdString(gui_pdf.string())));
     REQUIRE(reported.wait(120000));
+    // The chain rewrote the saved project's six products and run.json: the window says which.
+    CHECK(window.reportFiles().size() == 8);
+    CHECK(window.reportFiles().back() == QString::fromStdString(gui_pdf.string()));
     const fs::path cli_pdf = sim.dir / "session" / "cli_report.pdf";
     QProcess cli;
     cli.start(
