@@ -15,8 +15,10 @@
 #include "pipeline/crossovers.hpp"
 #include "pipeline/grid.hpp"
 #include "pipeline/process.hpp"
+#include "processing/processed_csv.hpp"
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
+#include "test_output.hpp"
 
 using namespace auvmag;
 
@@ -170,6 +172,28 @@ TEST_CASE("process step: the raw anomaly is tmi_raw - igrf_f less its profile's 
   }
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.line[i] < 0) REQUIRE(std::isnan(out.anomaly_raw_nT[i]));
+  }
+}
+
+TEST_CASE("process step: reloaded from its processed.csv, the same survey and raw anomaly") {
+  const io::DiveLog& log = nemosens().log;
+  const pipeline::CalibrationOutcome cal = pipeline::calibrate(log, onTruthFom());
+  const pipeline::ProcessOutcome out = pipeline::process(log, cal.params, {});
+  const std::string csv =
+      (auvmag::testing::freshOutputDir("pipeline_reload") / "processed.csv").string();
+  processing::writeProcessedCsv(csv, out.processed.survey);
+  const pipeline::ProcessOutcome back = pipeline::reloadProcessed(csv, {});
+  REQUIRE(back.processed.survey.size() == out.processed.survey.size());
+  REQUIRE(back.processed.report.samples == out.processed.report.samples);
+  REQUIRE(back.processed.report.profiles == out.processed.report.profiles);
+  REQUIRE(back.processed.report.samples_on_profiles == out.processed.report.samples_on_profiles);
+  REQUIRE(back.processed.survey.line == out.processed.survey.line);
+  REQUIRE(back.anomaly_raw_nT.size() == out.anomaly_raw_nT.size());
+  for (std::size_t i = 0; i < out.anomaly_raw_nT.size(); ++i) {
+    const double a = back.anomaly_raw_nT[i], b = out.anomaly_raw_nT[i];
+    REQUIRE(std::isnan(a) == std::isnan(b));
+    // processed.csv keeps 3 decimals: tmi_raw and igrf_f each within 0.5e-3, the median 1e-3.
+    if (!std::isnan(b)) REQUIRE(a == Approx(b).margin(2e-3));
   }
 }
 
