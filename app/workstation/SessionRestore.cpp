@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QStringList>
 #include <fstream>
+#include <future>
 #include <sstream>
 
 #include "common/progress.hpp"
@@ -114,27 +115,34 @@ RestoredProducts restoreProducts(const LoadedDive& dive, const project::Project&
   const auto current = [&](Step step) { return status[static_cast<std::size_t>(step)].current(); };
   RestoredProducts out;
   if (!current(Step::Calibration)) return out;
-  out.calibration =
-      fitCalibrationOutcome(dive, project, project.calibration.foms,
-                            stamps.of(Step::Calibration).sha256, stageProgress(&progress, 0, 0.2));
+  // The refit (the FoMs' samples only) on the second core while processed.csv is read; it
+  // reports nothing but stops on Cancel.
+  const Progress quiet([&progress](double, const std::string&) { progress.checkCancelled(); });
+  auto fit = std::async(std::launch::async, [&] {
+    return fitCalibrationOutcome(dive, project, project.calibration.foms,
+                                 stamps.of(Step::Calibration).sha256, quiet);
+  });
+  if (current(Step::Processing)) {
+    progress.update(0.05, "reading processed.csv");
+    out.processed = std::make_shared<ProcessOutcome>();
+    static_cast<pipeline::ProcessOutcome&>(*out.processed) =
+        pipeline::reloadProcessed(project.outputs.processed, project.processing);
+    out.processed->stamp_sha256 = stamps.of(Step::Processing).sha256;
+    const Progress crossovers = stageProgress(&progress, 0.6, 0.8);
+    out.processed->crossovers = pipeline::analyseCrossovers(out.processed->processed.survey,
+                                                            project.crossovers, &crossovers);
+    // Computed now from the settings as they are: current whatever run.json said of them.
+    out.processed->crossovers_stamp_sha256 = stamps.of(Step::Crossovers).sha256;
+    if (current(Step::Grid) && !project.outputs.grid.empty()) {
+      progress.update(0.8, "reading the grid");
+      out.grid = std::make_shared<gridding::Grid>(exporting::readGeoTiff(project.outputs.grid));
+    }
+  }
+  out.calibration = fit.get();
   // Processing used what the file holds; so do the reloaded products.
   out.calibration->params_json_text = readText(project.outputs.params);
   out.calibration->params =
       calibration::parseParamsJson(out.calibration->params_json_text, project.outputs.params);
-  if (!current(Step::Processing)) return out;
-  progress.update(0.2, "reading processed.csv");
-  out.processed = std::make_shared<ProcessOutcome>();
-  static_cast<pipeline::ProcessOutcome&>(*out.processed) =
-      pipeline::reloadProcessed(project.outputs.processed, project.processing);
-  out.processed->stamp_sha256 = stamps.of(Step::Processing).sha256;
-  const Progress crossovers = stageProgress(&progress, 0.6, 0.8);
-  out.processed->crossovers =
-      pipeline::analyseCrossovers(out.processed->processed.survey, project.crossovers, &crossovers);
-  // Computed now from the settings as they are: current whatever run.json said of them.
-  out.processed->crossovers_stamp_sha256 = stamps.of(Step::Crossovers).sha256;
-  if (!current(Step::Grid) || project.outputs.grid.empty()) return out;
-  progress.update(0.8, "reading the grid");
-  out.grid = std::make_shared<gridding::Grid>(exporting::readGeoTiff(project.outputs.grid));
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include <fstream>
 
 #include "MainWindow.hpp"
+#include "ProjectSession.hpp"
 #include "project/project.hpp"
 #include "project/staleness.hpp"
 #include "simulation/presets.hpp"
@@ -102,6 +103,11 @@ TEST_CASE("A reopened project shows the same products as before closing, without
     });
     const auto& fom = dive.truth.foms.front();
     REQUIRE(window.document()->addFoms({{fom.start_s, fom.end_s}}, QStringLiteral("picked")));
+    // The export dialogs propose out/ beside the log, under `auvmag run`'s names.
+    const auto* session = window.findChild<auvmag::workstation::ProjectSession*>();
+    REQUIRE(session);
+    CHECK(session->outputs().grid == (dir / "dive" / "out" / "anomaly.tif").string());
+    CHECK(session->outputs().processed == (dir / "dive" / "out" / "processed.csv").string());
     // The recovery question names whose work the autosave holds.
     window.autosaveNow();
     CHECK(window.recoveryQuestion().contains(QStringLiteral("the unsaved dive log.csv")));
@@ -114,6 +120,8 @@ TEST_CASE("A reopened project shows the same products as before closing, without
     for (const char* f : {"params.json", "processed.csv", "crossovers.csv",
                           "crossovers_summary.json", "anomaly.tif", "survey.gpkg", "run.json"})
       CHECK(fs::exists(dir / "out" / f));
+    // Once saved, beside the project.
+    CHECK(session->outputs().params == (dir / "out" / "params.json").string());
     processed_written = fs::last_write_time(dir / "out" / "processed.csv");
     // A second save finds the same products there and rewrites none of them.
     REQUIRE(window.saveProject(QString::fromStdString(project.string())));
