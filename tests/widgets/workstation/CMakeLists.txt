@@ -30,3 +30,18 @@ auvmag_add_test(widgets/translation_fr GUI OWN_MAIN
   LIBS auvmag::workstation_ui auvmag::widgets)
 vtk_module_autoinit(TARGETS test_widgets_translation_fr MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+# Save, close, reopen: the products come back from out/ without running; stale steps named.
+auvmag_add_test(widgets/session_restore GUI OWN_MAIN
+  SOURCES test_session_restore.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+vtk_module_autoinit(TARGETS test_widgets_session_restore MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+auvmag_add_benchmark(session_restore GUI
+  SOURCES bench_session_restore.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+target_compile_definitions(bench_session_restore PRIVATE AUVMAG_CLI="$<TARGET_FILE:auvmag>")
+add_dependencies(bench_session_restore auvmag)
+vtk_module_autoinit(TARGETS bench_session_restore MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)

@@ -536,12 +536,16 @@ TEST_CASE("A saved project reopens to the same state; autosave recovers after a 
     QSignalSpy reported(&window, &MainWindow::reportFinished);
     REQUIRE(window.writeReport(QString::fromStdString(gui_pdf.string())));
     REQUIRE(reported.wait(120000));
+    // The chain rewrote the saved project's six products and run.json: the window says which.
+    CHECK(window.reportFiles().size() == 8);
+    CHECK(window.reportFiles().back() == QString::fromStdString(gui_pdf.string()));
     const fs::path cli_pdf = sim.dir / "session" / "cli_report.pdf";
     QProcess cli;
     cli.start(
         QStringLiteral(AUVMAG_CLI),
         {QStringLiteral("-q"), QStringLiteral("report"), QString::fromStdString(project.string()),
-         QStringLiteral("--out"), QString::fromStdString(cli_pdf.string())});
+         QStringLiteral("--out"), QString::fromStdString(cli_pdf.string()),
+         QStringLiteral("--lang"), QStringLiteral("en")});
     REQUIRE(cli.waitForFinished(120000));
     REQUIRE(cli.exitCode() == 0);
     const auto text = [](const fs::path& pdf) {
@@ -552,8 +556,13 @@ TEST_CASE("A saved project reopens to the same state; autosave recovers after a 
       REQUIRE(to_text.waitForFinished(60000));
       QStringList lines =
           QString::fromUtf8(to_text.readAllStandardOutput()).split(QLatin1Char('\n'));
-      lines.removeIf(
-          [](const QString& l) { return l.contains(QStringLiteral("Report generated")); });
+      // The time of each run: params.json holds the solver's wall time, the GeoPackage its
+      // write time, so their SHA-256 differ from run to run.
+      lines.removeIf([](const QString& l) {
+        return l.contains(QStringLiteral("Report generated")) ||
+               l.startsWith(QStringLiteral("params.json ")) ||
+               l.startsWith(QStringLiteral("survey.gpkg "));
+      });
       return lines;
     };
     const QStringList gui_text = text(gui_pdf), cli_text = text(cli_pdf);
