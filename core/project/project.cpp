@@ -1,8 +1,11 @@
 #include "project/project.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -139,10 +142,67 @@ std::vector<calibration::TimeInterval> readIntervals(const Reader& r, const json
   return out;
 }
 
+constexpr int kMaxFomId = 1000000;
+
+// Two intervals as project.json writes them: to the millisecond.
+bool sameInterval(const calibration::TimeInterval& a, const calibration::TimeInterval& b) {
+  return std::abs(a.start_s - b.start_s) < 5e-4 && std::abs(a.end_s - b.end_s) < 5e-4;
+}
+
+// FoMs without a number (0 in `ids`) are numbered on from the highest, in time order.
+void numberOn(const std::vector<calibration::TimeInterval>& all, std::vector<int>& ids) {
+  std::vector<std::size_t> order(all.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return all[a].start_s < all[b].start_s; });
+  int next = 1 + std::max(0, ids.empty() ? 0 : *std::max_element(ids.begin(), ids.end()));
+  for (std::size_t k : order)
+    if (ids[k] == 0) ids[k] = next++;
+}
+
+// calibration.fom_ids numbers the listed FoMs. A FoM it does not name (every FoM of a file
+// written before the key existed) is numbered on from the highest, in time order: an old
+// project shows the numbers the workstation always gave it, 1, 2, … by start time.
+void readFomIds(const Reader& r, const json& cal, Project& p) {
+  std::vector<calibration::TimeInterval> all = p.calibration.foms;
+  all.insert(all.end(), p.unused_foms.begin(), p.unused_foms.end());
+  std::vector<int> ids(all.size(), 0);
+  std::set<int> taken;
+  const std::string key = "calibration.fom_ids";
+  if (cal.contains("fom_ids")) {
+    const json& given = cal["fom_ids"];
+    if (!given.is_object()) r.bad(key, "expected an object of \"START/END\": FoM number");
+    for (const auto& item : given.items()) {
+      const std::string quoted = "\"" + item.key() + "\"";
+      calibration::TimeInterval interval;
+      try {
+        interval = calibration::parseInterval(item.key());
+      } catch (const Error& e) {
+        r.bad(key, e.what());
+      }
+      const json& v = item.value();
+      if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > kMaxFomId)
+        r.bad(key, quoted + ": expected a whole number from 1 to " + std::to_string(kMaxFomId));
+      const int id = v.get<int>();
+      if (!taken.insert(id).second)
+        r.bad(key, "FoM number " + std::to_string(id) + " is given twice");
+      std::size_t k = 0;
+      while (k < all.size() && (ids[k] != 0 || !sameInterval(all[k], interval))) ++k;
+      if (k == all.size())
+        r.bad(key, quoted + " is not one of calibration.foms or calibration.unused_foms");
+      ids[k] = id;
+    }
+  }
+  numberOn(all, ids);
+  const auto used_end = ids.begin() + static_cast<std::ptrdiff_t>(p.calibration.foms.size());
+  p.fom_ids.assign(ids.begin(), used_end);
+  p.unused_fom_ids.assign(used_end, ids.end());
+}
+
 void readCalibration(const Reader& r, const json& j, Project& p) {
   const json& cal = section(j, "calibration");
   r.onlyKeys(cal, "calibration",
-             {"foms", "unused_foms", "reference", "loss", "huber_nT", "strategy",
+             {"foms", "unused_foms", "fom_ids", "reference", "loss", "huber_nT", "strategy",
               "offset_limit_factor", "poor_noise_factor", "accept_failed"});
   p.unused_foms = readIntervals(r, cal, "unused_foms");
   if (cal.contains("foms") && cal["foms"].is_string()) {
@@ -153,6 +213,7 @@ void readCalibration(const Reader& r, const json& j, Project& p) {
   } else {
     p.calibration.foms = readIntervals(r, cal, "foms");
   }
+  readFomIds(r, cal, p);
   const std::string reference = r.string(cal, "calibration", "reference", "igrf");
   if (reference != "igrf" && reference != "column") {
     r.bad("calibration.reference", "expected \"igrf\" or \"column\"");
@@ -312,6 +373,21 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
     cal["unused_foms"] = ordered::array();
     for (const auto& f : p.unused_foms)
       cal["unused_foms"].push_back(calibration::formatInterval(f));
+  }
+  std::vector<calibration::TimeInterval> all = p.calibration.foms;
+  all.insert(all.end(), p.unused_foms.begin(), p.unused_foms.end());
+  std::vector<int> ids(all.size(), 0);
+  if (p.fom_ids.size() == p.calibration.foms.size() &&
+      p.unused_fom_ids.size() == p.unused_foms.size()) {
+    std::copy(p.fom_ids.begin(), p.fom_ids.end(), ids.begin());
+    std::copy(p.unused_fom_ids.begin(), p.unused_fom_ids.end(),
+              ids.begin() + static_cast<std::ptrdiff_t>(p.fom_ids.size()));
+  }
+  numberOn(all, ids);
+  if (!all.empty()) {
+    cal["fom_ids"] = ordered::object();
+    for (std::size_t k = 0; k < all.size(); ++k)
+      cal["fom_ids"][calibration::formatInterval(all[k])] = ids[k];
   }
   cal["reference"] = p.calibration.reference == calibration::Reference::Column ? "column" : "igrf";
   cal["loss"] = p.calibration.fit.loss == calibration::RobustLoss::Huber ? "huber" : "none";

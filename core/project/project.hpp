@@ -30,6 +30,11 @@ struct Project {
   /// Manoeuvres the analyst marked but left out of the calibration (the workstation keeps them
   /// so a reopened project shows the same candidates); `auvmag run` ignores them.
   std::vector<calibration::TimeInterval> unused_foms;
+  /// Each FoM's number ("FoM 3"), parallel to calibration.foms and unused_foms: given when the
+  /// FoM is made and never changed, so deleting one does not rename the others. readProject
+  /// fills both (calibration.fom_ids); lists that do not match the FoMs are numbered 1, 2, …
+  /// in time order when written.
+  std::vector<int> fom_ids, unused_fom_ids;
   pipeline::ProcessSettings processing;
   pipeline::CrossoverSettings crossovers;
   pipeline::GridSettings grid;  ///< grid.options.max_distance_m 0 = 3 × cell

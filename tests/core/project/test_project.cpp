@@ -139,6 +139,57 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   CHECK(auvmag::project::projectJsonText(q, path.string()) == text);
 }
 
+TEST_CASE("project files: FoM numbers are kept, old files numbered by start time") {
+  const fs::path dir = auvmag::testing::freshOutputDir("project_fom_ids");
+  const std::string a = "2024-05-01T09:00:00.000Z/2024-05-01T09:02:00.000Z";
+  const std::string b = "2024-05-01T10:00:00.000Z/2024-05-01T10:01:00.000Z";
+  const std::string c = "2024-05-01T11:00:00.000Z/2024-05-01T11:03:00.000Z";
+  // Written before fom_ids existed: numbered 1, 2, 3 by start time across used and unused.
+  const std::string old_file = "{\"logs\": [\"a.csv\"], \"calibration\": {\"foms\": [\"" + c +
+                               "\", \"" + a + "\"], \"unused_foms\": [\"" + b + "\"]}}";
+  const auto old_project = readProject(writeText(dir, old_file).string());
+  CHECK(old_project.fom_ids == std::vector<int>{3, 1});
+  CHECK(old_project.unused_fom_ids == std::vector<int>{2});
+
+  // FoM 2 was deleted, FoM 5 added: the numbers survive a save and a read.
+  auvmag::project::Project p = old_project;
+  p.calibration.foms = {auvmag::calibration::parseInterval(a),
+                        auvmag::calibration::parseInterval(c)};
+  p.fom_ids = {1, 5};
+  p.unused_foms = {auvmag::calibration::parseInterval(b)};
+  p.unused_fom_ids = {3};
+  const fs::path saved = dir / "saved.json";
+  auvmag::project::writeProject(p, saved.string());
+  CHECK_THAT(slurp(saved), Catch::Contains("\"" + c + "\": 5"));
+  const auto q = readProject(saved.string());
+  CHECK(q.fom_ids == std::vector<int>{1, 5});
+  CHECK(q.unused_fom_ids == std::vector<int>{3});
+
+  // A FoM the key does not name is numbered after the highest.
+  const auto partial =
+      readProject(writeText(dir, "{\"logs\": [\"a.csv\"], \"calibration\": {\"foms\": [\"" + a +
+                                     "\", \"" + b + "\"], \"fom_ids\": {\"" + b + "\": 7}}}")
+                      .string());
+  CHECK(partial.fom_ids == std::vector<int>{8, 7});
+
+  auto message = [&](const std::string& ids) {
+    try {
+      readProject(writeText(dir, "{\"logs\": [\"a.csv\"], \"calibration\": {\"foms\": [\"" + a +
+                                     "\", \"" + b + "\"], \"fom_ids\": " + ids + "}}")
+                      .string());
+    } catch (const auvmag::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(message("{\"" + a + "\": 2, \"" + b + "\": 2}"),
+             Catch::Contains("key \"calibration.fom_ids\": FoM number 2 is given twice"));
+  CHECK_THAT(message("{\"" + c + "\": 1}"),
+             Catch::Contains("is not one of calibration.foms or calibration.unused_foms"));
+  CHECK_THAT(message("{\"" + a + "\": 0}"), Catch::Contains("expected a whole number from 1"));
+  CHECK_THAT(message("[1, 2]"), Catch::Contains("expected an object"));
+}
+
 TEST_CASE("project files: mistakes are named with their key, line and column") {
   const fs::path dir = auvmag::testing::freshOutputDir("project_bad");
   auto message = [&](const std::string& text) {
