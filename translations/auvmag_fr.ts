@@ -1719,7 +1719,7 @@ ajustement propre</translation>
     <message>
         <location line="+3"/>
         <source>Find the profiles from the track (ignore the log&apos;s line column)</source>
-        <translation>Déterminer les profils à partir de la trajectoire (ignorer la colonne line du journal)</translation>
+        <translation>Profils d&apos;après la trajectoire (sans la colonne line)</translation>
     </message>
     <message>
         <location line="+1"/>

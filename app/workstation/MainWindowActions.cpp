@@ -227,6 +227,13 @@ void MainWindow::createToolBar() {
   tools->setObjectName(QStringLiteral("mainToolBar"));
   tools->setMovable(false);
   tools->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  // Short words on the buttons, the full names in the menus and tooltips: one row holds every
+  // control at 1600 px in French too, with room to spare.
+  const std::pair<QAction*, QString> buttons[] = {
+      {actions_.open, tr("Open")}, {actions_.save, tr("Save")},       {actions_.undo, tr("Undo")},
+      {actions_.redo, tr("Redo")}, {actions_.detect, tr("Detect")},   {actions_.lasso, tr("Lasso")},
+      {actions_.fit, tr("Fit")},   {actions_.process, tr("Process")}, {actions_.grid, tr("Grid")}};
+  for (const auto& [action, word] : buttons) action->setIconText(word);
   for (QAction* a : {actions_.open, actions_.save}) tools->addAction(a);
   tools->addSeparator();
   for (QAction* a : {actions_.undo, actions_.redo}) tools->addAction(a);

@@ -10,6 +10,7 @@
 #include "MainWindowShared.hpp"
 #include "calibration/CalibrationResultWidget.hpp"
 #include "calibration/FomListWidget.hpp"
+#include "calibration/FomQualityWidget.hpp"
 #include "common/error.hpp"
 #include "crossovers/CrossoverReviewWidget.hpp"
 #include "map/TrackMapView.hpp"
@@ -92,14 +93,20 @@ void MainWindow::showDive() {
 void MainWindow::showFoms() {
   const auto& foms = document_->foms();
   fom_list_->setFoms(foms);
+  // The detail follows the list's selection, which setFoms keeps on the same FoM or moves to
+  // its neighbour when it was removed: never a FoM no longer listed.
   const int current = fom_list_->currentFom();
+  if (current < 0 || !foms[static_cast<std::size_t>(current)].has_quality)
+    fom_quality_->clear();
+  else
+    fom_quality_->setQuality(foms[static_cast<std::size_t>(current)].quality);
   std::vector<widgets::TimeSeriesView::Interval> bands;
   for (std::size_t i = 0; i < foms.size(); ++i) {
     widgets::TimeSeriesView::Interval band;
     band.start_s = foms[i].interval.start_s;
     band.end_s = foms[i].interval.end_s;
     band.colour = foms[i].used ? QColor(46, 160, 67, 60) : QColor(128, 128, 128, 50);
-    band.label = tr("FoM %1").arg(i + 1);
+    band.label = tr("FoM %1").arg(foms[i].id);
     band.selected = static_cast<int>(i) == current;
     bands.push_back(band);
   }
@@ -118,7 +125,7 @@ void MainWindow::showCalibration() {
     updateActions();
     return;
   }
-  calibration_view_->setResult(cal->result, cal->foms, cal->reference);
+  calibration_view_->setResult(cal->result, cal->foms, cal->reference, cal->fom_ids);
   const Series time(dive, &dive->log.time_s);
   if (series_tmi_cal_ < 0) {
     series_tmi_cal_ = series_->addSeries(panel_total_, tr("calibrated TMI"), time, cal->tmi_cal_nT,

@@ -152,11 +152,16 @@ void MainWindow::detectFoms() {
         for (const FomEntry& f : document_->foms()) listed.push_back(f.interval);
         // A candidate overlapping a listed FoM is that FoM again, or part of it.
         for (const auto& q : *found) {
-          if (!calibration::overlapsAny(q.interval, listed)) intervals.push_back(q.interval);
+          if (calibration::overlapsAny(q.interval, listed)) continue;
+          intervals.push_back(q.interval);
+          listed.push_back(q.interval);
         }
-        if (!intervals.empty()) document_->addFoms(intervals, tr("detected"));
-        statusBar()->showMessage(
-            tr("%n FoM candidate(s) found", nullptr, static_cast<int>(found->size())), 8000);
+        if (!intervals.empty()) document_->addFoms(intervals, widgets::FomOrigin::Detected);
+        QString message = tr("%n FoM candidate(s) found", nullptr, static_cast<int>(found->size()));
+        const int overlapping = static_cast<int>(found->size() - intervals.size());
+        if (overlapping > 0)
+          message += tr("; %n overlapping a listed FoM left out", nullptr, overlapping);
+        statusBar()->showMessage(message, 8000);
         emit fomsDetected(static_cast<int>(intervals.size()));
       });
 }
@@ -164,12 +169,16 @@ void MainWindow::detectFoms() {
 void MainWindow::fitCalibration() {
   const auto dive = document_->dive();
   const auto intervals = document_->usedFoms();
+  std::vector<int> ids;
+  for (const FomEntry& f : document_->foms())
+    if (f.used) ids.push_back(f.id);
   if (!dive || intervals.empty()) {
     statusBar()->showMessage(tr("Tick at least one FoM to fit"), 5000);
     return;
   }
   const project::Project settings = document_->settings();
   auto outcome = std::make_shared<CalibrationOutcome>();
+  outcome->fom_ids = ids;
   startJob(
       tr("Fitting the calibration"),
       [dive, intervals, settings, outcome](const Progress& progress) {
@@ -190,8 +199,9 @@ void MainWindow::fitCalibration() {
         const auto& stats = outcome->result.final_stats;
         if (!stats.empty()) {
           statusBar()->showMessage(
-              tr("Calibrated (quality %1): STD of F − reference on FoM 1 %2 → %3 nT")
+              tr("Calibrated (quality %1): STD of F − reference on FoM %2 %3 → %4 nT")
                   .arg(widgets::verdictWord(outcome->result.final_fit.quality.verdict))
+                  .arg(outcome->fom_ids.front())
                   .arg(stats.front().std_raw_nT, 0, 'f', 2)
                   .arg(stats.front().std_cal_nT, 0, 'f', 2),
               10000);

@@ -1,6 +1,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QScrollArea>
@@ -23,6 +24,33 @@
 #include "summary/LogSummaryWidget.hpp"
 
 namespace auvmag::workstation {
+namespace {
+
+// QScrollArea caps its size hint at 24 lines: this one asks for all of its sheet, so the dock
+// shows the sheet whole whenever the screen has the room, and scrolls only when it has not.
+class WholeSheetScrollArea : public QScrollArea {
+ public:
+  using QScrollArea::QScrollArea;
+  QSize sizeHint() const override {
+    const QWidget* sheet = widget();
+    if (!sheet) return QScrollArea::sizeHint();
+    // At the width it has: the sheet's wrapped labels make it taller when narrower.
+    const int width = std::max(viewport()->width(), sheet->minimumSizeHint().width());
+    const int height =
+        sheet->hasHeightForWidth() ? sheet->heightForWidth(width) : sheet->sizeHint().height();
+    const int frame = 2 * frameWidth();
+    return {width + frame, height + frame};
+  }
+
+ protected:
+  // The sheet's size follows its text; QScrollArea does not pass that on to the dock.
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (watched == widget() && event->type() == QEvent::LayoutRequest) updateGeometry();
+    return QScrollArea::eventFilter(watched, event);
+  }
+};
+
+}  // namespace
 
 void MainWindow::createViews() {
   series_ = new widgets::TimeSeriesView(this);
@@ -78,6 +106,7 @@ void MainWindow::createDocks() {
   // FoMs: the list, the quality of the selected one, and the fit controls.
   auto* foms = new QWidget(this);
   auto* foms_layout = new QVBoxLayout(foms);
+  foms_layout->setContentsMargins(4, 4, 4, 4);
   fom_list_ = new widgets::FomListWidget(foms);
   fom_quality_ = new widgets::FomQualityWidget(foms);
   auto* hint =
@@ -91,14 +120,17 @@ void MainWindow::createDocks() {
   fit_row->addWidget(new QLabel(tr("Solution:"), foms));
   fit_row->addWidget(strategy_combo_, 1);
   foms_layout->addWidget(hint);
-  foms_layout->addWidget(fom_list_, 2);
+  foms_layout->addWidget(fom_list_, 1);
   foms_layout->addLayout(fit_row);
-  // The quality sheet scrolls rather than widening the dock (the time series needs the room).
-  auto* quality_scroll = new QScrollArea(foms);
+  // The quality sheet and its rose take the height they need, the list the rest; on a small
+  // screen the sheet scrolls rather than widening the dock (the time series needs the room).
+  auto* quality_scroll = new WholeSheetScrollArea(foms);
+  quality_scroll->setObjectName(QStringLiteral("fomQualityScroll"));
   quality_scroll->setWidget(fom_quality_);
   quality_scroll->setWidgetResizable(true);
   quality_scroll->setFrameShape(QFrame::NoFrame);
-  foms_layout->addWidget(quality_scroll, 3);
+  quality_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  foms_layout->addWidget(quality_scroll, 0);
   QDockWidget* fom_dock =
       dock(foms, tr("Calibration manoeuvres"), QStringLiteral("fomDock"), Qt::LeftDockWidgetArea);
 
@@ -118,13 +150,15 @@ void MainWindow::createDocks() {
   QDockWidget* summary_dock =
       dock(summary_, tr("Summary"), QStringLiteral("summaryDock"), Qt::LeftDockWidgetArea);
   // One column of tabs on the left (manoeuvres, processing, summary) and the result tables
-  // below, so the time series and the map share the full width.
+  // below, so the time series and the map share the full width. The column runs the full
+  // height: the FoM list, its quality sheet and the heading rose need it.
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   tabifyDockWidget(fom_dock, process_dock);
   tabifyDockWidget(fom_dock, summary_dock);
   tabifyDockWidget(cal_dock, xo_dock);
   fom_dock->raise();
   cal_dock->raise();
-  resizeDocks({fom_dock}, {340}, Qt::Horizontal);
+  resizeDocks({fom_dock}, {foms->minimumSizeHint().width()}, Qt::Horizontal);  // no wider
   resizeDocks({cal_dock}, {240}, Qt::Vertical);
 }
 
@@ -150,11 +184,8 @@ void MainWindow::connectViews() {
           &SurveyDocument::removeFom);
   connect(fom_list_, &widgets::FomListWidget::currentFomChanged, this, [this](int index) {
     const auto& foms = document_->foms();
-    if (index < 0 || index >= static_cast<int>(foms.size()) || !foms[index].has_quality) {
-      fom_quality_->clear();
-    } else {
-      fom_quality_->setQuality(foms[index].quality);
-      const auto& iv = foms[index].interval;
+    if (index >= 0 && index < static_cast<int>(foms.size())) {
+      const auto& iv = foms[static_cast<std::size_t>(index)].interval;
       const double margin = std::max(10.0, 0.15 * (iv.end_s - iv.start_s));
       series_->setTimeRange(iv.start_s - margin, iv.end_s + margin);
     }
@@ -187,8 +218,9 @@ void MainWindow::connectViews() {
 
 void MainWindow::onRangeSelected(double start_s, double end_s) {
   if (!document_->dive()) return;
-  if (!document_->addFoms({{start_s, end_s}}, tr("picked"))) {
-    statusBar()->showMessage(tr("No samples in that range"), 5000);
+  QString refusal;
+  if (!document_->addFoms({{start_s, end_s}}, widgets::FomOrigin::Picked, true, &refusal)) {
+    statusBar()->showMessage(refusal, 15000);
     return;
   }
   statusBar()->showMessage(tr("FoM added (%1 s); Ctrl+Z undoes").arg(end_s - start_s, 0, 'f', 0),
@@ -213,8 +245,12 @@ void MainWindow::onLasso(const std::vector<std::size_t>& samples) {
     }
     if (k < samples.size()) first = samples[k];
   }
-  if (document_->addFoms({{log->time_s[best_first], log->time_s[best_last]}}, tr("lasso")))
+  QString refusal;
+  if (document_->addFoms({{log->time_s[best_first], log->time_s[best_last]}},
+                         widgets::FomOrigin::Lasso, true, &refusal))
     statusBar()->showMessage(tr("FoM added from the lasso"), 5000);
+  else
+    statusBar()->showMessage(refusal, 15000);
 }
 
 void MainWindow::onCursorTime(double time_s) {

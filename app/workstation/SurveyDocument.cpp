@@ -5,8 +5,18 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/time.hpp"
 
 namespace auvmag::workstation {
+namespace {
+
+QString clockText(double t_s) { return QString::fromStdString(formatIsoTime(t_s).substr(11, 8)); }
+
+QString intervalText(const calibration::TimeInterval& interval) {
+  return QStringLiteral("%1–%2").arg(clockText(interval.start_s), clockText(interval.end_s));
+}
+
+}  // namespace
 
 // Every FoM edit swaps the whole list: lists are short (a handful of manoeuvres) and a
 // before/after pair makes each command trivially correct to undo.
@@ -48,9 +58,10 @@ void SurveyDocument::setDive(std::shared_ptr<const LoadedDive> dive, bool keep_f
   if (!keep_foms) {
     undo_.clear();
     foms_.clear();
+    next_fom_id_ = 1;
   } else {
     // Quality needs the samples: recompute it for the FoMs the project brought.
-    for (FomEntry& f : foms_) f = makeEntry(f.interval, f.origin, f.used);
+    for (FomEntry& f : foms_) f = makeEntry(f.id, f.interval, f.origin, f.used);
   }
   if (dive_) {
     settings_.logs = dive_->paths;
@@ -64,9 +75,10 @@ void SurveyDocument::setDive(std::shared_ptr<const LoadedDive> dive, bool keep_f
   emit gridChanged();
 }
 
-FomEntry SurveyDocument::makeEntry(const calibration::TimeInterval& interval, const QString& origin,
-                                   bool used) const {
+FomEntry SurveyDocument::makeEntry(int id, const calibration::TimeInterval& interval,
+                                   widgets::FomOrigin origin, bool used) const {
   FomEntry e;
+  e.id = id;
   e.interval = interval;
   e.used = used;
   e.origin = origin;
@@ -81,31 +93,63 @@ FomEntry SurveyDocument::makeEntry(const calibration::TimeInterval& interval, co
   return e;
 }
 
-bool SurveyDocument::addFoms(const std::vector<calibration::TimeInterval>& intervals,
-                             const QString& origin, bool used) {
-  if (intervals.empty()) return false;
-  std::vector<FomEntry> after = foms_;
-  for (calibration::TimeInterval interval : intervals) {
-    if (interval.end_s < interval.start_s) std::swap(interval.start_s, interval.end_s);
-    // To the millisecond, as project.json and the CLI's --fom write them, so a saved and
-    // reopened FoM, or the same interval given to `auvmag calibrate`, holds the same samples.
-    interval.start_s = std::round(interval.start_s * 1000.0) / 1000.0;
-    interval.end_s = std::round(interval.end_s * 1000.0) / 1000.0;
-    if (dive_ && !dive_->log.time_s.empty()) {
-      interval.start_s = std::max(interval.start_s, dive_->log.time_s.front());
-      interval.end_s = std::min(interval.end_s, dive_->log.time_s.back());
-    }
-    FomEntry entry = makeEntry(interval, origin, used);
-    if (dive_ && !entry.has_quality) return false;
-    after.push_back(std::move(entry));
+calibration::TimeInterval SurveyDocument::clipped(calibration::TimeInterval interval) const {
+  if (interval.end_s < interval.start_s) std::swap(interval.start_s, interval.end_s);
+  // To the millisecond, as project.json and the CLI's --fom write them, so a saved and
+  // reopened FoM, or the same interval given to `auvmag calibrate`, holds the same samples.
+  interval.start_s = std::round(interval.start_s * 1000.0) / 1000.0;
+  interval.end_s = std::round(interval.end_s * 1000.0) / 1000.0;
+  if (dive_ && !dive_->log.time_s.empty()) {
+    interval.start_s = std::max(interval.start_s, dive_->log.time_s.front());
+    interval.end_s = std::min(interval.end_s, dive_->log.time_s.back());
   }
+  return interval;
+}
+
+const FomEntry* SurveyDocument::overlappingFom(const calibration::TimeInterval& interval) const {
+  for (const FomEntry& f : foms_)
+    if (calibration::sharedSeconds(f.interval, interval) > 0) return &f;
+  return nullptr;
+}
+
+bool SurveyDocument::addFoms(const std::vector<calibration::TimeInterval>& intervals,
+                             widgets::FomOrigin origin, bool used, QString* refusal) {
+  const auto refuse = [refusal](const QString& why) {
+    if (refusal) *refusal = why;
+    return false;
+  };
+  if (intervals.empty()) return refuse(tr("No interval to add"));
+  std::vector<FomEntry> added;
+  int id = next_fom_id_;
+  for (const calibration::TimeInterval& given : intervals) {
+    const calibration::TimeInterval interval = clipped(given);
+    if (const FomEntry* other = overlappingFom(interval)) {
+      return refuse(tr("%1 overlaps FoM %2 (%3): not added. Overlapping FoMs would count the "
+                       "shared samples twice; remove FoM %2 first to replace it.")
+                        .arg(intervalText(interval))
+                        .arg(other->id)
+                        .arg(intervalText(other->interval)));
+    }
+    for (const FomEntry& e : added) {
+      if (calibration::sharedSeconds(e.interval, interval) > 0)
+        return refuse(tr("%1 and %2 overlap: neither is added")
+                          .arg(intervalText(e.interval), intervalText(interval)));
+    }
+    FomEntry entry = makeEntry(id++, interval, origin, used);
+    if (dive_ && !entry.has_quality)
+      return refuse(tr("No samples in %1: not added").arg(intervalText(interval)));
+    added.push_back(std::move(entry));
+  }
+  next_fom_id_ = id;
+  std::vector<FomEntry> after = foms_;
+  after.insert(after.end(), added.begin(), added.end());
   std::stable_sort(after.begin(), after.end(), [](const FomEntry& a, const FomEntry& b) {
     return a.interval.start_s < b.interval.start_s;
   });
-  undo_.push(new FomCommand(
-      this, foms_, std::move(after),
-      intervals.size() == 1 ? tr("Add FoM")
-                            : tr("Add %n FoM(s)", nullptr, static_cast<int>(intervals.size()))));
+  undo_.push(new FomCommand(this, foms_, std::move(after),
+                            added.size() == 1
+                                ? tr("Add FoM %1").arg(added.front().id)
+                                : tr("Add %n FoM(s)", nullptr, static_cast<int>(added.size()))));
   return true;
 }
 
@@ -113,7 +157,8 @@ void SurveyDocument::removeFom(int index) {
   if (index < 0 || index >= static_cast<int>(foms_.size())) return;
   std::vector<FomEntry> after = foms_;
   after.erase(after.begin() + index);
-  undo_.push(new FomCommand(this, foms_, std::move(after), tr("Remove FoM %1").arg(index + 1)));
+  const int id = foms_[index].id;
+  undo_.push(new FomCommand(this, foms_, std::move(after), tr("Remove FoM %1").arg(id)));
 }
 
 void SurveyDocument::setFomUsed(int index, bool used) {
@@ -122,7 +167,7 @@ void SurveyDocument::setFomUsed(int index, bool used) {
   after[index].used = used;
   undo_.push(new FomCommand(
       this, foms_, std::move(after),
-      used ? tr("Use FoM %1").arg(index + 1) : tr("Leave out FoM %1").arg(index + 1)));
+      used ? tr("Use FoM %1").arg(foms_[index].id) : tr("Leave out FoM %1").arg(foms_[index].id)));
 }
 
 std::vector<calibration::TimeInterval> SurveyDocument::usedFoms() const {
@@ -145,6 +190,8 @@ void SurveyDocument::setSettings(const project::Project& settings) {
   settings_.read.format = format;
   settings_.calibration.foms.clear();
   settings_.unused_foms.clear();
+  settings_.fom_ids.clear();
+  settings_.unused_fom_ids.clear();
   markModified();
   emit settingsChanged();
 }
@@ -153,9 +200,13 @@ project::Project SurveyDocument::toProject() const {
   project::Project p = settings_;
   p.calibration.foms.clear();
   p.unused_foms.clear();
+  p.fom_ids.clear();
+  p.unused_fom_ids.clear();
   p.calibration.detect_foms = false;
-  for (const FomEntry& f : foms_)
+  for (const FomEntry& f : foms_) {
     (f.used ? p.calibration.foms : p.unused_foms).push_back(f.interval);
+    (f.used ? p.fom_ids : p.unused_fom_ids).push_back(f.id);
+  }
   return p;
 }
 
@@ -163,14 +214,28 @@ void SurveyDocument::applyProject(const project::Project& project) {
   settings_ = project;
   settings_.calibration.foms.clear();
   settings_.unused_foms.clear();
+  settings_.fom_ids.clear();
+  settings_.unused_fom_ids.clear();
   settings_.calibration.detect_foms = false;
   undo_.clear();
   foms_.clear();
-  for (const auto& f : project.calibration.foms) foms_.push_back(makeEntry(f, tr("project"), true));
-  for (const auto& f : project.unused_foms) foms_.push_back(makeEntry(f, tr("project"), false));
+  // readProject numbers every FoM; a Project built in code may not, and is numbered in order.
+  const auto take = [this](const std::vector<calibration::TimeInterval>& intervals,
+                           const std::vector<int>& ids, bool used) {
+    for (std::size_t i = 0; i < intervals.size(); ++i) {
+      const int id = ids.size() == intervals.size() ? ids[i] : 0;
+      foms_.push_back(makeEntry(id, intervals[i], widgets::FomOrigin::Project, used));
+    }
+  };
+  take(project.calibration.foms, project.fom_ids, true);
+  take(project.unused_foms, project.unused_fom_ids, false);
   std::stable_sort(foms_.begin(), foms_.end(), [](const FomEntry& a, const FomEntry& b) {
     return a.interval.start_s < b.interval.start_s;
   });
+  next_fom_id_ = 1;
+  for (const FomEntry& f : foms_) next_fom_id_ = std::max(next_fom_id_, f.id + 1);
+  for (FomEntry& f : foms_)
+    if (f.id == 0) f.id = next_fom_id_++;
   project_path_ = QString::fromStdString(project.path);
   settings_modified_ = false;
   emit settingsChanged();

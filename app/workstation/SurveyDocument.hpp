@@ -38,6 +38,7 @@ struct LoadedDive {
 /// The calibration step's outcome (what `auvmag calibrate` computes and exports as
 /// params.json), with the final fit applied to every sample for the plots.
 struct CalibrationOutcome : pipeline::CalibrationOutcome {
+  std::vector<int> fom_ids;  ///< the number of each FoM in `foms`, for the views' labels
   std::shared_ptr<const std::vector<double>> tmi_cal_nT;       ///< the final fit on every sample
   std::shared_ptr<const std::vector<double>> residual_cal_nT;  ///< tmi_cal − reference, or null
 };
@@ -63,10 +64,15 @@ class SurveyDocument : public QObject {
   // Calibration manoeuvres. Every change is one step on undoStack().
   QUndoStack* undoStack() { return &undo_; }
   const std::vector<FomEntry>& foms() const { return foms_; }
-  /// Adds intervals (kept in time order) as one undo step. Intervals are clipped to the dive;
-  /// returns false and adds nothing when one holds no sample.
-  bool addFoms(const std::vector<calibration::TimeInterval>& intervals, const QString& origin,
-               bool used = true);
+  /// The listed FoM sharing time with `interval`, or nullptr.
+  const FomEntry* overlappingFom(const calibration::TimeInterval& interval) const;
+  /// Adds intervals (kept in time order) as one undo step, each numbered after every FoM
+  /// made so far. Intervals are clipped to the dive. Returns false, adds nothing and says why
+  /// in `refusal` when one holds no sample or overlaps a listed FoM or another of
+  /// `intervals`: overlapping FoMs would weigh their shared samples twice in the joint fit,
+  /// and merging would change a FoM the analyst has already judged.
+  bool addFoms(const std::vector<calibration::TimeInterval>& intervals, widgets::FomOrigin origin,
+               bool used = true, QString* refusal = nullptr);
   void removeFom(int index);
   void setFomUsed(int index, bool used);
   std::vector<calibration::TimeInterval> usedFoms() const;
@@ -106,12 +112,15 @@ class SurveyDocument : public QObject {
  private:
   class FomCommand;
   void replaceFoms(std::vector<FomEntry> foms);
-  FomEntry makeEntry(const calibration::TimeInterval& interval, const QString& origin,
+  FomEntry makeEntry(int id, const calibration::TimeInterval& interval, widgets::FomOrigin origin,
                      bool used) const;
+  calibration::TimeInterval clipped(calibration::TimeInterval interval) const;
   void markModified();
 
   std::shared_ptr<const LoadedDive> dive_;
   std::vector<FomEntry> foms_;
+  /// The next FoM's number: it only grows, so an undone FoM's number is not given again.
+  int next_fom_id_ = 1;
   QUndoStack undo_;
   project::Project settings_;
   QString project_path_;

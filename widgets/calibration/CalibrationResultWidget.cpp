@@ -1,9 +1,11 @@
 #include "calibration/CalibrationResultWidget.hpp"
 
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
 #include <QLocale>
+#include <QScrollBar>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -45,12 +47,6 @@ QColor crossColor(double v_nT, double lo_nT) {
   return t < 0.5 ? mix(good, mid, 2 * t) : mix(mid, bad, 2 * t - 1);
 }
 
-QString fomList(const std::vector<int>& foms) {
-  QStringList names;
-  for (int i : foms) names << QString::number(i + 1);
-  return names.join(QStringLiteral(", "));
-}
-
 }  // namespace
 
 CalibrationResultWidget::CalibrationResultWidget(QWidget* parent) : QWidget(parent) {
@@ -66,7 +62,13 @@ CalibrationResultWidget::CalibrationResultWidget(QWidget* parent) : QWidget(pare
   parameters_->setSelectionBehavior(QAbstractItemView::SelectItems);
   parameters_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   parameters_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  params_layout->addWidget(parameters_, 3);
+  parameters_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+  // The statistics beside the parameters, not under them: the dock's height is the nine rows.
+  // The parameters take the width their columns need (AdjustToContents), the statistics the
+  // rest.
+  auto* tables = new QHBoxLayout;
+  tables->addWidget(parameters_, 0);
+  params_layout->addLayout(tables, 1);
   solution_ = new QLabel(params_page);
   solution_->setObjectName(QStringLiteral("solutionLabel"));
   solution_->setWordWrap(true);
@@ -80,7 +82,7 @@ CalibrationResultWidget::CalibrationResultWidget(QWidget* parent) : QWidget(pare
   stats_ = new QTableWidget(params_page);
   stats_->setObjectName(QStringLiteral("statisticsTable"));
   stats_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  params_layout->addWidget(stats_, 2);
+  tables->addWidget(stats_, 1);
   tabs_->addTab(params_page, tr("Parameters"));
 
   chart_ = new ParameterStabilityChart(tabs_);
@@ -126,7 +128,19 @@ CalibrationResultWidget::CalibrationResultWidget(QWidget* parent) : QWidget(pare
 
 QString CalibrationResultWidget::heldMarker() { return tr("(held)"); }
 
+int CalibrationResultWidget::fomNumber(int index) const {
+  const bool named = index >= 0 && index < static_cast<int>(fom_numbers_.size());
+  return named ? fom_numbers_[static_cast<std::size_t>(index)] : index + 1;
+}
+
+QString CalibrationResultWidget::fomList(const std::vector<int>& indices) const {
+  QStringList names;
+  for (int i : indices) names << QString::number(fomNumber(i));
+  return names.join(QStringLiteral(", "));
+}
+
 void CalibrationResultWidget::clear() {
+  parameters_->setMinimumHeight(0);
   parameters_->clear();
   parameters_->setRowCount(0);
   parameters_->setColumnCount(0);
@@ -148,12 +162,15 @@ void CalibrationResultWidget::clear() {
 
 void CalibrationResultWidget::setResult(const calibration::MultiFomResult& result,
                                         const std::vector<calibration::TimeInterval>& intervals,
-                                        calibration::Reference reference) {
+                                        calibration::Reference reference,
+                                        const std::vector<int>& fom_numbers) {
   clear();
+  fom_numbers_ = fom_numbers;
   fillParameters(result);
   fillStatistics(result, intervals, reference);
   std::vector<QString> labels;
-  for (std::size_t i = 0; i < result.per_fom.size(); ++i) labels.push_back(QString::number(i + 1));
+  for (std::size_t i = 0; i < result.per_fom.size(); ++i)
+    labels.push_back(QString::number(fomNumber(static_cast<int>(i))));
   chart_->setData(labels, result);
   fillCrossValidation(result);
   fillWarnings(result);
@@ -165,7 +182,7 @@ void CalibrationResultWidget::fillParameters(const calibration::MultiFomResult& 
   parameters_->setColumnCount(1 + n);
   QStringList columns{
       tr("Final (%1)").arg(QString::fromStdString(calibration::solutionName(result)))};
-  for (int i = 0; i < n; ++i) columns << tr("FoM %1").arg(i + 1);
+  for (int i = 0; i < n; ++i) columns << tr("FoM %1").arg(fomNumber(i));
   parameters_->setHorizontalHeaderLabels(columns);
   QStringList rows;
   for (int k = 0; k < calibration::Olsen9::kSize; ++k) rows << parameterLabel(k);
@@ -206,6 +223,15 @@ void CalibrationResultWidget::fillParameters(const calibration::MultiFomResult& 
     for (int i = 0; i < n; ++i)
       parameters_->setItem(k, 1 + i, cell(result.per_fom[i].fit, k, result.per_fom[i].flagged));
   }
+  // Every row shown, with room for a horizontal scroll bar when many FoMs widen the table:
+  // the dock grows rather than hiding O1..O3 behind a vertical one.
+  parameters_->resizeRowsToContents();
+  parameters_->resizeColumnsToContents();
+  parameters_->updateGeometry();
+  parameters_->setMinimumHeight(parameters_->horizontalHeader()->sizeHint().height() +
+                                parameters_->verticalHeader()->length() +
+                                2 * parameters_->frameWidth() +
+                                parameters_->horizontalScrollBar()->sizeHint().height());
 }
 
 void CalibrationResultWidget::fillStatistics(
@@ -220,7 +246,7 @@ void CalibrationResultWidget::fillStatistics(
        tr("P2P raw → cal (nT)\nfinal solution"), tr("STD cal (nT)\nown fit"),
        tr("P2P cal (nT)\nown fit"), tr("Own fit")});
   QStringList rows;
-  for (int i = 0; i < n; ++i) rows << tr("FoM %1").arg(i + 1);
+  for (int i = 0; i < n; ++i) rows << tr("FoM %1").arg(fomNumber(i));
   stats_->setVerticalHeaderLabels(rows);
   stats_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   auto nT = [&](double v) { return locale.toString(v, 'f', 2); };
@@ -256,7 +282,7 @@ void CalibrationResultWidget::fillStatistics(
   const calibration::FitResult& fit = result.final_fit;
   const QString source = result.solution == calibration::Solution::Joint
                              ? tr("joint fit over FoMs %1").arg(fomList(result.used_foms))
-                             : tr("the fit of FoM %1").arg(result.selected + 1);
+                             : tr("the fit of FoM %1").arg(fomNumber(result.selected));
   solution_->setText(
       tr("Final solution: %1 (strategy %2, reference %3): the fit %4; residual RMS %5 nT over "
          "%6 samples.")
@@ -276,8 +302,8 @@ void CalibrationResultWidget::fillCrossValidation(const calibration::MultiFomRes
   cross_->setRowCount(n);
   cross_->setColumnCount(static_cast<int>(m.cols()));
   QStringList rows, columns;
-  for (int i = 0; i < n; ++i) rows << tr("fitted on FoM %1").arg(i + 1);
-  for (int j = 0; j < m.cols(); ++j) columns << tr("on FoM %1").arg(j + 1);
+  for (int i = 0; i < n; ++i) rows << tr("fitted on FoM %1").arg(fomNumber(i));
+  for (int j = 0; j < m.cols(); ++j) columns << tr("on FoM %1").arg(fomNumber(j));
   cross_->setVerticalHeaderLabels(rows);
   cross_->setHorizontalHeaderLabels(columns);
   double lo = HUGE_VAL;
@@ -296,9 +322,10 @@ void CalibrationResultWidget::fillCrossValidation(const calibration::MultiFomRes
         QFont bold = item->font();
         bold.setBold(true);
         item->setFont(bold);
-        item->setToolTip(tr("FoM %1 calibrated with its own fit").arg(i + 1));
+        item->setToolTip(tr("FoM %1 calibrated with its own fit").arg(fomNumber(i)));
       } else {
-        item->setToolTip(tr("FoM %1 calibrated with the fit of FoM %2").arg(j + 1).arg(i + 1));
+        item->setToolTip(
+            tr("FoM %1 calibrated with the fit of FoM %2").arg(fomNumber(j)).arg(fomNumber(i)));
       }
       cross_->setItem(i, j, item);
     }
@@ -306,14 +333,15 @@ void CalibrationResultWidget::fillCrossValidation(const calibration::MultiFomRes
 
   QString text = tr("Selected FoM: %1 (lowest mean STD on the other FoMs). FoMs in the final "
                     "solution: %2.")
-                     .arg(result.selected + 1)
+                     .arg(fomNumber(result.selected))
                      .arg(fomList(result.used_foms));
   int flagged = 0;
   for (std::size_t i = 0; i < result.per_fom.size(); ++i) {
     if (!result.per_fom[i].flagged) continue;
     ++flagged;
-    flagged_->addItem(
-        tr("FoM %1: %2").arg(i + 1).arg(QString::fromStdString(result.per_fom[i].flag_reason)));
+    flagged_->addItem(tr("FoM %1: %2")
+                          .arg(fomNumber(static_cast<int>(i)))
+                          .arg(QString::fromStdString(result.per_fom[i].flag_reason)));
   }
   text += QLatin1Char(' ') + (flagged == 0 ? tr("No FoM is flagged as inconsistent.")
                                            : tr("Flagged as inconsistent:"));
@@ -331,7 +359,8 @@ void CalibrationResultWidget::fillWarnings(const calibration::MultiFomResult& re
   }
   for (std::size_t i = 0; i < result.per_fom.size(); ++i) {
     for (const std::string& w : result.per_fom[i].fit.warnings)
-      warnings_->addItem(tr("FoM %1: %2").arg(i + 1).arg(QString::fromStdString(w)));
+      warnings_->addItem(
+          tr("FoM %1: %2").arg(fomNumber(static_cast<int>(i))).arg(QString::fromStdString(w)));
   }
   warnings_title_->setText(warnings_->count() == 0 ? tr("No warnings")
                                                    : tr("Warnings (%1)").arg(warnings_->count()));

@@ -26,10 +26,11 @@ class CalibrationResultWidget : public QWidget {
  public:
   explicit CalibrationResultWidget(QWidget* parent = nullptr);
 
-  /// intervals: the FoMs given to calibrateFoms, same order (shown in the statistics table).
+  /// intervals: the FoMs given to calibrateFoms, same order (shown in the statistics table);
+  /// fom_numbers: their names ("FoM 3"), same order; missing ones are numbered 1, 2, ….
   void setResult(const calibration::MultiFomResult& result,
                  const std::vector<calibration::TimeInterval>& intervals,
-                 calibration::Reference reference);
+                 calibration::Reference reference, const std::vector<int>& fom_numbers = {});
   void clear();
 
   /// Rows S1 … O3; column 0 the final solution, then one per FoM. Each cell holds the value
@@ -57,6 +58,9 @@ class CalibrationResultWidget : public QWidget {
                       calibration::Reference reference);
   void fillCrossValidation(const calibration::MultiFomResult& result);
   void fillWarnings(const calibration::MultiFomResult& result);
+  /// The number shown for the FoM at `index` of the result.
+  int fomNumber(int index) const;
+  QString fomList(const std::vector<int>& indices) const;
 
   QTabWidget* tabs_ = nullptr;
   QTableWidget* parameters_ = nullptr;
@@ -69,6 +73,7 @@ class CalibrationResultWidget : public QWidget {
   QListWidget* flagged_ = nullptr;
   QListWidget* warnings_ = nullptr;
   QLabel* warnings_title_ = nullptr;
+  std::vector<int> fom_numbers_;
 };
 
 }  // namespace auvmag::widgets

@@ -27,11 +27,15 @@ QString hms(double seconds) {
 
 FomQualityWidget::FomQualityWidget(QWidget* parent) : QWidget(parent) {
   layout_ = new QBoxLayout(QBoxLayout::LeftToRight, this);
+  layout_->setContentsMargins(0, 0, 0, 0);
   QBoxLayout* layout = layout_;
   auto* box = new QGroupBox(tr("Calibration manoeuvre"), this);
   auto* form = new QFormLayout(box);
   form->setLabelAlignment(Qt::AlignRight);
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  // Fifteen rows and the rose share a side dock: tight rows leave the rose its room.
+  form->setVerticalSpacing(2);
+  form->setContentsMargins(6, 4, 6, 4);
   addField(form, QStringLiteral("start"), tr("Start (UTC):"));
   addField(form, QStringLiteral("end"), tr("End (UTC):"));
   addField(form, QStringLiteral("duration"), tr("Duration:"));
@@ -51,6 +55,7 @@ FomQualityWidget::FomQualityWidget(QWidget* parent) : QWidget(parent) {
 
   auto* rose_box = new QGroupBox(tr("Headings"), this);
   auto* rose_layout = new QVBoxLayout(rose_box);
+  rose_layout->setContentsMargins(4, 4, 4, 4);
   rose_ = new HeadingRoseWidget(rose_box);
   rose_->setObjectName(QStringLiteral("headingRose"));
   rose_layout->addWidget(rose_);
@@ -59,9 +64,12 @@ FomQualityWidget::FomQualityWidget(QWidget* parent) : QWidget(parent) {
 }
 
 void FomQualityWidget::resizeEvent(QResizeEvent* event) {
-  // Side by side when there is room, the rose under the figures in a narrow dock.
-  layout_->setDirection(event->size().width() < 560 ? QBoxLayout::TopToBottom
-                                                    : QBoxLayout::LeftToRight);
+  // Side by side when there is room, the rose under the figures in a narrow dock; there the
+  // figures keep their height and the rose takes what is left.
+  const bool stacked = event->size().width() < 560;
+  layout_->setDirection(stacked ? QBoxLayout::TopToBottom : QBoxLayout::LeftToRight);
+  layout_->setStretch(0, stacked ? 0 : 3);
+  layout_->setStretch(1, stacked ? 1 : 2);
   QWidget::resizeEvent(event);
 }
 
@@ -69,6 +77,8 @@ void FomQualityWidget::addField(QFormLayout* form, const QString& key, const QSt
   auto* value = new QLabel(this);
   value->setObjectName(key);
   value->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  // Long values ("horizontal field direction (no heading column)") wrap, not widen the dock.
+  value->setWordWrap(true);
   form->addRow(label, value);
   fields_.append({key, value});
 }

@@ -45,8 +45,20 @@ QString HeadingRoseWidget::coverageText() const {
 QColor HeadingRoseWidget::barColor() { return QColor(31, 119, 180); }
 QColor HeadingRoseWidget::emptyBinColor() { return QColor(214, 39, 40); }
 
-QSize HeadingRoseWidget::sizeHint() const { return {220, 240}; }
-QSize HeadingRoseWidget::minimumSizeHint() const { return {120, 140}; }
+// Around the disc: a compass letter and its gap on each side, the caption below.
+QSize HeadingRoseWidget::sizeForDisc(int diameter_px) const {
+  const QFontMetrics fm(font());
+  return {diameter_px + 2 * (fm.horizontalAdvance(QStringLiteral("W")) + 6),
+          diameter_px + (fm.height() + 4) + 2 * (fm.height() + 2)};
+}
+
+double HeadingRoseWidget::discDiameter() const {
+  const QSize frame = sizeForDisc(0);
+  return std::min(width() - frame.width(), height() - frame.height());
+}
+
+QSize HeadingRoseWidget::sizeHint() const { return sizeForDisc(220); }
+QSize HeadingRoseWidget::minimumSizeHint() const { return sizeForDisc(kMinimumDiscPx); }
 
 void HeadingRoseWidget::paintEvent(QPaintEvent*) {
   QPainter p(this);
@@ -54,8 +66,7 @@ void HeadingRoseWidget::paintEvent(QPaintEvent*) {
   const QFontMetrics fm(font());
   const double label_h = fm.height();
   const double caption_h = fm.height() + 4;
-  const double side = std::min(width() - 2.0 * (fm.horizontalAdvance(QStringLiteral("W")) + 6),
-                               height() - caption_h - 2.0 * (label_h + 2));
+  const double side = discDiameter();
   if (side < 10) return;
   const double radius = side / 2.0;
   const QPointF centre(width() / 2.0, label_h + 2 + radius);

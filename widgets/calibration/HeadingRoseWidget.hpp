@@ -29,13 +29,21 @@ class HeadingRoseWidget : public QWidget {
   static QColor barColor();
   static QColor emptyBinColor();
 
+  /// Diameter of the rose's disc at the widget's size, in pixels.
+  double discDiameter() const;
+  /// The smallest disc still read at a glance.
+  static constexpr int kMinimumDiscPx = 160;
+
   QSize sizeHint() const override;
+  /// Room for a disc of kMinimumDiscPx with its compass letters and caption.
   QSize minimumSizeHint() const override;
 
  protected:
   void paintEvent(QPaintEvent* event) override;
 
  private:
+  QSize sizeForDisc(int diameter_px) const;
+
   std::array<std::size_t, 36> bins_{};
 };
 

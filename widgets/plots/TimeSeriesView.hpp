@@ -69,6 +69,9 @@ class TimeSeriesView : public QWidget {
   /// Shaded bands across all panels (FoMs); a selected one is shaded darker and outlined.
   void setIntervals(std::vector<Interval> intervals);
   const std::vector<Interval>& intervals() const;
+  /// Where each interval's label goes in the top panel, same order as intervals(): labels of
+  /// close intervals stack in up to three rows; one with no room left is not drawn (null rect).
+  std::vector<QRectF> intervalLabelRects() const;
   /// Vertical line across all panels (NaN hides it); linked from the map.
   void setCursorTime(double time_s);
   double cursorTime() const;

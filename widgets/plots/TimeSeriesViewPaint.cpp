@@ -121,7 +121,6 @@ void TimeSeriesView::drawPanelGrid(QPainter& painter, const QRectF& r,
 }
 
 void TimeSeriesView::drawPanelIntervals(QPainter& painter, int panel, const QRectF& r) const {
-  const QFontMetricsF fm(font());
   const QColor text = palette().color(QPalette::WindowText);
   for (const Interval& iv : intervals_) {
     const double x0 = xForTime(std::min(iv.start_s, iv.end_s));
@@ -137,12 +136,51 @@ void TimeSeriesView::drawPanelIntervals(QPainter& painter, int panel, const QRec
       painter.drawLine(QPointF(x0, r.top()), QPointF(x0, r.bottom()));
       painter.drawLine(QPointF(x1, r.top()), QPointF(x1, r.bottom()));
     }
-    if (panel == 0 && !iv.label.isEmpty()) {
-      painter.setPen(text);
-      painter.drawText(QRectF(x0 + 3, r.top() + 2, std::max(0.0, x1 - x0 - 6), fm.height()),
-                       Qt::AlignLeft | Qt::AlignTop | Qt::TextSingleLine, iv.label);
+  }
+  if (panel != 0) return;
+  painter.setPen(text);
+  const std::vector<QRectF> labels = intervalLabelRects();
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (!labels[i].isNull())
+      painter.drawText(labels[i], Qt::AlignLeft | Qt::AlignTop | Qt::TextSingleLine,
+                       intervals_[i].label);
+  }
+}
+
+std::vector<QRectF> TimeSeriesView::intervalLabelRects() const {
+  std::vector<QRectF> out(intervals_.size());
+  if (panelCount() == 0) return out;
+  constexpr int kRows = 3;
+  constexpr double kGap_px = 6;
+  const QRectF r = panelRect(0);
+  const QFontMetricsF fm(font());
+  std::vector<std::size_t> order(intervals_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto left = [this](std::size_t i) {
+    return std::min(intervals_[i].start_s, intervals_[i].end_s);
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return left(a) < left(b); });
+  // Each label at its interval's left edge, in the first row where it clears the label
+  // before it: close FoMs stack their names instead of printing them over each other.
+  double row_right[kRows];
+  std::fill(std::begin(row_right), std::end(row_right), -HUGE_VAL);
+  for (std::size_t i : order) {
+    const Interval& iv = intervals_[i];
+    const double x0 = xForTime(left(i));
+    const double x1 = xForTime(std::max(iv.start_s, iv.end_s));
+    if (iv.label.isEmpty() || x1 < r.left() || x0 > r.right()) continue;
+    const double x = std::max(x0, r.left()) + 3;
+    const double w = std::ceil(fm.horizontalAdvance(iv.label)) + 1;
+    if (x + w > r.right()) continue;
+    for (int k = 0; k < kRows; ++k) {
+      if (row_right[k] + kGap_px > x) continue;
+      out[i] = QRectF(x, r.top() + 2 + k * fm.height(), w, fm.height());
+      row_right[k] = x + w;
+      break;
     }
   }
+  return out;
 }
 
 void TimeSeriesView::drawPanelLegend(QPainter& painter, int panel, const QRectF& r,

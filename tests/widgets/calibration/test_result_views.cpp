@@ -2,9 +2,13 @@
 // inputs are real: the nemosens preset flown with three figure-8s, each a FoM, fitted with
 // calibrateFoms; the tables are compared with params.json's text.
 
+#include <QApplication>
+#include <QHeaderView>
 #include <QImage>
 #include <QLabel>
 #include <QListWidget>
+#include <QScrollBar>
+#include <QSignalSpy>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <catch2/catch.hpp>
@@ -13,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calibration/CalibrationResultWidget.hpp"
+#include "calibration/FomListWidget.hpp"
 #include "calibration/FomQualityWidget.hpp"
 #include "calibration/HeadingRoseWidget.hpp"
 #include "calibration/ParameterStabilityChart.hpp"
@@ -393,4 +398,75 @@ TEST_CASE(
   REQUIRE(widget.grab().save(screenshotPath(shots, "calibration_warnings.png")));
   widget.tabs()->setCurrentIndex(0);
   REQUIRE(widget.grab().save(screenshotPath(shots, "calibration_parameters_held.png")));
+}
+
+TEST_CASE("the result views name the FoMs by their numbers, not their places") {
+  const Calibrated& c = calibrated();
+  const calibration::MultiFomResult& r = c.result;
+  REQUIRE(r.per_fom.size() == 3);
+  CalibrationResultWidget widget;
+  widget.resize(900, 600);
+  // FoM 2 was deleted before the fit: the three fitted are FoMs 1, 3 and 4.
+  widget.setResult(r, c.intervals, calibration::Reference::Igrf, {1, 3, 4});
+  const QTableWidget* params = widget.parametersTable();
+  CHECK(params->horizontalHeaderItem(1)->text() == QStringLiteral("FoM 1"));
+  CHECK(params->horizontalHeaderItem(2)->text() == QStringLiteral("FoM 3"));
+  CHECK(params->horizontalHeaderItem(3)->text() == QStringLiteral("FoM 4"));
+  CHECK(widget.statisticsTable()->verticalHeaderItem(1)->text() == QStringLiteral("FoM 3"));
+  CHECK(widget.crossValidationTable()->verticalHeaderItem(2)->text() ==
+        QStringLiteral("fitted on FoM 4"));
+  CHECK(widget.crossValidationTable()->horizontalHeaderItem(1)->text() ==
+        QStringLiteral("on FoM 3"));
+  // Without numbers (a result read back from params.json) they are numbered in order.
+  widget.setResult(r, c.intervals, calibration::Reference::Igrf);
+  CHECK(params->horizontalHeaderItem(2)->text() == QStringLiteral("FoM 2"));
+}
+
+TEST_CASE("the FoM list keeps its selection on the same FoM and never on a removed one") {
+  const auto row = [](int id, double start_s, FomOrigin origin, calibration::FomKind kind) {
+    FomRow r;
+    r.id = id;
+    r.interval = {start_s, start_s + 120};
+    r.origin = origin;
+    r.has_quality = true;
+    r.quality.has_position = true;
+    r.quality.footprint_m = 120;
+    r.quality.heading_coverage_deg = 350;
+    r.quality.kind = kind;
+    return r;
+  };
+  const std::vector<FomRow> three = {
+      row(1, 1000, FomOrigin::Picked, calibration::FomKind::FigureEight),
+      row(2, 2000, FomOrigin::Detected, calibration::FomKind::Spins),
+      row(3, 3000, FomOrigin::Lasso, calibration::FomKind::Squares)};
+  FomListWidget list;
+  list.setFoms(three);
+  // As narrow as the list allows: still no horizontal scroll bar, every column whole.
+  list.resize(list.minimumSizeHint().width(), 300);
+  list.show();
+  QApplication::processEvents();
+  const QTableWidget* table = list.table();
+  CHECK_FALSE(table->horizontalScrollBar()->isVisible());
+  CHECK(table->horizontalHeader()->length() <= table->viewport()->width());
+  CHECK(table->item(1, 0)->text() == QStringLiteral("FoM 2"));
+  CHECK(table->item(1, 6)->text() == QStringLiteral("detected"));
+
+  QSignalSpy changed(&list, &FomListWidget::currentFomChanged);
+  list.setCurrentFom(1);
+  REQUIRE(changed.count() == 1);
+  CHECK(changed.last().at(0).toInt() == 1);
+  CHECK(list.currentFomId() == 2);
+  // A FoM added before it moves its row: the selection follows the FoM.
+  std::vector<FomRow> four = three;
+  four.insert(four.begin(), row(4, 500, FomOrigin::Picked, calibration::FomKind::Other));
+  list.setFoms(four);
+  CHECK(list.currentFom() == 2);
+  CHECK(list.currentFomId() == 2);
+  // FoM 2 removed: the selection moves to the FoM now in its row, FoM 3.
+  list.setFoms({four[0], four[1], four[3]});
+  CHECK(list.currentFomId() == 3);
+  list.setFoms({});
+  CHECK(list.currentFom() == -1);
+  CHECK(list.currentFomId() == 0);
+  CHECK(changed.count() == 1);  // refills are not the analyst's choice: no signal
 }

@@ -375,3 +375,46 @@ TEST_CASE("TimeSeriesView screenshot of a dive") {
     if (isColour(image.pixel(x_data, y), TimeSeriesView::defaultColour(5))) ++altitude_pixels;
   CHECK(altitude_pixels > 0);
 }
+
+TEST_CASE("TimeSeriesView stacks the labels of close intervals instead of overprinting them") {
+  TimeSeriesView view;
+  view.resize(900, 400);
+  view.addPanel(QStringLiteral("Signal"), QString());
+  view.addPanel(QStringLiteral("Other"), QString());
+  const auto t = times(30000, 10.0);  // 3000 s
+  view.addSeries(0, QStringLiteral("sine"), t, sine(*t, 400.0), QColor(220, 0, 0));
+  view.setTimeRange(kT0, kT0 + 3000);
+  // Four FoMs seconds apart (a few pixels at this zoom), one far from them.
+  std::vector<TimeSeriesView::Interval> intervals;
+  for (int k = 0; k < 4; ++k) {
+    intervals.push_back({kT0 + 1000 + 8.0 * k, kT0 + 1006 + 8.0 * k, QColor(0, 160, 0),
+                         QStringLiteral("FoM %1").arg(k + 1), false});
+  }
+  intervals.push_back({kT0 + 2000, kT0 + 2100, QColor(0, 160, 0), QStringLiteral("FoM 9"), false});
+  view.setIntervals(intervals);
+  const std::vector<QRectF> labels = view.intervalLabelRects();
+  REQUIRE(labels.size() == 5);
+  const QRectF panel = view.panelRect(0);
+  // Three rows take the first three; the fourth has no room and is left out; the far one
+  // sits in the first row at its interval.
+  for (int k : {0, 1, 2, 4}) {
+    INFO("label " << k);
+    REQUIRE_FALSE(labels[k].isNull());
+    CHECK(panel.contains(labels[k]));
+    CHECK(labels[k].left() >= view.xForTime(intervals[k].start_s));
+  }
+  CHECK(labels[3].isNull());
+  for (int a = 0; a < 5; ++a)
+    for (int b = a + 1; b < 5; ++b) CHECK_FALSE(labels[a].intersects(labels[b]));
+  CHECK(labels[1].top() > labels[0].top());
+  CHECK(labels[2].top() > labels[1].top());
+  CHECK(labels[4].top() == labels[0].top());
+  // Zoomed in, the same four FoMs are wide apart: one row, all labelled.
+  view.setTimeRange(kT0 + 995, kT0 + 1040);
+  const std::vector<QRectF> zoomed = view.intervalLabelRects();
+  for (int k = 0; k < 4; ++k) {
+    REQUIRE_FALSE(zoomed[k].isNull());
+    CHECK(zoomed[k].top() == zoomed[0].top());
+  }
+  CHECK(zoomed[4].isNull());  // off screen
+}

@@ -30,3 +30,11 @@ auvmag_add_test(widgets/translation_fr GUI OWN_MAIN
   LIBS auvmag::workstation_ui auvmag::widgets)
 vtk_module_autoinit(TARGETS test_widgets_translation_fr MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+# FoM identities through delete, undo, redo and a saved project; overlapping FoMs refused; the
+# docks and the toolbar at 1600×1000 and 1280×800 in English and French.
+auvmag_add_test(widgets/fom_integrity GUI OWN_MAIN
+  SOURCES test_fom_integrity.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+vtk_module_autoinit(TARGETS test_widgets_fom_integrity MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)

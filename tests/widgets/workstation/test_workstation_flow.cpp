@@ -364,7 +364,7 @@ TEST_CASE("A lasso round the manoeuvre on the map adds it; the detector proposes
   REQUIRE(lassoed.count() == 1);
   REQUIRE(window.document()->foms().size() == 1);
   const auto lasso = window.document()->foms().front();
-  CHECK(lasso.origin == QStringLiteral("lasso"));
+  CHECK(lasso.origin == auvmag::widgets::FomOrigin::Lasso);
   // The FoM is the longest run of the lassoed samples without a break of more than 2 s: the
   // manoeuvre with the approach that lies inside the box too.
   const auto inside = lassoed.front().front().value<std::vector<std::size_t>>();
@@ -391,7 +391,7 @@ TEST_CASE("A lasso round the manoeuvre on the map adds it; the detector proposes
   REQUIRE(detected.wait(60000));
   REQUIRE(detected.front().front().toInt() >= 1);
   const auto& found = window.document()->foms().front();
-  CHECK(found.origin == QStringLiteral("detected"));
+  CHECK(found.origin == auvmag::widgets::FomOrigin::Detected);
   const double overlap = std::min(found.interval.end_s, sim.fom.end_s) -
                          std::max(found.interval.start_s, sim.fom.start_s);
   CHECK(overlap > 0.8 * (sim.fom.end_s - sim.fom.start_s));
@@ -463,7 +463,7 @@ TEST_CASE("A saved project reopens to the same state; autosave recovers after a 
     openAndWait(window, sim.log);
     pickByDrag(window, sim.fom);
     REQUIRE(window.document()->addFoms({{sim.fom.end_s + 100, sim.fom.end_s + 160}},
-                                       QStringLiteral("picked"), true));
+                                       auvmag::widgets::FomOrigin::Picked, true));
     window.fomList()->table()->item(1, 0)->setCheckState(Qt::Unchecked);  // leave the second out
     QApplication::processEvents();
     REQUIRE(window.document()->foms().size() == 2);
@@ -480,7 +480,7 @@ TEST_CASE("A saved project reopens to the same state; autosave recovers after a 
 
     // A later edit, autosaved, then the window "crashes" (is destroyed without closing).
     REQUIRE(window.document()->addFoms({{sim.fom.end_s + 300, sim.fom.end_s + 330}},
-                                       QStringLiteral("picked")));
+                                       auvmag::widgets::FomOrigin::Picked));
     window.autosaveNow();
     CHECK(window.hasRecoverableAutosave());
   }
@@ -581,7 +581,7 @@ TEST_CASE("Cancelling a fit on a day-long dive: the window answers within 100 ms
   REQUIRE(window.document()->addFoms({{t.front(), t.front() + third},
                                       {t.front() + third, t.front() + 2 * third},
                                       {t.front() + 2 * third, t.back()}},
-                                     QStringLiteral("picked")));
+                                     auvmag::widgets::FomOrigin::Picked));
   window.fitCalibration();
   auvmag::widgets::Job* job = window.currentJob();
   REQUIRE(job != nullptr);
