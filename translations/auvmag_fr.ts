@@ -73,7 +73,7 @@
     <message>
         <location line="+2"/>
         <source>spins</source>
-        <translation>tours sur place</translation>
+        <translation>tours</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -930,7 +930,7 @@
 <context>
     <name>auvmag::widgets::CalibrationResultWidget</name>
     <message>
-        <location filename="../widgets/calibration/CalibrationResultWidget.cpp" line="+84"/>
+        <location filename="../widgets/calibration/CalibrationResultWidget.cpp" line="+86"/>
         <source>Parameters</source>
         <translation>Paramètres</translation>
     </message>
@@ -960,29 +960,29 @@
         <translation>(fixé)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+24"/>
         <source>No calibration yet.</source>
         <translation>Pas encore d&apos;étalonnage.</translation>
     </message>
     <message>
         <location line="+6"/>
-        <location line="+191"/>
+        <location line="+206"/>
         <source>No warnings</source>
         <translation>Aucun avertissement</translation>
     </message>
     <message>
-        <location line="-169"/>
+        <location line="-181"/>
         <source>Final (%1)</source>
         <translation>Final (%1)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+55"/>
+        <location line="+64"/>
         <source>FoM %1</source>
         <translation>FoM %1</translation>
     </message>
     <message>
-        <location line="-43"/>
+        <location line="-52"/>
         <source>%1 ± %2</source>
         <translation>%1 ± %2</translation>
     </message>
@@ -997,7 +997,7 @@
         <translation>Cette FoM est signalée comme incohérente avec les autres.</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+33"/>
         <source>Interval (UTC)</source>
         <translation>Intervalle (UTC)</translation>
     </message>
@@ -1094,7 +1094,7 @@ ajustement propre</translation>
         <translation>FoM %1 étalonnée avec son propre ajustement</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>FoM %1 calibrated with the fit of FoM %2</source>
         <translation>FoM %1 étalonnée avec l&apos;ajustement de la FoM %2</translation>
     </message>
@@ -1104,13 +1104,13 @@ ajustement propre</translation>
         <translation>FoM retenue&#xa0;: %1 (plus faible écart-type moyen sur les autres FoM). FoM de la solution finale&#xa0;: %2.</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <location line="+18"/>
+        <location line="+8"/>
+        <location line="+21"/>
         <source>FoM %1: %2</source>
         <translation>FoM %1&#xa0;: %2</translation>
     </message>
     <message>
-        <location line="-16"/>
+        <location line="-17"/>
         <source>No FoM is flagged as inconsistent.</source>
         <translation>Aucune FoM n&apos;est signalée comme incohérente.</translation>
     </message>
@@ -1125,7 +1125,7 @@ ajustement propre</translation>
         <translation>Ajustement final&#xa0;: %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Warnings (%1)</source>
         <translation>Avertissements (%1)</translation>
     </message>
@@ -1255,24 +1255,50 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::FomListWidget</name>
     <message>
-        <location filename="../widgets/calibration/FomListWidget.cpp" line="+30"/>
-        <source>Use</source>
-        <translation>Utiliser</translation>
-    </message>
-    <message>
-        <location line="+0"/>
+        <location filename="../widgets/calibration/FomListWidget.cpp" line="+52"/>
         <source>Start (UTC)</source>
         <translation>Début (UTC)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-3"/>
         <source>Duration</source>
         <translation>Durée</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-16"/>
+        <location line="+8"/>
+        <source>picked</source>
+        <translation>pointée</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>lasso</source>
+        <translation>lasso</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>detected</source>
+        <translation>détectée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>project</source>
+        <translation>projet</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Footprint</source>
         <translation>Emprise</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>FoM</source>
+        <translation>FoM</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Start</source>
+        <translation>Début</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1290,12 +1316,32 @@ ajustement propre</translation>
         <translation>Type</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+1"/>
+        <source>Ticked FoMs are used in the fit</source>
+        <translation>Les FoM cochées entrent dans l&apos;ajustement</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Heading coverage</source>
+        <translation>Couverture en cap</translation>
+    </message>
+    <message>
+        <location line="+24"/>
         <source>Remove FoM</source>
         <translation>Supprimer la FoM</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+15"/>
+        <source>Used in the fit</source>
+        <translation>Utilisée dans l&apos;ajustement</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Left out of the fit</source>
+        <translation>Laissée hors de l&apos;ajustement</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
@@ -1312,12 +1358,12 @@ ajustement propre</translation>
         <translation>–</translation>
     </message>
     <message>
-        <location line="-3"/>
+        <location line="-2"/>
         <source>%1°</source>
         <translation>%1°</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-19"/>
         <source>FoM %1</source>
         <translation>FoM %1</translation>
     </message>
@@ -1325,12 +1371,12 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::FomQualityWidget</name>
     <message>
-        <location filename="../widgets/calibration/FomQualityWidget.cpp" line="+31"/>
+        <location filename="../widgets/calibration/FomQualityWidget.cpp" line="+32"/>
         <source>Calibration manoeuvre</source>
         <translation>Manœuvre d&apos;étalonnage</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+7"/>
         <source>Start (UTC):</source>
         <translation>Début (UTC)&#xa0;:</translation>
     </message>
@@ -1410,7 +1456,7 @@ ajustement propre</translation>
         <translation>Caps</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+42"/>
         <location line="+7"/>
         <source>—</source>
         <translation>—</translation>
@@ -1505,7 +1551,7 @@ ajustement propre</translation>
         <translation>%1° sur 360°</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+62"/>
         <source>N</source>
         <translation>N</translation>
     </message>
@@ -1802,7 +1848,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::TimeSeriesView</name>
     <message>
-        <location filename="../widgets/plots/TimeSeriesViewPaint.cpp" line="+197"/>
+        <location filename="../widgets/plots/TimeSeriesViewPaint.cpp" line="+235"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
@@ -1927,7 +1973,7 @@ ajustement propre</translation>
     <name>auvmag::workstation::MainWindow</name>
     <message>
         <location filename="../app/workstation/MainWindow.cpp" line="+32"/>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+273"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+280"/>
         <source>auvmag workstation[*]</source>
         <translation>Station de travail auvmag[*]</translation>
     </message>
@@ -1952,7 +1998,7 @@ ajustement propre</translation>
         <translation>Prêt&#xa0;: ouvrez un journal de plongée (Fichier ▸ Ouvrir) ou un projet</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowViews.cpp" line="+44"/>
+        <location filename="../app/workstation/MainWindowViews.cpp" line="+72"/>
         <source>Raw (|H| before calibration)</source>
         <translation>Brut (|H| avant étalonnage)</translation>
     </message>
@@ -1977,7 +2023,7 @@ ajustement propre</translation>
         <translation>3D</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Drag on the time axis, lasso on the map, or detect, to add a FoM.</source>
         <translation>Glissez sur l&apos;axe des temps, tracez un lasso sur la carte ou lancez la détection pour ajouter une FoM.</translation>
     </message>
@@ -1997,7 +2043,7 @@ ajustement propre</translation>
         <translation>Solution&#xa0;:</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+15"/>
         <source>Calibration manoeuvres</source>
         <translation>Manœuvres d&apos;étalonnage</translation>
     </message>
@@ -2306,7 +2352,52 @@ ajustement propre</translation>
         <translation>Principale</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+7"/>
+        <source>Open</source>
+        <translation>Ouvrir</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Save</source>
+        <translation>Enregistrer</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Undo</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Redo</source>
+        <translation>Rétablir</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Detect</source>
+        <translation>Détecter</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Lasso</source>
+        <translation>Lasso</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit</source>
+        <translation>Ajuster</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Process</source>
+        <translation>Traiter</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Grid</source>
+        <translation>Grille</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source> Colour by: </source>
         <translation> Couleur selon&#xa0;: </translation>
     </message>
@@ -2442,36 +2533,39 @@ ajustement propre</translation>
         <source>Detecting FoMs</source>
         <translation>Détection des FoM</translation>
     </message>
-    <message>
-        <location line="+11"/>
-        <source>detected</source>
-        <translation>détectée</translation>
-    </message>
     <message numerus="yes">
-        <location line="+2"/>
+        <location line="+14"/>
         <source>%n FoM candidate(s) found</source>
         <translation>
             <numerusform>%n FoM candidate trouvée</numerusform>
             <numerusform>%n FoM candidates trouvées</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>; %n overlapping a listed FoM left out</source>
+        <translation>
+            <numerusform>; %n chevauchant une FoM de la liste laissée de côté</numerusform>
+            <numerusform>; %n chevauchant une FoM de la liste laissées de côté</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+9"/>
+        <location line="+13"/>
         <source>Tick at least one FoM to fit</source>
         <translation>Cochez au moins une FoM à ajuster</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Fitting the calibration</source>
         <translation>Ajustement de l&apos;étalonnage</translation>
     </message>
     <message>
         <location line="+19"/>
-        <source>Calibrated (quality %1): STD of F − reference on FoM 1 %2 → %3 nT</source>
-        <translation>Calibré (qualité %1) : écart-type de F − référence sur la FoM 1 %2 → %3 nT</translation>
+        <source>Calibrated (quality %1): STD of F − reference on FoM %2 %3 → %4 nT</source>
+        <translation>Calibré (qualité %1) : écart-type de F − référence sur la FoM %2 %3 → %4 nT</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Fit the calibration first</source>
         <translation>Ajustez d&apos;abord l&apos;étalonnage</translation>
     </message>
@@ -2557,7 +2651,7 @@ ajustement propre</translation>
         <translation>L&apos;image n&apos;a pas pu être écrite.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-219"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-225"/>
         <source>IGRF-14</source>
         <translation>IGRF-14</translation>
     </message>
@@ -2584,7 +2678,7 @@ ajustement propre</translation>
     <message>
         <location line="-16"/>
         <location line="+5"/>
-        <location line="+84"/>
+        <location line="+90"/>
         <location line="+53"/>
         <location line="+8"/>
         <location line="+31"/>
@@ -2611,7 +2705,7 @@ ajustement propre</translation>
         <translation>Le rapport n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-208"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-214"/>
         <source>TMI</source>
         <translation>Champ total</translation>
     </message>
@@ -2672,7 +2766,7 @@ ajustement propre</translation>
         <translation>%1 échantillons</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+21"/>
         <source>FoM %1</source>
         <translation>FoM %1</translation>
     </message>
@@ -2712,27 +2806,12 @@ ajustement propre</translation>
         <translation>%1[*] — station de travail auvmag</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowViews.cpp" line="+71"/>
-        <source>picked</source>
-        <translation>pointée</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>No samples in that range</source>
-        <translation>Aucun échantillon dans cet intervalle</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location filename="../app/workstation/MainWindowViews.cpp" line="+75"/>
         <source>FoM added (%1 s); Ctrl+Z undoes</source>
         <translation>FoM ajoutée (%1 s)&#xa0;; Ctrl+Z pour annuler</translation>
     </message>
     <message>
-        <location line="+22"/>
-        <source>lasso</source>
-        <translation>lasso</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+25"/>
         <source>FoM added from the lasso</source>
         <translation>FoM ajoutée au lasso</translation>
     </message>
@@ -2750,9 +2829,29 @@ ajustement propre</translation>
 <context>
     <name>auvmag::workstation::SurveyDocument</name>
     <message>
-        <location filename="../app/workstation/SurveyDocument.cpp" line="+107"/>
-        <source>Add FoM</source>
-        <translation>Ajouter une FoM</translation>
+        <location filename="../app/workstation/SurveyDocument.cpp" line="+121"/>
+        <source>No interval to add</source>
+        <translation>Aucun intervalle à ajouter</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 overlaps FoM %2 (%3): not added. Overlapping FoMs would count the shared samples twice; remove FoM %2 first to replace it.</source>
+        <translation>%1 chevauche la FoM %2 (%3) : non ajoutée. Des FoM qui se chevauchent compteraient deux fois les échantillons communs ; supprimez d&apos;abord la FoM %2 pour la remplacer.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 and %2 overlap: neither is added</source>
+        <translation>%1 et %2 se chevauchent : aucune n&apos;est ajoutée</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>No samples in %1: not added</source>
+        <translation>Aucun échantillon dans %1 : non ajoutée</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Add FoM %1</source>
+        <translation>Ajouter la FoM %1</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
@@ -2763,7 +2862,7 @@ ajustement propre</translation>
         </translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Remove FoM %1</source>
         <translation>Supprimer la FoM %1</translation>
     </message>
@@ -2776,12 +2875,6 @@ ajustement propre</translation>
         <location line="+0"/>
         <source>Leave out FoM %1</source>
         <translation>Écarter la FoM %1</translation>
-    </message>
-    <message>
-        <location line="+44"/>
-        <location line="+1"/>
-        <source>project</source>
-        <translation>projet</translation>
     </message>
 </context>
 </TS>

@@ -165,7 +165,12 @@ void FomListWidget::setFoms(const std::vector<FomRow>& rows) {
 }
 
 QSize FomListWidget::minimumSizeHint() const {
-  return {min_width_px_, table_->minimumSizeHint().height()};
+  // Four rows at least: a day's manoeuvres stay in view when the quality sheet wants the room.
+  constexpr int kMinimumRows = 4;
+  const int height = table_->horizontalHeader()->sizeHint().height() +
+                     kMinimumRows * table_->verticalHeader()->defaultSectionSize() +
+                     2 * table_->frameWidth();
+  return {min_width_px_, height};
 }
 
 int FomListWidget::currentFom() const {

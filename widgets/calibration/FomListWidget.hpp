@@ -45,7 +45,8 @@ class FomListWidget : public QWidget {
   void setCurrentFom(int index);
   QTableWidget* table() const { return table_; }
 
-  /// As wide as every column needs: the dock never hides a column behind a scroll bar.
+  /// As wide as every column needs (the dock never hides a column behind a scroll bar), four
+  /// rows high.
   QSize minimumSizeHint() const override;
 
  signals:
