@@ -66,10 +66,14 @@ FomQualityWidget::FomQualityWidget(QWidget* parent) : QWidget(parent) {
 void FomQualityWidget::resizeEvent(QResizeEvent* event) {
   // Side by side when there is room, the rose under the figures in a narrow dock; there the
   // figures keep their height and the rose takes what is left.
-  const bool stacked = event->size().width() < 560;
-  layout_->setDirection(stacked ? QBoxLayout::TopToBottom : QBoxLayout::LeftToRight);
-  layout_->setStretch(0, stacked ? 0 : 3);
-  layout_->setStretch(1, stacked ? 1 : 2);
+  const QBoxLayout::Direction direction =
+      event->size().width() < 560 ? QBoxLayout::TopToBottom : QBoxLayout::LeftToRight;
+  if (direction != layout_->direction()) {  // each change lays the sheet out again
+    const bool stacked = direction == QBoxLayout::TopToBottom;
+    layout_->setDirection(direction);
+    layout_->setStretch(0, stacked ? 0 : 3);
+    layout_->setStretch(1, stacked ? 1 : 2);
+  }
   QWidget::resizeEvent(event);
 }
 
