@@ -150,6 +150,11 @@ void describeSurvey(const project::Project& p, const io::DiveLog& log, ReportDat
   if (!std::isfinite(r.lat_min_deg))
     r.lat_min_deg = r.lat_max_deg = r.lon_min_deg = r.lon_max_deg = kNaN;
   r.settings = flattenJson(project::projectJsonText(p, p.path));
+  // The FoMs' numbers are the workstation's names for them, not a setting of the run.
+  const std::string fom_ids = "calibration.fom_ids.";
+  r.settings.erase(std::remove_if(r.settings.begin(), r.settings.end(),
+                                  [&](const auto& s) { return s.first.rfind(fom_ids, 0) == 0; }),
+                   r.settings.end());
   r.project = p;
 }
 
