@@ -925,7 +925,7 @@
 <context>
     <name>auvmag::widgets::CalibrationResultWidget</name>
     <message>
-        <location filename="../widgets/calibration/CalibrationResultWidget.cpp" line="+84"/>
+        <location filename="../widgets/calibration/CalibrationResultWidget.cpp" line="+86"/>
         <source>Parameters</source>
         <translation>Paramètres</translation>
     </message>
@@ -955,29 +955,29 @@
         <translation>(fixé)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+24"/>
         <source>No calibration yet.</source>
         <translation>Pas encore d&apos;étalonnage.</translation>
     </message>
     <message>
         <location line="+6"/>
-        <location line="+191"/>
+        <location line="+206"/>
         <source>No warnings</source>
         <translation>Aucun avertissement</translation>
     </message>
     <message>
-        <location line="-169"/>
+        <location line="-181"/>
         <source>Final (%1)</source>
         <translation>Final (%1)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+55"/>
+        <location line="+64"/>
         <source>FoM %1</source>
         <translation>FoM %1</translation>
     </message>
     <message>
-        <location line="-43"/>
+        <location line="-52"/>
         <source>%1 ± %2</source>
         <translation>%1 ± %2</translation>
     </message>
@@ -992,7 +992,7 @@
         <translation>Cette FoM est signalée comme incohérente avec les autres.</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+33"/>
         <source>Interval (UTC)</source>
         <translation>Intervalle (UTC)</translation>
     </message>
@@ -1089,7 +1089,7 @@ ajustement propre</translation>
         <translation>FoM %1 étalonnée avec son propre ajustement</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>FoM %1 calibrated with the fit of FoM %2</source>
         <translation>FoM %1 étalonnée avec l&apos;ajustement de la FoM %2</translation>
     </message>
@@ -1099,13 +1099,13 @@ ajustement propre</translation>
         <translation>FoM retenue&#xa0;: %1 (plus faible écart-type moyen sur les autres FoM). FoM de la solution finale&#xa0;: %2.</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <location line="+18"/>
+        <location line="+8"/>
+        <location line="+21"/>
         <source>FoM %1: %2</source>
         <translation>FoM %1&#xa0;: %2</translation>
     </message>
     <message>
-        <location line="-16"/>
+        <location line="-17"/>
         <source>No FoM is flagged as inconsistent.</source>
         <translation>Aucune FoM n&apos;est signalée comme incohérente.</translation>
     </message>
@@ -1120,7 +1120,7 @@ ajustement propre</translation>
         <translation>Ajustement final&#xa0;: %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Warnings (%1)</source>
         <translation>Avertissements (%1)</translation>
     </message>
@@ -1250,24 +1250,50 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::FomListWidget</name>
     <message>
-        <location filename="../widgets/calibration/FomListWidget.cpp" line="+30"/>
-        <source>Use</source>
-        <translation>Utiliser</translation>
-    </message>
-    <message>
-        <location line="+0"/>
+        <location filename="../widgets/calibration/FomListWidget.cpp" line="+52"/>
         <source>Start (UTC)</source>
         <translation>Début (UTC)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-3"/>
         <source>Duration</source>
         <translation>Durée</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-16"/>
+        <location line="+8"/>
+        <source>picked</source>
+        <translation>pointée</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>lasso</source>
+        <translation>lasso</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>detected</source>
+        <translation>détectée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>project</source>
+        <translation>projet</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Footprint</source>
         <translation>Emprise</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>FoM</source>
+        <translation>FoM</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Start</source>
+        <translation>Début</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1285,12 +1311,32 @@ ajustement propre</translation>
         <translation>Type</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+1"/>
+        <source>Ticked FoMs are used in the fit</source>
+        <translation>Les FoM cochées entrent dans l&apos;ajustement</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Heading coverage</source>
+        <translation>Couverture en cap</translation>
+    </message>
+    <message>
+        <location line="+24"/>
         <source>Remove FoM</source>
         <translation>Supprimer la FoM</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+15"/>
+        <source>Used in the fit</source>
+        <translation>Utilisée dans l&apos;ajustement</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Left out of the fit</source>
+        <translation>Laissée hors de l&apos;ajustement</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
@@ -1307,12 +1353,12 @@ ajustement propre</translation>
         <translation>–</translation>
     </message>
     <message>
-        <location line="-3"/>
+        <location line="-2"/>
         <source>%1°</source>
         <translation>%1°</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-19"/>
         <source>FoM %1</source>
         <translation>FoM %1</translation>
     </message>
@@ -1320,12 +1366,12 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::FomQualityWidget</name>
     <message>
-        <location filename="../widgets/calibration/FomQualityWidget.cpp" line="+31"/>
+        <location filename="../widgets/calibration/FomQualityWidget.cpp" line="+32"/>
         <source>Calibration manoeuvre</source>
         <translation>Manœuvre d&apos;étalonnage</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+7"/>
         <source>Start (UTC):</source>
         <translation>Début (UTC)&#xa0;:</translation>
     </message>
@@ -1405,7 +1451,7 @@ ajustement propre</translation>
         <translation>Caps</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+46"/>
         <location line="+7"/>
         <source>—</source>
         <translation>—</translation>
@@ -1500,7 +1546,7 @@ ajustement propre</translation>
         <translation>%1° sur 360°</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+62"/>
         <source>N</source>
         <translation>N</translation>
     </message>
@@ -1797,7 +1843,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::TimeSeriesView</name>
     <message>
-        <location filename="../widgets/plots/TimeSeriesViewPaint.cpp" line="+197"/>
+        <location filename="../widgets/plots/TimeSeriesViewPaint.cpp" line="+235"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
@@ -1921,7 +1967,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::workstation</name>
     <message>
-        <location filename="../app/workstation/SessionRestore.cpp" line="+34"/>
+        <location filename="../app/workstation/SessionRestore.cpp" line="+35"/>
         <source>calibration</source>
         <translation>étalonnage</translation>
     </message>
@@ -1958,44 +2004,44 @@ ajustement propre</translation>
     <message>
         <location line="+13"/>
         <source>no %1 recorded: %2</source>
-        <translation>aucun %1 enregistré : %2</translation>
+        <translation>aucun %1 enregistré&#xa0;: %2</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>%1 is missing: %2</source>
-        <translation>%1 est absent : %2</translation>
+        <translation>%1 est absent&#xa0;: %2</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>the dive log changed since %1: %2</source>
-        <translation>le journal de plongée a changé depuis %1 : %2</translation>
+        <translation>le journal de plongée a changé depuis %1&#xa0;: %2</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>%1 settings changed since %2: %3</source>
-        <translation>réglages « %1 » modifiés depuis %2 : %3</translation>
+        <translation>réglages «&#xa0;%1&#xa0;» modifiés depuis %2&#xa0;: %3</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>%1 was made from a stale %2: %3</source>
-        <translation>%1 a été produit avec un %2 périmé : %3</translation>
+        <translation>%1 a été produit avec un %2 périmé&#xa0;: %3</translation>
     </message>
     <message>
-        <location line="+84"/>
+        <location line="+91"/>
         <source>Nothing reloaded from %1</source>
         <translation>Rien rechargé depuis %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Reloaded from %1: %2</source>
-        <translation>Rechargé depuis %1 : %2</translation>
+        <translation>Rechargé depuis %1&#xa0;: %2</translation>
     </message>
 </context>
 <context>
     <name>auvmag::workstation::MainWindow</name>
     <message>
         <location filename="../app/workstation/MainWindow.cpp" line="+32"/>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+273"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+280"/>
         <source>auvmag workstation[*]</source>
         <translation>Station de travail auvmag[*]</translation>
     </message>
@@ -2020,7 +2066,7 @@ ajustement propre</translation>
         <translation>Prêt&#xa0;: ouvrez un journal de plongée (Fichier ▸ Ouvrir) ou un projet</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowViews.cpp" line="+44"/>
+        <location filename="../app/workstation/MainWindowViews.cpp" line="+72"/>
         <source>Raw (|H| before calibration)</source>
         <translation>Brut (|H| avant étalonnage)</translation>
     </message>
@@ -2045,7 +2091,7 @@ ajustement propre</translation>
         <translation>3D</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Drag on the time axis, lasso on the map, or detect, to add a FoM.</source>
         <translation>Glissez sur l&apos;axe des temps, tracez un lasso sur la carte ou lancez la détection pour ajouter une FoM.</translation>
     </message>
@@ -2065,7 +2111,7 @@ ajustement propre</translation>
         <translation>Solution&#xa0;:</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+15"/>
         <source>Calibration manoeuvres</source>
         <translation>Manœuvres d&apos;étalonnage</translation>
     </message>
@@ -2374,7 +2420,52 @@ ajustement propre</translation>
         <translation>Principale</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+7"/>
+        <source>Open</source>
+        <translation>Ouvrir</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Save</source>
+        <translation>Enregistrer</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Undo</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Redo</source>
+        <translation>Rétablir</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Detect</source>
+        <translation>Détecter</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Lasso</source>
+        <translation>Lasso</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit</source>
+        <translation>Ajuster</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Process</source>
+        <translation>Traiter</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Grid</source>
+        <translation>Grille</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source> Colour by: </source>
         <translation> Couleur selon&#xa0;: </translation>
     </message>
@@ -2451,21 +2542,21 @@ ajustement propre</translation>
     <message>
         <location line="+3"/>
         <source>The last session ended unexpectedly. Its unsaved work on %1 was autosaved at %2. Recover it?</source>
-        <translation>La dernière session s&apos;est terminée de façon inattendue. Son travail non enregistré sur %1 a été sauvegardé automatiquement le %2. Le récupérer ?</translation>
+        <translation>La dernière session s&apos;est terminée de façon inattendue. Son travail non enregistré sur %1 a été sauvegardé automatiquement le %2. Le récupérer&#xa0;?</translation>
     </message>
     <message>
         <location line="+35"/>
         <source>The products in %1 are not reloaded: %2</source>
-        <translation>Les produits de %1 ne sont pas rechargés : %2</translation>
+        <translation>Les produits de %1 ne sont pas rechargés&#xa0;: %2</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+26"/>
         <source>Reloading the products</source>
         <translation>Rechargement des produits</translation>
     </message>
     <message>
         <location filename="../app/workstation/MainWindowExports.cpp" line="-11"/>
-        <location filename="../app/workstation/MainWindowProject.cpp" line="-113"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="-117"/>
         <source>The project could not be read.</source>
         <translation>Le projet n&apos;a pas pu être lu.</translation>
     </message>
@@ -2513,7 +2604,7 @@ ajustement propre</translation>
         <translation>Échec de l&apos;enregistrement automatique&#xa0;: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/workstation/MainWindowProject.cpp" line="+112"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="+116"/>
         <source>%n target(s) from %1</source>
         <translation>
             <numerusform>%n cible depuis %1</numerusform>
@@ -2531,25 +2622,28 @@ ajustement propre</translation>
         <translation>Les cibles n&apos;ont pas pu être lues.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowJobs.cpp" line="+13"/>
+        <location filename="../app/workstation/MainWindowJobs.cpp" line="+15"/>
         <source>Detecting FoMs</source>
         <translation>Détection des FoM</translation>
     </message>
-    <message>
-        <location line="+11"/>
-        <source>detected</source>
-        <translation>détectée</translation>
-    </message>
     <message numerus="yes">
-        <location line="+2"/>
+        <location line="+14"/>
         <source>%n FoM candidate(s) found</source>
         <translation>
             <numerusform>%n FoM candidate trouvée</numerusform>
             <numerusform>%n FoM candidates trouvées</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>; %n overlapping a listed FoM left out</source>
+        <translation>
+            <numerusform>; %n chevauchant une FoM de la liste laissée de côté</numerusform>
+            <numerusform>; %n chevauchant une FoM de la liste laissées de côté</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+9"/>
+        <location line="+13"/>
         <source>Tick at least one FoM to fit</source>
         <translation>Cochez au moins une FoM à ajuster</translation>
     </message>
@@ -2559,12 +2653,12 @@ ajustement propre</translation>
         <translation>Ajustement de l&apos;étalonnage</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>Calibrated (quality %1): STD of F − reference on FoM 1 %2 → %3 nT</source>
-        <translation>Calibré (qualité %1) : écart-type de F − référence sur la FoM 1 %2 → %3 nT</translation>
+        <location line="+10"/>
+        <source>Calibrated (quality %1): STD of F − reference on FoM %2 %3 → %4 nT</source>
+        <translation>Calibré (qualité %1) : écart-type de F − référence sur la FoM %2 %3 → %4 nT</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Fit the calibration first</source>
         <translation>Ajustez d&apos;abord l&apos;étalonnage</translation>
     </message>
@@ -2642,7 +2736,7 @@ ajustement propre</translation>
     <message>
         <location line="+41"/>
         <source>Wrote %1 and, running the chain, %2 in %3</source>
-        <translation>Écrit : %1 et, par la chaîne de traitement, %2 dans %3</translation>
+        <translation>Écrit&#xa0;: %1 et, par la chaîne de traitement, %2 dans %3</translation>
     </message>
     <message>
         <location line="+20"/>
@@ -2655,7 +2749,7 @@ ajustement propre</translation>
         <translation>L&apos;image n&apos;a pas pu être écrite.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-219"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-225"/>
         <source>IGRF-14</source>
         <translation>IGRF-14</translation>
     </message>
@@ -2682,7 +2776,7 @@ ajustement propre</translation>
     <message>
         <location line="-16"/>
         <location line="+5"/>
-        <location line="+84"/>
+        <location line="+90"/>
         <location line="+53"/>
         <location line="+8"/>
         <location line="+31"/>
@@ -2709,7 +2803,7 @@ ajustement propre</translation>
         <translation>Le rapport n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-208"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-214"/>
         <source>TMI</source>
         <translation>Champ total</translation>
     </message>
@@ -2770,7 +2864,7 @@ ajustement propre</translation>
         <translation>%1 échantillons</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+21"/>
         <source>FoM %1</source>
         <translation>FoM %1</translation>
     </message>
@@ -2810,27 +2904,12 @@ ajustement propre</translation>
         <translation>%1[*] — station de travail auvmag</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowViews.cpp" line="+71"/>
-        <source>picked</source>
-        <translation>pointée</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>No samples in that range</source>
-        <translation>Aucun échantillon dans cet intervalle</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location filename="../app/workstation/MainWindowViews.cpp" line="+75"/>
         <source>FoM added (%1 s); Ctrl+Z undoes</source>
         <translation>FoM ajoutée (%1 s)&#xa0;; Ctrl+Z pour annuler</translation>
     </message>
     <message>
-        <location line="+22"/>
-        <source>lasso</source>
-        <translation>lasso</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+25"/>
         <source>FoM added from the lasso</source>
         <translation>FoM ajoutée au lasso</translation>
     </message>
@@ -2848,9 +2927,29 @@ ajustement propre</translation>
 <context>
     <name>auvmag::workstation::SurveyDocument</name>
     <message>
-        <location filename="../app/workstation/SurveyDocument.cpp" line="+107"/>
-        <source>Add FoM</source>
-        <translation>Ajouter une FoM</translation>
+        <location filename="../app/workstation/SurveyDocument.cpp" line="+121"/>
+        <source>No interval to add</source>
+        <translation>Aucun intervalle à ajouter</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 overlaps FoM %2 (%3): not added. Overlapping FoMs would count the shared samples twice; remove FoM %2 first to replace it.</source>
+        <translation>%1 chevauche la FoM %2 (%3) : non ajoutée. Des FoM qui se chevauchent compteraient deux fois les échantillons communs ; supprimez d&apos;abord la FoM %2 pour la remplacer.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 and %2 overlap: neither is added</source>
+        <translation>%1 et %2 se chevauchent : aucune n&apos;est ajoutée</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>No samples in %1: not added</source>
+        <translation>Aucun échantillon dans %1 : non ajoutée</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Add FoM %1</source>
+        <translation>Ajouter la FoM %1</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
@@ -2861,7 +2960,7 @@ ajustement propre</translation>
         </translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Remove FoM %1</source>
         <translation>Supprimer la FoM %1</translation>
     </message>
@@ -2874,12 +2973,6 @@ ajustement propre</translation>
         <location line="+0"/>
         <source>Leave out FoM %1</source>
         <translation>Écarter la FoM %1</translation>
-    </message>
-    <message>
-        <location line="+44"/>
-        <location line="+1"/>
-        <source>project</source>
-        <translation>projet</translation>
     </message>
 </context>
 </TS>

@@ -151,7 +151,11 @@ void MainWindow::restoreSession() {
   const auto finish = [this, restored, notice = stalenessNotice(p, status),
                        grid_stamp = stamps.of(project::Step::Grid).sha256,
                        field = QString::fromStdString(p.grid.field)] {
-    if (restored->calibration) document_->setCalibration(restored->calibration);
+    if (restored->calibration) {
+      for (const FomEntry& f : document_->foms())
+        if (f.used) restored->calibration->fom_ids.push_back(f.id);
+      document_->setCalibration(restored->calibration);
+    }
     if (restored->processed) document_->setProcessed(restored->processed);
     if (restored->grid) document_->setGrid(restored->grid, field, grid_stamp);
     products_notice_ = notice;
