@@ -102,7 +102,8 @@ TEST_CASE("A reopened project shows the same products as before closing, without
       window.openFiles({QString::fromStdString((dir / "dive" / "log.csv").string())});
     });
     const auto& fom = dive.truth.foms.front();
-    REQUIRE(window.document()->addFoms({{fom.start_s, fom.end_s}}, QStringLiteral("picked")));
+    REQUIRE(
+        window.document()->addFoms({{fom.start_s, fom.end_s}}, auvmag::widgets::FomOrigin::Picked));
     // The export dialogs propose out/ beside the log, under `auvmag run`'s names.
     const auto* session = window.findChild<auvmag::workstation::ProjectSession*>();
     REQUIRE(session);
