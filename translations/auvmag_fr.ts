@@ -1802,14 +1802,50 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::TimeSeriesView</name>
     <message>
-        <location filename="../widgets/plots/TimeSeriesViewPaint.cpp" line="+197"/>
+        <location filename="../widgets/plots/TimeSeriesViewChannels.cpp" line="+61"/>
+        <source>Hide “%1”</source>
+        <translation>Masquer « %1 »</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Panels</source>
+        <translation>Panneaux</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Add a channel of the log</source>
+        <translation>Ajouter un canal du journal</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location filename="../widgets/plots/TimeSeriesViewLayout.cpp" line="+133"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location line="+124"/>
+        <location line="+11"/>
+        <source>Reset view</source>
+        <translation>Réinitialiser la vue</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plots/TimeSeriesViewLayout.cpp" line="-13"/>
+        <source>No values in this time range</source>
+        <translation>Aucune valeur dans cet intervalle de temps</translation>
+    </message>
+    <message>
+        <location line="+94"/>
         <source>UTC %1</source>
         <translation>UTC %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plots/TimeSeriesView.cpp" line="+48"/>
+        <source>Channels</source>
+        <translation>Canaux</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show or hide panels, or add a panel for any channel of the log</source>
+        <translation>Afficher ou masquer des panneaux, ou ajouter un panneau pour n’importe quel canal du journal</translation>
     </message>
 </context>
 <context>
@@ -1927,7 +1963,7 @@ ajustement propre</translation>
     <name>auvmag::workstation::MainWindow</name>
     <message>
         <location filename="../app/workstation/MainWindow.cpp" line="+32"/>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+273"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+291"/>
         <source>auvmag workstation[*]</source>
         <translation>Station de travail auvmag[*]</translation>
     </message>
@@ -2557,7 +2593,7 @@ ajustement propre</translation>
         <translation>L&apos;image n&apos;a pas pu être écrite.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-219"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-225"/>
         <source>IGRF-14</source>
         <translation>IGRF-14</translation>
     </message>
@@ -2567,7 +2603,7 @@ ajustement propre</translation>
         <translation>f_ref</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>F − ref.</source>
         <translation>F − réf.</translation>
     </message>
@@ -2582,12 +2618,12 @@ ajustement propre</translation>
         <translation>Attitude</translation>
     </message>
     <message>
-        <location line="-16"/>
-        <location line="+5"/>
-        <location line="+84"/>
+        <location line="-17"/>
+        <location line="+6"/>
+        <location line="+87"/>
         <location line="+53"/>
         <location line="+8"/>
-        <location line="+31"/>
+        <location line="+33"/>
         <location line="+2"/>
         <location line="+8"/>
         <location line="+3"/>
@@ -2611,7 +2647,7 @@ ajustement propre</translation>
         <translation>Le rapport n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-208"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-214"/>
         <source>TMI</source>
         <translation>Champ total</translation>
     </message>
@@ -2621,7 +2657,7 @@ ajustement propre</translation>
         <translation>champ total brut</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Heading</source>
         <translation>Cap</translation>
     </message>
@@ -2663,11 +2699,11 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>altitude</source>
-        <translation>altitude</translation>
+        <source>seabed (depth + altitude)</source>
+        <translation>fond (immersion + altitude)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
         <source>%1 samples</source>
         <translation>%1 échantillons</translation>
     </message>
@@ -2692,7 +2728,7 @@ ajustement propre</translation>
         <translation>aperçu filtré</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <source>Preview: %1</source>
         <translation>Aperçu&#xa0;: %1</translation>
     </message>
@@ -2700,6 +2736,11 @@ ajustement propre</translation>
         <location line="+28"/>
         <source>Anomaly</source>
         <translation>Anomalie</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No anomaly here: only the survey lines are processed</source>
+        <translation>Pas d’anomalie ici : seuls les profils du levé sont traités</translation>
     </message>
     <message>
         <location line="+1"/>

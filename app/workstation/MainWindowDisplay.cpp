@@ -14,20 +14,32 @@
 #include "crossovers/CrossoverReviewWidget.hpp"
 #include "map/TrackMapView.hpp"
 #include "map/TrackView3D.hpp"
+#include "plots/LogChannels.hpp"
 #include "plots/TimeSeriesView.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
 #include "processing/butterworth.hpp"
+#include "render/SeriesPalette.hpp"
 #include "summary/LogSummaryWidget.hpp"
 
 namespace auvmag::workstation {
 namespace {
 
 using Series = std::shared_ptr<const std::vector<double>>;
+using widgets::seriesColour;
+using widgets::SeriesRole;
 
 /// A channel of the dive sharing the dive's lifetime (no copy); null when absent.
 Series channel(const std::shared_ptr<const LoadedDive>& dive, const std::vector<double>& v) {
   if (v.empty()) return nullptr;
   return Series(dive, &v);
+}
+
+/// Depth + altitude, so the depth panel shows the vehicle above the seabed; null without both.
+Series seabedDepth(const io::DiveLog& l) {
+  if (l.depth_m.empty() || l.altitude_m.empty()) return nullptr;
+  auto seabed = std::make_shared<std::vector<double>>(l.size());
+  for (std::size_t i = 0; i < l.size(); ++i) (*seabed)[i] = l.depth_m[i] + l.altitude_m[i];
+  return seabed;
 }
 
 }  // namespace
@@ -54,33 +66,36 @@ void MainWindow::showDive() {
       dive->reference == calibration::Reference::Igrf ? tr("IGRF-14") : tr("f_ref");
   panel_total_ = series_->addPanel(tr("TMI"), tr("nT"));
   series_->addSeries(panel_total_, tr("raw TMI"), time, dive->tmi_raw_nT,
-                     widgets::TimeSeriesView::defaultColour(0));
+                     seriesColour(SeriesRole::Raw));
   if (dive->reference_nT) {
-    series_->addSeries(panel_total_, ref_name, time, dive->reference_nT, QColor(90, 90, 90));
+    series_->addSeries(panel_total_, ref_name, time, dive->reference_nT,
+                       seriesColour(SeriesRole::Reference));
     panel_residual_ = series_->addPanel(tr("F − ref."), tr("nT"));
     series_->addSeries(panel_residual_, tr("raw − %1").arg(ref_name), time, dive->residual_raw_nT,
-                       widgets::TimeSeriesView::defaultColour(0));
+                       seriesColour(SeriesRole::Raw));
   } else {
     panel_residual_ = -1;
   }
   if (const Series heading = channel(dive, l.heading_deg)) {
     series_->addSeries(series_->addPanel(tr("Heading"), tr("°")), tr("heading"), time, heading,
-                       widgets::TimeSeriesView::defaultColour(2));
+                       seriesColour(SeriesRole::Heading));
   }
   if (!l.pitch_deg.empty() || !l.roll_deg.empty()) {
     const int panel = series_->addPanel(tr("Attitude"), tr("°"));
     if (const Series s = channel(dive, l.pitch_deg))
-      series_->addSeries(panel, tr("pitch"), time, s, widgets::TimeSeriesView::defaultColour(3));
+      series_->addSeries(panel, tr("pitch"), time, s, seriesColour(SeriesRole::Pitch));
     if (const Series s = channel(dive, l.roll_deg))
-      series_->addSeries(panel, tr("roll"), time, s, widgets::TimeSeriesView::defaultColour(4));
+      series_->addSeries(panel, tr("roll"), time, s, seriesColour(SeriesRole::Roll));
   }
-  if (!l.depth_m.empty() || !l.altitude_m.empty()) {
+  if (const Series depth = channel(dive, l.depth_m)) {
     const int panel = series_->addPanel(tr("Depth"), tr("m"));
-    if (const Series s = channel(dive, l.depth_m))
-      series_->addSeries(panel, tr("depth"), time, s, widgets::TimeSeriesView::defaultColour(5));
-    if (const Series s = channel(dive, l.altitude_m))
-      series_->addSeries(panel, tr("altitude"), time, s, widgets::TimeSeriesView::defaultColour(6));
+    series_->setPanelInverted(panel, true);
+    series_->addSeries(panel, tr("depth"), time, depth, seriesColour(SeriesRole::Depth));
+    if (const Series seabed = seabedDepth(l))
+      series_->addSeries(panel, tr("seabed (depth + altitude)"), time, seabed,
+                         seriesColour(SeriesRole::Seabed));
   }
+  widgets::offerLogChannels(*series_, log);
   series_->resetView();
   process_options_->setSampleRate(io::summarize(l).rate_Hz);
   status_samples_->setText(
@@ -122,7 +137,7 @@ void MainWindow::showCalibration() {
   const Series time(dive, &dive->log.time_s);
   if (series_tmi_cal_ < 0) {
     series_tmi_cal_ = series_->addSeries(panel_total_, tr("calibrated TMI"), time, cal->tmi_cal_nT,
-                                         widgets::TimeSeriesView::defaultColour(1));
+                                         seriesColour(SeriesRole::Calibrated));
   } else {
     series_->setSeriesValues(series_tmi_cal_, cal->tmi_cal_nT);
     series_->setSeriesVisible(series_tmi_cal_, true);
@@ -131,10 +146,11 @@ void MainWindow::showCalibration() {
     const Series& residual = cal->residual_cal_nT;
     if (series_residual_cal_ < 0) {
       series_residual_cal_ = series_->addSeries(panel_residual_, tr("calibrated"), time, residual,
-                                                widgets::TimeSeriesView::defaultColour(1));
-      series_preview_ = series_->addSeries(
-          panel_residual_, tr("filtered preview"), time,
-          std::make_shared<const std::vector<double>>(dive->log.size(), NAN), QColor(200, 40, 40));
+                                                seriesColour(SeriesRole::Calibrated));
+      series_preview_ =
+          series_->addSeries(panel_residual_, tr("filtered preview"), time,
+                             std::make_shared<const std::vector<double>>(dive->log.size(), NAN),
+                             seriesColour(SeriesRole::FilteredPreview));
     } else {
       series_->setSeriesValues(series_residual_cal_, residual);
       series_->setSeriesVisible(series_residual_cal_, true);
@@ -203,8 +219,10 @@ void MainWindow::showProcessed() {
   const Series anomaly = std::make_shared<const std::vector<double>>(survey.field("anomaly"));
   if (panel_anomaly_ < 0) {
     panel_anomaly_ = series_->addPanel(tr("Anomaly"), tr("nT"));
+    series_->setPanelEmptyText(panel_anomaly_,
+                               tr("No anomaly here: only the survey lines are processed"));
     series_anomaly_ = series_->addSeries(panel_anomaly_, tr("anomaly"), time, anomaly,
-                                         widgets::TimeSeriesView::defaultColour(1));
+                                         seriesColour(SeriesRole::Calibrated));
   } else {
     series_->setSeriesValues(series_anomaly_, anomaly);
   }

@@ -1,5 +1,6 @@
 auvmag_widgets_library(plots
   SOURCES
     TimeSeriesView.cpp TimeSeriesView.hpp TimeSeriesViewParts.hpp
-    TimeSeriesViewPaint.cpp TimeSeriesViewInput.cpp
+    TimeSeriesViewLayout.cpp TimeSeriesViewPaint.cpp TimeSeriesViewInput.cpp
+    TimeSeriesViewChannels.cpp LogChannels.cpp LogChannels.hpp
   LIBS auvmag::render)

@@ -1,6 +1,9 @@
 #include "plots/TimeSeriesView.hpp"
 
 #include <QFontMetricsF>
+#include <QMenu>
+#include <QScrollBar>
+#include <QToolButton>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,8 +13,9 @@
 #include "display/min_max_decimator.hpp"
 #include "plots/TimeSeriesViewParts.hpp"
 
-// The model of panels and series, the view range and the geometry; painting is in
-// TimeSeriesViewPaint.cpp, mouse and keyboard in TimeSeriesViewInput.cpp.
+// The model of panels and series, the view range and the geometry; the layout of texts is in
+// TimeSeriesViewLayout.cpp, painting in TimeSeriesViewPaint.cpp, mouse and keyboard in
+// TimeSeriesViewInput.cpp, the channel menu in TimeSeriesViewChannels.cpp.
 
 namespace auvmag::widgets {
 
@@ -22,9 +26,10 @@ using time_series_view::kMinSpan_s;
 using time_series_view::kNaN;
 namespace {
 
-constexpr double kTopMargin_px = 6;
-constexpr double kRightMargin_px = 12;
-constexpr double kPanelGap_px = 10;
+constexpr double kTopMargin_px = 2;
+constexpr double kRightMargin_px = 14;  // room for the panels' scroll bar
+constexpr int kScrollBar_px = 12;
+constexpr double kPanelGap_px = 6;
 // Samples further apart than this many median intervals are not joined by a line.
 constexpr double kGapIntervals = 5;
 
@@ -34,6 +39,21 @@ TimeSeriesView::TimeSeriesView(QWidget* parent) : QWidget(parent), cursor_s_(kNa
   setMouseTracking(true);
   setFocusPolicy(Qt::WheelFocus);
   setAttribute(Qt::WA_OpaquePaintEvent);
+  channel_menu_ = new QMenu(this);
+  channel_menu_->setObjectName(QStringLiteral("timeSeriesChannelMenu"));
+  connect(channel_menu_, &QMenu::aboutToShow, this,
+          [this] { fillChannelMenu(*channel_menu_, -1); });
+  channel_button_ = new QToolButton(this);
+  channel_button_->setObjectName(QStringLiteral("timeSeriesChannelButton"));
+  channel_button_->setText(tr("Channels"));
+  channel_button_->setToolTip(tr("Show or hide panels, or add a panel for any channel of the log"));
+  channel_button_->setPopupMode(QToolButton::InstantPopup);
+  channel_button_->setMenu(channel_menu_);
+  panel_scroll_ = new QScrollBar(Qt::Vertical, this);
+  panel_scroll_->setObjectName(QStringLiteral("timeSeriesPanelScroll"));
+  panel_scroll_->hide();
+  connect(panel_scroll_, &QScrollBar::valueChanged, this, [this] { update(); });
+  placeChannelButton();
 }
 
 TimeSeriesView::~TimeSeriesView() = default;
@@ -41,30 +61,61 @@ TimeSeriesView::~TimeSeriesView() = default;
 QSize TimeSeriesView::sizeHint() const { return {900, 600}; }
 QSize TimeSeriesView::minimumSizeHint() const { return {300, 160}; }
 
-QColor TimeSeriesView::defaultColour(int index) {
-  // Tableau 10: distinct and readable on white.
-  static const QColor colours[] = {{31, 119, 180},  {214, 39, 40}, {44, 160, 44},   {255, 127, 14},
-                                   {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127},
-                                   {188, 189, 34},  {23, 190, 207}};
-  const int n = static_cast<int>(std::size(colours));
-  return colours[((index % n) + n) % n];
-}
-
 void TimeSeriesView::clear() {
   series_.clear();
   panels_.clear();
+  channel_choices_.clear();
+  channel_time_s_.reset();
+  channel_values_ = nullptr;
+  updatePanelScroll();
   range_set_ = false;
   drag_ = Drag::None;
   update();
 }
 
 int TimeSeriesView::addPanel(const QString& title, const QString& unit) {
-  panels_.push_back({title, unit});
+  Panel p;
+  p.title = title;
+  p.unit = unit;
+  panels_.push_back(std::move(p));
+  updatePanelScroll();
   update();
   return static_cast<int>(panels_.size()) - 1;
 }
 
 int TimeSeriesView::panelCount() const { return static_cast<int>(panels_.size()); }
+
+int TimeSeriesView::visiblePanelCount() const {
+  return static_cast<int>(
+      std::count_if(panels_.begin(), panels_.end(), [](const Panel& p) { return p.visible; }));
+}
+
+void TimeSeriesView::setPanelVisible(int panel, bool visible) {
+  if (panel < 0 || panel >= panelCount()) return;
+  panels_[static_cast<std::size_t>(panel)].visible = visible;
+  updatePanelScroll();
+  update();
+}
+
+bool TimeSeriesView::isPanelVisible(int panel) const {
+  return panel >= 0 && panel < panelCount() && panels_[static_cast<std::size_t>(panel)].visible;
+}
+
+void TimeSeriesView::setPanelInverted(int panel, bool inverted) {
+  if (panel < 0 || panel >= panelCount()) return;
+  panels_[static_cast<std::size_t>(panel)].inverted = inverted;
+  update();
+}
+
+bool TimeSeriesView::isPanelInverted(int panel) const {
+  return panel >= 0 && panel < panelCount() && panels_[static_cast<std::size_t>(panel)].inverted;
+}
+
+void TimeSeriesView::setPanelEmptyText(int panel, const QString& text) {
+  if (panel < 0 || panel >= panelCount()) return;
+  panels_[static_cast<std::size_t>(panel)].empty_text = text;
+  update();
+}
 int TimeSeriesView::seriesCount() const { return static_cast<int>(series_.size()); }
 
 int TimeSeriesView::addSeries(int panel, const QString& name,
@@ -202,8 +253,44 @@ double TimeSeriesView::cursorTime() const { return cursor_s_; }
 
 double TimeSeriesView::plotLeft() const {
   const QFontMetricsF fm(font());
-  // Room for the rotated title, the widest usual tick label and the tick marks.
-  return std::ceil(fm.height() + fm.horizontalAdvance(QStringLiteral("-00000.00")) + 14);
+  // Room for the widest usual tick label and the tick marks (the titles are in the headers),
+  // and for the Channels button below them.
+  const double button_w = channel_button_ ? channel_button_->sizeHint().width() + 6 : 0;
+  return std::ceil(std::max(fm.horizontalAdvance(QStringLiteral("-00000.00")) + 12, button_w));
+}
+
+double TimeSeriesView::headerHeight() const {
+  return std::ceil(QFontMetricsF(font()).height() + 4);
+}
+
+double TimeSeriesView::minPlotHeight() const {
+  // Four tick labels one above the other, whatever the 1-2-5 step falls on (measured over
+  // random ranges: 5.9 lines always gave four).
+  return std::ceil(6 * QFontMetricsF(font()).height());
+}
+
+QRectF TimeSeriesView::panelsArea() const {
+  const double top = kTopMargin_px;
+  return {0, top, static_cast<double>(width()), std::max(0.0, timeAxisRect().top() - top)};
+}
+
+int TimeSeriesView::scrollExcess() const {
+  const int n = visiblePanelCount();
+  const double needed = n * (headerHeight() + minPlotHeight()) + kPanelGap_px * std::max(0, n - 1);
+  return std::max(0, static_cast<int>(std::ceil(needed - panelsArea().height())));
+}
+
+bool TimeSeriesView::panelsScroll() const { return scrollExcess() > 0; }
+
+void TimeSeriesView::updatePanelScroll() {
+  const QRectF area = panelsArea();
+  const int excess = scrollExcess();
+  panel_scroll_->setRange(0, excess);
+  panel_scroll_->setPageStep(static_cast<int>(area.height()));
+  panel_scroll_->setSingleStep(static_cast<int>(headerHeight() + minPlotHeight()) / 2);
+  panel_scroll_->setGeometry(width() - kScrollBar_px - 1, static_cast<int>(area.top()),
+                             kScrollBar_px, static_cast<int>(area.height()));
+  panel_scroll_->setVisible(excess > 0);
 }
 
 double TimeSeriesView::plotWidth() const {
@@ -217,11 +304,25 @@ QRectF TimeSeriesView::timeAxisRect() const {
 }
 
 QRectF TimeSeriesView::panelRect(int panel) const {
-  if (panel < 0 || panel >= panelCount()) return {};
-  const int n = panelCount();
-  const double total_h = timeAxisRect().top() - kTopMargin_px - kPanelGap_px * (n - 1);
-  const double h = std::max(1.0, std::floor(total_h / n));
-  return {plotLeft(), kTopMargin_px + panel * (h + kPanelGap_px), plotWidth(), h};
+  if (!isPanelVisible(panel)) return {};
+  const int n = visiblePanelCount();
+  const int row = static_cast<int>(std::count_if(panels_.begin(), panels_.begin() + panel,
+                                                 [](const Panel& p) { return p.visible; }));
+  const double header_h = headerHeight();
+  const QRectF area = panelsArea();
+  const double total_h = area.height() - n * header_h - kPanelGap_px * (n - 1);
+  const double h = std::max(minPlotHeight(), std::floor(total_h / n));
+  const double top = area.top() + header_h + row * (header_h + h + kPanelGap_px);
+  // The scroll bar's range follows resizes only once shown: clamp to today's geometry.
+  const int offset = std::min(panel_scroll_->value(), scrollExcess());
+  return {plotLeft(), top - offset, plotWidth(), h};
+}
+
+QRectF TimeSeriesView::legendRect(int panel) const {
+  const QRectF r = panelRect(panel);
+  if (r.isEmpty()) return {};
+  const double header_h = headerHeight();
+  return {0, r.top() - header_h, static_cast<double>(width()), header_h};
 }
 
 double TimeSeriesView::xForTime(double time_s) const {
@@ -235,22 +336,41 @@ double TimeSeriesView::timeAtX(double x) const {
 int TimeSeriesView::panelAt(const QPointF& position) const {
   for (int p = 0; p < panelCount(); ++p) {
     const QRectF r = panelRect(p);
-    if (position.y() >= r.top() && position.y() < r.bottom() + kPanelGap_px) return p;
+    if (r.isEmpty()) continue;
+    if (position.y() >= r.top() - headerHeight() && position.y() < r.bottom() + kPanelGap_px)
+      return p;
   }
   return -1;
 }
 
-std::pair<double, double> TimeSeriesView::autoRange(int panel) const {
+namespace {
+
+// Min and max of a panel's visible series over [t0_s, t1_s]; lo > hi when there is none.
+template <typename SeriesList>
+std::pair<double, double> visibleExtent(const SeriesList& series, int panel, double t0_s,
+                                        double t1_s) {
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
-  for (const Series& s : series_) {
+  for (const auto& s : series) {
     if (s.panel != panel || !s.visible) continue;
-    const auto [begin, end] = s.indexRange(t0_s_, t1_s_);
+    const auto [begin, end] = s.indexRange(t0_s, t1_s);
     const MinMax mm = s.decimator->range(begin, end);
     if (mm.count == 0) continue;
     lo = std::min(lo, mm.min);
     hi = std::max(hi, mm.max);
   }
+  return {lo, hi};
+}
+
+}  // namespace
+
+bool TimeSeriesView::panelHasData(int panel) const {
+  const auto [lo, hi] = visibleExtent(series_, panel, t0_s_, t1_s_);
+  return lo <= hi;
+}
+
+std::pair<double, double> TimeSeriesView::autoRange(int panel) const {
+  const auto [lo, hi] = visibleExtent(series_, panel, t0_s_, t1_s_);
   if (lo > hi) return {0.0, 1.0};
   if (hi - lo <= 1e-12 * std::max(1.0, std::abs(lo))) return {lo - 0.5, hi + 0.5};
   const double margin = 0.05 * (hi - lo);
@@ -279,7 +399,30 @@ void TimeSeriesView::setValueRange(int panel, double lo, double hi) {
 double TimeSeriesView::yForValue(int panel, double value) const {
   const QRectF r = panelRect(panel);
   const auto [lo, hi] = valueRange(panel);
-  return r.bottom() - (value - lo) / (hi - lo) * r.height();
+  const double f = (value - lo) / (hi - lo);
+  return isPanelInverted(panel) ? r.top() + f * r.height() : r.bottom() - f * r.height();
+}
+
+double TimeSeriesView::valueAtY(int panel, double y) const {
+  const QRectF r = panelRect(panel);
+  const auto [lo, hi] = valueRange(panel);
+  const double f =
+      isPanelInverted(panel) ? (y - r.top()) / r.height() : (r.bottom() - y) / r.height();
+  return lo + f * (hi - lo);
+}
+
+double TimeSeriesView::valueAt(int series, double time_s) const {
+  if (series < 0 || series >= seriesCount() || !std::isfinite(time_s)) return kNaN;
+  const Series& s = series_[static_cast<std::size_t>(series)];
+  const std::vector<double>& t = *s.time_s;
+  if (t.empty()) return kNaN;
+  const auto after = std::lower_bound(t.begin(), t.end(), time_s);
+  std::size_t i = static_cast<std::size_t>(after - t.begin());
+  if (i == t.size() || (i > 0 && time_s - t[i - 1] < t[i] - time_s)) --i;
+  // Within half the gap limit of a sample: beyond, the series has no value there.
+  const double reach_s = std::isfinite(s.gap_s) ? 0.5 * s.gap_s : 0.0;
+  if (std::abs(t[i] - time_s) > reach_s && t.size() > 1) return kNaN;
+  return (*s.values)[i];
 }
 
 }  // namespace auvmag::widgets

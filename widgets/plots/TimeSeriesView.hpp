@@ -6,17 +6,25 @@
 // a double-click in a panel returns it to autoscale ('R' or a double-click on the time axis
 // resets the whole view). Dragging on the time axis ruler, or Shift+dragging in a panel, selects
 // a time range (e.g. a calibration interval).
+// Each panel has a header line above its traces: the title with its unit, then each series'
+// colour and name and, while the pointer (or a linked cursor) is on a time, its value there.
+// The "Channels" button and the context menu show or hide panels and add a panel for any
+// channel offered with setChannelChoices.
 
 #include <QColor>
 #include <QRectF>
 #include <QString>
 #include <QWidget>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <utility>
 #include <vector>
 
+class QMenu;
 class QPainter;
+class QScrollBar;
+class QToolButton;
 
 namespace auvmag::widgets {
 
@@ -36,11 +44,56 @@ class TimeSeriesView : public QWidget {
     bool selected = false;
   };
 
-  /// Removes all panels and series (the time range is kept until the next series arrives).
+  /// Text drawn outside the traces (headers, tick labels, messages), for layout checks.
+  struct TextItem {
+    enum class Kind { Title, Legend, ValueTick, TimeTick, Message };
+    Kind kind;
+    int panel;  ///< -1 for the time axis
+    QRectF rect;
+    QString text;
+  };
+
+  /// A channel the analyst may add as a panel (e.g. a log column).
+  struct ChannelChoice {
+    QString key;  ///< also the panel's title
+    QString unit;
+  };
+  /// Values of a channel, one per sample of the channels' time vector; null when unavailable.
+  using ChannelValues = std::function<std::shared_ptr<const std::vector<double>>(const QString&)>;
+
+  /// Removes all panels, series and channel choices (the time range is kept until the next
+  /// series arrives).
   void clear();
-  /// Returns the panel index; panels stack top to bottom with equal heights.
+  /// Returns the panel index (stable: hidden panels keep theirs); visible panels stack top to
+  /// bottom with equal heights.
   int addPanel(const QString& title, const QString& unit);
   int panelCount() const;
+  /// A hidden panel takes no room; its series stay (and keep autoscaling when shown again).
+  void setPanelVisible(int panel, bool visible);
+  bool isPanelVisible(int panel) const;
+  /// Whether the visible panels need more height than the view has: each keeps room for four
+  /// tick labels, and a scroll bar at the right moves them (the time axis stays).
+  bool panelsScroll() const;
+  /// Larger values lower on screen (depth); the title gets a "↓".
+  void setPanelInverted(int panel, bool inverted);
+  bool isPanelInverted(int panel) const;
+  /// Said in a panel with no value in the visible time range, instead of an empty axis.
+  void setPanelEmptyText(int panel, const QString& text);
+  /// Whether any visible series of the panel has a value in the visible time range.
+  bool panelHasData(int panel) const;
+
+  /// The channels the Channels menu offers; picking one adds a panel with `values(key)` over
+  /// `time_s` (see showChannel).
+  void setChannelChoices(std::vector<ChannelChoice> choices,
+                         std::shared_ptr<const std::vector<double>> time_s, ChannelValues values);
+  const std::vector<ChannelChoice>& channelChoices() const;
+  /// Shows the channel's panel, adding it (one series, titled by the key) the first time.
+  /// Returns the panel, or -1 for a channel not offered or without values.
+  int showChannel(const QString& key);
+  /// The panel added for a channel, -1 if none.
+  int channelPanel(const QString& key) const;
+  /// The menu behind the Channels button (rebuilt each time it opens).
+  QMenu* channelMenu() const;
   /// A line in `panel`; time_s strictly increasing Unix seconds (shared by series, no copy),
   /// values same length, NaN = no value. Returns the series id. Builds the decimator. The first
   /// series shows the whole data range. Throws std::invalid_argument for a bad panel, lengths
@@ -86,8 +139,14 @@ class TimeSeriesView : public QWidget {
   /// Fixes a panel's y range (as Ctrl+wheel does); NaN, NaN returns it to autoscale.
   void setValueRange(int panel, double lo, double hi);
 
-  /// Readable default line colours on a light background (cycled by index).
-  static QColor defaultColour(int index);
+  /// The value a series has at a time: its nearest sample within the series' gap limit
+  /// (NaN outside its data, in a gap or where it has none).
+  double valueAt(int series, double time_s) const;
+  /// The header strip above a panel's traces (title, legend, read-out); empty if hidden.
+  QRectF legendRect(int panel) const;
+  /// "name value unit" at the cursor time, or just the name without a cursor value.
+  QString legendText(int series) const;
+  std::vector<TextItem> textItems() const;
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
@@ -107,43 +166,66 @@ class TimeSeriesView : public QWidget {
   void mouseDoubleClickEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
+  void contextMenuEvent(QContextMenuEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   struct Panel;
   struct Series;
   struct FrameCache;
+  struct PanelLayout;
+  struct TimeAxisLayout;
 
   double plotLeft() const;
+  double headerHeight() const;
+  double minPlotHeight() const;
+  /// Where the panels (headers and traces) are drawn: above the time axis.
+  QRectF panelsArea() const;
+  /// How many pixels the panels need beyond panelsArea() (0: they fit).
+  int scrollExcess() const;
+  void updatePanelScroll();
+  int visiblePanelCount() const;
+  PanelLayout layoutPanel(int panel) const;
+  TimeAxisLayout layoutTimeAxis() const;
+  void layoutHeader(int panel, const QRectF& header, PanelLayout& layout) const;
+  /// A series' value at the cursor with the panel's decimals; empty without one.
+  QString readoutValue(int series) const;
+  void fillChannelMenu(QMenu& menu, int panel_under_pointer);
+  void placeChannelButton();
   double plotWidth() const;
   int panelAt(const QPointF& position) const;
   std::pair<double, double> autoRange(int panel) const;
   /// Zooms the time span by `factor` keeping `anchor_s` at the same x.
   void zoomTimeAbout(double anchor_s, double factor);
-  void drawPanel(QPainter& painter, int panel, FrameCache& cache) const;
-  void drawPanelGrid(QPainter& painter, const QRectF& rect, std::pair<double, double> y_range,
-                     const std::vector<Tick>& value_ticks, const std::vector<Tick>& time_ticks,
-                     const QColor& grid) const;
+  double valueAtY(int panel, double y) const;
+  void drawPanel(QPainter& painter, const PanelLayout& layout, const TimeAxisLayout& axis,
+                 FrameCache& cache) const;
+  void drawPanelGrid(QPainter& painter, const PanelLayout& layout,
+                     const TimeAxisLayout& axis) const;
   void drawPanelIntervals(QPainter& painter, int panel, const QRectF& rect) const;
-  void drawPanelLegend(QPainter& painter, int panel, const QRectF& rect, const QColor& grid) const;
-  /// The frame, the value ticks and labels and the rotated title, outside the clip.
-  void drawPanelFrame(QPainter& painter, int panel, const QRectF& rect,
-                      std::pair<double, double> y_range,
-                      const std::vector<Tick>& value_ticks) const;
-  void drawSeries(QPainter& painter, const Series& series, const QRectF& rect,
-                  std::pair<double, double> y_range, FrameCache& cache) const;
+  void drawPanelHeader(QPainter& painter, const PanelLayout& layout) const;
+  /// The frame, the value ticks and their labels (or the empty-panel message), outside the clip.
+  void drawPanelFrame(QPainter& painter, const PanelLayout& layout) const;
+  void drawSeries(QPainter& painter, const Series& series, const PanelLayout& layout,
+                  FrameCache& cache) const;
   /// Fewer samples than pixel columns: samples [begin, end) and one beyond each edge.
-  void drawSeriesSamples(QPainter& painter, const Series& series, const QRectF& rect,
-                         std::pair<double, double> y_range, std::size_t begin,
-                         std::size_t end) const;
+  void drawSeriesSamples(QPainter& painter, const Series& series, const PanelLayout& layout,
+                         std::size_t begin, std::size_t end) const;
   /// More samples than pixel columns: the min/max of each column.
-  void drawSeriesColumns(QPainter& painter, const Series& series, const QRectF& rect,
-                         std::pair<double, double> y_range, FrameCache& cache) const;
-  void drawIntervals(QPainter& painter) const;
-  void drawTimeAxis(QPainter& painter) const;
+  void drawSeriesColumns(QPainter& painter, const Series& series, const PanelLayout& layout,
+                         FrameCache& cache) const;
+  void drawTimeAxis(QPainter& painter, const TimeAxisLayout& axis) const;
 
   std::vector<Panel> panels_;
   std::vector<Series> series_;
   std::vector<Interval> intervals_;
+  std::vector<ChannelChoice> channel_choices_;
+  std::shared_ptr<const std::vector<double>> channel_time_s_;
+  ChannelValues channel_values_;
+  QToolButton* channel_button_ = nullptr;
+  QScrollBar* panel_scroll_ = nullptr;
+  QMenu* channel_menu_ = nullptr;
   double t0_s_ = 0;
   double t1_s_ = 1;
   bool range_set_ = false;

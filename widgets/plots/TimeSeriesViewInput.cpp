@@ -39,8 +39,11 @@ void TimeSeriesView::mousePressEvent(QMouseEvent* event) {
 void TimeSeriesView::mouseMoveEvent(QMouseEvent* event) {
   const QPointF pos = event->position();
   if (drag_ == Drag::None) {
-    if (pos.x() >= plotLeft() && pos.x() <= plotLeft() + plotWidth())
-      emit cursorMoved(timeAtX(pos.x()));
+    if (pos.x() >= plotLeft() && pos.x() <= plotLeft() + plotWidth()) {
+      // The headers read the values out at this time.
+      setCursorTime(timeAtX(pos.x()));
+      emit cursorMoved(cursor_s_);
+    }
     return;
   }
   if (std::abs(pos.x() - press_position_.x()) >= kMinSelection_px ||
@@ -109,9 +112,8 @@ void TimeSeriesView::wheelEvent(QWheelEvent* event) {
   if (event->modifiers() & Qt::ControlModifier) {
     const int panel = panelAt(pos);
     if (panel < 0) return;
-    const QRectF r = panelRect(panel);
     const auto [lo, hi] = valueRange(panel);
-    const double anchor = lo + (r.bottom() - pos.y()) / r.height() * (hi - lo);
+    const double anchor = valueAtY(panel, pos.y());
     setValueRange(panel, anchor - (anchor - lo) * factor, anchor + (hi - anchor) * factor);
   } else {
     zoomTimeAbout(timeAtX(pos.x()), factor);

@@ -1,4 +1,3 @@
-#include <QDateTime>
 #include <QFontMetricsF>
 #include <QPainter>
 #include <QPolygonF>
@@ -11,8 +10,8 @@
 #include "plots/TimeSeriesViewParts.hpp"
 #include "render/AxisTicks.hpp"
 
-// TimeSeriesView's painting: panels (grid, intervals, series, legend, value axis and title),
-// the time axis, the cursor and the selection band.
+// TimeSeriesView's painting of the layout (TimeSeriesViewLayout.cpp): panels (grid, intervals,
+// series, header, value axis), the time axis, the cursor and the selection band.
 
 namespace auvmag::widgets {
 
@@ -26,15 +25,10 @@ namespace {
 // Sparse data gets a dot per sample once samples are at least this far apart.
 constexpr double kDotSpacing_px = 4;
 
-// Screen y of a value in a panel.
-double panelY(const QRectF& r, std::pair<double, double> y_range, double v) {
-  return r.bottom() - (v - y_range.first) / (y_range.second - y_range.first) * r.height();
-}
-
-// Screen y of a value in a series' panel.
+// Screen y of a value in a series' panel: origin + (value - lo) * scale.
 struct SeriesY {
-  double bottom, lo, scale;
-  double operator()(double value) const { return bottom - (value - lo) * scale; }
+  double origin, lo, scale;
+  double operator()(double value) const { return origin + (value - lo) * scale; }
 };
 
 // A run of joined points, drawn as a polyline (a point when alone) when it breaks.
@@ -60,11 +54,22 @@ void TimeSeriesView::paintEvent(QPaintEvent*) {
   const int columns =
       std::max(1, static_cast<int>(std::ceil(plotWidth() * cache.device_pixel_ratio)));
   cache.columns = {t0_s_, (t1_s_ - t0_s_) / columns, columns};
-  for (int p = 0; p < panelCount(); ++p) drawPanel(painter, p, cache);
-  drawTimeAxis(painter);
+  const TimeAxisLayout axis_layout = layoutTimeAxis();
+  const QRectF area = panelsArea();
+  double top = axis_layout.rect.top();
+  painter.setClipRect(area);
+  for (int p = 0; p < panelCount(); ++p) {
+    if (!isPanelVisible(p)) continue;
+    const PanelLayout layout = layoutPanel(p);
+    if (layout.plot.bottom() < area.top() || layout.header.top() > area.bottom()) continue;
+    top = std::min(top, layout.plot.top());
+    drawPanel(painter, layout, axis_layout, cache);
+  }
+  top = std::max(top, area.top());
+  painter.setClipping(false);
+  drawTimeAxis(painter, axis_layout);
 
-  const QRectF axis = timeAxisRect();
-  const double top = panelCount() > 0 ? panelRect(0).top() : axis.top();
+  const QRectF& axis = axis_layout.rect;
   const QRectF all(axis.left(), top, axis.width(), axis.bottom() - top);
   painter.setClipRect(all);
   if (std::isfinite(cursor_s_)) {
@@ -81,40 +86,33 @@ void TimeSeriesView::paintEvent(QPaintEvent*) {
   }
 }
 
-void TimeSeriesView::drawPanel(QPainter& painter, int panel, FrameCache& cache) const {
-  const QRectF r = panelRect(panel);
-  const auto y_range = valueRange(panel);
-  const QFontMetricsF fm(font());
-  QColor grid = palette().color(QPalette::Mid);
-  grid.setAlpha(90);
-
-  painter.fillRect(r, palette().base());
-  const int max_value_ticks = std::max(2, static_cast<int>(r.height() / (1.8 * fm.height())));
-  const std::vector<Tick> value_ticks = valueTicks(y_range.first, y_range.second, max_value_ticks);
-  const std::vector<Tick> time_ticks =
-      timeTicks(t0_s_, t1_s_, std::max(2, static_cast<int>(r.width() / 110)));
-
-  painter.setClipRect(r);
-  drawPanelGrid(painter, r, y_range, value_ticks, time_ticks, grid);
-  drawPanelIntervals(painter, panel, r);
+void TimeSeriesView::drawPanel(QPainter& painter, const PanelLayout& layout,
+                               const TimeAxisLayout& axis, FrameCache& cache) const {
+  const QRectF& r = layout.plot;
+  const QRectF area = panelsArea();
+  painter.fillRect(r.intersected(area), palette().base());
+  painter.setClipRect(r.intersected(area));
+  drawPanelGrid(painter, layout, axis);
+  drawPanelIntervals(painter, layout.panel, r);
   for (const Series& s : series_)
-    if (s.panel == panel && s.visible) drawSeries(painter, s, r, y_range, cache);
-  drawPanelLegend(painter, panel, r, grid);
-  painter.setClipping(false);
-
-  drawPanelFrame(painter, panel, r, y_range, value_ticks);
+    if (s.panel == layout.panel && s.visible && layout.has_data)
+      drawSeries(painter, s, layout, cache);
+  painter.setClipRect(area);
+  drawPanelHeader(painter, layout);
+  drawPanelFrame(painter, layout);
 }
 
-void TimeSeriesView::drawPanelGrid(QPainter& painter, const QRectF& r,
-                                   std::pair<double, double> y_range,
-                                   const std::vector<Tick>& value_ticks,
-                                   const std::vector<Tick>& time_ticks, const QColor& grid) const {
+void TimeSeriesView::drawPanelGrid(QPainter& painter, const PanelLayout& layout,
+                                   const TimeAxisLayout& axis) const {
+  const QRectF& r = layout.plot;
+  QColor grid = palette().color(QPalette::Mid);
+  grid.setAlpha(90);
   painter.setPen(QPen(grid, 1));
-  for (const Tick& t : value_ticks) {
-    const double y = std::round(panelY(r, y_range, t.value)) + 0.5;
+  for (const Tick& t : layout.ticks) {
+    const double y = std::round(layout.y(t.value)) + 0.5;
     painter.drawLine(QPointF(r.left(), y), QPointF(r.right(), y));
   }
-  for (const Tick& t : time_ticks) {
+  for (const Tick& t : axis.ticks) {
     const double x = std::round(xForTime(t.value)) + 0.5;
     painter.drawLine(QPointF(x, r.top()), QPointF(x, r.bottom()));
   }
@@ -123,6 +121,9 @@ void TimeSeriesView::drawPanelGrid(QPainter& painter, const QRectF& r,
 void TimeSeriesView::drawPanelIntervals(QPainter& painter, int panel, const QRectF& r) const {
   const QFontMetricsF fm(font());
   const QColor text = palette().color(QPalette::WindowText);
+  const auto first_visible =
+      std::find_if(panels_.begin(), panels_.end(), [](const Panel& p) { return p.visible; });
+  const bool labelled = first_visible - panels_.begin() == panel;
   for (const Interval& iv : intervals_) {
     const double x0 = xForTime(std::min(iv.start_s, iv.end_s));
     const double x1 = xForTime(std::max(iv.start_s, iv.end_s));
@@ -137,7 +138,7 @@ void TimeSeriesView::drawPanelIntervals(QPainter& painter, int panel, const QRec
       painter.drawLine(QPointF(x0, r.top()), QPointF(x0, r.bottom()));
       painter.drawLine(QPointF(x1, r.top()), QPointF(x1, r.bottom()));
     }
-    if (panel == 0 && !iv.label.isEmpty()) {
+    if (labelled && !iv.label.isEmpty()) {
       painter.setPen(text);
       painter.drawText(QRectF(x0 + 3, r.top() + 2, std::max(0.0, x1 - x0 - 6), fm.height()),
                        Qt::AlignLeft | Qt::AlignTop | Qt::TextSingleLine, iv.label);
@@ -145,82 +146,56 @@ void TimeSeriesView::drawPanelIntervals(QPainter& painter, int panel, const QRec
   }
 }
 
-void TimeSeriesView::drawPanelLegend(QPainter& painter, int panel, const QRectF& r,
-                                     const QColor& grid) const {
-  // Legend: one row, top right, over a translucent plate so the lines stay visible beneath.
-  const QFontMetricsF fm(font());
+void TimeSeriesView::drawPanelHeader(QPainter& painter, const PanelLayout& layout) const {
   const QColor text = palette().color(QPalette::WindowText);
-  std::vector<const Series*> shown;
-  for (const Series& s : series_)
-    if (s.panel == panel && s.visible) shown.push_back(&s);
-  if (shown.empty()) return;
-  constexpr double swatch_px = 16;
-  double w = 8;
-  for (const Series* s : shown) w += swatch_px + 4 + fm.horizontalAdvance(s->name) + 10;
-  const QRectF plate(r.right() - w - 4, r.top() + 4, w, fm.height() + 4);
-  QColor base = palette().color(QPalette::Base);
-  base.setAlpha(210);
-  painter.setPen(QPen(grid, 1));
-  painter.setBrush(base);
-  painter.drawRect(plate);
-  painter.setBrush(Qt::NoBrush);
-  double x = plate.left() + 6;
-  const double y = plate.center().y();
-  for (const Series* s : shown) {
-    painter.setPen(QPen(s->colour, 2));
-    painter.drawLine(QPointF(x, y), QPointF(x + swatch_px, y));
-    x += swatch_px + 4;
+  painter.setPen(text);
+  painter.drawText(layout.title.rect, Qt::AlignLeft | Qt::AlignVCenter, layout.title.text);
+  for (const PanelLayout::Entry& e : layout.entries) {
+    painter.fillRect(e.swatch, e.colour);
     painter.setPen(text);
-    const double tw = fm.horizontalAdvance(s->name);
-    painter.drawText(QRectF(x, plate.top(), tw + 2, plate.height()),
-                     Qt::AlignLeft | Qt::AlignVCenter, s->name);
-    x += tw + 10;
+    painter.drawText(e.label.rect, Qt::AlignLeft | Qt::AlignVCenter, e.label.text);
   }
 }
 
-void TimeSeriesView::drawPanelFrame(QPainter& painter, int panel, const QRectF& r,
-                                    std::pair<double, double> y_range,
-                                    const std::vector<Tick>& value_ticks) const {
-  const Panel& p = panels_[static_cast<std::size_t>(panel)];
-  const QFontMetricsF fm(font());
+void TimeSeriesView::drawPanelFrame(QPainter& painter, const PanelLayout& layout) const {
+  const QRectF& r = layout.plot;
   const QColor text = palette().color(QPalette::WindowText);
   painter.setPen(QPen(palette().color(QPalette::Mid), 1));
   painter.drawRect(r.adjusted(-0.5, -0.5, 0.5, 0.5));
   painter.setPen(text);
-  for (const Tick& t : value_ticks) {
-    const double y = panelY(r, y_range, t.value);
+  for (const Tick& t : layout.ticks) {
+    const double y = layout.y(t.value);
     painter.drawLine(QPointF(r.left() - 4, y), QPointF(r.left(), y));
-    const QRectF label(0, y - fm.height() / 2, r.left() - 6, fm.height());
-    if (label.top() >= r.top() - fm.height() / 2 && label.bottom() <= r.bottom() + fm.height() / 2)
-      painter.drawText(label, Qt::AlignRight | Qt::AlignVCenter, t.label);
   }
-  const QString title = p.unit.isEmpty() ? p.title : tr("%1 (%2)").arg(p.title, p.unit);
-  painter.save();
-  painter.translate(2, r.center().y());
-  painter.rotate(-90);
-  painter.drawText(QRectF(-r.height() / 2, 0, r.height(), fm.height()), Qt::AlignCenter, title);
-  painter.restore();
+  // On the baseline: the rects are as tall as a digit, not as a line of text.
+  for (const PanelLayout::Label& l : layout.labels)
+    painter.drawText(QPointF(l.rect.left(), l.rect.bottom() - 1), l.text);
+  if (!layout.has_data) {
+    painter.setPen(palette().color(QPalette::PlaceholderText));
+    painter.drawText(layout.message.rect, Qt::AlignCenter, layout.message.text);
+  }
 }
 
-void TimeSeriesView::drawSeries(QPainter& painter, const Series& s, const QRectF& r,
-                                std::pair<double, double> y_range, FrameCache& cache) const {
+void TimeSeriesView::drawSeries(QPainter& painter, const Series& s, const PanelLayout& layout,
+                                FrameCache& cache) const {
   if (s.time_s->empty()) return;
   const auto [begin, end] = s.indexRange(t0_s_, t1_s_);
   painter.setPen(QPen(s.colour, 1));
   painter.setRenderHint(QPainter::Antialiasing, false);
   if (end - begin <= static_cast<std::size_t>(cache.columns.columns))
-    drawSeriesSamples(painter, s, r, y_range, begin, end);
+    drawSeriesSamples(painter, s, layout, begin, end);
   else
-    drawSeriesColumns(painter, s, r, y_range, cache);
+    drawSeriesColumns(painter, s, layout, cache);
 }
 
-void TimeSeriesView::drawSeriesSamples(QPainter& painter, const Series& s, const QRectF& r,
-                                       std::pair<double, double> y_range, std::size_t begin,
+void TimeSeriesView::drawSeriesSamples(QPainter& painter, const Series& s,
+                                       const PanelLayout& layout, std::size_t begin,
                                        std::size_t end) const {
   // Fewer samples than pixels: the real line, one sample beyond each edge so it reaches them.
   const std::vector<double>& t = *s.time_s;
   const std::vector<double>& v = *s.values;
-  const SeriesY y_of{r.bottom(), y_range.first, r.height() / (y_range.second - y_range.first)};
+  const QRectF& r = layout.plot;
+  const SeriesY y_of{layout.yOrigin(), layout.y_range.first, layout.yScale()};
   LineRun run{painter, {}};
   const std::size_t from = begin > 0 ? begin - 1 : 0;
   const std::size_t to = std::min(t.size(), end + 1);
@@ -246,13 +221,14 @@ void TimeSeriesView::drawSeriesSamples(QPainter& painter, const Series& s, const
   }
 }
 
-void TimeSeriesView::drawSeriesColumns(QPainter& painter, const Series& s, const QRectF& r,
-                                       std::pair<double, double> y_range, FrameCache& cache) const {
+void TimeSeriesView::drawSeriesColumns(QPainter& painter, const Series& s,
+                                       const PanelLayout& layout, FrameCache& cache) const {
   // Min/max per device-pixel column: first → min → max → last at the column centre keeps every
   // extreme and joins neighbouring columns like the underlying line would.
   const std::vector<double>& t = *s.time_s;
   const std::vector<double>& v = *s.values;
-  const SeriesY y_of{r.bottom(), y_range.first, r.height() / (y_range.second - y_range.first)};
+  const QRectF& r = layout.plot;
+  const SeriesY y_of{layout.yOrigin(), layout.y_range.first, layout.yScale()};
   const double device_pixel_ratio = cache.device_pixel_ratio;
   LineRun run{painter, {}};
   const PixelColumns& pixels = cache.columns;
@@ -290,9 +266,8 @@ void TimeSeriesView::drawSeriesColumns(QPainter& painter, const Series& s, const
   run.flush();
 }
 
-void TimeSeriesView::drawTimeAxis(QPainter& painter) const {
-  const QRectF axis = timeAxisRect();
-  const QFontMetricsF fm(font());
+void TimeSeriesView::drawTimeAxis(QPainter& painter, const TimeAxisLayout& layout) const {
+  const QRectF& axis = layout.rect;
   const QColor text = palette().color(QPalette::WindowText);
   painter.setClipping(false);
   for (const Interval& iv : intervals_) {
@@ -305,20 +280,13 @@ void TimeSeriesView::drawTimeAxis(QPainter& painter) const {
   }
   painter.setPen(text);
   painter.drawLine(QPointF(axis.left(), axis.top() + 0.5), QPointF(axis.right(), axis.top() + 0.5));
-  const std::vector<Tick> ticks =
-      timeTicks(t0_s_, t1_s_, std::max(2, static_cast<int>(axis.width() / 110)));
-  for (const Tick& t : ticks) {
+  for (const Tick& t : layout.ticks) {
     const double x = xForTime(t.value);
     painter.drawLine(QPointF(x, axis.top()), QPointF(x, axis.top() + 5));
-    const double w = fm.horizontalAdvance(t.label) + 4;
-    const double left = std::clamp(x - w / 2, axis.left() - 20, axis.right() + 10 - w);
-    painter.drawText(QRectF(left, axis.top() + 6, w, fm.height()), Qt::AlignCenter, t.label);
   }
-  const QDateTime start =
-      QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::floor(t0_s_ * 1000.0)), Qt::UTC);
-  painter.drawText(QRectF(axis.left(), axis.top() + 6 + fm.height(), axis.width(), fm.height()),
-                   Qt::AlignLeft | Qt::AlignVCenter,
-                   tr("UTC %1").arg(start.toString(QStringLiteral("yyyy-MM-dd"))));
+  for (const PanelLayout::Label& l : layout.labels)
+    painter.drawText(l.rect, Qt::AlignCenter, l.text);
+  painter.drawText(layout.date.rect, Qt::AlignLeft | Qt::AlignVCenter, layout.date.text);
 }
 
 }  // namespace auvmag::widgets

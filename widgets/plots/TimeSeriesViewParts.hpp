@@ -1,7 +1,8 @@
 #pragma once
 // TimeSeriesView's private parts, shared by its model and geometry (TimeSeriesView.cpp), its
-// painting (TimeSeriesViewPaint.cpp) and its mouse and keyboard handling (TimeSeriesViewInput.cpp).
-// Not for use outside those files.
+// layout of texts (TimeSeriesViewLayout.cpp), its painting (TimeSeriesViewPaint.cpp), its mouse
+// and keyboard handling (TimeSeriesViewInput.cpp) and its channel menu
+// (TimeSeriesViewChannels.cpp). Not for use outside those files.
 
 #include <QColor>
 #include <QString>
@@ -13,6 +14,7 @@
 
 #include "display/min_max_decimator.hpp"
 #include "plots/TimeSeriesView.hpp"
+#include "render/AxisTicks.hpp"
 
 namespace auvmag::widgets {
 
@@ -20,6 +22,8 @@ namespace time_series_view {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 inline constexpr double kMinSpan_s = 0.5;
+// Every axis shows at least this many ticks, at any zoom.
+inline constexpr int kMinTicks = 4;
 
 }  // namespace time_series_view
 
@@ -28,6 +32,48 @@ struct TimeSeriesView::Panel {
   QString unit;
   double fixed_lo = time_series_view::kNaN;  // NaN: autoscale
   double fixed_hi = time_series_view::kNaN;
+  bool visible = true;
+  bool inverted = false;
+  QString empty_text;  // empty: a generic message
+  QString channel;     // the channel choice it shows, if added from the Channels menu
+};
+
+// Where a panel's texts and traces go in one frame; painting and textItems() share it.
+struct TimeSeriesView::PanelLayout {
+  struct Label {
+    QRectF rect;
+    QString text;
+  };
+  struct Entry {  // one series in the header: a colour swatch, then its name (and value)
+    QRectF swatch;
+    Label label;
+    QColor colour;
+  };
+  int panel = -1;
+  QRectF plot, header;
+  std::pair<double, double> y_range;
+  bool has_data = false;
+  bool inverted = false;
+  std::vector<Tick> ticks;    // every tick gets a grid line and a mark
+  std::vector<Label> labels;  // the tick labels that fit without overlapping
+  Label title;
+  std::vector<Entry> entries;
+  Label message;  // instead of ticks when the panel has no data
+
+  // y = yOrigin() + (value - y_range.first) * yScale()
+  double yOrigin() const { return inverted ? plot.top() : plot.bottom(); }
+  double yScale() const {
+    const double pixels_per_unit = plot.height() / (y_range.second - y_range.first);
+    return inverted ? pixels_per_unit : -pixels_per_unit;
+  }
+  double y(double value) const { return yOrigin() + (value - y_range.first) * yScale(); }
+};
+
+struct TimeSeriesView::TimeAxisLayout {
+  QRectF rect;
+  std::vector<Tick> ticks;
+  std::vector<PanelLayout::Label> labels;
+  PanelLayout::Label date;
 };
 
 struct TimeSeriesView::Series {

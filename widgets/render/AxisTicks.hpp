@@ -13,12 +13,15 @@ struct Tick {
 };
 
 /// At most `max_ticks` (≥ 2) ticks at multiples of a 1, 2 or 5 × 10^k step inside [lo, hi],
-/// labelled with just enough decimals for that step. Empty for an empty or non-finite range.
-std::vector<Tick> valueTicks(double lo, double hi, int max_ticks);
+/// labelled with just enough decimals for that step; a finer step when that gives fewer than
+/// `min_ticks` (min_ticks wins over max_ticks). Empty for an empty or non-finite range.
+std::vector<Tick> valueTicks(double lo, double hi, int max_ticks, int min_ticks = 2);
 
 /// Ticks on a UTC time axis (Unix seconds) at multiples of 1, 2, 5, 10, 15, 30 s, 1, 2, 5, 10,
 /// 15, 30 min, 1, 2, 3, 6, 12 h or 1 day, labelled "HH:MM:SS" (or "HH:MM" for steps of a minute
-/// and more, "MM-DD HH:MM" for steps of 6 h and more); at most `max_ticks`.
-std::vector<Tick> timeTicks(double t0_s, double t1_s, int max_ticks);
+/// and more, "MM-DD HH:MM" for steps of 6 h and more); at most `max_ticks`, but at least
+/// `min_ticks`: a finer clock step, or below a second 1-2-5 steps of a second labelled
+/// "HH:MM:SS.ff".
+std::vector<Tick> timeTicks(double t0_s, double t1_s, int max_ticks, int min_ticks = 2);
 
 }  // namespace auvmag::widgets

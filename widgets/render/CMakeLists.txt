@@ -4,6 +4,7 @@
 add_library(auvmag_render STATIC
   AxisTicks.cpp AxisTicks.hpp
   FitWords.cpp FitWords.hpp
+  SeriesPalette.cpp SeriesPalette.hpp
   ReportFigures.cpp ReportFigures.hpp
   ReportPdf.cpp ReportPdf.hpp
   ReportPage.cpp ReportPage.hpp

@@ -17,6 +17,7 @@
 
 #include "display/min_max_decimator.hpp"
 #include "plots/TimeSeriesView.hpp"
+#include "render/SeriesPalette.hpp"
 
 namespace {
 
@@ -73,8 +74,7 @@ TimeSeriesView& view() {
     const Data& d = data();
     for (int s = 0; s < kSeries; ++s)
       w->addSeries(d.panel_of[static_cast<std::size_t>(s)], QStringLiteral("series %1").arg(s),
-                   d.time_s, d.values[static_cast<std::size_t>(s)],
-                   TimeSeriesView::defaultColour(s));
+                   d.time_s, d.values[static_cast<std::size_t>(s)], auvmag::widgets::okabeIto(s));
     return w;
   }();
   return *v;
@@ -200,7 +200,7 @@ void BM_NaivePolylineFullView(benchmark::State& state) {
       const std::vector<double>& t = *d.time_s;
       const std::vector<double>& v = *d.values[static_cast<std::size_t>(s)];
       painter.setClipRect(r);
-      painter.setPen(QPen(TimeSeriesView::defaultColour(s), 1));
+      painter.setPen(QPen(auvmag::widgets::okabeIto(s), 1));
       QPolygonF line;
       line.reserve(static_cast<qsizetype>(t.size()));
       for (std::size_t i = 0; i < t.size(); ++i) {

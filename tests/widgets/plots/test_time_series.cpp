@@ -16,11 +16,14 @@
 
 #include "common/units.hpp"
 #include "plots/TimeSeriesView.hpp"
+#include "render/SeriesPalette.hpp"
 #include "test_output.hpp"
 #include "test_series.hpp"
 
 using auvmag::testing::sine;
 using auvmag::testing::times;
+using auvmag::widgets::seriesColour;
+using auvmag::widgets::SeriesRole;
 using auvmag::widgets::TimeSeriesView;
 
 namespace {
@@ -239,7 +242,7 @@ TEST_CASE("TimeSeriesView draws each column's min/max at the right rows") {
   const double seconds_per_column = (t1 - t0) / std::ceil(r.width());
 
   int checked = 0;
-  // Columns clear of the legend (top right) where the sine is steep and where it turns.
+  // Columns where the sine is steep and where it turns.
   for (int c : {5, 60, 150, 222, 333, 400, 500}) {
     const int x = static_cast<int>(r.left()) + c;
     const double a = t0 + c * seconds_per_column;
@@ -341,20 +344,21 @@ TEST_CASE("TimeSeriesView screenshot of a dive") {
     (*altitude)[i] = std::max(5.0, 120 - (*depth)[i]) + noise(rng) * 0.2;
   }
   for (std::size_t i = 15000; i < 15600; ++i) (*altitude)[i] = kNaN;  // DVL lost bottom lock
-  int p = view.addPanel(view.tr("TMI"), QStringLiteral("nT"));
-  view.addSeries(p, view.tr("raw"), t, raw, TimeSeriesView::defaultColour(7));
-  view.addSeries(p, view.tr("calibrated"), t, cal, TimeSeriesView::defaultColour(0));
-  view.addSeries(p, view.tr("IGRF"), t, igrf, TimeSeriesView::defaultColour(1));
-  p = view.addPanel(view.tr("F − IGRF"), QStringLiteral("nT"));
-  view.addSeries(p, view.tr("residual"), t, residual, TimeSeriesView::defaultColour(0));
-  p = view.addPanel(view.tr("Heading"), QStringLiteral("°"));
-  view.addSeries(p, view.tr("heading"), t, heading, TimeSeriesView::defaultColour(4));
-  p = view.addPanel(view.tr("Attitude"), QStringLiteral("°"));
-  view.addSeries(p, view.tr("pitch"), t, pitch, TimeSeriesView::defaultColour(2));
-  view.addSeries(p, view.tr("roll"), t, roll, TimeSeriesView::defaultColour(3));
-  p = view.addPanel(view.tr("Depth / altitude"), QStringLiteral("m"));
-  view.addSeries(p, view.tr("depth"), t, depth, TimeSeriesView::defaultColour(0));
-  view.addSeries(p, view.tr("altitude"), t, altitude, TimeSeriesView::defaultColour(5));
+  int p = view.addPanel(QStringLiteral("TMI"), QStringLiteral("nT"));
+  view.addSeries(p, QStringLiteral("raw"), t, raw, seriesColour(SeriesRole::Raw));
+  view.addSeries(p, QStringLiteral("calibrated"), t, cal, seriesColour(SeriesRole::Calibrated));
+  view.addSeries(p, QStringLiteral("IGRF"), t, igrf, seriesColour(SeriesRole::Reference));
+  p = view.addPanel(QStringLiteral("F − IGRF"), QStringLiteral("nT"));
+  view.addSeries(p, QStringLiteral("residual"), t, residual, seriesColour(SeriesRole::Calibrated));
+  p = view.addPanel(QStringLiteral("Heading"), QStringLiteral("°"));
+  view.addSeries(p, QStringLiteral("heading"), t, heading, seriesColour(SeriesRole::Heading));
+  p = view.addPanel(QStringLiteral("Attitude"), QStringLiteral("°"));
+  view.addSeries(p, QStringLiteral("pitch"), t, pitch, seriesColour(SeriesRole::Pitch));
+  view.addSeries(p, QStringLiteral("roll"), t, roll, seriesColour(SeriesRole::Roll));
+  p = view.addPanel(QStringLiteral("Depth"), QStringLiteral("m"));
+  view.setPanelInverted(p, true);
+  view.addSeries(p, QStringLiteral("depth"), t, depth, seriesColour(SeriesRole::Depth));
+  view.addSeries(p, QStringLiteral("altitude"), t, altitude, seriesColour(SeriesRole::Seabed));
   view.setIntervals({{kT0 + 400, kT0 + 700, QColor(31, 119, 180), QStringLiteral("FoM 1"), false},
                      {kT0 + 2400, kT0 + 2900, QColor(44, 160, 44), QStringLiteral("FoM 2"), true}});
   view.setCursorTime(kT0 + 1800);
@@ -368,10 +372,10 @@ TEST_CASE("TimeSeriesView screenshot of a dive") {
   const int x_gap = qRound(view.xForTime(kT0 + 1530));
   int altitude_pixels = 0;
   for (int y = static_cast<int>(r.top()); y < static_cast<int>(r.bottom()); ++y)
-    if (isColour(image.pixel(x_gap, y), TimeSeriesView::defaultColour(5))) ++altitude_pixels;
+    if (isColour(image.pixel(x_gap, y), seriesColour(SeriesRole::Seabed))) ++altitude_pixels;
   CHECK(altitude_pixels == 0);
   const int x_data = qRound(view.xForTime(kT0 + 1400));
   for (int y = static_cast<int>(r.top()); y < static_cast<int>(r.bottom()); ++y)
-    if (isColour(image.pixel(x_data, y), TimeSeriesView::defaultColour(5))) ++altitude_pixels;
+    if (isColour(image.pixel(x_data, y), seriesColour(SeriesRole::Seabed))) ++altitude_pixels;
   CHECK(altitude_pixels > 0);
 }
