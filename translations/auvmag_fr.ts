@@ -1818,7 +1818,7 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location filename="../widgets/plots/TimeSeriesViewLayout.cpp" line="+133"/>
+        <location filename="../widgets/plots/TimeSeriesViewLayout.cpp" line="+179"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>

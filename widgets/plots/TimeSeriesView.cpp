@@ -264,9 +264,9 @@ double TimeSeriesView::headerHeight() const {
 }
 
 double TimeSeriesView::minPlotHeight() const {
-  // Four tick labels one above the other, whatever the 1-2-5 step falls on (measured over
-  // random ranges: 5.9 lines always gave four).
-  return std::ceil(6 * QFontMetricsF(font()).height());
+  // Room for four tick labels: an autoscaled range too short for four is widened to the next
+  // labels (labelledRange), which over random ranges always gave four from this height.
+  return std::ceil(4 * QFontMetricsF(font()).height());
 }
 
 QRectF TimeSeriesView::panelsArea() const {
@@ -372,15 +372,18 @@ bool TimeSeriesView::panelHasData(int panel) const {
 std::pair<double, double> TimeSeriesView::autoRange(int panel) const {
   const auto [lo, hi] = visibleExtent(series_, panel, t0_s_, t1_s_);
   if (lo > hi) return {0.0, 1.0};
-  if (hi - lo <= 1e-12 * std::max(1.0, std::abs(lo))) return {lo - 0.5, hi + 0.5};
+  if (hi - lo <= 1e-12 * std::max(1.0, std::abs(lo)))
+    return labelledRange(panel, {lo - 0.5, hi + 0.5});
   const double margin = 0.05 * (hi - lo);
-  return {lo - margin, hi + margin};
+  return labelledRange(panel, {lo - margin, hi + margin});
 }
 
 std::pair<double, double> TimeSeriesView::valueRange(int panel) const {
   if (panel < 0 || panel >= panelCount()) return {kNaN, kNaN};
   const Panel& p = panels_[static_cast<std::size_t>(panel)];
-  if (std::isfinite(p.fixed_lo) && std::isfinite(p.fixed_hi)) return {p.fixed_lo, p.fixed_hi};
+  // A fixed (Ctrl+wheel) range too is widened to four labels in a short panel.
+  if (std::isfinite(p.fixed_lo) && std::isfinite(p.fixed_hi))
+    return labelledRange(panel, {p.fixed_lo, p.fixed_hi});
   return autoRange(panel);
 }
 

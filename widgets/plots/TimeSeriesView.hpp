@@ -134,7 +134,8 @@ class TimeSeriesView : public QWidget {
   QRectF timeAxisRect() const;
   /// Widget y of a value in a panel (with the current valueRange).
   double yForValue(int panel, double value) const;
-  /// Y range shown in a panel (autoscaled to the visible data, 5 % margin, unless fixed).
+  /// Y range shown in a panel (autoscaled to the visible data, 5 % margin, unless fixed),
+  /// widened to the next tick labels where a short panel would show fewer than four.
   std::pair<double, double> valueRange(int panel) const;
   /// Fixes a panel's y range (as Ctrl+wheel does); NaN, NaN returns it to autoscale.
   void setValueRange(int panel, double lo, double hi);
@@ -196,6 +197,8 @@ class TimeSeriesView : public QWidget {
   double plotWidth() const;
   int panelAt(const QPointF& position) const;
   std::pair<double, double> autoRange(int panel) const;
+  /// A panel's range, widened to the next labels when it would show fewer than four.
+  std::pair<double, double> labelledRange(int panel, std::pair<double, double> range) const;
   /// Zooms the time span by `factor` keeping `anchor_s` at the same x.
   void zoomTimeAbout(double anchor_s, double factor);
   double valueAtY(int panel, double y) const;

@@ -32,6 +32,25 @@ bool overlaps(const QRectF& a, const QRectF& b, double margin_px) {
   return a.adjusted(-margin_px, -margin_px, margin_px, margin_px).intersects(b);
 }
 
+// 1, 2, 2.5 or 5 × 10^k: labels every 0.6 or 4 units read badly.
+bool isNiceStep(double step) {
+  const double decade = std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+  const double mantissa = step / decade;
+  for (const double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (std::abs(mantissa - m) < 1e-6) return true;
+  return false;
+}
+
+// The difference of two ticks near 48 000 nT carries the rounding of both: back to the exact
+// 1-2-2.5-5 step, so ranges snapped to its multiples land on the ticks.
+double exactStep(double difference) {
+  const double decade = std::pow(10.0, std::floor(std::log10(difference) + 1e-9));
+  double best = decade;
+  for (const double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (std::abs(difference - m * decade) < std::abs(difference - best)) best = m * decade;
+  return best;
+}
+
 // Digits have no descenders: a value label is as tall as a digit, centred on its tick.
 double digitHeight(const QFontMetricsF& fm) { return std::ceil(fm.capHeight()) + 2; }
 
@@ -50,18 +69,21 @@ void labelTicks(const Layout& layout, const std::vector<Tick>& ticks, std::size_
 
 // The ticks and labels of a panel: among the 1-2-5 steps giving at least kMinTicks ticks, the
 // one whose labels, every k-th tick so they do not touch, are the most (then the widest apart).
+// Returns the step between labels.
 template <typename Layout>
-void layoutValueAxis(Layout& layout, const QFontMetricsF& fm) {
+double layoutValueAxis(Layout& layout, const QFontMetricsF& fm) {
   const auto [lo, hi] = layout.y_range;
   const double need_px = digitHeight(fm) + 0.5;
   std::size_t best_count = 0;
   double best_label_step_px = 0;
+  double label_step = 0;
   for (int max_ticks = kMinTicks; max_ticks <= 3 * kMinTicks; ++max_ticks) {
     std::vector<Tick> ticks = valueTicks(lo, hi, max_ticks, kMinTicks);
     if (ticks.size() < 2) continue;
     const double spacing_px = std::abs(layout.y(ticks[1].value) - layout.y(ticks[0].value));
-    const auto stride = static_cast<std::size_t>(std::max(1.0, std::ceil(need_px / spacing_px)));
-    const double step = ticks[1].value - ticks[0].value;
+    const double step = exactStep(ticks[1].value - ticks[0].value);
+    auto stride = static_cast<std::size_t>(std::max(1.0, std::ceil(need_px / spacing_px)));
+    while (!isNiceStep(step * static_cast<double>(stride))) ++stride;
     // The phase labelling the most ticks, the rounder values on a tie.
     std::size_t phase = 0, count = 0;
     for (std::size_t p = 0; p < std::min(stride, ticks.size()); ++p) {
@@ -79,10 +101,12 @@ void layoutValueAxis(Layout& layout, const QFontMetricsF& fm) {
     if (!better) continue;
     best_count = std::min<std::size_t>(count, kMinTicks);
     best_label_step_px = label_step_px;
+    label_step = step * static_cast<double>(stride);
     layout.labels.clear();
     labelTicks(layout, ticks, phase, stride, fm, layout.labels);
     layout.ticks = std::move(ticks);
   }
+  return label_step;
 }
 
 }  // namespace
@@ -101,6 +125,28 @@ QString TimeSeriesView::legendText(int series) const {
   if (value.isEmpty()) return s.name;
   const QString& unit = panels_[static_cast<std::size_t>(s.panel)].unit;
   return s.name + QLatin1Char(' ') + value + (unit.isEmpty() ? QString() : QLatin1Char(' ') + unit);
+}
+
+std::pair<double, double> TimeSeriesView::labelledRange(int panel,
+                                                        std::pair<double, double> range) const {
+  PanelLayout trial;
+  trial.plot = panelRect(panel);
+  trial.inverted = isPanelInverted(panel);
+  const QFontMetricsF fm(font());
+  // A short panel: widen the range to the labels beyond its ends, and by one more label where
+  // that still makes fewer than four; the widened range may pick another step, so check again.
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    trial.y_range = range;
+    trial.labels.clear();
+    const double label_step = layoutValueAxis(trial, fm);
+    if (trial.labels.size() >= static_cast<std::size_t>(kMinTicks) || !(label_step > 0)) break;
+    double lo = std::floor(range.first / label_step + 1e-9) * label_step;
+    double hi = std::ceil(range.second / label_step - 1e-9) * label_step;
+    if ((hi - lo) / label_step < kMinTicks - 1.5) hi += label_step;
+    if ((hi - lo) / label_step < kMinTicks - 1.5) lo -= label_step;
+    range = {lo, hi};
+  }
+  return range;
 }
 
 TimeSeriesView::PanelLayout TimeSeriesView::layoutPanel(int panel) const {

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -218,6 +219,37 @@ TEST_CASE("TimeSeriesView shows at least four ticks on every axis at any zoom") 
     CHECK(item.text.toDouble() <= 48000.4 + 1e-9);
   }
   CHECK(distinct.size() == ticks.size());
+}
+
+TEST_CASE("Short TimeSeriesView panels still label four ticks, autoscaled or zoomed") {
+  TimeSeriesView view;
+  const auto t = times(200, 10.0);
+  for (int p = 0; p < 8; ++p) {
+    view.addPanel(QStringLiteral("P"), QStringLiteral("nT"));
+    view.addSeries(p, QStringLiteral("s"), t, sine(*t, 30.0), seriesColour(SeriesRole::Raw));
+  }
+  view.resize(600, 560);  // eight panels at their minimum height: the view scrolls
+  view.show();
+  REQUIRE(view.panelsScroll());
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int k = 0; k < 300; ++k) {
+    const double lo = 48000 + 100 * unit(rng);
+    const double span = std::pow(10.0, 3 * unit(rng) - 1);  // 0.1 … 100 nT
+    const bool zoomed = k % 2 == 0;
+    if (zoomed)
+      view.setValueRange(0, lo, lo + span);
+    else
+      view.setSeriesValues(0, sine(*t, 5 + 20 * unit(rng), span / 2, lo));
+    QString labels;
+    for (const auto& item : itemsOf(view, Kind::ValueTick, 0))
+      labels += item.text + QLatin1Char(' ');
+    INFO((zoomed ? "zoomed to " : "autoscaled over ")
+         << lo << " + " << span << " nT, shown " << view.valueRange(0).first << " … "
+         << view.valueRange(0).second << ": " << labels.toStdString());
+    CHECK(itemsOf(view, Kind::ValueTick, 0).size() >= 4);
+    view.setValueRange(0, kNaN, kNaN);
+  }
 }
 
 TEST_CASE("TimeSeriesView texts are whole and inside the widget, in English and French") {
