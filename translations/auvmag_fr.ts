@@ -1833,7 +1833,7 @@ ajustement propre</translation>
         <translation>Aucune valeur dans cet intervalle de temps</translation>
     </message>
     <message>
-        <location line="+94"/>
+        <location line="+96"/>
         <source>UTC %1</source>
         <translation>UTC %1</translation>
     </message>

@@ -224,6 +224,8 @@ void TimeSeriesView::layoutHeader(int panel, const QRectF& header, PanelLayout& 
   for (std::size_t k = 0; k < shown.size(); ++k) {
     const Series& s = series_[static_cast<std::size_t>(shown[k])];
     const double w = fm.horizontalAdvance(texts[k]);
+    // A very narrow view: the entries that still do not fit are left out, not clipped.
+    if (x + kSwatch_px + 4 + w > right) break;
     const double mid_y = text_top + fm.height() / 2;
     layout.entries.push_back({QRectF(x, mid_y - 1, kSwatch_px, 2),
                               {QRectF(x + kSwatch_px + 4, text_top, w, fm.height()), texts[k]},

@@ -30,3 +30,12 @@ auvmag_add_test(widgets/translation_fr GUI OWN_MAIN
   LIBS auvmag::workstation_ui auvmag::widgets)
 vtk_module_autoinit(TARGETS test_widgets_translation_fr MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+# The time series in the real window: texts, ticks, depth and the Channels menu (EN and FR).
+auvmag_add_test(widgets/workstation_plots GUI OWN_MAIN
+  SOURCES test_plots_window.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+target_compile_definitions(test_widgets_workstation_plots PRIVATE
+  AUVMAG_SAMPLE_DIR="${AUVMAG_RESOURCE_DIR}/sample")
+vtk_module_autoinit(TARGETS test_widgets_workstation_plots MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
