@@ -190,8 +190,8 @@ class TimeSeriesView : public QWidget {
   PanelLayout layoutPanel(int panel) const;
   TimeAxisLayout layoutTimeAxis() const;
   void layoutHeader(int panel, const QRectF& header, PanelLayout& layout) const;
-  /// A series' value at the cursor with the panel's decimals; empty without one.
-  QString readoutValue(int series) const;
+  /// A series' value at the cursor with `decimals`; empty without one.
+  QString readoutValue(int series, int decimals) const;
   void fillChannelMenu(QMenu& menu, int panel_under_pointer);
   void placeChannelButton();
   double plotWidth() const;

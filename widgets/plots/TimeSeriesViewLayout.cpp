@@ -111,17 +111,16 @@ double layoutValueAxis(Layout& layout, const QFontMetricsF& fm) {
 
 }  // namespace
 
-QString TimeSeriesView::readoutValue(int series) const {
+QString TimeSeriesView::readoutValue(int series, int decimals) const {
   const double v = valueAt(series, cursor_s_);
   if (!std::isfinite(v)) return {};
-  const int panel = series_[static_cast<std::size_t>(series)].panel;
-  return QString::number(v, 'f', readoutDecimals(valueRange(panel)));
+  return QString::number(v, 'f', decimals);
 }
 
 QString TimeSeriesView::legendText(int series) const {
   if (series < 0 || series >= seriesCount()) return {};
   const Series& s = series_[static_cast<std::size_t>(series)];
-  const QString value = readoutValue(series);
+  const QString value = readoutValue(series, readoutDecimals(valueRange(s.panel)));
   if (value.isEmpty()) return s.name;
   const QString& unit = panels_[static_cast<std::size_t>(s.panel)].unit;
   return s.name + QLatin1Char(' ') + value + (unit.isEmpty() ? QString() : QLatin1Char(' ') + unit);
@@ -199,12 +198,13 @@ void TimeSeriesView::layoutHeader(int panel, const QRectF& header, PanelLayout& 
   // Too long for one line: shorten the names, then drop the unit (the title has it), then the
   // names; the values stay whole.
   std::vector<QString> texts;
+  const int decimals = readoutDecimals(layout.y_range);
   for (int level = 0; level < 4; ++level) {
     texts.clear();
     double needed = 0;
     for (const int i : shown) {
       const QString& name = series_[static_cast<std::size_t>(i)].name;
-      const QString value = readoutValue(i);
+      const QString value = readoutValue(i, decimals);
       QString tail;
       if (!value.isEmpty()) {
         tail = QLatin1Char(' ') + value;
