@@ -1131,6 +1131,99 @@ ajustement propre</translation>
     </message>
 </context>
 <context>
+    <name>auvmag::widgets::ColourScale</name>
+    <message>
+        <location filename="../widgets/map/ColourScale.cpp" line="+93"/>
+        <source>latitude</source>
+        <translation>latitude</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>longitude</source>
+        <translation>longitude</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>depth</source>
+        <translation>profondeur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>altitude</source>
+        <translation>altitude</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>heading</source>
+        <translation>cap</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>pitch</source>
+        <translation>tangage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>roll</source>
+        <translation>roulis</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>temperature</source>
+        <translation>température</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>time</source>
+        <translation>temps</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>reference field</source>
+        <translation>champ de référence</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>total field (raw)</source>
+        <translation>champ total (brut)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>calibrated TMI</source>
+        <translation>TMI étalonné</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>filtered TMI</source>
+        <translation>TMI filtré</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>anomaly</source>
+        <translation>anomalie</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>anomaly before calibration</source>
+        <translation>anomalie avant étalonnage</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>raw − reference</source>
+        <translation>brut − référence</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>calibrated − reference</source>
+        <translation>étalonné − référence</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>raw TMI</source>
+        <translation>TMI brut</translation>
+    </message>
+</context>
+<context>
     <name>auvmag::widgets::CrossoverReviewWidget</name>
     <message>
         <location filename="../widgets/crossovers/CrossoverReviewWidget.cpp" line="+8"/>
@@ -1657,6 +1750,69 @@ ajustement propre</translation>
     </message>
 </context>
 <context>
+    <name>auvmag::widgets::MapLayerPanel</name>
+    <message>
+        <location filename="../widgets/map/MapLayerPanel.cpp" line="+15"/>
+        <source>Layer</source>
+        <translation>Couche</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Opacity</source>
+        <translation>Opacité</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Size</source>
+        <translation>Taille</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Track</source>
+        <translation>Trace</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Grid</source>
+        <translation>Grille</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Crossovers</source>
+        <translation>Recoupements</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Targets</source>
+        <translation>Cibles</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Hill-shade</source>
+        <translation>Ombrage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shade the grid as relief lit from the north-west</source>
+        <translation>Ombrer la grille comme un relief éclairé du nord-ouest</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Line width or marker size on screen, at any zoom</source>
+        <translation>Épaisseur de ligne ou taille des symboles à l’écran, à tout zoom</translation>
+    </message>
+</context>
+<context>
     <name>auvmag::widgets::ParameterStabilityChart</name>
     <message>
         <location filename="../widgets/calibration/ParameterStabilityChart.cpp" line="+113"/>
@@ -1830,8 +1986,8 @@ ajustement propre</translation>
         <translation>%1 cm</translation>
     </message>
     <message>
-        <location line="+89"/>
-        <location filename="../widgets/map/TrackMapView.cpp" line="+290"/>
+        <location line="+90"/>
+        <location filename="../widgets/map/TrackMapView.cpp" line="+283"/>
         <source>N</source>
         <translation>N</translation>
     </message>
@@ -1841,20 +1997,9 @@ ajustement propre</translation>
         <translation>Ouvrez un journal de plongée (Fichier ▸ Ouvrir…) ou déposez ici des fichiers CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/map/TrackMapScene.cpp" line="+262"/>
+        <location filename="../widgets/map/TrackMapScene.cpp" line="+264"/>
         <source>This log has no positions (lat, lon): no track to show</source>
         <translation>Ce journal n&apos;a pas de positions (lat, lon)&#xa0;: aucune trajectoire à afficher</translation>
-    </message>
-    <message>
-        <location line="+29"/>
-        <location line="+44"/>
-        <source>%1 (%2)</source>
-        <translation>%1 (%2)</translation>
-    </message>
-    <message>
-        <location line="+35"/>
-        <source>Δ%1 (nT)</source>
-        <translation>Δ%1 (nT)</translation>
     </message>
     <message>
         <location filename="../widgets/map/TrackMapView.cpp" line="-8"/>
@@ -1871,16 +2016,61 @@ ajustement propre</translation>
         <source>S</source>
         <translation>S</translation>
     </message>
+    <message>
+        <location filename="../widgets/map/TrackMapLayers.cpp" line="+24"/>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: %2</source>
+        <translation>%1&#xa0;: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1: %2 (%3)</source>
+        <translation>%1&#xa0;: %2 (%3)</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Track</source>
+        <translation>Trace</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Grid</source>
+        <translation>Grille</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Crossovers</source>
+        <translation>Recoupements</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>difference</source>
+        <translation>écart</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>nT</source>
+        <translation>nT</translation>
+    </message>
+    <message>
+        <location line="+97"/>
+        <source>grid %1</source>
+        <translation>grille %1</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>track %1 %2</source>
+        <translation>trace %1 %2</translation>
+    </message>
 </context>
 <context>
     <name>auvmag::widgets::TrackView3D</name>
     <message>
-        <location filename="../widgets/map/TrackView3D.cpp" line="+177"/>
-        <source>depth (m)</source>
-        <translation>immersion (m)</translation>
-    </message>
-    <message>
-        <location line="+21"/>
+        <location filename="../widgets/map/TrackView3D.cpp" line="+184"/>
         <source>east (m)</source>
         <translation>est (m)</translation>
     </message>
@@ -1898,6 +2088,16 @@ ajustement propre</translation>
         <location line="+20"/>
         <source>Open a dive log with positions and depth to see it in 3D</source>
         <translation>Ouvrez un journal de plongée avec positions et immersion pour le voir en 3D</translation>
+    </message>
+    <message>
+        <location line="+89"/>
+        <source>Track: %1 (%2)</source>
+        <translation>Trace&#xa0;: %1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>m</source>
+        <translation>m</translation>
     </message>
 </context>
 <context>
@@ -1927,7 +2127,7 @@ ajustement propre</translation>
     <name>auvmag::workstation::MainWindow</name>
     <message>
         <location filename="../app/workstation/MainWindow.cpp" line="+32"/>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+273"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+280"/>
         <source>auvmag workstation[*]</source>
         <translation>Station de travail auvmag[*]</translation>
     </message>
@@ -1952,7 +2152,7 @@ ajustement propre</translation>
         <translation>Prêt&#xa0;: ouvrez un journal de plongée (Fichier ▸ Ouvrir) ou un projet</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowViews.cpp" line="+44"/>
+        <location filename="../app/workstation/MainWindowViews.cpp" line="+48"/>
         <source>Raw (|H| before calibration)</source>
         <translation>Brut (|H| avant étalonnage)</translation>
     </message>
@@ -2020,6 +2220,16 @@ ajustement propre</translation>
         <location line="+5"/>
         <source>Summary</source>
         <translation>Résumé</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Map layers</source>
+        <translation>Couches de la carte</translation>
+    </message>
+    <message>
+        <location line="+70"/>
+        <source>%1  |  %2</source>
+        <translation>%1  |  %2</translation>
     </message>
     <message>
         <location filename="../app/workstation/MainWindowActions.cpp" line="+56"/>
@@ -2159,7 +2369,7 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../app/workstation/MainWindowExports.cpp" line="+66"/>
+        <location filename="../app/workstation/MainWindowExports.cpp" line="+67"/>
         <location line="+11"/>
         <source>Client QA Report</source>
         <translation>Rapport qualité client</translation>
@@ -2190,7 +2400,22 @@ ajustement propre</translation>
         <translation>PNG (*.png)</translation>
     </message>
     <message>
-        <location line="-42"/>
+        <location line="+128"/>
+        <source>linear</source>
+        <translation>linéaire</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>equalised</source>
+        <translation>égalisé</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Linear colour scale, or histogram-equalised: each colour covers as many values</source>
+        <translation>Échelle de couleurs linéaire, ou égalisée par histogramme&#xa0;: chaque couleur couvre autant de valeurs</translation>
+    </message>
+    <message>
+        <location line="-173"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
@@ -2512,12 +2737,12 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="-6"/>
-        <location line="+73"/>
+        <location line="+75"/>
         <source>Wrote %1</source>
         <translation>Écrit&#xa0;: %1</translation>
     </message>
     <message>
-        <location line="-61"/>
+        <location line="-63"/>
         <source>Export GeoPackage</source>
         <translation>Exporter en GeoPackage</translation>
     </message>
@@ -2547,7 +2772,7 @@ ajustement propre</translation>
         <translation>L&apos;étalonnage n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+48"/>
         <source>Export Image</source>
         <translation>Exporter l&apos;image</translation>
     </message>
@@ -2557,7 +2782,7 @@ ajustement propre</translation>
         <translation>L&apos;image n&apos;a pas pu être écrite.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-219"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-226"/>
         <source>IGRF-14</source>
         <translation>IGRF-14</translation>
     </message>
@@ -2591,12 +2816,12 @@ ajustement propre</translation>
         <location line="+2"/>
         <location line="+8"/>
         <location line="+3"/>
-        <location line="+14"/>
+        <location line="+21"/>
         <source>nT</source>
         <translation>nT</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowExports.cpp" line="-38"/>
+        <location filename="../app/workstation/MainWindowExports.cpp" line="-40"/>
         <source>Save the project first: the report is of the saved project</source>
         <translation>Enregistrez d&apos;abord le projet : le rapport porte sur le projet enregistré</translation>
     </message>
@@ -2611,7 +2836,7 @@ ajustement propre</translation>
         <translation>Le rapport n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-208"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-215"/>
         <source>TMI</source>
         <translation>Champ total</translation>
     </message>
@@ -2707,12 +2932,12 @@ ajustement propre</translation>
         <translation>anomalie</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+75"/>
         <source>%1[*] — auvmag workstation</source>
         <translation>%1[*] — station de travail auvmag</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowViews.cpp" line="+71"/>
+        <location filename="../app/workstation/MainWindowViews.cpp" line="+8"/>
         <source>picked</source>
         <translation>pointée</translation>
     </message>
@@ -2737,7 +2962,7 @@ ajustement propre</translation>
         <translation>FoM ajoutée au lasso</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowActions.cpp" line="+51"/>
+        <location filename="../app/workstation/MainWindowActions.cpp" line="+65"/>
         <source>(none)</source>
         <translation>(aucun)</translation>
     </message>

@@ -158,6 +158,7 @@ class MainWindow : public QMainWindow {
   void updatePreview();
   void markSideViewsStale();
   void refreshSideViews();
+  void colour3D();
   void updateTitle();
 
   // Jobs (MainWindowJobs.cpp).

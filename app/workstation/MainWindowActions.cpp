@@ -253,12 +253,25 @@ void MainWindow::createToolBar() {
   saturation_->setSingleStep(0.5);
   saturation_->setDecimals(1);
   saturation_->setSuffix(tr(" % each end"));
-  saturation_->setValue(0.0);
+  saturation_->setValue(2.0);  // the QA report's stretch too
   saturation_->setToolTip(tr("Share of the values clipped at each end of the colour scales"));
   tools->addWidget(saturation_);
   connect(saturation_, &QDoubleSpinBox::valueChanged, this, [this](double pct) {
     for (widgets::TrackMapView* m : {map_, raw_map_, cal_map_})
       m->setSaturationPercentiles(pct, 100 - pct);
+    colour3D();
+  });
+  auto* stretch = new QComboBox(tools);
+  stretch->setObjectName(QStringLiteral("stretchCombo"));
+  stretch->addItem(tr("linear"), static_cast<int>(widgets::ColourStretch::Linear));
+  stretch->addItem(tr("equalised"), static_cast<int>(widgets::ColourStretch::HistogramEqualised));
+  stretch->setToolTip(
+      tr("Linear colour scale, or histogram-equalised: each colour covers as many values"));
+  tools->addWidget(stretch);
+  connect(stretch, &QComboBox::currentIndexChanged, this, [this, stretch](int index) {
+    const auto mode = static_cast<widgets::ColourStretch>(stretch->itemData(index).toInt());
+    for (widgets::TrackMapView* m : {map_, raw_map_, cal_map_}) m->setColourStretch(mode);
+    colour3D();
   });
 }
 
@@ -266,7 +279,8 @@ void MainWindow::refillColourCombo() {
   const QString current = map_->colourChannel();
   const QSignalBlocker block(colour_combo_);
   colour_combo_->clear();
-  for (const QString& name : map_->availableChannels()) colour_combo_->addItem(name, name);
+  for (const QString& name : map_->availableChannels())
+    colour_combo_->addItem(widgets::channelDisplayName(name), name);
   colour_combo_->setCurrentIndex(colour_combo_->findData(current));
   colour_combo_->setEnabled(colour_combo_->count() > 0);
 }

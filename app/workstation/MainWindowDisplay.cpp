@@ -255,7 +255,14 @@ void MainWindow::refreshSideViews() {
   if (view3d_stale_ && current == view_3d_) {
     view3d_stale_ = false;
     view_3d_->setLog(document_->log());
+    colour3D();
   }
+}
+
+// The 3D track takes the 2D map's colours: its field, scale and legend title.
+void MainWindow::colour3D() {
+  if (map_tabs_->currentWidget() != view_3d_ || view3d_stale_) return;
+  view_3d_->setColouring(map_->colourValues(), map_->trackScale(), map_->trackLegendTitle());
 }
 
 void MainWindow::showGrid() {

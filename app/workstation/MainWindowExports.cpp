@@ -8,6 +8,7 @@
 #include "MainWindow.hpp"
 #include "SurveyProducts.hpp"
 #include "map/TrackMapView.hpp"
+#include "map/TrackView3D.hpp"
 #include "project/project.hpp"
 #include "render/ReportPdf.hpp"
 #include "report/report.hpp"
@@ -85,6 +86,8 @@ bool MainWindow::exportViewImage(QWidget* view, const QString& path) {
   QImage image;
   if (auto* map = qobject_cast<widgets::TrackMapView*>(view))
     image = map->renderImage();
+  else if (auto* view_3d = qobject_cast<widgets::TrackView3D*>(view))
+    image = view_3d->renderImage();
   else if (auto* gl = qobject_cast<QOpenGLWidget*>(view))
     image = gl->grabFramebuffer();
   else if (view)

@@ -16,6 +16,7 @@
 #include "calibration/FomListWidget.hpp"
 #include "calibration/FomQualityWidget.hpp"
 #include "crossovers/CrossoverReviewWidget.hpp"
+#include "map/MapLayerPanel.hpp"
 #include "map/TrackMapView.hpp"
 #include "map/TrackView3D.hpp"
 #include "plots/TimeSeriesView.hpp"
@@ -34,6 +35,9 @@ void MainWindow::createViews() {
   cal_map_ = new widgets::TrackMapView(this);
   cal_map_->setObjectName(QStringLiteral("calibratedMap"));
   raw_map_->linkCamera(cal_map_);
+  // One colour scale for both panes, read on the calibrated pane's legend.
+  raw_map_->shareColourScales(cal_map_);
+  raw_map_->setLegendVisible(false);
   view_3d_ = new widgets::TrackView3D(this);
   view_3d_->setObjectName(QStringLiteral("view3D"));
 
@@ -121,7 +125,18 @@ void MainWindow::createDocks() {
   // below, so the time series and the map share the full width.
   tabifyDockWidget(fom_dock, process_dock);
   tabifyDockWidget(fom_dock, summary_dock);
+  auto* layers = new widgets::MapLayerPanel(this);
+  layers->setObjectName(QStringLiteral("mapLayerPanel"));
+  QDockWidget* layer_dock =
+      dock(layers, tr("Map layers"), QStringLiteral("mapLayerDock"), Qt::BottomDockWidgetArea);
+  for (widgets::TrackMapView* m : {map_, raw_map_, cal_map_}) {
+    connect(layers, &widgets::MapLayerPanel::styleChanged, m,
+            &widgets::TrackMapView::setLayerStyle);
+    connect(layers, &widgets::MapLayerPanel::hillShadingChanged, m,
+            &widgets::TrackMapView::setHillShading);
+  }
   tabifyDockWidget(cal_dock, xo_dock);
+  tabifyDockWidget(cal_dock, layer_dock);
   fom_dock->raise();
   cal_dock->raise();
   resizeDocks({fom_dock}, {340}, Qt::Horizontal);
@@ -175,12 +190,16 @@ void MainWindow::connectViews() {
   connect(map_, &widgets::TrackMapView::colourChannelChanged, this, [this](const QString& name) {
     const int index = colour_combo_->findData(name);
     if (index >= 0 && index != colour_combo_->currentIndex()) colour_combo_->setCurrentIndex(index);
+    colour3D();
   });
   for (widgets::TrackMapView* m : {map_, raw_map_, cal_map_}) {
-    connect(m, &widgets::TrackMapView::cursorMoved, this,
-            [this](double, double, double lat_deg, double lon_deg) {
-              status_cursor_->setText(widgets::TrackMapView::coordinateText(lat_deg, lon_deg));
-            });
+    connect(
+        m, &widgets::TrackMapView::cursorMoved, this,
+        [this, m](double east_m, double north_m, double lat_deg, double lon_deg) {
+          const QString values = m->valueReadout(east_m, north_m);
+          const QString where = widgets::TrackMapView::coordinateText(lat_deg, lon_deg);
+          status_cursor_->setText(values.isEmpty() ? where : tr("%1  |  %2").arg(where, values));
+        });
     connect(m, &widgets::TrackMapView::cursorLeft, status_cursor_, &QLabel::clear);
   }
 }

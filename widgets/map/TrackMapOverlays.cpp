@@ -68,7 +68,8 @@ void drawTargetSymbols(TrackMapScene& s, vtkRenderer* ren, double dpr) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto fill = vtkSmartPointer<vtkCellArray>::New();
   auto outline = vtkSmartPointer<vtkCellArray>::New();
-  const double r = 8 * dpr;
+  const LayerStyle& style = s.style(MapLayer::Targets);
+  const double r = style.size_px * dpr;
   for (std::size_t i = 0; i < s.targets.size(); ++i) {
     const auto p = toDisplay(ren, s.projection, s.targets[i].lat_deg, s.targets[i].lon_deg);
     polygon(
@@ -79,7 +80,7 @@ void drawTargetSymbols(TrackMapScene& s, vtkRenderer* ren, double dpr) {
     label->SetDisplayPosition(static_cast<int>(p[0] + r + 3 * dpr), static_cast<int>(p[1]));
   }
   s.target_symbols.setGeometry(points, fill, outline);
-  s.target_symbols.setVisible(!s.targets.empty());
+  s.target_symbols.setVisible(style.visible && !s.targets.empty());
 }
 
 // The marker: a cross with a dark outline around an open centre, so the track under it stays

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "display/hill_shade.hpp"
 #include "gridding/utm.hpp"
 
 namespace auvmag::widgets {
@@ -148,10 +149,10 @@ void TrackMapView::addWorldActors() {
   Scene& s = *scene_;
   vtkRenderer* ren = renderer();
   // The grid lies under everything (z = -1) and is added first.
+  // The grid's cells carry their colours (hill-shading multiplies them).
   s.grid_mapper->SetInputData(s.grid_cells);
-  s.grid_mapper->SetLookupTable(s.grid_lut);
   s.grid_mapper->SetScalarModeToUseCellData();
-  s.grid_mapper->UseLookupTableScalarRangeOn();
+  s.grid_mapper->SetColorModeToDirectScalars();
   s.grid_mapper->ScalarVisibilityOn();
   s.grid_actor->SetMapper(s.grid_mapper);
   s.grid_actor->GetProperty()->LightingOff();
@@ -169,7 +170,7 @@ void TrackMapView::addWorldActors() {
   s.track_mapper->SetInputData(s.track);
   s.track_mapper->SetLookupTable(s.lut);
   s.track_mapper->SetScalarModeToUsePointData();
-  s.track_mapper->UseLookupTableScalarRangeOff();
+  s.track_mapper->UseLookupTableScalarRangeOn();
   s.track_mapper->ScalarVisibilityOn();
   s.track_mapper->InterpolateScalarsBeforeMappingOn();
   s.track_actor->SetMapper(s.track_mapper);
@@ -193,6 +194,7 @@ void TrackMapView::addWorldActors() {
   s.crossover_outline_actor->GetProperty()->SetColor(kOutline[0], kOutline[1], kOutline[2]);
   s.crossover_outline_actor->GetProperty()->LightingOff();
   s.crossover_outline_actor->SetPosition(0, 0, -0.1);
+  s.crossover_outline_actor->GetProperty()->SetOpacity(1.0);
   s.crossover_mapper->SetInputData(s.crossover_points);
   s.crossover_mapper->SetLookupTable(s.crossover_lut);
   s.crossover_mapper->SetScalarModeToUsePointData();
@@ -266,31 +268,44 @@ void TrackMapView::rebuildTrack() {
 void TrackMapView::recolour() {
   Scene& s = *scene_;
   s.range = {kNaN, kNaN};
-  std::vector<double> values;
-  QString unit;
-  if (s.log && s.log->hasPosition()) values = s.valuesOf(s.channel, &unit);
+  s.track_scale = {};
+  s.track_values.clear();
+  s.track_unit.clear();
+  if (s.log && s.log->hasPosition()) s.track_values = s.valuesOf(s.channel, &s.track_unit);
+  const std::vector<double>& values = s.track_values;
   if (values.empty()) {
     s.track->GetPointData()->SetScalars(nullptr);
     s.track_mapper->ScalarVisibilityOff();
     s.track_actor->GetProperty()->SetColor(kForeground[0], kForeground[1], kForeground[2]);
     s.track->Modified();
-    layoutColourBars();
+    updateLegend();
     return;
   }
+  std::vector<double> shared;
+  if (s.partner) {
+    shared = s.partner->scene_->track_values;
+    shared.insert(shared.end(), values.begin(), values.end());
+  }
+  s.track_scale = ColourScale::fromValues(s.partner ? shared : values, s.saturation_low_pct,
+                                          s.saturation_high_pct, s.stretch, Palette::Viridis);
+  if (s.track_scale.valid()) s.range = s.track_scale.range();
   auto scalars = vtkSmartPointer<vtkDoubleArray>::New();
   scalars->SetName(s.channel.toUtf8().constData());
   scalars->SetNumberOfValues(static_cast<vtkIdType>(s.drawn_samples.size()));
   for (std::size_t k = 0; k < s.drawn_samples.size(); ++k)
-    scalars->SetValue(static_cast<vtkIdType>(k), values[s.drawn_samples[k]]);
+    scalars->SetValue(static_cast<vtkIdType>(k),
+                      s.track_scale.position(values[s.drawn_samples[k]]));
   s.track->GetPointData()->SetScalars(scalars);
   s.track->Modified();
   s.track_mapper->ScalarVisibilityOn();
-  s.range = percentileRange(values, s.saturation_low_pct, s.saturation_high_pct);
-  setTableRange(s.lut, s.range[0], s.range[1]);
-  s.track_mapper->SetScalarRange(s.lut->GetTableRange());
-  const QString title = unit.isEmpty() ? s.channel : tr("%1 (%2)").arg(s.channel, unit);
-  s.colour_bar->SetTitle(title.toUtf8().constData());
-  layoutColourBars();
+  updateLegend();
+  if (s.partner && !s.syncing) {
+    TrackMapScene& other = *s.partner->scene_;
+    other.syncing = true;
+    s.partner->recolour();
+    other.syncing = false;
+    s.partner->requestRender();
+  }
 }
 
 void TrackMapView::rebuildGrid() {
@@ -299,12 +314,12 @@ void TrackMapView::rebuildGrid() {
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
   auto quads = vtkSmartPointer<vtkCellArray>::New();
-  auto scalars = vtkSmartPointer<vtkDoubleArray>::New();
   const gridding::Grid* g = s.grid.get();
   if (g && g->cols > 0 && g->rows > 0 &&
       g->values.size() == static_cast<std::size_t>(g->cols) * static_cast<std::size_t>(g->rows)) {
     projectGridCorners(s, *g, points);
     const int nx = g->cols + 1;
+    s.grid_cell_values.clear();
     // NaN cells get no quad, so the map shows through them.
     for (int r = 0; r < g->rows; ++r)
       for (int c = 0; c < g->cols; ++c) {
@@ -313,28 +328,55 @@ void TrackMapView::rebuildGrid() {
         const vtkIdType a = static_cast<vtkIdType>(r) * nx + c;
         const vtkIdType ids[4] = {a, a + 1, a + nx + 1, a + nx};
         quads->InsertNextCell(4, ids);
-        scalars->InsertNextValue(v);
+        s.grid_cell_values.push_back(static_cast<std::size_t>(r) * g->cols + c);
       }
+  } else {
+    s.grid_cell_values.clear();
   }
   s.grid_cells->SetPoints(points);
   s.grid_cells->SetPolys(quads);
-  s.grid_cells->GetCellData()->SetScalars(scalars);
   s.grid_cells->Modified();
-  s.grid_actor->SetVisibility(quads->GetNumberOfCells() > 0);
+  s.grid_shade.clear();
+  if (s.hill_shading && g) s.grid_shade = display::hillShade(g->values, g->cols, g->rows);
+  applyLayerStyles();
   updateGridRange();
 }
 
-// The colour range alone: a new saturation must not re-project every cell corner.
+// The colours alone: a new saturation must not re-project every cell corner.
 void TrackMapView::updateGridRange() {
   Scene& s = *scene_;
   s.grid_range = {kNaN, kNaN};
-  if (s.grid_actor->GetVisibility())
-    s.grid_range = percentileRange(s.grid->values, s.saturation_low_pct, s.saturation_high_pct);
-  setTableRange(s.grid_lut, s.grid_range[0], s.grid_range[1]);
-  const QString title =
-      s.grid_unit.isEmpty() ? s.grid_field : tr("%1 (%2)").arg(s.grid_field, s.grid_unit);
-  s.grid_bar->SetTitle(title.toUtf8().constData());
-  layoutColourBars();
+  s.grid_scale = {};
+  if (!s.grid_cell_values.empty())
+    s.grid_scale = ColourScale::fromValues(s.grid->values, s.saturation_low_pct,
+                                           s.saturation_high_pct, s.stretch, Palette::CoolWarm);
+  if (s.grid_scale.valid()) s.grid_range = s.grid_scale.range();
+  recolourGrid();
+  updateLegend();
+}
+
+void TrackMapView::recolourGrid() {
+  Scene& s = *scene_;
+  // Nothing lies under the grid but the background: its opacity is a blend with that.
+  const double opacity = s.style(MapLayer::Grid).opacity;
+  auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(static_cast<vtkIdType>(s.grid_cell_values.size()));
+  const bool shaded = s.grid_shade.size() == (s.grid ? s.grid->values.size() : 0);
+  for (std::size_t k = 0; k < s.grid_cell_values.size(); ++k) {
+    const std::size_t i = s.grid_cell_values[k];
+    const auto rgb = s.grid_scale.colour(s.grid->values[i]);
+    const double f = shaded ? s.grid_shade[i] : 1.0;
+    unsigned char c[3];
+    for (int j = 0; j < 3; ++j) {
+      const double lit = std::clamp(rgb[j] * f, 0.0, 1.0);
+      c[j] = static_cast<unsigned char>(
+          std::lround(255 * (opacity * lit + (1 - opacity) * kBackground[j])));
+    }
+    colours->SetTypedTuple(static_cast<vtkIdType>(k), c);
+  }
+  s.grid_cells->GetCellData()->SetScalars(colours);
+  s.grid_cells->Modified();
 }
 
 void TrackMapView::rebuildCrossovers() {
@@ -344,31 +386,35 @@ void TrackMapView::rebuildCrossovers() {
   auto verts = vtkSmartPointer<vtkCellArray>::New();
   auto differences = vtkSmartPointer<vtkDoubleArray>::New();
   std::vector<double> all;
-  for (const crossovers::Crossing& c : s.crossings) {
-    all.push_back(c.difference());
-    const auto en = s.projection.toLocal(c.lat_deg, c.lon_deg);
-    const vtkIdType id = points->InsertNextPoint(en.east_m, en.north_m, 2);
-    verts->InsertNextCell(1, &id);
-    differences->InsertNextValue(c.difference());
-  }
+  if (s.partner)
+    for (const crossovers::Crossing& c : s.partner->scene_->crossings)
+      all.push_back(c.difference());
+  for (const crossovers::Crossing& c : s.crossings) all.push_back(c.difference());
   const auto range = percentileRange(all, s.saturation_low_pct, s.saturation_high_pct);
   // Symmetric, so that white is "no difference" and the sign reads as red or blue.
   const double half = std::max(std::abs(range[0]), std::abs(range[1]));
   s.crossover_range =
       std::isfinite(half) ? std::array<double, 2>{-half, half} : std::array<double, 2>{kNaN, kNaN};
-  setTableRange(s.crossover_lut, s.crossover_range[0], s.crossover_range[1]);
+  s.crossover_scale =
+      ColourScale::linear(s.crossover_range[0], s.crossover_range[1], Palette::CoolWarm);
+  for (const crossovers::Crossing& c : s.crossings) {
+    const auto en = s.projection.toLocal(c.lat_deg, c.lon_deg);
+    const vtkIdType id = points->InsertNextPoint(en.east_m, en.north_m, 2);
+    verts->InsertNextCell(1, &id);
+    differences->InsertNextValue(s.crossover_scale.position(c.difference()));
+  }
   s.crossover_points->SetPoints(points);
   s.crossover_points->SetVerts(verts);
   s.crossover_points->GetPointData()->SetScalars(differences);
   s.crossover_points->Modified();
-  const double dpr = devicePixelRatioF();
-  s.crossover_actor->GetProperty()->SetPointSize(static_cast<float>(10 * dpr));
-  s.crossover_outline_actor->GetProperty()->SetPointSize(static_cast<float>(14 * dpr));
-  const bool visible = !s.crossings.empty();
-  s.crossover_actor->SetVisibility(visible);
-  s.crossover_outline_actor->SetVisibility(visible);
-  s.crossover_bar->SetTitle(tr("Δ%1 (nT)").arg(s.crossover_field).toUtf8().constData());
-  layoutColourBars();
+  applyLayerStyles();
+  if (s.partner && !s.syncing) {
+    TrackMapScene& other = *s.partner->scene_;
+    other.syncing = true;
+    s.partner->rebuildCrossovers();
+    other.syncing = false;
+    s.partner->requestRender();
+  }
 }
 
 void TrackMapView::rebuildTargets() {
@@ -387,6 +433,7 @@ void TrackMapView::rebuildTargets() {
     renderer()->AddActor2D(label);
     s.target_labels.push_back(label);
   }
+  applyLayerStyles();
 }
 
 }  // namespace auvmag::widgets

@@ -1,7 +1,7 @@
 #pragma once
 // TrackMapView's state and VTK pipeline (its private Scene), shared by the files that make up
 // the view: TrackMapView.cpp (the interface, the camera), TrackMapScene.cpp (track, grid,
-// crossovers, targets), MapColourBars.cpp (lookup tables and colour bars),
+// crossovers, targets), TrackMapLayers.cpp (layer styles, legends, shared scales, read-out),
 // TrackMapOverlays.cpp (north arrow, scale bar, symbols) and TrackMapInteraction.cpp
 // (navigation, lasso, the map point under the cursor). Only widgets/map includes it.
 
@@ -17,7 +17,6 @@
 #include <vtkPolyDataMapper2D.h>
 #include <vtkProperty2D.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 
@@ -30,7 +29,9 @@
 
 #include "display/map_geometry.hpp"
 #include "io/log_channels.hpp"
+#include "map/ColourScale.hpp"
 #include "map/MapColourBars.hpp"
+#include "map/MapLegend.hpp"
 #include "map/TrackMapView.hpp"
 
 namespace auvmag::widgets {
@@ -101,8 +102,12 @@ struct TrackMapScene {
   /// the background (the dark viridis end would otherwise merge with it).
   vtkNew<vtkPolyDataMapper> halo_mapper;
   vtkNew<vtkActor> halo_actor;
+  /// The mappers see each value's position on its palette (0 … 1): the scales do the
+  /// stretching, the tables only hold the palettes.
   vtkSmartPointer<vtkLookupTable> lut = makeViridis();
-  vtkNew<vtkScalarBarActor> colour_bar;
+  ColourScale track_scale;
+  std::vector<double> track_values;  ///< the colour channel, one value per sample
+  QString track_unit;
 
   vtkNew<vtkPolyData> ends;  ///< start (green) and end (red) markers
   vtkNew<vtkPolyDataMapper> ends_mapper;
@@ -118,14 +123,24 @@ struct TrackMapScene {
   std::vector<double> sample_east_m, sample_north_m;
   /// The sample each drawn track point shows (the track is thinned for drawing).
   std::vector<std::uint32_t> drawn_samples;
-  bool track_visible = true;
+  std::array<LayerStyle, kMapLayerCount> styles{
+      TrackMapView::defaultLayerStyle(MapLayer::Track),
+      TrackMapView::defaultLayerStyle(MapLayer::Grid),
+      TrackMapView::defaultLayerStyle(MapLayer::Crossovers),
+      TrackMapView::defaultLayerStyle(MapLayer::Targets)};
+  const LayerStyle& style(MapLayer layer) const { return styles[static_cast<int>(layer)]; }
 
   struct ExtraChannel {
     QString name, unit;
     std::vector<double> values;
   };
   std::vector<ExtraChannel> extras;
-  double saturation_low_pct = 0, saturation_high_pct = 100;
+  double saturation_low_pct = 2, saturation_high_pct = 98;
+  ColourStretch stretch = ColourStretch::Linear;
+  MapLegend* legend = nullptr;  ///< a child widget, owned by the view
+  bool legend_visible = true;
+  TrackMapView* partner = nullptr;  ///< shares the track and crossover scales
+  bool syncing = false;             ///< recolouring on behalf of the partner
 
   std::shared_ptr<const gridding::Grid> grid;
   QString grid_field, grid_unit;
@@ -134,8 +149,11 @@ struct TrackMapScene {
   vtkNew<vtkPolyData> grid_cells;
   vtkNew<vtkPolyDataMapper> grid_mapper;
   vtkNew<vtkActor> grid_actor;
-  vtkSmartPointer<vtkLookupTable> grid_lut = makeCoolWarm();
-  vtkNew<vtkScalarBarActor> grid_bar;
+  ColourScale grid_scale;
+  bool hill_shading = false;
+  /// Per drawn cell, its index in grid->values; per grid value, its hill-shade factor.
+  std::vector<std::size_t> grid_cell_values;
+  std::vector<double> grid_shade;
 
   std::vector<crossovers::Crossing> crossings;
   QString crossover_field;
@@ -146,7 +164,7 @@ struct TrackMapScene {
   vtkNew<vtkPolyDataMapper> crossover_outline_mapper;
   vtkNew<vtkActor> crossover_outline_actor;
   vtkSmartPointer<vtkLookupTable> crossover_lut = makeCoolWarm();
-  vtkNew<vtkScalarBarActor> crossover_bar;
+  ColourScale crossover_scale;
 
   std::vector<io::Target> targets;
   ScreenShape target_symbols;

@@ -21,7 +21,7 @@ TrackMapView::TrackMapView(QWidget* parent) : VtkOpenGLWidget(parent), scene_(ne
   ren->GetActiveCamera()->ParallelProjectionOn();
 
   addWorldActors();
-  addColourBars();
+  addLegend();
   addScreenActors();
   installInteractorStyle();
 
@@ -89,7 +89,11 @@ void TrackMapView::paintGL() {
   scene_->painting = false;
 }
 
-QImage TrackMapView::renderImage() { return grabFramebuffer(); }
+QImage TrackMapView::renderImage() {
+  QImage image = grabFramebuffer();
+  scene_->legend->paintOver(image);
+  return image;
+}
 
 const std::shared_ptr<const io::DiveLog>& TrackMapView::log() const { return scene_->log; }
 const LocalProjection& TrackMapView::projection() const { return scene_->projection; }
@@ -154,7 +158,7 @@ std::array<double, 2> TrackMapView::saturationPercentiles() const {
 }
 
 std::array<double, 3> TrackMapView::trackColourOf(double value) const {
-  return colourOf(scene_->lut, value);
+  return scene_->track_scale.colour(value);
 }
 
 void TrackMapView::setLog(std::shared_ptr<const io::DiveLog> log) {
@@ -191,17 +195,6 @@ bool TrackMapView::setColourChannel(const QString& name) {
   return true;
 }
 
-void TrackMapView::setTrackVisible(bool visible) {
-  Scene& s = *scene_;
-  s.track_visible = visible;
-  for (vtkActor* a : {s.track_actor.Get(), s.halo_actor.Get(), s.ends_actor.Get()})
-    a->SetVisibility(visible);
-  layoutColourBars();
-  requestRender();
-}
-
-bool TrackMapView::isTrackVisible() const { return scene_->track_visible; }
-
 void TrackMapView::setGrid(std::shared_ptr<const gridding::Grid> grid, const QString& field,
                            const QString& unit) {
   Scene& s = *scene_;
@@ -224,7 +217,7 @@ void TrackMapView::setGrid(std::shared_ptr<const gridding::Grid> grid, const QSt
 const std::shared_ptr<const gridding::Grid>& TrackMapView::grid() const { return scene_->grid; }
 std::array<double, 2> TrackMapView::gridColourRange() const { return scene_->grid_range; }
 std::array<double, 3> TrackMapView::gridColourOf(double value) const {
-  return colourOf(scene_->grid_lut, value);
+  return scene_->grid_scale.colour(value);
 }
 
 void TrackMapView::setCrossovers(const crossovers::CrossoverResult& result) {
@@ -244,7 +237,7 @@ void TrackMapView::clearCrossovers() {
 
 std::array<double, 2> TrackMapView::crossoverColourRange() const { return scene_->crossover_range; }
 std::array<double, 3> TrackMapView::crossoverColourOf(double difference) const {
-  return colourOf(scene_->crossover_lut, difference);
+  return scene_->crossover_scale.colour(difference);
 }
 
 void TrackMapView::setTargets(std::vector<io::Target> targets) {
@@ -311,11 +304,13 @@ void TrackMapView::resetCamera() {
   }
   const double width_m = std::max(bounds[1] - bounds[0], 1.0);
   const double height_m = std::max(bounds[3] - bounds[2], 1.0);
-  const double aspect = height() > 0 ? static_cast<double>(width()) / height() : 1.5;
-  // Keep the track clear of the colour bar (right 13 % of the view) and of the scale bar.
-  const double scale = std::max({height_m / (2 * 0.80), width_m / (2 * 0.78 * aspect), 5.0});
-  const double view_width_m = 2 * scale * aspect;
-  const double cx = 0.5 * (bounds[0] + bounds[1]) + 0.065 * view_width_m;
+  // The data's viewport excludes the legend column.
+  const double* viewport = renderer()->GetViewport();
+  const double data_width = width() * (viewport[2] - viewport[0]);
+  const double aspect = height() > 0 && data_width > 0 ? data_width / height() : 1.5;
+  // Keep the track clear of the scale bar and the north arrow.
+  const double scale = std::max({height_m / (2 * 0.80), width_m / (2 * 0.88 * aspect), 5.0});
+  const double cx = 0.5 * (bounds[0] + bounds[1]);
   const double cy = 0.5 * (bounds[2] + bounds[3]) - 0.02 * 2 * scale;
   camera->ParallelProjectionOn();
   camera->SetFocalPoint(cx, cy, 0);
@@ -328,6 +323,7 @@ void TrackMapView::resetCamera() {
 
 void TrackMapView::resizeGL(int w, int h) {
   VtkOpenGLWidget::resizeGL(w, h);
+  updateLegend();
   if (scene_->fit_on_resize) {
     resetCamera();
     scene_->fit_on_resize = true;

@@ -1,8 +1,10 @@
 #pragma once
 // Plan view of a dive: the track in local east/north metres, coloured by one channel, with a
-// colour bar, a scale bar and a north arrow; optionally a UTM grid under the track, crossover
-// markers, known targets and a vehicle marker over it. Left drag pans (or draws a lasso in
-// lasso mode), the wheel zooms about the cursor, 'r' refits.
+// scale bar and a north arrow; optionally a UTM grid under the track (hill-shaded on request),
+// crossover markers, known targets and a vehicle marker over it. Each layer has a visibility,
+// an opacity and a size; the coloured ones have their legend in a column at the right, beside
+// the data. Left drag pans (or draws a lasso in lasso mode), the wheel zooms about the cursor,
+// 'r' refits.
 
 #include <QImage>
 #include <QString>
@@ -17,11 +19,22 @@
 #include "gridding/grid.hpp"
 #include "io/dive_log.hpp"
 #include "io/targets.hpp"
+#include "map/ColourScale.hpp"
 #include "vtk/VtkOpenGLWidget.hpp"
 
 namespace auvmag::widgets {
 
 struct TrackMapScene;
+class MapLegend;
+
+enum class MapLayer { Track, Grid, Crossovers, Targets };
+constexpr int kMapLayerCount = 4;
+
+struct LayerStyle {
+  bool visible = true;
+  double opacity = 1;  ///< 0 … 1
+  double size_px = 3;  ///< line width (track) or marker size (crossovers, targets)
+};
 
 class TrackMapView : public VtkOpenGLWidget {
   Q_OBJECT
@@ -41,8 +54,16 @@ class TrackMapView : public VtkOpenGLWidget {
   /// Colours the track by `name`; returns false (and changes nothing) if the log lacks it.
   bool setColourChannel(const QString& name);
   /// The colour range of the track in use: the saturation percentiles of the colour channel's
-  /// finite samples, (min, max) by default (NaN, NaN when there are none).
+  /// finite samples, 2 % and 98 % by default (NaN, NaN when there are none).
   std::array<double, 2> colourRange() const;
+  /// The track's, grid's and crossovers' colour scales in use (invalid when not shown).
+  const ColourScale& trackScale() const;
+  const ColourScale& gridScale() const;
+  const ColourScale& crossoverScale() const;
+  /// The colour channel's values, one per log sample (empty without).
+  const std::vector<double>& colourValues() const;
+  /// "Track: anomaly (nT)", in the user's language.
+  QString trackLegendTitle() const;
 
   /// An extra colour channel, one value per log sample (e.g. the processed tmi_cal or
   /// anomaly); replaces an extra channel of that name and hides a log channel of that name.
@@ -53,9 +74,12 @@ class TrackMapView : public VtkOpenGLWidget {
   void removeExtraChannels();
 
   /// Percentiles (0 … 100) of the values at which the track's and the grid's colour maps
-  /// saturate; (0, 100) by default. Throws std::invalid_argument unless 0 <= low <= high <= 100.
+  /// saturate; (2, 98) by default. Throws std::invalid_argument unless 0 <= low <= high <= 100.
   void setSaturationPercentiles(double low_pct, double high_pct);
   std::array<double, 2> saturationPercentiles() const;
+  /// Linear by default; equalisation gives each colour as many of the track's (grid's) values.
+  void setColourStretch(ColourStretch stretch);
+  ColourStretch colourStretch() const;
   /// The colour the track gets for `value` (RGB, 0 … 1).
   std::array<double, 3> trackColourOf(double value) const;
 
@@ -67,11 +91,30 @@ class TrackMapView : public VtkOpenGLWidget {
   const std::shared_ptr<const gridding::Grid>& grid() const;
   /// The grid's colour range in use (its saturation percentiles; NaN, NaN without a grid).
   std::array<double, 2> gridColourRange() const;
+  /// The colour of a grid value before hill-shading.
   std::array<double, 3> gridColourOf(double value) const;
-  void setTrackVisible(bool visible);
-  bool isTrackVisible() const;
+  /// The grid's value at a position (NaN outside the grid, on a NaN cell or without a grid).
+  double gridValueAt(double lat_deg, double lon_deg) const;
+  /// Shades the grid as relief lit from the north-west (off by default).
+  void setHillShading(bool on);
+  bool hillShading() const;
 
-  /// Crossings as square markers coloured by their difference over a symmetric range
+  void setLayerStyle(MapLayer layer, const LayerStyle& style);
+  LayerStyle layerStyle(MapLayer layer) const;
+  static LayerStyle defaultLayerStyle(MapLayer layer);
+  /// The grid's value and the nearest track sample's (within 10 px) at a map point, e.g.
+  /// "grid 12.3 nT  ·  track anomaly 11.8 nT"; empty where there is neither.
+  QString valueReadout(double east_m, double north_m) const;
+
+  /// Gives this view and `other` one colour scale for the track and one for the crossovers,
+  /// computed over both views' values (e.g. raw | calibrated side by side); nullptr unshares.
+  void shareColourScales(TrackMapView* other);
+  /// Hides the legend column (e.g. the left view of a shared pair); shown by default.
+  void setLegendVisible(bool visible);
+  const MapLegend& legend() const;
+
+  /// Crossings as square markers of a constant size on screen, coloured by their difference
+  /// over a symmetric range
   /// ±max(|low|, |high|) of the differences' saturation percentiles, with their own colour bar.
   void setCrossovers(const crossovers::CrossoverResult& result);
   void clearCrossovers();
@@ -86,7 +129,8 @@ class TrackMapView : public VtkOpenGLWidget {
   /// A cross marking e.g. the vehicle at the cursor time; a NaN coordinate hides it.
   void setMarker(double lat_deg, double lon_deg);
   static std::array<double, 3> markerColour();
-  /// Moves the view so that the point is at the widget's centre, keeping the zoom.
+  /// Moves the view so that the point is at the centre of the data (beside the legend),
+  /// keeping the zoom.
   void centreOn(double lat_deg, double lon_deg);
 
   /// "lat, lon  |  UTM 31N 512345.6 E 6712345.7 N" (only "lat, lon" beyond the UTM latitudes).
@@ -102,7 +146,7 @@ class TrackMapView : public VtkOpenGLWidget {
   void linkCamera(TrackMapView* other);
   void unlinkCamera();
 
-  /// The view as drawn (grabFramebuffer()), in device pixels.
+  /// The view as drawn, legends included, in device pixels.
   QImage renderImage();
 
   /// The projection of the current log (centred on its position bounding box).
@@ -134,17 +178,20 @@ class TrackMapView : public VtkOpenGLWidget {
  private:
   // Construction: the renderer's props, in the order they draw in, then the navigation.
   void addWorldActors();
-  void addColourBars();
+  void addLegend();
   void addScreenActors();
   void installInteractorStyle();
   void rebuildTrack();
   void recolour();
   void rebuildGrid();
   void updateGridRange();
+  void recolourGrid();
+  void applyLayerStyles();
+  /// The legends of the visible coloured layers, and the data's viewport beside them.
+  void updateLegend();
   void rebuildCrossovers();
   void rebuildTargets();
   void rebuildLasso();
-  void layoutColourBars();
   /// Everything drawn at a fixed pixel size (scale bar, north arrow, symbols, labels),
   /// recomputed before each frame.
   void updateScreenOverlays();

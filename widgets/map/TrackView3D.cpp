@@ -12,7 +12,6 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
@@ -23,8 +22,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "common/units.hpp"
 #include "map/MapColourBars.hpp"
+#include "map/MapLegend.hpp"
 
 namespace auvmag::widgets {
 
@@ -44,7 +43,7 @@ struct TrackGeometry {
   }
   vtkSmartPointer<vtkPoints> track_points = vtkSmartPointer<vtkPoints>::New();
   vtkSmartPointer<vtkCellArray> track_lines = vtkSmartPointer<vtkCellArray>::New();
-  vtkSmartPointer<vtkDoubleArray> depths = vtkSmartPointer<vtkDoubleArray>::New();
+  std::vector<std::size_t> samples;  ///< the log sample of each track point
   vtkSmartPointer<vtkPoints> seabed_points = vtkSmartPointer<vtkPoints>::New();
   vtkSmartPointer<vtkCellArray> seabed_lines = vtkSmartPointer<vtkCellArray>::New();
   double z_min_m = std::numeric_limits<double>::infinity(), z_max_m = -z_min_m;
@@ -90,7 +89,7 @@ TrackGeometry trackGeometry(const io::DiveLog& log, const LocalProjection& proje
     }
     points[i] = {east_m[i], north_m[i], -depth * exaggeration};
     track_run.push_back(g.track_points->InsertNextPoint(points[i].data()));
-    g.depths->InsertNextValue(depth);
+    g.samples.push_back(i);
     g.z_min_m = std::min(g.z_min_m, -depth);
     g.z_max_m = std::max(g.z_max_m, -depth);
     const double altitude = has_altitude ? log.altitude_m[i] : kNaN;
@@ -143,10 +142,13 @@ struct TrackView3D::Scene {
   vtkNew<vtkPolyData> seabed;
   vtkNew<vtkPolyDataMapper> seabed_mapper;
   vtkNew<vtkActor> seabed_actor;
-  // Deep is dark: viridis reversed, so the shallow legs are bright (as they would look from
-  // the surface) and the colour bar reads top (shallow) to bottom (deep) with the depth axis.
-  vtkSmartPointer<vtkLookupTable> lut = makeViridis(true);
-  vtkNew<vtkScalarBarActor> colour_bar;
+  /// The mapper sees positions on the palette (0 … 1), as the 2D map's do.
+  vtkSmartPointer<vtkLookupTable> lut = makeViridis();
+  std::vector<std::size_t> track_samples;
+  std::vector<double> values;  ///< the 2D map's colour values, one per log sample
+  ColourScale given_scale, scale;
+  QString given_title, title;
+  MapLegend* legend = nullptr;
   vtkNew<vtkCubeAxesActor> axes;
   vtkNew<vtkTextActor> empty_label;
 };
@@ -160,6 +162,7 @@ TrackView3D::TrackView3D(QWidget* parent) : VtkOpenGLWidget(parent), scene_(new 
   s.track_mapper->SetLookupTable(s.lut);
   s.track_mapper->UseLookupTableScalarRangeOn();
   s.track_mapper->SetScalarModeToUsePointData();
+  s.track_mapper->InterpolateScalarsBeforeMappingOn();
   s.track_actor->SetMapper(s.track_mapper);
   s.track_actor->GetProperty()->SetLineWidth(3.0f);
   s.track_actor->GetProperty()->LightingOff();
@@ -173,26 +176,9 @@ TrackView3D::TrackView3D(QWidget* parent) : VtkOpenGLWidget(parent), scene_(new 
   s.seabed_actor->GetProperty()->LightingOff();
   ren->AddActor(s.seabed_actor);
 
-  s.colour_bar->SetLookupTable(s.lut);
-  s.colour_bar->SetTitle(tr("depth (m)").toUtf8().constData());
-  s.colour_bar->SetNumberOfLabels(5);
-  s.colour_bar->SetLabelFormat("%-.4g");
-  s.colour_bar->SetMaximumWidthInPixels(90);
-  s.colour_bar->SetBarRatio(0.25);
-  s.colour_bar->GetPositionCoordinate()->SetValue(0.90, 0.20);
-  s.colour_bar->SetWidth(0.09);
-  s.colour_bar->SetHeight(0.60);
-  s.colour_bar->UnconstrainedFontSizeOn();
-  for (vtkTextProperty* text :
-       {s.colour_bar->GetTitleTextProperty(), s.colour_bar->GetLabelTextProperty()}) {
-    text->SetColor(kForeground[0], kForeground[1], kForeground[2]);
-    text->SetFontFamilyToArial();
-    text->ShadowOff();
-    text->ItalicOff();
-  }
-  s.colour_bar->GetTitleTextProperty()->SetFontSize(15);
-  s.colour_bar->GetLabelTextProperty()->SetFontSize(13);
-  ren->AddActor2D(s.colour_bar);
+  s.legend = new MapLegend(this);
+  s.legend->setObjectName(QStringLiteral("legend3D"));
+  s.legend->hide();
 
   s.axes->SetCamera(ren->GetActiveCamera());
   s.axes->SetXTitle(tr("east (m)").toUtf8().constData());
@@ -265,7 +251,7 @@ void TrackView3D::rebuild() {
   }
   s.track->SetPoints(g.track_points);
   s.track->SetLines(g.track_lines);
-  s.track->GetPointData()->SetScalars(g.depths);
+  s.track_samples = std::move(g.samples);
   s.track->Modified();
   s.seabed->SetPoints(g.seabed_points);
   s.seabed->SetLines(g.seabed_lines);
@@ -273,19 +259,78 @@ void TrackView3D::rebuild() {
 
   const bool has_track = g.track_lines->GetNumberOfCells() > 0;
   if (has_track) {
-    double range[2];
-    g.depths->GetRange(range);
-    s.depth_range = {range[0], range[1]};
-    s.lut->SetTableRange(range[0], range[1] > range[0] ? range[1] : range[0] + 1e-6);
+    s.depth_range = {-g.z_max_m, -g.z_max_m};
+    for (std::size_t i : s.track_samples)
+      s.depth_range = {std::min(s.depth_range[0], log->depth_m[i]),
+                       std::max(s.depth_range[1], log->depth_m[i])};
     fitAxes(s.axes, s.track, g.seabed_points->GetNumberOfPoints() > 0 ? s.seabed.Get() : nullptr,
             g.z_min_m, g.z_max_m);
   }
   s.track_actor->SetVisibility(has_track);
   s.seabed_actor->SetVisibility(has_track && s.seabed->GetNumberOfLines() > 0);
   s.axes->SetVisibility(has_track);
-  s.colour_bar->SetVisibility(has_track);
   s.empty_label->SetVisibility(!has_track);
+  recolour();
+}
+
+void TrackView3D::setColouring(std::vector<double> values_per_sample, const ColourScale& scale,
+                               const QString& title) {
+  Scene& s = *scene_;
+  s.values = std::move(values_per_sample);
+  s.given_scale = scale;
+  s.given_title = title;
+  recolour();
+}
+
+void TrackView3D::recolour() {
+  Scene& s = *scene_;
+  const io::DiveLog* log = s.log.get();
+  const bool given = log && s.values.size() == log->size() && !s.values.empty();
+  const std::vector<double>* values = given ? &s.values : (log ? &log->depth_m : nullptr);
+  s.scale = given ? s.given_scale
+                  : (log ? ColourScale::fromValues(log->depth_m, 2, 98, ColourStretch::Linear,
+                                                   Palette::Viridis)
+                         : ColourScale{});
+  s.title = given ? s.given_title
+                  : tr("Track: %1 (%2)").arg(channelDisplayName(QStringLiteral("depth")), tr("m"));
+  auto scalars = vtkSmartPointer<vtkDoubleArray>::New();
+  scalars->SetNumberOfValues(static_cast<vtkIdType>(s.track_samples.size()));
+  for (std::size_t k = 0; k < s.track_samples.size(); ++k)
+    scalars->SetValue(static_cast<vtkIdType>(k), s.scale.position((*values)[s.track_samples[k]]));
+  s.track->GetPointData()->SetScalars(scalars);
+  s.track->Modified();
+  std::vector<LegendEntry> entries;
+  if (!s.track_samples.empty() && s.scale.valid()) entries.push_back({s.title, s.scale});
+  s.legend->setEntries(std::move(entries));
+  placeLegend();
   requestRender();
+}
+
+std::array<double, 3> TrackView3D::colourOfSample(std::size_t sample) const {
+  const Scene& s = *scene_;
+  const io::DiveLog* log = s.log.get();
+  if (!log || sample >= log->size()) return ColourScale::paletteColour(s.scale.palette(), kNaN);
+  const bool given = s.values.size() == log->size() && !s.values.empty();
+  return s.scale.colour(given ? s.values[sample] : log->depth_m[sample]);
+}
+
+const MapLegend& TrackView3D::legend() const { return *scene_->legend; }
+
+QImage TrackView3D::renderImage() {
+  QImage image = grabFramebuffer();
+  scene_->legend->paintOver(image);
+  return image;
+}
+
+void TrackView3D::resizeGL(int w, int h) {
+  VtkOpenGLWidget::resizeGL(w, h);
+  placeLegend();
+}
+
+// The legend has its own column: the scene's viewport ends where it starts, so it never
+// covers the axes' labels.
+void TrackView3D::placeLegend() {
+  renderer()->SetViewport(0, 0, scene_->legend->placeInParent(true), 1);
 }
 
 void TrackView3D::resetCamera() {
@@ -302,24 +347,8 @@ void TrackView3D::resetCamera() {
   } else {
     ren->ResetCamera();
   }
-  // Room for the axis labels and, on the right, the colour bar.
+  // Room for the axis labels.
   camera->Zoom(0.9);
-  double focal[3], position[3], right[3], up[3], direction[3];
-  camera->GetFocalPoint(focal);
-  camera->GetPosition(position);
-  camera->GetViewUp(up);
-  camera->GetDirectionOfProjection(direction);
-  right[0] = direction[1] * up[2] - direction[2] * up[1];
-  right[1] = direction[2] * up[0] - direction[0] * up[2];
-  right[2] = direction[0] * up[1] - direction[1] * up[0];
-  const double shift =
-      0.06 * camera->GetDistance() * std::tan(degToRad(0.5 * camera->GetViewAngle()));
-  for (int k = 0; k < 3; ++k) {
-    focal[k] += shift * right[k];
-    position[k] += shift * right[k];
-  }
-  camera->SetFocalPoint(focal);
-  camera->SetPosition(position);
   ren->ResetCameraClippingRange();
   requestRender();
 }

@@ -7,3 +7,8 @@ vtk_module_autoinit(TARGETS test_widgets_map_view MODULES
 auvmag_add_benchmark(map_grid SOURCES bench_map_grid.cpp LIBS auvmag::widgets_map)
 vtk_module_autoinit(TARGETS bench_map_grid MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+auvmag_add_test(widgets/map_layers GUI OWN_MAIN
+  SOURCES test_map_layers.cpp
+  LIBS auvmag::widgets_map Qt6::Test)
+vtk_module_autoinit(TARGETS test_widgets_map_layers MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)

@@ -26,6 +26,7 @@
 
 #include "common/error.hpp"
 #include "gridding/utm.hpp"
+#include "map/MapLegend.hpp"
 #include "map/TrackMapView.hpp"
 #include "map/TrackView3D.hpp"
 #include "test_output.hpp"
@@ -184,12 +185,13 @@ TEST_CASE("A UTM grid is drawn cell by cell where its coordinates say, in its co
   TrackMapView view;
   view.setLog(lawnmowerLog());
   view.setGrid(t.grid, QStringLiteral("anomaly"), QStringLiteral("nT"));
-  view.setTrackVisible(false);
+  view.setLayerStyle(auvmag::widgets::MapLayer::Track, {false, 1.0, 3.0});
+  view.setSaturationPercentiles(0, 100);
   show(view, 900, 700);
   const QImage image = frame(view);
   const gridding::Grid& g = *t.grid;
 
-  // Default saturation (0, 100): the grid's range is its finite min and max.
+  // Saturation (0, 100): the grid's range is its finite min and max.
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (double v : g.values)
     if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
@@ -264,6 +266,11 @@ TEST_CASE("Saturation percentiles clip the track's and the grid's colour ranges"
   CHECK(view.availableChannels().contains(QStringLiteral("tmi_cal")));
   CHECK(view.availableChannels().count(QStringLiteral("tmi_cal")) == 1);
   REQUIRE(view.setColourChannel(QStringLiteral("tmi_cal")));
+  // By default the 2nd and 98th percentiles, as in the QA report.
+  CHECK(view.saturationPercentiles() == std::array<double, 2>{2, 98});
+  CHECK(view.colourRange()[0] == Approx(0.02 * (n - 1)).epsilon(1e-12));
+  CHECK(view.colourRange()[1] == Approx(0.98 * (n - 1)).epsilon(1e-12));
+  view.setSaturationPercentiles(0, 100);
   CHECK(view.colourRange()[0] == 0.0);
   CHECK(view.colourRange()[1] == Approx(n - 1.0));
 
@@ -332,7 +339,9 @@ TEST_CASE("Crossovers, targets and the marker are drawn at their positions in th
     c.value_b = 100.0;
     result.crossings.push_back(c);
   }
+  view.setSaturationPercentiles(0, 100);
   view.setCrossovers(result);
+  view.setLayerStyle(auvmag::widgets::MapLayer::Crossovers, {true, 1.0, 10.0});
   // Symmetric about 0: ±max |difference|.
   CHECK(view.crossoverColourRange()[0] == Approx(-6.0));
   CHECK(view.crossoverColourRange()[1] == Approx(6.0));
@@ -385,10 +394,12 @@ TEST_CASE("Crossovers, targets and the marker are drawn at their positions in th
   image = frame(view);
   CHECK(colourDistance(image.pixel(m + QPoint(8, 0)), TrackMapView::backgroundColour()) < 6);
 
-  // The north arrow, top right: drawn in the foreground colour.
+  // The north arrow, top right of the data (left of the legend): in the foreground colour.
   int arrow = 0;
+  const int data_width = view.renderer()->GetSize()[0];
+  CHECK(data_width == image.width() - view.legend().width());
   for (int y = 30; y < 62; ++y)
-    for (int x = image.width() - 46; x < image.width() - 26; ++x)
+    for (int x = data_width - 46; x < data_width - 26; ++x)
       if (qRed(image.pixel(x, y)) > 200 && qBlue(image.pixel(x, y)) > 200) ++arrow;
   CHECK(arrow > 80);
 
@@ -551,7 +562,8 @@ TEST_CASE("Linked cameras: panning one view moves and repaints the other; centre
   calibrated.centreOn(samples[700].lat_deg, samples[700].lon_deg);
   const QImage image = frame(calibrated);
   const QPointF p = pixelOf(calibrated, samples[700].lat_deg, samples[700].lon_deg, image);
-  CHECK(p.x() == Approx(image.width() / 2.0).margin(1.0));
+  // The centre of the data, beside the legend column.
+  CHECK(p.x() == Approx(calibrated.renderer()->GetSize()[0] / 2.0).margin(1.0));
   CHECK(p.y() == Approx(image.height() / 2.0).margin(1.0));
   CHECK(calibrated.renderer()->GetActiveCamera()->GetParallelScale() == zoom);
   CHECK(colourDistance(image.pixel(rounded(p)), TrackMapView::backgroundColour()) > 60);

@@ -30,3 +30,10 @@ auvmag_add_test(widgets/translation_fr GUI OWN_MAIN
   LIBS auvmag::workstation_ui auvmag::widgets)
 vtk_module_autoinit(TARGETS test_widgets_translation_fr MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+# The map legends in the real window, in English and French, at two window sizes.
+auvmag_add_test(widgets/map_legends GUI OWN_MAIN
+  SOURCES test_map_legends.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+vtk_module_autoinit(TARGETS test_widgets_map_legends MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)

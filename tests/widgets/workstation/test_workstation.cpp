@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "MainWindow.hpp"
+#include "display/map_geometry.hpp"
 #include "jobs/Job.hpp"
 #include "map/TrackMapView.hpp"
 #include "summary/LogSummaryWidget.hpp"
@@ -203,10 +204,12 @@ TEST_CASE("An opened dive log's L-shaped track is drawn at its projected positio
   CHECK(window.log()->size() == static_cast<std::size_t>(kSamples));
 
   TrackMapView& view = *window.trackView();
-  // Depth colours the track by default, over the log's 10 … 60 m.
+  // Depth colours the track by default, over the 2nd to 98th percentiles of its 10 … 60 m.
   CHECK(view.colourChannel() == QStringLiteral("depth"));
-  CHECK(view.colourRange()[0] == Approx(10.0).margin(1e-9));
-  CHECK(view.colourRange()[1] == Approx(60.0).margin(1e-9));
+  const auto depth_range = auvmag::display::percentileRange(window.log()->depth_m, 2, 98);
+  CHECK(depth_range[0] > 10.0);
+  CHECK(view.colourRange()[0] == Approx(depth_range[0]).margin(1e-9));
+  CHECK(view.colourRange()[1] == Approx(depth_range[1]).margin(1e-9));
   CHECK(window.colourCombo()->currentData().toString() == QStringLiteral("depth"));
   CHECK(window.summaryWidget()->fieldText(QStringLiteral("samples")) == QString::number(kSamples));
 
@@ -271,13 +274,13 @@ TEST_CASE("An opened dive log's L-shaped track is drawn at its projected positio
   CHECK(qGreen(late_rgb) > 170);
   CHECK(qGreen(late_rgb) > qBlue(late_rgb) + 60);
 
-  // Colour by time: the range is the log's 0 … 35 s.
+  // Colour by time: the range is 2 % … 98 % of the log's 0 … 35 s.
   const int time_index = window.colourCombo()->findData(QStringLiteral("time"));
   REQUIRE(time_index >= 0);
   window.colourCombo()->setCurrentIndex(time_index);
   CHECK(view.colourChannel() == QStringLiteral("time"));
-  CHECK(view.colourRange()[0] == Approx(0.0).margin(1e-9));
-  CHECK(view.colourRange()[1] == Approx(0.1 * (kSamples - 1)).margin(1e-6));
+  CHECK(view.colourRange()[0] == Approx(0.02 * 0.1 * (kSamples - 1)).margin(1e-6));
+  CHECK(view.colourRange()[1] == Approx(0.98 * 0.1 * (kSamples - 1)).margin(1e-6));
   window.colourCombo()->setCurrentIndex(window.colourCombo()->findData(QStringLiteral("depth")));
 
   REQUIRE(grabWindow(window).save(screenshotPath(QStringLiteral("workstation_l_track.png"))));
@@ -428,6 +431,7 @@ TEST_CASE("Missing positions break the track; NaN values stay out of the colour 
   TrackMapView view;
   view.resize(900, 600);
   view.setLog(log);
+  view.setSaturationPercentiles(0, 100);
   view.show();
   REQUIRE(QTest::qWaitForWindowExposed(&view));
   CHECK(view.colourRange()[0] == Approx(log->depth_m[20]));
