@@ -1987,7 +1987,7 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+90"/>
-        <location filename="../widgets/map/TrackMapView.cpp" line="+283"/>
+        <location filename="../widgets/map/TrackMapView.cpp" line="+284"/>
         <source>N</source>
         <translation>N</translation>
     </message>
@@ -1997,7 +1997,7 @@ ajustement propre</translation>
         <translation>Ouvrez un journal de plongée (Fichier ▸ Ouvrir…) ou déposez ici des fichiers CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/map/TrackMapScene.cpp" line="+264"/>
+        <location filename="../widgets/map/TrackMapScene.cpp" line="+280"/>
         <source>This log has no positions (lat, lon): no track to show</source>
         <translation>Ce journal n&apos;a pas de positions (lat, lon)&#xa0;: aucune trajectoire à afficher</translation>
     </message>
@@ -2032,7 +2032,7 @@ ajustement propre</translation>
         <translation>%1&#xa0;: %2 (%3)</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <source>Track</source>
         <translation>Trace</translation>
     </message>
@@ -2057,7 +2057,7 @@ ajustement propre</translation>
         <translation>nT</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+116"/>
         <source>grid %1</source>
         <translation>grille %1</translation>
     </message>

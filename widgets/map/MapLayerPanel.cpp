@@ -51,8 +51,9 @@ MapLayerPanel::MapLayerPanel(QWidget* parent) : QWidget(parent) {
     connect(row.opacity_pct, &QSpinBox::valueChanged, this,
             [this, layer] { emit styleChanged(layer, style(layer)); });
   }
+  // The controls stay beside the names however wide the dock.
   grid->setRowStretch(kMapLayerCount + 1, 1);
-  grid->setColumnStretch(0, 1);
+  grid->setColumnStretch(3, 1);
 }
 
 LayerStyle MapLayerPanel::style(MapLayer layer) const {

@@ -34,12 +34,13 @@ QString withUnit(const QString& layer, const QString& field, const QString& unit
 LayerStyle TrackMapView::defaultLayerStyle(MapLayer layer) {
   switch (layer) {
     case MapLayer::Track:
-      return {true, 1.0, 3.0};
+      return {true, 1.0, 2.0};
     case MapLayer::Grid:
       return {true, 1.0, 1.0};
     case MapLayer::Crossovers:
-      // Small enough that the hundreds of crossings of a day-long dive stay apart.
-      return {true, 1.0, 7.0};
+      // Small enough that the hundreds of crossings of a day-long dive (lines 25 m, a few
+      // pixels, apart at full extent) stay apart.
+      return {true, 1.0, 5.0};
     case MapLayer::Targets:
       return {true, 1.0, 8.0};
   }
@@ -114,15 +115,19 @@ void TrackMapView::applyLayerStyles() {
   Scene& s = *scene_;
   const double dpr = devicePixelRatioF();
   const LayerStyle& track = s.style(MapLayer::Track);
+  const LayerStyle& grid = s.style(MapLayer::Grid);
+  const bool grid_shown = grid.visible && !s.grid_cell_values.empty();
   for (vtkActor* a : {s.track_actor.Get(), s.halo_actor.Get(), s.ends_actor.Get()}) {
     a->SetVisibility(track.visible);
     a->GetProperty()->SetOpacity(track.opacity);
   }
+  // The halo sets the track off the dark background; over a grid it would hide the cells
+  // between the lines.
+  s.halo_actor->SetVisibility(track.visible && !grid_shown);
   s.track_actor->GetProperty()->SetLineWidth(static_cast<float>(track.size_px * dpr));
   s.halo_actor->GetProperty()->SetLineWidth(static_cast<float>((track.size_px + 3) * dpr));
 
-  const LayerStyle& grid = s.style(MapLayer::Grid);
-  s.grid_actor->SetVisibility(grid.visible && !s.grid_cell_values.empty());
+  s.grid_actor->SetVisibility(grid_shown);
 
   // Points are rasterised at a size in pixels: the markers keep their size at any zoom.
   const LayerStyle& xo = s.style(MapLayer::Crossovers);
@@ -131,9 +136,7 @@ void TrackMapView::applyLayerStyles() {
   s.crossover_outline_actor->SetVisibility(crossings);
   s.crossover_actor->GetProperty()->SetOpacity(xo.opacity);
   s.crossover_outline_actor->GetProperty()->SetOpacity(xo.opacity);
-  s.crossover_actor->GetProperty()->SetPointSize(static_cast<float>(xo.size_px * dpr));
-  s.crossover_outline_actor->GetProperty()->SetPointSize(
-      static_cast<float>((xo.size_px + 4) * dpr));
+  updateCrossoverSize();
 
   const LayerStyle& targets = s.style(MapLayer::Targets);
   for (vtkActor2D* a : {s.target_symbols.fill_actor.Get(), s.target_symbols.outline_actor.Get()})
@@ -143,6 +146,23 @@ void TrackMapView::applyLayerStyles() {
     label->GetTextProperty()->SetOpacity(targets.opacity);
   }
   updateLegend();
+}
+
+// A size in pixels, whatever the zoom, but no larger than keeps the median crossing clear of
+// its nearest neighbour: the hundreds of crossings along a day's tie lines would otherwise
+// merge into bands at full extent.
+void TrackMapView::updateCrossoverSize() {
+  Scene& s = *scene_;
+  const double dpr = devicePixelRatioF();
+  const int* size_px = renderer()->GetSize();
+  double size = s.style(MapLayer::Crossovers).size_px;
+  if (size_px[1] > 0 && std::isfinite(s.crossover_spacing_m)) {
+    const double metres_per_px =
+        2 * renderer()->GetActiveCamera()->GetParallelScale() / size_px[1] * dpr;
+    size = std::clamp(s.crossover_spacing_m / metres_per_px - 5, 3.0, size);
+  }
+  s.crossover_actor->GetProperty()->SetPointSize(static_cast<float>(size * dpr));
+  s.crossover_outline_actor->GetProperty()->SetPointSize(static_cast<float>((size + 4) * dpr));
 }
 
 void TrackMapView::shareColourScales(TrackMapView* other) {

@@ -147,6 +147,7 @@ void TrackMapView::updateSymbols(bool visible) {
   drawNorthArrow(s, ren->GetSize(), dpr, visible);
   drawTargetSymbols(s, ren, dpr);
   drawMarker(s, ren, dpr);
+  updateCrossoverSize();
 }
 
 void TrackMapView::updateScreenOverlays() {

@@ -143,6 +143,24 @@ void projectGridCorners(TrackMapScene& s, const gridding::Grid& g, vtkPoints* po
     }
 }
 
+// Quadratic, but a survey has hundreds of crossings, not millions; past a few thousand every
+// kth point is a fair sample of the spacing.
+double medianNearestDistance_m(const std::vector<MapPoint>& points) {
+  if (points.size() < 2) return std::numeric_limits<double>::infinity();
+  const std::size_t step = std::max<std::size_t>(1, points.size() / 2000);
+  std::vector<double> nearest;
+  for (std::size_t i = 0; i < points.size(); i += step) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < points.size(); ++j)
+      if (j != i)
+        best = std::min(best, std::hypot(points[j].east_m - points[i].east_m,
+                                         points[j].north_m - points[i].north_m));
+    nearest.push_back(best);
+  }
+  std::nth_element(nearest.begin(), nearest.begin() + nearest.size() / 2, nearest.end());
+  return nearest[nearest.size() / 2];
+}
+
 }  // namespace
 
 void TrackMapView::addWorldActors() {
@@ -163,7 +181,6 @@ void TrackMapView::addWorldActors() {
   s.halo_mapper->ScalarVisibilityOff();
   s.halo_actor->SetMapper(s.halo_mapper);
   s.halo_actor->GetProperty()->SetColor(0.40, 0.43, 0.48);
-  s.halo_actor->GetProperty()->SetLineWidth(6.0f);
   s.halo_actor->GetProperty()->LightingOff();
   ren->AddActor(s.halo_actor);  // first, so that the track draws over it at equal depth
 
@@ -174,7 +191,6 @@ void TrackMapView::addWorldActors() {
   s.track_mapper->ScalarVisibilityOn();
   s.track_mapper->InterpolateScalarsBeforeMappingOn();
   s.track_actor->SetMapper(s.track_mapper);
-  s.track_actor->GetProperty()->SetLineWidth(3.0f);
   s.track_actor->GetProperty()->LightingOff();
   ren->AddActor(s.track_actor);
 
@@ -397,12 +413,15 @@ void TrackMapView::rebuildCrossovers() {
       std::isfinite(half) ? std::array<double, 2>{-half, half} : std::array<double, 2>{kNaN, kNaN};
   s.crossover_scale =
       ColourScale::linear(s.crossover_range[0], s.crossover_range[1], Palette::CoolWarm);
+  std::vector<MapPoint> at;
   for (const crossovers::Crossing& c : s.crossings) {
     const auto en = s.projection.toLocal(c.lat_deg, c.lon_deg);
     const vtkIdType id = points->InsertNextPoint(en.east_m, en.north_m, 2);
     verts->InsertNextCell(1, &id);
     differences->InsertNextValue(s.crossover_scale.position(c.difference()));
+    at.push_back({en.east_m, en.north_m});
   }
+  s.crossover_spacing_m = medianNearestDistance_m(at);
   s.crossover_points->SetPoints(points);
   s.crossover_points->SetVerts(verts);
   s.crossover_points->GetPointData()->SetScalars(differences);

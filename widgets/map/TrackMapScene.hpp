@@ -158,6 +158,8 @@ struct TrackMapScene {
   std::vector<crossovers::Crossing> crossings;
   QString crossover_field;
   std::array<double, 2> crossover_range{kNaN, kNaN};
+  /// The median distance from a crossing to its nearest neighbour (m; infinite below two).
+  double crossover_spacing_m = std::numeric_limits<double>::infinity();
   vtkNew<vtkPolyData> crossover_points;
   vtkNew<vtkPolyDataMapper> crossover_mapper;
   vtkNew<vtkActor> crossover_actor;

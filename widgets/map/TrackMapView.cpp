@@ -35,6 +35,7 @@ TrackMapView::TrackMapView(QWidget* parent) : VtkOpenGLWidget(parent), scene_(ne
   observeCamera();
 
   rebuildTrack();
+  applyLayerStyles();
 }
 
 TrackMapView::~TrackMapView() {

@@ -113,7 +113,8 @@ class TrackMapView : public VtkOpenGLWidget {
   void setLegendVisible(bool visible);
   const MapLegend& legend() const;
 
-  /// Crossings as square markers of a constant size on screen, coloured by their difference
+  /// Crossings as square markers of a constant size on screen (the layer's size, smaller while
+  /// the median crossing would touch its nearest neighbour), coloured by their difference
   /// over a symmetric range
   /// ±max(|low|, |high|) of the differences' saturation percentiles, with their own colour bar.
   void setCrossovers(const crossovers::CrossoverResult& result);
@@ -196,6 +197,7 @@ class TrackMapView : public VtkOpenGLWidget {
   /// recomputed before each frame.
   void updateScreenOverlays();
   void updateSymbols(bool visible);
+  void updateCrossoverSize();
   void observeCamera();
   void forgetCamera();
 

@@ -348,7 +348,7 @@ void TrackView3D::resetCamera() {
     ren->ResetCamera();
   }
   // Room for the axis labels.
-  camera->Zoom(0.9);
+  camera->Zoom(0.8);
   ren->ResetCameraClippingRange();
   requestRender();
 }

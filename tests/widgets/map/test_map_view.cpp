@@ -341,7 +341,7 @@ TEST_CASE("Crossovers, targets and the marker are drawn at their positions in th
   }
   view.setSaturationPercentiles(0, 100);
   view.setCrossovers(result);
-  view.setLayerStyle(auvmag::widgets::MapLayer::Crossovers, {true, 1.0, 10.0});
+  view.setLayerStyle(auvmag::widgets::MapLayer::Crossovers, {true, 1.0, 9.0});
   // Symmetric about 0: ±max |difference|.
   CHECK(view.crossoverColourRange()[0] == Approx(-6.0));
   CHECK(view.crossoverColourRange()[1] == Approx(6.0));
@@ -361,10 +361,10 @@ TEST_CASE("Crossovers, targets and the marker are drawn at their positions in th
     INFO("crossing " << k << " at " << p.x() << "," << p.y() << ": " << qRed(rgb) << ","
                      << qGreen(rgb) << "," << qBlue(rgb));
     CHECK(colourDistance(rgb, view.crossoverColourOf(differences_nT[k])) <= 6);
-    // The 10 px square is there 3 px off centre too, and its dark outline 6 px off.
+    // The 9 px square is there 3 px off centre too, and its 2 px dark outline 5 px off.
     CHECK(colourDistance(image.pixel(p + QPoint(3, -3)),
                          view.crossoverColourOf(differences_nT[k])) <= 6);
-    CHECK(colourDistance(image.pixel(p + QPoint(6, 0)), {0.05, 0.05, 0.07}) <= 12);
+    CHECK(colourDistance(image.pixel(p + QPoint(5, 0)), {0.05, 0.05, 0.07}) <= 12);
   }
   // The colours differ: negative is blue, positive red.
   const QRgb negative =

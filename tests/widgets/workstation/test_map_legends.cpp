@@ -6,6 +6,7 @@
 
 #define CATCH_CONFIG_RUNNER
 #include <QApplication>
+#include <QDockWidget>
 #include <QTabWidget>
 #include <QTest>
 #include <QTranslator>
@@ -164,6 +165,22 @@ TEST_CASE("Map, raw | calibrated and 3D legends fit their views in English and F
       }
       REQUIRE(
           window.grab().save(screenshotPath(QStringLiteral("map_%1_%2.png").arg(language).arg(w))));
+
+      // The layer panel, raised in its dock: every control whole and inside the panel.
+      auto* layer_dock = window.findChild<QDockWidget*>(QStringLiteral("mapLayerDock"));
+      REQUIRE(layer_dock);
+      layer_dock->raise();
+      QApplication::processEvents();
+      const auto* panel = window.findChild<QWidget*>(QStringLiteral("mapLayerPanel"));
+      REQUIRE(panel);
+      CHECK(panel->isVisible());
+      for (const QWidget* control : panel->findChildren<QWidget*>()) {
+        INFO(control->metaObject()->className() << " " << control->objectName().toStdString());
+        CHECK(panel->rect().contains(control->geometry()));
+        CHECK(control->width() >= control->minimumSizeHint().width());
+      }
+      REQUIRE(window.grab().save(
+          screenshotPath(QStringLiteral("layers_%1_%2.png").arg(language).arg(w))));
 
       // Raw | calibrated: the calibrated pane's legend is the pair's.
       window.mapTabs()->setCurrentIndex(1);
