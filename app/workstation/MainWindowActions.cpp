@@ -177,7 +177,7 @@ void MainWindow::createViewMenu() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QAction* fit_views = view->addAction(tr("&Fit All Views"), this, [this] {
     map_->resetCamera();
-    raw_map_->resetCamera();
+    cal_map_->resetCamera();
     series_->resetView();
   });
   fit_views->setShortcut(Qt::Key_Home);

@@ -250,7 +250,9 @@ void MainWindow::refreshSideViews() {
         cal_map_->setColourChannel(QStringLiteral("residual_cal"));
       }
     }
-    raw_map_->resetCamera();
+    // The calibrated pane is the narrower (it holds the pair's legend): fitted there, the
+    // shared camera shows the whole track in both.
+    cal_map_->resetCamera();
   }
   if (view3d_stale_ && current == view_3d_) {
     view3d_stale_ = false;

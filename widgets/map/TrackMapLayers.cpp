@@ -162,7 +162,9 @@ void TrackMapView::updateCrossoverSize() {
     size = std::clamp(s.crossover_spacing_m / metres_per_px - 5, 3.0, size);
   }
   s.crossover_actor->GetProperty()->SetPointSize(static_cast<float>(size * dpr));
-  s.crossover_outline_actor->GetProperty()->SetPointSize(static_cast<float>((size + 4) * dpr));
+  // A ring of 2 px, 1 px round small markers, which would otherwise be mostly outline.
+  const double ring = size >= 6 ? 4 : 2;
+  s.crossover_outline_actor->GetProperty()->SetPointSize(static_cast<float>((size + ring) * dpr));
 }
 
 void TrackMapView::shareColourScales(TrackMapView* other) {

@@ -84,7 +84,7 @@ class TrackMapView : public VtkOpenGLWidget {
   std::array<double, 3> trackColourOf(double value) const;
 
   /// A grid drawn under the track, cell by cell where its UTM coordinates put it, with its own
-  /// colour bar (`field (unit)`, diverging blue–white–red map); NaN cells are not drawn.
+  /// legend ("Grid: field (unit)", diverging blue–white–red map); NaN cells are not drawn.
   /// nullptr removes it. Without a positioned log the projection centres on the grid.
   void setGrid(std::shared_ptr<const gridding::Grid> grid, const QString& field,
                const QString& unit);
@@ -114,9 +114,9 @@ class TrackMapView : public VtkOpenGLWidget {
   const MapLegend& legend() const;
 
   /// Crossings as square markers of a constant size on screen (the layer's size, smaller while
-  /// the median crossing would touch its nearest neighbour), coloured by their difference
-  /// over a symmetric range
-  /// ±max(|low|, |high|) of the differences' saturation percentiles, with their own colour bar.
+  /// the median crossing would touch its nearest neighbour), coloured by their difference over
+  /// a symmetric range ±max(|low|, |high|) of the differences' saturation percentiles, with
+  /// their own legend.
   void setCrossovers(const crossovers::CrossoverResult& result);
   void clearCrossovers();
   std::array<double, 2> crossoverColourRange() const;
