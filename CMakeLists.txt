@@ -20,6 +20,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake" "/usr/share/cmake/geog
 option(AUVMAG_CORE_ONLY "Build only auvmag::core (and the fuzz targets)" OFF)
 option(AUVMAG_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
+find_package(Threads REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
 find_package(FastFloat REQUIRED)

@@ -26,7 +26,8 @@ auvmag_core_library(common
     common/units.hpp
     common/format.cpp common/format.hpp
     common/sha256.cpp common/sha256.hpp
-  PUBLIC_LIBS Eigen3::Eigen
+    common/parallel.cpp common/parallel.hpp
+  PUBLIC_LIBS Eigen3::Eigen Threads::Threads
   PRIVATE_LIBS OpenSSL::Crypto)
 # The version and the data folder (relative to the install prefix, see ../CMakeLists.txt), for
 # every target that links the core.

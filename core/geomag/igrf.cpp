@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/parallel.hpp"
 #include "common/time.hpp"
 #include "common/units.hpp"
 
@@ -19,6 +20,9 @@ constexpr double kWgs84F = 1.0 / 298.257223563;
 constexpr double kWgs84B_km = kWgs84A_km * (1.0 - kWgs84F);
 constexpr double kA2_km2 = kWgs84A_km * kWgs84A_km;
 constexpr double kB2_km2 = kWgs84B_km * kWgs84B_km;
+
+// Points per piece of work for a core: ~20 ms each, so a thread's start costs nothing.
+constexpr std::size_t kPointsPerPiece = 20000;
 
 // Time-linear piece of the model: c(t) = c0 + rate·(t − t0) for t in [t0, t1].
 struct Segment {
@@ -318,20 +322,23 @@ std::vector<FieldNED> Igrf::field(const std::vector<GeodeticPoint>& points,
     throw Error("IGRF: " + std::to_string(decimal_years.size()) + " times for " +
                 std::to_string(points.size()) + " points (give one time, or one per point)");
   std::vector<FieldNED> out(points.size());
-  if (points.empty()) return out;
-  Coefficients c;
-  const Segment* segment = nullptr;
-  double formed_yr = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const double t = decimal_years.size() == 1 ? decimal_years[0] : decimal_years[i];
-    if (segment == nullptr || t != formed_yr) {
-      if (segment == nullptr || !(t >= segment->t0_yr && t <= segment->t1_yr))
-        segment = &table_->at(t);
-      formAt(*segment, t, c);
-      formed_yr = t;
+  // Each point's field depends on its own time and place only, so pieces on separate cores
+  // give the sequential loop's numbers; a day-long dive is ~0.8 M points.
+  parallelPieces(points.size(), kPointsPerPiece, [&](std::size_t begin, std::size_t end) {
+    Coefficients c;
+    const Segment* segment = nullptr;
+    double formed_yr = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      const double t = decimal_years.size() == 1 ? decimal_years[0] : decimal_years[i];
+      if (segment == nullptr || t != formed_yr) {
+        if (segment == nullptr || !(t >= segment->t0_yr && t <= segment->t1_yr))
+          segment = &table_->at(t);
+        formAt(*segment, t, c);
+        formed_yr = t;
+      }
+      out[i] = geodeticField(c, points[i]);
     }
-    out[i] = geodeticField(c, points[i]);
-  }
+  });
   return out;
 }
 

@@ -6,13 +6,16 @@
 #include <CGAL/natural_neighbor_coordinates_2.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <mutex>
 #include <numeric>
 #include <utility>
 
 #include "common/error.hpp"
+#include "common/parallel.hpp"
 #include "common/progress.hpp"
 #include "gridding/utm.hpp"
 
@@ -30,6 +33,9 @@ using FaceHandle = Delaunay::Face_handle;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // 4 GB of doubles: beyond that the cell is almost certainly a unit mistake (cm for m).
 constexpr double kMaxCells = 5e8;
+// Rows per piece of work for a core: small enough that the cores finish together although rows
+// crossing the survey cost far more than rows outside it.
+constexpr std::size_t kRowsPerPiece = 8;
 
 /// The usable samples, each distinct position once, duplicates averaged.
 std::vector<std::pair<Point, double>> uniqueSamples(const std::vector<double>& east_m,
@@ -161,6 +167,16 @@ class Interpolator {
   std::vector<std::pair<VertexHandle, double>> neighbours_;
 };
 
+// Rows alternate direction so that each query starts its walk next to the previous one.
+void interpolateRow(Grid& grid, int row, Interpolator& interpolator) {
+  const double y = grid.centreNorth(row);
+  const bool eastward = row % 2 == 0;
+  for (int k = 0; k < grid.cols; ++k) {
+    const int col = eastward ? k : grid.cols - 1 - k;
+    grid.at(col, row) = interpolator.at(grid.centreEast(col), y);
+  }
+}
+
 std::string metres(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, v < 1 ? "%.3f m" : "%g m", v);
@@ -252,18 +268,28 @@ Grid gridPoints(const std::vector<double>& east_m, const std::vector<double>& no
   if (progress) progress->update(0.0, "gridding");
 
   grid.values.assign(static_cast<std::size_t>(grid.cols) * grid.rows, kNaN);
-  Interpolator interpolator(dt, options.method, options.maxDistance_m());
-  for (int row = 0; row < grid.rows; ++row) {
-    const double y = grid.centreNorth(row);
-    // Rows alternate direction so that each query starts its walk next to the previous one.
-    const bool eastward = row % 2 == 0;
-    for (int k = 0; k < grid.cols; ++k) {
-      const int col = eastward ? k : grid.cols - 1 - k;
-      grid.at(col, row) = interpolator.at(grid.centreEast(col), y);
-    }
-    if (progress) progress->update(static_cast<double>(row + 1) / grid.rows, "gridding");
-  }
-  if (filledCells(grid) == 0) throwEmptyGrid(options, interpolator.tooFar() > 0);
+  // The queries only read the triangulation and each cell's value depends on its centre alone,
+  // so bands of rows go to the cores in turn.
+  std::atomic<std::size_t> too_far{0}, rows_done{0};
+  // One report at a time, of the count at that moment, so the fractions never go back; a
+  // thread that finds another reporting goes on gridding.
+  std::mutex reporting;
+  parallelPieces(static_cast<std::size_t>(grid.rows), kRowsPerPiece,
+                 [&](std::size_t first_row, std::size_t end_row) {
+                   Interpolator interpolator(dt, options.method, options.maxDistance_m());
+                   for (std::size_t row = first_row; row < end_row; ++row) {
+                     interpolateRow(grid, static_cast<int>(row), interpolator);
+                     ++rows_done;
+                     if (!progress) continue;
+                     progress->checkCancelled();
+                     const std::unique_lock<std::mutex> lock(reporting, std::try_to_lock);
+                     if (lock.owns_lock())
+                       progress->update(static_cast<double>(rows_done) / grid.rows, "gridding");
+                   }
+                   too_far += interpolator.tooFar();
+                 });
+  if (progress) progress->update(1.0, "gridding");
+  if (filledCells(grid) == 0) throwEmptyGrid(options, too_far > 0);
   return grid;
 }
 

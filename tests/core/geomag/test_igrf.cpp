@@ -342,6 +342,29 @@ TEST_CASE("the vector overload equals the single-point one") {
   CHECK(igrf.field(std::vector<GeodeticPoint>{}, std::vector<double>{2020.0}).empty());
 }
 
+TEST_CASE("a day-long dive's points, shared out over the cores, give each point's own field") {
+  const Igrf& igrf = Igrf::igrf14();
+  // 10 Hz for 3 h: several pieces of work, one time per point as in a log.
+  const std::size_t n = 108000;
+  std::vector<GeodeticPoint> points(n);
+  std::vector<double> years(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    points[i] = {43.0 + 1e-6 * static_cast<double>(i % 9000), 5.9 + 2e-6 * static_cast<double>(i),
+                 -30.0 - 0.001 * static_cast<double>(i % 5000)};
+    years[i] = 2024.33 + static_cast<double>(i) * 0.1 / (365.25 * 86400);
+  }
+  const std::vector<double> totals = igrf.totalField(points, years);
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (totals[i] != igrf.field(points[i], years[i]).total_nT) ++differing;
+  CHECK(differing == 0);  // bit for bit: no approximation, no order dependence
+
+  // Two bad points in different pieces: the error is the first one's, as a loop would give.
+  points[70000].height_m = -50e3;
+  points[100000].height_m = -60e3;
+  CHECK_THROWS_WITH(igrf.totalField(points, years), Catch::Contains("-50000"));
+}
+
 // An independent implementation of every step: GeographicLib's Clenshaw summation (Schmidt
 // normalisation) of the same coefficients, gradient in geocentric Cartesian, rotated to the
 // WGS84 north/east/up frame by GeographicLib::Geocentric. B = −a∇V as in its MagneticModel.

@@ -158,7 +158,9 @@ TEST_CASE("progress reaches 1 through the rows") {
   });
   const Grid g = gridPoints(s.e, s.n, s.v, GridOptions{1.0}, &progress);
   CHECK(last == 1.0);
-  CHECK(calls >= g.rows);
+  // The rows are shared out over the cores: a row finished while another thread reports goes
+  // unreported, one reported at a time keeps the fractions in order.
+  CHECK(calls >= g.rows / 2);
 }
 
 TEST_CASE("gridGeographic grids in the survey's UTM zone") {
