@@ -4,11 +4,6 @@
 #include <QMetaObject>
 #include <QThread>
 #include <exception>
-#ifdef __linux__
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-#endif
 
 #include "common/error.hpp"
 #include "common/progress.hpp"
@@ -66,13 +61,10 @@ void Job::reportProgress(double fraction, const std::string& stage) {
 
 // Runs on the worker thread. Every outcome is posted to this object's thread; an exception
 // never escapes into QThread (that would terminate the process).
+// The worker keeps the normal priority: niced, it lost a third of its speed to any other
+// program on a busy machine (a grid 1.5 times as long as `auvmag grid`'s), while the window,
+// asleep between events, is woken ahead of it by the scheduler anyway.
 void Job::run() {
-#ifdef __linux__
-  // Linux ignores QThread priorities: a nice value on this thread alone makes the scheduler
-  // prefer the GUI thread when both want the CPU (weight 1024 against 423), so the window keeps
-  // answering on 2 cores, while the job still gets a fair share against other programs.
-  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 4);
-#endif
   enum class Outcome { Succeeded, Failed, Cancelled } outcome = Outcome::Succeeded;
   QString message;
   try {
