@@ -11,6 +11,7 @@ add_library(auvmag_workstation_ui STATIC
   MainWindowViews.cpp
   Language.cpp Language.hpp
   ProjectSession.cpp ProjectSession.hpp
+  ScriptedRun.cpp ScriptedRun.hpp
   SurveyDocument.cpp SurveyDocument.hpp
   SurveyProducts.cpp SurveyProducts.hpp)
 add_library(auvmag::workstation_ui ALIAS auvmag_workstation_ui)

@@ -1,6 +1,8 @@
 // auvmag-workstation: the GUI over auvmag::core.
 //   auvmag-workstation [--format FILE] [LOG...]   opens a dive log
 //   auvmag-workstation PROJECT.json               opens a project (what `auvmag run` reads)
+//   auvmag-workstation --screenshot FILE [--size WxH] PROJECT_OR_LOG
+//                                                 runs it, saves a PNG, prints timings, exits
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -13,6 +15,7 @@
 
 #include "Language.hpp"
 #include "MainWindow.hpp"
+#include "ScriptedRun.hpp"
 #include "vtk/VtkOpenGLWidget.hpp"
 
 namespace {
@@ -24,6 +27,20 @@ QCommandLineOption quitAfterStartOption() {
                             QObject::tr("Quit as soon as the window is shown (a start-up check)."));
 }
 
+QCommandLineOption screenshotOption() {
+  return QCommandLineOption(
+      QStringLiteral("screenshot"),
+      QObject::tr("Open the project or log, run its steps, save a PNG of the window to FILE, "
+                  "print the timings and memory on stdout and exit."),
+      QObject::tr("FILE"));
+}
+
+QCommandLineOption sizeOption() {
+  return QCommandLineOption(QStringLiteral("size"),
+                            QObject::tr("Window size for --screenshot (default 1600x1000)."),
+                            QObject::tr("WxH"), QStringLiteral("1600x1000"));
+}
+
 void describe(QCommandLineParser& parser, const QCommandLineOption& format_option) {
   parser.setApplicationDescription(
       QObject::tr("Calibrate AUV magnetometer dive logs and map their magnetic anomalies."));
@@ -31,6 +48,8 @@ void describe(QCommandLineParser& parser, const QCommandLineOption& format_optio
   parser.addVersionOption();
   parser.addOption(format_option);
   parser.addOption(quitAfterStartOption());
+  parser.addOption(screenshotOption());
+  parser.addOption(sizeOption());
   parser.addPositionalArgument(QStringLiteral("logs"),
                                QObject::tr("CSV files of one dive log, or a project file (.json)."),
                                QObject::tr("[LOG...|PROJECT]"));
@@ -91,6 +110,19 @@ int main(int argc, char** argv) {
                                         "the auvmag command line")
                                 .arg(gl_problem)));
     return 1;
+  }
+
+  if (parser.isSet(screenshotOption())) {
+    // A script's run: no recovery question, no window left open.
+    try {
+      return auvmag::workstation::runScreenshot(
+          parser.value(screenshotOption()), parser.positionalArguments(),
+          parser.value(format_option),
+          auvmag::workstation::parseWindowSize(parser.value(sizeOption())));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "auvmag-workstation: error: %s\n", e.what());
+      return 1;
+    }
   }
 
   auvmag::workstation::MainWindow window;

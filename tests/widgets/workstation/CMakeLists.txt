@@ -30,3 +30,11 @@ auvmag_add_test(widgets/translation_fr GUI OWN_MAIN
   LIBS auvmag::workstation_ui auvmag::widgets)
 vtk_module_autoinit(TARGETS test_widgets_translation_fr MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+# `auvmag-workstation --screenshot`, the executable itself as a script runs it.
+auvmag_add_test(widgets/workstation_screenshot GUI OWN_MAIN
+  SOURCES test_screenshot.cpp
+  LIBS auvmag::core Qt6::Gui)
+target_compile_definitions(test_widgets_workstation_screenshot PRIVATE
+  AUVMAG_WORKSTATION="$<TARGET_FILE:auvmag-workstation>")
+add_dependencies(test_widgets_workstation_screenshot auvmag-workstation)
