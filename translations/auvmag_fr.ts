@@ -108,9 +108,24 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workstation/main.cpp" line="+24"/>
+        <location filename="../app/workstation/main.cpp" line="+27"/>
         <source>Quit as soon as the window is shown (a start-up check).</source>
         <translation>Quitter dès que la fenêtre est affichée (vérification du démarrage).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Open the project or log, run its steps, save a PNG of the window to FILE, print the timings and memory on stdout and exit.</source>
+        <translation>Ouvrir le projet ou le journal, exécuter ses étapes, enregistrer une image PNG de la fenêtre dans FICHIER, afficher les durées et la mémoire sur la sortie standard et quitter.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Window size for --screenshot (default 1600x1000).</source>
+        <translation>Taille de la fenêtre pour --screenshot (par défaut 1600x1000).</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>WxH</source>
+        <translation>LxH</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -118,7 +133,7 @@
         <translation>Étalonner les magnétomètres des journaux de plongée d&apos;AUV et cartographier leurs anomalies magnétiques.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>CSV files of one dive log, or a project file (.json).</source>
         <translation>Fichiers CSV d&apos;un journal de plongée, ou un fichier de projet (.json).</translation>
     </message>
@@ -133,7 +148,8 @@
         <translation>Fichier de format décrivant la structure du CSV.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-26"/>
+        <location line="+27"/>
         <source>FILE</source>
         <translation>FICHIER</translation>
     </message>
@@ -148,7 +164,7 @@
         <translation>les vues 3D et carte exigent OpenGL 3.2 : %1 ; lancez-le sur un bureau doté d&apos;OpenGL (le llvmpipe de Mesa suffit) ou utilisez la ligne de commande auvmag</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+30"/>
         <source>Recover Unsaved Work</source>
         <translation>Récupérer le travail non enregistré</translation>
     </message>
@@ -156,6 +172,11 @@
         <location line="+1"/>
         <source>The last session ended unexpectedly. Recover its unsaved project?</source>
         <translation>La dernière session s&apos;est terminée de façon inattendue. Récupérer son projet non enregistré&#xa0;?</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/ScriptedRun.cpp" line="+83"/>
+        <source>cancelled</source>
+        <translation>annulé</translation>
     </message>
 </context>
 <context>
@@ -1533,7 +1554,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::Job</name>
     <message>
-        <location filename="../widgets/jobs/Job.cpp" line="+88"/>
+        <location filename="../widgets/jobs/Job.cpp" line="+80"/>
         <source>unknown error</source>
         <translation>erreur inconnue</translation>
     </message>

@@ -1,9 +1,13 @@
-// The workstation on a day-long dive (~750,000 samples, 95 MB of CSV): opening it and drawing
-// every view on screen (target < 3 s), a pan or zoom frame of the time series (target < 16 ms)
-// and the process's memory once it is shown (target < 400 MB). The peer, timed in the same run
-// on the same file: `auvmag info`, which reads and summarises the log and draws nothing.
+// The workstation on a day-long dive (770,316 samples, 95 MB of CSV), against issue 13's
+// targets: opening it and drawing every view on screen (< 3 s), a pan or zoom frame of the time
+// series and of the map (< 16 ms), the grid in the window's job within 1.2 x `auvmag grid` on the
+// same processed data, and < 500 MB resident after the whole chain (fit, process, crossovers,
+// grid). The peers, timed in the same run on the same files: `auvmag info` (reads and
+// summarises the log, draws nothing) and `auvmag grid`.
 
 #include <benchmark/benchmark.h>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -13,12 +17,14 @@
 #include <QSurfaceFormat>
 #include <QTabWidget>
 #include <QTest>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
 
 #include "MainWindow.hpp"
+#include "ScriptedRun.hpp"
 #include "map/TrackMapView.hpp"
 #include "plots/TimeSeriesView.hpp"
 #include "workstation_testing.hpp"
@@ -28,23 +34,30 @@ using auvmag::workstation::MainWindow;
 
 namespace {
 
-const std::string& dayLog() {
-  static const std::string path = [] {
-    const fs::path log = fs::path(AUVMAG_BENCH_WORK_DIR) / "workstation_day" / "log.csv";
-    auvmag::testing::writeDayLongDive(log);
-    return log.string();
-  }();
+using auvmag::workstation::processMemoryMB;
+
+const fs::path& dayProject() {
+  static const fs::path path =
+      auvmag::testing::writeDayLongProject(fs::path(AUVMAG_BENCH_WORK_DIR) / "workstation_day");
   return path;
 }
 
-// kB → MB from /proc/self/status ("VmRSS", "VmHWM").
-double statusMB(const char* key) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind(key, 0) == 0) return std::stod(line.substr(line.find(':') + 1)) / 1024.0;
-  }
-  return 0;
+const std::string& dayLog() {
+  static const std::string path = (dayProject().parent_path() / "log.csv").string();
+  return path;
+}
+
+double statusMB(const char* key) { return processMemoryMB(key); }
+
+// Seconds `auvmag ARGS` takes, or -1 when it fails.
+double cliSeconds(const QStringList& arguments) {
+  QElapsedTimer clock;
+  clock.start();
+  QProcess cli;
+  cli.start(QStringLiteral(AUVMAG_CLI), arguments);
+  cli.waitForFinished(600000);
+  const double seconds = clock.nsecsElapsed() * 1e-9;
+  return cli.exitStatus() == QProcess::NormalExit && cli.exitCode() == 0 ? seconds : -1;
 }
 
 // Draws what is on screen now: the time series' paint and the map's VTK render.
@@ -73,15 +86,55 @@ std::unique_ptr<MainWindow> openWindow(double* seconds = nullptr, double* empty_
   return window;
 }
 
+// The whole chain as `--screenshot` runs it (open, draw, fit, process with crossovers, grid, in
+// the window's jobs), then `auvmag grid` on the processed.csv the window exports, with the
+// same cell and method. The peak is reset first (/proc/self/clear_refs), so it is the chain's.
+void BM_ChainAndGrid(benchmark::State& state) {
+  const fs::path dir = dayProject().parent_path();
+  for (auto _ : state) {
+    std::ofstream("/proc/self/clear_refs") << "5";
+    MainWindow window;
+    window.setInteractive(false);
+    window.resize(1600, 1000);
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window)) state.SkipWithError("no window");
+    const auto t = auvmag::workstation::runScripted(
+        window, {QString::fromStdString(dayProject().string())}, QString());
+    state.SetIterationTime(t.load_s + t.chain_s);
+    state.counters["load_s"] = t.load_s;
+    state.counters["first_draw_s"] = t.first_draw_s;
+    state.counters["fit_s"] = t.fit_s;
+    state.counters["process_s"] = t.process_s;
+    state.counters["grid_s"] = t.grid_s;
+    state.counters["rss_MB"] = t.rss_MB;
+    state.counters["peak_MB"] = t.peak_rss_MB;
+
+    const QString processed = QString::fromStdString((dir / "bench_processed.csv").string());
+    if (!window.exportProcessedCsv(processed)) state.SkipWithError("export failed");
+    const auto& grid = window.document()->settings().grid;
+    const double cli_s = cliSeconds(
+        {QStringLiteral("-q"), QStringLiteral("grid"), processed, QStringLiteral("--field"),
+         QString::fromStdString(grid.field), QStringLiteral("--cell"),
+         QString::number(grid.options.cell_m, 'g', 17), QStringLiteral("--method"),
+         QString::fromStdString(auvmag::gridding::methodName(grid.options.method)),
+         QStringLiteral("--out"), QString::fromStdString((dir / "bench_grid.tif").string())});
+    if (cli_s < 0) state.SkipWithError("auvmag grid failed");
+    state.counters["cli_grid_s"] = cli_s;
+    state.counters["x_cli_grid"] = t.grid_s / cli_s;
+  }
+}
+BENCHMARK(BM_ChainAndGrid)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
 void BM_OpenAndDraw(benchmark::State& state) {
   dayLog();
   state.counters["base_MB"] = statusMB("VmRSS");
-  double samples = 0;
+  double samples = 0, total_s = 0;
   bool first = true;
   for (auto _ : state) {
     double seconds = 0, empty_MB = 0;
     auto window = openWindow(&seconds, &empty_MB);
     state.SetIterationTime(seconds);
+    total_s += seconds;
     samples = static_cast<double>(window->log()->size());
     if (first) {  // the process has held one dive only: what a user's session costs
       state.counters["empty_window_MB"] = empty_MB;
@@ -93,19 +146,18 @@ void BM_OpenAndDraw(benchmark::State& state) {
   }
   state.counters["samples"] = samples;
   state.counters["file_MB"] = fs::file_size(dayLog()) / 1048576.0;
+  // The peer in the same run, so that a busy machine slows both.
+  const double cli_s = cliSeconds({QStringLiteral("info"), QString::fromStdString(dayLog())});
+  state.counters["cli_info_s"] = cli_s;
+  state.counters["x_cli_info"] = total_s / static_cast<double>(state.iterations()) / cli_s;
 }
 BENCHMARK(BM_OpenAndDraw)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_Peer_CliInfo(benchmark::State& state) {
   for (auto _ : state) {
-    QElapsedTimer clock;
-    clock.start();
-    QProcess cli;
-    cli.start(QStringLiteral(AUVMAG_CLI),
-              {QStringLiteral("info"), QString::fromStdString(dayLog())});
-    cli.waitForFinished(120000);
-    state.SetIterationTime(clock.nsecsElapsed() * 1e-9);
-    if (cli.exitCode() != 0) state.SkipWithError("auvmag info failed");
+    const double seconds = cliSeconds({QStringLiteral("info"), QString::fromStdString(dayLog())});
+    if (seconds < 0) state.SkipWithError("auvmag info failed");
+    state.SetIterationTime(std::max(seconds, 0.0));
   }
 }
 BENCHMARK(BM_Peer_CliInfo)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
@@ -131,6 +183,31 @@ void BM_TimeSeriesFrame(benchmark::State& state) {
   state.counters["visible_samples"] = window->log()->size() * state.range(0) / 1000.0;
 }
 BENCHMARK(BM_TimeSeriesFrame)->Arg(1000)->Arg(100)->Arg(10)->Unit(benchmark::kMillisecond);
+
+// One map frame after a pan of 2 % of the view, at the whole track (arg 1), 10 x (10) and
+// 100 x (100) zoom, drawn and read back (renderImage(): what a frame costs at most).
+void BM_MapFrame(benchmark::State& state) {
+  if (!frame_window) frame_window = openWindow();
+  auvmag::widgets::TrackMapView* map = frame_window->trackView();
+  if (!map->isVisible()) state.SkipWithError("the map is not on screen");
+  map->resetCamera();
+  vtkCamera* camera = map->renderer()->GetActiveCamera();
+  camera->Zoom(static_cast<double>(state.range(0)));
+  double step = 0.02 * camera->GetParallelScale();
+  int frames = 0;
+  for (auto _ : state) {
+    if (++frames % 50 == 0) step = -step;  // back and forth over the track
+    double focal[3], position[3];
+    camera->GetFocalPoint(focal);
+    camera->GetPosition(position);
+    camera->SetFocalPoint(focal[0] + step, focal[1], focal[2]);
+    camera->SetPosition(position[0] + step, position[1], position[2]);
+    benchmark::DoNotOptimize(map->renderImage());
+  }
+  map->resetCamera();
+  state.counters["samples"] = static_cast<double>(frame_window->log()->size());
+}
+BENCHMARK(BM_MapFrame)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
