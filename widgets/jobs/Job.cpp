@@ -4,6 +4,11 @@
 #include <QMetaObject>
 #include <QThread>
 #include <exception>
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
 
 #include "common/error.hpp"
 #include "common/progress.hpp"
@@ -61,10 +66,14 @@ void Job::reportProgress(double fraction, const std::string& stage) {
 
 // Runs on the worker thread. Every outcome is posted to this object's thread; an exception
 // never escapes into QThread (that would terminate the process).
-// The worker keeps the normal priority: niced, it lost a third of its speed to any other
-// program on a busy machine (a grid 1.5 times as long as `auvmag grid`'s), while the window,
-// asleep between events, is woken ahead of it by the scheduler anyway.
 void Job::run() {
+#ifdef __linux__
+  // Linux ignores QThread priorities: a nice value on this thread alone (and the threads it
+  // starts) makes the scheduler prefer the GUI thread when both want the CPU (weight 1024
+  // against 820), so the window keeps answering on 2 cores. Only 1: at nice 4 (weight 423) a
+  // grid took 32 s against 24 s at nice 0 beside other programs (`auvmag grid`: 21 s).
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 1);
+#endif
   enum class Outcome { Succeeded, Failed, Cancelled } outcome = Outcome::Succeeded;
   QString message;
   try {
