@@ -6,6 +6,7 @@
 #include <QStatusBar>
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <utility>
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -14,6 +15,7 @@
 #include "MainWindow.hpp"
 #include "MainWindowShared.hpp"
 #include "calibration/fom_detect.hpp"
+#include "calibration/fom_directions.hpp"
 #include "common/progress.hpp"
 #include "pipeline/calibrate.hpp"
 #include "pipeline/crossovers.hpp"
@@ -85,9 +87,11 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format,
   options.format =
       format.isEmpty() ? std::string() : QFileInfo(format).absoluteFilePath().toStdString();
   auto dive = std::make_shared<LoadedDive>();
+  const bool has_foms =
+      project && (!project->calibration.foms.empty() || !project->unused_foms.empty());
   startJob(
       tr("Loading %1").arg(displayNames(paths)),
-      [files, options, dive](const Progress& progress) {
+      [files, options, dive, has_foms](const Progress& progress) {
         const Progress read = stageProgress(&progress, 0, 0.7);
         dive->log = io::readDiveLog(files, options, &read);
         dive->paths = files;
@@ -100,6 +104,12 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format,
               std::sqrt(log.mag_x_nT[i] * log.mag_x_nT[i] + log.mag_y_nT[i] * log.mag_y_nT[i] +
                         log.mag_z_nT[i] * log.mag_z_nT[i]);
         dive->tmi_raw_nT = raw;
+        // A project's FoMs are assessed as soon as it is shown, and each needs the whole log's
+        // field offset, a fit of its own: on a core of its own while the IGRF shares the others.
+        std::future<calibration::FieldOffset> offset;
+        if (has_foms)
+          offset = std::async(std::launch::async,
+                              [&log] { return calibration::estimateFieldOffset(log); });
         progress.update(0.75, "IGRF-14 at every sample");
         if (log.hasPosition() && !log.depth_m.empty()) {
           dive->reference_nT = std::make_shared<std::vector<double>>(processing::igrfTotal(log));
@@ -109,6 +119,7 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format,
           dive->reference = calibration::Reference::Column;
         }
         if (dive->reference_nT) dive->residual_raw_nT = difference(*raw, *dive->reference_nT);
+        if (offset.valid()) dive->field_offset = offset.get();
       },
       [this, paths, format, dive, project] {
         if (project) {

@@ -72,7 +72,9 @@ FomEntry SurveyDocument::makeEntry(const calibration::TimeInterval& interval, co
   e.origin = origin;
   if (dive_) {
     try {
-      e.quality = calibration::assessFom(dive_->log, interval);
+      e.quality = dive_->field_offset
+                      ? calibration::assessFom(dive_->log, interval, *dive_->field_offset)
+                      : calibration::assessFom(dive_->log, interval);
       e.has_quality = true;
     } catch (const Error&) {
       e.has_quality = false;  // outside the dive: shown without quality, refused by the fit

@@ -8,9 +8,11 @@
 #include <QStringList>
 #include <QUndoStack>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "calibration/FomListWidget.hpp"
+#include "calibration/fom_directions.hpp"
 #include "gridding/grid.hpp"
 #include "io/dive_log.hpp"
 #include "pipeline/calibrate.hpp"
@@ -33,6 +35,10 @@ struct LoadedDive {
   std::shared_ptr<const std::vector<double>> reference_nT;
   std::shared_ptr<const std::vector<double>> residual_raw_nT;  ///< tmi_raw − reference, or null
   calibration::Reference reference = calibration::Reference::Igrf;
+  /// estimateFieldOffset of the whole log, fitted in the load job of a project with FoMs:
+  /// each FoM's quality needs it, and on a day-long dive the fit takes a second of the
+  /// window's thread per FoM. Unset otherwise (each FoM added later fits it again).
+  std::optional<calibration::FieldOffset> field_offset;
 };
 
 /// The calibration step's outcome (what `auvmag calibrate` computes and exports as

@@ -122,6 +122,11 @@ FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t 
 }
 
 FomQuality assessFom(const io::DiveLog& log, const TimeInterval& interval) {
+  return assessFom(log, interval, estimateFieldOffset(log));
+}
+
+FomQuality assessFom(const io::DiveLog& log, const TimeInterval& interval,
+                     const FieldOffset& offset) {
   // The same half-millisecond slack as extractSamples (times copied rounded to ms).
   constexpr double slack_s = 5e-4;
   const auto first =
@@ -129,8 +134,7 @@ FomQuality assessFom(const io::DiveLog& log, const TimeInterval& interval) {
   const auto last =
       std::upper_bound(log.time_s.begin(), log.time_s.end(), interval.end_s + slack_s);
   if (first >= last) throw Error("no sample of the log lies in " + formatInterval(interval));
-  return assessSamples(log, first - log.time_s.begin(), last - log.time_s.begin(),
-                       estimateFieldOffset(log));
+  return assessSamples(log, first - log.time_s.begin(), last - log.time_s.begin(), offset);
 }
 
 }  // namespace auvmag::calibration

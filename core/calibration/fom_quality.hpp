@@ -60,5 +60,9 @@ FomQuality assessSamples(const io::DiveLog& log, std::size_t begin, std::size_t 
 /// Quality of the samples of `log` inside `interval`, with the log's offset. Throws Error if
 /// no sample is inside.
 FomQuality assessFom(const io::DiveLog& log, const TimeInterval& interval);
+/// The same with the log's offset given: estimateFieldOffset fits the whole log (a second on
+/// a day-long dive), so a caller assessing many FoMs of one log computes it once.
+FomQuality assessFom(const io::DiveLog& log, const TimeInterval& interval,
+                     const FieldOffset& offset);
 
 }  // namespace auvmag::calibration
