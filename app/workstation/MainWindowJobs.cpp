@@ -16,6 +16,7 @@
 #include "MainWindowShared.hpp"
 #include "SessionRestore.hpp"
 #include "calibration/fom_detect.hpp"
+#include "calibration/fom_directions.hpp"
 #include "common/progress.hpp"
 #include "pipeline/calibrate.hpp"
 #include "pipeline/crossovers.hpp"
@@ -77,9 +78,11 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format,
   options.format =
       format.isEmpty() ? std::string() : QFileInfo(format).absoluteFilePath().toStdString();
   auto dive = std::make_shared<LoadedDive>();
+  const bool has_foms =
+      project && (!project->calibration.foms.empty() || !project->unused_foms.empty());
   startJob(
       tr("Loading %1").arg(displayNames(paths)),
-      [files, options, dive](const Progress& progress) {
+      [files, options, dive, has_foms](const Progress& progress) {
         // On the second core while the first parses: the stamps need the files' digests.
         project::Project inputs;
         inputs.logs = files;
@@ -97,6 +100,12 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format,
               std::sqrt(log.mag_x_nT[i] * log.mag_x_nT[i] + log.mag_y_nT[i] * log.mag_y_nT[i] +
                         log.mag_z_nT[i] * log.mag_z_nT[i]);
         dive->tmi_raw_nT = raw;
+        // A project's FoMs are assessed as soon as it is shown, and each needs the whole log's
+        // field offset, a fit of its own: on a core of its own while the IGRF shares the others.
+        std::future<calibration::FieldOffset> offset;
+        if (has_foms)
+          offset = std::async(std::launch::async,
+                              [&log] { return calibration::estimateFieldOffset(log); });
         progress.update(0.75, "IGRF-14 at every sample");
         if (log.hasPosition() && !log.depth_m.empty()) {
           dive->reference_nT = std::make_shared<std::vector<double>>(processing::igrfTotal(log));
@@ -107,6 +116,7 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format,
         }
         if (dive->reference_nT) dive->residual_raw_nT = sampleDifference(*raw, *dive->reference_nT);
         dive->digests = digests.get();
+        if (offset.valid()) dive->field_offset = offset.get();
       },
       [this, paths, format, dive, project] {
         if (project) {

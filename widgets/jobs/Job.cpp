@@ -68,10 +68,11 @@ void Job::reportProgress(double fraction, const std::string& stage) {
 // never escapes into QThread (that would terminate the process).
 void Job::run() {
 #ifdef __linux__
-  // Linux ignores QThread priorities: a nice value on this thread alone makes the scheduler
-  // prefer the GUI thread when both want the CPU (weight 1024 against 423), so the window keeps
-  // answering on 2 cores, while the job still gets a fair share against other programs.
-  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 4);
+  // Linux ignores QThread priorities: a nice value on this thread alone (and the threads it
+  // starts) makes the scheduler prefer the GUI thread when both want the CPU (weight 1024
+  // against 820), so the window keeps answering on 2 cores. Only 1: at nice 4 (weight 423) a
+  // grid took 32 s against 24 s at nice 0 beside other programs (`auvmag grid`: 21 s).
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 1);
 #endif
   enum class Outcome { Succeeded, Failed, Cancelled } outcome = Outcome::Succeeded;
   QString message;

@@ -69,3 +69,11 @@ auvmag_add_test(widgets/map_legends GUI OWN_MAIN
   LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
 vtk_module_autoinit(TARGETS test_widgets_map_legends MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+# `auvmag-workstation --screenshot`, the executable itself as a script runs it.
+auvmag_add_test(widgets/workstation_screenshot GUI OWN_MAIN
+  SOURCES test_screenshot.cpp
+  LIBS auvmag::core Qt6::Gui)
+target_compile_definitions(test_widgets_workstation_screenshot PRIVATE
+  AUVMAG_WORKSTATION="$<TARGET_FILE:auvmag-workstation>")
+add_dependencies(test_widgets_workstation_screenshot auvmag-workstation)
