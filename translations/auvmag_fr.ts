@@ -73,7 +73,7 @@
     <message>
         <location line="+2"/>
         <source>spins</source>
-        <translation>tours sur place</translation>
+        <translation>tours</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1831,7 +1831,7 @@ ajustement propre</translation>
     <message>
         <location line="+1"/>
         <source>Track</source>
-        <translation>Trajectoire</translation>
+        <translation>Trace</translation>
     </message>
     <message>
         <location line="+0"/>
@@ -1937,7 +1937,7 @@ ajustement propre</translation>
     <message>
         <location line="+3"/>
         <source>Find the profiles from the track (ignore the log&apos;s line column)</source>
-        <translation>Déterminer les profils à partir de la trajectoire (ignorer la colonne line du journal)</translation>
+        <translation>Profils d&apos;après la trajectoire (sans la colonne line)</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2132,7 +2132,7 @@ ajustement propre</translation>
     <message>
         <location line="+36"/>
         <source>Track</source>
-        <translation>Trajectoire</translation>
+        <translation>Trace</translation>
     </message>
     <message>
         <location line="+16"/>

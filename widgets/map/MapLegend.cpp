@@ -19,16 +19,10 @@ QColor toQColor(const std::array<double, 3>& rgb) {
                           static_cast<float>(rgb[2]));
 }
 
-// At least four round ticks when the bar has room for them a label apart, else as many as
-// fit: valueTicks bounds the count from above only, so ask for more until there are four.
-// Tick labels are digits, which have neither descenders nor capitals' accents: their tight
-// height and a small gap apart they stay legible.
+// At least four round ticks; a short bar labels those it has room for a label apart.
 std::vector<widgets::Tick> legendTicks(double lo, double hi, int bar_px, int label_px) {
   const int fit = std::max(2, bar_px / std::max(1, label_px) + 1);
-  std::vector<widgets::Tick> ticks = valueTicks(lo, hi, std::min(fit, 6));
-  for (int max_ticks = 5; ticks.size() < 4 && max_ticks <= std::min(fit, 12); ++max_ticks)
-    ticks = valueTicks(lo, hi, max_ticks);
-  return ticks;
+  return valueTicks(lo, hi, std::clamp(fit, 4, 6), 4);
 }
 
 QFont titleFont(const QFont& base) {
@@ -113,10 +107,10 @@ std::vector<MapLegend::Block> MapLegend::layout() const {
     for (const widgets::Tick& t : legendTicks(range[0], range[1], b.bar.height(), spacing)) {
       const double p = e.scale.position(t.value);
       const int y = b.bar.bottom() - static_cast<int>(std::lround(p * b.bar.height()));
-      // Equalised scales place ticks unevenly: keep those that do not overprint.
+      b.ticks.push_back({t.value, y});
+      // A short bar or an equalised scale's uneven ticks: label those that do not overprint.
       if (last_y - y < spacing) continue;
       last_y = y;
-      b.ticks.push_back({t.value, y});
       const int x = b.bar.right() + kGap;
       b.labels.push_back({t.label, QRect(x, y - label.height() / 2,
                                          label.horizontalAdvance(t.label), label.height())});
@@ -165,10 +159,9 @@ void MapLegend::paintEvent(QPaintEvent*) {
     p.setPen(kText);
     p.drawRect(b.bar.adjusted(0, 0, -1, 0));
     p.setFont(font());
-    for (std::size_t i = 0; i < b.ticks.size(); ++i) {
-      p.drawLine(b.bar.right() - 3, b.ticks[i].y, b.bar.right() + 2, b.ticks[i].y);
-      p.drawText(b.labels[i].rect, Qt::AlignLeft | Qt::AlignVCenter, b.labels[i].text);
-    }
+    for (const Tick& t : b.ticks) p.drawLine(b.bar.right() - 3, t.y, b.bar.right() + 2, t.y);
+    for (const Text& label : b.labels)
+      p.drawText(label.rect, Qt::AlignLeft | Qt::AlignVCenter, label.text);
   }
 }
 

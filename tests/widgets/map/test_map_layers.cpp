@@ -140,10 +140,12 @@ int runWidth(const QImage& image, QPoint centre, const std::array<double, 3>& co
   return left + right + 1;
 }
 
-bool isOneTwoFive(double step) {
+// Steps of 1, 2, 2.5 or 5 × 10^k: the ladder of render/AxisTicks.
+bool isRoundStep(double step) {
   const double decade = std::pow(10.0, std::floor(std::log10(step) + 1e-9));
   const double m = step / decade;
-  return std::abs(m - 1) < 1e-6 || std::abs(m - 2) < 1e-6 || std::abs(m - 5) < 1e-6;
+  return std::abs(m - 1) < 1e-6 || std::abs(m - 2) < 1e-6 || std::abs(m - 2.5) < 1e-6 ||
+         std::abs(m - 5) < 1e-6;
 }
 
 }  // namespace
@@ -234,7 +236,7 @@ TEST_CASE("Each coloured layer has a legend beside the data, with round ticks, n
       INFO("legend " << k << " at " << w << "×" << h);
       CHECK(ticks.size() >= 4);
       for (std::size_t i = 1; i < ticks.size(); ++i) {
-        CHECK(isOneTwoFive(ticks[i] - ticks[i - 1]));
+        CHECK(isRoundStep(ticks[i] - ticks[i - 1]));
         CHECK(ticks[i] - ticks[i - 1] == Approx(ticks[1] - ticks[0]));
       }
       for (double t : ticks) {

@@ -94,10 +94,12 @@ auvmag::crossovers::CrossoverResult crossings() {
   return result;
 }
 
-bool isOneTwoFive(double step) {
+// Steps of 1, 2, 2.5 or 5 × 10^k: the ladder of render/AxisTicks.
+bool isRoundStep(double step) {
   const double decade = std::pow(10.0, std::floor(std::log10(step) + 1e-9));
   const double m = step / decade;
-  return std::abs(m - 1) < 1e-6 || std::abs(m - 2) < 1e-6 || std::abs(m - 5) < 1e-6;
+  return std::abs(m - 1) < 1e-6 || std::abs(m - 2) < 1e-6 || std::abs(m - 2.5) < 1e-6 ||
+         std::abs(m - 5) < 1e-6;
 }
 
 // Every text of the legend inside it, the legend inside its view and the window, and at
@@ -120,7 +122,7 @@ void checkLegend(const MapLegend& legend, const QWidget& view, const QWidget& wi
     const std::vector<double> ticks = legend.tickValues(k);
     INFO("legend entry " << k << ": " << legend.entries()[k].title.toStdString());
     CHECK(ticks.size() >= 4);
-    for (std::size_t i = 1; i < ticks.size(); ++i) CHECK(isOneTwoFive(ticks[i] - ticks[i - 1]));
+    for (std::size_t i = 1; i < ticks.size(); ++i) CHECK(isRoundStep(ticks[i] - ticks[i - 1]));
   }
 }
 

@@ -59,12 +59,19 @@ void checkPlotTexts(const TimeSeriesView& view) {
       CHECK_FALSE(items[a].rect.intersects(items[b].rect));
     }
   CHECK(time_ticks >= 5);  // four ticks and the date
+  // Panels scrolled out of the view, wholly or in part, are not labelled; every one on screen
+  // has four labels.
+  const QRectF panels_area(0, 0, view.width(), view.timeAxisRect().top());
+  int on_screen = 0;
   for (int p = 0; p < view.panelCount(); ++p) {
+    if (!panels_area.contains(view.panelRect(p))) continue;
+    ++on_screen;
     int labels = 0;
     for (const auto& item : items) labels += item.kind == Kind::ValueTick && item.panel == p;
     INFO("panel " << p);
     CHECK(labels >= 4);
   }
+  CHECK(on_screen >= 3);
 }
 
 }  // namespace
