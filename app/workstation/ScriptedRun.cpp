@@ -67,6 +67,10 @@ QImage grabWindow(MainWindow& window) {
     if (!view->isVisible() || view->window() != &window) continue;
     painter.drawImage(QRect(view->mapTo(&window, QPoint(0, 0)), view->size()),
                       view->grabFramebuffer());
+    // The framebuffer covers the view's own child widgets (the map's legend column).
+    for (QWidget* child : view->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
+      if (child->isVisible())
+        painter.drawPixmap(child->mapTo(&window, QPoint(0, 0)), child->grab());
   }
   return shot;
 }
