@@ -116,7 +116,7 @@ void TrackMapView::applyLayerStyles() {
   const double dpr = devicePixelRatioF();
   const LayerStyle& track = s.style(MapLayer::Track);
   const LayerStyle& grid = s.style(MapLayer::Grid);
-  const bool grid_shown = grid.visible && !s.grid_cell_values.empty();
+  const bool grid_shown = grid.visible && s.grid_finite_cells > 0;
   for (vtkActor* a : {s.track_actor.Get(), s.halo_actor.Get(), s.ends_actor.Get()}) {
     a->SetVisibility(track.visible);
     a->GetProperty()->SetOpacity(track.opacity);

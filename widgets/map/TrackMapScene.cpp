@@ -4,8 +4,8 @@
 
 #include "map/TrackMapScene.hpp"
 
-#include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
 #include <vtkPointData.h>
 #include <vtkProperty.h>
 #include <vtkTextProperty.h>
@@ -88,59 +88,50 @@ std::pair<vtkIdType, vtkIdType> thinTrack(TrackMapScene& s, const io::DiveLog& l
   return {first, last};
 }
 
-// The grid's (cols + 1) × (rows + 1) cell corners in the map's projection, and its extent.
-void projectGridCorners(TrackMapScene& s, const gridding::Grid& g, vtkPoints* points) {
-  // Cell corners go UTM -> lat/lon -> the map's projection, so the cells land where the map's
-  // own positions are, whatever the two projections' difference in scale and rotation. Only
-  // every kStep-th corner is projected exactly and the others interpolated bilinearly: over
-  // kStep cells the composed map departs from bilinear by about (kStep cell)^2 / (8 R), under
-  // a millimetre for cells below 100 m, and the exact projection dominates the cost.
-  constexpr int kStep = 8;
+// The grid's outline as a mesh of at most kMeshCells × kMeshCells quads whose nodes go exactly
+// UTM -> lat/lon -> the map's projection and carry their grid position as texture coordinates
+// (t = 0 at the southern edge, the image's first row), and the grid's extent.
+void buildGridMesh(TrackMapScene& s, const gridding::Grid& g, vtkPolyData* mesh) {
+  // Within a triangle the texture is placed affinely. The composed projection departs from
+  // that by about h^2 / (8 R) over a quad of side h (R the Earth's radius): under 0.1 mm for a
+  // 2 km grid (h = 60 m) and 4 cm for a 50 km one, far below a cell and a pixel.
+  constexpr int kMeshCells = 32;
   const gridding::UtmZone zone{g.utm_zone, g.northern};
-  const int nx = g.cols + 1, ny = g.rows + 1;
-  auto exact = [&](int c, int r) {
-    double lat, lon;
-    gridding::fromUtm(zone, g.west_m + c * g.cell_m, g.north_m - r * g.cell_m, lat, lon);
-    return s.projection.toLocal(lat, lon);
-  };
-  // The lattice of exactly projected corners: columns/rows 0, kStep, 2 kStep, … and the last.
-  std::vector<int> lattice_c, lattice_r;
-  for (int c = 0; c < nx; c += kStep) lattice_c.push_back(c);
-  if (lattice_c.back() != nx - 1) lattice_c.push_back(nx - 1);
-  for (int r = 0; r < ny; r += kStep) lattice_r.push_back(r);
-  if (lattice_r.back() != ny - 1) lattice_r.push_back(ny - 1);
-  std::vector<LocalProjection::EastNorth> node(lattice_c.size() * lattice_r.size());
-  for (std::size_t j = 0; j < lattice_r.size(); ++j)
-    for (std::size_t i = 0; i < lattice_c.size(); ++i)
-      node[j * lattice_c.size() + i] = exact(lattice_c[i], lattice_r[j]);
+  const int nx = std::min(kMeshCells, g.cols) + 1, ny = std::min(kMeshCells, g.rows) + 1;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(nx) * ny);
+  auto tcoords = vtkSmartPointer<vtkFloatArray>::New();
+  tcoords->SetNumberOfComponents(2);
+  tcoords->SetNumberOfTuples(static_cast<vtkIdType>(nx) * ny);
   s.grid_extent_m = {
       std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
       std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-  for (int r = 0; r < ny; ++r)
-    for (int c = 0; c < nx; ++c) {
-      const std::size_t i = std::min<std::size_t>(c / kStep, lattice_c.size() - 2);
-      const std::size_t j = std::min<std::size_t>(r / kStep, lattice_r.size() - 2);
-      const std::size_t i1 = std::min(i + 1, lattice_c.size() - 1);
-      const std::size_t j1 = std::min(j + 1, lattice_r.size() - 1);
-      const double u =
-          i1 == i ? 0.0 : static_cast<double>(c - lattice_c[i]) / (lattice_c[i1] - lattice_c[i]);
-      const double v =
-          j1 == j ? 0.0 : static_cast<double>(r - lattice_r[j]) / (lattice_r[j1] - lattice_r[j]);
-      const std::size_t w = lattice_c.size();
-      const auto& a = node[j * w + i];
-      const auto& b = node[j * w + i1];
-      const auto& d = node[j1 * w + i];
-      const auto& e = node[j1 * w + i1];
-      const LocalProjection::EastNorth en{
-          (1 - v) * ((1 - u) * a.east_m + u * b.east_m) + v * ((1 - u) * d.east_m + u * e.east_m),
-          (1 - v) * ((1 - u) * a.north_m + u * b.north_m) +
-              v * ((1 - u) * d.north_m + u * e.north_m)};
-      points->SetPoint(static_cast<vtkIdType>(r) * nx + c, en.east_m, en.north_m, -1);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double u = static_cast<double>(i) / (nx - 1), v = static_cast<double>(j) / (ny - 1);
+      double lat, lon;
+      gridding::fromUtm(zone, g.west_m + u * g.cols * g.cell_m, g.north_m - v * g.rows * g.cell_m,
+                        lat, lon);
+      const auto en = s.projection.toLocal(lat, lon);
+      const vtkIdType id = static_cast<vtkIdType>(j) * nx + i;
+      points->SetPoint(id, en.east_m, en.north_m, -1);
+      tcoords->SetTuple2(id, u, 1 - v);
       s.grid_extent_m = {
           std::min(s.grid_extent_m[0], en.east_m), std::max(s.grid_extent_m[1], en.east_m),
           std::min(s.grid_extent_m[2], en.north_m), std::max(s.grid_extent_m[3], en.north_m)};
     }
+  auto quads = vtkSmartPointer<vtkCellArray>::New();
+  for (int j = 0; j + 1 < ny; ++j)
+    for (int i = 0; i + 1 < nx; ++i) {
+      const vtkIdType a = static_cast<vtkIdType>(j) * nx + i;
+      const vtkIdType ids[4] = {a, a + 1, a + nx + 1, a + nx};
+      quads->InsertNextCell(4, ids);
+    }
+  mesh->SetPoints(points);
+  mesh->SetPolys(quads);
+  mesh->GetPointData()->SetTCoords(tcoords);
+  mesh->Modified();
 }
 
 // Quadratic, but a survey has hundreds of crossings, not millions; past a few thousand every
@@ -166,13 +157,18 @@ double medianNearestDistance_m(const std::vector<MapPoint>& points) {
 void TrackMapView::addWorldActors() {
   Scene& s = *scene_;
   vtkRenderer* ren = renderer();
-  // The grid lies under everything (z = -1) and is added first.
-  // The grid's cells carry their colours (hill-shading multiplies them).
-  s.grid_mapper->SetInputData(s.grid_cells);
-  s.grid_mapper->SetScalarModeToUseCellData();
-  s.grid_mapper->SetColorModeToDirectScalars();
-  s.grid_mapper->ScalarVisibilityOn();
+  // The grid lies under everything (z = -1) and is added first. Its image carries the colours
+  // (hill-shade and opacity applied); nearest-texel sampling keeps the cells' edges sharp.
+  s.grid_texture->SetInputData(s.grid_image);
+  s.grid_texture->InterpolateOff();
+  s.grid_texture->RepeatOff();
+  s.grid_texture->EdgeClampOn();
+  s.grid_texture->SetColorModeToDirectScalars();
+  s.grid_mapper->SetInputData(s.grid_mesh);
+  s.grid_mapper->ScalarVisibilityOff();
   s.grid_actor->SetMapper(s.grid_mapper);
+  s.grid_actor->SetTexture(s.grid_texture);
+  s.grid_actor->GetProperty()->SetColor(1, 1, 1);
   s.grid_actor->GetProperty()->LightingOff();
   s.grid_actor->VisibilityOff();
   ren->AddActor(s.grid_actor);
@@ -327,31 +323,19 @@ void TrackMapView::recolour() {
 void TrackMapView::rebuildGrid() {
   Scene& s = *scene_;
   s.grid_extent_m = {1, 0, 1, 0};
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  auto quads = vtkSmartPointer<vtkCellArray>::New();
+  s.grid_finite_cells = 0;
   const gridding::Grid* g = s.grid.get();
   if (g && g->cols > 0 && g->rows > 0 &&
       g->values.size() == static_cast<std::size_t>(g->cols) * static_cast<std::size_t>(g->rows)) {
-    projectGridCorners(s, *g, points);
-    const int nx = g->cols + 1;
-    s.grid_cell_values.clear();
-    // NaN cells get no quad, so the map shows through them.
-    for (int r = 0; r < g->rows; ++r)
-      for (int c = 0; c < g->cols; ++c) {
-        const double v = g->at(c, r);
-        if (!std::isfinite(v)) continue;
-        const vtkIdType a = static_cast<vtkIdType>(r) * nx + c;
-        const vtkIdType ids[4] = {a, a + 1, a + nx + 1, a + nx};
-        quads->InsertNextCell(4, ids);
-        s.grid_cell_values.push_back(static_cast<std::size_t>(r) * g->cols + c);
-      }
+    buildGridMesh(s, *g, s.grid_mesh);
+    s.grid_finite_cells = static_cast<std::size_t>(std::count_if(
+        g->values.begin(), g->values.end(), [](double v) { return std::isfinite(v); }));
+    s.grid_image->SetDimensions(g->cols, g->rows, 1);
   } else {
-    s.grid_cell_values.clear();
+    s.grid_mesh->Initialize();
+    s.grid_image->SetDimensions(1, 1, 1);
   }
-  s.grid_cells->SetPoints(points);
-  s.grid_cells->SetPolys(quads);
-  s.grid_cells->Modified();
+  s.grid_image->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
   s.grid_shade.clear();
   if (s.hill_shading && g) s.grid_shade = display::hillShade(g->values, g->cols, g->rows);
   applyLayerStyles();
@@ -363,7 +347,7 @@ void TrackMapView::updateGridRange() {
   Scene& s = *scene_;
   s.grid_range = {kNaN, kNaN};
   s.grid_scale = {};
-  if (!s.grid_cell_values.empty())
+  if (s.grid_finite_cells > 0)
     s.grid_scale = ColourScale::fromValues(s.grid->values, s.saturation_low_pct,
                                            s.saturation_high_pct, s.stretch, Palette::CoolWarm);
   if (s.grid_scale.valid()) s.grid_range = s.grid_scale.range();
@@ -373,26 +357,34 @@ void TrackMapView::updateGridRange() {
 
 void TrackMapView::recolourGrid() {
   Scene& s = *scene_;
-  // Nothing lies under the grid but the background: its opacity is a blend with that.
+  const gridding::Grid* g = s.grid.get();
+  if (s.grid_finite_cells == 0) return;  // the actor is hidden
+  // Nothing lies under the grid but the background: its opacity is a blend with that, and
+  // only NaN cells are transparent, so the image draws in the opaque pass.
   const double opacity = s.style(MapLayer::Grid).opacity;
-  auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  colours->SetNumberOfComponents(3);
-  colours->SetNumberOfTuples(static_cast<vtkIdType>(s.grid_cell_values.size()));
-  const bool shaded = s.grid_shade.size() == (s.grid ? s.grid->values.size() : 0);
-  for (std::size_t k = 0; k < s.grid_cell_values.size(); ++k) {
-    const std::size_t i = s.grid_cell_values[k];
-    const auto rgb = s.grid_scale.colour(s.grid->values[i]);
-    const double f = shaded ? s.grid_shade[i] : 1.0;
-    unsigned char c[3];
-    for (int j = 0; j < 3; ++j) {
-      const double lit = std::clamp(rgb[j] * f, 0.0, 1.0);
-      c[j] = static_cast<unsigned char>(
-          std::lround(255 * (opacity * lit + (1 - opacity) * kBackground[j])));
+  const bool shaded = s.grid_shade.size() == g->values.size();
+  auto* texels = static_cast<unsigned char*>(s.grid_image->GetScalarPointer());
+  for (int r = 0; r < g->rows; ++r) {
+    // Image rows run south to north, grid rows north to south.
+    unsigned char* out = texels + static_cast<std::size_t>(g->rows - 1 - r) * g->cols * 4;
+    for (int c = 0; c < g->cols; ++c, out += 4) {
+      const std::size_t i = static_cast<std::size_t>(r) * g->cols + c;
+      const double value = g->values[i];
+      if (!std::isfinite(value)) {
+        std::fill(out, out + 4, 0);
+        continue;
+      }
+      const auto rgb = s.grid_scale.colour(value);
+      const double f = shaded ? s.grid_shade[i] : 1.0;
+      for (int j = 0; j < 3; ++j) {
+        const double lit = std::clamp(rgb[j] * f, 0.0, 1.0);
+        out[j] = static_cast<unsigned char>(
+            std::lround(255 * (opacity * lit + (1 - opacity) * kBackground[j])));
+      }
+      out[3] = 255;
     }
-    colours->SetTypedTuple(static_cast<vtkIdType>(k), c);
   }
-  s.grid_cells->GetCellData()->SetScalars(colours);
-  s.grid_cells->Modified();
+  s.grid_image->Modified();
 }
 
 void TrackMapView::rebuildCrossovers() {

@@ -9,6 +9,7 @@
 #include <vtkActor2D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkImageData.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -19,6 +20,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
+#include <vtkTexture.h>
 
 #include <QString>
 #include <array>
@@ -146,14 +148,17 @@ struct TrackMapScene {
   QString grid_field, grid_unit;
   std::array<double, 2> grid_range{kNaN, kNaN};
   std::array<double, 4> grid_extent_m{1, 0, 1, 0};
-  vtkNew<vtkPolyData> grid_cells;
+  /// The grid as one RGBA image, a texel per cell (NaN cells transparent), on a mesh of a few
+  /// hundred exactly projected nodes: a frame draws a texture, not a quad per cell.
+  vtkNew<vtkPolyData> grid_mesh;
+  vtkNew<vtkImageData> grid_image;
+  vtkNew<vtkTexture> grid_texture;
   vtkNew<vtkPolyDataMapper> grid_mapper;
   vtkNew<vtkActor> grid_actor;
   ColourScale grid_scale;
   bool hill_shading = false;
-  /// Per drawn cell, its index in grid->values; per grid value, its hill-shade factor.
-  std::vector<std::size_t> grid_cell_values;
-  std::vector<double> grid_shade;
+  std::size_t grid_finite_cells = 0;
+  std::vector<double> grid_shade;  ///< per grid value, its hill-shade factor
 
   std::vector<crossovers::Crossing> crossings;
   QString crossover_field;
