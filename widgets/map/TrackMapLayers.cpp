@@ -58,6 +58,10 @@ const ColourScale& TrackMapView::trackScale() const { return scene_->track_scale
 const ColourScale& TrackMapView::gridScale() const { return scene_->grid_scale; }
 const ColourScale& TrackMapView::crossoverScale() const { return scene_->crossover_scale; }
 const std::vector<double>& TrackMapView::colourValues() const { return scene_->track_values; }
+std::size_t TrackMapView::drawnTrackPoints() const {
+  vtkCellArray* lines = scene_->track_mapper->GetInput()->GetLines();
+  return lines ? static_cast<std::size_t>(lines->GetNumberOfConnectivityIds()) : 0;
+}
 ColourStretch TrackMapView::colourStretch() const { return scene_->stretch; }
 bool TrackMapView::hillShading() const { return scene_->hill_shading; }
 

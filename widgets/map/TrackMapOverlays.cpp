@@ -148,6 +148,7 @@ void TrackMapView::updateSymbols(bool visible) {
   drawTargetSymbols(s, ren, dpr);
   drawMarker(s, ren, dpr);
   updateCrossoverSize();
+  updateTrackDetail(s, ren, dpr);
 }
 
 void TrackMapView::updateScreenOverlays() {

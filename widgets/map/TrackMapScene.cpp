@@ -50,24 +50,60 @@ void projectSamples(TrackMapScene& s, const io::DiveLog& log) {
   }
 }
 
-// The positioned samples as polylines thinned for drawing (s.drawn_samples); the ids of the
-// first and last drawn point, −1 without any.
+// The positioned samples as polylines thinned for drawing (s.drawn_samples), and the coarse
+// line over a subset of the same points; the ids of the first and last drawn point, −1 without
+// any.
+// The coarse line over a run of fine points: a point every s.coarse_spacing_m, the run's ends
+// and every turn of more than kTurn, so that line ends are not cut across.
+std::vector<vtkIdType> coarseRun(const TrackMapScene& s, const std::vector<vtkIdType>& run,
+                                 const std::vector<std::array<double, 2>>& at) {
+  const double kCosTurn = std::cos(20 * M_PI / 180);  // kTurn: 20°
+  std::vector<vtkIdType> coarse;
+  std::size_t kept = 0;
+  for (std::size_t j = 0; j < run.size(); ++j) {
+    bool keep = j == 0 || j + 1 == run.size() ||
+                std::hypot(at[j][0] - at[kept][0], at[j][1] - at[kept][1]) >= s.coarse_spacing_m;
+    if (!keep) {
+      const double ax = at[j][0] - at[j - 1][0], ay = at[j][1] - at[j - 1][1];
+      const double bx = at[j + 1][0] - at[j][0], by = at[j + 1][1] - at[j][1];
+      keep = ax * bx + ay * by < kCosTurn * std::hypot(ax, ay) * std::hypot(bx, by);
+    }
+    if (!keep) continue;
+    coarse.push_back(run[j]);
+    kept = j;
+  }
+  return coarse;
+}
+
+// The positioned samples as polylines thinned for drawing (s.drawn_samples), and the coarse
+// line over a subset of the same points; the ids of the first and last drawn point, −1 without
+// any.
 std::pair<vtkIdType, vtkIdType> thinTrack(TrackMapScene& s, const io::DiveLog& log,
-                                          vtkPoints* points, vtkCellArray* lines) {
+                                          vtkPoints* points, vtkCellArray* lines,
+                                          vtkCellArray* coarse_lines) {
   // A drawn point at most every 1/2000 of the track's extent: a day-long dive has ~10^6
   // samples 0.15 m apart, far more than a screen shows, and each drawn segment costs the GL
   // (software rasterisers bin every one). Run ends are always kept, and a sample without a
-  // position breaks the line instead of joining across the gap.
-  const double spacing_m =
-      std::hypot(s.extent_m[1] - s.extent_m[0], s.extent_m[3] - s.extent_m[2]) / 2000.0;
+  // position breaks the line instead of joining across the gap. The coarse line keeps a point
+  // every 1/400 of the extent: at full extent that is ~3 px, so the track's colours read the
+  // same, for a fifth of the segments.
+  const double diagonal_m =
+      std::hypot(s.extent_m[1] - s.extent_m[0], s.extent_m[3] - s.extent_m[2]);
+  const double spacing_m = diagonal_m / 2000.0;
+  s.coarse_spacing_m = diagonal_m / 400.0;
   s.drawn_samples.clear();
   std::vector<vtkIdType> run;
+  std::vector<std::array<double, 2>> run_at;
   auto flush = [&] {
-    if (run.size() >= 2) lines->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
+    if (run.size() >= 2) {
+      lines->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
+      const std::vector<vtkIdType> coarse = coarseRun(s, run, run_at);
+      coarse_lines->InsertNextCell(static_cast<vtkIdType>(coarse.size()), coarse.data());
+    }
     run.clear();
+    run_at.clear();
   };
   vtkIdType first = -1, last = -1;
-  double kept_e = kNaN, kept_n = kNaN;
   for (std::size_t i = 0; i < log.size(); ++i) {
     const double e = s.sample_east_m[i], n = s.sample_north_m[i];
     if (!std::isfinite(e)) {
@@ -75,12 +111,13 @@ std::pair<vtkIdType, vtkIdType> thinTrack(TrackMapScene& s, const io::DiveLog& l
       continue;
     }
     const bool run_end = i + 1 == log.size() || !std::isfinite(s.sample_east_m[i + 1]);
-    if (!run.empty() && !run_end && std::hypot(e - kept_e, n - kept_n) < spacing_m) continue;
+    if (!run.empty() && !run_end &&
+        std::hypot(e - run_at.back()[0], n - run_at.back()[1]) < spacing_m)
+      continue;
     const vtkIdType id = points->InsertNextPoint(e, n, 0);
     s.drawn_samples.push_back(static_cast<std::uint32_t>(i));
-    kept_e = e;
-    kept_n = n;
     run.push_back(id);
+    run_at.push_back({e, n});
     if (first < 0) first = id;
     last = id;
   }
@@ -153,6 +190,20 @@ double medianNearestDistance_m(const std::vector<MapPoint>& points) {
 }
 
 }  // namespace
+
+void updateTrackDetail(TrackMapScene& s, vtkRenderer* ren, double device_pixel_ratio) {
+  const int* size_px = ren->GetSize();
+  bool coarse = false;
+  if (size_px[1] > 0 && s.coarse_spacing_m > 0) {
+    const double metres_per_px =
+        2 * ren->GetActiveCamera()->GetParallelScale() / size_px[1] * device_pixel_ratio;
+    coarse = s.coarse_spacing_m <= kCoarseMaxGap_px * metres_per_px;
+  }
+  vtkPolyData* wanted = coarse ? s.track_coarse.Get() : s.track.Get();
+  if (s.track_mapper->GetInput() == wanted) return;
+  s.track_mapper->SetInputData(wanted);
+  s.halo_mapper->SetInputData(wanted);
+}
 
 void TrackMapView::addWorldActors() {
   Scene& s = *scene_;
@@ -232,6 +283,7 @@ void TrackMapView::rebuildTrack() {
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToFloat();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
+  auto coarse_lines = vtkSmartPointer<vtkCellArray>::New();
   auto end_points = vtkSmartPointer<vtkPoints>::New();
   auto end_verts = vtkSmartPointer<vtkCellArray>::New();
   auto end_colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
@@ -251,7 +303,7 @@ void TrackMapView::rebuildTrack() {
   }
   if (has_track) {
     projectSamples(s, *log);
-    const auto [first, last] = thinTrack(s, *log, points, lines);
+    const auto [first, last] = thinTrack(s, *log, points, lines, coarse_lines);
     if (first >= 0) {
       const unsigned char start_rgb[3] = {46, 204, 113}, end_rgb[3] = {231, 76, 60};
       double p[3];
@@ -266,6 +318,8 @@ void TrackMapView::rebuildTrack() {
   }
   s.track->SetPoints(points);
   s.track->SetLines(lines);
+  s.track_coarse->SetPoints(points);
+  s.track_coarse->SetLines(coarse_lines);
   s.ends->SetPoints(end_points);
   s.ends->SetVerts(end_verts);
   s.ends->GetPointData()->SetScalars(end_colours);
@@ -286,10 +340,12 @@ void TrackMapView::recolour() {
   if (s.log && s.log->hasPosition()) s.track_values = s.valuesOf(s.channel, &s.track_unit);
   const std::vector<double>& values = s.track_values;
   if (values.empty()) {
-    s.track->GetPointData()->SetScalars(nullptr);
+    for (vtkPolyData* line : {s.track.Get(), s.track_coarse.Get()}) {
+      line->GetPointData()->SetScalars(nullptr);
+      line->Modified();
+    }
     s.track_mapper->ScalarVisibilityOff();
     s.track_actor->GetProperty()->SetColor(kForeground[0], kForeground[1], kForeground[2]);
-    s.track->Modified();
     updateLegend();
     return;
   }
@@ -307,8 +363,10 @@ void TrackMapView::recolour() {
   for (std::size_t k = 0; k < s.drawn_samples.size(); ++k)
     scalars->SetValue(static_cast<vtkIdType>(k),
                       s.track_scale.position(values[s.drawn_samples[k]]));
-  s.track->GetPointData()->SetScalars(scalars);
-  s.track->Modified();
+  for (vtkPolyData* line : {s.track.Get(), s.track_coarse.Get()}) {
+    line->GetPointData()->SetScalars(scalars);
+    line->Modified();
+  }
   s.track_mapper->ScalarVisibilityOn();
   updateLegend();
   if (s.partner && !s.syncing) {

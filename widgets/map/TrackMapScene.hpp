@@ -87,6 +87,9 @@ struct ScreenShape {
   }
 };
 
+/// The coarse track's largest gap on screen between two drawn points (logical px).
+constexpr double kCoarseMaxGap_px = 4;
+
 struct TrackMapScene {
   std::shared_ptr<const io::DiveLog> log;
   LocalProjection projection;
@@ -98,6 +101,10 @@ struct TrackMapScene {
   std::array<double, 4> extent_m{1, 0, 1, 0};
 
   vtkNew<vtkPolyData> track;
+  /// The same points and colours as a coarser line, for views where the fine one's points lie
+  /// closer together than kCoarseMaxGap_px: as readable, for a fraction of the segments.
+  vtkNew<vtkPolyData> track_coarse;
+  double coarse_spacing_m = 0;
   vtkNew<vtkPolyDataMapper> track_mapper;
   vtkNew<vtkActor> track_actor;
   /// A wider neutral line under the track, so both ends of the colour map stand out from
@@ -211,5 +218,9 @@ struct TrackMapScene {
     return (log && log->hasPosition()) || grid || !crossings.empty() || !targets.empty();
   }
 };
+
+/// The track line at the renderer's current zoom: the coarse one while its gaps stay within
+/// kCoarseMaxGap_px, the fine one beyond. Called before each render.
+void updateTrackDetail(TrackMapScene& s, vtkRenderer* ren, double device_pixel_ratio);
 
 }  // namespace auvmag::widgets

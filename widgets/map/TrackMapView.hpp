@@ -62,6 +62,9 @@ class TrackMapView : public VtkOpenGLWidget {
   const ColourScale& crossoverScale() const;
   /// The colour channel's values, one per log sample (empty without).
   const std::vector<double>& colourValues() const;
+  /// The points of the track line the last render drew: a coarse line at overview zoom, the
+  /// fine one (a point every 1/2000 of the extent) zoomed in.
+  std::size_t drawnTrackPoints() const;
   /// "Track: anomaly (nT)", in the user's language.
   QString trackLegendTitle() const;
 

@@ -12,3 +12,8 @@ auvmag_add_test(widgets/map_layers GUI OWN_MAIN
   LIBS auvmag::widgets_map Qt6::Test)
 vtk_module_autoinit(TARGETS test_widgets_map_layers MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+auvmag_add_test(widgets/map_detail GUI OWN_MAIN
+  SOURCES test_map_detail.cpp
+  LIBS auvmag::widgets_map Qt6::Test)
+vtk_module_autoinit(TARGETS test_widgets_map_detail MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)

@@ -186,9 +186,8 @@ BENCHMARK(BM_TimeSeriesFrame)->Arg(1000)->Arg(100)->Arg(10)->Unit(benchmark::kMi
 
 // One map frame after a pan of 2 % of the view, at the whole track (arg 1), 10 x (10) and
 // 100 x (100) zoom, drawn and read back (renderImage(): what a frame costs at most).
-void BM_MapFrame(benchmark::State& state) {
-  if (!frame_window) frame_window = openWindow();
-  auvmag::widgets::TrackMapView* map = frame_window->trackView();
+void mapFrames(benchmark::State& state, MainWindow& window) {
+  auvmag::widgets::TrackMapView* map = window.trackView();
   if (!map->isVisible()) state.SkipWithError("the map is not on screen");
   map->resetCamera();
   vtkCamera* camera = map->renderer()->GetActiveCamera();
@@ -205,9 +204,33 @@ void BM_MapFrame(benchmark::State& state) {
     benchmark::DoNotOptimize(map->renderImage());
   }
   map->resetCamera();
-  state.counters["samples"] = static_cast<double>(frame_window->log()->size());
+  state.counters["samples"] = static_cast<double>(window.log()->size());
+}
+
+void BM_MapFrame(benchmark::State& state) {
+  if (!frame_window) frame_window = openWindow();
+  mapFrames(state, *frame_window);
 }
 BENCHMARK(BM_MapFrame)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
+
+// The same frames over the whole chain's map: the grid under the track, crossovers over it.
+std::unique_ptr<MainWindow> chain_window;
+
+void BM_MapFrameWithGrid(benchmark::State& state) {
+  if (!chain_window) {
+    chain_window = std::make_unique<MainWindow>();
+    chain_window->setInteractive(false);
+    chain_window->resize(1600, 1000);
+    chain_window->show();
+    if (!QTest::qWaitForWindowExposed(chain_window.get())) state.SkipWithError("no window");
+    auvmag::workstation::runScripted(*chain_window, {QString::fromStdString(dayProject().string())},
+                                     QString());
+  }
+  if (!chain_window->trackView()->grid()) state.SkipWithError("the chain made no grid");
+  mapFrames(state, *chain_window);
+  state.counters["rss_MB"] = statusMB("VmRSS");
+}
+BENCHMARK(BM_MapFrameWithGrid)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
@@ -218,6 +241,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   frame_window.reset();  // before the QApplication goes
+  chain_window.reset();
   benchmark::Shutdown();
   return 0;
 }
