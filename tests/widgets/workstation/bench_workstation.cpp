@@ -228,6 +228,13 @@ void BM_MapFrameWithGrid(benchmark::State& state) {
   }
   if (!chain_window->trackView()->grid()) state.SkipWithError("the chain made no grid");
   mapFrames(state, *chain_window);
+  // What the frames drew, to look at: the whole dive (arg 1) or a zoom into it.
+  auvmag::widgets::TrackMapView* map = chain_window->trackView();
+  map->renderer()->GetActiveCamera()->Zoom(static_cast<double>(state.range(0)));
+  map->renderImage().save(QString::fromStdString(
+      (dayProject().parent_path() / ("map_frame_x" + std::to_string(state.range(0)) + ".png"))
+          .string()));
+  map->resetCamera();
   state.counters["rss_MB"] = statusMB("VmRSS");
 }
 BENCHMARK(BM_MapFrameWithGrid)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
