@@ -58,6 +58,10 @@ const ColourScale& TrackMapView::trackScale() const { return scene_->track_scale
 const ColourScale& TrackMapView::gridScale() const { return scene_->grid_scale; }
 const ColourScale& TrackMapView::crossoverScale() const { return scene_->crossover_scale; }
 const std::vector<double>& TrackMapView::colourValues() const { return scene_->track_values; }
+std::size_t TrackMapView::drawnTrackPoints() const {
+  vtkCellArray* lines = scene_->track_mapper->GetInput()->GetLines();
+  return lines ? static_cast<std::size_t>(lines->GetNumberOfConnectivityIds()) : 0;
+}
 ColourStretch TrackMapView::colourStretch() const { return scene_->stretch; }
 bool TrackMapView::hillShading() const { return scene_->hill_shading; }
 
@@ -116,7 +120,7 @@ void TrackMapView::applyLayerStyles() {
   const double dpr = devicePixelRatioF();
   const LayerStyle& track = s.style(MapLayer::Track);
   const LayerStyle& grid = s.style(MapLayer::Grid);
-  const bool grid_shown = grid.visible && !s.grid_cell_values.empty();
+  const bool grid_shown = grid.visible && s.grid_finite_cells > 0;
   for (vtkActor* a : {s.track_actor.Get(), s.halo_actor.Get(), s.ends_actor.Get()}) {
     a->SetVisibility(track.visible);
     a->GetProperty()->SetOpacity(track.opacity);

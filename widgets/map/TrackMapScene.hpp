@@ -9,6 +9,7 @@
 #include <vtkActor2D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkImageData.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -19,6 +20,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
+#include <vtkTexture.h>
 
 #include <QString>
 #include <array>
@@ -85,6 +87,9 @@ struct ScreenShape {
   }
 };
 
+/// The coarse track's largest gap on screen between two drawn points (logical px).
+constexpr double kCoarseMaxGap_px = 4;
+
 struct TrackMapScene {
   std::shared_ptr<const io::DiveLog> log;
   LocalProjection projection;
@@ -96,6 +101,10 @@ struct TrackMapScene {
   std::array<double, 4> extent_m{1, 0, 1, 0};
 
   vtkNew<vtkPolyData> track;
+  /// The same points and colours as a coarser line, for views where the fine one's points lie
+  /// closer together than kCoarseMaxGap_px: as readable, for a fraction of the segments.
+  vtkNew<vtkPolyData> track_coarse;
+  double coarse_spacing_m = 0;
   vtkNew<vtkPolyDataMapper> track_mapper;
   vtkNew<vtkActor> track_actor;
   /// A wider neutral line under the track, so both ends of the colour map stand out from
@@ -146,14 +155,17 @@ struct TrackMapScene {
   QString grid_field, grid_unit;
   std::array<double, 2> grid_range{kNaN, kNaN};
   std::array<double, 4> grid_extent_m{1, 0, 1, 0};
-  vtkNew<vtkPolyData> grid_cells;
+  /// The grid as one RGBA image, a texel per cell (NaN cells transparent), on a mesh of a few
+  /// hundred exactly projected nodes: a frame draws a texture, not a quad per cell.
+  vtkNew<vtkPolyData> grid_mesh;
+  vtkNew<vtkImageData> grid_image;
+  vtkNew<vtkTexture> grid_texture;
   vtkNew<vtkPolyDataMapper> grid_mapper;
   vtkNew<vtkActor> grid_actor;
   ColourScale grid_scale;
   bool hill_shading = false;
-  /// Per drawn cell, its index in grid->values; per grid value, its hill-shade factor.
-  std::vector<std::size_t> grid_cell_values;
-  std::vector<double> grid_shade;
+  std::size_t grid_finite_cells = 0;
+  std::vector<double> grid_shade;  ///< per grid value, its hill-shade factor
 
   std::vector<crossovers::Crossing> crossings;
   QString crossover_field;
@@ -206,5 +218,9 @@ struct TrackMapScene {
     return (log && log->hasPosition()) || grid || !crossings.empty() || !targets.empty();
   }
 };
+
+/// The track line at the renderer's current zoom: the coarse one while its gaps stay within
+/// kCoarseMaxGap_px, the fine one beyond. Called before each render.
+void updateTrackDetail(TrackMapScene& s, vtkRenderer* ren, double device_pixel_ratio);
 
 }  // namespace auvmag::widgets
