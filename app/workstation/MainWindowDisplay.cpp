@@ -164,7 +164,7 @@ void MainWindow::showCalibration() {
     }
   }
   markSideViewsStale();
-  map_->setExtraChannel(QStringLiteral("tmi_cal"), tr("nT"), *cal->tmi_cal_nT);
+  map_->setExtraChannel(QStringLiteral("tmi_cal"), tr("nT"), cal->tmi_cal_nT);
   refillColourCombo();
   preview_timer_->start();
   calibration_view_->parentWidget()->raise();
@@ -217,13 +217,13 @@ void MainWindow::showProcessed() {
   const auto& survey = processed->processed.survey;
   crossover_view_->setResults(processed->crossovers.tables);
   for (const char* f : {"tmi_filt", "anomaly"}) {
-    map_->setExtraChannel(QString::fromLatin1(f), tr("nT"), survey.field(f));
+    map_->setExtraChannel(QString::fromLatin1(f), tr("nT"), Series(processed, &survey.field(f)));
   }
   map_->setColourChannel(QStringLiteral("anomaly"));
   if (const auto* anomaly = processed->crossovers.find("anomaly"))
     map_->setCrossovers(anomaly->result);
   const Series time(dive, &dive->log.time_s);
-  const Series anomaly = std::make_shared<const std::vector<double>>(survey.field("anomaly"));
+  const Series anomaly(processed, &survey.field("anomaly"));
   if (panel_anomaly_ < 0) {
     panel_anomaly_ = series_->addPanel(tr("Anomaly"), tr("nT"));
     series_->setPanelEmptyText(panel_anomaly_,
@@ -258,20 +258,21 @@ void MainWindow::refreshSideViews() {
     const auto cal = document_->calibration();
     const auto processed = document_->processed();
     if (processed) {
-      raw_map_->setExtraChannel(QStringLiteral("anomaly_raw"), tr("nT"), processed->anomaly_raw_nT);
+      raw_map_->setExtraChannel(QStringLiteral("anomaly_raw"), tr("nT"),
+                                Series(processed, &processed->anomaly_raw_nT));
       raw_map_->setColourChannel(QStringLiteral("anomaly_raw"));
       cal_map_->setExtraChannel(QStringLiteral("anomaly"), tr("nT"),
-                                processed->processed.survey.field("anomaly"));
+                                Series(processed, &processed->processed.survey.field("anomaly")));
       cal_map_->setColourChannel(QStringLiteral("anomaly"));
       if (const auto* raw = processed->crossovers.find("tmi_raw"))
         raw_map_->setCrossovers(raw->result);
       if (const auto* anomaly = processed->crossovers.find("anomaly"))
         cal_map_->setCrossovers(anomaly->result);
     } else if (dive && dive->residual_raw_nT) {
-      raw_map_->setExtraChannel(QStringLiteral("residual_raw"), tr("nT"), *dive->residual_raw_nT);
+      raw_map_->setExtraChannel(QStringLiteral("residual_raw"), tr("nT"), dive->residual_raw_nT);
       raw_map_->setColourChannel(QStringLiteral("residual_raw"));
       if (cal && cal->residual_cal_nT) {
-        cal_map_->setExtraChannel(QStringLiteral("residual_cal"), tr("nT"), *cal->residual_cal_nT);
+        cal_map_->setExtraChannel(QStringLiteral("residual_cal"), tr("nT"), cal->residual_cal_nT);
         cal_map_->setColourChannel(QStringLiteral("residual_cal"));
       }
     }

@@ -5,6 +5,7 @@
 #include <QThread>
 #include <exception>
 #ifdef __linux__
+#include <malloc.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -88,6 +89,12 @@ void Job::run() {
     outcome = Outcome::Failed;
     message = tr("unknown error");
   }
+#ifdef __GLIBC__
+  // A step's temporaries (a grid's triangulation alone is hundreds of MB on a day-long dive)
+  // stay in malloc's arenas once freed, resident until a later job happens to reuse them:
+  // hand them back to the system.
+  malloc_trim(0);
+#endif
   QMetaObject::invokeMethod(
       this,
       [this, outcome, message] {

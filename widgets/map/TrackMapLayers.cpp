@@ -57,7 +57,7 @@ const MapLegend& TrackMapView::legend() const { return *scene_->legend; }
 const ColourScale& TrackMapView::trackScale() const { return scene_->track_scale; }
 const ColourScale& TrackMapView::gridScale() const { return scene_->grid_scale; }
 const ColourScale& TrackMapView::crossoverScale() const { return scene_->crossover_scale; }
-const std::vector<double>& TrackMapView::colourValues() const { return scene_->track_values; }
+const std::vector<double>& TrackMapView::colourValues() const { return scene_->trackValues(); }
 std::size_t TrackMapView::drawnTrackPoints() const {
   vtkCellArray* lines = scene_->track_mapper->GetInput()->GetLines();
   return lines ? static_cast<std::size_t>(lines->GetNumberOfConnectivityIds()) : 0;
@@ -205,11 +205,11 @@ QString TrackMapView::valueReadout(double east_m, double north_m) const {
     if (std::isfinite(v)) parts << tr("grid %1").arg(valueText(v, s.grid_unit));
   }
   const int* size_px = renderer()->GetSize();
-  if (!s.track_values.empty() && s.style(MapLayer::Track).visible && size_px[1] > 0) {
+  if (!s.trackValues().empty() && s.style(MapLayer::Track).visible && size_px[1] > 0) {
     const double metres_per_px =
         2 * renderer()->GetActiveCamera()->GetParallelScale() / size_px[1] * devicePixelRatioF();
     double best = std::pow(10 * metres_per_px, 2);
-    std::size_t nearest = s.track_values.size();
+    std::size_t nearest = s.trackValues().size();
     for (std::uint32_t i : s.drawn_samples) {
       const double d =
           std::pow(s.sample_east_m[i] - east_m, 2) + std::pow(s.sample_north_m[i] - north_m, 2);
@@ -218,10 +218,10 @@ QString TrackMapView::valueReadout(double east_m, double north_m) const {
         nearest = i;
       }
     }
-    if (nearest < s.track_values.size() && std::isfinite(s.track_values[nearest]))
+    if (nearest < s.trackValues().size() && std::isfinite(s.trackValues()[nearest]))
       parts << tr("track %1 %2")
                    .arg(channelDisplayName(s.channel),
-                        valueText(s.track_values[nearest], s.track_unit));
+                        valueText(s.trackValues()[nearest], s.track_unit));
   }
   return parts.join(QStringLiteral("  ·  "));
 }

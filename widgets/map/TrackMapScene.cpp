@@ -335,10 +335,10 @@ void TrackMapView::recolour() {
   Scene& s = *scene_;
   s.range = {kNaN, kNaN};
   s.track_scale = {};
-  s.track_values.clear();
+  s.track_values.reset();
   s.track_unit.clear();
   if (s.log && s.log->hasPosition()) s.track_values = s.valuesOf(s.channel, &s.track_unit);
-  const std::vector<double>& values = s.track_values;
+  const std::vector<double>& values = s.trackValues();
   if (values.empty()) {
     for (vtkPolyData* line : {s.track.Get(), s.track_coarse.Get()}) {
       line->GetPointData()->SetScalars(nullptr);
@@ -351,7 +351,7 @@ void TrackMapView::recolour() {
   }
   std::vector<double> shared;
   if (s.partner) {
-    shared = s.partner->scene_->track_values;
+    shared = s.partner->scene_->trackValues();
     shared.insert(shared.end(), values.begin(), values.end());
   }
   s.track_scale = ColourScale::fromValues(s.partner ? shared : values, s.saturation_low_pct,

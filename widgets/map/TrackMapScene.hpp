@@ -115,7 +115,13 @@ struct TrackMapScene {
   /// stretching, the tables only hold the palettes.
   vtkSmartPointer<vtkLookupTable> lut = makeViridis();
   ColourScale track_scale;
-  std::vector<double> track_values;  ///< the colour channel, one value per sample
+  /// The colour channel, one value per sample: shared with whoever gave it, as extra channels
+  /// of a day-long dive are 6 MB each and the document holds them already.
+  std::shared_ptr<const std::vector<double>> track_values;
+  const std::vector<double>& trackValues() const {
+    static const std::vector<double> none;
+    return track_values ? *track_values : none;
+  }
   QString track_unit;
 
   vtkNew<vtkPolyData> ends;  ///< start (green) and end (red) markers
@@ -141,7 +147,7 @@ struct TrackMapScene {
 
   struct ExtraChannel {
     QString name, unit;
-    std::vector<double> values;
+    std::shared_ptr<const std::vector<double>> values;
   };
   std::vector<ExtraChannel> extras;
   double saturation_low_pct = 2, saturation_high_pct = 98;
@@ -200,19 +206,19 @@ struct TrackMapScene {
   bool painting = false;
 
   /// Values of the named channel, extra channels first (empty if none has it).
-  std::vector<double> valuesOf(const QString& name, QString* unit) const {
+  std::shared_ptr<const std::vector<double>> valuesOf(const QString& name, QString* unit) const {
     for (const ExtraChannel& e : extras)
       if (e.name == name) {
         if (unit) *unit = e.unit;
         return e.values;
       }
-    if (!log) return {};
+    if (!log) return nullptr;
     for (const ChannelInfo& c : channels)
       if (QString::fromStdString(c.name) == name) {
         if (unit) *unit = QString::fromStdString(c.unit);
-        return channelValues(*log, c.name);
+        return std::make_shared<const std::vector<double>>(channelValues(*log, c.name));
       }
-    return {};
+    return nullptr;
   }
   bool hasContent() const {
     return (log && log->hasPosition()) || grid || !crossings.empty() || !targets.empty();

@@ -112,11 +112,17 @@ QStringList TrackMapView::availableChannels() const {
 
 void TrackMapView::setExtraChannel(const QString& name, const QString& unit,
                                    std::vector<double> values_per_sample) {
+  setExtraChannel(name, unit,
+                  std::make_shared<const std::vector<double>>(std::move(values_per_sample)));
+}
+
+void TrackMapView::setExtraChannel(const QString& name, const QString& unit,
+                                   std::shared_ptr<const std::vector<double>> values_per_sample) {
   Scene& s = *scene_;
-  if (!s.log || values_per_sample.size() != s.log->size())
-    throw Error("extra channel '" + name.toStdString() + "' has " +
-                std::to_string(values_per_sample.size()) + " values for a log of " +
-                std::to_string(s.log ? s.log->size() : 0) + " samples");
+  const std::size_t n = values_per_sample ? values_per_sample->size() : 0;
+  if (!s.log || n != s.log->size())
+    throw Error("extra channel '" + name.toStdString() + "' has " + std::to_string(n) +
+                " values for a log of " + std::to_string(s.log ? s.log->size() : 0) + " samples");
   auto same = [&](const Scene::ExtraChannel& e) { return e.name == name; };
   s.extras.erase(std::remove_if(s.extras.begin(), s.extras.end(), same), s.extras.end());
   s.extras.push_back({name, unit, std::move(values_per_sample)});

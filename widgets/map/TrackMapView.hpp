@@ -74,6 +74,9 @@ class TrackMapView : public VtkOpenGLWidget {
   /// there is a log and values_per_sample has log()->size() values.
   void setExtraChannel(const QString& name, const QString& unit,
                        std::vector<double> values_per_sample);
+  /// The same, sharing values the caller keeps (no copy of a day-long dive's channel).
+  void setExtraChannel(const QString& name, const QString& unit,
+                       std::shared_ptr<const std::vector<double>> values_per_sample);
   void removeExtraChannels();
 
   /// Percentiles (0 … 100) of the values at which the track's and the grid's colour maps

@@ -301,8 +301,17 @@ TEST_CASE("Saturation percentiles clip the track's and the grid's colour ranges"
   CHECK(view.colourRange()[0] == Approx(0.02 * (n - 1)).epsilon(1e-12));
   CHECK_THROWS_AS(view.setSaturationPercentiles(60, 40), std::invalid_argument);
 
+  // A shared channel colours the track from the caller's values, not from a copy of them.
+  const auto shared = std::make_shared<const std::vector<double>>(ramp);
+  view.setExtraChannel(QStringLiteral("tmi_cal"), QStringLiteral("nT"), shared);
+  CHECK(view.colourValues().data() == shared->data());
+  CHECK(view.colourRange()[1] == Approx(0.98 * (n - 1)).epsilon(1e-12));
+
   // A wrong-length channel is refused; a new log removes the extra channels.
   CHECK_THROWS_AS(view.setExtraChannel(QStringLiteral("bad"), QStringLiteral("nT"), {1.0, 2.0}),
+                  auvmag::Error);
+  CHECK_THROWS_AS(view.setExtraChannel(QStringLiteral("bad"), QStringLiteral("nT"),
+                                       std::shared_ptr<const std::vector<double>>()),
                   auvmag::Error);
   QSignalSpy changed(&view, &TrackMapView::colourChannelChanged);
   view.setLog(lawnmowerLog());
