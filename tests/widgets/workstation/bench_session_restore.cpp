@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "MainWindow.hpp"
+#include "ScriptedRun.hpp"
 #include "calibration/fom_detect.hpp"
 #include "io/dive_log.hpp"
 #include "map/TrackMapView.hpp"
@@ -27,16 +28,6 @@ namespace fs = std::filesystem;
 using auvmag::workstation::MainWindow;
 
 namespace {
-
-// kB → MB from /proc/self/status ("VmRSS", "VmHWM").
-double statusMB(const char* key) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind(key, 0) == 0) return std::stod(line.substr(line.find(':') + 1)) / 1024.0;
-  }
-  return 0;
-}
 
 // The project over the day-long dive, its first detected manoeuvre as the FoM, run once.
 const fs::path& dayProject() {
@@ -97,8 +88,8 @@ void BM_ReopenDayProject(benchmark::State& state) {
     state.SetIterationTime(seconds);
     state.counters["log_loaded_s"] = load_s;
     state.counters["products_back_s"] = seconds - load_s;
-    state.counters["rss_MB"] = statusMB("VmRSS");
-    state.counters["peak_MB"] = statusMB("VmHWM");
+    state.counters["rss_MB"] = auvmag::workstation::processMemoryMB("VmRSS");
+    state.counters["peak_MB"] = auvmag::workstation::processMemoryMB("VmHWM");
     state.counters["samples"] = window->document()->processed()->processed.survey.size();
   }
 }

@@ -47,8 +47,6 @@ const std::string& dayLog() {
   return path;
 }
 
-double statusMB(const char* key) { return processMemoryMB(key); }
-
 // Seconds `auvmag ARGS` takes, or -1 when it fails.
 double cliSeconds(const QStringList& arguments) {
   QElapsedTimer clock;
@@ -75,7 +73,7 @@ std::unique_ptr<MainWindow> openWindow(double* seconds = nullptr, double* empty_
     throw std::runtime_error("the workstation window was never exposed: nothing to measure");
   }
   drawAll(*window);
-  if (empty_MB) *empty_MB = statusMB("VmRSS");
+  if (empty_MB) *empty_MB = processMemoryMB("VmRSS");
   QSignalSpy loaded(window.get(), &MainWindow::logLoaded);
   QElapsedTimer clock;
   clock.start();
@@ -127,7 +125,7 @@ BENCHMARK(BM_ChainAndGrid)->UseManualTime()->Unit(benchmark::kMillisecond)->Iter
 
 void BM_OpenAndDraw(benchmark::State& state) {
   dayLog();
-  state.counters["base_MB"] = statusMB("VmRSS");
+  state.counters["base_MB"] = processMemoryMB("VmRSS");
   double samples = 0, total_s = 0;
   bool first = true;
   for (auto _ : state) {
@@ -138,9 +136,9 @@ void BM_OpenAndDraw(benchmark::State& state) {
     samples = static_cast<double>(window->log()->size());
     if (first) {  // the process has held one dive only: what a user's session costs
       state.counters["empty_window_MB"] = empty_MB;
-      state.counters["rss_MB"] = statusMB("VmRSS");
-      state.counters["dive_MB"] = statusMB("VmRSS") - empty_MB;
-      state.counters["peak_MB"] = statusMB("VmHWM");
+      state.counters["rss_MB"] = processMemoryMB("VmRSS");
+      state.counters["dive_MB"] = processMemoryMB("VmRSS") - empty_MB;
+      state.counters["peak_MB"] = processMemoryMB("VmHWM");
       first = false;
     }
   }
@@ -235,7 +233,7 @@ void BM_MapFrameWithGrid(benchmark::State& state) {
       (dayProject().parent_path() / ("map_frame_x" + std::to_string(state.range(0)) + ".png"))
           .string()));
   map->resetCamera();
-  state.counters["rss_MB"] = statusMB("VmRSS");
+  state.counters["rss_MB"] = processMemoryMB("VmRSS");
 }
 BENCHMARK(BM_MapFrameWithGrid)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
 
