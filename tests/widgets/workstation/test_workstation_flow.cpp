@@ -32,6 +32,7 @@
 #include <QTest>
 #include <QTimer>
 #include <QUndoStack>
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -43,6 +44,7 @@
 #include "calibration/FomListWidget.hpp"
 #include "crossovers/CrossoverReviewWidget.hpp"
 #include "export/geotiff.hpp"
+#include "map/MapLegend.hpp"
 #include "map/TrackMapView.hpp"
 #include "plots/TimeSeriesView.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
@@ -314,10 +316,34 @@ TEST_CASE("From a raw dive to a calibrated anomaly map and a GeoTIFF, without th
 
   // The raw and calibrated maps side by side, linked, and the 3D view.
   window.mapTabs()->setCurrentIndex(1);
-  window.rawMap()->resetCamera();
+  QApplication::processEvents();
   saveScreenshot(&window, QStringLiteral("workstation_compare.png"));
   CHECK(window.rawMap()->renderer()->GetActiveCamera() ==
         window.calibratedMap()->renderer()->GetActiveCamera());
+  // The whole track inside both panes' data areas, left of the calibrated pane's legend, also
+  // after the window is resized (which refits the shared camera).
+  window.resize(window.width() - 160, window.height());
+  QApplication::processEvents();
+  for (const auvmag::widgets::TrackMapView* pane : {window.rawMap(), window.calibratedMap()}) {
+    INFO(pane->objectName().toStdString());
+    const auto& log = *doc.log();
+    double west = HUGE_VAL, east = -HUGE_VAL, south = HUGE_VAL, north = -HUGE_VAL;
+    for (std::size_t i = 0; i < log.size(); ++i) {
+      const auto p = pane->projection().toLocal(log.lat_deg[i], log.lon_deg[i]);
+      west = std::min(west, p.east_m);
+      east = std::max(east, p.east_m);
+      south = std::min(south, p.north_m);
+      north = std::max(north, p.north_m);
+    }
+    const double right_px =
+        pane->legend().isVisible() ? pane->legend().geometry().left() : pane->width();
+    const auto top_left = pane->mapPointAt(QPointF(0, 0));
+    const auto bottom_right = pane->mapPointAt(QPointF(right_px, pane->height()));
+    CHECK(top_left.east_m < west);
+    CHECK(bottom_right.east_m > east);
+    CHECK(bottom_right.north_m < south);
+    CHECK(top_left.north_m > north);
+  }
   window.mapTabs()->setCurrentIndex(2);
   saveScreenshot(&window, QStringLiteral("workstation_3d.png"));
   const fs::path png = sim.dir / "view.png";
