@@ -24,6 +24,9 @@ struct ProcessOutcome {
   processing::ProcessResult processed;  ///< processed.csv and what was done
   /// tmi_raw − igrf_f levelled by profile as `anomaly` is (NaN off profile).
   std::vector<double> anomaly_raw_nT;
+  /// tmi_cal after cleaning (spikes interpolated or NaN, masks NaN), before the low-pass: the
+  /// "after" of the workstation's before/after view.
+  std::vector<double> cleaned_nT;
   /// The base-station records used; empty (no time_s) without settings.base_station.
   processing::BaseStationSeries base_station;
 };

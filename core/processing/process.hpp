@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "calibration/params_json.hpp"
+#include "cleaning/cleaning.hpp"
 #include "common/progress.hpp"
 #include "io/dive_log.hpp"
 #include "processing/butterworth.hpp"
@@ -25,6 +26,8 @@ struct ProcessOptions {
   bool detect_profiles = false;
   /// Base-station records for the external-field correction; empty = none.
   const BaseStationSeries* base_station = nullptr;
+  /// Spikes, masks and lag (project.json "cleaning"); empty = the record as read.
+  cleaning::CleaningSettings cleaning;
 };
 
 struct ProcessReport {
@@ -33,6 +36,8 @@ struct ProcessReport {
   std::size_t samples_on_profiles = 0;
   bool profiles_from_log = false;
   FilterReport filter;
+  /// What cleaning flagged; its flag is also the survey's flag column.
+  cleaning::CleaningReport cleaning;
   /// Wall time per stage, in order ("calibrate", "igrf", "filter", "profiles", "level").
   std::vector<std::pair<std::string, double>> stage_s;
   std::vector<std::string> warnings;

@@ -20,6 +20,9 @@ struct ProcessedSurvey {
   /// then any extra), each size() long, in nT; NaN = empty cell.
   std::vector<std::string> field_names;
   std::vector<std::vector<double>> fields;
+  /// Per sample, cleaning::SampleFlag bits (the `flag` column); empty = every sample clean
+  /// (a processed.csv written before cleaning existed).
+  std::vector<std::uint8_t> flag;
 
   std::size_t size() const { return time_s.size(); }
   /// The named field; throws Error naming the fields there are when it is absent.
