@@ -12,3 +12,4 @@ add_test(NAME processing/cli_process
           -DIAGA=${AUVMAG_TEST_DATA_DIR}/processing/base_linear.iaga
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_process.cmake)
 set_tests_properties(processing/cli_process PROPERTIES TIMEOUT 300)
+auvmag_add_test(processing/level_pins SOURCES test_level_pins.cpp LIBS auvmag::core)
