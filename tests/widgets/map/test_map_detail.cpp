@@ -22,6 +22,7 @@
 #include "geodesy/local_projection.hpp"
 #include "gridding/utm.hpp"
 #include "map/TrackMapView.hpp"
+#include "widgets/utm_test_grid.hpp"
 
 using auvmag::widgets::MapLayer;
 using auvmag::widgets::TrackMapView;
@@ -157,17 +158,8 @@ TEST_CASE("Overview draws a coarse track, zoomed in the fine one, both in the tr
 
 TEST_CASE("A grid of two million cells is one texture: cell colours exact, NaN cells clear") {
   constexpr int kCols = 1600, kRows = 1250;
-  auto grid = std::make_shared<auvmag::gridding::Grid>();
+  auto grid = auvmag::testing::utmGridFrom(kLat0_deg, kLon0_deg, 1, kCols, kRows, true);
   const auto zone = auvmag::gridding::utmZoneAt(kLat0_deg, kLon0_deg);
-  double e0, n0;
-  auvmag::gridding::toUtm(zone, kLat0_deg, kLon0_deg, e0, n0);
-  grid->utm_zone = zone.zone;
-  grid->northern = zone.northern;
-  grid->cell_m = 1;
-  grid->cols = kCols;
-  grid->rows = kRows;
-  grid->west_m = std::round(e0);
-  grid->north_m = std::round(n0) + kRows;
   auto value = [](int c, int r) { return std::sin(0.37 * c) * 50 + std::cos(0.23 * r) * 30; };
   // A NaN block of 9 × 9 cells near the centre.
   auto isNaN = [](int c, int r) { return std::abs(c - 805) < 5 && std::abs(r - 625) < 5; };

@@ -28,6 +28,7 @@
 #include "map/TrackMapView.hpp"
 #include "map/TrackView3D.hpp"
 #include "test_output.hpp"
+#include "widgets/utm_test_grid.hpp"
 
 using auvmag::widgets::ColourScale;
 using auvmag::widgets::ColourStretch;
@@ -194,17 +195,7 @@ TEST_CASE("Each coloured layer has a legend beside the data, with round ticks, n
                        ramp(log->size(), 0.37, -60));
   REQUIRE(view.setColourChannel(QStringLiteral("anomaly")));
   view.setCrossovers(crossings({{60, 20, -3.3}, {150, 60, 1.2}, {240, 100, 4.9}}));
-  auto grid = std::make_shared<auvmag::gridding::Grid>();
-  const auto zone = auvmag::gridding::utmZoneAt(kLat0_deg, kLon0_deg);
-  double e0, n0;
-  auvmag::gridding::toUtm(zone, kLat0_deg, kLon0_deg, e0, n0);
-  grid->utm_zone = zone.zone;
-  grid->northern = zone.northern;
-  grid->cell_m = 10;
-  grid->cols = 30;
-  grid->rows = 20;
-  grid->west_m = e0;
-  grid->north_m = n0 + 200;
+  auto grid = auvmag::testing::utmGridFrom(kLat0_deg, kLon0_deg, 10, 30, 20);
   for (int r = 0; r < grid->rows; ++r)
     for (int c = 0; c < grid->cols; ++c) grid->values.push_back(3.1 * c - 2.3 * r + 0.01 * c * r);
   view.setGrid(grid, QStringLiteral("anomaly"), QStringLiteral("nT"));
@@ -351,17 +342,8 @@ TEST_CASE("Hill-shading lights the slopes facing the sun, and the cursor reads t
   flat[3] = std::nan("");
   for (double s : auvmag::display::hillShade(flat, cols, rows)) CHECK(s == 1.0);
 
-  auto grid = std::make_shared<auvmag::gridding::Grid>();
+  auto grid = auvmag::testing::utmGridFrom(kLat0_deg, kLon0_deg, 20, cols, rows);
   const auto zone = auvmag::gridding::utmZoneAt(kLat0_deg, kLon0_deg);
-  double e0, n0;
-  auvmag::gridding::toUtm(zone, kLat0_deg, kLon0_deg, e0, n0);
-  grid->utm_zone = zone.zone;
-  grid->northern = zone.northern;
-  grid->cell_m = 20;
-  grid->cols = cols;
-  grid->rows = rows;
-  grid->west_m = e0;
-  grid->north_m = n0 + rows * 20.0;
   grid->values = ridge;
   TrackMapView view;
   view.setGrid(grid, QStringLiteral("anomaly"), QStringLiteral("nT"));

@@ -18,11 +18,11 @@
 #include "Language.hpp"
 #include "MainWindow.hpp"
 #include "geodesy/local_projection.hpp"
-#include "gridding/utm.hpp"
 #include "map/MapLegend.hpp"
 #include "map/TrackMapView.hpp"
 #include "map/TrackView3D.hpp"
 #include "test_output.hpp"
+#include "widgets/utm_test_grid.hpp"
 #include "workstation_testing.hpp"
 
 using auvmag::widgets::MapLegend;
@@ -61,17 +61,7 @@ std::shared_ptr<auvmag::io::DiveLog> survey() {
 }
 
 std::shared_ptr<auvmag::gridding::Grid> grid() {
-  auto g = std::make_shared<auvmag::gridding::Grid>();
-  const auto zone = auvmag::gridding::utmZoneAt(kLat0_deg, kLon0_deg);
-  double e0, n0;
-  auvmag::gridding::toUtm(zone, kLat0_deg, kLon0_deg, e0, n0);
-  g->utm_zone = zone.zone;
-  g->northern = zone.northern;
-  g->cell_m = 10;
-  g->cols = 60;
-  g->rows = 56;
-  g->west_m = e0;
-  g->north_m = n0 + 560;
+  auto g = auvmag::testing::utmGridFrom(kLat0_deg, kLon0_deg, 10, 60, 56);
   for (int r = 0; r < g->rows; ++r)
     for (int c = 0; c < g->cols; ++c) g->values.push_back(-117 + 6.06 * c + 40 * std::sin(r / 7.0));
   return g;
