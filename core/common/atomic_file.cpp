@@ -45,7 +45,31 @@ pid_t leadingPid(const std::string& text) {
   return i == 0 ? 0 : static_cast<pid_t>(pid);
 }
 
+struct DescriptorCloser {
+  int fd;
+  ~DescriptorCloser() { close(fd); }
+};
+
 bool processRuns(pid_t pid) { return kill(pid, 0) == 0 || errno != ESRCH; }
+
+// The data on the disk before the file gets its name, so that after a power cut the name
+// never points at a file the journal has but whose blocks were still in the page cache.
+void syncData(int fd, const std::string& path) {
+  while (fdatasync(fd) != 0) {
+    if (errno == EINTR) continue;
+    // Pipes, /dev/null and some network file systems cannot sync: nothing more to do there.
+    if (errno == EINVAL || errno == EROFS) return;
+    throw Error("cannot write " + path + ": " + std::strerror(errno));
+  }
+}
+
+// The new name itself made durable; best effort, as not every file system syncs folders.
+void syncFolder(const fs::path& target) {
+  const int fd = open(folderOf(target).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  fsync(fd);
+  close(fd);
+}
 
 void writeNamed(const fs::path& target, const std::string& path,
                 const std::function<void(std::ostream&)>& write) {
@@ -58,9 +82,14 @@ void writeNamed(const fs::path& target, const std::string& path,
       out.flush();
       if (!out) throw Error("cannot write " + path + ": write failed (disk full?)");
     }
+    const int fd = open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw Error("cannot write " + path + ": " + std::strerror(errno));
+    const DescriptorCloser closer{fd};
+    syncData(fd, path);
     std::error_code ec;
     fs::rename(tmp, target, ec);
     if (ec) throw Error("cannot write " + path + ": " + ec.message());
+    syncFolder(target);
   } catch (...) {
     std::error_code ignored;
     fs::remove(tmp, ignored);
@@ -126,16 +155,15 @@ bool writeUnnamed(const fs::path& target, const std::string& path,
   const int fd = open(folderOf(target).c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
   if (fd < 0) return false;
   // Closing the descriptor is all the clean-up an unnamed file needs, on any exit.
-  struct Closer {
-    int fd;
-    ~Closer() { close(fd); }
-  } closer{fd};
+  const DescriptorCloser closer{fd};
   DescriptorBuffer buffer(fd);
   std::ostream out(&buffer);
   write(out);
   out.flush();
   if (!out) throw Error("cannot write " + path + ": write failed (disk full?)");
+  syncData(fd, path);
   linkOver(fd, target, path);
+  syncFolder(target);
   return true;
 }
 #endif

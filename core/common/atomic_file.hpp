@@ -4,7 +4,8 @@
 // a cancel or a crash never leaves half a file behind. On Linux the temporary file has no name
 // (O_TMPFILE) until it is complete, so even kill -9 leaves nothing; where it must have one
 // (other systems, GDAL's drivers), the next write of the same file removes what a killed
-// writer left.
+// writer left. The data is synced to the disk before the file gets its name and the folder after,
+// so a power cut leaves the old file or the new one, never an empty or a torn one.
 
 #include <functional>
 #include <ostream>
