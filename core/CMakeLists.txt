@@ -44,6 +44,7 @@ add_subdirectory(simulation)
 
 add_subdirectory(processing)
 add_subdirectory(crossovers)
+add_subdirectory(levelling)
 add_subdirectory(gridding)
 add_subdirectory(export)
 add_subdirectory(continuation)
@@ -55,5 +56,5 @@ add_library(auvmag_core INTERFACE)
 add_library(auvmag::core ALIAS auvmag_core)
 target_link_libraries(auvmag_core INTERFACE
   auvmag_common auvmag_io auvmag_geomag auvmag_geodesy auvmag_display auvmag_calibration
-  auvmag_simulation auvmag_processing auvmag_crossovers auvmag_gridding auvmag_export
+  auvmag_simulation auvmag_processing auvmag_crossovers auvmag_levelling auvmag_gridding auvmag_export
   auvmag_continuation auvmag_pipeline auvmag_project auvmag_report)

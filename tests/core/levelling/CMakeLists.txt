@@ -1,0 +1,4 @@
+auvmag_add_test(levelling/levelling SOURCES test_levelling.cpp level_survey.hpp LIBS auvmag::core)
+auvmag_add_test(levelling/x2sys_solve SOURCES test_vs_x2sys.cpp level_survey.hpp
+  LIBS auvmag::core)
+auvmag_add_test(levelling/warnings SOURCES test_warnings.cpp LIBS auvmag::core)
