@@ -10,6 +10,7 @@ add_executable(auvmag
   verb_process.cpp
   verb_continue.cpp
   verb_crossovers.cpp
+  verb_level.cpp
   verb_fom.cpp
   verb_grid.cpp
   verb_run.cpp

@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
       auvmag::cli::addProcessVerb);
   add("crossovers", "Crossover differences of a field between profiles and their statistics",
       auvmag::cli::addCrossoversVerb);
+  add("level", "Tie-line levelling from the crossovers: anomaly_lev and per-profile corrections",
+      auvmag::cli::addLevelVerb);
   add("grid", "Grids a field of processed.csv to a GeoTIFF (and a GeoPackage of the tracks)",
       auvmag::cli::addGridVerb);
   add("continue", "Upward continuation of a GeoTIFF grid by a height (FFT)",

@@ -1,4 +1,5 @@
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <optional>
@@ -20,11 +21,26 @@ struct SimulateArgs {
   std::string out;
   std::optional<int> lines, tie_lines;
   std::optional<double> line_length_m, line_spacing_m;
+  std::optional<double> altitude_m, wreck_nT;
   std::optional<double> lat_deg, lon_deg;
   std::string start;
   bool f_ref = false;
   bool no_attitude = false;
 };
+
+// The wreck's moment scaled so that the peak of a dipole below the line, 2·(µ0/4π)·m/d³ at
+// the distance d = altitude + burial, is `peak_nT` (the Sentry-like case: 1,600 nT at
+// 60 m).
+void scaleWreck(simulation::SimulationConfig& config, double peak_nT) {
+  for (simulation::PointSource& s : config.sources) {
+    if (s.name != "wreck") continue;
+    const double d_m = config.survey.altitude_m + s.burial_m;
+    const double moment_Am2 = std::hypot(s.induced_Am2, s.remanent_ned_Am2.norm());
+    const double wanted_Am2 = peak_nT * d_m * d_m * d_m / 200.0;  // µ0/4π = 1e-7, T → nT
+    s.induced_Am2 *= wanted_Am2 / moment_Am2;
+    s.remanent_ned_Am2 *= wanted_Am2 / moment_Am2;
+  }
+}
 
 }  // namespace
 
@@ -44,6 +60,13 @@ Runner addSimulateVerb(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::Range(1.0, 1e5));
   app.add_option("--tie-lines", args->tie_lines, "Number of tie lines across the survey lines")
       ->check(CLI::Range(0, 100000));
+  app.add_option("--altitude", args->altitude_m,
+                 "Altitude above the seabed on lines, ties and turns, metres (default 3; the "
+                 "seabed is lowered by the difference)")
+      ->check(CLI::Range(0.5, 1000.0));
+  app.add_option("--wreck-nT", args->wreck_nT,
+                 "Peak of the wreck's anomaly at the survey altitude, nT (its moment scaled)")
+      ->check(CLI::Range(0.1, 1e6));
   app.add_option("--lat", args->lat_deg, "Latitude of the start point, degrees (default 43.05)")
       ->check(CLI::Range(-85.0, 85.0));
   app.add_option("--lon", args->lon_deg, "Longitude of the start point, degrees (default 5.95)")
@@ -70,6 +93,12 @@ Runner addSimulateVerb(CLI::App& app, const GlobalOptions& global) {
     if (args->tie_lines) config.survey.tie_lines = *args->tie_lines;
     if (args->line_length_m) config.survey.line_length_m = *args->line_length_m;
     if (args->line_spacing_m) config.survey.line_spacing_m = *args->line_spacing_m;
+    if (args->altitude_m) {
+      // The seabed lowered with it, so the vehicle keeps its depth instead of surfacing.
+      config.seabed.base_depth_m += *args->altitude_m - config.survey.altitude_m;
+      config.survey.altitude_m = *args->altitude_m;
+    }
+    if (args->wreck_nT) scaleWreck(config, *args->wreck_nT);
     if (args->lat_deg) config.origin_lat_deg = *args->lat_deg;
     if (args->lon_deg) config.origin_lon_deg = *args->lon_deg;
     if (!args->start.empty()) config.start_s = *parseIsoTime(args->start);

@@ -23,6 +23,7 @@ Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global);
 Runner addProcessVerb(CLI::App& app, const GlobalOptions& global);
 Runner addContinueVerb(CLI::App& app, const GlobalOptions& global);
 Runner addCrossoversVerb(CLI::App& app, const GlobalOptions& global);
+Runner addLevelVerb(CLI::App& app, const GlobalOptions& global);
 /// `fom` with its sub-verb `detect`.
 Runner addFomVerb(CLI::App& app, const GlobalOptions& global);
 Runner addGridVerb(CLI::App& app, const GlobalOptions& global);

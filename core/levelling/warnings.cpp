@@ -17,7 +17,8 @@ const CrossoverSummary* find(const std::vector<CrossoverSummary>& all, const std
 }
 
 bool worse(const CrossoverSummary& after, const CrossoverSummary& before) {
-  return after.std_nT > kWorseStdRatio * before.std_nT;
+  return after.std_nT > kWorseStdRatio * before.std_nT &&
+         after.std_nT - before.std_nT > kWorseStdMargin_nT;
 }
 
 std::string raised(const std::string& step, const CrossoverSummary& before,

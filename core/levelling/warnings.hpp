@@ -11,9 +11,11 @@
 
 namespace auvmag::levelling {
 
-/// A step is worse when its crossover STD exceeds the STD before it by this factor: below it,
-/// the difference is within what the STD of a few hundred crossings varies by.
-inline constexpr double kWorseStdRatio = 1.05;
+/// A step is worse when its crossover STD exceeds the STD before it by this factor and by this
+/// many nT: a rise within the magnetometer's noise floor (1–1.5 nT for the simulated
+/// vehicles) bands no map, and the STD of a few dozen crossings varies by that much.
+inline constexpr double kWorseStdRatio = 1.5;
+inline constexpr double kWorseStdMargin_nT = 1.0;
 
 /// One warning per step that raised the STD: the per-profile median (`anomaly` against
 /// `tmi_filt`) and the tie-line levelling (`anomaly_lev` against `residual`, else

@@ -5,4 +5,5 @@ auvmag_core_library(pipeline
     process.cpp process.hpp
     crossovers.cpp crossovers.hpp
     grid.cpp grid.hpp
-  PUBLIC_LIBS auvmag_calibration auvmag_processing auvmag_crossovers auvmag_gridding)
+    level.cpp level.hpp
+  PUBLIC_LIBS auvmag_calibration auvmag_processing auvmag_crossovers auvmag_levelling auvmag_gridding)

@@ -9,6 +9,7 @@
 #include "calibration/fom.hpp"
 #include "calibration/multi_fom.hpp"
 #include "gridding/interpolate.hpp"
+#include "levelling/levelling.hpp"
 #include "processing/process.hpp"
 
 namespace auvmag::pipeline {
@@ -37,6 +38,13 @@ struct ProcessSettings {
 struct CrossoverSettings {
   /// One table per field (the paper's Table 2 is raw / calibrated / filtered).
   std::vector<std::string> fields{"tmi_raw", "tmi_cal", "tmi_filt", "anomaly"};
+};
+
+/// project.json "levelling"; `auvmag level`. Absent from project.json = no levelling: no
+/// anomaly_lev column, no corrections product.
+struct LevellingSettings {
+  bool enabled = false;
+  levelling::LevelOptions options;
 };
 
 /// project.json "grid"; `auvmag grid`.

@@ -273,9 +273,9 @@ void readGrid(const Reader& r, const json& j, Project& p) {
 
 void readOutputs(const Reader& r, const json& j, const fs::path& base, Project& p) {
   const json& out = section(j, "outputs");
-  r.onlyKeys(
-      out, "outputs",
-      {"dir", "params", "processed", "crossovers", "crossovers_summary", "grid", "geopackage"});
+  r.onlyKeys(out, "outputs",
+             {"dir", "params", "processed", "crossovers", "crossovers_summary", "grid",
+              "geopackage", "corrections"});
   p.outputs.dir = resolve(base, r.string(out, "outputs", "dir", "out"));
   const fs::path dir(p.outputs.dir);
   const Project::Outputs standard = standardOutputs("");
@@ -289,6 +289,21 @@ void readOutputs(const Reader& r, const json& j, const fs::path& base, Project& 
   p.outputs.crossovers_summary = product("crossovers_summary", standard.crossovers_summary);
   p.outputs.grid = product("grid", standard.grid);
   p.outputs.geopackage = product("geopackage", standard.geopackage);
+  p.outputs.corrections = product("corrections", standard.corrections);
+}
+
+void readLevelling(const Reader& r, const json& j, Project& p) {
+  if (!j.contains("levelling")) return;
+  const json& lev = section(j, "levelling");
+  r.onlyKeys(lev, "levelling", {"model", "hold_profile"});
+  p.levelling.enabled = true;
+  try {
+    p.levelling.options.model = levelling::parseModel(
+        r.string(lev, "levelling", "model", levelling::modelName(levelling::LevelModel::Constant)));
+  } catch (const Error& e) {
+    r.bad("levelling.model", e.what());
+  }
+  p.levelling.options.hold_profile = r.string(lev, "levelling", "hold_profile", "");
 }
 
 }  // namespace
@@ -303,7 +318,8 @@ Project::Outputs standardOutputs(const std::string& dir) {
           in("crossovers.csv"),
           in("crossovers_summary.json"),
           in("anomaly.tif"),
-          in("survey.gpkg")};
+          in("survey.gpkg"),
+          in("corrections.csv")};
 }
 
 Project readProject(const std::string& path) {
@@ -317,9 +333,10 @@ Project readProject(const std::string& path) {
 Project parseProject(const std::string& text, const std::string& path) {
   const json j = parseJsonText<json>(text, path);
   const Reader r(text, path);
-  r.onlyKeys(j, "",
-             {"survey", "logs", "format", "max_gap_s", "max_field_nT", "max_skipped_pct", "strict",
-              "targets", "calibration", "processing", "crossovers", "grid", "outputs"});
+  r.onlyKeys(
+      j, "",
+      {"survey", "logs", "format", "max_gap_s", "max_field_nT", "max_skipped_pct", "strict",
+       "targets", "calibration", "processing", "crossovers", "levelling", "grid", "outputs"});
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
 
   Project p;
@@ -339,6 +356,7 @@ Project parseProject(const std::string& text, const std::string& path) {
               r.string(survey, "survey", "vehicle", ""), r.string(survey, "survey", "sensor", "")};
   readCalibration(r, j, p);
   readProcessing(r, j, base, p);
+  readLevelling(r, j, p);
   readGrid(r, j, p);
   readOutputs(r, j, base, p);
   return p;
@@ -420,6 +438,10 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
   j["processing"] = proc;
 
   j["crossovers"]["fields"] = p.crossovers.fields;
+  if (p.levelling.enabled) {
+    j["levelling"] = {{"model", levelling::modelName(p.levelling.options.model)},
+                      {"hold_profile", p.levelling.options.hold_profile}};
+  }
   j["grid"] = {{"field", p.grid.field},
                {"cell_m", p.grid.options.cell_m},
                {"method", gridding::methodName(p.grid.options.method)},
@@ -439,6 +461,7 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
   product("crossovers_summary", p.outputs.crossovers_summary);
   product("grid", p.outputs.grid);
   product("geopackage", p.outputs.geopackage);
+  product("corrections", p.outputs.corrections);
   j["outputs"] = out;
   return j.dump(2) + "\n";
 }
@@ -467,6 +490,7 @@ std::vector<NamedPath> projectOutputs(const Project& p) {
           {o.crossovers_summary, "outputs.crossovers_summary"},
           {o.grid, "outputs.grid"},
           {o.geopackage, "outputs.geopackage"},
+          {o.corrections, "outputs.corrections"},
           {(std::filesystem::path(o.dir) / "run.json").string(), "run.json in outputs.dir"}};
 }
 

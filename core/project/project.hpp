@@ -37,6 +37,7 @@ struct Project {
   std::vector<int> fom_ids, unused_fom_ids;
   pipeline::ProcessSettings processing;
   pipeline::CrossoverSettings crossovers;
+  pipeline::LevellingSettings levelling;
   pipeline::GridSettings grid;  ///< grid.options.max_distance_m 0 = 3 × cell
 
   /// CSV of known targets (name, lat, lon) shown on the maps; empty = none.
@@ -47,11 +48,13 @@ struct Project {
   struct Outputs {
     std::string dir;
     std::string params, processed, crossovers, crossovers_summary, grid, geopackage;
+    std::string corrections;  ///< the levelling corrections, written when levelling is on
   } outputs;
 };
 
 /// The products in `dir` under the names `auvmag run` gives them by default (params.json,
-/// processed.csv, crossovers.csv, crossovers_summary.json, anomaly.tif, survey.gpkg).
+/// processed.csv, crossovers.csv, crossovers_summary.json, anomaly.tif, survey.gpkg,
+/// corrections.csv).
 Project::Outputs standardOutputs(const std::string& dir);
 
 /// The files the project reads (the project file, logs, format, base station, targets) and

@@ -7,6 +7,7 @@
 #include "common/error.hpp"
 #include "common/progress.hpp"
 #include "export/geotiff.hpp"
+#include "levelling/levelling.hpp"
 #include "pipeline/grid.hpp"
 #include "processing/processed_csv.hpp"
 #include "project/manifest.hpp"
@@ -50,6 +51,17 @@ std::vector<exporting::CrossoverRecord> crossoverRecords(const crossovers::Cross
 
 namespace {
 
+void levelSurvey(const Project& p, RunReport& report, const Progress* progress) {
+  if (!p.levelling.enabled) return;
+  if (progress) progress->update(0.6, "levelling");
+  report.levelling = pipeline::level(report.processing.processed.survey, p.levelling);
+  report.levelling_warnings = report.levelling->result.warnings;
+  if (!p.outputs.corrections.empty()) {
+    levelling::writeCorrectionsCsv(p.outputs.corrections, report.levelling->result);
+    report.written.push_back(p.outputs.corrections);
+  }
+}
+
 void runChain(const Project& p, RunReport& report, const Progress* progress) {
   const Progress read_progress = stageProgress(progress, 0.0, 0.25);
   report.log = io::readDiveLog(p.logs, p.read, &read_progress);
@@ -67,9 +79,10 @@ void runChain(const Project& p, RunReport& report, const Progress* progress) {
   const Progress process_progress = stageProgress(progress, 0.35, 0.6);
   report.processing =
       pipeline::process(report.log, report.calibration.params, p.processing, &process_progress);
-  const processing::ProcessedSurvey& survey = report.processing.processed.survey;
+  processing::ProcessedSurvey& survey = report.processing.processed.survey;
   const auto& process_warnings = report.processing.processed.report.warnings;
   report.warnings.insert(report.warnings.end(), process_warnings.begin(), process_warnings.end());
+  levelSurvey(p, report, progress);
   if (!p.outputs.processed.empty()) {
     if (progress) progress->update(0.6, "writing processed.csv");
     processing::writeProcessedCsv(p.outputs.processed, survey);
@@ -77,7 +90,13 @@ void runChain(const Project& p, RunReport& report, const Progress* progress) {
   }
 
   const Progress crossover_progress = stageProgress(progress, 0.6, 0.7);
-  report.crossovers = pipeline::analyseCrossovers(survey, p.crossovers, &crossover_progress);
+  report.crossovers = pipeline::analyseCrossovers(
+      survey, pipeline::withLevelledField(p.crossovers, p.levelling), &crossover_progress);
+  for (std::string& w : pipeline::levellingWarnings(
+           report.crossovers, report.levelling ? &*report.levelling : nullptr))
+    report.levelling_warnings.push_back(std::move(w));
+  report.warnings.insert(report.warnings.end(), report.levelling_warnings.begin(),
+                         report.levelling_warnings.end());
   const pipeline::CrossoverTable* grid_table = report.crossovers.find(p.grid.field);
   report.grid_field_crossings =
       grid_table ? grid_table->result : crossovers::findCrossovers(survey, p.grid.field);

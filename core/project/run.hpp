@@ -3,6 +3,7 @@
 // soon as its step is done. The outcomes are kept so that the QA report (core/report) shows
 // the very numbers of the products, without computing any of them again.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "io/dive_log.hpp"
 #include "pipeline/calibrate.hpp"
 #include "pipeline/crossovers.hpp"
+#include "pipeline/level.hpp"
 #include "pipeline/process.hpp"
 #include "project/manifest.hpp"
 #include "project/project.hpp"
@@ -25,7 +27,13 @@ struct RunReport {
   io::DiveLog log;
   pipeline::CalibrationOutcome calibration;
   pipeline::ProcessOutcome processing;
-  pipeline::CrossoverOutcome crossovers;  ///< one table per Project::crossovers.fields entry
+  /// With Project::levelling.enabled: the corrections and the residual's crossings.
+  std::optional<pipeline::LevelOutcome> levelling;
+  /// One table per Project::crossovers.fields entry, then anomaly_lev's when levelling is on.
+  pipeline::CrossoverOutcome crossovers;
+  /// The levelling's own (profiles left unlevelled) and the steps that raised the crossover
+  /// STD (levelling/warnings.hpp); also in `warnings`.
+  std::vector<std::string> levelling_warnings;
   /// The crossings of the grid's field: crossovers.csv and the GeoPackage layer.
   crossovers::CrossoverResult grid_field_crossings;
   gridding::Grid grid;                ///< of Project::grid.field
@@ -34,7 +42,8 @@ struct RunReport {
   RunManifest manifest;               ///< run.json as written, status "complete"
 };
 
-/// The whole chain: read → calibrate → process → crossovers → grid → GeoTIFF/GeoPackage.
+/// The whole chain: read → calibrate → process → level (when on) → crossovers → grid →
+/// GeoTIFF/GeoPackage.
 /// Every product is written atomically; progress is reported per stage and Cancel stops it
 /// between and within stages, leaving the products of the stages already done. run.json
 /// (manifest.hpp) is written first, "running", and last, "complete" (or "cancelled", "failed").

@@ -42,6 +42,8 @@ json ownParts(const Project& p, Step step, const FileDigests& known) {
       own = all["processing"];
       own.erase("base_station");
       own["base_station_sha256"] = digestOf(p.processing.base_station, known);
+      // anomaly_lev is a column of processed.csv.
+      if (all.contains("levelling")) own["levelling"] = all["levelling"];
       break;
     case Step::Crossovers:
       own = all["crossovers"];
@@ -127,6 +129,7 @@ std::vector<std::string> stepProducts(const Project& p, Step step) {
       break;
     case Step::Processing:
       all = {p.outputs.processed};
+      if (p.levelling.enabled) all.push_back(p.outputs.corrections);
       break;
     case Step::Crossovers:
       all = {p.outputs.crossovers, p.outputs.crossovers_summary};

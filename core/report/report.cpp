@@ -199,6 +199,7 @@ std::vector<Warning> collectWarnings(const project::RunReport& run, const Report
                  static_cast<int>(i + 1));
   }
   warnings.add(WarningSource::Processing, r.processing.warnings);
+  warnings.add(WarningSource::Crossovers, run.levelling_warnings);
   for (const auto& x : r.crossovers) {
     if (x.summary.skipped_nan > 0) {
       warnings.add(WarningSource::Crossovers,

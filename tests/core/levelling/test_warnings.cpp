@@ -35,14 +35,17 @@ TEST_CASE("the median that bands a wide anomaly is named, with anomaly_lev as th
 TEST_CASE("tie-line levelling that does harm is named, and no warning when all improve") {
   const auto w =
       levelling::levellingWarnings({summary("tmi_filt", 5.0), summary("anomaly", 3.0),
-                                    summary("residual", 5.0), summary("anomaly_lev", 6.0)});
+                                    summary("residual", 5.0), summary("anomaly_lev", 8.0)});
   REQUIRE(w.size() == 1);
   CHECK(w[0] ==
-        "tie-line levelling raised the crossover STD from 5.00 to 6.00 nT (residual → "
+        "tie-line levelling raised the crossover STD from 5.00 to 8.00 nT (residual → "
         "anomaly_lev): grid anomaly instead");
   CHECK(levelling::levellingWarnings({summary("tmi_filt", 5.0), summary("anomaly", 5.2),
                                       summary("residual", 5.0), summary("anomaly_lev", 2.0)})
             .empty());
-  CHECK(levelling::levellingWarnings({summary("tmi_filt", 5.0), summary("anomaly", 5.26)}).size() ==
+  // The nemosens sample: 0.92 → 1.55 nT stays within the noise floor.
+  CHECK(
+      levelling::levellingWarnings({summary("tmi_filt", 0.92), summary("anomaly", 1.55)}).empty());
+  CHECK(levelling::levellingWarnings({summary("tmi_filt", 2.0), summary("anomaly", 3.1)}).size() ==
         1);
 }

@@ -1,0 +1,42 @@
+#include "pipeline/level.hpp"
+
+#include <algorithm>
+
+#include "common/progress.hpp"
+#include "levelling/warnings.hpp"
+
+namespace auvmag::pipeline {
+
+LevelOutcome level(processing::ProcessedSurvey& survey, const LevellingSettings& settings,
+                   const Progress* progress) {
+  levelling::SurveyLevelling lev = levelling::levelSurvey(survey, settings.options, progress);
+  const auto it =
+      std::find(survey.field_names.begin(), survey.field_names.end(), levelling::kLevelledField);
+  if (it == survey.field_names.end()) {
+    survey.field_names.push_back(levelling::kLevelledField);
+    survey.fields.push_back(std::move(lev.anomaly_lev_nT));
+  } else {
+    survey.fields[std::size_t(it - survey.field_names.begin())] = std::move(lev.anomaly_lev_nT);
+  }
+  LevelOutcome out;
+  out.result = std::move(lev.result);
+  out.residual = tabulate(std::move(lev.residual_crossings));
+  return out;
+}
+
+CrossoverSettings withLevelledField(CrossoverSettings fields, const LevellingSettings& settings) {
+  std::vector<std::string>& f = fields.fields;
+  if (settings.enabled && std::find(f.begin(), f.end(), levelling::kLevelledField) == f.end())
+    f.push_back(levelling::kLevelledField);
+  return fields;
+}
+
+std::vector<std::string> levellingWarnings(const CrossoverOutcome& crossovers,
+                                           const LevelOutcome* levelled) {
+  std::vector<crossovers::CrossoverSummary> summaries;
+  for (const CrossoverTable& t : crossovers.tables) summaries.push_back(t.summary);
+  if (levelled) summaries.push_back(levelled->residual.summary);
+  return levelling::levellingWarnings(summaries);
+}
+
+}  // namespace auvmag::pipeline
