@@ -301,6 +301,10 @@ add_test(NAME cli/chain_of_verbs
 set_tests_properties(cli/chain_of_verbs PROPERTIES TIMEOUT 300)
 
 # auvmag report: the client QA report of a simulated survey, read back with poppler-utils.
+add_test(NAME cli/level
+  COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
+          -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-level -P ${CMAKE_CURRENT_SOURCE_DIR}/level_cli.cmake)
+set_tests_properties(cli/level PROPERTIES TIMEOUT 300)
 add_test(NAME cli/report_pdf
   COMMAND ${CMAKE_COMMAND} -E env LC_ALL=C ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag> -DVERSION=${PROJECT_VERSION}
           -DOUT=${CMAKE_BINARY_DIR}/test-output/report -P ${CMAKE_CURRENT_SOURCE_DIR}/report_pdf.cmake)

@@ -62,6 +62,9 @@ TEST_CASE("project files: defaults, relative paths and products") {
   REQUIRE(p.outputs.params == (dir / "products/params.json").string());
   REQUIRE(p.outputs.grid == (dir / "products/anomaly.tif").string());
   REQUIRE(p.outputs.geopackage.empty());
+  // No "levelling" key: no levelling, and its product named but never written.
+  REQUIRE_FALSE(p.levelling.enabled);
+  REQUIRE(p.outputs.corrections == (dir / "products/corrections.csv").string());
 }
 
 TEST_CASE("project files: what writeProject saves, readProject reads back") {
@@ -85,6 +88,9 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   p.processing.options.filter.order = 4;
   p.processing.options.detect_profiles = true;
   p.crossovers.fields = {"tmi_cal", "anomaly"};
+  p.levelling.enabled = true;
+  p.levelling.options = {auvmag::levelling::LevelModel::Drift, "T2"};
+  p.outputs.corrections = (dir / "products/lev/corrections.csv").string();
   p.grid.field = "tmi_filt";
   p.grid.options.cell_m = 2.0;
   p.grid.options.method = auvmag::gridding::Method::Linear;
@@ -125,6 +131,10 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   CHECK(q.processing.options.filter.order == 4);
   CHECK(q.processing.options.detect_profiles);
   CHECK(q.crossovers.fields == p.crossovers.fields);
+  CHECK(q.levelling.enabled);
+  CHECK(q.levelling.options.model == auvmag::levelling::LevelModel::Drift);
+  CHECK(q.levelling.options.hold_profile == "T2");
+  CHECK(q.outputs.corrections == p.outputs.corrections);
   CHECK(q.grid.field == "tmi_filt");
   CHECK(q.grid.options.cell_m == 2.0);
   CHECK(q.grid.options.method == auvmag::gridding::Method::Linear);
@@ -210,6 +220,10 @@ TEST_CASE("project files: mistakes are named with their key, line and column") {
                        " \"grid\": {\"cell_m\": -1}}"),
                Catch::Contains("project.json:2:11: key \"grid.cell_m\": must be between"));
   REQUIRE_THAT(message("{\"logs\": [\"a.csv\"],"), Catch::Contains("project.json:1:"));
+  REQUIRE_THAT(message("{\"logs\": [\"a.csv\"], \"levelling\": {\"model\": \"linear\"}}"),
+               Catch::Contains("key \"levelling.model\"") && Catch::Contains("constant or drift"));
+  REQUIRE_THAT(message("{\"logs\": [\"a.csv\"], \"levelling\": {\"hold\": \"L1\"}}"),
+               Catch::Contains("key \"levelling.hold\": unknown key"));
 }
 
 TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
@@ -309,6 +323,46 @@ TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
   REQUIRE(stopped["status"] == "cancelled");
   REQUIRE(stopped["products"].size() == 2);
   REQUIRE(stopped["products"][1]["file"] == "processed.csv");
+}
+
+TEST_CASE("auvmag run: levelling adds anomaly_lev, corrections.csv and a crossover table") {
+  const fs::path dir = auvmag::testing::freshOutputDir("project_run_levelling");
+  const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset("nemosens"), 11);
+  auvmag::simulation::writeSimulation(dive, (dir / "dive").string());
+  const auto& fom = dive.truth.foms.at(0);
+  const auto p = readProject(writeText(dir, R"({"logs": ["dive/log.csv"],
+    "calibration": {"foms": [")" + auvmag::formatIsoTime(fom.start_s, 3) +
+                                                "/" + auvmag::formatIsoTime(fom.end_s, 3) +
+                                                R"("]}, "levelling": {"model": "constant"},
+    "outputs": {"dir": "out", "grid": "", "geopackage": ""}})")
+                                 .string());
+  const auto report = auvmag::project::runProject(p);
+  REQUIRE(report.written.at(1) == p.outputs.corrections);
+  REQUIRE(report.levelling.has_value());
+  REQUIRE(report.levelling->result.corrections.size() == 13);  // 10 lines, 3 ties
+  // Table 2's new row: anomaly_lev after the four default fields, 30 crossings, its STD at
+  // most 0.6 × that of tmi_filt (the residual before levelling).
+  REQUIRE(report.crossovers.tables.size() == 5);
+  const auto& filt = report.crossovers.tables[2].summary;
+  const auto& lev = report.crossovers.tables[4].summary;
+  REQUIRE(lev.field == "anomaly_lev");
+  REQUIRE(lev.count == 30);
+  REQUIRE(lev.std_nT <= 0.6 * filt.std_nT);
+  REQUIRE(lev.std_nT == Approx(report.levelling->result.after.std_nT).margin(1e-9));
+  REQUIRE(report.levelling_warnings.empty());
+  const auto survey = auvmag::processing::readProcessedCsv(p.outputs.processed);
+  REQUIRE(survey.field_names.back() == "anomaly_lev");
+  // The levelling settings are processing's: changing them makes processed.csv stale.
+  auto q = p;
+  q.levelling.options.model = auvmag::levelling::LevelModel::Drift;
+  const auto before = auvmag::project::stampProject(p);
+  const auto after = auvmag::project::stampProject(q);
+  CHECK(before.of(auvmag::project::Step::Calibration).sha256 ==
+        after.of(auvmag::project::Step::Calibration).sha256);
+  CHECK(before.of(auvmag::project::Step::Processing).sha256 !=
+        after.of(auvmag::project::Step::Processing).sha256);
+  CHECK(auvmag::project::stepProducts(p, auvmag::project::Step::Processing) ==
+        std::vector<std::string>{p.outputs.processed, p.outputs.corrections});
 }
 
 TEST_CASE("project files: a low-pass cutoff above the log's Nyquist names its key's place") {
