@@ -32,7 +32,7 @@ void printStd(const char* label, const crossovers::CrossoverSummary& s) {
 Runner addLevelVerb(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<LevelArgs>();
   app.footer(
-      "Tie-line levelling (docs/spec.md §5.2): from the crossings of two profiles, one "
+      "Tie-line levelling (docs/spec.md §5.5): from the crossings of two profiles, one "
       "correction per profile by least squares, as GMT x2sys_solve -Ec (constant) or -Et "
       "(drift: offset + rate x (t - t0), t0 the profile's first sample). The levelled field is "
       "tmi_filt - igrf_f - base_var (before the per-profile median); levelled.csv is "

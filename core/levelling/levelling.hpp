@@ -1,5 +1,5 @@
 #pragma once
-// Tie-line levelling (docs/spec.md §5.2): from the crossings of two profiles, one correction per
+// Tie-line levelling (docs/spec.md §5.5): from the crossings of two profiles, one correction per
 // profile by weighted least squares, as GMT x2sys_solve does (-Ec: a constant; -Et: a constant
 // and a linear drift in time, here offset + rate × (t − t0) with t0 the profile's first sample).
 // The crossover difference d = value_a − value_b becomes d − (c_a(t_a) − c_b(t_b)) once each

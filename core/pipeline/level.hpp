@@ -1,5 +1,5 @@
 #pragma once
-// The levelling step (docs/spec.md §5.2): after processing, the tie-line corrections solved
+// The levelling step (docs/spec.md §5.5): after processing, the tie-line corrections solved
 // from the crossings of the residual tmi_filt − igrf_f − base_var, and anomaly_lev added to
 // processed.csv. `auvmag level`, `auvmag run` and the workstation call level().
 
