@@ -34,12 +34,13 @@ cat > "$work/project.json" <<JSON
   "calibration": {"foms": ["$fom"], "reference": "igrf", "strategy": "joint"},
   "processing": {"lowpass_Hz": 0.3, "order": 3},
   "crossovers": {"fields": ["tmi_raw", "tmi_cal", "tmi_filt", "anomaly"]},
+  "levelling": {"model": "constant"},
   "grid": {"field": "anomaly", "cell_m": 1.5, "method": "natural-neighbour"},
   "outputs": {"dir": "out"}
 }
 JSON
 echo
-echo "== auvmag run: calibrate, process, crossovers, grid, GeoTIFF and GeoPackage ($work/project.json)"
+echo "== auvmag run: calibrate, process, level, crossovers, grid, GeoTIFF and GeoPackage ($work/project.json)"
 "$auvmag" -q run "$work/project.json"
 echo
 echo "== auvmag report: the client QA report of the same project ($work/out/report.pdf)"

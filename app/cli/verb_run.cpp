@@ -31,11 +31,11 @@ void printCalibrationTable(const pipeline::CalibrationOutcome& c) {
 // The paper's Table 2: crossover differences per field.
 void printCrossoverTable(const pipeline::CrossoverOutcome& crossovers) {
   std::printf("\nCrossovers (Oehler et al. 2024 Table 2 style)\n");
-  std::printf(" %-10s %6s %10s %12s %10s\n", "field", "count", "STD (nT)", "max |d| (nT)",
+  std::printf(" %-11s %6s %10s %12s %10s\n", "field", "count", "STD (nT)", "max |d| (nT)",
               "mean (nT)");
   for (const auto& table : crossovers.tables) {
     const auto& s = table.summary;
-    std::printf(" %-10s %6zu %10.2f %12.2f %10.2f\n", s.field.c_str(), s.count, s.std_nT,
+    std::printf(" %-11s %6zu %10.2f %12.2f %10.2f\n", s.field.c_str(), s.count, s.std_nT,
                 s.max_abs_nT, s.mean_nT);
   }
 }

@@ -26,8 +26,12 @@ class TablesChapter {
     crossoverTable();
     page_.heading(tr("Crossover differences"), 11);
     const double top = page_.y() + mm(4);
-    const double h = std::min(mm(60), (page_.content().bottom() - top) / 2 - mm(16));
-    for (std::size_t k = 0; k < d_.crossovers.size() && k < 4; ++k) histogram(k, top, h);
+    // Two panels a row; with anomaly_lev's (levelling) a fifth field needs a third row.
+    const std::size_t panels = std::min<std::size_t>(d_.crossovers.size(), 6);
+    const double rows = std::max(2.0, std::ceil(double(panels) / 2));
+    const double space = page_.content().bottom() - top - (rows - 1) * mm(22) - mm(10);
+    const double h = std::min(mm(60), space / rows);
+    for (std::size_t k = 0; k < panels; ++k) histogram(k, top, h);
   }
 
  private:
@@ -63,7 +67,7 @@ class TablesChapter {
                 rows, {40, 25, 30, 45, 30}, 8.5);
   }
 
-  // Field k's differences in 15 bins symmetric about 0, in a 2 × 2 grid of panels `h` high.
+  // Field k's differences in 15 bins symmetric about 0, in a grid of two panels a row, `h` high.
   void histogram(std::size_t k, double top, double h) {
     const auto& x = d_.crossovers[k];
     double extent = 0;
