@@ -169,7 +169,7 @@
         <translation>Récupérer le travail non enregistré</translation>
     </message>
     <message>
-        <location filename="../app/workstation/ScriptedRun.cpp" line="+83"/>
+        <location filename="../app/workstation/ScriptedRun.cpp" line="+87"/>
         <source>cancelled</source>
         <translation>annulé</translation>
     </message>
@@ -303,7 +303,7 @@
         <translation>abscisse de %1 à %2 m, ordonnée de %3 à %4 m</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportTablesChapter.cpp" line="+48"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="+52"/>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="+3"/>
         <source>Samples</source>
         <translation>Échantillons</translation>
@@ -596,12 +596,12 @@
         <translation>FoM %1 signalée&#xa0;: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportTablesChapter.cpp" line="-24"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="-28"/>
         <source>Tables</source>
         <translation>Tableaux</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+17"/>
         <source>Table 1: calibration manoeuvres</source>
         <translation>Tableau 1&#xa0;: manœuvres d&apos;étalonnage</translation>
     </message>
@@ -669,12 +669,12 @@
         <translation>Moyenne (nT)</translation>
     </message>
     <message>
-        <location line="-35"/>
+        <location line="-39"/>
         <source>Crossover differences</source>
         <translation>Écarts aux recoupements</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+59"/>
         <source>%1: %2 crossings, STD %3 nT</source>
         <translation>%1&#xa0;: %2 recoupements, écart-type %3 nT</translation>
     </message>
@@ -1247,7 +1247,7 @@ ajustement propre</translation>
         <translation>Champ&#xa0;:</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+42"/>
         <source>Profile</source>
         <translation>Profil</translation>
     </message>
@@ -1277,7 +1277,12 @@ ajustement propre</translation>
         <translation>Écarts vus de chaque profil&#xa0;: valeur sur le profil − valeur sur l&apos;autre (comme GMT x2sys_report).</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+41"/>
+        <source>Warning: %1</source>
+        <translation>Avertissement        <translation type="unfinished"></translation>#xa0;: %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>No crossovers computed.</source>
         <translation>Aucun recoupement calculé.</translation>
     </message>
@@ -1688,7 +1693,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::Job</name>
     <message>
-        <location filename="../widgets/jobs/Job.cpp" line="+89"/>
+        <location filename="../widgets/jobs/Job.cpp" line="+90"/>
         <source>unknown error</source>
         <translation>erreur inconnue</translation>
     </message>
@@ -2085,7 +2090,7 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+90"/>
-        <location filename="../widgets/map/TrackMapView.cpp" line="+284"/>
+        <location filename="../widgets/map/TrackMapView.cpp" line="+290"/>
         <source>N</source>
         <translation>N</translation>
     </message>
@@ -2095,7 +2100,7 @@ ajustement propre</translation>
         <translation>Ouvrez un journal de plongée (Fichier ▸ Ouvrir…) ou déposez ici des fichiers CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/map/TrackMapScene.cpp" line="+280"/>
+        <location filename="../widgets/map/TrackMapScene.cpp" line="+330"/>
         <source>This log has no positions (lat, lon): no track to show</source>
         <translation>Ce journal n&apos;a pas de positions (lat, lon)&#xa0;: aucune trajectoire à afficher</translation>
     </message>
@@ -2130,7 +2135,7 @@ ajustement propre</translation>
         <translation>%1&#xa0;: %2 (%3)</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+40"/>
         <source>Track</source>
         <translation>Trace</translation>
     </message>
@@ -2224,7 +2229,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::workstation</name>
     <message>
-        <location filename="../app/workstation/SessionRestore.cpp" line="+35"/>
+        <location filename="../app/workstation/SessionRestore.cpp" line="+36"/>
         <source>calibration</source>
         <translation>étalonnage</translation>
     </message>
@@ -2284,7 +2289,7 @@ ajustement propre</translation>
         <translation>%1 a été produit avec un %2 périmé&#xa0;: %3</translation>
     </message>
     <message>
-        <location line="+91"/>
+        <location line="+105"/>
         <source>Nothing reloaded from %1</source>
         <translation>Rien rechargé depuis %1</translation>
     </message>
@@ -2298,7 +2303,7 @@ ajustement propre</translation>
     <name>auvmag::workstation::MainWindow</name>
     <message>
         <location filename="../app/workstation/MainWindow.cpp" line="+32"/>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+307"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+315"/>
         <source>auvmag workstation[*]</source>
         <translation>Station de travail auvmag[*]</translation>
     </message>
@@ -2772,7 +2777,7 @@ ajustement propre</translation>
         <translation>Échelle de couleurs linéaire, ou égalisée par histogramme&#xa0;: chaque couleur couvre autant de valeurs</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowJobs.cpp" line="+52"/>
+        <location filename="../app/workstation/MainWindowJobs.cpp" line="+54"/>
         <source>%1 failed</source>
         <translation>Échec&#xa0;: %1</translation>
     </message>
@@ -2950,7 +2955,7 @@ ajustement propre</translation>
         <translation>Traitement du levé</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+15"/>
         <source>Processed: %1 profiles</source>
         <translation>Traité&#xa0;: %1 profils</translation>
     </message>
@@ -3031,7 +3036,7 @@ ajustement propre</translation>
         <translation>L&apos;image n&apos;a pas pu être écrite.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-240"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-247"/>
         <source>IGRF-14</source>
         <translation>IGRF-14</translation>
     </message>
@@ -3059,10 +3064,10 @@ ajustement propre</translation>
         <location line="-17"/>
         <location line="+6"/>
         <location line="+93"/>
-        <location line="+53"/>
+        <location line="+59"/>
         <location line="+8"/>
         <location line="+33"/>
-        <location line="+2"/>
+        <location line="+3"/>
         <location line="+8"/>
         <location line="+3"/>
         <location line="+23"/>
@@ -3085,7 +3090,7 @@ ajustement propre</translation>
         <translation>Le rapport n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-229"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-236"/>
         <source>TMI</source>
         <translation>Champ total</translation>
     </message>
@@ -3171,7 +3176,7 @@ ajustement propre</translation>
         <translation>Aperçu&#xa0;: %1</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+34"/>
         <source>Anomaly</source>
         <translation>Anomalie</translation>
     </message>
@@ -3186,7 +3191,7 @@ ajustement propre</translation>
         <translation>anomalie</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+78"/>
         <source>%1[*] — auvmag workstation</source>
         <translation>%1[*] — station de travail auvmag</translation>
     </message>

@@ -1,5 +1,4 @@
 #include <CLI/CLI.hpp>
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <optional>
@@ -27,20 +26,6 @@ struct SimulateArgs {
   bool f_ref = false;
   bool no_attitude = false;
 };
-
-// The wreck's moment scaled so that the peak of a dipole below the line, 2·(µ0/4π)·m/d³ at
-// the distance d = altitude + burial, is `peak_nT` (the Sentry-like case: 1,600 nT at
-// 60 m).
-void scaleWreck(simulation::SimulationConfig& config, double peak_nT) {
-  for (simulation::PointSource& s : config.sources) {
-    if (s.name != "wreck") continue;
-    const double d_m = config.survey.altitude_m + s.burial_m;
-    const double moment_Am2 = std::hypot(s.induced_Am2, s.remanent_ned_Am2.norm());
-    const double wanted_Am2 = peak_nT * d_m * d_m * d_m / 200.0;  // µ0/4π = 1e-7, T → nT
-    s.induced_Am2 *= wanted_Am2 / moment_Am2;
-    s.remanent_ned_Am2 *= wanted_Am2 / moment_Am2;
-  }
-}
 
 }  // namespace
 
@@ -93,12 +78,8 @@ Runner addSimulateVerb(CLI::App& app, const GlobalOptions& global) {
     if (args->tie_lines) config.survey.tie_lines = *args->tie_lines;
     if (args->line_length_m) config.survey.line_length_m = *args->line_length_m;
     if (args->line_spacing_m) config.survey.line_spacing_m = *args->line_spacing_m;
-    if (args->altitude_m) {
-      // The seabed lowered with it, so the vehicle keeps its depth instead of surfacing.
-      config.seabed.base_depth_m += *args->altitude_m - config.survey.altitude_m;
-      config.survey.altitude_m = *args->altitude_m;
-    }
-    if (args->wreck_nT) scaleWreck(config, *args->wreck_nT);
+    if (args->altitude_m) simulation::setSurveyAltitude(config, *args->altitude_m);
+    if (args->wreck_nT) simulation::scaleWreckPeak(config, *args->wreck_nT);
     if (args->lat_deg) config.origin_lat_deg = *args->lat_deg;
     if (args->lon_deg) config.origin_lon_deg = *args->lon_deg;
     if (!args->start.empty()) config.start_s = *parseIsoTime(args->start);

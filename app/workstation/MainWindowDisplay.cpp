@@ -13,6 +13,7 @@
 #include "calibration/FomQualityWidget.hpp"
 #include "common/error.hpp"
 #include "crossovers/CrossoverReviewWidget.hpp"
+#include "levelling/levelling.hpp"
 #include "map/TrackMapView.hpp"
 #include "map/TrackView3D.hpp"
 #include "plots/LogChannels.hpp"
@@ -210,13 +211,19 @@ void MainWindow::showProcessed() {
   markSideViewsStale();
   if (!processed || !dive) {
     crossover_view_->setResults({});
+    crossover_view_->setWarnings({});
     map_->clearCrossovers();
     updateActions();
     return;
   }
   const auto& survey = processed->processed.survey;
   crossover_view_->setResults(processed->crossovers.tables);
-  for (const char* f : {"tmi_filt", "anomaly"}) {
+  QStringList warnings;
+  for (const std::string& w : processed->levelling_warnings) warnings << QString::fromStdString(w);
+  crossover_view_->setWarnings(warnings);
+  for (const char* f : {"tmi_filt", "anomaly", levelling::kLevelledField}) {
+    const auto& names = survey.field_names;
+    if (std::find(names.begin(), names.end(), f) == names.end()) continue;
     map_->setExtraChannel(QString::fromLatin1(f), tr("nT"), Series(processed, &survey.field(f)));
   }
   map_->setColourChannel(QStringLiteral("anomaly"));

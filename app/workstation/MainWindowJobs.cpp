@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <future>
+#include <optional>
 #include <utility>
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -21,6 +22,7 @@
 #include "pipeline/calibrate.hpp"
 #include "pipeline/crossovers.hpp"
 #include "pipeline/grid.hpp"
+#include "pipeline/level.hpp"
 #include "pipeline/process.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
 #include "render/FitWords.hpp"
@@ -236,8 +238,7 @@ void MainWindow::processSurvey() {
         static_cast<pipeline::ProcessOutcome&>(*outcome) =
             pipeline::process(dive->log, cal->params, settings.processing, &process);
         const Progress crossovers = stageProgress(&progress, 0.8, 1.0);
-        outcome->crossovers = pipeline::analyseCrossovers(outcome->processed.survey,
-                                                          settings.crossovers, &crossovers);
+        levelAndCompare(*outcome, settings, &crossovers);
         outcome->stamp_sha256 = stamp;
         outcome->crossovers_stamp_sha256 = crossovers_stamp;
       },

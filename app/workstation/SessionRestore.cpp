@@ -12,6 +12,7 @@
 #include "export/geotiff.hpp"
 #include "pipeline/calibrate.hpp"
 #include "pipeline/crossovers.hpp"
+#include "pipeline/level.hpp"
 #include "pipeline/process.hpp"
 
 namespace auvmag::workstation {
@@ -108,6 +109,21 @@ std::shared_ptr<CalibrationOutcome> fitCalibrationOutcome(
   return outcome;
 }
 
+void levelAndCompare(ProcessOutcome& outcome, const project::Project& project,
+                     const Progress* progress) {
+  outcome.levelling.reset();
+  if (project.levelling.enabled)
+    outcome.levelling = pipeline::level(outcome.processed.survey, project.levelling);
+  outcome.crossovers = pipeline::analyseCrossovers(
+      outcome.processed.survey, pipeline::withLevelledField(project.crossovers, project.levelling),
+      progress);
+  outcome.levelling_warnings.clear();
+  if (outcome.levelling) outcome.levelling_warnings = outcome.levelling->result.warnings;
+  const pipeline::LevelOutcome* levelled = outcome.levelling ? &*outcome.levelling : nullptr;
+  for (std::string& w : pipeline::levellingWarnings(outcome.crossovers, levelled))
+    outcome.levelling_warnings.push_back(std::move(w));
+}
+
 RestoredProducts restoreProducts(const LoadedDive& dive, const project::Project& project,
                                  const project::ProjectStamps& stamps,
                                  const std::vector<project::StepStatus>& status,
@@ -129,8 +145,7 @@ RestoredProducts restoreProducts(const LoadedDive& dive, const project::Project&
         pipeline::reloadProcessed(project.outputs.processed, project.processing);
     out.processed->stamp_sha256 = stamps.of(Step::Processing).sha256;
     const Progress crossovers = stageProgress(&progress, 0.6, 0.8);
-    out.processed->crossovers = pipeline::analyseCrossovers(out.processed->processed.survey,
-                                                            project.crossovers, &crossovers);
+    levelAndCompare(*out.processed, project, &crossovers);
     // Computed now from the settings as they are: current whatever run.json said of them.
     out.processed->crossovers_stamp_sha256 = stamps.of(Step::Crossovers).sha256;
     if (current(Step::Grid) && !project.outputs.grid.empty()) {

@@ -34,6 +34,12 @@ struct RestoredProducts {
   std::shared_ptr<gridding::Grid> grid;
 };
 
+/// The levelling (when the project has it: anomaly_lev added to the survey) and the crossover
+/// tables of a processed survey, with the levelling warnings: what the processing job and
+/// Open compute after processed.csv. Throws what pipeline::level throws.
+void levelAndCompare(ProcessOutcome& outcome, const project::Project& project,
+                     const Progress* progress);
+
 /// The products of the current steps of `status`: the calibration refitted on the project's
 /// FoMs (params.json holds no per-sample evidence) with the parameters params.json holds,
 /// processed.csv read back with its crossovers recomputed, the grid read from its GeoTIFF.

@@ -17,6 +17,7 @@
 #include "io/dive_log.hpp"
 #include "pipeline/calibrate.hpp"
 #include "pipeline/crossovers.hpp"
+#include "pipeline/level.hpp"
 #include "pipeline/process.hpp"
 #include "project/project.hpp"
 #include "project/staleness.hpp"
@@ -57,6 +58,12 @@ struct CalibrationOutcome : pipeline::CalibrationOutcome {
 /// crossover step's on it.
 struct ProcessOutcome : pipeline::ProcessOutcome {
   pipeline::CrossoverOutcome crossovers;  ///< one table per Project::crossovers.fields
+  /// With Project::levelling.enabled: the corrections (outputs.corrections) and the residual's
+  /// crossings; anomaly_lev is in the survey.
+  std::optional<pipeline::LevelOutcome> levelling;
+  /// Levelling steps that raised the crossover STD, and profiles left unlevelled
+  /// (pipeline::levellingWarnings), for the crossover review.
+  std::vector<std::string> levelling_warnings;
   /// The processing and crossover steps' stamps when computed; empty when made from a
   /// calibration that was no longer current.
   std::string stamp_sha256, crossovers_stamp_sha256;

@@ -9,6 +9,7 @@
 #include "crossovers/statistics.hpp"
 #include "export/geopackage.hpp"
 #include "export/geotiff.hpp"
+#include "levelling/levelling.hpp"
 #include "processing/processed_csv.hpp"
 #include "project/run.hpp"
 
@@ -72,6 +73,9 @@ void writeStepProducts(const SurveyDocument& document, const project::Project& p
       break;
     case project::Step::Processing:
       write(p.outputs.processed, writeProcessedCsv, document);
+      if (const auto& levelled = document.processed()->levelling;
+          levelled && !p.outputs.corrections.empty())
+        levelling::writeCorrectionsCsv(p.outputs.corrections, levelled->result);
       break;
     case project::Step::Crossovers:
       writeCrossovers(document, p);

@@ -151,6 +151,22 @@ std::vector<std::string> presetNames() {
   return {"nemosens", "sentry", "hugin", "squares-sharp", "squares-level", "mems"};
 }
 
+void setSurveyAltitude(SimulationConfig& config, double altitude_m) {
+  config.seabed.base_depth_m += altitude_m - config.survey.altitude_m;
+  config.survey.altitude_m = altitude_m;
+}
+
+void scaleWreckPeak(SimulationConfig& config, double peak_nT) {
+  for (PointSource& s : config.sources) {
+    if (s.name != "wreck") continue;
+    const double d_m = config.survey.altitude_m + s.burial_m;
+    const double moment_Am2 = std::hypot(s.induced_Am2, s.remanent_ned_Am2.norm());
+    const double wanted_Am2 = peak_nT * d_m * d_m * d_m / 200.0;  // µ0/4π = 1e-7, T → nT
+    s.induced_Am2 *= wanted_Am2 / moment_Am2;
+    s.remanent_ned_Am2 *= wanted_Am2 / moment_Am2;
+  }
+}
+
 SimulationConfig preset(const std::string& name) {
   if (name == "nemosens") return nemosens();
   if (name == "sentry") return sentry();

@@ -19,4 +19,12 @@ std::vector<std::string> presetNames();
 /// The named preset; throws Error naming the known presets for any other name.
 SimulationConfig preset(const std::string& name);
 
+/// The survey flown at `altitude_m` above the seabed, the seabed lowered by the change so the
+/// vehicle keeps its depth (`simulate --altitude`).
+void setSurveyAltitude(SimulationConfig& config, double altitude_m);
+/// The wreck's moment scaled so that a dipole's peak below the line, 2·(µ0/4π)·m/d³ at
+/// d = survey altitude + burial, is `peak_nT` (`simulate --wreck-nT`): at 60 m and 1,600 nT,
+/// issue 14's Sentry-like anomaly, wider than 120 m profiles.
+void scaleWreckPeak(SimulationConfig& config, double peak_nT);
+
 }  // namespace auvmag::simulation

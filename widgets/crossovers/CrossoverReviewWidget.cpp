@@ -31,6 +31,8 @@ CrossoverReviewWidget::CrossoverReviewWidget(QWidget* parent) : QWidget(parent) 
   top->addWidget(field_label);
   field_combo_ = new QComboBox(this);
   field_combo_->setObjectName(QStringLiteral("fieldCombo"));
+  // The fields arrive after the first show (anomaly_lev is longer than the first ones).
+  field_combo_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   field_label->setBuddy(field_combo_);
   top->addWidget(field_combo_);
   summary_label_ = new QLabel(this);
@@ -38,6 +40,13 @@ CrossoverReviewWidget::CrossoverReviewWidget(QWidget* parent) : QWidget(parent) 
   summary_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   top->addWidget(summary_label_, 1);
   layout->addLayout(top);
+  warnings_label_ = new QLabel(this);
+  warnings_label_->setObjectName(QStringLiteral("levellingWarnings"));
+  warnings_label_->setWordWrap(true);
+  warnings_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  warnings_label_->setStyleSheet(QStringLiteral("QLabel { color: #a04000; }"));
+  warnings_label_->hide();
+  layout->addWidget(warnings_label_);
 
   auto* splitter = new QSplitter(Qt::Vertical, this);
   model_ = new CrossoverTableModel(this);
@@ -103,6 +112,15 @@ void CrossoverReviewWidget::setCurrentField(const QString& field) {
 }
 
 QString CrossoverReviewWidget::summaryText() const { return summary_label_->text(); }
+
+void CrossoverReviewWidget::setWarnings(const QStringList& warnings) {
+  QStringList lines;
+  for (const QString& w : warnings) lines << tr("Warning: %1").arg(w);
+  warnings_label_->setText(lines.join(QLatin1Char('\n')));
+  warnings_label_->setVisible(!lines.isEmpty());
+}
+
+QString CrossoverReviewWidget::warningsText() const { return warnings_label_->text(); }
 
 void CrossoverReviewWidget::showField(int index) {
   profiles_->setRowCount(0);

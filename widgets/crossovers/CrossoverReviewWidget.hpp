@@ -5,6 +5,7 @@
 // crossing emits it so the map and plots can centre on it.
 
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 #include <vector>
 
@@ -28,6 +29,9 @@ class CrossoverReviewWidget : public QWidget {
   /// One table per field (pipeline::analyseCrossovers); the first becomes current. An empty
   /// vector clears the view.
   void setResults(const std::vector<pipeline::CrossoverTable>& per_field);
+  /// Levelling warnings (levelling/warnings.hpp) shown above the crossings; empty hides them.
+  void setWarnings(const QStringList& warnings);
+  QString warningsText() const;
 
   QTableView* table() const { return table_; }
   /// Per-profile statistics of the current field: profile, n, mean, STD, RMS (numbers also
@@ -53,6 +57,7 @@ class CrossoverReviewWidget : public QWidget {
   crossovers::CrossoverSummary summary_;
   QComboBox* field_combo_ = nullptr;
   QLabel* summary_label_ = nullptr;
+  QLabel* warnings_label_ = nullptr;
   CrossoverTableModel* model_ = nullptr;
   QSortFilterProxyModel* proxy_ = nullptr;
   QTableView* table_ = nullptr;

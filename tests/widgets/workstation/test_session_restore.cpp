@@ -14,7 +14,10 @@
 
 #include "MainWindow.hpp"
 #include "ProjectSession.hpp"
+#include "common/time.hpp"
+#include "crossovers/CrossoverReviewWidget.hpp"
 #include "project/project.hpp"
+#include "project/run.hpp"
 #include "project/staleness.hpp"
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
@@ -182,4 +185,52 @@ TEST_CASE("A reopened project shows the same products as before closing, without
                        "params.json: fit again; processed.csv was made from a stale "
                        "calibration: process again")));
   }
+}
+
+TEST_CASE("A levelled project reopens with anomaly_lev and names the median that bands the map") {
+  // Issue 14's Sentry-like dive: 60 m over a 1,600 nT wreck, 120 × 80 m of lines.
+  const fs::path dir = auvmag::testing::freshOutputDir("session_restore_levelling");
+  auvmag::simulation::SimulationConfig config = auvmag::simulation::preset("sentry");
+  config.survey.lines = 9;
+  config.survey.line_length_m = 120;
+  config.survey.line_spacing_m = 10;
+  auvmag::simulation::setSurveyAltitude(config, 60);
+  auvmag::simulation::scaleWreckPeak(config, 1600);
+  const auto dive = auvmag::simulation::simulate(config, 1);
+  auvmag::simulation::writeSimulation(dive, (dir / "dive").string());
+  const auto& fom = dive.truth.foms.at(0);
+  const fs::path project = dir / "survey.json";
+  std::ofstream(project) << R"({"logs": ["dive/log.csv"], "calibration": {"foms": [")"
+                         << auvmag::formatIsoTime(fom.start_s, 3) << '/'
+                         << auvmag::formatIsoTime(fom.end_s, 3)
+                         << R"("], "accept_failed": true}, "levelling": {"model": "constant"},
+    "outputs": {"dir": "out"}})";
+  const auto run = auvmag::project::runProject(auvmag::project::readProject(project.string()));
+  REQUIRE(run.levelling_warnings.size() == 1);
+
+  MainWindow window;
+  reopen(window, project);
+  const auto processed = window.document()->processed();
+  REQUIRE(processed);
+  REQUIRE(processed->levelling.has_value());
+  auto* review = window.crossoverWidget();
+  // The same warning as `auvmag run`'s, above the crossings.
+  CHECK(review->warningsText() ==
+        QStringLiteral("Warning: ") + QString::fromStdString(run.levelling_warnings.front()));
+  CHECK(review->warningsText().contains(QStringLiteral("grid anomaly_lev")));
+  review->setCurrentField(QStringLiteral("anomaly_lev"));
+  REQUIRE(review->currentField() == QStringLiteral("anomaly_lev"));
+  CHECK(review->currentSummary().std_nT < 1.0);
+  const fs::path shots = auvmag::testing::freshOutputDir("screenshots/session_restore_levelling");
+  review->parentWidget()->raise();
+  QApplication::processEvents();
+  REQUIRE(window.grab().toImage().save(QString::fromStdString((shots / "levelling.png").string())));
+
+  // Processing again in the window gives the same tables and warning, and a save writes the
+  // corrections again.
+  runAndWait(window, &MainWindow::processingFinished, [&] { window.processSurvey(); });
+  CHECK(window.crossoverWidget()->warningsText() == review->warningsText());
+  fs::remove(dir / "out" / "corrections.csv");
+  REQUIRE(window.saveProject(QString::fromStdString(project.string())));
+  CHECK(fs::exists(dir / "out" / "corrections.csv"));
 }
