@@ -1279,7 +1279,7 @@ ajustement propre</translation>
     <message>
         <location line="+41"/>
         <source>Warning: %1</source>
-        <translation>Avertissement        <translation type="unfinished"></translation>#xa0;: %1</translation>
+        <translation>Avertissement&#xa0;: %1</translation>
     </message>
     <message>
         <location line="+12"/>
