@@ -265,7 +265,9 @@ void MainWindow::computeGrid() {
   startJob(
       tr("Gridding %1").arg(QString::fromStdString(settings.grid.field)),
       [processed, settings, grid](const Progress& progress) {
-        *grid = pipeline::grid(processed->processed.survey, settings.grid, &progress);
+        const auto& survey = processed->processed.survey;
+        *grid = pipeline::microLevelGrid(survey, pipeline::grid(survey, settings.grid, &progress),
+                                         settings.levelling);
       },
       [this, grid, stamp, field = QString::fromStdString(settings.grid.field)] {
         document_->setGrid(grid, field, stamp);

@@ -284,35 +284,37 @@ void fillPadded(const PaddedAxis& ax, const PaddedAxis& ay, const std::vector<do
   }
 }
 
-// Multiplies the spectrum by exp(-|k| h), and by the 1/N the inverse FFT leaves out.
-void attenuateGrid(const PaddedAxis& ax, const PaddedAxis& ay, double cell_m, double height_m,
-                   fftw_complex* spectrum) {
+// Multiplies the spectrum by gain(k_east, k_north), and by the 1/N the inverse FFT leaves out.
+// Columns run east and rows south, so a row's wavenumber is minus the northward one.
+void filterSpectrum(const PaddedAxis& ax, const PaddedAxis& ay, double cell_m,
+                    const SpectralGain& gain, fftw_complex* spectrum) {
   const std::size_t padded = static_cast<std::size_t>(ax.size) * ay.size;
   const int half = ax.size / 2 + 1;
   const double norm = 1.0 / static_cast<double>(padded);
   for (int i = 0; i < ay.size; ++i) {
-    const double ky = ay.wavenumber(i, cell_m);
+    const double k_north = -ay.wavenumber(i, cell_m);
     fftw_complex* row = spectrum + static_cast<std::size_t>(i) * half;
     for (int j = 0; j < half; ++j) {
-      const double kx = static_cast<double>(j) / (ax.size * cell_m);
-      const double gain = norm * std::exp(-2.0 * kPi * std::hypot(kx, ky) * height_m);
-      row[j][0] *= gain;
-      row[j][1] *= gain;
+      const double k_east = static_cast<double>(j) / (ax.size * cell_m);
+      const double g = norm * gain(k_east, k_north);
+      row[j][0] *= g;
+      row[j][1] *= g;
     }
   }
 }
 
-// The data window of the continued padded grid, with the trend added back.
+// The data window of the filtered padded grid, with the trend added back when `add_trend`.
 gridding::Grid withTrend(const gridding::Grid& grid, const PaddedAxis& ax, const PaddedAxis& ay,
-                         const double* real, const std::vector<char>& valid, const Detrended& d) {
+                         const double* real, const std::vector<char>& valid, const Detrended& d,
+                         bool add_trend) {
   const int cols = grid.cols, rows = grid.rows;
   gridding::Grid result = grid;
   for (int r = 0; r < rows; ++r) {
     const double* in = real + static_cast<std::size_t>(r + ay.left) * ax.size + ax.left;
     for (int c = 0; c < cols; ++c) {
       const std::size_t i = static_cast<std::size_t>(r) * cols + c;
-      result.values[i] = valid[i] ? in[c] + d.trend[0] + d.trend[1] * d.x[i] + d.trend[2] * d.y[i]
-                                  : gridding::Grid::kNoData;
+      const double trend = add_trend ? d.trend[0] + d.trend[1] * d.x[i] + d.trend[2] * d.y[i] : 0.0;
+      result.values[i] = valid[i] ? in[c] + trend : gridding::Grid::kNoData;
     }
   }
   return result;
@@ -432,16 +434,13 @@ std::vector<double> atDistances(const UniformProfile& p, double d0_m,
 
 }  // namespace
 
-gridding::Grid continueUpward(const gridding::Grid& grid, double height_m,
-                              const ContinuationOptions& options, const Progress* progress) {
-  checkHeight(height_m);
+gridding::Grid filterGrid(const gridding::Grid& grid, const SpectralGain& gain, double pad_m,
+                          Detrend detrend, bool add_trend, const Progress* progress) {
   const std::vector<char> valid = validCells(grid);
-  if (height_m == 0) return grid;
+  if (progress) progress->update(0.0, "filtering: filling gaps");
+  const Detrended d = detrendGrid(grid, valid, detrend);
 
-  if (progress) progress->update(0.0, "continuation: filling gaps");
-  const Detrended d = detrendGrid(grid, valid, options.detrend);
-
-  const double pad_cells = options.pad_heights * height_m / grid.cell_m;
+  const double pad_cells = pad_m / grid.cell_m;
   const PaddedAxis ax(grid.cols, pad_cells), ay(grid.rows, pad_cells);
   const std::size_t padded = static_cast<std::size_t>(ax.size) * ay.size;
   if (padded > kMaxPaddedCells) {
@@ -450,16 +449,27 @@ gridding::Grid continueUpward(const gridding::Grid& grid, double height_m,
   }
   Transform fft(ay.size, ax.size);
   fillPadded(ax, ay, d.v, grid.cols, fft.real.data);
-  if (progress) progress->update(0.3, "continuation: FFT");
+  if (progress) progress->update(0.3, "filtering: FFT");
   fft.forward->execute();
 
-  if (progress) progress->update(0.6, "continuation: filtering");
-  attenuateGrid(ax, ay, grid.cell_m, height_m, fft.spectrum.data);
+  if (progress) progress->update(0.6, "filtering: wavenumber domain");
+  filterSpectrum(ax, ay, grid.cell_m, gain, fft.spectrum.data);
   fft.inverse->execute();
 
-  gridding::Grid result = withTrend(grid, ax, ay, fft.real.data, valid, d);
-  if (progress) progress->update(1.0, "continuation: done");
+  gridding::Grid result = withTrend(grid, ax, ay, fft.real.data, valid, d, add_trend);
+  if (progress) progress->update(1.0, "filtering: done");
   return result;
+}
+
+gridding::Grid continueUpward(const gridding::Grid& grid, double height_m,
+                              const ContinuationOptions& options, const Progress* progress) {
+  checkHeight(height_m);
+  validCells(grid);
+  if (height_m == 0) return grid;
+  const auto upward = [height_m](double k_east, double k_north) {
+    return std::exp(-2.0 * kPi * std::hypot(k_east, k_north) * height_m);
+  };
+  return filterGrid(grid, upward, options.pad_heights * height_m, options.detrend, true, progress);
 }
 
 std::vector<double> continueProfileUpward(const std::vector<double>& distance_m,

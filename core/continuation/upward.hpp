@@ -7,6 +7,7 @@
 // Downward continuation (h < 0) multiplies by exp(+|k| h), amplifying noise without bound, so it
 // is refused with an Error rather than offered with an arbitrary low-pass.
 
+#include <functional>
 #include <vector>
 
 #include "common/progress.hpp"
@@ -34,6 +35,17 @@ struct ContinuationOptions {
 gridding::Grid continueUpward(const gridding::Grid& grid, double height_m,
                               const ContinuationOptions& options = {},
                               const Progress* progress = nullptr);
+
+/// A gain per wavenumber: k_east, k_north in cycles per metre (either sign).
+using SpectralGain = std::function<double(double k_east, double k_north)>;
+
+/// The wavenumber-domain filter of continueUpward for any gain (micro-levelling uses it): the
+/// gaps filled, the trend removed, mirrored padding of at least `pad_m` on each side (and half
+/// the data's extent) with a cosine taper, the spectrum multiplied by `gain`, and the data
+/// window taken back, with the trend added again when `add_trend` (a gain of 1 at k = 0).
+/// No-data cells stay NaN. Throws Error as continueUpward does for a grid it cannot take.
+gridding::Grid filterGrid(const gridding::Grid& grid, const SpectralGain& gain, double pad_m,
+                          Detrend detrend, bool add_trend, const Progress* progress = nullptr);
 
 /// A profile continued `height_m` up under the 2D assumption (the field does not vary across
 /// the track, so exp(−|k| h) applies to the along-track wavenumber alone). `distance_m` is the

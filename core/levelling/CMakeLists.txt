@@ -3,4 +3,6 @@ auvmag_core_library(levelling
   levelling.cpp levelling.hpp
   solve.cpp
   warnings.cpp warnings.hpp
-  PUBLIC_LIBS auvmag_crossovers)
+  micro.cpp micro.hpp
+  PUBLIC_LIBS auvmag_crossovers auvmag_gridding
+  PRIVATE_LIBS auvmag_continuation)

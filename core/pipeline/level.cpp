@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/progress.hpp"
+#include "levelling/micro.hpp"
 #include "levelling/warnings.hpp"
 
 namespace auvmag::pipeline {
@@ -29,6 +30,13 @@ CrossoverSettings withLevelledField(CrossoverSettings fields, const LevellingSet
   if (settings.enabled && std::find(f.begin(), f.end(), levelling::kLevelledField) == f.end())
     f.push_back(levelling::kLevelledField);
   return fields;
+}
+
+gridding::Grid microLevelGrid(const processing::ProcessedSurvey& survey, gridding::Grid grid,
+                              const LevellingSettings& settings, const Progress* progress) {
+  if (!settings.enabled || !settings.micro.enabled) return grid;
+  const double azimuth_deg = levelling::lineAzimuthDeg(survey, {grid.utm_zone, grid.northern});
+  return levelling::microLevel(grid, azimuth_deg, settings.micro, progress);
 }
 
 std::vector<std::string> levellingWarnings(const CrossoverOutcome& crossovers,

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gridding/grid.hpp"
 #include "levelling/levelling.hpp"
 #include "pipeline/crossovers.hpp"
 #include "pipeline/settings.hpp"
@@ -29,6 +30,12 @@ LevelOutcome level(processing::ProcessedSurvey& survey, const LevellingSettings&
 
 /// The crossover fields with anomaly_lev added when levelling is on and it is not there.
 CrossoverSettings withLevelledField(CrossoverSettings fields, const LevellingSettings& settings);
+
+/// The grid micro-levelled along the survey's lines when settings.enabled and
+/// settings.micro.enabled, else as it is.
+gridding::Grid microLevelGrid(const processing::ProcessedSurvey& survey, gridding::Grid grid,
+                              const LevellingSettings& settings,
+                              const Progress* progress = nullptr);
 
 /// levelling::levellingWarnings on every table of `crossovers` and, when given, the residual's.
 std::vector<std::string> levellingWarnings(const CrossoverOutcome& crossovers,

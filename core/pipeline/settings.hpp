@@ -10,6 +10,7 @@
 #include "calibration/multi_fom.hpp"
 #include "gridding/interpolate.hpp"
 #include "levelling/levelling.hpp"
+#include "levelling/micro.hpp"
 #include "processing/process.hpp"
 
 namespace auvmag::pipeline {
@@ -45,6 +46,8 @@ struct CrossoverSettings {
 struct LevellingSettings {
   bool enabled = false;
   levelling::LevelOptions options;
+  /// Applied to the grid in the grid step when micro.enabled (and levelling is on).
+  levelling::MicroLevelling micro;
 };
 
 /// project.json "grid"; `auvmag grid`.

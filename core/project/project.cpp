@@ -295,7 +295,7 @@ void readOutputs(const Reader& r, const json& j, const fs::path& base, Project& 
 void readLevelling(const Reader& r, const json& j, Project& p) {
   if (!j.contains("levelling")) return;
   const json& lev = section(j, "levelling");
-  r.onlyKeys(lev, "levelling", {"model", "hold_profile"});
+  r.onlyKeys(lev, "levelling", {"model", "hold_profile", "micro"});
   p.levelling.enabled = true;
   try {
     p.levelling.options.model = levelling::parseModel(
@@ -304,6 +304,14 @@ void readLevelling(const Reader& r, const json& j, Project& p) {
     r.bad("levelling.model", e.what());
   }
   p.levelling.options.hold_profile = r.string(lev, "levelling", "hold_profile", "");
+  const json& micro = section(lev, "micro");
+  r.onlyKeys(micro, "levelling.micro", {"enabled", "cutoff_across_m", "cutoff_along_m"});
+  levelling::MicroLevelling& m = p.levelling.micro;
+  m.enabled = r.boolean(micro, "levelling.micro", "enabled", false);
+  m.cutoff_across_m =
+      r.number(micro, "levelling.micro", "cutoff_across_m", m.cutoff_across_m, 0.01, 1e6);
+  m.cutoff_along_m =
+      r.number(micro, "levelling.micro", "cutoff_along_m", m.cutoff_along_m, 0.01, 1e6);
 }
 
 }  // namespace
@@ -439,8 +447,13 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
 
   j["crossovers"]["fields"] = p.crossovers.fields;
   if (p.levelling.enabled) {
+    const levelling::MicroLevelling& m = p.levelling.micro;
     j["levelling"] = {{"model", levelling::modelName(p.levelling.options.model)},
-                      {"hold_profile", p.levelling.options.hold_profile}};
+                      {"hold_profile", p.levelling.options.hold_profile},
+                      {"micro",
+                       {{"enabled", m.enabled},
+                        {"cutoff_across_m", m.cutoff_across_m},
+                        {"cutoff_along_m", m.cutoff_along_m}}}};
   }
   j["grid"] = {{"field", p.grid.field},
                {"cell_m", p.grid.options.cell_m},

@@ -110,7 +110,8 @@ void runChain(const Project& p, RunReport& report, const Progress* progress) {
   }
 
   const Progress grid_progress = stageProgress(progress, 0.7, 0.95);
-  report.grid = pipeline::grid(survey, p.grid, &grid_progress);
+  report.grid =
+      pipeline::microLevelGrid(survey, pipeline::grid(survey, p.grid, &grid_progress), p.levelling);
   writeGridProducts(p, report, progress);
   if (progress) progress->update(1.0, "done");
 }

@@ -42,8 +42,11 @@ json ownParts(const Project& p, Step step, const FileDigests& known) {
       own = all["processing"];
       own.erase("base_station");
       own["base_station_sha256"] = digestOf(p.processing.base_station, known);
-      // anomaly_lev is a column of processed.csv.
-      if (all.contains("levelling")) own["levelling"] = all["levelling"];
+      // anomaly_lev is a column of processed.csv; micro-levelling acts on the grid alone.
+      if (all.contains("levelling")) {
+        own["levelling"] = all["levelling"];
+        own["levelling"].erase("micro");
+      }
       break;
     case Step::Crossovers:
       own = all["crossovers"];
@@ -52,6 +55,7 @@ json ownParts(const Project& p, Step step, const FileDigests& known) {
       break;
     case Step::Grid:
       own = all["grid"];
+      if (all.contains("levelling")) own["micro_levelling"] = all["levelling"]["micro"];
       break;
   }
   return own;

@@ -90,6 +90,7 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   p.crossovers.fields = {"tmi_cal", "anomaly"};
   p.levelling.enabled = true;
   p.levelling.options = {auvmag::levelling::LevelModel::Drift, "T2"};
+  p.levelling.micro = {true, 50, 120};
   p.outputs.corrections = (dir / "products/lev/corrections.csv").string();
   p.grid.field = "tmi_filt";
   p.grid.options.cell_m = 2.0;
@@ -134,6 +135,9 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   CHECK(q.levelling.enabled);
   CHECK(q.levelling.options.model == auvmag::levelling::LevelModel::Drift);
   CHECK(q.levelling.options.hold_profile == "T2");
+  CHECK(q.levelling.micro.enabled);
+  CHECK(q.levelling.micro.cutoff_across_m == 50);
+  CHECK(q.levelling.micro.cutoff_along_m == 120);
   CHECK(q.outputs.corrections == p.outputs.corrections);
   CHECK(q.grid.field == "tmi_filt");
   CHECK(q.grid.options.cell_m == 2.0);
@@ -363,6 +367,30 @@ TEST_CASE("auvmag run: levelling adds anomaly_lev, corrections.csv and a crossov
         after.of(auvmag::project::Step::Processing).sha256);
   CHECK(auvmag::project::stepProducts(p, auvmag::project::Step::Processing) ==
         std::vector<std::string>{p.outputs.processed, p.outputs.corrections});
+  // Micro-levelling is the grid step's: processed.csv stays current, the grid does not.
+  auto micro = p;
+  micro.levelling.micro.enabled = true;
+  const auto with_micro = auvmag::project::stampProject(micro);
+  CHECK(with_micro.of(auvmag::project::Step::Processing).sha256 ==
+        before.of(auvmag::project::Step::Processing).sha256);
+  CHECK(with_micro.of(auvmag::project::Step::Grid).sha256 !=
+        before.of(auvmag::project::Step::Grid).sha256);
+  // And it changes the grid by the corrugation only: a little, not the anomaly.
+  const auto micro_run = auvmag::project::runProject(micro);
+  REQUIRE(micro_run.grid.values.size() == report.grid.values.size());
+  double sum2 = 0, peak = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < report.grid.values.size(); ++i) {
+    const double a = report.grid.values[i], b = micro_run.grid.values[i];
+    if (std::isnan(a)) continue;
+    REQUIRE(std::isfinite(b));
+    sum2 += (a - b) * (a - b), ++n;
+    peak = std::max(peak, std::abs(a));
+  }
+  const double rms = std::sqrt(sum2 / double(n));
+  INFO("micro-levelling changed the grid by " << rms << " nT RMS; grid peak " << peak << " nT");
+  CHECK(rms > 0.01);
+  CHECK(rms < 0.02 * peak);
 }
 
 TEST_CASE("project files: a low-pass cutoff above the log's Nyquist names its key's place") {
