@@ -54,8 +54,9 @@ Runner addLevelVerb(CLI::App& app, const GlobalOptions& global) {
                          {{args->out, "--out"}, {args->corrections, "--corrections"}});
     TerminalProgress bar(global.quiet);
     processing::ProcessedSurvey survey = processing::readProcessedCsv(args->input);
-    pipeline::LevellingSettings settings{true,
-                                         {levelling::parseModel(args->model), args->hold_profile}};
+    pipeline::LevellingSettings settings;
+    settings.enabled = true;
+    settings.options = {levelling::parseModel(args->model), args->hold_profile};
     const pipeline::LevelOutcome lev = pipeline::level(survey, settings, &bar.progress());
     const pipeline::CrossoverOutcome after =
         pipeline::analyseCrossovers(survey, {{"tmi_filt", "anomaly", levelling::kLevelledField}});

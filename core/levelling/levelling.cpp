@@ -28,11 +28,15 @@ std::vector<double> levellingResidual(const processing::ProcessedSurvey& s) {
   const std::vector<double>& filt = s.field("tmi_filt");
   const std::vector<double>& igrf = s.field("igrf_f");
   const std::vector<double>* base = nullptr;
-  for (std::size_t k = 0; k < s.field_names.size(); ++k)
+  const std::vector<double>* anomaly = nullptr;
+  for (std::size_t k = 0; k < s.field_names.size(); ++k) {
     if (s.field_names[k] == "base_var") base = &s.fields[k];
+    if (s.field_names[k] == "anomaly") anomaly = &s.fields[k];
+  }
   std::vector<double> residual(s.size(), kNaN);
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.line[i] < 0) continue;
+    // A sample cleaning left out of the anomaly stays out of the levelled field.
+    if (s.line[i] < 0 || (anomaly && std::isnan((*anomaly)[i]))) continue;
     residual[i] = filt[i] - igrf[i] - (base ? (*base)[i] : 0.0);
   }
   return residual;

@@ -63,8 +63,8 @@ struct LevelResult {
 inline constexpr const char* kResidualField = "residual";
 inline constexpr const char* kLevelledField = "anomaly_lev";
 
-/// tmi_filt − igrf_f − base_var per sample (base_var when the survey has it); NaN off profile
-/// and where any of them is NaN.
+/// tmi_filt − igrf_f − base_var per sample (base_var when the survey has it); NaN off profile,
+/// where any of them is NaN and where `anomaly` is NaN (samples cleaning left out).
 std::vector<double> levellingResidual(const processing::ProcessedSurvey& survey);
 /// The time of each profile's first sample (NaN for a profile without samples).
 std::vector<double> profileStartTimes(const processing::ProcessedSurvey& survey);

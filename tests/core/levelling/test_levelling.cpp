@@ -159,14 +159,16 @@ TEST_CASE("at constant speed the drift model still closes the crossings, with sm
   for (const ProfileCorrection& c : lev.result.corrections) CHECK(std::abs(c.drift_nT_per_s) < 0.1);
 }
 
-TEST_CASE("anomaly_lev stays NaN where the residual is NaN and off profile") {
+TEST_CASE("anomaly_lev stays NaN where the residual or the anomaly is NaN and off profile") {
   testing::LevelSurvey b = testing::makeLevelSurvey({});
   b.survey.fields[2][10] = std::nan("");
   b.survey.line[11] = -1;
+  b.survey.fields[4][13] = std::nan("");  // anomaly left out by cleaning
   const SurveyLevelling lev = levelSurvey(b.survey, {});
   CHECK(std::isnan(lev.anomaly_lev_nT[10]));
   CHECK(std::isnan(lev.anomaly_lev_nT[11]));
   CHECK(std::isfinite(lev.anomaly_lev_nT[12]));
+  CHECK(std::isnan(lev.anomaly_lev_nT[13]));
 }
 
 TEST_CASE("the residual subtracts base_var when processed.csv has it") {
