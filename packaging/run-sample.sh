@@ -35,7 +35,7 @@ cat > "$work/project.json" <<JSON
   "processing": {"lowpass_Hz": 0.3, "order": 3},
   "crossovers": {"fields": ["tmi_raw", "tmi_cal", "tmi_filt", "anomaly"]},
   "levelling": {"model": "constant"},
-  "grid": {"field": "anomaly", "cell_m": 1.5, "method": "natural-neighbour"},
+  "grid": {"field": "anomaly_lev", "cell_m": 1.5, "method": "natural-neighbour"},
   "outputs": {"dir": "out"}
 }
 JSON

@@ -1,5 +1,6 @@
 #include "levelling/warnings.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/format.hpp"
@@ -16,11 +17,6 @@ const CrossoverSummary* find(const std::vector<CrossoverSummary>& all, const std
   return nullptr;
 }
 
-bool worse(const CrossoverSummary& after, const CrossoverSummary& before) {
-  return after.std_nT > kWorseStdRatio * before.std_nT &&
-         after.std_nT - before.std_nT > kWorseStdMargin_nT;
-}
-
 std::string raised(const std::string& step, const CrossoverSummary& before,
                    const CrossoverSummary& after) {
   return step + " raised the crossover STD from " + formatFixed(before.std_nT, 2) + " to " +
@@ -32,7 +28,7 @@ std::string medianWarning(const std::vector<CrossoverSummary>& all) {
   const CrossoverSummary* anomaly = find(all, "anomaly");
   if (!filt || !anomaly || !worse(*anomaly, *filt)) return {};
   std::string text = raised("per-profile median levelling", *filt, *anomaly) +
-                     ": the anomaly is wider than the profiles; ";
+                     ": anomalies bias the profiles' medians; ";
   const CrossoverSummary* lev = find(all, kLevelledField);
   if (lev && lev->std_nT <= filt->std_nT)
     return text + "grid anomaly_lev (STD " + formatFixed(lev->std_nT, 2) + " nT) or tmi_filt";
@@ -54,6 +50,12 @@ std::string tieLineWarning(const std::vector<CrossoverSummary>& all) {
 }
 
 }  // namespace
+
+bool worse(const CrossoverSummary& after, const CrossoverSummary& before) {
+  const std::size_t n = std::min(after.count, before.count);
+  if (n < 3) return false;
+  return after.std_nT > before.std_nT * (1 + 2 / std::sqrt(2.0 * static_cast<double>(n - 1)));
+}
 
 std::vector<std::string> levellingWarnings(const std::vector<CrossoverSummary>& summaries) {
   std::vector<std::string> out;

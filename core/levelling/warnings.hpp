@@ -11,11 +11,11 @@
 
 namespace auvmag::levelling {
 
-/// A step is worse when its crossover STD exceeds the STD before it by this factor and by this
-/// many nT: a rise within the magnetometer's noise floor (1–1.5 nT for the simulated
-/// vehicles) bands no map, and the STD of a few dozen crossings varies by that much.
-inline constexpr double kWorseStdRatio = 1.5;
-inline constexpr double kWorseStdMargin_nT = 1.0;
+/// Whether `after` (a levelling step's field) has a crossover STD above `before` (the field it
+/// started from) by more than the sampling of the crossings explains: the STD of n normal
+/// differences is known to a relative 1/√(2(n − 1)), and a rise beyond twice that (26 % for 30
+/// crossings, 7.5 % for 360) is the step's doing. Fewer than 3 crossings decide nothing.
+bool worse(const crossovers::CrossoverSummary& after, const crossovers::CrossoverSummary& before);
 
 /// One warning per step that raised the STD: the per-profile median (`anomaly` against
 /// `tmi_filt`) and the tie-line levelling (`anomaly_lev` against `residual`, else

@@ -3,7 +3,8 @@
 #     STD after at most 0.6 x before (the day-long dive's structure, smaller), and the same
 #     STD from `auvmag crossovers --field anomaly_lev`;
 #   - run with "levelling": anomaly_lev in processed.csv and crossovers_summary.json,
-#     corrections.csv, and the median warning: absent on nemosens, present on the Sentry-like
+#     corrections.csv, and the median warning, on nemosens (0.92 → 1.55 nT over 30 crossings)
+#     as on the Sentry-like
 #     dive (60 m altitude over a 1,600 nT wreck, a 120 x 80 m box).   -DAUVMAG=path -DOUT=dir
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE "${OUT}")
@@ -83,11 +84,13 @@ function(run_with_levelling name)
 endfunction()
 
 run_with_levelling(nemosens_run --preset nemosens --seed 1)
-if(stderr MATCHES "levelling raised")
-  message(FATAL_ERROR "nemosens: a levelling warning\n${stderr}")
+# The median raises the STD beyond what 30 crossings allow; tie-line levelling does not.
+if(NOT stderr MATCHES "per-profile median levelling raised[^\n]*grid anomaly_lev" OR
+   stderr MATCHES "tie-line levelling raised")
+  message(FATAL_ERROR "nemosens: the levelling warnings\n${stderr}")
 endif()
 run_with_levelling(sentry_like --preset sentry --seed 1 --altitude 60 --wreck-nT 1600
                    --line-length 120 --lines 9 --line-spacing 10)
-if(NOT stderr MATCHES "warning: per-profile median levelling raised the crossover STD from [0-9.]+ to [0-9.]+ nT \\(tmi_filt → anomaly\\): the anomaly is wider than the profiles; grid anomaly_lev \\(STD [0-9.]+ nT\\) or tmi_filt")
+if(NOT stderr MATCHES "warning: per-profile median levelling raised the crossover STD from [0-9.]+ to [0-9.]+ nT \\(tmi_filt → anomaly\\): anomalies bias the profiles' medians; grid anomaly_lev \\(STD [0-9.]+ nT\\) or tmi_filt")
   message(FATAL_ERROR "sentry-like: no median warning\n${stderr}")
 endif()

@@ -23,7 +23,7 @@ TEST_CASE("the median that bands a wide anomaly is named, with anomaly_lev as th
   REQUIRE(w.size() == 1);
   CHECK(w[0] ==
         "per-profile median levelling raised the crossover STD from 5.04 to 446.95 nT "
-        "(tmi_filt → anomaly): the anomaly is wider than the profiles; grid anomaly_lev (STD "
+        "(tmi_filt → anomaly): anomalies bias the profiles' medians; grid anomaly_lev (STD "
         "1.20 nT) or tmi_filt");
   const auto without =
       levelling::levellingWarnings({summary("tmi_filt", 5.04), summary("anomaly", 446.95)});
@@ -43,9 +43,24 @@ TEST_CASE("tie-line levelling that does harm is named, and no warning when all i
   CHECK(levelling::levellingWarnings({summary("tmi_filt", 5.0), summary("anomaly", 5.2),
                                       summary("residual", 5.0), summary("anomaly_lev", 2.0)})
             .empty());
-  // The nemosens sample: 0.92 → 1.55 nT stays within the noise floor.
+  // The nemosens sample's median: 0.92 → 1.55 nT over 30 crossings is more than their
+  // sampling allows (×1.263), so it is named.
   CHECK(
-      levelling::levellingWarnings({summary("tmi_filt", 0.92), summary("anomaly", 1.55)}).empty());
-  CHECK(levelling::levellingWarnings({summary("tmi_filt", 2.0), summary("anomaly", 3.1)}).size() ==
-        1);
+      levelling::levellingWarnings({summary("tmi_filt", 0.92), summary("anomaly", 1.55)}).size() ==
+      1);
+}
+
+TEST_CASE("worse: beyond twice the relative uncertainty 1/√(2(n − 1)) of a crossover STD") {
+  auto of = [](double std_nT, std::size_t n) {
+    CrossoverSummary s = summary("f", std_nT);
+    s.count = n;
+    return s;
+  };
+  // n = 30: the limit is 1 + 2/√58 = 1.2626 × before.
+  CHECK(levelling::worse(of(1.2627, 30), of(1.0, 30)));
+  CHECK_FALSE(levelling::worse(of(1.2625, 30), of(1.0, 30)));
+  // n = 361: 1 + 2/√720 = 1.0745; the smaller count of the two decides.
+  CHECK(levelling::worse(of(1.075, 361), of(1.0, 400)));
+  CHECK_FALSE(levelling::worse(of(1.075, 361), of(1.0, 30)));
+  CHECK_FALSE(levelling::worse(of(100.0, 2), of(1.0, 2)));
 }

@@ -353,7 +353,12 @@ TEST_CASE("auvmag run: levelling adds anomaly_lev, corrections.csv and a crossov
   REQUIRE(lev.count == 30);
   REQUIRE(lev.std_nT <= 0.6 * filt.std_nT);
   REQUIRE(lev.std_nT == Approx(report.levelling->result.after.std_nT).margin(1e-9));
-  REQUIRE(report.levelling_warnings.empty());
+  // The median does harm on this survey (more than 30 crossings' sampling allows), the
+  // tie-line levelling does not: one warning, naming anomaly_lev.
+  REQUIRE(report.levelling_warnings.size() == 1);
+  CHECK_THAT(report.levelling_warnings[0],
+             Catch::StartsWith("per-profile median levelling raised the crossover STD") &&
+                 Catch::Contains("grid anomaly_lev"));
   const auto survey = auvmag::processing::readProcessedCsv(p.outputs.processed);
   REQUIRE(survey.field_names.back() == "anomaly_lev");
   // The levelling settings are processing's: changing them makes processed.csv stale.
