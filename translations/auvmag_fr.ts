@@ -187,7 +187,7 @@
         <translation>Champ total non étalonné moins l&apos;IGRF-14 (tmi_raw − igrf_f), nivelé par la médiane de chaque profil.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Calibrated anomaly map</source>
         <translation>Carte de l&apos;anomalie étalonnée</translation>
     </message>
@@ -458,7 +458,7 @@
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportMapChapter.cpp" line="+134"/>
+        <location filename="../widgets/render/ReportMapChapter.cpp" line="+150"/>
         <location filename="../widgets/render/ReportParametersChapter.cpp" line="+1"/>
         <source>nT</source>
         <translation>nT</translation>
@@ -684,12 +684,32 @@
         <translation>Écart au recoupement (nT)</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportMapChapter.cpp" line="-122"/>
+        <location filename="../widgets/render/ReportMapChapter.cpp" line="-157"/>
         <source>Colours saturate at the 2nd and 98th percentiles of both maps: %1 to %2 nT.</source>
         <translation>Les couleurs saturent aux 2e et 98e centiles des deux cartes&#xa0;: de %1 à %2 nT.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+15"/>
+        <source>Calibrated, low-passed total field minus IGRF-14, levelled profile against profile from their crossings (tie-line levelling): the delivered GeoTIFF.</source>
+        <translation>Champ total étalonné, filtré passe-bas, moins l’IGRF-14, nivelé profil contre profil à partir de leurs croisements (nivellement par lignes de contrôle)&#xa0;: le GeoTIFF livré.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The field %1 as gridded for the delivered GeoTIFF.</source>
+        <translation>Le champ %1, tel que maillé pour le GeoTIFF livré.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Delivered grid: %1</source>
+        <translation>Grille livrée&#xa0;: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Colours saturate at its 2nd and 98th percentiles: %1 to %2 nT.</source>
+        <translation>Les couleurs saturent à ses 2e et 98e centiles&#xa0;: de %1 à %2 nT.</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>No grid.</source>
         <translation>Pas de grille.</translation>
     </message>
@@ -2970,7 +2990,7 @@ ajustement propre</translation>
         <translation>Maillage de %1</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Grid: %1 × %2 cells of %3 m, EPSG:%4</source>
         <translation>Grille&#xa0;: %1 × %2 mailles de %3 m, EPSG:%4</translation>
     </message>

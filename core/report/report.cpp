@@ -178,6 +178,8 @@ void gridMaps(const project::Project& p, project::RunReport& run,
     const Progress cal_progress = gridStage(0.98, 0.99);
     r.calibrated_map = {
         "anomaly", pipeline::grid(survey, survey.field("anomaly"), grid_options, &cal_progress)};
+    r.product_map = {p.grid.field, std::move(run.grid)};
+    std::tie(r.product_lo_nT, r.product_hi_nT) = quantileRange({&r.product_map.grid}, 0.02, 0.98);
   }
   std::tie(r.colour_lo_nT, r.colour_hi_nT) =
       quantileRange({&r.raw_map.grid, &r.calibrated_map.grid}, 0.02, 0.98);

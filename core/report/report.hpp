@@ -95,6 +95,11 @@ struct ReportData {
   AnomalyMap raw_map, calibrated_map;
   /// Shared colour range of both maps: the 2nd and 98th percentiles of their finite cells (nT).
   double colour_lo_nT = 0, colour_hi_nT = 0;
+  /// The product grid (the GeoTIFF) when its field is not `anomaly` (e.g. anomaly_lev), with
+  /// its own colour range: a tie-line levelled field keeps the survey's mean level, which the
+  /// median-levelled pair does not share. Empty (no cells) when the product is the anomaly.
+  AnomalyMap product_map;
+  double product_lo_nT = 0, product_hi_nT = 0;
   std::vector<MapTarget> targets;
 
   std::vector<std::string> written;  ///< the products the run wrote

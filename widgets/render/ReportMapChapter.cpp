@@ -1,5 +1,6 @@
 // The raw and calibrated anomaly maps on one colour scale, so the client sees what the
-// calibration removed, with the known targets, a scale bar, north and the colour bar in nT.
+// calibration removed, with the known targets, a scale bar, north and the colour bar in nT;
+// then the product grid on its own scale when it is another field (anomaly_lev).
 
 #include <QColor>
 #include <QFontMetricsF>
@@ -21,33 +22,49 @@ class MapChapter {
   Q_DECLARE_TR_FUNCTIONS(Report)
 
  public:
-  MapChapter(ReportPage& page, const report::ReportData& data) : page_(page), d_(data) {
-    // A map without data still gets a colour bar.
-    const bool has_range = std::isfinite(d_.colour_lo_nT) && d_.colour_hi_nT > d_.colour_lo_nT;
-    lo_ = has_range ? d_.colour_lo_nT : -1;
-    hi_ = has_range ? d_.colour_hi_nT : 1;
-  }
+  MapChapter(ReportPage& page, const report::ReportData& data) : page_(page), d_(data) {}
 
   void draw() {
+    setRange(d_.colour_lo_nT, d_.colour_hi_nT);
+    const QString both =
+        tr("Colours saturate at the 2nd and 98th percentiles of both maps: %1 to %2 nT.")
+            .arg(num(d_.colour_lo_nT, 1), num(d_.colour_hi_nT, 1));
     drawMap(d_.raw_map, tr("Raw anomaly map"),
             tr("Uncalibrated total field minus IGRF-14 (tmi_raw − igrf_f), levelled by the "
-               "median of each profile."));
+               "median of each profile.") +
+                QLatin1Char(' ') + both);
     drawMap(d_.calibrated_map, tr("Calibrated anomaly map"),
             tr("Calibrated, low-passed total field minus IGRF-14, levelled by the median of "
-               "each profile (the processed anomaly)."));
+               "each profile (the processed anomaly).") +
+                QLatin1Char(' ') + both);
+    const report::AnomalyMap& product = d_.product_map;
+    if (product.grid.cols <= 0) return;
+    setRange(d_.product_lo_nT, d_.product_hi_nT);
+    const QString what =
+        product.field == "anomaly_lev"
+            ? tr("Calibrated, low-passed total field minus IGRF-14, levelled profile against "
+                 "profile from their crossings (tie-line levelling): the delivered GeoTIFF.")
+            : tr("The field %1 as gridded for the delivered GeoTIFF.").arg(qs(product.field));
+    drawMap(product, tr("Delivered grid: %1").arg(qs(product.field)),
+            what + QLatin1Char(' ') +
+                tr("Colours saturate at its 2nd and 98th percentiles: %1 to %2 nT.")
+                    .arg(num(d_.product_lo_nT, 1), num(d_.product_hi_nT, 1)));
   }
 
  private:
   double mm(double v) const { return page_.mm(v); }
 
+  // A map without data still gets a colour bar.
+  void setRange(double lo_nT, double hi_nT) {
+    const bool has_range = std::isfinite(lo_nT) && hi_nT > lo_nT;
+    lo_ = has_range ? lo_nT : -1;
+    hi_ = has_range ? hi_nT : 1;
+  }
+
   void drawMap(const report::AnomalyMap& map, const QString& title, const QString& what) {
     page_.newPage(title);
     page_.heading(title);
-    page_.paragraph(
-        what + QLatin1Char(' ') +
-            tr("Colours saturate at the 2nd and 98th percentiles of both maps: %1 to %2 nT.")
-                .arg(num(d_.colour_lo_nT, 1), num(d_.colour_hi_nT, 1)),
-        8.5);
+    page_.paragraph(what, 8.5);
     const auto& g = map.grid;
     if (g.cols <= 0 || g.rows <= 0) {
       page_.paragraph(tr("No grid."));
@@ -172,7 +189,7 @@ class MapChapter {
 
   ReportPage& page_;
   const report::ReportData& d_;
-  double lo_ = -1, hi_ = 1;  ///< the colour scale of both maps (nT)
+  double lo_ = -1, hi_ = 1;  ///< the colour scale of the map being drawn (nT)
 };
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "common/progress.hpp"
 #include "common/statistics.hpp"
 #include "common/time.hpp"
+#include "export/geotiff.hpp"
 #include "project/project.hpp"
 #include "report/report.hpp"
 #include "simulation/presets.hpp"
@@ -170,6 +171,8 @@ TEST_CASE("buildReport on the nemosens survey: the numbers of params.json and th
   REQUIRE(cal.cell_m == 1.5);
   REQUIRE(r.colour_lo_nT < 0.0);
   REQUIRE(r.colour_hi_nT > 0.0);
+  // The product is the anomaly itself: no page of its own.
+  REQUIRE(r.product_map.grid.cols == 0);
   // Raw levelled anomaly keeps the uncalibrated heading effect: it varies more than the calibrated.
   std::vector<double> raw_cells, cal_cells;
   for (std::size_t k = 0; k < cal.values.size(); ++k) {
@@ -197,6 +200,40 @@ TEST_CASE("buildReport on the nemosens survey: the numbers of params.json and th
           std::hypot(cal.centreEast(col) - t.east_m, cal.centreNorth(row) - t.north_m) < 10.0)
         peak_nT = std::max(peak_nT, std::abs(cal.at(col, row)));
   REQUIRE(peak_nT > 100.0);
+}
+
+TEST_CASE("buildReport: a product grid of anomaly_lev gets its own map, the GeoTIFF's cells") {
+  const fs::path dir = auvmag::testing::freshOutputDir("report_product_map");
+  const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset("nemosens"), 11);
+  auvmag::simulation::writeSimulation(dive, (dir / "dive").string());
+  const auto& fom = dive.truth.foms.at(0);
+  std::ofstream(dir / "project.json")
+      << R"({"logs": ["dive/log.csv"], "calibration": {"foms": [")" +
+             auvmag::formatIsoTime(fom.start_s, 3) + "/" + auvmag::formatIsoTime(fom.end_s, 3) +
+             R"("]}, "levelling": {"model": "constant"}, "grid": {"field": "anomaly_lev"},
+             "outputs": {"dir": "out"}})";
+  const auto project = auvmag::project::readProject((dir / "project.json").string());
+  const auvmag::report::ReportData r = auvmag::report::buildReport(project);
+  REQUIRE(r.calibrated_map.field == "anomaly");
+  REQUIRE(r.product_map.field == "anomaly_lev");
+  const auto tif = auvmag::exporting::readGeoTiff(project.outputs.grid);
+  const auto& g = r.product_map.grid;
+  REQUIRE(g.cols == tif.cols);
+  REQUIRE(g.rows == tif.rows);
+  REQUIRE(g.cols == r.calibrated_map.grid.cols);
+  std::size_t same = 0, finite = 0;
+  for (std::size_t k = 0; k < g.values.size(); ++k) {
+    if (!std::isfinite(g.values[k])) continue;
+    ++finite;
+    same += static_cast<float>(g.values[k]) == static_cast<float>(tif.values[k]) ? 1 : 0;
+  }
+  REQUIRE(finite > 1000);
+  REQUIRE(same == finite);
+  const auto [lo, hi] = auvmag::report::quantileRange({&g}, 0.02, 0.98);
+  REQUIRE(r.product_lo_nT == lo);
+  REQUIRE(r.product_hi_nT == hi);
+  // Not the median-levelled anomaly: the two grids differ cell by cell.
+  REQUIRE(g.values != r.calibrated_map.grid.values);
 }
 
 TEST_CASE("buildReport refuses a bad targets file naming its line") {
