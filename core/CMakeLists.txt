@@ -42,6 +42,7 @@ add_subdirectory(display)
 add_subdirectory(calibration)
 add_subdirectory(simulation)
 
+add_subdirectory(cleaning)
 add_subdirectory(processing)
 add_subdirectory(crossovers)
 add_subdirectory(gridding)
@@ -54,6 +55,6 @@ add_subdirectory(report)
 add_library(auvmag_core INTERFACE)
 add_library(auvmag::core ALIAS auvmag_core)
 target_link_libraries(auvmag_core INTERFACE
-  auvmag_common auvmag_io auvmag_geomag auvmag_geodesy auvmag_display auvmag_calibration
+  auvmag_common auvmag_io auvmag_geomag auvmag_geodesy auvmag_display auvmag_calibration auvmag_cleaning
   auvmag_simulation auvmag_processing auvmag_crossovers auvmag_gridding auvmag_export
   auvmag_continuation auvmag_pipeline auvmag_project auvmag_report)

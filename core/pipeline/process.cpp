@@ -1,16 +1,27 @@
 #include "pipeline/process.hpp"
 
+#include <cmath>
+
+#include "cleaning/cleaning.hpp"
 #include "common/progress.hpp"
 #include "processing/processed_csv.hpp"
 
 namespace auvmag::pipeline {
 namespace {
 
+// Left out where the cleaning left the anomaly out (masks, excluded spikes, lag edge), so the
+// raw and calibrated maps compare the same samples.
 std::vector<double> levelledRawAnomaly(const processing::ProcessedSurvey& survey) {
   const std::vector<double>& raw = survey.field("tmi_raw");
   const std::vector<double>& igrf = survey.field("igrf_f");
+  const std::vector<double>& anomaly = survey.field("anomaly");
   std::vector<double> residual(raw.size());
-  for (std::size_t i = 0; i < raw.size(); ++i) residual[i] = raw[i] - igrf[i];
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    const bool left_out = i < survey.flag.size() &&
+                          (survey.flag[i] & ~cleaning::kFlagSkipped) != 0 &&
+                          !std::isfinite(anomaly[i]);
+    residual[i] = left_out ? NAN : raw[i] - igrf[i];
+  }
   return processing::levelByProfile(residual, survey.line, survey.line_names.size());
 }
 
@@ -26,6 +37,7 @@ ProcessOutcome process(const io::DiveLog& log, const calibration::CalibrationPar
     options.base_station = &out.base_station;
   }
   out.processed = processing::processLog(log, params, options, progress);
+  out.cleaned_nT = std::move(out.processed.cleaned_nT);
   out.anomaly_raw_nT = levelledRawAnomaly(out.processed.survey);
   return out;
 }

@@ -10,6 +10,7 @@
 #include "common/statistics.hpp"
 #include "common/time.hpp"
 #include "geomag/igrf.hpp"
+#include "processing/clean_step.hpp"
 
 namespace auvmag::processing {
 
@@ -74,6 +75,12 @@ std::vector<double> igrfTotal(const io::DiveLog& log) {
   return out;
 }
 
+Profiles findProfiles(const io::DiveLog& log, const ProcessOptions& options) {
+  if (!options.detect_profiles) return profilesOf(log, options.profiles);
+  if (!log.hasPosition()) throw Error("profile detection needs lat/lon");
+  return detectProfiles(log.time_s, log.lat_deg, log.lon_deg, log.pitch_deg, options.profiles);
+}
+
 std::vector<double> levelByProfile(const std::vector<double>& value,
                                    const std::vector<std::int32_t>& line, std::size_t profiles) {
   const std::size_t n = value.size();
@@ -109,19 +116,19 @@ ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationP
 
   std::vector<double> raw, cal, filt, igrf, base_var;
   stage("calibrate", 0.0, [&] { applyCalibration(log, params.params, raw, cal); });
-  stage("igrf", 0.15, [&] { igrf = igrfTotal(log); });
-  stage("filter", 0.5,
-        [&] { filt = lowPassSegments(log.time_s, cal, options.filter, &rep.filter); });
+  CleanedRecord clean;
+  stage("clean", 0.1, [&] { clean = cleanRecord(log, raw, cal, options, rep.cleaning); });
+  rep.warnings.insert(rep.warnings.end(), rep.cleaning.warnings.begin(),
+                      rep.cleaning.warnings.end());
+  const io::DiveLog& nav = clean.lagged.size() == n ? clean.lagged : log;
+  stage("igrf", 0.15, [&] { igrf = igrfTotal(nav); });
+  stage("filter", 0.5, [&] {
+    filt = lowPassSegments(log.time_s, clean.filter_input_nT, options.filter, &rep.filter);
+    leaveOut(filt, clean.left_out);
+  });
   rep.warnings.insert(rep.warnings.end(), rep.filter.warnings.begin(), rep.filter.warnings.end());
   Profiles prof;
-  stage("profiles", 0.7, [&] {
-    if (options.detect_profiles) {
-      if (!log.hasPosition()) throw Error("profile detection needs lat/lon");
-      prof = detectProfiles(log.time_s, log.lat_deg, log.lon_deg, log.pitch_deg, options.profiles);
-    } else {
-      prof = profilesOf(log, options.profiles);
-    }
-  });
+  stage("profiles", 0.7, [&] { prof = findProfiles(nav, options); });
   rep.profiles = prof.names.size();
   rep.profiles_from_log = prof.from_log;
   for (std::int32_t l : prof.line) rep.samples_on_profiles += l >= 0 ? 1 : 0;
@@ -141,10 +148,13 @@ ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationP
     anomaly = levelByProfile(residual, prof.line, prof.names.size());
   });
 
+  flagSkipped(anomaly, rep.cleaning.flag);
+  s.flag = rep.cleaning.flag;
+  result.cleaned_nT = std::move(clean.cleaned_nT);
   s.time_s = log.time_s;
-  s.lat_deg = log.lat_deg;
-  s.lon_deg = log.lon_deg;
-  s.depth_m = log.depth_m;
+  s.lat_deg = nav.lat_deg;
+  s.lon_deg = nav.lon_deg;
+  s.depth_m = nav.depth_m;
   s.line = std::move(prof.line);
   s.line_names = std::move(prof.names);
   s.field_names = {"tmi_raw", "tmi_cal", "tmi_filt", "igrf_f", "anomaly"};

@@ -38,7 +38,8 @@ struct ProcessReport {
   FilterReport filter;
   /// What cleaning flagged; its flag is also the survey's flag column.
   cleaning::CleaningReport cleaning;
-  /// Wall time per stage, in order ("calibrate", "igrf", "filter", "profiles", "level").
+  /// Wall time per stage, in order ("calibrate", "clean", "igrf", "filter", "profiles",
+  /// "level").
   std::vector<std::pair<std::string, double>> stage_s;
   std::vector<std::string> warnings;
 };
@@ -46,6 +47,9 @@ struct ProcessReport {
 struct ProcessResult {
   ProcessedSurvey survey;
   ProcessReport report;
+  /// tmi_cal after cleaning (spikes interpolated or NaN, left-out samples NaN), before the
+  /// low-pass; tmi_cal itself when there is no cleaning.
+  std::vector<double> cleaned_nT;
 };
 
 /// tmi_raw = |H_mes| and tmi_cal = |H_cal| per sample (NaN where a component is NaN).
@@ -56,13 +60,19 @@ void applyCalibration(const io::DiveLog& log, const calibration::Olsen9& params,
 /// position or depth is missing. Throws Error outside the model's years.
 std::vector<double> igrfTotal(const io::DiveLog& log);
 
+/// The profiles processLog uses: found from the track with options.detect_profiles, the
+/// log's line column otherwise (profilesOf).
+Profiles findProfiles(const io::DiveLog& log, const ProcessOptions& options);
+
 /// anomaly = value − median over the sample's profile of value (NaN skipped); NaN off profile.
 std::vector<double> levelByProfile(const std::vector<double>& value,
                                    const std::vector<std::int32_t>& line, std::size_t profiles);
 
 /// The whole chain. Fields: tmi_raw, tmi_cal, tmi_filt, igrf_f, anomaly, and with a base
 /// station also base_var (the subtracted external variation, nT); then
-/// anomaly = tmi_filt − base_var − igrf_f − per-profile median of the same. Throws Error when
+/// anomaly = tmi_filt − base_var − igrf_f − per-profile median of the same. The cleaning
+/// (options.cleaning, processing/clean_step.hpp) comes after the calibration: positions are
+/// the lagged ones, and tmi_filt and anomaly are NaN where a sample is left out. Throws Error when
 /// the log lacks the magnetometer, position or depth channels the chain needs.
 ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationParams& params,
                          const ProcessOptions& options = {}, const Progress* progress = nullptr);

@@ -17,6 +17,10 @@
 namespace auvmag::processing {
 namespace {
 
+constexpr std::size_t kNoColumn = static_cast<std::size_t>(-1);
+constexpr const char* kFlagColumn = "flag";
+constexpr std::size_t kSpecFieldCount = 5;
+
 // docs/spec.md §4 columns, in order; the five after `line` are the leading numeric fields.
 constexpr const char* kLeading[] = {"time", "lat", "lon", "depth", "line"};
 constexpr const char* kSpecFields[] = {"tmi_raw", "tmi_cal", "tmi_filt", "igrf_f", "anomaly"};
@@ -73,6 +77,7 @@ Header readHeader(io::LineReader& reader, const std::string& path, std::vector<i
 /// Where the columns of docs/spec.md §4 and the survey's fields are in a row.
 struct Layout {
   std::size_t time, lat, lon, depth, line;
+  std::size_t flag = kNoColumn;
   std::vector<std::size_t> field_col;
 };
 
@@ -88,9 +93,11 @@ Layout layoutOf(const Header& header, const std::string& path, ProcessedSurvey& 
     l.field_col.push_back(header.require(path, f));
     s.field_names.push_back(f);
   }
+  const auto flag = header.index.find(kFlagColumn);
+  if (flag != header.index.end()) l.flag = flag->second;
   const std::vector<std::string>& names = header.names;
   for (std::size_t c = 0; c < names.size(); ++c) {
-    bool known = false;
+    bool known = c == l.flag;
     for (const char* n : kLeading) known = known || names[c] == n;
     for (const char* n : kSpecFields) known = known || names[c] == n;
     if (!known) {
@@ -166,6 +173,18 @@ void appendRow(const Row& row, const Layout& l,
   for (std::size_t k = 0; k < l.field_col.size(); ++k) {
     s.fields[k].push_back(row.value(l.field_col[k], true));
   }
+  if (l.flag != kNoColumn) {
+    const double f = row.value(l.flag, true);
+    if (std::isnan(f)) {
+      s.flag.push_back(0);
+    } else if (f >= 0 && f <= 255 && f == std::floor(f)) {
+      s.flag.push_back(static_cast<std::uint8_t>(f));
+    } else {
+      throw InputError(row.path, row.line_number, l.flag + 1,
+                       "flag \"" + std::string(row.cells[l.flag].text.substr(0, 40)) +
+                           "\" is not an integer 0–255 (docs/spec.md §4 flag bits)");
+    }
+  }
 }
 
 void checkSizes(const ProcessedSurvey& survey) {
@@ -185,6 +204,7 @@ void checkSizes(const ProcessedSurvey& survey) {
   }
   for (std::size_t k = 0; k < survey.fields.size(); ++k)
     check(survey.fields[k].size(), survey.field_names[k]);
+  if (!survey.flag.empty()) check(survey.flag.size(), "flag");
 }
 
 // docs/spec.md §4 order: the five §4 fields first (wherever they are held), then the others.
@@ -252,9 +272,17 @@ void appendSample(std::string& buf, const ProcessedSurvey& survey, std::size_t i
     }
     buf += line_cells[static_cast<std::size_t>(l)];
   }
-  for (std::size_t k : order) {
+  for (std::size_t j = 0; j < order.size(); ++j) {
+    if (j == kSpecFieldCount && !survey.flag.empty()) {
+      buf += ',';
+      buf += std::to_string(survey.flag[i]);
+    }
     buf += ',';
-    appendFixed(buf, survey.fields[k][i], 3);
+    appendFixed(buf, survey.fields[order[j]][i], 3);
+  }
+  if (order.size() == kSpecFieldCount && !survey.flag.empty()) {
+    buf += ',';
+    buf += std::to_string(survey.flag[i]);
   }
   buf += '\n';
 }
@@ -319,7 +347,12 @@ void writeProcessedCsv(const std::string& path, const ProcessedSurvey& survey) {
 
   writeFileAtomically(path, [&](std::ostream& os) {
     std::string buf = "time,lat,lon,depth,line";
-    for (std::size_t k : order) buf += "," + csvCell(survey.field_names[k]);
+    for (std::size_t j = 0; j < order.size(); ++j) {
+      if (j == kSpecFieldCount && !survey.flag.empty()) buf += std::string(",") + kFlagColumn;
+      buf += "," + csvCell(survey.field_names[order[j]]);
+    }
+    if (order.size() == kSpecFieldCount && !survey.flag.empty())
+      buf += std::string(",") + kFlagColumn;
     buf += '\n';
     TimeCell time;
     for (std::size_t i = 0; i < n; ++i) {

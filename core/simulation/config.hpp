@@ -146,6 +146,10 @@ struct SimulationConfig {
   /// false: the log has no heading, pitch or roll (a magnetometer logged without the vehicle's
   /// navigation), so manoeuvres must be found from the field alone.
   bool attitude_columns = true;
+  /// The magnetometer's time stamps late by this much (s): the sample stamped t was measured
+  /// where the vehicle was at t − mag_lag_s (docs/spec.md §4.3 lag), so the logged navigation
+  /// of each row is the vehicle's at the row's time while its field is from earlier.
+  double mag_lag_s = 0;
 };
 
 }  // namespace auvmag::simulation

@@ -478,6 +478,34 @@ calibration::Olsen9 equivalentOlsen(const SimulationConfig& config) {
   return calibration::Olsen9::fromAffine(m, o);
 }
 
+namespace {
+
+// The field was computed at each row's own position; a late magnetometer stamp means the
+// navigation logged with the row is the vehicle's lag_s later: every navigation and attitude
+// channel is read lag_s ahead (held at the last value past the end).
+void delayMagnetometer(double lag_s, io::DiveLog& log) {
+  const std::size_t n = log.size();
+  for (std::vector<double>* c : {&log.lat_deg, &log.lon_deg, &log.depth_m, &log.altitude_m,
+                                 &log.heading_deg, &log.pitch_deg, &log.roll_deg}) {
+    if (c->size() != n) continue;
+    const std::vector<double> v = *c;
+    const bool angle = c == &log.heading_deg;
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = std::clamp(log.time_s[i] + lag_s, log.time_s.front(), log.time_s.back());
+      while (j + 2 < n && log.time_s[j + 1] <= t) ++j;
+      while (j > 0 && log.time_s[j] > t) --j;
+      const std::size_t k = std::min(j + 1, n - 1);
+      const double span = log.time_s[k] - log.time_s[j];
+      const double w = span > 0 ? std::clamp((t - log.time_s[j]) / span, 0.0, 1.0) : 0.0;
+      const double d = angle ? std::remainder(v[k] - v[j], 360.0) : v[k] - v[j];
+      (*c)[i] = angle ? std::fmod(v[j] + w * d + 360.0, 360.0) : v[j] + w * d;
+    }
+  }
+}
+
+}  // namespace
+
 SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
                        const Progress* progress) {
   validate(config);
@@ -545,6 +573,7 @@ SimulatedDive simulate(const SimulationConfig& config, std::uint64_t seed,
                    truth);
   sensor.run(progress);
   if (config.scalar_reference.enabled) addScalarReference(config, seed, sensor.gauss(), truth, log);
+  if (config.mag_lag_s != 0) delayMagnetometer(config.mag_lag_s, log);
   // Dropped only now: the sensor saw the attitude whether or not the log records it.
   if (!config.attitude_columns) {
     log.heading_deg.clear();

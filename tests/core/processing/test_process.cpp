@@ -65,7 +65,7 @@ TEST_CASE("process: the nemosens anomaly matches the truth within 2 nT RMS") {
       CHECK(r.report.profiles == dive.truth.lines.size());
       CHECK(r.report.filter.sample_rate_Hz == Approx(10.0));
       CHECK(r.report.filter.unfiltered_samples == 0);
-      REQUIRE(r.report.stage_s.size() == 5);
+      REQUIRE(r.report.stage_s.size() == 6);
 
       // tmi_cal is Olsen9::calibratedTotal and tmi_raw |H_mes| at every sample.
       double cal_max = 0;
