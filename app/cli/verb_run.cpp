@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "cleaning/summary.hpp"
 #include "common/time.hpp"
 #include "gridding/interpolate.hpp"
 #include "project/project.hpp"
@@ -63,6 +64,9 @@ Runner addRunVerb(CLI::App& app, const GlobalOptions& global) {
     std::printf(
         "%zu samples, %zu profiles (%s)\n", processed.samples, processed.profiles,
         processed.profiles_from_log ? "from the log's line column" : "found from the track");
+    for (const auto& line :
+         cleaning::cleaningSummary(p.processing.options.cleaning, processed.cleaning))
+      std::printf("cleaning: %s\n", line.c_str());
     printCalibrationTable(r.calibration);
     printCrossoverTable(r.crossovers);
     std::printf("\ngrid %d x %d cells of %.2f m, EPSG:%d\n", r.grid.cols, r.grid.rows,

@@ -4,4 +4,5 @@ auvmag_core_library(cleaning
   despike.cpp
   masks.cpp
   lag.cpp
+  summary.cpp summary.hpp
   PUBLIC_LIBS auvmag_io auvmag_common)

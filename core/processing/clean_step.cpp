@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/format.hpp"
 #include "common/statistics.hpp"
 #include "io/log_channels.hpp"
 
@@ -109,11 +110,21 @@ double estimatedLag(const io::DiveLog& log, const std::vector<double>& series,
   for (std::size_t i = 0; i < field.size(); ++i) field[i] -= igrf[i];
   const Profiles prof = findProfiles(log, options);
   rep.lag_estimate = cleaning::estimateLag(log, field, prof.line, options.cleaning.lag);
-  if (rep.lag_estimate.pairs == 0) {
+  const cleaning::LagEstimate& e = rep.lag_estimate;
+  if (e.pairs == 0) {
     rep.warnings.push_back(
-        "lag estimate: no pair of adjacent profiles flown in opposite directions; no lag applied");
+        "lag estimate: no line with neighbours flown the other way either side; no lag applied");
+    return 0.0;
   }
-  return rep.lag_estimate.lag_s;
+  // A lag within twice its uncertainty of zero is not told apart from none: shifting every
+  // position by it would add an error as likely as remove one.
+  if (!(std::abs(e.lag_s) >= kSignificantLagSigmas * e.sigma_s)) {
+    rep.warnings.push_back(
+        "lag estimate " + formatFixed(e.lag_s, 3) + " ± " + formatFixed(e.sigma_s, 3, "?") +
+        " s is within 2σ of zero; no lag applied (set a fixed lag to force one)");
+    return 0.0;
+  }
+  return e.lag_s;
 }
 
 }  // namespace

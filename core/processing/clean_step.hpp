@@ -16,6 +16,9 @@ namespace auvmag::processing {
 /// Gaps of left-out samples up to this long are bridged (linearly) for the low-pass.
 constexpr double kMaxBridge_s = 5.0;
 
+/// An estimated lag is applied only when it is at least this many σ from zero.
+constexpr double kSignificantLagSigmas = 2.0;
+
 struct CleanedRecord {
   /// The log with its navigation moved by the lag; empty when no lag is applied, so the chain
   /// goes on with the log as read.

@@ -1,8 +1,8 @@
 auvmag_core_library(project
   SOURCES
     project.cpp project.hpp
+    cleaning_json.cpp cleaning_json.hpp
     run.cpp run.hpp
     manifest.cpp manifest.hpp
     staleness.cpp staleness.hpp
-  PUBLIC_LIBS auvmag_pipeline auvmag_export
-  PRIVATE_LIBS nlohmann_json::nlohmann_json)
+  PUBLIC_LIBS auvmag_pipeline auvmag_export nlohmann_json::nlohmann_json)

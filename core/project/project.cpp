@@ -14,6 +14,7 @@
 #include "common/json_text.hpp"
 #include "common/text_position.hpp"
 #include "gridding/interpolate.hpp"
+#include "project/cleaning_json.hpp"
 
 namespace auvmag::project {
 namespace {
@@ -319,7 +320,7 @@ Project parseProject(const std::string& text, const std::string& path) {
   const Reader r(text, path);
   r.onlyKeys(j, "",
              {"survey", "logs", "format", "max_gap_s", "max_field_nT", "max_skipped_pct", "strict",
-              "targets", "calibration", "processing", "crossovers", "grid", "outputs"});
+              "targets", "calibration", "processing", "cleaning", "crossovers", "grid", "outputs"});
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
 
   Project p;
@@ -339,6 +340,8 @@ Project parseProject(const std::string& text, const std::string& path) {
               r.string(survey, "survey", "vehicle", ""), r.string(survey, "survey", "sensor", "")};
   readCalibration(r, j, p);
   readProcessing(r, j, base, p);
+  if (j.contains("cleaning"))
+    p.processing.options.cleaning = readCleaning(j["cleaning"], text, path, "cleaning");
   readGrid(r, j, p);
   readOutputs(r, j, base, p);
   return p;
@@ -418,6 +421,8 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
   proc["detect_profiles"] = p.processing.options.detect_profiles;
   if (!p.processing.base_station.empty()) proc["base_station"] = rel(p.processing.base_station);
   j["processing"] = proc;
+  const cleaning::CleaningSettings& clean = p.processing.options.cleaning;
+  if (!clean.empty() || !clean.kept_spikes_s.empty()) j["cleaning"] = cleaningJson(clean);
 
   j["crossovers"]["fields"] = p.crossovers.fields;
   j["grid"] = {{"field", p.grid.field},

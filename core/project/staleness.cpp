@@ -42,6 +42,8 @@ json ownParts(const Project& p, Step step, const FileDigests& known) {
       own = all["processing"];
       own.erase("base_station");
       own["base_station_sha256"] = digestOf(p.processing.base_station, known);
+      // Written only when there is cleaning, so a project without it keeps its stamps.
+      if (all.contains("cleaning")) own["cleaning"] = all["cleaning"];
       break;
     case Step::Crossovers:
       own = all["crossovers"];

@@ -71,7 +71,8 @@ TEST_CASE("lag: 0.4 s imposed on a simulated dive is estimated within 0.05 s") {
         CHECK(std::abs(e.lag_s - imposed) < 0.05);
         CHECK(e.sigma_s > 0);
         CHECK(e.sigma_s < 0.1);
-        CHECK(r.report.cleaning.lag_s == e.lag_s);
+        // Applied when it is told apart from zero (2σ), as 0.4 s is and 0 is not.
+        CHECK(r.report.cleaning.lag_s == (imposed > 0 ? e.lag_s : 0.0));
       }
     }
   }

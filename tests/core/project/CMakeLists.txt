@@ -1,4 +1,5 @@
 auvmag_add_test(project/project SOURCES test_project.cpp LIBS auvmag::core nlohmann_json::nlohmann_json)
+auvmag_add_test(project/cleaning_json SOURCES test_cleaning_json.cpp LIBS auvmag::core nlohmann_json::nlohmann_json)
 auvmag_add_test(project/staleness SOURCES test_staleness.cpp LIBS auvmag::core nlohmann_json::nlohmann_json)
 
 # One minute of libFuzzer on the params.json and project readers, in the clang build the dive-log

@@ -1,0 +1,281 @@
+#include "project/cleaning_json.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "common/json_text.hpp"
+
+namespace auvmag::project {
+namespace {
+
+using json = nlohmann::json;
+using ordered = nlohmann::ordered_json;
+using namespace auvmag::cleaning;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Reads one cleaning object, naming keys by their path ("cleaning.masks[1].end_s").
+class CleaningReader {
+ public:
+  CleaningReader(const std::string& text, const std::string& file) : text_(text), file_(file) {}
+
+  [[noreturn]] void bad(const std::string& key, const std::string& what) const {
+    std::size_t line = 0, column = 0;
+    place(key, line, column);
+    throw InputError(file_, line, column, "key \"" + key + "\": " + what);
+  }
+
+  void onlyKeys(const json& o, const std::string& key, const std::set<std::string>& ok) const {
+    if (!o.is_object()) bad(key, "expected an object");
+    for (const auto& item : o.items()) {
+      if (ok.count(item.key())) continue;
+      std::string list;
+      for (const auto& a : ok) list += (list.empty() ? "" : ", ") + a;
+      bad(join(key, item.key()), "unknown key (expected one of: " + list + ")");
+    }
+  }
+
+  double number(const json& o, const std::string& key, const char* name, double fallback,
+                double min, double max) const {
+    if (!o.contains(name)) return fallback;
+    if (!o[name].is_number()) bad(join(key, name), "expected a number");
+    const double v = o[name].get<double>();
+    if (!(v >= min && v <= max)) {
+      std::ostringstream s;
+      s << "must be between " << min << " and " << max;
+      bad(join(key, name), s.str());
+    }
+    return v;
+  }
+
+  /// A range end: null or absent is unbounded.
+  double end(const json& o, const std::string& key, const char* name, double unbounded) const {
+    if (!o.contains(name) || o[name].is_null()) return unbounded;
+    return number(o, key, name, unbounded, -1e300, 1e300);
+  }
+
+  std::string string(const json& o, const std::string& key, const char* name,
+                     const std::string& fallback) const {
+    if (!o.contains(name)) return fallback;
+    if (!o[name].is_string()) bad(join(key, name), "expected a string");
+    return o[name].get<std::string>();
+  }
+
+  template <class Enum>
+  Enum choice(const json& o, const std::string& key, const char* name, Enum fallback,
+              std::initializer_list<std::pair<const char*, Enum>> names) const {
+    if (!o.contains(name)) return fallback;
+    const std::string v = string(o, key, name, "");
+    std::string list;
+    for (const auto& [text, value] : names) {
+      if (v == text) return value;
+      list += std::string(list.empty() ? "\"" : " | \"") + text + "\"";
+    }
+    bad(join(key, name), "expected " + list + ", not \"" + v + "\"");
+  }
+
+  std::vector<double> times(const json& o, const std::string& key, const char* name) const {
+    std::vector<double> out;
+    if (!o.contains(name)) return out;
+    if (!o[name].is_array()) bad(join(key, name), "expected a list of Unix times (s)");
+    for (const auto& v : o[name]) {
+      if (!v.is_number()) bad(join(key, name), "expected a list of Unix times (s)");
+      out.push_back(v.get<double>());
+    }
+    return out;
+  }
+
+  static std::string join(const std::string& parent, const std::string& key) {
+    return parent.empty() ? key : parent + "." + key;
+  }
+
+ private:
+  // The key's place in the text: after the cleaning object's own key, the (index + 1)-th
+  // occurrence of its last name when the path goes through a list element ("masks[2].end_s"
+  // is the third "end_s" when every mask has one), else the first. The DOM keeps no
+  // positions; this finds the key in every file a person or the workstation writes.
+  void place(const std::string& key, std::size_t& line, std::size_t& column) const {
+    std::size_t from = text_.find("\"cleaning\"");
+    if (from == std::string::npos) from = 0;
+    const std::size_t dot = key.rfind('.');
+    const std::string leaf = key.substr(dot == std::string::npos ? 0 : dot + 1);
+    const std::string name = "\"" + leaf.substr(0, leaf.find('[')) + "\"";
+    std::size_t skip = 0;
+    const std::size_t open = key.rfind('[', dot == std::string::npos ? std::string::npos : dot);
+    if (open != std::string::npos) skip = std::stoul(key.substr(open + 1));
+    std::size_t at = text_.find(name, from), first = at;
+    for (std::size_t k = 0; k < skip && at != std::string::npos; ++k) at = text_.find(name, at + 1);
+    if (at == std::string::npos) at = first;
+    if (at != std::string::npos) lineColumnAt(text_, at, line, column);
+  }
+
+  const std::string& text_;
+  const std::string& file_;
+};
+
+constexpr std::pair<const char*, FlagAction> kActions[] = {
+    {"exclude", FlagAction::Exclude}, {"interpolate", FlagAction::Interpolate}};
+
+FlagAction action(const CleaningReader& r, const json& o, const std::string& key,
+                  FlagAction fallback) {
+  return r.choice(o, key, "action", fallback, {kActions[0], kActions[1]});
+}
+
+DespikeSettings readDespike(const CleaningReader& r, const json& o, const std::string& key) {
+  r.onlyKeys(o, key, {"channel", "threshold_nT", "width_samples", "action"});
+  DespikeSettings d;
+  d.channel = r.string(o, key, "channel", d.channel);
+  d.threshold_nT = r.number(o, key, "threshold_nT", d.threshold_nT, 1e-6, 1e6);
+  const double width = r.number(o, key, "width_samples", d.width_samples, 1, 1000);
+  if (width != std::floor(width)) r.bad(key + ".width_samples", "expected a whole number");
+  d.width_samples = static_cast<int>(width);
+  d.action = action(r, o, key, d.action);
+  return d;
+}
+
+std::vector<std::pair<double, double>> readPolygon(const CleaningReader& r, const json& o,
+                                                   const std::string& key) {
+  const std::string k = key + ".polygon_deg";
+  if (!o.contains("polygon_deg") || !o["polygon_deg"].is_array())
+    r.bad(k, "a polygon mask needs polygon_deg: a list of [lat, lon] vertices");
+  std::vector<std::pair<double, double>> out;
+  for (const auto& v : o["polygon_deg"]) {
+    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+      r.bad(k, "expected [lat, lon] vertices in degrees");
+    const double lat = v[0].get<double>(), lon = v[1].get<double>();
+    if (!(std::abs(lat) <= 90 && std::abs(lon) <= 180))
+      r.bad(k, "a vertex is outside ±90° latitude or ±180° longitude");
+    out.emplace_back(lat, lon);
+  }
+  if (out.size() < 3) r.bad(k, "a polygon needs at least 3 vertices");
+  return out;
+}
+
+Mask readMask(const CleaningReader& r, const json& o, const std::string& key) {
+  if (!o.is_object()) r.bad(key, "expected an object");
+  Mask m;
+  m.kind = r.choice(
+      o, key, "kind", MaskKind::Time,
+      {{"time", MaskKind::Time}, {"polygon", MaskKind::Polygon}, {"range", MaskKind::Range}});
+  if (!o.contains("kind")) r.bad(key, "a mask needs a kind: \"time\" | \"polygon\" | \"range\"");
+  m.reason = r.string(o, key, "reason", "");
+  switch (m.kind) {
+    case MaskKind::Time:
+      r.onlyKeys(o, key, {"kind", "reason", "start_s", "end_s"});
+      if (!o.contains("start_s") || !o.contains("end_s"))
+        r.bad(key, "a time mask needs start_s and end_s (Unix seconds)");
+      m.start_s = r.number(o, key, "start_s", 0, -1e12, 1e12);
+      m.end_s = r.number(o, key, "end_s", 0, -1e12, 1e12);
+      if (m.end_s < m.start_s) r.bad(key + ".end_s", "is before start_s");
+      break;
+    case MaskKind::Polygon:
+      r.onlyKeys(o, key, {"kind", "reason", "polygon_deg"});
+      m.polygon_deg = readPolygon(r, o, key);
+      break;
+    case MaskKind::Range:
+      r.onlyKeys(o, key, {"kind", "reason", "channel", "min", "max"});
+      m.channel = r.string(o, key, "channel", "");
+      if (m.channel.empty()) r.bad(key, "a range mask needs a channel");
+      m.min = r.end(o, key, "min", -kInf);
+      m.max = r.end(o, key, "max", kInf);
+      if (m.max < m.min) r.bad(key + ".max", "is below min");
+      break;
+  }
+  return m;
+}
+
+LagSettings readLag(const CleaningReader& r, const json& o, const std::string& key) {
+  r.onlyKeys(o, key, {"mode", "lag_s", "search_s"});
+  LagSettings l;
+  l.mode = r.choice(
+      o, key, "mode", l.mode,
+      {{"none", LagMode::None}, {"fixed", LagMode::Fixed}, {"estimate", LagMode::Estimate}});
+  l.lag_s = r.number(o, key, "lag_s", l.lag_s, -60, 60);
+  l.search_s = r.number(o, key, "search_s", l.search_s, 0.01, 60);
+  return l;
+}
+
+template <class Item, class Read>
+std::vector<Item> list(const CleaningReader& r, const json& o, const std::string& key,
+                       const char* name, Read read) {
+  std::vector<Item> out;
+  if (!o.contains(name)) return out;
+  const std::string k = CleaningReader::join(key, name);
+  if (!o[name].is_array()) r.bad(k, "expected a list");
+  for (std::size_t i = 0; i < o[name].size(); ++i)
+    out.push_back(read(r, o[name][i], k + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+ordered number(double v) { return jsonNumber<ordered>(v); }
+
+}  // namespace
+
+CleaningSettings readCleaning(const json& o, const std::string& text, const std::string& file,
+                              const std::string& key) {
+  const CleaningReader r(text, file);
+  r.onlyKeys(o, key,
+             {"despike", "masks", "lag", "kept_spikes_s", "added_spikes_s", "spike_action"});
+  CleaningSettings c;
+  c.despike = list<DespikeSettings>(r, o, key, "despike", readDespike);
+  c.masks = list<Mask>(r, o, key, "masks", readMask);
+  if (o.contains("lag")) c.lag = readLag(r, o["lag"], CleaningReader::join(key, "lag"));
+  c.kept_spikes_s = r.times(o, key, "kept_spikes_s");
+  c.added_spikes_s = r.times(o, key, "added_spikes_s");
+  c.spike_action = r.choice(o, key, "spike_action", c.spike_action, {kActions[0], kActions[1]});
+  return c;
+}
+
+CleaningSettings readCleaningFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read the cleaning file " + path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  return readCleaning(parseJsonText<json>(text, path), text, path, "");
+}
+
+ordered cleaningJson(const CleaningSettings& c) {
+  auto actionName = [](FlagAction a) {
+    return a == FlagAction::Exclude ? "exclude" : "interpolate";
+  };
+  ordered j;
+  j["despike"] = ordered::array();
+  for (const DespikeSettings& d : c.despike) {
+    j["despike"].push_back({{"channel", d.channel},
+                            {"threshold_nT", d.threshold_nT},
+                            {"width_samples", d.width_samples},
+                            {"action", actionName(d.action)}});
+  }
+  j["masks"] = ordered::array();
+  for (const Mask& m : c.masks) {
+    ordered o;
+    o["kind"] = m.kind == MaskKind::Time      ? "time"
+                : m.kind == MaskKind::Polygon ? "polygon"
+                                              : "range";
+    o["reason"] = m.reason;
+    if (m.kind == MaskKind::Time) o["start_s"] = m.start_s, o["end_s"] = m.end_s;
+    if (m.kind == MaskKind::Polygon) {
+      o["polygon_deg"] = ordered::array();
+      for (const auto& [lat, lon] : m.polygon_deg) o["polygon_deg"].push_back({lat, lon});
+    }
+    if (m.kind == MaskKind::Range)
+      o["channel"] = m.channel, o["min"] = number(m.min), o["max"] = number(m.max);
+    j["masks"].push_back(o);
+  }
+  const char* mode = c.lag.mode == LagMode::Fixed      ? "fixed"
+                     : c.lag.mode == LagMode::Estimate ? "estimate"
+                                                       : "none";
+  j["lag"] = {{"mode", mode}, {"lag_s", c.lag.lag_s}, {"search_s", c.lag.search_s}};
+  j["kept_spikes_s"] = c.kept_spikes_s;
+  j["added_spikes_s"] = c.added_spikes_s;
+  j["spike_action"] = actionName(c.spike_action);
+  return j;
+}
+
+}  // namespace auvmag::project
