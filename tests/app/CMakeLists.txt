@@ -300,6 +300,12 @@ add_test(NAME cli/chain_of_verbs
           -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-chain -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_chain.cmake)
 set_tests_properties(cli/chain_of_verbs PROPERTIES TIMEOUT 300)
 
+# The cleaning key replayed by `auvmag run` as `auvmag process --cleaning` applies it.
+add_test(NAME cli/cleaning_run_process
+  COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
+          -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-cleaning -P ${CMAKE_CURRENT_SOURCE_DIR}/cleaning_run_process.cmake)
+set_tests_properties(cli/cleaning_run_process PROPERTIES TIMEOUT 300)
+
 # auvmag report: the client QA report of a simulated survey, read back with poppler-utils.
 add_test(NAME cli/report_pdf
   COMMAND ${CMAKE_COMMAND} -E env LC_ALL=C ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag> -DVERSION=${PROJECT_VERSION}
