@@ -158,3 +158,45 @@ TEST_CASE("process: a base station outside the dive leaves the anomaly empty, wi
     warned = warned || w.find("base station TST") != std::string::npos;
   CHECK(warned);
 }
+
+TEST_CASE("process: masks are left out, short ones bridged for the filter, long ones split it") {
+  const auto dive = simulation::simulate(simulation::preset("nemosens"), 2);
+  calibration::CalibrationParams params;
+  params.params = dive.truth.olsen;
+  const std::size_t n = dive.log.size();
+  const auto plain = processLog(dive.log, params, {});
+  ProcessOptions options;
+  cleaning::Mask blip, descent;
+  blip.reason = "one second";
+  blip.start_s = dive.truth.lines.at(1).start_s + 60.0;
+  blip.end_s = blip.start_s + 0.95;  // 10 samples at 10 Hz
+  descent.reason = "descent";
+  descent.start_s = dive.truth.foms.at(0).end_s;
+  descent.end_s = dive.truth.lines.at(0).start_s;
+  options.cleaning.masks = {blip, descent};
+  const auto r = processLog(dive.log, params, options);
+  const auto& s = r.survey;
+  std::size_t in_blip = 0;
+  double outside_max = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = dive.log.time_s[i];
+    const bool masked =
+        (t >= blip.start_s && t <= blip.end_s) || (t >= descent.start_s && t <= descent.end_s);
+    in_blip += t >= blip.start_s && t <= blip.end_s;
+    REQUIRE(bool(s.flag[i] & cleaning::kFlagMasked) == masked);
+    REQUIRE(std::isnan(s.field("tmi_filt")[i]) == masked);
+    if (masked) REQUIRE(std::isnan(s.field("anomaly")[i]));
+    // Off profile, with no other flag: skipped.
+    if (!masked && s.line[i] < 0) REQUIRE(s.flag[i] == cleaning::kFlagSkipped);
+    // Around the bridged second the filtered field is the unmasked run's (the bridge is a
+    // straight line where the field is smooth); elsewhere it is untouched up to the descent.
+    if (!masked && std::abs(t - blip.start_s) < 30)
+      outside_max = std::max(outside_max,
+                             std::abs(s.field("tmi_filt")[i] - plain.survey.field("tmi_filt")[i]));
+  }
+  CHECK(in_blip == 10);
+  CHECK(r.report.cleaning.masked_samples.at(0) == 10);
+  CHECK(outside_max < 0.5);
+  // The descent is longer than the bridge: one segment more for the filter; the second is not.
+  CHECK(r.report.filter.segments == plain.report.filter.segments + 1);
+}

@@ -135,3 +135,32 @@ TEST_CASE("processed_csv: extra columns and numeric times are read, bad files ar
         4, 1);
   CHECK_THROWS_AS(readProcessedCsv(freshPath("does_not_exist.csv")), auvmag::Error);
 }
+
+TEST_CASE("processed_csv: the flag column after the §4 columns, read back bit for bit") {
+  const std::string path = freshPath("processed_flag.csv");
+  ProcessedSurvey s = sample();
+  // spike; masked; lag edge + masked; skipped.
+  s.flag = {1, 2, 6, 8};
+  writeProcessedCsv(path, s);
+  std::istringstream in(slurp(path));
+  std::string header, r0;
+  std::getline(in, header);
+  std::getline(in, r0);
+  CHECK(header == "time,lat,lon,depth,line,tmi_raw,tmi_cal,tmi_filt,igrf_f,anomaly,flag,base_var");
+  CHECK(r0.substr(r0.size() - 9) == ",,1,0.100");
+  const ProcessedSurvey back = readProcessedCsv(path);
+  CHECK(back.flag == s.flag);
+  CHECK(back.field_names == s.field_names);
+  CHECK(back.field("base_var")[3] == 0.4);
+
+  // Without it, no flag; a flag that is no 0–255 integer is refused where it is.
+  writeProcessedCsv(path, sample());
+  CHECK(slurp(path).find("flag") == std::string::npos);
+  CHECK(readProcessedCsv(path).flag.empty());
+  write(path,
+        "time,lat,lon,depth,line,tmi_raw,tmi_cal,tmi_filt,igrf_f,anomaly,flag\n"
+        "2024-05-01T09:00:00Z,43,5,10,L1,1,2,3,4,5,0\n"
+        "2024-05-01T09:00:01Z,43,5,10,L1,1,2,3,4,5,2.5\n");
+  CHECK_THROWS_WITH(readProcessedCsv(path),
+                    Catch::Contains(":3:11") && Catch::Contains("not an integer 0–255"));
+}
