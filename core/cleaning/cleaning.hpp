@@ -100,8 +100,11 @@ struct CleaningReport {
   std::vector<std::size_t> spikes_found;
   std::size_t spikes_kept = 0, spikes_added = 0;
   std::vector<std::size_t> masked_samples;  ///< per mask, samples inside it
-  double lag_s = 0;                         ///< the lag applied
-  LagEstimate lag_estimate;                 ///< with LagMode::Estimate
+  /// Per mask, the runs of consecutive samples inside it (first, last index): the masked
+  /// stretches of track the GeoPackage draws.
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> mask_runs;
+  double lag_s = 0;          ///< the lag applied
+  LagEstimate lag_estimate;  ///< with LagMode::Estimate
   std::vector<std::string> warnings;
 };
 

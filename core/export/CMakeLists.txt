@@ -3,5 +3,5 @@ auvmag_core_library(export
     gdal_support.cpp gdal_support.hpp
     geotiff.cpp geotiff.hpp
     geopackage.cpp geopackage.hpp
-  PUBLIC_LIBS auvmag_gridding
+  PUBLIC_LIBS auvmag_gridding auvmag_cleaning
   PRIVATE_LIBS GDAL::GDAL)

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "cleaning/summary.hpp"
 #include "common/error.hpp"
 #include "common/progress.hpp"
 #include "common/time.hpp"
@@ -200,6 +201,58 @@ void writeCrossovers(GDALDataset& ds, const std::string& path, OGRSpatialReferen
   }
 }
 
+// The stretches of track inside a time or range mask, one line per run of samples (a lone
+// sample is left out: a line needs two points).
+OGRMultiLineString maskedTrack(const Projector& project, const processing::ProcessedSurvey& s,
+                               const std::vector<std::pair<std::size_t, std::size_t>>& runs) {
+  OGRMultiLineString lines;
+  for (const auto& [first, last] : runs) {
+    OGRLineString line;
+    for (std::size_t i = first; i <= last && i < s.size(); ++i) {
+      if (!std::isfinite(s.lat_deg[i]) || !std::isfinite(s.lon_deg[i])) continue;
+      double x = 0, y = 0;
+      project(s.lat_deg[i], s.lon_deg[i], x, y);
+      line.addPoint(x, y);
+    }
+    if (line.getNumPoints() >= 2) lines.addGeometry(&line);
+  }
+  return lines;
+}
+
+void writeMasks(GDALDataset& ds, const std::string& path, OGRSpatialReference& srs,
+                const Projector& project, const processing::ProcessedSurvey& s,
+                const cleaning::CleaningSettings& settings,
+                const cleaning::CleaningReport& report) {
+  OGRLayer* layer = createLayer(ds, path, "masks", srs, wkbUnknown);
+  addField(layer, path, "kind", OFTString);
+  addField(layer, path, "reason", OFTString);
+  addField(layer, path, "samples", OFTInteger64);
+  for (std::size_t k = 0; k < settings.masks.size(); ++k) {
+    const cleaning::Mask& m = settings.masks[k];
+    OGRFeature feature(layer->GetLayerDefn());
+    feature.SetField("kind", cleaning::maskKindName(m.kind));
+    feature.SetField("reason", m.reason.c_str());
+    if (k < report.masked_samples.size())
+      feature.SetField("samples", static_cast<GIntBig>(report.masked_samples[k]));
+    if (m.kind == cleaning::MaskKind::Polygon) {
+      OGRLinearRing ring;
+      for (const auto& [lat, lon] : m.polygon_deg) {
+        double x = 0, y = 0;
+        project(lat, lon, x, y);
+        ring.addPoint(x, y);
+      }
+      ring.closeRings();
+      OGRPolygon polygon;
+      polygon.addRing(&ring);
+      feature.SetGeometry(&polygon);
+    } else if (k < report.mask_runs.size()) {
+      const OGRMultiLineString lines = maskedTrack(project, s, report.mask_runs[k]);
+      feature.SetGeometry(&lines);
+    }
+    addFeature(layer, feature, path);
+  }
+}
+
 }  // namespace
 
 std::vector<CrossoverRecord> readCrossoversCsv(const std::string& path) {
@@ -298,6 +351,10 @@ void writeGeoPackage(const std::string& path, const processing::ProcessedSurvey&
       writeSamples(*ds.get(), path, srs, project, survey, options.sample_step, progress);
     }
     if (crossovers) writeCrossovers(*ds.get(), path, srs, project, *crossovers);
+    if (options.cleaning && options.cleaning_report && !options.cleaning->masks.empty()) {
+      writeMasks(*ds.get(), path, srs, project, survey, *options.cleaning,
+                 *options.cleaning_report);
+    }
     if (ds->CommitTransaction() != OGRERR_NONE || ds.close() != CE_None) failWriting(path);
     renameOver(tmp, path);
   } catch (...) {

@@ -3,12 +3,15 @@
 //   tracks      one LineString per profile: line, samples, start, end, mean_<field> per field
 //   samples     points (optional, every Nth sample): time, line and every field
 //   crossovers  points with the docs/spec.md §5 columns
+//   masks       the cleaning's masks (docs/spec.md §4.3): kind, reason, samples; a polygon
+//               mask as its polygon, a time or range mask as the stretches of track it covers
 // In WGS 84 (EPSG:4326, x = lon, y = lat) or in a WGS 84 / UTM zone (326zz / 327zz).
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
+#include "cleaning/cleaning.hpp"
 #include "processing/processed_csv.hpp"
 
 namespace auvmag {
@@ -32,6 +35,10 @@ std::vector<CrossoverRecord> readCrossoversCsv(const std::string& path);
 struct GeoPackageOptions {
   int epsg = 4326;              ///< 4326 or a WGS 84 / UTM code 32601–32660, 32701–32760
   std::size_t sample_step = 0;  ///< 0: no samples layer; N: every Nth sample
+  /// The masks layer, written when both are set and there are masks: the settings the survey
+  /// was processed with and what they covered (CleaningReport::mask_runs, indices into it).
+  const cleaning::CleaningSettings* cleaning = nullptr;
+  const cleaning::CleaningReport* cleaning_report = nullptr;
 };
 
 /// Writes the layers atomically (temporary file beside `path`, then renamed). The crossovers

@@ -158,8 +158,15 @@ CleanedRecord cleanRecord(const io::DiveLog& log, const std::vector<double>& tmi
     const std::vector<bool> inside = cleaning::maskSamples(m, nav, chain);
     rep.masked_samples.push_back(
         static_cast<std::size_t>(std::count(inside.begin(), inside.end(), true)));
+    auto& runs = rep.mask_runs.emplace_back();
     for (std::size_t i = 0; i < n; ++i) {
-      if (inside[i]) rep.flag[i] |= cleaning::kFlagMasked;
+      if (!inside[i]) continue;
+      rep.flag[i] |= cleaning::kFlagMasked;
+      if (!runs.empty() && runs.back().second + 1 == i) {
+        runs.back().second = i;
+      } else {
+        runs.emplace_back(i, i);
+      }
     }
   }
   out.left_out.assign(n, false);

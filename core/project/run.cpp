@@ -30,6 +30,8 @@ void writeGridProducts(const Project& p, RunReport& report, const Progress* prog
     const auto rows = crossoverRecords(report.grid_field_crossings);
     exporting::GeoPackageOptions gpkg;
     gpkg.epsg = report.grid.epsg();
+    gpkg.cleaning = &p.processing.options.cleaning;
+    gpkg.cleaning_report = &report.processing.processed.report.cleaning;
     exporting::writeGeoPackage(p.outputs.geopackage, report.processing.processed.survey, &rows,
                                gpkg);
     report.written.push_back(p.outputs.geopackage);

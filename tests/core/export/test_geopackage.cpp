@@ -186,3 +186,56 @@ TEST_CASE("a GeoPackage write that runs out of space names the file and SQLite's
   CHECK_THAT(message, !Catch::Contains("no such table"));
   CHECK_FALSE(std::filesystem::exists(path));
 }
+
+TEST_CASE("GeoPackage masks layer: polygons as drawn, time and range masks as their track") {
+  const std::string path = freshPath("masks.gpkg");
+  cleaning::CleaningSettings settings;
+  cleaning::Mask time, poly, range;
+  time.reason = "descent";
+  poly.kind = cleaning::MaskKind::Polygon;
+  poly.reason = "wake";
+  poly.polygon_deg = {{43.0, 6.0}, {43.001, 6.0}, {43.001, 6.001}, {43.0, 6.001}};
+  range.kind = cleaning::MaskKind::Range;
+  range.reason = "too close to the seabed";
+  settings.masks = {time, poly, range};
+  cleaning::CleaningReport report;
+  report.masked_samples = {10, 3, 7};
+  // The time mask: samples 0–9 of L1 (one stretch); the range mask: 60–64 and 70–71 of "7".
+  report.mask_runs = {{{0, 9}}, {{20, 22}}, {{60, 64}, {70, 71}}};
+  exporting::GeoPackageOptions options;
+  options.cleaning = &settings;
+  options.cleaning_report = &report;
+  exporting::writeGeoPackage(path, sampleSurvey(), nullptr, options);
+
+  GDALDataset* ds = openVector(path);
+  REQUIRE(ds != nullptr);
+  OGRLayer* masks = ds->GetLayerByName("masks");
+  REQUIRE(masks != nullptr);
+  REQUIRE(masks->GetFeatureCount() == 3);
+  masks->ResetReading();
+  OGRFeature* f = masks->GetNextFeature();
+  CHECK(std::string(f->GetFieldAsString("kind")) == "time");
+  CHECK(std::string(f->GetFieldAsString("reason")) == "descent");
+  CHECK(f->GetFieldAsInteger64("samples") == 10);
+  const auto* track = f->GetGeometryRef()->toMultiLineString();
+  REQUIRE(track->getNumGeometries() == 1);
+  CHECK(track->getGeometryRef(0)->getNumPoints() == 10);
+  CHECK(track->getGeometryRef(0)->getY(9) == Approx(43.00009));
+  OGRFeature::DestroyFeature(f);
+  f = masks->GetNextFeature();
+  CHECK(std::string(f->GetFieldAsString("kind")) == "polygon");
+  const auto* ring = f->GetGeometryRef()->toPolygon()->getExteriorRing();
+  CHECK(ring->getNumPoints() == 5);  // closed
+  CHECK(ring->getX(2) == Approx(6.001));
+  CHECK(ring->getY(2) == Approx(43.001));
+  OGRFeature::DestroyFeature(f);
+  f = masks->GetNextFeature();
+  CHECK(std::string(f->GetFieldAsString("reason")) == "too close to the seabed");
+  CHECK(f->GetFieldAsInteger64("samples") == 7);
+  const auto* stretches = f->GetGeometryRef()->toMultiLineString();
+  REQUIRE(stretches->getNumGeometries() == 2);
+  CHECK(stretches->getGeometryRef(0)->getNumPoints() == 5);
+  CHECK(stretches->getGeometryRef(1)->getNumPoints() == 2);
+  OGRFeature::DestroyFeature(f);
+  GDALClose(ds);
+}
