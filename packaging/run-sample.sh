@@ -26,6 +26,12 @@ echo "== auvmag fom detect: candidate manoeuvres found in the whole dive"
 # The project names the figure-8 the simulator flew (truth.json) and every product.
 fom=$(python3 -c 'import json,sys; f=json.load(open(sys.argv[1]))["foms"][0]; print(f["start"] + "/" + f["end"])' \
   "$work/nemosens/truth.json")
+# The descent from the manoeuvre to the survey altitude, in Unix seconds: masked by the cleaning.
+descent=$(python3 -c 'import json,sys,datetime
+t=json.load(open(sys.argv[1]))
+unix=lambda s: datetime.datetime.fromisoformat(s.replace("Z","+00:00")).timestamp()
+print("%.3f, \"end_s\": %.3f" % (unix(t["foms"][0]["end"]), unix(t["lines"][0]["start"]["time"])))' \
+  "$work/nemosens/truth.json")
 cat > "$work/project.json" <<JSON
 {
   "survey": {"name": "nemosens simulated survey", "client": "auvmag sample",
@@ -33,6 +39,11 @@ cat > "$work/project.json" <<JSON
   "logs": ["nemosens/log.csv"],
   "calibration": {"foms": ["$fom"], "reference": "igrf", "strategy": "joint"},
   "processing": {"lowpass_Hz": 0.3, "order": 3},
+  "cleaning": {
+    "despike": [{"channel": "tmi_cal", "threshold_nT": 8, "width_samples": 3, "action": "interpolate"}],
+    "masks": [{"kind": "time", "reason": "descent to the survey altitude", "start_s": $descent}],
+    "lag": {"mode": "estimate", "search_s": 2}
+  },
   "crossovers": {"fields": ["tmi_raw", "tmi_cal", "tmi_filt", "anomaly"]},
   "grid": {"field": "anomaly", "cell_m": 1.5, "method": "natural-neighbour"},
   "outputs": {"dir": "out"}

@@ -169,7 +169,7 @@
         <translation>Récupérer le travail non enregistré</translation>
     </message>
     <message>
-        <location filename="../app/workstation/ScriptedRun.cpp" line="+83"/>
+        <location filename="../app/workstation/ScriptedRun.cpp" line="+87"/>
         <source>cancelled</source>
         <translation>annulé</translation>
     </message>
@@ -303,10 +303,122 @@
         <translation>abscisse de %1 à %2 m, ordonnée de %3 à %4 m</translation>
     </message>
     <message>
+        <location filename="../widgets/render/ReportCleaningTables.cpp" line="+23"/>
+        <source>Cleaning</source>
+        <translation>Nettoyage</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No cleaning: every sample was processed as recorded.</source>
+        <translation>Aucun nettoyage : chaque échantillon a été traité tel qu’enregistré.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>left out</source>
+        <translation>écartés</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>interpolated</source>
+        <translation>interpolés</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Spikes in %1</source>
+        <translation>Pics dans %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>threshold %1 nT, up to %2 samples wide, %3</source>
+        <translation>seuil %1 nT, jusqu’à %2 échantillons de large, %3</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Spikes by hand</source>
+        <translation>Pics à la main</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 found but kept, %2 marked by the analyst (%3)</source>
+        <translation>%1 trouvés mais gardés, %2 marqués par l’analyste (%3)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+48"/>
         <location filename="../widgets/render/ReportTablesChapter.cpp" line="+48"/>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="+3"/>
         <source>Samples</source>
         <translation>Échantillons</translation>
+    </message>
+    <message>
+        <location line="-48"/>
+        <source>Settings and result</source>
+        <translation>Réglages et résultat</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1 s, set by hand</source>
+        <translation>%1 s, fixé à la main</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>not estimated: no line with neighbours flown the other way; none applied</source>
+        <translation>non estimé : aucune ligne dont les voisines sont parcourues en sens inverse ; aucun appliqué</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>estimated %1 ± %2 s (1σ) from %3 lines; %4 s applied</source>
+        <translation>estimé %1 ± %2 s (1σ) sur %3 lignes ; %4 s appliqué</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Magnetometer lag</source>
+        <translation>Retard du magnétomètre</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 at the ends</source>
+        <translation>%1 aux extrémités</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 to %2</source>
+        <translation>%1 à %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>polygon of %1 vertices</source>
+        <translation>polygone de %1 sommets</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Time</source>
+        <translation>Temps</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Area</source>
+        <translation>Zone</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Range</source>
+        <translation>Plage</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Mask</source>
+        <translation>Masque</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Reason</source>
+        <translation>Raison</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Extent</source>
+        <translation>Étendue</translation>
     </message>
     <message>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="+3"/>
@@ -324,7 +436,7 @@
         <translation>Étalonnage scalaire à 9 paramètres d&apos;Olsen (S, u, O) par rapport à %1</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportChainChapter.cpp" line="+42"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+43"/>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="+2"/>
         <source>Calibration manoeuvres</source>
         <translation>Manœuvres d&apos;étalonnage</translation>
@@ -719,13 +831,13 @@
         <translation>%1 × %2 mailles de %3 m (EPSG:%4), champ maillé %5&#xa0;; %6 cibles. Flèche&#xa0;: nord du quadrillage UTM.</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportChainChapter.cpp" line="-109"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="-110"/>
         <location line="+1"/>
         <source>Processing chain</source>
         <translation>Chaîne de traitement</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
@@ -883,12 +995,13 @@
         <translation>Produits</translation>
     </message>
     <message>
-        <location line="-81"/>
+        <location line="-82"/>
         <source>Step</source>
         <translation>Étape</translation>
     </message>
     <message>
         <location line="+0"/>
+        <location filename="../widgets/render/ReportCleaningTables.cpp" line="-48"/>
         <source>What</source>
         <translation>Opération</translation>
     </message>
@@ -898,7 +1011,7 @@
         <translation>Paramètres</translation>
     </message>
     <message>
-        <location line="+86"/>
+        <location line="+87"/>
         <source>Warnings</source>
         <translation>Avertissements</translation>
     </message>
@@ -1688,7 +1801,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::Job</name>
     <message>
-        <location filename="../widgets/jobs/Job.cpp" line="+89"/>
+        <location filename="../widgets/jobs/Job.cpp" line="+90"/>
         <source>unknown error</source>
         <translation>erreur inconnue</translation>
     </message>
@@ -2085,7 +2198,7 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+90"/>
-        <location filename="../widgets/map/TrackMapView.cpp" line="+284"/>
+        <location filename="../widgets/map/TrackMapView.cpp" line="+290"/>
         <source>N</source>
         <translation>N</translation>
     </message>
@@ -2095,7 +2208,7 @@ ajustement propre</translation>
         <translation>Ouvrez un journal de plongée (Fichier ▸ Ouvrir…) ou déposez ici des fichiers CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/map/TrackMapScene.cpp" line="+280"/>
+        <location filename="../widgets/map/TrackMapScene.cpp" line="+330"/>
         <source>This log has no positions (lat, lon): no track to show</source>
         <translation>Ce journal n&apos;a pas de positions (lat, lon)&#xa0;: aucune trajectoire à afficher</translation>
     </message>
@@ -2130,7 +2243,7 @@ ajustement propre</translation>
         <translation>%1&#xa0;: %2 (%3)</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+40"/>
         <source>Track</source>
         <translation>Trace</translation>
     </message>
@@ -2298,7 +2411,7 @@ ajustement propre</translation>
     <name>auvmag::workstation::MainWindow</name>
     <message>
         <location filename="../app/workstation/MainWindow.cpp" line="+32"/>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+307"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+308"/>
         <source>auvmag workstation[*]</source>
         <translation>Station de travail auvmag[*]</translation>
     </message>
@@ -3031,7 +3144,7 @@ ajustement propre</translation>
         <translation>L&apos;image n&apos;a pas pu être écrite.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-240"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-241"/>
         <source>IGRF-14</source>
         <translation>IGRF-14</translation>
     </message>
@@ -3062,7 +3175,7 @@ ajustement propre</translation>
         <location line="+53"/>
         <location line="+8"/>
         <location line="+33"/>
-        <location line="+2"/>
+        <location line="+3"/>
         <location line="+8"/>
         <location line="+3"/>
         <location line="+23"/>
@@ -3085,7 +3198,7 @@ ajustement propre</translation>
         <translation>Le rapport n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-229"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-230"/>
         <source>TMI</source>
         <translation>Champ total</translation>
     </message>
@@ -3186,7 +3299,7 @@ ajustement propre</translation>
         <translation>anomalie</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+78"/>
         <source>%1[*] — auvmag workstation</source>
         <translation>%1[*] — station de travail auvmag</translation>
     </message>

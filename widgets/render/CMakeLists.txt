@@ -16,6 +16,7 @@ add_library(auvmag_render STATIC
   ReportTablesChapter.cpp
   ReportMapChapter.cpp
   ReportChainChapter.cpp
+  ReportCleaningTables.cpp
   Translations.cpp Translations.hpp)
 add_library(auvmag::render ALIAS auvmag_render)
 target_include_directories(auvmag_render PUBLIC ${PROJECT_SOURCE_DIR}/widgets)

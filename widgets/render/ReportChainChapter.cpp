@@ -23,6 +23,7 @@ class ChainChapter {
     calibrationSteps(rows);
     processingSteps(rows);
     page_.table({tr("Step"), tr("What"), tr("Parameters")}, rows, {12, 40, 128}, 8.5);
+    drawCleaningTables(page_, d_);
     warnings();
   }
 

@@ -25,8 +25,10 @@ void drawStabilityChapter(ReportPage& page, const report::ReportData& data);
 void drawTablesChapter(ReportPage& page, const report::ReportData& data);
 /// The raw, then the calibrated anomaly map, with targets, scale, north and colour bar.
 void drawMapChapters(ReportPage& page, const report::ReportData& data);
-/// The processing chain step by step, then every warning raised.
+/// The processing chain step by step, the cleaning, then every warning raised.
 void drawChainChapter(ReportPage& page, const report::ReportData& data);
+/// The cleaning's spikes, lag and masks (on the chain's page, after its table).
+void drawCleaningTables(ReportPage& page, const report::ReportData& data);
 
 /// One of the nine Olsen parameters as the report prints it (u in degrees).
 struct ReportParameter {
