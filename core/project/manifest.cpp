@@ -5,8 +5,10 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "cleaning/summary.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/json_text.hpp"
 #include "common/sha256.hpp"
 #include "common/time.hpp"
 
@@ -69,7 +71,7 @@ RecordedStep recordStep(const Project& p, const ProjectStamps& stamps, Step step
 void recordProducts(const Project& p, const ProjectStamps& stamps,
                     const std::vector<Step>& written) {
   const std::vector<StepStatus> before = assessProducts(p, stamps, readRecordedSteps(p));
-  RunManifest m{"complete", utcNow(), utcNow(), "", describeInputs(p), {}, {}};
+  RunManifest m{"complete", utcNow(), utcNow(), "", describeInputs(p), {}, {}, {}};
   for (Step step : kSteps) {
     const bool wrote = std::find(written.begin(), written.end(), step) != written.end();
     if (!wrote && !before[static_cast<std::size_t>(step)].current()) continue;
@@ -101,6 +103,47 @@ ManifestFile describeProduct(const Project& p, const std::string& path) {
   return describe(path, role, fs::absolute(p.outputs.dir).lexically_normal());
 }
 
+CleaningCounts cleaningCounts(const cleaning::CleaningReport& r) {
+  CleaningCounts c{r.spikes_found,   r.spikes_kept, r.spikes_added,
+                   r.masked_samples, r.lag_s,       r.lag_estimate};
+  for (const std::uint8_t f : r.flag) {
+    c.spike += (f & cleaning::kFlagSpike) != 0;
+    c.masked += (f & cleaning::kFlagMasked) != 0;
+    c.lag_edge += (f & cleaning::kFlagLagEdge) != 0;
+    c.skipped += (f & cleaning::kFlagSkipped) != 0;
+  }
+  return c;
+}
+
+namespace {
+
+nlohmann::ordered_json cleaningJson(const cleaning::CleaningSettings& s, const CleaningCounts& c) {
+  using ordered = nlohmann::ordered_json;
+  ordered j;
+  j["spikes"] = ordered::array();
+  for (std::size_t k = 0; k < c.spikes_found.size() && k < s.despike.size(); ++k)
+    j["spikes"].push_back({{"channel", s.despike[k].channel}, {"found", c.spikes_found[k]}});
+  j["spikes_kept"] = c.spikes_kept;
+  j["spikes_added"] = c.spikes_added;
+  j["masks"] = ordered::array();
+  for (std::size_t k = 0; k < c.masked_samples.size() && k < s.masks.size(); ++k) {
+    j["masks"].push_back({{"kind", cleaning::maskKindName(s.masks[k].kind)},
+                          {"reason", s.masks[k].reason},
+                          {"samples", c.masked_samples[k]}});
+  }
+  j["lag_s"] = c.lag_s;
+  if (s.lag.mode == cleaning::LagMode::Estimate) {
+    j["lag_estimate"] = {{"lag_s", jsonNumber<ordered>(c.lag_estimate.lag_s)},
+                         {"sigma_s", jsonNumber<ordered>(c.lag_estimate.sigma_s)},
+                         {"lines", c.lag_estimate.pairs}};
+  }
+  j["flagged"] = {
+      {"spike", c.spike}, {"masked", c.masked}, {"lag_edge", c.lag_edge}, {"skipped", c.skipped}};
+  return j;
+}
+
+}  // namespace
+
 std::string manifestJsonText(const Project& p, const RunManifest& m) {
   nlohmann::ordered_json j;
   j["status"] = m.status;
@@ -112,6 +155,7 @@ std::string manifestJsonText(const Project& p, const RunManifest& m) {
   j["inputs"] = filesJson(m.inputs);
   j["products"] = filesJson(m.products);
   if (!m.steps.empty()) j["steps"] = stepsJson(m.steps);
+  if (m.cleaning) j["cleaning"] = cleaningJson(p.processing.options.cleaning, *m.cleaning);
   j["settings"] = nlohmann::ordered_json::parse(projectJsonText(p, p.path));
   return j.dump(2) + "\n";
 }

@@ -6,9 +6,11 @@
 // run.json vouching for products of an earlier run.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cleaning/cleaning.hpp"
 #include "project/project.hpp"
 #include "project/staleness.hpp"
 
@@ -24,6 +26,20 @@ struct ManifestFile {
   std::string sha256;  ///< 64 lower-case hex digits
 };
 
+/// run.json "cleaning": what a run's cleaning did (docs/spec.md §7.1), the names and reasons
+/// taken from the project's cleaning key when written.
+struct CleaningCounts {
+  std::vector<std::size_t> spikes_found;  ///< per despike entry
+  std::size_t spikes_kept = 0, spikes_added = 0;
+  std::vector<std::size_t> masked_samples;  ///< per mask
+  double lag_s = 0;                         ///< applied
+  cleaning::LagEstimate lag_estimate;
+  std::size_t spike = 0, masked = 0, lag_edge = 0, skipped = 0;  ///< samples per flag bit
+};
+
+/// The counts of `report` (flag bits summed).
+CleaningCounts cleaningCounts(const cleaning::CleaningReport& report);
+
 struct RunManifest {
   std::string status;                     ///< "running", "complete", "cancelled" or "failed"
   std::string started_utc, finished_utc;  ///< ISO 8601; finished is empty while running
@@ -31,6 +47,8 @@ struct RunManifest {
   std::vector<ManifestFile> inputs, products;
   /// The stamps each step's products were made with (staleness.hpp), for a complete run.
   std::vector<RecordedStep> steps;
+  /// A complete run of a project with a cleaning key.
+  std::optional<CleaningCounts> cleaning;
 };
 
 /// Now, ISO 8601 UTC to the second: run.json's started_utc and finished_utc.

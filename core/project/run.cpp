@@ -122,7 +122,7 @@ RunReport runProject(const Project& p, const Progress* progress) {
   if (ec) throw Error("cannot create the output folder " + p.outputs.dir + ": " + ec.message());
 
   // Before any product is replaced: a reader of run.json never takes a mix for one run.
-  RunManifest manifest{"running", utcNow(), "", "", describeInputs(p), {}, {}};
+  RunManifest manifest{"running", utcNow(), "", "", describeInputs(p), {}, {}, {}};
   writeManifest(p, manifest);
   RunReport report;
   try {
@@ -141,6 +141,9 @@ RunReport runProject(const Project& p, const Progress* progress) {
     digests[(folder / f.path).lexically_normal().string()] = f.sha256;
   const ProjectStamps stamps = stampProject(p, digests);
   for (Step step : kSteps) manifest.steps.push_back(recordStep(p, stamps, step));
+  const cleaning::CleaningSettings& cleaning = p.processing.options.cleaning;
+  if (!cleaning.empty() || !cleaning.kept_spikes_s.empty())
+    manifest.cleaning = cleaningCounts(report.processing.processed.report.cleaning);
   manifest.status = "complete";
   manifest.finished_utc = utcNow();
   // Last, so that "complete" is never said of products still to come.

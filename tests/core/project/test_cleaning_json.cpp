@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
 #include "common/time.hpp"
@@ -193,6 +194,17 @@ TEST_CASE("cleaning key: auvmag run replays it through pipeline::process") {
   CHECK(masked >= in_descent);
   CHECK(in_descent > 1000);
   CHECK(run.processing.processed.report.cleaning.lag_s == 0.3);
+  // run.json holds the counts.
+  const auto manifest = nlohmann::json::parse(readAll(fs::path(p.outputs.dir) / "run.json"));
+  const auto& counts = manifest.at("cleaning");
+  CHECK(counts["spikes"][0]["channel"] == "tmi_cal");
+  CHECK(counts["spikes"][0]["found"] == run.processing.processed.report.cleaning.spikes_found[0]);
+  CHECK(counts["masks"][0]["reason"] == "descent");
+  CHECK(counts["masks"][0]["kind"] == "time");
+  CHECK(counts["masks"][0]["samples"] == in_descent);
+  CHECK(counts["flagged"]["masked"] == masked);
+  CHECK(counts["flagged"]["lag_edge"] == 3);  // 0.3 s at 10 Hz
+  CHECK(counts["lag_s"] == 0.3);
   // The raw anomaly is left out where the anomaly is.
   for (std::size_t i = 0; i < written.size(); ++i) {
     if (written.flag[i] & kFlagMasked) REQUIRE(std::isnan(run.processing.anomaly_raw_nT[i]));
