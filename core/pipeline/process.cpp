@@ -50,6 +50,7 @@ ProcessOutcome reloadProcessed(const std::string& processed_csv, const ProcessSe
   const processing::ProcessedSurvey& survey = out.processed.survey;
   processing::ProcessReport& report = out.processed.report;
   report.samples = survey.size();
+  report.cleaning.flag = survey.flag;
   report.profiles = survey.line_names.size();
   for (const std::int32_t line : survey.line) report.samples_on_profiles += line >= 0 ? 1 : 0;
   out.anomaly_raw_nT = levelledRawAnomaly(survey);

@@ -65,34 +65,44 @@ TEST_CASE("despike: NaN samples are never spikes and not neighbours") {
   CHECK_THROWS_WITH(findSpikes(v, settings(5, 0)), Catch::Contains("width_samples"));
 }
 
-TEST_CASE("despike: spikes of 5-500 nT at 0.1 % of a simulated dive") {
+namespace {
+
+struct SpikeRun {
+  std::size_t injected = 0, hit = 0, false_alarm = 0, clean_samples = 0;
+  std::size_t found = 0;  ///< CleaningReport::spikes_found
+  std::size_t compared = 0, on_profiles = 0;
+  double rms_nT = 0;  ///< anomaly, cleaned spiked dive against the spike-free one
+};
+
+// One dive with spikes at 0.1 % of its samples, despiked, against the same dive unspiked.
+SpikeRun spikedDive(std::uint64_t seed) {
   simulation::SimulationConfig config = simulation::preset("nemosens");
   // A quiet sensor: the preset's thruster tones (up to 2.7 nT at 1.6 and 3.1 Hz) are faster
   // than any running median follows, so a 5 nT spike would not stand out of them.
   config.sensor.noise_sigma_nT = {0.3, 0.3, 0.3};
   config.sensor.tones.clear();
-  const auto dive = simulation::simulate(config, 5);
+  const auto dive = simulation::simulate(config, seed);
   calibration::CalibrationParams params;
   params.params = dive.truth.olsen;
   const std::size_t n = dive.log.size();
 
   io::DiveLog spiked = dive.log;
-  std::mt19937_64 rng(42);
+  std::mt19937_64 rng(seed + 100);
   std::uniform_int_distribution<std::size_t> where(0, n - 1);
   std::uniform_real_distribution<double> log_amp(std::log(5.0), std::log(500.0));
   std::vector<bool> injected(n, false);
-  std::size_t count = 0;
-  while (count < n / 1000) {
+  SpikeRun r;
+  while (r.injected < n / 1000) {
     const std::size_t i = where(rng);
     if (injected[i] || (i > 0 && injected[i - 1]) || (i + 1 < n && injected[i + 1])) continue;
     // Along the measured vector, so |H_mes| (and tmi_cal, to 0.1 %) grows by the amplitude.
-    const double a = std::exp(log_amp(rng)) * (count % 2 ? 1 : -1);
+    const double a = std::exp(log_amp(rng)) * (r.injected % 2 ? 1 : -1);
     const double h = std::sqrt(spiked.mag_x_nT[i] * spiked.mag_x_nT[i] +
                                spiked.mag_y_nT[i] * spiked.mag_y_nT[i] +
                                spiked.mag_z_nT[i] * spiked.mag_z_nT[i]);
     for (auto* c : {&spiked.mag_x_nT, &spiked.mag_y_nT, &spiked.mag_z_nT}) (*c)[i] *= 1 + a / h;
     injected[i] = true;
-    ++count;
+    ++r.injected;
   }
 
   processing::ProcessOptions options;
@@ -101,29 +111,42 @@ TEST_CASE("despike: spikes of 5-500 nT at 0.1 % of a simulated dive") {
   const auto cleaned = processing::processLog(spiked, params, options);
   const auto& flag = cleaned.survey.flag;
   REQUIRE(flag.size() == n);
-  std::size_t hit = 0, false_alarm = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const bool spike = flag[i] & kFlagSpike;
-    hit += injected[i] && spike;
-    false_alarm += !injected[i] && spike;
+    r.hit += injected[i] && spike;
+    r.false_alarm += !injected[i] && spike;
   }
+  r.clean_samples = n - r.injected;
+  r.found = cleaned.report.cleaning.spikes_found.at(0);
   double ss = 0;
-  std::size_t m = 0;
   const auto& a = cleaned.survey.field("anomaly");
   const auto& b = clean.survey.field("anomaly");
   for (std::size_t i = 0; i < n; ++i) {
-    if (std::isfinite(a[i]) && std::isfinite(b[i])) ss += (a[i] - b[i]) * (a[i] - b[i]), ++m;
+    if (std::isfinite(a[i]) && std::isfinite(b[i]))
+      ss += (a[i] - b[i]) * (a[i] - b[i]), ++r.compared;
   }
-  const double rms = std::sqrt(ss / static_cast<double>(m));
-  const double found = static_cast<double>(hit) / static_cast<double>(count);
-  const double false_rate = static_cast<double>(false_alarm) / static_cast<double>(n - count);
-  WARN(count << " spikes injected in " << n << " samples: " << 100 * found << " % found, "
-             << 100 * false_rate << " % of clean samples flagged; anomaly RMS vs the spike-free "
-             << "run " << rms << " nT over " << m << " samples");
-  CHECK(found >= 0.98);
-  CHECK(false_rate < 0.001);
-  CHECK(cleaned.report.cleaning.spikes_found == std::vector<std::size_t>{hit + false_alarm});
-  // Every sample keeps an anomaly where the spike-free run has one: spikes are interpolated.
-  CHECK(m == clean.report.samples_on_profiles);
-  CHECK(rms < 0.05);
+  r.rms_nT = std::sqrt(ss / static_cast<double>(r.compared));
+  r.on_profiles = clean.report.samples_on_profiles;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("despike: spikes of 5-500 nT at 0.1 % of three simulated dives") {
+  SpikeRun all;
+  for (const std::uint64_t seed : {5, 6, 7}) {
+    const SpikeRun r = spikedDive(seed);
+    WARN("seed " << seed << ": " << r.hit << " of " << r.injected << " spikes found, "
+                 << r.false_alarm << " of " << r.clean_samples
+                 << " clean samples flagged; anomaly RMS vs the spike-free run " << r.rms_nT
+                 << " nT over " << r.compared << " samples");
+    CHECK(r.found == r.hit + r.false_alarm);
+    // Every sample keeps an anomaly where the spike-free run has one: spikes are interpolated.
+    CHECK(r.compared == r.on_profiles);
+    CHECK(r.rms_nT < 0.05);
+    all.injected += r.injected, all.hit += r.hit;
+    all.false_alarm += r.false_alarm, all.clean_samples += r.clean_samples;
+  }
+  CHECK(static_cast<double>(all.hit) >= 0.98 * static_cast<double>(all.injected));
+  CHECK(static_cast<double>(all.false_alarm) < 0.001 * static_cast<double>(all.clean_samples));
 }
