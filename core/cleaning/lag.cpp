@@ -93,18 +93,28 @@ class Shifted {
     for (std::size_t k = 0; k < p.s.size(); ++k) points_[k] = {p.s[k] - lag_s * p.v[k], p.f[k]};
     if (!std::is_sorted(points_.begin(), points_.end())) std::sort(points_.begin(), points_.end());
   }
-  /// The field at position s (linear), NaN outside the profile.
+  /// The field at position s (linear), NaN outside the profile. Queries come in increasing
+  /// order along the middle line, so each walks on from the last (a query going back searches
+  /// afresh): linear in the profile, not n log n, for every trial lag.
   double at(double s) const {
-    const auto hi = std::lower_bound(points_.begin(), points_.end(), s,
-                                     [](const auto& p, double v) { return p.first < v; });
-    if (hi == points_.begin() || hi == points_.end()) return NAN;
-    const auto lo = hi - 1;
-    const double w = hi->first > lo->first ? (s - lo->first) / (hi->first - lo->first) : 0.0;
-    return lo->second + w * (hi->second - lo->second);
+    if (cursor_ > 0 && points_[cursor_ - 1].first >= s) {
+      cursor_ = static_cast<std::size_t>(
+          std::lower_bound(points_.begin(), points_.end(), s,
+                           [](const auto& p, double v) { return p.first < v; }) -
+          points_.begin());
+    } else {
+      while (cursor_ < points_.size() && points_[cursor_].first < s) ++cursor_;
+    }
+    if (cursor_ == 0 || cursor_ == points_.size()) return NAN;
+    const auto& lo = points_[cursor_ - 1];
+    const auto& hi = points_[cursor_];
+    const double w = hi.first > lo.first ? (s - lo.first) / (hi.first - lo.first) : 0.0;
+    return lo.second + w * (hi.second - lo.second);
   }
 
  private:
   std::vector<std::pair<double, double>> points_;
+  mutable std::size_t cursor_ = 0;
 };
 
 /// Variance of the middle profile's field minus a neighbour's at its positions, both shifted
