@@ -1,6 +1,7 @@
 // The spike filter on hand-worked series, then on a simulated dive with spikes injected at
 // 0.1 % of the samples: what it finds, what it leaves alone, and that the anomaly after
 // cleaning is the spike-free run's.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
@@ -149,4 +150,47 @@ TEST_CASE("despike: spikes of 5-500 nT at 0.1 % of three simulated dives") {
   }
   CHECK(static_cast<double>(all.hit) >= 0.98 * static_cast<double>(all.injected));
   CHECK(static_cast<double>(all.false_alarm) < 0.001 * static_cast<double>(all.clean_samples));
+}
+
+TEST_CASE("despike: the analyst's kept and added spikes, and excluded spikes left out") {
+  simulation::SimulationConfig config = simulation::preset("nemosens");
+  config.sensor.noise_sigma_nT = {0.3, 0.3, 0.3};
+  config.sensor.tones.clear();
+  const auto dive = simulation::simulate(config, 9);
+  calibration::CalibrationParams params;
+  params.params = dive.truth.olsen;
+  io::DiveLog log = dive.log;
+  // Two 100 nT spikes on a survey line, a third clean sample to be marked by hand.
+  const std::size_t line_start = static_cast<std::size_t>(
+      std::lower_bound(log.time_s.begin(), log.time_s.end(), dive.truth.lines.at(2).start_s) -
+      log.time_s.begin());
+  const std::size_t kept = line_start + 300, found = line_start + 600, added = line_start + 900;
+  for (const std::size_t i : {kept, found}) {
+    for (auto* c : {&log.mag_x_nT, &log.mag_y_nT, &log.mag_z_nT}) (*c)[i] *= 1 + 100.0 / 47000;
+  }
+  processing::ProcessOptions options;
+  options.cleaning.despike = {settings(2.5, 3)};
+  options.cleaning.despike[0].action = FlagAction::Exclude;
+  // Half a sample interval off still names the sample.
+  options.cleaning.kept_spikes_s = {log.time_s[kept] + 0.04};
+  options.cleaning.added_spikes_s = {log.time_s[added]};
+  options.cleaning.spike_action = FlagAction::Interpolate;
+  const auto r = processing::processLog(log, params, options);
+  const auto& s = r.survey;
+  const auto& c = r.report.cleaning;
+  CHECK(c.spikes_kept == 1);
+  CHECK(c.spikes_added == 1);
+  CHECK(c.spikes_found.at(0) >= 2);
+  CHECK((s.flag[kept] & kFlagSpike) == 0);
+  CHECK((s.flag[found] & kFlagSpike) != 0);
+  CHECK((s.flag[added] & kFlagSpike) != 0);
+  // Excluded: no filtered field, no anomaly; interpolated: both, and the "after" series holds
+  // the interpolation; kept: the spike goes into the filter.
+  CHECK(std::isnan(s.field("tmi_filt")[found]));
+  CHECK(std::isnan(s.field("anomaly")[found]));
+  CHECK(std::isnan(r.cleaned_nT[found]));
+  CHECK(std::isfinite(s.field("anomaly")[added]));
+  CHECK(r.cleaned_nT[added] ==
+        Approx(0.5 * (s.field("tmi_cal")[added - 1] + s.field("tmi_cal")[added + 1])));
+  CHECK(r.cleaned_nT[kept] == s.field("tmi_cal")[kept]);
 }
