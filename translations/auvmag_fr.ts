@@ -345,7 +345,7 @@
     <message>
         <location line="+8"/>
         <location line="+48"/>
-        <location filename="../widgets/render/ReportTablesChapter.cpp" line="+48"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="+52"/>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="+3"/>
         <source>Samples</source>
         <translation>Échantillons</translation>
@@ -708,12 +708,12 @@
         <translation>FoM %1 signalée&#xa0;: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportTablesChapter.cpp" line="-24"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="-28"/>
         <source>Tables</source>
         <translation>Tableaux</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+17"/>
         <source>Table 1: calibration manoeuvres</source>
         <translation>Tableau 1&#xa0;: manœuvres d&apos;étalonnage</translation>
     </message>
@@ -781,12 +781,12 @@
         <translation>Moyenne (nT)</translation>
     </message>
     <message>
-        <location line="-35"/>
+        <location line="-39"/>
         <source>Crossover differences</source>
         <translation>Écarts aux recoupements</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+59"/>
         <source>%1: %2 crossings, STD %3 nT</source>
         <translation>%1&#xa0;: %2 recoupements, écart-type %3 nT</translation>
     </message>
@@ -1360,7 +1360,7 @@ ajustement propre</translation>
         <translation>Champ&#xa0;:</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+42"/>
         <source>Profile</source>
         <translation>Profil</translation>
     </message>
@@ -1390,7 +1390,12 @@ ajustement propre</translation>
         <translation>Écarts vus de chaque profil&#xa0;: valeur sur le profil − valeur sur l&apos;autre (comme GMT x2sys_report).</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+41"/>
+        <source>Warning: %1</source>
+        <translation>Avertissement&#xa0;: %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>No crossovers computed.</source>
         <translation>Aucun recoupement calculé.</translation>
     </message>
@@ -2337,7 +2342,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::workstation</name>
     <message>
-        <location filename="../app/workstation/SessionRestore.cpp" line="+35"/>
+        <location filename="../app/workstation/SessionRestore.cpp" line="+36"/>
         <source>calibration</source>
         <translation>étalonnage</translation>
     </message>
@@ -2397,7 +2402,7 @@ ajustement propre</translation>
         <translation>%1 a été produit avec un %2 périmé&#xa0;: %3</translation>
     </message>
     <message>
-        <location line="+91"/>
+        <location line="+105"/>
         <source>Nothing reloaded from %1</source>
         <translation>Rien rechargé depuis %1</translation>
     </message>
@@ -2411,7 +2416,7 @@ ajustement propre</translation>
     <name>auvmag::workstation::MainWindow</name>
     <message>
         <location filename="../app/workstation/MainWindow.cpp" line="+32"/>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+308"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+315"/>
         <source>auvmag workstation[*]</source>
         <translation>Station de travail auvmag[*]</translation>
     </message>
@@ -2885,7 +2890,7 @@ ajustement propre</translation>
         <translation>Échelle de couleurs linéaire, ou égalisée par histogramme&#xa0;: chaque couleur couvre autant de valeurs</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowJobs.cpp" line="+52"/>
+        <location filename="../app/workstation/MainWindowJobs.cpp" line="+54"/>
         <source>%1 failed</source>
         <translation>Échec&#xa0;: %1</translation>
     </message>
@@ -3063,7 +3068,7 @@ ajustement propre</translation>
         <translation>Traitement du levé</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+15"/>
         <source>Processed: %1 profiles</source>
         <translation>Traité&#xa0;: %1 profils</translation>
     </message>
@@ -3078,7 +3083,7 @@ ajustement propre</translation>
         <translation>Maillage de %1</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Grid: %1 × %2 cells of %3 m, EPSG:%4</source>
         <translation>Grille&#xa0;: %1 × %2 mailles de %3 m, EPSG:%4</translation>
     </message>
@@ -3144,7 +3149,7 @@ ajustement propre</translation>
         <translation>L&apos;image n&apos;a pas pu être écrite.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-241"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-247"/>
         <source>IGRF-14</source>
         <translation>IGRF-14</translation>
     </message>
@@ -3172,7 +3177,7 @@ ajustement propre</translation>
         <location line="-17"/>
         <location line="+6"/>
         <location line="+93"/>
-        <location line="+53"/>
+        <location line="+59"/>
         <location line="+8"/>
         <location line="+33"/>
         <location line="+3"/>
@@ -3198,7 +3203,7 @@ ajustement propre</translation>
         <translation>Le rapport n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-230"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-236"/>
         <source>TMI</source>
         <translation>Champ total</translation>
     </message>
@@ -3284,7 +3289,7 @@ ajustement propre</translation>
         <translation>Aperçu&#xa0;: %1</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+34"/>
         <source>Anomaly</source>
         <translation>Anomalie</translation>
     </message>

@@ -20,6 +20,7 @@ struct SimulateArgs {
   std::string out;
   std::optional<int> lines, tie_lines;
   std::optional<double> line_length_m, line_spacing_m;
+  std::optional<double> altitude_m, wreck_nT;
   std::optional<double> lat_deg, lon_deg;
   std::string start;
   bool f_ref = false;
@@ -44,6 +45,13 @@ Runner addSimulateVerb(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::Range(1.0, 1e5));
   app.add_option("--tie-lines", args->tie_lines, "Number of tie lines across the survey lines")
       ->check(CLI::Range(0, 100000));
+  app.add_option("--altitude", args->altitude_m,
+                 "Altitude above the seabed on lines, ties and turns, metres (default 3; the "
+                 "seabed is lowered by the difference)")
+      ->check(CLI::Range(0.5, 1000.0));
+  app.add_option("--wreck-nT", args->wreck_nT,
+                 "Peak of the wreck's anomaly at the survey altitude, nT (its moment scaled)")
+      ->check(CLI::Range(0.1, 1e6));
   app.add_option("--lat", args->lat_deg, "Latitude of the start point, degrees (default 43.05)")
       ->check(CLI::Range(-85.0, 85.0));
   app.add_option("--lon", args->lon_deg, "Longitude of the start point, degrees (default 5.95)")
@@ -70,6 +78,8 @@ Runner addSimulateVerb(CLI::App& app, const GlobalOptions& global) {
     if (args->tie_lines) config.survey.tie_lines = *args->tie_lines;
     if (args->line_length_m) config.survey.line_length_m = *args->line_length_m;
     if (args->line_spacing_m) config.survey.line_spacing_m = *args->line_spacing_m;
+    if (args->altitude_m) simulation::setSurveyAltitude(config, *args->altitude_m);
+    if (args->wreck_nT) simulation::scaleWreckPeak(config, *args->wreck_nT);
     if (args->lat_deg) config.origin_lat_deg = *args->lat_deg;
     if (args->lon_deg) config.origin_lon_deg = *args->lon_deg;
     if (!args->start.empty()) config.start_s = *parseIsoTime(args->start);

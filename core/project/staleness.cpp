@@ -44,6 +44,11 @@ json ownParts(const Project& p, Step step, const FileDigests& known) {
       own["base_station_sha256"] = digestOf(p.processing.base_station, known);
       // Written only when there is cleaning, so a project without it keeps its stamps.
       if (all.contains("cleaning")) own["cleaning"] = all["cleaning"];
+      // anomaly_lev is a column of processed.csv; micro-levelling acts on the grid alone.
+      if (all.contains("levelling")) {
+        own["levelling"] = all["levelling"];
+        own["levelling"].erase("micro");
+      }
       break;
     case Step::Crossovers:
       own = all["crossovers"];
@@ -52,6 +57,7 @@ json ownParts(const Project& p, Step step, const FileDigests& known) {
       break;
     case Step::Grid:
       own = all["grid"];
+      if (all.contains("levelling")) own["micro_levelling"] = all["levelling"]["micro"];
       break;
   }
   return own;
@@ -129,6 +135,7 @@ std::vector<std::string> stepProducts(const Project& p, Step step) {
       break;
     case Step::Processing:
       all = {p.outputs.processed};
+      if (p.levelling.enabled) all.push_back(p.outputs.corrections);
       break;
     case Step::Crossovers:
       all = {p.outputs.crossovers, p.outputs.crossovers_summary};

@@ -62,6 +62,9 @@ TEST_CASE("project files: defaults, relative paths and products") {
   REQUIRE(p.outputs.params == (dir / "products/params.json").string());
   REQUIRE(p.outputs.grid == (dir / "products/anomaly.tif").string());
   REQUIRE(p.outputs.geopackage.empty());
+  // No "levelling" key: no levelling, and its product named but never written.
+  REQUIRE_FALSE(p.levelling.enabled);
+  REQUIRE(p.outputs.corrections == (dir / "products/corrections.csv").string());
 }
 
 TEST_CASE("project files: what writeProject saves, readProject reads back") {
@@ -85,6 +88,10 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   p.processing.options.filter.order = 4;
   p.processing.options.detect_profiles = true;
   p.crossovers.fields = {"tmi_cal", "anomaly"};
+  p.levelling.enabled = true;
+  p.levelling.options = {auvmag::levelling::LevelModel::Drift, "T2"};
+  p.levelling.micro = {true, 50, 120};
+  p.outputs.corrections = (dir / "products/lev/corrections.csv").string();
   p.grid.field = "tmi_filt";
   p.grid.options.cell_m = 2.0;
   p.grid.options.method = auvmag::gridding::Method::Linear;
@@ -125,6 +132,13 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   CHECK(q.processing.options.filter.order == 4);
   CHECK(q.processing.options.detect_profiles);
   CHECK(q.crossovers.fields == p.crossovers.fields);
+  CHECK(q.levelling.enabled);
+  CHECK(q.levelling.options.model == auvmag::levelling::LevelModel::Drift);
+  CHECK(q.levelling.options.hold_profile == "T2");
+  CHECK(q.levelling.micro.enabled);
+  CHECK(q.levelling.micro.cutoff_across_m == 50);
+  CHECK(q.levelling.micro.cutoff_along_m == 120);
+  CHECK(q.outputs.corrections == p.outputs.corrections);
   CHECK(q.grid.field == "tmi_filt");
   CHECK(q.grid.options.cell_m == 2.0);
   CHECK(q.grid.options.method == auvmag::gridding::Method::Linear);
@@ -210,6 +224,10 @@ TEST_CASE("project files: mistakes are named with their key, line and column") {
                        " \"grid\": {\"cell_m\": -1}}"),
                Catch::Contains("project.json:2:11: key \"grid.cell_m\": must be between"));
   REQUIRE_THAT(message("{\"logs\": [\"a.csv\"],"), Catch::Contains("project.json:1:"));
+  REQUIRE_THAT(message("{\"logs\": [\"a.csv\"], \"levelling\": {\"model\": \"linear\"}}"),
+               Catch::Contains("key \"levelling.model\"") && Catch::Contains("constant or drift"));
+  REQUIRE_THAT(message("{\"logs\": [\"a.csv\"], \"levelling\": {\"hold\": \"L1\"}}"),
+               Catch::Contains("key \"levelling.hold\": unknown key"));
 }
 
 TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
@@ -309,6 +327,70 @@ TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
   REQUIRE(stopped["status"] == "cancelled");
   REQUIRE(stopped["products"].size() == 2);
   REQUIRE(stopped["products"][1]["file"] == "processed.csv");
+}
+
+TEST_CASE("auvmag run: levelling adds anomaly_lev, corrections.csv and a crossover table") {
+  const fs::path dir = auvmag::testing::freshOutputDir("project_run_levelling");
+  const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset("nemosens"), 11);
+  auvmag::simulation::writeSimulation(dive, (dir / "dive").string());
+  const auto& fom = dive.truth.foms.at(0);
+  const auto p = readProject(writeText(dir, R"({"logs": ["dive/log.csv"],
+    "calibration": {"foms": [")" + auvmag::formatIsoTime(fom.start_s, 3) +
+                                                "/" + auvmag::formatIsoTime(fom.end_s, 3) +
+                                                R"("]}, "levelling": {"model": "constant"},
+    "outputs": {"dir": "out", "grid": "", "geopackage": ""}})")
+                                 .string());
+  const auto report = auvmag::project::runProject(p);
+  REQUIRE(report.written.at(1) == p.outputs.corrections);
+  REQUIRE(report.levelling.has_value());
+  REQUIRE(report.levelling->result.corrections.size() == 13);  // 10 lines, 3 ties
+  // Table 2's new row: anomaly_lev after the four default fields, 30 crossings, its STD at
+  // most 0.6 × that of tmi_filt (the residual before levelling).
+  REQUIRE(report.crossovers.tables.size() == 5);
+  const auto& filt = report.crossovers.tables[2].summary;
+  const auto& lev = report.crossovers.tables[4].summary;
+  REQUIRE(lev.field == "anomaly_lev");
+  REQUIRE(lev.count == 30);
+  REQUIRE(lev.std_nT <= 0.6 * filt.std_nT);
+  REQUIRE(lev.std_nT == Approx(report.levelling->result.after.std_nT).margin(1e-9));
+  REQUIRE(report.levelling_warnings.empty());
+  const auto survey = auvmag::processing::readProcessedCsv(p.outputs.processed);
+  REQUIRE(survey.field_names.back() == "anomaly_lev");
+  // The levelling settings are processing's: changing them makes processed.csv stale.
+  auto q = p;
+  q.levelling.options.model = auvmag::levelling::LevelModel::Drift;
+  const auto before = auvmag::project::stampProject(p);
+  const auto after = auvmag::project::stampProject(q);
+  CHECK(before.of(auvmag::project::Step::Calibration).sha256 ==
+        after.of(auvmag::project::Step::Calibration).sha256);
+  CHECK(before.of(auvmag::project::Step::Processing).sha256 !=
+        after.of(auvmag::project::Step::Processing).sha256);
+  CHECK(auvmag::project::stepProducts(p, auvmag::project::Step::Processing) ==
+        std::vector<std::string>{p.outputs.processed, p.outputs.corrections});
+  // Micro-levelling is the grid step's: processed.csv stays current, the grid does not.
+  auto micro = p;
+  micro.levelling.micro.enabled = true;
+  const auto with_micro = auvmag::project::stampProject(micro);
+  CHECK(with_micro.of(auvmag::project::Step::Processing).sha256 ==
+        before.of(auvmag::project::Step::Processing).sha256);
+  CHECK(with_micro.of(auvmag::project::Step::Grid).sha256 !=
+        before.of(auvmag::project::Step::Grid).sha256);
+  // And it changes the grid by the corrugation only: a little, not the anomaly.
+  const auto micro_run = auvmag::project::runProject(micro);
+  REQUIRE(micro_run.grid.values.size() == report.grid.values.size());
+  double sum2 = 0, peak = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < report.grid.values.size(); ++i) {
+    const double a = report.grid.values[i], b = micro_run.grid.values[i];
+    if (std::isnan(a)) continue;
+    REQUIRE(std::isfinite(b));
+    sum2 += (a - b) * (a - b), ++n;
+    peak = std::max(peak, std::abs(a));
+  }
+  const double rms = std::sqrt(sum2 / double(n));
+  INFO("micro-levelling changed the grid by " << rms << " nT RMS; grid peak " << peak << " nT");
+  CHECK(rms > 0.01);
+  CHECK(rms < 0.02 * peak);
 }
 
 TEST_CASE("project files: a low-pass cutoff above the log's Nyquist names its key's place") {
