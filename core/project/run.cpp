@@ -31,6 +31,8 @@ void writeGridProducts(const Project& p, RunReport& report, const Progress* prog
     const auto rows = crossoverRecords(report.grid_field_crossings);
     exporting::GeoPackageOptions gpkg;
     gpkg.epsg = report.grid.epsg();
+    gpkg.cleaning = &p.processing.options.cleaning;
+    gpkg.cleaning_report = &report.processing.processed.report.cleaning;
     exporting::writeGeoPackage(p.outputs.geopackage, report.processing.processed.survey, &rows,
                                gpkg);
     report.written.push_back(p.outputs.geopackage);
@@ -140,7 +142,7 @@ RunReport runProject(const Project& p, const Progress* progress) {
   if (ec) throw Error("cannot create the output folder " + p.outputs.dir + ": " + ec.message());
 
   // Before any product is replaced: a reader of run.json never takes a mix for one run.
-  RunManifest manifest{"running", utcNow(), "", "", describeInputs(p), {}, {}};
+  RunManifest manifest{"running", utcNow(), "", "", describeInputs(p), {}, {}, {}};
   writeManifest(p, manifest);
   RunReport report;
   try {
@@ -159,6 +161,9 @@ RunReport runProject(const Project& p, const Progress* progress) {
     digests[(folder / f.path).lexically_normal().string()] = f.sha256;
   const ProjectStamps stamps = stampProject(p, digests);
   for (Step step : kSteps) manifest.steps.push_back(recordStep(p, stamps, step));
+  const cleaning::CleaningSettings& cleaning = p.processing.options.cleaning;
+  if (!cleaning.empty() || !cleaning.kept_spikes_s.empty())
+    manifest.cleaning = cleaningCounts(report.processing.processed.report.cleaning);
   manifest.status = "complete";
   manifest.finished_utc = utcNow();
   // Last, so that "complete" is never said of products still to come.
