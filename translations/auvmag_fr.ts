@@ -169,7 +169,7 @@
         <translation>Récupérer le travail non enregistré</translation>
     </message>
     <message>
-        <location filename="../app/workstation/ScriptedRun.cpp" line="+83"/>
+        <location filename="../app/workstation/ScriptedRun.cpp" line="+87"/>
         <source>cancelled</source>
         <translation>annulé</translation>
     </message>
@@ -1147,6 +1147,102 @@ ajustement propre</translation>
     </message>
 </context>
 <context>
+    <name>auvmag::widgets::CleaningSettingsBox</name>
+    <message>
+        <location filename="../widgets/processing/CleaningSettingsBox.cpp" line="+21"/>
+        <source>Cleaning (spikes, lag)</source>
+        <translation>Nettoyage (pics, décalage)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Find spikes (non-linear filter)</source>
+        <translation>Chercher les pics (filtre non linéaire)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source> nT</source>
+        <translation> nT</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source> samples</source>
+        <translation> échantillons</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Interpolate across</source>
+        <translation>Interpolés</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Leave out</source>
+        <translation>Écartés</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>None</source>
+        <translation>Aucun</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fixed</source>
+        <translation>Fixé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Estimate from the lines</source>
+        <translation>Estimé sur les profils</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Channel</source>
+        <translation>Canal</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Threshold</source>
+        <translation>Seuil</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Longest spike</source>
+        <translation>Pic le plus long</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Spikes are</source>
+        <translation>Les pics sont</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Lag</source>
+        <translation>Décalage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Lag (mag. late)</source>
+        <translation>Décalage (mag. en retard)</translation>
+    </message>
+    <message>
+        <location line="+62"/>
+        <source>No pair of opposite adjacent lines to estimate the lag from.</source>
+        <translation>Aucune paire de profils voisins de sens opposés pour estimer le décalage.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>Estimated lag: %1 ± %2 s (1σ, %n line pair(s))</source>
+        <translation>
+            <numerusform>Décalage estimé&#xa0;: %1 ± %2 s (1σ, %n paire de profils)</numerusform>
+            <numerusform>Décalage estimé&#xa0;: %1 ± %2 s (1σ, %n paires de profils)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>auvmag::widgets::ColourScale</name>
     <message>
         <location filename="../widgets/map/ColourScale.cpp" line="+93"/>
@@ -1688,7 +1784,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::Job</name>
     <message>
-        <location filename="../widgets/jobs/Job.cpp" line="+89"/>
+        <location filename="../widgets/jobs/Job.cpp" line="+90"/>
         <source>unknown error</source>
         <translation>erreur inconnue</translation>
     </message>
@@ -1875,6 +1971,102 @@ ajustement propre</translation>
     </message>
 </context>
 <context>
+    <name>auvmag::widgets::MaskListWidget</name>
+    <message>
+        <location filename="../widgets/processing/MaskListWidget.cpp" line="+24"/>
+        <source>Time</source>
+        <translation>Temps</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Area</source>
+        <translation>Zone</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Range</source>
+        <translation>Plage</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>∞</source>
+        <translation>∞</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Masked samples stay in processed.csv, flagged and left out of the anomaly. Drag on the time series or lasso on the map to mask.</source>
+        <translation>Les échantillons masqués restent dans processed.csv, marqués et écartés de l’anomalie. Glissez sur les séries temporelles ou tracez un lasso sur la carte pour masquer.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Mask time</source>
+        <translation>Masquer un intervalle</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Drag on the time series to mask an interval</source>
+        <translation>Glissez sur les séries temporelles pour masquer un intervalle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mask area</source>
+        <translation>Masquer une zone</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Draw round an area of the map to mask the track in it</source>
+        <translation>Entourez une zone de la carte pour en masquer la trajectoire</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mask range…</source>
+        <translation>Masquer une plage…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Remove</source>
+        <translation>Supprimer</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Kind</source>
+        <translation>Type</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Where</source>
+        <translation>Où</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Reason</source>
+        <translation>Motif</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Samples</source>
+        <translation>Échantillons</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>%1–%2 (%3 s)</source>
+        <translation>%1–%2 (%3 s)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>%n vertices</source>
+        <translation>
+            <numerusform>%n sommet</numerusform>
+            <numerusform>%n sommets</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 %2 … %3</source>
+        <translation>%1 %2 … %3</translation>
+    </message>
+</context>
+<context>
     <name>auvmag::widgets::ParameterStabilityChart</name>
     <message>
         <location filename="../widgets/calibration/ParameterStabilityChart.cpp" line="+113"/>
@@ -1905,7 +2097,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::ProcessOptionsWidget</name>
     <message>
-        <location filename="../widgets/processing/ProcessOptionsWidget.cpp" line="+32"/>
+        <location filename="../widgets/processing/ProcessOptionsWidget.cpp" line="+33"/>
         <source>Low-pass filter (Butterworth, zero phase)</source>
         <translation>Filtre passe-bas (Butterworth, phase nulle)</translation>
     </message>
@@ -1941,13 +2133,13 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+14"/>
+        <location line="+17"/>
         <location line="+5"/>
         <source> m</source>
         <translation> m</translation>
     </message>
     <message>
-        <location line="-18"/>
+        <location line="-21"/>
         <source> °</source>
         <translation> °</translation>
     </message>
@@ -1967,7 +2159,7 @@ ajustement propre</translation>
         <translation>Dispersion de la route</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+7"/>
         <source>Grid</source>
         <translation>Grille</translation>
     </message>
@@ -2007,7 +2199,7 @@ ajustement propre</translation>
         <translation>Pas de données au-delà de</translation>
     </message>
     <message>
-        <location line="+84"/>
+        <location line="+88"/>
         <source>The cutoff must be below the Nyquist frequency (%1 Hz).</source>
         <translation>La fréquence de coupure doit être inférieure à la fréquence de Nyquist (%1 Hz).</translation>
     </message>
@@ -2015,6 +2207,39 @@ ajustement propre</translation>
         <location line="+11"/>
         <source>Gain (zero phase): %1 at 0.1 Hz, %2 at the cutoff, %3 at 1 Hz; sampled at %4 Hz.</source>
         <translation>Gain (phase nulle)&#xa0;: %1 à 0,1 Hz, %2 à la coupure, %3 à 1 Hz&#xa0;; échantillonnage à %4 Hz.</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::RangeMaskDialog</name>
+    <message>
+        <location filename="../widgets/processing/RangeMaskDialog.cpp" line="+30"/>
+        <source>Mask a value range</source>
+        <translation>Masquer une plage de valeurs</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>no lower bound</source>
+        <translation>sans borne inférieure</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Channel</source>
+        <translation>Canal</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>From</source>
+        <translation>De</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>To</source>
+        <translation>À</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reason</source>
+        <translation>Motif</translation>
     </message>
 </context>
 <context>
@@ -2085,7 +2310,7 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+90"/>
-        <location filename="../widgets/map/TrackMapView.cpp" line="+284"/>
+        <location filename="../widgets/map/TrackMapView.cpp" line="+295"/>
         <source>N</source>
         <translation>N</translation>
     </message>
@@ -2095,7 +2320,7 @@ ajustement propre</translation>
         <translation>Ouvrez un journal de plongée (Fichier ▸ Ouvrir…) ou déposez ici des fichiers CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/map/TrackMapScene.cpp" line="+280"/>
+        <location filename="../widgets/map/TrackMapScene.cpp" line="+332"/>
         <source>This log has no positions (lat, lon): no track to show</source>
         <translation>Ce journal n&apos;a pas de positions (lat, lon)&#xa0;: aucune trajectoire à afficher</translation>
     </message>
@@ -2130,7 +2355,7 @@ ajustement propre</translation>
         <translation>%1&#xa0;: %2 (%3)</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+40"/>
         <source>Track</source>
         <translation>Trace</translation>
     </message>
@@ -2298,7 +2523,7 @@ ajustement propre</translation>
     <name>auvmag::workstation::MainWindow</name>
     <message>
         <location filename="../app/workstation/MainWindow.cpp" line="+32"/>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+307"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+300"/>
         <source>auvmag workstation[*]</source>
         <translation>Station de travail auvmag[*]</translation>
     </message>
@@ -2393,7 +2618,7 @@ ajustement propre</translation>
         <translation>Résumé</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Map layers</source>
         <translation>Couches de la carte</translation>
     </message>
@@ -3031,7 +3256,7 @@ ajustement propre</translation>
         <translation>L&apos;image n&apos;a pas pu être écrite.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-240"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-233"/>
         <source>IGRF-14</source>
         <translation>IGRF-14</translation>
     </message>
@@ -3056,18 +3281,64 @@ ajustement propre</translation>
         <translation>Attitude</translation>
     </message>
     <message>
-        <location line="-17"/>
+        <location filename="../app/workstation/MainWindowCleaning.cpp" line="+59"/>
+        <source>Cleaning</source>
+        <translation>Nettoyage</translation>
+    </message>
+    <message>
+        <location line="+61"/>
+        <source>Time mask added (%1 s): type its reason in the Cleaning list; Ctrl+Z undoes</source>
+        <translation>Masque temporel ajouté (%1 s)&#xa0;: saisissez son motif dans la liste Nettoyage&#xa0;; Ctrl+Z pour annuler</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>An area mask needs at least three corners: not added</source>
+        <translation>Un masque de zone demande au moins trois sommets&#xa0;: non ajouté</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Area mask added: type its reason in the Cleaning list</source>
+        <translation>Masque de zone ajouté&#xa0;: saisissez son motif dans la liste Nettoyage</translation>
+    </message>
+    <message>
+        <location line="+122"/>
+        <source>Spikes: %1 flagged, %2 kept, %3 marked by the analyst. Click a ring on the Cleaning panel to keep a spike or flag it again; Ctrl+click the trace to mark one.</source>
+        <translation>Pics&#xa0;: %1 marqués, %2 conservés, %3 ajoutés par l’analyste. Cliquez un cercle du panneau Nettoyage pour conserver un pic ou le marquer de nouveau&#xa0;; Ctrl+clic sur la courbe pour en ajouter un.</translation>
+    </message>
+    <message>
         <location line="+6"/>
-        <location line="+93"/>
-        <location line="+53"/>
+        <source>Spikes show after processing.</source>
+        <translation>Les pics s’affichent après le traitement.</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-17"/>
+        <location line="+6"/>
+        <location line="+83"/>
+        <location line="+54"/>
         <location line="+8"/>
-        <location line="+33"/>
-        <location line="+2"/>
+        <location line="+34"/>
+        <location line="+3"/>
         <location line="+8"/>
         <location line="+3"/>
         <location line="+23"/>
         <source>nT</source>
         <translation>nT</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Cleaning: tmi_cal</source>
+        <translation>Nettoyage&#xa0;: tmi_cal</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>as calibrated</source>
+        <translation>étalonné</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>cleaned</source>
+        <translation>nettoyé</translation>
     </message>
     <message>
         <location filename="../app/workstation/MainWindowExports.cpp" line="-55"/>
@@ -3085,7 +3356,7 @@ ajustement propre</translation>
         <translation>Le rapport n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-229"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-222"/>
         <source>TMI</source>
         <translation>Champ total</translation>
     </message>
@@ -3146,12 +3417,12 @@ ajustement propre</translation>
         <translation>%1 échantillons</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location filename="../app/workstation/MainWindowCleaning.cpp" line="-121"/>
         <source>FoM %1</source>
         <translation>FoM %1</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+33"/>
         <source>calibrated TMI</source>
         <translation>champ total étalonné</translation>
     </message>
@@ -3171,7 +3442,7 @@ ajustement propre</translation>
         <translation>Aperçu&#xa0;: %1</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Anomaly</source>
         <translation>Anomalie</translation>
     </message>
@@ -3186,7 +3457,7 @@ ajustement propre</translation>
         <translation>anomalie</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+79"/>
         <source>%1[*] — auvmag workstation</source>
         <translation>%1[*] — station de travail auvmag</translation>
     </message>
@@ -3196,7 +3467,7 @@ ajustement propre</translation>
         <translation>FoM ajoutée (%1 s)&#xa0;; Ctrl+Z pour annuler</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+26"/>
         <source>FoM added from the lasso</source>
         <translation>FoM ajoutée au lasso</translation>
     </message>
@@ -3260,6 +3531,47 @@ ajustement propre</translation>
         <location line="+0"/>
         <source>Leave out FoM %1</source>
         <translation>Écarter la FoM %1</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/SurveyDocumentCleaning.cpp" line="+40"/>
+        <source>masked by the analyst</source>
+        <translation>masqué par l’analyste</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Add mask %1</source>
+        <translation>Ajouter le masque %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Remove mask %1</source>
+        <translation>Supprimer le masque %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Reason of mask %1</source>
+        <translation>Motif du masque %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Unmark a spike</source>
+        <translation>Retirer un pic ajouté</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+12"/>
+        <source>Flag a spike again</source>
+        <translation>Marquer de nouveau un pic</translation>
+    </message>
+    <message>
+        <location line="-8"/>
+        <source>Keep a spike</source>
+        <translation>Conserver un pic</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Mark a spike</source>
+        <translation>Ajouter un pic</translation>
     </message>
 </context>
 </TS>

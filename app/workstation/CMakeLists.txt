@@ -3,6 +3,7 @@
 add_library(auvmag_workstation_ui STATIC
   MainWindow.cpp MainWindow.hpp
   MainWindowActions.cpp MainWindowActions.hpp
+  MainWindowCleaning.cpp
   MainWindowDisplay.cpp
   MainWindowExports.cpp
   MainWindowJobs.cpp
@@ -13,7 +14,7 @@ add_library(auvmag_workstation_ui STATIC
   ProjectSession.cpp ProjectSession.hpp
   ScriptedRun.cpp ScriptedRun.hpp
   SessionRestore.cpp SessionRestore.hpp
-  SurveyDocument.cpp SurveyDocument.hpp
+  SurveyDocument.cpp SurveyDocumentCleaning.cpp SurveyDocument.hpp
   SurveyProducts.cpp SurveyProducts.hpp)
 add_library(auvmag::workstation_ui ALIAS auvmag_workstation_ui)
 set_target_properties(auvmag_workstation_ui PROPERTIES AUTOMOC ON)

@@ -17,6 +17,7 @@
 
 class QAction;
 class QComboBox;
+class QDockWidget;
 class QDoubleSpinBox;
 class QLabel;
 class QMenu;
@@ -32,6 +33,7 @@ class CrossoverReviewWidget;
 class FomListWidget;
 class FomQualityWidget;
 class LogSummaryWidget;
+class MaskListWidget;
 class ProcessOptionsWidget;
 class TimeSeriesView;
 class TrackMapView;
@@ -108,6 +110,11 @@ class MainWindow : public QMainWindow {
   widgets::CrossoverReviewWidget* crossoverWidget() const { return crossover_view_; }
   widgets::ProcessOptionsWidget* processOptions() const { return process_options_; }
   widgets::LogSummaryWidget* summaryWidget() const { return summary_; }
+  widgets::MaskListWidget* maskList() const { return mask_list_; }
+  /// The time-series panel of tmi_cal before and after cleaning (−1 before processing).
+  int cleaningPanel() const { return panel_cleaning_; }
+  /// The sample each spike marker of the cleaning panel rings, in the markers' order.
+  const std::vector<std::size_t>& spikeSamples() const { return spike_samples_; }
   QComboBox* colourCombo() const { return colour_combo_; }
   QTabWidget* mapTabs() const { return map_tabs_; }
   QAction* undoAction() const { return actions_.undo; }
@@ -144,6 +151,21 @@ class MainWindow : public QMainWindow {
   void onLasso(const std::vector<std::size_t>& samples);
   void onCursorTime(double time_s);
   void onCrossoverActivated(double time_s, double lat_deg, double lon_deg);
+
+  // Cleaning: masks, spikes, before/after (MainWindowCleaning.cpp).
+  QDockWidget* createCleaningDock();
+  void connectCleaning();
+  /// With the mask tool on, the dragged range becomes a time mask (true: taken).
+  bool addTimeMask(double start_s, double end_s);
+  /// With the area mask tool on, the last lasso becomes a polygon mask (true: taken).
+  bool addLassoMask();
+  void openRangeMaskDialog();
+  /// The FoMs' and the time masks' bands on the time series.
+  void updateBands();
+  void onIntervalClicked(int index);
+  void showCleaning();
+  void showSpikes();
+  void showCleanedSeries();
 
   // Menus, toolbar, recent files (MainWindowActions.cpp).
   void createActions();
@@ -216,6 +238,9 @@ class MainWindow : public QMainWindow {
   widgets::CrossoverReviewWidget* crossover_view_ = nullptr;
   widgets::ProcessOptionsWidget* process_options_ = nullptr;
   widgets::LogSummaryWidget* summary_ = nullptr;
+  widgets::MaskListWidget* mask_list_ = nullptr;
+  std::vector<std::size_t> spike_samples_;
+  std::vector<std::pair<double, double>> last_lasso_deg_;  ///< (lat, lon) of the last lasso
   QComboBox* colour_combo_ = nullptr;
   QComboBox* strategy_combo_ = nullptr;
   QDoubleSpinBox* saturation_ = nullptr;
@@ -238,6 +263,7 @@ class MainWindow : public QMainWindow {
   // Time-series ids of the series that change after the load.
   int series_tmi_cal_ = -1, series_residual_cal_ = -1, series_preview_ = -1, series_anomaly_ = -1;
   int panel_total_ = -1, panel_residual_ = -1, panel_anomaly_ = -1;
+  int panel_cleaning_ = -1, series_before_ = -1, series_after_ = -1;
 };
 
 }  // namespace auvmag::workstation

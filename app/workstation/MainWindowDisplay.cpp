@@ -49,7 +49,7 @@ void MainWindow::showDive() {
   const auto dive = document_->dive();
   const auto log = document_->log();
   series_tmi_cal_ = series_residual_cal_ = series_preview_ = series_anomaly_ = -1;
-  panel_anomaly_ = -1;
+  panel_anomaly_ = panel_cleaning_ = series_before_ = series_after_ = -1;
   series_->clear();
   map_->setLog(log);
   markSideViewsStale();
@@ -115,17 +115,7 @@ void MainWindow::showFoms() {
     fom_quality_->clear();
   else
     fom_quality_->setQuality(foms[static_cast<std::size_t>(current)].quality);
-  std::vector<widgets::TimeSeriesView::Interval> bands;
-  for (std::size_t i = 0; i < foms.size(); ++i) {
-    widgets::TimeSeriesView::Interval band;
-    band.start_s = foms[i].interval.start_s;
-    band.end_s = foms[i].interval.end_s;
-    band.colour = foms[i].used ? QColor(46, 160, 67, 60) : QColor(128, 128, 128, 50);
-    band.label = tr("FoM %1").arg(foms[i].id);
-    band.selected = static_cast<int>(i) == current;
-    bands.push_back(band);
-  }
-  series_->setIntervals(std::move(bands));
+  updateBands();
   updateActions();
 }
 
@@ -211,6 +201,7 @@ void MainWindow::showProcessed() {
   if (!processed || !dive) {
     crossover_view_->setResults({});
     map_->clearCrossovers();
+    showCleaning();
     updateActions();
     return;
   }
@@ -233,6 +224,7 @@ void MainWindow::showProcessed() {
   } else {
     series_->setSeriesValues(series_anomaly_, anomaly);
   }
+  showCleanedSeries();
   refillColourCombo();
   crossover_view_->parentWidget()->raise();
   updateActions();

@@ -205,7 +205,12 @@ bool MainWindow::loadTargets(const QString& path) {
 void MainWindow::pushSettings() {
   if (filling_settings_) return;
   project::Project p = document_->settings();
+  // The widget holds the spike filter and the lag; the masks and decisions are the document's.
+  const cleaning::CleaningSettings drawn = p.processing.options.cleaning;
   p.processing.options = process_options_->processOptions();
+  p.processing.options.cleaning.masks = drawn.masks;
+  p.processing.options.cleaning.kept_spikes_s = drawn.kept_spikes_s;
+  p.processing.options.cleaning.added_spikes_s = drawn.added_spikes_s;
   p.grid = process_options_->gridSettings();
   p.calibration.strategy =
       calibration::parseStrategy(strategy_combo_->currentData().toString().toStdString());

@@ -159,6 +159,7 @@ void MainWindow::createDocks() {
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   tabifyDockWidget(fom_dock, process_dock);
   tabifyDockWidget(fom_dock, summary_dock);
+  tabifyDockWidget(fom_dock, createCleaningDock());
   auto* layers = new widgets::MapLayerPanel(this);
   layers->setObjectName(QStringLiteral("mapLayerPanel"));
   QDockWidget* layer_dock =
@@ -187,12 +188,12 @@ void MainWindow::connectViews() {
   connect(document_->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::updateTitle);
 
   connect(series_, &widgets::TimeSeriesView::rangeSelected, this, &MainWindow::onRangeSelected);
-  connect(series_, &widgets::TimeSeriesView::intervalClicked, fom_list_,
-          &widgets::FomListWidget::setCurrentFom);
+  connect(series_, &widgets::TimeSeriesView::intervalClicked, this, &MainWindow::onIntervalClicked);
   connect(series_, &widgets::TimeSeriesView::cursorMoved, this, &MainWindow::onCursorTime);
   connect(series_, &widgets::TimeSeriesView::timeRangeChanged, this,
           [this] { preview_timer_->start(); });
   connect(map_, &widgets::TrackMapView::lassoSelected, this, &MainWindow::onLasso);
+  connectCleaning();
 
   connect(fom_list_, &widgets::FomListWidget::useToggled, document_, &SurveyDocument::setFomUsed);
   connect(fom_list_, &widgets::FomListWidget::removeRequested, document_,
@@ -236,7 +237,7 @@ void MainWindow::connectViews() {
 }
 
 void MainWindow::onRangeSelected(double start_s, double end_s) {
-  if (!document_->dive()) return;
+  if (!document_->dive() || addTimeMask(start_s, end_s)) return;
   QString refusal;
   if (!document_->addFoms({{start_s, end_s}}, widgets::FomOrigin::Picked, true, &refusal)) {
     statusBar()->showMessage(refusal, 15000);
@@ -248,6 +249,7 @@ void MainWindow::onRangeSelected(double start_s, double end_s) {
 
 void MainWindow::onLasso(const std::vector<std::size_t>& samples) {
   const auto log = document_->log();
+  if (addLassoMask()) return;
   actions_.lasso->setChecked(false);
   if (!log || samples.empty()) return;
   // The manoeuvre is the longest run of consecutive samples inside the lasso (the track may

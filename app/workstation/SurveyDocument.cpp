@@ -196,6 +196,7 @@ void SurveyDocument::setSettings(const project::Project& settings) {
   settings_.unused_fom_ids.clear();
   markModified();
   emit settingsChanged();
+  emit cleaningChanged();
 }
 
 project::Project SurveyDocument::toProject() const {
@@ -241,6 +242,7 @@ void SurveyDocument::applyProject(const project::Project& project) {
   project_path_ = QString::fromStdString(project.path);
   settings_modified_ = false;
   emit settingsChanged();
+  emit cleaningChanged();
   emit fomsChanged();
   emit modifiedChanged(false);
 }

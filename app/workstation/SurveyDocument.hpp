@@ -13,6 +13,7 @@
 
 #include "calibration/FomListWidget.hpp"
 #include "calibration/fom_directions.hpp"
+#include "cleaning/cleaning.hpp"
 #include "gridding/grid.hpp"
 #include "io/dive_log.hpp"
 #include "pipeline/calibrate.hpp"
@@ -90,6 +91,24 @@ class SurveyDocument : public QObject {
   void setFomUsed(int index, bool used);
   std::vector<calibration::TimeInterval> usedFoms() const;
 
+  // Cleaning (project.json "cleaning", in the processing settings): the masks and the
+  // analyst's decisions on single spikes. Every change is one step on undoStack(); the
+  // spike filter's and the lag's settings change with the others (setSettings).
+  const cleaning::CleaningSettings& cleaning() const {
+    return settings_.processing.options.cleaning;
+  }
+  /// Clipped to the dive for a Time mask (start ≤ end); an empty reason gets the default one.
+  void addMask(cleaning::Mask mask);
+  void removeMask(int index);
+  void setMaskReason(int index, const QString& reason);
+  /// A click on a spike marker: a spike the filter found is kept, a kept one is flagged again,
+  /// one the analyst marked is unmarked. `time_s` is the sample's time.
+  void toggleSpike(double time_s);
+  /// The analyst marks a sample the filter left as a spike (undone by toggleSpike).
+  void markSpike(double time_s);
+  /// "masked by the analyst", in the user's language.
+  static QString defaultMaskReason();
+
   // Settings (the project file without logs and FoMs).
   const project::Project& settings() const { return settings_; }
   void setSettings(const project::Project& settings);
@@ -126,6 +145,8 @@ class SurveyDocument : public QObject {
   void diveChanged();
   void fomsChanged();
   void settingsChanged();
+  /// The masks or the spike decisions changed (also on undo and with new settings).
+  void cleaningChanged();
   void calibrationChanged();
   void processedChanged();
   void gridChanged();
@@ -133,6 +154,15 @@ class SurveyDocument : public QObject {
 
  private:
   class FomCommand;
+  class CleaningCommand;
+  /// The parts of the cleaning settings the undo steps swap.
+  struct CleaningMarks {
+    std::vector<cleaning::Mask> masks;
+    std::vector<double> kept_spikes_s, added_spikes_s;
+  };
+  CleaningMarks cleaningMarks() const;
+  void replaceCleaningMarks(const CleaningMarks& marks);
+  void pushCleaning(CleaningMarks after, const QString& text);
   void replaceFoms(std::vector<FomEntry> foms);
   FomEntry makeEntry(int id, const calibration::TimeInterval& interval, widgets::FomOrigin origin,
                      bool used) const;

@@ -138,6 +138,13 @@ void TrackMapView::mouseReleaseEvent(QMouseEvent* event) {
     rebuildLasso();
     requestRender();
     event->accept();
+    std::vector<std::pair<double, double>> vertices_deg;
+    vertices_deg.reserve(s.lasso.size());
+    for (const MapPoint& p : s.lasso) {
+      const LocalProjection::LatLon ll = s.projection.toGeographic(p.east_m, p.north_m);
+      vertices_deg.emplace_back(ll.lat_deg, ll.lon_deg);
+    }
+    emit lassoPolygon(std::move(vertices_deg));
     emit lassoSelected(pointsInside(s.lasso, s.sample_east_m, s.sample_north_m));
     return;
   }

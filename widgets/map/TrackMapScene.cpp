@@ -267,6 +267,8 @@ void TrackMapView::addWorldActors() {
   ren->AddActor(s.crossover_outline_actor);
   ren->AddActor(s.crossover_actor);
 
+  addCleaningActors();
+
   s.lasso_mapper->SetInputData(s.lasso_line);
   s.lasso_mapper->ScalarVisibilityOff();
   s.lasso_actor->SetMapper(s.lasso_mapper);

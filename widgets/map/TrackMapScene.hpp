@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "display/map_geometry.hpp"
@@ -200,6 +201,15 @@ struct TrackMapScene {
   vtkNew<vtkPolyData> lasso_line;
   vtkNew<vtkPolyDataMapper> lasso_mapper;
   vtkNew<vtkActor> lasso_actor;
+
+  /// The cleaning overlay (TrackMapCleaning.cpp), kept geographic so that a new projection
+  /// places it again.
+  std::vector<std::vector<std::pair<double, double>>> mask_polygons_deg;
+  std::vector<std::uint32_t> masked_samples, spike_samples;
+  vtkNew<vtkPolyData> mask_lines, masked_track, spike_points;
+  vtkNew<vtkPolyDataMapper> mask_lines_mapper, masked_track_mapper, spike_points_mapper;
+  vtkNew<vtkActor> mask_lines_actor, masked_track_actor, spike_points_actor;
+  std::size_t masked_track_points = 0;
 
   vtkSmartPointer<vtkCamera> observed_camera;
   unsigned long camera_observer = 0;

@@ -173,6 +173,9 @@ void TrackMapView::setLog(std::shared_ptr<const io::DiveLog> log) {
   s.log = std::move(log);
   s.extras.clear();
   s.lasso.clear();
+  s.mask_polygons_deg.clear();
+  s.masked_samples.clear();
+  s.spike_samples.clear();
   s.channels = s.log ? numericChannels(*s.log) : std::vector<ChannelInfo>{};
   const QStringList names = availableChannels();
   QString channel = s.channel;
@@ -188,6 +191,7 @@ void TrackMapView::setLog(std::shared_ptr<const io::DiveLog> log) {
   rebuildCrossovers();
   rebuildTargets();
   rebuildLasso();
+  rebuildCleaning();
   resetCamera();
   if (channel_changed) emit colourChannelChanged(s.channel);
 }
@@ -214,6 +218,7 @@ void TrackMapView::setGrid(std::shared_ptr<const gridding::Grid> grid, const QSt
     rebuildCrossovers();
     rebuildTargets();
     rebuildLasso();
+    rebuildCleaning();
   }
   rebuildGrid();
   s.empty_label->SetVisibility(!s.hasContent());

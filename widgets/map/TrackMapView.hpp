@@ -12,6 +12,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "crossovers/crossovers.hpp"
@@ -143,8 +144,18 @@ class TrackMapView : public VtkOpenGLWidget {
   /// "lat, lon  |  UTM 31N 512345.6 E 6712345.7 N" (only "lat, lon" beyond the UTM latitudes).
   static QString coordinateText(double lat_deg, double lon_deg);
 
+  /// The cleaning on the map: polygon masks outlined (vertices (lat, lon)), the track
+  /// stretches of the masked samples drawn grey over the colours, and the spikes (sample
+  /// indices) as red dots. Empty arguments remove them; setLog() does too.
+  void setCleaningOverlay(std::vector<std::vector<std::pair<double, double>>> polygons_deg,
+                          const std::vector<bool>& masked_samples,
+                          std::vector<std::size_t> spike_samples);
+  std::size_t cleaningPolygonCount() const;
+  /// Track points drawn grey as masked.
+  std::size_t maskedTrackPoints() const;
+
   /// While on, a left drag draws a polygon instead of panning and its release emits
-  /// lassoSelected(). Off by default.
+  /// lassoSelected() and lassoPolygon(). Off by default.
   void setLassoMode(bool on);
   bool lassoMode() const;
 
@@ -173,6 +184,8 @@ class TrackMapView : public VtkOpenGLWidget {
   void cursorLeft();
   /// Indices of the log's samples inside the lasso polygon (even-odd rule), ascending.
   void lassoSelected(std::vector<std::size_t> sample_indices);
+  /// The lasso's vertices (lat, lon) as drawn, emitted just before lassoSelected().
+  void lassoPolygon(std::vector<std::pair<double, double>> vertices_deg);
 
  protected:
   void resizeGL(int w, int h) override;
@@ -199,6 +212,8 @@ class TrackMapView : public VtkOpenGLWidget {
   void rebuildCrossovers();
   void rebuildTargets();
   void rebuildLasso();
+  void addCleaningActors();
+  void rebuildCleaning();
   /// Everything drawn at a fixed pixel size (scale bar, north arrow, symbols, labels),
   /// recomputed before each frame.
   void updateScreenOverlays();

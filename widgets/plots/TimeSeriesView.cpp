@@ -67,6 +67,8 @@ void TimeSeriesView::clear() {
   channel_choices_.clear();
   channel_time_s_.reset();
   channel_values_ = nullptr;
+  markers_.clear();
+  marker_panel_ = -1;
   updatePanelScroll();
   range_set_ = false;
   drag_ = Drag::None;
@@ -247,6 +249,37 @@ void TimeSeriesView::setIntervals(std::vector<Interval> intervals) {
 const std::vector<TimeSeriesView::Interval>& TimeSeriesView::intervals() const {
   return intervals_;
 }
+
+void TimeSeriesView::setMarkers(int panel, std::vector<Marker> markers) {
+  marker_panel_ = panel;
+  markers_ = panel >= 0 ? std::move(markers) : std::vector<Marker>{};
+  update();
+}
+
+const std::vector<TimeSeriesView::Marker>& TimeSeriesView::markers() const { return markers_; }
+
+int TimeSeriesView::markerPanel() const { return marker_panel_; }
+
+QPointF TimeSeriesView::markerPosition(int index) const {
+  if (index < 0 || index >= static_cast<int>(markers_.size()) || marker_panel_ < 0 ||
+      !isPanelVisible(marker_panel_))
+    return {};
+  const Marker& m = markers_[static_cast<std::size_t>(index)];
+  const QPointF p(xForTime(m.time_s), yForValue(marker_panel_, m.value));
+  const QRectF plot = panelRect(marker_panel_);
+  // Not on a panel scrolled out of view either.
+  if (!std::isfinite(p.y()) || !plot.adjusted(-1, -1, 1, 1).contains(p) ||
+      !panelsArea().contains(p))
+    return {};
+  return p;
+}
+
+void TimeSeriesView::setDragSelects(bool on) {
+  drag_selects_ = on;
+  setCursor(on ? Qt::IBeamCursor : Qt::ArrowCursor);
+}
+
+bool TimeSeriesView::dragSelects() const { return drag_selects_; }
 
 void TimeSeriesView::setCursorTime(double time_s) {
   cursor_s_ = time_s;

@@ -42,6 +42,16 @@ class TimeSeriesView : public QWidget {
     QColor colour;
     QString label;
     bool selected = false;
+    /// Hatched over its shade: a cleaning mask (its reason as the label), told apart from a FoM.
+    bool hatched = false;
+  };
+
+  /// A sample marked on a panel's traces (a spike): a filled ring while it is flagged, an
+  /// open one while the analyst keeps it.
+  struct Marker {
+    double time_s = 0;
+    double value = 0;
+    bool filled = true;
   };
 
   /// Text drawn outside the traces (headers, tick labels, messages), for layout checks.
@@ -125,6 +135,16 @@ class TimeSeriesView : public QWidget {
   /// Where each interval's label goes in the top visible panel, same order as intervals(): labels
   /// of close intervals stack in up to three rows; one with no room left is not drawn (null rect).
   std::vector<QRectF> intervalLabelRects() const;
+  /// Markers on one panel's traces (−1: none), replacing the previous ones.
+  void setMarkers(int panel, std::vector<Marker> markers);
+  const std::vector<Marker>& markers() const;
+  int markerPanel() const;
+  /// Where a marker is drawn (widget px); null when outside its panel's plot.
+  QPointF markerPosition(int index) const;
+  /// While on, a left drag in a panel selects a time range (as Shift+drag does) instead of
+  /// panning: the workstation's mask tool.
+  void setDragSelects(bool on);
+  bool dragSelects() const;
   /// Vertical line across all panels (NaN hides it); linked from the map.
   void setCursorTime(double time_s);
   double cursorTime() const;
@@ -162,6 +182,9 @@ class TimeSeriesView : public QWidget {
   /// The user dragged a time range on the time-axis ruler, or Shift+dragged in a panel.
   void rangeSelected(double start_s, double end_s);
   void intervalClicked(int index);  ///< a click (no drag) inside a shaded interval
+  void markerClicked(int index);    ///< a click within a few pixels of a marker
+  /// A Ctrl+click on the marker panel away from any marker: the analyst marks that sample.
+  void markRequested(double time_s);
   void cursorMoved(double time_s);  ///< hover over the plots or the time axis
 
  protected:
@@ -212,6 +235,11 @@ class TimeSeriesView : public QWidget {
   void drawPanelGrid(QPainter& painter, const PanelLayout& layout,
                      const TimeAxisLayout& axis) const;
   void drawPanelIntervals(QPainter& painter, int panel, const QRectF& rect) const;
+  void drawMarkers(QPainter& painter, const PanelLayout& layout) const;
+  /// The marker within a few pixels of `position`, −1 if none.
+  int markerAt(const QPointF& position) const;
+  /// A click without a drag: a marker, a mark request or an interval.
+  void click(const QPointF& position, Qt::KeyboardModifiers modifiers);
   void drawPanelHeader(QPainter& painter, const PanelLayout& layout) const;
   /// The frame, the value ticks and their labels (or the empty-panel message), outside the clip.
   void drawPanelFrame(QPainter& painter, const PanelLayout& layout) const;
@@ -228,6 +256,9 @@ class TimeSeriesView : public QWidget {
   std::vector<Panel> panels_;
   std::vector<Series> series_;
   std::vector<Interval> intervals_;
+  std::vector<Marker> markers_;
+  int marker_panel_ = -1;
+  bool drag_selects_ = false;
   std::vector<ChannelChoice> channel_choices_;
   std::shared_ptr<const std::vector<double>> channel_time_s_;
   ChannelValues channel_values_;

@@ -32,7 +32,10 @@ void TimeSeriesView::mousePressEvent(QMouseEvent* event) {
   press_range_ = {t0_s_, t1_s_};
   moved_ = false;
   const bool on_axis = timeAxisRect().contains(press_position_);
-  drag_ = on_axis || (event->modifiers() & Qt::ShiftModifier) ? Drag::Select : Drag::Pan;
+  const bool in_panel = panelAt(press_position_) >= 0;
+  drag_ = on_axis || (event->modifiers() & Qt::ShiftModifier) || (drag_selects_ && in_panel)
+              ? Drag::Select
+              : Drag::Pan;
   event->accept();
 }
 
@@ -72,18 +75,48 @@ void TimeSeriesView::mouseReleaseEvent(QMouseEvent* event) {
     const double b = timeAtX(x_release);
     emit rangeSelected(std::min(a, b), std::max(a, b));
   } else if (!moved_) {
-    const double t = timeAtX(press_position_.x());
-    // The last interval is drawn on top, so it wins where bands overlap.
-    for (int i = static_cast<int>(intervals_.size()) - 1; i >= 0; --i) {
-      const Interval& iv = intervals_[static_cast<std::size_t>(i)];
-      if (t >= std::min(iv.start_s, iv.end_s) && t <= std::max(iv.start_s, iv.end_s)) {
-        emit intervalClicked(i);
-        break;
-      }
-    }
+    click(press_position_, event->modifiers());
   }
   update();
   event->accept();
+}
+
+void TimeSeriesView::click(const QPointF& position, Qt::KeyboardModifiers modifiers) {
+  if (const int marker = markerAt(position); marker >= 0) {
+    emit markerClicked(marker);
+    return;
+  }
+  if ((modifiers & Qt::ControlModifier) && marker_panel_ >= 0 &&
+      panelAt(position) == marker_panel_) {
+    emit markRequested(timeAtX(position.x()));
+    return;
+  }
+  const double t = timeAtX(position.x());
+  // The last interval is drawn on top, so it wins where bands overlap.
+  for (int i = static_cast<int>(intervals_.size()) - 1; i >= 0; --i) {
+    const Interval& iv = intervals_[static_cast<std::size_t>(i)];
+    if (t >= std::min(iv.start_s, iv.end_s) && t <= std::max(iv.start_s, iv.end_s)) {
+      emit intervalClicked(i);
+      return;
+    }
+  }
+}
+
+int TimeSeriesView::markerAt(const QPointF& position) const {
+  constexpr double kReach_px = 6;
+  int best = -1;
+  double best_d2 = kReach_px * kReach_px;
+  for (std::size_t i = 0; i < markers_.size(); ++i) {
+    const QPointF p = markerPosition(static_cast<int>(i));
+    if (p.isNull()) continue;
+    const QPointF d = p - position;
+    const double d2 = d.x() * d.x() + d.y() * d.y();
+    if (d2 <= best_d2) {
+      best_d2 = d2;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
 }
 
 void TimeSeriesView::mouseDoubleClickEvent(QMouseEvent* event) {

@@ -97,6 +97,7 @@ void TimeSeriesView::drawPanel(QPainter& painter, const PanelLayout& layout,
   for (const Series& s : series_)
     if (s.panel == layout.panel && s.visible && layout.has_data)
       drawSeries(painter, s, layout, cache);
+  if (layout.panel == marker_panel_) drawMarkers(painter, layout);
   painter.setClipRect(area);
   drawPanelHeader(painter, layout);
   drawPanelFrame(painter, layout);
@@ -127,7 +128,13 @@ void TimeSeriesView::drawPanelIntervals(QPainter& painter, int panel, const QRec
     if (x1 < r.left() || x0 > r.right()) continue;
     QColor fill = iv.colour.isValid() ? iv.colour : palette().color(QPalette::Highlight);
     fill.setAlpha(iv.selected ? 85 : 50);
-    painter.fillRect(QRectF(x0, r.top(), std::max(1.0, x1 - x0), r.height()), fill);
+    const QRectF band(x0, r.top(), std::max(1.0, x1 - x0), r.height());
+    painter.fillRect(band, fill);
+    if (iv.hatched) {
+      QColor hatch = fill;
+      hatch.setAlpha(iv.selected ? 200 : 130);
+      painter.fillRect(band, QBrush(hatch, Qt::BDiagPattern));
+    }
     if (iv.selected) {
       QColor edge = fill;
       edge.setAlpha(255);
@@ -144,6 +151,23 @@ void TimeSeriesView::drawPanelIntervals(QPainter& painter, int panel, const QRec
       painter.drawText(labels[i], Qt::AlignLeft | Qt::AlignTop | Qt::TextSingleLine,
                        intervals_[i].label);
   }
+}
+
+void TimeSeriesView::drawMarkers(QPainter& painter, const PanelLayout& layout) const {
+  constexpr double kRadius_px = 4.5;
+  const QColor ring(220, 40, 40);
+  painter.save();
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  for (const Marker& m : markers_) {
+    const QPointF p(xForTime(m.time_s), layout.y(m.value));
+    if (!std::isfinite(p.y()) || p.x() < layout.plot.left() - kRadius_px ||
+        p.x() > layout.plot.right() + kRadius_px)
+      continue;
+    painter.setPen(QPen(ring, 1.5));
+    painter.setBrush(m.filled ? QBrush(QColor(220, 40, 40, 150)) : Qt::NoBrush);
+    painter.drawEllipse(p, kRadius_px, kRadius_px);
+  }
+  painter.restore();
 }
 
 std::vector<QRectF> TimeSeriesView::intervalLabelRects() const {

@@ -10,6 +10,7 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include "processing/CleaningSettingsBox.hpp"
 #include "processing/butterworth.hpp"
 
 namespace auvmag::widgets {
@@ -59,6 +60,9 @@ ProcessOptionsWidget::ProcessOptionsWidget(QWidget* parent) : QWidget(parent) {
   profile_form->addRow(survey_axes_);
   layout->addWidget(profiles);
 
+  cleaning_ = new CleaningSettingsBox(this);
+  layout->addWidget(cleaning_);
+
   auto* grid = new QGroupBox(tr("Grid"));
   auto* grid_form = new QFormLayout(grid);
   grid_field_ = new QComboBox;
@@ -94,6 +98,7 @@ ProcessOptionsWidget::ProcessOptionsWidget(QWidget* parent) : QWidget(parent) {
     connect(box, &QDoubleSpinBox::valueChanged, this, changed);
   }
   connect(grid_field_, &QComboBox::currentIndexChanged, this, changed);
+  connect(cleaning_, &CleaningSettingsBox::changed, this, changed);
   connect(method_, &QComboBox::currentIndexChanged, this, changed);
 }
 
@@ -105,6 +110,7 @@ processing::ProcessOptions ProcessOptionsWidget::processOptions() const {
   o.profiles.min_length_m = min_length_->value();
   o.profiles.max_spread_deg = max_spread_->value();
   o.profiles.survey_axes_only = survey_axes_->isChecked();
+  cleaning_->fill(o.cleaning);
   return o;
 }
 
@@ -118,6 +124,8 @@ void ProcessOptionsWidget::setProcessOptions(const processing::ProcessOptions& o
     min_length_->setValue(o.profiles.min_length_m);
     max_spread_->setValue(o.profiles.max_spread_deg);
     survey_axes_->setChecked(o.profiles.survey_axes_only);
+    const QSignalBlocker b7(cleaning_);
+    cleaning_->setSettings(o.cleaning);
   }
   updateResponseText();
   emit optionsChanged();

@@ -1,7 +1,8 @@
 #pragma once
 // The processing settings of a survey (docs/spec.md §2 `process` and `grid`): low-pass cutoff and
-// order, where the profiles come from, and the grid. The workstation reads them into the
-// project and, while "live preview" is on, filters the visible range as they change.
+// order, where the profiles come from, the spike filter and the lag, and the grid. The workstation
+// reads them into the project and, while "live preview" is on, filters the visible range as they
+// change.
 
 #include <QString>
 #include <QWidget>
@@ -16,6 +17,8 @@ class QLabel;
 class QSpinBox;
 
 namespace auvmag::widgets {
+
+class CleaningSettingsBox;
 
 class ProcessOptionsWidget : public QWidget {
   Q_OBJECT
@@ -33,6 +36,7 @@ class ProcessOptionsWidget : public QWidget {
 
   QDoubleSpinBox* cutoffBox() const { return cutoff_; }
   QSpinBox* orderBox() const { return order_; }
+  CleaningSettingsBox* cleaningBox() const { return cleaning_; }
 
  signals:
   /// Any setting changed by the user or by a setter.
@@ -49,6 +53,7 @@ class ProcessOptionsWidget : public QWidget {
   QDoubleSpinBox* min_length_ = nullptr;
   QDoubleSpinBox* max_spread_ = nullptr;
   QCheckBox* survey_axes_ = nullptr;
+  CleaningSettingsBox* cleaning_ = nullptr;
   QComboBox* grid_field_ = nullptr;
   QDoubleSpinBox* cell_ = nullptr;
   QComboBox* method_ = nullptr;

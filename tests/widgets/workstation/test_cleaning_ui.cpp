@@ -1,0 +1,389 @@
+// The cleaning in the real workstation (issue 14), driven as the analyst drives it: a drag with
+// the mask tool masks the dragged interval (to a sample), undone and redone; a lasso with the
+// area tool gives a polygon mask whose corners are the dragged screen points (to a pixel);
+// after processing, the flagged spike is ringed on the Cleaning panel, a click keeps it and
+// undo flags it again, Ctrl+click marks another sample; and in English and French, at
+// 1600×1000 and 1280×800, the Cleaning dock's and the cleaning settings' texts lie whole
+// inside their widgets. Screenshots go to test-output/screenshots/cleaning_ui.
+
+#define CATCH_CONFIG_RUNNER
+#include <vtkCoordinate.h>
+#include <vtkRenderer.h>
+
+#include <QAbstractButton>
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTest>
+#include <QTranslator>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+
+#include "Language.hpp"
+#include "MainWindow.hpp"
+#include "map/TrackMapView.hpp"
+#include "plots/TimeSeriesView.hpp"
+#include "processing/CleaningSettingsBox.hpp"
+#include "processing/MaskListWidget.hpp"
+#include "processing/ProcessOptionsWidget.hpp"
+#include "simulation/presets.hpp"
+#include "simulation/simulator.hpp"
+#include "simulation/write.hpp"
+#include "test_output.hpp"
+#include "workstation_testing.hpp"
+
+namespace fs = std::filesystem;
+using auvmag::cleaning::MaskKind;
+using auvmag::workstation::MainWindow;
+
+int main(int argc, char** argv) {
+  auvmag::testing::prepareVtkApplication();
+  QApplication app(argc, argv);
+  auvmag::testing::useTestSettings("auvmag-cleaning-ui-test");
+  return Catch::Session().run(argc, argv);
+}
+
+namespace {
+
+struct Dive {
+  fs::path dir, log;
+  auvmag::calibration::TimeInterval manoeuvre;
+};
+
+const Dive& nemosens() {
+  static const Dive dive = [] {
+    Dive d;
+    d.dir = auvmag::testing::freshOutputDir("cleaning_ui/nemosens");
+    const auto sim = auvmag::simulation::simulate(auvmag::simulation::preset("nemosens"), 11);
+    auvmag::simulation::writeSimulation(sim, d.dir.string());
+    d.log = d.dir / "log.csv";
+    d.manoeuvre = {sim.truth.foms.front().start_s, sim.truth.foms.front().end_s};
+    return d;
+  }();
+  return dive;
+}
+
+QString screenshotPath(const QString& name) {
+  static const fs::path dir = auvmag::testing::freshOutputDir("screenshots/cleaning_ui");
+  return QString::fromStdString(dir.string()) + QLatin1Char('/') + name;
+}
+
+void saveScreenshot(QWidget* widget, const QString& name) {
+  QApplication::processEvents();
+  REQUIRE(widget->grab().toImage().save(screenshotPath(name)));
+}
+
+void send(QWidget* widget, QEvent::Type type, const QPointF& p, Qt::KeyboardModifiers modifiers) {
+  QMouseEvent event(type, p, widget->mapToGlobal(p),
+                    type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton,
+                    type == QEvent::MouseButtonRelease ? Qt::NoButton : Qt::LeftButton, modifiers);
+  QApplication::sendEvent(widget, &event);
+}
+
+void drag(QWidget* widget, const std::vector<QPointF>& path) {
+  send(widget, QEvent::MouseButtonPress, path.front(), {});
+  for (std::size_t i = 1; i < path.size(); ++i) send(widget, QEvent::MouseMove, path[i], {});
+  send(widget, QEvent::MouseButtonRelease, path.back(), {});
+  QApplication::processEvents();
+}
+
+void click(QWidget* widget, const QPointF& p, Qt::KeyboardModifiers modifiers = {}) {
+  send(widget, QEvent::MouseButtonPress, p, modifiers);
+  send(widget, QEvent::MouseButtonRelease, p, modifiers);
+  QApplication::processEvents();
+}
+
+void openDive(MainWindow& window, const QSize& size = {1600, 1000}) {
+  window.setInteractive(false);
+  window.resize(size);
+  window.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&window));
+  QSignalSpy loaded(&window, &MainWindow::logLoaded);
+  window.openFiles({QString::fromStdString(nemosens().log.string())});
+  REQUIRE(loaded.wait(60000));
+  QApplication::processEvents();
+}
+
+void raiseDock(MainWindow& window, const char* name) {
+  auto* dock = window.findChild<QDockWidget*>(QString::fromLatin1(name));
+  REQUIRE(dock != nullptr);
+  dock->raise();
+  QApplication::processEvents();
+}
+
+void calibrateAndProcess(MainWindow& window) {
+  REQUIRE(window.document()->addFoms({nemosens().manoeuvre}, auvmag::widgets::FomOrigin::Picked));
+  QSignalSpy calibrated(&window, &MainWindow::calibrationFinished);
+  window.fitCalibration();
+  REQUIRE(calibrated.wait(120000));
+  QSignalSpy processed(&window, &MainWindow::processingFinished);
+  window.processSurvey();
+  REQUIRE(processed.wait(120000));
+  QApplication::processEvents();
+}
+
+}  // namespace
+
+TEST_CASE("A drag with the mask tool masks the interval to a sample; undo and redo") {
+  MainWindow window;
+  openDive(window);
+  const auto log = window.log();
+  const auto& t = log->time_s;
+  const double dt_s = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  auvmag::widgets::TimeSeriesView* ts = window.timeSeries();
+  raiseDock(window, "cleaningDock");
+  window.maskList()->timeToolButton()->click();
+  REQUIRE(ts->dragSelects());
+
+  // Sixty seconds of the descent, dragged in the top panel (no Shift: the tool selects).
+  const double start_s = t.front() + 120, end_s = start_s + 60;
+  ts->setTimeRange(start_s - 20, end_s + 20);
+  const double y = ts->panelRect(ts->firstVisiblePanel()).center().y();
+  const double x1 = ts->xForTime(start_s), x2 = ts->xForTime(end_s);
+  drag(ts, {{x1, y}, {0.5 * (x1 + x2), y}, {x2, y}});
+
+  const auto& masks = window.document()->cleaning().masks;
+  REQUIRE(masks.size() == 1);
+  CHECK(masks[0].kind == MaskKind::Time);
+  CHECK(std::abs(masks[0].start_s - start_s) <= dt_s);
+  CHECK(std::abs(masks[0].end_s - end_s) <= dt_s);
+  CHECK(masks[0].reason == "masked by the analyst");
+  // A hatched band with the reason on the time series, a row in the list.
+  const auto& bands = ts->intervals();
+  REQUIRE(bands.size() == 1);
+  CHECK(bands[0].hatched);
+  CHECK(bands[0].label == QStringLiteral("masked by the analyst"));
+  CHECK(window.maskList()->table()->rowCount() == 1);
+  CHECK(window.document()->isModified());
+  saveScreenshot(&window, QStringLiteral("time_mask.png"));
+
+  // The reason typed in the list replaces the default, one more undo step.
+  QTableWidgetItem* reason = window.maskList()->table()->item(0, 2);
+  REQUIRE(reason != nullptr);
+  reason->setText(QStringLiteral("descent"));
+  QApplication::processEvents();
+  REQUIRE(window.document()->cleaning().masks.size() == 1);
+  CHECK(window.document()->cleaning().masks[0].reason == "descent");
+  CHECK(ts->intervals()[0].label == QStringLiteral("descent"));
+
+  window.undoAction()->trigger();
+  CHECK(window.document()->cleaning().masks.at(0).reason == "masked by the analyst");
+  window.undoAction()->trigger();
+  CHECK(window.document()->cleaning().masks.empty());
+  CHECK(ts->intervals().empty());
+  CHECK(window.maskList()->table()->rowCount() == 0);
+  window.redoAction()->trigger();
+  REQUIRE(window.document()->cleaning().masks.size() == 1);
+  CHECK(std::abs(window.document()->cleaning().masks[0].start_s - start_s) <= dt_s);
+  CHECK(ts->intervals().size() == 1);
+
+  // Without the tool a drag pans again, and a Shift+drag picks a FoM, not a mask.
+  window.maskList()->timeToolButton()->click();
+  CHECK_FALSE(ts->dragSelects());
+  window.maskList()->setCurrentMask(0);
+  window.maskList()->removeButton()->click();
+  CHECK(window.document()->cleaning().masks.empty());
+}
+
+TEST_CASE("A lasso with the area tool gives a polygon mask at the dragged points") {
+  MainWindow window;
+  openDive(window);
+  const auto log = window.log();
+  auvmag::widgets::TrackMapView* map = window.trackView();
+  raiseDock(window, "cleaningDock");
+  window.maskList()->lassoToolButton()->click();
+  REQUIRE(window.mapTabs()->currentWidget() == map);
+  REQUIRE(map->lassoMode());
+  map->resetCamera();
+  QApplication::processEvents();
+
+  // A box round the middle third of the map, in widget pixels.
+  const QRectF box(map->width() / 3.0, map->height() / 3.0, map->width() / 4.0,
+                   map->height() / 4.0);
+  const std::vector<QPointF> corners{box.topLeft(), box.topRight(), box.bottomRight(),
+                                     box.bottomLeft()};
+  std::vector<QPointF> path = corners;
+  path.push_back(box.topLeft());
+  drag(map, path);
+
+  const auto& masks = window.document()->cleaning().masks;
+  REQUIRE(masks.size() == 1);
+  CHECK(masks[0].kind == MaskKind::Polygon);
+  REQUIRE(masks[0].polygon_deg.size() == corners.size());
+  vtkNew<vtkCoordinate> coordinate;
+  coordinate->SetCoordinateSystemToWorld();
+  const double ratio = map->devicePixelRatioF();
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    const auto [lat, lon] = masks[0].polygon_deg[k];
+    const auto en = map->projection().toLocal(lat, lon);
+    coordinate->SetValue(en.east_m, en.north_m, 0);
+    const double* d = coordinate->GetComputedDoubleDisplayValue(map->renderer());
+    const QPointF pixel(d[0] / ratio, (map->height() * ratio - d[1]) / ratio);
+    INFO("corner " << k << " at " << corners[k].x() << ", " << corners[k].y() << " back at "
+                   << pixel.x() << ", " << pixel.y());
+    CHECK(std::abs(pixel.x() - corners[k].x()) <= 1.0);
+    CHECK(std::abs(pixel.y() - corners[k].y()) <= 1.0);
+  }
+  CHECK(map->cleaningPolygonCount() == 1);
+  // The lasso made a mask, not a FoM, and the tool is off again.
+  CHECK(window.document()->foms().empty());
+  CHECK_FALSE(window.maskList()->lassoToolButton()->isChecked());
+  CHECK_FALSE(map->lassoMode());
+  saveScreenshot(&window, QStringLiteral("area_mask.png"));
+
+  window.undoAction()->trigger();
+  CHECK(window.document()->cleaning().masks.empty());
+  CHECK(map->cleaningPolygonCount() == 0);
+  window.redoAction()->trigger();
+  CHECK(map->cleaningPolygonCount() == 1);
+}
+
+TEST_CASE("The flagged spike is ringed on the Cleaning panel; a click keeps it, undo flags it") {
+  MainWindow window;
+  openDive(window);
+  calibrateAndProcess(window);
+  const auto log = window.log();
+  const auto& t = log->time_s;
+  auvmag::widgets::TimeSeriesView* ts = window.timeSeries();
+  REQUIRE(window.cleaningPanel() >= 0);
+
+  // The processing's flag column with one spike, on a sample with a calibrated value.
+  auto outcome =
+      std::make_shared<auvmag::workstation::ProcessOutcome>(*window.document()->processed());
+  const auto& tmi_cal = outcome->processed.survey.field("tmi_cal");
+  std::size_t k = log->size() / 2;
+  while (!std::isfinite(tmi_cal[k])) ++k;
+  outcome->processed.survey.flag.assign(log->size(), 0);
+  outcome->processed.survey.flag[k] = auvmag::cleaning::kFlagSpike;
+  window.document()->setProcessed(outcome);
+  // The TMI panel and the Cleaning panel alone, so that the latter is in view.
+  for (int p = 1; p < ts->panelCount(); ++p) ts->setPanelVisible(p, p == window.cleaningPanel());
+  ts->setTimeRange(t[k] - 10, t[k] + 10);
+  QApplication::processEvents();
+
+  REQUIRE(ts->markers().size() == 1);
+  CHECK(ts->markerPanel() == window.cleaningPanel());
+  CHECK(ts->markers()[0].time_s == t[k]);
+  CHECK(ts->markers()[0].value == tmi_cal[k]);
+  CHECK(ts->markers()[0].filled);
+  REQUIRE(window.spikeSamples() == std::vector<std::size_t>{k});
+  const QPointF ring = ts->markerPosition(0);
+  REQUIRE_FALSE(ring.isNull());
+  saveScreenshot(&window, QStringLiteral("spike_flagged.png"));
+
+  click(ts, ring);
+  const auto& cleaning = window.document()->cleaning();
+  REQUIRE(cleaning.kept_spikes_s == std::vector<double>{t[k]});
+  REQUIRE(ts->markers().size() == 1);
+  CHECK_FALSE(ts->markers()[0].filled);
+  saveScreenshot(&window, QStringLiteral("spike_kept.png"));
+  window.undoAction()->trigger();
+  CHECK(cleaning.kept_spikes_s.empty());
+  CHECK(ts->markers().at(0).filled);
+  window.redoAction()->trigger();
+  CHECK(cleaning.kept_spikes_s == std::vector<double>{t[k]});
+  click(ts, ts->markerPosition(0));  // flagged again
+  CHECK(cleaning.kept_spikes_s.empty());
+
+  // Ctrl+click on the trace marks a sample the filter left; a click on its ring unmarks it.
+  const std::size_t j = k + 40;
+  REQUIRE(std::isfinite(tmi_cal[j]));
+  click(ts, QPointF(ts->xForTime(t[j]), ts->yForValue(window.cleaningPanel(), tmi_cal[j]) + 20),
+        Qt::ControlModifier);
+  REQUIRE(cleaning.added_spikes_s == std::vector<double>{t[j]});
+  REQUIRE(ts->markers().size() == 2);
+  CHECK(ts->markers()[1].time_s == t[j]);
+  click(ts, ts->markerPosition(1));
+  CHECK(cleaning.added_spikes_s.empty());
+  window.undoAction()->trigger();
+  CHECK(cleaning.added_spikes_s == std::vector<double>{t[j]});
+}
+
+namespace {
+
+void removeTranslators() {
+  for (QTranslator* t : qApp->findChildren<QTranslator*>()) {
+    QCoreApplication::removeTranslator(t);
+    delete t;
+  }
+}
+
+// Every label, button and list under `root` shows its text whole and is itself wholly on
+// screen (not cut by the dock or a scroll area).
+void checkTexts(QWidget* root) {
+  for (QWidget* w : root->findChildren<QWidget*>()) {
+    if (!w->isVisible()) continue;
+    QString text;
+    bool fits = true;
+    if (auto* label = qobject_cast<QLabel*>(w)) {
+      text = label->text();
+      if (text.isEmpty()) continue;
+      fits = label->wordWrap() ? label->heightForWidth(label->width()) <= label->height()
+                               : label->sizeHint().width() <= label->width();
+    } else if (auto* button = qobject_cast<QAbstractButton*>(w)) {
+      text = button->text();
+      if (text.isEmpty()) continue;
+      fits = button->sizeHint().width() <= button->width();
+    } else if (auto* combo = qobject_cast<QComboBox*>(w)) {
+      text = combo->currentText();
+      fits = combo->sizeHint().width() <= combo->width();
+    } else {
+      continue;
+    }
+    INFO("\"" << text.toStdString() << "\" " << w->width() << "×" << w->height() << ", wants "
+              << w->sizeHint().width());
+    CHECK(fits);
+    CHECK(w->visibleRegion().boundingRect() == w->rect());
+  }
+}
+
+}  // namespace
+
+TEST_CASE("The cleaning dock and settings show their texts whole, in English and French") {
+  for (const QString& language : {QStringLiteral("en"), QStringLiteral("fr")}) {
+    REQUIRE(auvmag::workstation::installTranslators(*qApp, language) == language);
+    for (const QSize size : {QSize(1600, 1000), QSize(1280, 800)}) {
+      INFO(language.toStdString() << " at " << size.width() << "×" << size.height());
+      MainWindow window;
+      openDive(window, size);
+      const auto& t = window.log()->time_s;
+      auvmag::cleaning::Mask time_mask;
+      time_mask.start_s = t.front() + 100;
+      time_mask.end_s = t.front() + 400;
+      window.document()->addMask(time_mask);
+      auvmag::cleaning::Mask range;
+      range.kind = MaskKind::Range;
+      range.channel = "depth";
+      range.max = 5;
+      range.reason = "descent";
+      window.document()->addMask(range);
+      raiseDock(window, "cleaningDock");
+      saveScreenshot(&window,
+                     QStringLiteral("cleaning_dock_%1_%2.png").arg(language).arg(size.width()));
+      checkTexts(window.maskList());
+      const QTableWidget* table = window.maskList()->table();
+      CHECK(table->rowCount() == 2);
+      CHECK(table->horizontalHeader()->length() <= table->viewport()->width());
+
+      auto* box = window.processOptions()->cleaningBox();
+      box->despikeBox()->setChecked(true);
+      box->lagModeBox()->setCurrentIndex(2);
+      const auvmag::cleaning::LagEstimate estimate{0.412, 0.021, 14};
+      box->setLagEstimate(&estimate);
+      raiseDock(window, "processingDock");
+      saveScreenshot(&window,
+                     QStringLiteral("cleaning_settings_%1_%2.png").arg(language).arg(size.width()));
+      CHECK(box->lagEstimateText().contains(QStringLiteral("0.412")));
+      checkTexts(box);
+    }
+    removeTranslators();
+  }
+}
