@@ -1988,12 +1988,7 @@ ajustement propre</translation>
         <translation>Plage</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>∞</source>
-        <translation>∞</translation>
-    </message>
-    <message>
-        <location line="+9"/>
+        <location line="+16"/>
         <source>Masked samples stay in processed.csv, flagged and left out of the anomaly. Drag on the time series or lasso on the map to mask.</source>
         <translation>Les échantillons masqués restent dans processed.csv, marqués et écartés de l’anomalie. Glissez sur les séries temporelles ou tracez un lasso sur la carte pour masquer.</translation>
     </message>
@@ -3331,12 +3326,12 @@ ajustement propre</translation>
         <translation>Nettoyage&#xa0;: tmi_cal</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>as calibrated</source>
         <translation>étalonné</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>cleaned</source>
         <translation>nettoyé</translation>
     </message>

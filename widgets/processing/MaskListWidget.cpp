@@ -31,7 +31,8 @@ QString kindText(cleaning::MaskKind kind) {
 }
 
 QString boundText(double v) {
-  return std::isfinite(v) ? QLocale().toString(v, 'g', 6) : MaskListWidget::tr("∞");
+  if (std::isfinite(v)) return QLocale().toString(v, 'g', 6);
+  return v < 0 ? QStringLiteral("−∞") : QStringLiteral("∞");
 }
 
 }  // namespace
