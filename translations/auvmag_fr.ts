@@ -3276,7 +3276,7 @@ ajustement propre</translation>
         <translation>Attitude</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowCleaning.cpp" line="+59"/>
+        <location filename="../app/workstation/MainWindowCleaning.cpp" line="+95"/>
         <source>Cleaning</source>
         <translation>Nettoyage</translation>
     </message>
@@ -3296,7 +3296,7 @@ ajustement propre</translation>
         <translation>Masque de zone ajouté&#xa0;: saisissez son motif dans la liste Nettoyage</translation>
     </message>
     <message>
-        <location line="+122"/>
+        <location line="+118"/>
         <source>Spikes: %1 flagged, %2 kept, %3 marked by the analyst. Click a ring on the Cleaning panel to keep a spike or flag it again; Ctrl+click the trace to mark one.</source>
         <translation>Pics&#xa0;: %1 marqués, %2 conservés, %3 ajoutés par l’analyste. Cliquez un cercle du panneau Nettoyage pour conserver un pic ou le marquer de nouveau&#xa0;; Ctrl+clic sur la courbe pour en ajouter un.</translation>
     </message>
@@ -3412,7 +3412,7 @@ ajustement propre</translation>
         <translation>%1 échantillons</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowCleaning.cpp" line="-121"/>
+        <location filename="../app/workstation/MainWindowCleaning.cpp" line="-117"/>
         <source>FoM %1</source>
         <translation>FoM %1</translation>
     </message>

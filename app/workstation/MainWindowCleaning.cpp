@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "MainWindow.hpp"
+#include "common/error.hpp"
 #include "io/log_channels.hpp"
 #include "map/TrackMapView.hpp"
 #include "plots/TimeSeriesView.hpp"
@@ -52,7 +53,42 @@ std::vector<std::pair<double, double>> distinctVertices(
   return out;
 }
 
+bool sameMask(const cleaning::Mask& a, const cleaning::Mask& b) {
+  return a.kind == b.kind && a.start_s == b.start_s && a.end_s == b.end_s &&
+         a.polygon_deg == b.polygon_deg && a.channel == b.channel && a.min == b.min &&
+         a.max == b.max;
+}
+
 }  // namespace
+
+// What the masks cover now, on the log as read (the processing applies them after the lag):
+// the map greys the track as soon as a mask is drawn. Recomputed only when a mask changes.
+const std::vector<bool>& MainWindow::maskedSamples() {
+  const auto dive = document_->dive();
+  const auto& masks = document_->cleaning().masks;
+  const bool same = dive.get() == masked_dive_ && masks.size() == masked_of_.size() &&
+                    std::equal(masks.begin(), masks.end(), masked_of_.begin(), sameMask);
+  if (same) return masked_;
+  masked_dive_ = dive.get();
+  masked_of_ = masks;
+  masked_.clear();
+  if (!dive || masks.empty()) return masked_;
+  std::vector<std::pair<std::string, const std::vector<double>*>> chain{
+      {"tmi_raw", dive->tmi_raw_nT.get()}};
+  if (const auto cal = document_->calibration())
+    chain.emplace_back("tmi_cal", cal->tmi_cal_nT.get());
+  masked_.assign(dive->log.size(), false);
+  for (const cleaning::Mask& m : masks) {
+    try {
+      const std::vector<bool> inside = cleaning::maskSamples(m, dive->log, chain);
+      for (std::size_t i = 0; i < inside.size(); ++i)
+        if (inside[i]) masked_[i] = true;
+    } catch (const Error& e) {
+      statusBar()->showMessage(QString::fromUtf8(e.what()), 10000);
+    }
+  }
+  return masked_;
+}
 
 QDockWidget* MainWindow::createCleaningDock() {
   mask_list_ = new widgets::MaskListWidget(this);
@@ -216,18 +252,14 @@ void MainWindow::showSpikes() {
   const auto processed = document_->processed();
   spike_samples_.clear();
   std::vector<bool> flagged;
-  std::vector<bool> masked;
   if (log && processed && !log->time_s.empty()) {
     const cleaning::CleaningSettings& c = document_->cleaning();
     const auto& flag = processed->processed.survey.flag;
     const bool flags_match = flag.size() == log->size();
     std::vector<std::size_t> samples;
     if (flags_match) {
-      masked.resize(flag.size());
-      for (std::size_t i = 0; i < flag.size(); ++i) {
+      for (std::size_t i = 0; i < flag.size(); ++i)
         if (flag[i] & cleaning::kFlagSpike) samples.push_back(i);
-        masked[i] = (flag[i] & cleaning::kFlagMasked) != 0;
-      }
     }
     for (const std::vector<double>* times : {&c.kept_spikes_s, &c.added_spikes_s})
       for (const double t : *times) samples.push_back(nearestSample(log->time_s, t));
@@ -254,7 +286,7 @@ void MainWindow::showSpikes() {
   std::vector<std::vector<std::pair<double, double>>> polygons;
   for (const cleaning::Mask& m : document_->cleaning().masks)
     if (m.kind == cleaning::MaskKind::Polygon) polygons.push_back(m.polygon_deg);
-  map_->setCleaningOverlay(std::move(polygons), masked, flagged_samples);
+  map_->setCleaningOverlay(std::move(polygons), maskedSamples(), flagged_samples);
   const cleaning::CleaningSettings& c = document_->cleaning();
   mask_list_->setSpikeSummary(
       processed ? tr("Spikes: %1 flagged, %2 kept, %3 marked by the analyst. Click a ring on the "

@@ -15,6 +15,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMouseEvent>
@@ -23,6 +24,7 @@
 #include <QTableWidget>
 #include <QTest>
 #include <QTranslator>
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -71,6 +73,37 @@ const Dive& nemosens() {
   return dive;
 }
 
+// The nemosens dive with one 300 nT spike: the field vector scaled at one sample on a
+// survey line, as a glitch of the magnetometer would put it.
+struct SpikedDive {
+  fs::path log;
+  auvmag::calibration::TimeInterval manoeuvre;
+  std::size_t spike = 0;
+};
+
+const SpikedDive& spikedNemosens() {
+  static const SpikedDive dive = [] {
+    SpikedDive d;
+    const fs::path dir = auvmag::testing::freshOutputDir("cleaning_ui/spiked");
+    auto sim = auvmag::simulation::simulate(auvmag::simulation::preset("nemosens"), 11);
+    auto& l = sim.log;
+    d.spike = l.size() * 3 / 4;
+    while (l.line[d.spike] < 0) ++d.spike;
+    const std::size_t i = d.spike;
+    const double f = std::sqrt(l.mag_x_nT[i] * l.mag_x_nT[i] + l.mag_y_nT[i] * l.mag_y_nT[i] +
+                               l.mag_z_nT[i] * l.mag_z_nT[i]);
+    const double scale = (f + 300.0) / f;
+    l.mag_x_nT[i] *= scale;
+    l.mag_y_nT[i] *= scale;
+    l.mag_z_nT[i] *= scale;
+    auvmag::simulation::writeSimulation(sim, dir.string());
+    d.log = dir / "log.csv";
+    d.manoeuvre = {sim.truth.foms.front().start_s, sim.truth.foms.front().end_s};
+    return d;
+  }();
+  return dive;
+}
+
 QString screenshotPath(const QString& name) {
   static const fs::path dir = auvmag::testing::freshOutputDir("screenshots/cleaning_ui");
   return QString::fromStdString(dir.string()) + QLatin1Char('/') + name;
@@ -101,13 +134,14 @@ void click(QWidget* widget, const QPointF& p, Qt::KeyboardModifiers modifiers = 
   QApplication::processEvents();
 }
 
-void openDive(MainWindow& window, const QSize& size = {1600, 1000}) {
+void openDive(MainWindow& window, const QSize& size = {1600, 1000},
+              const fs::path& log = nemosens().log) {
   window.setInteractive(false);
   window.resize(size);
   window.show();
   REQUIRE(QTest::qWaitForWindowExposed(&window));
   QSignalSpy loaded(&window, &MainWindow::logLoaded);
-  window.openFiles({QString::fromStdString(nemosens().log.string())});
+  window.openFiles({QString::fromStdString(log.string())});
   REQUIRE(loaded.wait(60000));
   QApplication::processEvents();
 }
@@ -119,8 +153,16 @@ void raiseDock(MainWindow& window, const char* name) {
   QApplication::processEvents();
 }
 
-void calibrateAndProcess(MainWindow& window) {
-  REQUIRE(window.document()->addFoms({nemosens().manoeuvre}, auvmag::widgets::FomOrigin::Picked));
+void process(MainWindow& window) {
+  QSignalSpy processed(&window, &MainWindow::processingFinished);
+  window.processSurvey();
+  REQUIRE(processed.wait(120000));
+  QApplication::processEvents();
+}
+
+void calibrateAndProcess(
+    MainWindow& window, const auvmag::calibration::TimeInterval& manoeuvre = nemosens().manoeuvre) {
+  REQUIRE(window.document()->addFoms({manoeuvre}, auvmag::widgets::FomOrigin::Picked));
   QSignalSpy calibrated(&window, &MainWindow::calibrationFinished);
   window.fitCalibration();
   REQUIRE(calibrated.wait(120000));
@@ -233,6 +275,22 @@ TEST_CASE("A lasso with the area tool gives a polygon mask at the dragged points
     CHECK(std::abs(pixel.y() - corners[k].y()) <= 1.0);
   }
   CHECK(map->cleaningPolygonCount() == 1);
+  // The track inside the box is greyed at once, before any processing: every sample more
+  // than a pixel and a half inside it, none more than that outside.
+  std::size_t inner = 0, outer = 0;
+  const QRectF inner_box = box.adjusted(1.5, 1.5, -1.5, -1.5);
+  const QRectF outer_box = box.adjusted(-1.5, -1.5, 1.5, 1.5);
+  for (std::size_t i = 0; i < log->size(); ++i) {
+    const auto en = map->projection().toLocal(log->lat_deg[i], log->lon_deg[i]);
+    coordinate->SetValue(en.east_m, en.north_m, 0);
+    const double* d = coordinate->GetComputedDoubleDisplayValue(map->renderer());
+    const QPointF p(d[0] / ratio, (map->height() * ratio - d[1]) / ratio);
+    inner += inner_box.contains(p);
+    outer += outer_box.contains(p);
+  }
+  REQUIRE(inner > 100);
+  CHECK(map->maskedTrackPoints() >= inner);
+  CHECK(map->maskedTrackPoints() <= outer);
   // The lasso made a mask, not a FoM, and the tool is off again.
   CHECK(window.document()->foms().empty());
   CHECK_FALSE(window.maskList()->lassoToolButton()->isChecked());
@@ -242,6 +300,7 @@ TEST_CASE("A lasso with the area tool gives a polygon mask at the dragged points
   window.undoAction()->trigger();
   CHECK(window.document()->cleaning().masks.empty());
   CHECK(map->cleaningPolygonCount() == 0);
+  CHECK(map->maskedTrackPoints() == 0);
   window.redoAction()->trigger();
   CHECK(map->cleaningPolygonCount() == 1);
 }
@@ -305,6 +364,55 @@ TEST_CASE("The flagged spike is ringed on the Cleaning panel; a click keeps it, 
   CHECK(cleaning.added_spikes_s.empty());
   window.undoAction()->trigger();
   CHECK(cleaning.added_spikes_s == std::vector<double>{t[j]});
+}
+
+TEST_CASE(
+    "With the spike filter on, the injected spike is ringed, kept by a click, and the "
+    "next processing keeps it") {
+  const SpikedDive& dive = spikedNemosens();
+  MainWindow window;
+  openDive(window, {1600, 1000}, dive.log);
+  auto* box = window.processOptions()->cleaningBox();
+  box->despikeBox()->setChecked(true);
+  box->thresholdBox()->setValue(20);
+  REQUIRE(window.document()->cleaning().despike.size() == 1);
+  CHECK(window.document()->cleaning().despike[0].threshold_nT == 20);
+  calibrateAndProcess(window, dive.manoeuvre);
+  const auto log = window.log();
+  const auto& t = log->time_s;
+  const std::size_t k = dive.spike;
+  const auto processed = window.document()->processed();
+  REQUIRE(processed->processed.survey.flag.size() == log->size());
+  CHECK((processed->processed.survey.flag[k] & auvmag::cleaning::kFlagSpike) != 0);
+  // cleaned_nT (the after) interpolates across the spike: within a few nT of its neighbours.
+  const auto& cleaned = processed->cleaned_nT;
+  const auto& before = processed->processed.survey.field("tmi_cal");
+  CHECK(before[k] - 0.5 * (before[k - 1] + before[k + 1]) > 250);
+  CHECK(std::abs(cleaned[k] - 0.5 * (cleaned[k - 1] + cleaned[k + 1])) < 5);
+
+  const auto& spikes = window.spikeSamples();
+  const auto at = std::find(spikes.begin(), spikes.end(), k);
+  REQUIRE(at != spikes.end());
+  const int marker = static_cast<int>(at - spikes.begin());
+  auvmag::widgets::TimeSeriesView* ts = window.timeSeries();
+  for (int p = 1; p < ts->panelCount(); ++p) ts->setPanelVisible(p, p == window.cleaningPanel());
+  ts->setTimeRange(t[k] - 15, t[k] + 15);
+  QApplication::processEvents();
+  CHECK(ts->markers()[static_cast<std::size_t>(marker)].filled);
+  saveScreenshot(&window, QStringLiteral("spike_injected.png"));
+  click(ts, ts->markerPosition(marker));
+  REQUIRE(window.document()->cleaning().kept_spikes_s == std::vector<double>{t[k]});
+  CHECK_FALSE(ts->markers()[static_cast<std::size_t>(marker)].filled);
+  window.undoAction()->trigger();
+  CHECK(window.document()->cleaning().kept_spikes_s.empty());
+  window.redoAction()->trigger();
+
+  // The next processing keeps the spike in the record.
+  process(window);
+  const auto again = window.document()->processed();
+  CHECK((again->processed.survey.flag[k] & auvmag::cleaning::kFlagSpike) == 0);
+  CHECK(again->processed.report.cleaning.spikes_kept == 1);
+  CHECK(again->cleaned_nT[k] == again->processed.survey.field("tmi_cal")[k]);
 }
 
 namespace {
