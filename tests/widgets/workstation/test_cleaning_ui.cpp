@@ -407,12 +407,91 @@ TEST_CASE(
   CHECK(window.document()->cleaning().kept_spikes_s.empty());
   window.redoAction()->trigger();
 
-  // The next processing keeps the spike in the record.
+  // The processing is stale now (its stamp holds the cleaning), and the next one keeps the
+  // spike in the record.
+  const auto steps = window.document()->currentSteps();
+  CHECK(std::find(steps.begin(), steps.end(), auvmag::project::Step::Calibration) != steps.end());
+  CHECK(std::find(steps.begin(), steps.end(), auvmag::project::Step::Processing) == steps.end());
   process(window);
   const auto again = window.document()->processed();
   CHECK((again->processed.survey.flag[k] & auvmag::cleaning::kFlagSpike) == 0);
   CHECK(again->processed.report.cleaning.spikes_kept == 1);
   CHECK(again->cleaned_nT[k] == again->processed.survey.field("tmi_cal")[k]);
+}
+
+TEST_CASE("Masks, spike decisions and the spike filter come back with the saved project") {
+  const fs::path project = auvmag::testing::freshOutputDir("cleaning_ui/project") / "project.json";
+  auvmag::cleaning::CleaningSettings saved;
+  {
+    MainWindow window;
+    openDive(window);
+    const auto& t = window.log()->time_s;
+    auto* box = window.processOptions()->cleaningBox();
+    box->despikeBox()->setChecked(true);
+    box->thresholdBox()->setValue(12.5);
+    box->lagModeBox()->setCurrentIndex(1);
+    box->lagBox()->setValue(0.4);
+    auvmag::cleaning::Mask time_mask;
+    time_mask.start_s = t[100];
+    time_mask.end_s = t[900];
+    time_mask.reason = "descent";
+    window.document()->addMask(time_mask);
+    auvmag::cleaning::Mask area;
+    area.kind = MaskKind::Polygon;
+    const double lat = window.log()->lat_deg[5000], lon = window.log()->lon_deg[5000];
+    area.polygon_deg = {{lat, lon}, {lat + 1e-4, lon}, {lat + 1e-4, lon + 1e-4}};
+    area.reason = "ship's wake";
+    window.document()->addMask(area);
+    auvmag::cleaning::Mask range;
+    range.kind = MaskKind::Range;
+    range.channel = "altitude";
+    range.max = 2;
+    window.document()->addMask(range);
+    window.document()->toggleSpike(t[2000]);
+    window.document()->markSpike(t[3000]);
+    saved = window.document()->cleaning();
+    REQUIRE(window.saveProject(QString::fromStdString(project.string())));
+    CHECK_FALSE(window.document()->isModified());
+  }
+  MainWindow window;
+  window.setInteractive(false);
+  window.resize(1600, 1000);
+  window.show();
+  QSignalSpy loaded(&window, &MainWindow::logLoaded);
+  REQUIRE(window.openProject(QString::fromStdString(project.string())));
+  REQUIRE(loaded.wait(60000));
+  QApplication::processEvents();
+  const auto& c = window.document()->cleaning();
+  REQUIRE(c.masks.size() == 3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    INFO("mask " << k);
+    CHECK(c.masks[k].kind == saved.masks[k].kind);
+    CHECK(c.masks[k].reason == saved.masks[k].reason);
+    CHECK(c.masks[k].start_s == Approx(saved.masks[k].start_s).margin(1e-3));
+    CHECK(c.masks[k].end_s == Approx(saved.masks[k].end_s).margin(1e-3));
+    CHECK(c.masks[k].channel == saved.masks[k].channel);
+    CHECK(c.masks[k].max == saved.masks[k].max);
+    REQUIRE(c.masks[k].polygon_deg.size() == saved.masks[k].polygon_deg.size());
+    for (std::size_t v = 0; v < c.masks[k].polygon_deg.size(); ++v) {
+      CHECK(c.masks[k].polygon_deg[v].first == Approx(saved.masks[k].polygon_deg[v].first));
+      CHECK(c.masks[k].polygon_deg[v].second == Approx(saved.masks[k].polygon_deg[v].second));
+    }
+  }
+  CHECK(c.masks[2].reason == "masked by the analyst");
+  REQUIRE(c.kept_spikes_s.size() == 1);
+  CHECK(c.kept_spikes_s[0] == Approx(saved.kept_spikes_s[0]).margin(1e-3));
+  REQUIRE(c.added_spikes_s.size() == 1);
+  CHECK(c.added_spikes_s[0] == Approx(saved.added_spikes_s[0]).margin(1e-3));
+  REQUIRE(c.despike.size() == 1);
+  CHECK(c.despike[0].threshold_nT == 12.5);
+  CHECK(c.lag.mode == auvmag::cleaning::LagMode::Fixed);
+  CHECK(c.lag.lag_s == 0.4);
+  // And the views show them: the list, the time mask's band, the widget's settings.
+  CHECK(window.maskList()->table()->rowCount() == 3);
+  CHECK(window.timeSeries()->intervals().size() == 1);
+  CHECK(window.processOptions()->cleaningBox()->despikeBox()->isChecked());
+  CHECK(window.processOptions()->cleaningBox()->thresholdBox()->value() == 12.5);
+  CHECK_FALSE(window.document()->isModified());
 }
 
 namespace {
