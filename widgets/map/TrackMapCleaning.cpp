@@ -56,11 +56,17 @@ void TrackMapView::setCleaningOverlay(
     std::vector<std::vector<std::pair<double, double>>> polygons_deg,
     const std::vector<bool>& masked_samples, std::vector<std::size_t> spike_samples) {
   Scene& s = *scene_;
-  s.mask_polygons_deg = std::move(polygons_deg);
-  s.masked_samples.clear();
+  std::vector<std::uint32_t> masked, spikes(spike_samples.begin(), spike_samples.end());
   for (std::size_t i = 0; i < masked_samples.size(); ++i)
-    if (masked_samples[i]) s.masked_samples.push_back(static_cast<std::uint32_t>(i));
-  s.spike_samples.assign(spike_samples.begin(), spike_samples.end());
+    if (masked_samples[i]) masked.push_back(static_cast<std::uint32_t>(i));
+  // The window hands the overlay over on every document change: a frame of a day-long track
+  // in software OpenGL is a tenth of a second, not to be spent on an unchanged overlay.
+  if (polygons_deg == s.mask_polygons_deg && masked == s.masked_samples &&
+      spikes == s.spike_samples)
+    return;
+  s.mask_polygons_deg = std::move(polygons_deg);
+  s.masked_samples = std::move(masked);
+  s.spike_samples = std::move(spikes);
   rebuildCleaning();
   requestRender();
 }
