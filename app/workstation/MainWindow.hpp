@@ -242,9 +242,10 @@ class MainWindow : public QMainWindow {
   widgets::MaskListWidget* mask_list_ = nullptr;
   std::vector<std::size_t> spike_samples_;
   std::vector<std::pair<double, double>> last_lasso_deg_;  ///< (lat, lon) of the last lasso
-  // maskedSamples() of masked_of_ on the dive at masked_dive_.
+  // maskedSamples(): their union, and each of masked_of_ on the dive at masked_dive_.
   std::vector<bool> masked_;
   std::vector<cleaning::Mask> masked_of_;
+  std::vector<std::vector<bool>> masked_each_;
   const LoadedDive* masked_dive_ = nullptr;
   QComboBox* colour_combo_ = nullptr;
   QComboBox* strategy_combo_ = nullptr;

@@ -62,31 +62,44 @@ bool sameMask(const cleaning::Mask& a, const cleaning::Mask& b) {
 }  // namespace
 
 // What the masks cover now, on the log as read (the processing applies them after the lag):
-// the map greys the track as soon as a mask is drawn. Recomputed only when a mask changes.
+// the map greys the track as soon as a mask is drawn. Each mask's samples are kept, so an
+// edit computes only the mask it adds or changes (a lasso over a day-long dive takes ~0.1 s).
 const std::vector<bool>& MainWindow::maskedSamples() {
   const auto dive = document_->dive();
   const auto& masks = document_->cleaning().masks;
-  const bool same = dive.get() == masked_dive_ && masks.size() == masked_of_.size() &&
-                    std::equal(masks.begin(), masks.end(), masked_of_.begin(), sameMask);
-  if (same) return masked_;
-  masked_dive_ = dive.get();
-  masked_of_ = masks;
-  masked_.clear();
-  if (!dive || masks.empty()) return masked_;
-  std::vector<std::pair<std::string, const std::vector<double>*>> chain{
-      {"tmi_raw", dive->tmi_raw_nT.get()}};
+  if (dive.get() != masked_dive_) {
+    masked_of_.clear();
+    masked_each_.clear();
+    masked_dive_ = dive.get();
+  }
+  std::vector<std::pair<std::string, const std::vector<double>*>> chain;
+  if (dive) chain.emplace_back("tmi_raw", dive->tmi_raw_nT.get());
   if (const auto cal = document_->calibration())
     chain.emplace_back("tmi_cal", cal->tmi_cal_nT.get());
-  masked_.assign(dive->log.size(), false);
+  std::vector<cleaning::Mask> of;
+  std::vector<std::vector<bool>> each;
   for (const cleaning::Mask& m : masks) {
-    try {
-      const std::vector<bool> inside = cleaning::maskSamples(m, dive->log, chain);
-      for (std::size_t i = 0; i < inside.size(); ++i)
-        if (inside[i]) masked_[i] = true;
-    } catch (const Error& e) {
-      statusBar()->showMessage(QString::fromUtf8(e.what()), 10000);
+    const auto known = std::find_if(masked_of_.begin(), masked_of_.end(),
+                                    [&](const cleaning::Mask& k) { return sameMask(k, m); });
+    std::vector<bool> inside;
+    if (known != masked_of_.end()) {
+      inside = std::move(masked_each_[static_cast<std::size_t>(known - masked_of_.begin())]);
+    } else if (dive) {
+      try {
+        inside = cleaning::maskSamples(m, dive->log, chain);
+      } catch (const Error& e) {
+        statusBar()->showMessage(QString::fromUtf8(e.what()), 10000);
+      }
     }
+    of.push_back(m);
+    each.push_back(std::move(inside));
   }
+  masked_of_ = std::move(of);
+  masked_each_ = std::move(each);
+  masked_.assign(dive && !masks.empty() ? dive->log.size() : 0, false);
+  for (const std::vector<bool>& inside : masked_each_)
+    for (std::size_t i = 0; i < inside.size() && i < masked_.size(); ++i)
+      if (inside[i]) masked_[i] = true;
   return masked_;
 }
 

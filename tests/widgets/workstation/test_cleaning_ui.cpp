@@ -16,6 +16,7 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMouseEvent>
@@ -28,6 +29,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
 #include "Language.hpp"
 #include "MainWindow.hpp"
@@ -492,6 +494,50 @@ TEST_CASE("Masks, spike decisions and the spike filter come back with the saved 
   CHECK(window.processOptions()->cleaningBox()->despikeBox()->isChecked());
   CHECK(window.processOptions()->cleaningBox()->thresholdBox()->value() == 12.5);
   CHECK_FALSE(window.document()->isModified());
+}
+
+// Not run by default (`test_widgets_cleaning_ui "[bench]"`): how long a mask drawn on the
+// day-long dive (770,316 samples) keeps the window busy, the map's grey stretches included.
+TEST_CASE("Masks on the day-long dive: time to draw and undo", "[.][bench]") {
+  const fs::path log = fs::path(AUVMAG_TEST_OUTPUT_DIR) / "workstation_flow" / "day" / "log.csv";
+  auvmag::testing::writeDayLongDive(log);
+  MainWindow window;
+  openDive(window, {1600, 1000}, log);
+  const auto& l = *window.log();
+  REQUIRE(l.size() > 700000);
+  double lat0 = 90, lat1 = -90, lon0 = 180, lon1 = -180;
+  for (std::size_t i = 0; i < l.size(); ++i) {
+    lat0 = std::min(lat0, l.lat_deg[i]), lat1 = std::max(lat1, l.lat_deg[i]);
+    lon0 = std::min(lon0, l.lon_deg[i]), lon1 = std::max(lon1, l.lon_deg[i]);
+  }
+  // A lasso of 200 vertices round the western half of the survey.
+  auvmag::cleaning::Mask area;
+  area.kind = MaskKind::Polygon;
+  const double mid = 0.5 * (lon0 + lon1);
+  for (int k = 0; k < 200; ++k) {
+    const double a = 2 * M_PI * k / 200;
+    area.polygon_deg.emplace_back(0.5 * (lat0 + lat1) + 0.6 * (lat1 - lat0) * std::sin(a),
+                                  lon0 + (mid - lon0) * (0.5 + 0.6 * std::cos(a)));
+  }
+  const auto time_ms = [&](const std::function<void()>& edit) {
+    QElapsedTimer clock;
+    clock.start();
+    edit();
+    QApplication::processEvents();
+    return clock.elapsed();
+  };
+  const qint64 add_ms = time_ms([&] { window.document()->addMask(area); });
+  const std::size_t grey = window.trackView()->maskedTrackPoints();
+  auvmag::cleaning::Mask descent;
+  descent.start_s = l.time_s.front();
+  descent.end_s = l.time_s.front() + 600;
+  const qint64 time_mask_ms = time_ms([&] { window.document()->addMask(descent); });
+  const qint64 undo_ms = time_ms([&] { window.undoAction()->trigger(); });
+  const qint64 spike_ms = time_ms([&] { window.document()->markSpike(l.time_s[l.size() / 2]); });
+  WARN("area mask of 200 vertices: " << add_ms << " ms (" << grey << " grey track points); time "
+                                     << "mask: " << time_mask_ms << " ms; undo: " << undo_ms
+                                     << " ms; a spike decision: " << spike_ms << " ms");
+  CHECK(grey > 0);
 }
 
 namespace {
