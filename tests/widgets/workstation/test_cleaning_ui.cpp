@@ -19,6 +19,7 @@
 #include <QElapsedTimer>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -30,6 +31,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <limits>
 
 #include "Language.hpp"
 #include "MainWindow.hpp"
@@ -38,6 +40,7 @@
 #include "processing/CleaningSettingsBox.hpp"
 #include "processing/MaskListWidget.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
+#include "processing/RangeMaskDialog.hpp"
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
 #include "simulation/write.hpp"
@@ -234,6 +237,40 @@ TEST_CASE("A drag with the mask tool masks the interval to a sample; undo and re
   CHECK_FALSE(ts->dragSelects());
   window.maskList()->setCurrentMask(0);
   window.maskList()->removeButton()->click();
+  CHECK(window.document()->cleaning().masks.empty());
+}
+
+TEST_CASE("Mask range… gives a value-range mask with the reason typed in its dialog") {
+  MainWindow window;
+  openDive(window);
+  raiseDock(window, "cleaningDock");
+  window.maskList()->rangeButton()->click();
+  QApplication::processEvents();
+  auto* dialog =
+      window.findChild<auvmag::widgets::RangeMaskDialog*>(QStringLiteral("rangeMaskDialog"));
+  REQUIRE(dialog != nullptr);
+  CHECK(dialog->channelBox()->currentText() == QStringLiteral("depth"));
+  CHECK(dialog->channelBox()->findText(QStringLiteral("tmi_cal")) >= 0);
+  dialog->maxBox()->setValue(5);
+  dialog->reasonEdit()->setText(QStringLiteral("descent"));
+  saveScreenshot(dialog, QStringLiteral("range_dialog.png"));
+  dialog->accept();
+  QApplication::processEvents();
+  const auto& masks = window.document()->cleaning().masks;
+  REQUIRE(masks.size() == 1);
+  CHECK(masks[0].kind == MaskKind::Range);
+  CHECK(masks[0].channel == "depth");
+  CHECK(masks[0].min == -std::numeric_limits<double>::infinity());
+  CHECK(masks[0].max == 5);
+  CHECK(masks[0].reason == "descent");
+  CHECK(window.maskList()->table()->item(0, 1)->text() == QStringLiteral("depth −∞ … 5"));
+  // The samples above 5 m are greyed on the map: the log's own count.
+  const auto& depth = window.log()->depth_m;
+  const auto shallow = static_cast<std::size_t>(
+      std::count_if(depth.begin(), depth.end(), [](double d) { return d <= 5; }));
+  REQUIRE(shallow > 0);
+  CHECK(window.trackView()->maskedTrackPoints() == shallow);
+  window.undoAction()->trigger();
   CHECK(window.document()->cleaning().masks.empty());
 }
 
