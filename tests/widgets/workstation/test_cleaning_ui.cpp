@@ -251,7 +251,7 @@ TEST_CASE("Mask range… gives a value-range mask with the reason typed in its d
   REQUIRE(dialog != nullptr);
   CHECK(dialog->channelBox()->currentText() == QStringLiteral("depth"));
   CHECK(dialog->channelBox()->findText(QStringLiteral("tmi_cal")) >= 0);
-  dialog->maxBox()->setValue(5);
+  dialog->maxBox()->setValue(45);
   dialog->reasonEdit()->setText(QStringLiteral("descent"));
   saveScreenshot(dialog, QStringLiteral("range_dialog.png"));
   dialog->accept();
@@ -261,13 +261,13 @@ TEST_CASE("Mask range… gives a value-range mask with the reason typed in its d
   CHECK(masks[0].kind == MaskKind::Range);
   CHECK(masks[0].channel == "depth");
   CHECK(masks[0].min == -std::numeric_limits<double>::infinity());
-  CHECK(masks[0].max == 5);
+  CHECK(masks[0].max == 45);
   CHECK(masks[0].reason == "descent");
-  CHECK(window.maskList()->table()->item(0, 1)->text() == QStringLiteral("depth −∞ … 5"));
-  // The samples above 5 m are greyed on the map: the log's own count.
+  CHECK(window.maskList()->table()->item(0, 1)->text() == QStringLiteral("depth −∞ … 45"));
+  // The samples shallower than 45 m (the manoeuvre) are greyed on the map: the log's count.
   const auto& depth = window.log()->depth_m;
   const auto shallow = static_cast<std::size_t>(
-      std::count_if(depth.begin(), depth.end(), [](double d) { return d <= 5; }));
+      std::count_if(depth.begin(), depth.end(), [](double d) { return d <= 45; }));
   REQUIRE(shallow > 0);
   CHECK(window.trackView()->maskedTrackPoints() == shallow);
   window.undoAction()->trigger();
