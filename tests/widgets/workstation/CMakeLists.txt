@@ -84,3 +84,9 @@ auvmag_add_test(widgets/cleaning_ui GUI OWN_MAIN
   LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
 vtk_module_autoinit(TARGETS test_widgets_cleaning_ui MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+auvmag_add_test(widgets/cleaning_ui_layout GUI OWN_MAIN
+  SOURCES test_cleaning_ui_layout.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+vtk_module_autoinit(TARGETS test_widgets_cleaning_ui_layout MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)

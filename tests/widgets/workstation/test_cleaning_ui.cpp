@@ -2,22 +2,19 @@
 // the mask tool masks the dragged interval (to a sample), undone and redone; a lasso with the
 // area tool gives a polygon mask whose corners are the dragged screen points (to a pixel);
 // after processing, the flagged spike is ringed on the Cleaning panel, a click keeps it and
-// undo flags it again, Ctrl+click marks another sample; and in English and French, at
-// 1600×1000 and 1280×800, the Cleaning dock's and the cleaning settings' texts lie whole
-// inside their widgets. Screenshots go to test-output/screenshots/cleaning_ui.
+// undo flags it again, Ctrl+click marks another sample; a project saved and reopened keeps
+// it all. Screenshots go to test-output/screenshots/cleaning_ui; the texts' layout in English
+// and French is test_cleaning_ui_layout.cpp.
 
 #define CATCH_CONFIG_RUNNER
 #include <vtkCoordinate.h>
 #include <vtkRenderer.h>
 
-#include <QAbstractButton>
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QElapsedTimer>
-#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMouseEvent>
@@ -25,15 +22,12 @@
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTest>
-#include <QTranslator>
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
-#include <functional>
 #include <limits>
 
-#include "Language.hpp"
 #include "MainWindow.hpp"
 #include "map/TrackMapView.hpp"
 #include "plots/TimeSeriesView.hpp"
@@ -47,9 +41,13 @@
 #include "test_output.hpp"
 #include "workstation_testing.hpp"
 
+#define CLEANING_UI_NAME "cleaning_ui"
+#include "cleaning_ui_testing.hpp"
+
 namespace fs = std::filesystem;
 using auvmag::cleaning::MaskKind;
 using auvmag::workstation::MainWindow;
+using namespace auvmag::testing::cleaning_ui;
 
 int main(int argc, char** argv) {
   auvmag::testing::prepareVtkApplication();
@@ -57,127 +55,6 @@ int main(int argc, char** argv) {
   auvmag::testing::useTestSettings("auvmag-cleaning-ui-test");
   return Catch::Session().run(argc, argv);
 }
-
-namespace {
-
-struct Dive {
-  fs::path dir, log;
-  auvmag::calibration::TimeInterval manoeuvre;
-};
-
-const Dive& nemosens() {
-  static const Dive dive = [] {
-    Dive d;
-    d.dir = auvmag::testing::freshOutputDir("cleaning_ui/nemosens");
-    const auto sim = auvmag::simulation::simulate(auvmag::simulation::preset("nemosens"), 11);
-    auvmag::simulation::writeSimulation(sim, d.dir.string());
-    d.log = d.dir / "log.csv";
-    d.manoeuvre = {sim.truth.foms.front().start_s, sim.truth.foms.front().end_s};
-    return d;
-  }();
-  return dive;
-}
-
-// The nemosens dive with one 300 nT spike: the field vector scaled at one sample on a
-// survey line, as a glitch of the magnetometer would put it.
-struct SpikedDive {
-  fs::path log;
-  auvmag::calibration::TimeInterval manoeuvre;
-  std::size_t spike = 0;
-};
-
-const SpikedDive& spikedNemosens() {
-  static const SpikedDive dive = [] {
-    SpikedDive d;
-    const fs::path dir = auvmag::testing::freshOutputDir("cleaning_ui/spiked");
-    auto sim = auvmag::simulation::simulate(auvmag::simulation::preset("nemosens"), 11);
-    auto& l = sim.log;
-    d.spike = l.size() * 3 / 4;
-    while (l.line[d.spike] < 0) ++d.spike;
-    const std::size_t i = d.spike;
-    const double f = std::sqrt(l.mag_x_nT[i] * l.mag_x_nT[i] + l.mag_y_nT[i] * l.mag_y_nT[i] +
-                               l.mag_z_nT[i] * l.mag_z_nT[i]);
-    const double scale = (f + 300.0) / f;
-    l.mag_x_nT[i] *= scale;
-    l.mag_y_nT[i] *= scale;
-    l.mag_z_nT[i] *= scale;
-    auvmag::simulation::writeSimulation(sim, dir.string());
-    d.log = dir / "log.csv";
-    d.manoeuvre = {sim.truth.foms.front().start_s, sim.truth.foms.front().end_s};
-    return d;
-  }();
-  return dive;
-}
-
-QString screenshotPath(const QString& name) {
-  static const fs::path dir = auvmag::testing::freshOutputDir("screenshots/cleaning_ui");
-  return QString::fromStdString(dir.string()) + QLatin1Char('/') + name;
-}
-
-void saveScreenshot(QWidget* widget, const QString& name) {
-  QApplication::processEvents();
-  REQUIRE(widget->grab().toImage().save(screenshotPath(name)));
-}
-
-void send(QWidget* widget, QEvent::Type type, const QPointF& p, Qt::KeyboardModifiers modifiers) {
-  QMouseEvent event(type, p, widget->mapToGlobal(p),
-                    type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton,
-                    type == QEvent::MouseButtonRelease ? Qt::NoButton : Qt::LeftButton, modifiers);
-  QApplication::sendEvent(widget, &event);
-}
-
-void drag(QWidget* widget, const std::vector<QPointF>& path) {
-  send(widget, QEvent::MouseButtonPress, path.front(), {});
-  for (std::size_t i = 1; i < path.size(); ++i) send(widget, QEvent::MouseMove, path[i], {});
-  send(widget, QEvent::MouseButtonRelease, path.back(), {});
-  QApplication::processEvents();
-}
-
-void click(QWidget* widget, const QPointF& p, Qt::KeyboardModifiers modifiers = {}) {
-  send(widget, QEvent::MouseButtonPress, p, modifiers);
-  send(widget, QEvent::MouseButtonRelease, p, modifiers);
-  QApplication::processEvents();
-}
-
-void openDive(MainWindow& window, const QSize& size = {1600, 1000},
-              const fs::path& log = nemosens().log) {
-  window.setInteractive(false);
-  window.resize(size);
-  window.show();
-  REQUIRE(QTest::qWaitForWindowExposed(&window));
-  QSignalSpy loaded(&window, &MainWindow::logLoaded);
-  window.openFiles({QString::fromStdString(log.string())});
-  REQUIRE(loaded.wait(60000));
-  QApplication::processEvents();
-}
-
-void raiseDock(MainWindow& window, const char* name) {
-  auto* dock = window.findChild<QDockWidget*>(QString::fromLatin1(name));
-  REQUIRE(dock != nullptr);
-  dock->raise();
-  QApplication::processEvents();
-}
-
-void process(MainWindow& window) {
-  QSignalSpy processed(&window, &MainWindow::processingFinished);
-  window.processSurvey();
-  REQUIRE(processed.wait(120000));
-  QApplication::processEvents();
-}
-
-void calibrateAndProcess(
-    MainWindow& window, const auvmag::calibration::TimeInterval& manoeuvre = nemosens().manoeuvre) {
-  REQUIRE(window.document()->addFoms({manoeuvre}, auvmag::widgets::FomOrigin::Picked));
-  QSignalSpy calibrated(&window, &MainWindow::calibrationFinished);
-  window.fitCalibration();
-  REQUIRE(calibrated.wait(120000));
-  QSignalSpy processed(&window, &MainWindow::processingFinished);
-  window.processSurvey();
-  REQUIRE(processed.wait(120000));
-  QApplication::processEvents();
-}
-
-}  // namespace
 
 TEST_CASE("A drag with the mask tool masks the interval to a sample; undo and redo") {
   MainWindow window;
@@ -531,129 +408,4 @@ TEST_CASE("Masks, spike decisions and the spike filter come back with the saved 
   CHECK(window.processOptions()->cleaningBox()->despikeBox()->isChecked());
   CHECK(window.processOptions()->cleaningBox()->thresholdBox()->value() == 12.5);
   CHECK_FALSE(window.document()->isModified());
-}
-
-// Not run by default (`test_widgets_cleaning_ui "[bench]"`): how long a mask drawn on the
-// day-long dive (770,316 samples) keeps the window busy, the map's grey stretches included.
-TEST_CASE("Masks on the day-long dive: time to draw and undo", "[.][bench]") {
-  const fs::path log = fs::path(AUVMAG_TEST_OUTPUT_DIR) / "workstation_flow" / "day" / "log.csv";
-  auvmag::testing::writeDayLongDive(log);
-  MainWindow window;
-  openDive(window, {1600, 1000}, log);
-  const auto& l = *window.log();
-  REQUIRE(l.size() > 700000);
-  double lat0 = 90, lat1 = -90, lon0 = 180, lon1 = -180;
-  for (std::size_t i = 0; i < l.size(); ++i) {
-    lat0 = std::min(lat0, l.lat_deg[i]), lat1 = std::max(lat1, l.lat_deg[i]);
-    lon0 = std::min(lon0, l.lon_deg[i]), lon1 = std::max(lon1, l.lon_deg[i]);
-  }
-  // A lasso of 200 vertices round the western half of the survey.
-  auvmag::cleaning::Mask area;
-  area.kind = MaskKind::Polygon;
-  const double mid = 0.5 * (lon0 + lon1);
-  for (int k = 0; k < 200; ++k) {
-    const double a = 2 * M_PI * k / 200;
-    area.polygon_deg.emplace_back(0.5 * (lat0 + lat1) + 0.6 * (lat1 - lat0) * std::sin(a),
-                                  lon0 + (mid - lon0) * (0.5 + 0.6 * std::cos(a)));
-  }
-  const auto time_ms = [&](const std::function<void()>& edit) {
-    QElapsedTimer clock;
-    clock.start();
-    edit();
-    QApplication::processEvents();
-    return clock.elapsed();
-  };
-  const qint64 add_ms = time_ms([&] { window.document()->addMask(area); });
-  const std::size_t grey = window.trackView()->maskedTrackPoints();
-  auvmag::cleaning::Mask descent;
-  descent.start_s = l.time_s.front();
-  descent.end_s = l.time_s.front() + 600;
-  const qint64 time_mask_ms = time_ms([&] { window.document()->addMask(descent); });
-  const qint64 undo_ms = time_ms([&] { window.undoAction()->trigger(); });
-  const qint64 spike_ms = time_ms([&] { window.document()->markSpike(l.time_s[l.size() / 2]); });
-  WARN("area mask of 200 vertices: " << add_ms << " ms (" << grey << " grey track points); time "
-                                     << "mask: " << time_mask_ms << " ms; undo: " << undo_ms
-                                     << " ms; a spike decision: " << spike_ms << " ms");
-  CHECK(grey > 0);
-}
-
-namespace {
-
-void removeTranslators() {
-  for (QTranslator* t : qApp->findChildren<QTranslator*>()) {
-    QCoreApplication::removeTranslator(t);
-    delete t;
-  }
-}
-
-// Every label, button and list under `root` shows its text whole and is itself wholly on
-// screen (not cut by the dock or a scroll area).
-void checkTexts(QWidget* root) {
-  for (QWidget* w : root->findChildren<QWidget*>()) {
-    if (!w->isVisible()) continue;
-    QString text;
-    bool fits = true;
-    if (auto* label = qobject_cast<QLabel*>(w)) {
-      text = label->text();
-      if (text.isEmpty()) continue;
-      fits = label->wordWrap() ? label->heightForWidth(label->width()) <= label->height()
-                               : label->sizeHint().width() <= label->width();
-    } else if (auto* button = qobject_cast<QAbstractButton*>(w)) {
-      text = button->text();
-      if (text.isEmpty()) continue;
-      fits = button->sizeHint().width() <= button->width();
-    } else if (auto* combo = qobject_cast<QComboBox*>(w)) {
-      text = combo->currentText();
-      fits = combo->sizeHint().width() <= combo->width();
-    } else {
-      continue;
-    }
-    INFO("\"" << text.toStdString() << "\" " << w->width() << "×" << w->height() << ", wants "
-              << w->sizeHint().width());
-    CHECK(fits);
-    CHECK(w->visibleRegion().boundingRect() == w->rect());
-  }
-}
-
-}  // namespace
-
-TEST_CASE("The cleaning dock and settings show their texts whole, in English and French") {
-  for (const QString& language : {QStringLiteral("en"), QStringLiteral("fr")}) {
-    REQUIRE(auvmag::workstation::installTranslators(*qApp, language) == language);
-    for (const QSize size : {QSize(1600, 1000), QSize(1280, 800)}) {
-      INFO(language.toStdString() << " at " << size.width() << "×" << size.height());
-      MainWindow window;
-      openDive(window, size);
-      const auto& t = window.log()->time_s;
-      auvmag::cleaning::Mask time_mask;
-      time_mask.start_s = t.front() + 100;
-      time_mask.end_s = t.front() + 400;
-      window.document()->addMask(time_mask);
-      auvmag::cleaning::Mask range;
-      range.kind = MaskKind::Range;
-      range.channel = "depth";
-      range.max = 5;
-      range.reason = "descent";
-      window.document()->addMask(range);
-      raiseDock(window, "cleaningDock");
-      saveScreenshot(&window,
-                     QStringLiteral("cleaning_dock_%1_%2.png").arg(language).arg(size.width()));
-      checkTexts(window.maskList());
-      const QTableWidget* table = window.maskList()->table();
-      CHECK(table->rowCount() == 2);
-      CHECK(table->horizontalHeader()->length() <= table->viewport()->width());
-
-      auto* box = window.processOptions()->cleaningBox();
-      box->despikeBox()->setChecked(true);
-      box->lagModeBox()->setCurrentIndex(2);
-      const auvmag::cleaning::LagEstimate estimate{0.412, 0.021, 14};
-      box->setLagEstimate(&estimate);
-      raiseDock(window, "processingDock");
-      saveScreenshot(&window,
-                     QStringLiteral("cleaning_settings_%1_%2.png").arg(language).arg(size.width()));
-      CHECK(box->lagEstimateText().contains(QStringLiteral("0.412")));
-      checkTexts(box);
-    }
-    removeTranslators();
-  }
 }
