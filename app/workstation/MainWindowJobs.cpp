@@ -237,6 +237,7 @@ void MainWindow::processSurvey() {
                           crossovers_stamp = outcome->crossovers_stamp_sha256;
         static_cast<pipeline::ProcessOutcome&>(*outcome) =
             pipeline::process(dive->log, cal->params, settings.processing, &process);
+        outcome->cleaning = settings.processing.options.cleaning;
         const Progress crossovers = stageProgress(&progress, 0.8, 1.0);
         levelAndCompare(*outcome, settings, &crossovers);
         outcome->stamp_sha256 = stamp;

@@ -143,6 +143,7 @@ RestoredProducts restoreProducts(const LoadedDive& dive, const project::Project&
     out.processed = std::make_shared<ProcessOutcome>();
     static_cast<pipeline::ProcessOutcome&>(*out.processed) =
         pipeline::reloadProcessed(project.outputs.processed, project.processing);
+    out.processed->cleaning = project.processing.options.cleaning;
     out.processed->stamp_sha256 = stamps.of(Step::Processing).sha256;
     const Progress crossovers = stageProgress(&progress, 0.6, 0.8);
     levelAndCompare(*out.processed, project, &crossovers);

@@ -58,6 +58,9 @@ struct CalibrationOutcome : pipeline::CalibrationOutcome {
 /// The processing step's outcome (processed.csv and the levelled raw anomaly) and the
 /// crossover step's on it.
 struct ProcessOutcome : pipeline::ProcessOutcome {
+  /// The cleaning processing ran with: the analyst may have drawn masks since, but the
+  /// GeoPackage's masks layer must show those of the processed.csv it goes with.
+  cleaning::CleaningSettings cleaning;
   pipeline::CrossoverOutcome crossovers;  ///< one table per Project::crossovers.fields
   /// With Project::levelling.enabled: the corrections (outputs.corrections) and the residual's
   /// crossings; anomaly_lev is in the survey.

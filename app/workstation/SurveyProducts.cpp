@@ -21,6 +21,30 @@ void writeGeoTiff(const SurveyDocument& document, const std::string& path) {
   exporting::writeGeoTiff(path, *document.grid(), options);
 }
 
+namespace {
+
+// Each mask's stretches of track: processing's own, or, for a processed.csv reopened (which
+// holds the flags only), the masks again on its positions (the lag already applied there)
+// with the log's other channels, sample for sample (altitude, which processed.csv lacks, not
+// shifted by a lag).
+cleaning::CleaningReport maskedStretches(const SurveyDocument& document) {
+  const ProcessOutcome& processed = *document.processed();
+  cleaning::CleaningReport report = processed.processed.report.cleaning;
+  if (report.mask_runs.size() == processed.cleaning.masks.size() || !document.log()) return report;
+  const processing::ProcessedSurvey& s = processed.processed.survey;
+  io::DiveLog nav = *document.log();
+  if (nav.size() != s.size()) return report;
+  nav.lat_deg = s.lat_deg;
+  nav.lon_deg = s.lon_deg;
+  nav.depth_m = s.depth_m;
+  cleaning::recordMasks(processed.cleaning.masks, nav,
+                        {{"tmi_raw", &s.field("tmi_raw")}, {"tmi_cal", &s.field("tmi_cal")}},
+                        report);
+  return report;
+}
+
+}  // namespace
+
 void writeGeoPackage(const SurveyDocument& document, const std::string& path) {
   const auto& processed = document.processed();
   std::vector<exporting::CrossoverRecord> records;
@@ -28,6 +52,9 @@ void writeGeoPackage(const SurveyDocument& document, const std::string& path) {
     records = project::crossoverRecords(table->result);
   exporting::GeoPackageOptions options;
   if (document.grid()) options.epsg = document.grid()->epsg();
+  const cleaning::CleaningReport masks = maskedStretches(document);
+  options.cleaning = &processed->cleaning;
+  options.cleaning_report = &masks;
   exporting::writeGeoPackage(path, processed->processed.survey, &records, options);
 }
 

@@ -80,8 +80,9 @@ struct CleaningSettings {
   /// found but the analyst kept, and samples the analyst marked as spikes. A time matches the
   /// sample nearest to it within half a sample interval.
   std::vector<double> kept_spikes_s, added_spikes_s;
-  /// What happens to samples flagged as spikes; masked samples are always left out.
-  FlagAction spike_action = FlagAction::Interpolate;
+  /// What happens to the samples of added_spikes_s (a detected spike follows its channel's
+  /// DespikeSettings::action); masked samples are always left out.
+  FlagAction added_spikes_action = FlagAction::Interpolate;
 
   bool empty() const {
     return despike.empty() && masks.empty() && lag.mode == LagMode::None && added_spikes_s.empty();
@@ -121,6 +122,15 @@ std::vector<std::size_t> findSpikes(const std::vector<double>& value_nT,
 std::vector<bool> maskSamples(
     const Mask& mask, const io::DiveLog& log,
     const std::vector<std::pair<std::string, const std::vector<double>*>>& chain_fields);
+
+/// Each mask's samples on `nav` (the navigation as processing used it, lag applied): their
+/// count (report.masked_samples), their runs of consecutive samples (report.mask_runs) and
+/// kFlagMasked in report.flag (sized to the log). What processing does, and what a product
+/// written later from a processed.csv's positions needs to draw the masks again.
+void recordMasks(
+    const std::vector<Mask>& masks, const io::DiveLog& nav,
+    const std::vector<std::pair<std::string, const std::vector<double>*>>& chain_fields,
+    CleaningReport& report);
 
 /// The lag that best aligns the field along pairs of adjacent profiles flown in opposite
 /// directions over the same ground (positions shifted by each trial lag, profiles compared

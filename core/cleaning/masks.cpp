@@ -99,4 +99,29 @@ std::vector<bool> maskSamples(
   return {};
 }
 
+void recordMasks(
+    const std::vector<Mask>& masks, const io::DiveLog& nav,
+    const std::vector<std::pair<std::string, const std::vector<double>*>>& chain_fields,
+    CleaningReport& report) {
+  const std::size_t n = nav.size();
+  report.flag.resize(n, 0);
+  report.masked_samples.clear();
+  report.mask_runs.clear();
+  for (const Mask& m : masks) {
+    const std::vector<bool> inside = maskSamples(m, nav, chain_fields);
+    report.masked_samples.push_back(
+        static_cast<std::size_t>(std::count(inside.begin(), inside.end(), true)));
+    auto& runs = report.mask_runs.emplace_back();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!inside[i]) continue;
+      report.flag[i] |= kFlagMasked;
+      if (!runs.empty() && runs.back().second + 1 == i) {
+        runs.back().second = i;
+      } else {
+        runs.emplace_back(i, i);
+      }
+    }
+  }
+}
+
 }  // namespace auvmag::cleaning

@@ -93,7 +93,7 @@ std::vector<FlagAction> markSpikes(const io::DiveLog& log, const ChainFields& ch
   }
   for (const double t : c.added_spikes_s) {
     const std::size_t i = sampleAt(log.time_s, t);
-    if (i < log.size()) mark(i, c.spike_action), ++rep.spikes_added;
+    if (i < log.size()) mark(i, c.added_spikes_action), ++rep.spikes_added;
   }
   return action;
 }
@@ -154,21 +154,7 @@ CleanedRecord cleanRecord(const io::DiveLog& log, const std::vector<double>& tmi
     cleaning::applyLag(out.lagged, rep.lag_s, rep.flag);
   }
   const io::DiveLog& nav = rep.lag_s != 0 ? out.lagged : log;
-  for (const cleaning::Mask& m : c.masks) {
-    const std::vector<bool> inside = cleaning::maskSamples(m, nav, chain);
-    rep.masked_samples.push_back(
-        static_cast<std::size_t>(std::count(inside.begin(), inside.end(), true)));
-    auto& runs = rep.mask_runs.emplace_back();
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!inside[i]) continue;
-      rep.flag[i] |= cleaning::kFlagMasked;
-      if (!runs.empty() && runs.back().second + 1 == i) {
-        runs.back().second = i;
-      } else {
-        runs.emplace_back(i, i);
-      }
-    }
-  }
+  cleaning::recordMasks(c.masks, nav, chain, rep);
   out.left_out.assign(n, false);
   for (std::size_t i = 0; i < n; ++i) {
     out.left_out[i] = (rep.flag[i] & (cleaning::kFlagMasked | cleaning::kFlagLagEdge)) ||

@@ -220,14 +220,15 @@ CleaningSettings readCleaning(const json& o, const std::string& text, const std:
                               const std::string& key) {
   const CleaningReader r(text, file);
   r.onlyKeys(o, key,
-             {"despike", "masks", "lag", "kept_spikes_s", "added_spikes_s", "spike_action"});
+             {"despike", "masks", "lag", "kept_spikes_s", "added_spikes_s", "added_spikes_action"});
   CleaningSettings c;
   c.despike = list<DespikeSettings>(r, o, key, "despike", readDespike);
   c.masks = list<Mask>(r, o, key, "masks", readMask);
   if (o.contains("lag")) c.lag = readLag(r, o["lag"], CleaningReader::join(key, "lag"));
   c.kept_spikes_s = r.times(o, key, "kept_spikes_s");
   c.added_spikes_s = r.times(o, key, "added_spikes_s");
-  c.spike_action = r.choice(o, key, "spike_action", c.spike_action, {kActions[0], kActions[1]});
+  c.added_spikes_action =
+      r.choice(o, key, "added_spikes_action", c.added_spikes_action, {kActions[0], kActions[1]});
   return c;
 }
 
@@ -274,7 +275,7 @@ ordered cleaningJson(const CleaningSettings& c) {
   j["lag"] = {{"mode", mode}, {"lag_s", c.lag.lag_s}, {"search_s", c.lag.search_s}};
   j["kept_spikes_s"] = c.kept_spikes_s;
   j["added_spikes_s"] = c.added_spikes_s;
-  j["spike_action"] = actionName(c.spike_action);
+  j["added_spikes_action"] = actionName(c.added_spikes_action);
   return j;
 }
 

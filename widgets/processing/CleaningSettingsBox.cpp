@@ -85,7 +85,7 @@ void CleaningSettingsBox::fill(cleaning::CleaningSettings& settings) const {
     settings.despike.push_back(d);
     settings.despike.insert(settings.despike.end(), more_despike_.begin(), more_despike_.end());
   }
-  settings.spike_action = action;
+  settings.added_spikes_action = action;
   settings.lag.mode = static_cast<cleaning::LagMode>(lag_mode_->currentData().toInt());
   settings.lag.lag_s = lag_->value();
 }
@@ -105,7 +105,7 @@ void CleaningSettingsBox::setSettings(const cleaning::CleaningSettings& settings
     channel_->setCurrentIndex(channel_->findText(channel));
     threshold_->setValue(d.threshold_nT);
     width_->setValue(d.width_samples);
-    action_->setCurrentIndex(action_->findData(static_cast<int>(settings.spike_action)));
+    action_->setCurrentIndex(action_->findData(static_cast<int>(settings.added_spikes_action)));
     lag_mode_->setCurrentIndex(lag_mode_->findData(static_cast<int>(settings.lag.mode)));
     lag_->setValue(settings.lag.lag_s);
   }

@@ -51,7 +51,7 @@ class CleaningTables {
                       tr("%1 found but kept, %2 marked by the analyst (%3)")
                           .arg(report_.spikes_kept)
                           .arg(report_.spikes_added)
-                          .arg(action(settings_.spike_action)),
+                          .arg(action(settings_.added_spikes_action)),
                       QString::number(report_.spikes_added)});
     }
     if (settings_.lag.mode != cleaning::LagMode::None) rows.push_back(lagRow());

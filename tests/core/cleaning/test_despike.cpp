@@ -174,7 +174,7 @@ TEST_CASE("despike: the analyst's kept and added spikes, and excluded spikes lef
   // Half a sample interval off still names the sample.
   options.cleaning.kept_spikes_s = {log.time_s[kept] + 0.04};
   options.cleaning.added_spikes_s = {log.time_s[added]};
-  options.cleaning.spike_action = FlagAction::Interpolate;
+  options.cleaning.added_spikes_action = FlagAction::Interpolate;
   const auto r = processing::processLog(log, params, options);
   const auto& s = r.survey;
   const auto& c = r.report.cleaning;

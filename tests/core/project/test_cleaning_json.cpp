@@ -53,7 +53,7 @@ CleaningSettings everyKind() {
   c.lag.search_s = 1.5;
   c.kept_spikes_s = {1714554700.1};
   c.added_spikes_s = {1714554800.2, 1714554800.3};
-  c.spike_action = FlagAction::Exclude;
+  c.added_spikes_action = FlagAction::Exclude;
   return c;
 }
 
@@ -100,7 +100,7 @@ TEST_CASE("cleaning key: what writeProject saves, readProject reads back") {
   CHECK(c.lag.search_s == 1.5);
   CHECK(c.kept_spikes_s == e.kept_spikes_s);
   CHECK(c.added_spikes_s == e.added_spikes_s);
-  CHECK(c.spike_action == FlagAction::Exclude);
+  CHECK(c.added_spikes_action == FlagAction::Exclude);
   // Saved again, the same text.
   project::Project again = project::readProject((dir / "project.json").string());
   CHECK(project::projectJsonText(again, (dir / "project.json").string()) == text);
@@ -154,9 +154,9 @@ TEST_CASE("cleaning key: mistakes are named with their key, line and column") {
   CHECK_THAT(message("{\"lag\": {\"mode\": \"fixed\", \"mode\": \"none\"}}"),
              Catch::Contains("project.json:2:") && Catch::Contains("\"mode\" is given twice"));
   // The same object in a file of its own (auvmag process --cleaning).
-  std::ofstream(dir / "cleaning.json") << "{\n  \"spike_action\": \"drop\"\n}";
+  std::ofstream(dir / "cleaning.json") << "{\n  \"added_spikes_action\": \"drop\"\n}";
   CHECK_THROWS_WITH(project::readCleaningFile((dir / "cleaning.json").string()),
-                    Catch::Contains("cleaning.json:2:3: key \"spike_action\": expected"));
+                    Catch::Contains("cleaning.json:2:3: key \"added_spikes_action\": expected"));
 }
 
 TEST_CASE("cleaning key: auvmag run replays it through pipeline::process") {

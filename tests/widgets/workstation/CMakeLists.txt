@@ -81,7 +81,7 @@ add_dependencies(test_widgets_workstation_screenshot auvmag-workstation)
 # Issue 14's cleaning in the window: masks drawn, spikes toggled, undo, texts in EN/FR.
 auvmag_add_test(widgets/cleaning_ui GUI OWN_MAIN
   SOURCES test_cleaning_ui.cpp
-  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test GDAL::GDAL)
 vtk_module_autoinit(TARGETS test_widgets_cleaning_ui MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
 

@@ -7,6 +7,8 @@
 // and French is test_cleaning_ui_layout.cpp.
 
 #define CATCH_CONFIG_RUNNER
+#include <gdal_priv.h>
+#include <ogrsf_frmts.h>
 #include <vtkCoordinate.h>
 #include <vtkRenderer.h>
 
@@ -29,6 +31,7 @@
 #include <limits>
 
 #include "MainWindow.hpp"
+#include "SurveyProducts.hpp"
 #include "map/TrackMapView.hpp"
 #include "plots/TimeSeriesView.hpp"
 #include "processing/CleaningSettingsBox.hpp"
@@ -408,4 +411,87 @@ TEST_CASE("Masks, spike decisions and the spike filter come back with the saved 
   CHECK(window.processOptions()->cleaningBox()->despikeBox()->isChecked());
   CHECK(window.processOptions()->cleaningBox()->thresholdBox()->value() == 12.5);
   CHECK_FALSE(window.document()->isModified());
+}
+
+namespace {
+
+struct MasksLayer {
+  std::size_t features = 0;
+  std::vector<std::int64_t> samples;
+  std::vector<int> points;  ///< per feature, the points of its geometry
+};
+
+MasksLayer readMasksLayer(const fs::path& gpkg) {
+  GDALAllRegister();
+  GDALDataset* ds = static_cast<GDALDataset*>(
+      GDALOpenEx(gpkg.c_str(), GDAL_OF_VECTOR, nullptr, nullptr, nullptr));
+  REQUIRE(ds != nullptr);
+  MasksLayer out;
+  OGRLayer* layer = ds->GetLayerByName("masks");
+  REQUIRE(layer != nullptr);
+  out.features = static_cast<std::size_t>(layer->GetFeatureCount());
+  layer->ResetReading();
+  while (OGRFeature* f = layer->GetNextFeature()) {
+    out.samples.push_back(f->GetFieldAsInteger64("samples"));
+    const OGRGeometry* g = f->GetGeometryRef();
+    int points = 0;
+    if (g && wkbFlatten(g->getGeometryType()) == wkbMultiLineString) {
+      for (const OGRLineString* line : *g->toMultiLineString()) points += line->getNumPoints();
+    }
+    out.points.push_back(points);
+    OGRFeature::DestroyFeature(f);
+  }
+  GDALClose(ds);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("The GeoPackage holds the masks processing used, after processing and after reopening") {
+  const fs::path dir = auvmag::testing::freshOutputDir("cleaning_ui/gpkg");
+  const fs::path project = dir / "project.json";
+  std::size_t inside = 0;
+  {
+    MainWindow window;
+    openDive(window);
+    const auto& t = window.log()->time_s;
+    auvmag::cleaning::Mask mask;
+    mask.start_s = t[20000];
+    mask.end_s = t[20999];
+    mask.reason = "ship's wake";
+    window.document()->addMask(mask);
+    calibrateAndProcess(window);
+    // A mask drawn after processing is not the processed.csv's: the layer leaves it out.
+    auvmag::cleaning::Mask later = mask;
+    later.start_s = t[30000];
+    later.end_s = t[30500];
+    window.document()->addMask(later);
+    auvmag::workstation::products::writeGeoPackage(*window.document(),
+                                                   (dir / "processed.gpkg").string());
+    const MasksLayer fresh = readMasksLayer(dir / "processed.gpkg");
+    REQUIRE(fresh.features == 1);
+    CHECK(fresh.samples[0] == 1000);
+    CHECK(fresh.points[0] == 1000);
+    inside = static_cast<std::size_t>(fresh.samples[0]);
+    window.undoAction()->trigger();
+    REQUIRE(window.document()->cleaning().masks.size() == 1);
+    REQUIRE(window.saveProject(QString::fromStdString(project.string())));
+  }
+  MainWindow window;
+  window.setInteractive(false);
+  window.resize(1600, 1000);
+  window.show();
+  QSignalSpy restored(&window, &MainWindow::productsRestored);
+  REQUIRE(window.openProject(QString::fromStdString(project.string())));
+  REQUIRE(restored.wait(120000));
+  QApplication::processEvents();
+  REQUIRE(window.document()->processed());
+  // Reopened from processed.csv (flags only): the stretches drawn again on its positions.
+  CHECK(window.document()->processed()->processed.report.cleaning.mask_runs.empty());
+  auvmag::workstation::products::writeGeoPackage(*window.document(),
+                                                 (dir / "reopened.gpkg").string());
+  const MasksLayer reopened = readMasksLayer(dir / "reopened.gpkg");
+  REQUIRE(reopened.features == 1);
+  CHECK(static_cast<std::size_t>(reopened.samples[0]) == inside);
+  CHECK(reopened.points[0] == 1000);
 }
