@@ -5,6 +5,7 @@
 
 #include "calibration/fit.hpp"
 #include "calibration/multi_fom.hpp"
+#include "levelling/levelling.hpp"
 #include "render/ReportChapters.hpp"
 
 namespace auvmag::widgets::report_pdf {
@@ -86,8 +87,7 @@ class ChainChapter {
              .arg(pr.profiles)
              .arg(pr.profiles_from_log ? tr("the log's line column") : tr("found from the track"))
              .arg(pr.samples_on_profiles)});
-    rows.push_back({QStringLiteral("9"), tr("Levelling"),
-                    tr("anomaly = tmi_filt − igrf_f − the median of the same over its profile")});
+    rows.push_back({QStringLiteral("9"), tr("Levelling"), levelling()});
     QStringList fields;
     for (const auto& f : p.crossovers.fields) fields << qs(f);
     rows.push_back({QStringLiteral("10"), tr("Crossovers"),
@@ -105,6 +105,26 @@ class ChainChapter {
     QStringList written;
     for (const auto& w : d_.written) written << QFileInfo(qs(w)).fileName();
     rows.push_back({QStringLiteral("12"), tr("Products"), written.join(QStringLiteral("\n"))});
+  }
+
+  QString levelling() const {
+    QString text = tr("anomaly = tmi_filt − igrf_f − the median of the same over its profile");
+    const auto& l = d_.project.levelling;
+    if (!l.enabled) return text;
+    const QString hold = l.options.hold_profile.empty()
+                             ? tr("the offsets summing to 0")
+                             : tr("profile %1 held at 0").arg(qs(l.options.hold_profile));
+    text += QLatin1Char('\n') +
+            tr("anomaly_lev = tmi_filt − igrf_f − base_var − its profile's tie-line correction "
+               "(%1 per profile, %2, least squares on the crossings)")
+                .arg(qs(levelling::modelName(l.options.model)), hold);
+    if (l.micro.enabled) {
+      text += QLatin1Char('\n') +
+              tr("grid micro-levelled: corrugation shorter than %1 m across the lines and longer "
+                 "than %2 m along them removed")
+                  .arg(num(l.micro.cutoff_across_m, 0), num(l.micro.cutoff_along_m, 0));
+    }
+    return text;
   }
 
   // On the chain's page, continued on new pages when long.
