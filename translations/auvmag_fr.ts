@@ -1948,6 +1948,59 @@ ajustement propre</translation>
     </message>
 </context>
 <context>
+    <name>auvmag::widgets::LevellingSettingsBox</name>
+    <message>
+        <location filename="../widgets/processing/LevellingSettingsBox.cpp" line="+22"/>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Levelling</source>
+        <translation>Nivellement</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Off</source>
+        <translation>Désactivé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Constant per profile</source>
+        <translation>Constante par profil</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drift per profile</source>
+        <translation>Dérive par profil</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>mean (offsets sum to 0)</source>
+        <translation>moyenne (somme des décalages nulle)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Micro-levelling of the grid</source>
+        <translation>Micro-nivellement de la grille</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Tie-line levelling</source>
+        <translation>Nivellement sur traverses</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Held fixed</source>
+        <translation>Maintenu fixe</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cutoffs across, along</source>
+        <translation>Coupures : travers, long</translation>
+    </message>
+</context>
+<context>
     <name>auvmag::widgets::LogSummaryWidget</name>
     <message>
         <location filename="../widgets/summary/LogSummaryWidget.cpp" line="+37"/>
@@ -2250,7 +2303,7 @@ ajustement propre</translation>
 <context>
     <name>auvmag::widgets::ProcessOptionsWidget</name>
     <message>
-        <location filename="../widgets/processing/ProcessOptionsWidget.cpp" line="+33"/>
+        <location filename="../widgets/processing/ProcessOptionsWidget.cpp" line="+35"/>
         <source>Low-pass filter (Butterworth, zero phase)</source>
         <translation>Filtre passe-bas (Butterworth, phase nulle)</translation>
     </message>
@@ -2286,13 +2339,13 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+17"/>
+        <location line="+19"/>
         <location line="+5"/>
         <source> m</source>
         <translation> m</translation>
     </message>
     <message>
-        <location line="-21"/>
+        <location line="-23"/>
         <source> °</source>
         <translation> °</translation>
     </message>
@@ -2312,7 +2365,7 @@ ajustement propre</translation>
         <translation>Dispersion de la route</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>Grid</source>
         <translation>Grille</translation>
     </message>
@@ -2352,7 +2405,7 @@ ajustement propre</translation>
         <translation>Pas de données au-delà de</translation>
     </message>
     <message>
-        <location line="+88"/>
+        <location line="+119"/>
         <source>The cutoff must be below the Nyquist frequency (%1 Hz).</source>
         <translation>La fréquence de coupure doit être inférieure à la fréquence de Nyquist (%1 Hz).</translation>
     </message>
@@ -2676,7 +2729,7 @@ ajustement propre</translation>
     <name>auvmag::workstation::MainWindow</name>
     <message>
         <location filename="../app/workstation/MainWindow.cpp" line="+32"/>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+307"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="+309"/>
         <source>auvmag workstation[*]</source>
         <translation>Station de travail auvmag[*]</translation>
     </message>
@@ -3226,7 +3279,7 @@ ajustement propre</translation>
         <translation>Chargement de %1</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+58"/>
         <source>Loaded %1</source>
         <translation>Chargé&#xa0;: %1</translation>
     </message>
@@ -3409,7 +3462,7 @@ ajustement propre</translation>
         <translation>L&apos;image n&apos;a pas pu être écrite.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-239"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-240"/>
         <source>IGRF-14</source>
         <translation>IGRF-14</translation>
     </message>
@@ -3468,7 +3521,7 @@ ajustement propre</translation>
         <location filename="../app/workstation/MainWindowDisplay.cpp" line="-17"/>
         <location line="+6"/>
         <location line="+83"/>
-        <location line="+60"/>
+        <location line="+61"/>
         <location line="+8"/>
         <location line="+34"/>
         <location line="+3"/>
@@ -3509,7 +3562,7 @@ ajustement propre</translation>
         <translation>Le rapport n&apos;a pas pu être écrit.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-228"/>
+        <location filename="../app/workstation/MainWindowDisplay.cpp" line="-229"/>
         <source>TMI</source>
         <translation>Champ total</translation>
     </message>
@@ -3595,7 +3648,7 @@ ajustement propre</translation>
         <translation>Aperçu&#xa0;: %1</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <source>Anomaly</source>
         <translation>Anomalie</translation>
     </message>

@@ -18,6 +18,7 @@
 #include "map/TrackView3D.hpp"
 #include "plots/LogChannels.hpp"
 #include "plots/TimeSeriesView.hpp"
+#include "processing/LevellingSettingsBox.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
 #include "processing/butterworth.hpp"
 #include "render/SeriesPalette.hpp"
@@ -208,6 +209,7 @@ void MainWindow::showProcessed() {
     return;
   }
   const auto& survey = processed->processed.survey;
+  process_options_->levellingBox()->setProfiles(survey.line_names);
   crossover_view_->setResults(processed->crossovers.tables);
   QStringList warnings;
   for (const std::string& w : processed->levelling_warnings) warnings << QString::fromStdString(w);

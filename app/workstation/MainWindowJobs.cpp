@@ -125,6 +125,7 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format,
           document_->applyProject(*project);
           filling_settings_ = true;
           process_options_->setProcessOptions(project->processing.options);
+          process_options_->setLevellingSettings(project->levelling);
           process_options_->setGridSettings(project->grid);
           strategy_combo_->setCurrentIndex(
               project->calibration.strategy == calibration::Strategy::Best ? 1 : 0);

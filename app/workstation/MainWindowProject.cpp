@@ -212,6 +212,7 @@ void MainWindow::pushSettings() {
   p.processing.options.cleaning.kept_spikes_s = drawn.kept_spikes_s;
   p.processing.options.cleaning.added_spikes_s = drawn.added_spikes_s;
   p.grid = process_options_->gridSettings();
+  p.levelling = process_options_->levellingSettings();
   p.calibration.strategy =
       calibration::parseStrategy(strategy_combo_->currentData().toString().toStdString());
   document_->setSettings(p);

@@ -10,7 +10,9 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include "levelling/levelling.hpp"
 #include "processing/CleaningSettingsBox.hpp"
+#include "processing/LevellingSettingsBox.hpp"
 #include "processing/butterworth.hpp"
 
 namespace auvmag::widgets {
@@ -62,6 +64,8 @@ ProcessOptionsWidget::ProcessOptionsWidget(QWidget* parent) : QWidget(parent) {
 
   cleaning_ = new CleaningSettingsBox(this);
   layout->addWidget(cleaning_);
+  levelling_ = new LevellingSettingsBox(this);
+  layout->addWidget(levelling_);
 
   auto* grid = new QGroupBox(tr("Grid"));
   auto* grid_form = new QFormLayout(grid);
@@ -99,6 +103,10 @@ ProcessOptionsWidget::ProcessOptionsWidget(QWidget* parent) : QWidget(parent) {
   }
   connect(grid_field_, &QComboBox::currentIndexChanged, this, changed);
   connect(cleaning_, &CleaningSettingsBox::changed, this, changed);
+  connect(levelling_, &LevellingSettingsBox::changed, this, [this, changed] {
+    updateGridFields();
+    changed();
+  });
   connect(method_, &QComboBox::currentIndexChanged, this, changed);
 }
 
@@ -155,6 +163,33 @@ void ProcessOptionsWidget::setGridSettings(const pipeline::GridSettings& s) {
     max_distance_->setValue(s.options.max_distance_m);
   }
   emit optionsChanged();
+}
+
+pipeline::LevellingSettings ProcessOptionsWidget::levellingSettings() const {
+  return levelling_->settings();
+}
+
+void ProcessOptionsWidget::setLevellingSettings(const pipeline::LevellingSettings& settings) {
+  {
+    const QSignalBlocker block(levelling_);
+    levelling_->setSettings(settings);
+  }
+  updateGridFields();
+  emit optionsChanged();
+}
+
+void ProcessOptionsWidget::updateGridFields() {
+  const QString levelled = QString::fromLatin1(levelling::kLevelledField);
+  const int index = grid_field_->findText(levelled);
+  const QSignalBlocker block(grid_field_);
+  if (levelling_->settings().enabled) {
+    if (index < 0) grid_field_->insertItem(1, levelled);
+    return;
+  }
+  if (index < 0) return;
+  if (grid_field_->currentIndex() == index)
+    grid_field_->setCurrentIndex(grid_field_->findText(QStringLiteral("anomaly")));
+  grid_field_->removeItem(index);
 }
 
 bool ProcessOptionsWidget::previewEnabled() const { return preview_->isChecked(); }

@@ -2,7 +2,7 @@
 // The processing settings of a survey (docs/spec.md §2 `process` and `grid`): low-pass cutoff and
 // order, where the profiles come from, the spike filter and the lag, and the grid. The workstation
 // reads them into the project and, while "live preview" is on, filters the visible range as they
-// change.
+// change. The levelling settings offer anomaly_lev as the grid's field while levelling is on.
 
 #include <QString>
 #include <QWidget>
@@ -19,6 +19,7 @@ class QSpinBox;
 namespace auvmag::widgets {
 
 class CleaningSettingsBox;
+class LevellingSettingsBox;
 
 class ProcessOptionsWidget : public QWidget {
   Q_OBJECT
@@ -30,6 +31,8 @@ class ProcessOptionsWidget : public QWidget {
   void setProcessOptions(const processing::ProcessOptions& options);
   pipeline::GridSettings gridSettings() const;
   void setGridSettings(const pipeline::GridSettings& settings);
+  pipeline::LevellingSettings levellingSettings() const;
+  void setLevellingSettings(const pipeline::LevellingSettings& settings);
   bool previewEnabled() const;
   /// The sample rate the filter response text refers to (Hz); 0 hides it.
   void setSampleRate(double rate_Hz);
@@ -37,6 +40,8 @@ class ProcessOptionsWidget : public QWidget {
   QDoubleSpinBox* cutoffBox() const { return cutoff_; }
   QSpinBox* orderBox() const { return order_; }
   CleaningSettingsBox* cleaningBox() const { return cleaning_; }
+  LevellingSettingsBox* levellingBox() const { return levelling_; }
+  QComboBox* gridFieldBox() const { return grid_field_; }
 
  signals:
   /// Any setting changed by the user or by a setter.
@@ -44,6 +49,8 @@ class ProcessOptionsWidget : public QWidget {
 
  private:
   void updateResponseText();
+  /// anomaly_lev among the grid fields only while levelling is on; anomaly when it goes.
+  void updateGridFields();
 
   QDoubleSpinBox* cutoff_ = nullptr;
   QSpinBox* order_ = nullptr;
@@ -54,6 +61,7 @@ class ProcessOptionsWidget : public QWidget {
   QDoubleSpinBox* max_spread_ = nullptr;
   QCheckBox* survey_axes_ = nullptr;
   CleaningSettingsBox* cleaning_ = nullptr;
+  LevellingSettingsBox* levelling_ = nullptr;
   QComboBox* grid_field_ = nullptr;
   QDoubleSpinBox* cell_ = nullptr;
   QComboBox* method_ = nullptr;

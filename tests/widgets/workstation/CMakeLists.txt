@@ -85,6 +85,13 @@ auvmag_add_test(widgets/cleaning_ui GUI OWN_MAIN
 vtk_module_autoinit(TARGETS test_widgets_cleaning_ui MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
 
+# Issue 14's levelling settings in the Processing dock: levelled crossovers, grid field, reopen.
+auvmag_add_test(widgets/levelling_ui GUI OWN_MAIN
+  SOURCES test_levelling_ui.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+vtk_module_autoinit(TARGETS test_widgets_levelling_ui MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
 auvmag_add_test(widgets/cleaning_ui_layout GUI OWN_MAIN
   SOURCES test_cleaning_ui_layout.cpp
   LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
