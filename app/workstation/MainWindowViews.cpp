@@ -5,6 +5,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -143,7 +144,17 @@ void MainWindow::createDocks() {
                                QStringLiteral("calibrationDock"), Qt::BottomDockWidgetArea);
 
   process_options_ = new widgets::ProcessOptionsWidget(this);
-  QDockWidget* process_dock = dock(process_options_, tr("Processing"),
+  // The settings are taller than a 1280×800 screen leaves the dock: they scroll rather than
+  // stretch the window past the screen.
+  auto* process_scroll = new WholeSheetScrollArea(this);
+  process_scroll->setObjectName(QStringLiteral("processingScroll"));
+  process_scroll->setWidget(process_options_);
+  process_scroll->setWidgetResizable(true);
+  process_scroll->setFrameShape(QFrame::NoFrame);
+  process_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  process_scroll->setMinimumWidth(process_options_->minimumSizeHint().width() +
+                                  process_scroll->verticalScrollBar()->sizeHint().width());
+  QDockWidget* process_dock = dock(process_scroll, tr("Processing"),
                                    QStringLiteral("processingDock"), Qt::LeftDockWidgetArea);
 
   crossover_view_ = new widgets::CrossoverReviewWidget(this);

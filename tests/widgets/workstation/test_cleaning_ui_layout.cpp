@@ -1,7 +1,7 @@
 // The cleaning UI on screen (issue 14): in English and French, at 1600×1000 and 1280×800,
-// the Cleaning dock's and the cleaning settings' texts lie whole inside their widgets, and
-// (not run by default) how long a mask keeps the window busy on the day-long dive.
-// Screenshots go to test-output/screenshots/cleaning_ui_layout.
+// the Cleaning dock's, the cleaning settings' and the levelling settings' texts lie whole inside
+// their widgets, and (not run by default) how long a mask keeps the window busy on the day-long
+// dive. Screenshots go to test-output/screenshots/cleaning_ui_layout.
 
 #define CATCH_CONFIG_RUNNER
 #include <QAbstractButton>
@@ -12,6 +12,7 @@
 #include <QElapsedTimer>
 #include <QHeaderView>
 #include <QLabel>
+#include <QScrollArea>
 #include <QTableWidget>
 #include <QTranslator>
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include "Language.hpp"
 #include "map/TrackMapView.hpp"
 #include "processing/CleaningSettingsBox.hpp"
+#include "processing/LevellingSettingsBox.hpp"
 #include "processing/MaskListWidget.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
 
@@ -95,6 +97,13 @@ void removeTranslators() {
 // Every label, button and list under `root` shows its text whole and is itself wholly on
 // screen (not cut by the dock or a scroll area).
 void checkTexts(QWidget* root) {
+  // The Processing dock scrolls on a small screen: the analyst scrolls to the group first.
+  for (QWidget* w = root->parentWidget(); w; w = w->parentWidget()) {
+    if (auto* scroll = qobject_cast<QScrollArea*>(w)) {
+      scroll->ensureWidgetVisible(root, 0, 0);
+      QApplication::processEvents();
+    }
+  }
   for (QWidget* w : root->findChildren<QWidget*>()) {
     if (!w->isVisible()) continue;
     QString text;
@@ -159,6 +168,32 @@ TEST_CASE("The cleaning dock and settings show their texts whole, in English and
                      QStringLiteral("cleaning_settings_%1_%2.png").arg(language).arg(size.width()));
       CHECK(box->lagEstimateText().contains(QStringLiteral("0.412")));
       checkTexts(box);
+    }
+    removeTranslators();
+  }
+}
+
+TEST_CASE("The levelling settings show their texts whole inside the dock, in English and French") {
+  for (const QString& language : {QStringLiteral("en"), QStringLiteral("fr")}) {
+    REQUIRE(auvmag::workstation::installTranslators(*qApp, language) == language);
+    for (const QSize size : {QSize(1600, 1000), QSize(1280, 800)}) {
+      INFO(language.toStdString() << " at " << size.width() << "×" << size.height());
+      MainWindow window;
+      openDive(window, size);
+      auto* box = window.processOptions()->levellingBox();
+      box->modelBox()->setCurrentIndex(2);
+      box->setProfiles({"L01", "L02", "T01"});
+      box->holdBox()->setCurrentIndex(0);
+      box->microBox()->setChecked(true);
+      raiseDock(window, "processingDock");
+      // The window keeps the size asked for: the dock scrolls rather than stretch it.
+      CHECK(window.height() <= size.height());
+      CHECK(box->holdBox()->count() == 4);
+      CHECK(box->acrossBox()->isEnabled());
+      checkTexts(window.processOptions()->cleaningBox());
+      checkTexts(box);
+      saveScreenshot(
+          &window, QStringLiteral("levelling_settings_%1_%2.png").arg(language).arg(size.width()));
     }
     removeTranslators();
   }

@@ -136,5 +136,6 @@ TEST_CASE("Levelling chosen in the Processing dock levels the survey and offers 
   CHECK(box->modelBox()->currentText() == QStringLiteral("Drift per profile"));
   CHECK(box->holdBox()->currentText().toStdString() == saved.options.hold_profile);
   CHECK(window.processOptions()->gridFieldBox()->currentText() == QStringLiteral("anomaly_lev"));
+  raiseDock(window, "processingDock");
   saveScreenshot(&window, QStringLiteral("levelling_reopened.png"));
 }
