@@ -1304,7 +1304,7 @@ ajustement propre</translation>
     <message>
         <location filename="../widgets/processing/CleaningSettingsBox.cpp" line="+21"/>
         <source>Cleaning (spikes, lag)</source>
-        <translation>Nettoyage (pics, décalage)</translation>
+        <translation>Nettoyage (pics, retard)</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1374,24 +1374,24 @@ ajustement propre</translation>
     <message>
         <location line="+1"/>
         <source>Lag</source>
-        <translation>Décalage</translation>
+        <translation>Retard</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Lag (mag. late)</source>
-        <translation>Décalage (mag. en retard)</translation>
+        <translation>Retard du magnétomètre</translation>
     </message>
     <message>
         <location line="+62"/>
         <source>No pair of opposite adjacent lines to estimate the lag from.</source>
-        <translation>Aucune paire de profils voisins de sens opposés pour estimer le décalage.</translation>
+        <translation>Aucune paire de profils voisins de sens opposés pour estimer le retard.</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>Estimated lag: %1 ± %2 s (1σ, %n line pair(s))</source>
         <translation>
-            <numerusform>Décalage estimé&#xa0;: %1 ± %2 s (1σ, %n paire de profils)</numerusform>
-            <numerusform>Décalage estimé&#xa0;: %1 ± %2 s (1σ, %n paires de profils)</numerusform>
+            <numerusform>Retard estimé&#xa0;: %1 ± %2 s (1σ, %n paire de profils)</numerusform>
+            <numerusform>Retard estimé&#xa0;: %1 ± %2 s (1σ, %n paires de profils)</numerusform>
         </translation>
     </message>
 </context>
@@ -1987,7 +1987,7 @@ ajustement propre</translation>
     <message>
         <location line="+7"/>
         <source>Tie-line levelling</source>
-        <translation>Nivellement sur traverses</translation>
+        <translation>Nivellement par lignes de contrôle</translation>
     </message>
     <message>
         <location line="+1"/>
