@@ -72,7 +72,7 @@ const std::vector<bool>& MainWindow::maskedSamples() {
     masked_each_.clear();
     masked_dive_ = dive.get();
   }
-  std::vector<std::pair<std::string, const std::vector<double>*>> chain;
+  cleaning::ChainFields chain;
   if (dive) chain.emplace_back("tmi_raw", dive->tmi_raw_nT.get());
   if (const auto cal = document_->calibration())
     chain.emplace_back("tmi_cal", cal->tmi_cal_nT.get());

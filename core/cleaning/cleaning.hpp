@@ -40,6 +40,16 @@ struct DespikeSettings {
   FlagAction action = FlagAction::Interpolate;
 };
 
+/// The chain's own channels by name (tmi_raw, tmi_cal), beside the log's, for the spike filter
+/// and Range masks.
+using ChainFields = std::vector<std::pair<std::string, const std::vector<double>*>>;
+
+/// The channel `name`: one of `chain_fields`, else the log's (io::channelValues, kept in
+/// `own`). Its size is not log.size() when neither has it; the caller names the error.
+const std::vector<double>& chainOrLogChannel(const std::string& name, const io::DiveLog& log,
+                                             const ChainFields& chain_fields,
+                                             std::vector<double>& own);
+
 enum class MaskKind {
   Time,     ///< start_s ≤ time ≤ end_s
   Polygon,  ///< inside the closed polygon (WGS84), drawn on the map
@@ -119,18 +129,15 @@ std::vector<std::size_t> findSpikes(const std::vector<double>& value_nT,
 /// Which samples of the log the mask covers (true = masked). `chain_fields` gives the chain's
 /// own channels by name (tmi_raw, tmi_cal) for Range masks on them. Throws Error naming the
 /// mask for a Range channel the log does not have, or a polygon of fewer than 3 vertices.
-std::vector<bool> maskSamples(
-    const Mask& mask, const io::DiveLog& log,
-    const std::vector<std::pair<std::string, const std::vector<double>*>>& chain_fields);
+std::vector<bool> maskSamples(const Mask& mask, const io::DiveLog& log,
+                              const ChainFields& chain_fields);
 
 /// Each mask's samples on `nav` (the navigation as processing used it, lag applied): their
 /// count (report.masked_samples), their runs of consecutive samples (report.mask_runs) and
 /// kFlagMasked in report.flag (sized to the log). What processing does, and what a product
 /// written later from a processed.csv's positions needs to draw the masks again.
-void recordMasks(
-    const std::vector<Mask>& masks, const io::DiveLog& nav,
-    const std::vector<std::pair<std::string, const std::vector<double>*>>& chain_fields,
-    CleaningReport& report);
+void recordMasks(const std::vector<Mask>& masks, const io::DiveLog& nav,
+                 const ChainFields& chain_fields, CleaningReport& report);
 
 /// The lag that best aligns the field along pairs of adjacent profiles flown in opposite
 /// directions over the same ground (positions shifted by each trial lag, profiles compared

@@ -51,18 +51,10 @@ std::vector<bool> insidePolygon(const Mask& mask, const io::DiveLog& log) {
   return out;
 }
 
-std::vector<bool> inRange(
-    const Mask& mask, const io::DiveLog& log,
-    const std::vector<std::pair<std::string, const std::vector<double>*>>& chain_fields) {
+std::vector<bool> inRange(const Mask& mask, const io::DiveLog& log,
+                          const ChainFields& chain_fields) {
   std::vector<double> own;
-  const std::vector<double>* values = nullptr;
-  for (const auto& [name, field] : chain_fields) {
-    if (name == mask.channel) values = field;
-  }
-  if (!values) {
-    own = io::channelValues(log, mask.channel);
-    values = &own;
-  }
+  const std::vector<double>* values = &chainOrLogChannel(mask.channel, log, chain_fields, own);
   if (values->size() != log.size()) {
     std::string names;
     for (const std::string& c : log.channelNames()) names += (names.empty() ? "" : ", ") + c;
@@ -79,9 +71,18 @@ std::vector<bool> inRange(
 
 }  // namespace
 
-std::vector<bool> maskSamples(
-    const Mask& mask, const io::DiveLog& log,
-    const std::vector<std::pair<std::string, const std::vector<double>*>>& chain_fields) {
+const std::vector<double>& chainOrLogChannel(const std::string& name, const io::DiveLog& log,
+                                             const ChainFields& chain_fields,
+                                             std::vector<double>& own) {
+  for (const auto& [field, values] : chain_fields) {
+    if (field == name) return *values;
+  }
+  own = io::channelValues(log, name);
+  return own;
+}
+
+std::vector<bool> maskSamples(const Mask& mask, const io::DiveLog& log,
+                              const ChainFields& chain_fields) {
   switch (mask.kind) {
     case MaskKind::Time: {
       if (!(mask.start_s <= mask.end_s)) throw Error(maskName(mask) + ": start_s is after end_s");
@@ -99,10 +100,8 @@ std::vector<bool> maskSamples(
   return {};
 }
 
-void recordMasks(
-    const std::vector<Mask>& masks, const io::DiveLog& nav,
-    const std::vector<std::pair<std::string, const std::vector<double>*>>& chain_fields,
-    CleaningReport& report) {
+void recordMasks(const std::vector<Mask>& masks, const io::DiveLog& nav,
+                 const ChainFields& chain_fields, CleaningReport& report) {
   const std::size_t n = nav.size();
   report.flag.resize(n, 0);
   report.masked_samples.clear();

@@ -6,7 +6,6 @@
 #include "common/error.hpp"
 #include "common/format.hpp"
 #include "common/statistics.hpp"
-#include "io/log_channels.hpp"
 
 namespace auvmag::processing {
 namespace {
@@ -14,7 +13,7 @@ namespace {
 using cleaning::CleaningSettings;
 using cleaning::FlagAction;
 
-using ChainFields = std::vector<std::pair<std::string, const std::vector<double>*>>;
+using cleaning::ChainFields;
 
 /// Linear interpolation in time across each run of samples with `fill` set, when both ends of
 /// the run have finite values and the run is at most max_run_s long; the run stays NaN
@@ -42,13 +41,10 @@ void bridge(const std::vector<double>& time_s, std::vector<double>& x,
 
 const std::vector<double>& channelOf(const std::string& name, const io::DiveLog& log,
                                      const ChainFields& chain, std::vector<double>& own) {
-  for (const auto& [field, values] : chain) {
-    if (field == name) return *values;
-  }
-  own = io::channelValues(log, name);
-  if (own.size() != log.size())
+  const std::vector<double>& values = cleaning::chainOrLogChannel(name, log, chain, own);
+  if (values.size() != log.size())
     throw Error("despike: the log has no channel \"" + name + "\" (tmi_cal, tmi_raw, mag_x, …)");
-  return own;
+  return values;
 }
 
 /// The sample nearest to t_s within half a sample interval of it, or n.

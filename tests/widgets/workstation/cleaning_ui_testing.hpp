@@ -116,6 +116,19 @@ inline void openDive(MainWindow& window, const QSize& size = {1600, 1000},
   QApplication::processEvents();
 }
 
+/// Opens a saved project in `window` at 1600×1000 and waits up to wait_ms for `signal`
+/// (logLoaded: the log is read; productsRestored: Open has reloaded the current products).
+template <typename Signal>
+void reopenProject(MainWindow& window, const fs::path& project, Signal signal, int wait_ms) {
+  window.setInteractive(false);
+  window.resize(1600, 1000);
+  window.show();
+  QSignalSpy spy(&window, signal);
+  REQUIRE(window.openProject(QString::fromStdString(project.string())));
+  REQUIRE(spy.wait(wait_ms));
+  QApplication::processEvents();
+}
+
 inline void raiseDock(MainWindow& window, const char* name) {
   auto* dock = window.findChild<QDockWidget*>(QString::fromLatin1(name));
   REQUIRE(dock != nullptr);

@@ -373,13 +373,7 @@ TEST_CASE("Masks, spike decisions and the spike filter come back with the saved 
     CHECK_FALSE(window.document()->isModified());
   }
   MainWindow window;
-  window.setInteractive(false);
-  window.resize(1600, 1000);
-  window.show();
-  QSignalSpy loaded(&window, &MainWindow::logLoaded);
-  REQUIRE(window.openProject(QString::fromStdString(project.string())));
-  REQUIRE(loaded.wait(60000));
-  QApplication::processEvents();
+  reopenProject(window, project, &MainWindow::logLoaded, 60000);
   const auto& c = window.document()->cleaning();
   REQUIRE(c.masks.size() == 3);
   for (std::size_t k = 0; k < 3; ++k) {
@@ -478,13 +472,7 @@ TEST_CASE("The GeoPackage holds the masks processing used, after processing and 
     REQUIRE(window.saveProject(QString::fromStdString(project.string())));
   }
   MainWindow window;
-  window.setInteractive(false);
-  window.resize(1600, 1000);
-  window.show();
-  QSignalSpy restored(&window, &MainWindow::productsRestored);
-  REQUIRE(window.openProject(QString::fromStdString(project.string())));
-  REQUIRE(restored.wait(120000));
-  QApplication::processEvents();
+  reopenProject(window, project, &MainWindow::productsRestored, 120000);
   REQUIRE(window.document()->processed());
   // Reopened from processed.csv (flags only): the stretches drawn again on its positions.
   CHECK(window.document()->processed()->processed.report.cleaning.mask_runs.empty());

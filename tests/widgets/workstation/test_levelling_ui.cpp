@@ -117,13 +117,7 @@ TEST_CASE("Levelling chosen in the Processing dock levels the survey and offers 
     REQUIRE(window.saveProject(QString::fromStdString(project.string())));
   }
   MainWindow window;
-  window.setInteractive(false);
-  window.resize(1600, 1000);
-  window.show();
-  QSignalSpy loaded(&window, &MainWindow::logLoaded);
-  REQUIRE(window.openProject(QString::fromStdString(project.string())));
-  REQUIRE(loaded.wait(60000));
-  QApplication::processEvents();
+  reopenProject(window, project, &MainWindow::logLoaded, 60000);
   const auto& reopened = window.document()->settings().levelling;
   CHECK(reopened.enabled);
   CHECK(reopened.options.model == LevelModel::Drift);
