@@ -12,6 +12,8 @@
 #include "levelling/levelling.hpp"
 #include "levelling/micro.hpp"
 #include "processing/process.hpp"
+#include "targets/detect.hpp"
+#include "transforms/transforms.hpp"
 
 namespace auvmag::pipeline {
 
@@ -54,6 +56,23 @@ struct LevellingSettings {
 struct GridSettings {
   std::string field = "anomaly";
   gridding::GridOptions options{1.5};  ///< ~1.5 m cells, as Oehler et al. 2024 grid
+};
+
+/// project.json "transforms"; `auvmag transform --op`. Each op's grid of the product grid is
+/// written beside it as <grid stem>_<op>.tif (anomaly_rtp.tif, …); the RTP's main field is the
+/// IGRF's at the grid's centre and the survey's mid time.
+struct TransformSettings {
+  std::vector<transforms::Transform> ops;
+};
+
+/// project.json "target_detection"; `auvmag targets`. Absent = no detection, no targets.csv.
+struct TargetDetectionSettings {
+  bool enabled = false;
+  targets::DetectionOptions options;
+  /// The analyst's verdicts (workstation ▸ Targets), applied to the picks by position.
+  std::vector<targets::TargetReview> reviews;
+  /// How far (m) a review may lie from its target and still apply to it.
+  double review_tolerance_m = 1.5;
 };
 
 }  // namespace auvmag::pipeline

@@ -39,6 +39,8 @@ struct Project {
   pipeline::CrossoverSettings crossovers;
   pipeline::LevellingSettings levelling;
   pipeline::GridSettings grid;  ///< grid.options.max_distance_m 0 = 3 × cell
+  pipeline::TransformSettings transforms;
+  pipeline::TargetDetectionSettings target_detection;
 
   /// CSV of known targets (name, lat, lon) shown on the maps; empty = none.
   std::string targets;
@@ -49,6 +51,7 @@ struct Project {
     std::string dir;
     std::string params, processed, crossovers, crossovers_summary, grid, geopackage;
     std::string corrections;  ///< the levelling corrections, written when levelling is on
+    std::string targets;      ///< targets.csv, written when target_detection is on
   } outputs;
 };
 

@@ -1,0 +1,44 @@
+#pragma once
+// The point-dipole inversion of one target (Ceres): on the along-track samples near a pick,
+// the model of target.hpp's DipoleModel (3D position, NED moment, background level and
+// horizontal gradient: 9 unknowns) fitted by least squares to the calibrated anomaly. The
+// moment and the background enter linearly, so for a given position they are solved exactly
+// (variable projection) and the start positions only need to cover depth; Ceres then refines
+// all nine together and its covariance at the solution, scaled by the residual variance, gives
+// the σ.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+#include "targets/target.hpp"
+
+namespace auvmag::targets {
+
+/// The samples of one target: sensor positions (UTM east, north; depth down, m) and the
+/// total-field anomaly there (nT).
+struct DipoleSamples {
+  std::vector<double> east_m, north_m, depth_m, anomaly_nT;
+  std::size_t size() const { return anomaly_nT.size(); }
+};
+
+struct DipoleFit {
+  DipoleModel model;
+  /// Covariance of (east, north, depth, m_n, m_e, m_d, background, gradient east, north),
+  /// scaled by the residual variance (m², A²m⁴, nT²…).
+  Eigen::Matrix<double, 9, 9> covariance = Eigen::Matrix<double, 9, 9>::Zero();
+  double rms_nT = 0;     ///< of the residual
+  double explained = 0;  ///< 1 − Σ residual² / Σ (anomaly − mean)²
+  bool converged = false;
+  /// σ of the horizontal position (the larger semi-axis of the 1σ ellipse), the depth and
+  /// the moment's magnitude.
+  double sigma_h_m = 0, sigma_depth_m = 0, sigma_moment_Am2 = 0;
+};
+
+/// Fits the dipole below the start position (east, north of the pick; the source is searched
+/// between the sensors' depth and max_depth_below_m below them). field_unit_ned: the main
+/// field's direction t̂. Throws Error for fewer than 10 samples or non-finite values.
+DipoleFit fitDipole(const DipoleSamples& samples, const Eigen::Vector3d& field_unit_ned,
+                    double start_east_m, double start_north_m, double max_depth_below_m = 20);
+
+}  // namespace auvmag::targets
