@@ -48,6 +48,7 @@ add_subdirectory(crossovers)
 add_subdirectory(gridding)
 add_subdirectory(export)
 add_subdirectory(continuation)
+add_subdirectory(transforms)
 add_subdirectory(levelling)
 add_subdirectory(pipeline)
 add_subdirectory(project)
@@ -59,4 +60,4 @@ target_link_libraries(auvmag_core INTERFACE
   auvmag_common auvmag_io auvmag_geomag auvmag_geodesy auvmag_display auvmag_calibration
   auvmag_cleaning auvmag_simulation auvmag_processing auvmag_crossovers auvmag_levelling
   auvmag_gridding auvmag_export
-  auvmag_continuation auvmag_pipeline auvmag_project auvmag_report)
+  auvmag_continuation auvmag_transforms auvmag_pipeline auvmag_project auvmag_report)

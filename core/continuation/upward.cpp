@@ -5,8 +5,10 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstddef>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -284,40 +286,58 @@ void fillPadded(const PaddedAxis& ax, const PaddedAxis& ay, const std::vector<do
   }
 }
 
-// Multiplies the spectrum by gain(k_east, k_north), and by the 1/N the inverse FFT leaves out.
-// Columns run east and rows south, so a row's wavenumber is minus the northward one.
+// The gain of one bin. At an even axis's Nyquist bin, which stands for +k and −k alike, the
+// mean of the gain at both keeps the spectrum Hermitian (an odd gain gives 0 there).
+std::complex<double> binGain(const ComplexGain& gain, double k_east, double k_north,
+                             bool nyquist_east, bool nyquist_north) {
+  const auto east_mean = [&](double k_n) {
+    return nyquist_east ? 0.5 * (gain(k_east, k_n) + gain(-k_east, k_n)) : gain(k_east, k_n);
+  };
+  return nyquist_north ? 0.5 * (east_mean(k_north) + east_mean(-k_north)) : east_mean(k_north);
+}
+
+// `out` = `in` times gain(k_east, k_north) and the 1/N the inverse FFT leaves out. Columns run
+// east and rows south, so a row's wavenumber is minus the northward one.
 void filterSpectrum(const PaddedAxis& ax, const PaddedAxis& ay, double cell_m,
-                    const SpectralGain& gain, fftw_complex* spectrum) {
+                    const ComplexGain& gain, const fftw_complex* in, fftw_complex* out) {
   const std::size_t padded = static_cast<std::size_t>(ax.size) * ay.size;
   const int half = ax.size / 2 + 1;
   const double norm = 1.0 / static_cast<double>(padded);
   for (int i = 0; i < ay.size; ++i) {
     const double k_north = -ay.wavenumber(i, cell_m);
-    fftw_complex* row = spectrum + static_cast<std::size_t>(i) * half;
+    const bool nyquist_north = ay.size % 2 == 0 && i == ay.size / 2;
+    const std::size_t offset = static_cast<std::size_t>(i) * half;
     for (int j = 0; j < half; ++j) {
       const double k_east = static_cast<double>(j) / (ax.size * cell_m);
-      const double g = norm * gain(k_east, k_north);
-      row[j][0] *= g;
-      row[j][1] *= g;
+      const bool nyquist_east = ax.size % 2 == 0 && j == ax.size / 2;
+      const std::complex<double> g =
+          norm * binGain(gain, k_east, k_north, nyquist_east, nyquist_north);
+      const std::complex<double> v(in[offset + j][0], in[offset + j][1]);
+      const std::complex<double> r = g * v;
+      out[offset + j][0] = r.real();
+      out[offset + j][1] = r.imag();
     }
   }
 }
 
-// The data window of the filtered padded grid, with the trend added back when `add_trend`.
-gridding::Grid withTrend(const gridding::Grid& grid, const PaddedAxis& ax, const PaddedAxis& ay,
-                         const double* real, const std::vector<char>& valid, const Detrended& d,
-                         bool add_trend) {
+// The data window of the filtered padded grid; NaN where the input has no data.
+gridding::Grid dataWindow(const gridding::Grid& grid, const PaddedAxis& ax, const PaddedAxis& ay,
+                          const double* real, const std::vector<char>& valid) {
   const int cols = grid.cols, rows = grid.rows;
   gridding::Grid result = grid;
   for (int r = 0; r < rows; ++r) {
     const double* in = real + static_cast<std::size_t>(r + ay.left) * ax.size + ax.left;
     for (int c = 0; c < cols; ++c) {
       const std::size_t i = static_cast<std::size_t>(r) * cols + c;
-      const double trend = add_trend ? d.trend[0] + d.trend[1] * d.x[i] + d.trend[2] * d.y[i] : 0.0;
-      result.values[i] = valid[i] ? in[c] + trend : gridding::Grid::kNoData;
+      result.values[i] = valid[i] ? in[c] : gridding::Grid::kNoData;
     }
   }
   return result;
+}
+
+// The fitted trend (in cells about the centre, rows southward) in metres east and north.
+Trend physicalTrend(const Eigen::Vector3d& trend, double cell_m) {
+  return {trend[0], trend[1] / cell_m, -trend[2] / cell_m};
 }
 
 /// The finite samples of a profile.
@@ -434,8 +454,19 @@ std::vector<double> atDistances(const UniformProfile& p, double d0_m,
 
 }  // namespace
 
-gridding::Grid filterGrid(const gridding::Grid& grid, const SpectralGain& gain, double pad_m,
-                          Detrend detrend, bool add_trend, const Progress* progress) {
+void addTrend(gridding::Grid& grid, const Trend& trend) {
+  const double centre_col = 0.5 * (grid.cols - 1), centre_row = 0.5 * (grid.rows - 1);
+  for (int r = 0; r < grid.rows; ++r) {
+    const double north_m = (centre_row - r) * grid.cell_m;
+    for (int c = 0; c < grid.cols; ++c) {
+      const double east_m = (c - centre_col) * grid.cell_m;
+      grid.at(c, r) += trend.centre + trend.east_per_m * east_m + trend.north_per_m * north_m;
+    }
+  }
+}
+
+FilteredGrids filterGrids(const gridding::Grid& grid, const std::vector<ComplexGain>& gains,
+                          double pad_m, Detrend detrend, const Progress* progress) {
   const std::vector<char> valid = validCells(grid);
   if (progress) progress->update(0.0, "filtering: filling gaps");
   const Detrended d = detrendGrid(grid, valid, detrend);
@@ -449,15 +480,36 @@ gridding::Grid filterGrid(const gridding::Grid& grid, const SpectralGain& gain, 
   }
   Transform fft(ay.size, ax.size);
   fillPadded(ax, ay, d.v, grid.cols, fft.real.data);
-  if (progress) progress->update(0.3, "filtering: FFT");
+  if (progress) progress->update(0.2, "filtering: FFT");
   fft.forward->execute();
 
-  if (progress) progress->update(0.6, "filtering: wavenumber domain");
-  filterSpectrum(ax, ay, grid.cell_m, gain, fft.spectrum.data);
-  fft.inverse->execute();
-
-  gridding::Grid result = withTrend(grid, ax, ay, fft.real.data, valid, d, add_trend);
+  // The inverse FFT overwrites its input, so each gain starts from a copy of the spectrum.
+  const std::size_t bins = static_cast<std::size_t>(ay.size) * (ax.size / 2 + 1);
+  FftwBuffer<fftw_complex> spectrum(bins);
+  std::memcpy(spectrum.data, fft.spectrum.data, sizeof(fftw_complex) * bins);
+  FilteredGrids result;
+  result.trend = physicalTrend(d.trend, grid.cell_m);
+  for (std::size_t g = 0; g < gains.size(); ++g) {
+    if (progress) {
+      progress->update(0.2 + 0.8 * static_cast<double>(g) / static_cast<double>(gains.size()),
+                       "filtering: wavenumber domain");
+    }
+    filterSpectrum(ax, ay, grid.cell_m, gains[g], spectrum.data, fft.spectrum.data);
+    fft.inverse->execute();
+    result.grids.push_back(dataWindow(grid, ax, ay, fft.real.data, valid));
+  }
   if (progress) progress->update(1.0, "filtering: done");
+  return result;
+}
+
+gridding::Grid filterGrid(const gridding::Grid& grid, const SpectralGain& gain, double pad_m,
+                          Detrend detrend, bool add_trend, const Progress* progress) {
+  const ComplexGain complex_gain = [&gain](double k_east, double k_north) {
+    return std::complex<double>(gain(k_east, k_north), 0.0);
+  };
+  FilteredGrids filtered = filterGrids(grid, {complex_gain}, pad_m, detrend, progress);
+  gridding::Grid result = std::move(filtered.grids.front());
+  if (add_trend) addTrend(result, filtered.trend);
   return result;
 }
 

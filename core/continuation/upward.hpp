@@ -7,6 +7,7 @@
 // Downward continuation (h < 0) multiplies by exp(+|k| h), amplifying noise without bound, so it
 // is refused with an Error rather than offered with an arbitrary low-pass.
 
+#include <complex>
 #include <functional>
 #include <vector>
 
@@ -46,6 +47,32 @@ using SpectralGain = std::function<double(double k_east, double k_north)>;
 /// No-data cells stay NaN. Throws Error as continueUpward does for a grid it cannot take.
 gridding::Grid filterGrid(const gridding::Grid& grid, const SpectralGain& gain, double pad_m,
                           Detrend detrend, bool add_trend, const Progress* progress = nullptr);
+
+/// A complex gain per wavenumber, for the odd operators (a derivative along x is i·2π·k_east).
+/// It should be Hermitian, gain(−k) = conj(gain(k)), so the filtered grid is real; at the
+/// Nyquist wavenumbers of an even-sized padded axis, where +k and −k share one bin, the gain
+/// used is the mean of the two, which zeroes the odd part there.
+using ComplexGain = std::function<std::complex<double>(double k_east, double k_north)>;
+
+/// The plane a + b·east + c·north fitted (or the mean, b = c = 0) before the FFT.
+struct Trend {
+  double centre = 0;       ///< value at the grid's centre
+  double east_per_m = 0;   ///< ∂/∂east (value per metre)
+  double north_per_m = 0;  ///< ∂/∂north (value per metre)
+};
+
+/// filterGrid's residuals under several gains at once: the gaps filled, the trend removed and
+/// the data padded and transformed forward once, then one inverse FFT per gain (the
+/// transforms' THG and analytic signal need ∂x, ∂y and ∂z of one grid).
+struct FilteredGrids {
+  std::vector<gridding::Grid> grids;  ///< one per gain, the trend not added; NaN where the input is
+  Trend trend;
+};
+FilteredGrids filterGrids(const gridding::Grid& grid, const std::vector<ComplexGain>& gains,
+                          double pad_m, Detrend detrend, const Progress* progress = nullptr);
+
+/// Adds the trend back to every cell (NaN cells stay NaN).
+void addTrend(gridding::Grid& grid, const Trend& trend);
 
 /// A profile continued `height_m` up under the 2D assumption (the field does not vary across
 /// the track, so exp(−|k| h) applies to the along-track wavenumber alone). `distance_m` is the

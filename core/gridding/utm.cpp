@@ -70,6 +70,15 @@ void fromUtm(const UtmZone& zone, double east_m, double north_m, double& lat_deg
                                                    east_m - kFalseEasting_m, y, lat_deg, lon_deg);
 }
 
+double gridConvergence_deg(const UtmZone& zone, double east_m, double north_m) {
+  const double y = zone.northern ? north_m : north_m - kFalseNorthingSouth_m;
+  double lat_deg = 0, lon_deg = 0, gamma_deg = 0, scale = 0;
+  GeographicLib::TransverseMercator::UTM().Reverse(centralMeridian_deg(zone.zone),
+                                                   east_m - kFalseEasting_m, y, lat_deg, lon_deg,
+                                                   gamma_deg, scale);
+  return gamma_deg;
+}
+
 void toUtm(const UtmZone& zone, const std::vector<double>& lat_deg,
            const std::vector<double>& lon_deg, std::vector<double>& east_m,
            std::vector<double>& north_m) {

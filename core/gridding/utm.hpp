@@ -27,6 +27,9 @@ UtmZone surveyZone(const std::vector<double>& lat_deg, const std::vector<double>
 void toUtm(const UtmZone& zone, double lat_deg, double lon_deg, double& east_m, double& north_m);
 /// Latitude and longitude (deg, WGS84) of a point of the zone.
 void fromUtm(const UtmZone& zone, double east_m, double north_m, double& lat_deg, double& lon_deg);
+/// The meridian convergence at a point of the zone: the bearing of grid north clockwise from
+/// true north (degrees), so a bearing from true north minus it is a bearing from grid north.
+double gridConvergence_deg(const UtmZone& zone, double east_m, double north_m);
 
 /// All samples in the zone; NaN positions give NaN coordinates.
 void toUtm(const UtmZone& zone, const std::vector<double>& lat_deg,

@@ -12,6 +12,7 @@ add_subdirectory(levelling)
 add_subdirectory(gridding)
 add_subdirectory(export)
 add_subdirectory(continuation)
+add_subdirectory(transforms)
 
 # core/ must stay GUI-free: no Qt Widgets, no VTK (after QGIS's forbidden-include test).
 add_test(NAME core/no_gui_in_core
