@@ -9,6 +9,7 @@ add_executable(auvmag
   verb_calibrate.cpp
   verb_process.cpp
   verb_continue.cpp
+  verb_transform.cpp
   verb_crossovers.cpp
   verb_level.cpp
   verb_fom.cpp

@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
       auvmag::cli::addGridVerb);
   add("continue", "Upward continuation of a GeoTIFF grid by a height (FFT)",
       auvmag::cli::addContinueVerb);
+  add("transform", "Grid transforms: reduction to the pole, derivatives, analytic signal, tilt",
+      auvmag::cli::addTransformVerb);
   add("run", "The whole chain from a project file: calibrate, process, crossovers, grid",
       auvmag::cli::addRunVerb);
   add("report", "The client QA report (PDF) of a project: runs its chain, then draws the pages",

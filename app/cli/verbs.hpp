@@ -22,6 +22,7 @@ Runner addSimulateVerb(CLI::App& app, const GlobalOptions& global);
 Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global);
 Runner addProcessVerb(CLI::App& app, const GlobalOptions& global);
 Runner addContinueVerb(CLI::App& app, const GlobalOptions& global);
+Runner addTransformVerb(CLI::App& app, const GlobalOptions& global);
 Runner addCrossoversVerb(CLI::App& app, const GlobalOptions& global);
 Runner addLevelVerb(CLI::App& app, const GlobalOptions& global);
 /// `fom` with its sub-verb `detect`.

@@ -33,7 +33,7 @@ endfunction()
 auvmag_cli_test(version EXIT 0 ARGS --version STDOUT "^auvmag ${PROJECT_VERSION}\n$")
 # Only working verbs are listed.
 auvmag_cli_test(help EXIT 0 ARGS --help
-  STDOUT "info.*igrf.*simulate.*fom.*calibrate.*process.*crossovers.*grid.*continue.*run.*report")
+  STDOUT "info.*igrf.*simulate.*fom.*calibrate.*process.*crossovers.*grid.*continue.*transform.*run.*report")
 auvmag_cli_test(no_verb EXIT 2 ARGS "" STDERR "subcommand")
 auvmag_cli_test(unknown_verb EXIT 2 ARGS frobnicate)
 auvmag_cli_test(igrf_help EXIT 0 ARGS igrf --help STDOUT "LAT.*LON.*HEIGHT_M.*TIME")
@@ -341,3 +341,18 @@ add_test(NAME cli/signals
   COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
           -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-signals -P ${CMAKE_CURRENT_SOURCE_DIR}/signals.cmake)
 set_tests_properties(cli/signals PROPERTIES TIMEOUT 300)
+
+# auvmag transform: each op's GeoTIFF against the core, the direction from --date, bad requests.
+auvmag_add_test(cli/transform SOURCES test_transform_cli.cpp LIBS auvmag::core)
+target_compile_definitions(test_cli_transform PRIVATE AUVMAG_CLI="$<TARGET_FILE:auvmag>")
+add_dependencies(test_cli_transform auvmag)
+auvmag_cli_test(transform_help EXIT 0 ARGS transform --help
+  STDOUT "MAP.*--op.*--inclination-deg.*--declination-deg.*--date.*--pad-m.*--out")
+auvmag_cli_test(transform_missing_map EXIT 1
+  ARGS transform ${CMAKE_BINARY_DIR}/test-output/no_such_map.tif --op dz
+       --out ${CMAKE_BINARY_DIR}/test-output/unused_dz.tif
+  STDERR "no_such_map\\.tif")
+auvmag_cli_test(transform_bad_op EXIT 2
+  ARGS transform ${CMAKE_BINARY_DIR}/test-output/no_such_map.tif --op rpt
+       --out ${CMAKE_BINARY_DIR}/test-output/unused_dz.tif
+  STDERR "unknown transform \"rpt\"")
