@@ -14,6 +14,7 @@
 #include "common/json_text.hpp"
 #include "common/text_position.hpp"
 #include "gridding/interpolate.hpp"
+#include "pipeline/transforms.hpp"
 #include "project/cleaning_json.hpp"
 
 namespace auvmag::project {
@@ -315,6 +316,24 @@ void readLevelling(const Reader& r, const json& j, Project& p) {
       r.number(micro, "levelling.micro", "cutoff_along_m", m.cutoff_along_m, 0.01, 1e6);
 }
 
+// Absent or an empty list: no transforms.
+void readTransforms(const Reader& r, const json& j, Project& p) {
+  const json& t = section(j, "transforms");
+  r.onlyKeys(t, "transforms", {"ops"});
+  for (const std::string& name : r.strings(t, "transforms", "ops")) {
+    transforms::Transform op{};
+    try {
+      op = transforms::parseTransform(name);
+    } catch (const Error& e) {
+      r.bad("transforms.ops", e.what());
+    }
+    std::vector<transforms::Transform>& ops = p.transforms.ops;
+    if (std::find(ops.begin(), ops.end(), op) != ops.end())
+      r.bad("transforms.ops", "\"" + name + "\" is listed twice");
+    ops.push_back(op);
+  }
+}
+
 }  // namespace
 
 Project::Outputs standardOutputs(const std::string& dir) {
@@ -345,7 +364,7 @@ Project parseProject(const std::string& text, const std::string& path) {
   r.onlyKeys(j, "",
              {"survey", "logs", "format", "max_gap_s", "max_field_nT", "max_skipped_pct", "strict",
               "targets", "calibration", "processing", "cleaning", "crossovers", "levelling", "grid",
-              "outputs"});
+              "transforms", "outputs"});
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
 
   Project p;
@@ -369,6 +388,7 @@ Project parseProject(const std::string& text, const std::string& path) {
     p.processing.options.cleaning = readCleaning(j["cleaning"], text, path, "cleaning");
   readLevelling(r, j, p);
   readGrid(r, j, p);
+  readTransforms(r, j, p);
   readOutputs(r, j, base, p);
   return p;
 }
@@ -464,6 +484,8 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
                {"cell_m", p.grid.options.cell_m},
                {"method", gridding::methodName(p.grid.options.method)},
                {"max_distance_m", p.grid.options.max_distance_m}};
+  for (transforms::Transform op : p.transforms.ops)
+    j["transforms"]["ops"].push_back(transforms::transformName(op));
 
   const fs::path out_dir =
       fs::absolute(p.outputs.dir.empty() ? base / "out" : fs::path(p.outputs.dir));
@@ -502,14 +524,26 @@ std::vector<NamedPath> projectInputs(const Project& p) {
 
 std::vector<NamedPath> projectOutputs(const Project& p) {
   const Project::Outputs& o = p.outputs;
-  return {{o.params, "outputs.params"},
-          {o.processed, "outputs.processed"},
-          {o.crossovers, "outputs.crossovers"},
-          {o.crossovers_summary, "outputs.crossovers_summary"},
-          {o.grid, "outputs.grid"},
-          {o.geopackage, "outputs.geopackage"},
-          {o.corrections, "outputs.corrections"},
-          {(std::filesystem::path(o.dir) / "run.json").string(), "run.json in outputs.dir"}};
+  std::vector<NamedPath> out{
+      {o.params, "outputs.params"},
+      {o.processed, "outputs.processed"},
+      {o.crossovers, "outputs.crossovers"},
+      {o.crossovers_summary, "outputs.crossovers_summary"},
+      {o.grid, "outputs.grid"},
+      {o.geopackage, "outputs.geopackage"},
+      {o.corrections, "outputs.corrections"},
+      {(std::filesystem::path(o.dir) / "run.json").string(), "run.json in outputs.dir"}};
+  for (const std::string& path : transformProducts(p))
+    out.push_back({path, "transforms.ops (beside outputs.grid)"});
+  return out;
+}
+
+std::vector<std::string> transformProducts(const Project& p) {
+  std::vector<std::string> out;
+  if (p.outputs.grid.empty()) return out;
+  for (transforms::Transform op : p.transforms.ops)
+    out.push_back(pipeline::transformPath(p.outputs.grid, op));
+  return out;
 }
 
 }  // namespace auvmag::project

@@ -64,6 +64,9 @@ Project::Outputs standardOutputs(const std::string& dir);
 /// the products it names, each with its project.json key, for requireDistinctPaths.
 std::vector<NamedPath> projectInputs(const Project& project);
 std::vector<NamedPath> projectOutputs(const Project& project);
+/// The GeoTIFFs of the project's transforms (pipeline::transformPath beside outputs.grid, in
+/// transforms.ops order); none without an outputs.grid.
+std::vector<std::string> transformProducts(const Project& project);
 
 /// Reads and checks project.json. Throws InputError naming the file and the key.
 Project readProject(const std::string& path);

@@ -37,6 +37,16 @@ void writeGridProducts(const Project& p, RunReport& report, const Progress* prog
                                gpkg);
     report.written.push_back(p.outputs.geopackage);
   }
+  if (p.outputs.grid.empty()) return;
+  const Progress transform_progress = stageProgress(progress, 0.97, 1.0);
+  report.transforms = pipeline::transformGrids(report.processing.processed.survey, report.grid,
+                                               p.transforms, &transform_progress);
+  for (const pipeline::TransformedGrid& t : report.transforms) {
+    const std::string path = pipeline::transformPath(p.outputs.grid, t.op);
+    exporting::writeGeoTiff(path, t.grid,
+                            {transforms::transformName(t.op), transforms::transformUnits(t.op)});
+    report.written.push_back(path);
+  }
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "pipeline/crossovers.hpp"
 #include "pipeline/level.hpp"
 #include "pipeline/process.hpp"
+#include "pipeline/transforms.hpp"
 #include "project/manifest.hpp"
 #include "project/project.hpp"
 
@@ -36,7 +37,9 @@ struct RunReport {
   std::vector<std::string> levelling_warnings;
   /// The crossings of the grid's field: crossovers.csv and the GeoPackage layer.
   crossovers::CrossoverResult grid_field_crossings;
-  gridding::Grid grid;                ///< of Project::grid.field
+  gridding::Grid grid;  ///< of Project::grid.field
+  /// Project::transforms.ops of `grid`, in that order (written beside outputs.grid).
+  std::vector<pipeline::TransformedGrid> transforms;
   std::vector<std::string> written;   ///< every product, in the order written
   std::vector<std::string> warnings;  ///< the log's and processing's
   RunManifest manifest;               ///< run.json as written, status "complete"

@@ -58,6 +58,8 @@ json ownParts(const Project& p, Step step, const FileDigests& known) {
     case Step::Grid:
       own = all["grid"];
       if (all.contains("levelling")) own["micro_levelling"] = all["levelling"]["micro"];
+      // Written only with ops, so a project without transforms keeps its stamps.
+      if (all.contains("transforms")) own["transforms"] = all["transforms"];
       break;
   }
   return own;
@@ -142,6 +144,7 @@ std::vector<std::string> stepProducts(const Project& p, Step step) {
       break;
     case Step::Grid:
       all = {p.outputs.grid, p.outputs.geopackage};
+      for (const std::string& f : transformProducts(p)) all.push_back(f);
       break;
   }
   std::vector<std::string> out;

@@ -343,7 +343,8 @@ add_test(NAME cli/signals
 set_tests_properties(cli/signals PROPERTIES TIMEOUT 300)
 
 # auvmag transform: each op's GeoTIFF against the core, the direction from --date, bad requests.
-auvmag_add_test(cli/transform SOURCES test_transform_cli.cpp LIBS auvmag::core)
+auvmag_add_test(cli/transform SOURCES test_transform_cli.cpp
+  LIBS auvmag::core nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli_transform PRIVATE AUVMAG_CLI="$<TARGET_FILE:auvmag>")
 add_dependencies(test_cli_transform auvmag)
 auvmag_cli_test(transform_help EXIT 0 ARGS transform --help

@@ -11,11 +11,13 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "common/time.hpp"
 #include "common/units.hpp"
 #include "export/geotiff.hpp"
+#include "processing/processed_csv.hpp"
 #include "simulation/field.hpp"
 #include "test_output.hpp"
 #include "transforms/transforms.hpp"
@@ -30,8 +32,8 @@ struct Run {
   std::string output;  ///< stdout and stderr
 };
 
-Run run(const std::string& args) {
-  const std::string cmd = std::string(AUVMAG_CLI) + " -q transform " + args + " 2>&1";
+Run cli(const std::string& args) {
+  const std::string cmd = std::string(AUVMAG_CLI) + " -q " + args + " 2>&1";
   std::FILE* pipe = popen(cmd.c_str(), "r");
   REQUIRE(pipe != nullptr);
   Run r{0, ""};
@@ -41,6 +43,8 @@ Run run(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+Run run(const std::string& args) { return cli("transform " + args); }
 
 // 160 x 120 cells of 0.5 m in UTM 31N at 43°N, 6°E, a 30 A·m² moment along I = 58°, D = 1°, 4 m
 // below, with a gap of no-data cells.
@@ -166,4 +170,49 @@ TEST_CASE("transform refuses bad requests with their exit codes", "[cli]") {
   CHECK(r.exit_code == 2);
   // Nothing was written by the failures.
   CHECK(!std::ifstream(dir + "/x.tif").good());
+}
+
+TEST_CASE("run writes the project's transforms beside the grid", "[cli]") {
+  const std::string dir = auvmag::testing::freshOutputDir("cli/transform_run").string();
+  REQUIRE(cli("simulate --preset nemosens --seed 5 --out " + dir + "/dive").exit_code == 0);
+  std::ifstream truth_file(dir + "/dive/truth.json");
+  const auto truth = nlohmann::json::parse(truth_file);
+  const std::string fom = truth["foms"][0]["start"].get<std::string>() + "/" +
+                          truth["foms"][0]["end"].get<std::string>();
+  std::ofstream(dir + "/project.json")
+      << R"({"logs": ["dive/log.csv"], "calibration": {"foms": [")" << fom
+      << R"("]}, "transforms": {"ops": ["dz", "rtp"]}, "outputs": {"dir": "out", "geopackage": ""}})";
+  const Run r = cli("run " + dir + "/project.json");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  REQUIRE(r.output.find("wrote " + dir + "/out/anomaly_dz.tif") != std::string::npos);
+  REQUIRE(r.output.find("wrote " + dir + "/out/anomaly_rtp.tif") != std::string::npos);
+
+  // The run transforms its grid in memory; the file holds it as Float32.
+  const Grid grid = auvmag::exporting::readGeoTiff(dir + "/out/anomaly.tif");
+  const auto survey = auvmag::processing::readProcessedCsv(dir + "/out/processed.csv");
+  TransformOptions options;
+  options.field = mainFieldDirection(grid, 0.5 * (survey.time_s.front() + survey.time_s.back()));
+  for (const Transform op : {Transform::Dz, Transform::Rtp}) {
+    const Grid core = transformGrid(grid, op, options);
+    const Grid file =
+        auvmag::exporting::readGeoTiff(dir + "/out/anomaly_" + transformName(op) + ".tif");
+    REQUIRE(file.values.size() == core.values.size());
+    const double tolerance = 1e-4 * maxAbs(core);
+    double worst = 0;
+    for (std::size_t i = 0; i < core.values.size(); ++i) {
+      REQUIRE(std::isnan(file.values[i]) == std::isnan(core.values[i]));
+      if (!std::isnan(core.values[i]))
+        worst = std::max(worst, std::abs(file.values[i] - core.values[i]));
+    }
+    INFO(transformName(op) << ": worst " << worst << ", peak " << maxAbs(core));
+    CHECK(worst <= tolerance);
+  }
+  std::ifstream manifest_file(dir + "/out/run.json");
+  const auto manifest = nlohmann::json::parse(manifest_file);
+  int listed = 0;
+  for (const auto& product : manifest["products"]) {
+    listed += product["file"] == "anomaly_dz.tif" || product["file"] == "anomaly_rtp.tif";
+  }
+  CHECK(listed == 2);
 }
