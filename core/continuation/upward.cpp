@@ -312,10 +312,10 @@ void filterSpectrum(const PaddedAxis& ax, const PaddedAxis& ay, double cell_m,
       const bool nyquist_east = ax.size % 2 == 0 && j == ax.size / 2;
       const std::complex<double> g =
           norm * binGain(gain, k_east, k_north, nyquist_east, nyquist_north);
-      const std::complex<double> v(in[offset + j][0], in[offset + j][1]);
-      const std::complex<double> r = g * v;
-      out[offset + j][0] = r.real();
-      out[offset + j][1] = r.imag();
+      // Written out: std::complex's operator* checks for infinities (__muldc3), 4x slower.
+      const double re = in[offset + j][0], im = in[offset + j][1];
+      out[offset + j][0] = g.real() * re - g.imag() * im;
+      out[offset + j][1] = g.real() * im + g.imag() * re;
     }
   }
 }
@@ -483,10 +483,16 @@ FilteredGrids filterGrids(const gridding::Grid& grid, const std::vector<ComplexG
   if (progress) progress->update(0.2, "filtering: FFT");
   fft.forward->execute();
 
-  // The inverse FFT overwrites its input, so each gain starts from a copy of the spectrum.
+  // The inverse FFT overwrites its input, so with several gains each starts from a copy of
+  // the spectrum; one gain filters it in place.
   const std::size_t bins = static_cast<std::size_t>(ay.size) * (ax.size / 2 + 1);
-  FftwBuffer<fftw_complex> spectrum(bins);
-  std::memcpy(spectrum.data, fft.spectrum.data, sizeof(fftw_complex) * bins);
+  std::unique_ptr<FftwBuffer<fftw_complex>> copy;
+  const fftw_complex* spectrum = fft.spectrum.data;
+  if (gains.size() > 1) {
+    copy = std::make_unique<FftwBuffer<fftw_complex>>(bins);
+    std::memcpy(copy->data, fft.spectrum.data, sizeof(fftw_complex) * bins);
+    spectrum = copy->data;
+  }
   FilteredGrids result;
   result.trend = physicalTrend(d.trend, grid.cell_m);
   for (std::size_t g = 0; g < gains.size(); ++g) {
@@ -494,7 +500,7 @@ FilteredGrids filterGrids(const gridding::Grid& grid, const std::vector<ComplexG
       progress->update(0.2 + 0.8 * static_cast<double>(g) / static_cast<double>(gains.size()),
                        "filtering: wavenumber domain");
     }
-    filterSpectrum(ax, ay, grid.cell_m, gains[g], spectrum.data, fft.spectrum.data);
+    filterSpectrum(ax, ay, grid.cell_m, gains[g], spectrum, fft.spectrum.data);
     fft.inverse->execute();
     result.grids.push_back(dataWindow(grid, ax, ay, fft.real.data, valid));
   }

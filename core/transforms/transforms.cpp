@@ -42,12 +42,17 @@ const Named& named(Transform transform) {
 // Wavenumbers are in cycles per metre; the derivatives' factor 2π makes them per metre.
 const ComplexGain kDx = [](double k_east, double) { return Complex(0.0, 2.0 * kPi * k_east); };
 const ComplexGain kDy = [](double, double k_north) { return Complex(0.0, 2.0 * kPi * k_north); };
+// std::hypot's care for overflow is slow and needless for wavenumbers and gradients.
+double radial(double k_east, double k_north) {
+  return std::sqrt(k_east * k_east + k_north * k_north);
+}
+
 // z down: a field from sources below grows downwards as exp(+2π|k|·Δz).
 const ComplexGain kDz = [](double k_east, double k_north) {
-  return Complex(2.0 * kPi * std::hypot(k_east, k_north), 0.0);
+  return Complex(2.0 * kPi * radial(k_east, k_north), 0.0);
 };
 const ComplexGain kDz2 = [](double k_east, double k_north) {
-  const double k = 2.0 * kPi * std::hypot(k_east, k_north);
+  const double k = 2.0 * kPi * radial(k_east, k_north);
   return Complex(k * k, 0.0);
 };
 
@@ -78,10 +83,13 @@ ComplexGain reductionToPole(const FieldDirection& field, double min_inclination_
   const Direction u = unitVector(field);
   // Magnetisation along the main field: Θ_m = Θ_f, and the anomaly's spectrum holds Θ_f².
   return [u](double k_east, double k_north) {
-    const double k = std::hypot(k_east, k_north);
+    const double k = radial(k_east, k_north);
     if (k == 0) return Complex(1.0, 0.0);
-    const Complex theta(u.down, (u.east * k_east + u.north * k_north) / k);
-    return 1.0 / (theta * theta);
+    // 1/Θ² written out (std::complex's division checks for infinities, and is slow):
+    // Θ² = a² − b² + 2iab, and 1/z = conj(z)/|z|².
+    const double a = u.down, b = (u.east * k_east + u.north * k_north) / k;
+    const double re = a * a - b * b, im = 2 * a * b, norm = re * re + im * im;
+    return Complex(re / norm, -im / norm);
   };
 }
 
@@ -161,7 +169,7 @@ gridding::Grid transformGrid(const gridding::Grid& grid, Transform transform,
   if (transform == Transform::Dx) return parts[0];
   addConstant(parts[1], f.trend.north_per_m);
   if (transform == Transform::Thg) {
-    return combine(parts, [](double dx, double dy, double) { return std::hypot(dx, dy); });
+    return combine(parts, [](double dx, double dy, double) { return radial(dx, dy); });
   }
   if (transform == Transform::As) {
     return combine(parts, [](double dx, double dy, double dz) {
@@ -169,7 +177,7 @@ gridding::Grid transformGrid(const gridding::Grid& grid, Transform transform,
     });
   }
   return combine(parts, [](double dx, double dy, double dz) {
-    return radToDeg(std::atan2(dz, std::hypot(dx, dy)));
+    return radToDeg(std::atan2(dz, radial(dx, dy)));
   });
 }
 
