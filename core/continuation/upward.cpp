@@ -286,14 +286,35 @@ void fillPadded(const PaddedAxis& ax, const PaddedAxis& ay, const std::vector<do
   }
 }
 
-// The gain of one bin. At an even axis's Nyquist bin, which stands for +k and −k alike, the
-// mean of the gain at both keeps the spectrum Hermitian (an odd gain gives 0 there).
-std::complex<double> binGain(const ComplexGain& gain, double k_east, double k_north,
-                             bool nyquist_east, bool nyquist_north) {
-  const auto east_mean = [&](double k_n) {
-    return nyquist_east ? 0.5 * (gain(k_east, k_n) + gain(-k_east, k_n)) : gain(k_east, k_n);
+// The odd part of a gain along one axis (the part that changes sign with that axis's
+// wavenumber, as i·k does) jumps where +k and −k meet at the Nyquist wavenumber of the periodic
+// spectrum, and the jump rings, alternating cell by cell and decaying only as 1/distance, along
+// the rows or columns through every anomaly too sharp for the cells. So the odd part is tapered
+// (cosine) to 0 over the top kOddTaper of each axis's band; at the Nyquist bin itself, which
+// stands for +k and −k alike, that leaves the even part and the spectrum Hermitian. Even gains
+// (continuation, micro-levelling) are untouched.
+constexpr double kOddTaper = 0.15;
+
+// The odd part's weight at wavenumber k of an axis whose Nyquist wavenumber is `nyquist`.
+double oddWeight(double k, double nyquist) {
+  const double from = 1.0 - kOddTaper;
+  const double r = std::abs(k) / nyquist;
+  if (r <= from) return 1.0;
+  return 0.5 * (1.0 + std::cos(kPi * std::min(1.0, (r - from) / kOddTaper)));
+}
+
+// The gain of one bin with the odd parts along east and north weighted by w_east, w_north.
+std::complex<double> binGain(const ComplexGain& gain, double k_east, double k_north, double w_east,
+                             double w_north) {
+  const auto east_weighted = [&](double k_n) {
+    const std::complex<double> g = gain(k_east, k_n);
+    if (w_east == 1.0) return g;
+    const std::complex<double> mirrored = gain(-k_east, k_n);
+    return 0.5 * (g + mirrored) + (0.5 * w_east) * (g - mirrored);
   };
-  return nyquist_north ? 0.5 * (east_mean(k_north) + east_mean(-k_north)) : east_mean(k_north);
+  if (w_north == 1.0) return east_weighted(k_north);
+  const std::complex<double> a = east_weighted(k_north), b = east_weighted(-k_north);
+  return 0.5 * (a + b) + (0.5 * w_north) * (a - b);
 }
 
 // `out` = `in` times gain(k_east, k_north) and the 1/N the inverse FFT leaves out. Columns run
@@ -303,15 +324,15 @@ void filterSpectrum(const PaddedAxis& ax, const PaddedAxis& ay, double cell_m,
   const std::size_t padded = static_cast<std::size_t>(ax.size) * ay.size;
   const int half = ax.size / 2 + 1;
   const double norm = 1.0 / static_cast<double>(padded);
+  const double nyquist = 0.5 / cell_m;
   for (int i = 0; i < ay.size; ++i) {
     const double k_north = -ay.wavenumber(i, cell_m);
-    const bool nyquist_north = ay.size % 2 == 0 && i == ay.size / 2;
+    const double w_north = oddWeight(k_north, nyquist);
     const std::size_t offset = static_cast<std::size_t>(i) * half;
     for (int j = 0; j < half; ++j) {
       const double k_east = static_cast<double>(j) / (ax.size * cell_m);
-      const bool nyquist_east = ax.size % 2 == 0 && j == ax.size / 2;
       const std::complex<double> g =
-          norm * binGain(gain, k_east, k_north, nyquist_east, nyquist_north);
+          norm * binGain(gain, k_east, k_north, oddWeight(k_east, nyquist), w_north);
       // Written out: std::complex's operator* checks for infinities (__muldc3), 4x slower.
       const double re = in[offset + j][0], im = in[offset + j][1];
       out[offset + j][0] = g.real() * re - g.imag() * im;

@@ -49,9 +49,10 @@ gridding::Grid filterGrid(const gridding::Grid& grid, const SpectralGain& gain, 
                           Detrend detrend, bool add_trend, const Progress* progress = nullptr);
 
 /// A complex gain per wavenumber, for the odd operators (a derivative along x is i·2π·k_east).
-/// It should be Hermitian, gain(−k) = conj(gain(k)), so the filtered grid is real; at the
-/// Nyquist wavenumbers of an even-sized padded axis, where +k and −k share one bin, the gain
-/// used is the mean of the two, which zeroes the odd part there.
+/// It should be Hermitian, gain(−k) = conj(gain(k)), so the filtered grid is real. Its odd
+/// part along each axis is tapered to 0 over the top 15 % of that axis's band (cosine), so it
+/// does not jump where +k and −k meet at the Nyquist wavenumber (which would ring along the
+/// rows and columns through sharp anomalies) and the Nyquist bin is Hermitian.
 using ComplexGain = std::function<std::complex<double>(double k_east, double k_north)>;
 
 /// The plane a + b·east + c·north fitted (or the mean, b = c = 0) before the FFT.

@@ -9,8 +9,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "common/error.hpp"
+#include "common/progress.hpp"
 #include "common/time.hpp"
 #include "common/units.hpp"
 #include "geomag/igrf.hpp"
@@ -151,6 +154,27 @@ TEST_CASE("derivatives of a dipole's anomaly match the closed form", "[transform
   }
 }
 
+TEST_CASE("a source too sharp for the cells does not ring along its row", "[transforms]") {
+  // 1.2 m below 1 m cells: the anomaly is not band-limited, and a derivative that jumped at
+  // the Nyquist wavenumber would ring, alternating cell by cell, along the source's row and
+  // column to the grid's edges. Far from the source the closed form is ~0.
+  Dipole d = dipole(60, 10);
+  d.at_m.z() = 1.2;
+  const Grid dx = transformGrid(sampled(field(d)), Transform::Dx);
+  const Grid truth = sampled(derivative(field(d), 0));
+  const int source_row = 127, source_col = 128;
+  double peak = 0, far_error = 0;
+  for (int r = kMargin; r < kSize - kMargin; ++r) {
+    for (int c = kMargin; c < kSize - kMargin; ++c) {
+      peak = std::max(peak, std::abs(truth.at(c, r)));
+      if (std::hypot(c - source_col, r - source_row) < 40) continue;
+      far_error = std::max(far_error, std::abs(dx.at(c, r) - truth.at(c, r)));
+    }
+  }
+  INFO("far error " << far_error << " of a " << peak << " nT/m peak");
+  REQUIRE(far_error < 1e-3 * peak);  // 3e-4 found; 1.1e-2 without the taper
+}
+
 TEST_CASE("tilt angle matches the closed form within 1 degree near the source", "[transforms]") {
   const Dipole d = dipole(60, 10);
   const Sampler dx = derivative(field(d), 0), dy = derivative(field(d), 1);
@@ -248,6 +272,20 @@ TEST_CASE("no-data cells stay no-data and the rest is still right", "[transforms
     }
   }
   requireWithinTolerance(dz, sampled(derivative(field(d), 2)));
+}
+
+TEST_CASE("a transform reports its progress and stops when cancelled", "[transforms]") {
+  const Grid input = sampled(field(dipole(60, 10)));
+  std::vector<double> fractions;
+  const auvmag::Progress progress(
+      [&](double fraction, const std::string&) { fractions.push_back(fraction); });
+  transformGrid(input, Transform::As, {}, &progress);
+  REQUIRE(fractions.size() >= 4);
+  REQUIRE(std::is_sorted(fractions.begin(), fractions.end()));
+  REQUIRE(fractions.back() == 1.0);
+  auvmag::Progress cancelled;
+  cancelled.cancel();
+  REQUIRE_THROWS_AS(transformGrid(input, Transform::As, {}, &cancelled), auvmag::Cancelled);
 }
 
 TEST_CASE("mainFieldDirection is the IGRF's at the grid centre, from grid north", "[transforms]") {
