@@ -40,6 +40,8 @@ QString stepWord(Step step) {
       return tr("crossovers");
     case Step::Grid:
       return tr("grid");
+    case Step::Targets:
+      return tr("targets");
   }
   return {};
 }
@@ -54,6 +56,8 @@ QString rerunWords(Step step) {
       return tr("process again");
     case Step::Grid:
       return tr("grid again");
+    case Step::Targets:
+      return tr("detect again");
   }
   return {};
 }
@@ -169,8 +173,9 @@ QString stalenessNotice(const project::Project& project,
   if (!any_recorded) return {};
   QStringList reloaded, stale;
   for (const auto& s : status) {
-    // The workstation computes crossovers with processing: they follow it.
-    if (s.step == Step::Crossovers) continue;
+    // The workstation computes crossovers with processing: they follow it. The targets step
+    // is the target review's to tell.
+    if (s.step == Step::Crossovers || s.step == Step::Targets) continue;
     const QString upstream =
         stepWord(s.step == Step::Processing ? Step::Calibration : Step::Processing);
     if (s.current())

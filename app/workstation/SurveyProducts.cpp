@@ -111,6 +111,8 @@ void writeStepProducts(const SurveyDocument& document, const project::Project& p
       write(p.outputs.grid, writeGeoTiff, document);
       write(p.outputs.geopackage, writeGeoPackage, document);
       break;
+    case project::Step::Targets:
+      break;
   }
 }
 

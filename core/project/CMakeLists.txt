@@ -2,6 +2,8 @@ auvmag_core_library(project
   SOURCES
     project.cpp project.hpp
     cleaning_json.cpp cleaning_json.hpp
+    key_reader.hpp
+    detection_json.cpp detection_json.hpp
     run.cpp run.hpp
     manifest.cpp manifest.hpp
     staleness.cpp staleness.hpp

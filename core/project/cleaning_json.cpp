@@ -9,6 +9,7 @@
 
 #include "common/error.hpp"
 #include "common/json_text.hpp"
+#include "project/key_reader.hpp"
 
 namespace auvmag::project {
 namespace {
@@ -19,104 +20,7 @@ using namespace auvmag::cleaning;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// Reads one cleaning object, naming keys by their path ("cleaning.masks[1].end_s").
-class CleaningReader {
- public:
-  CleaningReader(const std::string& text, const std::string& file) : text_(text), file_(file) {}
-
-  [[noreturn]] void bad(const std::string& key, const std::string& what) const {
-    std::size_t line = 0, column = 0;
-    place(key, line, column);
-    throw InputError(file_, line, column, "key \"" + key + "\": " + what);
-  }
-
-  void onlyKeys(const json& o, const std::string& key, const std::set<std::string>& ok) const {
-    if (!o.is_object()) bad(key, "expected an object");
-    for (const auto& item : o.items()) {
-      if (ok.count(item.key())) continue;
-      std::string list;
-      for (const auto& a : ok) list += (list.empty() ? "" : ", ") + a;
-      bad(join(key, item.key()), "unknown key (expected one of: " + list + ")");
-    }
-  }
-
-  double number(const json& o, const std::string& key, const char* name, double fallback,
-                double min, double max) const {
-    if (!o.contains(name)) return fallback;
-    if (!o[name].is_number()) bad(join(key, name), "expected a number");
-    const double v = o[name].get<double>();
-    if (!(v >= min && v <= max)) {
-      std::ostringstream s;
-      s << "must be between " << min << " and " << max;
-      bad(join(key, name), s.str());
-    }
-    return v;
-  }
-
-  /// A range end: null or absent is unbounded.
-  double end(const json& o, const std::string& key, const char* name, double unbounded) const {
-    if (!o.contains(name) || o[name].is_null()) return unbounded;
-    return number(o, key, name, unbounded, -1e300, 1e300);
-  }
-
-  std::string string(const json& o, const std::string& key, const char* name,
-                     const std::string& fallback) const {
-    if (!o.contains(name)) return fallback;
-    if (!o[name].is_string()) bad(join(key, name), "expected a string");
-    return o[name].get<std::string>();
-  }
-
-  template <class Enum>
-  Enum choice(const json& o, const std::string& key, const char* name, Enum fallback,
-              std::initializer_list<std::pair<const char*, Enum>> names) const {
-    if (!o.contains(name)) return fallback;
-    const std::string v = string(o, key, name, "");
-    std::string list;
-    for (const auto& [text, value] : names) {
-      if (v == text) return value;
-      list += std::string(list.empty() ? "\"" : " | \"") + text + "\"";
-    }
-    bad(join(key, name), "expected " + list + ", not \"" + v + "\"");
-  }
-
-  std::vector<double> times(const json& o, const std::string& key, const char* name) const {
-    std::vector<double> out;
-    if (!o.contains(name)) return out;
-    if (!o[name].is_array()) bad(join(key, name), "expected a list of Unix times (s)");
-    for (const auto& v : o[name]) {
-      if (!v.is_number()) bad(join(key, name), "expected a list of Unix times (s)");
-      out.push_back(v.get<double>());
-    }
-    return out;
-  }
-
-  static std::string join(const std::string& parent, const std::string& key) {
-    return parent.empty() ? key : parent + "." + key;
-  }
-
- private:
-  // The key's place in the text: after the cleaning object's own key, the (index + 1)-th
-  // occurrence of its last name when the path goes through a list element ("masks[2].end_s"
-  // is the third "end_s" when every mask has one), else the first. The DOM keeps no
-  // positions; this finds the key in every file a person or the workstation writes.
-  void place(const std::string& key, std::size_t& line, std::size_t& column) const {
-    std::size_t from = text_.find("\"cleaning\"");
-    if (from == std::string::npos) from = 0;
-    const std::size_t dot = key.rfind('.');
-    const std::string leaf = key.substr(dot == std::string::npos ? 0 : dot + 1);
-    const std::string name = "\"" + leaf.substr(0, leaf.find('[')) + "\"";
-    std::size_t skip = 0;
-    const std::size_t open = key.rfind('[', dot == std::string::npos ? std::string::npos : dot);
-    if (open != std::string::npos) skip = std::stoul(key.substr(open + 1));
-    std::size_t at = text_.find(name, from), first = at;
-    for (std::size_t k = 0; k < skip && at != std::string::npos; ++k) at = text_.find(name, at + 1);
-    if (at == std::string::npos) at = first;
-    if (at != std::string::npos) lineColumnAt(text_, at, line, column);
-  }
-
-  const std::string& text_;
-  const std::string& file_;
-};
+using CleaningReader = KeyReader;
 
 constexpr std::pair<const char*, FlagAction> kActions[] = {
     {"exclude", FlagAction::Exclude}, {"interpolate", FlagAction::Interpolate}};
@@ -218,7 +122,7 @@ ordered number(double v) { return jsonNumber<ordered>(v); }
 
 CleaningSettings readCleaning(const json& o, const std::string& text, const std::string& file,
                               const std::string& key) {
-  const CleaningReader r(text, file);
+  const CleaningReader r(text, file, "cleaning");
   r.onlyKeys(o, key,
              {"despike", "masks", "lag", "kept_spikes_s", "added_spikes_s", "added_spikes_action"});
   CleaningSettings c;

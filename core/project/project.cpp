@@ -15,6 +15,7 @@
 #include "common/text_position.hpp"
 #include "gridding/interpolate.hpp"
 #include "project/cleaning_json.hpp"
+#include "project/detection_json.hpp"
 
 namespace auvmag::project {
 namespace {
@@ -276,7 +277,7 @@ void readOutputs(const Reader& r, const json& j, const fs::path& base, Project& 
   const json& out = section(j, "outputs");
   r.onlyKeys(out, "outputs",
              {"dir", "params", "processed", "crossovers", "crossovers_summary", "grid",
-              "geopackage", "corrections"});
+              "geopackage", "corrections", "targets"});
   p.outputs.dir = resolve(base, r.string(out, "outputs", "dir", "out"));
   const fs::path dir(p.outputs.dir);
   const Project::Outputs standard = standardOutputs("");
@@ -291,6 +292,7 @@ void readOutputs(const Reader& r, const json& j, const fs::path& base, Project& 
   p.outputs.grid = product("grid", standard.grid);
   p.outputs.geopackage = product("geopackage", standard.geopackage);
   p.outputs.corrections = product("corrections", standard.corrections);
+  p.outputs.targets = product("targets", standard.targets);
 }
 
 void readLevelling(const Reader& r, const json& j, Project& p) {
@@ -328,7 +330,8 @@ Project::Outputs standardOutputs(const std::string& dir) {
           in("crossovers_summary.json"),
           in("anomaly.tif"),
           in("survey.gpkg"),
-          in("corrections.csv")};
+          in("corrections.csv"),
+          in("targets.csv")};
 }
 
 Project readProject(const std::string& path) {
@@ -345,7 +348,7 @@ Project parseProject(const std::string& text, const std::string& path) {
   r.onlyKeys(j, "",
              {"survey", "logs", "format", "max_gap_s", "max_field_nT", "max_skipped_pct", "strict",
               "targets", "calibration", "processing", "cleaning", "crossovers", "levelling", "grid",
-              "outputs"});
+              "target_detection", "outputs"});
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
 
   Project p;
@@ -369,6 +372,8 @@ Project parseProject(const std::string& text, const std::string& path) {
     p.processing.options.cleaning = readCleaning(j["cleaning"], text, path, "cleaning");
   readLevelling(r, j, p);
   readGrid(r, j, p);
+  if (j.contains("target_detection"))
+    p.target_detection = readTargetDetection(j["target_detection"], text, path);
   readOutputs(r, j, base, p);
   return p;
 }
@@ -464,6 +469,8 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
                {"cell_m", p.grid.options.cell_m},
                {"method", gridding::methodName(p.grid.options.method)},
                {"max_distance_m", p.grid.options.max_distance_m}};
+  if (writesTargetDetection(p.target_detection))
+    j["target_detection"] = targetDetectionJson(p.target_detection);
 
   const fs::path out_dir =
       fs::absolute(p.outputs.dir.empty() ? base / "out" : fs::path(p.outputs.dir));
@@ -480,6 +487,7 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
   product("grid", p.outputs.grid);
   product("geopackage", p.outputs.geopackage);
   product("corrections", p.outputs.corrections);
+  product("targets", p.outputs.targets);
   j["outputs"] = out;
   return j.dump(2) + "\n";
 }
@@ -509,6 +517,7 @@ std::vector<NamedPath> projectOutputs(const Project& p) {
           {o.grid, "outputs.grid"},
           {o.geopackage, "outputs.geopackage"},
           {o.corrections, "outputs.corrections"},
+          {o.targets, "outputs.targets"},
           {(std::filesystem::path(o.dir) / "run.json").string(), "run.json in outputs.dir"}};
 }
 

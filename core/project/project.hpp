@@ -57,7 +57,7 @@ struct Project {
 
 /// The products in `dir` under the names `auvmag run` gives them by default (params.json,
 /// processed.csv, crossovers.csv, crossovers_summary.json, anomaly.tif, survey.gpkg,
-/// corrections.csv).
+/// corrections.csv, targets.csv).
 Project::Outputs standardOutputs(const std::string& dir);
 
 /// The files the project reads (the project file, logs, format, base station, targets) and

@@ -59,6 +59,17 @@ json ownParts(const Project& p, Step step, const FileDigests& known) {
       own = all["grid"];
       if (all.contains("levelling")) own["micro_levelling"] = all["levelling"]["micro"];
       break;
+    case Step::Targets:
+      // Off, it makes nothing: its settings kept for later do not matter.
+      own["enabled"] = p.target_detection.enabled;
+      if (!p.target_detection.enabled) break;
+      own = all["target_detection"];
+      // targets.csv's known_target column; the grid is in the upstream stamp.
+      // A known targets file gone is the run's error, not the stamp's.
+      own["known_targets_sha256"] =
+          fs::exists(p.targets) ? digestOf(p.targets, known) : std::string();
+      own["grid_field"] = all["grid"]["field"];
+      break;
   }
   return own;
 }
@@ -93,6 +104,8 @@ const char* stepName(Step step) {
       return "crossovers";
     case Step::Grid:
       return "grid";
+    case Step::Targets:
+      return "targets";
   }
   return "";
 }
@@ -107,6 +120,20 @@ FileDigests hashInputFiles(const Project& p) {
   return digests;
 }
 
+Step upstreamStep(Step step) {
+  switch (step) {
+    case Step::Calibration:
+    case Step::Processing:
+      return Step::Calibration;
+    case Step::Crossovers:
+    case Step::Grid:
+      return Step::Processing;
+    case Step::Targets:
+      return Step::Grid;
+  }
+  return Step::Calibration;
+}
+
 const StepStamp& ProjectStamps::of(Step step) const {
   return steps.at(static_cast<std::size_t>(step));
 }
@@ -118,9 +145,8 @@ ProjectStamps stampProject(const Project& p, const FileDigests& known) {
     StepStamp s;
     s.step = step;
     s.own_sha256 = hashJson(ownParts(p, step, known));
-    const std::string& upstream = step == Step::Calibration  ? stamps.read_sha256
-                                  : step == Step::Processing ? stamps.of(Step::Calibration).sha256
-                                                             : stamps.of(Step::Processing).sha256;
+    const std::string& upstream =
+        step == Step::Calibration ? stamps.read_sha256 : stamps.of(upstreamStep(step)).sha256;
     s.sha256 = sha256Hex(upstream + s.own_sha256);
     stamps.steps.push_back(s);
   }
@@ -142,6 +168,10 @@ std::vector<std::string> stepProducts(const Project& p, Step step) {
       break;
     case Step::Grid:
       all = {p.outputs.grid, p.outputs.geopackage};
+      break;
+    case Step::Targets:
+      // The targets layers go into the grid step's GeoPackage.
+      if (p.target_detection.enabled) all = {p.outputs.targets};
       break;
   }
   std::vector<std::string> out;
@@ -185,7 +215,7 @@ std::vector<StepStatus> assessProducts(const Project& p, const ProjectStamps& no
     const StepStamp& stamp = now.of(step);
     const bool upstream_current =
         step == Step::Calibration ||
-        out[step == Step::Processing ? 0 : 1].freshness == Freshness::Current;
+        out[static_cast<std::size_t>(upstreamStep(step))].freshness == Freshness::Current;
     bool files_there = rec != nullptr;
     if (rec) {
       for (const auto& f : rec->products)

@@ -2,7 +2,8 @@
 // Which products in outputs.dir still belong to the project as it is now. Each step of the chain
 // is stamped with the SHA-256 of what it is made from: the contents of the files it reads, its
 // settings (as project.json writes them) and the stamp of the step it takes its input from
-// (calibration ← read, processing ← calibration, crossovers and grid ← processing). run.json
+// (calibration ← read, processing ← calibration, crossovers and grid ← processing, targets ←
+// grid). run.json
 // ("steps", manifest.hpp) records the stamp each product was made with; a product is current
 // when its step's stamp is unchanged and the file is still there. `auvmag run` and the
 // workstation's File ▸ Save Project write the stamps, the workstation's Open reads them.
@@ -15,11 +16,17 @@
 
 namespace auvmag::project {
 
-enum class Step { Calibration, Processing, Crossovers, Grid };
-inline constexpr Step kSteps[] = {Step::Calibration, Step::Processing, Step::Crossovers,
-                                  Step::Grid};
+/// Targets: the target detection (project.json target_detection), whose stamp holds its
+/// settings, the analyst's reviews (targets.csv's review and comment columns are theirs) and
+/// the known targets file; without detection it has no products.
+enum class Step { Calibration, Processing, Crossovers, Grid, Targets };
+inline constexpr Step kSteps[] = {Step::Calibration, Step::Processing, Step::Crossovers, Step::Grid,
+                                  Step::Targets};
 
-/// "calibration", "processing", "crossovers", "grid": run.json's names.
+/// The step a step's input comes from (Calibration for itself: it reads the log).
+Step upstreamStep(Step step);
+
+/// "calibration", "processing", "crossovers", "grid", "targets": run.json's names.
 const char* stepName(Step step);
 
 /// SHA-256 of files by absolute path, so a caller that has hashed a 100 MB log once need not
