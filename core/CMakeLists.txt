@@ -52,6 +52,7 @@ add_subdirectory(levelling)
 add_subdirectory(pipeline)
 add_subdirectory(project)
 add_subdirectory(report)
+add_subdirectory(targets)
 
 add_library(auvmag_core INTERFACE)
 add_library(auvmag::core ALIAS auvmag_core)
@@ -59,4 +60,4 @@ target_link_libraries(auvmag_core INTERFACE
   auvmag_common auvmag_io auvmag_geomag auvmag_geodesy auvmag_display auvmag_calibration
   auvmag_cleaning auvmag_simulation auvmag_processing auvmag_crossovers auvmag_levelling
   auvmag_gridding auvmag_export
-  auvmag_continuation auvmag_pipeline auvmag_project auvmag_report)
+  auvmag_continuation auvmag_pipeline auvmag_project auvmag_report auvmag_targets)
