@@ -154,6 +154,16 @@ void splitFields(std::string_view line, char delimiter, std::vector<Field>& fiel
   }
 }
 
+std::string csvCell(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string q = "\"";
+  for (char c : text) {
+    if (c == '"') q += '"';
+    q += c;
+  }
+  return q + '"';
+}
+
 std::string unquote(const Field& field) {
   if (!field.has_escaped_quote) return std::string(field.text);
   std::string s;

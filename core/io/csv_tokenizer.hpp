@@ -77,6 +77,10 @@ char detectDelimiter(std::string_view header_line);
 /// Offset of the first byte in `text` that is not valid UTF-8 or is a NUL byte, if any.
 std::optional<std::size_t> findInvalidText(std::string_view text);
 
+/// `text` as one CSV cell: as it is, or quoted with its quotes doubled when it holds a comma,
+/// a quote or a line break.
+std::string csvCell(const std::string& text);
+
 /// Trims ASCII spaces and tabs at both ends.
 std::string_view trim(std::string_view text);
 

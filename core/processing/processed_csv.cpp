@@ -25,17 +25,6 @@ constexpr std::size_t kSpecFieldCount = 5;
 constexpr const char* kLeading[] = {"time", "lat", "lon", "depth", "line"};
 constexpr const char* kSpecFields[] = {"tmi_raw", "tmi_cal", "tmi_filt", "igrf_f", "anomaly"};
 
-// Text of a cell that CSV must quote (a line name holding a comma or a quote).
-std::string csvCell(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string q = "\"";
-  for (char c : text) {
-    if (c == '"') q += '"';
-    q += c;
-  }
-  return q + '"';
-}
-
 /// The header row: the lower-case column names and where each is.
 struct Header {
   std::size_t number = 0;
@@ -343,13 +332,13 @@ void writeProcessedCsv(const std::string& path, const ProcessedSurvey& survey) {
   checkSizes(survey);
   const std::vector<std::size_t> order = fieldOrder(survey);
   std::vector<std::string> line_cells;
-  for (const auto& name : survey.line_names) line_cells.push_back(csvCell(name));
+  for (const auto& name : survey.line_names) line_cells.push_back(io::csvCell(name));
 
   writeFileAtomically(path, [&](std::ostream& os) {
     std::string buf = "time,lat,lon,depth,line";
     for (std::size_t j = 0; j < order.size(); ++j) {
       if (j == kSpecFieldCount && !survey.flag.empty()) buf += std::string(",") + kFlagColumn;
-      buf += "," + csvCell(survey.field_names[order[j]]);
+      buf += "," + io::csvCell(survey.field_names[order[j]]);
     }
     if (order.size() == kSpecFieldCount && !survey.flag.empty())
       buf += std::string(",") + kFlagColumn;

@@ -1,6 +1,8 @@
 auvmag_core_library(targets
   SOURCES
-  dipole_model.cpp target.hpp
+  dipole_model.cpp target.cpp target.hpp
+  pick.cpp pick.hpp
+  features.cpp features.hpp
   dipole_fit.cpp dipole_fit.hpp
   euler.cpp euler.hpp
   detect.hpp

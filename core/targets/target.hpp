@@ -84,6 +84,10 @@ struct TargetReview {
   std::string comment;
 };
 
+/// Horizontal distance (m) from a point to a target: to its trace for a linear feature, else
+/// to its position.
+double distanceToTarget(const Target& target, double east_m, double north_m);
+
 /// Gives each review to the target nearest its position within tolerance_m (a linear feature:
 /// nearest its trace); reviews matching none are returned, so the caller can warn about them.
 std::vector<TargetReview> applyReviews(std::vector<Target>& targets,
