@@ -9,20 +9,9 @@ namespace {
 
 using json = nlohmann::json;
 using ordered = nlohmann::ordered_json;
-using targets::Review;
 
 constexpr const char* kKey = "target_detection";
 constexpr double kMaxLength_m = 1e4;
-
-constexpr std::pair<const char*, Review> kReviews[] = {{"unreviewed", Review::Unreviewed},
-                                                       {"accepted", Review::Accepted},
-                                                       {"rejected", Review::Rejected}};
-
-const char* reviewText(Review review) {
-  for (const auto& [name, value] : kReviews)
-    if (value == review) return name;
-  return "unreviewed";
-}
 
 targets::TargetReview readReview(const KeyReader& r, const json& o, const std::string& key) {
   r.onlyKeys(o, key, {"easting_m", "northing_m", "review", "comment"});
@@ -31,8 +20,11 @@ targets::TargetReview readReview(const KeyReader& r, const json& o, const std::s
   targets::TargetReview v;
   v.easting_m = r.number(o, key, "easting_m", 0, -1e8, 1e8);
   v.northing_m = r.number(o, key, "northing_m", 0, -1e8, 1e8);
-  v.review =
-      r.choice(o, key, "review", Review::Unreviewed, {kReviews[0], kReviews[1], kReviews[2]});
+  try {
+    v.review = targets::parseReview(r.string(o, key, "review", ""));
+  } catch (const Error& e) {
+    r.bad(key + ".review", e.what());
+  }
   v.comment = r.string(o, key, "comment", "");
   return v;
 }
@@ -102,7 +94,7 @@ ordered targetDetectionJson(const pipeline::TargetDetectionSettings& s) {
   for (const targets::TargetReview& v : s.reviews) {
     j["reviews"].push_back({{"easting_m", v.easting_m},
                             {"northing_m", v.northing_m},
-                            {"review", reviewText(v.review)},
+                            {"review", targets::reviewName(v.review)},
                             {"comment", v.comment}});
   }
   return j;

@@ -129,7 +129,7 @@ TEST_CASE("target_detection key: mistakes are named with their key, line and col
       {"easting_m": 1, "northing_m": 2, "review": "accepted"},
       {"easting_m": 1, "northing_m": 2, "review": "maybe"}]})")),
       Catch::Contains("project.json:5:41: key \"target_detection.reviews[1].review\": "
-                      "expected \"unreviewed\" | \"accepted\" | \"rejected\", not \"maybe\""));
+                      "unknown review \"maybe\" (expected unreviewed, accepted or rejected)"));
   CHECK_THAT(message(projectWith(R"({"reviews": [{"easting_m": 1, "review": "accepted"}]})")),
              Catch::Contains("key \"target_detection.reviews[0]\": a review needs northing_m"));
   CHECK_THAT(message(projectWith(R"({"reviews": [{"easting_m": 1, "northing_m": 2,
