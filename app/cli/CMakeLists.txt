@@ -13,6 +13,7 @@ add_executable(auvmag
   verb_level.cpp
   verb_fom.cpp
   verb_grid.cpp
+  verb_targets.cpp
   verb_run.cpp
   verb_report.cpp)
 target_link_libraries(auvmag PRIVATE auvmag::core auvmag::render CLI11::CLI11

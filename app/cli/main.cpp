@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
       auvmag::cli::addLevelVerb);
   add("grid", "Grids a field of processed.csv to a GeoTIFF (and a GeoPackage of the tracks)",
       auvmag::cli::addGridVerb);
+  add("targets", "Target list from processed.csv: analytic-signal picks, dipole fits, cables",
+      auvmag::cli::addTargetsVerb);
   add("continue", "Upward continuation of a GeoTIFF grid by a height (FFT)",
       auvmag::cli::addContinueVerb);
   add("run", "The whole chain from a project file: calibrate, process, crossovers, grid",

@@ -27,6 +27,7 @@ Runner addLevelVerb(CLI::App& app, const GlobalOptions& global);
 /// `fom` with its sub-verb `detect`.
 Runner addFomVerb(CLI::App& app, const GlobalOptions& global);
 Runner addGridVerb(CLI::App& app, const GlobalOptions& global);
+Runner addTargetsVerb(CLI::App& app, const GlobalOptions& global);
 Runner addRunVerb(CLI::App& app, const GlobalOptions& global);
 /// `report PROJECT --out FILE`: the chain of `run`, then the client QA report as a PDF.
 Runner addReportVerb(CLI::App& app, const GlobalOptions& global);

@@ -4,4 +4,4 @@ auvmag_core_library(export
     geotiff.cpp geotiff.hpp
     geopackage.cpp geopackage.hpp
   PUBLIC_LIBS auvmag_gridding auvmag_cleaning
-  PRIVATE_LIBS GDAL::GDAL)
+  PRIVATE_LIBS GDAL::GDAL auvmag_targets)

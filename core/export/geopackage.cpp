@@ -14,6 +14,7 @@
 #include "common/time.hpp"
 #include "export/gdal_support.hpp"
 #include "gridding/utm.hpp"
+#include "targets/target.hpp"
 
 namespace auvmag::exporting {
 namespace {
@@ -253,6 +254,59 @@ void writeMasks(GDALDataset& ds, const std::string& path, OGRSpatialReference& s
   }
 }
 
+/// A target's point (or a trace vertex) in the layer's SRS, from the grid's zone.
+void projectUtm(const Projector& project, const gridding::UtmZone& zone, double east_m,
+                double north_m, double& x, double& y) {
+  double lat = 0, lon = 0;
+  gridding::fromUtm(zone, east_m, north_m, lat, lon);
+  project(lat, lon, x, y);
+}
+
+void writeTargets(GDALDataset& ds, const std::string& path, OGRSpatialReference& srs,
+                  const Projector& project, const std::vector<targets::Target>& list,
+                  const gridding::UtmZone& zone) {
+  OGRLayer* points = createLayer(ds, path, "targets", srs, wkbPoint);
+  const auto& columns = targets::targetColumns();
+  for (const auto& c : columns)
+    addField(points, path, c.name,
+             c.kind == targets::ColumnKind::Real      ? OFTReal
+             : c.kind == targets::ColumnKind::Integer ? OFTInteger64
+                                                      : OFTString);
+  OGRLayer* traces = createLayer(ds, path, "target_traces", srs, wkbLineString);
+  addField(traces, path, "id", OFTInteger64);
+  addField(traces, path, "picks", OFTInteger64);
+  addField(traces, path, "length_m", OFTReal);
+  addField(traces, path, "azimuth_deg", OFTReal);
+  for (const targets::Target& t : list) {
+    OGRFeature feature(points->GetLayerDefn());
+    const std::vector<std::string> cells = targets::targetCells(t);
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      if (cells[k].empty() && columns[k].kind != targets::ColumnKind::Text)
+        feature.SetFieldNull(feature.GetFieldIndex(columns[k].name));
+      else
+        feature.SetField(columns[k].name, cells[k].c_str());
+    }
+    double x = 0, y = 0;
+    projectUtm(project, zone, t.easting_m, t.northing_m, x, y);
+    OGRPoint point(x, y);
+    feature.SetGeometry(&point);
+    addFeature(points, feature, path);
+    if (t.trace_m.size() < 2) continue;
+    OGRLineString line;
+    for (const auto& v : t.trace_m) {
+      projectUtm(project, zone, v[0], v[1], x, y);
+      line.addPoint(x, y);
+    }
+    OGRFeature trace(traces->GetLayerDefn());
+    trace.SetField("id", static_cast<GIntBig>(t.id));
+    trace.SetField("picks", static_cast<GIntBig>(t.picks));
+    setReal(trace, "length_m", t.length_m);
+    setReal(trace, "azimuth_deg", t.azimuth_deg);
+    trace.SetGeometry(&line);
+    addFeature(traces, trace, path);
+  }
+}
+
 }  // namespace
 
 std::vector<CrossoverRecord> readCrossoversCsv(const std::string& path) {
@@ -355,6 +409,8 @@ void writeGeoPackage(const std::string& path, const processing::ProcessedSurvey&
       writeMasks(*ds.get(), path, srs, project, survey, *options.cleaning,
                  *options.cleaning_report);
     }
+    if (options.targets)
+      writeTargets(*ds.get(), path, srs, project, *options.targets, options.targets_zone);
     if (ds->CommitTransaction() != OGRERR_NONE || ds.close() != CE_None) failWriting(path);
     renameOver(tmp, path);
   } catch (...) {

@@ -5,6 +5,8 @@
 //   crossovers  points with the docs/spec.md §5 columns
 //   masks       the cleaning's masks (docs/spec.md §4.3): kind, reason, samples; a polygon
 //               mask as its polygon, a time or range mask as the stretches of track it covers
+//   targets     the target list (docs/spec.md §17.1): one point per target, every targets.csv
+//               field; target_traces: one LineString per linear feature (id, length, azimuth)
 // In WGS 84 (EPSG:4326, x = lon, y = lat) or in a WGS 84 / UTM zone (326zz / 327zz).
 
 #include <cstddef>
@@ -12,10 +14,15 @@
 #include <vector>
 
 #include "cleaning/cleaning.hpp"
+#include "gridding/utm.hpp"
 #include "processing/processed_csv.hpp"
 
 namespace auvmag {
 class Progress;
+}
+
+namespace auvmag::targets {
+struct Target;
 }
 
 namespace auvmag::exporting {
@@ -39,6 +46,10 @@ struct GeoPackageOptions {
   /// was processed with and what they covered (CleaningReport::mask_runs, indices into it).
   const cleaning::CleaningSettings* cleaning = nullptr;
   const cleaning::CleaningReport* cleaning_report = nullptr;
+  /// The targets and target_traces layers, written when set (even empty, so a survey without
+  /// targets says so); their positions are in targets_zone, the grid's.
+  const std::vector<targets::Target>* targets = nullptr;
+  gridding::UtmZone targets_zone;
 };
 
 /// Writes the layers atomically (temporary file beside `path`, then renamed). The crossovers

@@ -5,6 +5,6 @@ auvmag_core_library(targets
   features.cpp features.hpp
   dipole_fit.cpp dipole_fit.hpp
   euler.cpp euler.hpp
-  detect.hpp
+  detect.cpp detect.hpp
   PUBLIC_LIBS auvmag_gridding auvmag_io auvmag_processing auvmag_common
-  PRIVATE_LIBS Ceres::ceres)
+  PRIVATE_LIBS Ceres::ceres auvmag_transforms)

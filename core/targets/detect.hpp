@@ -61,6 +61,10 @@ struct DetectionResult {
   std::vector<std::string> warnings;
 };
 
+/// The field inverted when DetectionOptions::field is empty: anomaly_lev when the survey has
+/// it (levelled), else anomaly.
+std::string defaultField(const processing::ProcessedSurvey& survey);
+
 /// Detects the targets of `survey` from `grid` (the survey's field gridded, in the survey's UTM
 /// zone). Burial comes from the survey's `altitude` field (m above the seabed) when it has
 /// one. The main field's direction is the IGRF's at the survey's centre and mid time. Throws Error

@@ -18,47 +18,47 @@ namespace {
 constexpr const char* kStatusNames[] = {"fitted", "poor_fit", "unresolved", "linear"};
 constexpr const char* kReviewNames[] = {"unreviewed", "accepted", "rejected"};
 
-/// One numeric column of targets.csv: its name, decimals and the member it holds.
-struct NumberColumn {
-  const char* name;
-  int decimals;
-  double Target::*member;
-  bool required;  ///< one of the issue's sixteen columns, which every targets.csv has
+/// One column of targets.csv; `real` names the member of a Real column.
+struct ColumnDef {
+  TargetColumn column;
+  double Target::*real = nullptr;
+  int decimals = 0;
+  bool required = false;  ///< one of the issue's sixteen columns, which every targets.csv has
 };
 
-// docs/spec.md §17.1, in file order around the columns that are not plain numbers.
-constexpr NumberColumn kLeadingNumbers[] = {
-    {"lat", 8, &Target::lat_deg, true},
-    {"lon", 8, &Target::lon_deg, true},
-    {"easting_m", 2, &Target::easting_m, true},
-    {"northing_m", 2, &Target::northing_m, true},
-    {"depth_m", 2, &Target::depth_m, true},
-    {"burial_m", 2, &Target::burial_m, true},
-    {"moment_Am2", 3, &Target::moment_Am2, true},
-    {"inclination_deg", 1, &Target::inclination_deg, true},
-    {"declination_deg", 1, &Target::declination_deg, true},
-    {"amplitude_nT", 2, &Target::amplitude_nT, true},
-    {"fit_rms_nT", 2, &Target::fit_rms_nT, true},
-    {"sigma_h_m", 2, &Target::sigma_h_m, true},
-    {"sigma_depth_m", 2, &Target::sigma_depth_m, true},
-};
-constexpr NumberColumn kMiddleNumbers[] = {
-    {"explained", 3, &Target::explained, false},
-    {"sigma_moment_Am2", 3, &Target::sigma_moment_Am2, false},
-    {"peak_as_nT_per_m", 3, &Target::peak_as_nT_per_m, false},
-    {"euler_depth_m", 2, &Target::euler_depth_m, false},
-};
-constexpr NumberColumn kLinearNumbers[] = {
-    {"length_m", 1, &Target::length_m, false},
-    {"azimuth_deg", 1, &Target::azimuth_deg, false},
-};
-constexpr NumberColumn kKnownDistance = {"known_distance_m", 2, &Target::known_distance_m, false};
+constexpr ColumnKind kReal = ColumnKind::Real, kInteger = ColumnKind::Integer,
+                     kText = ColumnKind::Text;
 
-const std::string kHeader =
-    "id,lat,lon,easting_m,northing_m,depth_m,burial_m,moment_Am2,inclination_deg,"
-    "declination_deg,amplitude_nT,fit_rms_nT,sigma_h_m,sigma_depth_m,n_samples,status,"
-    "explained,sigma_moment_Am2,peak_as_nT_per_m,euler_depth_m,picks,length_m,azimuth_deg,"
-    "review,comment,known_target,known_distance_m";
+// docs/spec.md §17.1, in file order.
+const std::vector<ColumnDef> kColumns = {
+    {{"id", kInteger}, nullptr, 0, true},
+    {{"lat", kReal}, &Target::lat_deg, 8, true},
+    {{"lon", kReal}, &Target::lon_deg, 8, true},
+    {{"easting_m", kReal}, &Target::easting_m, 2, true},
+    {{"northing_m", kReal}, &Target::northing_m, 2, true},
+    {{"depth_m", kReal}, &Target::depth_m, 2, true},
+    {{"burial_m", kReal}, &Target::burial_m, 2, true},
+    {{"moment_Am2", kReal}, &Target::moment_Am2, 3, true},
+    {{"inclination_deg", kReal}, &Target::inclination_deg, 1, true},
+    {{"declination_deg", kReal}, &Target::declination_deg, 1, true},
+    {{"amplitude_nT", kReal}, &Target::amplitude_nT, 2, true},
+    {{"fit_rms_nT", kReal}, &Target::fit_rms_nT, 2, true},
+    {{"sigma_h_m", kReal}, &Target::sigma_h_m, 2, true},
+    {{"sigma_depth_m", kReal}, &Target::sigma_depth_m, 2, true},
+    {{"n_samples", kInteger}, nullptr, 0, true},
+    {{"status", kText}, nullptr, 0, true},
+    {{"explained", kReal}, &Target::explained, 3},
+    {{"sigma_moment_Am2", kReal}, &Target::sigma_moment_Am2, 3},
+    {{"peak_as_nT_per_m", kReal}, &Target::peak_as_nT_per_m, 3},
+    {{"euler_depth_m", kReal}, &Target::euler_depth_m, 2},
+    {{"picks", kInteger}},
+    {{"length_m", kReal}, &Target::length_m, 1},
+    {{"azimuth_deg", kReal}, &Target::azimuth_deg, 1},
+    {{"review", kText}},
+    {{"comment", kText}},
+    {{"known_target", kText}},
+    {{"known_distance_m", kReal}, &Target::known_distance_m, 2},
+};
 
 // The reader takes one record per line, so a comment's line breaks are written as spaces.
 std::string oneLine(std::string text) {
@@ -67,22 +67,15 @@ std::string oneLine(std::string text) {
   return text;
 }
 
-void appendRow(std::string& out, const Target& t) {
-  auto number = [&](const NumberColumn& c) {
-    out += ',';
-    appendFixed(out, t.*c.member, c.decimals);
-  };
-  out += std::to_string(t.id);
-  for (const NumberColumn& c : kLeadingNumbers) number(c);
-  out += ',' + std::to_string(t.n_samples) + ',' + statusName(t.status);
-  for (const NumberColumn& c : kMiddleNumbers) number(c);
-  out += ',' + std::to_string(t.picks);
-  for (const NumberColumn& c : kLinearNumbers) number(c);
-  out += ',';
-  out += reviewName(t.review);
-  out += ',' + io::csvCell(oneLine(t.comment)) + ',' + io::csvCell(oneLine(t.known_target));
-  number(kKnownDistance);
-  out += '\n';
+/// The cell of a column that is not a plain number.
+std::string otherCell(const std::string& name, const Target& t) {
+  if (name == "id") return std::to_string(t.id);
+  if (name == "n_samples") return std::to_string(t.n_samples);
+  if (name == "status") return statusName(t.status);
+  if (name == "picks") return std::to_string(t.picks);
+  if (name == "review") return reviewName(t.review);
+  if (name == "comment") return oneLine(t.comment);
+  return oneLine(t.known_target);
 }
 
 }  // namespace
@@ -182,17 +175,15 @@ struct RowReader {
 
 Target readRow(const RowReader& row) {
   Target t;
+  for (const ColumnDef& d : kColumns)
+    if (d.real) t.*d.real = row.number(d.column.name, d.required);
   t.id = static_cast<int>(row.count("id", true, 0));
-  for (const NumberColumn& c : kLeadingNumbers) t.*c.member = row.number(c.name, c.required);
   t.n_samples = row.count("n_samples", true, 0);
   t.status = row.named("status", true, TargetStatus::Unresolved, parseStatus);
-  for (const NumberColumn& c : kMiddleNumbers) t.*c.member = row.number(c.name, false);
   t.picks = row.count("picks", false, 1);
-  for (const NumberColumn& c : kLinearNumbers) t.*c.member = row.number(c.name, false);
   t.review = row.named("review", false, Review::Unreviewed, parseReview);
   t.comment = row.text("comment");
   t.known_target = row.text("known_target");
-  t.known_distance_m = row.number(kKnownDistance.name, false);
   return t;
 }
 
@@ -208,12 +199,11 @@ Columns readHeader(io::LineReader& reader, const std::string& path, std::vector<
     if (!columns.index.emplace(io::toLower(io::unquote(cells[c])), c).second)
       throw InputError(path, header->number, c + 1,
                        "duplicate column \"" + io::unquote(cells[c]) + "\"");
-  std::vector<std::string> required = {"id", "n_samples", "status"};
-  for (const NumberColumn& c : kLeadingNumbers) required.emplace_back(c.name);
-  for (const std::string& name : required)
-    if (!columns.find(name))
+  for (const ColumnDef& d : kColumns)
+    if (d.required && !columns.find(d.column.name))
       throw InputError(path, header->number, 0,
-                       "missing column \"" + name + "\" (docs/spec.md §17.1 targets.csv)");
+                       "missing column \"" + std::string(d.column.name) +
+                           "\" (docs/spec.md §17.1 targets.csv)");
   return columns;
 }
 
@@ -260,13 +250,35 @@ std::vector<TargetReview> applyReviews(std::vector<Target>& targets,
   return unmatched;
 }
 
+const std::vector<TargetColumn>& targetColumns() {
+  static const std::vector<TargetColumn> columns = [] {
+    std::vector<TargetColumn> c;
+    for (const ColumnDef& d : kColumns) c.push_back(d.column);
+    return c;
+  }();
+  return columns;
+}
+
+std::vector<std::string> targetCells(const Target& t) {
+  std::vector<std::string> cells;
+  for (const ColumnDef& d : kColumns)
+    cells.push_back(d.real ? formatFixed(t.*d.real, d.decimals) : otherCell(d.column.name, t));
+  return cells;
+}
+
 void writeTargetList(const std::string& path, const std::vector<Target>& targets) {
   std::vector<const Target*> order;
   for (const Target& t : targets) order.push_back(&t);
   std::stable_sort(order.begin(), order.end(),
                    [](const Target* a, const Target* b) { return a->id < b->id; });
-  std::string text = kHeader + '\n';
-  for (const Target* t : order) appendRow(text, *t);
+  std::string text;
+  for (const ColumnDef& d : kColumns) text += (text.empty() ? "" : ",") + std::string(d.column.name);
+  text += '\n';
+  for (const Target* t : order) {
+    const std::vector<std::string> cells = targetCells(*t);
+    for (std::size_t k = 0; k < cells.size(); ++k) text += (k ? "," : "") + io::csvCell(cells[k]);
+    text += '\n';
+  }
   writeFileAtomically(path, [&](std::ostream& out) { out << text; });
 }
 

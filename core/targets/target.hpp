@@ -94,6 +94,17 @@ std::vector<TargetReview> applyReviews(std::vector<Target>& targets,
                                        const std::vector<TargetReview>& reviews,
                                        double tolerance_m);
 
+/// How a targets.csv column is typed (the GeoPackage layer's field types follow it).
+enum class ColumnKind { Real, Integer, Text };
+struct TargetColumn {
+  const char* name;
+  ColumnKind kind;
+};
+/// targets.csv's columns in file order (docs/spec.md §17.1).
+const std::vector<TargetColumn>& targetColumns();
+/// One target's cells in that order as targets.csv holds them, unquoted ("" = none).
+std::vector<std::string> targetCells(const Target& target);
+
 /// targets.csv: the docs/spec.md §17 columns, id order, atomically. Throws Error naming the path.
 void writeTargetList(const std::string& path, const std::vector<Target>& targets);
 /// Reads targets.csv (columns by name). Throws InputError (file:line:column).

@@ -151,7 +151,7 @@ TEST_CASE("targets.csv reader names the file, line and column of bad input") {
     FAIL("no error");
   } catch (const InputError& e) {
     CHECK(e.line() == 1);
-    CHECK(e.reason().find("n_samples") != std::string::npos);
+    CHECK(e.reason().find("easting_m") != std::string::npos);
   }
   CHECK_THROWS_AS(readTargetList((dir / "none.csv").string()), InputError);
 }

@@ -1,0 +1,250 @@
+#include "targets/detect.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numeric>
+
+#include "common/error.hpp"
+#include "common/parallel.hpp"
+#include "common/statistics.hpp"
+#include "gridding/utm.hpp"
+#include "targets/dipole_fit.hpp"
+#include "targets/euler.hpp"
+#include "targets/features.hpp"
+#include "targets/pick.hpp"
+#include "transforms/transforms.hpp"
+
+namespace auvmag::targets {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+/// Targets fitted between two progress reports (and cancel checks).
+constexpr std::size_t kFitBatch = 32;
+
+/// The survey's samples in the grid's zone and what the detection may use of them.
+struct SurveySamples {
+  std::vector<double> east_m, north_m;
+  const std::vector<double>* field = nullptr;
+  const std::vector<double>* altitude_m = nullptr;  ///< null: no `altitude` field
+  std::vector<std::uint8_t> usable;
+};
+
+SurveySamples surveySamples(const processing::ProcessedSurvey& survey, const std::string& field,
+                            const gridding::Grid& grid) {
+  SurveySamples s;
+  const gridding::UtmZone zone{grid.utm_zone, grid.northern};
+  gridding::toUtm(zone, survey.lat_deg, survey.lon_deg, s.east_m, s.north_m);
+  s.field = &survey.field(field);
+  const auto& names = survey.field_names;
+  if (std::find(names.begin(), names.end(), "altitude") != names.end())
+    s.altitude_m = &survey.field("altitude");
+  s.usable.resize(survey.size());
+  for (std::size_t i = 0; i < survey.size(); ++i)
+    s.usable[i] = survey.line[i] >= 0 && (survey.flag.empty() || survey.flag[i] == 0) &&
+                  std::isfinite((*s.field)[i]) && std::isfinite(survey.depth_m[i]);
+  return s;
+}
+
+Eigen::Vector3d fieldUnitNed(const transforms::FieldDirection& d) {
+  const double inc = d.inclination_deg / kDeg, dec = d.declination_deg / kDeg;
+  return {std::cos(inc) * std::cos(dec), std::cos(inc) * std::sin(dec), std::sin(inc)};
+}
+
+double midTime(const processing::ProcessedSurvey& survey) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (double t : survey.time_s)
+    if (std::isfinite(t)) lo = std::min(lo, t), hi = std::max(hi, t);
+  if (!std::isfinite(lo)) throw Error("target detection: the survey has no sample time");
+  return 0.5 * (lo + hi);
+}
+
+/// The burial below the seabed at the sample nearest the target that has an altitude.
+double burialOf(const Target& t, const std::vector<std::size_t>& idx,
+                const processing::ProcessedSurvey& survey, const SurveySamples& s) {
+  if (!s.altitude_m) return Target::kNaN;
+  double best = INFINITY, burial = Target::kNaN;
+  for (std::size_t i : idx) {
+    const double alt = (*s.altitude_m)[i];
+    const double d = std::hypot(s.east_m[i] - t.easting_m, s.north_m[i] - t.northing_m);
+    if (std::isfinite(alt) && d < best) {
+      best = d;
+      burial = t.depth_m - (survey.depth_m[i] + alt);
+    }
+  }
+  return burial;
+}
+
+/// What a target's samples show before any model: their number and peak-to-peak.
+void observe(Target& t, const std::vector<std::size_t>& idx, const SurveySamples& s) {
+  t.n_samples = idx.size();
+  if (idx.empty()) return;
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t i : idx) lo = std::min(lo, (*s.field)[i]), hi = std::max(hi, (*s.field)[i]);
+  t.amplitude_nT = hi - lo;
+}
+
+/// The dipole inversion of one point pick, and its status.
+void fitPoint(Target& t, const std::vector<std::size_t>& idx,
+              const processing::ProcessedSurvey& survey, const SurveySamples& s,
+              const Eigen::Vector3d& t_hat, const DetectionOptions& o) {
+  if (idx.size() < std::max<std::size_t>(o.min_samples, 10)) return;
+  DipoleSamples samples;
+  for (std::size_t i : idx) {
+    samples.east_m.push_back(s.east_m[i]);
+    samples.north_m.push_back(s.north_m[i]);
+    samples.depth_m.push_back(survey.depth_m[i]);
+    samples.anomaly_nT.push_back((*s.field)[i]);
+  }
+  const DipoleFit fit = fitDipole(samples, t_hat, t.easting_m, t.northing_m);
+  if (!fit.converged) return;
+  const DipoleModel& m = fit.model;
+  const double off_m = std::hypot(m.east_m - t.easting_m, m.north_m - t.northing_m);
+  t.model = m;
+  t.easting_m = m.east_m;
+  t.northing_m = m.north_m;
+  t.depth_m = m.depth_m;
+  t.moment_Am2 = m.moment_ned_Am2.norm();
+  t.inclination_deg = std::atan2(m.moment_ned_Am2.z(), m.moment_ned_Am2.head<2>().norm()) * kDeg;
+  t.declination_deg = std::atan2(m.moment_ned_Am2.y(), m.moment_ned_Am2.x()) * kDeg;
+  t.fit_rms_nT = fit.rms_nT;
+  t.explained = fit.explained;
+  t.sigma_h_m = fit.sigma_h_m;
+  t.sigma_depth_m = fit.sigma_depth_m;
+  t.sigma_moment_Am2 = fit.sigma_moment_Am2;
+  t.status = fit.explained >= o.min_explained && off_m <= o.sample_radius_m ? TargetStatus::Fitted
+                                                                            : TargetStatus::PoorFit;
+  t.burial_m = burialOf(t, idx, survey, s);
+}
+
+/// The grid's derivatives Euler deconvolution needs.
+struct Derivatives {
+  gridding::Grid dx, dy, dz;
+};
+
+void eulerDepth(Target& t, const std::vector<std::size_t>& idx,
+                const processing::ProcessedSurvey& survey, const gridding::Grid& grid,
+                const Derivatives& d, const DetectionOptions& o) {
+  if (idx.empty()) return;
+  const EulerSolution e =
+      eulerDeconvolution(grid, d.dx, d.dy, d.dz, t.easting_m, t.northing_m, o.euler_window_m);
+  if (!e.valid) return;
+  // The grid holds the field at the sensors, so its level is their mean depth.
+  double level_m = 0;
+  for (std::size_t i : idx) level_m += survey.depth_m[i];
+  t.euler_depth_m = level_m / static_cast<double>(idx.size()) + e.depth_below_grid_m;
+}
+
+void fitAll(std::vector<Target>& targets, const std::vector<std::vector<std::size_t>>& idx,
+            const processing::ProcessedSurvey& survey, const SurveySamples& s,
+            const Eigen::Vector3d& t_hat, const gridding::Grid& grid, const Derivatives* d,
+            const DetectionOptions& o, const Progress& progress) {
+  for (std::size_t b = 0; b < targets.size(); b += kFitBatch) {
+    progress.update(static_cast<double>(b) / static_cast<double>(targets.size()),
+                    "fitting dipoles");
+    const std::size_t end = std::min(targets.size(), b + kFitBatch);
+    parallelPieces(end - b, 1, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t k = b + lo; k < b + hi; ++k) {
+        observe(targets[k], idx[k], s);
+        if (targets[k].status == TargetStatus::Linear) continue;
+        fitPoint(targets[k], idx[k], survey, s, t_hat, o);
+        if (d) eulerDepth(targets[k], idx[k], survey, grid, *d, o);
+      }
+    });
+  }
+}
+
+/// Known targets: each matched to its nearest target; a target keeps the nearest known one.
+std::vector<KnownMatch> matchKnown(std::vector<Target>& targets,
+                                   const std::vector<io::Target>& known, const gridding::Grid& grid,
+                                   double radius_m) {
+  const gridding::UtmZone zone{grid.utm_zone, grid.northern};
+  std::vector<KnownMatch> matches;
+  for (const io::Target& k : known) {
+    KnownMatch m;
+    m.known = k;
+    gridding::toUtm(zone, k.lat_deg, k.lon_deg, m.easting_m, m.northing_m);
+    m.distance_m = Target::kNaN;
+    Target* nearest = nullptr;
+    for (Target& t : targets) {
+      const double dist = distanceToTarget(t, m.easting_m, m.northing_m);
+      if (!nearest || dist < m.distance_m) nearest = &t, m.distance_m = dist;
+    }
+    if (nearest && m.distance_m <= radius_m) {
+      m.target_id = nearest->id;
+      if (nearest->known_target.empty() || m.distance_m < nearest->known_distance_m) {
+        nearest->known_target = k.name;
+        nearest->known_distance_m = m.distance_m;
+      }
+    }
+    matches.push_back(m);
+  }
+  return matches;
+}
+
+void checkOptions(const DetectionOptions& o) {
+  if (!(o.threshold_nT_per_m >= 0) || !(o.noise_factor > 0) || !(o.min_separation_m >= 0) ||
+      !(o.sample_radius_m > 0) || !(o.min_explained <= 1) || !(o.euler_window_m > 0) ||
+      !(o.chain_link_m > 0) || !(o.chain_max_offset_m > 0) || !(o.match_radius_m >= 0) ||
+      o.min_chain < 2)
+    throw Error(
+        "target detection: threshold_nT_per_m must be ≥ 0, noise_factor, sample_radius_m, "
+        "euler_window_m, chain_link_m and chain_max_offset_m > 0, min_separation_m and "
+        "match_radius_m ≥ 0, min_explained ≤ 1 and min_chain ≥ 2");
+}
+
+}  // namespace
+
+std::string defaultField(const processing::ProcessedSurvey& survey) {
+  const auto& names = survey.field_names;
+  return std::find(names.begin(), names.end(), "anomaly_lev") != names.end() ? "anomaly_lev"
+                                                                             : "anomaly";
+}
+
+DetectionResult detectTargets(const processing::ProcessedSurvey& survey, const gridding::Grid& grid,
+                              const DetectionOptions& options, const std::vector<io::Target>& known,
+                              const Progress* progress) {
+  checkOptions(options);
+  DetectionResult result;
+  result.field = options.field.empty() ? defaultField(survey) : options.field;
+  const SurveySamples s = surveySamples(survey, result.field, grid);
+  const Eigen::Vector3d t_hat = fieldUnitNed(transforms::mainFieldDirection(grid, midTime(survey)));
+
+  const Progress as_stage = stageProgress(progress, 0, 0.15);
+  result.analytic_signal =
+      transforms::transformGrid(grid, transforms::Transform::As, {}, &as_stage);
+  const PickResult picked = pickMaxima(result.analytic_signal, options.threshold_nT_per_m,
+                                       options.noise_factor, options.min_separation_m);
+  result.noise_nT_per_m = picked.noise_nT_per_m;
+  result.threshold_nT_per_m = picked.threshold_nT_per_m;
+
+  const SampleIndex index(s.east_m, s.north_m, s.usable, options.sample_radius_m);
+  std::vector<std::vector<std::size_t>> pick_samples;
+  for (const Pick& p : picked.picks)
+    pick_samples.push_back(index.within(p.east_m, p.north_m, options.sample_radius_m));
+
+  std::vector<Target> targets = chainFeatures(picked.picks, pick_samples, options, result.samples);
+  std::unique_ptr<Derivatives> derivatives;
+  if (options.euler) {
+    derivatives = std::make_unique<Derivatives>();
+    const transforms::Transform ops[] = {transforms::Transform::Dx, transforms::Transform::Dy,
+                                         transforms::Transform::Dz};
+    gridding::Grid* outs[] = {&derivatives->dx, &derivatives->dy, &derivatives->dz};
+    for (int k = 0; k < 3; ++k) {
+      const Progress stage = stageProgress(progress, 0.15 + 0.05 * k, 0.2 + 0.05 * k);
+      *outs[k] = transforms::transformGrid(grid, ops[k], {}, &stage);
+    }
+  }
+  const Progress fit_stage = stageProgress(progress, 0.3, 1.0);
+  fitAll(targets, result.samples, survey, s, t_hat, grid, derivatives.get(), options, fit_stage);
+
+  const gridding::UtmZone zone{grid.utm_zone, grid.northern};
+  for (Target& t : targets)
+    gridding::fromUtm(zone, t.easting_m, t.northing_m, t.lat_deg, t.lon_deg);
+  result.known = matchKnown(targets, known, grid, options.match_radius_m);
+  result.targets = std::move(targets);
+  if (progress) progress->update(1.0, "targets");
+  return result;
+}
+
+}  // namespace auvmag::targets
