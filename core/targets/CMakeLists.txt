@@ -1,7 +1,7 @@
 auvmag_core_library(targets
   SOURCES
-  dipole_model.cpp target.hpp
-  dipole_fit.cpp dipole_fit.hpp
+  dipole_model.cpp dipole_field.hpp target.hpp
+  dipole_fit.cpp dipole_fit.hpp dipole_fit_internal.hpp
   euler.cpp euler.hpp
   detect.hpp
   PUBLIC_LIBS auvmag_gridding auvmag_io auvmag_processing auvmag_common

@@ -1,11 +1,308 @@
+// fitDipole: a variable-projection scan for the start (the moment and the background are
+// linear in the data once the position is fixed), then Ceres on all nine unknowns, then the
+// covariance (JᵀJ)⁻¹ s² at the solution.
+
 #include "targets/dipole_fit.hpp"
 
+#include <ceres/autodiff_cost_function.h>
+#include <ceres/numeric_diff_cost_function.h>
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "common/error.hpp"
+#include "targets/dipole_field.hpp"
+#include "targets/dipole_fit_internal.hpp"
 
 namespace auvmag::targets {
 
-DipoleFit fitDipole(const DipoleSamples&, const Eigen::Vector3d&, double, double, double) {
-  throw Error("fitDipole: the dipole inversion is not built yet (branch dipole, in progress)");
+namespace {
+
+constexpr std::size_t kMinSamples = 10;
+/// The source is kept at least this far below the deepest sensor: the field is singular at
+/// the sensor, and a source closer than this would be seen as a spike, not a dipole.
+constexpr double kMinBelow_m = 0.3;
+/// The start scan: depths below the deepest sensor (geometric from kMinBelow_m to the
+/// maximum) times horizontal offsets about the pick. Ceres converges from within about half a
+/// step, so a pick 3 m off its source still finds it.
+constexpr int kScanDepths = 6;
+constexpr std::array<double, 3> kScanOffsets_m = {-3.0, 0.0, 3.0};
+/// A strong dipole has basins beside the true one (a shallower source between two lines):
+/// Ceres runs from the best starts of this many depths, and the lowest cost wins.
+constexpr std::size_t kRefinedStarts = 3;
+/// Each start gets this many iterations, which tell the basins apart; the best then runs on.
+constexpr int kTrialIterations = 8;
+constexpr int kMaxIterations = 100;
+
+/// The samples about the start position (east, north relative to it), so that UTM's 10⁶ m do
+/// not eat the Jacobian's digits.
+struct LocalSamples {
+  Eigen::VectorXd east_m, north_m, depth_m, anomaly_nT;
+  Eigen::Vector3d field_unit_ned;
+  Eigen::Index size() const { return anomaly_nT.size(); }
+};
+
+/// The nine unknowns in the covariance's order, in three Ceres blocks: position (east, north,
+/// depth; local), moment (n, e, d) and background (level, gradient east, north).
+struct Parameters {
+  std::array<double, 3> position{}, moment{}, background{};
+};
+
+struct Start {
+  Parameters p;
+  double rss = std::numeric_limits<double>::infinity();
+};
+
+struct DipoleResiduals {
+  const LocalSamples* s;
+  template <typename T>
+  bool operator()(const T* position, const T* moment, const T* background, T* residual) const {
+    const Eigen::Matrix<T, 3, 1> m(moment[0], moment[1], moment[2]);
+    for (Eigen::Index i = 0; i < s->size(); ++i) {
+      const Eigen::Matrix<T, 3, 1> r(T(s->north_m[i]) - position[1], T(s->east_m[i]) - position[0],
+                                     T(s->depth_m[i]) - position[2]);
+      residual[i] = m.dot(detail::dipoleKernel_nT(r, s->field_unit_ned)) + background[0] +
+                    background[1] * r.y() + background[2] * r.x() - T(s->anomaly_nT[i]);
+    }
+    return true;
+  }
+};
+
+LocalSamples localSamples(const DipoleSamples& samples, const Eigen::Vector3d& field_unit_ned,
+                          double start_east_m, double start_north_m) {
+  const std::size_t n = samples.size();
+  if (samples.east_m.size() != n || samples.north_m.size() != n || samples.depth_m.size() != n) {
+    throw Error("dipole fit: the samples' east, north, depth and anomaly differ in length");
+  }
+  if (n < kMinSamples) {
+    throw Error("dipole fit: " + std::to_string(n) + " samples, at least " +
+                std::to_string(kMinSamples) + " are needed for the 9 unknowns");
+  }
+  const double t_norm = field_unit_ned.norm();
+  if (!std::isfinite(t_norm) || t_norm < 1e-6) {
+    throw Error("dipole fit: the main field's direction is zero or not finite");
+  }
+  if (!std::isfinite(start_east_m) || !std::isfinite(start_north_m)) {
+    throw Error("dipole fit: the start position is not finite");
+  }
+  LocalSamples s;
+  s.east_m.resize(static_cast<Eigen::Index>(n));
+  s.north_m.resize(s.east_m.size());
+  s.depth_m.resize(s.east_m.size());
+  s.anomaly_nT.resize(s.east_m.size());
+  s.field_unit_ned = field_unit_ned / t_norm;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    s.east_m[k] = samples.east_m[i] - start_east_m;
+    s.north_m[k] = samples.north_m[i] - start_north_m;
+    s.depth_m[k] = samples.depth_m[i];
+    s.anomaly_nT[k] = samples.anomaly_nT[i];
+    if (!std::isfinite(s.east_m[k]) || !std::isfinite(s.north_m[k]) ||
+        !std::isfinite(s.depth_m[k]) || !std::isfinite(s.anomaly_nT[k])) {
+      throw Error("dipole fit: sample " + std::to_string(i) + " is not finite");
+    }
+  }
+  return s;
+}
+
+/// The moment and background that fit best with the source at `position` (local east, north,
+/// depth), and their residual sum of squares (infinite when the system is singular).
+double projectLinear(const LocalSamples& s, const std::array<double, 3>& position,
+                     Parameters& out) {
+  using Matrix6 = Eigen::Matrix<double, 6, 6>;
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+  Matrix6 normal = Matrix6::Zero();
+  Vector6 rhs = Vector6::Zero();
+  for (Eigen::Index i = 0; i < s.size(); ++i) {
+    const Eigen::Vector3d r(s.north_m[i] - position[1], s.east_m[i] - position[0],
+                            s.depth_m[i] - position[2]);
+    Vector6 row;
+    row << detail::dipoleKernel_nT(r, s.field_unit_ned), 1.0, r.y(), r.x();
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(row);
+    rhs += row * s.anomaly_nT[i];
+  }
+  normal = normal.selfadjointView<Eigen::Lower>();
+  const Eigen::LDLT<Matrix6> ldlt(normal);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) {
+    return std::numeric_limits<double>::infinity();
+  }
+  const Vector6 x = ldlt.solve(rhs);
+  out.position = position;
+  out.moment = {x[0], x[1], x[2]};
+  out.background = {x[3], x[4], x[5]};
+  const double rss = s.anomaly_nT.squaredNorm() - x.dot(rhs);
+  return std::isfinite(rss) ? std::max(0.0, rss) : std::numeric_limits<double>::infinity();
+}
+
+/// The best start of each scanned depth, the best first.
+std::vector<Start> scanStarts(const LocalSamples& s, double top_m, double bottom_m) {
+  std::vector<Start> starts;
+  for (int k = 0; k < kScanDepths; ++k) {
+    const double depth =
+        top_m + (bottom_m - top_m) * (std::pow(2.0, k) - 1) / (std::pow(2.0, kScanDepths - 1) - 1);
+    Start best, trial;
+    for (double de : kScanOffsets_m) {
+      for (double dn : kScanOffsets_m) {
+        trial.rss = projectLinear(s, {de, dn, depth}, trial.p);
+        if (trial.rss < best.rss) best = trial;
+      }
+    }
+    if (std::isfinite(best.rss)) starts.push_back(best);
+  }
+  std::sort(starts.begin(), starts.end(),
+            [](const Start& x, const Start& y) { return x.rss < y.rss; });
+  return starts;
+}
+
+}  // namespace
+
+namespace {
+
+ceres::CostFunction* residuals(const LocalSamples& s, detail::Differentiation differentiation) {
+  const int n = static_cast<int>(s.size());
+  if (differentiation == detail::Differentiation::Numeric) {
+    return new ceres::NumericDiffCostFunction<DipoleResiduals, ceres::CENTRAL, ceres::DYNAMIC, 3, 3,
+                                              3>(new DipoleResiduals{&s}, ceres::TAKE_OWNERSHIP, n);
+  }
+  return new ceres::AutoDiffCostFunction<DipoleResiduals, ceres::DYNAMIC, 3, 3, 3>(
+      new DipoleResiduals{&s}, n);
+}
+
+/// (JᵀJ)⁻¹ s², s² = RSS / (n − 9), with the columns scaled to unit norm first (metres, A·m²
+/// and nT differ by orders of magnitude). NaN when JᵀJ is singular: a parameter the samples do
+/// not constrain (no dipole at all, or samples on one side only) has no σ.
+Eigen::Matrix<double, 9, 9> covarianceAt(const ceres::CostFunction& cost, const Parameters& p,
+                                         double rss, Eigen::Index n) {
+  using RowJacobian3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+  std::array<RowJacobian3, 3> blocks;
+  std::array<double*, 3> jacobians{};
+  for (int b = 0; b < 3; ++b) {
+    blocks[b].resize(n, 3);
+    jacobians[b] = blocks[b].data();
+  }
+  Eigen::VectorXd r(n);
+  const std::array<const double*, 3> params = {p.position.data(), p.moment.data(),
+                                               p.background.data()};
+  Eigen::Matrix<double, 9, 9> covariance;
+  covariance.setConstant(std::numeric_limits<double>::quiet_NaN());
+  if (!cost.Evaluate(params.data(), r.data(), jacobians.data())) return covariance;
+  Eigen::Matrix<double, Eigen::Dynamic, 9> j(n, 9);
+  j << blocks[0], blocks[1], blocks[2];
+  const Eigen::Matrix<double, 9, 1> scale = j.colwise().norm().transpose().cwiseInverse();
+  if (!scale.allFinite()) return covariance;
+  const Eigen::Matrix<double, 9, 9> normal =
+      scale.asDiagonal() * (j.transpose() * j) * scale.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eigen(normal);
+  const auto& lambda = eigen.eigenvalues();
+  if (eigen.info() != Eigen::Success || !(lambda[0] > 1e-12 * lambda[8])) return covariance;
+  const Eigen::Matrix<double, 9, 9> inverse =
+      eigen.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eigen.eigenvectors().transpose();
+  const double s2 = rss / static_cast<double>(n - 9);
+  return s2 * scale.asDiagonal() * inverse * scale.asDiagonal();
+}
+
+struct Refined {
+  Parameters p;
+  ceres::Solver::Summary summary;
+};
+
+Refined refine(const LocalSamples& s, const Parameters& start, double top_m, double bottom_m,
+               detail::Differentiation differentiation, int max_iterations) {
+  Refined r{start, {}};
+  ceres::Problem problem;
+  problem.AddResidualBlock(residuals(s, differentiation), nullptr, r.p.position.data(),
+                           r.p.moment.data(), r.p.background.data());
+  problem.SetParameterLowerBound(r.p.position.data(), 2, top_m);
+  problem.SetParameterUpperBound(r.p.position.data(), 2, bottom_m);
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = max_iterations;
+  options.function_tolerance = 1e-12;
+  options.parameter_tolerance = 1e-12;
+  options.logging_type = ceres::SILENT;
+  ceres::Solve(options, &problem, &r.summary);
+  return r;
+}
+
+void fillSigmas(DipoleFit& fit) {
+  const Eigen::Matrix<double, 9, 9>& c = fit.covariance;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> horizontal(c.topLeftCorner<2, 2>());
+  fit.sigma_h_m = std::sqrt(std::max(0.0, horizontal.eigenvalues()[1]));
+  fit.sigma_depth_m = std::sqrt(std::max(0.0, c(2, 2)));
+  const Eigen::Vector3d& m = fit.model.moment_ned_Am2;
+  const double magnitude = m.norm();
+  // |m|'s gradient is m / |m|; at m = 0 it is undefined and so is the moment's σ.
+  const Eigen::Vector3d g =
+      magnitude > 0 ? Eigen::Vector3d(m / magnitude)
+                    : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  fit.sigma_moment_Am2 = std::sqrt(std::max(0.0, g.dot(c.block<3, 3>(3, 3) * g)));
+  if (!c.allFinite()) {
+    fit.sigma_h_m = fit.sigma_depth_m = fit.sigma_moment_Am2 =
+        std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+}  // namespace
+
+namespace detail {
+
+DipoleFit fitDipoleWith(const DipoleSamples& samples, const Eigen::Vector3d& field_unit_ned,
+                        double start_east_m, double start_north_m, double max_depth_below_m,
+                        Differentiation differentiation) {
+  const LocalSamples s = localSamples(samples, field_unit_ned, start_east_m, start_north_m);
+  if (!(max_depth_below_m > kMinBelow_m)) {
+    throw Error("dipole fit: the maximum depth below the sensors must exceed " +
+                std::to_string(kMinBelow_m) + " m");
+  }
+  const double top_m = s.depth_m.maxCoeff() + kMinBelow_m;
+  const double bottom_m = s.depth_m.maxCoeff() + max_depth_below_m;
+  const std::vector<Start> starts = scanStarts(s, top_m, bottom_m);
+  if (starts.empty()) throw Error("dipole fit: the samples do not constrain any dipole");
+  Refined best;
+  for (std::size_t k = 0; k < std::min(kRefinedStarts, starts.size()); ++k) {
+    Refined r = refine(s, starts[k].p, top_m, bottom_m, differentiation, kTrialIterations);
+    if (k == 0 || r.summary.final_cost < best.summary.final_cost) best = r;
+  }
+  if (best.summary.termination_type != ceres::CONVERGENCE) {
+    best = refine(s, best.p, top_m, bottom_m, differentiation, kMaxIterations);
+  }
+  const Parameters& p = best.p;
+  const ceres::Solver::Summary& summary = best.summary;
+
+  DipoleFit fit;
+  fit.model.east_m = start_east_m + p.position[0];
+  fit.model.north_m = start_north_m + p.position[1];
+  fit.model.depth_m = p.position[2];
+  fit.model.moment_ned_Am2 = Eigen::Vector3d(p.moment[0], p.moment[1], p.moment[2]);
+  fit.model.background_nT = p.background[0];
+  fit.model.gradient_east_nT_per_m = p.background[1];
+  fit.model.gradient_north_nT_per_m = p.background[2];
+  fit.model.field_unit_ned = s.field_unit_ned;
+  const double rss = 2.0 * summary.final_cost;
+  const double variance = (s.anomaly_nT.array() - s.anomaly_nT.mean()).square().sum();
+  fit.rms_nT = std::sqrt(rss / static_cast<double>(s.size()));
+  fit.explained = variance > 0 ? 1.0 - rss / variance : 0.0;
+  fit.converged = summary.termination_type == ceres::CONVERGENCE && summary.IsSolutionUsable();
+  const std::unique_ptr<ceres::CostFunction> cost(residuals(s, Differentiation::Automatic));
+  fit.covariance = covarianceAt(*cost, p, rss, s.size());
+  fillSigmas(fit);
+  return fit;
+}
+
+}  // namespace detail
+
+DipoleFit fitDipole(const DipoleSamples& samples, const Eigen::Vector3d& field_unit_ned,
+                    double start_east_m, double start_north_m, double max_depth_below_m) {
+  return detail::fitDipoleWith(samples, field_unit_ned, start_east_m, start_north_m,
+                               max_depth_below_m, detail::Differentiation::Automatic);
 }
 
 }  // namespace auvmag::targets

@@ -20,3 +20,4 @@ add_test(NAME core/no_gui_in_core
 add_subdirectory(pipeline)
 add_subdirectory(project)
 add_subdirectory(report)
+add_subdirectory(targets)

@@ -1,0 +1,125 @@
+// 100 dipole fits of ~300 samples each (5 lines of 9 m at 0.15 m), as the picking of 100
+// targets would hand them over (issue 15: picking plus inversion of 100 targets < 2 s), with
+// Ceres' automatic derivatives (what fitDipole uses) beside central numeric differences of the
+// same residuals on the same data; the ratio of the two is printed at the end.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dipole_survey.hpp"
+#include "targets/dipole_fit_internal.hpp"
+
+namespace {
+
+using namespace auvmag;
+
+struct Target {
+  targets::DipoleModel truth;
+  targets::DipoleSamples samples;
+  bool strong = false;  ///< peak anomaly ≥ 10 × the noise: the issue's accuracy applies
+};
+
+const Eigen::Vector3d kField = testing::fieldUnit(60, 1);
+
+const std::vector<Target>& inputs() {
+  static const std::vector<Target> in = [] {
+    std::vector<Target> v;
+    for (unsigned k = 0; k < 100; ++k) {
+      const double moment = 1 + 299.0 * std::fmod(0.618 * k, 1.0);
+      Target t;
+      t.truth = testing::buriedDipole(moment, -60 + 1.3 * k, 37.0 * k, kField);
+      testing::DipoleSurveyPlan plan;
+      plan.half_length_m = 4.5;
+      plan.noise_nT = 0.1 + 0.9 * std::fmod(0.37 * k, 1.0);
+      plan.seed = k + 1;
+      plan.source_north_m = std::fmod(0.77 * k, 5.0) - 2.5;
+      t.samples = testing::dipoleSurvey(t.truth, plan);
+      double peak_nT = 0;
+      for (std::size_t i = 0; i < t.samples.size(); ++i) {
+        peak_nT = std::max(peak_nT, std::abs(targets::modelledAnomaly_nT(
+                                        t.truth, t.samples.east_m[i], t.samples.north_m[i],
+                                        t.samples.depth_m[i])));
+      }
+      t.strong = peak_nT >= 10 * plan.noise_nT;
+      v.push_back(std::move(t));
+    }
+    return v;
+  }();
+  return in;
+}
+
+void BM_Fit100(benchmark::State& state) {
+  const auto how = state.range(0) ? targets::detail::Differentiation::Numeric
+                                  : targets::detail::Differentiation::Automatic;
+  double worst_h_m = 0, worst_depth_m = 0, samples = 0;
+  int converged = 0, strong = 0, within = 0;
+  for (auto _ : state) {
+    worst_h_m = worst_depth_m = samples = 0;
+    converged = strong = within = 0;
+    for (const Target& t : inputs()) {
+      // The pick 1 m off the source, as the analytic signal's maximum would be.
+      const auto fit = targets::detail::fitDipoleWith(t.samples, kField, t.truth.east_m + 0.7,
+                                                      t.truth.north_m - 0.7, 20, how);
+      const double h_m =
+          std::hypot(fit.model.east_m - t.truth.east_m, fit.model.north_m - t.truth.north_m);
+      const double depth_m = std::abs(fit.model.depth_m - t.truth.depth_m);
+      const double moment = fit.model.moment_ned_Am2.norm() / t.truth.moment_ned_Am2.norm();
+      worst_h_m = std::max(worst_h_m, h_m);
+      worst_depth_m = std::max(worst_depth_m, depth_m);
+      converged += fit.converged ? 1 : 0;
+      strong += t.strong ? 1 : 0;
+      // The issue's accuracy: 0.5 m horizontally and in depth, 20 % in moment.
+      within += t.strong && h_m < 0.5 && depth_m < 0.5 && std::abs(moment - 1) < 0.2 ? 1 : 0;
+      samples += static_cast<double>(t.samples.size()) / 100;
+    }
+  }
+  state.counters["samples_per_fit"] = samples;
+  state.counters["converged"] = converged;
+  state.counters["strong"] = strong;
+  state.counters["strong_within"] = within;
+  state.counters["worst_h_m"] = worst_h_m;
+  state.counters["worst_depth_m"] = worst_depth_m;
+}
+BENCHMARK(BM_Fit100)->ArgName("numeric")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// The console's table, then numeric ÷ automatic.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      times_ms_[r.benchmark_name()] = {r.GetAdjustedRealTime(), r.GetAdjustedCPUTime()};
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    const auto a = times_ms_.find("BM_Fit100/numeric:0"), n = times_ms_.find("BM_Fit100/numeric:1");
+    if (a != times_ms_.end() && n != times_ms_.end()) {
+      const auto [a_real, a_cpu] = a->second;
+      const auto [n_real, n_cpu] = n->second;
+      std::printf(
+          "100 fits, real (CPU) ms: automatic %.1f (%.1f), numeric %.1f (%.1f); "
+          "numeric / automatic %.2f (%.2f)\n",
+          a_real, a_cpu, n_real, n_cpu, n_real / a_real, n_cpu / a_cpu);
+    }
+  }
+
+ private:
+  std::map<std::string, std::pair<double, double>> times_ms_;  ///< real, CPU
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,103 @@
+// Euler deconvolution on the closed-form grid of a point dipole 4 m below the grid, with the
+// derivatives by central differences of the closed form.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "gridding/grid.hpp"
+#include "targets/euler.hpp"
+#include "targets/target.hpp"
+
+using auvmag::gridding::Grid;
+using auvmag::targets::DipoleModel;
+using auvmag::targets::eulerDeconvolution;
+using auvmag::targets::EulerSolution;
+using auvmag::targets::modelledAnomaly_nT;
+
+namespace {
+
+struct DipoleGrids {
+  Grid t, dx, dy, dz;
+};
+
+Eigen::Vector3d unit(double inclination_deg, double declination_deg) {
+  const double i = inclination_deg * M_PI / 180, d = declination_deg * M_PI / 180;
+  return {std::cos(i) * std::cos(d), std::cos(i) * std::sin(d), std::sin(i)};
+}
+
+/// 0.5 m cells over 40 m × 40 m about the source, the grid at depth 0.
+DipoleGrids dipoleGrids(const DipoleModel& source, double background_nT = 0) {
+  DipoleGrids g;
+  g.t.utm_zone = 31;
+  g.t.cell_m = 0.5;
+  g.t.cols = g.t.rows = 80;
+  g.t.west_m = source.east_m - 20.1;
+  g.t.north_m = source.north_m + 19.8;
+  g.t.values.assign(80 * 80, 0.0);
+  g.dx = g.dy = g.dz = g.t;
+  constexpr double h = 1e-3;
+  const auto f = [&](double e, double n, double d) {
+    return modelledAnomaly_nT(source, e, n, d) + background_nT;
+  };
+  for (int r = 0; r < g.t.rows; ++r) {
+    for (int c = 0; c < g.t.cols; ++c) {
+      const double e = g.t.centreEast(c), n = g.t.centreNorth(r);
+      g.t.at(c, r) = f(e, n, 0);
+      g.dx.at(c, r) = (f(e + h, n, 0) - f(e - h, n, 0)) / (2 * h);
+      g.dy.at(c, r) = (f(e, n + h, 0) - f(e, n - h, 0)) / (2 * h);
+      g.dz.at(c, r) = (f(e, n, h) - f(e, n, -h)) / (2 * h);
+    }
+  }
+  return g;
+}
+
+DipoleModel source(double inclination_deg, double declination_deg) {
+  DipoleModel m;
+  m.east_m = 431000.25;
+  m.north_m = 5400000.6;
+  m.depth_m = 4;
+  m.field_unit_ned = unit(60, 1);
+  m.moment_ned_Am2 = 50 * unit(inclination_deg, declination_deg);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("structural index 3 puts a dipole at its depth and position") {
+  for (const auto& [inc, dec] : {std::pair{60.0, 1.0}, {90.0, 0.0}, {-20.0, 135.0}}) {
+    CAPTURE(inc, dec);
+    const DipoleModel m = source(inc, dec);
+    const DipoleGrids g = dipoleGrids(m, 25);
+    // The pick a little off the source, as the analytic signal's maximum would be.
+    const EulerSolution s =
+        eulerDeconvolution(g.t, g.dx, g.dy, g.dz, m.east_m + 0.7, m.north_m - 0.4, 6, 3);
+    REQUIRE(s.valid);
+    CHECK(s.depth_below_grid_m == Approx(4).epsilon(0.05));
+    CHECK(std::hypot(s.east_m - m.east_m, s.north_m - m.north_m) < 0.2);
+    CHECK(s.background_nT == Approx(25).margin(0.5));
+    CHECK(s.sigma_depth_m < 0.1);
+  }
+}
+
+TEST_CASE("a wrong structural index gives a clearly wrong depth") {
+  const DipoleModel m = source(60, 1);
+  const DipoleGrids g = dipoleGrids(m);
+  const EulerSolution s1 = eulerDeconvolution(g.t, g.dx, g.dy, g.dz, m.east_m, m.north_m, 6, 1);
+  CAPTURE(s1.depth_below_grid_m);
+  CHECK((!s1.valid || std::abs(s1.depth_below_grid_m - 4) > 1.5));
+}
+
+TEST_CASE("too few cells, holes, mismatched grids or a source above the grid are not valid") {
+  const DipoleModel m = source(60, 1);
+  DipoleGrids g = dipoleGrids(m);
+  CHECK_FALSE(eulerDeconvolution(g.t, g.dx, g.dy, g.dz, m.east_m, m.north_m, 0.9, 3).valid);
+  Grid small = g.dx;
+  small.cols = 10;
+  small.values.resize(10 * 80);
+  CHECK_FALSE(eulerDeconvolution(g.t, small, g.dy, g.dz, m.east_m, m.north_m, 6, 3).valid);
+  Grid holes = g.t;
+  for (double& v : holes.values) v = Grid::kNoData;
+  CHECK_FALSE(eulerDeconvolution(holes, g.dx, g.dy, g.dz, m.east_m, m.north_m, 6, 3).valid);
+  // Flip dz: the same equations then put the source 4 m above the grid.
+  for (double& v : g.dz.values) v = -v;
+  CHECK_FALSE(eulerDeconvolution(g.t, g.dx, g.dy, g.dz, m.east_m, m.north_m, 6, 3).valid);
+}
