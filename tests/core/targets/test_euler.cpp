@@ -81,9 +81,34 @@ TEST_CASE("structural index 3 puts a dipole at its depth and position") {
 TEST_CASE("a wrong structural index gives a clearly wrong depth") {
   const DipoleModel m = source(60, 1);
   const DipoleGrids g = dipoleGrids(m);
+  // The depth scales roughly as N / 3 for a field homogeneous of degree −3.
   const EulerSolution s1 = eulerDeconvolution(g.t, g.dx, g.dy, g.dz, m.east_m, m.north_m, 6, 1);
-  CAPTURE(s1.depth_below_grid_m);
-  CHECK((!s1.valid || std::abs(s1.depth_below_grid_m - 4) > 1.5));
+  const EulerSolution s2 = eulerDeconvolution(g.t, g.dx, g.dy, g.dz, m.east_m, m.north_m, 6, 2);
+  CAPTURE(s1.depth_below_grid_m, s2.depth_below_grid_m);
+  REQUIRE(s1.valid);
+  REQUIRE(s2.valid);
+  CHECK(s1.depth_below_grid_m < 2);
+  CHECK(s2.depth_below_grid_m > s1.depth_below_grid_m + 0.5);
+  CHECK(s2.depth_below_grid_m < 4 - 0.5);
+}
+
+TEST_CASE("horizontal derivatives from the grid's own cells still give the depth within 5 %") {
+  const DipoleModel m = source(60, 1);
+  DipoleGrids g = dipoleGrids(m);
+  // Central differences over 2 cells (1 m), as a coarse gridded derivative would be; the
+  // edge cells have none.
+  for (int r = 0; r < g.t.rows; ++r) {
+    for (int c = 0; c < g.t.cols; ++c) {
+      const bool edge = c == 0 || r == 0 || c == g.t.cols - 1 || r == g.t.rows - 1;
+      g.dx.at(c, r) = edge ? Grid::kNoData : (g.t.at(c + 1, r) - g.t.at(c - 1, r)) / (2 * 0.5);
+      g.dy.at(c, r) = edge ? Grid::kNoData : (g.t.at(c, r - 1) - g.t.at(c, r + 1)) / (2 * 0.5);
+    }
+  }
+  const EulerSolution s = eulerDeconvolution(g.t, g.dx, g.dy, g.dz, m.east_m, m.north_m, 6, 3);
+  CAPTURE(s.depth_below_grid_m, s.east_m - m.east_m, s.north_m - m.north_m);
+  REQUIRE(s.valid);
+  CHECK(s.depth_below_grid_m == Approx(4).epsilon(0.05));
+  CHECK(std::hypot(s.east_m - m.east_m, s.north_m - m.north_m) < 0.2);
 }
 
 TEST_CASE("too few cells, holes, mismatched grids or a source above the grid are not valid") {
