@@ -1,10 +1,10 @@
 auvmag_core_library(targets
   SOURCES
-  dipole_model.cpp target.cpp target.hpp
+  dipole_model.cpp dipole_field.hpp target.cpp target.hpp
+  dipole_fit.cpp dipole_fit.hpp dipole_fit_internal.hpp
+  euler.cpp euler.hpp
   pick.cpp pick.hpp
   features.cpp features.hpp
-  dipole_fit.cpp dipole_fit.hpp
-  euler.cpp euler.hpp
-  detect.hpp
+  detect.cpp detect.hpp
   PUBLIC_LIBS auvmag_gridding auvmag_io auvmag_processing auvmag_common
-  PRIVATE_LIBS Ceres::ceres)
+  PRIVATE_LIBS Ceres::ceres auvmag_transforms)
