@@ -32,11 +32,19 @@ t=json.load(open(sys.argv[1]))
 unix=lambda s: datetime.datetime.fromisoformat(s.replace("Z","+00:00")).timestamp()
 print("%.3f, \"end_s\": %.3f" % (unix(t["foms"][0]["end"]), unix(t["lines"][0]["start"]["time"])))' \
   "$work/nemosens/truth.json")
+# The wreck and the objects the simulator buried, as a client's list of known targets.
+python3 -c 'import csv,json,sys
+rows=[d for d in json.load(open(sys.argv[1]))["dipoles"] if d["kind"] != "cable"]
+w=csv.writer(open(sys.argv[2], "w", newline=""))
+w.writerow(["name", "lat", "lon"])
+for d in rows: w.writerow([d["name"], "%.7f" % d["lat_deg"], "%.7f" % d["lon_deg"]])' \
+  "$work/nemosens/truth.json" "$work/known_targets.csv"
 cat > "$work/project.json" <<JSON
 {
   "survey": {"name": "nemosens simulated survey", "client": "auvmag sample",
              "vehicle": "NemoSens (simulated)", "sensor": "3-axis fluxgate (simulated)"},
   "logs": ["nemosens/log.csv"],
+  "targets": "known_targets.csv",
   "calibration": {"foms": ["$fom"], "reference": "igrf", "strategy": "joint"},
   "processing": {"lowpass_Hz": 0.3, "order": 3},
   "cleaning": {
@@ -47,11 +55,12 @@ cat > "$work/project.json" <<JSON
   "crossovers": {"fields": ["tmi_raw", "tmi_cal", "tmi_filt", "anomaly"]},
   "levelling": {"model": "constant"},
   "grid": {"field": "anomaly_lev", "cell_m": 1.5, "method": "natural-neighbour"},
+  "target_detection": {},
   "outputs": {"dir": "out"}
 }
 JSON
 echo
-echo "== auvmag run: calibrate, process, level, crossovers, grid, GeoTIFF and GeoPackage ($work/project.json)"
+echo "== auvmag run: calibrate, process, level, crossovers, grid, targets, GeoTIFF, GeoPackage and targets.csv ($work/project.json)"
 "$auvmag" -q run "$work/project.json"
 echo
 echo "== auvmag report: the client QA report of the same project ($work/out/report.pdf)"

@@ -4,10 +4,12 @@
 #include <string>
 
 #include "cleaning/summary.hpp"
+#include "common/format.hpp"
 #include "common/time.hpp"
 #include "gridding/interpolate.hpp"
 #include "project/project.hpp"
 #include "project/run.hpp"
+#include "targets/target.hpp"
 #include "terminal_progress.hpp"
 #include "verbs.hpp"
 
@@ -41,6 +43,22 @@ void printCrossoverTable(const pipeline::CrossoverOutcome& crossovers) {
   }
 }
 
+// The short list; targets.csv holds every column.
+void printTargetTable(const pipeline::TargetOutcome& outcome) {
+  const targets::DetectionResult& d = outcome.detection;
+  std::printf("\nTargets (%s, threshold %s nT/m): %zu\n", d.field.c_str(),
+              formatFixed(d.threshold_nT_per_m, 3, "-").c_str(), d.targets.size());
+  std::printf(" %4s %-10s %11s %12s %7s %9s %7s %-10s %s\n", "id", "status", "easting_m",
+              "northing_m", "depth_m", "moment", "sig_h", "review", "known");
+  for (const targets::Target& t : d.targets) {
+    std::printf(" %4d %-10s %11s %12s %7s %9s %7s %-10s %s\n", t.id, targets::statusName(t.status),
+                formatFixed(t.easting_m, 2, "-").c_str(), formatFixed(t.northing_m, 2, "-").c_str(),
+                formatFixed(t.depth_m, 2, "-").c_str(), formatFixed(t.moment_Am2, 2, "-").c_str(),
+                formatFixed(t.sigma_h_m, 2, "-").c_str(), targets::reviewName(t.review),
+                t.known_target.c_str());
+  }
+}
+
 }  // namespace
 
 Runner addRunVerb(CLI::App& app, const GlobalOptions& global) {
@@ -48,8 +66,9 @@ Runner addRunVerb(CLI::App& app, const GlobalOptions& global) {
   app.add_option("PROJECT", *path, "Project file (JSON; see the README, \"Project files\")")
       ->required();
   app.footer(
-      "Runs read -> calibrate -> process -> crossovers -> grid -> GeoTIFF and GeoPackage, writing\n"
-      "every product the project names into its output folder.");
+      "Runs read -> calibrate -> process -> crossovers -> grid -> targets (with a\n"
+      "target_detection key) -> GeoTIFF, GeoPackage and targets.csv, writing every product the\n"
+      "project names into its output folder.");
   return [path, &global] {
     const project::Project p = project::readProject(*path);
     TerminalProgress bar(global.quiet);
@@ -71,6 +90,7 @@ Runner addRunVerb(CLI::App& app, const GlobalOptions& global) {
     printCrossoverTable(r.crossovers);
     std::printf("\ngrid %d x %d cells of %.2f m, EPSG:%d\n", r.grid.cols, r.grid.rows,
                 r.grid.cell_m, r.grid.epsg());
+    if (r.targets) printTargetTable(*r.targets);
     for (const auto& f : r.written) std::printf("wrote %s\n", f.c_str());
   };
 }

@@ -6,4 +6,6 @@ auvmag_core_library(pipeline
     crossovers.cpp crossovers.hpp
     grid.cpp grid.hpp
     level.cpp level.hpp
-  PUBLIC_LIBS auvmag_calibration auvmag_processing auvmag_crossovers auvmag_levelling auvmag_gridding)
+    targets.cpp targets.hpp
+  PUBLIC_LIBS auvmag_calibration auvmag_processing auvmag_crossovers auvmag_levelling auvmag_gridding
+    auvmag_targets)

@@ -11,6 +11,7 @@
 #include "pipeline/grid.hpp"
 #include "processing/processed_csv.hpp"
 #include "project/manifest.hpp"
+#include "targets/target.hpp"
 
 namespace auvmag::project {
 namespace {
@@ -33,6 +34,10 @@ void writeGridProducts(const Project& p, RunReport& report, const Progress* prog
     gpkg.epsg = report.grid.epsg();
     gpkg.cleaning = &p.processing.options.cleaning;
     gpkg.cleaning_report = &report.processing.processed.report.cleaning;
+    if (report.targets) {
+      gpkg.targets = &report.targets->detection.targets;
+      gpkg.targets_zone = {report.grid.utm_zone, report.grid.northern};
+    }
     exporting::writeGeoPackage(p.outputs.geopackage, report.processing.processed.survey, &rows,
                                gpkg);
     report.written.push_back(p.outputs.geopackage);
@@ -52,6 +57,28 @@ std::vector<exporting::CrossoverRecord> crossoverRecords(const crossovers::Cross
 }
 
 namespace {
+
+// On the product grid when it is of the field inverted, else on that field gridded alike.
+void detectTargets(const Project& p, RunReport& report, const Progress* progress) {
+  if (!p.target_detection.enabled) return;
+  const processing::ProcessedSurvey& survey = report.processing.processed.survey;
+  const std::string field = pipeline::detectionField(survey, p.target_detection);
+  const Progress detect_progress = stageProgress(progress, 0.9, 0.95);
+  if (progress) progress->update(0.9, "detecting targets");
+  const std::vector<io::Target> known =
+      p.targets.empty() ? std::vector<io::Target>{} : io::readTargetsCsv(p.targets);
+  const gridding::Grid own =
+      field == p.grid.field ? gridding::Grid{}
+                            : pipeline::grid(survey, {field, p.grid.options}, &detect_progress);
+  report.targets = pipeline::detect(survey, field == p.grid.field ? report.grid : own,
+                                    p.target_detection, known, &detect_progress);
+  report.warnings.insert(report.warnings.end(), report.targets->warnings.begin(),
+                         report.targets->warnings.end());
+  if (!p.outputs.targets.empty()) {
+    targets::writeTargetList(p.outputs.targets, report.targets->detection.targets);
+    report.written.push_back(p.outputs.targets);
+  }
+}
 
 void levelSurvey(const Project& p, RunReport& report, const Progress* progress) {
   if (!p.levelling.enabled) return;
@@ -111,9 +138,10 @@ void runChain(const Project& p, RunReport& report, const Progress* progress) {
     report.written.push_back(p.outputs.crossovers_summary);
   }
 
-  const Progress grid_progress = stageProgress(progress, 0.7, 0.95);
+  const Progress grid_progress = stageProgress(progress, 0.7, 0.9);
   report.grid =
       pipeline::microLevelGrid(survey, pipeline::grid(survey, p.grid, &grid_progress), p.levelling);
+  detectTargets(p, report, progress);
   writeGridProducts(p, report, progress);
   if (progress) progress->update(1.0, "done");
 }

@@ -14,6 +14,7 @@
 #include "pipeline/crossovers.hpp"
 #include "pipeline/level.hpp"
 #include "pipeline/process.hpp"
+#include "pipeline/targets.hpp"
 #include "project/manifest.hpp"
 #include "project/project.hpp"
 
@@ -36,14 +37,17 @@ struct RunReport {
   std::vector<std::string> levelling_warnings;
   /// The crossings of the grid's field: crossovers.csv and the GeoPackage layer.
   crossovers::CrossoverResult grid_field_crossings;
-  gridding::Grid grid;                ///< of Project::grid.field
+  gridding::Grid grid;  ///< of Project::grid.field
+  /// With Project::target_detection.enabled: the targets (reviews applied), also targets.csv
+  /// and the GeoPackage's targets layers.
+  std::optional<pipeline::TargetOutcome> targets;
   std::vector<std::string> written;   ///< every product, in the order written
   std::vector<std::string> warnings;  ///< the log's and processing's
   RunManifest manifest;               ///< run.json as written, status "complete"
 };
 
 /// The whole chain: read → calibrate → process → level (when on) → crossovers → grid →
-/// GeoTIFF/GeoPackage.
+/// targets (when on) → GeoTIFF/GeoPackage, targets.csv.
 /// Every product is written atomically; progress is reported per stage and Cancel stops it
 /// between and within stages, leaving the products of the stages already done. run.json
 /// (manifest.hpp) is written first, "running", and last, "complete" (or "cancelled", "failed").

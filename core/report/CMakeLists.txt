@@ -1,5 +1,6 @@
 auvmag_core_library(report
   SOURCES
     report.cpp report.hpp
+    target_chapter.cpp
   PUBLIC_LIBS auvmag_project auvmag_io auvmag_gridding
   PRIVATE_LIBS auvmag_pipeline nlohmann_json::nlohmann_json)

@@ -202,6 +202,7 @@ std::vector<Warning> collectWarnings(const project::RunReport& run, const Report
   }
   warnings.add(WarningSource::Processing, r.processing.warnings);
   warnings.add(WarningSource::Crossovers, run.levelling_warnings);
+  if (run.targets) warnings.add(WarningSource::Targets, run.targets->warnings);
   for (const auto& x : r.crossovers) {
     if (x.summary.skipped_nan > 0) {
       warnings.add(WarningSource::Crossovers,
@@ -244,6 +245,11 @@ ReportData buildReport(const project::Project& p, const Progress* progress) {
     r.crossovers.push_back(std::move(x));
   }
   gridMaps(p, run, targets, progress, r);
+  if (run.targets) {
+    const AnomalyMap& delivered = r.product_map.grid.cols > 0 ? r.product_map : r.calibrated_map;
+    r.target_chapter = targetChapter(*run.targets, run.processing.processed.survey, delivered.grid,
+                                     p.target_detection.options.sample_radius_m);
+  }
   r.warnings = collectWarnings(run, r);
   r.written = run.written;
   r.inputs = run.manifest.inputs;

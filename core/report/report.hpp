@@ -6,6 +6,7 @@
 // widgets/render renders it; the numbers are those of the products the run wrote.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "crossovers/statistics.hpp"
 #include "gridding/grid.hpp"
 #include "io/targets.hpp"
+#include "pipeline/targets.hpp"
 #include "project/manifest.hpp"
 #include "project/project.hpp"
 
@@ -57,7 +59,27 @@ struct MapTarget {
   double east_m = 0, north_m = 0;  ///< in the maps' UTM zone
 };
 
-enum class WarningSource { Log, Calibration, Fom, Processing, Crossovers };
+/// One target's panel in the target chapter: the grid about it and its samples.
+struct TargetPanel {
+  /// The product grid cropped to a square about the target (about 2.5 × sample_radius_m).
+  gridding::Grid crop;
+  /// The target's samples in time order, passes separated by NaN: position (the grid's UTM),
+  /// distance along them (m, the passes 2 m apart), the field inverted and the fitted dipole's
+  /// model there (NaN without a fit: unresolved and linear targets).
+  std::vector<double> east_m, north_m, along_m, observed_nT, modelled_nT;
+};
+
+/// The target chapter (docs/spec.md §12, §17), with target_detection on: the very targets of
+/// targets.csv, the known targets' matches and one panel per target.
+struct TargetChapter {
+  std::string field;  ///< inverted
+  double noise_nT_per_m = 0, threshold_nT_per_m = 0;
+  std::vector<targets::Target> targets;  ///< targets.csv's rows, id order
+  std::vector<TargetPanel> panels;       ///< parallel to targets
+  std::vector<targets::KnownMatch> known;
+};
+
+enum class WarningSource { Log, Calibration, Fom, Processing, Crossovers, Targets };
 
 struct Warning {
   WarningSource source = WarningSource::Log;
@@ -101,6 +123,9 @@ struct ReportData {
   AnomalyMap product_map;
   double product_lo_nT = 0, product_hi_nT = 0;
   std::vector<MapTarget> targets;
+  /// With target_detection on; drawn on the delivered grid (product_map when it has cells,
+  /// else calibrated_map), which the panels' crops are cut from.
+  std::optional<TargetChapter> target_chapter;
 
   std::vector<std::string> written;  ///< the products the run wrote
   /// run.json's files, which the report names by file name and SHA-256, never by the
@@ -112,6 +137,12 @@ struct ReportData {
 /// Runs the project's chain (writing the products it names, as `auvmag run` does) and gathers
 /// the report. Throws what runProject and readTargetsCsv throw; Cancelled on cancel.
 ReportData buildReport(const project::Project& project, const Progress* progress = nullptr);
+
+/// The chapter of `outcome`'s targets on `map` (the product grid), from the survey they were
+/// detected in.
+TargetChapter targetChapter(const pipeline::TargetOutcome& outcome,
+                            const processing::ProcessedSurvey& survey, const gridding::Grid& map,
+                            double sample_radius_m);
 
 /// The `lo` and `hi` quantiles (0–1, linear between order statistics) of the finite values of
 /// every grid, as {lo, hi}; {NaN, NaN} when there is none.

@@ -17,6 +17,8 @@ add_library(auvmag_render STATIC
   ReportMapChapter.cpp
   ReportChainChapter.cpp
   ReportCleaningTables.cpp
+  ReportTargetChapter.cpp
+  ReportTargetPanels.cpp
   Translations.cpp Translations.hpp)
 add_library(auvmag::render ALIAS auvmag_render)
 target_include_directories(auvmag_render PUBLIC ${PROJECT_SOURCE_DIR}/widgets)

@@ -58,7 +58,7 @@ class ChainChapter {
                   qs(calibration::solutionName(d_.calibration)))});
   }
 
-  // Steps 4 to 12: from the calibrated field to the written products.
+  // Steps 4 to 12 (13 with targets): from the calibrated field to the written products.
   void processingSteps(std::vector<QStringList>& rows) const {
     const project::Project& p = d_.project;
     const auto& pr = d_.processing;
@@ -102,9 +102,22 @@ class ChainChapter {
              .arg(g.epsg())
              .arg(g.cols)
              .arg(g.rows)});
+    if (d_.target_chapter) rows.push_back({QStringLiteral("12"), tr("Targets"), targets()});
     QStringList written;
     for (const auto& w : d_.written) written << QFileInfo(qs(w)).fileName();
-    rows.push_back({QStringLiteral("12"), tr("Products"), written.join(QStringLiteral("\n"))});
+    rows.push_back(
+        {QString::number(rows.size() + 1), tr("Products"), written.join(QStringLiteral("\n"))});
+  }
+
+  QString targets() const {
+    const report::TargetChapter& c = *d_.target_chapter;
+    const targets::DetectionOptions& o = d_.project.target_detection.options;
+    return tr("local maxima of the grid's analytic signal above %1 nT/m (%2 × its robust noise "
+              "%3 nT/m, or as set), at least %4 m apart; a point dipole and a background plane "
+              "fitted to the %5 samples within %6 m of each pick; %7 targets")
+        .arg(num(c.threshold_nT_per_m, 3), num(o.noise_factor, 1), num(c.noise_nT_per_m, 3),
+             num(o.min_separation_m, 1), qs(c.field), num(o.sample_radius_m, 1))
+        .arg(c.targets.size());
   }
 
   QString levelling() const {
@@ -152,6 +165,8 @@ class ChainChapter {
         return tr("Processing");
       case report::WarningSource::Crossovers:
         return tr("Crossovers");
+      case report::WarningSource::Targets:
+        return tr("Targets");
     }
     return QString();
   }

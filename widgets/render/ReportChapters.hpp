@@ -25,6 +25,15 @@ void drawStabilityChapter(ReportPage& page, const report::ReportData& data);
 void drawTablesChapter(ReportPage& page, const report::ReportData& data);
 /// The raw, then the calibrated anomaly map, with targets, scale, north and colour bar.
 void drawMapChapters(ReportPage& page, const report::ReportData& data);
+/// With target detection: the target list, the map of the targets, one panel per target and
+/// the known targets matched (ReportTargetChapter.cpp, ReportTargetPanels.cpp).
+void drawTargetChapter(ReportPage& page, const report::ReportData& data);
+/// The delivered grid with the detected targets numbered and the known ones named, on a page
+/// of its own (drawn by the map chapter's code).
+void drawTargetMap(ReportPage& page, const report::ReportData& data);
+/// The target panels: per target the grid about it with its samples, observed against
+/// modelled anomaly along them, and the fit's figures.
+void drawTargetPanels(ReportPage& page, const report::ReportData& data);
 /// The processing chain step by step, the cleaning, then every warning raised.
 void drawChainChapter(ReportPage& page, const report::ReportData& data);
 /// The cleaning's spikes, lag and masks (on the chain's page, after its table).

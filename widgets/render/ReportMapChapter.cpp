@@ -1,6 +1,7 @@
 // The raw and calibrated anomaly maps on one colour scale, so the client sees what the
 // calibration removed, with the known targets, a scale bar, north and the colour bar in nT;
-// then the product grid on its own scale when it is another field (anomaly_lev).
+// then the product grid on its own scale when it is another field (anomaly_lev); and, for the
+// target chapter, the delivered grid with every target numbered and the known ones marked.
 
 #include <QColor>
 #include <QFontMetricsF>
@@ -12,6 +13,7 @@
 #include "render/AxisTicks.hpp"
 #include "render/ReportChapters.hpp"
 #include "render/ReportFigures.hpp"
+#include "targets/target.hpp"
 
 namespace auvmag::widgets::report_pdf {
 namespace {
@@ -51,6 +53,21 @@ class MapChapter {
                     .arg(num(d_.product_lo_nT, 1), num(d_.product_hi_nT, 1)));
   }
 
+  // The delivered grid on its own colour range (the product's, else both maps').
+  void drawTargetMap() {
+    const bool product = d_.product_map.grid.cols > 0;
+    const report::AnomalyMap& map = product ? d_.product_map : d_.calibrated_map;
+    setRange(product ? d_.product_lo_nT : d_.colour_lo_nT,
+             product ? d_.product_hi_nT : d_.colour_hi_nT);
+    detected_ = true;
+    drawMap(map, tr("Map of the targets"),
+            tr("The delivered grid (%1) with every target by its number (circles: dipoles; "
+               "lines: linear features) and the known targets (crosses, named). Colours "
+               "saturate at %2 and %3 nT.")
+                .arg(qs(map.field), num(lo_, 1), num(hi_, 1)));
+    detected_ = false;
+  }
+
  private:
   double mm(double v) const { return page_.mm(v); }
 
@@ -78,20 +95,24 @@ class MapChapter {
         QRectF(page_.content().left() + mm(22), page_.y() + mm(4), w_m * scale, h_m * scale),
         g.west_m, g.west_m + w_m, south_m, g.north_m};
     drawGrid(a, g);
+    if (detected_) drawDetected(a);
     drawTargets(a);
     drawScaleBar(a, figures::niceLength(w_m / 4), scale);
     drawNorthArrow(a);
     drawColourBar(a);
     page_.setY(a.frame.bottom() + mm(15));
-    page_.paragraph(
-        tr("%1 × %2 cells of %3 m (EPSG:%4), gridded field %5; %6 targets. Arrow: UTM grid north.")
-            .arg(g.cols)
-            .arg(g.rows)
-            .arg(num(g.cell_m, 2))
-            .arg(g.epsg())
-            .arg(qs(map.field))
-            .arg(d_.targets.size()),
-        8);
+    const QString targets = detected_ ? tr("%1 targets detected, %2 known")
+                                            .arg(d_.target_chapter->targets.size())
+                                            .arg(d_.targets.size())
+                                      : tr("%1 targets").arg(d_.targets.size());
+    page_.paragraph(tr("%1 × %2 cells of %3 m (EPSG:%4), gridded field %5; %6. Arrow: UTM grid "
+                       "north.")
+                        .arg(g.cols)
+                        .arg(g.rows)
+                        .arg(num(g.cell_m, 2))
+                        .arg(g.epsg())
+                        .arg(qs(map.field), targets),
+                    8);
   }
 
   void drawGrid(const Axes& a, const gridding::Grid& g) {
@@ -106,6 +127,31 @@ class MapChapter {
         painter, a,
         tr("Easting (m), UTM zone %1%2").arg(g.utm_zone).arg(QLatin1Char(g.northern ? 'N' : 'S')),
         tr("Northing (m)"), page_.pxPerMm(), 5, 6);
+  }
+
+  void drawDetected(const Axes& a) {
+    QPainter& painter = page_.painter();
+    painter.save();
+    painter.setClipRect(a.frame);
+    for (const targets::Target& t : d_.target_chapter->targets) {
+      const QPointF p = a.map(t.easting_m, t.northing_m);
+      QPointF label = p + QPointF(mm(2.2), -mm(1.2));
+      if (t.status == targets::TargetStatus::Linear && t.trace_m.size() > 1) {
+        QPainterPath trace;
+        trace.moveTo(a.map(t.trace_m[0][0], t.trace_m[0][1]));
+        for (const auto& v : t.trace_m) trace.lineTo(a.map(v[0], v[1]));
+        painter.setPen(QPen(QColor(90, 0, 110), mm(0.7)));
+        painter.setBrush(Qt::NoBrush);
+        painter.drawPath(trace);
+        label = a.map(t.trace_m[0][0], t.trace_m[0][1]) + QPointF(mm(1.2), -mm(1.2));
+      } else {
+        painter.setPen(QPen(Qt::black, mm(0.4)));
+        painter.setBrush(QColor(255, 255, 255, 160));
+        painter.drawEllipse(p, mm(1.5), mm(1.5));
+      }
+      page_.haloText(label, QString::number(t.id), 7);
+    }
+    painter.restore();
   }
 
   void drawTargets(const Axes& a) {
@@ -190,12 +236,17 @@ class MapChapter {
   ReportPage& page_;
   const report::ReportData& d_;
   double lo_ = -1, hi_ = 1;  ///< the colour scale of the map being drawn (nT)
+  bool detected_ = false;    ///< the detected targets drawn too (the target chapter's map)
 };
 
 }  // namespace
 
 void drawMapChapters(ReportPage& page, const report::ReportData& data) {
   MapChapter(page, data).draw();
+}
+
+void drawTargetMap(ReportPage& page, const report::ReportData& data) {
+  MapChapter(page, data).drawTargetMap();
 }
 
 }  // namespace auvmag::widgets::report_pdf

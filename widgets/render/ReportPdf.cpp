@@ -22,6 +22,7 @@ void drawReport(const report::ReportData& data, QPdfWriter& writer) {
   drawStabilityChapter(page, data);
   drawTablesChapter(page, data);
   drawMapChapters(page, data);
+  drawTargetChapter(page, data);
   drawChainChapter(page, data);
 }
 

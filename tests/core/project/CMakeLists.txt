@@ -10,3 +10,4 @@ add_test(NAME project/fuzz_json_inputs
 set_tests_properties(project/fuzz_json_inputs PROPERTIES LABELS fuzz TIMEOUT 900
   RESOURCE_LOCK fuzz-build)
 auvmag_add_test(project/target_detection_key SOURCES test_target_detection_key.cpp LIBS auvmag::core nlohmann_json::nlohmann_json)
+auvmag_add_test(project/run_targets SOURCES test_run_targets.cpp LIBS auvmag::core GDAL::GDAL nlohmann_json::nlohmann_json)

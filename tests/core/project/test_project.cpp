@@ -302,10 +302,11 @@ TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
   }
   REQUIRE(manifest["products"][4]["role"] == "outputs.grid");
   REQUIRE(manifest["started_utc"] <= manifest["finished_utc"]);
-  // Its steps carry the stamps the workstation's Open compares: all four current right after.
+  // Its steps carry the stamps the workstation's Open compares: all five current right after.
   const auto recorded = auvmag::project::readRecordedSteps(p);
-  REQUIRE(recorded.size() == 4);
+  REQUIRE(recorded.size() == 5);
   REQUIRE(recorded[3].products == std::vector<std::string>{"anomaly.tif", "survey.gpkg"});
+  REQUIRE(recorded[4].products.empty());  // no target_detection key
   for (const auto& status :
        auvmag::project::assessProducts(p, auvmag::project::stampProject(p), recorded))
     REQUIRE(status.current());
