@@ -140,6 +140,90 @@ TEST_CASE("renderReportPdf: one page per manoeuvre plus seven, replacing the fil
   REQUIRE(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
 }
 
+namespace {
+
+// Twelve targets on the hand-made map: fitted dipoles, a linear feature and an unresolved
+// pick, each with its panel; one known target matched, one not.
+auvmag::report::TargetChapter handMadeTargets(const auvmag::gridding::Grid& map) {
+  using auvmag::targets::TargetStatus;
+  auvmag::report::TargetChapter c;
+  c.field = "anomaly";
+  c.noise_nT_per_m = 0.05;
+  c.threshold_nT_per_m = 0.3;
+  for (int id = 1; id <= 12; ++id) {
+    auvmag::targets::Target t;
+    t.id = id;
+    t.easting_m = 740520 + 6 * id;
+    t.northing_m = 4770950 - 3 * id;
+    t.status = id == 2   ? TargetStatus::Linear
+               : id == 3 ? TargetStatus::Unresolved
+                         : TargetStatus::Fitted;
+    t.n_samples = 40;
+    if (t.status == TargetStatus::Fitted) {
+      t.depth_m = 61.2;
+      t.moment_Am2 = 2.4;
+      t.amplitude_nT = 12.5;
+      t.fit_rms_nT = 0.41;
+      t.explained = 0.987;
+      t.sigma_h_m = 0.12;
+      t.sigma_depth_m = 0.2;
+    }
+    if (t.status == TargetStatus::Linear) {
+      t.trace_m = {{740510, 4770930}, {740560, 4770915}, {740600, 4770890}};
+      t.length_m = 105;
+      t.azimuth_deg = 115;
+      t.picks = 7;
+    }
+    if (id == 1) {
+      t.review = auvmag::targets::Review::Accepted;
+      t.comment = "wreck";
+      t.known_target = "wreck";
+    }
+    auvmag::report::TargetPanel panel;
+    panel.crop = map;
+    for (int k = 0; k < 40; ++k) {
+      const double along_m = k < 20 ? 0.5 * k : 0.5 * k + 2;
+      if (k == 20) {
+        for (auto* v : {&panel.east_m, &panel.north_m, &panel.along_m, &panel.observed_nT,
+                        &panel.modelled_nT})
+          v->push_back(NAN);
+      }
+      panel.east_m.push_back(t.easting_m - 5 + 0.5 * (k % 20));
+      panel.north_m.push_back(t.northing_m + (k < 20 ? -2 : 2));
+      panel.along_m.push_back(along_m);
+      const double model = 12 * std::exp(-std::pow((k % 20 - 10) / 3.0, 2));
+      panel.observed_nT.push_back(model + 0.4 * std::sin(k));
+      panel.modelled_nT.push_back(t.status == TargetStatus::Fitted ? model : NAN);
+    }
+    c.targets.push_back(t);
+    c.panels.push_back(panel);
+  }
+  auvmag::targets::KnownMatch wreck;
+  wreck.known = {"wreck", 43.05, 5.95};
+  wreck.easting_m = 740526.2;
+  wreck.northing_m = 4770946.8;
+  wreck.target_id = 1;
+  wreck.distance_m = 0.31;
+  auvmag::targets::KnownMatch buoy;
+  buoy.known = {"buoy", 43.06, 5.95};
+  buoy.distance_m = 1040;
+  c.known = {wreck, buoy};
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("renderReportPdf: the target chapter's list and known targets, map, three panel pages") {
+  const fs::path dir = auvmag::testing::freshOutputDir("widgets_report_targets");
+  const QString path = QString::fromStdString((dir / "report.pdf").string());
+  auvmag::report::ReportData d = handMadeReport(1);
+  d.target_chapter = handMadeTargets(d.calibrated_map.grid);
+  auvmag::widgets::renderReportPdf(d, path);
+  // 8 without targets; the list with the known targets, their map, 12 panels at four a page
+  // (the first page's below the heading).
+  REQUIRE(pdfPages(path) == 8 + 1 + 1 + 3);
+}
+
 TEST_CASE("renderReportPdf names the path it cannot write") {
   REQUIRE_THROWS_WITH(auvmag::widgets::renderReportPdf(handMadeReport(1),
                                                        QStringLiteral("/nonexistent-folder/r.pdf")),

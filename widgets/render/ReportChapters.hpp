@@ -25,8 +25,8 @@ void drawStabilityChapter(ReportPage& page, const report::ReportData& data);
 void drawTablesChapter(ReportPage& page, const report::ReportData& data);
 /// The raw, then the calibrated anomaly map, with targets, scale, north and colour bar.
 void drawMapChapters(ReportPage& page, const report::ReportData& data);
-/// With target detection: the target list, the map of the targets, one panel per target and
-/// the known targets matched (ReportTargetChapter.cpp, ReportTargetPanels.cpp).
+/// With target detection: the target list, the known targets matched, the map of the targets
+/// and one panel per target (ReportTargetChapter.cpp, ReportTargetPanels.cpp).
 void drawTargetChapter(ReportPage& page, const report::ReportData& data);
 /// The delivered grid with the detected targets numbered and the known ones named, on a page
 /// of its own (drawn by the map chapter's code).

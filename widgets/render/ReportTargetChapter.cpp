@@ -1,5 +1,5 @@
 // The target chapter (docs/spec.md §12, §17): the list the client acts on, as targets.csv holds
-// it, the map of the targets, one panel per target, then which known targets were found.
+// it, which known targets were found, the map of the targets, then one panel per target.
 
 #include <algorithm>
 
@@ -21,9 +21,9 @@ class TargetChapter {
     page_.heading(tr("Targets"));
     page_.paragraph(summary(), 8.5);
     list();
+    known();
     drawTargetMap(page_, d_);
     drawTargetPanels(page_, d_);
-    known();
   }
 
  private:
@@ -94,8 +94,8 @@ class TargetChapter {
   }
 
   void known() {
-    page_.newPage(tr("Known targets"));
-    page_.heading(tr("Known targets"));
+    page_.setSection(tr("Known targets"));
+    page_.heading(tr("Known targets"), 11);
     if (c_.known.empty()) {
       page_.paragraph(tr("The project lists no known target."));
       return;

@@ -133,20 +133,22 @@ class TargetPanels {
       page_.caption(frame.center() - QPointF(mm(10), 0), tr("no samples"), 7);
       return;
     }
-    legend(frame);
+    const bool modelled = std::any_of(p.modelled_nT.begin(), p.modelled_nT.end(),
+                                      [](double v) { return std::isfinite(v); });
+    legend(frame, modelled);
   }
 
-  void legend(const QRectF& frame) {
+  // Below the plot, right, clear of the curves.
+  void legend(const QRectF& frame, bool modelled) {
     QPainter& painter = page_.painter();
-    const QRectF box(frame.right() - mm(30), frame.top() + mm(1), mm(29), mm(8));
-    painter.fillRect(box, QColor(255, 255, 255, 220));
-    const auto entry = [&](double y, const QColor& colour, const QString& text) {
+    const double y = frame.bottom() + mm(10);
+    const auto entry = [&](double x, const QColor& colour, const QString& text) {
       painter.setPen(QPen(colour, mm(0.5)));
-      painter.drawLine(QPointF(box.left() + mm(1), y), QPointF(box.left() + mm(5), y));
-      page_.caption(QPointF(box.left() + mm(6), y + mm(1)), text, 6.5);
+      painter.drawLine(QPointF(x, y), QPointF(x + mm(5), y));
+      page_.caption(QPointF(x + mm(6), y + mm(1)), text, 6.5);
     };
-    entry(box.top() + mm(2.5), Qt::black, tr("observed"));
-    entry(box.top() + mm(6), QColor(215, 48, 39), tr("dipole model"));
+    entry(frame.right() - mm(52), Qt::black, tr("observed"));
+    if (modelled) entry(frame.right() - mm(28), QColor(215, 48, 39), tr("dipole model"));
   }
 
   ReportPage& page_;
