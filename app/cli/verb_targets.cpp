@@ -95,8 +95,7 @@ void printTargets(const targets::DetectionResult& r) {
                 formatFixed(t.burial_m, 2, "-").c_str(), formatFixed(t.moment_Am2, 2, "-").c_str(),
                 formatFixed(t.amplitude_nT, 1, "-").c_str(),
                 formatFixed(t.fit_rms_nT, 2, "-").c_str(), formatFixed(t.sigma_h_m, 2, "-").c_str(),
-                formatFixed(t.sigma_depth_m, 2, "-").c_str(), t.n_samples,
-                t.known_target.c_str());
+                formatFixed(t.sigma_depth_m, 2, "-").c_str(), t.n_samples, t.known_target.c_str());
   }
   for (const auto& k : r.known)
     std::printf("known       %s: %s (%s m)\n", k.known.name.c_str(),
@@ -134,8 +133,8 @@ Runner addTargetsVerb(CLI::App& app, const GlobalOptions& global) {
     gridding::Grid grid;
     if (args->grid.empty()) {
       pipeline::GridSettings settings;
-      settings.field = args->options.field.empty() ? targets::defaultField(survey)
-                                                   : args->options.field;
+      settings.field =
+          args->options.field.empty() ? targets::defaultField(survey) : args->options.field;
       const Progress stage = stageProgress(&bar.progress(), 0, 0.5);
       grid = pipeline::grid(survey, settings, &stage);
     } else {

@@ -135,23 +135,60 @@ void eulerDepth(Target& t, const std::vector<std::size_t>& idx,
   t.euler_depth_m = level_m / static_cast<double>(idx.size()) + e.depth_below_grid_m;
 }
 
-void fitAll(std::vector<Target>& targets, const std::vector<std::vector<std::size_t>>& idx,
-            const processing::ProcessedSurvey& survey, const SurveySamples& s,
-            const Eigen::Vector3d& t_hat, const gridding::Grid& grid, const Derivatives* d,
-            const DetectionOptions& o, const Progress& progress) {
-  for (std::size_t b = 0; b < targets.size(); b += kFitBatch) {
-    progress.update(static_cast<double>(b) / static_cast<double>(targets.size()),
+void fitAll(std::vector<Candidate>& candidates, const processing::ProcessedSurvey& survey,
+            const SurveySamples& s, const Eigen::Vector3d& t_hat, const gridding::Grid& grid,
+            const Derivatives* d, const DetectionOptions& o, const Progress& progress) {
+  for (std::size_t b = 0; b < candidates.size(); b += kFitBatch) {
+    progress.update(static_cast<double>(b) / static_cast<double>(candidates.size()),
                     "fitting dipoles");
-    const std::size_t end = std::min(targets.size(), b + kFitBatch);
+    const std::size_t end = std::min(candidates.size(), b + kFitBatch);
     parallelPieces(end - b, 1, [&](std::size_t lo, std::size_t hi) {
       for (std::size_t k = b + lo; k < b + hi; ++k) {
-        observe(targets[k], idx[k], s);
-        if (targets[k].status == TargetStatus::Linear) continue;
-        fitPoint(targets[k], idx[k], survey, s, t_hat, o);
-        if (d) eulerDepth(targets[k], idx[k], survey, grid, *d, o);
+        Candidate& c = candidates[k];
+        observe(c.target, c.samples, s);
+        fitPoint(c.target, c.samples, survey, s, t_hat, o);
+        if (d) eulerDepth(c.target, c.samples, survey, grid, *d, o);
       }
     });
   }
+}
+
+/// Share of the variance of a target's samples that another target's dipole (without its
+/// background, which belongs to its own samples) explains, up to a constant.
+double explainedBy(const DipoleModel& model, const std::vector<std::size_t>& idx,
+                   const processing::ProcessedSurvey& survey, const SurveySamples& s) {
+  DipoleModel dipole = model;
+  dipole.background_nT = dipole.gradient_east_nT_per_m = dipole.gradient_north_nT_per_m = 0;
+  std::vector<double> observed, residual;
+  for (std::size_t i : idx) {
+    observed.push_back((*s.field)[i]);
+    residual.push_back(observed.back() -
+                       modelledAnomaly_nT(dipole, s.east_m[i], s.north_m[i], survey.depth_m[i]));
+  }
+  const double total = sampleStd(observed);
+  return total > 0 ? 1 - std::pow(sampleStd(residual) / total, 2) : 0;
+}
+
+/// Drops the picks a stronger fitted target explains: the side lobes of its analytic signal
+/// and the flanks of its anomaly on the neighbouring lines, which are that target again, not
+/// others (nor links of a cable's chain).
+std::vector<Candidate> dropSideLobes(std::vector<Candidate> candidates,
+                                     const processing::ProcessedSurvey& survey,
+                                     const SurveySamples& s, const DetectionOptions& o) {
+  std::vector<Candidate> kept;
+  const double reach_m = 2 * o.sample_radius_m;
+  for (Candidate& c : candidates) {
+    const bool lobe =
+        c.samples.size() >= 2 &&
+        std::any_of(kept.begin(), kept.end(), [&](const Candidate& strong) {
+          return strong.target.status == TargetStatus::Fitted &&
+                 std::hypot(strong.pick.east_m - c.pick.east_m,
+                            strong.pick.north_m - c.pick.north_m) <= reach_m &&
+                 explainedBy(strong.target.model, c.samples, survey, s) >= o.min_explained;
+        });
+    if (!lobe) kept.push_back(std::move(c));
+  }
+  return kept;
 }
 
 /// Known targets: each matched to its nearest target; a target keeps the nearest known one.
@@ -212,18 +249,23 @@ DetectionResult detectTargets(const processing::ProcessedSurvey& survey, const g
 
   const Progress as_stage = stageProgress(progress, 0, 0.15);
   result.analytic_signal =
-      transforms::transformGrid(grid, transforms::Transform::As, {}, &as_stage);
+      transforms::transformGrid(hanningSmoothed(grid), transforms::Transform::As, {}, &as_stage);
   const PickResult picked = pickMaxima(result.analytic_signal, options.threshold_nT_per_m,
                                        options.noise_factor, options.min_separation_m);
   result.noise_nT_per_m = picked.noise_nT_per_m;
   result.threshold_nT_per_m = picked.threshold_nT_per_m;
 
   const SampleIndex index(s.east_m, s.north_m, s.usable, options.sample_radius_m);
-  std::vector<std::vector<std::size_t>> pick_samples;
-  for (const Pick& p : picked.picks)
-    pick_samples.push_back(index.within(p.east_m, p.north_m, options.sample_radius_m));
-
-  std::vector<Target> targets = chainFeatures(picked.picks, pick_samples, options, result.samples);
+  std::vector<Candidate> candidates;
+  for (const Pick& p : picked.picks) {
+    Candidate c;
+    c.pick = p;
+    c.samples = index.within(p.east_m, p.north_m, options.sample_radius_m);
+    c.target.easting_m = p.east_m;
+    c.target.northing_m = p.north_m;
+    c.target.peak_as_nT_per_m = p.as_nT_per_m;
+    candidates.push_back(std::move(c));
+  }
   std::unique_ptr<Derivatives> derivatives;
   if (options.euler) {
     derivatives = std::make_unique<Derivatives>();
@@ -236,7 +278,14 @@ DetectionResult detectTargets(const processing::ProcessedSurvey& survey, const g
     }
   }
   const Progress fit_stage = stageProgress(progress, 0.3, 1.0);
-  fitAll(targets, result.samples, survey, s, t_hat, grid, derivatives.get(), options, fit_stage);
+  fitAll(candidates, survey, s, t_hat, grid, derivatives.get(), options, fit_stage);
+  candidates = chainFeatures(dropSideLobes(std::move(candidates), survey, s, options), options);
+  std::vector<Target> targets;
+  for (Candidate& c : candidates) {
+    if (c.target.status == TargetStatus::Linear) observe(c.target, c.samples, s);
+    targets.push_back(std::move(c.target));
+    result.samples.push_back(std::move(c.samples));
+  }
 
   const gridding::UtmZone zone{grid.utm_zone, grid.northern};
   for (Target& t : targets)

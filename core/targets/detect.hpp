@@ -34,10 +34,12 @@ struct DetectionOptions {
   bool euler = true;
   double euler_window_m = 6;  ///< square window of grid cells about the pick
   /// Linear features: at least min_chain picks, each within chain_link_m of the next, all
-  /// within chain_max_offset_m of one straight or gently curving trace.
+  /// within chain_max_offset_m of one straight or gently curving trace. A cable's picks lie
+  /// where it crosses the lines (line spacing / sin of the crossing angle apart) and wander
+  /// ±3 m about it with the sign of its remanence, hence 20 m and 4 m.
   std::size_t min_chain = 4;
-  double chain_link_m = 12;
-  double chain_max_offset_m = 2;
+  double chain_link_m = 20;
+  double chain_max_offset_m = 4;
   /// A known target matches the nearest target within this distance.
   double match_radius_m = 5;
 };

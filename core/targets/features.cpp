@@ -144,47 +144,39 @@ Target linearTarget(const std::vector<Pick>& picks, const std::vector<std::size_
 
 }  // namespace
 
-std::vector<Target> chainFeatures(const std::vector<Pick>& picks,
-                                  const std::vector<std::vector<std::size_t>>& pick_samples,
-                                  const DetectionOptions& o,
-                                  std::vector<std::vector<std::size_t>>& samples) {
+std::vector<Candidate> chainFeatures(std::vector<Candidate> candidates, const DetectionOptions& o) {
+  std::vector<Pick> picks;
+  for (const Candidate& c : candidates) picks.push_back(c.pick);
   std::vector<bool> taken(picks.size(), false);
-  std::vector<std::pair<Target, std::vector<std::size_t>>> found;
+  std::vector<Candidate> out;
   for (const auto& group : linkedGroups(picks, o.chain_link_m)) {
     if (group.size() < o.min_chain) continue;
     Trace trace;
     const std::vector<std::size_t> chain = straighten(picks, group, o, trace);
     for (const auto& run : runs(picks, chain, o.chain_link_m)) {
       if (run.size() < o.min_chain) continue;
-      std::vector<std::size_t> merged;
+      Candidate linear;
+      linear.target = linearTarget(picks, run, trace);
+      linear.pick = picks[run.front()];
       for (std::size_t i : run) {
         taken[i] = true;
-        merged.insert(merged.end(), pick_samples[i].begin(), pick_samples[i].end());
+        if (picks[i].as_nT_per_m > linear.pick.as_nT_per_m) linear.pick = picks[i];
+        linear.samples.insert(linear.samples.end(), candidates[i].samples.begin(),
+                              candidates[i].samples.end());
       }
-      std::sort(merged.begin(), merged.end());
-      merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
-      found.emplace_back(linearTarget(picks, run, trace), std::move(merged));
+      std::sort(linear.samples.begin(), linear.samples.end());
+      linear.samples.erase(std::unique(linear.samples.begin(), linear.samples.end()),
+                           linear.samples.end());
+      out.push_back(std::move(linear));
     }
   }
-  for (std::size_t i = 0; i < picks.size(); ++i) {
-    if (taken[i]) continue;
-    Target t;
-    t.easting_m = picks[i].east_m;
-    t.northing_m = picks[i].north_m;
-    t.peak_as_nT_per_m = picks[i].as_nT_per_m;
-    found.emplace_back(std::move(t), pick_samples[i]);
-  }
-  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
-    return a.first.peak_as_nT_per_m > b.first.peak_as_nT_per_m;
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (!taken[i]) out.push_back(std::move(candidates[i]));
+  std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
+    return a.pick.as_nT_per_m > b.pick.as_nT_per_m;
   });
-  std::vector<Target> targets;
-  samples.clear();
-  for (auto& [t, idx] : found) {
-    t.id = static_cast<int>(targets.size()) + 1;
-    targets.push_back(std::move(t));
-    samples.push_back(std::move(idx));
-  }
-  return targets;
+  for (std::size_t k = 0; k < out.size(); ++k) out[k].target.id = static_cast<int>(k) + 1;
+  return out;
 }
 
 }  // namespace auvmag::targets

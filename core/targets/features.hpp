@@ -12,14 +12,19 @@
 
 namespace auvmag::targets {
 
-/// The targets of `picks` (by decreasing analytic signal, as pickMaxima gives them): one Linear
-/// target per chain of at least min_chain picks, each within chain_link_m of the next and all
-/// within chain_max_offset_m of one trace, and one Unresolved point target at every other pick
-/// (the inversion decides its status). Ids 1, 2, … by decreasing peak; `samples` gets each
-/// target's samples (a chain's: all its picks'), ascending.
-std::vector<Target> chainFeatures(const std::vector<Pick>& picks,
-                                  const std::vector<std::vector<std::size_t>>& pick_samples,
-                                  const DetectionOptions& options,
-                                  std::vector<std::vector<std::size_t>>& samples);
+/// A pick on its way to the target list: where the analytic signal peaked, what the inversion
+/// made of it, and the samples (indices into the survey, ascending) it was fitted on.
+struct Candidate {
+  Pick pick;
+  Target target;
+  std::vector<std::size_t> samples;
+};
+
+/// Merges every chain of at least min_chain picks, each within chain_link_m of the next and
+/// all within chain_max_offset_m of one straight or gently curving trace, into one Linear
+/// target (its samples: all its picks'); the other candidates stay as they are. The result is
+/// by decreasing analytic-signal peak, ids 1, 2, ….
+std::vector<Candidate> chainFeatures(std::vector<Candidate> candidates,
+                                     const DetectionOptions& options);
 
 }  // namespace auvmag::targets

@@ -27,6 +27,25 @@ bool isLocalMaximum(const gridding::Grid& g, int c, int r) {
 
 }  // namespace
 
+gridding::Grid hanningSmoothed(const gridding::Grid& grid) {
+  gridding::Grid out = grid;
+  for (int r = 0; r < grid.rows; ++r)
+    for (int c = 0; c < grid.cols; ++c) {
+      if (!std::isfinite(grid.at(c, r))) continue;
+      double sum = 0, weight = 0;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int cc = c + dc, rr = r + dr;
+          if (cc < 0 || rr < 0 || cc >= grid.cols || rr >= grid.rows) continue;
+          const double v = grid.at(cc, rr);
+          const double w = (dc ? 1.0 : 2.0) * (dr ? 1.0 : 2.0);
+          if (std::isfinite(v)) sum += w * v, weight += w;
+        }
+      out.at(c, r) = sum / weight;
+    }
+  return out;
+}
+
 double robustNoise(const gridding::Grid& grid) {
   std::vector<double> finite;
   finite.reserve(grid.values.size());

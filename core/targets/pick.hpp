@@ -24,6 +24,12 @@ struct PickResult {
   double threshold_nT_per_m = 0;
 };
 
+/// The grid through the 3 × 3 Hanning window (weights 1-2-1 × 1-2-1, over the finite cells;
+/// NaN cells stay NaN). Its gain cos²(π k / 2 k_N) is 0 at the Nyquist wavenumber, where the
+/// FFT derivatives of a sharp anomaly ring along the grid's rows and columns (a cross of
+/// false maxima through a strong target); the picks' positions are not shifted.
+gridding::Grid hanningSmoothed(const gridding::Grid& grid);
+
 /// 1.4826 × the MAD of the grid's finite cells (nT/m for an analytic signal); NaN without any.
 double robustNoise(const gridding::Grid& grid);
 

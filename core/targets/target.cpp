@@ -201,9 +201,9 @@ Columns readHeader(io::LineReader& reader, const std::string& path, std::vector<
                        "duplicate column \"" + io::unquote(cells[c]) + "\"");
   for (const ColumnDef& d : kColumns)
     if (d.required && !columns.find(d.column.name))
-      throw InputError(path, header->number, 0,
-                       "missing column \"" + std::string(d.column.name) +
-                           "\" (docs/spec.md §17.1 targets.csv)");
+      throw InputError(
+          path, header->number, 0,
+          "missing column \"" + std::string(d.column.name) + "\" (docs/spec.md §17.1 targets.csv)");
   return columns;
 }
 
@@ -272,7 +272,8 @@ void writeTargetList(const std::string& path, const std::vector<Target>& targets
   std::stable_sort(order.begin(), order.end(),
                    [](const Target* a, const Target* b) { return a->id < b->id; });
   std::string text;
-  for (const ColumnDef& d : kColumns) text += (text.empty() ? "" : ",") + std::string(d.column.name);
+  for (const ColumnDef& d : kColumns)
+    text += (text.empty() ? "" : ",") + std::string(d.column.name);
   text += '\n';
   for (const Target* t : order) {
     const std::vector<std::string> cells = targetCells(*t);
