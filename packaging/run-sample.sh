@@ -23,7 +23,9 @@ echo
 echo "== auvmag fom detect: candidate manoeuvres found in the whole dive"
 "$auvmag" -q fom detect "$work/nemosens/log.csv" --json "$work/nemosens/fom_candidates.json"
 
-# The project names the figure-8 the simulator flew (truth.json) and every product.
+# The project names the figure-8 the simulator flew (truth.json) and every product. Targets:
+# 20 × the analytic signal's robust noise, so that the 20 m line spacing's aliasing between
+# lines is not picked; 20 m of samples about each pick, as the lines are 20 m apart.
 fom=$(python3 -c 'import json,sys; f=json.load(open(sys.argv[1]))["foms"][0]; print(f["start"] + "/" + f["end"])' \
   "$work/nemosens/truth.json")
 # The descent from the manoeuvre to the survey altitude, in Unix seconds: masked by the cleaning.
@@ -55,7 +57,7 @@ cat > "$work/project.json" <<JSON
   "crossovers": {"fields": ["tmi_raw", "tmi_cal", "tmi_filt", "anomaly"]},
   "levelling": {"model": "constant"},
   "grid": {"field": "anomaly_lev", "cell_m": 1.5, "method": "natural-neighbour"},
-  "target_detection": {},
+  "target_detection": {"noise_factor": 20, "sample_radius_m": 20, "min_separation_m": 8},
   "outputs": {"dir": "out"}
 }
 JSON
