@@ -177,7 +177,7 @@
 <context>
     <name>Report</name>
     <message>
-        <location filename="../widgets/render/ReportMapChapter.cpp" line="+32"/>
+        <location filename="../widgets/render/ReportMapChapter.cpp" line="+34"/>
         <source>Raw anomaly map</source>
         <translation>Carte de l&apos;anomalie brute</translation>
     </message>
@@ -570,7 +570,7 @@
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportMapChapter.cpp" line="+150"/>
+        <location filename="../widgets/render/ReportMapChapter.cpp" line="+194"/>
         <location filename="../widgets/render/ReportParametersChapter.cpp" line="+1"/>
         <source>nT</source>
         <translation>nT</translation>
@@ -632,6 +632,7 @@
     </message>
     <message>
         <location line="+0"/>
+        <location filename="../widgets/render/ReportTargetChapter.cpp" line="+92"/>
         <source>Status</source>
         <translation>État</translation>
     </message>
@@ -697,7 +698,7 @@
         <translation>FoM %1 (signalée)</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportChainChapter.cpp" line="+106"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+119"/>
         <location filename="../widgets/render/ReportStabilityChapter.cpp" line="+1"/>
         <source>FoM %1</source>
         <translation>FoM %1</translation>
@@ -796,7 +797,7 @@
         <translation>Écart au recoupement (nT)</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportMapChapter.cpp" line="-157"/>
+        <location filename="../widgets/render/ReportMapChapter.cpp" line="-201"/>
         <source>Colours saturate at the 2nd and 98th percentiles of both maps: %1 to %2 nT.</source>
         <translation>Les couleurs saturent aux 2e et 98e centiles des deux cartes&#xa0;: de %1 à %2 nT.</translation>
     </message>
@@ -821,12 +822,37 @@
         <translation>Les couleurs saturent à ses 2e et 98e centiles&#xa0;: de %1 à %2 nT.</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+11"/>
+        <source>Map of the targets</source>
+        <translation>Carte des cibles</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The delivered grid (%1) with every target by its number (circles: dipoles; lines: linear features) and the known targets (crosses, named). Colours saturate at %2 and %3 nT.</source>
+        <translation>La grille livrée (%1) avec chaque cible sous son numéro (cercles&#xa0;: dipôles&#xa0;; lignes&#xa0;: structures linéaires) et les cibles connues (croix, nommées). Couleurs saturées à %2 et %3 nT.</translation>
+    </message>
+    <message>
+        <location line="+23"/>
         <source>No grid.</source>
         <translation>Pas de grille.</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+17"/>
+        <source>%1 targets detected, %2 known</source>
+        <translation>%1 cibles détectées, %2 connues</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 targets</source>
+        <translation>%1 cibles</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 × %2 cells of %3 m (EPSG:%4), gridded field %5; %6. Arrow: UTM grid north.</source>
+        <translation>%1 × %2 mailles de %3 m (EPSG:%4), champ maillé %5&#xa0;; %6. Flèche&#xa0;: nord du quadrillage UTM.</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>Easting (m), UTM zone %1%2</source>
         <translation>Abscisse (m), zone UTM %1%2</translation>
     </message>
@@ -836,7 +862,7 @@
         <translation>Ordonnée (m)</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+59"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -846,12 +872,7 @@
         <translation>N</translation>
     </message>
     <message>
-        <location line="-76"/>
-        <source>%1 × %2 cells of %3 m (EPSG:%4), gridded field %5; %6 targets. Arrow: UTM grid north.</source>
-        <translation>%1 × %2 mailles de %3 m (EPSG:%4), champ maillé %5&#xa0;; %6 cibles. Flèche&#xa0;: nord du quadrillage UTM.</translation>
-    </message>
-    <message>
-        <location filename="../widgets/render/ReportChainChapter.cpp" line="-129"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="-142"/>
         <location line="+1"/>
         <source>Processing chain</source>
         <translation>Chaîne de traitement</translation>
@@ -984,18 +1005,31 @@
         <translation>Nivellement</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+15"/>
+        <location line="+64"/>
+        <location filename="../widgets/render/ReportTargetChapter.cpp" line="-72"/>
+        <location line="+1"/>
+        <source>Targets</source>
+        <translation>Cibles</translation>
+    </message>
+    <message>
+        <location line="-54"/>
+        <source>local maxima of the grid&apos;s analytic signal above %1 nT/m (%2 × its robust noise %3 nT/m, or as set), at least %4 m apart; a point dipole and a background plane fitted to the %5 samples within %6 m of each pick; %7 targets</source>
+        <translation>maxima locaux du signal analytique de la grille au-dessus de %1 nT/m (%2 × son bruit robuste %3 nT/m, ou la valeur donnée), distants d&apos;au moins %4 m&#xa0;; un dipôle ponctuel et un plan de fond ajustés aux échantillons de %5 à moins de %6 m de chaque pointé&#xa0;; %7 cibles</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>anomaly = tmi_filt − igrf_f − the median of the same over its profile</source>
         <translation>anomalie = tmi_filt − igrf_f − la médiane de cette différence sur son profil</translation>
     </message>
     <message>
-        <location line="-18"/>
-        <location line="+61"/>
+        <location line="-31"/>
+        <location line="+74"/>
         <source>Crossovers</source>
         <translation>Recoupements</translation>
     </message>
     <message>
-        <location line="-60"/>
+        <location line="-73"/>
         <source>differences at every crossing of two profiles, for %1</source>
         <translation>écarts à chaque recoupement de deux profils, pour %1</translation>
     </message>
@@ -1010,12 +1044,12 @@
         <translation>%1 de %2, mailles de %3 m, pas de données au-delà de %4 m d&apos;un échantillon, EPSG:%5, %6 × %7 mailles</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>Products</source>
         <translation>Produits</translation>
     </message>
     <message>
-        <location line="-81"/>
+        <location line="-83"/>
         <source>Step</source>
         <translation>Étape</translation>
     </message>
@@ -1031,7 +1065,7 @@
         <translation>Paramètres</translation>
     </message>
     <message>
-        <location line="+89"/>
+        <location line="+102"/>
         <source>the offsets summing to 0</source>
         <translation>la somme des décalages nulle</translation>
     </message>
@@ -1091,9 +1125,237 @@
         <translation>Avertissement</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportPdf.cpp" line="+41"/>
+        <location filename="../widgets/render/ReportPdf.cpp" line="+42"/>
         <source>Magnetic survey QA report — %1</source>
         <translation>Rapport de contrôle qualité du levé magnétique — %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/render/ReportTargetChapter.cpp" line="+16"/>
+        <source>%1 targets picked at the maxima of the analytic signal of the grid above %2 nT/m (robust noise %3 nT/m), each fitted with a point dipole on the samples of %4 about it: %5 fitted, %6 poor fits, %7 unresolved, %8 linear features. The analyst accepted %9 and rejected %10. Depth: of the magnetic centre below the sea surface; burial: below the seabed (the vehicle&apos;s altitude); σ: 1σ of the fit; positions in EPSG:%11.</source>
+        <translation>%1 cibles pointées aux maxima du signal analytique de la grille au-dessus de %2 nT/m (bruit robuste %3 nT/m), chacune ajustée par un dipôle ponctuel sur les échantillons de %4 alentour&#xa0;: %5 ajustées, %6 mal ajustées, %7 non résolues, %8 structures linéaires. L&apos;analyste en a accepté %9 et rejeté %10. Profondeur&#xa0;: du centre magnétique sous la surface de la mer&#xa0;; enfouissement&#xa0;: sous le fond (l&apos;altitude du véhicule)&#xa0;; σ&#xa0;: 1σ de l&apos;ajustement&#xa0;; positions en EPSG:%11.</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <location filename="../widgets/render/ReportTargetPanels.cpp" line="+56"/>
+        <source>fitted</source>
+        <translation>ajustée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location filename="../widgets/render/ReportTargetPanels.cpp" line="+0"/>
+        <source>poor fit</source>
+        <translation>mal ajustée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>unresolved</source>
+        <translation>non résolue</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>linear</source>
+        <translation>linéaire</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>accepted</source>
+        <translation>acceptée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rejected</source>
+        <translation>rejetée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>unreviewed</source>
+        <translation>non examinée</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Target list</source>
+        <translation>Liste des cibles</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No target: no maximum of the analytic signal above the threshold.</source>
+        <translation>Aucune cible&#xa0;: aucun maximum du signal analytique au-dessus du seuil.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+30"/>
+        <source>%1
+%2</source>
+        <translation>%1
+%2</translation>
+    </message>
+    <message>
+        <location line="-25"/>
+        <source>Id</source>
+        <translation>N°</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+28"/>
+        <source>E / N (m)</source>
+        <translation>E / N (m)</translation>
+    </message>
+    <message>
+        <location line="-28"/>
+        <source>Depth (m)</source>
+        <translation>Profondeur (m)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Burial (m)</source>
+        <translation>Enfouissement (m)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Moment (A·m²)</source>
+        <translation>Moment (A·m²)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Amplitude (nT)</source>
+        <translation>Amplitude (nT)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Fit RMS (nT)</source>
+        <translation>RMS de l&apos;ajustement (nT)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>σ_h (m)</source>
+        <translation>σ_h (m)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>σ_depth (m)</source>
+        <translation>σ_prof (m)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Review</source>
+        <translation>Examen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+1"/>
+        <source>Known targets</source>
+        <translation>Cibles connues</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The project lists no known target.</source>
+        <translation>Le projet ne liste aucune cible connue.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Each known target of the project&apos;s list is matched to the nearest target within %1 m.</source>
+        <translation>Chaque cible connue de la liste du projet est associée à la cible la plus proche à moins de %1 m.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>target %1</source>
+        <translation>cible %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not found: none within %1 m (nearest %2 m)</source>
+        <translation>non trouvée&#xa0;: aucune à moins de %1 m (la plus proche à %2 m)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Known target</source>
+        <translation>Cible connue</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Lat, lon (°)</source>
+        <translation>Lat, lon (°)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Matched</source>
+        <translation>Associée à</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Distance (m)</source>
+        <translation>Distance (m)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/render/ReportTargetPanels.cpp" line="-25"/>
+        <location line="+1"/>
+        <source>Target panels</source>
+        <translation>Fiches des cibles</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Per target: the delivered grid about it (its own colour range, 2nd to 98th percentile) with the samples fitted (grey) and the target (cross); the observed %1 along those samples (black, passes apart) and the fitted dipole&apos;s anomaly there (red).</source>
+        <translation>Par cible&#xa0;: la grille livrée alentour (sa propre échelle de couleurs, du 2e au 98e centile) avec les échantillons ajustés (gris) et la cible (croix)&#xa0;; le %1 observé le long de ces échantillons (noir, passages séparés) et l&apos;anomalie du dipôle ajusté (rouge).</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>linear feature of %1 picks, %2 m long, azimuth %3°</source>
+        <translation>structure linéaire de %1 pointés, longue de %2 m, azimut %3°</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>unresolved: %1 samples, no dipole fitted</source>
+        <translation>non résolue&#xa0;: %1 échantillons, aucun dipôle ajusté</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: depth %2 ± %3 m, position ± %4 m, moment %5 A·m²; fit RMS %6 nT, %7 % of the variance explained on %8 samples</source>
+        <translation>%1&#xa0;: profondeur %2 ± %3 m, position ± %4 m, moment %5 A·m²&#xa0;; RMS de l&apos;ajustement %6 nT, %7&#xa0;% de la variance expliquée sur %8 échantillons</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Target %1</source>
+        <translation>Cible %1</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>E (m)</source>
+        <translation>E (m)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>N (m)</source>
+        <translation>N (m)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Along the samples (m)</source>
+        <translation>Le long des échantillons (m)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Anomaly (nT)</source>
+        <translation>Anomalie (nT)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>no samples</source>
+        <translation>aucun échantillon</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>observed</source>
+        <translation>observée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>dipole model</source>
+        <translation>modèle dipolaire</translation>
     </message>
 </context>
 <context>
@@ -2675,6 +2937,11 @@ ajustement propre</translation>
         <translation>grille</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>targets</source>
+        <translation>cibles</translation>
+    </message>
+    <message>
         <location line="+9"/>
         <source>fit again</source>
         <translation>ajuster à nouveau</translation>
@@ -2688,6 +2955,11 @@ ajustement propre</translation>
         <location line="+2"/>
         <source>grid again</source>
         <translation>mailler à nouveau</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>detect again</source>
+        <translation>détecter à nouveau</translation>
     </message>
     <message>
         <location line="+13"/>
@@ -2715,7 +2987,7 @@ ajustement propre</translation>
         <translation>%1 a été produit avec un %2 périmé&#xa0;: %3</translation>
     </message>
     <message>
-        <location line="+106"/>
+        <location line="+107"/>
         <source>Nothing reloaded from %1</source>
         <translation>Rien rechargé depuis %1</translation>
     </message>
@@ -2754,7 +3026,7 @@ ajustement propre</translation>
         <translation>Prêt&#xa0;: ouvrez un journal de plongée (Fichier ▸ Ouvrir) ou un projet</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowViews.cpp" line="+76"/>
+        <location filename="../app/workstation/MainWindowViews.cpp" line="+77"/>
         <source>Raw (|H| before calibration)</source>
         <translation>Brut (|H| avant étalonnage)</translation>
     </message>
@@ -2809,7 +3081,7 @@ ajustement propre</translation>
         <translation>Étalonnage</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+14"/>
         <source>Processing</source>
         <translation>Traitement</translation>
     </message>
