@@ -306,6 +306,12 @@ add_test(NAME cli/cleaning_run_process
           -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-cleaning -P ${CMAKE_CURRENT_SOURCE_DIR}/cleaning_run_process.cmake)
 set_tests_properties(cli/cleaning_run_process PROPERTIES TIMEOUT 300)
 
+# auvmag run with target_detection: targets.csv against the simulator's truth, reviews.
+add_test(NAME cli/run_targets
+  COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
+          -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-run-targets -P ${CMAKE_CURRENT_SOURCE_DIR}/run_targets.cmake)
+set_tests_properties(cli/run_targets PROPERTIES TIMEOUT 300)
+
 # auvmag report: the client QA report of a simulated survey, read back with poppler-utils.
 add_test(NAME cli/level
   COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
