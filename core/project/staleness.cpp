@@ -37,6 +37,7 @@ json ownParts(const Project& p, Step step, const FileDigests& known) {
     case Step::Calibration:
       own = all["calibration"];
       own.erase("unused_foms");  // kept for the analyst, never fitted
+      own.erase("fom_ids");      // the workstation's names for the FoMs; run ignores them
       break;
     case Step::Processing:
       own = all["processing"];
