@@ -163,6 +163,11 @@ ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationP
     s.field_names.push_back("base_var");
     s.fields.push_back(std::move(base_var));
   }
+  // The vehicle's height above the seabed (m, not nT) rides along for the targets' burial.
+  if (nav.altitude_m.size() == n) {
+    s.field_names.push_back(kAltitudeField);
+    s.fields.push_back(nav.altitude_m);
+  }
   if (progress) progress->update(1.0, "processed");
   return result;
 }

@@ -9,6 +9,9 @@
 
 namespace auvmag::processing {
 
+/// The extra field of the log's altitude above the seabed (m), when the log has one.
+inline constexpr const char* kAltitudeField = "altitude";
+
 struct ProcessedSurvey {
   std::vector<double> time_s;            ///< Unix seconds, UTC
   std::vector<double> lat_deg, lon_deg;  ///< WGS84
@@ -17,7 +20,7 @@ struct ProcessedSurvey {
   std::vector<std::int32_t> line;
   std::vector<std::string> line_names;
   /// Numeric fields in file order after `line` (tmi_raw, tmi_cal, tmi_filt, igrf_f, anomaly,
-  /// then any extra), each size() long, in nT; NaN = empty cell.
+  /// then any extra), each size() long, in nT but for `altitude` (m); NaN = empty cell.
   std::vector<std::string> field_names;
   std::vector<std::vector<double>> fields;
   /// Per sample, cleaning::SampleFlag bits (the `flag` column); empty = every sample clean

@@ -37,8 +37,8 @@ SurveySamples surveySamples(const processing::ProcessedSurvey& survey, const std
   gridding::toUtm(zone, survey.lat_deg, survey.lon_deg, s.east_m, s.north_m);
   s.field = &survey.field(field);
   const auto& names = survey.field_names;
-  if (std::find(names.begin(), names.end(), "altitude") != names.end())
-    s.altitude_m = &survey.field("altitude");
+  if (std::find(names.begin(), names.end(), processing::kAltitudeField) != names.end())
+    s.altitude_m = &survey.field(processing::kAltitudeField);
   s.usable.resize(survey.size());
   for (std::size_t i = 0; i < survey.size(); ++i)
     s.usable[i] = survey.line[i] >= 0 && (survey.flag.empty() || survey.flag[i] == 0) &&

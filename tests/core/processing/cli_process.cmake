@@ -1,5 +1,5 @@
 # `auvmag process` on the real binary: simulate nemosens -> calibrate on the simulated FoM ->
-# process -> processed.csv with the docs/spec.md §4 header and the flag column, one row per
+# process -> processed.csv with the docs/spec.md §4 header, the flag and altitude columns, one row per
 # sample, the 13 simulated profiles; bad input exits 1, bad usage 2.   -DAUVMAG=path -DOUT=dir -DIAGA=file
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE "${OUT}")
@@ -12,7 +12,7 @@ endif()
 file(STRINGS "${OUT}/processed.csv" rows)
 list(LENGTH rows n)
 list(GET rows 0 header)
-if(NOT header STREQUAL "time,lat,lon,depth,line,tmi_raw,tmi_cal,tmi_filt,igrf_f,anomaly,flag" OR
+if(NOT header STREQUAL "time,lat,lon,depth,line,tmi_raw,tmi_cal,tmi_filt,igrf_f,anomaly,flag,altitude" OR
    NOT n EQUAL 36535)
   message(FATAL_ERROR "header '${header}', ${n} lines")
 endif()
