@@ -4,10 +4,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "common/error.hpp"
 #include "dipole_survey.hpp"
+#include "simulation/field.hpp"
 #include "targets/dipole_fit.hpp"
 
 using auvmag::targets::DipoleFit;
@@ -126,6 +128,31 @@ TEST_CASE("strong dipoles between short lines are not caught in a shallower basi
     CHECK(horizontalError_m(fit, truth) < 0.1);
     CHECK(std::abs(fit.model.depth_m - truth.depth_m) < 0.1);
     CHECK(fit.rms_nT == Approx(c.noise_nT).epsilon(0.15));
+  }
+}
+
+TEST_CASE("the exact total-field anomaly |F + B| − |F| of a strong dipole fits as well") {
+  // The model projects B on the main field's direction; the data (the simulator's, a real
+  // survey's) hold the change of |F|, larger by up to |B|²/(2|F|): 5 nT at 700 nT in 48 µT.
+  const double f_nT = 48000;
+  for (const auto& [moment_Am2, inclination_deg, declination_deg] :
+       {std::tuple{300.0, 60.0, 1.0}, {200.0, -20.0, 100.0}, {50.0, 0.0, 0.0}}) {
+    CAPTURE(moment_Am2, inclination_deg, declination_deg);
+    const DipoleModel truth = buriedDipole(moment_Am2, inclination_deg, declination_deg, kField);
+    auto samples = dipoleSurvey(truth, {});
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const Eigen::Vector3d r(samples.north_m[i] - truth.north_m, samples.east_m[i] - truth.east_m,
+                              samples.depth_m[i] - truth.depth_m);
+      const Eigen::Vector3d b = auvmag::simulation::dipoleField_nT(truth.moment_ned_Am2, r);
+      samples.anomaly_nT[i] = (f_nT * kField + b).norm() - f_nT;
+    }
+    const DipoleFit fit = fitDipole(samples, kField, truth.east_m, truth.north_m);
+    CAPTURE(fit.rms_nT, horizontalError_m(fit, truth), fit.model.depth_m - truth.depth_m,
+            fit.model.moment_ned_Am2.norm() / moment_Am2 - 1);
+    CHECK(fit.converged);
+    CHECK(horizontalError_m(fit, truth) < 0.1);
+    CHECK(std::abs(fit.model.depth_m - truth.depth_m) < 0.1);
+    CHECK(std::abs(fit.model.moment_ned_Am2.norm() - moment_Am2) < 0.03 * moment_Am2);
   }
 }
 

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "simulation/field.hpp"
 #include "targets/target.hpp"
 
 using auvmag::targets::DipoleModel;
@@ -58,4 +59,19 @@ TEST_CASE("background level and gradient are measured from the source's horizont
   m.moment_ned_Am2 = Eigen::Vector3d(0, 0, 1);
   CHECK(modelledAnomaly_nT(m, 1002, 2000, 10) ==
         Approx(100 * 0.5 / (16 * std::sqrt(2.0)) + 10 + 1).epsilon(1e-12));
+}
+
+TEST_CASE("the fitted model is the simulator's dipole field projected on the main field") {
+  DipoleModel m = verticalUnitDipoleAt2m();
+  m.moment_ned_Am2 = Eigen::Vector3d(30, -12, 55);
+  m.field_unit_ned = Eigen::Vector3d(0.5, 0.01, 0.866).normalized();
+  for (const auto& sensor : {Eigen::Vector3d(2001.5, 998.2, 9.1), Eigen::Vector3d(1995, 1003, 7),
+                             Eigen::Vector3d(2000, 1000, 10.5)}) {
+    // simulation's frame: r = sensor − source in NED.
+    const Eigen::Vector3d r(sensor.x() - m.north_m, sensor.y() - m.east_m, sensor.z() - m.depth_m);
+    const double expected =
+        auvmag::simulation::dipoleField_nT(m.moment_ned_Am2, r).dot(m.field_unit_ned);
+    CHECK(modelledAnomaly_nT(m, sensor.y(), sensor.x(), sensor.z()) ==
+          Approx(expected).epsilon(1e-12));
+  }
 }
