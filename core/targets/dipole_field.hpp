@@ -24,4 +24,22 @@ Eigen::Matrix<T, 3, 1> dipoleKernel_nT(const Eigen::Matrix<T, 3, 1>& r_ned,
   return (T(3.0 * kMu0Over4Pi_nT) * rt * inv_r * inv_r3) * r_ned - (T(kMu0Over4Pi_nT) * inv_r3) * t;
 }
 
+/// The dipole's anomaly m · g(r) and its gradient with respect to r (nT/m), for the fit's
+/// analytic Jacobian: ∇(m·g) = 100 [3 ((t̂·r) m + (m·r) t̂ + (m·t̂) r) / |r|⁵
+/// − 15 (m·r)(t̂·r) r / |r|⁷].
+inline double dipoleAnomalyWithGradient_nT(const Eigen::Vector3d& moment_ned_Am2,
+                                           const Eigen::Vector3d& r_ned,
+                                           const Eigen::Vector3d& field_unit_ned,
+                                           Eigen::Vector3d& gradient_nT_per_m) {
+  const double inv_r2 = 1.0 / r_ned.squaredNorm();
+  const double inv_r3 = inv_r2 * std::sqrt(inv_r2);
+  const double inv_r5 = inv_r3 * inv_r2;
+  const double mr = moment_ned_Am2.dot(r_ned), tr = field_unit_ned.dot(r_ned);
+  const double mt = moment_ned_Am2.dot(field_unit_ned);
+  gradient_nT_per_m =
+      kMu0Over4Pi_nT * (3.0 * inv_r5 * (tr * moment_ned_Am2 + mr * field_unit_ned + mt * r_ned) -
+                        15.0 * mr * tr * inv_r5 * inv_r2 * r_ned);
+  return kMu0Over4Pi_nT * (3.0 * mr * tr * inv_r5 - mt * inv_r3);
+}
+
 }  // namespace auvmag::targets::detail

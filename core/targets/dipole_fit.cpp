@@ -76,6 +76,49 @@ struct DipoleResiduals {
   }
 };
 
+/// The same residuals with the Jacobian in closed form (dipole_field.hpp): what the fit runs,
+/// some twice as fast as the automatic derivatives, which test and benchmark it.
+class AnalyticResiduals final : public ceres::CostFunction {
+ public:
+  explicit AnalyticResiduals(const LocalSamples& s) : s_(s) {
+    set_num_residuals(static_cast<int>(s.size()));
+    *mutable_parameter_block_sizes() = {3, 3, 3};
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double* position = parameters[0];
+    const Eigen::Vector3d m(parameters[1][0], parameters[1][1], parameters[1][2]);
+    const double* background = parameters[2];
+    Eigen::Vector3d gradient;
+    for (Eigen::Index i = 0; i < s_.size(); ++i) {
+      const Eigen::Vector3d r(s_.north_m[i] - position[1], s_.east_m[i] - position[0],
+                              s_.depth_m[i] - position[2]);
+      const double dipole = detail::dipoleAnomalyWithGradient_nT(m, r, s_.field_unit_ned, gradient);
+      residuals[i] =
+          dipole + background[0] + background[1] * r.y() + background[2] * r.x() - s_.anomaly_nT[i];
+      if (jacobians == nullptr) continue;
+      if (double* j = jacobians[0]) {  // r = sample − position: d/dposition = −d/dr
+        j[3 * i] = -(gradient.y() + background[1]);
+        j[3 * i + 1] = -(gradient.x() + background[2]);
+        j[3 * i + 2] = -gradient.z();
+      }
+      if (double* j = jacobians[1]) {
+        Eigen::Map<Eigen::Vector3d>(j + 3 * i) = detail::dipoleKernel_nT(r, s_.field_unit_ned);
+      }
+      if (double* j = jacobians[2]) {
+        j[3 * i] = 1.0;
+        j[3 * i + 1] = r.y();
+        j[3 * i + 2] = r.x();
+      }
+    }
+    return true;
+  }
+
+ private:
+  const LocalSamples& s_;
+};
+
 LocalSamples localSamples(const DipoleSamples& samples, const Eigen::Vector3d& field_unit_ned,
                           double start_east_m, double start_north_m) {
   const std::size_t n = samples.size();
@@ -168,6 +211,7 @@ namespace {
 
 ceres::CostFunction* residuals(const LocalSamples& s, detail::Differentiation differentiation) {
   const int n = static_cast<int>(s.size());
+  if (differentiation == detail::Differentiation::Analytic) return new AnalyticResiduals(s);
   if (differentiation == detail::Differentiation::Numeric) {
     return new ceres::NumericDiffCostFunction<DipoleResiduals, ceres::CENTRAL, ceres::DYNAMIC, 3, 3,
                                               3>(new DipoleResiduals{&s}, ceres::TAKE_OWNERSHIP, n);
@@ -223,7 +267,7 @@ Refined refine(const LocalSamples& s, const Parameters& start, double top_m, dou
   problem.SetParameterLowerBound(r.p.position.data(), 2, top_m);
   problem.SetParameterUpperBound(r.p.position.data(), 2, bottom_m);
   ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
+  options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   options.max_num_iterations = max_iterations;
   options.function_tolerance = 1e-12;
   options.parameter_tolerance = 1e-12;
@@ -291,7 +335,7 @@ DipoleFit fitDipoleWith(const DipoleSamples& samples, const Eigen::Vector3d& fie
   fit.rms_nT = std::sqrt(rss / static_cast<double>(s.size()));
   fit.explained = variance > 0 ? 1.0 - rss / variance : 0.0;
   fit.converged = summary.termination_type == ceres::CONVERGENCE && summary.IsSolutionUsable();
-  const std::unique_ptr<ceres::CostFunction> cost(residuals(s, Differentiation::Automatic));
+  const std::unique_ptr<ceres::CostFunction> cost(residuals(s, differentiation));
   fit.covariance = covarianceAt(*cost, p, rss, s.size());
   fillSigmas(fit);
   return fit;
@@ -302,7 +346,7 @@ DipoleFit fitDipoleWith(const DipoleSamples& samples, const Eigen::Vector3d& fie
 DipoleFit fitDipole(const DipoleSamples& samples, const Eigen::Vector3d& field_unit_ned,
                     double start_east_m, double start_north_m, double max_depth_below_m) {
   return detail::fitDipoleWith(samples, field_unit_ned, start_east_m, start_north_m,
-                               max_depth_below_m, detail::Differentiation::Automatic);
+                               max_depth_below_m, detail::Differentiation::Analytic);
 }
 
 }  // namespace auvmag::targets

@@ -1,13 +1,13 @@
 // 100 dipole fits of ~300 samples each (5 lines of 9 m at 0.15 m), as the picking of 100
 // targets would hand them over (issue 15: picking plus inversion of 100 targets < 2 s), with
-// Ceres' automatic derivatives (what fitDipole uses) beside central numeric differences of the
-// same residuals on the same data; the ratio of the two is printed at the end.
+// the closed-form Jacobian (what fitDipole uses) beside Ceres' automatic derivatives and
+// central numeric differences of the same residuals on the same data; the ratios are printed
+// at the end.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +26,8 @@ struct Target {
 };
 
 const Eigen::Vector3d kField = testing::fieldUnit(60, 1);
+/// By targets::detail::Differentiation.
+const char* const kNames[] = {"analytic", "automatic", "numeric"};
 
 const std::vector<Target>& inputs() {
   static const std::vector<Target> in = [] {
@@ -55,8 +57,8 @@ const std::vector<Target>& inputs() {
 }
 
 void BM_Fit100(benchmark::State& state) {
-  const auto how = state.range(0) ? targets::detail::Differentiation::Numeric
-                                  : targets::detail::Differentiation::Automatic;
+  const auto how = static_cast<targets::detail::Differentiation>(state.range(0));
+  state.SetLabel(kNames[state.range(0)]);
   double worst_h_m = 0, worst_depth_m = 0, samples = 0;
   int converged = 0, strong = 0, within = 0;
   for (auto _ : state) {
@@ -86,32 +88,29 @@ void BM_Fit100(benchmark::State& state) {
   state.counters["worst_h_m"] = worst_h_m;
   state.counters["worst_depth_m"] = worst_depth_m;
 }
-BENCHMARK(BM_Fit100)->ArgName("numeric")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fit100)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
-/// The console's table, then numeric ÷ automatic.
+/// The console's table, then each differentiation's time against the analytic one's.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) {
-      times_ms_[r.benchmark_name()] = {r.GetAdjustedRealTime(), r.GetAdjustedCPUTime()};
-    }
+    for (const Run& r : runs)
+      times_ms_.push_back({r.GetAdjustedRealTime(), r.GetAdjustedCPUTime()});
     ConsoleReporter::ReportRuns(runs);
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    const auto a = times_ms_.find("BM_Fit100/numeric:0"), n = times_ms_.find("BM_Fit100/numeric:1");
-    if (a != times_ms_.end() && n != times_ms_.end()) {
-      const auto [a_real, a_cpu] = a->second;
-      const auto [n_real, n_cpu] = n->second;
-      std::printf(
-          "100 fits, real (CPU) ms: automatic %.1f (%.1f), numeric %.1f (%.1f); "
-          "numeric / automatic %.2f (%.2f)\n",
-          a_real, a_cpu, n_real, n_cpu, n_real / a_real, n_cpu / a_cpu);
+    if (times_ms_.size() != 3) return;
+    std::printf("100 fits, real (CPU) ms:");
+    for (std::size_t k = 0; k < 3; ++k) {
+      std::printf(" %s %.1f (%.1f) = %.2f (%.2f) x analytic%s", kNames[k], times_ms_[k].first,
+                  times_ms_[k].second, times_ms_[k].first / times_ms_[0].first,
+                  times_ms_[k].second / times_ms_[0].second, k < 2 ? ";" : "\n");
     }
   }
 
  private:
-  std::map<std::string, std::pair<double, double>> times_ms_;  ///< real, CPU
+  std::vector<std::pair<double, double>> times_ms_;  ///< real, CPU, by Differentiation
 };
 
 }  // namespace

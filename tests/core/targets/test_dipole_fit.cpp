@@ -11,6 +11,7 @@
 #include "dipole_survey.hpp"
 #include "simulation/field.hpp"
 #include "targets/dipole_fit.hpp"
+#include "targets/dipole_fit_internal.hpp"
 
 using auvmag::targets::DipoleFit;
 using auvmag::targets::DipoleModel;
@@ -244,4 +245,32 @@ TEST_CASE("no dipole: noise alone is barely explained, a plane gets no moment") 
   CHECK(plane.model.moment_ned_Am2.norm() < 1);
   CHECK(largest_nT < 3 * plan.noise_nT);
   CHECK(plane.model.gradient_east_nT_per_m == Approx(1.5).margin(0.02));
+}
+
+TEST_CASE("the closed-form Jacobian agrees with Ceres' automatic derivatives") {
+  using auvmag::targets::detail::Differentiation;
+  using auvmag::targets::detail::fitDipoleWith;
+  DipoleModel truth = buriedDipole(40, -30, 120, kField);
+  truth.gradient_east_nT_per_m = 0.4;
+  truth.gradient_north_nT_per_m = -0.7;
+  DipoleSurveyPlan plan;
+  plan.noise_nT = 0.5;
+  const auto samples = dipoleSurvey(truth, plan);
+  const DipoleFit analytic = fitDipoleWith(samples, kField, truth.east_m - 1, truth.north_m + 2, 20,
+                                           Differentiation::Analytic);
+  const DipoleFit automatic = fitDipoleWith(samples, kField, truth.east_m - 1, truth.north_m + 2,
+                                            20, Differentiation::Automatic);
+  CHECK(analytic.converged);
+  CHECK(automatic.converged);
+  CHECK(analytic.model.east_m == Approx(automatic.model.east_m).margin(1e-6));
+  CHECK(analytic.model.north_m == Approx(automatic.model.north_m).margin(1e-6));
+  CHECK(analytic.model.depth_m == Approx(automatic.model.depth_m).margin(1e-6));
+  // The covariance is (JᵀJ)⁻¹ s² of each one's own Jacobian: equal only if the Jacobians are.
+  for (int i = 0; i < 9; ++i) {
+    for (int j = 0; j < 9; ++j) {
+      CAPTURE(i, j);
+      const double scale = std::sqrt(automatic.covariance(i, i) * automatic.covariance(j, j));
+      CHECK(analytic.covariance(i, j) == Approx(automatic.covariance(i, j)).margin(1e-6 * scale));
+    }
+  }
 }
