@@ -61,6 +61,7 @@ struct Start {
   double rss = std::numeric_limits<double>::infinity();
 };
 
+/// Model − anomaly per sample, templated for Ceres' automatic and numeric derivatives.
 struct DipoleResiduals {
   const LocalSamples* s;
   template <typename T>
@@ -77,7 +78,7 @@ struct DipoleResiduals {
 };
 
 /// The same residuals with the Jacobian in closed form (dipole_field.hpp): what the fit runs,
-/// some twice as fast as the automatic derivatives, which test and benchmark it.
+/// 1.7 times faster than the automatic derivatives (bench_dipole_fit), which check it.
 class AnalyticResiduals final : public ceres::CostFunction {
  public:
   explicit AnalyticResiduals(const LocalSamples& s) : s_(s) {

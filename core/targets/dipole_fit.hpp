@@ -36,8 +36,10 @@ struct DipoleFit {
 };
 
 /// Fits the dipole below the start position (east, north of the pick; the source is searched
-/// between the sensors' depth and max_depth_below_m below them). field_unit_ned: the main
-/// field's direction t̂. Throws Error for fewer than 10 samples or non-finite values.
+/// between 0.3 m and max_depth_below_m below the deepest sensor). field_unit_ned: the main
+/// field's direction t̂ in the samples' frame, north being grid north (the IGRF's declination
+/// less the meridian convergence); the fitted moment is in that frame too. Throws Error for
+/// fewer than 10 samples, non-finite values or max_depth_below_m ≤ 0.3 m.
 DipoleFit fitDipole(const DipoleSamples& samples, const Eigen::Vector3d& field_unit_ned,
                     double start_east_m, double start_north_m, double max_depth_below_m = 20);
 
