@@ -2,10 +2,12 @@
 // derivatives by central differences of the closed form.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "gridding/grid.hpp"
 #include "targets/euler.hpp"
 #include "targets/target.hpp"
+#include "transforms/transforms.hpp"
 
 using auvmag::gridding::Grid;
 using auvmag::targets::DipoleModel;
@@ -109,6 +111,51 @@ TEST_CASE("horizontal derivatives from the grid's own cells still give the depth
   REQUIRE(s.valid);
   CHECK(s.depth_below_grid_m == Approx(4).epsilon(0.05));
   CHECK(std::hypot(s.east_m - m.east_m, s.north_m - m.north_m) < 0.2);
+}
+
+TEST_CASE("with transformGrid's wavenumber derivatives the depth is within 5 % too") {
+  using auvmag::transforms::Transform;
+  using auvmag::transforms::transformGrid;
+  for (const auto& [inc, dec] : {std::pair{60.0, 1.0}, {-20.0, 135.0}}) {
+    CAPTURE(inc, dec);
+    const DipoleModel m = source(inc, dec);
+    const DipoleGrids closed = dipoleGrids(m, 25);
+    const Grid dx = transformGrid(closed.t, Transform::Dx);
+    const Grid dy = transformGrid(closed.t, Transform::Dy);
+    const Grid dz = transformGrid(closed.t, Transform::Dz);
+    const EulerSolution s =
+        eulerDeconvolution(closed.t, dx, dy, dz, m.east_m + 0.7, m.north_m - 0.4, 6, 3);
+    CAPTURE(s.depth_below_grid_m, s.east_m - m.east_m, s.north_m - m.north_m, s.sigma_depth_m);
+    REQUIRE(s.valid);
+    CHECK(s.depth_below_grid_m == Approx(4).epsilon(0.05));
+    CHECK(std::hypot(s.east_m - m.east_m, s.north_m - m.north_m) < 0.2);
+  }
+}
+
+TEST_CASE("on a noisy grid the depth comes out shallow, by 1 % at 0.5 nT and 8 % at 2 nT") {
+  // White noise on the cells of a ~150 nT anomaly, then the wavenumber derivatives, which
+  // amplify it: noise in T_x, T_y, T_z biases Euler's depth towards the grid (errors in the
+  // variables), beyond what its σ says.
+  using auvmag::transforms::Transform;
+  using auvmag::transforms::transformGrid;
+  const DipoleModel m = source(60, 1);
+  for (const auto& [noise_nT, tolerance] : {std::pair{0.5, 0.02}, {2.0, 0.1}}) {
+    CAPTURE(noise_nT);
+    DipoleGrids g = dipoleGrids(m);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> noise(0.0, noise_nT);
+    for (double& v : g.t.values) v += noise(rng);
+    const Grid dx = transformGrid(g.t, Transform::Dx);
+    const Grid dy = transformGrid(g.t, Transform::Dy);
+    const Grid dz = transformGrid(g.t, Transform::Dz);
+    const EulerSolution s = eulerDeconvolution(g.t, dx, dy, dz, m.east_m, m.north_m, 6, 3);
+    CAPTURE(s.depth_below_grid_m, s.sigma_depth_m);
+    REQUIRE(s.valid);
+    CHECK(s.depth_below_grid_m < 4);
+    CHECK(s.depth_below_grid_m == Approx(4).epsilon(tolerance));
+    CHECK(std::hypot(s.east_m - m.east_m, s.north_m - m.north_m) < 0.2);
+    CHECK(s.sigma_depth_m > 0.005 * noise_nT);
+  }
 }
 
 TEST_CASE("too few cells, holes, mismatched grids or a source above the grid are not valid") {
