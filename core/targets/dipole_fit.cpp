@@ -41,6 +41,9 @@ constexpr std::size_t kRefinedStarts = 3;
 /// Each start gets this many iterations, which tell the basins apart; the best then runs on.
 constexpr int kTrialIterations = 8;
 constexpr int kMaxIterations = 100;
+/// σ² is inflated for the residuals' correlation by at most this: beyond, the residual is
+/// signal the model misses rather than noise, and no σ is honest anyway.
+constexpr double kMaxInflation = 100;
 
 /// The samples about the start position (east, north relative to it), so that UTM's 10⁶ m do
 /// not eat the Jacobian's digits.
@@ -221,9 +224,27 @@ ceres::CostFunction* residuals(const LocalSamples& s, detail::Differentiation di
       new DipoleResiduals{&s}, n);
 }
 
-/// (JᵀJ)⁻¹ s², s² = RSS / (n − 9), with the columns scaled to unit norm first (metres, A·m²
-/// and nT differ by orders of magnitude). NaN when JᵀJ is singular: a parameter the samples do
-/// not constrain (no dipole at all, or samples on one side only) has no σ.
+/// How much more the estimates vary than white residuals would say: the integrated
+/// autocorrelation time τ = 1 + 2 Σ ρ_k of the residuals in the samples' (along-track) order,
+/// summed while ρ_k stays positive (Sokal's window; n / τ samples are independent).
+/// tmi_filt's low-pass filter leaves its noise correlated over several samples, and unmodelled
+/// smooth signal is correlated too.
+double correlationInflation(const Eigen::VectorXd& r) {
+  const double lag0 = r.squaredNorm();
+  if (!(lag0 > 0)) return 1.0;
+  double tau = 1.0;
+  for (Eigen::Index k = 1; k < r.size() / 2; ++k) {
+    const double rho = r.head(r.size() - k).dot(r.tail(r.size() - k)) / lag0;
+    if (!(rho > 0)) break;
+    tau += 2 * rho;
+  }
+  return std::min(tau, kMaxInflation);
+}
+
+/// (JᵀJ)⁻¹ s², s² = RSS / (n − 9) × correlationInflation, with the columns scaled to unit norm
+/// first (metres, A·m² and nT differ by orders of magnitude). NaN when JᵀJ is singular: a
+/// parameter the samples do not constrain (no dipole at all, or samples on one side only) has
+/// no σ.
 Eigen::Matrix<double, 9, 9> covarianceAt(const ceres::CostFunction& cost, const Parameters& p,
                                          double rss, Eigen::Index n) {
   using RowJacobian3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
@@ -250,7 +271,7 @@ Eigen::Matrix<double, 9, 9> covarianceAt(const ceres::CostFunction& cost, const 
   if (eigen.info() != Eigen::Success || !(lambda[0] > 1e-12 * lambda[8])) return covariance;
   const Eigen::Matrix<double, 9, 9> inverse =
       eigen.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eigen.eigenvectors().transpose();
-  const double s2 = rss / static_cast<double>(n - 9);
+  const double s2 = rss / static_cast<double>(n - 9) * correlationInflation(r);
   return s2 * scale.asDiagonal() * inverse * scale.asDiagonal();
 }
 

@@ -16,7 +16,8 @@
 namespace auvmag::targets {
 
 /// The samples of one target: sensor positions (UTM east, north; depth down, m) and the
-/// total-field anomaly there (nT).
+/// total-field anomaly there (nT), in survey (along-track) order, which the σ's allowance for
+/// correlated noise relies on.
 struct DipoleSamples {
   std::vector<double> east_m, north_m, depth_m, anomaly_nT;
   std::size_t size() const { return anomaly_nT.size(); }
@@ -25,7 +26,8 @@ struct DipoleSamples {
 struct DipoleFit {
   DipoleModel model;
   /// Covariance of (east, north, depth, m_n, m_e, m_d, background, gradient east, north),
-  /// scaled by the residual variance (m², A²m⁴, nT²…).
+  /// scaled by the residual variance and the residuals' autocorrelation time along track
+  /// (m², A²m⁴, nT²…).
   Eigen::Matrix<double, 9, 9> covariance = Eigen::Matrix<double, 9, 9>::Zero();
   double rms_nT = 0;     ///< of the residual
   double explained = 0;  ///< 1 − Σ residual² / Σ (anomaly − mean)²

@@ -1,12 +1,15 @@
 #pragma once
 // The dipole tests' and benchmark's survey: `lines` parallel east-west lines `spacing_m`
 // apart, sampled at 10 Hz at 1.5 m/s (0.15 m), 3 m above a seabed in which a point dipole is
-// buried; the anomaly from the closed form (modelledAnomaly_nT) plus seeded white noise.
+// buried; the anomaly from the closed form (modelledAnomaly_nT) plus seeded noise, white or
+// correlated along each line as a low-pass filter leaves it.
 #include <Eigen/Core>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "common/units.hpp"
+#include "processing/butterworth.hpp"
 #include "targets/dipole_fit.hpp"
 #include "targets/target.hpp"
 
@@ -27,6 +30,12 @@ struct DipoleSurveyPlan {
   /// The source's offset north of the middle line, so that it is not right under one.
   double source_north_m = 1.3;
   double noise_nT = 0;
+  /// AR(1) coefficient of the noise from one sample to the next along a line (0 = white); the
+  /// noise's standard deviation stays noise_nT.
+  double noise_correlation = 0;
+  /// > 0: the white noise (noise_nT before the filter) goes through tmi_filt's zero-phase
+  /// Butterworth low-pass (order 3) at this cutoff instead, as the processed anomaly's does.
+  double lowpass_Hz = 0;
   unsigned seed = 1;
 };
 
@@ -43,6 +52,19 @@ inline targets::DipoleModel buriedDipole(double moment_Am2, double inclination_d
   return m;
 }
 
+/// One line's low-passed noise (empty without lowpass_Hz): filtered over three times the line
+/// and cut from the middle, so that the filter's edges are not in it.
+inline std::vector<double> lowPassedNoise(const DipoleSurveyPlan& plan, int per_line,
+                                          std::mt19937& rng) {
+  if (plan.lowpass_Hz <= 0 || plan.noise_nT <= 0) return {};
+  std::normal_distribution<double> noise(0.0, plan.noise_nT);
+  std::vector<double> x(static_cast<std::size_t>(3 * per_line));
+  for (double& v : x) v = noise(rng);
+  const double rate_Hz = 1.5 / plan.step_m;
+  processing::filtfilt(processing::butterworthLowPass(3, plan.lowpass_Hz, rate_Hz), x);
+  return {x.begin() + per_line, x.begin() + 2 * per_line};
+}
+
 inline targets::DipoleSamples dipoleSurvey(const targets::DipoleModel& truth,
                                            const DipoleSurveyPlan& plan) {
   targets::DipoleSamples s;
@@ -51,15 +73,20 @@ inline targets::DipoleSamples dipoleSurvey(const targets::DipoleModel& truth,
   const double first_north =
       truth.north_m - plan.source_north_m - 0.5 * (plan.lines - 1) * plan.spacing_m;
   const int per_line = static_cast<int>(std::floor(2 * plan.half_length_m / plan.step_m)) + 1;
+  const double rho = plan.noise_correlation, innovation = std::sqrt(1 - rho * rho);
   for (int l = 0; l < plan.lines; ++l) {
+    const std::vector<double> filtered = lowPassedNoise(plan, per_line, rng);
+    double e_nT = plan.noise_nT > 0 ? noise(rng) : 0.0;
     for (int k = 0; k < per_line; ++k) {
+      if (k > 0 && plan.noise_nT > 0) e_nT = rho * e_nT + innovation * noise(rng);
+      if (!filtered.empty()) e_nT = filtered[static_cast<std::size_t>(k)];
       const double east = truth.east_m - plan.half_length_m + k * plan.step_m;
       const double north = first_north + l * plan.spacing_m;
       s.east_m.push_back(east);
       s.north_m.push_back(north);
       s.depth_m.push_back(plan.sensor_depth_m);
       s.anomaly_nT.push_back(targets::modelledAnomaly_nT(truth, east, north, plan.sensor_depth_m) +
-                             (plan.noise_nT > 0 ? noise(rng) : 0.0));
+                             e_nT);
     }
   }
   return s;

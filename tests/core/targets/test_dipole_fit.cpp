@@ -157,13 +157,19 @@ TEST_CASE("the exact total-field anomaly |F + B| − |F| of a strong dipole fits
   }
 }
 
-TEST_CASE("the σ are honest: over 40 noise draws the spread matches the reported σ ± 35 %") {
-  const DipoleModel truth = buriedDipole(10, 40, 30, kField);
+namespace {
+
+/// Over 40 noise draws: the spread of the fitted east, depth and |m|, and the mean σ the fit
+/// reported for them.
+struct MonteCarlo {
+  double spread_east = 0, spread_depth = 0, spread_moment = 0;
+  double sigma_east = 0, sigma_depth = 0, sigma_moment = 0;
+};
+
+MonteCarlo monteCarlo(const DipoleModel& truth, DipoleSurveyPlan plan) {
   constexpr int kDraws = 40;
   std::vector<double> east, depth, moment;
-  double sigma_east = 0, sigma_depth = 0, sigma_moment = 0;
-  DipoleSurveyPlan plan;
-  plan.noise_nT = 1;
+  MonteCarlo mc;
   for (int k = 0; k < kDraws; ++k) {
     plan.seed = 100 + static_cast<unsigned>(k);
     const DipoleFit fit = fitDipole(dipoleSurvey(truth, plan), kField, truth.east_m, truth.north_m);
@@ -171,9 +177,9 @@ TEST_CASE("the σ are honest: over 40 noise draws the spread matches the reporte
     east.push_back(fit.model.east_m);
     depth.push_back(fit.model.depth_m);
     moment.push_back(fit.model.moment_ned_Am2.norm());
-    sigma_east += std::sqrt(fit.covariance(0, 0)) / kDraws;
-    sigma_depth += fit.sigma_depth_m / kDraws;
-    sigma_moment += fit.sigma_moment_Am2 / kDraws;
+    mc.sigma_east += std::sqrt(fit.covariance(0, 0)) / kDraws;
+    mc.sigma_depth += fit.sigma_depth_m / kDraws;
+    mc.sigma_moment += fit.sigma_moment_Am2 / kDraws;
   }
   const auto spread = [](const std::vector<double>& v) {
     double mean = 0, ss = 0;
@@ -181,13 +187,33 @@ TEST_CASE("the σ are honest: over 40 noise draws the spread matches the reporte
     for (double x : v) ss += (x - mean) * (x - mean);
     return std::sqrt(ss / static_cast<double>(v.size() - 1));
   };
-  CAPTURE(spread(east), sigma_east, spread(depth), sigma_depth, spread(moment), sigma_moment);
-  CHECK(spread(east) == Approx(sigma_east).epsilon(0.35));
-  CHECK(spread(depth) == Approx(sigma_depth).epsilon(0.35));
-  CHECK(spread(moment) == Approx(sigma_moment).epsilon(0.35));
-  // Not vacuous: at 1 nT on a 30 nT anomaly the σ are centimetres, not zero.
-  CHECK(sigma_east > 0.005);
-  CHECK(sigma_depth > 0.005);
+  mc.spread_east = spread(east);
+  mc.spread_depth = spread(depth);
+  mc.spread_moment = spread(moment);
+  return mc;
+}
+
+}  // namespace
+
+TEST_CASE("the σ are honest: over 40 noise draws the spread matches the reported σ ± 35 %") {
+  const DipoleModel truth = buriedDipole(10, 40, 30, kField);
+  DipoleSurveyPlan plan;
+  plan.noise_nT = 1;
+  // White noise, noise correlated along track (AR(1) 0.8 from one 0.15 m sample to the next:
+  // 3 times the white σ), and white noise through tmi_filt's 0.3 Hz low-pass.
+  for (const auto& [correlation, lowpass_Hz] : {std::pair{0.0, 0.0}, {0.8, 0.0}, {0.0, 0.3}}) {
+    plan.noise_correlation = correlation;
+    plan.lowpass_Hz = lowpass_Hz;
+    const MonteCarlo mc = monteCarlo(truth, plan);
+    CAPTURE(correlation, lowpass_Hz, mc.spread_east, mc.sigma_east, mc.spread_depth, mc.sigma_depth,
+            mc.spread_moment, mc.sigma_moment);
+    CHECK(mc.spread_east == Approx(mc.sigma_east).epsilon(0.35));
+    CHECK(mc.spread_depth == Approx(mc.sigma_depth).epsilon(0.35));
+    CHECK(mc.spread_moment == Approx(mc.sigma_moment).epsilon(0.35));
+    // Not vacuous: at 1 nT on a 30 nT anomaly the σ are centimetres, not zero.
+    CHECK(mc.sigma_east > 0.005);
+    CHECK(mc.sigma_depth > 0.005);
+  }
 }
 
 TEST_CASE("the background level and gradient are recovered beside the dipole") {
