@@ -300,3 +300,39 @@ TEST_CASE("the closed-form Jacobian agrees with Ceres' automatic derivatives") {
     }
   }
 }
+
+TEST_CASE("tmi_filt's 0.3 Hz low-pass broadens a dipole 4 m below: 0.14 m deeper, 8 % larger") {
+  // The model is not filtered, the data are: a shallow source's anomaly, shorter than the
+  // filter's 5 m wavelength at 1.5 m/s, comes out deeper and stronger. 1 Hz removes the bias.
+  for (const auto& [lowpass_Hz, depth_m, moment] :
+       {std::tuple{0.3, 0.2, 0.1}, {1.0, 0.005, 0.005}}) {
+    CAPTURE(lowpass_Hz);
+    const DipoleModel truth = buriedDipole(50, 60, 1, kField);
+    DipoleSurveyPlan plan;
+    plan.half_length_m = 40;  // filtered over 80 m, fitted on the middle 24 m
+    auto line = dipoleSurvey(truth, plan);
+    const auto sections = auvmag::processing::butterworthLowPass(3, lowpass_Hz, 10);
+    const std::size_t per_line = line.size() / static_cast<std::size_t>(plan.lines);
+    auvmag::targets::DipoleSamples near;
+    for (int l = 0; l < plan.lines; ++l) {
+      const auto first = line.anomaly_nT.begin() + static_cast<std::ptrdiff_t>(l * per_line);
+      std::vector<double> x(first, first + static_cast<std::ptrdiff_t>(per_line));
+      auvmag::processing::filtfilt(sections, x);
+      for (std::size_t k = 0; k < per_line; ++k) {
+        const std::size_t i = l * per_line + k;
+        if (std::abs(line.east_m[i] - truth.east_m) >= 12) continue;
+        near.east_m.push_back(line.east_m[i]);
+        near.north_m.push_back(line.north_m[i]);
+        near.depth_m.push_back(line.depth_m[i]);
+        near.anomaly_nT.push_back(x[k]);
+      }
+    }
+    const DipoleFit fit = fitDipole(near, kField, truth.east_m, truth.north_m);
+    CAPTURE(fit.model.depth_m - truth.depth_m, fit.model.moment_ned_Am2.norm() / 50 - 1);
+    CHECK(fit.converged);
+    CHECK(fit.model.depth_m > truth.depth_m);
+    CHECK(fit.model.depth_m - truth.depth_m < depth_m);
+    CHECK(fit.model.moment_ned_Am2.norm() / 50 - 1 < moment);
+    CHECK(horizontalError_m(fit, truth) < 0.2);
+  }
+}
