@@ -209,10 +209,6 @@ std::vector<Start> scanStarts(const LocalSamples& s, double top_m, double bottom
   return starts;
 }
 
-}  // namespace
-
-namespace {
-
 ceres::CostFunction* residuals(const LocalSamples& s, detail::Differentiation differentiation) {
   const int n = static_cast<int>(s.size());
   if (differentiation == detail::Differentiation::Analytic) return new AnalyticResiduals(s);
