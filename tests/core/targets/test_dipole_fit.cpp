@@ -301,7 +301,7 @@ TEST_CASE("the closed-form Jacobian agrees with Ceres' automatic derivatives") {
   }
 }
 
-TEST_CASE("tmi_filt's 0.3 Hz low-pass broadens a dipole 4 m below: 0.14 m deeper, 8 % larger") {
+TEST_CASE("tmi_filt's 0.3 Hz low-pass broadens a dipole 4 m below: 0.13 m deeper, 8 % larger") {
   // The model is not filtered, the data are: a shallow source's anomaly, shorter than the
   // filter's 5 m wavelength at 1.5 m/s, comes out deeper and stronger. 1 Hz removes the bias.
   for (const auto& [lowpass_Hz, depth_m, moment] :
