@@ -1,8 +1,10 @@
-auvmag_add_test(targets/dipole_model SOURCES test_dipole_model.cpp LIBS auvmag_targets)
+# The closed form is checked against the simulator's dipole (simulation/field.hpp) too.
+auvmag_add_test(targets/dipole_model SOURCES test_dipole_model.cpp
+  LIBS auvmag_targets auvmag_simulation)
 auvmag_add_test(targets/dipole_fit SOURCES test_dipole_fit.cpp dipole_survey.hpp
-  LIBS auvmag_targets)
-auvmag_add_test(targets/euler SOURCES test_euler.cpp LIBS auvmag_targets)
-# 100 fits of ~300 samples, Ceres' automatic derivatives against numeric ones on the same data.
+  LIBS auvmag_targets auvmag_simulation)
+auvmag_add_test(targets/euler SOURCES test_euler.cpp LIBS auvmag_targets auvmag_transforms)
+# 100 fits of ~300 samples: the closed-form Jacobian against Ceres' automatic and numeric ones.
 auvmag_add_benchmark(dipole_fit SOURCES bench_dipole_fit.cpp dipole_survey.hpp
   LIBS auvmag_targets)
 auvmag_add_test(targets/target_list SOURCES test_target_list.cpp LIBS auvmag_targets)
