@@ -8,3 +8,4 @@ auvmag_add_test(targets/euler SOURCES test_euler.cpp LIBS auvmag_targets auvmag_
 auvmag_add_benchmark(dipole_fit SOURCES bench_dipole_fit.cpp dipole_survey.hpp
   LIBS auvmag_targets)
 auvmag_add_test(targets/target_list SOURCES test_target_list.cpp LIBS auvmag_targets)
+auvmag_add_test(targets/detect SOURCES test_detect.cpp detection_dive.hpp LIBS auvmag::core)
