@@ -7,5 +7,6 @@ auvmag_core_library(pipeline
     grid.cpp grid.hpp
     level.cpp level.hpp
     targets.cpp targets.hpp
+    transforms.cpp transforms.hpp
   PUBLIC_LIBS auvmag_calibration auvmag_processing auvmag_crossovers auvmag_levelling auvmag_gridding
-    auvmag_targets)
+              auvmag_targets auvmag_transforms)

@@ -15,6 +15,7 @@
 #include "pipeline/level.hpp"
 #include "pipeline/process.hpp"
 #include "pipeline/targets.hpp"
+#include "pipeline/transforms.hpp"
 #include "project/manifest.hpp"
 #include "project/project.hpp"
 
@@ -41,6 +42,8 @@ struct RunReport {
   /// With Project::target_detection.enabled: the targets (reviews applied), also targets.csv
   /// and the GeoPackage's targets layers.
   std::optional<pipeline::TargetOutcome> targets;
+  /// Project::transforms.ops of `grid`, in that order (written beside outputs.grid).
+  std::vector<pipeline::TransformedGrid> transforms;
   std::vector<std::string> written;   ///< every product, in the order written
   std::vector<std::string> warnings;  ///< the log's and processing's
   RunManifest manifest;               ///< run.json as written, status "complete"

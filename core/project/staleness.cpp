@@ -59,6 +59,8 @@ json ownParts(const Project& p, Step step, const FileDigests& known) {
     case Step::Grid:
       own = all["grid"];
       if (all.contains("levelling")) own["micro_levelling"] = all["levelling"]["micro"];
+      // Written only with ops, so a project without transforms keeps its stamps.
+      if (all.contains("transforms")) own["transforms"] = all["transforms"];
       break;
     case Step::Targets:
       // Off, it makes nothing: its settings kept for later do not matter.
@@ -169,6 +171,7 @@ std::vector<std::string> stepProducts(const Project& p, Step step) {
       break;
     case Step::Grid:
       all = {p.outputs.grid, p.outputs.geopackage};
+      for (const std::string& f : transformProducts(p)) all.push_back(f);
       break;
     case Step::Targets:
       // The targets layers go into the grid step's GeoPackage.

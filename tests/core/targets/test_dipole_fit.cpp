@@ -4,11 +4,14 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "common/error.hpp"
 #include "dipole_survey.hpp"
+#include "simulation/field.hpp"
 #include "targets/dipole_fit.hpp"
+#include "targets/dipole_fit_internal.hpp"
 
 using auvmag::targets::DipoleFit;
 using auvmag::targets::DipoleModel;
@@ -129,13 +132,44 @@ TEST_CASE("strong dipoles between short lines are not caught in a shallower basi
   }
 }
 
-TEST_CASE("the σ are honest: over 40 noise draws the spread matches the reported σ ± 35 %") {
-  const DipoleModel truth = buriedDipole(10, 40, 30, kField);
+TEST_CASE("the exact total-field anomaly |F + B| − |F| of a strong dipole fits as well") {
+  // The model projects B on the main field's direction; the data (the simulator's, a real
+  // survey's) hold the change of |F|, larger by up to |B|²/(2|F|): 5 nT at 700 nT in 48 µT.
+  const double f_nT = 48000;
+  for (const auto& [moment_Am2, inclination_deg, declination_deg] :
+       {std::tuple{300.0, 60.0, 1.0}, {200.0, -20.0, 100.0}, {50.0, 0.0, 0.0}}) {
+    CAPTURE(moment_Am2, inclination_deg, declination_deg);
+    const DipoleModel truth = buriedDipole(moment_Am2, inclination_deg, declination_deg, kField);
+    auto samples = dipoleSurvey(truth, {});
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const Eigen::Vector3d r(samples.north_m[i] - truth.north_m, samples.east_m[i] - truth.east_m,
+                              samples.depth_m[i] - truth.depth_m);
+      const Eigen::Vector3d b = auvmag::simulation::dipoleField_nT(truth.moment_ned_Am2, r);
+      samples.anomaly_nT[i] = (f_nT * kField + b).norm() - f_nT;
+    }
+    const DipoleFit fit = fitDipole(samples, kField, truth.east_m, truth.north_m);
+    CAPTURE(fit.rms_nT, horizontalError_m(fit, truth), fit.model.depth_m - truth.depth_m,
+            fit.model.moment_ned_Am2.norm() / moment_Am2 - 1);
+    CHECK(fit.converged);
+    CHECK(horizontalError_m(fit, truth) < 0.1);
+    CHECK(std::abs(fit.model.depth_m - truth.depth_m) < 0.1);
+    CHECK(std::abs(fit.model.moment_ned_Am2.norm() - moment_Am2) < 0.03 * moment_Am2);
+  }
+}
+
+namespace {
+
+/// Over 40 noise draws: the spread of the fitted east, depth and |m|, and the mean σ the fit
+/// reported for them.
+struct MonteCarlo {
+  double spread_east = 0, spread_depth = 0, spread_moment = 0;
+  double sigma_east = 0, sigma_depth = 0, sigma_moment = 0;
+};
+
+MonteCarlo monteCarlo(const DipoleModel& truth, DipoleSurveyPlan plan) {
   constexpr int kDraws = 40;
   std::vector<double> east, depth, moment;
-  double sigma_east = 0, sigma_depth = 0, sigma_moment = 0;
-  DipoleSurveyPlan plan;
-  plan.noise_nT = 1;
+  MonteCarlo mc;
   for (int k = 0; k < kDraws; ++k) {
     plan.seed = 100 + static_cast<unsigned>(k);
     const DipoleFit fit = fitDipole(dipoleSurvey(truth, plan), kField, truth.east_m, truth.north_m);
@@ -143,9 +177,9 @@ TEST_CASE("the σ are honest: over 40 noise draws the spread matches the reporte
     east.push_back(fit.model.east_m);
     depth.push_back(fit.model.depth_m);
     moment.push_back(fit.model.moment_ned_Am2.norm());
-    sigma_east += std::sqrt(fit.covariance(0, 0)) / kDraws;
-    sigma_depth += fit.sigma_depth_m / kDraws;
-    sigma_moment += fit.sigma_moment_Am2 / kDraws;
+    mc.sigma_east += std::sqrt(fit.covariance(0, 0)) / kDraws;
+    mc.sigma_depth += fit.sigma_depth_m / kDraws;
+    mc.sigma_moment += fit.sigma_moment_Am2 / kDraws;
   }
   const auto spread = [](const std::vector<double>& v) {
     double mean = 0, ss = 0;
@@ -153,13 +187,33 @@ TEST_CASE("the σ are honest: over 40 noise draws the spread matches the reporte
     for (double x : v) ss += (x - mean) * (x - mean);
     return std::sqrt(ss / static_cast<double>(v.size() - 1));
   };
-  CAPTURE(spread(east), sigma_east, spread(depth), sigma_depth, spread(moment), sigma_moment);
-  CHECK(spread(east) == Approx(sigma_east).epsilon(0.35));
-  CHECK(spread(depth) == Approx(sigma_depth).epsilon(0.35));
-  CHECK(spread(moment) == Approx(sigma_moment).epsilon(0.35));
-  // Not vacuous: at 1 nT on a 30 nT anomaly the σ are centimetres, not zero.
-  CHECK(sigma_east > 0.005);
-  CHECK(sigma_depth > 0.005);
+  mc.spread_east = spread(east);
+  mc.spread_depth = spread(depth);
+  mc.spread_moment = spread(moment);
+  return mc;
+}
+
+}  // namespace
+
+TEST_CASE("the σ are honest: over 40 noise draws the spread matches the reported σ ± 35 %") {
+  const DipoleModel truth = buriedDipole(10, 40, 30, kField);
+  DipoleSurveyPlan plan;
+  plan.noise_nT = 1;
+  // White noise, noise correlated along track (AR(1) 0.8 from one 0.15 m sample to the next:
+  // 3 times the white σ), and white noise through tmi_filt's 0.3 Hz low-pass.
+  for (const auto& [correlation, lowpass_Hz] : {std::pair{0.0, 0.0}, {0.8, 0.0}, {0.0, 0.3}}) {
+    plan.noise_correlation = correlation;
+    plan.lowpass_Hz = lowpass_Hz;
+    const MonteCarlo mc = monteCarlo(truth, plan);
+    CAPTURE(correlation, lowpass_Hz, mc.spread_east, mc.sigma_east, mc.spread_depth, mc.sigma_depth,
+            mc.spread_moment, mc.sigma_moment);
+    CHECK(mc.spread_east == Approx(mc.sigma_east).epsilon(0.35));
+    CHECK(mc.spread_depth == Approx(mc.sigma_depth).epsilon(0.35));
+    CHECK(mc.spread_moment == Approx(mc.sigma_moment).epsilon(0.35));
+    // Not vacuous: at 1 nT on a 30 nT anomaly the σ are centimetres, not zero.
+    CHECK(mc.sigma_east > 0.005);
+    CHECK(mc.sigma_depth > 0.005);
+  }
 }
 
 TEST_CASE("the background level and gradient are recovered beside the dipole") {
@@ -217,4 +271,68 @@ TEST_CASE("no dipole: noise alone is barely explained, a plane gets no moment") 
   CHECK(plane.model.moment_ned_Am2.norm() < 1);
   CHECK(largest_nT < 3 * plan.noise_nT);
   CHECK(plane.model.gradient_east_nT_per_m == Approx(1.5).margin(0.02));
+}
+
+TEST_CASE("the closed-form Jacobian agrees with Ceres' automatic derivatives") {
+  using auvmag::targets::detail::Differentiation;
+  using auvmag::targets::detail::fitDipoleWith;
+  DipoleModel truth = buriedDipole(40, -30, 120, kField);
+  truth.gradient_east_nT_per_m = 0.4;
+  truth.gradient_north_nT_per_m = -0.7;
+  DipoleSurveyPlan plan;
+  plan.noise_nT = 0.5;
+  const auto samples = dipoleSurvey(truth, plan);
+  const DipoleFit analytic = fitDipoleWith(samples, kField, truth.east_m - 1, truth.north_m + 2, 20,
+                                           Differentiation::Analytic);
+  const DipoleFit automatic = fitDipoleWith(samples, kField, truth.east_m - 1, truth.north_m + 2,
+                                            20, Differentiation::Automatic);
+  CHECK(analytic.converged);
+  CHECK(automatic.converged);
+  CHECK(analytic.model.east_m == Approx(automatic.model.east_m).margin(1e-6));
+  CHECK(analytic.model.north_m == Approx(automatic.model.north_m).margin(1e-6));
+  CHECK(analytic.model.depth_m == Approx(automatic.model.depth_m).margin(1e-6));
+  // The covariance is (JᵀJ)⁻¹ s² of each one's own Jacobian: equal only if the Jacobians are.
+  for (int i = 0; i < 9; ++i) {
+    for (int j = 0; j < 9; ++j) {
+      CAPTURE(i, j);
+      const double scale = std::sqrt(automatic.covariance(i, i) * automatic.covariance(j, j));
+      CHECK(analytic.covariance(i, j) == Approx(automatic.covariance(i, j)).margin(1e-6 * scale));
+    }
+  }
+}
+
+TEST_CASE("tmi_filt's 0.3 Hz low-pass broadens a dipole 4 m below: 0.13 m deeper, 8 % larger") {
+  // The model is not filtered, the data are: a shallow source's anomaly, shorter than the
+  // filter's 5 m wavelength at 1.5 m/s, comes out deeper and stronger. 1 Hz removes the bias.
+  for (const auto& [lowpass_Hz, depth_m, moment] :
+       {std::tuple{0.3, 0.2, 0.1}, {1.0, 0.005, 0.005}}) {
+    CAPTURE(lowpass_Hz);
+    const DipoleModel truth = buriedDipole(50, 60, 1, kField);
+    DipoleSurveyPlan plan;
+    plan.half_length_m = 40;  // filtered over 80 m, fitted on the middle 24 m
+    auto line = dipoleSurvey(truth, plan);
+    const auto sections = auvmag::processing::butterworthLowPass(3, lowpass_Hz, 10);
+    const std::size_t per_line = line.size() / static_cast<std::size_t>(plan.lines);
+    auvmag::targets::DipoleSamples near;
+    for (int l = 0; l < plan.lines; ++l) {
+      const auto first = line.anomaly_nT.begin() + static_cast<std::ptrdiff_t>(l * per_line);
+      std::vector<double> x(first, first + static_cast<std::ptrdiff_t>(per_line));
+      auvmag::processing::filtfilt(sections, x);
+      for (std::size_t k = 0; k < per_line; ++k) {
+        const std::size_t i = l * per_line + k;
+        if (std::abs(line.east_m[i] - truth.east_m) >= 12) continue;
+        near.east_m.push_back(line.east_m[i]);
+        near.north_m.push_back(line.north_m[i]);
+        near.depth_m.push_back(line.depth_m[i]);
+        near.anomaly_nT.push_back(x[k]);
+      }
+    }
+    const DipoleFit fit = fitDipole(near, kField, truth.east_m, truth.north_m);
+    CAPTURE(fit.model.depth_m - truth.depth_m, fit.model.moment_ned_Am2.norm() / 50 - 1);
+    CHECK(fit.converged);
+    CHECK(fit.model.depth_m > truth.depth_m);
+    CHECK(fit.model.depth_m - truth.depth_m < depth_m);
+    CHECK(fit.model.moment_ned_Am2.norm() / 50 - 1 < moment);
+    CHECK(horizontalError_m(fit, truth) < 0.2);
+  }
 }
