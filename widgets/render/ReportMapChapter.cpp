@@ -95,8 +95,9 @@ class MapChapter {
         QRectF(page_.content().left() + mm(22), page_.y() + mm(4), w_m * scale, h_m * scale),
         g.west_m, g.west_m + w_m, south_m, g.north_m};
     drawGrid(a, g);
-    if (detected_) drawDetected(a);
     drawTargets(a);
+    // The ids over the known targets' names: they are what this map is for.
+    if (detected_) drawDetected(a);
     drawScaleBar(a, figures::niceLength(w_m / 4), scale);
     drawNorthArrow(a);
     drawColourBar(a);
@@ -135,7 +136,8 @@ class MapChapter {
     painter.setClipRect(a.frame);
     for (const targets::Target& t : d_.target_chapter->targets) {
       const QPointF p = a.map(t.easting_m, t.northing_m);
-      QPointF label = p + QPointF(mm(2.2), -mm(1.2));
+      // Below right: the known targets' names go above right.
+      QPointF label = p + QPointF(mm(2.0), mm(3.4));
       if (t.status == targets::TargetStatus::Linear && t.trace_m.size() > 1) {
         QPainterPath trace;
         trace.moveTo(a.map(t.trace_m[0][0], t.trace_m[0][1]));
