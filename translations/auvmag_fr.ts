@@ -1203,12 +1203,12 @@
     <message>
         <location line="-28"/>
         <source>Depth (m)</source>
-        <translation>Profondeur (m)</translation>
+        <translation>Prof. (m)</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Burial (m)</source>
-        <translation>Enfouissement (m)</translation>
+        <translation>Enfouis. (m)</translation>
     </message>
     <message>
         <location line="+0"/>
@@ -1223,7 +1223,7 @@
     <message>
         <location line="+0"/>
         <source>Fit RMS (nT)</source>
-        <translation>RMS de l&apos;ajustement (nT)</translation>
+        <translation>RMS ajust. (nT)</translation>
     </message>
     <message>
         <location line="+0"/>

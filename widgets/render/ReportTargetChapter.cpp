@@ -90,7 +90,7 @@ class TargetChapter {
     page_.table({tr("Id"), tr("E / N (m)"), tr("Depth (m)"), tr("Burial (m)"), tr("Moment (A·m²)"),
                  tr("Amplitude (nT)"), tr("Fit RMS (nT)"), tr("σ_h (m)"), tr("σ_depth (m)"),
                  tr("Status"), tr("Review")},
-                rows, {9, 24, 13, 13, 17, 17, 14, 12, 14, 17, 30}, 7.5);
+                rows, {8, 21, 14, 15, 16, 17, 16, 12, 14, 17, 30}, 7.5);
   }
 
   void known() {
