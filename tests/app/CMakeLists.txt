@@ -357,3 +357,7 @@ auvmag_cli_test(transform_bad_op EXIT 2
   ARGS transform ${CMAKE_BINARY_DIR}/test-output/no_such_map.tif --op rpt
        --out ${CMAKE_BINARY_DIR}/test-output/unused_dz.tif
   STDERR "unknown transform \"rpt\"")
+add_test(NAME cli/targets
+  COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
+          -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-targets -P ${CMAKE_CURRENT_SOURCE_DIR}/targets_cli.cmake)
+set_tests_properties(cli/targets PROPERTIES TIMEOUT 300)
