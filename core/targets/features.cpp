@@ -13,6 +13,7 @@ constexpr double kDeg = 180.0 / M_PI;
 constexpr std::size_t kCurvedFrom = 6;
 /// A gently curving trace departs from its chord by at most this share of its length.
 constexpr double kMaxSagitta = 0.1;
+constexpr double kElongation = 4;
 
 /// A trace through picks: along-axis coordinate s and offset o(s) = c0 + c1 s + c2 s².
 struct Trace {
@@ -111,6 +112,22 @@ std::vector<std::vector<std::size_t>> runs(const std::vector<Pick>& picks,
   return out;
 }
 
+/// A chain is a line only when it is at least kElongation times longer than it is wide (twice
+/// its largest offset from the trace): picks around one compact object, which a straight trace
+/// also passes within the offset of, are not.
+bool elongated(const std::vector<Pick>& picks, const std::vector<std::size_t>& run,
+               const Trace& trace) {
+  double lo = INFINITY, hi = -INFINITY, width_m = 0;
+  for (std::size_t i : run) {
+    const double s =
+        (Eigen::Vector2d(picks[i].east_m, picks[i].north_m) - trace.centre).dot(trace.axis);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+    width_m = std::max(width_m, 2 * residual(trace, picks[i]));
+  }
+  return hi - lo >= kElongation * width_m;
+}
+
 Target linearTarget(const std::vector<Pick>& picks, const std::vector<std::size_t>& chain,
                     const Trace& trace) {
   Target t;
@@ -154,7 +171,7 @@ std::vector<Candidate> chainFeatures(std::vector<Candidate> candidates, const De
     Trace trace;
     const std::vector<std::size_t> chain = straighten(picks, group, o, trace);
     for (const auto& run : runs(picks, chain, o.chain_link_m)) {
-      if (run.size() < o.min_chain) continue;
+      if (run.size() < o.min_chain || !elongated(picks, run, trace)) continue;
       Candidate linear;
       linear.target = linearTarget(picks, run, trace);
       linear.pick = picks[run.front()];

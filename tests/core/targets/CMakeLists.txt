@@ -9,3 +9,6 @@ auvmag_add_benchmark(dipole_fit SOURCES bench_dipole_fit.cpp dipole_survey.hpp
   LIBS auvmag_targets)
 auvmag_add_test(targets/target_list SOURCES test_target_list.cpp LIBS auvmag_targets)
 auvmag_add_test(targets/detect SOURCES test_detect.cpp detection_dive.hpp LIBS auvmag::core)
+# Picking plus inversion of 100 targets on the day-long dive, the bucket index against a scan.
+auvmag_add_benchmark(targets SOURCES bench_targets.cpp detection_dive.hpp LIBS auvmag::core)
+auvmag_add_test(targets/features SOURCES test_features.cpp LIBS auvmag_targets)
