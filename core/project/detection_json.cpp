@@ -33,8 +33,7 @@ void readOptions(const KeyReader& r, const json& o, targets::DetectionOptions& d
   d.field = r.string(o, kKey, "field", d.field);
   d.threshold_nT_per_m = r.number(o, kKey, "threshold_nT_per_m", d.threshold_nT_per_m, 0, 1e6);
   d.noise_factor = r.number(o, kKey, "noise_factor", d.noise_factor, 0.1, 1e3);
-  d.min_separation_m =
-      r.number(o, kKey, "min_separation_m", d.min_separation_m, 0.01, kMaxLength_m);
+  d.min_separation_m = r.number(o, kKey, "min_separation_m", d.min_separation_m, 0, kMaxLength_m);
   d.sample_radius_m = r.number(o, kKey, "sample_radius_m", d.sample_radius_m, 0.1, kMaxLength_m);
   // The dipole fit refuses fewer than 10 samples.
   d.min_samples = r.count(o, kKey, "min_samples", d.min_samples, 10, 1000000);
@@ -44,7 +43,7 @@ void readOptions(const KeyReader& r, const json& o, targets::DetectionOptions& d
   d.min_chain = r.count(o, kKey, "min_chain", d.min_chain, 2, 1000000);
   d.chain_link_m = r.number(o, kKey, "chain_link_m", d.chain_link_m, 0.01, kMaxLength_m);
   d.chain_max_offset_m =
-      r.number(o, kKey, "chain_max_offset_m", d.chain_max_offset_m, 0, kMaxLength_m);
+      r.number(o, kKey, "chain_max_offset_m", d.chain_max_offset_m, 0.01, kMaxLength_m);
   d.match_radius_m = r.number(o, kKey, "match_radius_m", d.match_radius_m, 0, kMaxLength_m);
 }
 
