@@ -16,6 +16,7 @@
 #include "gridding/interpolate.hpp"
 #include "pipeline/transforms.hpp"
 #include "project/cleaning_json.hpp"
+#include "project/detection_json.hpp"
 
 namespace auvmag::project {
 namespace {
@@ -277,7 +278,7 @@ void readOutputs(const Reader& r, const json& j, const fs::path& base, Project& 
   const json& out = section(j, "outputs");
   r.onlyKeys(out, "outputs",
              {"dir", "params", "processed", "crossovers", "crossovers_summary", "grid",
-              "geopackage", "corrections"});
+              "geopackage", "corrections", "targets"});
   p.outputs.dir = resolve(base, r.string(out, "outputs", "dir", "out"));
   const fs::path dir(p.outputs.dir);
   const Project::Outputs standard = standardOutputs("");
@@ -292,6 +293,7 @@ void readOutputs(const Reader& r, const json& j, const fs::path& base, Project& 
   p.outputs.grid = product("grid", standard.grid);
   p.outputs.geopackage = product("geopackage", standard.geopackage);
   p.outputs.corrections = product("corrections", standard.corrections);
+  p.outputs.targets = product("targets", standard.targets);
 }
 
 void readLevelling(const Reader& r, const json& j, Project& p) {
@@ -347,7 +349,8 @@ Project::Outputs standardOutputs(const std::string& dir) {
           in("crossovers_summary.json"),
           in("anomaly.tif"),
           in("survey.gpkg"),
-          in("corrections.csv")};
+          in("corrections.csv"),
+          in("targets.csv")};
 }
 
 Project readProject(const std::string& path) {
@@ -364,7 +367,7 @@ Project parseProject(const std::string& text, const std::string& path) {
   r.onlyKeys(j, "",
              {"survey", "logs", "format", "max_gap_s", "max_field_nT", "max_skipped_pct", "strict",
               "targets", "calibration", "processing", "cleaning", "crossovers", "levelling", "grid",
-              "transforms", "outputs"});
+              "transforms", "target_detection", "outputs"});
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
 
   Project p;
@@ -389,6 +392,8 @@ Project parseProject(const std::string& text, const std::string& path) {
   readLevelling(r, j, p);
   readGrid(r, j, p);
   readTransforms(r, j, p);
+  if (j.contains("target_detection"))
+    p.target_detection = readTargetDetection(j["target_detection"], text, path);
   readOutputs(r, j, base, p);
   return p;
 }
@@ -486,6 +491,8 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
                {"max_distance_m", p.grid.options.max_distance_m}};
   for (transforms::Transform op : p.transforms.ops)
     j["transforms"]["ops"].push_back(transforms::transformName(op));
+  if (writesTargetDetection(p.target_detection))
+    j["target_detection"] = targetDetectionJson(p.target_detection);
 
   const fs::path out_dir =
       fs::absolute(p.outputs.dir.empty() ? base / "out" : fs::path(p.outputs.dir));
@@ -502,6 +509,7 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
   product("grid", p.outputs.grid);
   product("geopackage", p.outputs.geopackage);
   product("corrections", p.outputs.corrections);
+  product("targets", p.outputs.targets);
   j["outputs"] = out;
   return j.dump(2) + "\n";
 }
@@ -532,6 +540,7 @@ std::vector<NamedPath> projectOutputs(const Project& p) {
       {o.grid, "outputs.grid"},
       {o.geopackage, "outputs.geopackage"},
       {o.corrections, "outputs.corrections"},
+      {o.targets, "outputs.targets"},
       {(std::filesystem::path(o.dir) / "run.json").string(), "run.json in outputs.dir"}};
   for (const std::string& path : transformProducts(p))
     out.push_back({path, "transforms.ops (beside outputs.grid)"});

@@ -37,6 +37,7 @@ json ownParts(const Project& p, Step step, const FileDigests& known) {
     case Step::Calibration:
       own = all["calibration"];
       own.erase("unused_foms");  // kept for the analyst, never fitted
+      own.erase("fom_ids");      // the workstation's names for the FoMs; run ignores them
       break;
     case Step::Processing:
       own = all["processing"];
@@ -60,6 +61,17 @@ json ownParts(const Project& p, Step step, const FileDigests& known) {
       if (all.contains("levelling")) own["micro_levelling"] = all["levelling"]["micro"];
       // Written only with ops, so a project without transforms keeps its stamps.
       if (all.contains("transforms")) own["transforms"] = all["transforms"];
+      break;
+    case Step::Targets:
+      // Off, it makes nothing: its settings kept for later do not matter.
+      own["enabled"] = p.target_detection.enabled;
+      if (!p.target_detection.enabled) break;
+      own = all["target_detection"];
+      // targets.csv's known_target column; the grid is in the upstream stamp.
+      // A known targets file gone is the run's error, not the stamp's.
+      own["known_targets_sha256"] =
+          fs::exists(p.targets) ? digestOf(p.targets, known) : std::string();
+      own["grid_field"] = all["grid"]["field"];
       break;
   }
   return own;
@@ -95,6 +107,8 @@ const char* stepName(Step step) {
       return "crossovers";
     case Step::Grid:
       return "grid";
+    case Step::Targets:
+      return "targets";
   }
   return "";
 }
@@ -109,6 +123,20 @@ FileDigests hashInputFiles(const Project& p) {
   return digests;
 }
 
+Step upstreamStep(Step step) {
+  switch (step) {
+    case Step::Calibration:
+    case Step::Processing:
+      return Step::Calibration;
+    case Step::Crossovers:
+    case Step::Grid:
+      return Step::Processing;
+    case Step::Targets:
+      return Step::Grid;
+  }
+  return Step::Calibration;
+}
+
 const StepStamp& ProjectStamps::of(Step step) const {
   return steps.at(static_cast<std::size_t>(step));
 }
@@ -120,9 +148,8 @@ ProjectStamps stampProject(const Project& p, const FileDigests& known) {
     StepStamp s;
     s.step = step;
     s.own_sha256 = hashJson(ownParts(p, step, known));
-    const std::string& upstream = step == Step::Calibration  ? stamps.read_sha256
-                                  : step == Step::Processing ? stamps.of(Step::Calibration).sha256
-                                                             : stamps.of(Step::Processing).sha256;
+    const std::string& upstream =
+        step == Step::Calibration ? stamps.read_sha256 : stamps.of(upstreamStep(step)).sha256;
     s.sha256 = sha256Hex(upstream + s.own_sha256);
     stamps.steps.push_back(s);
   }
@@ -145,6 +172,10 @@ std::vector<std::string> stepProducts(const Project& p, Step step) {
     case Step::Grid:
       all = {p.outputs.grid, p.outputs.geopackage};
       for (const std::string& f : transformProducts(p)) all.push_back(f);
+      break;
+    case Step::Targets:
+      // The targets layers go into the grid step's GeoPackage.
+      if (p.target_detection.enabled) all = {p.outputs.targets};
       break;
   }
   std::vector<std::string> out;
@@ -188,7 +219,7 @@ std::vector<StepStatus> assessProducts(const Project& p, const ProjectStamps& no
     const StepStamp& stamp = now.of(step);
     const bool upstream_current =
         step == Step::Calibration ||
-        out[step == Step::Processing ? 0 : 1].freshness == Freshness::Current;
+        out[static_cast<std::size_t>(upstreamStep(step))].freshness == Freshness::Current;
     bool files_there = rec != nullptr;
     if (rec) {
       for (const auto& f : rec->products)

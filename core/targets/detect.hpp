@@ -34,10 +34,12 @@ struct DetectionOptions {
   bool euler = true;
   double euler_window_m = 6;  ///< square window of grid cells about the pick
   /// Linear features: at least min_chain picks, each within chain_link_m of the next, all
-  /// within chain_max_offset_m of one straight or gently curving trace.
+  /// within chain_max_offset_m of one straight or gently curving trace. A cable's picks lie
+  /// where it crosses the lines (line spacing / sin of the crossing angle apart) and wander
+  /// ±3 m about it with the sign of its remanence, hence 20 m and 4 m.
   std::size_t min_chain = 4;
-  double chain_link_m = 12;
-  double chain_max_offset_m = 2;
+  double chain_link_m = 20;
+  double chain_max_offset_m = 4;
   /// A known target matches the nearest target within this distance.
   double match_radius_m = 5;
 };
@@ -60,6 +62,10 @@ struct DetectionResult {
   std::vector<KnownMatch> known;
   std::vector<std::string> warnings;
 };
+
+/// The field inverted when DetectionOptions::field is empty: anomaly_lev when the survey has
+/// it (levelled), else anomaly.
+std::string defaultField(const processing::ProcessedSurvey& survey);
 
 /// Detects the targets of `survey` from `grid` (the survey's field gridded, in the survey's UTM
 /// zone). Burial comes from the survey's `altitude` field (m above the seabed) when it has

@@ -16,7 +16,8 @@
 namespace auvmag::targets {
 
 /// The samples of one target: sensor positions (UTM east, north; depth down, m) and the
-/// total-field anomaly there (nT).
+/// total-field anomaly there (nT), in survey (along-track) order, which the σ's allowance for
+/// correlated noise relies on.
 struct DipoleSamples {
   std::vector<double> east_m, north_m, depth_m, anomaly_nT;
   std::size_t size() const { return anomaly_nT.size(); }
@@ -25,7 +26,8 @@ struct DipoleSamples {
 struct DipoleFit {
   DipoleModel model;
   /// Covariance of (east, north, depth, m_n, m_e, m_d, background, gradient east, north),
-  /// scaled by the residual variance (m², A²m⁴, nT²…).
+  /// scaled by the residual variance and the residuals' autocorrelation time along track
+  /// (m², A²m⁴, nT²…).
   Eigen::Matrix<double, 9, 9> covariance = Eigen::Matrix<double, 9, 9>::Zero();
   double rms_nT = 0;     ///< of the residual
   double explained = 0;  ///< 1 − Σ residual² / Σ (anomaly − mean)²
@@ -36,8 +38,10 @@ struct DipoleFit {
 };
 
 /// Fits the dipole below the start position (east, north of the pick; the source is searched
-/// between the sensors' depth and max_depth_below_m below them). field_unit_ned: the main
-/// field's direction t̂. Throws Error for fewer than 10 samples or non-finite values.
+/// between 0.3 m and max_depth_below_m below the deepest sensor). field_unit_ned: the main
+/// field's direction t̂ in the samples' frame, north being grid north (the IGRF's declination
+/// less the meridian convergence); the fitted moment is in that frame too. Throws Error for
+/// fewer than 10 samples, non-finite values or max_depth_below_m ≤ 0.3 m.
 DipoleFit fitDipole(const DipoleSamples& samples, const Eigen::Vector3d& field_unit_ned,
                     double start_east_m, double start_north_m, double max_depth_below_m = 20);
 

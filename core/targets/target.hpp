@@ -84,11 +84,26 @@ struct TargetReview {
   std::string comment;
 };
 
+/// Horizontal distance (m) from a point to a target: to its trace for a linear feature, else
+/// to its position.
+double distanceToTarget(const Target& target, double east_m, double north_m);
+
 /// Gives each review to the target nearest its position within tolerance_m (a linear feature:
 /// nearest its trace); reviews matching none are returned, so the caller can warn about them.
 std::vector<TargetReview> applyReviews(std::vector<Target>& targets,
                                        const std::vector<TargetReview>& reviews,
                                        double tolerance_m);
+
+/// How a targets.csv column is typed (the GeoPackage layer's field types follow it).
+enum class ColumnKind { Real, Integer, Text };
+struct TargetColumn {
+  const char* name;
+  ColumnKind kind;
+};
+/// targets.csv's columns in file order (docs/spec.md §17.1).
+const std::vector<TargetColumn>& targetColumns();
+/// One target's cells in that order as targets.csv holds them, unquoted ("" = none).
+std::vector<std::string> targetCells(const Target& target);
 
 /// targets.csv: the docs/spec.md §17 columns, id order, atomically. Throws Error naming the path.
 void writeTargetList(const std::string& path, const std::vector<Target>& targets);

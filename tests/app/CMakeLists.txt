@@ -306,6 +306,12 @@ add_test(NAME cli/cleaning_run_process
           -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-cleaning -P ${CMAKE_CURRENT_SOURCE_DIR}/cleaning_run_process.cmake)
 set_tests_properties(cli/cleaning_run_process PROPERTIES TIMEOUT 300)
 
+# auvmag run with target_detection: targets.csv against the simulator's truth, reviews.
+add_test(NAME cli/run_targets
+  COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
+          -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-run-targets -P ${CMAKE_CURRENT_SOURCE_DIR}/run_targets.cmake)
+set_tests_properties(cli/run_targets PROPERTIES TIMEOUT 300)
+
 # auvmag report: the client QA report of a simulated survey, read back with poppler-utils.
 add_test(NAME cli/level
   COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
@@ -357,3 +363,7 @@ auvmag_cli_test(transform_bad_op EXIT 2
   ARGS transform ${CMAKE_BINARY_DIR}/test-output/no_such_map.tif --op rpt
        --out ${CMAKE_BINARY_DIR}/test-output/unused_dz.tif
   STDERR "unknown transform \"rpt\"")
+add_test(NAME cli/targets
+  COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
+          -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-targets -P ${CMAKE_CURRENT_SOURCE_DIR}/targets_cli.cmake)
+set_tests_properties(cli/targets PROPERTIES TIMEOUT 300)
