@@ -82,9 +82,10 @@ void printTargets(const targets::DetectionResult& r) {
   std::printf("noise       %s nT/m (1.4826 x MAD of the analytic signal)\n",
               formatFixed(r.noise_nT_per_m, 4, "-").c_str());
   std::printf("threshold   %s nT/m\n", formatFixed(r.threshold_nT_per_m, 4, "-").c_str());
-  std::size_t picks = 0;
-  for (const auto& t : r.targets) picks += t.picks;
-  std::printf("picks       %zu, %zu targets\n", picks, r.targets.size());
+  std::size_t linear = 0;
+  for (const auto& t : r.targets) linear += t.status == targets::TargetStatus::Linear;
+  std::printf("picks       %zu, %zu targets (%zu linear features)\n", r.picks, r.targets.size(),
+              linear);
   std::printf("%4s %-10s %11s %12s %7s %7s %9s %8s %6s %6s %6s %6s %s\n", "id", "status",
               "easting_m", "northing_m", "depth_m", "burial", "moment", "ampl_nT", "rms_nT",
               "sig_h", "sig_z", "n", "known");

@@ -254,6 +254,7 @@ DetectionResult detectTargets(const processing::ProcessedSurvey& survey, const g
                                        options.noise_factor, options.min_separation_m);
   result.noise_nT_per_m = picked.noise_nT_per_m;
   result.threshold_nT_per_m = picked.threshold_nT_per_m;
+  result.picks = picked.picks.size();
 
   const SampleIndex index(s.east_m, s.north_m, s.usable, options.sample_radius_m);
   std::vector<Candidate> candidates;

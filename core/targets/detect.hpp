@@ -58,6 +58,8 @@ struct DetectionResult {
   std::vector<std::vector<std::size_t>> samples;
   gridding::Grid analytic_signal;
   double noise_nT_per_m = 0, threshold_nT_per_m = 0;
+  /// Analytic-signal maxima picked, before the side lobes were dropped and chains merged.
+  std::size_t picks = 0;
   std::string field;  ///< the field inverted
   std::vector<KnownMatch> known;
   std::vector<std::string> warnings;

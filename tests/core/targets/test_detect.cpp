@@ -70,6 +70,9 @@ TEST_CASE("isolated dipoles: position within 0.5 m, depth within 0.5 m, moment w
   const DetectionResult r = detectTargets(d.survey, d.grid, DetectionOptions{});
   CHECK(r.field == "anomaly");
   CHECK(r.threshold_nT_per_m == Approx(6 * r.noise_nT_per_m));
+  std::size_t merged = 0;
+  for (const Target& t : r.targets) merged += t.picks;
+  CHECK(r.picks >= merged);
   REQUIRE(r.samples.size() == r.targets.size());
   for (const auto& truth : d.sources) {
     if (truth.kind == "cable") continue;
