@@ -8,13 +8,14 @@ add_library(auvmag_workstation_ui STATIC
   MainWindowExports.cpp
   MainWindowJobs.cpp
   MainWindowProject.cpp
+  MainWindowTargets.cpp
   MainWindowShared.hpp
   MainWindowViews.cpp
   Language.cpp Language.hpp
   ProjectSession.cpp ProjectSession.hpp
   ScriptedRun.cpp ScriptedRun.hpp
   SessionRestore.cpp SessionRestore.hpp
-  SurveyDocument.cpp SurveyDocumentCleaning.cpp SurveyDocument.hpp
+  SurveyDocument.cpp SurveyDocumentCleaning.cpp SurveyDocumentTargets.cpp SurveyDocument.hpp
   SurveyProducts.cpp SurveyProducts.hpp)
 add_library(auvmag::workstation_ui ALIAS auvmag_workstation_ui)
 set_target_properties(auvmag_workstation_ui PROPERTIES AUTOMOC ON)

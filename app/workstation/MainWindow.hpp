@@ -35,6 +35,7 @@ class FomQualityWidget;
 class LogSummaryWidget;
 class MaskListWidget;
 class ProcessOptionsWidget;
+class TargetReviewWidget;
 class TimeSeriesView;
 class TrackMapView;
 class TrackView3D;
@@ -65,6 +66,10 @@ class MainWindow : public QMainWindow {
   void fitCalibration();
   void processSurvey();
   void computeGrid();
+  /// Detects the targets on the processed survey and the grid (gridding first when there is
+  /// none) with the project's target_detection options and the known targets; the verdicts
+  /// saved in the project are applied to them. targetsDetected() follows.
+  void detectTargets();
 
   // Exports (atomic writes through core); false with an error dialog on failure.
   bool exportGeoTiff(const QString& path);
@@ -111,6 +116,7 @@ class MainWindow : public QMainWindow {
   widgets::ProcessOptionsWidget* processOptions() const { return process_options_; }
   widgets::LogSummaryWidget* summaryWidget() const { return summary_; }
   widgets::MaskListWidget* maskList() const { return mask_list_; }
+  widgets::TargetReviewWidget* targetWidget() const { return target_view_; }
   /// The time-series panel of tmi_cal before and after cleaning (−1 before processing).
   int cleaningPanel() const { return panel_cleaning_; }
   /// The sample each spike marker of the cleaning panel rings, in the markers' order.
@@ -131,6 +137,7 @@ class MainWindow : public QMainWindow {
   void calibrationFinished();
   void processingFinished();
   void gridFinished();
+  void targetsDetected();
   void fomsDetected(int count);
   void reportFinished(const QString& pdf_path);
   /// An opened project's current products are back in the document (productsNotice()).
@@ -167,6 +174,13 @@ class MainWindow : public QMainWindow {
   void showSpikes();
   void showCleanedSeries();
   const std::vector<bool>& maskedSamples();
+
+  // Targets: detection, review, the map's target layer and the profiles (MainWindowTargets.cpp).
+  QDockWidget* createTargetsDock();
+  void connectTargets();
+  void showTargets();
+  void showTargetProfile(int id);
+  void onTargetSelected(int id);
 
   // Menus, toolbar, recent files (MainWindowActions.cpp).
   void createActions();
@@ -240,6 +254,7 @@ class MainWindow : public QMainWindow {
   widgets::ProcessOptionsWidget* process_options_ = nullptr;
   widgets::LogSummaryWidget* summary_ = nullptr;
   widgets::MaskListWidget* mask_list_ = nullptr;
+  widgets::TargetReviewWidget* target_view_ = nullptr;
   std::vector<std::size_t> spike_samples_;
   std::vector<std::pair<double, double>> last_lasso_deg_;  ///< (lat, lon) of the last lasso
   // maskedSamples(): their union, and each of masked_of_ on the dive at masked_dive_.

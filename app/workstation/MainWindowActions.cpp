@@ -176,9 +176,14 @@ void MainWindow::createSurveyMenu() {
   actions_.process->setShortcut(Qt::Key_F6);
   actions_.grid = survey->addAction(tr("&Grid"), this, &MainWindow::computeGrid);
   actions_.grid->setShortcut(Qt::Key_F7);
+  actions_.targets =
+      survey->addAction(tr("Detect &Targets"), this, &MainWindow::detectTargets);
+  actions_.targets->setShortcut(Qt::Key_F8);
+  actions_.targets->setStatusTip(
+      tr("Pick the targets on the grid's analytic signal and fit a dipole to each"));
   actions_.needs_dive << actions_.detect << actions_.lasso;
   actions_.needs_calibration << actions_.process;
-  actions_.needs_processed << actions_.grid;
+  actions_.needs_processed << actions_.grid << actions_.targets;
 }
 
 void MainWindow::createViewMenu() {

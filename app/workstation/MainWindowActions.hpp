@@ -22,6 +22,7 @@ struct WindowActions {
   QAction* fit = nullptr;
   QAction* process = nullptr;
   QAction* grid = nullptr;
+  QAction* targets = nullptr;
   // Each list needs that input in the document.
   QList<QAction*> needs_dive, needs_calibration, needs_processed, needs_grid;
 

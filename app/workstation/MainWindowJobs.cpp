@@ -25,6 +25,8 @@
 #include "pipeline/level.hpp"
 #include "pipeline/process.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
+#include "targets/TargetReviewWidget.hpp"
+#include "targets/TargetSettingsBox.hpp"
 #include "render/FitWords.hpp"
 
 namespace auvmag::workstation {
@@ -127,6 +129,7 @@ void MainWindow::loadDive(const QStringList& paths, const QString& format,
           process_options_->setProcessOptions(project->processing.options);
           process_options_->setLevellingSettings(project->levelling);
           process_options_->setGridSettings(project->grid);
+          target_view_->settingsBox()->setOptions(project->target_detection.options);
           strategy_combo_->setCurrentIndex(
               project->calibration.strategy == calibration::Strategy::Best ? 1 : 0);
           filling_settings_ = false;
@@ -267,9 +270,7 @@ void MainWindow::computeGrid() {
   startJob(
       tr("Gridding %1").arg(QString::fromStdString(settings.grid.field)),
       [processed, settings, grid](const Progress& progress) {
-        const auto& survey = processed->processed.survey;
-        *grid = pipeline::microLevelGrid(survey, pipeline::grid(survey, settings.grid, &progress),
-                                         settings.levelling);
+        *grid = gridOf(*processed, settings, &progress);
       },
       [this, grid, stamp, field = QString::fromStdString(settings.grid.field)] {
         document_->setGrid(grid, field, stamp);

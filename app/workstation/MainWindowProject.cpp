@@ -17,6 +17,8 @@
 #include "io/targets.hpp"
 #include "map/TrackMapView.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
+#include "targets/TargetReviewWidget.hpp"
+#include "targets/TargetSettingsBox.hpp"
 #include "project/project.hpp"
 #include "project/staleness.hpp"
 
@@ -213,6 +215,7 @@ void MainWindow::pushSettings() {
   p.processing.options.cleaning.added_spikes_s = drawn.added_spikes_s;
   p.grid = process_options_->gridSettings();
   p.levelling = process_options_->levellingSettings();
+  p.target_detection.options = target_view_->settingsBox()->options();
   p.calibration.strategy =
       calibration::parseStrategy(strategy_combo_->currentData().toString().toStdString());
   document_->setSettings(p);

@@ -182,6 +182,7 @@ void MainWindow::createDocks() {
             &widgets::TrackMapView::setHillShading);
   }
   tabifyDockWidget(cal_dock, xo_dock);
+  tabifyDockWidget(cal_dock, createTargetsDock());
   tabifyDockWidget(cal_dock, layer_dock);
   fom_dock->raise();
   cal_dock->raise();
@@ -205,6 +206,7 @@ void MainWindow::connectViews() {
           [this] { preview_timer_->start(); });
   connect(map_, &widgets::TrackMapView::lassoSelected, this, &MainWindow::onLasso);
   connectCleaning();
+  connectTargets();
 
   connect(fom_list_, &widgets::FomListWidget::useToggled, document_, &SurveyDocument::setFomUsed);
   connect(fom_list_, &widgets::FomListWidget::removeRequested, document_,

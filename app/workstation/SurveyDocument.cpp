@@ -6,6 +6,7 @@
 
 #include "common/error.hpp"
 #include "common/time.hpp"
+#include "pipeline/grid.hpp"
 
 namespace auvmag::workstation {
 namespace {
@@ -36,6 +37,13 @@ class SurveyDocument::FomCommand : public QUndoCommand {
   std::vector<FomEntry> before_, after_;
 };
 
+gridding::Grid gridOf(const ProcessOutcome& outcome, const project::Project& settings,
+                      const Progress* progress) {
+  const auto& survey = outcome.processed.survey;
+  return pipeline::microLevelGrid(survey, pipeline::grid(survey, settings.grid, progress),
+                                  settings.levelling);
+}
+
 SurveyDocument::SurveyDocument(QObject* parent) : QObject(parent) {
   connect(&undo_, &QUndoStack::cleanChanged, this, [this] { emit modifiedChanged(isModified()); });
 }
@@ -55,6 +63,7 @@ void SurveyDocument::setDive(std::shared_ptr<const LoadedDive> dive, bool keep_f
   calibration_.reset();
   processed_.reset();
   grid_.reset();
+  setTargetDetection(nullptr);
   if (!keep_foms) {
     undo_.clear();
     foms_.clear();
@@ -272,6 +281,8 @@ void SurveyDocument::setCalibration(std::shared_ptr<const CalibrationOutcome> ou
 
 void SurveyDocument::setProcessed(std::shared_ptr<const ProcessOutcome> outcome) {
   processed_ = std::move(outcome);
+  // The targets' sample indices point into the survey they were detected on.
+  if (target_outcome_ && target_outcome_->processed != processed_) setTargetDetection(nullptr);
   emit processedChanged();
 }
 

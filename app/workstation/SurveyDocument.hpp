@@ -22,6 +22,7 @@
 #include "pipeline/process.hpp"
 #include "project/project.hpp"
 #include "project/staleness.hpp"
+#include "targets/detect.hpp"
 
 namespace auvmag::workstation {
 
@@ -71,6 +72,19 @@ struct ProcessOutcome : pipeline::ProcessOutcome {
   /// The processing and crossover steps' stamps when computed; empty when made from a
   /// calibration that was no longer current.
   std::string stamp_sha256, crossovers_stamp_sha256;
+};
+
+/// The grid step on a processing outcome (Survey ▸ Grid, and the target detection when there is
+/// no grid yet): the project's grid of the survey, micro-levelled when the levelling asks.
+gridding::Grid gridOf(const ProcessOutcome& outcome, const project::Project& settings,
+                      const Progress* progress);
+
+/// The target detection's outcome (targets::detectTargets), with the survey its sample
+/// indices point into and the grid it picked on.
+struct TargetOutcome {
+  targets::DetectionResult detection;
+  std::shared_ptr<const ProcessOutcome> processed;
+  std::shared_ptr<const gridding::Grid> grid;
 };
 
 class SurveyDocument : public QObject {
@@ -146,6 +160,21 @@ class SurveyDocument : public QObject {
   const std::shared_ptr<const gridding::Grid>& grid() const { return grid_; }
   const QString& gridField() const { return grid_field_; }
 
+  // Targets (the Targets dock): the last detection, and the analyst's verdicts on it, kept in
+  // the settings (project.json target_detection.reviews, by position) so that a detection
+  // after reopening gets them back. Every verdict is one step on undoStack().
+  /// Applies the settings' reviews to the outcome's targets; nullptr clears them.
+  void setTargetDetection(std::shared_ptr<const TargetOutcome> outcome);
+  const std::shared_ptr<const TargetOutcome>& targetDetection() const { return target_outcome_; }
+  /// The detection's targets, in its order, with the verdicts applied.
+  const std::vector<targets::Target>& targets() const { return targets_; }
+  /// The target numbered `id`, or nullptr.
+  const targets::Target* target(int id) const;
+  void setTargetReview(int id, targets::Review review);
+  void setTargetComment(int id, const QString& comment);
+  /// The saved reviews no target of the last detection is within review_tolerance_m of.
+  const std::vector<targets::TargetReview>& unmatchedReviews() const { return unmatched_reviews_; }
+
   /// The stamps of toProject() as it is now (the dive's files hashed at load).
   project::ProjectStamps stamps() const;
   /// The steps whose result the document holds, made from the settings as they are now.
@@ -160,11 +189,18 @@ class SurveyDocument : public QObject {
   void calibrationChanged();
   void processedChanged();
   void gridChanged();
+  /// The detection or a verdict changed (also on undo).
+  void targetsChanged();
   void modifiedChanged(bool modified);
 
  private:
   class FomCommand;
   class CleaningCommand;
+  class ReviewCommand;
+  void replaceReviews(const std::vector<targets::TargetReview>& reviews);
+  /// The reviews with the one of target `t` (any within the tolerance of it) replaced.
+  std::vector<targets::TargetReview> reviewsWith(const targets::Target& t, targets::Review review,
+                                                 const std::string& comment) const;
   /// The parts of the cleaning settings the undo steps swap.
   struct CleaningMarks {
     std::vector<cleaning::Mask> masks;
@@ -192,6 +228,9 @@ class SurveyDocument : public QObject {
   std::shared_ptr<const gridding::Grid> grid_;
   QString grid_field_;
   std::string grid_stamp_sha256_;
+  std::shared_ptr<const TargetOutcome> target_outcome_;
+  std::vector<targets::Target> targets_;
+  std::vector<targets::TargetReview> unmatched_reviews_;
 };
 
 }  // namespace auvmag::workstation

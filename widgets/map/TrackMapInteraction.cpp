@@ -126,6 +126,7 @@ void TrackMapView::mousePressEvent(QMouseEvent* event) {
     event->accept();
     return;
   }
+  if (event->button() == Qt::LeftButton) s.press_position = event->position();
   VtkOpenGLWidget::mousePressEvent(event);
 }
 
@@ -149,6 +150,11 @@ void TrackMapView::mouseReleaseEvent(QMouseEvent* event) {
     return;
   }
   VtkOpenGLWidget::mouseReleaseEvent(event);
+  // A click, not the end of a pan: the pointer stayed where it was pressed.
+  if (event->button() == Qt::LeftButton &&
+      (event->position() - s.press_position).manhattanLength() <= 3) {
+    if (const int id = pickAt(event->position()); id != 0) emit pickClicked(id);
+  }
 }
 
 LocalProjection::EastNorth TrackMapView::mapPointAt(const QPointF& position) const {

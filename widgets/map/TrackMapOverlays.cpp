@@ -29,16 +29,6 @@ QString lengthLabel(double length_m) {
   return TrackMapView::tr("%1 cm").arg(length_m * 100);
 }
 
-std::array<double, 2> toDisplay(vtkRenderer* ren, const LocalProjection& projection, double lat_deg,
-                                double lon_deg) {
-  const auto en = projection.toLocal(lat_deg, lon_deg);
-  ren->SetWorldPoint(en.east_m, en.north_m, 0, 1);
-  ren->WorldToDisplay();
-  double d[3];
-  ren->GetDisplayPoint(d);
-  return std::array<double, 2>{d[0], d[1]};
-}
-
 void polygon(vtkPoints* points, vtkCellArray* fill, vtkCellArray* outline,
              std::initializer_list<std::array<double, 2>> corners) {
   std::vector<vtkIdType> ids;
@@ -113,6 +103,7 @@ void drawMarker(TrackMapScene& s, vtkRenderer* ren, double dpr) {
 void TrackMapView::addScreenActors() {
   Scene& s = *scene_;
   vtkRenderer* ren = renderer();
+  addPickActors();  // under the known targets: a match leaves the known target's name readable
   s.target_symbols.setUp(ren, kTargetColour, 2.0f);
   s.marker.setUp(ren, kMarkerColour, 1.5f);
   s.north_arrow.setUp(ren, kForeground, 1.5f);
@@ -145,6 +136,7 @@ void TrackMapView::updateSymbols(bool visible) {
   vtkRenderer* ren = renderer();
   const double dpr = devicePixelRatioF();
   drawNorthArrow(s, ren->GetSize(), dpr, visible);
+  drawPicks(s, ren, dpr);
   drawTargetSymbols(s, ren, dpr);
   drawMarker(s, ren, dpr);
   updateCrossoverSize();

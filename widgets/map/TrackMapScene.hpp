@@ -22,6 +22,7 @@
 #include <vtkTextActor.h>
 #include <vtkTexture.h>
 
+#include <QPointF>
 #include <QString>
 #include <array>
 #include <cstdint>
@@ -191,6 +192,20 @@ struct TrackMapScene {
   ScreenShape target_symbols;
   std::vector<vtkSmartPointer<vtkTextActor>> target_labels;
 
+  /// Detected targets (TrackMapPicks.cpp): traces, the selection's ring, the discs and their
+  /// outlines as 2D overlays with a colour per cell, and the numbers.
+  std::vector<MapPick> picks;
+  int selected_pick = 0;
+  vtkNew<vtkPolyData> pick_traces, pick_discs, pick_outlines;
+  vtkNew<vtkPolyDataMapper2D> pick_traces_mapper, pick_discs_mapper, pick_outlines_mapper;
+  vtkNew<vtkActor2D> pick_traces_actor, pick_discs_actor, pick_outlines_actor;
+  std::vector<vtkSmartPointer<vtkTextActor>> pick_labels;
+  /// Display positions (VTK pixels, origin bottom left) of each pick's centre and trace at the
+  /// last render, for pickAt().
+  std::vector<std::array<double, 2>> pick_display;
+  std::vector<std::vector<std::array<double, 2>>> pick_trace_display;
+  QPointF press_position{-1e9, -1e9};
+
   double marker_lat_deg = kNaN, marker_lon_deg = kNaN;
   ScreenShape marker;
   ScreenShape north_arrow;
@@ -231,12 +246,26 @@ struct TrackMapScene {
     return nullptr;
   }
   bool hasContent() const {
-    return (log && log->hasPosition()) || grid || !crossings.empty() || !targets.empty();
+    return (log && log->hasPosition()) || grid || !crossings.empty() || !targets.empty() ||
+           !picks.empty();
   }
 };
+
+/// A geographic point in the renderer's display pixels (origin bottom left).
+inline std::array<double, 2> toDisplay(vtkRenderer* ren, const LocalProjection& projection,
+                                       double lat_deg, double lon_deg) {
+  const auto en = projection.toLocal(lat_deg, lon_deg);
+  ren->SetWorldPoint(en.east_m, en.north_m, 0, 1);
+  ren->WorldToDisplay();
+  double d[3];
+  ren->GetDisplayPoint(d);
+  return {d[0], d[1]};
+}
 
 /// The track line at the renderer's current zoom: the coarse one while its gaps stay within
 /// kCoarseMaxGap_px, the fine one beyond. Called before each render.
 void updateTrackDetail(TrackMapScene& s, vtkRenderer* ren, double device_pixel_ratio);
+/// The detected targets at the renderer's current view (TrackMapPicks.cpp), before each render.
+void drawPicks(TrackMapScene& s, vtkRenderer* ren, double device_pixel_ratio);
 
 }  // namespace auvmag::widgets

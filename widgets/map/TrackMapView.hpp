@@ -31,6 +31,15 @@ class MapLegend;
 enum class MapLayer { Track, Grid, Crossovers, Targets };
 constexpr int kMapLayerCount = 4;
 
+/// A detected target (the Targets dock) on the map: a disc numbered with its id, a linear
+/// feature's trace as a line through its picks, in the colour of the analyst's verdict.
+struct MapPick {
+  int id = 0;
+  double lat_deg = 0, lon_deg = 0;
+  std::vector<std::pair<double, double>> trace_deg;  ///< (lat, lon); empty for a point target
+  std::array<double, 3> colour{1, 1, 1};             ///< RGB, 0 … 1
+};
+
 struct LayerStyle {
   bool visible = true;
   double opacity = 1;  ///< 0 … 1
@@ -134,6 +143,18 @@ class TrackMapView : public VtkOpenGLWidget {
   const std::vector<io::Target>& targets() const;
   static std::array<double, 3> targetColour();
 
+  /// Detected targets, drawn in the Targets layer's style over the known targets; setLog()
+  /// keeps them (they are geographic).
+  void setPicks(std::vector<MapPick> picks);
+  const std::vector<MapPick>& picks() const;
+  /// Rings the pick numbered `id` in white (0: none).
+  void setSelectedPick(int id);
+  int selectedPick() const;
+  /// The pick whose disc (or trace) is under a widget position, within a few pixels; 0 none.
+  int pickAt(const QPointF& position) const;
+  /// A pick's position in widget pixels (origin top left) as the last render placed it.
+  QPointF pickPosition(int id) const;
+
   /// A cross marking e.g. the vehicle at the cursor time; a NaN coordinate hides it.
   void setMarker(double lat_deg, double lon_deg);
   static std::array<double, 3> markerColour();
@@ -186,6 +207,8 @@ class TrackMapView : public VtkOpenGLWidget {
   void lassoSelected(std::vector<std::size_t> sample_indices);
   /// The lasso's vertices (lat, lon) as drawn, emitted just before lassoSelected().
   void lassoPolygon(std::vector<std::pair<double, double>> vertices_deg);
+  /// A click (press and release without a drag) on a pick's disc or trace.
+  void pickClicked(int id);
 
  protected:
   void resizeGL(int w, int h) override;
@@ -211,6 +234,8 @@ class TrackMapView : public VtkOpenGLWidget {
   void updateLegend();
   void rebuildCrossovers();
   void rebuildTargets();
+  void addPickActors();
+  void rebuildPicks();
   void rebuildLasso();
   void addCleaningActors();
   void rebuildCleaning();

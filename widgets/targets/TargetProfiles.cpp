@@ -1,0 +1,79 @@
+#include "targets/TargetProfiles.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace auvmag::widgets {
+namespace {
+
+bool hasModel(const targets::Target& t) {
+  return t.status == targets::TargetStatus::Fitted || t.status == targets::TargetStatus::PoorFit;
+}
+
+// One profile's samples: distances along the track, zero at the closest approach.
+TargetProfile profileOf(const processing::ProcessedSurvey& survey, const std::vector<double>& field,
+                        const std::vector<std::size_t>& samples, const targets::Target& target,
+                        const gridding::UtmZone& zone) {
+  TargetProfile p;
+  p.samples = samples;
+  std::vector<double> east(samples.size()), north(samples.size());
+  double along = 0;
+  std::size_t closest = 0;
+  p.closest_m = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const std::size_t i = samples[k];
+    gridding::toUtm(zone, survey.lat_deg[i], survey.lon_deg[i], east[k], north[k]);
+    if (k > 0) along += std::hypot(east[k] - east[k - 1], north[k] - north[k - 1]);
+    p.distance_m.push_back(along);
+    p.observed_nT.push_back(field[i]);
+    const double d = std::hypot(east[k] - target.easting_m, north[k] - target.northing_m);
+    if (d < p.closest_m) {
+      p.closest_m = d;
+      closest = k;
+    }
+    if (hasModel(target))
+      p.modelled_nT.push_back(
+          targets::modelledAnomaly_nT(target.model, east[k], north[k], survey.depth_m[i]));
+  }
+  const double zero = p.distance_m.empty() ? 0 : p.distance_m[closest];
+  for (double& d : p.distance_m) d -= zero;
+  return p;
+}
+
+}  // namespace
+
+std::vector<TargetProfile> targetProfiles(const processing::ProcessedSurvey& survey,
+                                          const std::string& field,
+                                          const std::vector<std::size_t>& samples,
+                                          const targets::Target& target,
+                                          const gridding::UtmZone& zone, std::size_t max_lines) {
+  const std::vector<double>& values = survey.field(field);
+  // A line crossed twice (a tie line over the target, say) gives two passes: split where the
+  // samples stop being consecutive as well as where the line changes.
+  std::vector<std::vector<std::size_t>> runs;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const std::size_t i = samples[k];
+    const bool breaks = k == 0 || survey.line[i] != survey.line[samples[k - 1]] ||
+                        survey.time_s[i] - survey.time_s[samples[k - 1]] > 2.0;
+    if (breaks) runs.emplace_back();
+    runs.back().push_back(i);
+  }
+  std::vector<TargetProfile> profiles;
+  for (const auto& run : runs) {
+    if (run.size() < 2) continue;
+    TargetProfile p = profileOf(survey, values, run, target, zone);
+    const std::int32_t line = survey.line[run.front()];
+    if (line >= 0 && static_cast<std::size_t>(line) < survey.line_names.size())
+      p.line = survey.line_names[static_cast<std::size_t>(line)];
+    profiles.push_back(std::move(p));
+  }
+  std::stable_sort(profiles.begin(), profiles.end(),
+                   [](const TargetProfile& a, const TargetProfile& b) {
+                     return a.closest_m < b.closest_m;
+                   });
+  if (profiles.size() > max_lines) profiles.resize(max_lines);
+  return profiles;
+}
+
+}  // namespace auvmag::widgets
