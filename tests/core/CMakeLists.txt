@@ -12,6 +12,7 @@ add_subdirectory(levelling)
 add_subdirectory(gridding)
 add_subdirectory(export)
 add_subdirectory(continuation)
+add_subdirectory(transforms)
 
 # core/ must stay GUI-free: no Qt Widgets, no VTK (after QGIS's forbidden-include test).
 add_test(NAME core/no_gui_in_core
@@ -20,3 +21,4 @@ add_test(NAME core/no_gui_in_core
 add_subdirectory(pipeline)
 add_subdirectory(project)
 add_subdirectory(report)
+add_subdirectory(targets)
