@@ -5,6 +5,7 @@ add_subdirectory(map)
 add_subdirectory(plots)
 add_subdirectory(calibration)
 add_subdirectory(crossovers)
+add_subdirectory(targets)
 add_subdirectory(workstation)
 
 # widgets/render: the QA report's figure primitives and PDF pages (offscreen).

@@ -61,7 +61,7 @@ double segmentDistance(const std::array<double, 2>& p, const std::array<double, 
 
 void drawPicks(TrackMapScene& s, vtkRenderer* ren, double dpr) {
   const LayerStyle& style = s.style(MapLayer::Targets);
-  const double r = 0.8 * style.size_px * dpr;
+  const double r = style.size_px * dpr;
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto discs = vtkSmartPointer<vtkCellArray>::New();
   auto outlines = vtkSmartPointer<vtkCellArray>::New();
@@ -88,13 +88,13 @@ void drawPicks(TrackMapScene& s, vtkRenderer* ren, double dpr) {
       addColour(trace_colours, pick.id == s.selected_pick ? kForeground : pick.colour);
     }
     if (pick.id == s.selected_pick) {
-      disc(points, discs, outlines, centre, r + 3.5 * dpr);
+      disc(points, discs, outlines, centre, r + 4 * dpr);
       addColour(disc_colours, {1, 1, 1});
     }
     disc(points, discs, outlines, centre, r);
     addColour(disc_colours, pick.colour);
     vtkTextActor* label = s.pick_labels[i];
-    label->GetTextProperty()->SetFontSize(static_cast<int>(12 * dpr));
+    label->GetTextProperty()->SetFontSize(static_cast<int>(13 * dpr));
     label->SetDisplayPosition(static_cast<int>(centre[0] - r - 3 * dpr),
                               static_cast<int>(centre[1] + r));
     label->SetVisibility(style.visible);
@@ -169,7 +169,7 @@ int TrackMapView::pickAt(const QPointF& position) const {
   const double dpr = devicePixelRatioF();
   const int* size_px = renderer()->GetSize();
   const std::array<double, 2> p{position.x() * dpr, size_px[1] - 1 - position.y() * dpr};
-  const double reach = (0.8 * s.style(MapLayer::Targets).size_px + kClickSlack_px) * dpr;
+  const double reach = (s.style(MapLayer::Targets).size_px + kClickSlack_px) * dpr;
   int best = 0;
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < s.pick_display.size() && i < s.picks.size(); ++i) {

@@ -17,3 +17,8 @@ auvmag_add_test(widgets/map_detail GUI OWN_MAIN
   LIBS auvmag::widgets_map Qt6::Test)
 vtk_module_autoinit(TARGETS test_widgets_map_detail MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+auvmag_add_test(widgets/map_picks GUI OWN_MAIN
+  SOURCES test_map_picks.cpp
+  LIBS auvmag::widgets_map Qt6::Test)
+vtk_module_autoinit(TARGETS test_widgets_map_picks MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
