@@ -26,6 +26,8 @@ namespace {
 
 using widgets::TargetTableModel;
 
+constexpr double kTargetView_m = 120;
+
 gridding::UtmZone zoneOf(const gridding::Grid& grid) { return {grid.utm_zone, grid.northern}; }
 
 std::array<double, 3> rgb(const QColor& c) { return {c.redF(), c.greenF(), c.blueF()}; }
@@ -61,9 +63,8 @@ void MainWindow::connectTargets() {
   connect(map_, &widgets::TrackMapView::pickClicked, target_view_,
           &widgets::TargetReviewWidget::selectTarget);
   // The dock's button is the Survey menu's action: enabled with it.
-  connect(actions_.targets, &QAction::changed, this, [this] {
-    target_view_->detectButton()->setEnabled(actions_.targets->isEnabled());
-  });
+  connect(actions_.targets, &QAction::changed, this,
+          [this] { target_view_->detectButton()->setEnabled(actions_.targets->isEnabled()); });
   target_view_->detectButton()->setEnabled(actions_.targets->isEnabled());
 }
 
@@ -95,8 +96,8 @@ void MainWindow::detectTargets() {
       [outcome, settings, known, grid_first](const Progress& progress) {
         if (grid_first) {
           const Progress grid = stageProgress(&progress, 0, 0.4);
-          outcome->grid = std::make_shared<gridding::Grid>(
-              gridOf(*outcome->processed, settings, &grid));
+          outcome->grid =
+              std::make_shared<gridding::Grid>(gridOf(*outcome->processed, settings, &grid));
         }
         const Progress detect = stageProgress(&progress, grid_first ? 0.4 : 0, 1);
         outcome->detection =
@@ -110,10 +111,10 @@ void MainWindow::detectTargets() {
         }
         document_->setTargetDetection(outcome);
         const auto& d = outcome->detection;
-        statusBar()->showMessage(tr("%n target(s) detected above %1 nT/m", nullptr,
-                                    static_cast<int>(d.targets.size()))
-                                     .arg(d.threshold_nT_per_m, 0, 'f', 2),
-                                 8000);
+        statusBar()->showMessage(
+            tr("%n target(s) detected above %1 nT/m", nullptr, static_cast<int>(d.targets.size()))
+                .arg(d.threshold_nT_per_m, 0, 'f', 2),
+            8000);
         emit targetsDetected();
       });
 }
@@ -125,8 +126,8 @@ void MainWindow::showTargets() {
   if (outcome) {
     const auto& d = outcome->detection;
     const auto count = [&list](targets::Review r) {
-      return static_cast<int>(std::count_if(list.begin(), list.end(),
-                                            [r](const targets::Target& t) { return t.review == r; }));
+      return static_cast<int>(std::count_if(
+          list.begin(), list.end(), [r](const targets::Target& t) { return t.review == r; }));
     };
     summary = tr("%n target(s) on %1 above %2 nT/m (noise %3 nT/m): %4 accepted, %5 rejected",
                  nullptr, static_cast<int>(list.size()))
@@ -143,7 +144,8 @@ void MainWindow::showTargets() {
   }
   std::vector<widgets::MapPick> picks;
   for (const targets::Target& t : list) {
-    widgets::MapPick pick{t.id, t.lat_deg, t.lon_deg, {}, rgb(TargetTableModel::reviewColour(t.review))};
+    widgets::MapPick pick{
+        t.id, t.lat_deg, t.lon_deg, {}, rgb(TargetTableModel::reviewColour(t.review))};
     for (const auto& p : t.trace_m) {
       double lat = 0, lon = 0;
       gridding::fromUtm(zoneOf(*outcome->grid), p[0], p[1], lat, lon);
@@ -161,14 +163,17 @@ void MainWindow::onTargetSelected(int id) {
   const targets::Target* t = document_->target(id);
   if (!t) return;
   map_tabs_->setCurrentWidget(map_);
-  map_->centreOn(t->lat_deg, t->lon_deg);
+  // Close enough to tell the target's lines and its neighbours apart.
+  map_->zoomTo(t->lat_deg, t->lon_deg, kTargetView_m);
   const auto& profiles = target_view_->plot()->profiles();
   if (profiles.empty()) return;
   // The time series at the pass closest to the target.
   const auto& first = profiles.front();
-  const auto closest = std::min_element(first.distance_m.begin(), first.distance_m.end(),
-                                        [](double a, double b) { return std::abs(a) < std::abs(b); });
-  const std::size_t sample = first.samples[static_cast<std::size_t>(closest - first.distance_m.begin())];
+  const auto closest =
+      std::min_element(first.distance_m.begin(), first.distance_m.end(),
+                       [](double a, double b) { return std::abs(a) < std::abs(b); });
+  const std::size_t sample =
+      first.samples[static_cast<std::size_t>(closest - first.distance_m.begin())];
   const double time_s = document_->targetDetection()->processed->processed.survey.time_s[sample];
   series_->centreOn(time_s);
   series_->setCursorTime(time_s);
@@ -187,13 +192,14 @@ void MainWindow::showTargetProfile(int id) {
   if (k < d.samples.size())
     profiles = widgets::targetProfiles(outcome->processed->processed.survey, d.field, d.samples[k],
                                        *t, zoneOf(*outcome->grid));
-  const QString title =
-      std::isfinite(t->fit_rms_nT)
-          ? tr("Target %1: fit RMS %2 nT, σ_h %3 m, σ_depth %4 m")
-                .arg(id)
-                .arg(t->fit_rms_nT, 0, 'f', 2)
-                .arg(metres(t->sigma_h_m), metres(t->sigma_depth_m))
-          : tr("Target %1 (%2): no dipole fitted").arg(id).arg(TargetTableModel::statusText(t->status));
+  const QString title = std::isfinite(t->fit_rms_nT)
+                            ? tr("Target %1: fit RMS %2 nT, σ_h %3 m, σ_depth %4 m")
+                                  .arg(id)
+                                  .arg(t->fit_rms_nT, 0, 'f', 2)
+                                  .arg(metres(t->sigma_h_m), metres(t->sigma_depth_m))
+                            : tr("Target %1 (%2): no dipole fitted")
+                                  .arg(id)
+                                  .arg(TargetTableModel::statusText(t->status));
   target_view_->plot()->setProfiles(std::move(profiles), title);
 }
 

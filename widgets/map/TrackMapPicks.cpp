@@ -5,6 +5,7 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -41,7 +42,8 @@ void disc(vtkPoints* points, vtkCellArray* discs, vtkCellArray* outlines,
   std::vector<vtkIdType> ids;
   for (int k = 0; k < kDiscSides; ++k) {
     const double a = 2 * M_PI * k / kDiscSides;
-    ids.push_back(points->InsertNextPoint(centre[0] + r * std::cos(a), centre[1] + r * std::sin(a), 0));
+    ids.push_back(
+        points->InsertNextPoint(centre[0] + r * std::cos(a), centre[1] + r * std::sin(a), 0));
   }
   discs->InsertNextCell(kDiscSides, ids.data());
   ids.push_back(ids.front());
@@ -57,11 +59,45 @@ double segmentDistance(const std::array<double, 2>& p, const std::array<double, 
   return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
 }
 
+// The layer's size, but smaller while the discs would overlap at this zoom (the median disc
+// keeps clear of its nearest neighbour), as the crossovers' markers do; never below 3 px.
+double discRadius(const std::vector<std::array<double, 2>>& centres, double size_px, double dpr) {
+  std::vector<double> nearest;
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < centres.size(); ++j)
+      if (j != i)
+        d = std::min(d, std::hypot(centres[i][0] - centres[j][0], centres[i][1] - centres[j][1]));
+    nearest.push_back(d);
+  }
+  if (nearest.empty()) return size_px;
+  std::nth_element(nearest.begin(), nearest.begin() + nearest.size() / 2, nearest.end());
+  return std::clamp(0.45 * nearest[nearest.size() / 2], 3 * dpr, size_px);
+}
+
+// At overview zoom the discs crowd and their numbers would cover each other: a number is shown
+// where its disc has room (no other within kLabelRoom_px) and on the selected target.
+constexpr double kLabelRoom_px = 24;
+
+void showClearLabels(TrackMapScene& s, bool visible, double room_px) {
+  const auto& at = s.pick_display;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    bool room = true;
+    for (std::size_t j = 0; j < at.size() && room; ++j)
+      room = j == i || std::hypot(at[i][0] - at[j][0], at[i][1] - at[j][1]) >= room_px;
+    s.pick_labels[i]->SetVisibility(visible && (room || s.picks[i].id == s.selected_pick));
+  }
+}
+
 }  // namespace
 
 void drawPicks(TrackMapScene& s, vtkRenderer* ren, double dpr) {
   const LayerStyle& style = s.style(MapLayer::Targets);
-  const double r = style.size_px * dpr;
+  std::vector<std::array<double, 2>> centres;
+  for (const MapPick& pick : s.picks)
+    centres.push_back(toDisplay(ren, s.projection, pick.lat_deg, pick.lon_deg));
+  const double r = discRadius(centres, style.size_px * dpr, dpr);
+  s.pick_radius_px = r;
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto discs = vtkSmartPointer<vtkCellArray>::New();
   auto outlines = vtkSmartPointer<vtkCellArray>::New();
@@ -75,7 +111,7 @@ void drawPicks(TrackMapScene& s, vtkRenderer* ren, double dpr) {
   s.pick_trace_display.assign(s.picks.size(), {});
   for (std::size_t i = 0; i < s.picks.size(); ++i) {
     const MapPick& pick = s.picks[i];
-    const auto centre = toDisplay(ren, s.projection, pick.lat_deg, pick.lon_deg);
+    const auto& centre = centres[i];
     s.pick_display[i] = centre;
     std::vector<vtkIdType> ids;
     for (const auto& [lat, lon] : pick.trace_deg) {
@@ -97,9 +133,9 @@ void drawPicks(TrackMapScene& s, vtkRenderer* ren, double dpr) {
     label->GetTextProperty()->SetFontSize(static_cast<int>(13 * dpr));
     label->SetDisplayPosition(static_cast<int>(centre[0] - r - 3 * dpr),
                               static_cast<int>(centre[1] + r));
-    label->SetVisibility(style.visible);
     label->GetTextProperty()->SetOpacity(style.opacity);
   }
+  showClearLabels(s, style.visible, kLabelRoom_px * dpr);
   s.pick_discs->SetPoints(points);
   s.pick_discs->SetPolys(discs);
   s.pick_discs->GetCellData()->SetScalars(disc_colours);
@@ -111,8 +147,8 @@ void drawPicks(TrackMapScene& s, vtkRenderer* ren, double dpr) {
   for (vtkPolyData* d : {s.pick_discs.Get(), s.pick_outlines.Get(), s.pick_traces.Get()})
     d->Modified();
   const bool shown = style.visible && !s.picks.empty();
-  for (vtkActor2D* a : {s.pick_discs_actor.Get(), s.pick_outlines_actor.Get(),
-                        s.pick_traces_actor.Get()}) {
+  for (vtkActor2D* a :
+       {s.pick_discs_actor.Get(), s.pick_outlines_actor.Get(), s.pick_traces_actor.Get()}) {
     a->SetVisibility(shown);
     a->GetProperty()->SetOpacity(style.opacity);
   }
@@ -169,7 +205,7 @@ int TrackMapView::pickAt(const QPointF& position) const {
   const double dpr = devicePixelRatioF();
   const int* size_px = renderer()->GetSize();
   const std::array<double, 2> p{position.x() * dpr, size_px[1] - 1 - position.y() * dpr};
-  const double reach = (s.style(MapLayer::Targets).size_px + kClickSlack_px) * dpr;
+  const double reach = s.pick_radius_px + kClickSlack_px * dpr;
   int best = 0;
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < s.pick_display.size() && i < s.picks.size(); ++i) {

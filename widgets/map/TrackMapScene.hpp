@@ -196,6 +196,7 @@ struct TrackMapScene {
   /// outlines as 2D overlays with a colour per cell, and the numbers.
   std::vector<MapPick> picks;
   int selected_pick = 0;
+  double pick_radius_px = 0;  ///< the discs' radius at the last render (device pixels)
   vtkNew<vtkPolyData> pick_traces, pick_discs, pick_outlines;
   vtkNew<vtkPolyDataMapper2D> pick_traces_mapper, pick_discs_mapper, pick_outlines_mapper;
   vtkNew<vtkActor2D> pick_traces_actor, pick_discs_actor, pick_outlines_actor;

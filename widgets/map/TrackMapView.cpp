@@ -282,6 +282,13 @@ void TrackMapView::centreOn(double lat_deg, double lon_deg) {
   requestRender();
 }
 
+void TrackMapView::zoomTo(double lat_deg, double lon_deg, double height_m) {
+  centreOn(lat_deg, lon_deg);
+  vtkCamera* camera = renderer()->GetActiveCamera();
+  if (camera->GetParallelScale() > height_m / 2) camera->SetParallelScale(height_m / 2);
+  requestRender();
+}
+
 QString TrackMapView::coordinateText(double lat_deg, double lon_deg) {
   if (!std::isfinite(lat_deg) || !std::isfinite(lon_deg)) return {};
   const QString geographic = tr("%1, %2").arg(lat_deg, 0, 'f', 6).arg(lon_deg, 0, 'f', 6);

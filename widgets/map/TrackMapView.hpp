@@ -161,6 +161,8 @@ class TrackMapView : public VtkOpenGLWidget {
   /// Moves the view so that the point is at the centre of the data (beside the legend),
   /// keeping the zoom.
   void centreOn(double lat_deg, double lon_deg);
+  /// Centres on the point and zooms in until the view is at most `height_m` tall (never out).
+  void zoomTo(double lat_deg, double lon_deg, double height_m);
 
   /// "lat, lon  |  UTM 31N 512345.6 E 6712345.7 N" (only "lat, lon" beyond the UTM latitudes).
   static QString coordinateText(double lat_deg, double lon_deg);

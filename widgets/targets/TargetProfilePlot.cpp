@@ -44,7 +44,7 @@ void TargetProfilePlot::setProfiles(std::vector<TargetProfile> profiles, const Q
 }
 
 QSize TargetProfilePlot::sizeHint() const { return {420, 240}; }
-QSize TargetProfilePlot::minimumSizeHint() const { return {240, 150}; }
+QSize TargetProfilePlot::minimumSizeHint() const { return {180, 150}; }
 
 void TargetProfilePlot::paintEvent(QPaintEvent*) {
   QPainter p(this);
@@ -53,9 +53,11 @@ void TargetProfilePlot::paintEvent(QPaintEvent*) {
   const QFontMetrics fm = fontMetrics();
   const int line_h = fm.height();
   p.setPen(palette().text().color());
-  const QRect title_rect(4, 2, width() - 8, line_h);
-  p.drawText(title_rect, Qt::AlignHCenter | Qt::AlignVCenter,
-             fm.elidedText(title_, Qt::ElideRight, title_rect.width()));
+  // The title wraps: in a narrow dock the σ must not be elided away.
+  const QRect title_rect = fm.boundingRect(QRect(4, 2, width() - 8, 3 * line_h),
+                                           Qt::AlignHCenter | Qt::TextWordWrap, title_);
+  p.drawText(QRect(4, 2, width() - 8, title_rect.height()), Qt::AlignHCenter | Qt::TextWordWrap,
+             title_);
   Range x, y;
   for (const TargetProfile& prof : profiles_) {
     for (double d : prof.distance_m) x.add(d);
@@ -65,36 +67,15 @@ void TargetProfilePlot::paintEvent(QPaintEvent*) {
   if (!x.valid() || !y.valid()) return;
   x.pad(0.02, 0.5);
   y.pad(0.08, 0.5);
-  const int left = fm.horizontalAdvance(QStringLiteral("-0000.0")) + 8;
-  const int legend_h = line_h + 4;
-  const QRect plot(left, title_rect.bottom() + 6, width() - left - 10,
-                   height() - title_rect.bottom() - 6 - 2 * line_h - legend_h - 6);
+  const int left = fm.horizontalAdvance(QStringLiteral("-0000")) + 8;
+  const int top = 2 + title_rect.height() + line_h + 2;  // the unit above the axis
+  const QRect plot(left, top, width() - left - 10, height() - top - 3 * line_h - 8);
   if (plot.width() < 40 || plot.height() < 30) return;
-  const auto px = [&](double v) { return plot.left() + (v - x.lo) / (x.hi - x.lo) * plot.width(); };
-  const auto py = [&](double v) {
-    return plot.bottom() - (v - y.lo) / (y.hi - y.lo) * plot.height();
+  drawAxes(p, plot, x.lo, x.hi, y.lo, y.hi);
+  const auto at = [&](double d, double v) {
+    return QPointF(plot.left() + (d - x.lo) / (x.hi - x.lo) * plot.width(),
+                   plot.bottom() - (v - y.lo) / (y.hi - y.lo) * plot.height());
   };
-  const QColor grid = palette().mid().color();
-  p.setPen(QPen(grid, 0));
-  p.drawRect(plot);
-  for (const Tick& t : valueTicks(x.lo, x.hi, std::max(2, plot.width() / 70))) {
-    p.setPen(QPen(grid, 0, Qt::DotLine));
-    p.drawLine(QPointF(px(t.value), plot.top()), QPointF(px(t.value), plot.bottom()));
-    p.setPen(palette().text().color());
-    p.drawText(QRectF(px(t.value) - 40, plot.bottom() + 2, 80, line_h), Qt::AlignCenter, t.label);
-  }
-  for (const Tick& t : valueTicks(y.lo, y.hi, std::max(2, plot.height() / 35))) {
-    p.setPen(QPen(grid, 0, Qt::DotLine));
-    p.drawLine(QPointF(plot.left(), py(t.value)), QPointF(plot.right(), py(t.value)));
-    p.setPen(palette().text().color());
-    p.drawText(QRectF(0, py(t.value) - line_h / 2.0, left - 4, line_h),
-               Qt::AlignRight | Qt::AlignVCenter, t.label);
-  }
-  p.drawText(QRect(plot.left(), plot.bottom() + line_h + 2, plot.width(), line_h), Qt::AlignCenter,
-             tr("Distance along the line from the closest approach (m); anomaly (nT)"));
-
-  int legend_x = plot.left();
-  const int legend_y = height() - legend_h + 2;
   p.save();
   p.setClipRect(plot.adjusted(1, 1, -1, -1));
   for (std::size_t k = 0; k < profiles_.size(); ++k) {
@@ -104,33 +85,82 @@ void TargetProfilePlot::paintEvent(QPaintEvent*) {
     p.setBrush(colour);
     for (std::size_t i = 0; i < prof.distance_m.size(); ++i)
       if (std::isfinite(prof.observed_nT[i]))
-        p.drawEllipse(QPointF(px(prof.distance_m[i]), py(prof.observed_nT[i])), 2.2, 2.2);
+        p.drawEllipse(at(prof.distance_m[i], prof.observed_nT[i]), 2.2, 2.2);
     if (prof.modelled_nT.size() != prof.distance_m.size()) continue;
     QPainterPath path;
-    for (std::size_t i = 0; i < prof.distance_m.size(); ++i) {
-      const QPointF q(px(prof.distance_m[i]), py(prof.modelled_nT[i]));
-      i == 0 ? path.moveTo(q) : path.lineTo(q);
-    }
+    for (std::size_t i = 0; i < prof.distance_m.size(); ++i)
+      i == 0 ? path.moveTo(at(prof.distance_m[i], prof.modelled_nT[i]))
+             : path.lineTo(at(prof.distance_m[i], prof.modelled_nT[i]));
     p.setBrush(Qt::NoBrush);
     p.setPen(QPen(colour, 1.8));
     p.drawPath(path);
   }
   p.restore();
-  // Legend: one entry per line, then the key to the marks.
+  drawLegend(p, QRect(plot.left(), height() - line_h - 3, plot.width(), line_h));
+}
+
+void TargetProfilePlot::drawAxes(QPainter& p, const QRect& plot, double x_lo, double x_hi,
+                                 double y_lo, double y_hi) const {
+  const QFontMetrics fm = fontMetrics();
+  const int line_h = fm.height();
+  const QColor grid = palette().mid().color();
+  const QColor text = palette().text().color();
+  p.setPen(QPen(grid, 0));
+  p.setBrush(Qt::NoBrush);
+  p.drawRect(plot);
+  for (const Tick& t : valueTicks(x_lo, x_hi, std::max(2, plot.width() / 60))) {
+    const double px = plot.left() + (t.value - x_lo) / (x_hi - x_lo) * plot.width();
+    p.setPen(QPen(grid, 0, Qt::DotLine));
+    p.drawLine(QPointF(px, plot.top()), QPointF(px, plot.bottom()));
+    p.setPen(text);
+    p.drawText(QRectF(px - 40, plot.bottom() + 2, 80, line_h), Qt::AlignCenter, t.label);
+  }
+  for (const Tick& t : valueTicks(y_lo, y_hi, std::max(2, plot.height() / 35))) {
+    const double py = plot.bottom() - (t.value - y_lo) / (y_hi - y_lo) * plot.height();
+    p.setPen(QPen(grid, 0, Qt::DotLine));
+    p.drawLine(QPointF(plot.left(), py), QPointF(plot.right(), py));
+    p.setPen(text);
+    p.drawText(QRectF(0, py - line_h / 2.0, plot.left() - 4, line_h),
+               Qt::AlignRight | Qt::AlignVCenter, t.label);
+  }
+  p.drawText(QRect(0, plot.top() - line_h - 2, plot.left() + 40, line_h),
+             Qt::AlignLeft | Qt::AlignVCenter, tr("nT"));
+  p.drawText(QRect(plot.left(), plot.bottom() + line_h + 2, plot.width(), line_h), Qt::AlignCenter,
+             fm.elidedText(tr("distance along the line (m)"), Qt::ElideRight, plot.width()));
+}
+
+// One colour per line, then the key to the marks drawn as they are in the plot.
+void TargetProfilePlot::drawLegend(QPainter& p, const QRect& row) const {
+  const QFontMetrics fm = fontMetrics();
+  const int mid = row.center().y();
+  int x = row.left();
   for (std::size_t k = 0; k < profiles_.size(); ++k) {
-    const QString name = profiles_[k].line.empty() ? tr("off-line")
-                                                    : QString::fromStdString(profiles_[k].line);
+    const QString name =
+        profiles_[k].line.empty() ? tr("off-line") : QString::fromStdString(profiles_[k].line);
     p.setPen(Qt::NoPen);
     p.setBrush(okabeIto(static_cast<int>(k)));
-    p.drawRect(legend_x, legend_y + line_h / 2 - 4, 8, 8);
+    p.drawRect(x, mid - 4, 8, 8);
     p.setPen(palette().text().color());
-    p.drawText(legend_x + 11, legend_y, fm.horizontalAdvance(name) + 2, line_h, Qt::AlignVCenter,
-               name);
-    legend_x += fm.horizontalAdvance(name) + 22;
+    p.drawText(QRect(x + 11, row.top(), fm.horizontalAdvance(name) + 2, row.height()),
+               Qt::AlignVCenter, name);
+    x += fm.horizontalAdvance(name) + 20;
   }
-  const QString key = tr("dots: observed, lines: modelled dipole");
-  p.drawText(QRect(legend_x, legend_y, std::max(0, plot.right() - legend_x), line_h),
-             Qt::AlignRight | Qt::AlignVCenter, fm.elidedText(key, Qt::ElideRight, plot.right() - legend_x));
+  const QString observed = tr("observed"), modelled = tr("dipole");
+  const int key_w = 14 + fm.horizontalAdvance(observed) + 30 + fm.horizontalAdvance(modelled);
+  if (x + key_w > row.right()) return;
+  x = row.right() - key_w;
+  const QColor text = palette().text().color();
+  p.setPen(Qt::NoPen);
+  p.setBrush(text);
+  p.drawEllipse(QPointF(x + 4, mid), 2.2, 2.2);
+  p.setPen(text);
+  p.drawText(QRect(x + 10, row.top(), fm.horizontalAdvance(observed) + 2, row.height()),
+             Qt::AlignVCenter, observed);
+  x += 14 + fm.horizontalAdvance(observed) + 8;
+  p.setPen(QPen(text, 1.8));
+  p.drawLine(x, mid, x + 16, mid);
+  p.drawText(QRect(x + 20, row.top(), fm.horizontalAdvance(modelled) + 2, row.height()),
+             Qt::AlignVCenter, modelled);
 }
 
 }  // namespace auvmag::widgets

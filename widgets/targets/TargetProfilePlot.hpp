@@ -9,6 +9,8 @@
 
 #include "targets/TargetProfiles.hpp"
 
+class QPainter;
+
 namespace auvmag::widgets {
 
 class TargetProfilePlot : public QWidget {
@@ -29,6 +31,10 @@ class TargetProfilePlot : public QWidget {
   void paintEvent(QPaintEvent* event) override;
 
  private:
+  void drawAxes(QPainter& p, const QRect& plot, double x_lo, double x_hi, double y_lo,
+                double y_hi) const;
+  void drawLegend(QPainter& p, const QRect& row) const;
+
   std::vector<TargetProfile> profiles_;
   QString title_;
 };

@@ -64,17 +64,22 @@ TargetReviewWidget::TargetReviewWidget(QWidget* parent) : QWidget(parent) {
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->setAlternatingRowColors(true);
   table_->setContextMenuPolicy(Qt::CustomContextMenu);
-  centre_layout->addWidget(table_, 1);
-  auto* buttons = new QHBoxLayout;
+  // The verdicts in a column beside the table: a row of four buttons would make the dock
+  // wider than a 1280-pixel screen leaves it beside the left column.
+  auto* table_row = new QHBoxLayout;
+  table_row->addWidget(table_, 1);
+  auto* buttons = new QVBoxLayout;
   createActions();
   for (QAction* a : {accept_, reject_, clear_, comment_}) {
     auto* b = new QToolButton(centre);
     b->setDefaultAction(a);
     b->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    b->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     buttons->addWidget(b);
   }
   buttons->addStretch(1);
-  centre_layout->addLayout(buttons);
+  table_row->addLayout(buttons);
+  centre_layout->addLayout(table_row, 1);
 
   plot_ = new TargetProfilePlot(splitter);
   splitter->addWidget(controls);
@@ -128,7 +133,8 @@ void TargetReviewWidget::askComment() {
   const int row = model_->rowOf(current_);
   if (row < 0) return;
   bool ok = false;
-  const QString old = QString::fromStdString(model_->targets()[static_cast<std::size_t>(row)].comment);
+  const QString old =
+      QString::fromStdString(model_->targets()[static_cast<std::size_t>(row)].comment);
   const QString text = QInputDialog::getText(this, tr("Comment on Target %1").arg(current_),
                                              tr("Comment:"), QLineEdit::Normal, old, &ok);
   if (ok && text != old) emit commentRequested(current_, text);

@@ -27,13 +27,15 @@ TargetSettingsBox::TargetSettingsBox(QWidget* parent) : QGroupBox(tr("Detection"
   auto* form = new QFormLayout(this);
   form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
   threshold_ = spinBox(this, "thresholdBox", 0, 1000, 0.1, 2, tr(" nT/m"));
-  threshold_->setSpecialValueText(tr("from the noise"));
+  threshold_->setSpecialValueText(tr("auto"));
   threshold_->setToolTip(
-      tr("Analytic-signal level a pick must exceed; at 0 it is the noise factor × the map's "
+      tr("Analytic-signal level a pick must exceed; auto (0): the noise factor × the map's "
          "robust noise"));
   form->addRow(tr("Threshold:"), threshold_);
-  noise_factor_ = spinBox(this, "noiseFactorBox", 1, 100, 0.5, 1, tr(" × noise"));
-  noise_factor_->setToolTip(tr("Threshold as a multiple of the analytic signal's robust noise"));
+  noise_factor_ = spinBox(this, "noiseFactorBox", 1, 100, 0.5, 1, QString());
+  noise_factor_->setToolTip(
+      tr("With an auto threshold: the threshold as a multiple of the analytic signal's robust "
+         "noise (1.4826 × MAD)"));
   form->addRow(tr("Noise factor:"), noise_factor_);
   separation_ = spinBox(this, "separationBox", 0.5, 500, 0.5, 1, tr(" m"));
   separation_->setToolTip(tr("Two picks closer than this are one target"));

@@ -97,3 +97,11 @@ auvmag_add_test(widgets/cleaning_ui_layout GUI OWN_MAIN
   LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
 vtk_module_autoinit(TARGETS test_widgets_cleaning_ui_layout MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+# Issue 15's target review: detection, the wreck in the table, verdicts undone and reopened,
+# the profile plot's model, a click on the map; the dock at 1280×800 in English and French.
+auvmag_add_test(widgets/targets_ui GUI OWN_MAIN
+  SOURCES test_targets_ui.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+vtk_module_autoinit(TARGETS test_widgets_targets_ui MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)

@@ -94,42 +94,6 @@ void removeTranslators() {
   }
 }
 
-// Every label, button and list under `root` shows its text whole and is itself wholly on
-// screen (not cut by the dock or a scroll area).
-void checkTexts(QWidget* root) {
-  // The Processing dock scrolls on a small screen: the analyst scrolls to the group first.
-  for (QWidget* w = root->parentWidget(); w; w = w->parentWidget()) {
-    if (auto* scroll = qobject_cast<QScrollArea*>(w)) {
-      scroll->ensureWidgetVisible(root, 0, 0);
-      QApplication::processEvents();
-    }
-  }
-  for (QWidget* w : root->findChildren<QWidget*>()) {
-    if (!w->isVisible()) continue;
-    QString text;
-    bool fits = true;
-    if (auto* label = qobject_cast<QLabel*>(w)) {
-      text = label->text();
-      if (text.isEmpty()) continue;
-      fits = label->wordWrap() ? label->heightForWidth(label->width()) <= label->height()
-                               : label->sizeHint().width() <= label->width();
-    } else if (auto* button = qobject_cast<QAbstractButton*>(w)) {
-      text = button->text();
-      if (text.isEmpty()) continue;
-      fits = button->sizeHint().width() <= button->width();
-    } else if (auto* combo = qobject_cast<QComboBox*>(w)) {
-      text = combo->currentText();
-      fits = combo->sizeHint().width() <= combo->width();
-    } else {
-      continue;
-    }
-    INFO("\"" << text.toStdString() << "\" " << w->width() << "×" << w->height() << ", wants "
-              << w->sizeHint().width());
-    CHECK(fits);
-    CHECK(w->visibleRegion().boundingRect() == w->rect());
-  }
-}
-
 }  // namespace
 
 TEST_CASE("The cleaning dock and settings show their texts whole, in English and French") {
