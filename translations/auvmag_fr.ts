@@ -2449,6 +2449,332 @@ ajustement propre</translation>
     </message>
 </context>
 <context>
+    <name>auvmag::widgets::TargetProfilePlot</name>
+    <message>
+        <location filename="../widgets/targets/TargetProfilePlot.cpp" line="+37"/>
+        <source>Select a target to see its anomaly along its lines</source>
+        <translation>Sélectionnez une cible pour voir son anomalie le long de ses lignes</translation>
+    </message>
+    <message>
+        <location line="+90"/>
+        <source>nT</source>
+        <translation>nT</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>distance along the line (m)</source>
+        <translation>distance le long de la ligne (m)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>off-line</source>
+        <translation>hors ligne</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>observed</source>
+        <translation>observé</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>dipole</source>
+        <translation>dipôle</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::TargetReviewWidget</name>
+    <message>
+        <location filename="../widgets/targets/TargetReviewWidget.cpp" line="+34"/>
+        <source>Detect Targets</source>
+        <translation>Détecter les cibles</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Pick the analytic signal&apos;s maxima on the grid and fit a dipole to each (grids first when there is no grid)</source>
+        <translation>Pointer les maxima du signal analytique sur la grille et ajuster un dipôle à chacun (maille d&apos;abord s&apos;il n&apos;y a pas de grille)</translation>
+    </message>
+    <message>
+        <location line="+78"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Accept</source>
+        <translation>&amp;Accepter</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Accept the selected target: a real object</source>
+        <translation>Accepter la cible sélectionnée : un objet réel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Reject</source>
+        <translation>&amp;Rejeter</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Reject the selected target: not an object</source>
+        <translation>Rejeter la cible sélectionnée : pas un objet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Unreviewed</source>
+        <translation>&amp;Non examinée</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Take back the verdict on the selected target</source>
+        <translation>Retirer le verdict sur la cible sélectionnée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Comment…</source>
+        <translation>&amp;Commenter…</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Write a comment on the selected target</source>
+        <translation>Écrire un commentaire sur la cible sélectionnée</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Comment on Target %1</source>
+        <translation>Commentaire sur la cible %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Comment:</source>
+        <translation>Commentaire :</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>No targets detected yet: process the survey, then Detect Targets.</source>
+        <translation>Aucune cible détectée : traitez le levé, puis Détecter les cibles.</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::TargetSettingsBox</name>
+    <message>
+        <location filename="../widgets/targets/TargetSettingsBox.cpp" line="+25"/>
+        <source>Detection</source>
+        <translation>Détection</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source> nT/m</source>
+        <translation> nT/m</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>auto</source>
+        <translation>auto</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Analytic-signal level a pick must exceed; auto (0): the noise factor × the map&apos;s robust noise</source>
+        <translation>Niveau du signal analytique qu&apos;un pointé doit dépasser ; auto (0) : le facteur de bruit × le bruit robuste de la carte</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Threshold:</source>
+        <translation>Seuil :</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>With an auto threshold: the threshold as a multiple of the analytic signal&apos;s robust noise (1.4826 × MAD)</source>
+        <translation>Avec un seuil auto : le seuil en multiple du bruit robuste du signal analytique (1,4826 × MAD)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Noise factor:</source>
+        <translation>Facteur de bruit :</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+3"/>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>Two picks closer than this are one target</source>
+        <translation>Deux pointés plus proches que cela sont une seule cible</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Min. separation:</source>
+        <translation>Séparation min. :</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Along-track samples within this distance of a pick are fitted</source>
+        <translation>Les échantillons le long de la trace à moins de cette distance d&apos;un pointé sont ajustés</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sample radius:</source>
+        <translation>Rayon des échantillons :</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Euler depth (SI 3)</source>
+        <translation>Profondeur d&apos;Euler (IS 3)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A second depth estimate by Euler deconvolution of the grid</source>
+        <translation>Une seconde estimation de la profondeur par déconvolution d&apos;Euler de la grille</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::TargetTableModel</name>
+    <message>
+        <location filename="../widgets/targets/TargetTableModel.cpp" line="+41"/>
+        <source>accepted</source>
+        <translation>acceptée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>rejected</source>
+        <translation>rejetée</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>unreviewed</source>
+        <translation>non examinée</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>fitted</source>
+        <translation>ajustée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>poor fit</source>
+        <translation>ajustement médiocre</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>linear</source>
+        <translation>linéaire</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>unresolved</source>
+        <translation>non résolue</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>linear, %1 m</source>
+        <translation>linéaire, %1 m</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+78"/>
+        <source>%n pick(s) along a trace of %1 m, azimuth %2°</source>
+        <translation>
+            <numerusform>%n pointé le long d&apos;une trace de %1 m, azimut %2°</numerusform>
+            <numerusform>%n pointés le long d&apos;une trace de %1 m, azimut %2°</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Depth of the magnetic centre below the sea surface</source>
+        <translation>Profondeur du centre magnétique sous la surface de la mer</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Depth below the seabed, from the vehicle&apos;s altitude</source>
+        <translation>Profondeur sous le fond, d&apos;après l&apos;altitude du véhicule</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Peak-to-peak of the observed anomaly on the target&apos;s samples</source>
+        <translation>Crête à crête de l&apos;anomalie observée sur les échantillons de la cible</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>1σ of the horizontal position</source>
+        <translation>1σ de la position horizontale</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>1σ of the depth</source>
+        <translation>1σ de la profondeur</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Distance to the matched known target</source>
+        <translation>Distance à la cible connue appariée</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>#</source>
+        <translation>n°</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Status</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Review</source>
+        <translation>Examen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Depth (m)</source>
+        <translation>Profondeur (m)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Burial (m)</source>
+        <translation>Enfouissement (m)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Moment (A·m²)</source>
+        <translation>Moment (A·m²)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Amplitude (nT)</source>
+        <translation>Amplitude (nT)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fit RMS (nT)</source>
+        <translation>RMS de l&apos;ajustement (nT)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>σ_h (m)</source>
+        <translation>σ_h (m)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>σ_depth (m)</source>
+        <translation>σ_prof (m)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Known target</source>
+        <translation>Cible connue</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Distance (m)</source>
+        <translation>Distance (m)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Comment</source>
+        <translation>Commentaire</translation>
+    </message>
+</context>
+<context>
     <name>auvmag::widgets::TimeSeriesView</name>
     <message>
         <location filename="../widgets/plots/TimeSeriesViewChannels.cpp" line="+61"/>
@@ -2515,8 +2841,8 @@ ajustement propre</translation>
         <translation>%1 cm</translation>
     </message>
     <message>
-        <location line="+90"/>
-        <location filename="../widgets/map/TrackMapView.cpp" line="+295"/>
+        <location line="+81"/>
+        <location filename="../widgets/map/TrackMapView.cpp" line="+302"/>
         <source>N</source>
         <translation>N</translation>
     </message>
@@ -2675,6 +3001,11 @@ ajustement propre</translation>
         <translation>grille</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>targets</source>
+        <translation>cibles</translation>
+    </message>
+    <message>
         <location line="+9"/>
         <source>fit again</source>
         <translation>ajuster à nouveau</translation>
@@ -2688,6 +3019,11 @@ ajustement propre</translation>
         <location line="+2"/>
         <source>grid again</source>
         <translation>mailler à nouveau</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>detect again</source>
+        <translation>relancer la détection</translation>
     </message>
     <message>
         <location line="+13"/>
@@ -2715,7 +3051,7 @@ ajustement propre</translation>
         <translation>%1 a été produit avec un %2 périmé&#xa0;: %3</translation>
     </message>
     <message>
-        <location line="+106"/>
+        <location line="+107"/>
         <source>Nothing reloaded from %1</source>
         <translation>Rien rechargé depuis %1</translation>
     </message>
@@ -2754,7 +3090,7 @@ ajustement propre</translation>
         <translation>Prêt&#xa0;: ouvrez un journal de plongée (Fichier ▸ Ouvrir) ou un projet</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowViews.cpp" line="+76"/>
+        <location filename="../app/workstation/MainWindowViews.cpp" line="+77"/>
         <source>Raw (|H| before calibration)</source>
         <translation>Brut (|H| avant étalonnage)</translation>
     </message>
@@ -2809,7 +3145,7 @@ ajustement propre</translation>
         <translation>Étalonnage</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+14"/>
         <source>Processing</source>
         <translation>Traitement</translation>
     </message>
@@ -2829,7 +3165,7 @@ ajustement propre</translation>
         <translation>Couches de la carte</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+69"/>
         <source>%1  |  %2</source>
         <translation>%1  |  %2</translation>
     </message>
@@ -2865,7 +3201,7 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../app/workstation/MainWindowProject.cpp" line="+53"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="+55"/>
         <source>Open Project</source>
         <translation>Ouvrir un projet</translation>
     </message>
@@ -3062,7 +3398,17 @@ ajustement propre</translation>
         <translation>&amp;Grille</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+3"/>
+        <source>Detect &amp;Targets</source>
+        <translation>Détecter les &amp;cibles</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Pick the targets on the grid&apos;s analytic signal and fit a dipole to each</source>
+        <translation>Pointer les cibles sur le signal analytique de la grille et ajuster un dipôle à chacune</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
@@ -3203,7 +3549,7 @@ ajustement propre</translation>
         <translation>Échelle de couleurs linéaire, ou égalisée par histogramme&#xa0;: chaque couleur couvre autant de valeurs</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowJobs.cpp" line="+54"/>
+        <location filename="../app/workstation/MainWindowJobs.cpp" line="+56"/>
         <source>%1 failed</source>
         <translation>Échec&#xa0;: %1</translation>
     </message>
@@ -3279,7 +3625,7 @@ ajustement propre</translation>
         <translation>Chargement de %1</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+59"/>
         <source>Loaded %1</source>
         <translation>Chargé&#xa0;: %1</translation>
     </message>
@@ -3387,6 +3733,7 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+8"/>
+        <location filename="../app/workstation/MainWindowTargets.cpp" line="+74"/>
         <source>Process the survey first</source>
         <translation>Traitez d&apos;abord le levé</translation>
     </message>
@@ -3396,7 +3743,7 @@ ajustement propre</translation>
         <translation>Maillage de %1</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+6"/>
         <source>Grid: %1 × %2 cells of %3 m, EPSG:%4</source>
         <translation>Grille&#xa0;: %1 × %2 mailles de %3 m, EPSG:%4</translation>
     </message>
@@ -3687,11 +4034,70 @@ ajustement propre</translation>
         <source>Clear List</source>
         <translation>Effacer la liste</translation>
     </message>
+    <message>
+        <location filename="../app/workstation/MainWindowTargets.cpp" line="-30"/>
+        <source>Targets</source>
+        <translation>Cibles</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>Gridding and detecting targets</source>
+        <translation>Maillage et détection des cibles</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Detecting targets</source>
+        <translation>Détection des cibles</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+20"/>
+        <source>%n target(s) detected above %1 nT/m</source>
+        <translation>
+            <numerusform>%n cible détectée au-dessus de %1 nT/m</numerusform>
+            <numerusform>%n cibles détectées au-dessus de %1 nT/m</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+17"/>
+        <source>%n target(s) on %1 above %2 nT/m (noise %3 nT/m): %4 accepted, %5 rejected</source>
+        <translation>
+            <numerusform>%n cible sur %1 au-dessus de %2 nT/m (bruit %3 nT/m) : %4 acceptée(s), %5 rejetée(s)</numerusform>
+            <numerusform>%n cibles sur %1 au-dessus de %2 nT/m (bruit %3 nT/m) : %4 acceptée(s), %5 rejetée(s)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+8"/>
+        <source>%n saved verdict(s) match no target now.</source>
+        <translation>
+            <numerusform>%n verdict enregistré ne correspond plus à aucune cible.</numerusform>
+            <numerusform>%n verdicts enregistrés ne correspondent plus à aucune cible.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Warning: %1</source>
+        <translation>Avertissement : %1</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>Select a target to see its anomaly along its lines</source>
+        <translation>Sélectionnez une cible pour voir son anomalie le long de ses lignes</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Target %1: fit RMS %2 nT, σ_h %3 m, σ_depth %4 m</source>
+        <translation>Cible %1 : RMS de l&apos;ajustement %2 nT, σ_h %3 m, σ_prof %4 m</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Target %1 (%2): no dipole fitted</source>
+        <translation>Cible %1 (%2) : aucun dipôle ajusté</translation>
+    </message>
 </context>
 <context>
     <name>auvmag::workstation::SurveyDocument</name>
     <message>
-        <location filename="../app/workstation/SurveyDocument.cpp" line="+123"/>
+        <location filename="../app/workstation/SurveyDocument.cpp" line="+132"/>
         <source>No interval to add</source>
         <translation>Aucun intervalle à ajouter</translation>
     </message>
@@ -3778,6 +4184,26 @@ ajustement propre</translation>
         <location line="+14"/>
         <source>Mark a spike</source>
         <translation>Ajouter un pic</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/SurveyDocumentTargets.cpp" line="+77"/>
+        <source>Accept target %1</source>
+        <translation>Accepter la cible %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reject target %1</source>
+        <translation>Rejeter la cible %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Clear the verdict on target %1</source>
+        <translation>Retirer le verdict sur la cible %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Comment on target %1</source>
+        <translation>Commenter la cible %1</translation>
     </message>
 </context>
 </TS>

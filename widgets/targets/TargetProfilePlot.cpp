@@ -43,7 +43,7 @@ void TargetProfilePlot::setProfiles(std::vector<TargetProfile> profiles, const Q
   update();
 }
 
-QSize TargetProfilePlot::sizeHint() const { return {420, 240}; }
+QSize TargetProfilePlot::sizeHint() const { return {300, 240}; }
 QSize TargetProfilePlot::minimumSizeHint() const { return {180, 150}; }
 
 void TargetProfilePlot::paintEvent(QPaintEvent*) {

@@ -27,6 +27,8 @@ TargetReviewWidget::TargetReviewWidget(QWidget* parent) : QWidget(parent) {
   layout->addWidget(splitter);
 
   auto* controls = new QWidget(splitter);
+  // The settings take what they need; the table gets the room the dock has.
+  controls->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Preferred);
   auto* controls_layout = new QVBoxLayout(controls);
   controls_layout->setContentsMargins(0, 0, 0, 0);
   settings_ = new TargetSettingsBox(controls);
