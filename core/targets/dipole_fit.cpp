@@ -41,6 +41,9 @@ constexpr std::size_t kRefinedStarts = 3;
 /// Each start gets this many iterations, which tell the basins apart; the best then runs on.
 constexpr int kTrialIterations = 8;
 constexpr int kMaxIterations = 100;
+/// σ² is inflated for the residuals' correlation by at most this: beyond, the residual is
+/// signal the model misses rather than noise, and no σ is honest anyway.
+constexpr double kMaxInflation = 100;
 
 /// The samples about the start position (east, north relative to it), so that UTM's 10⁶ m do
 /// not eat the Jacobian's digits.
@@ -61,6 +64,7 @@ struct Start {
   double rss = std::numeric_limits<double>::infinity();
 };
 
+/// Model − anomaly per sample, templated for Ceres' automatic and numeric derivatives.
 struct DipoleResiduals {
   const LocalSamples* s;
   template <typename T>
@@ -74,6 +78,49 @@ struct DipoleResiduals {
     }
     return true;
   }
+};
+
+/// The same residuals with the Jacobian in closed form (dipole_field.hpp): what the fit runs,
+/// 1.7 times faster than the automatic derivatives (bench_dipole_fit), which check it.
+class AnalyticResiduals final : public ceres::CostFunction {
+ public:
+  explicit AnalyticResiduals(const LocalSamples& s) : s_(s) {
+    set_num_residuals(static_cast<int>(s.size()));
+    *mutable_parameter_block_sizes() = {3, 3, 3};
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double* position = parameters[0];
+    const Eigen::Vector3d m(parameters[1][0], parameters[1][1], parameters[1][2]);
+    const double* background = parameters[2];
+    Eigen::Vector3d gradient;
+    for (Eigen::Index i = 0; i < s_.size(); ++i) {
+      const Eigen::Vector3d r(s_.north_m[i] - position[1], s_.east_m[i] - position[0],
+                              s_.depth_m[i] - position[2]);
+      const double dipole = detail::dipoleAnomalyWithGradient_nT(m, r, s_.field_unit_ned, gradient);
+      residuals[i] =
+          dipole + background[0] + background[1] * r.y() + background[2] * r.x() - s_.anomaly_nT[i];
+      if (jacobians == nullptr) continue;
+      if (double* j = jacobians[0]) {  // r = sample − position: d/dposition = −d/dr
+        j[3 * i] = -(gradient.y() + background[1]);
+        j[3 * i + 1] = -(gradient.x() + background[2]);
+        j[3 * i + 2] = -gradient.z();
+      }
+      if (double* j = jacobians[1]) {
+        Eigen::Map<Eigen::Vector3d>(j + 3 * i) = detail::dipoleKernel_nT(r, s_.field_unit_ned);
+      }
+      if (double* j = jacobians[2]) {
+        j[3 * i] = 1.0;
+        j[3 * i + 1] = r.y();
+        j[3 * i + 2] = r.x();
+      }
+    }
+    return true;
+  }
+
+ private:
+  const LocalSamples& s_;
 };
 
 LocalSamples localSamples(const DipoleSamples& samples, const Eigen::Vector3d& field_unit_ned,
@@ -162,12 +209,9 @@ std::vector<Start> scanStarts(const LocalSamples& s, double top_m, double bottom
   return starts;
 }
 
-}  // namespace
-
-namespace {
-
 ceres::CostFunction* residuals(const LocalSamples& s, detail::Differentiation differentiation) {
   const int n = static_cast<int>(s.size());
+  if (differentiation == detail::Differentiation::Analytic) return new AnalyticResiduals(s);
   if (differentiation == detail::Differentiation::Numeric) {
     return new ceres::NumericDiffCostFunction<DipoleResiduals, ceres::CENTRAL, ceres::DYNAMIC, 3, 3,
                                               3>(new DipoleResiduals{&s}, ceres::TAKE_OWNERSHIP, n);
@@ -176,9 +220,27 @@ ceres::CostFunction* residuals(const LocalSamples& s, detail::Differentiation di
       new DipoleResiduals{&s}, n);
 }
 
-/// (JᵀJ)⁻¹ s², s² = RSS / (n − 9), with the columns scaled to unit norm first (metres, A·m²
-/// and nT differ by orders of magnitude). NaN when JᵀJ is singular: a parameter the samples do
-/// not constrain (no dipole at all, or samples on one side only) has no σ.
+/// How much more the estimates vary than white residuals would say: the integrated
+/// autocorrelation time τ = 1 + 2 Σ ρ_k of the residuals in the samples' (along-track) order,
+/// summed while ρ_k stays positive (Sokal's window; n / τ samples are independent).
+/// tmi_filt's low-pass filter leaves its noise correlated over several samples, and unmodelled
+/// smooth signal is correlated too.
+double correlationInflation(const Eigen::VectorXd& r) {
+  const double lag0 = r.squaredNorm();
+  if (!(lag0 > 0)) return 1.0;
+  double tau = 1.0;
+  for (Eigen::Index k = 1; k < r.size() / 2; ++k) {
+    const double rho = r.head(r.size() - k).dot(r.tail(r.size() - k)) / lag0;
+    if (!(rho > 0)) break;
+    tau += 2 * rho;
+  }
+  return std::min(tau, kMaxInflation);
+}
+
+/// (JᵀJ)⁻¹ s², s² = RSS / (n − 9) × correlationInflation, with the columns scaled to unit norm
+/// first (metres, A·m² and nT differ by orders of magnitude). NaN when JᵀJ is singular: a
+/// parameter the samples do not constrain (no dipole at all, or samples on one side only) has
+/// no σ.
 Eigen::Matrix<double, 9, 9> covarianceAt(const ceres::CostFunction& cost, const Parameters& p,
                                          double rss, Eigen::Index n) {
   using RowJacobian3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
@@ -205,7 +267,7 @@ Eigen::Matrix<double, 9, 9> covarianceAt(const ceres::CostFunction& cost, const 
   if (eigen.info() != Eigen::Success || !(lambda[0] > 1e-12 * lambda[8])) return covariance;
   const Eigen::Matrix<double, 9, 9> inverse =
       eigen.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eigen.eigenvectors().transpose();
-  const double s2 = rss / static_cast<double>(n - 9);
+  const double s2 = rss / static_cast<double>(n - 9) * correlationInflation(r);
   return s2 * scale.asDiagonal() * inverse * scale.asDiagonal();
 }
 
@@ -223,7 +285,7 @@ Refined refine(const LocalSamples& s, const Parameters& start, double top_m, dou
   problem.SetParameterLowerBound(r.p.position.data(), 2, top_m);
   problem.SetParameterUpperBound(r.p.position.data(), 2, bottom_m);
   ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
+  options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   options.max_num_iterations = max_iterations;
   options.function_tolerance = 1e-12;
   options.parameter_tolerance = 1e-12;
@@ -291,7 +353,7 @@ DipoleFit fitDipoleWith(const DipoleSamples& samples, const Eigen::Vector3d& fie
   fit.rms_nT = std::sqrt(rss / static_cast<double>(s.size()));
   fit.explained = variance > 0 ? 1.0 - rss / variance : 0.0;
   fit.converged = summary.termination_type == ceres::CONVERGENCE && summary.IsSolutionUsable();
-  const std::unique_ptr<ceres::CostFunction> cost(residuals(s, Differentiation::Automatic));
+  const std::unique_ptr<ceres::CostFunction> cost(residuals(s, differentiation));
   fit.covariance = covarianceAt(*cost, p, rss, s.size());
   fillSigmas(fit);
   return fit;
@@ -302,7 +364,7 @@ DipoleFit fitDipoleWith(const DipoleSamples& samples, const Eigen::Vector3d& fie
 DipoleFit fitDipole(const DipoleSamples& samples, const Eigen::Vector3d& field_unit_ned,
                     double start_east_m, double start_north_m, double max_depth_below_m) {
   return detail::fitDipoleWith(samples, field_unit_ned, start_east_m, start_north_m,
-                               max_depth_below_m, detail::Differentiation::Automatic);
+                               max_depth_below_m, detail::Differentiation::Analytic);
 }
 
 }  // namespace auvmag::targets
