@@ -90,6 +90,13 @@ void MainWindow::detectTargets() {
       grid_first && processed->stamp_sha256 == stamps.of(project::Step::Processing).sha256
           ? stamps.of(project::Step::Grid).sha256
           : std::string();
+  // targets.csv is saved with the project only when detected on the current grid.
+  const std::vector<project::Step> current = document_->currentSteps();
+  if (grid_first ? !grid_stamp.empty()
+                 : std::count(current.begin(), current.end(), project::Step::Grid) > 0) {
+    outcome->stamp_sha256 = stamps.of(project::Step::Targets).sha256;
+    outcome->stamped_reviews = settings.target_detection.reviews;
+  }
   const std::vector<io::Target> known = targets_;
   startJob(
       grid_first ? tr("Gridding and detecting targets") : tr("Detecting targets"),

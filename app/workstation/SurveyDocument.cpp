@@ -312,6 +312,15 @@ std::vector<project::Step> SurveyDocument::currentSteps() const {
   if (processed_ && current(Step::Crossovers, processed_->crossovers_stamp_sha256))
     out.push_back(Step::Crossovers);
   if (grid_ && current(Step::Grid, grid_stamp_sha256_)) out.push_back(Step::Grid);
+  if (target_outcome_ && !target_outcome_->stamp_sha256.empty()) {
+    project::Project at_detection = toProject();
+    at_detection.target_detection.reviews = target_outcome_->stamped_reviews;
+    const std::string stamp =
+        project::stampProject(at_detection, dive_ ? dive_->digests : project::FileDigests{})
+            .of(Step::Targets)
+            .sha256;
+    if (stamp == target_outcome_->stamp_sha256) out.push_back(Step::Targets);
+  }
   return out;
 }
 

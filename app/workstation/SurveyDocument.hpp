@@ -85,6 +85,10 @@ struct TargetOutcome {
   targets::DetectionResult detection;
   std::shared_ptr<const ProcessOutcome> processed;
   std::shared_ptr<const gridding::Grid> grid;
+  /// The targets step's stamp when detected on a current grid (empty: not current), with the
+  /// reviews it was stamped with: a verdict given since changes targets.csv, not the detection.
+  std::string stamp_sha256;
+  std::vector<targets::TargetReview> stamped_reviews;
 };
 
 class SurveyDocument : public QObject {

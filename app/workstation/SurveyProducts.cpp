@@ -112,6 +112,9 @@ void writeStepProducts(const SurveyDocument& document, const project::Project& p
       write(p.outputs.geopackage, writeGeoPackage, document);
       break;
     case project::Step::Targets:
+      // With the analyst's verdicts and comments as they are at the save.
+      if (!p.outputs.targets.empty() && document.targetDetection())
+        targets::writeTargetList(p.outputs.targets, document.targets());
       break;
   }
 }

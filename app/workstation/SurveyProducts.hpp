@@ -23,7 +23,8 @@ void writeParams(const SurveyDocument& document, const std::string& path);
 
 /// The products of `step` under the names `project`'s outputs give them (project/run.cpp's
 /// set: params.json; processed.csv; crossovers.csv of the grid's field and
-/// crossovers_summary.json; the GeoTIFF and the GeoPackage), its folder made first.
+/// crossovers_summary.json; the GeoTIFF and the GeoPackage; targets.csv with the verdicts),
+/// its folder made first.
 void writeStepProducts(const SurveyDocument& document, const project::Project& project,
                        project::Step step);
 

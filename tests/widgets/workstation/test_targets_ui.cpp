@@ -18,6 +18,7 @@
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QTranslator>
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
@@ -181,6 +182,14 @@ TEST_CASE("Targets: detect, the wreck within 0.5 m, review, undo, save and reope
   const auto saved = auvmag::project::readProject(project.string());
   CHECK(saved.target_detection.enabled);
   CHECK(saved.target_detection.reviews.size() == 2);
+  // Save wrote out/targets.csv with the verdicts, as `auvmag run` would with these reviews.
+  const auto listed = auvmag::targets::readTargetList(saved.outputs.targets);
+  const auto wreck_row =
+      std::find_if(listed.begin(), listed.end(), [&](const Target& t) { return t.id == wreck_id; });
+  REQUIRE(wreck_row != listed.end());
+  CHECK(wreck_row->review == Review::Accepted);
+  CHECK(wreck_row->comment == "steel hull, 12 m");
+  CHECK(wreck_row->known_target == "wreck");
 
   MainWindow window;
   reopenProject(window, project, &MainWindow::logLoaded, 60000);
