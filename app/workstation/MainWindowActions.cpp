@@ -176,8 +176,7 @@ void MainWindow::createSurveyMenu() {
   actions_.process->setShortcut(Qt::Key_F6);
   actions_.grid = survey->addAction(tr("&Grid"), this, &MainWindow::computeGrid);
   actions_.grid->setShortcut(Qt::Key_F7);
-  actions_.targets =
-      survey->addAction(tr("Detect &Targets"), this, &MainWindow::detectTargets);
+  actions_.targets = survey->addAction(tr("Detect &Targets"), this, &MainWindow::detectTargets);
   actions_.targets->setShortcut(Qt::Key_F8);
   actions_.targets->setStatusTip(
       tr("Pick the targets on the grid's analytic signal and fit a dipole to each"));

@@ -25,9 +25,9 @@
 #include "pipeline/level.hpp"
 #include "pipeline/process.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
+#include "render/FitWords.hpp"
 #include "targets/TargetReviewWidget.hpp"
 #include "targets/TargetSettingsBox.hpp"
-#include "render/FitWords.hpp"
 
 namespace auvmag::workstation {
 

@@ -17,10 +17,10 @@
 #include "io/targets.hpp"
 #include "map/TrackMapView.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
-#include "targets/TargetReviewWidget.hpp"
-#include "targets/TargetSettingsBox.hpp"
 #include "project/project.hpp"
 #include "project/staleness.hpp"
+#include "targets/TargetReviewWidget.hpp"
+#include "targets/TargetSettingsBox.hpp"
 
 namespace auvmag::workstation {
 

@@ -14,7 +14,8 @@ namespace {
 // nearest vertex of its trace, as applyReviews matches them.
 double distanceTo(const targets::Target& t, const targets::TargetReview& r) {
   double d = std::hypot(r.easting_m - t.easting_m, r.northing_m - t.northing_m);
-  for (const auto& p : t.trace_m) d = std::min(d, std::hypot(r.easting_m - p[0], r.northing_m - p[1]));
+  for (const auto& p : t.trace_m)
+    d = std::min(d, std::hypot(r.easting_m - p[0], r.northing_m - p[1]));
   return d;
 }
 
@@ -45,10 +46,10 @@ void SurveyDocument::setTargetDetection(std::shared_ptr<const TargetOutcome> out
 void SurveyDocument::replaceReviews(const std::vector<targets::TargetReview>& reviews) {
   settings_.target_detection.reviews = reviews;
   targets_ = target_outcome_ ? target_outcome_->detection.targets : std::vector<targets::Target>{};
-  unmatched_reviews_ = targets_.empty() ? reviews
-                                        : targets::applyReviews(
-                                              targets_, reviews,
-                                              settings_.target_detection.review_tolerance_m);
+  unmatched_reviews_ =
+      targets_.empty()
+          ? reviews
+          : targets::applyReviews(targets_, reviews, settings_.target_detection.review_tolerance_m);
   emit targetsChanged();
 }
 
@@ -74,9 +75,10 @@ std::vector<targets::TargetReview> SurveyDocument::reviewsWith(const targets::Ta
 void SurveyDocument::setTargetReview(int id, targets::Review review) {
   const targets::Target* t = target(id);
   if (!t || t->review == review) return;
-  const QString text = review == targets::Review::Accepted   ? tr("Accept target %1").arg(id)
-                       : review == targets::Review::Rejected ? tr("Reject target %1").arg(id)
-                                                             : tr("Clear the verdict on target %1").arg(id);
+  const QString text = review == targets::Review::Accepted ? tr("Accept target %1").arg(id)
+                       : review == targets::Review::Rejected
+                           ? tr("Reject target %1").arg(id)
+                           : tr("Clear the verdict on target %1").arg(id);
   undo_.push(new ReviewCommand(this, settings_.target_detection.reviews,
                                reviewsWith(*t, review, t->comment), text));
 }
@@ -86,7 +88,8 @@ void SurveyDocument::setTargetComment(int id, const QString& comment) {
   const std::string text = comment.trimmed().toStdString();
   if (!t || t->comment == text) return;
   undo_.push(new ReviewCommand(this, settings_.target_detection.reviews,
-                               reviewsWith(*t, t->review, text), tr("Comment on target %1").arg(id)));
+                               reviewsWith(*t, t->review, text),
+                               tr("Comment on target %1").arg(id)));
 }
 
 }  // namespace auvmag::workstation

@@ -68,10 +68,9 @@ std::vector<TargetProfile> targetProfiles(const processing::ProcessedSurvey& sur
       p.line = survey.line_names[static_cast<std::size_t>(line)];
     profiles.push_back(std::move(p));
   }
-  std::stable_sort(profiles.begin(), profiles.end(),
-                   [](const TargetProfile& a, const TargetProfile& b) {
-                     return a.closest_m < b.closest_m;
-                   });
+  std::stable_sort(
+      profiles.begin(), profiles.end(),
+      [](const TargetProfile& a, const TargetProfile& b) { return a.closest_m < b.closest_m; });
   if (profiles.size() > max_lines) profiles.resize(max_lines);
   return profiles;
 }

@@ -31,7 +31,6 @@ std::vector<TargetProfile> targetProfiles(const processing::ProcessedSurvey& sur
                                           const std::string& field,
                                           const std::vector<std::size_t>& samples,
                                           const targets::Target& target,
-                                          const gridding::UtmZone& zone,
-                                          std::size_t max_lines = 4);
+                                          const gridding::UtmZone& zone, std::size_t max_lines = 4);
 
 }  // namespace auvmag::widgets

@@ -86,9 +86,8 @@ QVariant TargetTableModel::display(const Target& t, int column) const {
     case Id:
       return t.id;
     case Status:
-      return t.status == TargetStatus::Linear
-                 ? tr("linear, %1 m").arg(number(t.length_m, 0))
-                 : statusText(t.status);
+      return t.status == TargetStatus::Linear ? tr("linear, %1 m").arg(number(t.length_m, 0))
+                                              : statusText(t.status);
     case Verdict:
       return reviewText(t.review);
     case Depth:

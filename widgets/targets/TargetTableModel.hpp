@@ -18,7 +18,7 @@ class TargetTableModel : public QAbstractTableModel {
   enum Column {
     Id,
     Status,
-    Verdict,  ///< the analyst's review
+    Verdict,    ///< the analyst's review
     Depth,      ///< depth_m, below the sea surface
     Burial,     ///< burial_m, below the seabed
     Moment,     ///< A·m²

@@ -116,7 +116,8 @@ TEST_CASE("target profiles: two lines through a dipole, modelled at the samples"
       CHECK(p.observed_nT[k] == survey.fields[0][i]);
     }
   }
-  CHECK(std::abs(profiles[0].modelled_nT[20] - 1.5) > 1);  // the dipole is there, not just the level
+  CHECK(std::abs(profiles[0].modelled_nT[20] - 1.5) >
+        1);  // the dipole is there, not just the level
 
   t.status = TargetStatus::Unresolved;
   const auto unfitted = auvmag::widgets::targetProfiles(survey, "anomaly", samples, t, zone, 1);
