@@ -570,7 +570,7 @@
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportMapChapter.cpp" line="+194"/>
+        <location filename="../widgets/render/ReportMapChapter.cpp" line="+196"/>
         <location filename="../widgets/render/ReportParametersChapter.cpp" line="+1"/>
         <source>nT</source>
         <translation>nT</translation>
@@ -797,7 +797,7 @@
         <translation>Écart au recoupement (nT)</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportMapChapter.cpp" line="-201"/>
+        <location filename="../widgets/render/ReportMapChapter.cpp" line="-203"/>
         <source>Colours saturate at the 2nd and 98th percentiles of both maps: %1 to %2 nT.</source>
         <translation>Les couleurs saturent aux 2e et 98e centiles des deux cartes&#xa0;: de %1 à %2 nT.</translation>
     </message>
@@ -837,7 +837,7 @@
         <translation>Pas de grille.</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>%1 targets detected, %2 known</source>
         <translation>%1 cibles détectées, %2 connues</translation>
     </message>
@@ -862,7 +862,7 @@
         <translation>Ordonnée (m)</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+60"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -2928,7 +2928,7 @@ ajustement propre</translation>
         <translation>non résolue</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+28"/>
         <source>linear, %1 m</source>
         <translation>linéaire, %1 m</translation>
     </message>
@@ -3660,7 +3660,7 @@ ajustement propre</translation>
         <translation>&amp;Grille</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Detect &amp;Targets</source>
         <translation>Détecter les &amp;cibles</translation>
     </message>
@@ -4302,7 +4302,7 @@ ajustement propre</translation>
         <translation>Cibles</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+58"/>
         <source>Gridding and detecting targets</source>
         <translation>Maillage et détection des cibles</translation>
     </message>
@@ -4448,12 +4448,12 @@ ajustement propre</translation>
         <translation>Ajouter un pic</translation>
     </message>
     <message>
-        <location filename="../app/workstation/SurveyDocumentTargets.cpp" line="+77"/>
+        <location filename="../app/workstation/SurveyDocumentTargets.cpp" line="+78"/>
         <source>Accept target %1</source>
         <translation>Accepter la cible %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Reject target %1</source>
         <translation>Rejeter la cible %1</translation>
     </message>
@@ -4463,7 +4463,7 @@ ajustement propre</translation>
         <translation>Retirer le verdict sur la cible %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Comment on target %1</source>
         <translation>Commenter la cible %1</translation>
     </message>
