@@ -131,8 +131,9 @@ void drawPicks(TrackMapScene& s, vtkRenderer* ren, double dpr) {
     addColour(disc_colours, pick.colour);
     vtkTextActor* label = s.pick_labels[i];
     label->GetTextProperty()->SetFontSize(static_cast<int>(13 * dpr));
-    label->SetDisplayPosition(static_cast<int>(centre[0] - r - 3 * dpr),
-                              static_cast<int>(centre[1] + r));
+    // Below left, clear of the selection's ring and of a known target's name (to the right).
+    label->SetDisplayPosition(static_cast<int>(centre[0] - r - 2 * dpr),
+                              static_cast<int>(centre[1] - r - 6 * dpr));
     label->GetTextProperty()->SetOpacity(style.opacity);
   }
   showClearLabels(s, style.visible, kLabelRoom_px * dpr);
