@@ -123,9 +123,11 @@ TEST_CASE("GeoPackage in the UTM zone, without samples and crossovers") {
   CHECK(line->getY(0) == Approx(n).margin(1e-6));
   OGRFeature::DestroyFeature(f);
   GDALClose(ds);
-  CHECK_THROWS_AS(exporting::writeGeoPackage(freshPath("bad.gpkg"), sampleSurvey(), nullptr,
-                                             exporting::GeoPackageOptions{3857, 0}),
-                  Error);
+  exporting::GeoPackageOptions web_mercator;
+  web_mercator.epsg = 3857;
+  CHECK_THROWS_AS(
+      exporting::writeGeoPackage(freshPath("bad.gpkg"), sampleSurvey(), nullptr, web_mercator),
+      Error);
 }
 
 TEST_CASE("crossovers.csv is read by column name, bad rows name file, line and column") {
