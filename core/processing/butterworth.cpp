@@ -130,15 +130,10 @@ bool filtfilt(const std::vector<Biquad>& sections, std::vector<double>& x) {
   return true;
 }
 
-std::vector<double> lowPassSegments(const std::vector<double>& time_s,
-                                    const std::vector<double>& values, const FilterOptions& options,
-                                    FilterReport* report) {
-  if (time_s.size() != values.size()) throw Error("low-pass: times and values differ in length");
-  FilterReport local;
-  FilterReport& rep = report ? *report : local;
-  rep = FilterReport{};
+SampleRuns contiguousRuns(const std::vector<double>& time_s, const std::vector<double>& values,
+                          double max_gap_intervals) {
+  SampleRuns out;
   const std::size_t n = values.size();
-  std::vector<double> out = values;
   if (n < 2) return out;
   std::vector<double> dt;
   dt.reserve(n - 1);
@@ -148,12 +143,8 @@ std::vector<double> lowPassSegments(const std::vector<double>& time_s,
   }
   if (dt.empty()) throw Error("low-pass: the series has no increasing times");
   const double interval_s = upperMedian(std::move(dt));
-  rep.sample_rate_Hz = 1.0 / interval_s;
-  requireBelowNyquist(options, rep.sample_rate_Hz);
-  const auto sections = butterworthLowPass(options.order, options.lowpass_Hz, rep.sample_rate_Hz);
-  const double max_step_s = options.max_gap_intervals * interval_s;
-
-  std::vector<double> segment;
+  out.sample_rate_Hz = 1.0 / interval_s;
+  const double max_step_s = max_gap_intervals * interval_s;
   std::size_t i = 0;
   while (i < n) {
     if (!std::isfinite(values[i]) || !std::isfinite(time_s[i])) {
@@ -165,6 +156,27 @@ std::vector<double> lowPassSegments(const std::vector<double>& time_s,
            time_s[j] - time_s[j - 1] <= max_step_s) {
       ++j;
     }
+    out.runs.emplace_back(i, j);
+    i = j;
+  }
+  return out;
+}
+
+std::vector<double> lowPassSegments(const std::vector<double>& time_s,
+                                    const std::vector<double>& values, const FilterOptions& options,
+                                    FilterReport* report) {
+  if (time_s.size() != values.size()) throw Error("low-pass: times and values differ in length");
+  FilterReport local;
+  FilterReport& rep = report ? *report : local;
+  rep = FilterReport{};
+  std::vector<double> out = values;
+  if (values.size() < 2) return out;
+  const SampleRuns runs = contiguousRuns(time_s, values, options.max_gap_intervals);
+  rep.sample_rate_Hz = runs.sample_rate_Hz;
+  requireBelowNyquist(options, rep.sample_rate_Hz);
+  const auto sections = butterworthLowPass(options.order, options.lowpass_Hz, rep.sample_rate_Hz);
+  std::vector<double> segment;
+  for (const auto& [i, j] : runs.runs) {
     segment.assign(values.begin() + static_cast<std::ptrdiff_t>(i),
                    values.begin() + static_cast<std::ptrdiff_t>(j));
     ++rep.segments;
@@ -174,7 +186,6 @@ std::vector<double> lowPassSegments(const std::vector<double>& time_s,
     } else {
       rep.unfiltered_samples += j - i;
     }
-    i = j;
   }
   if (rep.unfiltered_samples > 0) {
     rep.warnings.push_back(std::to_string(rep.segments - rep.filtered_segments) + " of " +

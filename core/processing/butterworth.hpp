@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace auvmag::processing {
@@ -51,6 +52,18 @@ struct FilterReport {
   std::size_t unfiltered_samples = 0;
   std::vector<std::string> warnings;
 };
+
+/// The contiguous runs lowPassSegments filters one by one: [begin, end) of finite samples
+/// (time and value), split where a time step exceeds max_gap_intervals × the median interval.
+/// The dipole fit (core/targets) splits its modelled samples the same way.
+struct SampleRuns {
+  double sample_rate_Hz = 0;  ///< from the median sample interval
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+};
+
+/// Throws Error when no time step is positive (and the series has two samples or more).
+SampleRuns contiguousRuns(const std::vector<double>& time_s, const std::vector<double>& values,
+                          double max_gap_intervals);
 
 /// Low-pass of a time series with gaps: split at time steps > max_gap_intervals × the median
 /// interval and at NaN, each segment filtered on its own; NaN stays NaN and a segment too

@@ -16,9 +16,11 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/error.hpp"
+#include "processing/butterworth.hpp"
 #include "targets/dipole_field.hpp"
 #include "targets/dipole_fit_internal.hpp"
 
@@ -46,11 +48,19 @@ constexpr int kMaxIterations = 100;
 constexpr double kMaxInflation = 100;
 
 /// The samples about the start position (east, north relative to it), so that UTM's 10⁶ m do
-/// not eat the Jacobian's digits.
+/// not eat the Jacobian's digits. The model is evaluated on every sample here (the fit radius'
+/// and, with a low-pass, the filter's run-in) and compared on the fitted ones; without a
+/// low-pass only the fitted samples are kept, fitted[k] = k.
 struct LocalSamples {
-  Eigen::VectorXd east_m, north_m, depth_m, anomaly_nT;
+  Eigen::VectorXd east_m, north_m, depth_m;  ///< of the modelled samples
+  Eigen::VectorXd anomaly_nT;                ///< of the fitted samples
+  std::vector<Eigen::Index> fitted;          ///< each fitted sample's modelled index
   Eigen::Vector3d field_unit_ned;
+  /// The low-pass the model goes through (empty: none) and the runs it filters one by one.
+  std::vector<processing::Biquad> sections;
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
   Eigen::Index size() const { return anomaly_nT.size(); }
+  Eigen::Index modelled() const { return east_m.size(); }
 };
 
 /// The nine unknowns in the covariance's order, in three Ceres blocks: position (east, north,
@@ -80,8 +90,56 @@ struct DipoleResiduals {
   }
 };
 
-/// The same residuals with the Jacobian in closed form (dipole_field.hpp): what the fit runs,
-/// 1.7 times faster than the automatic derivatives (bench_dipole_fit), which check it.
+/// Per fitted sample: the model (column 0) and its derivatives by the nine parameters in the
+/// covariance's order (columns 1-9), each column put through the low-pass when there is one;
+/// without `position` columns 1-3 are left out (zero). The filter is linear, so the filtered
+/// model's derivatives are the filtered derivatives.
+using ModelColumns = Eigen::Matrix<double, Eigen::Dynamic, 10>;
+
+void lowPass(const LocalSamples& s, ModelColumns& columns, bool position) {
+  std::vector<double> run;
+  for (int c = 0; c < 10; ++c) {
+    if (!position && c >= 1 && c <= 3) continue;
+    double* column = columns.col(c).data();
+    for (const auto& [begin, end] : s.runs) {
+      run.assign(column + begin, column + end);
+      // A run too short for the padding stays unfiltered, as lowPassSegments leaves it.
+      if (processing::filtfilt(s.sections, run)) std::copy(run.begin(), run.end(), column + begin);
+    }
+  }
+}
+
+ModelColumns modelColumns(const LocalSamples& s, const Parameters& p, bool position) {
+  const Eigen::Vector3d m(p.moment[0], p.moment[1], p.moment[2]);
+  const std::array<double, 3>& b = p.background;
+  ModelColumns all = ModelColumns::Zero(s.modelled(), 10);
+  Eigen::Vector3d gradient;
+  for (Eigen::Index i = 0; i < s.modelled(); ++i) {
+    const Eigen::Vector3d r(s.north_m[i] - p.position[1], s.east_m[i] - p.position[0],
+                            s.depth_m[i] - p.position[2]);
+    const Eigen::Vector3d kernel = detail::dipoleKernel_nT(r, s.field_unit_ned);
+    all(i, 0) = m.dot(kernel) + b[0] + b[1] * r.y() + b[2] * r.x();
+    if (position) {  // r = sample − position: d/dposition = −d/dr
+      detail::dipoleAnomalyWithGradient_nT(m, r, s.field_unit_ned, gradient);
+      all(i, 1) = -(gradient.y() + b[1]);
+      all(i, 2) = -(gradient.x() + b[2]);
+      all(i, 3) = -gradient.z();
+    }
+    all.block<1, 3>(i, 4) = kernel.transpose();
+    all(i, 7) = 1.0;
+    all(i, 8) = r.y();
+    all(i, 9) = r.x();
+  }
+  if (s.sections.empty()) return all;
+  lowPass(s, all, position);
+  ModelColumns fitted(s.size(), 10);
+  for (Eigen::Index k = 0; k < s.size(); ++k) fitted.row(k) = all.row(s.fitted[k]);
+  return fitted;
+}
+
+/// The same residuals with the Jacobian in closed form (dipole_field.hpp), through the
+/// low-pass when the samples have one: what the fit runs, 1.7 times faster than the automatic
+/// derivatives (bench_dipole_fit), which check it.
 class AnalyticResiduals final : public ceres::CostFunction {
  public:
   explicit AnalyticResiduals(const LocalSamples& s) : s_(s) {
@@ -91,29 +149,20 @@ class AnalyticResiduals final : public ceres::CostFunction {
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    const double* position = parameters[0];
-    const Eigen::Vector3d m(parameters[1][0], parameters[1][1], parameters[1][2]);
-    const double* background = parameters[2];
-    Eigen::Vector3d gradient;
+    Parameters p;
+    for (int k = 0; k < 3; ++k) {
+      p.position[k] = parameters[0][k];
+      p.moment[k] = parameters[1][k];
+      p.background[k] = parameters[2][k];
+    }
+    const ModelColumns c = modelColumns(s_, p, jacobians != nullptr && jacobians[0] != nullptr);
     for (Eigen::Index i = 0; i < s_.size(); ++i) {
-      const Eigen::Vector3d r(s_.north_m[i] - position[1], s_.east_m[i] - position[0],
-                              s_.depth_m[i] - position[2]);
-      const double dipole = detail::dipoleAnomalyWithGradient_nT(m, r, s_.field_unit_ned, gradient);
-      residuals[i] =
-          dipole + background[0] + background[1] * r.y() + background[2] * r.x() - s_.anomaly_nT[i];
+      residuals[i] = c(i, 0) - s_.anomaly_nT[i];
       if (jacobians == nullptr) continue;
-      if (double* j = jacobians[0]) {  // r = sample − position: d/dposition = −d/dr
-        j[3 * i] = -(gradient.y() + background[1]);
-        j[3 * i + 1] = -(gradient.x() + background[2]);
-        j[3 * i + 2] = -gradient.z();
-      }
-      if (double* j = jacobians[1]) {
-        Eigen::Map<Eigen::Vector3d>(j + 3 * i) = detail::dipoleKernel_nT(r, s_.field_unit_ned);
-      }
-      if (double* j = jacobians[2]) {
-        j[3 * i] = 1.0;
-        j[3 * i + 1] = r.y();
-        j[3 * i + 2] = r.x();
+      for (int block = 0; block < 3; ++block) {
+        if (double* j = jacobians[block]) {
+          Eigen::Map<Eigen::RowVector3d>(j + 3 * i) = c.block<1, 3>(i, 1 + 3 * block);
+        }
       }
     }
     return true;
@@ -123,15 +172,59 @@ class AnalyticResiduals final : public ceres::CostFunction {
   const LocalSamples& s_;
 };
 
-LocalSamples localSamples(const DipoleSamples& samples, const Eigen::Vector3d& field_unit_ned,
-                          double start_east_m, double start_north_m) {
+void checkSamples(const DipoleSamples& samples) {
   const std::size_t n = samples.size();
-  if (samples.east_m.size() != n || samples.north_m.size() != n || samples.depth_m.size() != n) {
-    throw Error("dipole fit: the samples' east, north, depth and anomaly differ in length");
+  if (samples.east_m.size() != n || samples.north_m.size() != n || samples.depth_m.size() != n ||
+      !(samples.fitted.empty() || samples.fitted.size() == n)) {
+    throw Error("dipole fit: the samples' east, north, depth, anomaly and fitted differ in length");
   }
-  if (n < kMinSamples) {
-    throw Error("dipole fit: " + std::to_string(n) + " samples, at least " +
-                std::to_string(kMinSamples) + " are needed for the 9 unknowns");
+  const double cutoff_Hz = samples.lowpass.lowpass_Hz;
+  if (!(cutoff_Hz >= 0) || !std::isfinite(cutoff_Hz)) {
+    throw Error("dipole fit: the low-pass cutoff must be finite and ≥ 0 (0 = none)");
+  }
+  if (cutoff_Hz > 0 && samples.time_s.size() != n) {
+    throw Error("dipole fit: a low-passed model needs the samples' times");
+  }
+}
+
+/// The low-pass design at the samples' rate and its runs.
+void designLowPass(const DipoleSamples& samples, LocalSamples& s) {
+  const std::vector<double>& t = samples.time_s;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!std::isfinite(t[i]) || (i > 0 && t[i] < t[i - 1])) {
+      throw Error("dipole fit: sample " + std::to_string(i) +
+                  "'s time is not finite or goes back: the low-pass runs along track");
+    }
+  }
+  // The positions are finite, so the runs split at the time gaps only.
+  processing::SampleRuns runs =
+      processing::contiguousRuns(t, samples.depth_m, samples.lowpass.max_gap_intervals);
+  const double cutoff_Hz = samples.lowpass.lowpass_Hz;
+  if (!(cutoff_Hz < 0.5 * runs.sample_rate_Hz)) {
+    throw Error("dipole fit: the low-pass cutoff " + std::to_string(cutoff_Hz) +
+                " Hz is not below the samples' Nyquist frequency " +
+                std::to_string(0.5 * runs.sample_rate_Hz) + " Hz");
+  }
+  s.sections =
+      processing::butterworthLowPass(samples.lowpass.order, cutoff_Hz, runs.sample_rate_Hz);
+  s.runs = std::move(runs.runs);
+}
+
+/// low_pass false fits the unfiltered model whatever the samples say (the automatic and
+/// numeric derivatives).
+LocalSamples localSamples(const DipoleSamples& samples, const Eigen::Vector3d& field_unit_ned,
+                          double start_east_m, double start_north_m, bool low_pass) {
+  checkSamples(samples);
+  const std::size_t n = samples.size();
+  const bool filtered = low_pass && samples.lowpass.lowpass_Hz > 0;
+  auto isFitted = [&](std::size_t i) { return samples.fitted.empty() || samples.fitted[i] != 0; };
+  const auto n_fitted = static_cast<std::size_t>(std::count_if(
+      samples.fitted.begin(), samples.fitted.end(), [](std::uint8_t f) { return f != 0; }));
+  const std::size_t fitted_count = samples.fitted.empty() ? n : n_fitted;
+  if (fitted_count < kMinSamples) {
+    throw Error("dipole fit: " + std::to_string(fitted_count) + " samples, at least " +
+                std::to_string(kMinSamples) +
+                " are needed for the 9 unknowns (the low-pass' run-in does not count)");
   }
   const double t_norm = field_unit_ned.norm();
   if (!std::isfinite(t_norm) || t_norm < 1e-6) {
@@ -141,22 +234,29 @@ LocalSamples localSamples(const DipoleSamples& samples, const Eigen::Vector3d& f
     throw Error("dipole fit: the start position is not finite");
   }
   LocalSamples s;
-  s.east_m.resize(static_cast<Eigen::Index>(n));
-  s.north_m.resize(s.east_m.size());
-  s.depth_m.resize(s.east_m.size());
-  s.anomaly_nT.resize(s.east_m.size());
   s.field_unit_ned = field_unit_ned / t_norm;
+  const auto modelled = static_cast<Eigen::Index>(filtered ? n : fitted_count);
+  s.east_m.resize(modelled);
+  s.north_m.resize(modelled);
+  s.depth_m.resize(modelled);
+  s.anomaly_nT.resize(static_cast<Eigen::Index>(fitted_count));
+  Eigen::Index m = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const auto k = static_cast<Eigen::Index>(i);
-    s.east_m[k] = samples.east_m[i] - start_east_m;
-    s.north_m[k] = samples.north_m[i] - start_north_m;
-    s.depth_m[k] = samples.depth_m[i];
-    s.anomaly_nT[k] = samples.anomaly_nT[i];
-    if (!std::isfinite(s.east_m[k]) || !std::isfinite(s.north_m[k]) ||
-        !std::isfinite(s.depth_m[k]) || !std::isfinite(s.anomaly_nT[k])) {
+    if (!filtered && !isFitted(i)) continue;
+    s.east_m[m] = samples.east_m[i] - start_east_m;
+    s.north_m[m] = samples.north_m[i] - start_north_m;
+    s.depth_m[m] = samples.depth_m[i];
+    if (!std::isfinite(s.east_m[m]) || !std::isfinite(s.north_m[m]) ||
+        !std::isfinite(s.depth_m[m]) || (isFitted(i) && !std::isfinite(samples.anomaly_nT[i]))) {
       throw Error("dipole fit: sample " + std::to_string(i) + " is not finite");
     }
+    if (isFitted(i)) {
+      s.anomaly_nT[static_cast<Eigen::Index>(s.fitted.size())] = samples.anomaly_nT[i];
+      s.fitted.push_back(m);
+    }
+    ++m;
   }
+  if (filtered) designLowPass(samples, s);
   return s;
 }
 
@@ -166,17 +266,12 @@ double projectLinear(const LocalSamples& s, const std::array<double, 3>& positio
                      Parameters& out) {
   using Matrix6 = Eigen::Matrix<double, 6, 6>;
   using Vector6 = Eigen::Matrix<double, 6, 1>;
-  Matrix6 normal = Matrix6::Zero();
-  Vector6 rhs = Vector6::Zero();
-  for (Eigen::Index i = 0; i < s.size(); ++i) {
-    const Eigen::Vector3d r(s.north_m[i] - position[1], s.east_m[i] - position[0],
-                            s.depth_m[i] - position[2]);
-    Vector6 row;
-    row << detail::dipoleKernel_nT(r, s.field_unit_ned), 1.0, r.y(), r.x();
-    normal.selfadjointView<Eigen::Lower>().rankUpdate(row);
-    rhs += row * s.anomaly_nT[i];
-  }
-  normal = normal.selfadjointView<Eigen::Lower>();
+  Parameters at;
+  at.position = position;
+  // The moment's and the background's columns: the linear part's basis, filtered as the model.
+  const Eigen::Matrix<double, Eigen::Dynamic, 6> basis = modelColumns(s, at, false).rightCols<6>();
+  const Matrix6 normal = basis.transpose() * basis;
+  const Vector6 rhs = basis.transpose() * s.anomaly_nT;
   const Eigen::LDLT<Matrix6> ldlt(normal);
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) {
     return std::numeric_limits<double>::infinity();
@@ -319,7 +414,8 @@ namespace detail {
 DipoleFit fitDipoleWith(const DipoleSamples& samples, const Eigen::Vector3d& field_unit_ned,
                         double start_east_m, double start_north_m, double max_depth_below_m,
                         Differentiation differentiation) {
-  const LocalSamples s = localSamples(samples, field_unit_ned, start_east_m, start_north_m);
+  const LocalSamples s = localSamples(samples, field_unit_ned, start_east_m, start_north_m,
+                                      differentiation == Differentiation::Analytic);
   if (!(max_depth_below_m > kMinBelow_m)) {
     throw Error("dipole fit: the maximum depth below the sensors must exceed " +
                 std::to_string(kMinBelow_m) + " m");
@@ -352,6 +448,7 @@ DipoleFit fitDipoleWith(const DipoleSamples& samples, const Eigen::Vector3d& fie
   const double variance = (s.anomaly_nT.array() - s.anomaly_nT.mean()).square().sum();
   fit.rms_nT = std::sqrt(rss / static_cast<double>(s.size()));
   fit.explained = variance > 0 ? 1.0 - rss / variance : 0.0;
+  fit.n_samples = static_cast<std::size_t>(s.size());
   fit.converged = summary.termination_type == ceres::CONVERGENCE && summary.IsSolutionUsable();
   const std::unique_ptr<ceres::CostFunction> cost(residuals(s, differentiation));
   fit.covariance = covarianceAt(*cost, p, rss, s.size());

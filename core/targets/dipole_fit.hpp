@@ -9,8 +9,10 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
+#include "processing/butterworth.hpp"
 #include "targets/target.hpp"
 
 namespace auvmag::targets {
@@ -18,8 +20,22 @@ namespace auvmag::targets {
 /// The samples of one target: sensor positions (UTM east, north; depth down, m) and the
 /// total-field anomaly there (nT), in survey (along-track) order, which the σ's allowance for
 /// correlated noise relies on.
+///
+/// When the anomaly went through the processing's zero-phase low-pass (tmi_filt, docs/spec.md
+/// §4), `lowpass` names it and the model goes through it too: evaluated on every sample, split
+/// into runs as processing::lowPassSegments splits a log (processing::contiguousRuns, at the
+/// samples' median rate), each run filtered with the same design, and compared with the
+/// anomaly on the fitted samples only. A shallow source's anomaly is as short as the filter's
+/// wavelength (0.3 Hz at 1.5 m/s: 5 m); fitted unfiltered it comes out deeper and stronger.
 struct DipoleSamples {
   std::vector<double> east_m, north_m, depth_m, anomaly_nT;
+  /// Sample times (s, not decreasing); needed only with a low-pass.
+  std::vector<double> time_s;
+  /// 0: the sample is only there for the filter's run-in (outside the fit radius); its anomaly
+  /// is not used and may be NaN. Empty = every sample is fitted.
+  std::vector<std::uint8_t> fitted;
+  /// The low-pass the anomaly went through; lowpass_Hz 0 = none (the model is not filtered).
+  processing::FilterOptions lowpass{3, 0.0, {}, 2.5};
   std::size_t size() const { return anomaly_nT.size(); }
 };
 
@@ -29,8 +45,9 @@ struct DipoleFit {
   /// scaled by the residual variance and the residuals' autocorrelation time along track
   /// (m², A²m⁴, nT²…).
   Eigen::Matrix<double, 9, 9> covariance = Eigen::Matrix<double, 9, 9>::Zero();
-  double rms_nT = 0;     ///< of the residual
-  double explained = 0;  ///< 1 − Σ residual² / Σ (anomaly − mean)²
+  double rms_nT = 0;          ///< of the residual on the fitted samples
+  double explained = 0;       ///< 1 − Σ residual² / Σ (anomaly − mean)², fitted samples
+  std::size_t n_samples = 0;  ///< the fitted samples
   bool converged = false;
   /// σ of the horizontal position (the larger semi-axis of the 1σ ellipse), the depth and
   /// the moment's magnitude.
@@ -41,7 +58,9 @@ struct DipoleFit {
 /// between 0.3 m and max_depth_below_m below the deepest sensor). field_unit_ned: the main
 /// field's direction t̂ in the samples' frame, north being grid north (the IGRF's declination
 /// less the meridian convergence); the fitted moment is in that frame too. Throws Error for
-/// fewer than 10 samples, non-finite values or max_depth_below_m ≤ 0.3 m.
+/// fewer than 10 fitted samples, non-finite values (a fitted sample's anomaly, any sample's
+/// position, or its time with a low-pass), decreasing times, a low-pass at or above the
+/// samples' Nyquist frequency, or max_depth_below_m ≤ 0.3 m.
 DipoleFit fitDipole(const DipoleSamples& samples, const Eigen::Vector3d& field_unit_ned,
                     double start_east_m, double start_north_m, double max_depth_below_m = 20);
 
