@@ -21,23 +21,37 @@ void steadyState(const Biquad& s, double& z1, double& z2) {
 
 double dcGain(const Biquad& s) { return (s.b0 + s.b1 + s.b2) / (1.0 + s.a1 + s.a2); }
 
-// One pass of the cascade over x (in place), each section started at its steady state for the
-// constant x[0] (scipy's sosfilt_zi scaled by x[0]).
-void filterPass(const std::vector<Biquad>& sections, std::vector<double>& x) {
-  double level = x.front();
-  for (const Biquad& s : sections) {
-    double z1, z2;
-    steadyState(s, z1, z2);
-    z1 *= level;
-    z2 *= level;
-    for (double& v : x) {
-      const double in = v;
-      const double y = s.b0 * in + z1;
-      z1 = s.b1 * in - s.a1 * y + z2;
-      z2 = s.b2 * in - s.a2 * y;
-      v = y;
+// One pass of the cascade over the `columns` series of x (rows `stride` apart, in place),
+// forward or backward, each section started at its steady state for the first row's values
+// (scipy's sosfilt_zi scaled by them). Row by row through all the sections, and the columns'
+// independent recursions side by side, so that the pipeline stays full.
+void filterPass(const std::vector<Biquad>& sections, double* x, std::size_t rows,
+                std::size_t columns, std::size_t stride, bool backward) {
+  const std::size_t first = backward ? rows - 1 : 0;
+  std::vector<double> state(2 * sections.size() * columns);
+  std::vector<double> level(x + first * stride, x + first * stride + columns);
+  for (std::size_t k = 0; k < sections.size(); ++k) {
+    double u1, u2;
+    steadyState(sections[k], u1, u2);
+    double* __restrict z1 = state.data() + 2 * k * columns;
+    double* __restrict z2 = z1 + columns;
+    for (std::size_t c = 0; c < columns; ++c) z1[c] = u1 * level[c], z2[c] = u2 * level[c];
+    for (double& l : level) l *= dcGain(sections[k]);
+  }
+  for (std::size_t r = 0; r < rows; ++r) {
+    double* __restrict row = x + (backward ? rows - 1 - r : r) * stride;
+    for (std::size_t k = 0; k < sections.size(); ++k) {
+      const Biquad& s = sections[k];
+      double* __restrict z1 = state.data() + 2 * k * columns;
+      double* __restrict z2 = z1 + columns;
+      for (std::size_t c = 0; c < columns; ++c) {
+        const double in = row[c];
+        const double y = s.b0 * in + z1[c];
+        z1[c] = s.b1 * in - s.a1 * y + z2[c];
+        z2[c] = s.b2 * in - s.a2 * y;
+        row[c] = y;
+      }
     }
-    level *= dcGain(s);
   }
 }
 
@@ -112,22 +126,32 @@ std::size_t filtfiltPadding(const std::vector<Biquad>& sections) {
   return 3 * (2 * sections.size() + 1 - first_order);
 }
 
-bool filtfilt(const std::vector<Biquad>& sections, std::vector<double>& x) {
+bool filtfiltColumns(const std::vector<Biquad>& sections, double* x, std::size_t rows,
+                     std::size_t columns, std::size_t stride) {
   const std::size_t pad = filtfiltPadding(sections);
-  const std::size_t n = x.size();
+  const std::size_t n = rows;
   if (n <= pad) return false;
   // Odd reflection about the end values: 2·x[0] − x[pad..1], x, 2·x[n−1] − x[n−2..n−1−pad].
-  std::vector<double> ext(n + 2 * pad);
-  for (std::size_t i = 0; i < pad; ++i) ext[i] = 2.0 * x[0] - x[pad - i];
-  std::copy(x.begin(), x.end(), ext.begin() + static_cast<std::ptrdiff_t>(pad));
-  for (std::size_t i = 0; i < pad; ++i) ext[pad + n + i] = 2.0 * x[n - 1] - x[n - 2 - i];
-  filterPass(sections, ext);
-  std::reverse(ext.begin(), ext.end());
-  filterPass(sections, ext);
-  std::reverse(ext.begin(), ext.end());
-  std::copy(ext.begin() + static_cast<std::ptrdiff_t>(pad),
-            ext.begin() + static_cast<std::ptrdiff_t>(pad + n), x.begin());
+  std::vector<double> ext((n + 2 * pad) * columns);
+  auto at = [&](std::size_t row, std::size_t c) { return x[row * stride + c]; };
+  for (std::size_t c = 0; c < columns; ++c) {
+    for (std::size_t i = 0; i < pad; ++i) {
+      ext[i * columns + c] = 2.0 * at(0, c) - at(pad - i, c);
+      ext[(pad + n + i) * columns + c] = 2.0 * at(n - 1, c) - at(n - 2 - i, c);
+    }
+    for (std::size_t i = 0; i < n; ++i) ext[(pad + i) * columns + c] = at(i, c);
+  }
+  filterPass(sections, ext.data(), n + 2 * pad, columns, columns, false);
+  filterPass(sections, ext.data(), n + 2 * pad, columns, columns, true);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::copy_n(ext.begin() + static_cast<std::ptrdiff_t>((pad + i) * columns), columns,
+                x + i * stride);
+  }
   return true;
+}
+
+bool filtfilt(const std::vector<Biquad>& sections, std::vector<double>& x) {
+  return filtfiltColumns(sections, x.data(), x.size(), 1, 1);
 }
 
 SampleRuns contiguousRuns(const std::vector<double>& time_s, const std::vector<double>& values,

@@ -34,6 +34,13 @@ std::size_t filtfiltPadding(const std::vector<Biquad>& sections);
 /// longer than the padding.
 bool filtfilt(const std::vector<Biquad>& sections, std::vector<double>& x);
 
+/// filtfilt of `columns` series side by side: x holds `rows` rows `stride` values apart (row
+/// major), the series being the first `columns` of each row. The dipole fit filters its model
+/// and Jacobian columns together, several times faster than one by one. Returns false (x
+/// untouched) when rows is not more than the padding.
+bool filtfiltColumns(const std::vector<Biquad>& sections, double* x, std::size_t rows,
+                     std::size_t columns, std::size_t stride);
+
 struct FilterOptions {
   int order = 3;
   double lowpass_Hz = 0.3;

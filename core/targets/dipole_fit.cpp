@@ -91,25 +91,17 @@ struct DipoleResiduals {
 };
 
 /// Per fitted sample: the model (column 0) and its derivatives by the nine parameters in the
-/// covariance's order (columns 1-9), each column put through the low-pass when there is one;
-/// without `position` columns 1-3 are left out (zero). The filter is linear, so the filtered
-/// model's derivatives are the filtered derivatives.
-using ModelColumns = Eigen::Matrix<double, Eigen::Dynamic, 10>;
+/// covariance's order (columns 1-9), the columns `wanted` put through the low-pass when there
+/// is one. The filter is linear, so the filtered model's derivatives are the filtered
+/// derivatives. Row-major: a row is one sample, and the low-pass runs down the wanted columns
+/// side by side.
+using ModelColumns = Eigen::Matrix<double, Eigen::Dynamic, 10, Eigen::RowMajor>;
 
-void lowPass(const LocalSamples& s, ModelColumns& columns, bool position) {
-  std::vector<double> run;
-  for (int c = 0; c < 10; ++c) {
-    if (!position && c >= 1 && c <= 3) continue;
-    double* column = columns.col(c).data();
-    for (const auto& [begin, end] : s.runs) {
-      run.assign(column + begin, column + end);
-      // A run too short for the padding stays unfiltered, as lowPassSegments leaves it.
-      if (processing::filtfilt(s.sections, run)) std::copy(run.begin(), run.end(), column + begin);
-    }
-  }
-}
+/// The model alone (residuals), the moment's and background's columns (the variable
+/// projection's basis; the model is zero), or all ten (the Jacobian).
+enum class Wanted { Model, Linear, All };
 
-ModelColumns modelColumns(const LocalSamples& s, const Parameters& p, bool position) {
+ModelColumns modelColumns(const LocalSamples& s, const Parameters& p, Wanted wanted) {
   const Eigen::Vector3d m(p.moment[0], p.moment[1], p.moment[2]);
   const std::array<double, 3>& b = p.background;
   ModelColumns all = ModelColumns::Zero(s.modelled(), 10);
@@ -119,7 +111,7 @@ ModelColumns modelColumns(const LocalSamples& s, const Parameters& p, bool posit
                             s.depth_m[i] - p.position[2]);
     const Eigen::Vector3d kernel = detail::dipoleKernel_nT(r, s.field_unit_ned);
     all(i, 0) = m.dot(kernel) + b[0] + b[1] * r.y() + b[2] * r.x();
-    if (position) {  // r = sample − position: d/dposition = −d/dr
+    if (wanted == Wanted::All) {  // r = sample − position: d/dposition = −d/dr
       detail::dipoleAnomalyWithGradient_nT(m, r, s.field_unit_ned, gradient);
       all(i, 1) = -(gradient.y() + b[1]);
       all(i, 2) = -(gradient.x() + b[2]);
@@ -131,7 +123,14 @@ ModelColumns modelColumns(const LocalSamples& s, const Parameters& p, bool posit
     all(i, 9) = r.x();
   }
   if (s.sections.empty()) return all;
-  lowPass(s, all, position);
+  const std::size_t first = wanted == Wanted::Linear ? 4 : 0;
+  const std::size_t columns = wanted == Wanted::All ? 10 : wanted == Wanted::Linear ? 6 : 1;
+  for (const auto& [begin, end] : s.runs) {
+    // A run too short for the padding stays unfiltered, as lowPassSegments leaves it.
+    processing::filtfiltColumns(s.sections,
+                                all.row(static_cast<Eigen::Index>(begin)).data() + first,
+                                end - begin, columns, 10);
+  }
   ModelColumns fitted(s.size(), 10);
   for (Eigen::Index k = 0; k < s.size(); ++k) fitted.row(k) = all.row(s.fitted[k]);
   return fitted;
@@ -155,7 +154,7 @@ class AnalyticResiduals final : public ceres::CostFunction {
       p.moment[k] = parameters[1][k];
       p.background[k] = parameters[2][k];
     }
-    const ModelColumns c = modelColumns(s_, p, jacobians != nullptr && jacobians[0] != nullptr);
+    const ModelColumns c = modelColumns(s_, p, jacobians ? Wanted::All : Wanted::Model);
     for (Eigen::Index i = 0; i < s_.size(); ++i) {
       residuals[i] = c(i, 0) - s_.anomaly_nT[i];
       if (jacobians == nullptr) continue;
@@ -269,7 +268,8 @@ double projectLinear(const LocalSamples& s, const std::array<double, 3>& positio
   Parameters at;
   at.position = position;
   // The moment's and the background's columns: the linear part's basis, filtered as the model.
-  const Eigen::Matrix<double, Eigen::Dynamic, 6> basis = modelColumns(s, at, false).rightCols<6>();
+  const Eigen::Matrix<double, Eigen::Dynamic, 6> basis =
+      modelColumns(s, at, Wanted::Linear).rightCols<6>();
   const Matrix6 normal = basis.transpose() * basis;
   const Vector6 rhs = basis.transpose() * s.anomaly_nT;
   const Eigen::LDLT<Matrix6> ldlt(normal);

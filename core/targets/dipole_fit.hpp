@@ -27,6 +27,12 @@ namespace auvmag::targets {
 /// samples' median rate), each run filtered with the same design, and compared with the
 /// anomaly on the fitted samples only. A shallow source's anomaly is as short as the filter's
 /// wavelength (0.3 Hz at 1.5 m/s: 5 m); fitted unfiltered it comes out deeper and stronger.
+/// The run-in a fit's samples need beyond the fitted ones for the low-passed model, in periods
+/// of the cutoff (1.5 / lowpass_Hz s either side: 7.5 m at 0.3 Hz and 1.5 m/s): the filter's
+/// edge is then far enough that a source 4 m below, fitted within 12 m, comes back within
+/// 1e-5 m of it (3e-4 m with no run-in at all; test_dipole_lowpass).
+constexpr double kLowPassRunIn_periods = 1.5;
+
 struct DipoleSamples {
   std::vector<double> east_m, north_m, depth_m, anomaly_nT;
   /// Sample times (s, not decreasing); needed only with a low-pass.

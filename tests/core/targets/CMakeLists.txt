@@ -3,6 +3,8 @@ auvmag_add_test(targets/dipole_model SOURCES test_dipole_model.cpp
   LIBS auvmag_targets auvmag_simulation)
 auvmag_add_test(targets/dipole_fit SOURCES test_dipole_fit.cpp dipole_survey.hpp
   LIBS auvmag_targets auvmag_simulation)
+auvmag_add_test(targets/dipole_lowpass SOURCES test_dipole_lowpass.cpp dipole_survey.hpp
+  LIBS auvmag_targets)
 auvmag_add_test(targets/euler SOURCES test_euler.cpp LIBS auvmag_targets auvmag_transforms)
 # 100 fits of ~300 samples: the closed-form Jacobian against Ceres' automatic and numeric ones.
 auvmag_add_benchmark(dipole_fit SOURCES bench_dipole_fit.cpp dipole_survey.hpp

@@ -2,7 +2,8 @@
 // The dipole tests' and benchmark's survey: `lines` parallel east-west lines `spacing_m`
 // apart, sampled at 10 Hz at 1.5 m/s (0.15 m), 3 m above a seabed in which a point dipole is
 // buried; the anomaly from the closed form (modelledAnomaly_nT) plus seeded noise, white or
-// correlated along each line as a low-pass filter leaves it.
+// correlated along each line as a low-pass filter leaves it. The samples' times run at 10 Hz
+// along each line, the lines kLineGap_s apart.
 #include <Eigen/Core>
 #include <cmath>
 #include <random>
@@ -65,6 +66,10 @@ inline std::vector<double> lowPassedNoise(const DipoleSurveyPlan& plan, int per_
   return {x.begin() + per_line, x.begin() + 2 * per_line};
 }
 
+/// The time between the end of one line and the start of the next (s): a gap that splits
+/// the low-pass' runs, as a turn left out of the log would.
+constexpr double kLineGap_s = 30;
+
 inline targets::DipoleSamples dipoleSurvey(const targets::DipoleModel& truth,
                                            const DipoleSurveyPlan& plan) {
   targets::DipoleSamples s;
@@ -85,6 +90,7 @@ inline targets::DipoleSamples dipoleSurvey(const targets::DipoleModel& truth,
       s.east_m.push_back(east);
       s.north_m.push_back(north);
       s.depth_m.push_back(plan.sensor_depth_m);
+      s.time_s.push_back(l * (per_line * plan.step_m / 1.5 + kLineGap_s) + k * plan.step_m / 1.5);
       s.anomaly_nT.push_back(targets::modelledAnomaly_nT(truth, east, north, plan.sensor_depth_m) +
                              e_nT);
     }
