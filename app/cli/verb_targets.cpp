@@ -54,6 +54,15 @@ void addDetectionOptions(CLI::App& app, targets::DetectionOptions& o) {
                  "poor_fit)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  app.add_option("--lowpass", o.lowpass_Hz,
+                 "The low-pass processed.csv was made with (Hz, `auvmag process --lowpass`): "
+                 "the dipole model goes through it; 0 = fit the unfiltered model")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--order", o.order,
+                 "Butterworth order processed.csv was made with (`auvmag process --order`)")
+      ->check(CLI::Range(1, 20))
+      ->capture_default_str();
   app.add_flag("--euler,!--no-euler", o.euler,
                "Euler deconvolution (structural index 3) as a second depth")
       ->capture_default_str();

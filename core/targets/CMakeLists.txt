@@ -6,5 +6,6 @@ auvmag_core_library(targets
   pick.cpp pick.hpp
   features.cpp features.hpp
   detect.cpp detect.hpp
+  fit_samples.cpp fit_samples.hpp
   PUBLIC_LIBS auvmag_gridding auvmag_io auvmag_processing auvmag_common
   PRIVATE_LIBS Ceres::ceres auvmag_transforms)

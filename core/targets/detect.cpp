@@ -12,6 +12,7 @@
 #include "targets/dipole_fit.hpp"
 #include "targets/euler.hpp"
 #include "targets/features.hpp"
+#include "targets/fit_samples.hpp"
 #include "targets/pick.hpp"
 #include "transforms/transforms.hpp"
 
@@ -87,16 +88,9 @@ void observe(Target& t, const std::vector<std::size_t>& idx, const SurveySamples
 /// The dipole inversion of one point pick, and its status.
 void fitPoint(Target& t, const std::vector<std::size_t>& idx,
               const processing::ProcessedSurvey& survey, const SurveySamples& s,
-              const Eigen::Vector3d& t_hat, const DetectionOptions& o) {
+              const FitSampler& sampler, const Eigen::Vector3d& t_hat, const DetectionOptions& o) {
   if (idx.size() < std::max<std::size_t>(o.min_samples, 10)) return;
-  DipoleSamples samples;
-  for (std::size_t i : idx) {
-    samples.east_m.push_back(s.east_m[i]);
-    samples.north_m.push_back(s.north_m[i]);
-    samples.depth_m.push_back(survey.depth_m[i]);
-    samples.anomaly_nT.push_back((*s.field)[i]);
-  }
-  const DipoleFit fit = fitDipole(samples, t_hat, t.easting_m, t.northing_m);
+  const DipoleFit fit = fitDipole(sampler.samples(idx), t_hat, t.easting_m, t.northing_m);
   if (!fit.converged) return;
   const DipoleModel& m = fit.model;
   const double off_m = std::hypot(m.east_m - t.easting_m, m.north_m - t.northing_m);
@@ -136,8 +130,9 @@ void eulerDepth(Target& t, const std::vector<std::size_t>& idx,
 }
 
 void fitAll(std::vector<Candidate>& candidates, const processing::ProcessedSurvey& survey,
-            const SurveySamples& s, const Eigen::Vector3d& t_hat, const gridding::Grid& grid,
-            const Derivatives* d, const DetectionOptions& o, const Progress& progress) {
+            const SurveySamples& s, const FitSampler& sampler, const Eigen::Vector3d& t_hat,
+            const gridding::Grid& grid, const Derivatives* d, const DetectionOptions& o,
+            const Progress& progress) {
   for (std::size_t b = 0; b < candidates.size(); b += kFitBatch) {
     progress.update(static_cast<double>(b) / static_cast<double>(candidates.size()),
                     "fitting dipoles");
@@ -146,7 +141,7 @@ void fitAll(std::vector<Candidate>& candidates, const processing::ProcessedSurve
       for (std::size_t k = b + lo; k < b + hi; ++k) {
         Candidate& c = candidates[k];
         observe(c.target, c.samples, s);
-        fitPoint(c.target, c.samples, survey, s, t_hat, o);
+        fitPoint(c.target, c.samples, survey, s, sampler, t_hat, o);
         if (d) eulerDepth(c.target, c.samples, survey, grid, *d, o);
       }
     });
@@ -223,11 +218,12 @@ void checkOptions(const DetectionOptions& o) {
   if (!(o.threshold_nT_per_m >= 0) || !(o.noise_factor > 0) || !(o.min_separation_m >= 0) ||
       !(o.sample_radius_m > 0) || !(o.min_explained <= 1) || !(o.euler_window_m > 0) ||
       !(o.chain_link_m > 0) || !(o.chain_max_offset_m > 0) || !(o.match_radius_m >= 0) ||
-      o.min_chain < 2)
+      o.min_chain < 2 || !(o.lowpass_Hz >= 0) || o.order < 1 || o.order > 20)
     throw Error(
         "target detection: threshold_nT_per_m must be ≥ 0, noise_factor, sample_radius_m, "
         "euler_window_m, chain_link_m and chain_max_offset_m > 0, min_separation_m and "
-        "match_radius_m ≥ 0, min_explained ≤ 1 and min_chain ≥ 2");
+        "match_radius_m ≥ 0, min_explained ≤ 1, min_chain ≥ 2, lowpass_Hz ≥ 0 and order "
+        "1..20");
 }
 
 }  // namespace
@@ -245,6 +241,10 @@ DetectionResult detectTargets(const processing::ProcessedSurvey& survey, const g
   DetectionResult result;
   result.field = options.field.empty() ? defaultField(survey) : options.field;
   const SurveySamples s = surveySamples(survey, result.field, grid);
+  processing::FilterOptions lowpass;
+  lowpass.order = options.order;
+  lowpass.lowpass_Hz = options.lowpass_Hz;
+  const FitSampler sampler(survey, s.east_m, s.north_m, *s.field, lowpass);
   const Eigen::Vector3d t_hat = fieldUnitNed(transforms::mainFieldDirection(grid, midTime(survey)));
 
   const Progress as_stage = stageProgress(progress, 0, 0.15);
@@ -278,7 +278,7 @@ DetectionResult detectTargets(const processing::ProcessedSurvey& survey, const g
     }
   }
   const Progress fit_stage = stageProgress(progress, 0.3, 1.0);
-  fitAll(candidates, survey, s, t_hat, grid, derivatives.get(), options, fit_stage);
+  fitAll(candidates, survey, s, sampler, t_hat, grid, derivatives.get(), options, fit_stage);
   candidates = chainFeatures(dropSideLobes(std::move(candidates), survey, s, options), options);
   std::vector<Target> targets;
   for (Candidate& c : candidates) {

@@ -31,6 +31,11 @@ struct DetectionOptions {
   double sample_radius_m = 12;   ///< along-track samples within this of a pick are fitted
   std::size_t min_samples = 20;  ///< fewer: Unresolved
   double min_explained = 0.8;    ///< below: PoorFit
+  /// The low-pass processed.csv was made with (project.json `processing`, `auvmag process
+  /// --lowpass/--order`): the dipole model goes through it (fit_samples.hpp); 0 = fit the
+  /// unfiltered model.
+  double lowpass_Hz = 0.3;
+  int order = 3;
   bool euler = true;
   double euler_window_m = 6;  ///< square window of grid cells about the pick
   /// Linear features: at least min_chain picks, each within chain_link_m of the next, all

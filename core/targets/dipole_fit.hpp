@@ -41,7 +41,11 @@ struct DipoleSamples {
   /// is not used and may be NaN. Empty = every sample is fitted.
   std::vector<std::uint8_t> fitted;
   /// The low-pass the anomaly went through; lowpass_Hz 0 = none (the model is not filtered).
-  processing::FilterOptions lowpass{3, 0.0, {}, 2.5};
+  processing::FilterOptions lowpass = [] {
+    processing::FilterOptions none;
+    none.lowpass_Hz = 0;
+    return none;
+  }();
   std::size_t size() const { return anomaly_nT.size(); }
 };
 
