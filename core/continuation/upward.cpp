@@ -286,14 +286,35 @@ void fillPadded(const PaddedAxis& ax, const PaddedAxis& ay, const std::vector<do
   }
 }
 
-// The gain of one bin. At an even axis's Nyquist bin, which stands for +k and −k alike, the
-// mean of the gain at both keeps the spectrum Hermitian (an odd gain gives 0 there).
-std::complex<double> binGain(const ComplexGain& gain, double k_east, double k_north,
-                             bool nyquist_east, bool nyquist_north) {
-  const auto east_mean = [&](double k_n) {
-    return nyquist_east ? 0.5 * (gain(k_east, k_n) + gain(-k_east, k_n)) : gain(k_east, k_n);
+// The odd part of a gain along one axis (the part that changes sign with that axis's
+// wavenumber, as i·k does) jumps where +k and −k meet at the Nyquist wavenumber of the periodic
+// spectrum, and the jump rings, alternating cell by cell and decaying only as 1/distance, along
+// the rows or columns through every anomaly too sharp for the cells. So the odd part is tapered
+// (cosine) to 0 over the top kOddTaper of each axis's band; at the Nyquist bin itself, which
+// stands for +k and −k alike, that leaves the even part and the spectrum Hermitian. Even gains
+// (continuation, micro-levelling) are untouched.
+constexpr double kOddTaper = 0.15;
+
+// The odd part's weight at wavenumber k of an axis whose Nyquist wavenumber is `nyquist`.
+double oddWeight(double k, double nyquist) {
+  const double from = 1.0 - kOddTaper;
+  const double r = std::abs(k) / nyquist;
+  if (r <= from) return 1.0;
+  return 0.5 * (1.0 + std::cos(kPi * std::min(1.0, (r - from) / kOddTaper)));
+}
+
+// The gain of one bin with the odd parts along east and north weighted by w_east, w_north.
+std::complex<double> binGain(const ComplexGain& gain, double k_east, double k_north, double w_east,
+                             double w_north) {
+  const auto east_weighted = [&](double k_n) {
+    const std::complex<double> g = gain(k_east, k_n);
+    if (w_east == 1.0) return g;
+    const std::complex<double> mirrored = gain(-k_east, k_n);
+    return 0.5 * (g + mirrored) + (0.5 * w_east) * (g - mirrored);
   };
-  return nyquist_north ? 0.5 * (east_mean(k_north) + east_mean(-k_north)) : east_mean(k_north);
+  if (w_north == 1.0) return east_weighted(k_north);
+  const std::complex<double> a = east_weighted(k_north), b = east_weighted(-k_north);
+  return 0.5 * (a + b) + (0.5 * w_north) * (a - b);
 }
 
 // `out` = `in` times gain(k_east, k_north) and the 1/N the inverse FFT leaves out. Columns run
@@ -303,19 +324,19 @@ void filterSpectrum(const PaddedAxis& ax, const PaddedAxis& ay, double cell_m,
   const std::size_t padded = static_cast<std::size_t>(ax.size) * ay.size;
   const int half = ax.size / 2 + 1;
   const double norm = 1.0 / static_cast<double>(padded);
+  const double nyquist = 0.5 / cell_m;
   for (int i = 0; i < ay.size; ++i) {
     const double k_north = -ay.wavenumber(i, cell_m);
-    const bool nyquist_north = ay.size % 2 == 0 && i == ay.size / 2;
+    const double w_north = oddWeight(k_north, nyquist);
     const std::size_t offset = static_cast<std::size_t>(i) * half;
     for (int j = 0; j < half; ++j) {
       const double k_east = static_cast<double>(j) / (ax.size * cell_m);
-      const bool nyquist_east = ax.size % 2 == 0 && j == ax.size / 2;
       const std::complex<double> g =
-          norm * binGain(gain, k_east, k_north, nyquist_east, nyquist_north);
-      const std::complex<double> v(in[offset + j][0], in[offset + j][1]);
-      const std::complex<double> r = g * v;
-      out[offset + j][0] = r.real();
-      out[offset + j][1] = r.imag();
+          norm * binGain(gain, k_east, k_north, oddWeight(k_east, nyquist), w_north);
+      // Written out: std::complex's operator* checks for infinities (__muldc3), 4x slower.
+      const double re = in[offset + j][0], im = in[offset + j][1];
+      out[offset + j][0] = g.real() * re - g.imag() * im;
+      out[offset + j][1] = g.real() * im + g.imag() * re;
     }
   }
 }
@@ -483,10 +504,16 @@ FilteredGrids filterGrids(const gridding::Grid& grid, const std::vector<ComplexG
   if (progress) progress->update(0.2, "filtering: FFT");
   fft.forward->execute();
 
-  // The inverse FFT overwrites its input, so each gain starts from a copy of the spectrum.
+  // The inverse FFT overwrites its input, so with several gains each starts from a copy of
+  // the spectrum; one gain filters it in place.
   const std::size_t bins = static_cast<std::size_t>(ay.size) * (ax.size / 2 + 1);
-  FftwBuffer<fftw_complex> spectrum(bins);
-  std::memcpy(spectrum.data, fft.spectrum.data, sizeof(fftw_complex) * bins);
+  std::unique_ptr<FftwBuffer<fftw_complex>> copy;
+  const fftw_complex* spectrum = fft.spectrum.data;
+  if (gains.size() > 1) {
+    copy = std::make_unique<FftwBuffer<fftw_complex>>(bins);
+    std::memcpy(copy->data, fft.spectrum.data, sizeof(fftw_complex) * bins);
+    spectrum = copy->data;
+  }
   FilteredGrids result;
   result.trend = physicalTrend(d.trend, grid.cell_m);
   for (std::size_t g = 0; g < gains.size(); ++g) {
@@ -494,7 +521,7 @@ FilteredGrids filterGrids(const gridding::Grid& grid, const std::vector<ComplexG
       progress->update(0.2 + 0.8 * static_cast<double>(g) / static_cast<double>(gains.size()),
                        "filtering: wavenumber domain");
     }
-    filterSpectrum(ax, ay, grid.cell_m, gains[g], spectrum.data, fft.spectrum.data);
+    filterSpectrum(ax, ay, grid.cell_m, gains[g], spectrum, fft.spectrum.data);
     fft.inverse->execute();
     result.grids.push_back(dataWindow(grid, ax, ay, fft.real.data, valid));
   }
