@@ -14,3 +14,5 @@ auvmag_add_test(targets/detect SOURCES test_detect.cpp detection_dive.hpp LIBS a
 # Picking plus inversion of 100 targets on the day-long dive, the bucket index against a scan.
 auvmag_add_benchmark(targets SOURCES bench_targets.cpp detection_dive.hpp LIBS auvmag::core)
 auvmag_add_test(targets/features SOURCES test_features.cpp LIBS auvmag_targets)
+auvmag_add_test(targets/detect_lowpass SOURCES test_detect_lowpass.cpp detection_dive.hpp
+  LIBS auvmag::core)
