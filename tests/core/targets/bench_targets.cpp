@@ -3,7 +3,8 @@
 // calibrated, processed and gridded at 1.5 m (or the processed.csv named by
 // AUVMAG_TARGETS_BENCH_PROCESSED). Its analytic signal holds far more than 100 maxima above
 // 6 × the noise (tie lines and line ends), so the threshold is set at the 100th strongest.
-//   Picks+fits      pickMaxima, the bucket index over the samples, fitDipole per pick;
+//   Picks+fits      pickMaxima, the bucket index over the samples, fitDipole per pick (the
+//                   model through the processing's low-pass, as detectTargets fits it);
 //   Picks+fits/scan the same with each pick's samples found by a scan over all samples, the
 //                   plain way (the peer);
 //   Detect          detectTargets end to end (analytic signal, Euler's derivatives, side
@@ -19,6 +20,7 @@
 #include "simulation/presets.hpp"
 #include "targets/detect.hpp"
 #include "targets/dipole_fit.hpp"
+#include "targets/fit_samples.hpp"
 #include "targets/pick.hpp"
 #include "transforms/transforms.hpp"
 
@@ -70,16 +72,12 @@ const Inputs& inputs() {
   return in;
 }
 
+/// The pick's samples as detectTargets gathers them: with the run-in of the processing's
+/// default low-pass (0.3 Hz, order 3), which the model goes through.
 targets::DipoleSamples samplesOf(const Inputs& d, const std::vector<std::size_t>& idx) {
-  targets::DipoleSamples s;
-  const std::vector<double>& anomaly = d.survey.field("anomaly");
-  for (std::size_t i : idx) {
-    s.east_m.push_back(d.east_m[i]);
-    s.north_m.push_back(d.north_m[i]);
-    s.depth_m.push_back(d.survey.depth_m[i]);
-    s.anomaly_nT.push_back(anomaly[i]);
-  }
-  return s;
+  static const targets::FitSampler sampler(d.survey, d.east_m, d.north_m, d.survey.field("anomaly"),
+                                           processing::FilterOptions{});
+  return sampler.samples(idx);
 }
 
 void pickAndFit(benchmark::State& state, bool scan) {
