@@ -16,3 +16,4 @@ auvmag_add_benchmark(targets SOURCES bench_targets.cpp detection_dive.hpp LIBS a
 auvmag_add_test(targets/features SOURCES test_features.cpp LIBS auvmag_targets)
 auvmag_add_test(targets/detect_lowpass SOURCES test_detect_lowpass.cpp detection_dive.hpp
   LIBS auvmag::core)
+auvmag_add_test(targets/fit_samples SOURCES test_fit_samples.cpp LIBS auvmag_targets)
