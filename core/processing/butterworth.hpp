@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace auvmag::processing {
@@ -33,6 +34,13 @@ std::size_t filtfiltPadding(const std::vector<Biquad>& sections);
 /// longer than the padding.
 bool filtfilt(const std::vector<Biquad>& sections, std::vector<double>& x);
 
+/// filtfilt of `columns` series side by side: x holds `rows` rows `stride` values apart (row
+/// major), the series being the first `columns` of each row. The dipole fit filters its model
+/// and Jacobian columns together, several times faster than one by one. Returns false (x
+/// untouched) when rows is not more than the padding.
+bool filtfiltColumns(const std::vector<Biquad>& sections, double* x, std::size_t rows,
+                     std::size_t columns, std::size_t stride);
+
 struct FilterOptions {
   int order = 3;
   double lowpass_Hz = 0.3;
@@ -51,6 +59,18 @@ struct FilterReport {
   std::size_t unfiltered_samples = 0;
   std::vector<std::string> warnings;
 };
+
+/// The contiguous runs lowPassSegments filters one by one: [begin, end) of finite samples
+/// (time and value), split where a time step exceeds max_gap_intervals × the median interval.
+/// The dipole fit (core/targets) splits its modelled samples the same way.
+struct SampleRuns {
+  double sample_rate_Hz = 0;  ///< from the median sample interval
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+};
+
+/// Throws Error when no time step is positive (and the series has two samples or more).
+SampleRuns contiguousRuns(const std::vector<double>& time_s, const std::vector<double>& values,
+                          double max_gap_intervals);
 
 /// Low-pass of a time series with gaps: split at time steps > max_gap_intervals × the median
 /// interval and at NaN, each segment filtered on its own; NaN stays NaN and a segment too
