@@ -14,6 +14,7 @@
 #include "common/progress.hpp"
 #include "gridding/utm.hpp"
 #include "map/TrackMapView.hpp"
+#include "pipeline/targets.hpp"
 #include "plots/TimeSeriesView.hpp"
 #include "targets/TargetProfilePlot.hpp"
 #include "targets/TargetProfiles.hpp"
@@ -107,9 +108,10 @@ void MainWindow::detectTargets() {
               std::make_shared<gridding::Grid>(gridOf(*outcome->processed, settings, &grid));
         }
         const Progress detect = stageProgress(&progress, grid_first ? 0.4 : 0, 1);
-        outcome->detection =
-            targets::detectTargets(outcome->processed->processed.survey, *outcome->grid,
-                                   settings.target_detection.options, known, &detect);
+        outcome->detection = targets::detectTargets(
+            outcome->processed->processed.survey, *outcome->grid,
+            pipeline::detectionOptions(settings.target_detection, settings.processing), known,
+            &detect);
       },
       [this, outcome, grid_first, grid_stamp, field = QString::fromStdString(settings.grid.field)] {
         if (grid_first) {

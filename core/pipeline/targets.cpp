@@ -9,11 +9,20 @@ std::string detectionField(const processing::ProcessedSurvey& survey,
   return settings.options.field.empty() ? targets::defaultField(survey) : settings.options.field;
 }
 
+targets::DetectionOptions detectionOptions(const TargetDetectionSettings& settings,
+                                           const ProcessSettings& processing) {
+  targets::DetectionOptions options = settings.options;
+  options.lowpass_Hz = processing.options.filter.lowpass_Hz;
+  options.order = processing.options.filter.order;
+  return options;
+}
+
 TargetOutcome detect(const processing::ProcessedSurvey& survey, const gridding::Grid& grid,
-                     const TargetDetectionSettings& settings, const std::vector<io::Target>& known,
-                     const Progress* progress) {
+                     const TargetDetectionSettings& settings, const ProcessSettings& processing,
+                     const std::vector<io::Target>& known, const Progress* progress) {
   TargetOutcome out;
-  out.detection = targets::detectTargets(survey, grid, settings.options, known, progress);
+  out.detection =
+      targets::detectTargets(survey, grid, detectionOptions(settings, processing), known, progress);
   out.unmatched_reviews =
       targets::applyReviews(out.detection.targets, settings.reviews, settings.review_tolerance_m);
   out.warnings = out.detection.warnings;

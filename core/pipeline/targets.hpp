@@ -32,10 +32,17 @@ struct TargetOutcome {
 std::string detectionField(const processing::ProcessedSurvey& survey,
                            const TargetDetectionSettings& settings);
 
-/// Detects the targets of `survey` on `grid` (the detection field gridded) and applies the
-/// reviews. Throws what detectTargets throws; Cancelled through `progress`.
+/// The detection's options with the low-pass the survey was processed with (lowpass_Hz, order
+/// from `processing`): the dipole model goes through the same filter as the data it is fitted
+/// to, so the project holds the filter once, in `processing`.
+targets::DetectionOptions detectionOptions(const TargetDetectionSettings& settings,
+                                           const ProcessSettings& processing);
+
+/// Detects the targets of `survey` on `grid` (the detection field gridded) with
+/// detectionOptions and applies the reviews. Throws what detectTargets throws; Cancelled
+/// through `progress`.
 TargetOutcome detect(const processing::ProcessedSurvey& survey, const gridding::Grid& grid,
-                     const TargetDetectionSettings& settings,
+                     const TargetDetectionSettings& settings, const ProcessSettings& processing,
                      const std::vector<io::Target>& known = {}, const Progress* progress = nullptr);
 
 }  // namespace auvmag::pipeline

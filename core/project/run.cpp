@@ -81,7 +81,7 @@ void detectTargets(const Project& p, RunReport& report, const Progress* progress
       field == p.grid.field ? gridding::Grid{}
                             : pipeline::grid(survey, {field, p.grid.options}, &detect_progress);
   report.targets = pipeline::detect(survey, field == p.grid.field ? report.grid : own,
-                                    p.target_detection, known, &detect_progress);
+                                    p.target_detection, p.processing, known, &detect_progress);
   report.warnings.insert(report.warnings.end(), report.targets->warnings.begin(),
                          report.targets->warnings.end());
   if (!p.outputs.targets.empty()) {

@@ -14,6 +14,7 @@
 
 #include "common/time.hpp"
 #include "gridding/utm.hpp"
+#include "pipeline/targets.hpp"
 #include "project/project.hpp"
 #include "project/run.hpp"
 #include "project/staleness.hpp"
@@ -166,4 +167,19 @@ TEST_CASE("auvmag run: without target_detection no targets.csv, and the step rec
   const auto recorded = auvmag::project::readRecordedSteps(p);
   REQUIRE(recorded.size() == 5);
   CHECK(recorded[4].products.empty());
+}
+
+TEST_CASE("target detection fits through the project's processing low-pass, not a default") {
+  auvmag::pipeline::TargetDetectionSettings settings;
+  settings.options.lowpass_Hz = 0.3;
+  settings.options.order = 3;
+  settings.options.sample_radius_m = 17;
+  auvmag::pipeline::ProcessSettings processing;
+  processing.options.filter.lowpass_Hz = 0.45;
+  processing.options.filter.order = 4;
+  const auvmag::targets::DetectionOptions o =
+      auvmag::pipeline::detectionOptions(settings, processing);
+  CHECK(o.lowpass_Hz == 0.45);
+  CHECK(o.order == 4);
+  CHECK(o.sample_radius_m == 17);
 }
