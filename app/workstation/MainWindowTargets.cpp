@@ -199,8 +199,10 @@ void MainWindow::showTargetProfile(int id) {
   const auto k = static_cast<std::size_t>(t - document_->targets().data());
   std::vector<widgets::TargetProfile> profiles;
   if (k < d.samples.size())
-    profiles = widgets::targetProfiles(outcome->processed->processed.survey, d.field, d.samples[k],
-                                       *t, zoneOf(*outcome->grid));
+    profiles =
+        widgets::targetProfiles(outcome->processed->processed.survey, d.field, d.samples[k],
+                                k < d.modelled_nT.size() ? d.modelled_nT[k] : std::vector<double>{},
+                                *t, zoneOf(*outcome->grid));
   const QString title = std::isfinite(t->fit_rms_nT)
                             ? tr("Target %1: fit RMS %2 nT, σ_h %3 m, σ_depth %4 m")
                                   .arg(id)

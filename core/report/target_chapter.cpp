@@ -42,13 +42,13 @@ gridding::Grid crop(const gridding::Grid& grid, double east_m, double north_m, d
 }
 
 TargetPanel panel(const targets::Target& t, const std::vector<std::size_t>& samples,
-                  const processing::ProcessedSurvey& survey, const std::vector<double>& field,
-                  const gridding::Grid& map, double half_m) {
+                  const std::vector<double>& modelled_nT, const processing::ProcessedSurvey& survey,
+                  const std::vector<double>& field, const gridding::Grid& map, double half_m) {
   TargetPanel p;
   p.crop = crop(map, t.easting_m, t.northing_m, half_m);
   const gridding::UtmZone zone{map.utm_zone, map.northern};
-  const bool fitted =
-      t.status == targets::TargetStatus::Fitted || t.status == targets::TargetStatus::PoorFit;
+  // The model as fitted, through the processing's low-pass as the observed anomaly was.
+  const bool fitted = modelled_nT.size() == samples.size();
   double along_m = 0;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const std::size_t i = samples[k];
@@ -65,8 +65,7 @@ TargetPanel panel(const targets::Target& t, const std::vector<std::size_t>& samp
     p.north_m.push_back(north_m);
     p.along_m.push_back(along_m);
     p.observed_nT.push_back(field[i]);
-    p.modelled_nT.push_back(
-        fitted ? targets::modelledAnomaly_nT(t.model, east_m, north_m, survey.depth_m[i]) : kNaN);
+    p.modelled_nT.push_back(fitted ? modelled_nT[k] : kNaN);
   }
   return p;
 }
@@ -88,8 +87,10 @@ TargetChapter targetChapter(const pipeline::TargetOutcome& outcome,
   const double half_m = 1.25 * sample_radius_m;
   for (std::size_t k = 0; k < d.targets.size(); ++k) {
     const std::vector<std::size_t> none;
-    c.panels.push_back(panel(d.targets[k], k < d.samples.size() ? d.samples[k] : none, survey,
-                             field, map, half_m));
+    const std::vector<double> no_model;
+    c.panels.push_back(panel(d.targets[k], k < d.samples.size() ? d.samples[k] : none,
+                             k < d.modelled_nT.size() ? d.modelled_nT[k] : no_model, survey, field,
+                             map, half_m));
   }
   return c;
 }

@@ -86,12 +86,14 @@ void observe(Target& t, const std::vector<std::size_t>& idx, const SurveySamples
 }
 
 /// The dipole inversion of one point pick, and its status.
-void fitPoint(Target& t, const std::vector<std::size_t>& idx,
-              const processing::ProcessedSurvey& survey, const SurveySamples& s,
+void fitPoint(Candidate& c, const processing::ProcessedSurvey& survey, const SurveySamples& s,
               const FitSampler& sampler, const Eigen::Vector3d& t_hat, const DetectionOptions& o) {
+  Target& t = c.target;
+  const std::vector<std::size_t>& idx = c.samples;
   if (idx.size() < std::max<std::size_t>(o.min_samples, 10)) return;
   const DipoleFit fit = fitDipole(sampler.samples(idx), t_hat, t.easting_m, t.northing_m);
   if (!fit.converged) return;
+  c.modelled_nT = fit.modelled_nT;
   const DipoleModel& m = fit.model;
   const double off_m = std::hypot(m.east_m - t.easting_m, m.north_m - t.northing_m);
   t.model = m;
@@ -106,8 +108,11 @@ void fitPoint(Target& t, const std::vector<std::size_t>& idx,
   t.sigma_h_m = fit.sigma_h_m;
   t.sigma_depth_m = fit.sigma_depth_m;
   t.sigma_moment_Am2 = fit.sigma_moment_Am2;
-  t.status = fit.explained >= o.min_explained && off_m <= o.sample_radius_m ? TargetStatus::Fitted
-                                                                            : TargetStatus::PoorFit;
+  // A position without a σ (the samples leave it undetermined) is no fit to act on.
+  const bool determined = std::isfinite(fit.sigma_h_m) && std::isfinite(fit.sigma_depth_m);
+  t.status = fit.explained >= o.min_explained && off_m <= o.sample_radius_m && determined
+                 ? TargetStatus::Fitted
+                 : TargetStatus::PoorFit;
   t.burial_m = burialOf(t, idx, survey, s);
 }
 
@@ -141,7 +146,7 @@ void fitAll(std::vector<Candidate>& candidates, const processing::ProcessedSurve
       for (std::size_t k = b + lo; k < b + hi; ++k) {
         Candidate& c = candidates[k];
         observe(c.target, c.samples, s);
-        fitPoint(c.target, c.samples, survey, s, sampler, t_hat, o);
+        fitPoint(c, survey, s, sampler, t_hat, o);
         if (d) eulerDepth(c.target, c.samples, survey, grid, *d, o);
       }
     });
@@ -284,8 +289,10 @@ DetectionResult detectTargets(const processing::ProcessedSurvey& survey, const g
   std::vector<Target> targets;
   for (Candidate& c : candidates) {
     if (c.target.status == TargetStatus::Linear) observe(c.target, c.samples, s);
+    if (c.target.status == TargetStatus::Linear) c.modelled_nT.clear();
     targets.push_back(std::move(c.target));
     result.samples.push_back(std::move(c.samples));
+    result.modelled_nT.push_back(std::move(c.modelled_nT));
   }
 
   const gridding::UtmZone zone{grid.utm_zone, grid.northern};

@@ -61,6 +61,9 @@ struct DetectionResult {
   std::vector<Target> targets;
   /// Per target, the indices (into the survey) of the samples it was fitted on, ascending.
   std::vector<std::vector<std::size_t>> samples;
+  /// Per target, its model at those samples as fitted (through the processing's low-pass);
+  /// empty for a target without a dipole model.
+  std::vector<std::vector<double>> modelled_nT;
   gridding::Grid analytic_signal;
   double noise_nT_per_m = 0, threshold_nT_per_m = 0;
   /// Analytic-signal maxima picked, before the side lobes were dropped and chains merged.

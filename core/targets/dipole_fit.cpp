@@ -315,6 +315,18 @@ ceres::CostFunction* residuals(const LocalSamples& s, detail::Differentiation di
       new DipoleResiduals{&s}, n);
 }
 
+/// The model at the fitted samples: the anomaly plus the residual (model − anomaly) at p.
+std::vector<double> modelledAt(const ceres::CostFunction& cost, const Parameters& p,
+                               const LocalSamples& s) {
+  const double* blocks[] = {p.position.data(), p.moment.data(), p.background.data()};
+  Eigen::VectorXd r(s.size());
+  cost.Evaluate(blocks, r.data(), nullptr);
+  std::vector<double> modelled(static_cast<std::size_t>(s.size()));
+  for (Eigen::Index i = 0; i < s.size(); ++i)
+    modelled[static_cast<std::size_t>(i)] = s.anomaly_nT[i] + r[i];
+  return modelled;
+}
+
 /// How much more the estimates vary than white residuals would say: the integrated
 /// autocorrelation time τ = 1 + 2 Σ ρ_k of the residuals in the samples' (along-track) order,
 /// summed while ρ_k stays positive (Sokal's window; n / τ samples are independent).
@@ -451,6 +463,7 @@ DipoleFit fitDipoleWith(const DipoleSamples& samples, const Eigen::Vector3d& fie
   fit.n_samples = static_cast<std::size_t>(s.size());
   fit.converged = summary.termination_type == ceres::CONVERGENCE && summary.IsSolutionUsable();
   const std::unique_ptr<ceres::CostFunction> cost(residuals(s, differentiation));
+  fit.modelled_nT = modelledAt(*cost, p, s);
   fit.covariance = covarianceAt(*cost, p, rss, s.size());
   fillSigmas(fit);
   return fit;

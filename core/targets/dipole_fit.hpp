@@ -58,6 +58,9 @@ struct DipoleFit {
   double rms_nT = 0;          ///< of the residual on the fitted samples
   double explained = 0;       ///< 1 − Σ residual² / Σ (anomaly − mean)², fitted samples
   std::size_t n_samples = 0;  ///< the fitted samples
+  /// The model at the fitted samples, in their order, through the low-pass when there is one:
+  /// what the anomaly was compared with (modelledAnomaly_nT is the unfiltered dipole).
+  std::vector<double> modelled_nT;
   bool converged = false;
   /// σ of the horizontal position (the larger semi-axis of the 1σ ellipse), the depth and
   /// the moment's magnitude.

@@ -18,6 +18,7 @@ struct Candidate {
   Pick pick;
   Target target;
   std::vector<std::size_t> samples;
+  std::vector<double> modelled_nT;  ///< the fit's model at `samples` (DipoleFit::modelled_nT)
 };
 
 /// Merges every chain of at least min_chain picks, each within chain_link_m of the next and

@@ -14,8 +14,8 @@ namespace auvmag::targets {
 
 /// What the inversion made of a pick.
 enum class TargetStatus {
-  Fitted,      ///< the dipole converged and explains at least DetectionOptions::min_explained
-  PoorFit,     ///< converged, but explains less, or its position is off its samples
+  Fitted,      ///< the dipole converged, explains at least DetectionOptions::min_explained, has σ
+  PoorFit,     ///< converged, but explains less, its position is off its samples or has no σ
   Unresolved,  ///< too few samples or no convergence: position from the pick, no depth or moment
   Linear,      ///< a linear feature (cable, pipe, chain): one row for the whole chain of picks
 };

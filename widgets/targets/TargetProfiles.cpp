@@ -7,13 +7,10 @@
 namespace auvmag::widgets {
 namespace {
 
-bool hasModel(const targets::Target& t) {
-  return t.status == targets::TargetStatus::Fitted || t.status == targets::TargetStatus::PoorFit;
-}
-
 // One profile's samples: distances along the track, zero at the closest approach.
 TargetProfile profileOf(const processing::ProcessedSurvey& survey, const std::vector<double>& field,
-                        const std::vector<std::size_t>& samples, const targets::Target& target,
+                        const std::vector<std::size_t>& samples,
+                        const std::vector<double>& modelled_nT, const targets::Target& target,
                         const gridding::UtmZone& zone) {
   TargetProfile p;
   p.samples = samples;
@@ -32,9 +29,7 @@ TargetProfile profileOf(const processing::ProcessedSurvey& survey, const std::ve
       p.closest_m = d;
       closest = k;
     }
-    if (hasModel(target))
-      p.modelled_nT.push_back(
-          targets::modelledAnomaly_nT(target.model, east[k], north[k], survey.depth_m[i]));
+    if (!modelled_nT.empty()) p.modelled_nT.push_back(modelled_nT[k]);
   }
   const double zero = p.distance_m.empty() ? 0 : p.distance_m[closest];
   for (double& d : p.distance_m) d -= zero;
@@ -46,23 +41,28 @@ TargetProfile profileOf(const processing::ProcessedSurvey& survey, const std::ve
 std::vector<TargetProfile> targetProfiles(const processing::ProcessedSurvey& survey,
                                           const std::string& field,
                                           const std::vector<std::size_t>& samples,
+                                          const std::vector<double>& modelled_nT,
                                           const targets::Target& target,
                                           const gridding::UtmZone& zone, std::size_t max_lines) {
+  const bool modelled = modelled_nT.size() == samples.size();
   const std::vector<double>& values = survey.field(field);
   // A line crossed twice (a tie line over the target, say) gives two passes: split where the
   // samples stop being consecutive as well as where the line changes.
   std::vector<std::vector<std::size_t>> runs;
+  std::vector<std::vector<double>> run_models;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const std::size_t i = samples[k];
     const bool breaks = k == 0 || survey.line[i] != survey.line[samples[k - 1]] ||
                         survey.time_s[i] - survey.time_s[samples[k - 1]] > 2.0;
-    if (breaks) runs.emplace_back();
+    if (breaks) runs.emplace_back(), run_models.emplace_back();
     runs.back().push_back(i);
+    if (modelled) run_models.back().push_back(modelled_nT[k]);
   }
   std::vector<TargetProfile> profiles;
-  for (const auto& run : runs) {
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const std::vector<std::size_t>& run = runs[r];
     if (run.size() < 2) continue;
-    TargetProfile p = profileOf(survey, values, run, target, zone);
+    TargetProfile p = profileOf(survey, values, run, run_models[r], target, zone);
     const std::int32_t line = survey.line[run.front()];
     if (line >= 0 && static_cast<std::size_t>(line) < survey.line_names.size())
       p.line = survey.line_names[static_cast<std::size_t>(line)];

@@ -1,7 +1,8 @@
 #pragma once
 // What the target review plots: the samples a target was fitted on, split into the profiles
 // (lines) they lie on, each with its along-track distance, the observed anomaly and the fitted
-// dipole's modelled anomaly (targets::modelledAnomaly_nT) at those same samples.
+// dipole's model at those same samples as the fit compared them (DetectionResult::modelled_nT,
+// through the processing's low-pass).
 
 #include <cstddef>
 #include <string>
@@ -25,11 +26,13 @@ struct TargetProfile {
 };
 
 /// The profiles through `samples` (indices into `survey`, ascending), nearest the target first,
-/// at most `max_lines`; the sample positions are projected into `zone`, the target's. Throws
-/// Error when the survey lacks `field`.
+/// at most `max_lines`; the sample positions are projected into `zone`, the target's.
+/// modelled_nT: the model at each sample (parallel to `samples`), or empty. Throws Error when
+/// the survey lacks `field`.
 std::vector<TargetProfile> targetProfiles(const processing::ProcessedSurvey& survey,
                                           const std::string& field,
                                           const std::vector<std::size_t>& samples,
+                                          const std::vector<double>& modelled_nT,
                                           const targets::Target& target,
                                           const gridding::UtmZone& zone, std::size_t max_lines = 4);
 

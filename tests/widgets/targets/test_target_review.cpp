@@ -1,5 +1,5 @@
 // The target review's parts on hand-made targets (offscreen): the table's numeric sort and
-// texts, the profiles through a fitted dipole's samples (modelled = modelledAnomaly_nT at
+// texts, the profiles through a fitted dipole's samples (modelled = the fit's value at
 // each sample, distances from the closest approach), and the review widget's selection and
 // verdict actions.
 
@@ -96,7 +96,11 @@ TEST_CASE("target profiles: two lines through a dipole, modelled at the samples"
   t.model.moment_ned_Am2 = Eigen::Vector3d(20, 5, 40);
   t.model.field_unit_ned = Eigen::Vector3d(0.68, 0.0, 0.73).normalized();
   t.model.background_nT = 1.5;
-  const auto profiles = auvmag::widgets::targetProfiles(survey, "anomaly", samples, t, zone);
+  // The model as the fit gave it, one value per sample, each its own.
+  std::vector<double> modelled;
+  for (std::size_t i : samples) modelled.push_back(0.5 * static_cast<double>(i) - 7);
+  const auto profiles =
+      auvmag::widgets::targetProfiles(survey, "anomaly", samples, modelled, t, zone);
   REQUIRE(profiles.size() == 2);
   CHECK(profiles[0].line == "L1");  // 3 m away, nearer than L2's 6 m
   CHECK(profiles[1].line == "L2");
@@ -109,18 +113,13 @@ TEST_CASE("target profiles: two lines through a dipole, modelled at the samples"
     CHECK(p.distance_m[40] == Approx(10).margin(0.01));
     for (std::size_t k = 0; k < p.samples.size(); ++k) {
       const std::size_t i = p.samples[k];
-      double e = 0, n = 0;
-      auvmag::gridding::toUtm(zone, survey.lat_deg[i], survey.lon_deg[i], e, n);
-      CHECK(p.modelled_nT[k] ==
-            Approx(auvmag::targets::modelledAnomaly_nT(t.model, e, n, 20)).margin(1e-9));
+      CHECK(p.modelled_nT[k] == 0.5 * static_cast<double>(i) - 7);
       CHECK(p.observed_nT[k] == survey.fields[0][i]);
     }
   }
-  CHECK(std::abs(profiles[0].modelled_nT[20] - 1.5) >
-        1);  // the dipole is there, not just the level
 
   t.status = TargetStatus::Unresolved;
-  const auto unfitted = auvmag::widgets::targetProfiles(survey, "anomaly", samples, t, zone, 1);
+  const auto unfitted = auvmag::widgets::targetProfiles(survey, "anomaly", samples, {}, t, zone, 1);
   REQUIRE(unfitted.size() == 1);
   CHECK(unfitted[0].modelled_nT.empty());
 }

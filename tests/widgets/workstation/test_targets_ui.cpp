@@ -1,7 +1,7 @@
 // Issue 15's target review in the window (Xvfb): the simulated nemosens dive calibrated and
 // processed, targets detected (gridding first), the wreck in the table within 0.5 m of the
 // simulator's truth and matched to the known target placed there; the profile plot's modelled
-// curve is modelledAnomaly_nT at the target's samples; accept and reject, undo and redo; the
+// curve is the fit's model at the target's samples; accept and reject, undo and redo; the
 // verdicts saved in the project and back after reopening and detecting again; and the dock's
 // texts whole at 1280×800 in English and French. Screenshots: test-output/screenshots/targets_ui.
 
@@ -128,18 +128,20 @@ TEST_CASE("Targets: detect, the wreck within 0.5 m, review, undo, save and reope
     const auto& profiles = view->plot()->profiles();
     REQUIRE(!profiles.empty());
     CHECK(view->plot()->title().contains(QStringLiteral("fit RMS")));
-    const auto& survey = window.document()->processed()->processed.survey;
-    const auto& grid = *window.document()->grid();
+    // The plotted model is the fit's, sample by sample (through the processing's low-pass).
+    const auto& detection = window.document()->targetDetection()->detection;
+    const auto wreck_at = static_cast<std::size_t>(t - window.document()->targets().data());
+    REQUIRE(wreck_at < detection.modelled_nT.size());
+    const auto& fitted = detection.samples[wreck_at];
+    const auto& model = detection.modelled_nT[wreck_at];
+    REQUIRE(model.size() == fitted.size());
     std::size_t plotted = 0;
     for (const auto& p : profiles) {
       REQUIRE(p.modelled_nT.size() == p.samples.size());
       for (std::size_t k = 0; k < p.samples.size(); ++k, ++plotted) {
-        double e = 0, n = 0;
-        auvmag::gridding::toUtm({grid.utm_zone, grid.northern}, survey.lat_deg[p.samples[k]],
-                                survey.lon_deg[p.samples[k]], e, n);
-        CHECK(p.modelled_nT[k] == Approx(auvmag::targets::modelledAnomaly_nT(
-                                             t->model, e, n, survey.depth_m[p.samples[k]]))
-                                      .margin(1e-9));
+        const auto at = std::lower_bound(fitted.begin(), fitted.end(), p.samples[k]);
+        REQUIRE(at != fitted.end());
+        CHECK(p.modelled_nT[k] == model[static_cast<std::size_t>(at - fitted.begin())]);
       }
     }
     CHECK(plotted >= 10);
