@@ -85,6 +85,9 @@ void observe(Target& t, const std::vector<std::size_t>& idx, const SurveySamples
   t.amplitude_nT = hi - lo;
 }
 
+/// The largest 1σ of position or depth (m) a Fitted target may have.
+constexpr double kMaxFittedSigma_m = 1.0;
+
 /// The dipole inversion of one point pick, and its status.
 void fitPoint(Candidate& c, const processing::ProcessedSurvey& survey, const SurveySamples& s,
               const FitSampler& sampler, const Eigen::Vector3d& t_hat, const DetectionOptions& o) {
@@ -108,8 +111,10 @@ void fitPoint(Candidate& c, const processing::ProcessedSurvey& survey, const Sur
   t.sigma_h_m = fit.sigma_h_m;
   t.sigma_depth_m = fit.sigma_depth_m;
   t.sigma_moment_Am2 = fit.sigma_moment_Am2;
-  // A position without a σ (the samples leave it undetermined) is no fit to act on.
-  const bool determined = std::isfinite(fit.sigma_h_m) && std::isfinite(fit.sigma_depth_m);
+  // A position the samples leave undetermined (no σ, or σ beyond a metre: one line over the
+  // object, say) is one to look at, not one a diver or a dredge can be sent to.
+  const bool determined =
+      fit.sigma_h_m <= kMaxFittedSigma_m && fit.sigma_depth_m <= kMaxFittedSigma_m;
   t.status = fit.explained >= o.min_explained && off_m <= o.sample_radius_m && determined
                  ? TargetStatus::Fitted
                  : TargetStatus::PoorFit;
