@@ -8,6 +8,7 @@
 #include "common/path_guard.hpp"
 #include "continuation/upward.hpp"
 #include "export/geotiff.hpp"
+#include "gridding/interpolate.hpp"
 #include "terminal_progress.hpp"
 #include "verbs.hpp"
 
@@ -22,23 +23,7 @@ struct ContinueArgs {
   std::string out;
 };
 
-struct Range {
-  double min = NAN, max = NAN;
-  std::size_t cells = 0;
-};
-
-Range range(const gridding::Grid& g) {
-  Range r;
-  for (double v : g.values) {
-    if (std::isnan(v)) continue;
-    r.min = r.cells == 0 ? v : std::min(r.min, v);
-    r.max = r.cells == 0 ? v : std::max(r.max, v);
-    ++r.cells;
-  }
-  return r;
-}
-
-void printRange(const char* what, const Range& r) {
+void printRange(const char* what, const gridding::ValueRange& r) {
   std::printf("%-10s %10.3f to %10.3f nT  (peak to peak %.3f nT)\n", what, r.min, r.max,
               r.max - r.min);
 }
@@ -79,8 +64,8 @@ Runner addContinueVerb(CLI::App& app, const GlobalOptions& global) {
     std::printf("grid       %d x %d cells of %.3f m, EPSG:%d\n", grid.cols, grid.rows, grid.cell_m,
                 grid.epsg());
     std::printf("height     %.3f m up\n", args->height_m);
-    printRange("input", range(grid));
-    printRange("continued", range(up));
+    printRange("input", gridding::valueRange(grid));
+    printRange("continued", gridding::valueRange(up));
     char description[96];
     std::snprintf(description, sizeof description, "anomaly continued %g m up", args->height_m);
     exporting::GeoTiffOptions tiff;

@@ -9,6 +9,7 @@
 #include "common/path_guard.hpp"
 #include "common/time.hpp"
 #include "export/geotiff.hpp"
+#include "gridding/interpolate.hpp"
 #include "terminal_progress.hpp"
 #include "transforms/transforms.hpp"
 #include "verbs.hpp"
@@ -27,23 +28,7 @@ struct TransformArgs {
   std::string out;
 };
 
-struct Range {
-  double min = NAN, max = NAN;
-  std::size_t cells = 0;
-};
-
-Range range(const gridding::Grid& g) {
-  Range r;
-  for (double v : g.values) {
-    if (std::isnan(v)) continue;
-    r.min = r.cells == 0 ? v : std::min(r.min, v);
-    r.max = r.cells == 0 ? v : std::max(r.max, v);
-    ++r.cells;
-  }
-  return r;
-}
-
-void printRange(const char* what, const Range& r, const char* units) {
+void printRange(const char* what, const gridding::ValueRange& r, const char* units) {
   std::printf("%-10s %12.5g to %12.5g %s\n", what, r.min, r.max, units);
 }
 
@@ -134,8 +119,9 @@ Runner addTransformVerb(CLI::App& app, const GlobalOptions& global) {
       std::printf("field      inclination %.3f deg, declination %.3f deg (from grid north)\n",
                   options.field.inclination_deg, options.field.declination_deg);
     }
-    printRange("input", range(grid), "nT");
-    printRange(transforms::transformName(op), range(result), transforms::transformUnits(op));
+    printRange("input", gridding::valueRange(grid), "nT");
+    printRange(transforms::transformName(op), gridding::valueRange(result),
+               transforms::transformUnits(op));
     exporting::GeoTiffOptions tiff;
     tiff.band_description = transforms::transformName(op);
     tiff.units = transforms::transformUnits(op);

@@ -298,6 +298,17 @@ std::size_t filledCells(const Grid& grid) {
                                                 [](double v) { return std::isfinite(v); }));
 }
 
+ValueRange valueRange(const Grid& grid) {
+  ValueRange r;
+  for (double v : grid.values) {
+    if (!std::isfinite(v)) continue;
+    r.min = r.cells == 0 ? v : std::min(r.min, v);
+    r.max = r.cells == 0 ? v : std::max(r.max, v);
+    ++r.cells;
+  }
+  return r;
+}
+
 std::string coverageWarning(const Grid& grid, const GridOptions& options) {
   const double share =
       static_cast<double>(filledCells(grid)) / static_cast<double>(grid.values.size());

@@ -5,6 +5,7 @@
 // max_distance_m from every sample, are NaN (no data, docs/spec.md §6).
 
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,14 @@ Grid gridPoints(const std::vector<double>& east_m, const std::vector<double>& no
 
 /// Cells of the grid with a value.
 std::size_t filledCells(const Grid& grid);
+
+/// The smallest and largest value of the cells with one (NaN, NaN with none), in the grid's unit.
+struct ValueRange {
+  double min = std::numeric_limits<double>::quiet_NaN();
+  double max = std::numeric_limits<double>::quiet_NaN();
+  std::size_t cells = 0;
+};
+ValueRange valueRange(const Grid& grid);
 
 /// Below this share of cells with a value a grid is mostly holes: worth a warning, as a
 /// too small max distance or too fine a cell is the usual cause (docs/spec.md §6).

@@ -231,3 +231,20 @@ TEST_CASE("an empty grid is refused, saying why; a sparse one is warned about") 
         "hull or farther than 0.400 m from every sample): check --max-distance "
         "(grid.max_distance_m) and --cell");
 }
+
+TEST_CASE("valueRange: the extremes of the cells with a value, holes and infinities skipped") {
+  auvmag::gridding::Grid g;
+  g.cols = 3;
+  g.rows = 2;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  g.values = {nan, -2.5, 7.25, std::numeric_limits<double>::infinity(), 0.5, nan};
+  const auvmag::gridding::ValueRange r = auvmag::gridding::valueRange(g);
+  CHECK(r.min == -2.5);
+  CHECK(r.max == 7.25);
+  CHECK(r.cells == 3);
+  g.values.assign(6, nan);
+  const auvmag::gridding::ValueRange empty = auvmag::gridding::valueRange(g);
+  CHECK(empty.cells == 0);
+  CHECK(std::isnan(empty.min));
+  CHECK(std::isnan(empty.max));
+}
