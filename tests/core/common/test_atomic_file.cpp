@@ -16,13 +16,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::size_t entries(const fs::path& dir) {
   return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), {}));
 }
@@ -33,7 +26,7 @@ TEST_CASE("a completed write replaces the file") {
   const fs::path target = dir / "out.txt";
   { std::ofstream(target) << "old"; }
   auvmag::writeFileAtomically(target.string(), [](std::ostream& out) { out << "new content\n"; });
-  REQUIRE(slurp(target) == "new content\n");
+  REQUIRE(auvmag::testing::fileText(target) == "new content\n");
   REQUIRE(entries(dir) == 1);
 }
 
@@ -47,7 +40,7 @@ TEST_CASE("a write that throws leaves the old file and no temporary behind") {
                                                   throw auvmag::Cancelled();
                                                 }),
                     auvmag::Cancelled);
-  REQUIRE(slurp(target) == "old");
+  REQUIRE(auvmag::testing::fileText(target) == "old");
   REQUIRE(entries(dir) == 1);
 }
 
@@ -94,14 +87,14 @@ TEST_CASE("while the content is written the folder holds no temporary name") {
   });
   // Only the old file: a kill -9 at this point would leave nothing behind.
   REQUIRE(entries_while_writing == 1);
-  REQUIRE(slurp(target) == std::string(200000, 'x'));
+  REQUIRE(auvmag::testing::fileText(target) == std::string(200000, 'x'));
   REQUIRE(entries(dir) == 1);
 }
 
 TEST_CASE("a new file is written with nothing beside it") {
   const fs::path dir = auvmag::testing::freshOutputDir("atomic_new");
   auvmag::writeFileAtomically((dir / "new.txt").string(), [](std::ostream& out) { out << "a\n"; });
-  REQUIRE(slurp(dir / "new.txt") == "a\n");
+  REQUIRE(auvmag::testing::fileText(dir / "new.txt") == "a\n");
   REQUIRE(entries(dir) == 1);
 }
 

@@ -25,13 +25,6 @@ xo::CrossoverResult threeCrossings() {
   return r;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
 TEST_CASE("summary: count, STD, max |d|, mean of the differences") {
@@ -71,14 +64,14 @@ TEST_CASE("crossovers.csv, summary JSON and the per-profile table") {
   const std::string dir = auvmag::testing::freshOutputDir("crossovers_statistics").string();
   const xo::CrossoverResult r = threeCrossings();
   xo::writeCrossoversCsv(dir + "/crossovers_three.csv", r);
-  const std::string csv = slurp(dir + "/crossovers_three.csv");
+  const std::string csv = auvmag::testing::fileText(dir + "/crossovers_three.csv");
   CHECK(csv.rfind("time_a,time_b,line_a,line_b,lat,lon,value_a,value_b,difference\n"
                   "2024-05-01T09:00:00.250000Z,2024-05-01T09:50:00.500000Z,L1,T1,"
                   "43.050000000,5.950000000,10.000000,8.000000,2.000000\n",
                   0) == 0);
 
   xo::writeSummaryJson(dir + "/crossovers_three.json", xo::summarize(r));
-  const auto j = nlohmann::json::parse(slurp(dir + "/crossovers_three.json"));
+  const auto j = nlohmann::json::parse(auvmag::testing::fileText(dir + "/crossovers_three.json"));
   CHECK(j.at("field") == "anomaly");
   CHECK(j.at("count") == 3);
   CHECK(j.at("std_nT").get<double>() == Approx(3.0));
@@ -86,10 +79,12 @@ TEST_CASE("crossovers.csv, summary JSON and the per-profile table") {
   CHECK(j.at("mean_nT").get<double>() == Approx(2.0));
 
   xo::writeSummaryJson(dir + "/crossovers_none.json", xo::summarize(xo::CrossoverResult{}));
-  CHECK(nlohmann::json::parse(slurp(dir + "/crossovers_none.json")).at("std_nT").is_null());
+  CHECK(nlohmann::json::parse(auvmag::testing::fileText(dir + "/crossovers_none.json"))
+            .at("std_nT")
+            .is_null());
 
   xo::writePerProfileCsv(dir + "/crossovers_lines.csv", xo::perProfile(r));
-  CHECK(slurp(dir + "/crossovers_lines.csv")
+  CHECK(auvmag::testing::fileText(dir + "/crossovers_lines.csv")
             .rfind("line,n,mean_nT,std_nT,rms_nT\n"
                    "L1,2,3.500000,2.121320,3.807887\n",
                    0) == 0);

@@ -41,13 +41,6 @@ ProcessedSurvey sample() {
   return s;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 }  // namespace
@@ -55,7 +48,7 @@ void write(const std::string& path, const std::string& text) { std::ofstream(pat
 TEST_CASE("processed_csv: docs/spec.md §4 column order, ISO times, empty cells") {
   const std::string path = freshPath("processed_order.csv");
   writeProcessedCsv(path, sample());
-  std::istringstream in(slurp(path));
+  std::istringstream in(auvmag::testing::fileText(path));
   std::string header, r0, r1, r2, r3;
   std::getline(in, header);
   std::getline(in, r0);
@@ -142,7 +135,7 @@ TEST_CASE("processed_csv: the flag column after the §4 columns, read back bit f
   // spike; masked; lag edge + masked; skipped.
   s.flag = {1, 2, 6, 8};
   writeProcessedCsv(path, s);
-  std::istringstream in(slurp(path));
+  std::istringstream in(auvmag::testing::fileText(path));
   std::string header, r0;
   std::getline(in, header);
   std::getline(in, r0);
@@ -155,7 +148,7 @@ TEST_CASE("processed_csv: the flag column after the §4 columns, read back bit f
 
   // Without it, no flag; a flag that is no 0–255 integer is refused where it is.
   writeProcessedCsv(path, sample());
-  CHECK(slurp(path).find("flag") == std::string::npos);
+  CHECK(auvmag::testing::fileText(path).find("flag") == std::string::npos);
   CHECK(readProcessedCsv(path).flag.empty());
   write(path,
         "time,lat,lon,depth,line,tmi_raw,tmi_cal,tmi_filt,igrf_f,anomaly,flag\n"

@@ -57,11 +57,6 @@ CleaningSettings everyKind() {
   return c;
 }
 
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 }  // namespace
 
 TEST_CASE("cleaning key: what writeProject saves, readProject reads back") {
@@ -71,7 +66,7 @@ TEST_CASE("cleaning key: what writeProject saves, readProject reads back") {
   p.calibration.detect_foms = true;
   p.processing.options.cleaning = everyKind();
   project::writeProject(p, (dir / "project.json").string());
-  const std::string text = readAll(dir / "project.json");
+  const std::string text = auvmag::testing::fileText(dir / "project.json");
   // Enums as strings, the unbounded end of the range as null.
   CHECK_THAT(text, Catch::Contains("\"mode\": \"fixed\"") && Catch::Contains("\"min\": null") &&
                        Catch::Contains("\"kind\": \"polygon\"") &&
@@ -195,7 +190,8 @@ TEST_CASE("cleaning key: auvmag run replays it through pipeline::process") {
   CHECK(in_descent > 1000);
   CHECK(run.processing.processed.report.cleaning.lag_s == 0.3);
   // run.json holds the counts.
-  const auto manifest = nlohmann::json::parse(readAll(fs::path(p.outputs.dir) / "run.json"));
+  const auto manifest =
+      nlohmann::json::parse(auvmag::testing::fileText(fs::path(p.outputs.dir) / "run.json"));
   const auto& counts = manifest.at("cleaning");
   CHECK(counts["spikes"][0]["channel"] == "tmi_cal");
   CHECK(counts["spikes"][0]["found"] == run.processing.processed.report.cleaning.spikes_found[0]);

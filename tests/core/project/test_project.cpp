@@ -33,13 +33,6 @@ fs::path writeText(const fs::path& dir, const std::string& text) {
   return p;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
 TEST_CASE("project files: defaults, relative paths and products") {
@@ -175,7 +168,7 @@ TEST_CASE("project files: FoM numbers are kept, old files numbered by start time
   p.unused_fom_ids = {3};
   const fs::path saved = dir / "saved.json";
   auvmag::project::writeProject(p, saved.string());
-  CHECK_THAT(slurp(saved), Catch::Contains("\"" + c + "\": 5"));
+  CHECK_THAT(auvmag::testing::fileText(saved), Catch::Contains("\"" + c + "\": 5"));
   const auto q = readProject(saved.string());
   CHECK(q.fom_ids == std::vector<int>{1, 5});
   CHECK(q.unused_fom_ids == std::vector<int>{3});
@@ -283,7 +276,7 @@ TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
   REQUIRE(survey.size() == dive.log.size());
 
   // run.json, written last: every input and product by name, size and SHA-256 of its content.
-  const auto manifest = nlohmann::json::parse(slurp(dir / "out/run.json"));
+  const auto manifest = nlohmann::json::parse(auvmag::testing::fileText(dir / "out/run.json"));
   REQUIRE(manifest["status"] == "complete");
   REQUIRE(manifest["auvmag_version"] == AUVMAG_VERSION);
   REQUIRE(manifest["settings"]["logs"][0] == "dive/log.csv");
@@ -317,14 +310,15 @@ TEST_CASE("auvmag run: the whole chain on the nemosens survey") {
   auvmag::Progress* self = nullptr;
   auvmag::Progress cancelling([&](double, const std::string& stage) {
     if (status_at_start.empty()) {
-      status_at_start = nlohmann::json::parse(slurp(dir / "out/run.json"))["status"];
+      status_at_start =
+          nlohmann::json::parse(auvmag::testing::fileText(dir / "out/run.json"))["status"];
     }
     if (stage == "writing processed.csv") self->cancel();
   });
   self = &cancelling;
   REQUIRE_THROWS_AS(auvmag::project::runProject(p, &cancelling), auvmag::Cancelled);
   REQUIRE(status_at_start == "running");
-  const auto stopped = nlohmann::json::parse(slurp(dir / "out/run.json"));
+  const auto stopped = nlohmann::json::parse(auvmag::testing::fileText(dir / "out/run.json"));
   REQUIRE(stopped["status"] == "cancelled");
   REQUIRE(stopped["products"].size() == 2);
   REQUIRE(stopped["products"][1]["file"] == "processed.csv");

@@ -36,13 +36,6 @@ fs::path writeText(const fs::path& dir, const std::string& text) {
   return p;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Horizontal distance from the grid's largest value to a point.
 double peakDistance_m(const auvmag::gridding::Grid& g, double east_m, double north_m) {
   int best_c = 0, best_r = 0;
@@ -80,7 +73,7 @@ TEST_CASE("project transforms: read, written back, absent by default") {
 
   const fs::path saved = dir / "saved.json";
   auvmag::project::writeProject(p, saved.string());
-  const std::string text = slurp(saved);
+  const std::string text = auvmag::testing::fileText(saved);
   CHECK_THAT(text, Catch::Contains(R"("transforms": {
     "ops": [
       "rtp",
@@ -193,7 +186,7 @@ TEST_CASE("auvmag run: each transform written beside the grid, listed in run.jso
   CHECK(rtp_off_m < 0.5 * report.grid.cell_m);
   CHECK(rtp_off_m < tmi_off_m);
 
-  const auto manifest = nlohmann::json::parse(slurp(dir / "out/run.json"));
+  const auto manifest = nlohmann::json::parse(auvmag::testing::fileText(dir / "out/run.json"));
   std::vector<std::string> files;
   for (const auto& product : manifest["products"]) files.push_back(product["file"]);
   CHECK(std::count(files.begin(), files.end(), "anomaly_lev_rtp.tif") == 1);

@@ -51,13 +51,6 @@ double rawFomStd(const SimulatedDive& d) {
   return stddev(e);
 }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::filesystem::path outputDir(const std::string& name) {
   return auvmag::testing::freshOutputDir("simulation/" + name);
 }
@@ -75,11 +68,12 @@ TEST_CASE("the same seed gives byte-identical files and another seed other noise
   writeSimulation(b, dir_b.string());
   writeSimulation(other, dir_other.string());
   for (const char* file : {"log.csv", "truth.json", "truth.csv"}) {
-    const std::string ta = slurp(dir_a / file);
+    const std::string ta = auvmag::testing::fileText(dir_a / file);
     REQUIRE(ta.size() > 1000);
-    REQUIRE(ta == slurp(dir_b / file));
+    REQUIRE(ta == auvmag::testing::fileText(dir_b / file));
   }
-  REQUIRE(slurp(dir_a / "log.csv") != slurp(dir_other / "log.csv"));
+  REQUIRE(auvmag::testing::fileText(dir_a / "log.csv") !=
+          auvmag::testing::fileText(dir_other / "log.csv"));
   // Only the noise differs: the track and the truth are the same.
   REQUIRE(a.log.lat_deg == other.log.lat_deg);
   REQUIRE(a.truth.f_true_nT == other.truth.f_true_nT);
@@ -345,7 +339,7 @@ TEST_CASE("log.csv reads back through the docs/spec.md §1 reader") {
     if (back.line[i] >= 0)
       REQUIRE(back.line_names[back.line[i]] == d.log.line_names[d.log.line[i]]);
   }
-  const std::string truth_csv = slurp(dir / "truth.csv");
+  const std::string truth_csv = auvmag::testing::fileText(dir / "truth.csv");
   REQUIRE(truth_csv.rfind("time,f_true_nT,igrf_f_nT,anomaly_nT,diurnal_nT\n", 0) == 0);
 }
 

@@ -14,13 +14,6 @@ using namespace auvmag::targets;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 std::vector<Target> sampleTargets() {
@@ -69,7 +62,7 @@ TEST_CASE("targets.csv has the spec's columns in order and fixed decimals") {
   const auto dir = testing::freshOutputDir("targets/list_columns");
   const std::string path = (dir / "targets.csv").string();
   writeTargetList(path, sampleTargets());
-  std::istringstream text(slurp(path));
+  std::istringstream text(auvmag::testing::fileText(path));
   std::string header, row1, row2;
   std::getline(text, header);
   std::getline(text, row1);
@@ -114,14 +107,14 @@ TEST_CASE("targets.csv reads back what it wrote") {
   // A second write of what was read gives the same bytes.
   const std::string again = (dir / "again.csv").string();
   writeTargetList(again, back);
-  CHECK(slurp(again) == slurp(path));
+  CHECK(auvmag::testing::fileText(again) == auvmag::testing::fileText(path));
 }
 
 TEST_CASE("targets.csv reader names the file, line and column of bad input") {
   const auto dir = testing::freshOutputDir("targets/list_errors");
   const std::string path = (dir / "bad.csv").string();
   writeTargetList(path, sampleTargets());
-  std::string text = slurp(path);
+  std::string text = auvmag::testing::fileText(path);
   const std::string good = text;
   text.replace(text.find("312.500"), 7, "lots");
   write(path, text);
