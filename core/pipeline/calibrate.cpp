@@ -1,6 +1,8 @@
 #include "pipeline/calibrate.hpp"
 
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 
 #include "calibration/fom_detect.hpp"
 #include "common/error.hpp"
@@ -27,10 +29,25 @@ std::vector<std::string> overlapWarnings(const std::vector<calibration::TimeInte
   return out;
 }
 
+// The file's bytes are the product, so params.json of the run is the given one to the byte.
+CalibrationOutcome givenCalibration(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read the calibration " + path + " (calibration.params)");
+  std::stringstream text;
+  text << in.rdbuf();
+  CalibrationOutcome out;
+  out.params_json_text = text.str();
+  out.params = calibration::parseParamsJson(out.params_json_text, path);
+  out.reference = out.params.reference == "column" ? calibration::Reference::Column
+                                                   : calibration::Reference::Igrf;
+  out.result.final_fit.quality = out.params.quality;
+  return out;
+}
+
 }  // namespace
 
 void requireFoms(const CalibrationSettings& settings, const std::string& where) {
-  if (settings.foms.empty() && !settings.detect_foms) {
+  if (settings.foms.empty() && !settings.detect_foms && settings.params.empty()) {
     throw Error((where.empty() ? "" : where + ": ") +
                 "calibration.foms names no manoeuvre: list the intervals (\"START/END\", "
                 "ISO 8601) or use \"detect\"");
@@ -40,6 +57,7 @@ void requireFoms(const CalibrationSettings& settings, const std::string& where) 
 CalibrationOutcome calibrate(const io::DiveLog& log, const CalibrationSettings& settings,
                              const Progress* progress) {
   requireFoms(settings, "");
+  if (!settings.params.empty()) return givenCalibration(settings.params);
   CalibrationOutcome out;
   out.reference = settings.reference;
   out.foms = settings.foms;

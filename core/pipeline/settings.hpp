@@ -28,6 +28,9 @@ struct CalibrationSettings {
   /// Apply and write a calibration whose verdict is failed (docs/spec.md §3.7) instead of
   /// stopping: for inspecting it, never for a client's product.
   bool accept_failed = false;
+  /// A params.json (absolute) applied as it is instead of a fit: a campaign's dive flown
+  /// without FoMs of its own (project.json calibration.params). The other keys are unused.
+  std::string params;
 };
 
 /// project.json "processing"; `auvmag process`. options.base_station is set by the step from

@@ -202,8 +202,15 @@ void readFomIds(const Reader& r, const json& cal, Project& p) {
   p.unused_fom_ids.assign(used_end, ids.end());
 }
 
-void readCalibration(const Reader& r, const json& j, Project& p) {
+void readCalibration(const Reader& r, const json& j, const fs::path& base, Project& p) {
   const json& cal = section(j, "calibration");
+  if (cal.contains("params")) {
+    // Applied as it is: a fitting key beside it would be silently ignored.
+    r.onlyKeys(cal, "calibration", {"params"});
+    p.calibration.params = resolve(base, r.string(cal, "calibration", "params", ""));
+    if (p.calibration.params.empty()) r.bad("calibration.params", "expected a params.json path");
+    return;
+  }
   r.onlyKeys(cal, "calibration",
              {"foms", "unused_foms", "fom_ids", "reference", "loss", "huber_nT", "strategy",
               "offset_limit_factor", "poor_noise_factor", "accept_failed"});
@@ -385,7 +392,7 @@ Project parseProject(const std::string& text, const std::string& path) {
   r.onlyKeys(survey, "survey", {"name", "client", "vehicle", "sensor"});
   p.survey = {r.string(survey, "survey", "name", ""), r.string(survey, "survey", "client", ""),
               r.string(survey, "survey", "vehicle", ""), r.string(survey, "survey", "sensor", "")};
-  readCalibration(r, j, p);
+  readCalibration(r, j, base, p);
   readProcessing(r, j, base, p);
   if (j.contains("cleaning"))
     p.processing.options.cleaning = readCleaning(j["cleaning"], text, path, "cleaning");
@@ -406,31 +413,9 @@ std::string relativeTo(const fs::path& base, const std::string& p) {
   return relative.empty() ? p : relative.generic_string();
 }
 
-}  // namespace
-
-std::string projectJsonText(const Project& p, const std::string& project_path) {
-  const fs::path base = fs::absolute(fs::path(project_path)).parent_path();
-  const auto rel = [&](const std::string& path) {
-    return path.empty() ? path : relativeTo(base, fs::absolute(path).lexically_normal().string());
-  };
+// calibration's keys of a fit (every key but params).
+void fittingJson(const Project& p, nlohmann::ordered_json& cal) {
   using ordered = nlohmann::ordered_json;
-  ordered j;
-  if (!p.survey.empty()) {
-    j["survey"] = {{"name", p.survey.name},
-                   {"client", p.survey.client},
-                   {"vehicle", p.survey.vehicle},
-                   {"sensor", p.survey.sensor}};
-  }
-  j["logs"] = ordered::array();
-  for (const auto& log : p.logs) j["logs"].push_back(rel(log));
-  if (!p.read.format.empty()) j["format"] = rel(p.read.format);
-  j["max_gap_s"] = p.read.max_gap_s;
-  j["max_field_nT"] = p.read.max_field_nT;
-  j["max_skipped_pct"] = p.read.max_skipped_pct;
-  j["strict"] = p.read.strict;
-  if (!p.targets.empty()) j["targets"] = rel(p.targets);
-
-  ordered cal;
   if (p.calibration.detect_foms) {
     cal["foms"] = "detect";
   } else {
@@ -464,6 +449,38 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
   cal["offset_limit_factor"] = p.calibration.fit.offset_limit_factor;
   cal["poor_noise_factor"] = p.calibration.fit.poor_noise_factor;
   if (p.calibration.accept_failed) cal["accept_failed"] = true;
+}
+
+}  // namespace
+
+std::string projectJsonText(const Project& p, const std::string& project_path) {
+  const fs::path base = fs::absolute(fs::path(project_path)).parent_path();
+  const auto rel = [&](const std::string& path) {
+    return path.empty() ? path : relativeTo(base, fs::absolute(path).lexically_normal().string());
+  };
+  using ordered = nlohmann::ordered_json;
+  ordered j;
+  if (!p.survey.empty()) {
+    j["survey"] = {{"name", p.survey.name},
+                   {"client", p.survey.client},
+                   {"vehicle", p.survey.vehicle},
+                   {"sensor", p.survey.sensor}};
+  }
+  j["logs"] = ordered::array();
+  for (const auto& log : p.logs) j["logs"].push_back(rel(log));
+  if (!p.read.format.empty()) j["format"] = rel(p.read.format);
+  j["max_gap_s"] = p.read.max_gap_s;
+  j["max_field_nT"] = p.read.max_field_nT;
+  j["max_skipped_pct"] = p.read.max_skipped_pct;
+  j["strict"] = p.read.strict;
+  if (!p.targets.empty()) j["targets"] = rel(p.targets);
+
+  ordered cal;
+  if (!p.calibration.params.empty()) {
+    cal["params"] = rel(p.calibration.params);
+  } else {
+    fittingJson(p, cal);
+  }
   j["calibration"] = cal;
 
   ordered proc;
@@ -527,6 +544,7 @@ std::vector<NamedPath> projectInputs(const Project& p) {
   in.push_back({p.read.format, "format"});
   in.push_back({p.processing.base_station, "processing.base_station"});
   in.push_back({p.targets, "targets"});
+  in.push_back({p.calibration.params, "calibration.params"});
   return in;
 }
 

@@ -101,13 +101,14 @@ void levelSurvey(const Project& p, RunReport& report, const Progress* progress) 
   }
 }
 
-void runChain(const Project& p, RunReport& report, const Progress* progress) {
+void runChain(const Project& p, const pipeline::CalibrationOutcome* given, RunReport& report,
+              const Progress* progress) {
   const Progress read_progress = stageProgress(progress, 0.0, 0.25);
   report.log = io::readDiveLog(p.logs, p.read, &read_progress);
   report.warnings = report.log.report.warnings;
 
   if (progress) progress->update(0.25, "calibrating");
-  report.calibration = pipeline::calibrate(report.log, p.calibration, progress);
+  report.calibration = given ? *given : pipeline::calibrate(report.log, p.calibration, progress);
   pipeline::requireAcceptable(report.calibration, p.calibration,
                               "set \"accept_failed\": true in " + p.path + "'s calibration");
   if (!p.outputs.params.empty()) {
@@ -172,8 +173,11 @@ void recordStop(const Project& p, RunManifest& manifest, const RunReport& report
 
 }  // namespace
 
-RunReport runProject(const Project& p, const Progress* progress) {
-  pipeline::requireFoms(p.calibration, p.path);
+namespace {
+
+RunReport runWith(const Project& p, const pipeline::CalibrationOutcome* given,
+                  const Progress* progress) {
+  if (!given) pipeline::requireFoms(p.calibration, p.path);
   requireDistinctPaths(projectInputs(p), projectOutputs(p));
   std::error_code ec;
   std::filesystem::create_directories(p.outputs.dir, ec);
@@ -184,7 +188,7 @@ RunReport runProject(const Project& p, const Progress* progress) {
   writeManifest(p, manifest);
   RunReport report;
   try {
-    runChain(p, report, progress);
+    runChain(p, given, report, progress);
   } catch (const Cancelled&) {
     recordStop(p, manifest, report, "cancelled", "");
     throw;
@@ -208,6 +212,17 @@ RunReport runProject(const Project& p, const Progress* progress) {
   writeManifest(p, manifest);
   report.manifest = manifest;
   return report;
+}
+
+}  // namespace
+
+RunReport runProject(const Project& p, const Progress* progress) {
+  return runWith(p, nullptr, progress);
+}
+
+RunReport runProjectCalibrated(const Project& p, const pipeline::CalibrationOutcome& calibration,
+                               const Progress* progress) {
+  return runWith(p, &calibration, progress);
 }
 
 }  // namespace auvmag::project

@@ -55,6 +55,11 @@ struct RunReport {
 /// between and within stages, leaving the products of the stages already done. run.json
 /// (manifest.hpp) is written first, "running", and last, "complete" (or "cancelled", "failed").
 RunReport runProject(const Project& project, const Progress* progress = nullptr);
+/// As runProject with the calibration step's outcome given instead of fitted from
+/// project.calibration: a campaign's dive calibrated on another dive's FoMs (campaign.hpp).
+RunReport runProjectCalibrated(const Project& project,
+                               const pipeline::CalibrationOutcome& calibration,
+                               const Progress* progress = nullptr);
 
 /// The crossings as GeoPackage records (profile names instead of indices).
 std::vector<exporting::CrossoverRecord> crossoverRecords(const crossovers::CrossoverResult& result);

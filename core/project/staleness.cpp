@@ -38,6 +38,10 @@ json ownParts(const Project& p, Step step, const FileDigests& known) {
       own = all["calibration"];
       own.erase("unused_foms");  // kept for the analyst, never fitted
       own.erase("fom_ids");      // the workstation's names for the FoMs; run ignores them
+      if (own.contains("params")) {
+        own.erase("params");
+        own["params_sha256"] = digestOf(p.calibration.params, known);
+      }
       break;
     case Step::Processing:
       own = all["processing"];

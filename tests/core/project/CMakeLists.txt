@@ -13,3 +13,4 @@ auvmag_add_test(project/target_detection_key SOURCES test_target_detection_key.c
 auvmag_add_test(project/run_targets SOURCES test_run_targets.cpp LIBS auvmag::core GDAL::GDAL nlohmann_json::nlohmann_json)
 auvmag_add_test(project/transforms_key SOURCES test_transforms_key.cpp
   LIBS auvmag::core nlohmann_json::nlohmann_json)
+auvmag_add_test(project/campaign_json SOURCES test_campaign_json.cpp LIBS auvmag::core)
