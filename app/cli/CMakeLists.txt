@@ -16,6 +16,7 @@ add_executable(auvmag
   verb_grid.cpp
   verb_targets.cpp
   verb_run.cpp
+  run_campaign.cpp run_campaign.hpp
   verb_report.cpp)
 target_link_libraries(auvmag PRIVATE auvmag::core auvmag::render CLI11::CLI11
                       nlohmann_json::nlohmann_json)

@@ -4,11 +4,14 @@
 #include <string>
 
 #include "cleaning/summary.hpp"
+#include "common/error.hpp"
 #include "common/format.hpp"
 #include "common/time.hpp"
 #include "gridding/interpolate.hpp"
+#include "project/campaign.hpp"
 #include "project/project.hpp"
 #include "project/run.hpp"
+#include "run_campaign.hpp"
 #include "targets/target.hpp"
 #include "terminal_progress.hpp"
 #include "verbs.hpp"
@@ -59,39 +62,71 @@ void printTargetTable(const pipeline::TargetOutcome& outcome) {
   }
 }
 
+// What `auvmag run project.json` prints after the chain.
+void printRun(const project::Project& p, const project::RunReport& r) {
+  for (const auto& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  for (const auto& w : r.calibration.result.final_fit.warnings)
+    std::fprintf(stderr, "warning: %s\n", w.c_str());
+  const std::string sparse = gridding::coverageWarning(r.grid, p.grid.options);
+  if (!sparse.empty()) std::fprintf(stderr, "warning: %s\n", sparse.c_str());
+  const processing::ProcessReport& processed = r.processing.processed.report;
+  std::printf("%zu samples, %zu profiles (%s)\n", processed.samples, processed.profiles,
+              processed.profiles_from_log ? "from the log's line column" : "found from the track");
+  for (const auto& line :
+       cleaning::cleaningSummary(p.processing.options.cleaning, processed.cleaning))
+    std::printf("cleaning: %s\n", line.c_str());
+  if (p.calibration.params.empty()) {
+    printCalibrationTable(r.calibration);
+  } else {
+    std::printf("\nCalibration: %s applied as it is\n", p.calibration.params.c_str());
+  }
+  printCrossoverTable(r.crossovers);
+  std::printf("\ngrid %d x %d cells of %.2f m, EPSG:%d\n", r.grid.cols, r.grid.rows, r.grid.cell_m,
+              r.grid.epsg());
+  if (r.targets) printTargetTable(*r.targets);
+  for (const auto& f : r.written) std::printf("wrote %s\n", f.c_str());
+}
+
 }  // namespace
 
 Runner addRunVerb(CLI::App& app, const GlobalOptions& global) {
   auto path = std::make_shared<std::string>();
-  app.add_option("PROJECT", *path, "Project file (JSON; see the README, \"Project files\")")
+  auto campaign = std::make_shared<CampaignOptions>();
+  app.add_option("PROJECT", *path,
+                 "Project or campaign file (JSON; see the README, \"Project files\", and "
+                 "docs/campaign.md)")
       ->required();
+  app.add_option("--dive", campaign->dive,
+                 "Campaign: run this dive alone, by its 1-based index (SLURM_ARRAY_TASK_ID) or "
+                 "its name");
+  app.add_flag("--merge", campaign->merge,
+               "Campaign: the campaign-wide steps alone, on the products the dives wrote");
+  app.add_option("--threads", campaign->threads,
+                 "Campaign: dives run at once (default 0: as many as cores)")
+      ->check(CLI::Range(0u, 1024u));
+  app.add_flag("--list-dives", campaign->list_dives,
+               "Campaign: print the dive names, one per line, and exit");
   app.footer(
       "Runs read -> calibrate -> process -> crossovers -> grid -> targets (with a\n"
       "target_detection key) -> GeoTIFF, GeoPackage and targets.csv, writing every product the\n"
-      "project names into its output folder.");
-  return [path, &global] {
+      "project names into its output folder. A campaign (a file with \"dives\") runs every dive\n"
+      "so, in parallel, then merges them: crossovers across the dives, levelling, one mosaic.");
+  return [path, campaign, &global] {
+    if (project::isCampaignFile(*path)) {
+      runCampaignFile(*path, *campaign, global.quiet, printRun);
+      return;
+    }
+    if (!campaign->dive.empty() || campaign->merge || campaign->threads != 0 ||
+        campaign->list_dives)
+      throw UsageError(
+          "--dive, --merge, --threads and --list-dives are for a campaign file "
+          "(one with \"dives\"), and " +
+          *path + " is a project");
     const project::Project p = project::readProject(*path);
     TerminalProgress bar(global.quiet);
     const project::RunReport r = project::runProject(p, &bar.progress());
     bar.finish();
-    for (const auto& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-    for (const auto& w : r.calibration.result.final_fit.warnings)
-      std::fprintf(stderr, "warning: %s\n", w.c_str());
-    const std::string sparse = gridding::coverageWarning(r.grid, p.grid.options);
-    if (!sparse.empty()) std::fprintf(stderr, "warning: %s\n", sparse.c_str());
-    const processing::ProcessReport& processed = r.processing.processed.report;
-    std::printf(
-        "%zu samples, %zu profiles (%s)\n", processed.samples, processed.profiles,
-        processed.profiles_from_log ? "from the log's line column" : "found from the track");
-    for (const auto& line :
-         cleaning::cleaningSummary(p.processing.options.cleaning, processed.cleaning))
-      std::printf("cleaning: %s\n", line.c_str());
-    printCalibrationTable(r.calibration);
-    printCrossoverTable(r.crossovers);
-    std::printf("\ngrid %d x %d cells of %.2f m, EPSG:%d\n", r.grid.cols, r.grid.rows,
-                r.grid.cell_m, r.grid.epsg());
-    if (r.targets) printTargetTable(*r.targets);
-    for (const auto& f : r.written) std::printf("wrote %s\n", f.c_str());
+    printRun(p, r);
   };
 }
 

@@ -307,6 +307,21 @@ void writeTargets(GDALDataset& ds, const std::string& path, OGRSpatialReference&
   }
 }
 
+// gpkg_contents.last_change is the survey's last sample time, not the clock's: the same
+// survey gives the same file to the byte (a campaign's dives run in parallel or one by one).
+class ContentDate {
+ public:
+  explicit ContentDate(const processing::ProcessedSurvey& survey) {
+    double last_s = 0;
+    for (double t : survey.time_s)
+      if (std::isfinite(t) && t > last_s) last_s = t;
+    CPLSetThreadLocalConfigOption("OGR_CURRENT_DATE", formatIsoTime(last_s, 3).c_str());
+  }
+  ~ContentDate() { CPLSetThreadLocalConfigOption("OGR_CURRENT_DATE", nullptr); }
+  ContentDate(const ContentDate&) = delete;
+  ContentDate& operator=(const ContentDate&) = delete;
+};
+
 }  // namespace
 
 std::vector<CrossoverRecord> readCrossoversCsv(const std::string& path) {
@@ -392,6 +407,7 @@ void writeGeoPackage(const std::string& path, const processing::ProcessedSurvey&
   srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
 
   const QuietGdalErrors quiet;
+  const ContentDate date(survey);
   const std::string tmp = temporaryPath(path, ".gpkg");
   removeQuietly(tmp);
   try {

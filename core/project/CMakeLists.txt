@@ -7,5 +7,5 @@ auvmag_core_library(project
     run.cpp run.hpp
     manifest.cpp manifest.hpp
     staleness.cpp staleness.hpp
-    campaign.hpp campaign_json.cpp
+    campaign.hpp campaign_json.cpp campaign_run.cpp campaign_merge.cpp
   PUBLIC_LIBS auvmag_pipeline auvmag_export nlohmann_json::nlohmann_json)

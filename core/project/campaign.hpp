@@ -92,6 +92,7 @@ struct MergeReport {
   /// levelling on, anomaly_lev levelled across the campaign.
   processing::ProcessedSurvey survey;
   std::vector<std::string> dive_of_line;  ///< parallel to survey's line names
+  std::vector<std::size_t> dive_samples;  ///< samples of each dive's processed.csv
   std::optional<pipeline::LevelOutcome> levelling;
   pipeline::CrossoverOutcome crossovers;             ///< one table per crossovers.fields entry
   std::vector<CampaignCrossoverTable> split;         ///< parallel to crossovers.tables

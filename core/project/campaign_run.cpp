@@ -1,0 +1,121 @@
+// A campaign's dives on a pool of threads, then the merge. Each dive is runProject of its own
+// project into its own folder, so the pool changes when a dive runs, never what it writes.
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "common/error.hpp"
+#include "common/progress.hpp"
+#include "io/dive_log.hpp"
+#include "pipeline/calibrate.hpp"
+#include "project/campaign.hpp"
+
+namespace auvmag::project {
+namespace {
+
+// The source dive's fit, on its logs with its settings: its params.json to the byte, whatever
+// the order the two dives run in.
+pipeline::CalibrationOutcome sourceCalibration(const Campaign& c, const Dive& dive,
+                                               const Progress* progress) {
+  const Project& source = c.dives[c.diveIndex(dive.calibration_dive)].project;
+  pipeline::requireFoms(source.calibration, c.path + ": dive " + dive.calibration_dive);
+  const Progress read_progress = stageProgress(progress, 0.0, 0.1);
+  const io::DiveLog log = io::readDiveLog(source.logs, source.read, &read_progress);
+  if (progress) progress->update(0.1, "calibrating on dive " + dive.calibration_dive);
+  pipeline::CalibrationOutcome outcome = pipeline::calibrate(log, source.calibration, progress);
+  pipeline::requireAcceptable(outcome, source.calibration,
+                              "set \"accept_failed\": true in dive " + dive.calibration_dive +
+                                  "'s calibration in " + c.path);
+  return outcome;
+}
+
+// Every dive's share of the whole, summed: each worker sets its own, one report at a time.
+class SharedProgress {
+ public:
+  SharedProgress(const Progress* whole, std::size_t dives, double to)
+      : whole_(whole), done_(dives, 0.0), to_(to) {}
+
+  Progress::Callback forDive(std::size_t i, const std::string& name) {
+    return [this, i, name](double f, const std::string& stage) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_[i] = f;
+      double sum = 0;
+      for (double d : done_) sum += d;
+      if (whole_)
+        whole_->update(to_ * sum / static_cast<double>(done_.size()), name + ": " + stage);
+    };
+  }
+
+ private:
+  const Progress* whole_;
+  std::mutex mutex_;
+  std::vector<double> done_;
+  double to_;
+};
+
+}  // namespace
+
+RunReport runDive(const Campaign& c, std::size_t i, const Progress* progress) {
+  if (i >= c.dives.size()) throw Error(c.path + " has no dive " + std::to_string(i + 1));
+  const Dive& dive = c.dives[i];
+  if (dive.calibration_source != CalibrationSource::FromDive)
+    return runProject(dive.project, progress);
+  const Progress fit_progress = stageProgress(progress, 0.0, 0.3);
+  const pipeline::CalibrationOutcome outcome = sourceCalibration(c, dive, &fit_progress);
+  const Progress run_progress = stageProgress(progress, 0.3, 1.0);
+  return runProjectCalibrated(dive.project, outcome, &run_progress);
+}
+
+CampaignReport runCampaign(const Campaign& c, unsigned threads, const Progress* progress) {
+  const std::size_t n = c.dives.size();
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t workers = std::min<std::size_t>(threads, n);
+  SharedProgress shared(progress, n, 0.8);
+  std::vector<std::unique_ptr<Progress>> dive_progress;
+  for (std::size_t i = 0; i < n; ++i)
+    dive_progress.push_back(std::make_unique<Progress>(shared.forDive(i, c.dives[i].name)));
+
+  CampaignReport report;
+  report.dives.resize(n);
+  std::vector<std::exception_ptr> errors(n);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  const auto work = [&] {
+    for (std::size_t i = next++; i < n && !stop; i = next++) {
+      try {
+        report.dives[i] = runDive(c, i, dive_progress[i].get());
+      } catch (...) {
+        errors[i] = std::current_exception();
+        // One dive failing (or Cancel) stops the others at their next report.
+        stop = true;
+        for (auto& p : dive_progress) p->cancel();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t k = 1; k < workers; ++k) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  // The first dive's own error, not the Cancelled it caused in the others.
+  std::exception_ptr first_cancel;
+  for (const std::exception_ptr& e : errors) {
+    if (!e) continue;
+    try {
+      std::rethrow_exception(e);
+    } catch (const Cancelled&) {
+      if (!first_cancel) first_cancel = e;
+    } catch (...) {
+      throw;
+    }
+  }
+  if (first_cancel) std::rethrow_exception(first_cancel);
+  const Progress merge_progress = stageProgress(progress, 0.8, 1.0);
+  report.merge = mergeCampaign(c, &merge_progress);
+  return report;
+}
+
+}  // namespace auvmag::project
