@@ -367,3 +367,9 @@ add_test(NAME cli/targets
   COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
           -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-targets -P ${CMAKE_CURRENT_SOURCE_DIR}/targets_cli.cmake)
 set_tests_properties(cli/targets PROPERTIES TIMEOUT 300)
+
+# Campaigns: --list-dives, --dive, --merge and the pool of threads (docs/campaign.md).
+add_test(NAME cli/campaign
+  COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
+          -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-campaign -P ${CMAKE_CURRENT_SOURCE_DIR}/campaign_cli.cmake)
+set_tests_properties(cli/campaign PROPERTIES TIMEOUT 300)
