@@ -94,9 +94,9 @@ struct MergeReport {
   std::vector<std::string> dive_of_line;  ///< parallel to survey's line names
   std::vector<std::size_t> dive_samples;  ///< samples of each dive's processed.csv
   std::optional<pipeline::LevelOutcome> levelling;
-  pipeline::CrossoverOutcome crossovers;             ///< one table per crossovers.fields entry
-  std::vector<CampaignCrossoverTable> split;         ///< parallel to crossovers.tables
-  gridding::Grid mosaic;                             ///< of grid.field (anomaly_lev when levelled)
+  pipeline::CrossoverOutcome crossovers;      ///< one table per crossovers.fields entry
+  std::vector<CampaignCrossoverTable> split;  ///< parallel to crossovers.tables
+  gridding::Grid mosaic;                      ///< of grid.field (anomaly_lev when levelled)
   std::vector<std::string> written, warnings;
   RunManifest manifest;
 };
