@@ -67,3 +67,32 @@ echo "== auvmag run: calibrate, process, level, crossovers, grid, targets, GeoTI
 echo
 echo "== auvmag report: the client QA report of the same project ($work/out/report.pdf)"
 "$auvmag" -q report "$work/project.json" --out "$work/out/report.pdf"
+
+# A campaign: three dives of one plan flown on three days (each dive's tie lines cross the
+# others' lines), D03 calibrated on D01's FoM; every dive in parallel, then the merge.
+echo
+echo "== auvmag run on a campaign of three dives ($work/campaign/campaign.json)"
+dives=""
+for k in 1 2 3; do
+  "$auvmag" -q simulate --preset nemosens --seed $((40 + k)) --lines 6 --line-length 300 \
+    --tie-lines 2 --start "2024-05-0$((1 + k))T09:00:00Z" --out "$work/campaign/d0$k" >/dev/null
+  fom=$(python3 -c 'import json,sys; f=json.load(open(sys.argv[1]))["foms"][0]; print(f["start"] + "/" + f["end"])' \
+    "$work/campaign/d0$k/truth.json")
+  calibration="{\"foms\": [\"$fom\"]}"
+  [ "$k" = 3 ] && calibration='{"from_dive": "D01"}'
+  dives="$dives${dives:+,
+    }{\"name\": \"D0$k\", \"logs\": [\"d0$k/log.csv\"], \"calibration\": $calibration}"
+done
+cat > "$work/campaign/campaign.json" <<JSON
+{
+  "survey": {"name": "nemosens simulated campaign", "client": "auvmag sample"},
+  "defaults": {"grid": {"cell_m": 1.5}},
+  "dives": [
+    $dives
+  ],
+  "levelling": {"model": "constant"},
+  "grid": {"cell_m": 1.5},
+  "outputs": {"dir": "out"}
+}
+JSON
+"$auvmag" -q run "$work/campaign/campaign.json"
