@@ -75,10 +75,7 @@ class CampaignReader {
   CampaignReader(const std::string& text, const std::string& path)
       : text_(text), path_(path), base_(fs::absolute(fs::path(path)).parent_path()) {}
 
-  const KeyReader& keys(const std::string& section) {
-    readers_.emplace_back(std::make_unique<KeyReader>(text_, path_, section));
-    return *readers_.back();
-  }
+  KeyReader keys(const std::string& section) const { return KeyReader(text_, path_, section); }
 
   std::string resolve(const std::string& p) const {
     if (p.empty()) return p;
@@ -107,7 +104,6 @@ class CampaignReader {
   const std::string& text_;
   std::string path_;
   fs::path base_;
-  std::vector<std::unique_ptr<KeyReader>> readers_;
 };
 
 bool validName(const std::string& name) {

@@ -50,16 +50,15 @@ void requireComplete(const Campaign& c, std::size_t i) {
     throw InputError(c.path, 0, 0, who + " writes no processed.csv (outputs.processed is empty)");
 }
 
-// The fields every dive has, in the first dive's order.
-std::vector<std::string> sharedFields(const std::vector<processing::ProcessedSurvey>& dives) {
-  std::vector<std::string> out;
-  for (const std::string& name : dives.front().field_names) {
-    const bool everywhere = std::all_of(dives.begin(), dives.end(), [&](const auto& d) {
-      return std::find(d.field_names.begin(), d.field_names.end(), name) != d.field_names.end();
-    });
-    if (everywhere) out.push_back(name);
+// Keeps the fields `dive` has too: the merge holds the columns every dive has.
+void keepSharedFields(processing::ProcessedSurvey& merged,
+                      const processing::ProcessedSurvey& dive) {
+  for (std::size_t k = merged.field_names.size(); k-- > 0;) {
+    const auto& names = dive.field_names;
+    if (std::find(names.begin(), names.end(), merged.field_names[k]) != names.end()) continue;
+    merged.field_names.erase(merged.field_names.begin() + std::ptrdiff_t(k));
+    merged.fields.erase(merged.fields.begin() + std::ptrdiff_t(k));
   }
-  return out;
 }
 
 template <class T>
@@ -92,18 +91,19 @@ void appendDive(MergeReport& m, const std::string& name, const processing::Proce
   }
 }
 
+// One dive's samples in memory at a time beside the merged ones.
 void readDives(const Campaign& c, MergeReport& m, const Progress* progress) {
-  std::vector<processing::ProcessedSurvey> dives;
   for (std::size_t i = 0; i < c.dives.size(); ++i) {
     if (progress) progress->update(0.3 * double(i) / double(c.dives.size()), "reading dives");
-    dives.push_back(processing::readProcessedCsv(c.dives[i].project.outputs.processed));
-  }
-  m.survey.field_names = sharedFields(dives);
-  m.survey.fields.resize(m.survey.field_names.size());
-  for (std::size_t i = 0; i < dives.size(); ++i) {
-    m.dive_samples.push_back(dives[i].size());
-    appendDive(m, c.dives[i].name, dives[i]);
-    dives[i] = {};  // one copy of the samples at a time
+    const processing::ProcessedSurvey dive =
+        processing::readProcessedCsv(c.dives[i].project.outputs.processed);
+    if (i == 0) {
+      m.survey.field_names = dive.field_names;
+      m.survey.fields.resize(dive.field_names.size());
+    }
+    keepSharedFields(m.survey, dive);
+    m.dive_samples.push_back(dive.size());
+    appendDive(m, c.dives[i].name, dive);
   }
 }
 

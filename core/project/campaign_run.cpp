@@ -102,14 +102,16 @@ CampaignReport runCampaign(const Campaign& c, unsigned threads, const Progress* 
   for (std::thread& t : pool) t.join();
   // The first dive's own error, not the Cancelled it caused in the others.
   std::exception_ptr first_cancel;
-  for (const std::exception_ptr& e : errors) {
-    if (!e) continue;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!errors[i]) continue;
     try {
-      std::rethrow_exception(e);
+      std::rethrow_exception(errors[i]);
     } catch (const Cancelled&) {
-      if (!first_cancel) first_cancel = e;
-    } catch (...) {
-      throw;
+      if (!first_cancel) first_cancel = errors[i];
+    } catch (const UsageError& e) {
+      throw UsageError(c.path + ": dive " + c.dives[i].name + ": " + e.what());
+    } catch (const std::exception& e) {
+      throw Error(c.path + ": dive " + c.dives[i].name + ": " + e.what());
     }
   }
   if (first_cancel) std::rethrow_exception(first_cancel);

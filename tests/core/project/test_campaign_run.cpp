@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "common/error.hpp"
+#include "common/progress.hpp"
 #include "common/time.hpp"
 #include "crossovers/crossovers.hpp"
 #include "io/dive_log.hpp"
@@ -217,4 +218,40 @@ TEST_CASE("campaigns: dives in parallel give the bytes of dives one by one, spli
   text.replace(text.find(',', line5) + 1, 0, "x");
   std::ofstream(processed, std::ios::binary) << text;
   REQUIRE_THROWS_WITH(project::mergeCampaign(c), Catch::StartsWith(processed + ":5:"));
+}
+
+TEST_CASE("campaigns: a failing dive is named, Cancel stops every dive") {
+  const fs::path dir = auvmag::testing::freshOutputDir("campaign_run_stop");
+  auto config = auvmag::simulation::preset("nemosens");
+  config.survey.lines = 2;
+  config.survey.line_length_m = 100;
+  config.survey.tie_lines = 1;
+  const auto dive = auvmag::simulation::simulate(config, 3);
+  auvmag::simulation::writeSimulation(dive, (dir / "d1").string());
+  const auto& fom = dive.truth.foms.at(0);
+  const std::string foms = "[\"" + auvmag::formatIsoTime(fom.start_s, 3) + "/" +
+                           auvmag::formatIsoTime(fom.end_s, 3) + "\"]";
+  const auto campaign = [&](const char* file, const char* second_log) {
+    std::ofstream(dir / file) << R"({"dives": [
+      {"name": "D01", "logs": ["d1/log.csv"], "calibration": {"foms": )" +
+                                     foms + R"(}},
+      {"name": "D02", "logs": [")" + second_log +
+                                     R"("], "calibration": {"foms": )" + foms + R"(}}]})";
+    return project::readCampaign((dir / file).string());
+  };
+
+  auvmag::Progress cancelled;
+  cancelled.cancel();
+  REQUIRE_THROWS_AS(project::runCampaign(campaign("twice.json", "d1/log.csv"), 2, &cancelled),
+                    auvmag::Cancelled);
+  // Each dive cancelled at its first report, or never started once a dive was cancelled.
+  REQUIRE(fileText(dir / "out/D01/run.json").find("\"status\": \"cancelled\"") !=
+          std::string::npos);
+  const std::string second = fileText(dir / "out/D02/run.json");
+  REQUIRE((second.empty() || second.find("\"status\": \"cancelled\"") != std::string::npos));
+
+  const project::Campaign c = campaign("campaign.json", "d2/log.csv");
+  REQUIRE_THROWS_WITH(project::runCampaign(c, 1),
+                      Catch::StartsWith((dir / "campaign.json").string() + ": dive D02: ") &&
+                          Catch::Contains("d2/log.csv"));
 }
