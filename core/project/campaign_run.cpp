@@ -34,19 +34,27 @@ pipeline::CalibrationOutcome sourceCalibration(const Campaign& c, const Dive& di
 }
 
 // Every dive's share of the whole, summed: each worker sets its own, one report at a time.
+// The stage counts the dives done rather than naming one dive's step, which would change
+// with every report of the dives running side by side.
 class SharedProgress {
  public:
   SharedProgress(const Progress* whole, std::size_t dives, double to)
       : whole_(whole), done_(dives, 0.0), to_(to) {}
 
-  Progress::Callback forDive(std::size_t i, const std::string& name) {
-    return [this, i, name](double f, const std::string& stage) {
+  Progress::Callback forDive(std::size_t i) {
+    return [this, i](double f, const std::string&) {
       std::lock_guard<std::mutex> lock(mutex_);
       done_[i] = f;
       double sum = 0;
-      for (double d : done_) sum += d;
-      if (whole_)
-        whole_->update(to_ * sum / static_cast<double>(done_.size()), name + ": " + stage);
+      std::size_t finished = 0;
+      for (double d : done_) {
+        sum += d;
+        finished += d >= 1.0;
+      }
+      if (!whole_) return;
+      whole_->update(
+          to_ * sum / static_cast<double>(done_.size()),
+          "dives (" + std::to_string(finished) + " of " + std::to_string(done_.size()) + " done)");
     };
   }
 
@@ -77,7 +85,7 @@ CampaignReport runCampaign(const Campaign& c, unsigned threads, const Progress* 
   SharedProgress shared(progress, n, 0.8);
   std::vector<std::unique_ptr<Progress>> dive_progress;
   for (std::size_t i = 0; i < n; ++i)
-    dive_progress.push_back(std::make_unique<Progress>(shared.forDive(i, c.dives[i].name)));
+    dive_progress.push_back(std::make_unique<Progress>(shared.forDive(i)));
 
   CampaignReport report;
   report.dives.resize(n);
