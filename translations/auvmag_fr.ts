@@ -177,7 +177,7 @@
 <context>
     <name>Report</name>
     <message>
-        <location filename="../widgets/render/ReportMapChapter.cpp" line="+34"/>
+        <location filename="../widgets/render/ReportMapChapter.cpp" line="+33"/>
         <source>Raw anomaly map</source>
         <translation>Carte de l&apos;anomalie brute</translation>
     </message>
@@ -202,23 +202,25 @@
         <translation>Rapport de contrôle qualité — %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+76"/>
+        <location filename="../widgets/render/ReportPage.cpp" line="+7"/>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="+71"/>
         <source>auvmag %1</source>
         <translation>auvmag %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/render/ReportPage.cpp" line="+1"/>
         <source>Page %1</source>
         <translation>Page %1</translation>
     </message>
     <message>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="-56"/>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="-53"/>
         <source>Summary</source>
         <translation>Synthèse</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>Magnetic survey QA report</source>
         <translation>Rapport de contrôle qualité du levé magnétique</translation>
     </message>
@@ -253,52 +255,111 @@
         <translation>non renseigné dans le projet</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+40"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>Client</source>
         <translation>Client</translation>
     </message>
     <message>
         <location line="+1"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>Vehicle</source>
         <translation>Véhicule</translation>
     </message>
     <message>
         <location line="+1"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>Magnetometer</source>
         <translation>Magnétomètre</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>Project file</source>
         <translation>Fichier de projet</translation>
     </message>
     <message>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="-38"/>
+        <location line="+40"/>
+        <source>Dives</source>
+        <translation>Plongées</translation>
+    </message>
+    <message>
+        <location line="-39"/>
+        <source>Each dive is run as a project of its own into its folder; the campaign&apos;s crossovers, levelling and mosaic are computed on their products.</source>
+        <translation>Chaque plongée est traitée comme un projet à part entière dans son propre dossier&#xa0;; les recoupements, le nivellement et la mosaïque de la campagne sont calculés sur leurs produits.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Duration (h)</source>
+        <translation>Durée (h)</translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>Verdict</source>
+        <translation>Verdict</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>own FoMs (%1)</source>
+        <translation>ses propres FoM (%1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>from dive %1</source>
+        <translation>de la plongée %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>params file %1</source>
+        <translation>fichier de paramètres %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>not given in the campaign</source>
+        <translation>non renseigné dans la campagne</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Campaign file</source>
+        <translation>Fichier de campagne</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>Survey dates (UTC)</source>
         <translation>Dates du levé (UTC)</translation>
     </message>
     <message>
         <location line="+1"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>%1 to %2 (%3 h)</source>
         <translation>du %1 au %2 (%3 h)</translation>
     </message>
     <message>
         <location line="+1"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>Area (WGS84)</source>
         <translation>Zone (WGS84)</translation>
     </message>
     <message>
         <location line="+0"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+0"/>
         <source>latitude %1° to %2°, longitude %3° to %4°</source>
         <translation>latitude de %1° à %2°, longitude de %3° à %4°</translation>
     </message>
     <message>
         <location line="+4"/>
+        <source>Mosaic extent (UTM, EPSG:%1)</source>
+        <translation>Emprise de la mosaïque (UTM, EPSG:%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+4"/>
         <source>Map extent (UTM, EPSG:%1)</source>
         <translation>Emprise de la carte (UTM, EPSG:%1)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+1"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>easting %1 to %2 m, northing %3 to %4 m</source>
         <translation>abscisse de %1 à %2 m, ordonnée de %3 à %4 m</translation>
     </message>
@@ -343,7 +404,9 @@
         <translation>%1 trouvés mais gardés, %2 marqués par l’analyste (%3)</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="-35"/>
+        <location line="+38"/>
+        <location filename="../widgets/render/ReportCleaningTables.cpp" line="+8"/>
         <location line="+48"/>
         <location filename="../widgets/render/ReportTablesChapter.cpp" line="+52"/>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="+3"/>
@@ -351,7 +414,7 @@
         <translation>Échantillons</translation>
     </message>
     <message>
-        <location line="-48"/>
+        <location filename="../widgets/render/ReportCleaningTables.cpp" line="-48"/>
         <source>Settings and result</source>
         <translation>Réglages et résultat</translation>
     </message>
@@ -442,21 +505,30 @@
         <translation>Manœuvres d&apos;étalonnage</translation>
     </message>
     <message>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+1"/>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>Software</source>
         <translation>Logiciel</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+2"/>
         <source>Report generated (UTC)</source>
         <translation>Rapport généré le (UTC)</translation>
     </message>
     <message>
-        <location line="-52"/>
+        <location line="-55"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="-52"/>
         <source>Item</source>
         <translation>Élément</translation>
     </message>
     <message>
+        <location line="-2"/>
+        <source>Magnetic campaign QA report</source>
+        <translation>Rapport qualité de la campagne magnétique</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <location filename="../widgets/render/ReportParametersChapter.cpp" line="+48"/>
         <location filename="../widgets/render/ReportTitleChapter.cpp" line="+0"/>
         <location line="+19"/>
@@ -570,7 +642,7 @@
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportMapChapter.cpp" line="+196"/>
+        <location filename="../widgets/render/ReportMapFrame.cpp" line="+107"/>
         <location filename="../widgets/render/ReportParametersChapter.cpp" line="+1"/>
         <source>nT</source>
         <translation>nT</translation>
@@ -698,7 +770,7 @@
         <translation>FoM %1 (signalée)</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportChainChapter.cpp" line="+119"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+120"/>
         <location filename="../widgets/render/ReportStabilityChapter.cpp" line="+1"/>
         <source>FoM %1</source>
         <translation>FoM %1</translation>
@@ -709,29 +781,91 @@
         <translation>FoM %1 signalée&#xa0;: %2</translation>
     </message>
     <message>
+        <location filename="../widgets/render/CampaignTablesChapter.cpp" line="+20"/>
         <location filename="../widgets/render/ReportTablesChapter.cpp" line="-28"/>
         <source>Tables</source>
         <translation>Tableaux</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+1"/>
+        <source>Table 1: calibration manoeuvres of each dive</source>
+        <translation>Tableau 1&#xa0;: manœuvres d&apos;étalonnage de chaque plongée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>F − F_ref on each FoM before and after the dive&apos;s calibration, as in each dive&apos;s params.json.</source>
+        <translation>F − F_ref sur chaque FoM avant et après l&apos;étalonnage de la plongée, tels que dans le params.json de chaque plongée.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Dive %1</source>
+        <translation>Plongée %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No manoeuvre was fitted.</source>
+        <translation>Aucune manœuvre n&apos;a été ajustée.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Calibrated with the parameters of dive %1 (its Table 1).</source>
+        <translation>Étalonnée avec les paramètres de la plongée %1 (voir son tableau 1).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Calibrated with the parameters of %1, applied as they are: no manoeuvre fitted.</source>
+        <translation>Étalonnée avec les paramètres de %1, appliqués tels quels&#xa0;: aucune manœuvre ajustée.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Table 2: crossover differences across the campaign</source>
+        <translation>Tableau 2&#xa0;: écarts aux recoupements sur toute la campagne</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Intra-dive: both profiles of the same dive; inter-dive: of two dives. The two add up to all crossings.</source>
+        <translation>Intra-plongée&#xa0;: les deux profils sont de la même plongée&#xa0;; inter-plongées&#xa0;: de deux plongées. Les deux réunis donnent tous les recoupements.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>all</source>
+        <translation>tous</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>intra-dive</source>
+        <translation>intra-plongée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>inter-dive</source>
+        <translation>inter-plongées</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Crossings of</source>
+        <translation>Recoupements</translation>
+    </message>
+    <message>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="+44"/>
         <source>Table 1: calibration manoeuvres</source>
         <translation>Tableau 1&#xa0;: manœuvres d&apos;étalonnage</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-20"/>
         <location line="+1"/>
         <location line="+1"/>
         <source>%1 → %2</source>
         <translation>%1 → %2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+14"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="+2"/>
         <source>Start (UTC)</source>
         <translation>Début (UTC)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="+0"/>
         <source>Duration (s)</source>
         <translation>Durée (s)</translation>
     </message>
@@ -751,23 +885,24 @@
         <translation>Crête à crête brut → étalonné (nT)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+19"/>
         <source>Table 2: crossover differences</source>
         <translation>Tableau 2&#xa0;: écarts aux recoupements</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location filename="../widgets/render/CampaignTablesChapter.cpp" line="+0"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="+4"/>
         <source>Field</source>
         <translation>Champ</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <location line="+36"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="-18"/>
+        <location line="+52"/>
         <source>Crossings</source>
         <translation>Recoupements</translation>
     </message>
     <message>
-        <location line="-36"/>
+        <location line="-52"/>
         <source>STD (nT)</source>
         <translation>Écart-type (nT)</translation>
     </message>
@@ -777,17 +912,17 @@
         <translation>|Écart| max. (nT)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Mean (nT)</source>
         <translation>Moyenne (nT)</translation>
     </message>
     <message>
-        <location line="-39"/>
+        <location line="-32"/>
         <source>Crossover differences</source>
         <translation>Écarts aux recoupements</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+69"/>
         <source>%1: %2 crossings, STD %3 nT</source>
         <translation>%1&#xa0;: %2 recoupements, écart-type %3 nT</translation>
     </message>
@@ -797,7 +932,7 @@
         <translation>Écart au recoupement (nT)</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportMapChapter.cpp" line="-203"/>
+        <location filename="../widgets/render/ReportMapChapter.cpp" line="-7"/>
         <source>Colours saturate at the 2nd and 98th percentiles of both maps: %1 to %2 nT.</source>
         <translation>Les couleurs saturent aux 2e et 98e centiles des deux cartes&#xa0;: de %1 à %2 nT.</translation>
     </message>
@@ -832,12 +967,13 @@
         <translation>La grille livrée (%1) avec chaque cible sous son numéro (cercles&#xa0;: dipôles&#xa0;; lignes&#xa0;: structures linéaires) et les cibles connues (croix, nommées). Couleurs saturées à %2 et %3 nT.</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location filename="../widgets/render/CampaignMapChapter.cpp" line="+36"/>
+        <location filename="../widgets/render/ReportMapChapter.cpp" line="+23"/>
         <source>No grid.</source>
         <translation>Pas de grille.</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location filename="../widgets/render/ReportMapChapter.cpp" line="+11"/>
         <source>%1 targets detected, %2 known</source>
         <translation>%1 cibles détectées, %2 connues</translation>
     </message>
@@ -852,27 +988,27 @@
         <translation>%1 × %2 mailles de %3 m (EPSG:%4), champ maillé %5&#xa0;; %6. Flèche&#xa0;: nord du quadrillage UTM.</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location filename="../widgets/render/ReportMapFrame.cpp" line="-74"/>
         <source>Easting (m), UTM zone %1%2</source>
         <translation>Abscisse (m), zone UTM %1%2</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Northing (m)</source>
         <translation>Ordonnée (m)</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="+24"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportChainChapter.cpp" line="-142"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="-143"/>
         <location line="+1"/>
         <source>Processing chain</source>
         <translation>Chaîne de traitement</translation>
@@ -980,12 +1116,13 @@
         <translation>variation externe d&apos;après %1 soustraite</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location filename="../widgets/render/CampaignMapChapter.cpp" line="+88"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+3"/>
         <source>Profiles</source>
         <translation>Profils</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+1"/>
         <source>%1 profiles (%2), %3 samples on profiles</source>
         <translation>%1 profils (%2), %3 échantillons sur les profils</translation>
     </message>
@@ -1000,20 +1137,21 @@
         <translation>déterminés d&apos;après la trajectoire</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location filename="../widgets/render/CampaignMapChapter.cpp" line="-69"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+2"/>
         <source>Levelling</source>
         <translation>Nivellement</translation>
     </message>
     <message>
-        <location line="+15"/>
-        <location line="+64"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+15"/>
+        <location line="+65"/>
         <location filename="../widgets/render/ReportTargetChapter.cpp" line="-72"/>
         <location line="+1"/>
         <source>Targets</source>
         <translation>Cibles</translation>
     </message>
     <message>
-        <location line="-54"/>
+        <location line="-55"/>
         <source>local maxima of the grid&apos;s analytic signal above %1 nT/m (%2 × its robust noise %3 nT/m, or as set), at least %4 m apart; a point dipole and a background plane fitted to the %5 samples within %6 m of each pick; %7 targets</source>
         <translation>maxima locaux du signal analytique de la grille au-dessus de %1 nT/m (%2 × son bruit robuste %3 nT/m, ou la valeur donnée), distants d&apos;au moins %4 m&#xa0;; un dipôle ponctuel et un plan de fond ajustés aux échantillons de %5 à moins de %6 m de chaque pointé&#xa0;; %7 cibles</translation>
     </message>
@@ -1024,12 +1162,12 @@
     </message>
     <message>
         <location line="-31"/>
-        <location line="+74"/>
+        <location line="+75"/>
         <source>Crossovers</source>
         <translation>Recoupements</translation>
     </message>
     <message>
-        <location line="-73"/>
+        <location line="-74"/>
         <source>differences at every crossing of two profiles, for %1</source>
         <translation>écarts à chaque recoupement de deux profils, pour %1</translation>
     </message>
@@ -1085,49 +1223,138 @@
         <translation>grille micro-nivelée&#xa0;: ondulation plus courte que %1 m en travers des lignes et plus longue que %2 m le long d’elles retirée</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location filename="../widgets/render/CampaignMapChapter.cpp" line="-30"/>
+        <source>Mosaic: %1</source>
+        <translation>Mosaïque&#xa0;: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Every dive&apos;s profiles gridded as one map, the tracks coloured by dive. Colours saturate at its 2nd and 98th percentiles: %1 to %2 nT.</source>
+        <translation>Les profils de toutes les plongées interpolés en une seule carte, les trajets colorés par plongée. Les couleurs saturent à ses 2e et 98e centiles&#xa0;: %1 à %2 nT.</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>%1 × %2 cells of %3 m (EPSG:%4), gridded field %5. Arrow: UTM grid north.</source>
+        <translation>%1 × %2 cellules de %3 m (EPSG:%4), champ interpolé %5. Flèche&#xa0;: nord de la grille UTM.</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>Levelling corrections</source>
+        <translation>Corrections de nivellement</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Levelling is off: the mosaic is of %1 as each dive processed it.</source>
+        <translation>Nivellement désactivé&#xa0;: la mosaïque est celle de %1 tel que chaque plongée l&apos;a traité.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the offsets sum to zero</source>
+        <translation>la somme des décalages est nulle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>profile %1 held at zero</source>
+        <translation>profil %1 maintenu à zéro</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tie-line levelling of every profile of every dive together (model: %1; %2). Residual crossover STD %3 nT before, %4 nT after, over %5 crossings.</source>
+        <translation>Nivellement par traverses de tous les profils de toutes les plongées ensemble (modèle&#xa0;: %1&#xa0;; %2). Écart type des recoupements du résidu&#xa0;: %3 nT avant, %4 nT après, sur %5 recoupements.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <location line="+18"/>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+0"/>
+        <source>Dive</source>
+        <translation>Plongée</translation>
+    </message>
+    <message>
+        <location line="-18"/>
+        <source>Solved</source>
+        <translation>Résolus</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Mean offset (nT)</source>
+        <translation>Décalage moyen (nT)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max |offset| (nT)</source>
+        <translation>|Décalage| max (nT)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Max |drift| (nT/h)</source>
+        <translation>|Dérive| max (nT/h)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+9"/>
         <source>Warnings</source>
         <translation>Avertissements</translation>
     </message>
     <message>
         <location line="+1"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+1"/>
         <source>Every warning raised</source>
         <translation>Tous les avertissements émis</translation>
     </message>
     <message>
+        <location line="+6"/>
+        <source>Campaign</source>
+        <translation>Campagne</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Merge</source>
+        <translation>Fusion</translation>
+    </message>
+    <message>
         <location line="+2"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+2"/>
         <source>No warning was raised.</source>
         <translation>Aucun avertissement n&apos;a été émis.</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+0"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+12"/>
         <source>Logs</source>
         <translation>Journaux</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+2"/>
         <source>Calibration</source>
         <translation>Étalonnage</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+4"/>
         <source>Processing</source>
         <translation>Traitement</translation>
     </message>
     <message>
-        <location line="-12"/>
+        <location filename="../widgets/render/CampaignMapChapter.cpp" line="+3"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="-13"/>
         <source>Stage</source>
         <translation>Étape</translation>
     </message>
     <message>
         <location line="+0"/>
+        <location filename="../widgets/render/ReportChainChapter.cpp" line="+0"/>
         <source>Warning</source>
         <translation>Avertissement</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportPdf.cpp" line="+42"/>
+        <location filename="../widgets/render/ReportPdf.cpp" line="+60"/>
         <source>Magnetic survey QA report — %1</source>
         <translation>Rapport de contrôle qualité du levé magnétique — %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Magnetic campaign QA report — %1</source>
+        <translation>Rapport qualité de la campagne magnétique — %1</translation>
     </message>
     <message>
         <location filename="../widgets/render/ReportTargetChapter.cpp" line="+16"/>
@@ -3995,7 +4222,7 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+8"/>
-        <location filename="../app/workstation/MainWindowTargets.cpp" line="+74"/>
+        <location filename="../app/workstation/MainWindowTargets.cpp" line="+75"/>
         <source>Process the survey first</source>
         <translation>Traitez d&apos;abord le levé</translation>
     </message>
@@ -4312,7 +4539,7 @@ ajustement propre</translation>
         <translation>Détection des cibles</translation>
     </message>
     <message numerus="yes">
-        <location line="+20"/>
+        <location line="+21"/>
         <source>%n target(s) detected above %1 nT/m</source>
         <translation>
             <numerusform>%n cible détectée au-dessus de %1 nT/m</numerusform>
@@ -4346,7 +4573,7 @@ ajustement propre</translation>
         <translation>Sélectionnez une cible pour voir son anomalie le long de ses lignes</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>Target %1: fit RMS %2 nT, σ_h %3 m, σ_depth %4 m</source>
         <translation>Cible %1 : RMS de l&apos;ajustement %2 nT, σ_h %3 m, σ_prof %4 m</translation>
     </message>

@@ -16,6 +16,18 @@
 #include "project/run.hpp"
 
 namespace auvmag::report {
+
+FomSeries fomTableRow(const project::RunReport& run, std::size_t index) {
+  FomSeries s;
+  s.interval = run.calibration.foms[index];
+  s.quality = run.calibration.quality[index];
+  if (index < run.calibration.params.foms.size()) s.record = run.calibration.params.foms[index];
+  const calibration::ResidualStats& stats = run.calibration.result.final_stats[index];
+  s.heading_effect_raw_nT = stats.heading_effect_raw_nT;
+  s.heading_effect_cal_nT = stats.heading_effect_cal_nT;
+  return s;
+}
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -28,9 +40,7 @@ double valueAt(const std::vector<double>& channel, std::size_t i) {
 FomSeries fomSeries(const project::RunReport& run, const calibration::Olsen9& params,
                     std::size_t index, const gridding::UtmZone* zone) {
   const io::DiveLog& log = run.log;
-  FomSeries s;
-  s.interval = run.calibration.foms[index];
-  s.quality = run.calibration.quality[index];
+  FomSeries s = fomTableRow(run, index);
   const auto first = std::lower_bound(log.time_s.begin(), log.time_s.end(), s.interval.start_s);
   const auto last = std::upper_bound(first, log.time_s.end(), s.interval.end_s);
   double east0_m = kNaN, north0_m = kNaN;
@@ -58,9 +68,6 @@ FomSeries fomSeries(const project::RunReport& run, const calibration::Olsen9& pa
     s.residual_raw_nT.push_back(samples.h_mes_nT[k].norm() - samples.f_ref_nT[k]);
     s.residual_cal_nT.push_back(params.calibratedTotal(samples.h_mes_nT[k]) - samples.f_ref_nT[k]);
   }
-  const calibration::ResidualStats& stats = run.calibration.result.final_stats[index];
-  s.heading_effect_raw_nT = stats.heading_effect_raw_nT;
-  s.heading_effect_cal_nT = stats.heading_effect_cal_nT;
   return s;
 }
 
@@ -120,6 +127,21 @@ std::pair<double, double> quantileRange(const std::vector<const gridding::Grid*>
   return {quantile(v, lo), quantile(std::move(v), hi)};
 }
 
+void latLonBounds(const std::vector<double>& lat_deg, const std::vector<double>& lon_deg,
+                  double& lat_min_deg, double& lat_max_deg, double& lon_min_deg,
+                  double& lon_max_deg) {
+  lat_min_deg = lon_min_deg = std::numeric_limits<double>::infinity();
+  lat_max_deg = lon_max_deg = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < std::min(lat_deg.size(), lon_deg.size()); ++i) {
+    if (!std::isfinite(lat_deg[i]) || !std::isfinite(lon_deg[i])) continue;
+    lat_min_deg = std::min(lat_min_deg, lat_deg[i]);
+    lat_max_deg = std::max(lat_max_deg, lat_deg[i]);
+    lon_min_deg = std::min(lon_min_deg, lon_deg[i]);
+    lon_max_deg = std::max(lon_max_deg, lon_deg[i]);
+  }
+  if (!std::isfinite(lat_min_deg)) lat_min_deg = lat_max_deg = lon_min_deg = lon_max_deg = kNaN;
+}
+
 namespace {
 
 // Title-page facts: the survey's name, its logs, time span and bounding box.
@@ -138,17 +160,8 @@ void describeSurvey(const project::Project& p, const io::DiveLog& log, ReportDat
     r.start_s = log.time_s.front();
     r.end_s = log.time_s.back();
   }
-  r.lat_min_deg = r.lon_min_deg = std::numeric_limits<double>::infinity();
-  r.lat_max_deg = r.lon_max_deg = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < log.lat_deg.size() && log.hasPosition(); ++i) {
-    if (!std::isfinite(log.lat_deg[i]) || !std::isfinite(log.lon_deg[i])) continue;
-    r.lat_min_deg = std::min(r.lat_min_deg, log.lat_deg[i]);
-    r.lat_max_deg = std::max(r.lat_max_deg, log.lat_deg[i]);
-    r.lon_min_deg = std::min(r.lon_min_deg, log.lon_deg[i]);
-    r.lon_max_deg = std::max(r.lon_max_deg, log.lon_deg[i]);
-  }
-  if (!std::isfinite(r.lat_min_deg))
-    r.lat_min_deg = r.lat_max_deg = r.lon_min_deg = r.lon_max_deg = kNaN;
+  latLonBounds(log.lat_deg, log.hasPosition() ? log.lon_deg : std::vector<double>{}, r.lat_min_deg,
+               r.lat_max_deg, r.lon_min_deg, r.lon_max_deg);
   r.settings = flattenJson(project::projectJsonText(p, p.path));
   // The FoMs' numbers are the workstation's names for them, not a setting of the run.
   const std::string fom_ids = "calibration.fom_ids.";
@@ -192,28 +205,31 @@ void gridMaps(const project::Project& p, project::RunReport& run,
   }
 }
 
-std::vector<Warning> collectWarnings(const project::RunReport& run, const ReportData& r) {
+}  // namespace
+
+std::vector<Warning> runWarnings(const project::RunReport& run) {
   WarningList warnings;
   warnings.add(WarningSource::Log, run.log.report.warnings);
-  warnings.add(WarningSource::Calibration, r.params.warnings);
+  warnings.add(WarningSource::Calibration, run.calibration.params.warnings);
   for (std::size_t i = 0; i < run.calibration.result.per_fom.size(); ++i) {
     warnings.add(WarningSource::Fom, run.calibration.result.per_fom[i].fit.warnings,
                  static_cast<int>(i + 1));
   }
-  warnings.add(WarningSource::Processing, r.processing.warnings);
+  warnings.add(WarningSource::Processing, run.processing.processed.report.warnings);
   warnings.add(WarningSource::Crossovers, run.levelling_warnings);
   if (run.targets) warnings.add(WarningSource::Targets, run.targets->warnings);
-  for (const auto& x : r.crossovers) {
-    if (x.summary.skipped_nan > 0) {
-      warnings.add(WarningSource::Crossovers,
-                   {std::to_string(x.summary.skipped_nan) + " crossings of " + x.field +
-                    " left out: the field is empty (NaN) there"});
+  for (const pipeline::CrossoverTable& table : run.crossovers.tables) {
+    if (table.summary.skipped_nan > 0) {
+      warnings.add(WarningSource::Crossovers, {skippedCrossingsWarning(table.summary)});
     }
   }
   return warnings.take();
 }
 
-}  // namespace
+std::string skippedCrossingsWarning(const crossovers::CrossoverSummary& summary) {
+  return std::to_string(summary.skipped_nan) + " crossings of " + summary.field +
+         " left out: the field is empty (NaN) there";
+}
 
 ReportData buildReport(const project::Project& p, const Progress* progress) {
   // The chain takes most of the time; the raw-anomaly grid is the one extra stage.
@@ -231,9 +247,7 @@ ReportData buildReport(const project::Project& p, const Progress* progress) {
   r.params = run.calibration.params;
   const gridding::UtmZone zone{run.grid.utm_zone, run.grid.northern};
   for (std::size_t i = 0; i < run.calibration.foms.size(); ++i) {
-    FomSeries s = fomSeries(run, r.params.params, i, run.log.hasPosition() ? &zone : nullptr);
-    if (i < r.params.foms.size()) s.record = r.params.foms[i];
-    r.foms.push_back(std::move(s));
+    r.foms.push_back(fomSeries(run, r.params.params, i, run.log.hasPosition() ? &zone : nullptr));
   }
   r.processing = run.processing.processed.report;
   r.calibration = run.calibration.result;
@@ -250,7 +264,7 @@ ReportData buildReport(const project::Project& p, const Progress* progress) {
     r.target_chapter = targetChapter(*run.targets, run.processing.processed.survey, delivered.grid,
                                      p.target_detection.options.sample_radius_m);
   }
-  r.warnings = collectWarnings(run, r);
+  r.warnings = runWarnings(run);
   r.written = run.written;
   r.inputs = run.manifest.inputs;
   r.products = run.manifest.products;

@@ -18,6 +18,7 @@
 #include "pipeline/targets.hpp"
 #include "project/manifest.hpp"
 #include "project/project.hpp"
+#include "project/run.hpp"
 
 namespace auvmag {
 class Progress;
@@ -137,6 +138,20 @@ struct ReportData {
 /// Runs the project's chain (writing the products it names, as `auvmag run` does) and gathers
 /// the report. Throws what runProject and readTargetsCsv throw; Cancelled on cancel.
 ReportData buildReport(const project::Project& project, const Progress* progress = nullptr);
+
+/// The positions' bounding box (WGS84 degrees, non-finite pairs left out); NaN without any.
+void latLonBounds(const std::vector<double>& lat_deg, const std::vector<double>& lon_deg,
+                  double& lat_min_deg, double& lat_max_deg, double& lon_min_deg,
+                  double& lon_max_deg);
+
+/// FoM `index` of the run as Table 1 shows it: interval, quality, params.json's record and the
+/// heading effects, without the samples of the figures.
+FomSeries fomTableRow(const project::RunReport& run, std::size_t index);
+
+/// Every warning the run raised, each once, in chain order.
+std::vector<Warning> runWarnings(const project::RunReport& run);
+/// "N crossings of <field> left out: the field is empty (NaN) there".
+std::string skippedCrossingsWarning(const crossovers::CrossoverSummary& summary);
 
 /// The chapter of `outcome`'s targets on `map` (the product grid), from the survey they were
 /// detected in.

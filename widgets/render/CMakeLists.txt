@@ -19,6 +19,11 @@ add_library(auvmag_render STATIC
   ReportCleaningTables.cpp
   ReportTargetChapter.cpp
   ReportTargetPanels.cpp
+  ReportMapFrame.cpp ReportMapFrame.hpp
+  CampaignChapters.hpp
+  CampaignSummaryChapter.cpp
+  CampaignTablesChapter.cpp
+  CampaignMapChapter.cpp
   Translations.cpp Translations.hpp)
 add_library(auvmag::render ALIAS auvmag_render)
 target_include_directories(auvmag_render PUBLIC ${PROJECT_SOURCE_DIR}/widgets)

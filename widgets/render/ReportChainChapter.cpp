@@ -153,6 +153,7 @@ class ChainChapter {
     page_.table({tr("Stage"), tr("Warning")}, rows, {30, 150}, 8.5);
   }
 
+ public:
   static QString stage(const report::Warning& w) {
     switch (w.source) {
       case report::WarningSource::Log:
@@ -171,11 +172,14 @@ class ChainChapter {
     return QString();
   }
 
+ private:
   ReportPage& page_;
   const report::ReportData& d_;
 };
 
 }  // namespace
+
+QString warningStage(const report::Warning& warning) { return ChainChapter::stage(warning); }
 
 void drawChainChapter(ReportPage& page, const report::ReportData& data) {
   ChainChapter(page, data).draw();

@@ -4,6 +4,7 @@
 // except the warnings, which follow the processing chain.
 
 #include <QString>
+#include <QStringList>
 #include <cstddef>
 #include <vector>
 
@@ -38,6 +39,15 @@ void drawTargetPanels(ReportPage& page, const report::ReportData& data);
 void drawChainChapter(ReportPage& page, const report::ReportData& data);
 /// The cleaning's spikes, lag and masks (on the chain's page, after its table).
 void drawCleaningTables(ReportPage& page, const report::ReportData& data);
+
+/// Table 1's rows, one per manoeuvre (no heading): times, samples, heading effect, STD and
+/// peak-to-peak of F − F_ref, raw → calibrated.
+void drawManoeuvreTable(ReportPage& page, const std::vector<report::FomSeries>& foms);
+/// Table 2's statistics columns and one summary's cells in them.
+QStringList crossoverHeader();
+QStringList crossoverCells(const crossovers::CrossoverSummary& summary);
+/// The stage a warning was raised in (Logs, Calibration, FoM 2, ...).
+QString warningStage(const report::Warning& warning);
 
 /// One of the nine Olsen parameters as the report prints it (u in degrees).
 struct ReportParameter {

@@ -4,15 +4,14 @@
 // target chapter, the delivered grid with every target numbered and the known ones marked.
 
 #include <QColor>
-#include <QFontMetricsF>
 #include <QPainterPath>
 #include <QPen>
 #include <algorithm>
 #include <cmath>
 
-#include "render/AxisTicks.hpp"
 #include "render/ReportChapters.hpp"
 #include "render/ReportFigures.hpp"
+#include "render/ReportMapFrame.hpp"
 #include "targets/target.hpp"
 
 namespace auvmag::widgets::report_pdf {
@@ -87,20 +86,13 @@ class MapChapter {
       page_.paragraph(tr("No grid."));
       return;
     }
-    const double w_m = g.cols * g.cell_m, h_m = g.rows * g.cell_m;
-    const double avail_w = mm(138), avail_h = page_.content().bottom() - page_.y() - mm(40);
-    const double scale = std::min(avail_w / w_m, avail_h / h_m);  // px per metre
-    const double south_m = g.north_m - h_m;
-    const Axes a{
-        QRectF(page_.content().left() + mm(22), page_.y() + mm(4), w_m * scale, h_m * scale),
-        g.west_m, g.west_m + w_m, south_m, g.north_m};
-    drawGrid(a, g);
+    MapFrame frame(page_, g, lo_, hi_);
+    const Axes& a = frame.axes();
+    frame.drawGrid();
     drawTargets(a);
     // The ids over the known targets' names: they are what this map is for.
     if (detected_) drawDetected(a);
-    drawScaleBar(a, figures::niceLength(w_m / 4), scale);
-    drawNorthArrow(a);
-    drawColourBar(a);
+    frame.drawFurniture();
     page_.setY(a.frame.bottom() + mm(15));
     const QString targets = detected_ ? tr("%1 targets detected, %2 known")
                                             .arg(d_.target_chapter->targets.size())
@@ -114,20 +106,6 @@ class MapChapter {
                         .arg(g.epsg())
                         .arg(qs(map.field), targets),
                     8);
-  }
-
-  void drawGrid(const Axes& a, const gridding::Grid& g) {
-    QPainter& painter = page_.painter();
-    painter.save();
-    // Cells stay squares: no smoothing across the grid's cells.
-    painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
-    painter.drawImage(a.frame, figures::gridImage(g, lo_, hi_));
-    painter.restore();
-    painter.setFont(page_.font(7));
-    figures::drawAxes(
-        painter, a,
-        tr("Easting (m), UTM zone %1%2").arg(g.utm_zone).arg(QLatin1Char(g.northern ? 'N' : 'S')),
-        tr("Northing (m)"), page_.pxPerMm(), 5, 6);
   }
 
   void drawDetected(const Axes& a) {
@@ -170,69 +148,6 @@ class MapChapter {
       page_.haloText(p + QPointF(mm(2.6), -mm(1.6)), qs(t.target.name), 7.5);
     }
     painter.restore();
-  }
-
-  // Bottom left, on a white box; `scale` is pixels per metre.
-  void drawScaleBar(const Axes& a, double bar_m, double scale) {
-    QPainter& painter = page_.painter();
-    const QRectF box(a.frame.left() + mm(3), a.frame.bottom() - mm(11), bar_m * scale + mm(6),
-                     mm(8));
-    painter.fillRect(box, QColor(255, 255, 255, 220));
-    const double y = box.bottom() - mm(2.5);
-    painter.setPen(QPen(Qt::black, mm(0.5)));
-    painter.drawLine(QPointF(box.left() + mm(3), y),
-                     QPointF(box.left() + mm(3) + bar_m * scale, y));
-    painter.drawLine(QPointF(box.left() + mm(3), y - mm(1)),
-                     QPointF(box.left() + mm(3), y + mm(0.5)));
-    painter.drawLine(QPointF(box.left() + mm(3) + bar_m * scale, y - mm(1)),
-                     QPointF(box.left() + mm(3) + bar_m * scale, y + mm(0.5)));
-    page_.caption(QPointF(box.left() + mm(3), y - mm(1.8)),
-                  tr("%1 m").arg(num(bar_m, bar_m < 1 ? 1 : 0)), 7);
-  }
-
-  // Top right, on a white box.
-  void drawNorthArrow(const Axes& a) {
-    QPainter& painter = page_.painter();
-    const QRectF box(a.frame.right() - mm(12), a.frame.top() + mm(2), mm(10), mm(14));
-    painter.fillRect(box, QColor(255, 255, 255, 220));
-    const double cx = box.center().x();
-    QPainterPath arrow;
-    arrow.moveTo(cx, box.top() + mm(5));
-    arrow.lineTo(cx - mm(2), box.bottom() - mm(1.5));
-    arrow.lineTo(cx, box.bottom() - mm(3));
-    arrow.lineTo(cx + mm(2), box.bottom() - mm(1.5));
-    arrow.closeSubpath();
-    painter.setPen(QPen(Qt::black, mm(0.2)));
-    painter.setBrush(Qt::black);
-    painter.drawPath(arrow);
-    painter.setFont(page_.font(8, true));
-    const QFontMetricsF m(painter.font());
-    painter.drawText(
-        QPointF(cx - m.horizontalAdvance(QStringLiteral("N")) / 2, box.top() + mm(4.2)), tr("N"));
-  }
-
-  // Right of the map, at least 50 mm high, ticked in nT.
-  void drawColourBar(const Axes& a) {
-    QPainter& painter = page_.painter();
-    const Axes bar{
-        QRectF(a.frame.right() + mm(8), a.frame.top(), mm(5), std::max(a.frame.height(), mm(50))),
-        0, 1, lo_, hi_};
-    for (int i = 0; i < 200; ++i) {
-      const double v0 = lo_ + (hi_ - lo_) * i / 200.0, v1 = lo_ + (hi_ - lo_) * (i + 1) / 200.0;
-      painter.fillRect(QRectF(bar.map(0, v1), bar.map(1, v0)),
-                       figures::rampColour((v0 + v1) / 2, lo_, hi_));
-    }
-    painter.setPen(QPen(Qt::black, mm(0.25)));
-    painter.setBrush(Qt::NoBrush);
-    painter.drawRect(bar.frame);
-    painter.setFont(page_.font(7));
-    const QFontMetricsF m(painter.font());
-    for (const Tick& t : valueTicks(lo_, hi_, 7)) {
-      const double y = bar.map(0, t.value).y();
-      painter.drawLine(QPointF(bar.frame.right(), y), QPointF(bar.frame.right() + mm(1.2), y));
-      painter.drawText(QPointF(bar.frame.right() + mm(1.8), y + m.ascent() / 2.5), t.label);
-    }
-    page_.caption(QPointF(bar.frame.left() - mm(1), bar.frame.top() - mm(2)), tr("nT"), 8, true);
   }
 
   ReportPage& page_;

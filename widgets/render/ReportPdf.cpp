@@ -7,6 +7,7 @@
 #include <QSaveFile>
 
 #include "common/error.hpp"
+#include "render/CampaignChapters.hpp"
 #include "render/ReportChapters.hpp"
 #include "render/ReportPage.hpp"
 
@@ -29,7 +30,11 @@ void drawReport(const report::ReportData& data, QPdfWriter& writer) {
 }  // namespace
 }  // namespace report_pdf
 
-void renderReportPdf(const report::ReportData& data, const QString& path) {
+namespace {
+
+// Atomically: a temporary file renamed once every page is drawn.
+template <typename Draw>
+void writePdf(const QString& path, const QString& title, Draw draw) {
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly)) {
     throw Error("cannot write " + path.toStdString() + ": " + file.errorString().toStdString());
@@ -39,14 +44,36 @@ void renderReportPdf(const report::ReportData& data, const QString& path) {
     writer.setPageSize(QPageSize(QPageSize::A4));
     writer.setPageMargins(QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter);
     writer.setResolution(static_cast<int>(report_pdf::kDpi));
-    writer.setTitle(QCoreApplication::translate("Report", "Magnetic survey QA report — %1")
-                        .arg(QString::fromStdString(data.survey_name)));
+    writer.setTitle(title);
     writer.setCreator(QStringLiteral("auvmag " AUVMAG_VERSION));
-    report_pdf::drawReport(data, writer);
+    draw(writer);
   }
   if (!file.commit()) {
     throw Error("cannot write " + path.toStdString() + ": " + file.errorString().toStdString());
   }
+}
+
+}  // namespace
+
+void renderReportPdf(const report::ReportData& data, const QString& path) {
+  writePdf(path,
+           QCoreApplication::translate("Report", "Magnetic survey QA report — %1")
+               .arg(QString::fromStdString(data.survey_name)),
+           [&](QPdfWriter& writer) { report_pdf::drawReport(data, writer); });
+}
+
+void renderCampaignReportPdf(const report::CampaignReportData& data, const QString& path) {
+  writePdf(path,
+           QCoreApplication::translate("Report", "Magnetic campaign QA report — %1")
+               .arg(QString::fromStdString(data.survey_name)),
+           [&](QPdfWriter& writer) {
+             using namespace report_pdf;
+             ReportPage page(writer, qs(data.survey_name), qs(data.software_version));
+             drawCampaignSummary(page, data);
+             drawCampaignTables(page, data);
+             drawCampaignMosaic(page, data);
+             drawCampaignLevellingAndWarnings(page, data);
+           });
 }
 
 }  // namespace auvmag::widgets

@@ -8,6 +8,7 @@
 
 #include <QString>
 
+#include "report/campaign_report.hpp"
 #include "report/report.hpp"
 
 namespace auvmag::widgets {
@@ -16,5 +17,10 @@ namespace auvmag::widgets {
 /// QGuiApplication (fonts); the offscreen platform will do. Throws auvmag::Error when the file
 /// cannot be written.
 void renderReportPdf(const report::ReportData& data, const QString& path);
+
+/// The campaign's QA report (docs/spec.md §12): the campaign and its dives, every dive's
+/// Table 1, the campaign's Table 2 (all, intra- and inter-dive crossings), the mosaic with the
+/// dives' tracks, the levelling corrections by dive and every warning. As renderReportPdf.
+void renderCampaignReportPdf(const report::CampaignReportData& data, const QString& path);
 
 }  // namespace auvmag::widgets

@@ -37,11 +37,11 @@ class TablesChapter {
  private:
   double mm(double v) const { return page_.mm(v); }
 
-  void manoeuvreTable() {
-    page_.heading(tr("Table 1: calibration manoeuvres"));
+ public:
+  static void manoeuvreTable(ReportPage& page, const std::vector<report::FomSeries>& foms) {
     std::vector<QStringList> rows;
-    for (std::size_t i = 0; i < d_.foms.size(); ++i) {
-      const auto& f = d_.foms[i];
+    for (std::size_t i = 0; i < foms.size(); ++i) {
+      const auto& f = foms[i];
       rows.push_back(
           {QString::number(i + 1), iso(f.interval.start_s),
            num(f.interval.end_s - f.interval.start_s, 1), QString::number(f.record.samples),
@@ -49,22 +49,32 @@ class TablesChapter {
            tr("%1 → %2").arg(num(f.record.std_raw_nT, 2), num(f.record.std_cal_nT, 2)),
            tr("%1 → %2").arg(num(f.record.p2p_raw_nT, 2), num(f.record.p2p_cal_nT, 2))});
     }
-    page_.table({tr("FoM"), tr("Start (UTC)"), tr("Duration (s)"), tr("Samples"),
-                 tr("Max heading effect raw → cal (nT)"), tr("STD vs reference raw → cal (nT)"),
-                 tr("Peak-to-peak raw → cal (nT)")},
-                rows, {12, 40, 20, 18, 30, 30, 30}, 8);
+    page.table({tr("FoM"), tr("Start (UTC)"), tr("Duration (s)"), tr("Samples"),
+                tr("Max heading effect raw → cal (nT)"), tr("STD vs reference raw → cal (nT)"),
+                tr("Peak-to-peak raw → cal (nT)")},
+               rows, {12, 40, 20, 18, 30, 30, 30}, 8);
+  }
+
+  static QStringList crossoverHeader() {
+    return {tr("Crossings"), tr("STD (nT)"), tr("Max |difference| (nT)"), tr("Mean (nT)")};
+  }
+
+  static QStringList crossoverCells(const crossovers::CrossoverSummary& s) {
+    return {QString::number(s.count), num(s.std_nT, 2), num(s.max_abs_nT, 2), num(s.mean_nT, 2)};
+  }
+
+ private:
+  void manoeuvreTable() {
+    page_.heading(tr("Table 1: calibration manoeuvres"));
+    manoeuvreTable(page_, d_.foms);
   }
 
   void crossoverTable() {
     page_.heading(tr("Table 2: crossover differences"));
     std::vector<QStringList> rows;
-    for (const auto& x : d_.crossovers) {
-      rows.push_back({qs(x.field), QString::number(x.summary.count), num(x.summary.std_nT, 2),
-                      num(x.summary.max_abs_nT, 2), num(x.summary.mean_nT, 2)});
-    }
-    page_.table({tr("Field"), tr("Crossings"), tr("STD (nT)"), tr("Max |difference| (nT)"),
-                 tr("Mean (nT)")},
-                rows, {40, 25, 30, 45, 30}, 8.5);
+    for (const auto& x : d_.crossovers)
+      rows.push_back(QStringList{qs(x.field)} + crossoverCells(x.summary));
+    page_.table(QStringList{tr("Field")} + crossoverHeader(), rows, {40, 25, 30, 45, 30}, 8.5);
   }
 
   // Field k's differences in 15 bins symmetric about 0, in a grid of two panels a row, `h` high.
@@ -107,6 +117,16 @@ class TablesChapter {
 };
 
 }  // namespace
+
+void drawManoeuvreTable(ReportPage& page, const std::vector<report::FomSeries>& foms) {
+  TablesChapter::manoeuvreTable(page, foms);
+}
+
+QStringList crossoverHeader() { return TablesChapter::crossoverHeader(); }
+
+QStringList crossoverCells(const crossovers::CrossoverSummary& summary) {
+  return TablesChapter::crossoverCells(summary);
+}
 
 void drawTablesChapter(ReportPage& page, const report::ReportData& data) {
   TablesChapter(page, data).draw();
