@@ -642,7 +642,7 @@
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportMapFrame.cpp" line="+107"/>
+        <location filename="../widgets/render/ReportMapFrame.cpp" line="+130"/>
         <location filename="../widgets/render/ReportParametersChapter.cpp" line="+1"/>
         <source>nT</source>
         <translation>nT</translation>
@@ -1116,7 +1116,7 @@
         <translation>variation externe d&apos;après %1 soustraite</translation>
     </message>
     <message>
-        <location filename="../widgets/render/CampaignMapChapter.cpp" line="+88"/>
+        <location filename="../widgets/render/CampaignMapChapter.cpp" line="+104"/>
         <location filename="../widgets/render/ReportChainChapter.cpp" line="+3"/>
         <source>Profiles</source>
         <translation>Profils</translation>
@@ -1137,7 +1137,7 @@
         <translation>déterminés d&apos;après la trajectoire</translation>
     </message>
     <message>
-        <location filename="../widgets/render/CampaignMapChapter.cpp" line="-69"/>
+        <location filename="../widgets/render/CampaignMapChapter.cpp" line="-92"/>
         <location filename="../widgets/render/ReportChainChapter.cpp" line="+2"/>
         <source>Levelling</source>
         <translation>Nivellement</translation>
@@ -1223,22 +1223,32 @@
         <translation>grille micro-nivelée&#xa0;: ondulation plus courte que %1 m en travers des lignes et plus longue que %2 m le long d’elles retirée</translation>
     </message>
     <message>
-        <location filename="../widgets/render/CampaignMapChapter.cpp" line="-30"/>
+        <location filename="../widgets/render/CampaignMapChapter.cpp" line="-23"/>
         <source>Mosaic: %1</source>
         <translation>Mosaïque&#xa0;: %1</translation>
     </message>
     <message>
         <location line="+5"/>
-        <source>Every dive&apos;s profiles gridded as one map, the tracks coloured by dive. Colours saturate at its 2nd and 98th percentiles: %1 to %2 nT.</source>
-        <translation>Les profils de toutes les plongées interpolés en une seule carte, les trajets colorés par plongée. Les couleurs saturent à ses 2e et 98e centiles&#xa0;: %1 à %2 nT.</translation>
+        <source>Every dive&apos;s profiles gridded as one map. Colours saturate at its 2nd and 98th percentiles: %1 to %2 nT.</source>
+        <translation>Les profils de toutes les plongées maillés en une seule carte. Les couleurs saturent à ses 2e et 98e centiles&#xa0;: de %1 à %2 nT.</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+28"/>
         <source>%1 × %2 cells of %3 m (EPSG:%4), gridded field %5. Arrow: UTM grid north.</source>
-        <translation>%1 × %2 cellules de %3 m (EPSG:%4), champ interpolé %5. Flèche&#xa0;: nord de la grille UTM.</translation>
+        <translation>%1 × %2 mailles de %3 m (EPSG:%4), champ maillé %5. Flèche&#xa0;: nord du quadrillage UTM.</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+12"/>
+        <source>Dive tracks</source>
+        <translation>Trajets des plongées</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Every dive&apos;s profiles in its colour over the mosaic&apos;s cells (grey).</source>
+        <translation>Les profils de chaque plongée dans sa couleur sur les mailles de la mosaïque (en gris).</translation>
+    </message>
+    <message>
+        <location line="+44"/>
         <source>Levelling corrections</source>
         <translation>Corrections de nivellement</translation>
     </message>

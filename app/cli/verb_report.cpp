@@ -12,10 +12,12 @@
 #include <system_error>
 
 #include "common/error.hpp"
+#include "project/campaign.hpp"
 #include "project/manifest.hpp"
 #include "project/project.hpp"
 #include "render/ReportPdf.hpp"
 #include "render/Translations.hpp"
+#include "report/campaign_report.hpp"
 #include "report/report.hpp"
 #include "terminal_progress.hpp"
 #include "verbs.hpp"
@@ -46,13 +48,58 @@ void installLanguage(QGuiApplication& qt, ReportLanguage language) {
   }
 }
 
+// Only this verb needs Qt (fonts, QPainter, the translator); offscreen, without a display.
+std::unique_ptr<QGuiApplication> startQt(ReportLanguage language) {
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  static int argc = 1;
+  static char name[] = "auvmag";
+  static char* argv[] = {name, nullptr};
+  auto qt = std::make_unique<QGuiApplication>(argc, argv);
+  installLanguage(*qt, language);
+  return qt;
+}
+
+// Before the chain runs, so that a folder that cannot be made stops it at once.
+void createParentFolder(const std::string& out) {
+  const std::filesystem::path folder =
+      std::filesystem::absolute(std::filesystem::path(out)).parent_path();
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw Error("cannot create the folder " + folder.string() + ": " + ec.message());
+}
+
+// Every dive and the merge, as `auvmag run campaign.json` does, then the campaign's report.
+void reportCampaign(const std::string& path, const std::string& out, ReportLanguage language,
+                    unsigned threads, bool quiet) {
+  const project::Campaign campaign = project::readCampaign(path);
+  createParentFolder(out);
+  const auto qt = startQt(language);
+  TerminalProgress bar(quiet);
+  const Progress chain = stageProgress(&bar.progress(), 0, 0.95);
+  const project::CampaignReport run = project::runCampaign(campaign, threads, &chain);
+  const report::CampaignReportData data = report::campaignReport(campaign, run);
+  bar.progress().update(0.95, "writing the report");
+  widgets::renderCampaignReportPdf(data, QString::fromStdString(out));
+  bar.finish();
+  for (const auto& dive : data.dives) {
+    for (const auto& w : dive.warnings)
+      std::fprintf(stderr, "warning: %s: %s\n", dive.name.c_str(), w.text.c_str());
+  }
+  for (const auto& w : data.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  for (const auto& f : data.written) std::printf("wrote %s\n", f.c_str());
+  std::printf("wrote %s\n", out.c_str());
+}
+
 }  // namespace
 
 Runner addReportVerb(CLI::App& app, const GlobalOptions& global) {
   auto path = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto language = std::make_shared<ReportLanguage>(systemLanguage());
-  app.add_option("PROJECT", *path, "Project file (JSON; see the README, \"Project files\")")
+  auto threads = std::make_shared<unsigned>(0);
+  app.add_option("PROJECT", *path,
+                 "Project or campaign file (JSON; see the README, \"Project files\", and "
+                 "docs/campaign.md)")
       ->required();
   app.add_option("--out", *out, "The PDF to write (its folder is created)")->required();
   app.add_option("--lang", *language,
@@ -60,29 +107,28 @@ Runner addReportVerb(CLI::App& app, const GlobalOptions& global) {
                  "LC_MESSAGES or LANG; English when not French)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, ReportLanguage>{
           {"en", ReportLanguage::English}, {"fr", ReportLanguage::French}}));
+  app.add_option("--threads", *threads, "Campaign: dives run at once (default 0: as many as cores)")
+      ->check(CLI::Range(0u, 1024u));
   app.footer(
       "Runs the project's chain as `auvmag run` does (writing the same products) and writes the\n"
       "client QA report: settings, every calibration manoeuvre, parameters with uncertainties,\n"
       "stability and cross-validation, Tables 1 and 2, raw and calibrated anomaly maps, the\n"
-      "processing chain and every warning. Prints every file it wrote.");
-  return [path, out, language, &global] {
+      "processing chain and every warning. Prints every file it wrote. A campaign (a file\n"
+      "with \"dives\") runs as `auvmag run campaign.json` does and its report has the dives,\n"
+      "each dive's Table 1, Table 2 split into intra- and inter-dive crossings, the mosaic\n"
+      "with the dives' tracks, the levelling corrections by dive and every warning.");
+  return [path, out, language, threads, &global] {
+    if (project::isCampaignFile(*path)) {
+      reportCampaign(*path, *out, *language, *threads, global.quiet);
+      return;
+    }
+    if (*threads != 0) throw Error("--threads is for a campaign file; " + *path + " is a project");
     const project::Project p = project::readProject(*path);
     std::vector<NamedPath> outputs = project::projectOutputs(p);
     outputs.push_back({*out, "--out"});
     requireDistinctPaths(project::projectInputs(p), outputs);
-    // Before the chain runs, so that a folder that cannot be made stops it at once.
-    const std::filesystem::path folder =
-        std::filesystem::absolute(std::filesystem::path(*out)).parent_path();
-    std::error_code ec;
-    std::filesystem::create_directories(folder, ec);
-    if (ec) throw Error("cannot create the folder " + folder.string() + ": " + ec.message());
-    // Only this verb needs Qt (fonts, QPainter, the translator); offscreen, without a display.
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    static int argc = 1;
-    static char name[] = "auvmag";
-    static char* argv[] = {name, nullptr};
-    QGuiApplication qt(argc, argv);
-    installLanguage(qt, *language);
+    createParentFolder(*out);
+    const auto qt = startQt(*language);
     TerminalProgress bar(global.quiet);
     // The chain is most of the work; drawing the pages is the last few per cent.
     const Progress chain = stageProgress(&bar.progress(), 0, 0.95);

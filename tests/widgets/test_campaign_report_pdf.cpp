@@ -59,8 +59,8 @@ TEST_CASE("renderCampaignReportPdf: dives, Tables 1 and 2, mosaic, levelling, wa
   const QString path = QString::fromStdString((dir / "campaign.pdf").string());
   auvmag::widgets::renderCampaignReportPdf(handMadeData(), path);
   const auto [pages, text] = pdfText(path);
-  // Summary and dives, tables, mosaic, levelling with the warnings.
-  REQUIRE(pages == 4);
+  // Summary and dives, tables, mosaic, tracks, levelling with the warnings.
+  REQUIRE(pages == 5);
   REQUIRE(text.contains(QStringLiteral("Magnetic campaign QA report")));
   REQUIRE(text.contains(QStringLiteral("Golfe 2026")));
   REQUIRE(text.contains(QStringLiteral("own FoMs (1)")));
@@ -75,8 +75,11 @@ TEST_CASE("renderCampaignReportPdf: dives, Tables 1 and 2, mosaic, levelling, wa
   REQUIRE(text.contains(QStringLiteral("intra-dive 7 1.75 4.50 0.25")));
   REQUIRE(text.contains(QStringLiteral("inter-dive 5 3.25 6.25 0.88")));
   REQUIRE(text.contains(QStringLiteral("Mosaic: anomaly_lev")));
+  REQUIRE(text.contains(QStringLiteral("Dive tracks")));
   REQUIRE(text.contains(QStringLiteral("4.75 nT before, 0.62 nT after")));
-  REQUIRE(text.contains(QStringLiteral("D01 2 2 -0.75 3.00 3.600")));
+  // A constant model: no drift column.
+  REQUIRE(text.contains(QStringLiteral("D01 2 2 -0.75 3.00\n")));
+  REQUIRE_FALSE(text.contains(QStringLiteral("|drift|")));
   REQUIRE(text.contains(QStringLiteral("D02: a gap of 12 s")));
   REQUIRE(text.contains(QStringLiteral("Campaign Merge D02/L1 crosses no other profile")));
   // Nothing but the report is left in the folder (no temporary file).
@@ -91,7 +94,7 @@ TEST_CASE("renderCampaignReportPdf in French: the same numbers under French head
   auvmag::widgets::renderCampaignReportPdf(handMadeData(), path);
   for (QTranslator* t : qApp->findChildren<QTranslator*>()) QCoreApplication::removeTranslator(t);
   const auto [pages, text] = pdfText(path);
-  REQUIRE(pages == 4);
+  REQUIRE(pages == 5);
   REQUIRE(text.contains(QStringLiteral("Rapport qualité de la campagne magnétique")));
   REQUIRE(text.contains(QStringLiteral("Plongée D01")));
   REQUIRE(text.contains(QStringLiteral("anomaly tous 12 2.50 6.25 0.50")));

@@ -13,7 +13,8 @@ namespace auvmag::widgets::report_pdf {
 void drawCampaignSummary(ReportPage& page, const report::CampaignReportData& data);
 /// Table 1 of each dive, then Table 2: every field's crossings, all, intra- and inter-dive.
 void drawCampaignTables(ReportPage& page, const report::CampaignReportData& data);
-/// The mosaic with every dive's track in its colour and the legend of the dives.
+/// The mosaic, then every dive's track in its colour over the mosaic's coverage, with the
+/// legend of the dives.
 void drawCampaignMosaic(ReportPage& page, const report::CampaignReportData& data);
 /// The levelling corrections by dive, then every dive's warnings and the merge's.
 void drawCampaignLevellingAndWarnings(ReportPage& page, const report::CampaignReportData& data);

@@ -1,5 +1,5 @@
-// The campaign's mosaic with every dive's track in its own colour, then how the levelling
-// moved each dive's profiles, then every warning of the dives and of the merge.
+// The campaign's mosaic, every dive's track in its own colour over its coverage, then how the
+// levelling moved each dive's profiles, then every warning of the dives and of the merge.
 
 #include <QFontMetricsF>
 #include <QPen>
@@ -27,8 +27,8 @@ class CampaignMap {
     page_.heading(title);
     const bool range = std::isfinite(d_.colour_lo_nT) && d_.colour_hi_nT > d_.colour_lo_nT;
     const double lo = range ? d_.colour_lo_nT : -1, hi = range ? d_.colour_hi_nT : 1;
-    page_.paragraph(tr("Every dive's profiles gridded as one map, the tracks coloured by dive. "
-                       "Colours saturate at its 2nd and 98th percentiles: %1 to %2 nT.")
+    page_.paragraph(tr("Every dive's profiles gridded as one map. Colours saturate at its 2nd "
+                       "and 98th percentiles: %1 to %2 nT.")
                         .arg(num(d_.colour_lo_nT, 1), num(d_.colour_hi_nT, 1)),
                     8.5);
     const gridding::Grid& g = d_.mosaic.grid;
@@ -36,19 +36,12 @@ class CampaignMap {
       page_.paragraph(tr("No grid."));
       return;
     }
-    MapFrame frame(page_, g, lo, hi, 138, 55);
+    MapFrame frame(page_, g, lo, hi);
     frame.drawGrid();
-    tracks(frame.axes());
     frame.drawFurniture();
     page_.setY(frame.axes().frame.bottom() + mm(15));
-    legend();
-    page_.paragraph(tr("%1 × %2 cells of %3 m (EPSG:%4), gridded field %5. Arrow: UTM grid north.")
-                        .arg(g.cols)
-                        .arg(g.rows)
-                        .arg(num(g.cell_m, 2))
-                        .arg(g.epsg())
-                        .arg(qs(d_.mosaic.field)),
-                    8);
+    caption();
+    trackMap();
   }
 
   void levellingAndWarnings() {
@@ -60,16 +53,39 @@ class CampaignMap {
  private:
   double mm(double v) const { return page_.mm(v); }
 
+  void caption() {
+    const gridding::Grid& g = d_.mosaic.grid;
+    page_.paragraph(tr("%1 × %2 cells of %3 m (EPSG:%4), gridded field %5. Arrow: UTM grid north.")
+                        .arg(g.cols)
+                        .arg(g.rows)
+                        .arg(num(g.cell_m, 2))
+                        .arg(g.epsg())
+                        .arg(qs(d_.mosaic.field)),
+                    8);
+  }
+
+  // On a page of their own over the mosaic's coverage: drawn over the colours, the tracks of
+  // a dense survey would hide the anomalies.
+  void trackMap() {
+    const QString title = tr("Dive tracks");
+    page_.newPage(title);
+    page_.heading(title);
+    page_.paragraph(tr("Every dive's profiles in its colour over the mosaic's cells (grey)."), 8.5);
+    MapFrame frame(page_, d_.mosaic.grid, 0, 1, 150, 55);
+    frame.drawCoverage();
+    tracks(frame.axes());
+    frame.drawFurniture(false);
+    page_.setY(frame.axes().frame.bottom() + mm(15));
+    legend();
+  }
+
   void tracks(const figures::Axes& a) {
     QPainter& painter = page_.painter();
     painter.save();
     painter.setClipRect(a.frame);
     for (std::size_t k = 0; k < d_.tracks.size(); ++k) {
-      QColor colour = okabeIto(static_cast<int>(k));
-      // Thin and half see-through: the lines of a dense survey are a fraction of a mm apart.
-      colour.setAlpha(170);
       figures::drawSeries(painter, a, d_.tracks[k].east_m, d_.tracks[k].north_m,
-                          QPen(colour, mm(0.15)));
+                          QPen(okabeIto(static_cast<int>(k)), mm(0.25)));
     }
     painter.restore();
   }
@@ -115,15 +131,22 @@ class CampaignMap {
                  num(l.after.std_nT, 2))
             .arg(l.after.count),
         8.5);
+    // A constant model has no drift to show.
+    const bool drift = l.model == levelling::LevelModel::Drift;
     std::vector<QStringList> rows;
     for (const report::DiveLevelling& d : l.dives) {
       rows.push_back({qs(d.dive), QString::number(d.profiles), QString::number(d.solved),
-                      num(d.mean_offset_nT, 2), num(d.max_abs_offset_nT, 2),
-                      num(d.max_abs_drift_nT_per_h, 3)});
+                      num(d.mean_offset_nT, 2), num(d.max_abs_offset_nT, 2)});
+      if (drift) rows.back() << num(d.max_abs_drift_nT_per_h, 3);
     }
-    page_.table({tr("Dive"), tr("Profiles"), tr("Solved"), tr("Mean offset (nT)"),
-                 tr("Max |offset| (nT)"), tr("Max |drift| (nT/h)")},
-                rows, {30, 22, 22, 34, 34, 34}, 8.5);
+    QStringList header{tr("Dive"), tr("Profiles"), tr("Solved"), tr("Mean offset (nT)"),
+                       tr("Max |offset| (nT)")};
+    std::vector<double> widths_mm{30, 22, 22, 34, 34};
+    if (drift) {
+      header << tr("Max |drift| (nT/h)");
+      widths_mm.push_back(34);
+    }
+    page_.table(header, rows, widths_mm, 8.5);
   }
 
   void warnings() {

@@ -2,9 +2,11 @@
 
 #include <QColor>
 #include <QFontMetricsF>
+#include <QImage>
 #include <QPainterPath>
 #include <QPen>
 #include <algorithm>
+#include <cmath>
 
 #include "render/AxisTicks.hpp"
 
@@ -28,6 +30,27 @@ void MapFrame::drawGrid() {
   painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
   painter.drawImage(axes_.frame, figures::gridImage(grid_, lo_, hi_));
   painter.restore();
+  drawAxes();
+}
+
+void MapFrame::drawCoverage() {
+  QImage image(grid_.cols, grid_.rows, QImage::Format_ARGB32);
+  image.fill(Qt::transparent);
+  for (int r = 0; r < grid_.rows; ++r) {
+    for (int c = 0; c < grid_.cols; ++c) {
+      if (std::isfinite(grid_.at(c, r))) image.setPixel(c, r, qRgb(228, 228, 228));
+    }
+  }
+  QPainter& painter = page_.painter();
+  painter.save();
+  painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
+  painter.drawImage(axes_.frame, image);
+  painter.restore();
+  drawAxes();
+}
+
+void MapFrame::drawAxes() {
+  QPainter& painter = page_.painter();
   painter.setFont(page_.font(7));
   figures::drawAxes(painter, axes_,
                     tr("Easting (m), UTM zone %1%2")
@@ -36,10 +59,10 @@ void MapFrame::drawGrid() {
                     tr("Northing (m)"), page_.pxPerMm(), 5, 6);
 }
 
-void MapFrame::drawFurniture() {
+void MapFrame::drawFurniture(bool colour_bar) {
   drawScaleBar(figures::niceLength(grid_.cols * grid_.cell_m / 4));
   drawNorthArrow();
-  drawColourBar();
+  if (colour_bar) drawColourBar();
 }
 
 // Bottom left, on a white box.

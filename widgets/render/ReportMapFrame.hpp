@@ -26,14 +26,17 @@ class MapFrame {
 
   /// The grid's cells and the axes.
   void drawGrid();
-  /// The scale bar, the north arrow and the colour bar.
-  void drawFurniture();
+  /// Where the grid has data, in pale grey, and the axes: the ground under tracks.
+  void drawCoverage();
+  /// The scale bar, the north arrow and, with `colour_bar`, the colour bar.
+  void drawFurniture(bool colour_bar = true);
 
  private:
   double mm(double v) const { return page_.mm(v); }
   void drawScaleBar(double bar_m);
   void drawNorthArrow();
   void drawColourBar();
+  void drawAxes();
 
   ReportPage& page_;
   const gridding::Grid& grid_;
