@@ -1116,7 +1116,7 @@
         <translation>variation externe d&apos;après %1 soustraite</translation>
     </message>
     <message>
-        <location filename="../widgets/render/CampaignMapChapter.cpp" line="+104"/>
+        <location filename="../widgets/render/CampaignMapChapter.cpp" line="+109"/>
         <location filename="../widgets/render/ReportChainChapter.cpp" line="+3"/>
         <source>Profiles</source>
         <translation>Profils</translation>
@@ -1137,7 +1137,7 @@
         <translation>déterminés d&apos;après la trajectoire</translation>
     </message>
     <message>
-        <location filename="../widgets/render/CampaignMapChapter.cpp" line="-92"/>
+        <location filename="../widgets/render/CampaignMapChapter.cpp" line="-97"/>
         <location filename="../widgets/render/ReportChainChapter.cpp" line="+2"/>
         <source>Levelling</source>
         <translation>Nivellement</translation>
@@ -1243,12 +1243,12 @@
         <translation>Trajets des plongées</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>Every dive&apos;s profiles in its colour over the mosaic&apos;s cells (grey).</source>
-        <translation>Les profils de chaque plongée dans sa couleur sur les mailles de la mosaïque (en gris).</translation>
+        <location line="+4"/>
+        <source>Every dive&apos;s profiles in its colour over the mosaic&apos;s cells (grey), in dive order: a later dive&apos;s lines cover an earlier one&apos;s where they were flown again.</source>
+        <translation>Les profils de chaque plongée dans sa couleur sur les mailles de la mosaïque (en gris), dans l&apos;ordre des plongées&#xa0;: les lignes d&apos;une plongée ultérieure recouvrent celles d&apos;une plongée antérieure là où elles ont été reparcourues.</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+46"/>
         <source>Levelling corrections</source>
         <translation>Corrections de nivellement</translation>
     </message>
@@ -1273,14 +1273,14 @@
         <translation>Nivellement par traverses de tous les profils de toutes les plongées ensemble (modèle&#xa0;: %1&#xa0;; %2). Écart type des recoupements du résidu&#xa0;: %3 nT avant, %4 nT après, sur %5 recoupements.</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <location line="+18"/>
+        <location line="+14"/>
+        <location line="+23"/>
         <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+0"/>
         <source>Dive</source>
         <translation>Plongée</translation>
     </message>
     <message>
-        <location line="-18"/>
+        <location line="-23"/>
         <source>Solved</source>
         <translation>Résolus</translation>
     </message>
@@ -1295,12 +1295,12 @@
         <translation>|Décalage| max (nT)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+3"/>
         <source>Max |drift| (nT/h)</source>
         <translation>|Dérive| max (nT/h)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
         <location filename="../widgets/render/ReportChainChapter.cpp" line="+9"/>
         <source>Warnings</source>
         <translation>Avertissements</translation>

@@ -332,6 +332,12 @@ add_test(NAME cli/report_fresh_fr
           -DOUT=${CMAKE_BINARY_DIR}/test-output/report-fresh -P ${CMAKE_CURRENT_SOURCE_DIR}/report_fresh_fr.cmake)
 set_tests_properties(cli/report_fresh_fr PROPERTIES TIMEOUT 300)
 
+# auvmag report campaign.json: the campaign's report of three simulated dives, in French too.
+add_test(NAME cli/report_campaign
+  COMMAND ${CMAKE_COMMAND} -E env LC_ALL=C ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
+          -DOUT=${CMAKE_BINARY_DIR}/test-output/report-campaign -P ${CMAKE_CURRENT_SOURCE_DIR}/report_campaign.cmake)
+set_tests_properties(cli/report_campaign PROPERTIES TIMEOUT 300)
+
 # The CLI links Qt GUI for the report and never Qt Widgets (widgets/render is QtGui only).
 if(CMAKE_GENERATOR STREQUAL "Ninja")
   set(link_rules "${CMAKE_BINARY_DIR}/build.ninja")

@@ -70,7 +70,10 @@ class CampaignMap {
     const QString title = tr("Dive tracks");
     page_.newPage(title);
     page_.heading(title);
-    page_.paragraph(tr("Every dive's profiles in its colour over the mosaic's cells (grey)."), 8.5);
+    page_.paragraph(
+        tr("Every dive's profiles in its colour over the mosaic's cells (grey), in dive order: "
+           "a later dive's lines cover an earlier one's where they were flown again."),
+        8.5);
     MapFrame frame(page_, d_.mosaic.grid, 0, 1, 150, 55);
     frame.drawCoverage();
     tracks(frame.axes());

@@ -1,12 +1,24 @@
 // core/report: the campaign report's model, from a hand-made runCampaign result whose every
-// number is known (tests/campaign_report_fixture.hpp).
+// number is known (tests/campaign_report_fixture.hpp), and from a campaign of three simulated
+// dives run for real, against the files it wrote.
 
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
+#include "calibration/params_json.hpp"
 #include "campaign_report_fixture.hpp"
+#include "common/time.hpp"
 #include "report/campaign_report.hpp"
+#include "simulation/presets.hpp"
+#include "simulation/simulator.hpp"
+#include "simulation/write.hpp"
+#include "test_output.hpp"
+
+namespace fs = std::filesystem;
 
 using Catch::Matchers::WithinAbs;
 
@@ -97,4 +109,77 @@ TEST_CASE("campaignReport: each dive's track thinned on the mosaic, broken betwe
   REQUIRE_THAT(r.tracks[1].north_m.front() - t1.north_m.front(), WithinAbs(40, 0.5));
   // 400 m on the sphere the fixture's degrees are of, 0.3 % longer in UTM 2° off its meridian.
   REQUIRE_THAT(t1.east_m[400] - t1.east_m[0], WithinAbs(401.2, 0.2));
+}
+
+namespace {
+
+// Three simulated nemosens dives a day apart over the same ground (seeds 1–3, six lines and two
+// ties each): D01 and D02 calibrated on their own FoM, D03 with D01's; levelled together.
+auvmag::project::Campaign simulatedCampaign(const fs::path& dir) {
+  std::string dives;
+  for (int k = 1; k <= 3; ++k) {
+    auvmag::simulation::SimulationConfig config = auvmag::simulation::preset("nemosens");
+    config.start_s += 86400.0 * (k - 1);
+    config.survey.lines = 6;
+    config.survey.tie_lines = 2;
+    const auto dive = auvmag::simulation::simulate(config, static_cast<std::uint64_t>(k));
+    const std::string name = "D0" + std::to_string(k);
+    auvmag::simulation::writeSimulation(dive, (dir / name).string());
+    const auto& fom = dive.truth.foms.at(0);
+    const std::string calibration = k == 3
+                                        ? R"({"from_dive": "D01"})"
+                                        : R"({"foms": [")" + auvmag::formatIsoTime(fom.start_s, 3) +
+                                              "/" + auvmag::formatIsoTime(fom.end_s, 3) + R"("]})";
+    dives += std::string(k > 1 ? ", " : "") + R"({"name": ")" + name + R"(", "logs": [")" + name +
+             R"(/log.csv"], "calibration": )" + calibration + "}";
+  }
+  std::ofstream(dir / "campaign.json")
+      << R"({"survey": {"name": "Toulon 2024"}, "dives": [)" + dives +
+             R"(], "levelling": {"model": "constant"}, "outputs": {"dir": "out"}})";
+  return auvmag::project::readCampaign((dir / "campaign.json").string());
+}
+
+}  // namespace
+
+TEST_CASE("campaignReport of a run campaign: the numbers of its params.json and summary") {
+  const fs::path dir = auvmag::testing::freshOutputDir("campaign_report_run");
+  const auvmag::project::Campaign campaign = simulatedCampaign(dir);
+  const auvmag::report::CampaignReportData r =
+      auvmag::report::campaignReport(campaign, auvmag::project::runCampaign(campaign, 2));
+  REQUIRE(r.dives.size() == 3);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto params = auvmag::calibration::readParamsJson(
+        (dir / "out" / r.dives[k].name / "params.json").string());
+    REQUIRE(r.dives[k].foms.size() == params.foms.size());
+    REQUIRE(r.dives[k].foms[0].record.std_raw_nT == params.foms[0].std_raw_nT);
+    REQUIRE(r.dives[k].foms[0].record.std_cal_nT == params.foms[0].std_cal_nT);
+    REQUIRE(r.dives[k].foms[0].record.std_cal_nT < 0.1 * params.foms[0].std_raw_nT);
+    REQUIRE(r.dives[k].verdict == params.quality.verdict);
+  }
+  REQUIRE(r.dives[2].calibration_source == auvmag::project::CalibrationSource::FromDive);
+  REQUIRE(r.dives[2].calibration_from == "D01");
+  REQUIRE(r.samples == r.dives[0].samples + r.dives[1].samples + r.dives[2].samples);
+
+  const auto summary = nlohmann::json::parse(
+      auvmag::testing::fileText(dir / "out" / "campaign" / "crossovers_summary.json"));
+  REQUIRE(r.crossovers.size() == summary.size());
+  REQUIRE(r.crossovers.back().field == "anomaly_lev");
+  for (std::size_t k = 0; k < r.crossovers.size(); ++k) {
+    const auto& x = r.crossovers[k];
+    const auto& j = summary[k];
+    REQUIRE(x.field == j["field"]);
+    REQUIRE(x.intra_dive.count + x.inter_dive.count == x.all.count);
+    REQUIRE(x.inter_dive.count > 0);
+    REQUIRE(x.all.count == j["count"].get<std::size_t>());
+    REQUIRE(x.all.std_nT == j["std_nT"].get<double>());
+    REQUIRE(x.intra_dive.std_nT == j["intra_dive"]["std_nT"].get<double>());
+    REQUIRE(x.inter_dive.max_abs_nT == j["inter_dive"]["max_abs_nT"].get<double>());
+    REQUIRE(x.inter_dive.mean_nT == j["inter_dive"]["mean_nT"].get<double>());
+  }
+  REQUIRE(r.levelling);
+  std::size_t profiles = 0;
+  for (const auto& d : r.levelling->dives) profiles += d.profiles;
+  REQUIRE(profiles == r.dives[0].profiles + r.dives[1].profiles + r.dives[2].profiles);
+  REQUIRE(r.mosaic.grid.cols > 0);
+  for (const auto& t : r.tracks) REQUIRE(t.east_m.size() > 100);
 }
