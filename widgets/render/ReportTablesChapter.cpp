@@ -34,10 +34,7 @@ class TablesChapter {
     for (std::size_t k = 0; k < panels; ++k) histogram(k, top, h);
   }
 
- private:
-  double mm(double v) const { return page_.mm(v); }
-
- public:
+  // The campaign report's tables share these (drawManoeuvreTable, crossoverCells).
   static void manoeuvreTable(ReportPage& page, const std::vector<report::FomSeries>& foms) {
     std::vector<QStringList> rows;
     for (std::size_t i = 0; i < foms.size(); ++i) {
@@ -64,6 +61,8 @@ class TablesChapter {
   }
 
  private:
+  double mm(double v) const { return page_.mm(v); }
+
   void manoeuvreTable() {
     page_.heading(tr("Table 1: calibration manoeuvres"));
     manoeuvreTable(page_, d_.foms);
