@@ -122,7 +122,10 @@ Runner addReportVerb(CLI::App& app, const GlobalOptions& global) {
       reportCampaign(*path, *out, *language, *threads, global.quiet);
       return;
     }
-    if (*threads != 0) throw Error("--threads is for a campaign file; " + *path + " is a project");
+    if (*threads != 0) {
+      throw UsageError("--threads is for a campaign file (one with \"dives\"), and " + *path +
+                       " is a project");
+    }
     const project::Project p = project::readProject(*path);
     std::vector<NamedPath> outputs = project::projectOutputs(p);
     outputs.push_back({*out, "--out"});

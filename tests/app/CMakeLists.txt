@@ -326,6 +326,9 @@ auvmag_cli_test(report_unknown_key EXIT 1
   ARGS report ${DATA}/project/unknown_key.json --out ${CMAKE_BINARY_DIR}/test-output/unused.pdf
   STDERR "unknown_key\\.json:3:3: key \"gird\": unknown key")
 auvmag_cli_test(report_no_out EXIT 2 ARGS report ${DATA}/project/unknown_key.json)
+auvmag_cli_test(report_threads_project EXIT 2
+  ARGS report ${DATA}/project/unknown_key.json --threads 2 --out ${CMAKE_BINARY_DIR}/test-output/unused.pdf
+  STDERR "--threads is for a campaign file .*unknown_key\\.json is a project")
 # A fresh project: out/ is made, every file written is listed, the report in French or English.
 add_test(NAME cli/report_fresh_fr
   COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
