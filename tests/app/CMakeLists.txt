@@ -326,11 +326,20 @@ auvmag_cli_test(report_unknown_key EXIT 1
   ARGS report ${DATA}/project/unknown_key.json --out ${CMAKE_BINARY_DIR}/test-output/unused.pdf
   STDERR "unknown_key\\.json:3:3: key \"gird\": unknown key")
 auvmag_cli_test(report_no_out EXIT 2 ARGS report ${DATA}/project/unknown_key.json)
+auvmag_cli_test(report_threads_project EXIT 2
+  ARGS report ${DATA}/project/unknown_key.json --threads 2 --out ${CMAKE_BINARY_DIR}/test-output/unused.pdf
+  STDERR "--threads is for a campaign file .*unknown_key\\.json is a project")
 # A fresh project: out/ is made, every file written is listed, the report in French or English.
 add_test(NAME cli/report_fresh_fr
   COMMAND ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
           -DOUT=${CMAKE_BINARY_DIR}/test-output/report-fresh -P ${CMAKE_CURRENT_SOURCE_DIR}/report_fresh_fr.cmake)
 set_tests_properties(cli/report_fresh_fr PROPERTIES TIMEOUT 300)
+
+# auvmag report campaign.json: the campaign's report of three simulated dives, in French too.
+add_test(NAME cli/report_campaign
+  COMMAND ${CMAKE_COMMAND} -E env LC_ALL=C ${CMAKE_COMMAND} -DAUVMAG=$<TARGET_FILE:auvmag>
+          -DOUT=${CMAKE_BINARY_DIR}/test-output/report-campaign -P ${CMAKE_CURRENT_SOURCE_DIR}/report_campaign.cmake)
+set_tests_properties(cli/report_campaign PROPERTIES TIMEOUT 300)
 
 # The CLI links Qt GUI for the report and never Qt Widgets (widgets/render is QtGui only).
 if(CMAKE_GENERATOR STREQUAL "Ninja")
