@@ -5,6 +5,9 @@
 install(FILES auvmag-workstation.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES auvmag.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(FILES org.auvmag.workstation.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+# The Slurm job array of a campaign's dives and its merge (docs/campaign.md).
+install(PROGRAMS slurm/submit-campaign.sh slurm/auvmag-dive.sbatch slurm/auvmag-merge.sbatch
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/auvmag/slurm)
 
 # Debian policy wants man pages compressed with gzip -9n (no name, no time stamp: reproducible).
 set(man_pages "")

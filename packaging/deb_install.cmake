@@ -54,7 +54,10 @@ foreach(f
     usr/share/auvmag/igrf14coeffs.txt
     usr/share/auvmag/sample/mag.csv
     usr/share/auvmag/sample/nav.csv
-    usr/share/auvmag/translations/auvmag_fr.qm)
+    usr/share/auvmag/translations/auvmag_fr.qm
+    usr/share/auvmag/slurm/submit-campaign.sh
+    usr/share/auvmag/slurm/auvmag-dive.sbatch
+    usr/share/auvmag/slurm/auvmag-merge.sbatch)
   if(NOT EXISTS "${root}/${f}")
     message(FATAL_ERROR "the package lacks /${f}")
   endif()

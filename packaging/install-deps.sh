@@ -14,6 +14,7 @@ packages=(
   python3-scipy python3-numpy
   gmt gdal-bin poppler-utils
   dpkg-dev desktop-file-utils appstream
+  slurm-wlm munge
 )
 
 sudo=""

@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# slurm/campaign: a 4-dive simulated campaign through a one-node Slurm started here
+# (one-node-slurm.sh) with packaging/slurm/submit-campaign.sh, then the same campaign run
+# locally; every product must be the same file byte for byte (run.json: all but its times).
+#
+#   campaign_slurm.sh AUVMAG SOURCE_DIR WORK_DIR
+#
+# Exits 77 (skipped) without root or without Slurm and munge (packaging/install-deps.sh).
+set -euo pipefail
+
+auvmag=$(realpath "$1")
+source_dir=$(realpath "$2")
+work=$3
+timeout_s=${AUVMAG_SLURM_TIMEOUT_S:-600}
+t0=$(date +%s)
+
+for tool in munged mungekey slurmctld slurmd sbatch squeue scontrol sinfo python3; do
+  if ! command -v "$tool" >/dev/null; then
+    echo "SKIP: no $tool (Debian: slurm-wlm munge, as packaging/install-deps.sh installs)"
+    exit 77
+  fi
+done
+if [ "$(id -u)" -ne 0 ]; then
+  echo "SKIP: slurmd needs root to start jobs"
+  exit 77
+fi
+
+rm -rf "$work"
+mkdir -p "$work/campaign"
+# The munge socket's path must fit a sockaddr_un (108 bytes): the cluster lives in /tmp.
+cluster=$(mktemp -d /tmp/auvmag-slurm.XXXXXX)
+cluster_up=0
+
+dump_cluster() {
+  echo "---- squeue"
+  squeue -a || true
+  echo "---- scontrol show job"
+  scontrol show job || true
+  for f in "$cluster"/log/*.log "$cluster"/munge/munged.log "$work"/slurm-logs/*; do
+    [ -f "$f" ] && { echo "---- $f"; tail -n 40 "$f"; }
+  done
+}
+
+finish() {
+  local rc=$?
+  if [ "$rc" -ne 0 ] && [ "$cluster_up" -eq 1 ]; then dump_cluster; fi
+  bash "$source_dir/tests/slurm/one-node-slurm.sh" stop "$cluster" || true
+  rm -rf "$cluster"
+  exit "$rc"
+}
+trap finish EXIT
+
+# Four short dives on four days over the same lines (so they cross each other); D03 flies
+# no FoM of its own and takes D01's calibration.
+for k in 1 2 3 4; do
+  "$auvmag" -q simulate --preset nemosens --seed "$k" --lines 3 --line-length 200 \
+    --tie-lines 1 --start "2024-05-0${k}T09:00:00Z" --out "$work/campaign/logs/D0$k" >/dev/null
+done
+python3 - "$work/campaign" <<'PY'
+import json, pathlib, sys
+root = pathlib.Path(sys.argv[1])
+def fom(k):
+    f = json.loads((root / f"logs/D0{k}/truth.json").read_text())["foms"][0]
+    return f["start"] + "/" + f["end"]
+dives = []
+for k in (1, 2, 3, 4):
+    dive = {"name": f"D0{k}", "logs": [f"logs/D0{k}/log.csv"],
+            "calibration": {"from_dive": "D01"} if k == 3 else {"foms": [fom(k)]}}
+    dives.append(dive)
+campaign = {
+    "survey": {"name": "slurm test campaign", "client": "auvmag tests"},
+    "defaults": {"calibration": {"reference": "igrf", "strategy": "joint"},
+                 "processing": {"lowpass_Hz": 0.3, "order": 3},
+                 "crossovers": {"fields": ["tmi_cal", "anomaly"]},
+                 "grid": {"field": "anomaly", "cell_m": 2.0}},
+    "dives": dives,
+    "crossovers": {"fields": ["tmi_cal", "anomaly"]},
+    "levelling": {"model": "constant"},
+    "grid": {"field": "anomaly_lev", "cell_m": 2.0},
+    "outputs": {"dir": "products"},
+}
+(root / "campaign.json").write_text(json.dumps(campaign, indent=2) + "\n")
+PY
+# Two copies of one campaign folder: the products' relative paths and the campaign file's
+# checksum in run.json are then the same in both.
+cp -a "$work/campaign" "$work/local"
+mv "$work/campaign" "$work/slurm"
+
+bash "$source_dir/tests/slurm/one-node-slurm.sh" start "$cluster"
+cluster_up=1
+# shellcheck source=/dev/null
+. "$cluster/env"
+sinfo
+
+ids=$(bash "$source_dir/packaging/slurm/submit-campaign.sh" --auvmag "$auvmag" \
+  --logs "$work/slurm-logs" "$work/slurm/campaign.json" --time=15)
+echo "$ids"
+dives_job=$(sed -n 's/^dives=//p' <<<"$ids")
+merge_job=$(sed -n 's/^merge=//p' <<<"$ids")
+[ -n "$dives_job" ] && [ -n "$merge_job" ]
+
+job_state() { scontrol -o show job "$1" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | cut -d= -f2 | sort | uniq -c | tr -s ' ' | tr '\n' ' '; }
+
+# Until the merge leaves the queue, every 2 s; each change of the jobs' states is printed.
+last=""
+while true; do
+  now=$(($(date +%s) - t0))
+  seen="dives [$(job_state "$dives_job")] merge [$(job_state "$merge_job")]"
+  if [ "$seen" != "$last" ]; then echo "t=${now}s $seen"; last=$seen; fi
+  case $(job_state "$merge_job") in
+  *COMPLETED* | *FAILED* | *CANCELLED* | *TIMEOUT* | *NODE_FAIL* | *OUT_OF_MEMORY*) break ;;
+  esac
+  if [ "$now" -gt "$timeout_s" ]; then
+    echo "FAIL: the merge job $merge_job has not ended after ${timeout_s}s"
+    exit 1
+  fi
+  sleep 2
+done
+tasks=$(scontrol -o show job "$dives_job" | grep -c 'JobState=COMPLETED') || true
+merge_state=$(job_state "$merge_job")
+if [ "$tasks" -ne 4 ] || [[ $merge_state != *COMPLETED* ]]; then
+  echo "FAIL: $tasks of 4 dive tasks completed, merge $merge_state"
+  exit 1
+fi
+for k in 1 2 3 4; do
+  [ -s "$work/slurm-logs/dive-${dives_job}_$k.out" ] || { echo "FAIL: no log of dive $k"; exit 1; }
+done
+slurm_s=$(($(date +%s) - t0))
+
+"$auvmag" -q run "$work/local/campaign.json"
+
+# D03 flew no FoM: its params are D01's, whichever of the two tasks ran first.
+cmp "$work/slurm/products/D01/params.json" "$work/slurm/products/D03/params.json"
+python3 "$source_dir/tests/slurm/same_products.py" "$work/slurm/products" "$work/local/products"
+echo "slurm/campaign: dives job $dives_job (4 tasks COMPLETED), merge job $merge_job COMPLETED," \
+  "through Slurm at ${slurm_s}s, whole test $(($(date +%s) - t0))s"
