@@ -6,7 +6,6 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -500,7 +499,6 @@ FitResult fitOlsen9(const FitSamples& samples, const FitOptions& options,
     result.warnings.push_back(std::to_string(s.skipped_nan) +
                               " samples with NaN (gaps in a channel) were skipped");
   }
-  const auto t_start = std::chrono::steady_clock::now();
 
   HeldSolution h = solveWithHolds(s, options, progress, result.observability);
   if (h.outcome.cancelled) throw Cancelled();
@@ -533,8 +531,6 @@ FitResult fitOlsen9(const FitSamples& samples, const FitOptions& options,
     result.warnings.push_back("the fit failed: " + result.message);
   }
   result.quality = judgeFit(s, result, options);
-  result.solve_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return result;
 }
 

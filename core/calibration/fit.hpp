@@ -119,7 +119,6 @@ struct FitResult {
   std::size_t samples = 0;                  ///< samples used
   std::size_t skipped_nan = 0;              ///< samples left out (NaN)
   double residual_std_nT = 0;               ///< sqrt(RSS/(n − 9)) at the solution
-  double solve_time_s = 0;
   /// Things the user must know: undetermined or absurd parameters, NaN samples, poor fit.
   std::vector<std::string> warnings;
   /// Whether to apply it (judgeFit on the fitted samples).

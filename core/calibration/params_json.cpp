@@ -47,8 +47,7 @@ json solverObject(const FitResult& fit) {
           {"skipped_nan", fit.skipped_nan},
           {"residual_std_nT", jsonNumber<json>(fit.residual_std_nT)},
           {"initial_cost", jsonNumber<json>(fit.initial_cost)},
-          {"final_cost", jsonNumber<json>(fit.final_cost)},
-          {"solve_time_s", fit.solve_time_s}};
+          {"final_cost", jsonNumber<json>(fit.final_cost)}};
 }
 
 json observabilityObject(const Observability& o) {

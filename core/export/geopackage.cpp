@@ -1,5 +1,6 @@
 #include "export/geopackage.hpp"
 
+#include <cpl_conv.h>
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
 
@@ -392,6 +393,12 @@ void writeGeoPackage(const std::string& path, const processing::ProcessedSurvey&
   srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
 
   const QuietGdalErrors quiet;
+  // GDAL stamps gpkg_contents.last_change with the clock: the survey's last sample instead,
+  // so that the same inputs give the same file byte for byte (a campaign's dives run on a
+  // cluster and on one machine). Thread-local: dives write their GeoPackages in parallel.
+  const std::string content_time =
+      formatIsoTime(survey.time_s.empty() ? 0.0 : survey.time_s.back());
+  const CPLConfigOptionSetter fixed_date("OGR_CURRENT_DATE", content_time.c_str(), false);
   const std::string tmp = temporaryPath(path, ".gpkg");
   removeQuietly(tmp);
   try {

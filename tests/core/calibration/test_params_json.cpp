@@ -63,6 +63,19 @@ TEST_CASE("params.json holds the docs/spec.md §3 keys and round-trips through t
   REQUIRE(back.warnings == j["warnings"].get<std::vector<std::string>>());
 }
 
+TEST_CASE("the same calibration twice writes the same params.json, byte for byte") {
+  // No wall-clock time in it: a campaign's dive on a cluster and on one machine, or a dive
+  // calibrated with another dive's FoMs, must give the very same file.
+  std::vector<TimeInterval> intervals;
+  const std::string first = path("first_params.json");
+  const std::string second = path("second_params.json");
+  writeParamsJson(first, twoFoms(intervals), intervals, Reference::Igrf, {"log.csv"});
+  writeParamsJson(second, twoFoms(intervals), intervals, Reference::Igrf, {"log.csv"});
+  REQUIRE(auvmag::testing::fileText(first) == auvmag::testing::fileText(second));
+  std::ifstream in(first);
+  REQUIRE_FALSE(nlohmann::json::parse(in)["solver"].contains("solve_time_s"));
+}
+
 TEST_CASE("the params.json reader names the file and the key") {
   const std::string good =
       R"({"model":"olsen9","S":[1,1,1],"u_deg":[0,0,0],"O_nT":[0,0,0],)"

@@ -3,11 +3,13 @@
 #include <sys/resource.h>
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "common/error.hpp"
 #include "export/geopackage.hpp"
@@ -239,5 +241,30 @@ TEST_CASE("GeoPackage masks layer: polygons as drawn, time and range masks as th
   CHECK(stretches->getGeometryRef(0)->getNumPoints() == 5);
   CHECK(stretches->getGeometryRef(1)->getNumPoints() == 2);
   OGRFeature::DestroyFeature(f);
+  GDALClose(ds);
+}
+
+TEST_CASE("a GeoPackage is stamped with its survey's last sample, so rewriting it is the same") {
+  const std::string first = freshPath("first.gpkg");
+  const std::string second = freshPath("second.gpkg");
+  const auto crossovers = sampleCrossovers();
+  exporting::writeGeoPackage(first, sampleSurvey(), &crossovers, {});
+  // GDAL's own stamps have milliseconds: a clock's would differ after this.
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  exporting::writeGeoPackage(second, sampleSurvey(), &crossovers, {});
+  CHECK(testing::fileText(first) == testing::fileText(second));
+
+  GDALDataset* ds = openVector(first);
+  REQUIRE(ds != nullptr);
+  OGRLayer* stamps =
+      ds->ExecuteSQL("SELECT DISTINCT last_change FROM gpkg_contents", nullptr, nullptr);
+  REQUIRE(stamps != nullptr);
+  CHECK(stamps->GetFeatureCount() == 1);
+  OGRFeature* f = stamps->GetNextFeature();
+  REQUIRE(f != nullptr);
+  // Sample 110 (OGR reads the column as a DateTime and prints it its own way).
+  CHECK(std::string(f->GetFieldAsString(0)) == "2024/05/01 09:00:10.900+00");
+  OGRFeature::DestroyFeature(f);
+  ds->ReleaseResultSet(stamps);
   GDALClose(ds);
 }
