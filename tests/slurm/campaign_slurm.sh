@@ -27,6 +27,7 @@ fi
 
 rm -rf "$work"
 mkdir -p "$work/campaign"
+campaign=$work/campaign/campaign.json
 # The munge socket's path must fit a sockaddr_un (108 bytes): the cluster lives in /tmp.
 cluster=$(mktemp -d /tmp/auvmag-slurm.XXXXXX)
 cluster_up=0
@@ -81,11 +82,6 @@ campaign = {
 }
 (root / "campaign.json").write_text(json.dumps(campaign, indent=2) + "\n")
 PY
-# Two copies of one campaign folder: the products' relative paths and the campaign file's
-# checksum in run.json are then the same in both.
-cp -a "$work/campaign" "$work/local"
-mv "$work/campaign" "$work/slurm"
-
 bash "$source_dir/tests/slurm/one-node-slurm.sh" start "$cluster"
 cluster_up=1
 # shellcheck source=/dev/null
@@ -93,7 +89,7 @@ cluster_up=1
 sinfo
 
 ids=$(bash "$source_dir/packaging/slurm/submit-campaign.sh" --auvmag "$auvmag" \
-  --logs "$work/slurm-logs" "$work/slurm/campaign.json" --time=15)
+  --logs "$work/slurm-logs" "$campaign" --time=15)
 echo "$ids"
 dives_job=$(sed -n 's/^dives=//p' <<<"$ids")
 merge_job=$(sed -n 's/^merge=//p' <<<"$ids")
@@ -127,10 +123,13 @@ for k in 1 2 3 4; do
 done
 slurm_s=$(($(date +%s) - t0))
 
-"$auvmag" -q run "$work/local/campaign.json"
+# The local run in the same place, so that the absolute paths some products hold (the logs'
+# in params.json) are the same: the Slurm run's products moved aside first.
+mv "$work/campaign/products" "$work/products-slurm"
+"$auvmag" -q run "$campaign"
 
 # D03 flew no FoM: its params are D01's, whichever of the two tasks ran first.
-cmp "$work/slurm/products/D01/params.json" "$work/slurm/products/D03/params.json"
-python3 "$source_dir/tests/slurm/same_products.py" "$work/slurm/products" "$work/local/products"
+cmp "$work/products-slurm/D01/params.json" "$work/products-slurm/D03/params.json"
+python3 "$source_dir/tests/slurm/same_products.py" "$work/products-slurm" "$work/campaign/products"
 echo "slurm/campaign: dives job $dives_job (4 tasks COMPLETED), merge job $merge_job COMPLETED," \
   "through Slurm at ${slurm_s}s, whole test $(($(date +%s) - t0))s"
