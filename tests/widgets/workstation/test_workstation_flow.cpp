@@ -582,13 +582,9 @@ TEST_CASE("A saved project reopens to the same state; autosave recovers after a 
       REQUIRE(to_text.waitForFinished(60000));
       QStringList lines =
           QString::fromUtf8(to_text.readAllStandardOutput()).split(QLatin1Char('\n'));
-      // The time of each run: params.json holds the solver's wall time, the GeoPackage its
-      // write time, so their SHA-256 differ from run to run.
-      lines.removeIf([](const QString& l) {
-        return l.contains(QStringLiteral("Report generated")) ||
-               l.startsWith(QStringLiteral("params.json ")) ||
-               l.startsWith(QStringLiteral("survey.gpkg "));
-      });
+      // The time of each report; the products' SHA-256 are the same from run to run.
+      lines.removeIf(
+          [](const QString& l) { return l.contains(QStringLiteral("Report generated")); });
       return lines;
     };
     const QStringList gui_text = text(gui_pdf), cli_text = text(cli_pdf);
