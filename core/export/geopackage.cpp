@@ -1,6 +1,5 @@
 #include "export/geopackage.hpp"
 
-#include <cpl_conv.h>
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
 
@@ -308,6 +307,21 @@ void writeTargets(GDALDataset& ds, const std::string& path, OGRSpatialReference&
   }
 }
 
+// gpkg_contents.last_change is the survey's last sample time, not the clock's: the same
+// survey gives the same file to the byte (a campaign's dives run in parallel or one by one).
+class ContentDate {
+ public:
+  explicit ContentDate(const processing::ProcessedSurvey& survey) {
+    double last_s = 0;
+    for (double t : survey.time_s)
+      if (std::isfinite(t) && t > last_s) last_s = t;
+    CPLSetThreadLocalConfigOption("OGR_CURRENT_DATE", formatIsoTime(last_s, 3).c_str());
+  }
+  ~ContentDate() { CPLSetThreadLocalConfigOption("OGR_CURRENT_DATE", nullptr); }
+  ContentDate(const ContentDate&) = delete;
+  ContentDate& operator=(const ContentDate&) = delete;
+};
+
 }  // namespace
 
 std::vector<CrossoverRecord> readCrossoversCsv(const std::string& path) {
@@ -393,12 +407,7 @@ void writeGeoPackage(const std::string& path, const processing::ProcessedSurvey&
   srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
 
   const QuietGdalErrors quiet;
-  // GDAL stamps gpkg_contents.last_change with the clock: the survey's last sample instead,
-  // so that the same inputs give the same file byte for byte (a campaign's dives run on a
-  // cluster and on one machine). Thread-local: dives write their GeoPackages in parallel.
-  const std::string content_time =
-      formatIsoTime(survey.time_s.empty() ? 0.0 : survey.time_s.back());
-  const CPLConfigOptionSetter fixed_date("OGR_CURRENT_DATE", content_time.c_str(), false);
+  const ContentDate date(survey);
   const std::string tmp = temporaryPath(path, ".gpkg");
   removeQuietly(tmp);
   try {
