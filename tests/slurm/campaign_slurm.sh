@@ -2,6 +2,7 @@
 # slurm/campaign: a 4-dive simulated campaign through a one-node Slurm started here
 # (one-node-slurm.sh) with packaging/slurm/submit-campaign.sh, then the same campaign run
 # locally; every product must be the same file byte for byte (run.json: all but its times).
+# Then a campaign with a broken dive: that task fails and Slurm cancels the merge.
 #
 #   campaign_slurm.sh AUVMAG SOURCE_DIR WORK_DIR
 #
@@ -37,7 +38,7 @@ dump_cluster() {
   squeue -a || true
   echo "---- scontrol show job"
   scontrol show job || true
-  for f in "$cluster"/log/*.log "$cluster"/munge/munged.log "$work"/slurm-logs/*; do
+  for f in "$cluster"/log/*.log "$cluster"/munge/munged.log "$work"/slurm-logs/* "$work"/broken-logs/*; do
     [ -f "$f" ] && { echo "---- $f"; tail -n 40 "$f"; }
   done
 }
@@ -88,30 +89,42 @@ cluster_up=1
 . "$cluster/env"
 sinfo
 
-ids=$(bash "$source_dir/packaging/slurm/submit-campaign.sh" --auvmag "$auvmag" \
-  --logs "$work/slurm-logs" "$campaign" --time=15)
-echo "$ids"
-dives_job=$(sed -n 's/^dives=//p' <<<"$ids")
-merge_job=$(sed -n 's/^merge=//p' <<<"$ids")
-[ -n "$dives_job" ] && [ -n "$merge_job" ]
+job_state() {
+  scontrol -o show job "$1" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | cut -d= -f2 | sort |
+    uniq -c | tr -s ' ' | tr '\n' ' '
+}
 
-job_state() { scontrol -o show job "$1" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | cut -d= -f2 | sort | uniq -c | tr -s ' ' | tr '\n' ' '; }
+# submit CAMPAIGN LOGS: submit-campaign.sh's two job ids into dives_job and merge_job.
+submit() {
+  local ids
+  ids=$(bash "$source_dir/packaging/slurm/submit-campaign.sh" --auvmag "$auvmag" \
+    --logs "$2" "$1" --time=15)
+  echo "$ids"
+  dives_job=$(sed -n 's/^dives=//p' <<<"$ids")
+  merge_job=$(sed -n 's/^merge=//p' <<<"$ids")
+  [ -n "$dives_job" ] && [ -n "$merge_job" ]
+}
 
-# Until the merge leaves the queue, every 2 s; each change of the jobs' states is printed.
-last=""
-while true; do
-  now=$(($(date +%s) - t0))
-  seen="dives [$(job_state "$dives_job")] merge [$(job_state "$merge_job")]"
-  if [ "$seen" != "$last" ]; then echo "t=${now}s $seen"; last=$seen; fi
-  case $(job_state "$merge_job") in
-  *COMPLETED* | *FAILED* | *CANCELLED* | *TIMEOUT* | *NODE_FAIL* | *OUT_OF_MEMORY*) break ;;
-  esac
-  if [ "$now" -gt "$timeout_s" ]; then
-    echo "FAIL: the merge job $merge_job has not ended after ${timeout_s}s"
-    exit 1
-  fi
-  sleep 2
-done
+# Until the merge has ended, polled every 2 s; each change of the jobs' states is printed.
+wait_merge() {
+  local now seen last=""
+  while true; do
+    now=$(($(date +%s) - t0))
+    seen="dives $dives_job [$(job_state "$dives_job")] merge $merge_job [$(job_state "$merge_job")]"
+    if [ "$seen" != "$last" ]; then echo "t=${now}s $seen"; last=$seen; fi
+    case $(job_state "$merge_job") in
+    *COMPLETED* | *FAILED* | *CANCELLED* | *TIMEOUT* | *NODE_FAIL* | *OUT_OF_MEMORY*) return 0 ;;
+    esac
+    if [ "$now" -gt "$timeout_s" ]; then
+      echo "FAIL: the merge job $merge_job has not ended after ${timeout_s}s"
+      exit 1
+    fi
+    sleep 2
+  done
+}
+
+submit "$campaign" "$work/slurm-logs"
+wait_merge
 tasks=$(scontrol -o show job "$dives_job" | grep -c 'JobState=COMPLETED') || true
 merge_state=$(job_state "$merge_job")
 if [ "$tasks" -ne 4 ] || [[ $merge_state != *COMPLETED* ]]; then
@@ -131,5 +144,29 @@ mv "$work/campaign/products" "$work/products-slurm"
 # D03 flew no FoM: its params are D01's, whichever of the two tasks ran first.
 cmp "$work/products-slurm/D01/params.json" "$work/products-slurm/D03/params.json"
 python3 "$source_dir/tests/slurm/same_products.py" "$work/products-slurm" "$work/campaign/products"
-echo "slurm/campaign: dives job $dives_job (4 tasks COMPLETED), merge job $merge_job COMPLETED," \
-  "through Slurm at ${slurm_s}s, whole test $(($(date +%s) - t0))s"
+
+# A dive that fails (D02's log cut to its first line): its task FAILED with auvmag's error in its
+# log, and the merge cancelled rather than pending for ever.
+head -n 1 "$work/campaign/logs/D02/log.csv" >"$work/campaign/logs/empty.csv"
+python3 - "$campaign" <<'PY'
+import json, pathlib, sys
+path = pathlib.Path(sys.argv[1])
+c = json.loads(path.read_text())
+c["dives"][1]["logs"] = ["logs/empty.csv"]
+c["outputs"]["dir"] = "products-broken"
+(path.parent / "broken.json").write_text(json.dumps(c, indent=2) + "\n")
+PY
+good_dives=$dives_job good_merge=$merge_job
+submit "$work/campaign/broken.json" "$work/broken-logs"
+wait_merge
+failed=$(scontrol -o show job "$dives_job" | grep -o 'ArrayTaskId=[0-9]* .*JobState=FAILED' |
+  sed 's/ArrayTaskId=\([0-9]*\).*/\1/') || true
+if [ "$failed" != 2 ] || [[ $(job_state "$merge_job") != *CANCELLED* ]]; then
+  echo "FAIL: with D02 broken, failed tasks '$failed' (not 2), merge $(job_state "$merge_job")"
+  exit 1
+fi
+grep -H "error" "$work/broken-logs/dive-${dives_job}_2.out"
+
+echo "slurm/campaign: dives job $good_dives (4 tasks COMPLETED), merge job $good_merge" \
+  "COMPLETED, through Slurm at ${slurm_s}s; with a broken dive, task 2 of $dives_job FAILED and" \
+  "merge $merge_job CANCELLED; whole test $(($(date +%s) - t0))s"
