@@ -43,6 +43,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ $# -ge 1 ] || usage
+command -v sbatch >/dev/null || { echo "submit-campaign: no sbatch here: run it on a Slurm login node" >&2; exit 2; }
 [ -f "$1" ] || { echo "submit-campaign: no campaign file $1" >&2; exit 2; }
 # The jobs run in another working directory, perhaps on another machine: absolute paths.
 campaign=$(realpath "$1")

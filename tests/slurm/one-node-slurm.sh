@@ -8,7 +8,8 @@
 #
 # Everything (munge key and socket, slurm.conf, state, spool, logs, pid files, ports) is
 # DIR's own, so it does not clash with a system munge or Slurm. It needs root (slurmd
-# switches to the job's user) and works without systemd: no cgroup plugin is used.
+# switches to the job's user) and works without systemd (a CI container's case): no cgroup
+# plugin is used.
 set -euo pipefail
 
 usage() {
@@ -47,7 +48,7 @@ write_conf() {
   host=$(hostname -s)
   read -r -a ports <<<"$(free_ports)"
   # Slurm refuses a node that reports less memory than configured: leave it some slack.
-  mem_MB=$(free -m | awk '/^Mem:/ {print int($2 * 0.9)}')
+  mem_MB=$(awk '/^MemTotal:/ {print int($2 / 1024 * 0.9)}' /proc/meminfo)
   mkdir -p "$dir/state" "$dir/spool" "$dir/log"
   cat >"$dir/slurm.conf" <<EOF
 ClusterName=auvmag
@@ -75,9 +76,10 @@ ReturnToService=2
 NodeName=$host NodeAddr=127.0.0.1 CPUs=$(nproc) RealMemory=$mem_MB State=UNKNOWN
 PartitionName=auvmag Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
-  # slurmd 22.05 loads a cgroup plugin even when no plugin above uses it; cgroup/v2 (what
-  # autodetect picks on a cgroup-v2 host) wants systemd's D-Bus, which a CI container has
-  # not. cgroup/v1 only touches cgroupfs when a cgroup plugin asks it to.
+  # slurmd 22.05 loads a cgroup plugin even when no plugin above uses it, and autodetect
+  # fails on a cgroup-v2 host without systemd (cgroup/v2 wants its D-Bus; "hybrid mode is not
+  # supported" on a mixed one). cgroup/v1 only touches cgroupfs when a cgroup plugin asks it
+  # to: slurmd starts and runs jobs even under a read-only cgroup2 mount.
   echo "CgroupPlugin=cgroup/v1" >"$dir/cgroup.conf"
   echo "export SLURM_CONF=$dir/slurm.conf" >"$dir/env"
 }
