@@ -1,7 +1,7 @@
 # auvmag::widgets: the Qt6 views over auvmag::core, one static library per concern folder (as in
 # core/), so that each view builds and is tested on its own:
 #   render (Qt GUI only, no widget) <- plots <- calibration; vtk (the QOpenGLWidget bridge) <- map;
-#   jobs; summary; crossovers; processing; targets. auvmag::widgets is all of them, which is what the
+#   jobs; summary; crossovers; processing; targets; campaign. auvmag::widgets is all of them, which is what the
 #   workstation links; the CLI links auvmag::render alone.
 
 # auvmag_widgets_library(<concern> SOURCES ... [LIBS ...])
@@ -20,7 +20,7 @@ add_library(auvmag_widgets INTERFACE)
 add_library(auvmag::widgets ALIAS auvmag_widgets)
 add_subdirectory(render)
 target_link_libraries(auvmag_widgets INTERFACE auvmag::render)
-foreach(concern vtk map plots jobs summary calibration crossovers processing targets)
+foreach(concern vtk map plots jobs summary calibration crossovers processing targets campaign)
   add_subdirectory(${concern})
   target_link_libraries(auvmag_widgets INTERFACE auvmag::widgets_${concern})
 endforeach()

@@ -3,6 +3,7 @@
 add_library(auvmag_workstation_ui STATIC
   MainWindow.cpp MainWindow.hpp
   MainWindowActions.cpp MainWindowActions.hpp
+  MainWindowCampaign.cpp
   MainWindowCleaning.cpp
   MainWindowDisplay.cpp
   MainWindowExports.cpp

@@ -27,8 +27,13 @@ class QSplitter;
 class QTabWidget;
 class QTimer;
 
+namespace auvmag::project {
+struct Campaign;
+}
+
 namespace auvmag::widgets {
 class CalibrationResultWidget;
+class DiveListWidget;
 class CrossoverReviewWidget;
 class FomListWidget;
 class FomQualityWidget;
@@ -58,6 +63,18 @@ class MainWindow : public QMainWindow {
   /// Reads project.json and loads its logs with its FoMs and settings. False (with an error
   /// dialog) when the project file is wrong.
   bool openProject(const QString& path);
+  /// Reads campaign.json (project::readCampaign), lists its dives in the Dives dock with what
+  /// their products on disk say, and reads every dive's track onto the map in a job
+  /// (campaignTracksRead() follows). False (with an error dialog) when the file is wrong.
+  bool openCampaign(const QString& path);
+  /// Opens dive `index` of the open campaign as the current project (its Dive::project, with
+  /// no project file: Save asks for one); logLoaded() follows.
+  bool openCampaignDive(int index);
+  /// project::runCampaign on every core, in a job; the statuses are read again after it.
+  void runCampaign();
+  /// The open campaign; nullptr when none is.
+  const project::Campaign* campaign() const { return campaign_.get(); }
+  widgets::DiveListWidget* diveList() const { return dive_list_; }
   /// Writes the project atomically; false (with an error dialog) on failure.
   bool saveProject(const QString& path);
 
@@ -142,6 +159,9 @@ class MainWindow : public QMainWindow {
   void reportFinished(const QString& pdf_path);
   /// An opened project's current products are back in the document (productsNotice()).
   void productsRestored();
+  /// Every dive's track of the open campaign is on the map and its samples in the Dives dock.
+  void campaignTracksRead();
+  void campaignRunFinished();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -225,6 +245,13 @@ class MainWindow : public QMainWindow {
   /// is made so that the save dialog opens in it.
   QString proposedProductPath(const std::string& product_path) const;
 
+  // The open campaign (MainWindowCampaign.cpp).
+  QDockWidget* createCampaignDock();
+  void openCampaignDialog();
+  void readCampaignTracks();
+  /// The dives' run.json and params.json, and the merge's crossovers, read again.
+  void refreshCampaignStatus();
+
   // Exports (MainWindowExports.cpp).
   /// Runs `write` (an atomic core writer); its exception becomes an error dialog.
   bool writeProduct(const QString& title, const QString& failure, const QString& path,
@@ -255,6 +282,9 @@ class MainWindow : public QMainWindow {
   widgets::LogSummaryWidget* summary_ = nullptr;
   widgets::MaskListWidget* mask_list_ = nullptr;
   widgets::TargetReviewWidget* target_view_ = nullptr;
+  widgets::DiveListWidget* dive_list_ = nullptr;
+  QDockWidget* dive_dock_ = nullptr;
+  std::shared_ptr<const project::Campaign> campaign_;
   std::vector<std::size_t> spike_samples_;
   std::vector<std::pair<double, double>> last_lasso_deg_;  ///< (lat, lon) of the last lasso
   // maskedSamples(): their union, and each of masked_of_ on the dive at masked_dive_.

@@ -22,6 +22,7 @@
 #include "MainWindow.hpp"
 #include "MainWindowShared.hpp"
 #include "ProjectSession.hpp"
+#include "campaign/DiveListWidget.hpp"
 #include "map/TrackMapView.hpp"
 #include "plots/TimeSeriesView.hpp"
 
@@ -43,7 +44,11 @@ void WindowActions::update(bool idle, const SurveyDocument& document) const {
   fit->setEnabled(idle && document.dive() && !document.usedFoms().empty());
 }
 
-void MainWindow::updateActions() { actions_.update(!(job_ && job_->isRunning()), *document_); }
+void MainWindow::updateActions() {
+  const bool idle = !(job_ && job_->isRunning());
+  actions_.update(idle, *document_);
+  if (dive_list_) dive_list_->setRunEnabled(idle && campaign_);
+}
 
 void MainWindow::createActions() {
   createFileMenu();
@@ -68,6 +73,8 @@ void MainWindow::createFileMenu() {
     if (!path.isEmpty()) openProject(path);
   });
   open_project->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  file->addAction(tr("Open &Campaign…"), this, &MainWindow::openCampaignDialog)
+      ->setStatusTip(tr("Open a campaign.json: its dives, their calibration and all their tracks"));
   actions_.recent = file->addMenu(tr("Open &Recent"));
   file->addSeparator();
   actions_.save = file->addAction(tr("&Save Project"), this, [this] {

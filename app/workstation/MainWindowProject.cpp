@@ -17,6 +17,7 @@
 #include "io/targets.hpp"
 #include "map/TrackMapView.hpp"
 #include "processing/ProcessOptionsWidget.hpp"
+#include "project/campaign.hpp"
 #include "project/project.hpp"
 #include "project/staleness.hpp"
 #include "targets/TargetReviewWidget.hpp"
@@ -47,6 +48,7 @@ void MainWindow::openFiles(const QStringList& paths, const QString& format) {
 }
 
 bool MainWindow::openProject(const QString& path) {
+  if (project::isCampaignFile(path.toStdString())) return openCampaign(path);
   if (!maybeSave()) return false;
   std::shared_ptr<const project::Project> project;
   try {

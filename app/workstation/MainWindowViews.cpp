@@ -184,6 +184,8 @@ void MainWindow::createDocks() {
   tabifyDockWidget(cal_dock, xo_dock);
   tabifyDockWidget(cal_dock, createTargetsDock());
   tabifyDockWidget(cal_dock, layer_dock);
+  // Wide, for its columns: with the result tables below the views.
+  tabifyDockWidget(cal_dock, createCampaignDock());
   fom_dock->raise();
   cal_dock->raise();
   resizeDocks({fom_dock}, {foms->minimumSizeHint().width()}, Qt::Horizontal);  // no wider

@@ -7,4 +7,5 @@ auvmag_core_library(project
     run.cpp run.hpp
     manifest.cpp manifest.hpp
     staleness.cpp staleness.hpp
+    campaign_status.cpp campaign_status.hpp
   PUBLIC_LIBS auvmag_pipeline auvmag_export nlohmann_json::nlohmann_json)

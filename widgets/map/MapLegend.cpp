@@ -50,8 +50,11 @@ int MapLegend::neededWidth(bool one_line_titles) const {
     if (one_line_titles)
       width = std::max(width,
                        std::min(title.horizontalAdvance(e.title), label.averageCharWidth() * 24));
+    for (const auto& swatch : e.swatches)
+      width = std::max(width, kBarWidth + kGap + label.horizontalAdvance(swatch.first));
     for (const QString& word : e.title.split(QRegularExpression(QStringLiteral("\\s+"))))
       width = std::max(width, title.horizontalAdvance(word));
+    if (!e.scale.valid()) continue;
     const auto range = e.scale.range();
     for (const widgets::Tick& t : valueTicks(range[0], range[1], 10))
       width = std::max(width, kBarWidth + kGap + label.horizontalAdvance(t.label));
@@ -96,6 +99,11 @@ std::vector<MapLegend::Block> MapLegend::layout() const {
     // Half a label's height above and below the bar, so the end ticks' labels fit too.
     const int bar_top = b.title_rect.bottom() + kGap + label.height() / 2;
     const int bar_bottom = top + slot - kGap - label.height() / 2 - (k + 1 < n ? kMargin : 0);
+    if (!e.swatches.empty()) {
+      layOutSwatches(e, top + slot - (k + 1 < n ? kMargin : 0), b);
+      blocks.push_back(b);
+      continue;
+    }
     b.bar = QRect(kMargin, bar_top, kBarWidth, std::max(0, bar_bottom - bar_top));
     const auto range = e.scale.range();
     if (b.bar.height() < label.height() || !e.scale.valid()) {
@@ -118,6 +126,29 @@ std::vector<MapLegend::Block> MapLegend::layout() const {
     blocks.push_back(b);
   }
   return blocks;
+}
+
+// A row per category while they fit above `bottom`; the rest are left out, the last row
+// saying how many.
+void MapLegend::layOutSwatches(const LegendEntry& entry, int bottom, Block& b) const {
+  const QFontMetrics label(font());
+  const int row = label.height() + 2;
+  const int rows = std::max(0, (bottom - b.title_rect.bottom() - kGap) / row);
+  const int count = static_cast<int>(entry.swatches.size());
+  const int shown = count <= rows ? count : std::max(0, rows - 1);
+  int y = b.title_rect.bottom() + kGap;
+  for (int i = 0; i < shown; ++i, y += row) {
+    const int side = label.height() - 4;
+    b.swatches.push_back(QRect(kMargin, y + 2, side, side));
+    const QString& name = entry.swatches[i].first;
+    b.labels.push_back(
+        {name, QRect(kMargin + kBarWidth + kGap, y, label.horizontalAdvance(name), label.height())});
+  }
+  if (shown < count && rows > 0) {
+    const QString more = tr("… %n more", nullptr, count - shown);
+    b.labels.push_back(
+        {more, QRect(kMargin + kBarWidth + kGap, y, label.horizontalAdvance(more), label.height())});
+  }
 }
 
 std::vector<MapLegend::Text> MapLegend::texts() const {
@@ -148,6 +179,17 @@ void MapLegend::paintEvent(QPaintEvent*) {
     p.setPen(kText);
     p.setFont(titleFont(font()));
     p.drawText(b.title_rect, Qt::TextWordWrap | Qt::AlignLeft, e.title);
+    p.setFont(font());
+    for (std::size_t i = 0; i < b.swatches.size(); ++i) {
+      p.fillRect(b.swatches[i], e.swatches[i].second);
+      p.setPen(kText);
+      p.drawText(b.labels[i].rect, Qt::AlignLeft | Qt::AlignVCenter, b.labels[i].text);
+    }
+    if (!e.swatches.empty()) {
+      for (std::size_t i = b.swatches.size(); i < b.labels.size(); ++i)
+        p.drawText(b.labels[i].rect, Qt::AlignLeft | Qt::AlignVCenter, b.labels[i].text);
+      continue;
+    }
     if (b.bar.height() <= 0) continue;
     // The bar reads the palette linearly from bottom (0) to top (1); an equalised scale moves
     // the ticks, not the colours.

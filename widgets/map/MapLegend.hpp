@@ -1,13 +1,16 @@
 #pragma once
 // The legends of a map view, in a column of their own beside the data: for each coloured
-// layer its full title (layer, field, units), a colour bar and round 1-2-5 ticks. Drawn with
+// layer its full title (layer, field, units), a colour bar and round 1-2-5 ticks, or for a
+// layer of categories a swatch and a name each. Drawn with
 // QPainter and laid out with the widget's font metrics, so every text fits inside the widget
 // in any language.
 
+#include <QColor>
 #include <QImage>
 #include <QRect>
 #include <QString>
 #include <QWidget>
+#include <utility>
 #include <vector>
 
 #include "map/ColourScale.hpp"
@@ -17,6 +20,8 @@ namespace auvmag::widgets {
 struct LegendEntry {
   QString title;  ///< e.g. "Track: anomaly (nT)"
   ColourScale scale;
+  /// A layer of categories (a campaign's dives) instead of a scale: a swatch and a name each.
+  std::vector<std::pair<QString, QColor>> swatches;
 };
 
 class MapLegend : public QWidget {
@@ -59,8 +64,10 @@ class MapLegend : public QWidget {
     QRect title_rect, bar;
     std::vector<Tick> ticks;
     std::vector<Text> labels;
+    std::vector<QRect> swatches;  ///< parallel to the entry's swatches that fit
   };
   std::vector<Block> layout() const;
+  void layOutSwatches(const LegendEntry& entry, int bottom, Block& block) const;
   /// The widest word of the titles and tick label, and with one_line_titles the short titles.
   int neededWidth(bool one_line_titles) const;
 

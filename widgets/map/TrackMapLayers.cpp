@@ -79,12 +79,20 @@ void TrackMapView::updateLegend() {
   Scene& s = *scene_;
   std::vector<LegendEntry> entries;
   if (s.style(MapLayer::Track).visible && s.track_scale.valid())
-    entries.push_back({trackLegendTitle(), s.track_scale});
+    entries.push_back({trackLegendTitle(), s.track_scale, {}});
+  if (s.style(MapLayer::Track).visible && !s.dive_tracks.empty()) {
+    LegendEntry dives{tr("Dives"), {}, {}};
+    for (const DiveTrack& d : s.dive_tracks)
+      dives.swatches.push_back({d.name, QColor::fromRgbF(static_cast<float>(d.colour[0]),
+                                                         static_cast<float>(d.colour[1]),
+                                                         static_cast<float>(d.colour[2]))});
+    entries.push_back(std::move(dives));
+  }
   if (s.style(MapLayer::Grid).visible && s.grid_scale.valid())
     entries.push_back(
-        {withUnit(tr("Grid"), channelDisplayName(s.grid_field), s.grid_unit), s.grid_scale});
+        {withUnit(tr("Grid"), channelDisplayName(s.grid_field), s.grid_unit), s.grid_scale, {}});
   if (s.style(MapLayer::Crossovers).visible && !s.crossings.empty() && s.crossover_scale.valid())
-    entries.push_back({withUnit(tr("Crossovers"), tr("difference"), tr("nT")), s.crossover_scale});
+    entries.push_back({withUnit(tr("Crossovers"), tr("difference"), tr("nT")), s.crossover_scale, {}});
   s.legend->setEntries(std::move(entries));
   renderer()->SetViewport(0, 0, s.legend->placeInParent(s.legend_visible), 1);
 }
@@ -141,6 +149,7 @@ void TrackMapView::applyLayerStyles() {
   s.crossover_actor->GetProperty()->SetOpacity(xo.opacity);
   s.crossover_outline_actor->GetProperty()->SetOpacity(xo.opacity);
   updateCrossoverSize();
+  styleDiveTracks();
 
   const LayerStyle& targets = s.style(MapLayer::Targets);
   for (vtkActor2D* a : {s.target_symbols.fill_actor.Get(), s.target_symbols.outline_actor.Get()})

@@ -296,7 +296,19 @@ void TrackMapView::rebuildTrack() {
   s.sample_east_m.clear();
   s.sample_north_m.clear();
   const bool has_track = log && log->hasPosition();
-  if (!has_track && s.grid) {
+  if (!has_track && !s.dive_tracks.empty()) {
+    // The dives' bounding box, as a log's would be.
+    double lat_min = 90, lat_max = -90, lon_min = 180, lon_max = -180;
+    for (const DiveTrack& d : s.dive_tracks)
+      for (const auto& run : d.runs_deg)
+        for (const auto& [lat, lon] : run) {
+          lat_min = std::min(lat_min, lat);
+          lat_max = std::max(lat_max, lat);
+          lon_min = std::min(lon_min, lon);
+          lon_max = std::max(lon_max, lon);
+        }
+    if (lat_min <= lat_max) s.projection = {0.5 * (lat_min + lat_max), 0.5 * (lon_min + lon_max)};
+  } else if (!has_track && s.grid) {
     const gridding::Grid& g = *s.grid;
     double lat, lon;
     gridding::fromUtm({g.utm_zone, g.northern}, g.west_m + 0.5 * g.cols * g.cell_m,

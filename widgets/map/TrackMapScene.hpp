@@ -188,6 +188,16 @@ struct TrackMapScene {
   vtkSmartPointer<vtkLookupTable> crossover_lut = makeCoolWarm();
   ColourScale crossover_scale;
 
+  /// A campaign's dives (TrackMapDives.cpp): all in one line set coloured per point, and the
+  /// selected one again over them, wider, on a light halo.
+  std::vector<DiveTrack> dive_tracks;
+  int selected_dive = -1;
+  std::array<double, 4> dives_extent_m{1, 0, 1, 0};
+  std::vector<std::array<double, 4>> dive_extent_m;  ///< per dive
+  vtkNew<vtkPolyData> dives, selected_dive_line;
+  vtkNew<vtkPolyDataMapper> dives_mapper, selected_dive_mapper, selected_halo_mapper;
+  vtkNew<vtkActor> dives_actor, selected_dive_actor, selected_halo_actor;
+
   std::vector<io::Target> targets;
   ScreenShape target_symbols;
   std::vector<vtkSmartPointer<vtkTextActor>> target_labels;
@@ -248,7 +258,7 @@ struct TrackMapScene {
   }
   bool hasContent() const {
     return (log && log->hasPosition()) || grid || !crossings.empty() || !targets.empty() ||
-           !picks.empty();
+           !picks.empty() || !dive_tracks.empty();
   }
 };
 

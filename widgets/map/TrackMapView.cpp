@@ -21,6 +21,7 @@ TrackMapView::TrackMapView(QWidget* parent) : VtkOpenGLWidget(parent), scene_(ne
   ren->GetActiveCamera()->ParallelProjectionOn();
 
   addWorldActors();
+  addDiveActors();
   addLegend();
   addScreenActors();
   installInteractorStyle();
@@ -187,6 +188,7 @@ void TrackMapView::setLog(std::shared_ptr<const io::DiveLog> log) {
   s.channel = channel;
   rebuildTrack();
   // The projection may have moved with the new log.
+  rebuildDiveTracks();
   rebuildGrid();
   rebuildCrossovers();
   rebuildTargets();
@@ -219,6 +221,7 @@ void TrackMapView::setGrid(std::shared_ptr<const gridding::Grid> grid, const QSt
     rebuildTargets();
     rebuildLasso();
     rebuildCleaning();
+    rebuildDiveTracks();
   }
   rebuildGrid();
   s.empty_label->SetVisibility(!s.hasContent());
@@ -310,17 +313,24 @@ QString TrackMapView::coordinateText(double lat_deg, double lon_deg) {
 void TrackMapView::resetCamera() {
   Scene& s = *scene_;
   s.fit_on_resize = true;
-  vtkCamera* camera = renderer()->GetActiveCamera();
-  // Without a track the view shows 100 m around the origin.
-  double bounds[4] = {-50, 50, -50, 50};
-  if (s.extent_m[0] <= s.extent_m[1]) std::copy(s.extent_m.begin(), s.extent_m.end(), bounds);
+  // Without a track the view shows the campaign's dives, or 100 m around the origin.
+  std::array<double, 4> bounds{-50, 50, -50, 50};
+  if (s.extent_m[0] <= s.extent_m[1])
+    bounds = s.extent_m;
+  else if (s.dives_extent_m[0] <= s.dives_extent_m[1])
+    bounds = s.dives_extent_m;
   if (s.grid_extent_m[0] <= s.grid_extent_m[1]) {
-    const bool track = s.extent_m[0] <= s.extent_m[1];
+    const bool track = s.extent_m[0] <= s.extent_m[1] || s.dives_extent_m[0] <= s.dives_extent_m[1];
     bounds[0] = track ? std::min(bounds[0], s.grid_extent_m[0]) : s.grid_extent_m[0];
     bounds[1] = track ? std::max(bounds[1], s.grid_extent_m[1]) : s.grid_extent_m[1];
     bounds[2] = track ? std::min(bounds[2], s.grid_extent_m[2]) : s.grid_extent_m[2];
     bounds[3] = track ? std::max(bounds[3], s.grid_extent_m[3]) : s.grid_extent_m[3];
   }
+  fitCamera(bounds);
+}
+
+void TrackMapView::fitCamera(std::array<double, 4> bounds) {
+  vtkCamera* camera = renderer()->GetActiveCamera();
   const double width_m = std::max(bounds[1] - bounds[0], 1.0);
   const double height_m = std::max(bounds[3] - bounds[2], 1.0);
   // The data's viewport excludes the legend column.

@@ -40,6 +40,22 @@ struct MapPick {
   std::array<double, 3> colour{1, 1, 1};             ///< RGB, 0 … 1
 };
 
+/// One dive of a campaign on the map, in its own colour: its track thinned for drawing, made by
+/// diveTrackOf on any thread.
+struct DiveTrack {
+  QString name;
+  std::array<double, 3> colour{1, 1, 1};  ///< RGB, 0 … 1
+  std::size_t samples = 0;                ///< the dive's samples (all of them, not the drawn)
+  std::size_t positioned = 0;             ///< of which with a position
+  /// Polylines of (lat, lon), broken where the position is missing.
+  std::vector<std::vector<std::pair<double, double>>> runs_deg;
+};
+
+/// The dive's track as a DiveTrack: a point every 1/1000 of its extent and at every turn of
+/// more than 20°, so a lawnmower's line ends stay square at a few thousand points a dive.
+DiveTrack diveTrackOf(const io::DiveLog& log, const QString& name,
+                      const std::array<double, 3>& colour);
+
 struct LayerStyle {
   bool visible = true;
   double opacity = 1;  ///< 0 … 1
@@ -155,6 +171,17 @@ class TrackMapView : public VtkOpenGLWidget {
   /// A pick's position in widget pixels (origin top left) as the last render placed it.
   QPointF pickPosition(int id) const;
 
+  /// A campaign's dives, each a line in its colour under the log's track, drawn in the Track
+  /// layer's style with a legend of their names; they keep their place when setLog() changes
+  /// the log. Without a log they set the projection and the camera's fit.
+  void setDiveTracks(std::vector<DiveTrack> tracks);
+  const std::vector<DiveTrack>& diveTracks() const;
+  /// Draws dive `index` over the others, wider and ringed, the others dimmed (−1: none).
+  void setSelectedDive(int index);
+  int selectedDive() const;
+  /// Fits the camera to dive `index`'s track (the whole campaign for −1).
+  void fitDive(int index);
+
   /// A cross marking e.g. the vehicle at the cursor time; a NaN coordinate hides it.
   void setMarker(double lat_deg, double lon_deg);
   static std::array<double, 3> markerColour();
@@ -236,6 +263,11 @@ class TrackMapView : public VtkOpenGLWidget {
   void updateLegend();
   void rebuildCrossovers();
   void rebuildTargets();
+  void addDiveActors();
+  void rebuildDiveTracks();
+  void styleDiveTracks();
+  /// Points the camera at the local extent (east min, east max, north min, north max).
+  void fitCamera(std::array<double, 4> bounds_m);
   void addPickActors();
   void rebuildPicks();
   void rebuildLasso();

@@ -300,7 +300,7 @@ void TrackView3D::recolour() {
   s.track->GetPointData()->SetScalars(scalars);
   s.track->Modified();
   std::vector<LegendEntry> entries;
-  if (!s.track_samples.empty() && s.scale.valid()) entries.push_back({s.title, s.scale});
+  if (!s.track_samples.empty() && s.scale.valid()) entries.push_back({s.title, s.scale, {}});
   s.legend->setEntries(std::move(entries));
   placeLegend();
   requestRender();

@@ -1,5 +1,6 @@
 #include "render/SeriesPalette.hpp"
 
+#include <algorithm>
 #include <iterator>
 
 namespace auvmag::widgets {
@@ -20,6 +21,19 @@ QColor okabeIto(int index) {
                                    kReddishPurple, kSkyBlue, kBlack};
   const int n = static_cast<int>(std::size(colours));
   return colours[((index % n) + n) % n];
+}
+
+QColor diveColour(int index) {
+  const int i = std::max(0, index);
+  const QColor base = okabeIto(i % 6);
+  switch ((i / 6) % 3) {
+    case 1:
+      return base.lighter(150);
+    case 2:
+      return base.darker(130);
+    default:
+      return base;
+  }
 }
 
 QColor seriesColour(SeriesRole role) {

@@ -26,4 +26,8 @@ QColor okabeIto(int index);
 
 QColor seriesColour(SeriesRole role);
 
+/// The colour of a campaign's dive `index` on the dark map: Okabe–Ito without its black, then
+/// the same six lighter, then darker, so that a dozen dives stay apart.
+QColor diveColour(int index);
+
 }  // namespace auvmag::widgets

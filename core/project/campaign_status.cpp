@@ -1,0 +1,91 @@
+#include "project/campaign_status.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "common/json_text.hpp"
+#include "project/manifest.hpp"
+
+namespace auvmag::project {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The text of a file, or nullopt when there is none (a dive not run yet).
+std::optional<std::string> optionalText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+double numberOrNaN(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>()
+                                          : std::numeric_limits<double>::quiet_NaN();
+}
+
+crossovers::CrossoverSummary summaryOf(const nlohmann::json& j, const std::string& path) {
+  if (!j.is_object()) throw InputError(path, 0, 0, "each summary must be an object");
+  crossovers::CrossoverSummary s;
+  s.field = j.value("field", "");
+  s.count = j.value("count", std::size_t{0});
+  s.std_nT = numberOrNaN(j, "std_nT");
+  s.max_abs_nT = numberOrNaN(j, "max_abs_nT");
+  s.mean_nT = numberOrNaN(j, "mean_nT");
+  return s;
+}
+
+}  // namespace
+
+DiveProductStatus readDiveProductStatus(const Dive& dive) {
+  DiveProductStatus status;
+  const Project& p = dive.project;
+  const std::string manifest = manifestPath(p);
+  try {
+    if (const auto text = optionalText(manifest)) {
+      const nlohmann::json j = parseJsonText<nlohmann::json>(*text, manifest);
+      if (!j.is_object()) throw InputError(manifest, 0, 0, "run.json must hold an object");
+      status.run_status = j.value("status", "");
+      status.run_error = j.value("error", "");
+    }
+  } catch (const Error& e) {
+    status.problem = e.what();
+  }
+  if (p.outputs.params.empty() || !fs::exists(p.outputs.params)) return status;
+  try {
+    const calibration::CalibrationParams params = calibration::readParamsJson(p.outputs.params);
+    if (params.has_quality) status.quality = params.quality;
+    status.foms = params.foms;
+  } catch (const Error& e) {
+    status.problem += (status.problem.empty() ? "" : "; ") + std::string(e.what());
+  }
+  return status;
+}
+
+std::vector<crossovers::CrossoverSummary> readMergeCrossoverSummaries(const Campaign& campaign) {
+  const std::string path =
+      campaign.outputs.crossovers_summary.empty()
+          ? (fs::path(campaign.outputs.dir) / "crossovers_summary.json").string()
+          : campaign.outputs.crossovers_summary;
+  const auto text = optionalText(path);
+  if (!text) return {};
+  const nlohmann::json j = parseJsonText<nlohmann::json>(*text, path);
+  if (!j.is_array()) throw InputError(path, 0, 0, "crossovers_summary.json must hold a list");
+  std::vector<crossovers::CrossoverSummary> out;
+  // The merge's entries hold "all", "intra_dive" and "inter_dive"; a dive's hold the one.
+  for (const auto& entry : j) {
+    crossovers::CrossoverSummary s =
+        summaryOf(entry.is_object() && entry.contains("all") ? entry["all"] : entry, path);
+    if (s.field.empty() && entry.is_object()) s.field = entry.value("field", "");
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace auvmag::project

@@ -1,0 +1,39 @@
+#pragma once
+// What a campaign's products on disk say about it, for the workstation's dive list: each
+// dive's run.json status and params.json calibration, and the merge's crossover statistics.
+// Read from the files alone, so a campaign run by `auvmag run`, a Slurm job array or the
+// workstation reads the same.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calibration/fit_quality.hpp"
+#include "calibration/params_json.hpp"
+#include "crossovers/statistics.hpp"
+#include "project/campaign.hpp"
+
+namespace auvmag::project {
+
+struct DiveProductStatus {
+  /// run.json "status" ("running", "complete", "cancelled", "failed"); empty when the dive
+  /// was not run (no run.json in its product folder).
+  std::string run_status;
+  std::string run_error;  ///< run.json "error" of a failed run
+  /// params.json's verdict and FoM statistics, when the dive's params.json exists.
+  std::optional<calibration::FitQuality> quality;
+  std::vector<calibration::FomRecord> foms;
+  /// Why run.json or params.json could not be read (they are then taken as absent).
+  std::string problem;
+};
+
+/// The dive's run.json and params.json in its outputs.dir.
+DiveProductStatus readDiveProductStatus(const Dive& dive);
+
+/// <campaign outputs.dir>/crossovers_summary.json, one summary per compared field ("all"
+/// crossings when the merge split them intra- and inter-dive); empty when the merge did not run.
+/// Throws InputError on a malformed file.
+std::vector<crossovers::CrossoverSummary> readMergeCrossoverSummaries(const Campaign& campaign);
+
+}  // namespace auvmag::project
