@@ -3,9 +3,10 @@ auvmag_core_library(project
     project.cpp project.hpp
     cleaning_json.cpp cleaning_json.hpp
     key_reader.hpp
+    campaign_status.cpp campaign_status.hpp
     detection_json.cpp detection_json.hpp
     run.cpp run.hpp
     manifest.cpp manifest.hpp
     staleness.cpp staleness.hpp
-    campaign_status.cpp campaign_status.hpp
+    campaign.hpp campaign_json.cpp
   PUBLIC_LIBS auvmag_pipeline auvmag_export nlohmann_json::nlohmann_json)
