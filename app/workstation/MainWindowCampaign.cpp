@@ -146,8 +146,18 @@ bool MainWindow::openCampaignDive(int index) {
   if (!maybeSave()) return false;
   // Its settings are the campaign's, with no project file of its own: Save asks where to
   // write one, and its products are read from and written to its folder of the campaign.
-  auto project = std::make_shared<project::Project>(campaign_->dives[index].project);
+  const project::Dive& dive = campaign_->dives[index];
+  auto project = std::make_shared<project::Project>(dive.project);
   project->path.clear();
+  // Another dive's FoMs lie outside this dive's logs: its calibration is that dive's.
+  if (dive.calibration_source == project::CalibrationSource::FromDive) {
+    project->calibration.foms.clear();
+    project->fom_ids.clear();
+    statusBar()->showMessage(tr("Dive %1 is calibrated on dive %2's FoMs: open %2 to review them")
+                                 .arg(QString::fromStdString(dive.name),
+                                      QString::fromStdString(dive.calibration_dive)),
+                             10000);
+  }
   dive_list_->selectDive(index);
   loadDive(toQStringList(project->logs), QString::fromStdString(project->read.format), project);
   return true;

@@ -105,3 +105,10 @@ auvmag_add_test(widgets/targets_ui GUI OWN_MAIN
   LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
 vtk_module_autoinit(TARGETS test_widgets_targets_ui MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
+# Issue 16's campaign in the window: the Dives dock, every dive's track on the map, Run Campaign.
+auvmag_add_test(widgets/campaign_ui GUI OWN_MAIN
+  SOURCES test_campaign_ui.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+vtk_module_autoinit(TARGETS test_widgets_campaign_ui MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
