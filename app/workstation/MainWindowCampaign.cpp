@@ -45,17 +45,16 @@ QDockWidget* MainWindow::createCampaignDock() {
     map_->fitDive(row);
     map_tabs_->setCurrentWidget(map_);
   });
-  connect(dive_list_, &widgets::DiveListWidget::diveOpened, this,
-          &MainWindow::openCampaignDive);
+  connect(dive_list_, &widgets::DiveListWidget::diveOpened, this, &MainWindow::openCampaignDive);
   connect(dive_list_, &widgets::DiveListWidget::runRequested, this, &MainWindow::runCampaign);
   dive_dock_->hide();  // until a campaign opens
   return dive_dock_;
 }
 
 void MainWindow::openCampaignDialog() {
-  const QString path = QFileDialog::getOpenFileName(
-      this, tr("Open Campaign"), QSettings().value(kLastDirKey).toString(),
-      tr("Campaigns (*.json);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open Campaign"),
+                                                    QSettings().value(kLastDirKey).toString(),
+                                                    tr("Campaigns (*.json);;All files (*)"));
   if (!path.isEmpty()) openCampaign(path);
 }
 
@@ -88,12 +87,13 @@ void MainWindow::refreshCampaignStatus() {
     dive_list_->model()->setStatus(static_cast<int>(k),
                                    project::readDiveProductStatus(campaign_->dives[k]));
   try {
-    dive_list_->setMergeSummaries(project::readMergeCrossoverSummaries(*campaign_));
+    dive_list_->setMergeTables(project::readMergeCrossoverTables(*campaign_),
+                               QString::fromStdString(campaign_->grid.field));
   } catch (const std::exception& e) {
-    dive_list_->setMergeSummaries({});
-    statusBar()->showMessage(tr("The campaign's crossovers could not be read: %1")
-                                 .arg(QString::fromUtf8(e.what())),
-                             8000);
+    dive_list_->setMergeTables({}, QString());
+    statusBar()->showMessage(
+        tr("The campaign's crossovers could not be read: %1").arg(QString::fromUtf8(e.what())),
+        8000);
   }
 }
 
@@ -153,10 +153,12 @@ bool MainWindow::openCampaignDive(int index) {
   if (dive.calibration_source == project::CalibrationSource::FromDive) {
     project->calibration.foms.clear();
     project->fom_ids.clear();
-    statusBar()->showMessage(tr("Dive %1 is calibrated on dive %2's FoMs: open %2 to review them")
-                                 .arg(QString::fromStdString(dive.name),
-                                      QString::fromStdString(dive.calibration_dive)),
-                             10000);
+    const QString message =
+        tr("Dive %1 is calibrated on dive %2's FoMs: open %2 to review them")
+            .arg(QString::fromStdString(dive.name), QString::fromStdString(dive.calibration_dive));
+    connect(
+        this, &MainWindow::logLoaded, this,
+        [this, message] { statusBar()->showMessage(message, 10000); }, Qt::SingleShotConnection);
   }
   dive_list_->selectDive(index);
   loadDive(toQStringList(project->logs), QString::fromStdString(project->read.format), project);
@@ -174,10 +176,9 @@ void MainWindow::runCampaign() {
       },
       [this, campaign, report] {
         if (campaign != campaign_) return;
-        statusBar()->showMessage(
-            tr("Campaign run: %n dive(s) and the merge", nullptr,
-               static_cast<int>(report->dives.size())),
-            8000);
+        statusBar()->showMessage(tr("Campaign run: %n dive(s) and the merge", nullptr,
+                                    static_cast<int>(report->dives.size())),
+                                 8000);
         emit campaignRunFinished();
       });
   // Failed or cancelled too: the dives that finished wrote their products.

@@ -68,22 +68,21 @@ DiveProductStatus readDiveProductStatus(const Dive& dive) {
   return status;
 }
 
-std::vector<crossovers::CrossoverSummary> readMergeCrossoverSummaries(const Campaign& campaign) {
-  const std::string path =
-      campaign.outputs.crossovers_summary.empty()
-          ? (fs::path(campaign.outputs.dir) / "crossovers_summary.json").string()
-          : campaign.outputs.crossovers_summary;
-  const auto text = optionalText(path);
+std::vector<CampaignCrossoverTable> readMergeCrossoverTables(const Campaign& campaign) {
+  const std::string& path = campaign.outputs.crossovers_summary;
+  const auto text = path.empty() ? std::nullopt : optionalText(path);
   if (!text) return {};
   const nlohmann::json j = parseJsonText<nlohmann::json>(*text, path);
   if (!j.is_array()) throw InputError(path, 0, 0, "crossovers_summary.json must hold a list");
-  std::vector<crossovers::CrossoverSummary> out;
-  // The merge's entries hold "all", "intra_dive" and "inter_dive"; a dive's hold the one.
+  std::vector<CampaignCrossoverTable> out;
   for (const auto& entry : j) {
-    crossovers::CrossoverSummary s =
-        summaryOf(entry.is_object() && entry.contains("all") ? entry["all"] : entry, path);
-    if (s.field.empty() && entry.is_object()) s.field = entry.value("field", "");
-    out.push_back(s);
+    CampaignCrossoverTable t;
+    t.all = summaryOf(entry, path);
+    t.field = t.all.field;
+    if (entry.contains("intra_dive")) t.intra_dive = summaryOf(entry["intra_dive"], path);
+    if (entry.contains("inter_dive")) t.inter_dive = summaryOf(entry["inter_dive"], path);
+    t.intra_dive.field = t.inter_dive.field = t.field;
+    out.push_back(t);
   }
   return out;
 }

@@ -11,7 +11,6 @@
 
 #include "calibration/fit_quality.hpp"
 #include "calibration/params_json.hpp"
-#include "crossovers/statistics.hpp"
 #include "project/campaign.hpp"
 
 namespace auvmag::project {
@@ -31,9 +30,9 @@ struct DiveProductStatus {
 /// The dive's run.json and params.json in its outputs.dir.
 DiveProductStatus readDiveProductStatus(const Dive& dive);
 
-/// <campaign outputs.dir>/crossovers_summary.json, one summary per compared field ("all"
-/// crossings when the merge split them intra- and inter-dive); empty when the merge did not run.
-/// Throws InputError on a malformed file.
-std::vector<crossovers::CrossoverSummary> readMergeCrossoverSummaries(const Campaign& campaign);
+/// The merge's crossovers_summary.json (Campaign::outputs), each compared field's crossings
+/// all together and split intra- and inter-dive; empty when the merge did not run. Throws
+/// InputError on a malformed file.
+std::vector<CampaignCrossoverTable> readMergeCrossoverTables(const Campaign& campaign);
 
 }  // namespace auvmag::project

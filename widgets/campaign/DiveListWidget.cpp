@@ -28,12 +28,14 @@ DiveListWidget::DiveListWidget(QWidget* parent) : QWidget(parent) {
   merge_->setWordWrap(true);
   merge_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   open_ = new QPushButton(tr("&Open Dive"), this);
-  open_->setToolTip(tr("Open the selected dive as the current project, to pick its FoMs, "
-                       "calibrate it and review it"));
+  open_->setToolTip(
+      tr("Open the selected dive as the current project, to pick its FoMs, "
+         "calibrate it and review it"));
   open_->setEnabled(false);
   run_ = new QPushButton(tr("&Run Campaign"), this);
-  run_->setToolTip(tr("Run every dive's chain on all cores, then the campaign's crossovers, "
-                      "levelling and mosaic, as auvmag run does"));
+  run_->setToolTip(
+      tr("Run every dive's chain on all cores, then the campaign's crossovers, "
+         "levelling and mosaic, as auvmag run does"));
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(open_);
   buttons->addStretch(1);
@@ -43,7 +45,7 @@ DiveListWidget::DiveListWidget(QWidget* parent) : QWidget(parent) {
   layout->addWidget(view_, 1);
   layout->addWidget(merge_);
   layout->addLayout(buttons);
-  setMergeSummaries({});
+  setMergeTables({}, QString());
 
   connect(view_->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] {
     open_->setEnabled(selectedDive() >= 0);
@@ -71,19 +73,37 @@ void DiveListWidget::selectDive(int row) {
   view_->selectRow(row);
 }
 
-void DiveListWidget::setMergeSummaries(const std::vector<crossovers::CrossoverSummary>& summaries) {
-  if (summaries.empty()) {
+namespace {
+
+// "12 crossings, STD 0.85 nT"
+QString countAndStd(const crossovers::CrossoverSummary& s) {
+  const QString count = DiveListWidget::tr("%n crossing(s)", nullptr, static_cast<int>(s.count));
+  if (!std::isfinite(s.std_nT)) return count;
+  return DiveListWidget::tr("%1, STD %2 nT").arg(count, QLocale().toString(s.std_nT, 'f', 2));
+}
+
+}  // namespace
+
+void DiveListWidget::setMergeTables(const std::vector<project::CampaignCrossoverTable>& tables,
+                                    const QString& field) {
+  merge_->setToolTip(QString());
+  if (tables.empty()) {
     merge_->setText(tr("Campaign crossovers: not merged yet."));
     return;
   }
-  QStringList parts;
-  for (const crossovers::CrossoverSummary& s : summaries)
-    parts << (std::isfinite(s.std_nT)
-                  ? tr("%1: %n crossing(s), STD %2 nT", nullptr, static_cast<int>(s.count))
-                        .arg(QString::fromStdString(s.field), QLocale().toString(s.std_nT, 'f', 2))
-                  : tr("%1: %n crossing(s)", nullptr, static_cast<int>(s.count))
-                        .arg(QString::fromStdString(s.field)));
-  merge_->setText(tr("Campaign crossovers: %1.").arg(parts.join(QStringLiteral("; "))));
+  const auto line = [](const project::CampaignCrossoverTable& t) {
+    return tr("%1: %2; within dives %3; between dives %4")
+        .arg(QString::fromStdString(t.field), countAndStd(t.all), countAndStd(t.intra_dive),
+             countAndStd(t.inter_dive));
+  };
+  const project::CampaignCrossoverTable* shown = &tables.back();
+  QStringList all;
+  for (const project::CampaignCrossoverTable& t : tables) {
+    if (QString::fromStdString(t.field) == field) shown = &t;
+    all << line(t);
+  }
+  merge_->setText(tr("Campaign crossovers, %1.").arg(line(*shown)));
+  merge_->setToolTip(all.join(QLatin1Char('\n')));
 }
 
 QString DiveListWidget::mergeText() const { return merge_->text(); }

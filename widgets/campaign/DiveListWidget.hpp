@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "campaign/DiveTableModel.hpp"
-#include "crossovers/statistics.hpp"
+#include "project/campaign.hpp"
 
 class QLabel;
 class QPushButton;
@@ -29,8 +29,11 @@ class DiveListWidget : public QWidget {
   /// The selected dive's row, −1 for none.
   int selectedDive() const;
   void selectDive(int row);
-  /// The merge's crossovers, one summary per field ("not merged yet" when empty).
-  void setMergeSummaries(const std::vector<crossovers::CrossoverSummary>& summaries);
+  /// The merge's crossovers of `field` (the mosaic's; the last table's when none is of it) all
+  /// together and within and between dives, every field's in the tool tip; "not merged yet"
+  /// without tables.
+  void setMergeTables(const std::vector<project::CampaignCrossoverTable>& tables,
+                      const QString& field);
   QString mergeText() const;
   /// Off while a job runs.
   void setRunEnabled(bool enabled);

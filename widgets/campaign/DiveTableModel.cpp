@@ -12,8 +12,7 @@ namespace auvmag::widgets {
 namespace {
 
 QString utc(double t_s, const QString& format) {
-  return QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::llround(t_s * 1000)),
-                                        Qt::UTC)
+  return QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::llround(t_s * 1000)), Qt::UTC)
       .toString(format);
 }
 
@@ -85,9 +84,8 @@ QString DiveTableModel::statusText(int row) const {
 QString DiveTableModel::fomStdText(int row) const {
   const auto& foms = rows_.at(row).status.foms;
   if (foms.empty()) return {};
-  return tr("%1 → %2")
-      .arg(QLocale().toString(foms.front().std_raw_nT, 'f', 2),
-           QLocale().toString(foms.front().std_cal_nT, 'f', 2));
+  return tr("%1 → %2").arg(QLocale().toString(foms.front().std_raw_nT, 'f', 2),
+                           QLocale().toString(foms.front().std_cal_nT, 'f', 2));
 }
 
 int DiveTableModel::rowCount(const QModelIndex& parent) const {

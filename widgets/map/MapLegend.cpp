@@ -141,13 +141,13 @@ void MapLegend::layOutSwatches(const LegendEntry& entry, int bottom, Block& b) c
     const int side = label.height() - 4;
     b.swatches.push_back(QRect(kMargin, y + 2, side, side));
     const QString& name = entry.swatches[i].first;
-    b.labels.push_back(
-        {name, QRect(kMargin + kBarWidth + kGap, y, label.horizontalAdvance(name), label.height())});
+    b.labels.push_back({name, QRect(kMargin + kBarWidth + kGap, y, label.horizontalAdvance(name),
+                                    label.height())});
   }
   if (shown < count && rows > 0) {
     const QString more = tr("… %n more", nullptr, count - shown);
-    b.labels.push_back(
-        {more, QRect(kMargin + kBarWidth + kGap, y, label.horizontalAdvance(more), label.height())});
+    b.labels.push_back({more, QRect(kMargin + kBarWidth + kGap, y, label.horizontalAdvance(more),
+                                    label.height())});
   }
 }
 

@@ -22,8 +22,8 @@ const std::array<double, 3> kHalo{0.95, 0.96, 0.98};
 std::array<double, 4> emptyExtent() { return {kInf, -kInf, kInf, -kInf}; }
 
 void grow(std::array<double, 4>& extent, double east_m, double north_m) {
-  extent = {std::min(extent[0], east_m), std::max(extent[1], east_m),
-            std::min(extent[2], north_m), std::max(extent[3], north_m)};
+  extent = {std::min(extent[0], east_m), std::max(extent[1], east_m), std::min(extent[2], north_m),
+            std::max(extent[3], north_m)};
 }
 
 // A run of positions thinned to a point every spacing_m and at each turn of more than 20°.

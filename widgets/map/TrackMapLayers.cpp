@@ -92,7 +92,8 @@ void TrackMapView::updateLegend() {
     entries.push_back(
         {withUnit(tr("Grid"), channelDisplayName(s.grid_field), s.grid_unit), s.grid_scale, {}});
   if (s.style(MapLayer::Crossovers).visible && !s.crossings.empty() && s.crossover_scale.valid())
-    entries.push_back({withUnit(tr("Crossovers"), tr("difference"), tr("nT")), s.crossover_scale, {}});
+    entries.push_back(
+        {withUnit(tr("Crossovers"), tr("difference"), tr("nT")), s.crossover_scale, {}});
   s.legend->setEntries(std::move(entries));
   renderer()->SetViewport(0, 0, s.legend->placeInParent(s.legend_visible), 1);
 }

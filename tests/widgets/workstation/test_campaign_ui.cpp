@@ -20,6 +20,7 @@
 #include "map/MapLegend.hpp"
 #include "map/TrackMapView.hpp"
 #include "project/campaign.hpp"
+#include "project/campaign_status.hpp"
 #include "test_output.hpp"
 #include "workstation_testing.hpp"
 
@@ -36,8 +37,8 @@ int main(int argc, char** argv) {
 
 namespace {
 
-// Three short nemosens dives a day apart, each 150 m further north-east, so that their lines
-// cross; each written as <dir>/Dk/log.csv.
+// Three short nemosens dives a day apart, each 100 m further along the lines (azimuth 30°), so
+// that one's tie lines cross the next one's lines; each written as <dir>/Dk/log.csv.
 std::vector<auvmag::simulation::SimulatedDive> writeDives(const fs::path& dir) {
   std::vector<auvmag::simulation::SimulatedDive> dives;
   for (int k = 0; k < 3; ++k) {
@@ -45,8 +46,8 @@ std::vector<auvmag::simulation::SimulatedDive> writeDives(const fs::path& dir) {
     config.survey.lines = 4 + k;
     config.survey.line_length_m = 250;
     config.survey.tie_lines = 2;
-    config.origin_lat_deg += k * 0.00135;
-    config.origin_lon_deg += k * 0.0018;
+    config.origin_lat_deg += k * 0.00078;
+    config.origin_lon_deg += k * 0.000614;
     config.start_s += k * 86400.0;
     dives.push_back(auvmag::simulation::simulate(config, 20 + k));
     const fs::path log = dir / ("D0" + std::to_string(k + 1)) / "log.csv";
@@ -175,13 +176,23 @@ TEST_CASE("A campaign opens with its dives listed, their tracks on the map, and 
     REQUIRE(model.status(k).foms.size() == params.foms.size());
     CHECK(model.status(k).foms.front().std_raw_nT == params.foms.front().std_raw_nT);
     CHECK(model.status(k).foms.front().std_cal_nT == params.foms.front().std_cal_nT);
-    CHECK(cell(model, k, DiveTableModel::FomStd) ==
-          QStringLiteral("%1 → %2")
-              .arg(QLocale().toString(params.foms.front().std_raw_nT, 'f', 2),
-                   QLocale().toString(params.foms.front().std_cal_nT, 'f', 2)));
+    CHECK(
+        cell(model, k, DiveTableModel::FomStd) ==
+        QStringLiteral("%1 → %2").arg(QLocale().toString(params.foms.front().std_raw_nT, 'f', 2),
+                                      QLocale().toString(params.foms.front().std_cal_nT, 'f', 2)));
     CHECK(!cell(model, k, DiveTableModel::Verdict).isEmpty());
   }
-  CHECK(list->mergeText().contains(QStringLiteral("STD")));
+  // The merge's crossovers as crossovers_summary.json has them: the mosaic's field, apart
+  // within and between dives.
+  const auto tables = auvmag::project::readMergeCrossoverTables(*window.campaign());
+  REQUIRE(!tables.empty());
+  const auto& anomaly = tables.back();
+  CHECK(anomaly.field == window.campaign()->grid.field);
+  CHECK(anomaly.inter_dive.count > 0);
+  CHECK(anomaly.intra_dive.count + anomaly.inter_dive.count == anomaly.all.count);
+  CHECK(list->mergeText().contains(
+      QStringLiteral("between dives %n crossing(s)")
+          .replace(QStringLiteral("%n"), QString::number(anomaly.inter_dive.count))));
   list->selectDive(1);
   QApplication::processEvents();
   window.grab().save(QString::fromStdString((dir / "campaign_run_1280x800.png").string()));
