@@ -108,7 +108,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workstation/main.cpp" line="+27"/>
+        <location filename="../app/workstation/main.cpp" line="+28"/>
         <source>Quit as soon as the window is shown (a start-up check).</source>
         <translation>Quitter dès que la fenêtre est affichée (vérification du démarrage).</translation>
     </message>
@@ -133,12 +133,7 @@
         <translation>Étalonner les magnétomètres des journaux de plongée d&apos;AUV et cartographier leurs anomalies magnétiques.</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>CSV files of one dive log, or a project file (.json).</source>
-        <translation>Fichiers CSV d&apos;un journal de plongée, ou un fichier de projet (.json).</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+10"/>
         <source>[LOG...|PROJECT]</source>
         <translation>[JOURNAL...|PROJET]</translation>
     </message>
@@ -148,13 +143,18 @@
         <translation>Fichier de format décrivant la structure du CSV.</translation>
     </message>
     <message>
-        <location line="-26"/>
-        <location line="+27"/>
+        <location line="-27"/>
+        <location line="+28"/>
         <source>FILE</source>
         <translation>FICHIER</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="-8"/>
+        <source>CSV files of one dive log, or a project or campaign file (.json).</source>
+        <translation>Fichiers CSV d&apos;un journal de plongée, ou un fichier de projet ou de campagne (.json).</translation>
+    </message>
+    <message>
+        <location line="+43"/>
         <source>auvmag workstation</source>
         <translation>Station de travail auvmag</translation>
     </message>
@@ -1878,6 +1878,191 @@ ajustement propre</translation>
     </message>
 </context>
 <context>
+    <name>auvmag::widgets::DiveListWidget</name>
+    <message>
+        <location filename="../widgets/campaign/DiveListWidget.cpp" line="+30"/>
+        <source>&amp;Open Dive</source>
+        <translation>&amp;Ouvrir la plongée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open the selected dive as the current project, to pick its FoMs, calibrate it and review it</source>
+        <translation>Ouvrir la plongée sélectionnée comme projet courant, pour choisir ses FoM, l&apos;étalonner et la contrôler</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Run Campaign</source>
+        <translation>&amp;Lancer la campagne</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Run every dive&apos;s chain on all cores, then the campaign&apos;s crossovers, levelling and mosaic, as auvmag run does</source>
+        <translation>Exécuter la chaîne de chaque plongée sur tous les cœurs, puis les recoupements, le nivellement et la mosaïque de la campagne, comme auvmag run</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+43"/>
+        <source>%n crossing(s)</source>
+        <translation>
+            <numerusform>%n recoupement</numerusform>
+            <numerusform>%n recoupements</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1, STD %2 nT</source>
+        <translation>%1, écart-type %2 nT</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Campaign crossovers: not merged yet.</source>
+        <translation>Recoupements de la campagne&#xa0;: pas encore fusionnée.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: %2; within dives %3; between dives %4</source>
+        <translation>%1&#xa0;: %2&#xa0;; dans les plongées %3&#xa0;; entre plongées %4</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Campaign crossovers, %1.</source>
+        <translation>Recoupements de la campagne, %1.</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::DiveTableModel</name>
+    <message>
+        <location filename="../widgets/campaign/DiveTableModel.cpp" line="+63"/>
+        <source>own FoMs (detected)</source>
+        <translation>ses FoM (détectées)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>own FoMs (%n)</source>
+        <translation>
+            <numerusform>ses FoM (%n)</numerusform>
+            <numerusform>ses FoM (%n)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>from dive %1</source>
+        <translation>de la plongée %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>params file %1</source>
+        <translation>fichier de paramètres %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>not run</source>
+        <translation>non lancée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>complete</source>
+        <translation>terminée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>running</source>
+        <translation>en cours</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>cancelled</source>
+        <translation>annulée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>failed</source>
+        <translation>échouée</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 → %2</source>
+        <translation>%1 → %2</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>…</source>
+        <translation>…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 – %2 (%3 h)</source>
+        <translation>%1 – %2 (%3 h)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Products in %1</source>
+        <translation>Produits dans %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+7"/>
+        <source>%1: %n crossing(s) within the dive</source>
+        <translation>
+            <numerusform>%1&#xa0;: %n recoupement dans la plongée</numerusform>
+            <numerusform>%1&#xa0;: %n recoupements dans la plongée</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>FoM %1: STD %2 → %3 nT</source>
+        <translation>FoM %1&#xa0;: écart-type %2 → %3 nT</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Dive</source>
+        <translation>Plongée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Logs</source>
+        <translation>Journaux</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Samples</source>
+        <translation>Échantillons</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Time (UTC)</source>
+        <translation>Heure (UTC)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Calibration</source>
+        <translation>Étalonnage</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Status</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Verdict</source>
+        <translation>Verdict</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>FoM STD (nT)</source>
+        <translation>Écart-type FoM (nT)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Crossover STD (nT)</source>
+        <translation>Écart-type aux recoupements (nT)</translation>
+    </message>
+</context>
+<context>
     <name>auvmag::widgets::FomListWidget</name>
     <message>
         <location filename="../widgets/calibration/FomListWidget.cpp" line="+52"/>
@@ -2441,6 +2626,17 @@ ajustement propre</translation>
         <location line="+2"/>
         <source>Line width or marker size on screen, at any zoom</source>
         <translation>Épaisseur de ligne ou taille des symboles à l’écran, à tout zoom</translation>
+    </message>
+</context>
+<context>
+    <name>auvmag::widgets::MapLegend</name>
+    <message numerus="yes">
+        <location filename="../widgets/map/MapLegend.cpp" line="+148"/>
+        <source>… %n more</source>
+        <translation>
+            <numerusform>… %n de plus</numerusform>
+            <numerusform>… %n de plus</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3104,7 +3300,7 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+81"/>
-        <location filename="../widgets/map/TrackMapView.cpp" line="+302"/>
+        <location filename="../widgets/map/TrackMapView.cpp" line="+305"/>
         <source>N</source>
         <translation>N</translation>
     </message>
@@ -3114,7 +3310,7 @@ ajustement propre</translation>
         <translation>Ouvrez un journal de plongée (Fichier ▸ Ouvrir…) ou déposez ici des fichiers CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/map/TrackMapScene.cpp" line="+332"/>
+        <location filename="../widgets/map/TrackMapScene.cpp" line="+344"/>
         <source>This log has no positions (lat, lon): no track to show</source>
         <translation>Ce journal n&apos;a pas de positions (lat, lon)&#xa0;: aucune trajectoire à afficher</translation>
     </message>
@@ -3154,12 +3350,17 @@ ajustement propre</translation>
         <translation>Trace</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+15"/>
+        <source>Dives</source>
+        <translation>Plongées</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>Grid</source>
         <translation>Grille</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Crossovers</source>
         <translation>Recoupements</translation>
     </message>
@@ -3174,7 +3375,7 @@ ajustement propre</translation>
         <translation>nT</translation>
     </message>
     <message>
-        <location line="+118"/>
+        <location line="+119"/>
         <source>grid %1</source>
         <translation>grille %1</translation>
     </message>
@@ -3427,12 +3628,12 @@ ajustement propre</translation>
         <translation>Couches de la carte</translation>
     </message>
     <message>
-        <location line="+69"/>
+        <location line="+71"/>
         <source>%1  |  %2</source>
         <translation>%1  |  %2</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowActions.cpp" line="+58"/>
+        <location filename="../app/workstation/MainWindowActions.cpp" line="+63"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
@@ -3463,7 +3664,7 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../app/workstation/MainWindowProject.cpp" line="+55"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="+57"/>
         <source>Open Project</source>
         <translation>Ouvrir un projet</translation>
     </message>
@@ -3473,7 +3674,7 @@ ajustement propre</translation>
         <translation>Projets (*.json);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>Open &amp;Recent</source>
         <translation>Ouvrir un fichier &amp;récent</translation>
     </message>
@@ -3605,7 +3806,17 @@ ajustement propre</translation>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="-29"/>
+        <source>Open &amp;Campaign…</source>
+        <translation>Ouvrir une &amp;campagne…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open a campaign.json: its dives, their calibration and all their tracks</source>
+        <translation>Ouvrir un campaign.json&#xa0;: ses plongées, leur étalonnage et toutes leurs traces</translation>
+    </message>
+    <message>
+        <location line="+85"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
@@ -3831,7 +4042,7 @@ ajustement propre</translation>
         <translation>%1…</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowProject.cpp" line="-56"/>
+        <location filename="../app/workstation/MainWindowProject.cpp" line="-57"/>
         <source>Open Dive Log</source>
         <translation>Ouvrir un journal de plongée</translation>
     </message>
@@ -3851,7 +4062,7 @@ ajustement propre</translation>
         <translation>Fichiers de format (*.json);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+69"/>
         <source>(unreadable)</source>
         <translation>(illisible)</translation>
     </message>
@@ -3995,7 +4206,7 @@ ajustement propre</translation>
     </message>
     <message>
         <location line="+8"/>
-        <location filename="../app/workstation/MainWindowTargets.cpp" line="+74"/>
+        <location filename="../app/workstation/MainWindowTargets.cpp" line="+75"/>
         <source>Process the survey first</source>
         <translation>Traitez d&apos;abord le levé</translation>
     </message>
@@ -4312,7 +4523,7 @@ ajustement propre</translation>
         <translation>Détection des cibles</translation>
     </message>
     <message numerus="yes">
-        <location line="+20"/>
+        <location line="+21"/>
         <source>%n target(s) detected above %1 nT/m</source>
         <translation>
             <numerusform>%n cible détectée au-dessus de %1 nT/m</numerusform>
@@ -4346,7 +4557,7 @@ ajustement propre</translation>
         <translation>Sélectionnez une cible pour voir son anomalie le long de ses lignes</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>Target %1: fit RMS %2 nT, σ_h %3 m, σ_depth %4 m</source>
         <translation>Cible %1 : RMS de l&apos;ajustement %2 nT, σ_h %3 m, σ_prof %4 m</translation>
     </message>
@@ -4354,6 +4565,63 @@ ajustement propre</translation>
         <location line="+4"/>
         <source>Target %1 (%2): no dipole fitted</source>
         <translation>Cible %1 (%2) : aucun dipôle ajusté</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/MainWindowCampaign.cpp" line="+40"/>
+        <source>Dives</source>
+        <translation>Plongées</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <location line="+12"/>
+        <source>Open Campaign</source>
+        <translation>Ouvrir une campagne</translation>
+    </message>
+    <message>
+        <location line="-10"/>
+        <source>Campaigns (*.json);;All files (*)</source>
+        <translation>Campagnes (*.json);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The campaign could not be read.</source>
+        <translation>La campagne n&apos;a pas pu être lue.</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>The campaign&apos;s crossovers could not be read: %1</source>
+        <translation>Les recoupements de la campagne n&apos;ont pas pu être lus&#xa0;: %1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Reading the campaign&apos;s tracks</source>
+        <translation>Lecture des traces de la campagne</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+28"/>
+        <source>Campaign %1: %n dive(s)</source>
+        <translation>
+            <numerusform>Campagne %1&#xa0;: %n plongée</numerusform>
+            <numerusform>Campagne %1&#xa0;: %n plongées</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Dive %1 is calibrated on dive %2&apos;s FoMs: open %2 to review them</source>
+        <translation>La plongée %1 est étalonnée sur les FoM de la plongée %2&#xa0;: ouvrez %2 pour les contrôler</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Running the campaign</source>
+        <translation>Exécution de la campagne</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>Campaign run: %n dive(s) and the merge</source>
+        <translation>
+            <numerusform>Campagne exécutée&#xa0;: %n plongée et la fusion</numerusform>
+            <numerusform>Campagne exécutée&#xa0;: %n plongées et la fusion</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,7 @@
 // auvmag-workstation: the GUI over auvmag::core.
 //   auvmag-workstation [--format FILE] [LOG...]   opens a dive log
 //   auvmag-workstation PROJECT.json               opens a project (what `auvmag run` reads)
+//   auvmag-workstation CAMPAIGN.json              opens a campaign (its dives, all their tracks)
 //   auvmag-workstation --screenshot FILE [--size WxH] PROJECT_OR_LOG
 //                                                 runs it, saves a PNG, prints timings, exits
 
@@ -50,9 +51,10 @@ void describe(QCommandLineParser& parser, const QCommandLineOption& format_optio
   parser.addOption(quitAfterStartOption());
   parser.addOption(screenshotOption());
   parser.addOption(sizeOption());
-  parser.addPositionalArgument(QStringLiteral("logs"),
-                               QObject::tr("CSV files of one dive log, or a project file (.json)."),
-                               QObject::tr("[LOG...|PROJECT]"));
+  parser.addPositionalArgument(
+      QStringLiteral("logs"),
+      QObject::tr("CSV files of one dive log, or a project or campaign file (.json)."),
+      QObject::tr("[LOG...|PROJECT]"));
 }
 
 // Built after the translators are installed, so that its description is translated.

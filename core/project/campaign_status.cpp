@@ -41,6 +41,21 @@ crossovers::CrossoverSummary summaryOf(const nlohmann::json& j, const std::strin
   return s;
 }
 
+void addProblem(DiveProductStatus& status, const std::string& problem) {
+  status.problem += (status.problem.empty() ? "" : "; ") + problem;
+}
+
+// A crossovers_summary.json's list (none when there is no file).
+std::vector<crossovers::CrossoverSummary> readSummaries(const std::string& path) {
+  const auto text = path.empty() ? std::nullopt : optionalText(path);
+  if (!text) return {};
+  const nlohmann::json j = parseJsonText<nlohmann::json>(*text, path);
+  if (!j.is_array()) throw InputError(path, 0, 0, "crossovers_summary.json must hold a list");
+  std::vector<crossovers::CrossoverSummary> out;
+  for (const auto& entry : j) out.push_back(summaryOf(entry, path));
+  return out;
+}
+
 }  // namespace
 
 DiveProductStatus readDiveProductStatus(const Dive& dive) {
@@ -55,15 +70,26 @@ DiveProductStatus readDiveProductStatus(const Dive& dive) {
       status.run_error = j.value("error", "");
     }
   } catch (const Error& e) {
-    status.problem = e.what();
+    addProblem(status, e.what());
   }
   if (p.outputs.params.empty() || !fs::exists(p.outputs.params)) return status;
   try {
     const calibration::CalibrationParams params = calibration::readParamsJson(p.outputs.params);
     if (params.has_quality) status.quality = params.quality;
     status.foms = params.foms;
+    if (!params.foms.empty()) status.mean_fom_std_raw_nT = status.mean_fom_std_cal_nT = 0;
+    for (const calibration::FomRecord& f : params.foms) {
+      status.mean_fom_std_raw_nT += f.std_raw_nT / static_cast<double>(params.foms.size());
+      status.mean_fom_std_cal_nT += f.std_cal_nT / static_cast<double>(params.foms.size());
+    }
   } catch (const Error& e) {
-    status.problem += (status.problem.empty() ? "" : "; ") + std::string(e.what());
+    addProblem(status, e.what());
+  }
+  try {
+    for (const crossovers::CrossoverSummary& s : readSummaries(p.outputs.crossovers_summary))
+      if (s.field == p.grid.field) status.crossovers = s;
+  } catch (const Error& e) {
+    addProblem(status, e.what());
   }
   return status;
 }

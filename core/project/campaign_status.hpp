@@ -5,6 +5,7 @@
 // workstation reads the same.
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,11 +24,17 @@ struct DiveProductStatus {
   /// params.json's verdict and FoM statistics, when the dive's params.json exists.
   std::optional<calibration::FitQuality> quality;
   std::vector<calibration::FomRecord> foms;
+  /// The mean over those FoMs of the STD of F − reference before and after calibration, as
+  /// the paper's Table 1 gives it (NaN without params.json).
+  double mean_fom_std_raw_nT = std::numeric_limits<double>::quiet_NaN();
+  double mean_fom_std_cal_nT = std::numeric_limits<double>::quiet_NaN();
+  /// The dive's own crossovers of its grid field (its crossovers_summary.json), when run.
+  std::optional<crossovers::CrossoverSummary> crossovers;
   /// Why run.json or params.json could not be read (they are then taken as absent).
   std::string problem;
 };
 
-/// The dive's run.json and params.json in its outputs.dir.
+/// The dive's run.json, params.json and crossovers_summary.json in its outputs.dir.
 DiveProductStatus readDiveProductStatus(const Dive& dive);
 
 /// The merge's crossovers_summary.json (Campaign::outputs), each compared field's crossings

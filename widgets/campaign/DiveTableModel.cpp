@@ -82,10 +82,10 @@ QString DiveTableModel::statusText(int row) const {
 }
 
 QString DiveTableModel::fomStdText(int row) const {
-  const auto& foms = rows_.at(row).status.foms;
-  if (foms.empty()) return {};
-  return tr("%1 → %2").arg(QLocale().toString(foms.front().std_raw_nT, 'f', 2),
-                           QLocale().toString(foms.front().std_cal_nT, 'f', 2));
+  const project::DiveProductStatus& s = rows_.at(row).status;
+  if (s.foms.empty()) return {};
+  return tr("%1 → %2").arg(QLocale().toString(s.mean_fom_std_raw_nT, 'f', 2),
+                           QLocale().toString(s.mean_fom_std_cal_nT, 'f', 2));
 }
 
 int DiveTableModel::rowCount(const QModelIndex& parent) const {
@@ -120,6 +120,11 @@ QString DiveTableModel::displayText(int row, int column) const {
       return r.status.quality ? verdictWord(r.status.quality->verdict) : QString();
     case FomStd:
       return fomStdText(row);
+    case Crossovers:
+      if (!r.status.crossovers || !std::isfinite(r.status.crossovers->std_nT)) return {};
+      return tr("%1 (%2)")
+          .arg(QLocale().toString(r.status.crossovers->std_nT, 'f', 2))
+          .arg(r.status.crossovers->count);
   }
   return {};
 }
@@ -139,6 +144,9 @@ QString DiveTableModel::toolTip(int row, int column) const {
     return tip;
   }
   if (column == Verdict && s.quality) return verdictText(*s.quality);
+  if (column == Crossovers && s.crossovers)
+    return tr("%1: %n crossing(s) within the dive", nullptr, static_cast<int>(s.crossovers->count))
+        .arg(QString::fromStdString(s.crossovers->field));
   if (column == FomStd && !s.foms.empty()) {
     QStringList lines;
     for (std::size_t i = 0; i < s.foms.size(); ++i)
@@ -160,7 +168,7 @@ QVariant DiveTableModel::data(const QModelIndex& index, int role) const {
     return rows_[row].colour;
   if (role == Qt::ForegroundRole && column == Verdict && rows_[row].status.quality)
     return verdictColour(rows_[row].status.quality->verdict);
-  if (role == Qt::TextAlignmentRole && column == Samples)
+  if (role == Qt::TextAlignmentRole && (column == Samples || column == Crossovers))
     return QVariant(Qt::AlignRight | Qt::AlignVCenter);
   return {};
 }
@@ -184,6 +192,8 @@ QVariant DiveTableModel::headerData(int section, Qt::Orientation orientation, in
       return tr("Verdict");
     case FomStd:
       return tr("FoM STD (nT)");
+    case Crossovers:
+      return tr("Crossover STD (nT)");
   }
   return {};
 }

@@ -1,7 +1,8 @@
 #pragma once
 // A campaign's dives as a table: one row per dive with its logs, its samples and time span once
 // the logs are read, where its calibration comes from, and what its products on disk say (the
-// run's status, the verdict and the FoM STD before and after calibration from params.json).
+// run's status, the verdict and the FoM STD before and after calibration from params.json, the
+// dive's own crossover STD).
 
 #include <QAbstractTableModel>
 #include <QColor>
@@ -18,7 +19,18 @@ class DiveTableModel : public QAbstractTableModel {
   Q_OBJECT
 
  public:
-  enum Column { Name, Logs, Samples, TimeSpan, Calibration, Status, Verdict, FomStd, ColumnCount };
+  enum Column {
+    Name,
+    Logs,
+    Samples,
+    TimeSpan,
+    Calibration,
+    Status,
+    Verdict,
+    FomStd,      ///< mean over params.json's FoMs, before → after calibration
+    Crossovers,  ///< the dive's own crossover STD of its grid field
+    ColumnCount
+  };
 
   explicit DiveTableModel(QObject* parent = nullptr);
 
@@ -35,7 +47,7 @@ class DiveTableModel : public QAbstractTableModel {
   QString calibrationText(int row) const;
   /// "complete", "not run", "failed", … translated.
   QString statusText(int row) const;
-  /// "12.41 → 0.52" (nT) of params.json's first FoM; empty without params.json.
+  /// "12.41 → 0.52" (nT), the mean over params.json's FoMs; empty without params.json.
   QString fomStdText(int row) const;
 
   int rowCount(const QModelIndex& parent = {}) const override;

@@ -21,6 +21,7 @@
 #include "map/TrackMapView.hpp"
 #include "project/campaign.hpp"
 #include "project/campaign_status.hpp"
+#include "render/FitWords.hpp"
 #include "test_output.hpp"
 #include "workstation_testing.hpp"
 
@@ -167,6 +168,7 @@ TEST_CASE("A campaign opens with its dives listed, their tracks on the map, and 
     window.runCampaign();
     REQUIRE(ran.wait(600000));
   }
+  std::size_t intra_count = 0;
   for (int k = 0; k < 3; ++k) {
     INFO("dive " << k + 1);
     CHECK(cell(model, k, DiveTableModel::Status) == QStringLiteral("complete"));
@@ -174,13 +176,22 @@ TEST_CASE("A campaign opens with its dives listed, their tracks on the map, and 
         auvmag::calibration::readParamsJson(window.campaign()->dives[k].project.outputs.params);
     REQUIRE(!params.foms.empty());
     REQUIRE(model.status(k).foms.size() == params.foms.size());
-    CHECK(model.status(k).foms.front().std_raw_nT == params.foms.front().std_raw_nT);
-    CHECK(model.status(k).foms.front().std_cal_nT == params.foms.front().std_cal_nT);
-    CHECK(
-        cell(model, k, DiveTableModel::FomStd) ==
-        QStringLiteral("%1 → %2").arg(QLocale().toString(params.foms.front().std_raw_nT, 'f', 2),
-                                      QLocale().toString(params.foms.front().std_cal_nT, 'f', 2)));
-    CHECK(!cell(model, k, DiveTableModel::Verdict).isEmpty());
+    double raw_nT = 0, cal_nT = 0;
+    for (const auto& f : params.foms) {
+      raw_nT += f.std_raw_nT / static_cast<double>(params.foms.size());
+      cal_nT += f.std_cal_nT / static_cast<double>(params.foms.size());
+    }
+    CHECK(model.status(k).mean_fom_std_raw_nT == Approx(raw_nT).epsilon(1e-12));
+    CHECK(model.status(k).mean_fom_std_cal_nT == Approx(cal_nT).epsilon(1e-12));
+    CHECK(cell(model, k, DiveTableModel::FomStd) ==
+          QStringLiteral("%1 → %2").arg(QLocale().toString(raw_nT, 'f', 2),
+                                        QLocale().toString(cal_nT, 'f', 2)));
+    REQUIRE(params.has_quality);
+    CHECK(cell(model, k, DiveTableModel::Verdict) ==
+          auvmag::widgets::verdictWord(params.quality.verdict));
+    // The dive's own crossovers: its share of the merge's within-dive crossings.
+    REQUIRE(model.status(k).crossovers);
+    intra_count += model.status(k).crossovers->count;
   }
   // The merge's crossovers as crossovers_summary.json has them: the mosaic's field, apart
   // within and between dives.
@@ -190,6 +201,7 @@ TEST_CASE("A campaign opens with its dives listed, their tracks on the map, and 
   CHECK(anomaly.field == window.campaign()->grid.field);
   CHECK(anomaly.inter_dive.count > 0);
   CHECK(anomaly.intra_dive.count + anomaly.inter_dive.count == anomaly.all.count);
+  CHECK(anomaly.intra_dive.count == intra_count);
   CHECK(list->mergeText().contains(
       QStringLiteral("between dives %n crossing(s)")
           .replace(QStringLiteral("%n"), QString::number(anomaly.inter_dive.count))));
