@@ -22,3 +22,8 @@ auvmag_add_test(widgets/map_picks GUI OWN_MAIN
   LIBS auvmag::widgets_map Qt6::Test)
 vtk_module_autoinit(TARGETS test_widgets_map_picks MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+auvmag_add_test(widgets/map_dives GUI OWN_MAIN
+  SOURCES test_map_dives.cpp
+  LIBS auvmag::widgets_map Qt6::Test)
+vtk_module_autoinit(TARGETS test_widgets_map_dives MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
