@@ -47,7 +47,7 @@ void WindowActions::update(bool idle, const SurveyDocument& document) const {
 void MainWindow::updateActions() {
   const bool idle = !(job_ && job_->isRunning());
   actions_.update(idle, *document_);
-  if (dive_list_) dive_list_->setRunEnabled(idle && campaign_);
+  if (dive_list_) dive_list_->setIdle(idle);
 }
 
 void MainWindow::createActions() {

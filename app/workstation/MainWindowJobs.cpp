@@ -60,9 +60,10 @@ void MainWindow::startJob(const QString& description, widgets::Job::Work work,
     setBusy(false);
     statusBar()->showMessage(tr("%1 cancelled").arg(description), 5000);
   });
+  // Started first: setBusy's updateActions tells a running job by its thread.
+  job_->start();
   setBusy(true);
   status_stage_->setText(tr("%1…").arg(description));
-  job_->start();
 }
 
 void MainWindow::setBusy(bool busy) {

@@ -48,12 +48,13 @@ DiveListWidget::DiveListWidget(QWidget* parent) : QWidget(parent) {
   setMergeTables({}, QString());
 
   connect(view_->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] {
-    open_->setEnabled(selectedDive() >= 0);
+    open_->setEnabled(idle_ && selectedDive() >= 0);
     emit diveSelected(selectedDive());
   });
   connect(model_, &QAbstractItemModel::modelReset, this, [this] { open_->setEnabled(false); });
-  connect(view_, &QTableView::doubleClicked, this,
-          [this](const QModelIndex& index) { emit diveOpened(index.row()); });
+  connect(view_, &QTableView::doubleClicked, this, [this](const QModelIndex& index) {
+    if (idle_) emit diveOpened(index.row());
+  });
   connect(open_, &QPushButton::clicked, this, [this] {
     if (selectedDive() >= 0) emit diveOpened(selectedDive());
   });
@@ -108,6 +109,10 @@ void DiveListWidget::setMergeTables(const std::vector<project::CampaignCrossover
 
 QString DiveListWidget::mergeText() const { return merge_->text(); }
 
-void DiveListWidget::setRunEnabled(bool enabled) { run_->setEnabled(enabled); }
+void DiveListWidget::setIdle(bool idle) {
+  idle_ = idle;
+  run_->setEnabled(idle && model_->rowCount() > 0);
+  open_->setEnabled(idle && selectedDive() >= 0);
+}
 
 }  // namespace auvmag::widgets

@@ -35,8 +35,8 @@ class DiveListWidget : public QWidget {
   void setMergeTables(const std::vector<project::CampaignCrossoverTable>& tables,
                       const QString& field);
   QString mergeText() const;
-  /// Off while a job runs.
-  void setRunEnabled(bool enabled);
+  /// Off while a job runs: Open Dive, the double-click and Run Campaign wait for it.
+  void setIdle(bool idle);
 
  signals:
   void diveSelected(int row);
@@ -50,6 +50,7 @@ class DiveListWidget : public QWidget {
   QLabel* merge_ = nullptr;
   QPushButton* open_ = nullptr;
   QPushButton* run_ = nullptr;
+  bool idle_ = true;
 };
 
 }  // namespace auvmag::widgets

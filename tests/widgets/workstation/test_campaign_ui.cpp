@@ -6,6 +6,7 @@
 #define CATCH_CONFIG_RUNNER
 #include <QApplication>
 #include <QLocale>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTest>
@@ -165,7 +166,9 @@ TEST_CASE("A campaign opens with its dives listed, their tracks on the map, and 
 
   {
     QSignalSpy ran(&window, &MainWindow::campaignRunFinished);
-    window.runCampaign();
+    REQUIRE(list->runButton()->isEnabled());
+    list->runButton()->click();
+    CHECK(!list->runButton()->isEnabled());  // while it runs
     REQUIRE(ran.wait(600000));
   }
   std::size_t intra_count = 0;
@@ -209,10 +212,11 @@ TEST_CASE("A campaign opens with its dives listed, their tracks on the map, and 
   QApplication::processEvents();
   window.grab().save(QString::fromStdString((dir / "campaign_run_1280x800.png").string()));
 
-  // Double-click on D02: it opens as the current project, with the campaign still listed.
+  // Open Dive on D02: it opens as the current project, with the campaign still listed.
   {
     QSignalSpy loaded(&window, &MainWindow::logLoaded);
-    emit list->diveOpened(1);
+    REQUIRE(list->openButton()->isEnabled());
+    list->openButton()->click();
     REQUIRE(loaded.wait(120000));
   }
   REQUIRE(window.document()->dive());
