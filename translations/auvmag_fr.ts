@@ -1900,7 +1900,7 @@ ajustement propre</translation>
         <translation>Exécuter la chaîne de chaque plongée sur tous les cœurs, puis les recoupements, le nivellement et la mosaïque de la campagne, comme auvmag run</translation>
     </message>
     <message numerus="yes">
-        <location line="+43"/>
+        <location line="+44"/>
         <source>%n crossing(s)</source>
         <translation>
             <numerusform>%n recoupement</numerusform>
@@ -1989,12 +1989,12 @@ ajustement propre</translation>
         <translation>…</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>%1 – %2 (%3 h)</source>
         <translation>%1 – %2 (%3 h)</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+17"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
@@ -4037,7 +4037,7 @@ ajustement propre</translation>
         <translation>Annulé&#xa0;: %1</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>%1…</source>
         <translation>%1…</translation>
     </message>
@@ -4093,7 +4093,7 @@ ajustement propre</translation>
         <translation>Le projet n&apos;a pas pu être lu.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowJobs.cpp" line="+24"/>
+        <location filename="../app/workstation/MainWindowJobs.cpp" line="+23"/>
         <source>Loading %1</source>
         <translation>Chargement de %1</translation>
     </message>

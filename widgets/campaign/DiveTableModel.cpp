@@ -108,9 +108,13 @@ QString DiveTableModel::displayText(int row, int column) const {
       return r.samples ? QLocale().toString(static_cast<qulonglong>(*r.samples)) : tr("…");
     case TimeSpan:
       if (!std::isfinite(r.start_s)) return {};
+      // The end's date too when the dive runs past midnight (UTC).
       return tr("%1 – %2 (%3 h)")
           .arg(utc(r.start_s, QStringLiteral("yyyy-MM-dd HH:mm")),
-               utc(r.end_s, QStringLiteral("HH:mm")),
+               utc(r.end_s, utc(r.end_s, QStringLiteral("yyyy-MM-dd")) ==
+                                    utc(r.start_s, QStringLiteral("yyyy-MM-dd"))
+                                ? QStringLiteral("HH:mm")
+                                : QStringLiteral("MM-dd HH:mm")),
                QLocale().toString((r.end_s - r.start_s) / 3600, 'f', 1));
     case Calibration:
       return calibrationText(row);

@@ -114,7 +114,7 @@ TEST_CASE("A campaign opens with its dives listed, their tracks on the map, and 
   auto* list = window.diveList();
   REQUIRE(list);
   REQUIRE(list->isVisible());
-  const DiveTableModel& model = *list->model();
+  DiveTableModel& model = *list->model();
   REQUIRE(model.rowCount() == 3);
   for (int k = 0; k < 3; ++k) {
     CHECK(cell(model, k, DiveTableModel::Name) == QStringLiteral("D0%1").arg(k + 1));
@@ -123,6 +123,14 @@ TEST_CASE("A campaign opens with its dives listed, their tracks on the map, and 
     CHECK(cell(model, k, DiveTableModel::Status) == QStringLiteral("not run"));
     CHECK(cell(model, k, DiveTableModel::FomStd).isEmpty());
   }
+  // D02 flew on 2024-05-02 from 09:00 for 32 minutes.
+  CHECK(cell(model, 1, DiveTableModel::TimeSpan) ==
+        QStringLiteral("2024-05-02 09:00 – 09:32 (0.5 h)"));
+  model.setLogInfo(1, dives[1].log.size(), dives[1].log.time_s.front(),
+                   dives[1].log.time_s.front() + 16 * 3600.0);
+  CHECK(cell(model, 1, DiveTableModel::TimeSpan) ==
+        QStringLiteral("2024-05-02 09:00 – 05-03 01:00 (16.0 h)"));
+  model.setLogInfo(1, dives[1].log.size(), dives[1].log.time_s.front(), dives[1].log.time_s.back());
   CHECK(cell(model, 0, DiveTableModel::Calibration) == QStringLiteral("own FoMs (1)"));
   CHECK(cell(model, 1, DiveTableModel::Calibration) == QStringLiteral("from dive D01"));
   CHECK(cell(model, 2, DiveTableModel::Calibration) == QStringLiteral("own FoMs (1)"));
