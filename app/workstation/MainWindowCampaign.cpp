@@ -9,8 +9,12 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <algorithm>
+#include <atomic>
 #include <exception>
+#include <future>
 #include <memory>
+#include <thread>
 
 #include "MainWindow.hpp"
 #include "MainWindowShared.hpp"
@@ -31,6 +35,56 @@ struct DiveLogInfo {
 };
 
 std::array<double, 3> rgbOf(const QColor& c) { return {c.redF(), c.greenF(), c.blueF()}; }
+
+DiveLogInfo readDiveLogInfo(const project::Dive& dive, const std::array<double, 3>& colour,
+                            const Progress* progress) {
+  const io::DiveLog log = io::readDiveLog(dive.project.logs, dive.project.read, progress);
+  DiveLogInfo info;
+  info.track = widgets::diveTrackOf(log, QString::fromStdString(dive.name), colour);
+  if (log.size() > 0) {
+    info.start_s = log.time_s.front();
+    info.end_s = log.time_s.back();
+  }
+  return info;
+}
+
+// The dives read on as many threads as cores (one log in memory per core); the progress,
+// counted in dives, is reported by this thread alone, which reads too.
+void readDives(const project::Campaign& campaign, const std::vector<std::array<double, 3>>& colours,
+               std::vector<DiveLogInfo>& out, const Progress& progress) {
+  const std::size_t n = campaign.dives.size();
+  out.assign(n, {});
+  std::atomic<std::size_t> next{0}, done{0};
+  // The readers only look at the job's cancel flag.
+  const Progress cancel_only(
+      [&progress](double, const std::string&) { progress.checkCancelled(); });
+  const auto work = [&](bool reporting) {
+    for (std::size_t k; (k = next++) < n;) {
+      out[k] = readDiveLogInfo(campaign.dives[k], colours[k], &cancel_only);
+      ++done;
+      if (reporting) progress.update(static_cast<double>(done) / n, "reading the dives' logs");
+    }
+  };
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::future<void>> helpers;
+  for (std::size_t i = 1; i < std::min(cores, n); ++i)
+    helpers.push_back(std::async(std::launch::async, work, false));
+  std::exception_ptr failure;
+  try {
+    work(true);
+  } catch (...) {
+    failure = std::current_exception();
+    next = n;  // the helpers take no further dive
+  }
+  for (auto& helper : helpers) {
+    try {
+      helper.get();
+    } catch (...) {
+      if (!failure) failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+}
 
 }  // namespace
 
@@ -97,8 +151,8 @@ void MainWindow::refreshCampaignStatus() {
   }
 }
 
-// Each dive's logs read in turn on the worker (one day-long log in memory at a time), kept as
-// a track thinned for the map, its sample count and its time span.
+// Each dive's logs read on the worker, kept as a track thinned for the map, its sample count
+// and its time span.
 void MainWindow::readCampaignTracks() {
   const auto campaign = campaign_;
   std::vector<std::array<double, 3>> colours;
@@ -108,19 +162,7 @@ void MainWindow::readCampaignTracks() {
   startJob(
       tr("Reading the campaign's tracks"),
       [campaign, colours, read](const Progress& progress) {
-        const double n = static_cast<double>(campaign->dives.size());
-        for (std::size_t k = 0; k < campaign->dives.size(); ++k) {
-          const project::Dive& dive = campaign->dives[k];
-          const Progress stage = stageProgress(&progress, k / n, (k + 1) / n);
-          const io::DiveLog log = io::readDiveLog(dive.project.logs, dive.project.read, &stage);
-          DiveLogInfo info;
-          info.track = widgets::diveTrackOf(log, QString::fromStdString(dive.name), colours[k]);
-          if (log.size() > 0) {
-            info.start_s = log.time_s.front();
-            info.end_s = log.time_s.back();
-          }
-          read->push_back(std::move(info));
-        }
+        readDives(*campaign, colours, *read, progress);
       },
       [this, campaign, read] {
         if (campaign != campaign_) return;  // another campaign opened meanwhile
