@@ -43,6 +43,8 @@ set(AUVMAG_RESOURCE_DIR "${CMAKE_SOURCE_DIR}/resources")
 # from which the workstation finds its translations at <bindir>/../${AUVMAG_INSTALL_DATADIR}.
 # Relative, not absolute, so that an unpacked package runs from any root (packaging/deb_install).
 set(AUVMAG_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/auvmag")
+# The programs behind the `auvmag` front (app/cli/CMakeLists.txt), out of the PATH.
+set(AUVMAG_INSTALL_VERBDIR "${CMAKE_INSTALL_LIBEXECDIR}/auvmag")
 
 # The warnings of all first-party code, one set for every target: each links it PRIVATE.
 add_library(auvmag_warnings INTERFACE)

@@ -332,14 +332,22 @@ add_test(NAME cli/report_fresh_fr
           -DOUT=${CMAKE_BINARY_DIR}/test-output/report-fresh -P ${CMAKE_CURRENT_SOURCE_DIR}/report_fresh_fr.cmake)
 set_tests_properties(cli/report_fresh_fr PROPERTIES TIMEOUT 300)
 
-# The CLI links Qt GUI for the report and never Qt Widgets (widgets/render is QtGui only).
+# The front and the programs it execs: what each loads, every verb through the front, the
+# installed layout.
+add_test(NAME cli/verb_programs
+  COMMAND ${CMAKE_COMMAND} -DFRONT=$<TARGET_FILE:auvmag> -DCORE=$<TARGET_FILE:auvmag-core>
+          -DMAPS=$<TARGET_FILE:auvmag-maps> -DREPORT=$<TARGET_FILE:auvmag-report>
+          -DVERB_DIR=${AUVMAG_INSTALL_VERBDIR} -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-verb-programs
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/verb_programs.cmake)
+
+# The report's program links Qt GUI and never Qt Widgets (widgets/render is QtGui only).
 if(CMAKE_GENERATOR STREQUAL "Ninja")
   set(link_rules "${CMAKE_BINARY_DIR}/build.ninja")
 else()
-  set(link_rules "${CMAKE_BINARY_DIR}/app/cli/CMakeFiles/auvmag.dir/link.txt")
+  set(link_rules "${CMAKE_BINARY_DIR}/app/cli/CMakeFiles/auvmag-report.dir/link.txt")
 endif()
 add_test(NAME cli/links_no_qt_widgets
-  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:auvmag> -DBUILD_DIR=${CMAKE_BINARY_DIR}
+  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:auvmag-report> -DBUILD_DIR=${CMAKE_BINARY_DIR}
           -DLINK_RULES=${link_rules} -P ${CMAKE_CURRENT_SOURCE_DIR}/links_no_qt_widgets.cmake)
 
 # SIGINT, SIGTERM, SIGHUP and kill -9 during `auvmag run`: exit status and what stays.

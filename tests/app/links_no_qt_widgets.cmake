@@ -1,8 +1,8 @@
-# cli/links_no_qt_widgets: the `auvmag` binary needs Qt GUI (the report verb's QPainter), never
-# Qt Widgets. Checked twice: the binary's NEEDED entries (readelf -d) and the link line the build
+# cli/links_no_qt_widgets: auvmag-report, the program behind `auvmag report`, needs Qt GUI (its
+# QPainter), never Qt Widgets. Checked twice: the binary's NEEDED entries (readelf -d) and the link line the build
 # system passes to the linker, since --as-needed drops a linked but unused library from NEEDED
 # and would hide a Widgets dependency that a later change starts to use.
-#   -DBINARY=path -DBUILD_DIR=dir -DLINK_RULES=build.ninja or .../auvmag.dir/link.txt
+#   -DBINARY=path -DBUILD_DIR=dir -DLINK_RULES=build.ninja or .../auvmag-report.dir/link.txt
 cmake_minimum_required(VERSION 3.25)
 include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
 

@@ -24,6 +24,10 @@ add_library(auvmag::render ALIAS auvmag_render)
 target_include_directories(auvmag_render PUBLIC ${PROJECT_SOURCE_DIR}/widgets)
 target_compile_options(auvmag_render PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+# auvmag-report runs from ${AUVMAG_INSTALL_VERBDIR}, not from the bindir the workstation is in.
+file(RELATIVE_PATH auvmag_prefix_from_verb_dir "${CMAKE_INSTALL_PREFIX}/${AUVMAG_INSTALL_VERBDIR}"
+     "${CMAKE_INSTALL_PREFIX}")
 target_compile_definitions(auvmag_render PRIVATE
-  AUVMAG_BUILD_TRANSLATIONS_DIR="${PROJECT_BINARY_DIR}/translations")
+  AUVMAG_BUILD_TRANSLATIONS_DIR="${PROJECT_BINARY_DIR}/translations"
+  AUVMAG_PREFIX_FROM_VERB_DIR="${auvmag_prefix_from_verb_dir}")
 target_link_libraries(auvmag_render PUBLIC auvmag::core Qt6::Gui)

@@ -8,8 +8,13 @@
 namespace auvmag::widgets {
 
 QStringList translationDirectories() {
-  QStringList dirs{QDir::cleanPath(QCoreApplication::applicationDirPath() +
-                                   QStringLiteral("/../" AUVMAG_INSTALL_DATADIR "/translations"))};
+  // Installed: beside the workstation in <prefix>/bin, or beside auvmag-report in the
+  // verb programs' folder (app/cli/CMakeLists.txt).
+  const QString own = QCoreApplication::applicationDirPath();
+  QStringList dirs{
+      QDir::cleanPath(own + QStringLiteral("/../" AUVMAG_INSTALL_DATADIR "/translations")),
+      QDir::cleanPath(own + QStringLiteral("/" AUVMAG_PREFIX_FROM_VERB_DIR
+                                           "/" AUVMAG_INSTALL_DATADIR "/translations"))};
   // The build tree's lrelease output, so that the programs and the tests run uninstalled.
   dirs << QStringLiteral(AUVMAG_BUILD_TRANSLATIONS_DIR);
   return dirs;
