@@ -2,8 +2,9 @@
 # dpkg-deb -x into a fresh root (no root rights, no chroot), checks its files and control
 # fields, validates the desktop entry (desktop-file-validate), the metainfo (appstreamcli) and
 # the man page (groff), and runs the unpacked binaries: the CLI's version and IGRF total field
-# must be the build tree's, the workstation's --help must come out in French from the packaged
-# .qm. Inputs: CPACK, CPACK_CONFIG, WORK_DIR, DEB_NAME, VERSION, BUILD_CLI.
+# must be the build tree's, the front must find its verb programs in libexec, the workstation's
+# --help must come out in French from the packaged .qm.
+# Inputs: CPACK, CPACK_CONFIG, WORK_DIR, DEB_NAME, VERSION, BUILD_CLI.
 
 function(run_checked out_var)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -45,6 +46,9 @@ set(root "${WORK_DIR}/root")
 run_checked(unused dpkg-deb -x "${deb}" "${root}")
 foreach(f
     usr/bin/auvmag
+    usr/libexec/auvmag/auvmag-core
+    usr/libexec/auvmag/auvmag-maps
+    usr/libexec/auvmag/auvmag-report
     usr/bin/auvmag-workstation
     usr/share/applications/auvmag-workstation.desktop
     usr/share/icons/hicolor/scalable/apps/auvmag.svg
@@ -93,6 +97,14 @@ if(NOT help_fr MATCHES "Étalonner les magnétomètres des journaux de plongée"
    OR NOT help_fr MATCHES "--format <FICHIER> +Fichier de format décrivant la structure du CSV")
   message(FATAL_ERROR "auvmag-workstation --help with language=fr is not French:\n${help_fr}")
 endif()
+
+# The front finds each program behind it in /usr/libexec/auvmag (igrf below is auvmag-core's).
+foreach(verb grid report)
+  run_checked(verb_help "${root}/usr/bin/auvmag" ${verb} --help)
+  if(NOT verb_help MATCHES "Usage: auvmag ${verb} ")
+    message(FATAL_ERROR "the packaged auvmag ${verb} --help printed:\n${verb_help}")
+  endif()
+endforeach()
 
 # The IGRF table is compiled in: the packaged binary must not need the build tree.
 set(igrf_args igrf 43.05 5.95 -60 2024-05-01)

@@ -340,6 +340,14 @@ add_test(NAME cli/verb_programs
           -DVERB_DIR=${AUVMAG_INSTALL_VERBDIR} -DOUT=${CMAKE_BINARY_DIR}/test-output/cli-verb-programs
           -P ${CMAKE_CURRENT_SOURCE_DIR}/verb_programs.cmake)
 
+# `cmake --build build --target run_bench_startup` (part of `bench`): start-up of the front and
+# its programs, and `auvmag calibrate` against the scipy script, whole commands.
+add_custom_target(run_bench_startup
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_startup.sh ${CMAKE_BINARY_DIR}
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR} VERBATIM)
+add_dependencies(run_bench_startup auvmag)
+add_dependencies(bench run_bench_startup)
+
 # The report's program links Qt GUI and never Qt Widgets (widgets/render is QtGui only).
 if(CMAKE_GENERATOR STREQUAL "Ninja")
   set(link_rules "${CMAKE_BINARY_DIR}/build.ninja")

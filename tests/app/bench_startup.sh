@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# Start-up of the command line and a whole `auvmag calibrate` against the whole scipy script
+# (tests/core/calibration/reference_fit.py, Debian's python3-scipy) on the same samples.
+#  - the shared libraries each program loads (ldd);
+#  - `auvmag --version` (the front alone), `auvmag igrf` (the front, then auvmag-core), and a
+#    program that loads GDAL and Qt as the single `auvmag` did (auvmag-report --version);
+#  - the nemosens preset's dive (36,534 rows at 10 Hz, with f_ref) calibrated on its figure-8
+#    (2,095 samples) against f_ref: `auvmag -q calibrate` (read the log, fit, write params.json)
+#    against `python3 reference_fit.py` on those samples (interpreter, imports, CSV read, fit).
+# Times are wall clock, the mean of a batch of runs, the best of BATCHES batches (the machine
+# is shared: the best batch is the least disturbed). OLD=path/to/an/older/auvmag adds its
+# figures beside; PYTHON=... names the interpreter with scipy (default /usr/bin/python3).
+#
+# Usage: bench_startup.sh [BUILD_DIR [RUNS_PER_BATCH [BATCHES]]]   (defaults: build 100 5)
+set -euo pipefail
+BUILD=${1:-build}
+RUNS=${2:-100}
+BATCHES=${3:-5}
+HERE=$(cd "$(dirname "$0")" && pwd)
+CLI=$BUILD/app/cli
+AUVMAG=$CLI/auvmag
+PEER=$HERE/../core/calibration/reference_fit.py
+WORK=$BUILD/bench-work/startup
+# Debian's interpreter, which python3-scipy installs into (as bench_calibration_fit).
+PYTHON=${PYTHON:-/usr/bin/python3}
+[[ -x $AUVMAG && -x $CLI/auvmag-core ]] || { echo "build the auvmag target in $BUILD" >&2; exit 2; }
+"$PYTHON" -c 'import scipy' 2>/dev/null || { echo "no scipy for $PYTHON (python3-scipy)" >&2; exit 2; }
+mkdir -p "$WORK"
+
+# best_ms RUNS BATCHES COMMAND...: the best batch's mean wall time of COMMAND, milliseconds.
+best_ms() {
+  local runs=$1 batches=$2 best="" b i t0 t1 ms
+  shift 2
+  for ((b = 0; b < batches; ++b)); do
+    t0=$(date +%s%N)
+    for ((i = 0; i < runs; ++i)); do "$@" >/dev/null 2>&1; done
+    t1=$(date +%s%N)
+    ms=$(echo "($t1 - $t0) / $runs / 1000000" | bc -l)
+    if [[ -z $best ]] || (($(echo "$ms < $best" | bc -l))); then best=$ms; fi
+  done
+  printf '%.2f' "$best"
+}
+
+echo "load: $(uptime | sed 's/.*load average/load average/')"
+echo
+echo "libraries loaded (ldd):"
+for p in auvmag auvmag-core auvmag-maps auvmag-report; do
+  printf '  %-14s %3d\n' "$p" "$(ldd "$CLI/$p" | wc -l)"
+done
+[[ -n ${OLD:-} ]] && printf '  %-14s %3d\n' "OLD auvmag" "$(ldd "$OLD" | wc -l)"
+
+echo
+echo "start-up, ms per run:"
+front=$(best_ms "$RUNS" "$BATCHES" "$AUVMAG" --version)
+igrf=$(best_ms "$RUNS" "$BATCHES" "$AUVMAG" igrf 43.05 5.95 -60 2024-05-01)
+heavy=$(best_ms "$((RUNS / 4))" "$BATCHES" "$CLI/auvmag-report" --version)
+printf '  %-44s %8s\n' "auvmag --version (the front)" "$front" \
+  "auvmag igrf (front + auvmag-core)" "$igrf" \
+  "auvmag-report --version (loads GDAL and Qt)" "$heavy"
+if [[ -n ${OLD:-} ]]; then
+  old=$(best_ms "$((RUNS / 4))" "$BATCHES" "$OLD" --version)
+  printf '  %-44s %8s  (%.0fx the front)\n' "OLD auvmag --version" "$old" \
+    "$(echo "$old / $front" | bc -l)"
+fi
+
+DIVE=$WORK/nemosens
+if [[ ! -f $DIVE/samples.csv ]]; then
+  "$AUVMAG" -q simulate --preset nemosens --seed 7 --f-ref --out "$DIVE" >/dev/null
+  # The figure-8's rows, as the peer reads them: mag_x,mag_y,mag_z,f_ref.
+  "$PYTHON" - "$DIVE" <<'EOF'
+import csv, json, sys
+dive = sys.argv[1]
+fom = json.load(open(f"{dive}/truth.json"))["foms"][0]
+with open(f"{dive}/log.csv") as f, open(f"{dive}/samples.csv", "w") as out:
+    rows = csv.DictReader(line for line in f if not line.startswith("#"))
+    out.write("mag_x,mag_y,mag_z,f_ref\n")
+    for r in rows:
+        if fom["start"] <= r["time"] <= fom["end"]:
+            out.write(f'{r["mag_x"]},{r["mag_y"]},{r["mag_z"]},{r["f_ref"]}\n')
+with open(f"{dive}/fom.txt", "w") as out:
+    out.write(f'{fom["start"]}/{fom["end"]}\n')
+EOF
+fi
+FOM=$(cat "$DIVE/fom.txt")
+ROWS=$(($(grep -vc '^#' "$DIVE/log.csv") - 1))
+SAMPLES=$(($(wc -l <"$DIVE/samples.csv") - 1))
+calibrate=(-q calibrate "$DIVE/log.csv" --fom "$FOM" --reference column --out "$DIVE/params.json")
+"$AUVMAG" "${calibrate[@]}" >/dev/null
+CAL_RUNS=$(((RUNS + 9) / 10))
+ours=$(best_ms "$CAL_RUNS" "$BATCHES" "$AUVMAG" "${calibrate[@]}")
+peer=$(best_ms 2 "$BATCHES" "$PYTHON" "$PEER" "$DIVE/samples.csv")
+echo
+echo "calibrate, $ROWS-row log, $SAMPLES-sample FoM, whole commands, ms:"
+printf '  %-44s %8s\n' "auvmag -q calibrate --reference column" "$ours" \
+  "python3 reference_fit.py (scipy)" "$peer"
+printf '  %-44s %7.1fx\n' "ratio" "$(echo "$peer / $ours" | bc -l)"
+if [[ -n ${OLD:-} ]]; then
+  old_cal=$(best_ms "$CAL_RUNS" "$BATCHES" "$OLD" "${calibrate[@]}")
+  printf '  %-44s %8s  (%.1fx the peer)\n' "OLD auvmag -q calibrate" "$old_cal" \
+    "$(echo "$peer / $old_cal" | bc -l)"
+fi
