@@ -42,7 +42,7 @@ auvmag_verb_program(auvmag-core
        auvmag_project)
 auvmag_verb_program(auvmag-maps
   SOURCES main_maps.cpp verb_grid.cpp verb_targets.cpp verb_continue.cpp verb_transform.cpp
-          verb_run.cpp
+          verb_run.cpp run_campaign.cpp run_campaign.hpp
   LIBS auvmag::core)
 auvmag_verb_program(auvmag-report
   SOURCES main_report.cpp verb_report.cpp
