@@ -25,15 +25,15 @@ using auvmag::cli::VerbInfo;
 constexpr int kUsageError = 2;
 
 void printHelp() {
-  std::printf("auvmag " AUVMAG_VERSION
-              " - AUV magnetometer calibration and magnetic anomaly mapping\n"
-              "Usage: auvmag [OPTIONS] SUBCOMMAND\n\n"
-              "Options:\n"
-              "  -h,--help                   Print this help message and exit\n"
-              "  --version                   Display program version information and exit\n"
-              "  -q,--quiet                  %s\n\n"
-              "Subcommands:\n",
-              auvmag::cli::kQuietDescription);
+  std::printf(
+      "%s\n"
+      "Usage: auvmag [OPTIONS] SUBCOMMAND\n\n"
+      "Options:\n"
+      "  -h,--help                   Print this help message and exit\n"
+      "  --version                   Display program version information and exit\n"
+      "  -q,--quiet                  %s\n\n"
+      "Subcommands:\n",
+      auvmag::cli::kTitle, auvmag::cli::kQuietDescription);
   for (const VerbInfo& verb : kVerbs) std::printf("  %-28s%s\n", verb.name, verb.description);
   std::printf("\n");
 }
@@ -54,7 +54,7 @@ int unknownOption(const char* option) {
 }
 
 // The folder of this executable, with its trailing '/': /proc/self/exe, else argv[0] when it
-// names a path. Empty when neither tells.
+// names a path; false when neither tells.
 bool ownFolder(const char* argv0, char (&folder)[PATH_MAX]) {
   ssize_t n = readlink("/proc/self/exe", folder, PATH_MAX - 1);
   if (n > 0) {

@@ -15,9 +15,7 @@
 namespace auvmag::cli {
 
 int verbMain(int argc, char** argv, const char* program, std::initializer_list<VerbEntry> verbs) {
-  CLI::App app{"auvmag " AUVMAG_VERSION
-               " - AUV magnetometer calibration and magnetic anomaly mapping",
-               "auvmag"};
+  CLI::App app{kTitle, "auvmag"};
   app.set_version_flag("--version", "auvmag " AUVMAG_VERSION);
   app.require_subcommand(1);
   app.fallthrough();

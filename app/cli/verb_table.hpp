@@ -17,6 +17,10 @@ struct VerbInfo {
   const char* program;
 };
 
+/// The first line of `auvmag --help` and of each program's.
+inline constexpr char kTitle[] =
+    "auvmag " AUVMAG_VERSION " - AUV magnetometer calibration and magnetic anomaly mapping";
+
 /// The one option of `auvmag` before the verb, which every verb also takes.
 inline constexpr char kQuietDescription[] = "No progress output on stderr";
 
