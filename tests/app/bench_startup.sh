@@ -7,8 +7,9 @@
 #  - the nemosens preset's dive (36,534 rows at 10 Hz, with f_ref) calibrated on its figure-8
 #    (2,095 samples) against f_ref: `auvmag -q calibrate` (read the log, fit, write params.json)
 #    against `python3 reference_fit.py` on those samples (interpreter, imports, CSV read, fit).
-# Times are wall clock, the mean of a batch of runs, the best of BATCHES batches (the machine
-# is shared: the best batch is the least disturbed). OLD=path/to/an/older/auvmag adds its
+# Times are the mean of a batch of runs, wall clock and CPU (user + system), each the best of
+# BATCHES batches (on a shared machine the best batch is the least disturbed, and CPU time
+# hardly depends on the load). OLD=path/to/an/older/auvmag adds its
 # figures beside; PYTHON=... names the interpreter with scipy (default /usr/bin/python3).
 #
 # Usage: bench_startup.sh [BUILD_DIR [RUNS_PER_BATCH [BATCHES]]]   (defaults: build 100 5)
@@ -27,18 +28,45 @@ PYTHON=${PYTHON:-/usr/bin/python3}
 "$PYTHON" -c 'import scipy' 2>/dev/null || { echo "no scipy for $PYTHON (python3-scipy)" >&2; exit 2; }
 mkdir -p "$WORK"
 
-# best_ms RUNS BATCHES COMMAND...: the best batch's mean wall time of COMMAND, milliseconds.
+# children_cpu_s: user + system CPU seconds of this shell's finished children (bash `times`,
+# redirected rather than piped: a pipe would run it in a subshell without those children).
+children_cpu_s() {
+  times >"$WORK/times"
+  tail -1 "$WORK/times" | sed 's/m/*60+/g; s/s//g; s/ /+/' | bc -l
+}
+
+# best_ms RUNS BATCHES COMMAND...: "WALL CPU", the mean wall and CPU (user + system) time of
+# COMMAND in milliseconds, each the best of the batches.
 best_ms() {
-  local runs=$1 batches=$2 best="" b i t0 t1 ms
+  local runs=$1 batches=$2 wall="" cpu="" b i t0 t1 c0 c1 w c
   shift 2
   for ((b = 0; b < batches; ++b)); do
+    children_cpu_s >"$WORK/cpu"
+    c0=$(<"$WORK/cpu")
     t0=$(date +%s%N)
     for ((i = 0; i < runs; ++i)); do "$@" >/dev/null 2>&1; done
     t1=$(date +%s%N)
-    ms=$(echo "($t1 - $t0) / $runs / 1000000" | bc -l)
-    if [[ -z $best ]] || (($(echo "$ms < $best" | bc -l))); then best=$ms; fi
+    children_cpu_s >"$WORK/cpu"
+    c1=$(<"$WORK/cpu")
+    w=$(echo "($t1 - $t0) / $runs / 1000000" | bc -l)
+    c=$(echo "($c1 - $c0) * 1000 / $runs" | bc -l)
+    if [[ -z $wall ]] || (($(echo "$w < $wall" | bc -l))); then wall=$w; fi
+    if [[ -z $cpu ]] || (($(echo "$c < $cpu" | bc -l))); then cpu=$c; fi
   done
-  printf '%.2f' "$best"
+  printf '%.2f %.2f' "$wall" "$cpu"
+}
+
+# row LABEL "WALL CPU": one line of the table.
+row() {
+  local times=($2)
+  printf '  %-46s %9s %9s\n' "$1" "${times[0]}" "${times[1]}"
+}
+
+# ratio "WALL CPU" "WALL CPU": how many times the first the second takes.
+ratio() {
+  local a=($1) b=($2)
+  printf '%.1fx wall, %.1fx CPU' "$(echo "${a[0]} / ${b[0]}" | bc -l)" \
+    "$(echo "${a[1]} / ${b[1]}" | bc -l)"
 }
 
 echo "load: $(uptime | sed 's/.*load average/load average/')"
@@ -50,17 +78,17 @@ done
 [[ -n ${OLD:-} ]] && printf '  %-14s %3d\n' "OLD auvmag" "$(ldd "$OLD" | wc -l)"
 
 echo
-echo "start-up, ms per run:"
+echo "start-up, ms per run:                             wall       CPU"
 front=$(best_ms "$RUNS" "$BATCHES" "$AUVMAG" --version)
 igrf=$(best_ms "$RUNS" "$BATCHES" "$AUVMAG" igrf 43.05 5.95 -60 2024-05-01)
 heavy=$(best_ms "$((RUNS / 4))" "$BATCHES" "$CLI/auvmag-report" --version)
-printf '  %-44s %8s\n' "auvmag --version (the front)" "$front" \
-  "auvmag igrf (front + auvmag-core)" "$igrf" \
-  "auvmag-report --version (loads GDAL and Qt)" "$heavy"
+row "auvmag --version (the front)" "$front"
+row "auvmag igrf (front + auvmag-core)" "$igrf"
+row "auvmag-report --version (loads GDAL and Qt)" "$heavy"
 if [[ -n ${OLD:-} ]]; then
   old=$(best_ms "$((RUNS / 4))" "$BATCHES" "$OLD" --version)
-  printf '  %-44s %8s  (%.0fx the front)\n' "OLD auvmag --version" "$old" \
-    "$(echo "$old / $front" | bc -l)"
+  row "OLD auvmag --version" "$old"
+  echo "  the front against OLD: $(ratio "$old" "$front")"
 fi
 
 DIVE=$WORK/nemosens
@@ -91,11 +119,11 @@ ours=$(best_ms "$CAL_RUNS" "$BATCHES" "$AUVMAG" "${calibrate[@]}")
 peer=$(best_ms 2 "$BATCHES" "$PYTHON" "$PEER" "$DIVE/samples.csv")
 echo
 echo "calibrate, $ROWS-row log, $SAMPLES-sample FoM, whole commands, ms:"
-printf '  %-44s %8s\n' "auvmag -q calibrate --reference column" "$ours" \
-  "python3 reference_fit.py (scipy)" "$peer"
-printf '  %-44s %7.1fx\n' "ratio" "$(echo "$peer / $ours" | bc -l)"
+row "auvmag -q calibrate --reference column" "$ours"
+row "python3 reference_fit.py (scipy)" "$peer"
+echo "  auvmag against the scipy script: $(ratio "$peer" "$ours")"
 if [[ -n ${OLD:-} ]]; then
   old_cal=$(best_ms "$CAL_RUNS" "$BATCHES" "$OLD" "${calibrate[@]}")
-  printf '  %-44s %8s  (%.1fx the peer)\n' "OLD auvmag -q calibrate" "$old_cal" \
-    "$(echo "$peer / $old_cal" | bc -l)"
+  row "OLD auvmag -q calibrate" "$old_cal"
+  echo "  OLD against the scipy script: $(ratio "$peer" "$old_cal")"
 fi
