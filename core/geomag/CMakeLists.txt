@@ -23,5 +23,6 @@ auvmag_core_library(geomag
   SOURCES
     coefficients.cpp coefficients.hpp
     igrf.cpp igrf.hpp
+    track_field.cpp track_field.hpp
     "${CMAKE_CURRENT_BINARY_DIR}/igrf14_table.cpp"
   PUBLIC_LIBS auvmag_common)

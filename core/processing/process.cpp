@@ -10,6 +10,7 @@
 #include "common/statistics.hpp"
 #include "common/time.hpp"
 #include "geomag/igrf.hpp"
+#include "geomag/track_field.hpp"
 #include "processing/clean_step.hpp"
 
 namespace auvmag::processing {
@@ -36,43 +37,23 @@ std::vector<double> igrfTotal(const io::DiveLog& log) {
   if (!log.hasPosition() || log.depth_m.size() != n) {
     throw Error("the log has no lat/lon/depth: the IGRF reference and the anomaly need a position");
   }
-  std::vector<geomag::GeodeticPoint> points;
-  std::vector<double> years;
-  std::vector<std::size_t> where;
-  points.reserve(n);
-  years.reserve(n);
-  where.reserve(n);
-  // decimalYear once per day boundary pair: within one UTC year it is linear in time.
-  double year_start = NAN, year_end = NAN, year0 = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double lat = log.lat_deg[i], lon = log.lon_deg[i], depth = log.depth_m[i];
-    const double t = log.time_s[i];
-    if (!std::isfinite(lat) || !std::isfinite(lon) || !std::isfinite(depth) || std::abs(lat) > 90) {
-      continue;
-    }
-    if (!(t >= year_start && t < year_end)) {
-      const double y = std::floor(decimalYear(t));
-      year0 = y;
-      year_start = unixFromCivil(static_cast<int>(y), 1, 1);
-      year_end = unixFromCivil(static_cast<int>(y) + 1, 1, 1);
-    }
-    points.push_back({lat, lon, -depth});
-    years.push_back(year0 + (t - year_start) / (year_end - year_start));
-    where.push_back(i);
-  }
-  std::vector<double> out(n, NAN);
-  if (points.empty()) return out;
+  auto usable = [&](std::size_t i) {
+    return std::isfinite(log.lat_deg[i]) && std::isfinite(log.lon_deg[i]) &&
+           std::isfinite(log.depth_m[i]) && std::abs(log.lat_deg[i]) <= 90;
+  };
+  std::size_t first = 0, last = n;
+  while (first < n && !usable(first)) ++first;
+  if (first == n) return std::vector<double>(n, NAN);
+  while (!usable(last - 1)) --last;
   const geomag::Igrf& igrf = geomag::Igrf::igrf14();
   // Times increase, so the first and last samples used bound them all.
-  for (const std::size_t i : {where.front(), where.back()}) {
+  for (const std::size_t i : {first, last - 1}) {
     const std::string place = log.sourcePlace(i);
     igrf.requireValidTime(log.time_s[i], (place.empty() ? "" : place + ": ") + "the log's sample " +
                                              std::to_string(i + 1) + " of " + std::to_string(n) +
                                              " (IGRF reference)");
   }
-  const std::vector<double> f = igrf.totalField(points, years);
-  for (std::size_t k = 0; k < where.size(); ++k) out[where[k]] = f[k];
-  return out;
+  return geomag::totalFieldAlongTrack(igrf, log.time_s, log.lat_deg, log.lon_deg, log.depth_m);
 }
 
 Profiles findProfiles(const io::DiveLog& log, const ProcessOptions& options) {

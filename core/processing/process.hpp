@@ -56,8 +56,9 @@ struct ProcessResult {
 void applyCalibration(const io::DiveLog& log, const calibration::Olsen9& params,
                       std::vector<double>& tmi_raw_nT, std::vector<double>& tmi_cal_nT);
 
-/// IGRF-14 total intensity at each sample (lat, lon, height = −depth, time); NaN where the
-/// position or depth is missing. Throws Error outside the model's years.
+/// IGRF-14 total intensity at each sample (lat, lon, height = −depth, time), within
+/// geomag::kTrackFieldBound_nT of a synthesis per sample (geomag/track_field.hpp); NaN where
+/// the position or depth is missing. Throws Error outside the model's years.
 std::vector<double> igrfTotal(const io::DiveLog& log);
 
 /// The profiles processLog uses: found from the track with options.detect_profiles, the
