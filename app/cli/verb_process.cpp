@@ -121,16 +121,18 @@ Runner addProcessVerb(CLI::App& app, const GlobalOptions& global) {
     const calibration::CalibrationParams params = calibration::readParamsJson(args->params);
     TerminalProgress bar(global.quiet);
     auto t0 = std::chrono::steady_clock::now();
-    const io::DiveLog log = io::readDiveLog(args->logs, args->read, &bar.progress());
+    io::DiveLog log = io::readDiveLog(args->logs, args->read, &bar.progress());
     const double read_s = seconds(t0);
+    const std::vector<std::string> log_warnings = std::move(log.report.warnings);
+    // Given away: the survey takes the log's columns instead of copying them.
     const pipeline::ProcessOutcome outcome =
-        pipeline::process(log, params, args->settings, &bar.progress());
+        pipeline::process(std::move(log), params, args->settings, &bar.progress());
     const processing::ProcessResult& result = outcome.processed;
     t0 = std::chrono::steady_clock::now();
     processing::writeProcessedCsv(args->out, result.survey);
     const double write_s = seconds(t0);
     bar.finish();
-    for (const auto& w : log.report.warnings) std::fprintf(stderr, "log: %s\n", w.c_str());
+    for (const auto& w : log_warnings) std::fprintf(stderr, "log: %s\n", w.c_str());
 
     const auto& r = result.report;
     const auto& f = r.filter;

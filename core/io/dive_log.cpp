@@ -48,8 +48,7 @@ struct Stream {
   std::vector<double> time_s;
   std::array<std::vector<double>, kChannelCount> values;
   std::vector<std::int32_t> line;
-  std::vector<std::uint32_t> source_line;
-  std::vector<std::uint16_t> source_file;
+  SourceLines source;
 
   const ParsedFile& first() const { return *files.front(); }
   bool hasMag() const { return std::any_of(channels.begin(), channels.end(), isMag); }
@@ -96,7 +95,7 @@ void appendOrDropOverlap(Stream& s, ParsedFile& f, IssueLog& issues) {
   if (!s.time_s.empty()) {
     const double last = s.time_s.back();
     while (first_kept < f.time_s.size() && f.time_s[first_kept] <= last) {
-      issues.skip(f.index, f.name, f.line_number[first_kept], f.time_column,
+      issues.skip(f.index, f.name, f.source.line(first_kept), f.time_column,
                   "timestamp " + formatIsoTime(f.time_s[first_kept], 6) +
                       " not after the end of the previous file of the same stream (" +
                       s.files[s.files.size() - 2]->name + ", " + formatIsoTime(last, 6) + ")");
@@ -113,9 +112,8 @@ void appendOrDropOverlap(Stream& s, ParsedFile& f, IssueLog& issues) {
     from.shrink_to_fit();
   };
   append(s.time_s, f.time_s);
-  s.source_file.insert(s.source_file.end(), f.line_number.size() - first_kept,
-                       static_cast<std::uint16_t>(f.index));
-  append(s.source_line, f.line_number);
+  s.source.append(f.source, first_kept);
+  f.source = {};
   for (Channel c : f.channels) {
     if (c == Channel::line)
       append(s.line, f.line);
@@ -254,8 +252,7 @@ DiveLog assemble(std::vector<ParsedFile>& files, const ReadOptions& options, Iss
 
   std::array<const Stream*, kChannelCount> source{};
   log.time_s = std::move(mag.time_s);
-  log.source_line = std::move(mag.source_line);
-  log.source_file = std::move(mag.source_file);
+  log.source = std::move(mag.source);
   auto take = [&](Stream& s, Channel c, const std::vector<Bracket>* brackets) {
     const auto i = static_cast<std::size_t>(c);
     if (source[i]) {
@@ -355,9 +352,8 @@ DiveLog readDiveLog(const std::vector<std::string>& paths, const ReadOptions& op
 }
 
 std::string DiveLog::sourcePlace(std::size_t i) const {
-  if (i >= source_line.size() || i >= source_file.size() || source_file[i] >= report.files.size())
-    return "";
-  return formatLocation(report.files[source_file[i]], source_line[i], 0);
+  if (i >= source.size() || source.file(i) >= report.files.size()) return "";
+  return formatLocation(report.files[source.file(i)], source.line(i), 0);
 }
 
 LogSummary summarize(const DiveLog& log, double max_gap_s) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/progress.hpp"
+#include "io/source_lines.hpp"
 
 namespace auvmag::io {
 
@@ -64,8 +65,7 @@ struct DiveLog {
   LoadReport report;
   /// Where each sample was read: the magnetometer row's file (index into report.files) and
   /// line. Empty for logs not read from files (the simulator's).
-  std::vector<std::uint32_t> source_line;
-  std::vector<std::uint16_t> source_file;
+  SourceLines source;
   /// "file:line" of sample i, or "" when the log does not know it.
   std::string sourcePlace(std::size_t i) const;
 

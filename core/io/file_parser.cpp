@@ -267,7 +267,6 @@ class FileParser {
     const std::size_t estimate =
         remaining / std::max<std::size_t>(first.text.size() / 2 + 1, 2) + 16;
     out_.time_s.reserve(estimate);
-    out_.line_number.reserve(estimate);
     for (Channel c : out_.channels) {
       if (c == Channel::line)
         out_.line.reserve(estimate);
@@ -416,7 +415,8 @@ class FileParser {
       return false;
     }
     if (!out_.time_s.empty() && t <= out_.time_s.back()) {
-      const std::string previous = " (line " + std::to_string(out_.line_number.back()) + ")";
+      const std::string previous =
+          " (line " + std::to_string(out_.source.line(out_.source.size() - 1)) + ")";
       if (t == out_.time_s.back()) {
         skip(line, i + 1, "duplicated timestamp " + formatIsoTime(t, 6) + previous);
       } else {
@@ -446,7 +446,8 @@ class FileParser {
       ++out_.rows_read;
       if (!parseRow(*line)) continue;
       out_.time_s.push_back(row_time_);
-      out_.line_number.push_back(static_cast<std::uint32_t>(line->number));
+      out_.source.push(static_cast<std::uint16_t>(out_.index),
+                       static_cast<std::uint32_t>(line->number));
       for (Channel c : out_.channels) {
         if (c == Channel::line)
           out_.line.push_back(row_line_);

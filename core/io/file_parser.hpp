@@ -14,6 +14,7 @@
 #include "io/csv_tokenizer.hpp"
 #include "io/dive_log.hpp"
 #include "io/format_spec.hpp"
+#include "io/source_lines.hpp"
 
 namespace auvmag::io {
 
@@ -69,7 +70,7 @@ struct ParsedFile {
   std::vector<double> time_s;
   std::array<std::vector<double>, kChannelCount> values;  ///< numeric channels
   std::vector<std::int32_t> line;                         ///< index into LineNames
-  std::vector<std::uint32_t> line_number;                 ///< source line of each row
+  SourceLines source;                                     ///< source line of each row
   std::vector<std::string> warnings;
 
   bool has(Channel c) const;

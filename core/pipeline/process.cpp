@@ -1,6 +1,7 @@
 #include "pipeline/process.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "cleaning/cleaning.hpp"
 #include "common/progress.hpp"
@@ -25,10 +26,10 @@ std::vector<double> levelledRawAnomaly(const processing::ProcessedSurvey& survey
   return processing::levelByProfile(residual, survey.line, survey.line_names.size());
 }
 
-}  // namespace
-
-ProcessOutcome process(const io::DiveLog& log, const calibration::CalibrationParams& params,
-                       const ProcessSettings& settings, const Progress* progress) {
+// `log` is a const io::DiveLog& or an io::DiveLog&& given away.
+template <typename Log>
+ProcessOutcome processAny(Log&& log, const calibration::CalibrationParams& params,
+                          const ProcessSettings& settings, const Progress* progress) {
   ProcessOutcome out;
   processing::ProcessOptions options = settings.options;
   options.base_station = nullptr;
@@ -36,10 +37,22 @@ ProcessOutcome process(const io::DiveLog& log, const calibration::CalibrationPar
     out.base_station = processing::readIaga2002(settings.base_station);
     options.base_station = &out.base_station;
   }
-  out.processed = processing::processLog(log, params, options, progress);
+  out.processed = processing::processLog(std::forward<Log>(log), params, options, progress);
   out.cleaned_nT = std::move(out.processed.cleaned_nT);
   out.anomaly_raw_nT = levelledRawAnomaly(out.processed.survey);
   return out;
+}
+
+}  // namespace
+
+ProcessOutcome process(const io::DiveLog& log, const calibration::CalibrationParams& params,
+                       const ProcessSettings& settings, const Progress* progress) {
+  return processAny(log, params, settings, progress);
+}
+
+ProcessOutcome process(io::DiveLog&& log, const calibration::CalibrationParams& params,
+                       const ProcessSettings& settings, const Progress* progress) {
+  return processAny(std::move(log), params, settings, progress);
 }
 
 ProcessOutcome reloadProcessed(const std::string& processed_csv, const ProcessSettings& settings) {

@@ -34,6 +34,10 @@ struct ProcessOutcome {
 /// Throws what readIaga2002 and processLog throw; Cancelled on cancel.
 ProcessOutcome process(const io::DiveLog& log, const calibration::CalibrationParams& params,
                        const ProcessSettings& settings, const Progress* progress = nullptr);
+/// The same, taking the log (processing::processLog's lean overload): for callers that need
+/// only the products, as `auvmag process`. The log is left without data.
+ProcessOutcome process(io::DiveLog&& log, const calibration::CalibrationParams& params,
+                       const ProcessSettings& settings, const Progress* progress = nullptr);
 
 /// The outcome of an earlier process() from the processed.csv it wrote (the workstation's
 /// reopened project): the survey, the levelled raw anomaly from its tmi_raw and igrf_f, the

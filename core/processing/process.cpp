@@ -79,8 +79,29 @@ std::vector<double> levelByProfile(const std::vector<double>& value,
   return out;
 }
 
-ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationParams& params,
-                         const ProcessOptions& options, const Progress* progress) {
+namespace {
+
+using Column = std::vector<double> io::DiveLog::*;
+
+// A column of the survey from the log: moved when the log is the caller's to give away (or
+// the cleaning's own lagged copy), copied otherwise.
+std::vector<double> take(const io::DiveLog& log, io::DiveLog* owned, Column column) {
+  if (owned) return std::move(owned->*column);
+  return log.*column;
+}
+
+// The channels nothing after the profiles reads, freed before the levelling and the survey
+// allocate theirs: the peak memory of `process` is there.
+void releaseUnused(io::DiveLog& log) {
+  for (std::vector<double>* c : {&log.heading_deg, &log.pitch_deg, &log.roll_deg, &log.mag_x_nT,
+                                 &log.mag_y_nT, &log.mag_z_nT, &log.temp_degC, &log.f_ref_nT})
+    std::vector<double>().swap(*c);
+}
+
+// `owned` is the log itself when the caller gave it away, else nullptr.
+ProcessResult run(const io::DiveLog& log, io::DiveLog* owned,
+                  const calibration::CalibrationParams& params, const ProcessOptions& options,
+                  const Progress* progress) {
   using Clock = std::chrono::steady_clock;
   ProcessResult result;
   ProcessReport& rep = result.report;
@@ -106,6 +127,7 @@ ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationP
   stage("filter", 0.5, [&] {
     filt = lowPassSegments(log.time_s, clean.filter_input_nT, options.filter, &rep.filter);
     leaveOut(filt, clean.left_out);
+    std::vector<double>().swap(clean.filter_input_nT);
   });
   rep.warnings.insert(rep.warnings.end(), rep.filter.warnings.begin(), rep.filter.warnings.end());
   Profiles prof;
@@ -114,6 +136,10 @@ ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationP
   rep.profiles_from_log = prof.from_log;
   for (std::int32_t l : prof.line) rep.samples_on_profiles += l >= 0 ? 1 : 0;
   if (rep.profiles == 0) rep.warnings.push_back("no profile found: the anomaly column is empty");
+  const bool lagged = clean.lagged.size() == n;
+  io::DiveLog* nav_owned = lagged ? &clean.lagged : owned;
+  if (nav_owned) releaseUnused(*nav_owned);
+  if (owned) releaseUnused(*owned);
 
   std::vector<double> anomaly;
   stage("level", 0.85, [&] {
@@ -132,10 +158,10 @@ ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationP
   flagSkipped(anomaly, rep.cleaning.flag);
   s.flag = rep.cleaning.flag;
   result.cleaned_nT = std::move(clean.cleaned_nT);
-  s.time_s = log.time_s;
-  s.lat_deg = nav.lat_deg;
-  s.lon_deg = nav.lon_deg;
-  s.depth_m = nav.depth_m;
+  s.time_s = owned ? std::move(owned->time_s) : log.time_s;
+  s.lat_deg = take(nav, nav_owned, &io::DiveLog::lat_deg);
+  s.lon_deg = take(nav, nav_owned, &io::DiveLog::lon_deg);
+  s.depth_m = take(nav, nav_owned, &io::DiveLog::depth_m);
   s.line = std::move(prof.line);
   s.line_names = std::move(prof.names);
   s.field_names = {"tmi_raw", "tmi_cal", "tmi_filt", "igrf_f", "anomaly"};
@@ -147,10 +173,22 @@ ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationP
   // The vehicle's height above the seabed (m, not nT) rides along for the targets' burial.
   if (nav.altitude_m.size() == n) {
     s.field_names.push_back(kAltitudeField);
-    s.fields.push_back(nav.altitude_m);
+    s.fields.push_back(take(nav, nav_owned, &io::DiveLog::altitude_m));
   }
   if (progress) progress->update(1.0, "processed");
   return result;
+}
+
+}  // namespace
+
+ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationParams& params,
+                         const ProcessOptions& options, const Progress* progress) {
+  return run(log, nullptr, params, options, progress);
+}
+
+ProcessResult processLog(io::DiveLog&& log, const calibration::CalibrationParams& params,
+                         const ProcessOptions& options, const Progress* progress) {
+  return run(log, &log, params, options, progress);
 }
 
 }  // namespace auvmag::processing

@@ -77,5 +77,10 @@ std::vector<double> levelByProfile(const std::vector<double>& value,
 /// the log lacks the magnetometer, position or depth channels the chain needs.
 ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationParams& params,
                          const ProcessOptions& options = {}, const Progress* progress = nullptr);
+/// The same, taking the log: its navigation columns become the survey's without a copy and
+/// the channels the chain no longer needs are freed before the levelling (the peak of memory).
+/// The log is left without data.
+ProcessResult processLog(io::DiveLog&& log, const calibration::CalibrationParams& params,
+                         const ProcessOptions& options = {}, const Progress* progress = nullptr);
 
 }  // namespace auvmag::processing

@@ -10,6 +10,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/format.hpp"
+#include "common/parallel.hpp"
 #include "common/time.hpp"
 #include "io/csv_tokenizer.hpp"
 #include "io/plausibility.hpp"
@@ -20,6 +21,9 @@ namespace {
 constexpr std::size_t kNoColumn = static_cast<std::size_t>(-1);
 constexpr const char* kFlagColumn = "flag";
 constexpr std::size_t kSpecFieldCount = 5;
+// The writer's unit of work (rows) and how many units are formatted before they are written.
+constexpr std::size_t kRowsPerPiece = 32768;
+constexpr std::size_t kPiecesPerBatch = 8;
 
 // docs/spec.md §4 columns, in order; the five after `line` are the leading numeric fields.
 constexpr const char* kLeading[] = {"time", "lat", "lon", "depth", "line"};
@@ -220,6 +224,8 @@ std::vector<std::size_t> fieldOrder(const ProcessedSurvey& survey) {
 /// Writes times as ISO 8601 with a cached date-and-minute prefix: formatting the whole time of
 /// every row is the slowest part of the write.
 class TimeCell {
+  static char digit(unsigned n) { return static_cast<char>('0' + n % 10); }
+
  public:
   void append(std::string& buf, double t) {
     if (!std::isfinite(t)) return;
@@ -231,16 +237,25 @@ class TimeCell {
       const std::string full = formatIsoTime(minute * 60.0, 3);
       prefix_ = full.substr(0, full.size() - 7);  // "YYYY-MM-DDThh:mm:"
     }
-    char sec[16];
-    std::snprintf(sec, sizeof sec, "%06.3fZ", t_ms - minute * 60.0);
+    // t_ms lies within 10⁻⁶ s of a whole millisecond, so rounding gives the digits "%06.3f"
+    // would print, without its cost.
+    const auto ms = static_cast<unsigned>(std::lround((t_ms - minute * 60.0) * 1000.0));
+    const char sec[7] = {digit(ms / 10000), digit(ms / 1000), '.', digit(ms / 100),
+                         digit(ms / 10),    digit(ms),        'Z'};
     buf += prefix_;
-    buf += sec;
+    buf.append(sec, sizeof sec);
   }
 
  private:
   double prefix_minute_ = NAN;
   std::string prefix_;
 };
+
+void appendFlag(std::string& buf, std::uint8_t flag) {
+  if (flag >= 100) buf += static_cast<char>('0' + flag / 100);
+  if (flag >= 10) buf += static_cast<char>('0' + flag / 10 % 10);
+  buf += static_cast<char>('0' + flag % 10);
+}
 
 // The row of sample i after its time cell.
 void appendSample(std::string& buf, const ProcessedSurvey& survey, std::size_t i,
@@ -264,14 +279,14 @@ void appendSample(std::string& buf, const ProcessedSurvey& survey, std::size_t i
   for (std::size_t j = 0; j < order.size(); ++j) {
     if (j == kSpecFieldCount && !survey.flag.empty()) {
       buf += ',';
-      buf += std::to_string(survey.flag[i]);
+      appendFlag(buf, survey.flag[i]);
     }
     buf += ',';
     appendFixed(buf, survey.fields[order[j]][i], 3);
   }
   if (order.size() == kSpecFieldCount && !survey.flag.empty()) {
     buf += ',';
-    buf += std::to_string(survey.flag[i]);
+    appendFlag(buf, survey.flag[i]);
   }
   buf += '\n';
 }
@@ -343,16 +358,24 @@ void writeProcessedCsv(const std::string& path, const ProcessedSurvey& survey) {
     if (order.size() == kSpecFieldCount && !survey.flag.empty())
       buf += std::string(",") + kFlagColumn;
     buf += '\n';
-    TimeCell time;
-    for (std::size_t i = 0; i < n; ++i) {
-      time.append(buf, survey.time_s[i]);
-      appendSample(buf, survey, i, order, line_cells);
-      if (buf.size() > (1u << 20)) {
-        os.write(buf.data(), static_cast<std::streamsize>(buf.size()));
-        buf.clear();
-      }
-    }
     os.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+    // Rows are formatted in pieces on every core, then written in order: formatting is most
+    // of the write's CPU, and each piece's text is what one thread would have made.
+    std::vector<std::string> pieces(kPiecesPerBatch);
+    for (std::size_t batch = 0; batch < n; batch += kPiecesPerBatch * kRowsPerPiece) {
+      const std::size_t rows = std::min(n - batch, kPiecesPerBatch * kRowsPerPiece);
+      parallelPieces(rows, kRowsPerPiece, [&](std::size_t begin, std::size_t end) {
+        std::string& text = pieces[begin / kRowsPerPiece];
+        text.clear();
+        TimeCell time;
+        for (std::size_t i = batch + begin; i < batch + end; ++i) {
+          time.append(text, survey.time_s[i]);
+          appendSample(text, survey, i, order, line_cells);
+        }
+      });
+      for (std::size_t k = 0; k * kRowsPerPiece < rows; ++k)
+        os.write(pieces[k].data(), static_cast<std::streamsize>(pieces[k].size()));
+    }
   });
 }
 

@@ -1,11 +1,13 @@
 // Reading speed and memory of readDiveLog on a 750,000-row docs/spec.md §1 log (~90 MB), against a
-// plain std::getline + split + std::stod reader of the same file (the ratio is what matters:
-// absolute numbers depend on the machine).
+// plain std::getline + split + std::stod reader of the same file and against the floor of
+// reading its bytes and counting its lines (the ratios are what matter: absolute numbers
+// depend on the machine).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -85,6 +87,7 @@ void BM_readDiveLog(benchmark::State& state) {
   state.counters["file_MB"] = bytes / 1e6;
   state.counters["peak_MB"] = peak_growth_kb * 1024 / 1e6;
   state.counters["mem/file"] = peak_growth_kb * 1024 / bytes;
+  state.counters["B/sample"] = peak_growth_kb * 1024 / static_cast<double>(rows);
 }
 BENCHMARK(BM_readDiveLog)->Unit(benchmark::kMillisecond)->Iterations(3);
 
@@ -118,6 +121,30 @@ void BM_getlineStodReference(benchmark::State& state) {
       benchmark::Counter(bytes * state.iterations() / 1e6, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_getlineStodReference)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The floor: the file's bytes read in large blocks and its lines counted, as `wc -l` does,
+// with no field split or number parsed.
+void BM_lineCountFloor(benchmark::State& state) {
+  const std::string path = benchLog();
+  const double bytes = static_cast<double>(std::filesystem::file_size(path));
+  std::size_t rows = 0;
+  std::vector<char> block(1 << 22);
+  for (auto _ : state) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    rows = 0;
+    std::size_t got = 0;
+    while ((got = std::fread(block.data(), 1, block.size(), f)) > 0)
+      for (const char *p = block.data(), *end = p + got;
+           (p = static_cast<const char*>(std::memchr(p, '\n', end - p))) != nullptr; ++p)
+        ++rows;
+    std::fclose(f);
+    benchmark::DoNotOptimize(rows);
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(bytes) * state.iterations());
+  state.counters["rows/s"] = benchmark::Counter(static_cast<double>(rows) * state.iterations(),
+                                                benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_lineCountFloor)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

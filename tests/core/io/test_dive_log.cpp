@@ -311,3 +311,22 @@ TEST_CASE("each sample knows the file and line it was read from, across files an
   CHECK(log.sourcePlace(4) == "b.csv:4");
   CHECK(log.sourcePlace(5).empty());
 }
+
+TEST_CASE("the source lines of a long log are a few runs, not one entry per sample") {
+  std::string text = "time,mag_x,mag_y,mag_z\n";
+  for (int i = 1; i <= 100000; ++i) {
+    text += std::to_string(i) + (i == 40000 ? ",x,1,1\n" : ",1,1,1\n");
+    if (i == 70000) text += "\n";
+  }
+  const DiveLog log = readDiveLogFromBuffers({{"long.csv", text}});
+  REQUIRE(log.size() == 99999);
+  // Lines 2…40000, the bad row, 40002…70001, the blank line, 70003…: three runs.
+  CHECK(log.source.runs() == 3);
+  CHECK(log.sourcePlace(0) == "long.csv:2");
+  CHECK(log.sourcePlace(39997) == "long.csv:39999");
+  CHECK(log.sourcePlace(39998) == "long.csv:40000");
+  CHECK(log.sourcePlace(39999) == "long.csv:40002");
+  CHECK(log.sourcePlace(69998) == "long.csv:70001");
+  CHECK(log.sourcePlace(69999) == "long.csv:70003");
+  CHECK(log.sourcePlace(99998) == "long.csv:100002");
+}

@@ -200,3 +200,48 @@ TEST_CASE("process: masks are left out, short ones bridged for the filter, long 
   // The descent is longer than the bridge: one segment more for the filter; the second is not.
   CHECK(r.report.filter.segments == plain.report.filter.segments + 1);
 }
+
+namespace {
+
+// Element by element, NaN equal to NaN: the same numbers bit for bit where they are numbers.
+bool sameValues(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("process: a log given away gives the survey of a log lent, with and without a lag") {
+  const auto dive = simulation::simulate(simulation::preset("nemosens"), 11);
+  const auto params = calibrateOnTruthFom(dive);
+  for (const double lag_s : {0.0, 0.4}) {
+    DYNAMIC_SECTION("lag " << lag_s << " s") {
+      ProcessOptions options;
+      if (lag_s != 0) {
+        options.cleaning.lag.mode = cleaning::LagMode::Fixed;
+        options.cleaning.lag.lag_s = lag_s;
+      }
+      const ProcessResult lent = processLog(dive.log, params, options);
+      io::DiveLog copy = dive.log;
+      const ProcessResult given = processLog(std::move(copy), params, options);
+      const ProcessedSurvey &a = lent.survey, &b = given.survey;
+      REQUIRE(a.size() == dive.log.size());
+      CHECK(sameValues(a.time_s, b.time_s));
+      CHECK(sameValues(a.lat_deg, b.lat_deg));
+      CHECK(sameValues(a.lon_deg, b.lon_deg));
+      CHECK(sameValues(a.depth_m, b.depth_m));
+      CHECK(a.line == b.line);
+      CHECK(a.flag == b.flag);
+      REQUIRE(a.field_names == b.field_names);
+      for (std::size_t k = 0; k < a.fields.size(); ++k) CHECK(sameValues(a.fields[k], b.fields[k]));
+      CHECK(sameValues(lent.cleaned_nT, given.cleaned_nT));
+      // With a lag the positions are the lagged ones, not the log's.
+      CHECK(sameValues(a.lat_deg, dive.log.lat_deg) == (lag_s == 0));
+      // What was given away holds no samples any more.
+      CHECK(copy.time_s.empty());
+      CHECK(copy.mag_x_nT.empty());
+    }
+  }
+}
