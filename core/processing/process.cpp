@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 
 #include "common/error.hpp"
 #include "common/statistics.hpp"
@@ -90,12 +91,19 @@ std::vector<double> take(const io::DiveLog& log, io::DiveLog* owned, Column colu
   return log.*column;
 }
 
-// The channels nothing after the profiles reads, freed before the levelling and the survey
-// allocate theirs: the peak memory of `process` is there.
-void releaseUnused(io::DiveLog& log) {
-  for (std::vector<double>* c : {&log.heading_deg, &log.pitch_deg, &log.roll_deg, &log.mag_x_nT,
-                                 &log.mag_y_nT, &log.mag_z_nT, &log.temp_degC, &log.f_ref_nT})
-    std::vector<double>().swap(*c);
+// Channels of a log given away that nothing later in the chain reads, freed before the
+// IGRF, the filter and the levelling allocate theirs: the peak memory of `process` is there.
+void release(io::DiveLog* log, std::initializer_list<Column> columns) {
+  if (!log) return;
+  for (const Column c : columns) std::vector<double>().swap(log->*c);
+}
+
+// What the cleaning (despike channels, lag estimate) reads and the rest of the chain does
+// not; the pitch stays for the profile detection.
+void releaseCleaningOnly(io::DiveLog* log) {
+  release(log, {&io::DiveLog::heading_deg, &io::DiveLog::roll_deg, &io::DiveLog::mag_x_nT,
+                &io::DiveLog::mag_y_nT, &io::DiveLog::mag_z_nT, &io::DiveLog::temp_degC,
+                &io::DiveLog::f_ref_nT});
 }
 
 // `owned` is the log itself when the caller gave it away, else nullptr.
@@ -122,7 +130,11 @@ ProcessResult run(const io::DiveLog& log, io::DiveLog* owned,
   stage("clean", 0.1, [&] { clean = cleanRecord(log, raw, cal, options, rep.cleaning); });
   rep.warnings.insert(rep.warnings.end(), rep.cleaning.warnings.begin(),
                       rep.cleaning.warnings.end());
-  const io::DiveLog& nav = clean.lagged.size() == n ? clean.lagged : log;
+  const bool lagged = clean.lagged.size() == n;
+  const io::DiveLog& nav = lagged ? clean.lagged : log;
+  io::DiveLog* nav_owned = lagged ? &clean.lagged : owned;
+  releaseCleaningOnly(owned);
+  releaseCleaningOnly(nav_owned);
   stage("igrf", 0.15, [&] { igrf = igrfTotal(nav); });
   stage("filter", 0.5, [&] {
     filt = lowPassSegments(log.time_s, clean.filter_input_nT, options.filter, &rep.filter);
@@ -136,10 +148,8 @@ ProcessResult run(const io::DiveLog& log, io::DiveLog* owned,
   rep.profiles_from_log = prof.from_log;
   for (std::int32_t l : prof.line) rep.samples_on_profiles += l >= 0 ? 1 : 0;
   if (rep.profiles == 0) rep.warnings.push_back("no profile found: the anomaly column is empty");
-  const bool lagged = clean.lagged.size() == n;
-  io::DiveLog* nav_owned = lagged ? &clean.lagged : owned;
-  if (nav_owned) releaseUnused(*nav_owned);
-  if (owned) releaseUnused(*owned);
+  release(owned, {&io::DiveLog::pitch_deg});
+  release(nav_owned, {&io::DiveLog::pitch_deg});
 
   std::vector<double> anomaly;
   stage("level", 0.85, [&] {
