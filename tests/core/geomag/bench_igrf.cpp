@@ -16,9 +16,11 @@
 #include <string>
 #include <vector>
 
+#include "common/time.hpp"
 #include "common/units.hpp"
 #include "geomag/coefficients.hpp"
 #include "geomag/igrf.hpp"
+#include "geomag/track_field.hpp"
 
 using auvmag::degToRad;
 using auvmag::geomag::coefficientIndex;
@@ -243,7 +245,43 @@ void BM_Igrf14synTranslation(benchmark::State& state) {
 
 }  // namespace
 
+// The survey path of `process`: F along a track from knots (geomag/track_field.hpp) against
+// BM_Auvmag_TotalField_TimePerSample's synthesis at every sample, on a million samples of a
+// lawnmower at 1.5 m/s, 10 Hz (100 m lines 20 m apart, depth 40–60 m), over one day.
+void BM_Auvmag_AlongTrack(benchmark::State& state) {
+  std::vector<double> time_s(kSamples), lat(kSamples), lon(kSamples), depth(kSamples);
+  const double t0 = 1718755200;  // 2024-06-19T00:00Z
+  for (std::size_t i = 0; i < kSamples; ++i) {
+    const double along_m = 0.15 * double(i), line = std::floor(along_m / 100);
+    const double x = std::fmod(along_m, 100.0);
+    const double east_m = std::fmod(line, 2.0) == 0 ? x : 100 - x;
+    time_s[i] = t0 + 0.1 * double(i);
+    lat[i] = 43.0 + std::fmod(line * 20, 5000.0) / 111132;
+    lon[i] = 6.0 + east_m / (111320 * std::cos(degToRad(43.0)));
+    depth[i] = 50 + 10 * std::sin(along_m / 300);
+  }
+  std::vector<GeodeticPoint> points(kSamples);
+  std::vector<double> years(kSamples);
+  for (std::size_t i = 0; i < kSamples; ++i) {
+    points[i] = {lat[i], lon[i], -depth[i]};
+    years[i] = auvmag::decimalYear(time_s[i]);
+  }
+  const std::vector<double> exact = Igrf::igrf14().totalField(points, years);
+  std::vector<double> f;
+  auvmag::geomag::TrackFieldStats stats;
+  for (auto _ : state) {
+    f = auvmag::geomag::totalFieldAlongTrack(Igrf::igrf14(), time_s, lat, lon, depth, &stats);
+    benchmark::DoNotOptimize(f.data());
+  }
+  double d = 0;
+  for (std::size_t i = 0; i < kSamples; ++i) d = std::max(d, std::abs(f[i] - exact[i]));
+  setRate(state);
+  state.counters["max_diff_nT"] = d;
+  state.counters["knots"] = double(stats.knots);
+}
+
 BENCHMARK(BM_Auvmag_TimePerSample)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Auvmag_AlongTrack)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Auvmag_OneTime)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Auvmag_TotalField_TimePerSample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GeographicLib_SphericalHarmonic)->Unit(benchmark::kMillisecond);
