@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 
 #include "common/error.hpp"
 #include "common/statistics.hpp"
 #include "common/time.hpp"
 #include "geomag/igrf.hpp"
+#include "geomag/track_field.hpp"
 #include "processing/clean_step.hpp"
 
 namespace auvmag::processing {
@@ -36,43 +38,23 @@ std::vector<double> igrfTotal(const io::DiveLog& log) {
   if (!log.hasPosition() || log.depth_m.size() != n) {
     throw Error("the log has no lat/lon/depth: the IGRF reference and the anomaly need a position");
   }
-  std::vector<geomag::GeodeticPoint> points;
-  std::vector<double> years;
-  std::vector<std::size_t> where;
-  points.reserve(n);
-  years.reserve(n);
-  where.reserve(n);
-  // decimalYear once per day boundary pair: within one UTC year it is linear in time.
-  double year_start = NAN, year_end = NAN, year0 = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double lat = log.lat_deg[i], lon = log.lon_deg[i], depth = log.depth_m[i];
-    const double t = log.time_s[i];
-    if (!std::isfinite(lat) || !std::isfinite(lon) || !std::isfinite(depth) || std::abs(lat) > 90) {
-      continue;
-    }
-    if (!(t >= year_start && t < year_end)) {
-      const double y = std::floor(decimalYear(t));
-      year0 = y;
-      year_start = unixFromCivil(static_cast<int>(y), 1, 1);
-      year_end = unixFromCivil(static_cast<int>(y) + 1, 1, 1);
-    }
-    points.push_back({lat, lon, -depth});
-    years.push_back(year0 + (t - year_start) / (year_end - year_start));
-    where.push_back(i);
-  }
-  std::vector<double> out(n, NAN);
-  if (points.empty()) return out;
+  auto usable = [&](std::size_t i) {
+    return std::isfinite(log.lat_deg[i]) && std::isfinite(log.lon_deg[i]) &&
+           std::isfinite(log.depth_m[i]) && std::abs(log.lat_deg[i]) <= 90;
+  };
+  std::size_t first = 0, last = n;
+  while (first < n && !usable(first)) ++first;
+  if (first == n) return std::vector<double>(n, NAN);
+  while (!usable(last - 1)) --last;
   const geomag::Igrf& igrf = geomag::Igrf::igrf14();
   // Times increase, so the first and last samples used bound them all.
-  for (const std::size_t i : {where.front(), where.back()}) {
+  for (const std::size_t i : {first, last - 1}) {
     const std::string place = log.sourcePlace(i);
     igrf.requireValidTime(log.time_s[i], (place.empty() ? "" : place + ": ") + "the log's sample " +
                                              std::to_string(i + 1) + " of " + std::to_string(n) +
                                              " (IGRF reference)");
   }
-  const std::vector<double> f = igrf.totalField(points, years);
-  for (std::size_t k = 0; k < where.size(); ++k) out[where[k]] = f[k];
-  return out;
+  return geomag::totalFieldAlongTrack(igrf, log.time_s, log.lat_deg, log.lon_deg, log.depth_m);
 }
 
 Profiles findProfiles(const io::DiveLog& log, const ProcessOptions& options) {
@@ -98,8 +80,36 @@ std::vector<double> levelByProfile(const std::vector<double>& value,
   return out;
 }
 
-ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationParams& params,
-                         const ProcessOptions& options, const Progress* progress) {
+namespace {
+
+using Column = std::vector<double> io::DiveLog::*;
+
+// A column of the survey from the log: moved when the log is the caller's to give away (or
+// the cleaning's own lagged copy), copied otherwise.
+std::vector<double> take(const io::DiveLog& log, io::DiveLog* owned, Column column) {
+  if (owned) return std::move(owned->*column);
+  return log.*column;
+}
+
+// Channels of a log given away that nothing later in the chain reads, freed before the
+// IGRF, the filter and the levelling allocate theirs: the peak memory of `process` is there.
+void release(io::DiveLog* log, std::initializer_list<Column> columns) {
+  if (!log) return;
+  for (const Column c : columns) std::vector<double>().swap(log->*c);
+}
+
+// What the cleaning (despike channels, lag estimate) reads and the rest of the chain does
+// not; the pitch stays for the profile detection.
+void releaseCleaningOnly(io::DiveLog* log) {
+  release(log, {&io::DiveLog::heading_deg, &io::DiveLog::roll_deg, &io::DiveLog::mag_x_nT,
+                &io::DiveLog::mag_y_nT, &io::DiveLog::mag_z_nT, &io::DiveLog::temp_degC,
+                &io::DiveLog::f_ref_nT});
+}
+
+// `owned` is the log itself when the caller gave it away, else nullptr.
+ProcessResult run(const io::DiveLog& log, io::DiveLog* owned,
+                  const calibration::CalibrationParams& params, const ProcessOptions& options,
+                  const Progress* progress) {
   using Clock = std::chrono::steady_clock;
   ProcessResult result;
   ProcessReport& rep = result.report;
@@ -120,11 +130,16 @@ ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationP
   stage("clean", 0.1, [&] { clean = cleanRecord(log, raw, cal, options, rep.cleaning); });
   rep.warnings.insert(rep.warnings.end(), rep.cleaning.warnings.begin(),
                       rep.cleaning.warnings.end());
-  const io::DiveLog& nav = clean.lagged.size() == n ? clean.lagged : log;
+  const bool lagged = clean.lagged.size() == n;
+  const io::DiveLog& nav = lagged ? clean.lagged : log;
+  io::DiveLog* nav_owned = lagged ? &clean.lagged : owned;
+  releaseCleaningOnly(owned);
+  releaseCleaningOnly(nav_owned);
   stage("igrf", 0.15, [&] { igrf = igrfTotal(nav); });
   stage("filter", 0.5, [&] {
     filt = lowPassSegments(log.time_s, clean.filter_input_nT, options.filter, &rep.filter);
     leaveOut(filt, clean.left_out);
+    std::vector<double>().swap(clean.filter_input_nT);
   });
   rep.warnings.insert(rep.warnings.end(), rep.filter.warnings.begin(), rep.filter.warnings.end());
   Profiles prof;
@@ -133,6 +148,8 @@ ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationP
   rep.profiles_from_log = prof.from_log;
   for (std::int32_t l : prof.line) rep.samples_on_profiles += l >= 0 ? 1 : 0;
   if (rep.profiles == 0) rep.warnings.push_back("no profile found: the anomaly column is empty");
+  release(owned, {&io::DiveLog::pitch_deg});
+  release(nav_owned, {&io::DiveLog::pitch_deg});
 
   std::vector<double> anomaly;
   stage("level", 0.85, [&] {
@@ -151,10 +168,10 @@ ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationP
   flagSkipped(anomaly, rep.cleaning.flag);
   s.flag = rep.cleaning.flag;
   result.cleaned_nT = std::move(clean.cleaned_nT);
-  s.time_s = log.time_s;
-  s.lat_deg = nav.lat_deg;
-  s.lon_deg = nav.lon_deg;
-  s.depth_m = nav.depth_m;
+  s.time_s = owned ? std::move(owned->time_s) : log.time_s;
+  s.lat_deg = take(nav, nav_owned, &io::DiveLog::lat_deg);
+  s.lon_deg = take(nav, nav_owned, &io::DiveLog::lon_deg);
+  s.depth_m = take(nav, nav_owned, &io::DiveLog::depth_m);
   s.line = std::move(prof.line);
   s.line_names = std::move(prof.names);
   s.field_names = {"tmi_raw", "tmi_cal", "tmi_filt", "igrf_f", "anomaly"};
@@ -166,10 +183,22 @@ ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationP
   // The vehicle's height above the seabed (m, not nT) rides along for the targets' burial.
   if (nav.altitude_m.size() == n) {
     s.field_names.push_back(kAltitudeField);
-    s.fields.push_back(nav.altitude_m);
+    s.fields.push_back(take(nav, nav_owned, &io::DiveLog::altitude_m));
   }
   if (progress) progress->update(1.0, "processed");
   return result;
+}
+
+}  // namespace
+
+ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationParams& params,
+                         const ProcessOptions& options, const Progress* progress) {
+  return run(log, nullptr, params, options, progress);
+}
+
+ProcessResult processLog(io::DiveLog&& log, const calibration::CalibrationParams& params,
+                         const ProcessOptions& options, const Progress* progress) {
+  return run(log, &log, params, options, progress);
 }
 
 }  // namespace auvmag::processing

@@ -56,8 +56,9 @@ struct ProcessResult {
 void applyCalibration(const io::DiveLog& log, const calibration::Olsen9& params,
                       std::vector<double>& tmi_raw_nT, std::vector<double>& tmi_cal_nT);
 
-/// IGRF-14 total intensity at each sample (lat, lon, height = −depth, time); NaN where the
-/// position or depth is missing. Throws Error outside the model's years.
+/// IGRF-14 total intensity at each sample (lat, lon, height = −depth, time), within
+/// geomag::kTrackFieldBound_nT of a synthesis per sample (geomag/track_field.hpp); NaN where
+/// the position or depth is missing. Throws Error outside the model's years.
 std::vector<double> igrfTotal(const io::DiveLog& log);
 
 /// The profiles processLog uses: found from the track with options.detect_profiles, the
@@ -75,6 +76,11 @@ std::vector<double> levelByProfile(const std::vector<double>& value,
 /// the lagged ones, and tmi_filt and anomaly are NaN where a sample is left out. Throws Error when
 /// the log lacks the magnetometer, position or depth channels the chain needs.
 ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationParams& params,
+                         const ProcessOptions& options = {}, const Progress* progress = nullptr);
+/// The same, taking the log: its navigation columns become the survey's without a copy and
+/// the channels the chain no longer needs are freed before the levelling (the peak of memory).
+/// The log is left without data.
+ProcessResult processLog(io::DiveLog&& log, const calibration::CalibrationParams& params,
                          const ProcessOptions& options = {}, const Progress* progress = nullptr);
 
 }  // namespace auvmag::processing
