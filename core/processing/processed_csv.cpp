@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <unordered_map>
@@ -291,6 +292,19 @@ void appendSample(std::string& buf, const ProcessedSurvey& survey, std::size_t i
   buf += '\n';
 }
 
+// Room for the rows the rest of the file can hold, from the first row's length: reserved
+// address space costs no resident memory until it is written, whereas growing vectors copy
+// themselves and for a moment need twice their size.
+void reserveRows(ProcessedSurvey& s, std::uintmax_t size_bytes, std::size_t position,
+                 const io::TextLine& first) {
+  const std::size_t remaining = size_bytes > position ? size_bytes - position : 0;
+  const std::size_t rows = remaining / std::max<std::size_t>(first.text.size() / 2 + 1, 2) + 16;
+  for (auto* column : {&s.time_s, &s.lat_deg, &s.lon_deg, &s.depth_m}) column->reserve(rows);
+  for (std::vector<double>& field : s.fields) field.reserve(rows);
+  s.line.reserve(rows);
+  s.flag.reserve(rows);
+}
+
 }  // namespace
 
 const std::vector<double>& ProcessedSurvey::field(const std::string& name) const {
@@ -316,9 +330,12 @@ ProcessedSurvey readProcessedCsv(const std::string& path) {
   std::unordered_map<std::string, std::int32_t> line_index;
 
   const std::vector<std::string>& names = header.names;
+  std::error_code size_error;
+  const auto size_bytes = std::filesystem::file_size(path, size_error);
   while (auto line = reader.next()) {
     if (line->too_long) throw InputError(path, line->number, 0, "line too long");
     if (io::trim(line->text).empty()) continue;
+    if (s.time_s.empty() && !size_error) reserveRows(s, size_bytes, reader.position(), *line);
     io::splitFields(line->text, ',', cells);
     if (cells.size() != names.size()) {
       throw InputError(
