@@ -23,7 +23,7 @@ std::vector<double> levelledRawAnomaly(const processing::ProcessedSurvey& survey
                           !std::isfinite(anomaly[i]);
     residual[i] = left_out ? NAN : raw[i] - igrf[i];
   }
-  return processing::levelByProfile(residual, survey.line, survey.line_names.size());
+  return processing::levelByProfile(std::move(residual), survey.line, survey.line_names.size());
 }
 
 // `log` is a const io::DiveLog& or an io::DiveLog&& given away.

@@ -63,21 +63,25 @@ Profiles findProfiles(const io::DiveLog& log, const ProcessOptions& options) {
   return detectProfiles(log.time_s, log.lat_deg, log.lon_deg, log.pitch_deg, options.profiles);
 }
 
-std::vector<double> levelByProfile(const std::vector<double>& value,
-                                   const std::vector<std::int32_t>& line, std::size_t profiles) {
+std::vector<double> levelByProfile(std::vector<double> value, const std::vector<std::int32_t>& line,
+                                   std::size_t profiles) {
   const std::size_t n = value.size();
+  // Counted first, so the profiles' copies take their size and not up to twice it.
+  std::vector<std::size_t> count(profiles);
+  for (std::size_t i = 0; i < n; ++i)
+    if (line[i] >= 0 && std::isfinite(value[i])) ++count[static_cast<std::size_t>(line[i])];
   std::vector<std::vector<double>> per(profiles);
+  for (std::size_t p = 0; p < profiles; ++p) per[p].reserve(count[p]);
   for (std::size_t i = 0; i < n; ++i) {
     if (line[i] >= 0 && std::isfinite(value[i]))
       per[static_cast<std::size_t>(line[i])].push_back(value[i]);
   }
   std::vector<double> level(profiles);
   for (std::size_t p = 0; p < profiles; ++p) level[p] = median(std::move(per[p]));
-  std::vector<double> out(n, NAN);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (line[i] >= 0) out[i] = value[i] - level[static_cast<std::size_t>(line[i])];
-  }
-  return out;
+  // In place: a residual handed over is not copied once more.
+  for (std::size_t i = 0; i < n; ++i)
+    value[i] = line[i] >= 0 ? value[i] - level[static_cast<std::size_t>(line[i])] : NAN;
+  return value;
 }
 
 namespace {
@@ -126,6 +130,11 @@ ProcessResult run(const io::DiveLog& log, io::DiveLog* owned,
 
   std::vector<double> raw, cal, filt, igrf, base_var;
   stage("calibrate", 0.0, [&] { applyCalibration(log, params.params, raw, cal); });
+  // Without despiking or a lag the cleaning reads no channel of the log, and with the log's
+  // own profiles nothing reads the pitch either: freed before the cleaning's series.
+  const cleaning::CleaningSettings& c = options.cleaning;
+  if (c.despike.empty() && c.lag.mode == cleaning::LagMode::None) releaseCleaningOnly(owned);
+  if (!options.detect_profiles && !log.line.empty()) release(owned, {&io::DiveLog::pitch_deg});
   CleanedRecord clean;
   stage("clean", 0.1, [&] { clean = cleanRecord(log, raw, cal, options, rep.cleaning); });
   rep.warnings.insert(rep.warnings.end(), rep.cleaning.warnings.begin(),
@@ -162,7 +171,7 @@ ProcessResult run(const io::DiveLog& log, io::DiveLog* owned,
     for (std::size_t i = 0; i < n; ++i) {
       residual[i] = filt[i] - igrf[i] - (base_var.empty() ? 0.0 : base_var[i]);
     }
-    anomaly = levelByProfile(residual, prof.line, prof.names.size());
+    anomaly = levelByProfile(std::move(residual), prof.line, prof.names.size());
   });
 
   flagSkipped(anomaly, rep.cleaning.flag);
@@ -175,7 +184,9 @@ ProcessResult run(const io::DiveLog& log, io::DiveLog* owned,
   s.line = std::move(prof.line);
   s.line_names = std::move(prof.names);
   s.field_names = {"tmi_raw", "tmi_cal", "tmi_filt", "igrf_f", "anomaly"};
-  s.fields = {std::move(raw), std::move(cal), std::move(filt), std::move(igrf), std::move(anomaly)};
+  // Moved one by one: assigning an initializer list would copy all five columns.
+  for (std::vector<double>* f : {&raw, &cal, &filt, &igrf, &anomaly})
+    s.fields.push_back(std::move(*f));
   if (!base_var.empty()) {
     s.field_names.push_back("base_var");
     s.fields.push_back(std::move(base_var));

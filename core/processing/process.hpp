@@ -66,8 +66,8 @@ std::vector<double> igrfTotal(const io::DiveLog& log);
 Profiles findProfiles(const io::DiveLog& log, const ProcessOptions& options);
 
 /// anomaly = value − median over the sample's profile of value (NaN skipped); NaN off profile.
-std::vector<double> levelByProfile(const std::vector<double>& value,
-                                   const std::vector<std::int32_t>& line, std::size_t profiles);
+std::vector<double> levelByProfile(std::vector<double> value, const std::vector<std::int32_t>& line,
+                                   std::size_t profiles);
 
 /// The whole chain. Fields: tmi_raw, tmi_cal, tmi_filt, igrf_f, anomaly, and with a base
 /// station also base_var (the subtracted external variation, nT); then
