@@ -42,8 +42,9 @@ void printGrid(const gridding::Grid& g, const gridding::GridOptions& options, st
     hi = std::max(hi, v);
   }
   std::printf("samples     %zu with a position and a value\n", samples);
-  std::printf("grid        %d x %d cells of %g m (%s, max distance %g m)\n", g.cols, g.rows,
-              g.cell_m, gridding::methodName(options.method).c_str(), options.maxDistance_m());
+  std::printf("grid        %d x %d cells of %g m (%s, thinning %s, max distance %g m)\n", g.cols,
+              g.rows, g.cell_m, gridding::methodName(options.method).c_str(),
+              gridding::thinningName(options.thinning).c_str(), options.maxDistance_m());
   std::printf("zone        UTM %d%s (EPSG:%d)\n", g.utm_zone, g.northern ? "N" : "S", g.epsg());
   std::printf("extent      west %.2f east %.2f south %.2f north %.2f m\n", g.west_m,
               g.west_m + g.cols * g.cell_m, g.north_m - g.rows * g.cell_m, g.north_m);
@@ -76,6 +77,11 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
           {"natural-neighbour", gridding::Method::NaturalNeighbour},
           {"linear", gridding::Method::Linear}}))
       ->default_str("natural-neighbour");
+  app.add_option("--thinning", options.thinning,
+                 "block-median (each cell's median, as gmt blockmedian) or none (every sample)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, gridding::Thinning>{
+          {"block-median", gridding::Thinning::BlockMedian}, {"none", gridding::Thinning::None}}))
+      ->default_str("block-median");
   app.add_option("--max-distance", options.max_distance_m,
                  "Cells farther than this from every sample are nodata (m; default 3 x cell)")
       ->check(CLI::PositiveNumber);

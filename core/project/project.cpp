@@ -261,7 +261,7 @@ void readProcessing(const Reader& r, const json& j, const fs::path& base, Projec
 
 void readGrid(const Reader& r, const json& j, Project& p) {
   const json& grid = section(j, "grid");
-  r.onlyKeys(grid, "grid", {"field", "cell_m", "method", "max_distance_m"});
+  r.onlyKeys(grid, "grid", {"field", "cell_m", "method", "max_distance_m", "thinning"});
   gridding::GridOptions& g = p.grid.options;
   p.grid.field = r.string(grid, "grid", "field", p.grid.field);
   g.cell_m = r.number(grid, "grid", "cell_m", g.cell_m, 0.01, 1e5);
@@ -272,6 +272,12 @@ void readGrid(const Reader& r, const json& j, Project& p) {
     r.bad("grid.method", e.what());
   }
   g.max_distance_m = r.number(grid, "grid", "max_distance_m", 0.0, 0.0, 1e6);
+  try {
+    g.thinning = gridding::parseThinning(
+        r.string(grid, "grid", "thinning", gridding::thinningName(g.thinning)));
+  } catch (const Error& e) {
+    r.bad("grid.thinning", e.what());
+  }
 }
 
 void readOutputs(const Reader& r, const json& j, const fs::path& base, Project& p) {
@@ -488,7 +494,8 @@ std::string projectJsonText(const Project& p, const std::string& project_path) {
   j["grid"] = {{"field", p.grid.field},
                {"cell_m", p.grid.options.cell_m},
                {"method", gridding::methodName(p.grid.options.method)},
-               {"max_distance_m", p.grid.options.max_distance_m}};
+               {"max_distance_m", p.grid.options.max_distance_m},
+               {"thinning", gridding::thinningName(p.grid.options.thinning)}};
   for (transforms::Transform op : p.transforms.ops)
     j["transforms"]["ops"].push_back(transforms::transformName(op));
   if (writesTargetDetection(p.target_detection))

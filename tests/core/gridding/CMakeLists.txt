@@ -7,3 +7,5 @@ auvmag_add_test(gridding/gdal_grid_peer SOURCES test_gdal_grid_peer.cpp gdal_gri
 
 auvmag_add_benchmark(grid SOURCES bench_grid.cpp gdal_grid_peer.hpp
   LIBS auvmag::gridding GDAL::GDAL)
+# Runs Debian's gmt blockmedian (gmt) as the peer implementation.
+auvmag_add_test(gridding/block_median SOURCES test_block_median.cpp LIBS auvmag::gridding)

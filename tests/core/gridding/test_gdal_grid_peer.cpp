@@ -34,6 +34,8 @@ TEST_CASE("natural neighbour and linear agree with gdal_grid -a linear") {
   GridOptions o;
   o.cell_m = 2.0;
   o.max_distance_m = 20.0;
+  // gdal_grid's points, not their block medians: the same interpolant on the same points.
+  o.thinning = Thinning::None;
   const Grid nn = gridPoints(e, n, v, o);
   o.method = Method::Linear;
   const Grid lin = gridPoints(e, n, v, o);

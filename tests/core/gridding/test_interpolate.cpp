@@ -59,6 +59,8 @@ TEST_CASE("natural neighbour reproduces a linear field exactly inside the hull")
   GridOptions o;
   o.cell_m = 2.0;
   o.max_distance_m = 50.0;
+  // The interpolant itself: a block median of three samples is off their plane.
+  o.thinning = Thinning::None;
   const Grid g = gridPoints(s.e, s.n, s.v, o);
   CHECK(g.cols == 100);  // snapped to whole 2 m cells: 712000 to 712200
   CHECK(g.rows == 50);
@@ -74,6 +76,7 @@ TEST_CASE("linear (barycentric) reproduces a linear field exactly inside the hul
   o.cell_m = 2.0;
   o.method = Method::Linear;
   o.max_distance_m = 50.0;
+  o.thinning = Thinning::None;
   const Grid g = gridPoints(s.e, s.n, s.v, o);
   CHECK(checkLinear(g, 1e-9) > 0.95 * g.cols * g.rows);
 }
@@ -196,7 +199,7 @@ TEST_CASE("an empty grid is refused, saying why; a sparse one is warned about") 
     line.v.push_back(1.0);
   }
   REQUIRE_THROWS_WITH(gridPoints(line.e, line.n, line.v, GridOptions{1.5}),
-                      Catch::StartsWith("all samples lie within a strip 0.036 m wide, narrower "
+                      Catch::StartsWith("all samples lie within a strip 0.037 m wide, narrower "
                                         "than the 1.5 m cell (a single straight profile?): a "
                                         "natural-neighbour grid needs samples spread in two "
                                         "directions"));
@@ -211,6 +214,9 @@ TEST_CASE("an empty grid is refused, saying why; a sparse one is warned about") 
   }
   GridOptions tiny{10.0};
   tiny.max_distance_m = 4.0;
+  // The samples where they are: a block median would move the east and south edges' pairs
+  // of samples (one 10 m cell each) to their midpoints, 5 m inside.
+  tiny.thinning = Thinning::None;
   REQUIRE_THROWS_WITH(gridPoints(lattice.e, lattice.n, lattice.v, tiny),
                       "no cell of the grid has a value: the maximum distance 4 m (--max-distance, "
                       "project key grid.max_distance_m) is too small for the 10 m cell, no cell "
