@@ -20,7 +20,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // 4 GB of doubles: beyond that the cell is almost certainly a unit mistake (cm for m).
 constexpr double kMaxCells = 5e8;
 
-/// The usable samples, each distinct position once, duplicates averaged.
+/// The usable samples, each distinct position once, duplicates averaged, sorted by easting then
+/// northing.
 std::vector<Sample> uniqueSamples(const std::vector<double>& east_m,
                                   const std::vector<double>& north_m,
                                   const std::vector<double>& value) {

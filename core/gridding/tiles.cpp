@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <mutex>
 #include <utility>
@@ -55,8 +56,7 @@ class Interpolator {
   // distance test needs no separate nearest-vertex search.
   double sibson(const Point& p) {
     neighbours_.clear();
-    const auto result = CGAL::natural_neighbor_coordinates_2(
-        dt_, p, std::back_inserter(neighbours_), KeepVertex(), hint_);
+    const auto result = naturalNeighbours(p);
     if (!neighbours_.empty()) hint_ = neighbours_.front().first->face();
     if (!result.third || neighbours_.empty()) return kNaN;
     double nearest_d2 = std::numeric_limits<double>::infinity();
@@ -67,6 +67,27 @@ class Interpolator {
     }
     if (nearest_d2 > max_d2_) return farFromSamples();
     return sum / result.second;
+  }
+
+  /// CGAL's natural_neighbor_coordinates_2, with the boundary of the conflict zone in a vector
+  /// kept from query to query instead of a std::list each time (a third of the time went to
+  /// its allocations). Points on a vertex, on the hull or outside it take CGAL's own path.
+  CGAL::Triple<std::back_insert_iterator<std::vector<std::pair<VertexHandle, double>>>, double,
+               bool>
+  naturalNeighbours(const Point& p) {
+    Delaunay::Locate_type lt;
+    int li = 0;
+    const FaceHandle f = dt_.locate(p, lt, li, hint_);
+    const bool inside = lt == Delaunay::FACE || (lt == Delaunay::EDGE && !dt_.is_infinite(f) &&
+                                                 !dt_.is_infinite(f->neighbor(li)));
+    if (!inside) {
+      return CGAL::natural_neighbor_coordinates_2(dt_, p, std::back_inserter(neighbours_),
+                                                  KeepVertex(), f);
+    }
+    hole_.clear();
+    dt_.get_boundary_of_conflicts(p, std::back_inserter(hole_), f);
+    return CGAL::natural_neighbor_coordinates_2(dt_, p, std::back_inserter(neighbours_),
+                                                KeepVertex(), hole_.begin(), hole_.end());
   }
 
   double linear(const Point& p) {
@@ -100,6 +121,7 @@ class Interpolator {
   std::size_t too_far_ = 0;
   FaceHandle hint_;
   std::vector<std::pair<VertexHandle, double>> neighbours_;
+  std::vector<Delaunay::Edge> hole_;
 };
 
 /// A tile's cells [col0, col1) × [row0, row1).
@@ -154,6 +176,35 @@ class Tiling {
   double halo_cells_;
 };
 
+/// The samples on the convex hull of all of them (indices, increasing), those along its edges
+/// included: Andrew's monotone chain, O(n) on samples sorted by easting then northing.
+std::vector<std::uint32_t> hull(const std::vector<Sample>& samples) {
+  const auto turn = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    return CGAL::orientation(Point(samples[a].east_m, samples[a].north_m),
+                             Point(samples[b].east_m, samples[b].north_m),
+                             Point(samples[c].east_m, samples[c].north_m));
+  };
+  std::vector<std::uint32_t> chain;
+  const auto walk = [&](auto first, auto last) {
+    const std::size_t base = chain.size();
+    for (auto it = first; it != last; ++it) {
+      const auto i = static_cast<std::uint32_t>(*it);
+      while (chain.size() >= base + 2 &&
+             turn(chain[chain.size() - 2], chain.back(), i) == CGAL::RIGHT_TURN) {
+        chain.pop_back();
+      }
+      chain.push_back(i);
+    }
+  };
+  std::vector<std::size_t> order(samples.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  walk(order.begin(), order.end());    // lower hull, west to east
+  walk(order.rbegin(), order.rend());  // upper hull, east to west
+  std::sort(chain.begin(), chain.end());
+  chain.erase(std::unique(chain.begin(), chain.end()), chain.end());
+  return chain;
+}
+
 // Rows alternate direction so that each query starts its walk next to the previous one.
 void interpolateRow(Grid& grid, const Tile& t, int row, Interpolator& interpolator) {
   const double y = grid.centreNorth(row);
@@ -170,6 +221,10 @@ std::size_t interpolateTiles(const std::vector<Sample>& samples, Grid& grid,
                              const GridOptions& options, const Progress* progress) {
   const Tiling tiling(grid, options);
   std::vector<std::vector<std::uint32_t>> members = tiling.members(samples);
+  // Every tile holds the whole hull, so that its triangulation's hull is all samples' one: the
+  // same cells inside it, and the same natural neighbours in the slivers between a hull edge
+  // and a track bending away from it, whose far corners may lie beyond the halo.
+  const std::vector<std::uint32_t> outline = hull(samples);
   std::atomic<std::size_t> too_far{0}, cells_done{0};
   // One report at a time, of the count at that moment, so the fractions never go back; a
   // thread that finds another reporting goes on gridding.
@@ -187,12 +242,16 @@ std::size_t interpolateTiles(const std::vector<Sample>& samples, Grid& grid,
   parallelPieces(tiling.count(), 1, [&](std::size_t first, std::size_t end) {
     for (std::size_t k = first; k < end; ++k) {
       const Tile tile = tiling.tile(k);
+      std::vector<std::uint32_t> in;
+      in.reserve(members[k].size() + outline.size());
+      std::set_union(members[k].begin(), members[k].end(), outline.begin(), outline.end(),
+                     std::back_inserter(in));
+      members[k] = {};
       std::vector<std::pair<Point, double>> points;
-      points.reserve(members[k].size());
-      for (std::uint32_t i : members[k]) {
+      points.reserve(in.size());
+      for (std::uint32_t i : in) {
         points.emplace_back(Point(samples[i].east_m, samples[i].north_m), samples[i].value);
       }
-      members[k] = {};
       // The range insert sorts the points along a Hilbert curve first: much faster than one by
       // one. A tile without three points off a line has no cell inside their hull.
       const Delaunay dt(points.begin(), points.end());

@@ -16,7 +16,8 @@ class Progress;
 
 namespace auvmag::gridding {
 
-/// Fills grid.values (sized, NaN) from the samples (distinct positions) with options.method.
+/// Fills grid.values (sized, NaN) from the samples (distinct positions, sorted by easting then
+/// northing) with options.method.
 /// Returns the cells left without a value for being farther than the maximum distance from
 /// every sample. Throws Cancelled (between rows) when progress is cancelled.
 std::size_t interpolateTiles(const std::vector<Sample>& samples, Grid& grid,
