@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "common/parallel.hpp"
 
 namespace auvmag::gridding {
 namespace {
@@ -70,20 +71,29 @@ std::vector<Sample> blockMedian(const std::vector<double>& east_m,
     }
   }
   cell = {};
+  // The cells' medians in pieces over the cores, joined in cell order.
+  constexpr std::size_t kCellsPerPiece = 1 << 16;
+  std::vector<std::vector<Sample>> pieces((cells + kCellsPerPiece - 1) / kCellsPerPiece);
+  parallelPieces(cells, kCellsPerPiece, [&](std::size_t first, std::size_t end) {
+    std::vector<Sample>& out = pieces[first / kCellsPerPiece];
+    std::vector<double> x, y, z;
+    for (std::size_t c = first; c < end; ++c) {
+      if (start[c] == start[c + 1]) continue;
+      x.clear();
+      y.clear();
+      z.clear();
+      for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
+        x.push_back(east_m[order[k]]);
+        y.push_back(north_m[order[k]]);
+        z.push_back(value[order[k]]);
+      }
+      out.push_back({median(x), median(y), median(z)});
+    }
+  });
   std::vector<Sample> thinned;
   thinned.reserve(filled);
-  std::vector<double> x, y, z;
-  for (std::size_t c = 0; c < cells; ++c) {
-    if (start[c] == start[c + 1]) continue;
-    x.clear();
-    y.clear();
-    z.clear();
-    for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
-      x.push_back(east_m[order[k]]);
-      y.push_back(north_m[order[k]]);
-      z.push_back(value[order[k]]);
-    }
-    thinned.push_back({median(x), median(y), median(z)});
+  for (const std::vector<Sample>& piece : pieces) {
+    thinned.insert(thinned.end(), piece.begin(), piece.end());
   }
   return thinned;
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "common/parallel.hpp"
 
 namespace auvmag::gridding {
 namespace {
@@ -85,11 +86,14 @@ void toUtm(const UtmZone& zone, const std::vector<double>& lat_deg,
   const std::size_t n = std::min(lat_deg.size(), lon_deg.size());
   east_m.assign(n, std::numeric_limits<double>::quiet_NaN());
   north_m.assign(n, std::numeric_limits<double>::quiet_NaN());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (std::isfinite(lat_deg[i]) && std::isfinite(lon_deg[i])) {
-      toUtm(zone, lat_deg[i], lon_deg[i], east_m[i], north_m[i]);
+  // A microsecond a sample: a sixth of gridding ten million of them, shared over the cores.
+  parallelPieces(n, 1 << 16, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (std::isfinite(lat_deg[i]) && std::isfinite(lon_deg[i])) {
+        toUtm(zone, lat_deg[i], lon_deg[i], east_m[i], north_m[i]);
+      }
     }
-  }
+  });
 }
 
 }  // namespace auvmag::gridding

@@ -248,7 +248,8 @@ auvmag_cli_test(run_missing_project EXIT 1 ARGS run ${DATA}/project/nope.json ST
 auvmag_cli_test(run_no_project EXIT 2 ARGS run)
 
 # Products with no value are refused (docs/spec.md §6.1), naming what to change; a grid mostly
-# of holes is written with a warning.
+# of holes is written with a warning (of the samples where they are: --thinning none, as the
+# block medians of the cells lie nearer their centres).
 set(PROCESSED ${DATA}/processing)
 set(GRID_OUT ${CMAKE_BINARY_DIR}/test-output)
 auvmag_cli_test(grid_refuses_one_profile EXIT 1
@@ -260,7 +261,7 @@ auvmag_cli_test(grid_refuses_tiny_max_distance EXIT 1
   STDERR "auvmag: error: no cell of the grid has a value: the maximum distance 0\\.010 m \\(--max-distance, project key grid\\.max_distance_m\\) is too small for the 1\\.5 m cell, no cell centre lies within it of a sample; raise it \\(the default is 3 x the cell, 4\\.5 m\\)\n$"
   ABSENT ${GRID_OUT}/cli_tiny.tif)
 auvmag_cli_test(grid_warns_sparse EXIT 0
-  ARGS -q grid ${PROCESSED}/four_lines.csv --cell 1.5 --max-distance 0.3 --out ${GRID_OUT}/cli_sparse.tif
+  ARGS -q grid ${PROCESSED}/four_lines.csv --cell 1.5 --max-distance 0.3 --thinning none --out ${GRID_OUT}/cli_sparse.tif
   STDOUT "filled      26 of 902 cells \\(2\\.9 %\\)\nwrote "
   STDERR "^warning: only 2\\.9 % of the grid's 902 cells have a value \\(the rest lie outside the samples' hull or farther than 0\\.300 m from every sample\\): check --max-distance \\(grid\\.max_distance_m\\) and --cell\n$")
 

@@ -89,6 +89,7 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   p.grid.options.cell_m = 2.0;
   p.grid.options.method = auvmag::gridding::Method::Linear;
   p.grid.options.max_distance_m = 9;
+  p.grid.options.thinning = auvmag::gridding::Thinning::None;
   p.outputs.dir = (dir / "products").string();
   p.outputs.params = (dir / "products/cal/params.json").string();
   p.outputs.processed = (dir / "products/processed.csv").string();
@@ -136,6 +137,7 @@ TEST_CASE("project files: what writeProject saves, readProject reads back") {
   CHECK(q.grid.options.cell_m == 2.0);
   CHECK(q.grid.options.method == auvmag::gridding::Method::Linear);
   CHECK(q.grid.options.max_distance_m == 9);
+  CHECK(q.grid.options.thinning == auvmag::gridding::Thinning::None);
   CHECK(q.outputs.dir == p.outputs.dir);
   CHECK(q.outputs.params == p.outputs.params);
   CHECK(q.outputs.processed == p.outputs.processed);
