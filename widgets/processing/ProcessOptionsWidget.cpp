@@ -145,6 +145,7 @@ pipeline::GridSettings ProcessOptionsWidget::gridSettings() const {
   s.options.cell_m = cell_->value();
   s.options.method = static_cast<gridding::Method>(method_->currentData().toInt());
   s.options.max_distance_m = max_distance_->value();
+  s.options.thinning = thinning_;
   return s;
 }
 
@@ -162,6 +163,7 @@ void ProcessOptionsWidget::setGridSettings(const pipeline::GridSettings& s) {
     method_->setCurrentIndex(std::max(0, method_->findData(static_cast<int>(s.options.method))));
     max_distance_->setValue(s.options.max_distance_m);
   }
+  thinning_ = s.options.thinning;
   emit optionsChanged();
 }
 

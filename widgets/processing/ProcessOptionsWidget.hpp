@@ -66,6 +66,8 @@ class ProcessOptionsWidget : public QWidget {
   QDoubleSpinBox* cell_ = nullptr;
   QComboBox* method_ = nullptr;
   QDoubleSpinBox* max_distance_ = nullptr;
+  /// The project's grid.thinning, which has no control here: kept through the round trip.
+  gridding::Thinning thinning_ = gridding::Thinning::BlockMedian;
   double rate_Hz_ = 0;
 };
 

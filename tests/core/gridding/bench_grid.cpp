@@ -1,9 +1,11 @@
 // 750 000 survey-like samples (100 east-west lines 5 m apart over 1 km x 0.5 km, 0.13 m along
 // track: an AUV at 1.3 m/s logging at 10 Hz) to a 1.5 m grid (667 x 334 cells), natural
-// neighbour and linear, against the peer `gdal_grid -a linear` on the same points, extent and
-// cell. gdal_grid's time includes reading the points (CSV through an OGR VRT); ours starts from
-// the samples in memory, as the `grid` verb does after reading processed.csv. The ratios
-// (gdal_grid time / ours, target >= 1) are printed after the table.
+// neighbour and linear (block medians, the default, and every sample), against the peer
+// `gdal_grid -a linear` on the same points, extent and cell. Whole commands on a processed dive,
+// with `gmt blockmedian | gmt surface` as well: bench_grid_peers.sh beside this file. gdal_grid's
+// time includes reading the points (CSV through an OGR VRT); ours starts from the samples in
+// memory, as the `grid` verb does after reading processed.csv. The ratios (gdal_grid time / ours,
+// target >= 1) are printed after the table.
 
 #include <benchmark/benchmark.h>
 
@@ -73,11 +75,12 @@ void timed(benchmark::State& state, const std::string& name, F&& work) {
   g_seconds[name] = total / static_cast<double>(state.iterations());
 }
 
-void gridOurs(benchmark::State& state, Method method, const std::string& name) {
+void gridOurs(benchmark::State& state, Method method, Thinning thinning, const std::string& name) {
   const Survey& s = survey();
   GridOptions o;
   o.cell_m = kCell_m;
   o.method = method;
+  o.thinning = thinning;
   std::size_t finite = 0;
   Grid g;
   timed(state, name, [&] {
@@ -91,9 +94,17 @@ void gridOurs(benchmark::State& state, Method method, const std::string& name) {
 }
 
 void BM_natural_neighbour(benchmark::State& state) {
-  gridOurs(state, Method::NaturalNeighbour, "natural-neighbour");
+  gridOurs(state, Method::NaturalNeighbour, Thinning::BlockMedian, "natural-neighbour");
 }
-void BM_linear(benchmark::State& state) { gridOurs(state, Method::Linear, "linear"); }
+void BM_linear(benchmark::State& state) {
+  gridOurs(state, Method::Linear, Thinning::BlockMedian, "linear");
+}
+void BM_natural_neighbour_every_sample(benchmark::State& state) {
+  gridOurs(state, Method::NaturalNeighbour, Thinning::None, "nn, every sample");
+}
+void BM_linear_every_sample(benchmark::State& state) {
+  gridOurs(state, Method::Linear, Thinning::None, "linear, every sample");
+}
 
 void gdalGrid(benchmark::State& state, const std::string& env, const std::string& name) {
   const Survey& s = survey();
@@ -114,6 +125,11 @@ void BM_gdal_grid_linear_1_thread(benchmark::State& state) {
 
 BENCHMARK(BM_natural_neighbour)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_linear)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_natural_neighbour_every_sample)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+BENCHMARK(BM_linear_every_sample)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_gdal_grid_linear)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_gdal_grid_linear_1_thread)
     ->Unit(benchmark::kMillisecond)
@@ -127,9 +143,10 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
   for (const char* peer : {"gdal_grid", "gdal_grid 1 thread"}) {
     if (!g_seconds.count(peer)) continue;
-    for (const char* ours : {"natural-neighbour", "linear"}) {
+    for (const char* ours :
+         {"natural-neighbour", "linear", "nn, every sample", "linear, every sample"}) {
       if (!g_seconds.count(ours)) continue;
-      std::printf("%-18s %7.3f s  vs %-18s %7.3f s  ratio %.2fx\n", ours, g_seconds[ours], peer,
+      std::printf("%-20s %7.3f s  vs %-18s %7.3f s  ratio %.2fx\n", ours, g_seconds[ours], peer,
                   g_seconds[peer], g_seconds[peer] / g_seconds[ours]);
     }
   }
