@@ -1,5 +1,6 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <map>
@@ -57,6 +58,18 @@ void printGrid(const gridding::Grid& g, const gridding::GridOptions& options, st
               100.0 * static_cast<double>(filled) / static_cast<double>(g.values.size()));
 }
 
+/// Frees every column but the position and the gridded field: at ten million samples the rest
+/// is most of the memory, and only the GeoPackage reads it. (survey.size() is 0 after it.)
+void keepOnlyField(processing::ProcessedSurvey& survey, const std::string& field) {
+  std::vector<double>().swap(survey.time_s);
+  std::vector<double>().swap(survey.depth_m);
+  std::vector<std::int32_t>().swap(survey.line);
+  std::vector<std::uint8_t>().swap(survey.flag);
+  for (std::size_t k = 0; k < survey.fields.size(); ++k) {
+    if (survey.field_names[k] != field) std::vector<double>().swap(survey.fields[k]);
+  }
+}
+
 }  // namespace
 
 Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
@@ -104,10 +117,11 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
       throw Error("--crossovers needs --gpkg: the crossovers go into the GeoPackage");
     }
     const pipeline::GridSettings& settings = args->settings;
-    const processing::ProcessedSurvey survey = processing::readProcessedCsv(args->processed);
+    processing::ProcessedSurvey survey = processing::readProcessedCsv(args->processed);
     const std::vector<double>& values = survey.field(settings.field);
+    if (args->gpkg.empty()) keepOnlyField(survey, settings.field);
     std::size_t usable = 0;
-    for (std::size_t i = 0; i < survey.size(); ++i) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
       usable += std::isfinite(survey.lat_deg[i]) && std::isfinite(survey.lon_deg[i]) &&
                 std::isfinite(values[i]);
     }
