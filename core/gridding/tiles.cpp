@@ -206,13 +206,53 @@ std::vector<std::uint32_t> hull(const std::vector<Sample>& samples) {
 }
 
 // Rows alternate direction so that each query starts its walk next to the previous one.
-void interpolateRow(Grid& grid, const Tile& t, int row, Interpolator& interpolator) {
+void interpolateRow(Grid& grid, const Tile& t, int row, const std::vector<std::uint8_t>& near,
+                    Interpolator& interpolator) {
   const double y = grid.centreNorth(row);
   const bool eastward = row % 2 == 0;
   for (int k = t.col0; k < t.col1; ++k) {
     const int col = eastward ? k : t.col1 - 1 - (k - t.col0);
+    if (!near[static_cast<std::size_t>(row) * grid.cols + col]) continue;
     grid.at(col, row) = interpolator.at(grid.centreEast(col), y);
   }
+}
+
+/// Marks (1) each run of `n` values `stride` apart that lies within `radius` of a marked one.
+void dilate(std::uint8_t* v, int n, std::ptrdiff_t stride, int radius, std::vector<int>& last) {
+  last.assign(static_cast<std::size_t>(n), -1);
+  int seen = -1 - radius;  // the latest marked index at or before i
+  for (int i = 0; i < n; ++i) {
+    if (v[i * stride]) seen = i;
+    last[static_cast<std::size_t>(i)] = seen;
+  }
+  int next = n + radius;  // the first marked index at or after i
+  for (int i = n - 1; i >= 0; --i) {
+    if (v[i * stride]) next = i;
+    v[i * stride] = (i - last[static_cast<std::size_t>(i)] <= radius || next - i <= radius);
+  }
+}
+
+/// The cells that may lie within the maximum distance of a sample: those within `radius`
+/// cells of one holding a sample, with (|Δcol| − ½) × cell the least distance to a sample
+/// |Δcol| cells off. The others are far for certain and skip their query: most of a rotated
+/// survey's bounding box.
+std::vector<std::uint8_t> nearSamples(const std::vector<Sample>& samples, const Grid& grid,
+                                      double max_distance_m) {
+  std::vector<std::uint8_t> near(static_cast<std::size_t>(grid.cols) * grid.rows, 0);
+  for (const Sample& s : samples) {
+    const double c = std::floor((s.east_m - grid.west_m) / grid.cell_m);
+    const double r = std::floor((grid.north_m - s.north_m) / grid.cell_m);
+    const auto col = static_cast<std::size_t>(std::clamp(c, 0.0, grid.cols - 1.0));
+    const auto row = static_cast<std::size_t>(std::clamp(r, 0.0, grid.rows - 1.0));
+    near[row * grid.cols + col] = 1;
+  }
+  const int radius = static_cast<int>(std::ceil(max_distance_m / grid.cell_m + 0.5));
+  std::vector<int> last;
+  for (int row = 0; row < grid.rows; ++row) {
+    dilate(&near[static_cast<std::size_t>(row) * grid.cols], grid.cols, 1, radius, last);
+  }
+  for (int col = 0; col < grid.cols; ++col) dilate(&near[col], grid.rows, grid.cols, radius, last);
+  return near;
 }
 
 }  // namespace
@@ -225,6 +265,7 @@ std::size_t interpolateTiles(const std::vector<Sample>& samples, Grid& grid,
   // same cells inside it, and the same natural neighbours in the slivers between a hull edge
   // and a track bending away from it, whose far corners may lie beyond the halo.
   const std::vector<std::uint32_t> outline = hull(samples);
+  const std::vector<std::uint8_t> near = nearSamples(samples, grid, options.maxDistance_m());
   std::atomic<std::size_t> too_far{0}, cells_done{0};
   // One report at a time, of the count at that moment, so the fractions never go back; a
   // thread that finds another reporting goes on gridding.
@@ -259,7 +300,7 @@ std::size_t interpolateTiles(const std::vector<Sample>& samples, Grid& grid,
       if (dt.dimension() == 2) {
         Interpolator interpolator(dt, options.method, options.maxDistance_m());
         for (int row = tile.row0; row < tile.row1; ++row) {
-          interpolateRow(grid, tile, row, interpolator);
+          interpolateRow(grid, tile, row, near, interpolator);
           cells_done += static_cast<std::size_t>(tile.col1 - tile.col0);
           if (progress) report(cells_done);
         }
