@@ -43,7 +43,7 @@ std::vector<Sample> gmtBlockMedian(const std::string& dir, const std::vector<dou
   }
   char cmd[1024];
   std::snprintf(cmd, sizeof cmd,
-                "gmt blockmedian '%s' -R%.17g/%.17g/%.17g/%.17g -I1.5 -r "
+                "gmt blockmedian --GMT_HISTORY=false '%s' -R%.17g/%.17g/%.17g/%.17g -I1.5 -r "
                 "--FORMAT_FLOAT_OUT=%%.17g > '%s'",
                 in.c_str(), kE0, kE0 + 30.0, kN0, kN0 + 21.0, out.c_str());
   REQUIRE(std::system(cmd) == 0);
