@@ -55,8 +55,8 @@ timed gdal_grid gdal_grid -q -a linear:radius=0:nodata=-99999 -ot Float32 -of GT
 if [ "$gmt" = yes ]; then
   region="-R$west/$east/$south/$north"
   tail -n +2 "$work/points.csv" | tr , ' ' > "$work/points.xyz"
-  timed gmt_blockmedian_surface sh -c "gmt blockmedian --GMT_HISTORY=false '$work/points.xyz' $region -I$cell -r |
-    gmt surface --GMT_HISTORY=false $region -I$cell -r -T0.25 -G'$work/gmt_surface.nc'"
+  timed gmt_blockmedian_surface sh -c "cd '$work' && gmt blockmedian '$work/points.xyz' $region -I$cell -r |
+    gmt surface $region -I$cell -r -T0.25 -G'$work/gmt_surface.nc'"
 fi
 
 echo "$(wc -l < "$work/points.csv") points - 1 header, grid $cols x $rows cells of $cell m"

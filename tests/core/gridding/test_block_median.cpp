@@ -42,10 +42,11 @@ std::vector<Sample> gmtBlockMedian(const std::string& dir, const std::vector<dou
     for (std::size_t i = 0; i < e.size(); ++i) f << e[i] << ' ' << n[i] << ' ' << v[i] << '\n';
   }
   char cmd[1024];
+  // From the output folder: gmt leaves its gmt.history in the working directory.
   std::snprintf(cmd, sizeof cmd,
-                "gmt blockmedian --GMT_HISTORY=false '%s' -R%.17g/%.17g/%.17g/%.17g -I1.5 -r "
+                "cd '%s' && gmt blockmedian '%s' -R%.17g/%.17g/%.17g/%.17g -I1.5 -r "
                 "--FORMAT_FLOAT_OUT=%%.17g > '%s'",
-                in.c_str(), kE0, kE0 + 30.0, kN0, kN0 + 21.0, out.c_str());
+                dir.c_str(), in.c_str(), kE0, kE0 + 30.0, kN0, kN0 + 21.0, out.c_str());
   REQUIRE(std::system(cmd) == 0);
   std::vector<Sample> medians;
   std::ifstream f(out);
