@@ -1,5 +1,6 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <map>
@@ -42,8 +43,9 @@ void printGrid(const gridding::Grid& g, const gridding::GridOptions& options, st
     hi = std::max(hi, v);
   }
   std::printf("samples     %zu with a position and a value\n", samples);
-  std::printf("grid        %d x %d cells of %g m (%s, max distance %g m)\n", g.cols, g.rows,
-              g.cell_m, gridding::methodName(options.method).c_str(), options.maxDistance_m());
+  std::printf("grid        %d x %d cells of %g m (%s, thinning %s, max distance %g m)\n", g.cols,
+              g.rows, g.cell_m, gridding::methodName(options.method).c_str(),
+              gridding::thinningName(options.thinning).c_str(), options.maxDistance_m());
   std::printf("zone        UTM %d%s (EPSG:%d)\n", g.utm_zone, g.northern ? "N" : "S", g.epsg());
   std::printf("extent      west %.2f east %.2f south %.2f north %.2f m\n", g.west_m,
               g.west_m + g.cols * g.cell_m, g.north_m - g.rows * g.cell_m, g.north_m);
@@ -54,6 +56,18 @@ void printGrid(const gridding::Grid& g, const gridding::GridOptions& options, st
   }
   std::printf("filled      %zu of %zu cells (%.1f %%)\n", filled, g.values.size(),
               100.0 * static_cast<double>(filled) / static_cast<double>(g.values.size()));
+}
+
+/// Frees every column but the position and the gridded field: at ten million samples the rest
+/// is most of the memory, and only the GeoPackage reads it. (survey.size() is 0 after it.)
+void keepOnlyField(processing::ProcessedSurvey& survey, const std::string& field) {
+  std::vector<double>().swap(survey.time_s);
+  std::vector<double>().swap(survey.depth_m);
+  std::vector<std::int32_t>().swap(survey.line);
+  std::vector<std::uint8_t>().swap(survey.flag);
+  for (std::size_t k = 0; k < survey.fields.size(); ++k) {
+    if (survey.field_names[k] != field) std::vector<double>().swap(survey.fields[k]);
+  }
 }
 
 }  // namespace
@@ -76,6 +90,11 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
           {"natural-neighbour", gridding::Method::NaturalNeighbour},
           {"linear", gridding::Method::Linear}}))
       ->default_str("natural-neighbour");
+  app.add_option("--thinning", options.thinning,
+                 "block-median (each cell's median, as gmt blockmedian) or none (every sample)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, gridding::Thinning>{
+          {"block-median", gridding::Thinning::BlockMedian}, {"none", gridding::Thinning::None}}))
+      ->default_str("block-median");
   app.add_option("--max-distance", options.max_distance_m,
                  "Cells farther than this from every sample are nodata (m; default 3 x cell)")
       ->check(CLI::PositiveNumber);
@@ -98,10 +117,11 @@ Runner addGridVerb(CLI::App& app, const GlobalOptions& global) {
       throw Error("--crossovers needs --gpkg: the crossovers go into the GeoPackage");
     }
     const pipeline::GridSettings& settings = args->settings;
-    const processing::ProcessedSurvey survey = processing::readProcessedCsv(args->processed);
+    processing::ProcessedSurvey survey = processing::readProcessedCsv(args->processed);
     const std::vector<double>& values = survey.field(settings.field);
+    if (args->gpkg.empty()) keepOnlyField(survey, settings.field);
     std::size_t usable = 0;
-    for (std::size_t i = 0; i < survey.size(); ++i) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
       usable += std::isfinite(survey.lat_deg[i]) && std::isfinite(survey.lon_deg[i]) &&
                 std::isfinite(values[i]);
     }
