@@ -9,12 +9,12 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/progress.hpp"
-#include "common/sha256.hpp"
 #include "export/geopackage.hpp"
 #include "export/geotiff.hpp"
 #include "levelling/levelling.hpp"
 #include "pipeline/grid.hpp"
 #include "project/campaign.hpp"
+#include "project/manifest_file.hpp"
 
 namespace auvmag::project {
 namespace {
@@ -150,23 +150,14 @@ Project mergeProject(const Campaign& c) {
   return p;
 }
 
-ManifestFile input(const std::string& path, const std::string& role, const fs::path& base) {
-  std::error_code ec;
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) throw Error("cannot read " + path + ": " + ec.message());
-  const fs::path absolute = fs::absolute(path).lexically_normal();
-  return {role, absolute.lexically_relative(base).generic_string(), absolute.filename().string(),
-          size, sha256FileHex(path)};
-}
-
 // The dives' processed.csv, not their run.json: that holds the times of the run, and the
 // merge's run.json must not change with them.
 std::vector<ManifestFile> mergeInputs(const Campaign& c) {
   const fs::path base = fs::absolute(c.path).parent_path();
-  std::vector<ManifestFile> out{input(c.path, "campaign", base)};
+  std::vector<ManifestFile> out{describeFile(c.path, "campaign", base)};
   for (std::size_t i = 0; i < c.dives.size(); ++i) {
     const std::string at = "dives[" + std::to_string(i) + "] " + c.dives[i].name;
-    out.push_back(input(c.dives[i].project.outputs.processed, at + " processed.csv", base));
+    out.push_back(describeFile(c.dives[i].project.outputs.processed, at + " processed.csv", base));
   }
   return out;
 }

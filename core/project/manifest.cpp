@@ -11,20 +11,12 @@
 #include "common/json_text.hpp"
 #include "common/sha256.hpp"
 #include "common/time.hpp"
+#include "project/manifest_file.hpp"
 
 namespace auvmag::project {
 namespace {
 
 namespace fs = std::filesystem;
-
-ManifestFile describe(const std::string& path, const std::string& role, const fs::path& base) {
-  std::error_code ec;
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) throw Error("cannot read " + path + ": " + ec.message());
-  const fs::path absolute = fs::absolute(path).lexically_normal();
-  return {role, absolute.lexically_relative(base).generic_string(), absolute.filename().string(),
-          size, sha256FileHex(path)};
-}
 
 fs::path projectFolder(const Project& p) { return fs::absolute(p.path).parent_path(); }
 
@@ -89,8 +81,8 @@ std::vector<ManifestFile> describeInputs(const Project& p) {
   std::vector<ManifestFile> files;
   for (const NamedPath& input : projectInputs(p)) {
     if (input.path.empty()) continue;
-    files.push_back(describe(input.path, input.role == "the project file" ? "project" : input.role,
-                             projectFolder(p)));
+    files.push_back(describeFile(
+        input.path, input.role == "the project file" ? "project" : input.role, projectFolder(p)));
   }
   return files;
 }
@@ -100,7 +92,7 @@ ManifestFile describeProduct(const Project& p, const std::string& path) {
   for (const NamedPath& output : projectOutputs(p)) {
     if (output.path == path) role = output.role;
   }
-  return describe(path, role, fs::absolute(p.outputs.dir).lexically_normal());
+  return describeFile(path, role, fs::absolute(p.outputs.dir).lexically_normal());
 }
 
 CleaningCounts cleaningCounts(const cleaning::CleaningReport& r) {
@@ -163,6 +155,15 @@ std::string manifestJsonText(const Project& p, const RunManifest& m) {
 void writeManifest(const Project& p, const RunManifest& m) {
   const std::string text = manifestJsonText(p, m);
   writeFileAtomically(manifestPath(p), [&](std::ostream& out) { out << text; });
+}
+
+ManifestFile describeFile(const std::string& path, const std::string& role, const fs::path& base) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw Error("cannot read " + path + ": " + ec.message());
+  const fs::path absolute = fs::absolute(path).lexically_normal();
+  return {role, absolute.lexically_relative(base).generic_string(), absolute.filename().string(),
+          size, sha256FileHex(path)};
 }
 
 }  // namespace auvmag::project

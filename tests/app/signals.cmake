@@ -1,5 +1,5 @@
-# Signals through the real binary (docs/spec.md §13–§15): SIGINT, SIGTERM and SIGHUP sent three
-# seconds into `auvmag run` on a survey that takes several seconds cancel it with exit status
+# Signals through the real binary (docs/spec.md §13–§15): SIGINT, SIGTERM and SIGHUP sent one
+# second into `auvmag run` on a survey that takes several seconds cancel it with exit status
 # 128 + the signal; what stays is run.json saying "cancelled" and the products it lists, intact
 # (their SHA-256), never a product it does not list nor a temporary file. After kill -9 and a
 # run to the end, nothing hidden stays either.   -DAUVMAG=path -DOUT=dir
@@ -9,8 +9,8 @@ file(MAKE_DIRECTORY "${OUT}")
 include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
 find_program(timeout_path timeout REQUIRED)
 
-# 230,000 samples: the run takes about ten seconds.
-run(0 ${AUVMAG} -q simulate --preset nemosens --seed 7 --lines 20 --line-length 1500
+# 680,000 samples: the run takes about five seconds on two idle cores.
+run(0 ${AUVMAG} -q simulate --preset nemosens --seed 7 --lines 60 --line-length 1500
     --tie-lines 3 --out ${OUT}/dive)
 file(READ "${OUT}/dive/truth.json" truth)
 string(JSON start GET "${truth}" foms 0 start)
@@ -54,15 +54,15 @@ foreach(signal_and_status "INT|130" "TERM|143" "HUP|129")
   list(GET pair 0 signal)
   list(GET pair 1 status)
   file(REMOVE_RECURSE "${OUT}/out")
-  run(${status} ${timeout_path} --preserve-status -s ${signal} 3 ${AUVMAG} -q run
+  run(${status} ${timeout_path} --preserve-status -s ${signal} 1 ${AUVMAG} -q run
       ${OUT}/project.json)
   if(NOT stderr MATCHES "auvmag: cancelled")
     message(FATAL_ERROR "SIG${signal}: ${stderr}")
   endif()
   check_outputs(cancelled)
-  # The grid comes last: a run cancelled in its first seconds has not written it.
+  # The grid comes last: a run cancelled in its first second has not written it.
   if(EXISTS "${OUT}/out/anomaly.tif" OR EXISTS "${OUT}/out/survey.gpkg")
-    message(FATAL_ERROR "SIG${signal} three seconds in left the grid products")
+    message(FATAL_ERROR "SIG${signal} one second in left the grid products")
   endif()
   message(STATUS "SIG${signal}: exit ${status}, ${products_listed} products listed as written")
 endforeach()
@@ -70,11 +70,11 @@ endforeach()
 # kill -9 gives no chance to clean up. A GeoTIFF temporary of a writer that cannot be running
 # (a pid above Linux's PID_MAX_LIMIT, 2^22) stands for what GDAL leaves then.
 file(REMOVE_RECURSE "${OUT}/out")
-execute_process(COMMAND ${timeout_path} -s KILL 3 ${AUVMAG} -q run ${OUT}/project.json
+execute_process(COMMAND ${timeout_path} -s KILL 1 ${AUVMAG} -q run ${OUT}/project.json
                 RESULT_VARIABLE killed OUTPUT_QUIET ERROR_QUIET)
 # timeout dies by the same signal, which CMake reports in words.
 if(NOT killed STREQUAL "Subprocess killed")
-  message(FATAL_ERROR "kill -9 three seconds in: exit ${killed}, expected death by SIGKILL")
+  message(FATAL_ERROR "kill -9 one second in: exit ${killed}, expected death by SIGKILL")
 endif()
 file(WRITE "${OUT}/out/.anomaly.tif.tmp-4194305.tif" "half a GeoTIFF")
 file(WRITE "${OUT}/out/.anomaly.tif.tmp-4194305.tif.aux.xml" "<PAMDataset>")
