@@ -132,8 +132,9 @@ ProcessResult run(const io::DiveLog& log, io::DiveLog* owned,
   stage("calibrate", 0.0, [&] { applyCalibration(log, params.params, raw, cal); });
   // Without despiking or a lag the cleaning reads no channel of the log, and with the log's
   // own profiles nothing reads the pitch either: freed before the cleaning's series.
-  const cleaning::CleaningSettings& c = options.cleaning;
-  if (c.despike.empty() && c.lag.mode == cleaning::LagMode::None) releaseCleaningOnly(owned);
+  const cleaning::CleaningSettings& clean_settings = options.cleaning;
+  if (clean_settings.despike.empty() && clean_settings.lag.mode == cleaning::LagMode::None)
+    releaseCleaningOnly(owned);
   if (!options.detect_profiles && !log.line.empty()) release(owned, {&io::DiveLog::pitch_deg});
   CleanedRecord clean;
   stage("clean", 0.1, [&] { clean = cleanRecord(log, raw, cal, options, rep.cleaning); });
