@@ -43,9 +43,13 @@ file(WRITE "${OUT}/targets.csv" "${targets}")
 file(WRITE "${OUT}/project.json" "{\"logs\": [\"dive/log.csv\"], \"targets\": \"targets.csv\",
   \"calibration\": {\"foms\": [\"${start}/${end}\"]}, \"outputs\": {\"dir\": \"out\"}}\n")
 
-# Ctrl-C half a second in (the chain takes seconds): cancelled, exit 130 (128 + SIGINT), no report.
+# Ctrl-C one second into the chain of a 680,000-sample survey (about five seconds; the preset's
+# own runs in under half a second): cancelled, exit 130 (128 + SIGINT), no report.
 find_program(timeout_path timeout REQUIRED)
-run(130 ${timeout_path} --preserve-status -s INT 0.5 ${AUVMAG} report ${OUT}/project.json
+run(0 ${AUVMAG} -q simulate --preset nemosens --seed 5 --lines 60 --line-length 1500 --out ${OUT}/long)
+file(WRITE "${OUT}/long.json" "{\"logs\": [\"long/log.csv\"],
+  \"calibration\": {\"foms\": [\"${start}/${end}\"]}, \"outputs\": {\"dir\": \"long_out\"}}\n")
+run(130 ${timeout_path} --preserve-status -s INT 1 ${AUVMAG} report ${OUT}/long.json
     --out ${OUT}/report.pdf)
 if(NOT stderr MATCHES "cancelled" OR EXISTS "${OUT}/report.pdf")
   message(FATAL_ERROR "Ctrl-C did not cancel the report:\n${stderr}")
