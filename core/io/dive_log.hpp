@@ -2,6 +2,7 @@
 // A dive log in memory (docs/spec.md §1): every stream resampled onto the magnetometer's
 // timestamps.
 
+#include <bitset>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "common/progress.hpp"
+#include "io/format_spec.hpp"
 #include "io/source_lines.hpp"
 
 namespace auvmag::io {
@@ -75,6 +77,17 @@ struct DiveLog {
   std::vector<std::string> channelNames() const;
 };
 
+/// A set of docs/spec.md §1 channels (bit i is Channel i), e.g. the ones a step needs.
+using ChannelSet = std::bitset<kChannelCount>;
+/// Every channel: what a read keeps unless told otherwise.
+inline ChannelSet allChannels() { return ChannelSet().set(); }
+
+/// Sample times from start_s to end_s inclusive (Unix seconds, UTC).
+struct TimeWindow {
+  double start_s = 0;
+  double end_s = 0;
+};
+
 struct ReadOptions {
   /// A gap longer than this in a non-magnetometer stream leaves NaN (seconds).
   double max_gap_s = 2.0;
@@ -86,6 +99,15 @@ struct ReadOptions {
   double max_field_nT = 1e6;
   /// Share of a file's data rows (percent) that may be skipped before the read is refused.
   double max_skipped_pct = 1.0;
+  /// The channels to keep. The others are skipped while parsing, so they take no time and no
+  /// memory, and stay empty in the log. time is always kept; a channel the files lack stays
+  /// absent, as without this set. Set by the steps from what they use, not by the user.
+  ChannelSet channels = allChannels();
+  /// When not empty, only samples whose time lies in one of these windows are kept (the other
+  /// streams' rows are kept within max_gap_s of a window, so the interpolation onto the kept
+  /// samples is the same as in a whole read). Set by the steps (a calibration needs only its
+  /// FoM's rows), not by the user.
+  std::vector<TimeWindow> time_windows;
 };
 
 /// A file's name (for messages) and its whole contents.
