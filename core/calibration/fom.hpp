@@ -12,11 +12,7 @@
 
 namespace auvmag::calibration {
 
-/// A closed time interval [start_s, end_s] (Unix seconds, UTC).
-struct TimeInterval {
-  double start_s = 0;
-  double end_s = 0;
-};
+using auvmag::TimeInterval;
 
 /// Seconds the two intervals share (0 when they are disjoint or only touch).
 double sharedSeconds(const TimeInterval& a, const TimeInterval& b);

@@ -9,6 +9,12 @@
 
 namespace auvmag {
 
+/// A closed time interval [start_s, end_s] (Unix seconds, UTC).
+struct TimeInterval {
+  double start_s = 0;
+  double end_s = 0;
+};
+
 /// Parses ISO 8601 UTC: "YYYY-MM-DD", "YYYY-MM-DDThh:mm", "YYYY-MM-DDThh:mm:ss[.f…]" with an
 /// optional "Z" or "±hh:mm" offset ('T' may be a space). Returns nullopt when the text is not
 /// such a time or names an impossible date (2023-02-30, 25:00).

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/progress.hpp"
+#include "common/time.hpp"
 #include "io/format_spec.hpp"
 #include "io/source_lines.hpp"
 
@@ -82,12 +83,6 @@ using ChannelSet = std::bitset<kChannelCount>;
 /// Every channel: what a read keeps unless told otherwise.
 inline ChannelSet allChannels() { return ChannelSet().set(); }
 
-/// Sample times from start_s to end_s inclusive (Unix seconds, UTC).
-struct TimeWindow {
-  double start_s = 0;
-  double end_s = 0;
-};
-
 struct ReadOptions {
   /// A gap longer than this in a non-magnetometer stream leaves NaN (seconds).
   double max_gap_s = 2.0;
@@ -107,7 +102,7 @@ struct ReadOptions {
   /// streams' rows are kept within max_gap_s of a window, so the interpolation onto the kept
   /// samples is the same as in a whole read). Set by the steps (a calibration needs only its
   /// FoM's rows), not by the user.
-  std::vector<TimeWindow> time_windows;
+  std::vector<TimeInterval> time_windows;
 };
 
 /// A file's name (for messages) and its whole contents.
