@@ -358,6 +358,13 @@ add_custom_target(run_bench_startup
 add_dependencies(run_bench_startup auvmag)
 add_dependencies(bench run_bench_startup)
 
+# `cmake --build build --target run_bench_large` (not part of `bench`: about 10 minutes and 8 GB of
+# disk): the 11.0 M-sample dive through every verb and a 12-dive campaign, beside the issue's targets.
+add_custom_target(run_bench_large
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_large.sh ${CMAKE_BINARY_DIR}
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR} VERBATIM USES_TERMINAL)
+add_dependencies(run_bench_large auvmag auvmag-core auvmag-maps auvmag-report)
+
 # The report's program links Qt GUI and never Qt Widgets (widgets/render is QtGui only).
 if(CMAKE_GENERATOR STREQUAL "Ninja")
   set(link_rules "${CMAKE_BINARY_DIR}/build.ninja")
