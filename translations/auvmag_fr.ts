@@ -202,20 +202,19 @@
         <translation>Rapport de contrôle qualité — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+76"/>
-        <location filename="../widgets/render/ReportPage.cpp" line="+7"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+71"/>
+        <location line="+7"/>
+        <location filename="../widgets/render/ReportSummaryRows.cpp" line="+40"/>
         <source>auvmag %1</source>
         <translation>auvmag %1</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportPage.cpp" line="+1"/>
+        <location line="+1"/>
         <source>Page %1</source>
         <translation>Page %1</translation>
     </message>
     <message>
-        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="-56"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="-53"/>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+20"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+18"/>
         <source>Summary</source>
         <translation>Synthèse</translation>
     </message>
@@ -250,25 +249,22 @@
         <translation>SHA-256</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+13"/>
         <source>not given in the project</source>
         <translation>non renseigné dans le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+40"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
+        <location filename="../widgets/render/ReportSummaryRows.cpp" line="-22"/>
         <source>Client</source>
         <translation>Client</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>Vehicle</source>
         <translation>Véhicule</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>Magnetometer</source>
         <translation>Magnétomètre</translation>
     </message>
@@ -278,13 +274,13 @@
         <translation>Fichier de projet</translation>
     </message>
     <message>
-        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="-38"/>
-        <location line="+40"/>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+4"/>
+        <location line="+35"/>
         <source>Dives</source>
         <translation>Plongées</translation>
     </message>
     <message>
-        <location line="-39"/>
+        <location line="-34"/>
         <source>Each dive is run as a project of its own into its folder; the campaign&apos;s crossovers, levelling and mosaic are computed on their products.</source>
         <translation>Chaque plongée est traitée comme un projet à part entière dans son propre dossier&#xa0;; les recoupements, le nivellement et la mosaïque de la campagne sont calculés sur leurs produits.</translation>
     </message>
@@ -314,52 +310,47 @@
         <translation>fichier de paramètres %1</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>not given in the campaign</source>
         <translation>non renseigné dans la campagne</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+1"/>
         <source>Campaign file</source>
         <translation>Fichier de campagne</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
+        <location filename="../widgets/render/ReportSummaryRows.cpp" line="+5"/>
         <source>Survey dates (UTC)</source>
         <translation>Dates du levé (UTC)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>%1 to %2 (%3 h)</source>
         <translation>du %1 au %2 (%3 h)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>Area (WGS84)</source>
         <translation>Zone (WGS84)</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+0"/>
         <source>latitude %1° to %2°, longitude %3° to %4°</source>
         <translation>latitude de %1° à %2°, longitude de %3° à %4°</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+3"/>
         <source>Mosaic extent (UTM, EPSG:%1)</source>
         <translation>Emprise de la mosaïque (UTM, EPSG:%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+4"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+2"/>
         <source>Map extent (UTM, EPSG:%1)</source>
         <translation>Emprise de la carte (UTM, EPSG:%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+1"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
+        <location filename="../widgets/render/ReportSummaryRows.cpp" line="+7"/>
         <source>easting %1 to %2 m, northing %3 to %4 m</source>
         <translation>abscisse de %1 à %2 m, ordonnée de %3 à %4 m</translation>
     </message>
@@ -404,12 +395,12 @@
         <translation>%1 trouvés mais gardés, %2 marqués par l’analyste (%3)</translation>
     </message>
     <message>
-        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="-35"/>
-        <location line="+38"/>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="-24"/>
+        <location line="+25"/>
         <location filename="../widgets/render/ReportCleaningTables.cpp" line="+8"/>
         <location line="+48"/>
-        <location filename="../widgets/render/ReportTablesChapter.cpp" line="+52"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+3"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="+49"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
         <source>Samples</source>
         <translation>Échantillons</translation>
     </message>
@@ -505,20 +496,18 @@
         <translation>Manœuvres d&apos;étalonnage</translation>
     </message>
     <message>
-        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="+1"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+1"/>
+        <location filename="../widgets/render/ReportSummaryRows.cpp" line="+6"/>
         <source>Software</source>
         <translation>Logiciel</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="+2"/>
         <source>Report generated (UTC)</source>
         <translation>Rapport généré le (UTC)</translation>
     </message>
     <message>
-        <location line="-55"/>
-        <location filename="../widgets/render/ReportTitleChapter.cpp" line="-52"/>
+        <location filename="../widgets/render/CampaignSummaryChapter.cpp" line="-39"/>
+        <location filename="../widgets/render/ReportTitleChapter.cpp" line="-36"/>
         <source>Item</source>
         <translation>Élément</translation>
     </message>
@@ -782,7 +771,7 @@
     </message>
     <message>
         <location filename="../widgets/render/CampaignTablesChapter.cpp" line="+20"/>
-        <location filename="../widgets/render/ReportTablesChapter.cpp" line="-28"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="-25"/>
         <source>Tables</source>
         <translation>Tableaux</translation>
     </message>
@@ -847,12 +836,12 @@
         <translation>Recoupements</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportTablesChapter.cpp" line="+44"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="+43"/>
         <source>Table 1: calibration manoeuvres</source>
         <translation>Tableau 1&#xa0;: manœuvres d&apos;étalonnage</translation>
     </message>
     <message>
-        <location line="-20"/>
+        <location line="-22"/>
         <location line="+1"/>
         <location line="+1"/>
         <source>%1 → %2</source>
@@ -885,7 +874,7 @@
         <translation>Crête à crête brut → étalonné (nT)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+21"/>
         <source>Table 2: crossover differences</source>
         <translation>Tableau 2&#xa0;: écarts aux recoupements</translation>
     </message>
@@ -896,13 +885,13 @@
         <translation>Champ</translation>
     </message>
     <message>
-        <location filename="../widgets/render/ReportTablesChapter.cpp" line="-18"/>
-        <location line="+52"/>
+        <location filename="../widgets/render/ReportTablesChapter.cpp" line="-20"/>
+        <location line="+54"/>
         <source>Crossings</source>
         <translation>Recoupements</translation>
     </message>
     <message>
-        <location line="-52"/>
+        <location line="-54"/>
         <source>STD (nT)</source>
         <translation>Écart-type (nT)</translation>
     </message>
@@ -917,12 +906,12 @@
         <translation>Moyenne (nT)</translation>
     </message>
     <message>
-        <location line="-32"/>
+        <location line="-29"/>
         <source>Crossover differences</source>
         <translation>Écarts aux recoupements</translation>
     </message>
     <message>
-        <location line="+69"/>
+        <location line="+68"/>
         <source>%1: %2 crossings, STD %3 nT</source>
         <translation>%1&#xa0;: %2 recoupements, écart-type %3 nT</translation>
     </message>
@@ -3100,7 +3089,7 @@ ajustement propre</translation>
         <translation>Pas de données au-delà de</translation>
     </message>
     <message>
-        <location line="+119"/>
+        <location line="+121"/>
         <source>The cutoff must be below the Nyquist frequency (%1 Hz).</source>
         <translation>La fréquence de coupure doit être inférieure à la fréquence de Nyquist (%1 Hz).</translation>
     </message>
@@ -4804,7 +4793,7 @@ ajustement propre</translation>
         <translation>Cible %1 (%2) : aucun dipôle ajusté</translation>
     </message>
     <message>
-        <location filename="../app/workstation/MainWindowCampaign.cpp" line="+40"/>
+        <location filename="../app/workstation/MainWindowCampaign.cpp" line="+94"/>
         <source>Dives</source>
         <translation>Plongées</translation>
     </message>
@@ -4835,7 +4824,7 @@ ajustement propre</translation>
         <translation>Lecture des traces de la campagne</translation>
     </message>
     <message numerus="yes">
-        <location line="+28"/>
+        <location line="+16"/>
         <source>Campaign %1: %n dive(s)</source>
         <translation>
             <numerusform>Campagne %1&#xa0;: %n plongée</numerusform>

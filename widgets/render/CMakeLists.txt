@@ -8,6 +8,7 @@ add_library(auvmag_render STATIC
   ReportFigures.cpp ReportFigures.hpp
   ReportPdf.cpp ReportPdf.hpp
   ReportPage.cpp ReportPage.hpp
+  ReportSummaryRows.cpp ReportSummaryRows.hpp
   ReportChapters.hpp
   ReportTitleChapter.cpp
   ReportFomChapter.cpp

@@ -1,10 +1,10 @@
 // The campaign report's first pages: what was surveyed, in which dives, calibrated how.
 
-#include <QDateTime>
 #include <QFileInfo>
 
 #include "render/CampaignChapters.hpp"
 #include "render/FitWords.hpp"
+#include "render/ReportSummaryRows.hpp"
 
 namespace auvmag::widgets::report_pdf {
 namespace {
@@ -53,29 +53,14 @@ class CampaignSummary {
 
  private:
   std::vector<QStringList> summaryRows() const {
-    const double hours = (d_.end_s - d_.start_s) / 3600.0;
-    const project::SurveyInfo& survey = d_.survey;
-    const QString not_given = tr("not given in the campaign");
     std::vector<QStringList> rows;
-    rows.push_back({tr("Client"), survey.client.empty() ? not_given : qs(survey.client)});
-    rows.push_back({tr("Vehicle"), survey.vehicle.empty() ? not_given : qs(survey.vehicle)});
-    rows.push_back({tr("Magnetometer"), survey.sensor.empty() ? not_given : qs(survey.sensor)});
+    appendSurveyRows(rows, d_.survey, tr("not given in the campaign"));
     rows.push_back({tr("Campaign file"), QFileInfo(qs(d_.campaign_path)).fileName()});
     rows.push_back({tr("Dives"), QString::number(d_.dives.size())});
-    rows.push_back({tr("Survey dates (UTC)"),
-                    tr("%1 to %2 (%3 h)").arg(iso(d_.start_s), iso(d_.end_s), num(hours, 2))});
-    rows.push_back({tr("Area (WGS84)"), tr("latitude %1° to %2°, longitude %3° to %4°")
-                                            .arg(num(d_.lat_min_deg, 6), num(d_.lat_max_deg, 6),
-                                                 num(d_.lon_min_deg, 6), num(d_.lon_max_deg, 6))});
-    const auto& g = d_.mosaic.grid;
-    rows.push_back({tr("Mosaic extent (UTM, EPSG:%1)").arg(g.epsg()),
-                    tr("easting %1 to %2 m, northing %3 to %4 m")
-                        .arg(num(g.west_m, 1), num(g.west_m + g.cols * g.cell_m, 1),
-                             num(g.north_m - g.rows * g.cell_m, 1), num(g.north_m, 1))});
+    appendSpanRows(rows, summarySpan(d_));
+    rows.push_back(extentRow(tr("Mosaic extent (UTM, EPSG:%1)"), d_.mosaic.grid));
     rows.push_back({tr("Samples"), QString::number(d_.samples)});
-    rows.push_back({tr("Software"), tr("auvmag %1").arg(qs(d_.software_version))});
-    rows.push_back(
-        {tr("Report generated (UTC)"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate)});
+    appendProvenanceRows(rows, d_.software_version);
     return rows;
   }
 

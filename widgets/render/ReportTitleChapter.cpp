@@ -1,9 +1,9 @@
 // The report's first pages: what was surveyed, with what, when and where, and the settings run.
 
-#include <QDateTime>
 #include <QFileInfo>
 
 #include "render/ReportChapters.hpp"
+#include "render/ReportSummaryRows.hpp"
 
 namespace auvmag::widgets::report_pdf {
 namespace {
@@ -42,24 +42,11 @@ class TitleChapter {
 
  private:
   std::vector<QStringList> summaryRows() const {
-    const double hours = (d_.end_s - d_.start_s) / 3600.0;
     std::vector<QStringList> rows;
-    const project::SurveyInfo& survey = d_.project.survey;
-    const QString not_given = tr("not given in the project");
-    rows.push_back({tr("Client"), survey.client.empty() ? not_given : qs(survey.client)});
-    rows.push_back({tr("Vehicle"), survey.vehicle.empty() ? not_given : qs(survey.vehicle)});
-    rows.push_back({tr("Magnetometer"), survey.sensor.empty() ? not_given : qs(survey.sensor)});
+    appendSurveyRows(rows, d_.project.survey, tr("not given in the project"));
     rows.push_back({tr("Project file"), QFileInfo(qs(d_.project_path)).fileName()});
-    rows.push_back({tr("Survey dates (UTC)"),
-                    tr("%1 to %2 (%3 h)").arg(iso(d_.start_s), iso(d_.end_s), num(hours, 2))});
-    rows.push_back({tr("Area (WGS84)"), tr("latitude %1° to %2°, longitude %3° to %4°")
-                                            .arg(num(d_.lat_min_deg, 6), num(d_.lat_max_deg, 6),
-                                                 num(d_.lon_min_deg, 6), num(d_.lon_max_deg, 6))});
-    const auto& g = d_.calibrated_map.grid;
-    rows.push_back({tr("Map extent (UTM, EPSG:%1)").arg(g.epsg()),
-                    tr("easting %1 to %2 m, northing %3 to %4 m")
-                        .arg(num(g.west_m, 1), num(g.west_m + g.cols * g.cell_m, 1),
-                             num(g.north_m - g.rows * g.cell_m, 1), num(g.north_m, 1))});
+    appendSpanRows(rows, summarySpan(d_));
+    rows.push_back(extentRow(tr("Map extent (UTM, EPSG:%1)"), d_.calibrated_map.grid));
     rows.push_back({tr("Samples"), QString::number(d_.samples)});
     QStringList files;
     for (const auto& f : d_.log_files) files << QFileInfo(qs(f)).fileName();
@@ -68,9 +55,7 @@ class TitleChapter {
         {tr("Calibration model"), tr("Olsen 9-parameter scalar calibration (S, u, O) against %1")
                                       .arg(qs(d_.params.reference))});
     rows.push_back({tr("Calibration manoeuvres"), QString::number(d_.foms.size())});
-    rows.push_back({tr("Software"), tr("auvmag %1").arg(qs(d_.software_version))});
-    rows.push_back(
-        {tr("Report generated (UTC)"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate)});
+    appendProvenanceRows(rows, d_.software_version);
     return rows;
   }
 
