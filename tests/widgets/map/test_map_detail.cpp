@@ -3,7 +3,6 @@
 // reaching the lines' ends, and a grid of two million cells drawn as one texture whose cells
 // keep their colours and whose NaN cells stay transparent.
 
-#define CATCH_CONFIG_RUNNER
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
 #include <vtkNew.h>
@@ -11,7 +10,6 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
-#include <QSurfaceFormat>
 #include <QTest>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -22,31 +20,30 @@
 #include "geodesy/local_projection.hpp"
 #include "gridding/utm.hpp"
 #include "map/TrackMapView.hpp"
+#include "map_testing.hpp"
 #include "widgets/utm_test_grid.hpp"
 
+using auvmag::testing::map::colourDistance;
+using auvmag::testing::map::kLat0_deg;
+using auvmag::testing::map::kLon0_deg;
+using auvmag::testing::map::localPixel;
+using auvmag::testing::map::show;
+using auvmag::testing::map::surveyFrame;
+using auvmag::testing::map::surveyPixel;
 using auvmag::widgets::MapLayer;
 using auvmag::widgets::TrackMapView;
 
-int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(auvmag::widgets::VtkOpenGLWidget::vtkSurfaceFormat());
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-  QApplication app(argc, argv);
-  return Catch::Session().run(argc, argv);
-}
-
 namespace {
 
-constexpr double kLat0_deg = 43.05, kLon0_deg = 5.95;
 constexpr int kLines = 40;
 constexpr double kLineLength_m = 1000, kLineSpacing_m = 25, kSampleStep_m = 0.25;
 
 // kLines lines of kLineLength_m, alternately east and west, kLineSpacing_m apart, a sample
 // every kSampleStep_m (160,040 samples), joined by legs north; "east" is the sample's east.
 std::shared_ptr<auvmag::io::DiveLog> denseLawnmower(std::vector<double>& east_m) {
-  const auvmag::geodesy::LocalProjection frame(kLat0_deg, kLon0_deg);
   auto log = std::make_shared<auvmag::io::DiveLog>();
   auto add = [&](double e, double n) {
-    const auto ll = frame.toGeographic(e, n);
+    const auto ll = surveyFrame().toGeographic(e, n);
     log->time_s.push_back(1714554000.0 + 0.1 * static_cast<double>(log->time_s.size()));
     log->lat_deg.push_back(ll.lat_deg);
     log->lon_deg.push_back(ll.lon_deg);
@@ -60,34 +57,6 @@ std::shared_ptr<auvmag::io::DiveLog> denseLawnmower(std::vector<double>& east_m)
       add(eastward ? i * kSampleStep_m : kLineLength_m - i * kSampleStep_m, k * kLineSpacing_m);
   }
   return log;
-}
-
-QPoint pixelAt(TrackMapView& view, double east_m, double north_m, int image_height) {
-  vtkNew<vtkCoordinate> c;
-  c->SetCoordinateSystemToWorld();
-  c->SetValue(east_m, north_m, 0);
-  const double* d = c->GetComputedDoubleDisplayValue(view.renderer());
-  return {static_cast<int>(std::lround(d[0])),
-          static_cast<int>(std::lround(image_height - 1 - d[1]))};
-}
-
-// A point of the lawnmower's frame (east, north from kLat0, kLon0) in the image.
-QPoint surveyPixel(TrackMapView& view, double east_m, double north_m, int image_height) {
-  const auto ll =
-      auvmag::geodesy::LocalProjection(kLat0_deg, kLon0_deg).toGeographic(east_m, north_m);
-  const auto en = view.projection().toLocal(ll.lat_deg, ll.lon_deg);
-  return pixelAt(view, en.east_m, en.north_m, image_height);
-}
-
-double colourDistance(QRgb a, const std::array<double, 3>& b) {
-  return std::abs(qRed(a) - 255 * b[0]) + std::abs(qGreen(a) - 255 * b[1]) +
-         std::abs(qBlue(a) - 255 * b[2]);
-}
-
-void show(QWidget& w) {
-  w.resize(1200, 900);
-  w.show();
-  REQUIRE(QTest::qWaitForWindowExposed(&w));
 }
 
 // At the centre of each probed line, the pixel on the line has the track colour of its east.
@@ -111,7 +80,7 @@ TEST_CASE("Overview draws a coarse track, zoomed in the fine one, both in the tr
   view.setLog(log);
   view.setExtraChannel(QStringLiteral("east"), QStringLiteral("m"), east_m);
   REQUIRE(view.setColourChannel(QStringLiteral("east")));
-  show(view);
+  show(view, 1200, 900);
 
   // The coarse line: a point every 1/400 of the extent's diagonal, and the lines' ends.
   view.renderImage();
@@ -168,7 +137,7 @@ TEST_CASE("A grid of two million cells is one texture: cell colours exact, NaN c
       grid->values.push_back(isNaN(c, r) ? std::numeric_limits<double>::quiet_NaN() : value(c, r));
   TrackMapView view;
   view.setGrid(grid, QStringLiteral("anomaly"), QStringLiteral("nT"));
-  show(view);
+  show(view, 1200, 900);
   QElapsedTimer clock;
   clock.start();
   for (int i = 0; i < 10; ++i) view.renderImage();
@@ -195,7 +164,7 @@ TEST_CASE("A grid of two million cells is one texture: cell colours exact, NaN c
   for (int r = 595; r < 655; ++r)
     for (int c = 770; c < 840; ++c) {
       const auto en = local(c, r);
-      const QPoint p = pixelAt(view, en.east_m, en.north_m, image.height());
+      const QPoint p = localPixel(view, en.east_m, en.north_m, image.height());
       if (!QRect(0, 0, image.width() * 8 / 10, image.height() - 60).contains(p)) continue;
       if (isNaN(c, r)) {
         ++nan_probed;

@@ -2,9 +2,7 @@
 // metre of extent with its turns and gaps kept, drawn in its colour with a legend of the
 // names, the selected dive drawn over the others as they fade, and the camera framing one.
 
-#define CATCH_CONFIG_RUNNER
 #include <QApplication>
-#include <QSurfaceFormat>
 #include <QTest>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -14,20 +12,14 @@
 #include "geodesy/local_projection.hpp"
 #include "map/MapLegend.hpp"
 #include "map/TrackMapView.hpp"
+#include "map_testing.hpp"
 
+using auvmag::testing::map::frame;
+using auvmag::testing::map::surveyFrame;
 using auvmag::widgets::DiveTrack;
 using auvmag::widgets::TrackMapView;
 
-int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(auvmag::widgets::VtkOpenGLWidget::vtkSurfaceFormat());
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-  QApplication app(argc, argv);
-  return Catch::Session().run(argc, argv);
-}
-
 namespace {
-
-const auvmag::geodesy::LocalProjection kFrame(43.05, 5.95);
 
 // An L: `leg_m` m east then `leg_m` m north of (east0, north0), a sample every metre, the
 // positions of samples [gap_from, gap_from + gap) missing.
@@ -36,7 +28,7 @@ auvmag::io::DiveLog lLog(double east0_m, double north0_m, int leg_m, int gap_fro
   auvmag::io::DiveLog log;
   for (int i = 0; i <= 2 * leg_m; ++i) {
     const double e = east0_m + std::min(i, leg_m), n = north0_m + std::max(0, i - leg_m);
-    const auto ll = kFrame.toGeographic(e, n);
+    const auto ll = surveyFrame().toGeographic(e, n);
     const bool missing = i >= gap_from && i < gap_from + gap;
     log.time_s.push_back(1714554000.0 + i);
     log.lat_deg.push_back(missing ? std::numeric_limits<double>::quiet_NaN() : ll.lat_deg);
@@ -48,8 +40,7 @@ auvmag::io::DiveLog lLog(double east0_m, double north0_m, int leg_m, int gap_fro
 // Pixels of the map's image left of its legend (whose swatches have the dives' colours) within
 // 40 of `rgb` in each channel.
 int pixelsOf(TrackMapView& view, QColor rgb) {
-  QApplication::processEvents();
-  const QImage image = view.renderImage().convertToFormat(QImage::Format_RGB32);
+  const QImage image = frame(view);
   const int right = static_cast<int>(view.legend().x() * image.devicePixelRatio());
   int n = 0;
   for (int y = 0; y < image.height(); ++y)
@@ -74,7 +65,7 @@ TEST_CASE("A dive's track keeps its corner and its gap at a thousandth of its ex
   for (const auto& run : track.runs_deg) points += run.size();
   CHECK(points < 1000);
   CHECK(points > 650);
-  const auto corner = kFrame.toGeographic(1000, 0);
+  const auto corner = surveyFrame().toGeographic(1000, 0);
   bool corner_kept = false;
   for (const auto& [lat, lon] : track.runs_deg[1])
     corner_kept |= lat == corner.lat_deg && lon == corner.lon_deg;

@@ -4,14 +4,12 @@
 // constant size on screen, hidden layers not drawn, hill-shading, the values read under the
 // cursor and the 3D view coloured as the 2D map.
 
-#define CATCH_CONFIG_RUNNER
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
 #include <QApplication>
-#include <QSurfaceFormat>
 #include <QTest>
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -27,9 +25,18 @@
 #include "map/MapLegend.hpp"
 #include "map/TrackMapView.hpp"
 #include "map/TrackView3D.hpp"
+#include "map_testing.hpp"
 #include "test_output.hpp"
 #include "widgets/utm_test_grid.hpp"
 
+using auvmag::testing::map::colourDistance;
+using auvmag::testing::map::frame;
+using auvmag::testing::map::kLat0_deg;
+using auvmag::testing::map::kLon0_deg;
+using auvmag::testing::map::linesLog;
+using auvmag::testing::map::show;
+using auvmag::testing::map::surveyFrame;
+using auvmag::testing::map::surveyPixel;
 using auvmag::widgets::ColourScale;
 using auvmag::widgets::ColourStretch;
 using auvmag::widgets::MapLayer;
@@ -38,37 +45,12 @@ using auvmag::widgets::Palette;
 using auvmag::widgets::TrackMapView;
 using auvmag::widgets::TrackView3D;
 
-int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(auvmag::widgets::VtkOpenGLWidget::vtkSurfaceFormat());
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-  QApplication app(argc, argv);
-  return Catch::Session().run(argc, argv);
-}
-
 namespace {
-
-constexpr double kLat0_deg = 43.05, kLon0_deg = 5.95;
 
 QString screenshotPath(const char* name) {
   static const std::filesystem::path dir =
       auvmag::testing::freshOutputDir("screenshots/map_layers");
   return QString::fromStdString((dir / name).string());
-}
-
-// Six 300 m lines running east, 40 m apart, a sample every 2 m, depth 10 m + 2 m per line;
-// the "anomaly" channel is the sample's index, so its percentiles are known.
-std::shared_ptr<auvmag::io::DiveLog> linesLog() {
-  const auvmag::geodesy::LocalProjection frame(kLat0_deg, kLon0_deg);
-  auto log = std::make_shared<auvmag::io::DiveLog>();
-  for (int line = 0; line < 6; ++line)
-    for (int i = 0; i <= 150; ++i) {
-      const auto ll = frame.toGeographic(2.0 * i, 40.0 * line);
-      log->time_s.push_back(1714554000.0 + static_cast<double>(log->time_s.size()));
-      log->lat_deg.push_back(ll.lat_deg);
-      log->lon_deg.push_back(ll.lon_deg);
-      log->depth_m.push_back(10.0 + 2.0 * line);
-    }
-  return log;
 }
 
 std::vector<double> ramp(std::size_t n, double scale = 1, double offset = 0) {
@@ -86,7 +68,6 @@ double percentile(std::vector<double> values, double p) {
 }
 
 auvmag::crossovers::CrossoverResult crossings(const std::vector<std::array<double, 3>>& e_n_diff) {
-  const auvmag::geodesy::LocalProjection frame(kLat0_deg, kLon0_deg);
   auvmag::crossovers::CrossoverResult result;
   result.field = "anomaly";
   result.line_names = {"L1", "L2"};
@@ -94,7 +75,7 @@ auvmag::crossovers::CrossoverResult crossings(const std::vector<std::array<doubl
     auvmag::crossovers::Crossing c;
     c.line_a = 0;
     c.line_b = 1;
-    const auto ll = frame.toGeographic(east_m, north_m);
+    const auto ll = surveyFrame().toGeographic(east_m, north_m);
     c.lat_deg = ll.lat_deg;
     c.lon_deg = ll.lon_deg;
     c.value_a = 50 + difference;
@@ -104,40 +85,11 @@ auvmag::crossovers::CrossoverResult crossings(const std::vector<std::array<doubl
   return result;
 }
 
-void show(QWidget& w, int width, int height) {
-  w.resize(width, height);
-  w.show();
-  REQUIRE(QTest::qWaitForWindowExposed(&w));
-}
-
-QImage frame(TrackMapView& view) {
-  QApplication::processEvents();
-  return view.renderImage().convertToFormat(QImage::Format_RGB32);
-}
-
-// (east, north) m → pixel of the view's image (origin top left, device pixels).
-QPoint pixelAt(TrackMapView& view, double east_m, double north_m, int image_height) {
-  const auvmag::geodesy::LocalProjection frame(kLat0_deg, kLon0_deg);
-  const auto ll = frame.toGeographic(east_m, north_m);
-  const auto en = view.projection().toLocal(ll.lat_deg, ll.lon_deg);
-  vtkNew<vtkCoordinate> c;
-  c->SetCoordinateSystemToWorld();
-  c->SetValue(en.east_m, en.north_m, 0);
-  const double* d = c->GetComputedDoubleDisplayValue(view.renderer());
-  return {static_cast<int>(std::lround(d[0])),
-          static_cast<int>(std::lround(image_height - 1 - d[1]))};
-}
-
-double distance(QRgb a, const std::array<double, 3>& b) {
-  return std::abs(qRed(a) - 255 * b[0]) + std::abs(qGreen(a) - 255 * b[1]) +
-         std::abs(qBlue(a) - 255 * b[2]);
-}
-
 // The width of the run of pixels around `centre` on its row within `tolerance` of `colour`.
 int runWidth(const QImage& image, QPoint centre, const std::array<double, 3>& colour) {
   int left = 0, right = 0;
-  while (distance(image.pixel(centre - QPoint(left + 1, 0)), colour) <= 12) ++left;
-  while (distance(image.pixel(centre + QPoint(right + 1, 0)), colour) <= 12) ++right;
+  while (colourDistance(image.pixel(centre - QPoint(left + 1, 0)), colour) <= 12) ++left;
+  while (colourDistance(image.pixel(centre + QPoint(right + 1, 0)), colour) <= 12) ++right;
   return left + right + 1;
 }
 
@@ -156,7 +108,7 @@ TEST_CASE("The default stretch is the 2nd to 98th percentile; equalisation centr
   std::vector<double> values;
   for (int i = 0; i < 1001; ++i) values.push_back(std::pow(i / 1000.0, 3) * 500 - 20);
   TrackMapView view;
-  auto log = std::make_shared<auvmag::io::DiveLog>(*linesLog());
+  auto log = std::make_shared<auvmag::io::DiveLog>(*linesLog(2));
   log->time_s.resize(values.size());
   log->lat_deg.resize(values.size(), log->lat_deg.back());
   log->lon_deg.resize(values.size(), log->lon_deg.back());
@@ -188,7 +140,7 @@ TEST_CASE("The default stretch is the 2nd to 98th percentile; equalisation centr
 }
 
 TEST_CASE("Each coloured layer has a legend beside the data, with round ticks, none clipped") {
-  auto log = linesLog();
+  auto log = linesLog(2);
   TrackMapView view;
   view.setLog(log);
   view.setExtraChannel(QStringLiteral("anomaly"), QStringLiteral("nT"),
@@ -248,7 +200,7 @@ TEST_CASE("Each coloured layer has a legend beside the data, with round ticks, n
 }
 
 TEST_CASE("A raw | calibrated pair shares one colour scale and shows one legend") {
-  auto log = linesLog();
+  auto log = linesLog(2);
   const std::size_t n = log->size();
   TrackMapView raw, calibrated;
   raw.setLog(log);
@@ -291,7 +243,7 @@ TEST_CASE("A raw | calibrated pair shares one colour scale and shows one legend"
 }
 
 TEST_CASE("Crossover markers keep their size on screen at any zoom; hidden layers are not drawn") {
-  auto log = linesLog();
+  auto log = linesLog(2);
   TrackMapView view;
   view.setLog(log);
   view.setLayerStyle(MapLayer::Track, {false, 1.0, 3.0});
@@ -303,18 +255,19 @@ TEST_CASE("Crossover markers keep their size on screen at any zoom; hidden layer
   const auto red = view.crossoverColourOf(4.0);
 
   QImage image = frame(view);
-  QPoint a = pixelAt(view, 100, 20, image.height()), b = pixelAt(view, 200, 60, image.height());
+  QPoint a = surveyPixel(view, 100, 20, image.height()),
+         b = surveyPixel(view, 200, 60, image.height());
   const int width_far = runWidth(image, a, red);
   const double apart_far = std::hypot(b.x() - a.x(), b.y() - a.y());
   CHECK(width_far == Approx(9 * image.devicePixelRatio()).margin(1));
 
   vtkCamera* camera = view.renderer()->GetActiveCamera();
   camera->SetParallelScale(camera->GetParallelScale() / 3);
-  const auto middle = auvmag::geodesy::LocalProjection(kLat0_deg, kLon0_deg).toGeographic(150, 40);
+  const auto middle = surveyFrame().toGeographic(150, 40);
   view.centreOn(middle.lat_deg, middle.lon_deg);
   image = frame(view);
-  a = pixelAt(view, 100, 20, image.height());
-  b = pixelAt(view, 200, 60, image.height());
+  a = surveyPixel(view, 100, 20, image.height());
+  b = surveyPixel(view, 200, 60, image.height());
   REQUIRE(image.rect().contains(a));
   REQUIRE(image.rect().contains(b));
   // Three times closer: the markers three times further apart, the same size.
@@ -325,7 +278,7 @@ TEST_CASE("Crossover markers keep their size on screen at any zoom; hidden layer
   // Hidden: the background shows where the marker was.
   view.setLayerStyle(MapLayer::Crossovers, {false, 1.0, 9.0});
   image = frame(view);
-  CHECK(distance(image.pixel(a), TrackMapView::backgroundColour()) < 8);
+  CHECK(colourDistance(image.pixel(a), TrackMapView::backgroundColour()) < 8);
 }
 
 TEST_CASE("Hill-shading lights the slopes facing the sun, and the cursor reads the grid") {
@@ -374,12 +327,12 @@ TEST_CASE("Hill-shading lights the slopes facing the sun, and the cursor reads t
   view.setHillShading(false);
   const QPoint p = cell_pixel(3, 4, image);
   const auto colour = view.gridColourOf(3.0), bg = TrackMapView::backgroundColour();
-  CHECK(distance(frame(view).pixel(p), colour) < 6);
+  CHECK(colourDistance(frame(view).pixel(p), colour) < 6);
   view.setLayerStyle(MapLayer::Grid, {true, 0.5, 1.0});
   const QRgb half = frame(view).pixel(p);
   INFO("half " << qRed(half) << "," << qGreen(half) << "," << qBlue(half));
-  CHECK(distance(half,
-                 {(colour[0] + bg[0]) / 2, (colour[1] + bg[1]) / 2, (colour[2] + bg[2]) / 2}) < 9);
+  CHECK(colourDistance(
+            half, {(colour[0] + bg[0]) / 2, (colour[1] + bg[1]) / 2, (colour[2] + bg[2]) / 2}) < 9);
 
   // The grid's value at a cell centre, and in the read-out.
   double lat, lon;
@@ -393,7 +346,7 @@ TEST_CASE("Hill-shading lights the slopes facing the sun, and the cursor reads t
 }
 
 TEST_CASE("The track's read-out names the nearest sample's value") {
-  auto log = linesLog();
+  auto log = linesLog(2);
   TrackMapView view;
   view.setLog(log);
   view.setExtraChannel(QStringLiteral("anomaly"), QStringLiteral("nT"), ramp(log->size(), 0.5));
@@ -408,7 +361,7 @@ TEST_CASE("The track's read-out names the nearest sample's value") {
 }
 
 TEST_CASE("The 3D view is coloured by the 2D map's field, palette and range") {
-  auto log = linesLog();
+  auto log = linesLog(2);
   TrackMapView map;
   map.setLog(log);
   const std::vector<double> anomaly = ramp(log->size(), 0.25, -40);
@@ -452,8 +405,8 @@ TEST_CASE("The 3D view is coloured by the 2D map's field, palette and range") {
   double best = 1e9;
   for (int dy = -2; dy <= 2; ++dy)
     for (int dx = -2; dx <= 2; ++dx)
-      best = std::min(best,
-                      distance(image.pixel(px + QPoint(dx, dy)), map.trackColourOf(anomaly[500])));
+      best = std::min(
+          best, colourDistance(image.pixel(px + QPoint(dx, dy)), map.trackColourOf(anomaly[500])));
   CHECK(best < 20);
   REQUIRE(image.save(screenshotPath("view_3d.png")));
 }

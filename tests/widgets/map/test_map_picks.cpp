@@ -2,10 +2,8 @@
 // where the targets are, the selected one ringed in white, a linear feature's trace, a click on
 // a disc or a trace naming its target (a drag pans and names none), a hidden layer not drawn.
 
-#define CATCH_CONFIG_RUNNER
 #include <QApplication>
 #include <QSignalSpy>
-#include <QSurfaceFormat>
 #include <QTest>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -13,46 +11,21 @@
 
 #include "geodesy/local_projection.hpp"
 #include "map/TrackMapView.hpp"
+#include "map_testing.hpp"
 #include "test_output.hpp"
 
+using auvmag::testing::map::frame;
+using auvmag::testing::map::linesLog;
+using auvmag::testing::map::surveyFrame;
 using auvmag::widgets::MapLayer;
 using auvmag::widgets::MapPick;
 using auvmag::widgets::TrackMapView;
 
-int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(auvmag::widgets::VtkOpenGLWidget::vtkSurfaceFormat());
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-  QApplication app(argc, argv);
-  return Catch::Session().run(argc, argv);
-}
-
 namespace {
 
-constexpr double kLat0_deg = 43.05, kLon0_deg = 5.95;
-const auvmag::geodesy::LocalProjection kFrame(kLat0_deg, kLon0_deg);
-
-// Six 300 m lines running east, 40 m apart.
-std::shared_ptr<auvmag::io::DiveLog> linesLog() {
-  auto log = std::make_shared<auvmag::io::DiveLog>();
-  for (int line = 0; line < 6; ++line)
-    for (int i = 0; i <= 150; ++i) {
-      const auto ll = kFrame.toGeographic(2.0 * i, 40.0 * line);
-      log->time_s.push_back(1714554000.0 + static_cast<double>(log->time_s.size()));
-      log->lat_deg.push_back(ll.lat_deg);
-      log->lon_deg.push_back(ll.lon_deg);
-      log->depth_m.push_back(10.0);
-    }
-  return log;
-}
-
 MapPick pick(int id, double east_m, double north_m, std::array<double, 3> colour) {
-  const auto ll = kFrame.toGeographic(east_m, north_m);
+  const auto ll = surveyFrame().toGeographic(east_m, north_m);
   return {id, ll.lat_deg, ll.lon_deg, {}, colour};
-}
-
-QImage frame(TrackMapView& view) {
-  QApplication::processEvents();
-  return view.renderImage().convertToFormat(QImage::Format_RGB32);
 }
 
 bool near(QRgb pixel, const std::array<double, 3>& colour) {
@@ -65,14 +38,14 @@ bool near(QRgb pixel, const std::array<double, 3>& colour) {
 
 TEST_CASE("Detected targets: coloured discs, selection ring, trace, clicks") {
   TrackMapView view;
-  view.setLog(linesLog());
+  view.setLog(linesLog(0));
   view.resize(800, 500);
   view.show();
   REQUIRE(QTest::qWaitForWindowExposed(&view));
   const std::array<double, 3> amber{0.94, 0.77, 0.10}, green{0.12, 0.65, 0.45};
   MapPick cable = pick(3, 150, 180, {0.60, 0.60, 0.60});
   for (double e : {60.0, 150.0, 240.0}) {
-    const auto ll = kFrame.toGeographic(e, 180);
+    const auto ll = surveyFrame().toGeographic(e, 180);
     cable.trace_deg.emplace_back(ll.lat_deg, ll.lon_deg);
   }
   view.setPicks({pick(1, 100, 60, amber), pick(2, 200, 100, green), cable});

@@ -3,7 +3,6 @@
 // the lasso, linked cameras, centring, the status-bar coordinates and the 3D view. Pixels are
 // probed in the grabbed framebuffer at the positions the view's own camera projects to.
 
-#define CATCH_CONFIG_RUNNER
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
 #include <vtkNew.h>
@@ -14,7 +13,6 @@
 #include <QApplication>
 #include <QMouseEvent>
 #include <QSignalSpy>
-#include <QSurfaceFormat>
 #include <QTest>
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -34,13 +32,6 @@
 using auvmag::widgets::TrackMapView;
 using auvmag::widgets::TrackView3D;
 namespace gridding = auvmag::gridding;
-
-int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(auvmag::widgets::VtkOpenGLWidget::vtkSurfaceFormat());
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-  QApplication app(argc, argv);
-  return Catch::Session().run(argc, argv);
-}
 
 namespace {
 
