@@ -1,5 +1,5 @@
 # `auvmag run campaign.json` on the real binary: three simulated dives of one plan on three
-# days (each one's tie lines cross the others' lines), D03 calibrated on D01's FoM.
+# days (campaign_dives.cmake), D03 calibrated on D01's FoM.
 #   - --list-dives prints the names, one per line (what a Slurm job array counts);
 #   - --merge before the dives names the first missing dive and the command that makes it;
 #   - --dive by index and by name, then --merge: the dive table and Table 2 with intra- and
@@ -10,24 +10,10 @@
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE "${OUT}")
 include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/campaign_dives.cmake)
 
-set(dives "")
-foreach(k 1 2 3)
-  run(0 ${AUVMAG} -q simulate --preset nemosens --seed 3${k} --lines 4 --line-length 200
-      --tie-lines 2 --start 2024-05-0${k}T09:00:00Z --out ${OUT}/d${k})
-  file(READ "${OUT}/d${k}/truth.json" truth)
-  string(JSON start GET "${truth}" foms 0 start)
-  string(JSON end GET "${truth}" foms 0 end)
-  set(calibration "{\"foms\": [\"${start}/${end}\"]}")
-  if(k EQUAL 3)
-    set(calibration "{\"from_dive\": \"D01\"}")
-  endif()
-  if(k GREATER 1)
-    string(APPEND dives ",\n")
-  endif()
-  string(APPEND dives "    {\"name\": \"D0${k}\", \"logs\": [\"d${k}/log.csv\"], \"calibration\": ${calibration}}")
-endforeach()
-file(WRITE ${OUT}/campaign.json "{\n  \"defaults\": {\"grid\": {\"cell_m\": 2.0}},\n  \"dives\": [\n${dives}\n  ],\n  \"levelling\": {\"model\": \"constant\"},\n  \"grid\": {\"cell_m\": 2.0},\n  \"outputs\": {\"dir\": \"out\"}\n}\n")
+simulate_campaign_dives(${OUT} 3 d --lines 4 --line-length 200 --tie-lines 2)
+file(WRITE ${OUT}/campaign.json "{\n  \"defaults\": {\"grid\": {\"cell_m\": 2.0}},\n  \"dives\": [\n    ${dives}\n  ],\n  \"levelling\": {\"model\": \"constant\"},\n  \"grid\": {\"cell_m\": 2.0},\n  \"outputs\": {\"dir\": \"out\"}\n}\n")
 set(C ${OUT}/campaign.json)
 
 run(0 ${AUVMAG} run ${C} --list-dives)
