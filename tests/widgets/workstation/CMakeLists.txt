@@ -16,6 +16,14 @@ add_dependencies(test_widgets_workstation_flow auvmag)
 vtk_module_autoinit(TARGETS test_widgets_workstation_flow MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
 
+auvmag_add_test(widgets/workstation_session GUI OWN_MAIN
+  SOURCES test_workstation_session.cpp
+  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
+target_compile_definitions(test_widgets_workstation_session PRIVATE AUVMAG_CLI="$<TARGET_FILE:auvmag>")
+add_dependencies(test_widgets_workstation_session auvmag)
+vtk_module_autoinit(TARGETS test_widgets_workstation_session MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+
 auvmag_add_benchmark(workstation GUI
   SOURCES bench_workstation.cpp
   LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)

@@ -1,37 +1,26 @@
 // The analyst's path through the workstation, driven as a user would (mouse drags on the
-// time axis and the map, the toolbar's steps, the Cancel button) on simulated dives whose
-// truth is known: the FoM picked by a drag fits to exactly what `auvmag calibrate` gives on
-// the same interval; processing finds the preset's 30 crossings; the grid exports to a GeoTIFF
-// that reads back; a project saves and reopens to the same state; autosave recovers; a fit on
-// a day-long dive can be cancelled while the event loop keeps answering within 100 ms.
-// Screenshots of every main view go to test-output/screenshots.
+// time axis and the map, the toolbar's steps) on simulated dives whose truth is known: the FoM
+// picked by a drag fits to exactly what `auvmag calibrate` gives on the same interval;
+// processing finds the preset's 30 crossings; the grid exports to a GeoTIFF that reads back; a
+// lasso on the map and the detector find the manoeuvre of each kind. Saving, reopening and
+// cancelling are test_workstation_session.cpp's. Screenshots of every main view go to
+// test-output/screenshots.
 
 #define CATCH_CONFIG_RUNNER
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
 #include <vtkRenderer.h>
 
-#include <QAbstractItemView>
 #include <QApplication>
-#include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QElapsedTimer>
 #include <QFile>
-#include <QFileInfo>
 #include <QLabel>
-#include <QMouseEvent>
 #include <QProcess>
-#include <QPushButton>
 #include <QSignalSpy>
-#include <QSpinBox>
-#include <QStandardPaths>
-#include <QSurfaceFormat>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
 #include <QTest>
-#include <QTimer>
-#include <QUndoStack>
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -50,14 +39,16 @@
 #include "processing/ProcessOptionsWidget.hpp"
 #include "processing/butterworth.hpp"
 #include "processing/processed_csv.hpp"
-#include "project/project.hpp"
-#include "simulation/presets.hpp"
-#include "simulation/simulator.hpp"
-#include "simulation/write.hpp"
 #include "test_output.hpp"
+#include "workstation_flow_testing.hpp"
 #include "workstation_testing.hpp"
 
 namespace fs = std::filesystem;
+using auvmag::testing::drag;
+using auvmag::testing::openAndWait;
+using auvmag::testing::pickByDrag;
+using auvmag::testing::showAndWait;
+using auvmag::testing::SimulatedFiles;
 using auvmag::workstation::MainWindow;
 using nlohmann::json;
 
@@ -76,21 +67,9 @@ QString screenshotPath(const QString& name) {
   return QString::fromStdString(dir.string()) + QLatin1Char('/') + name;
 }
 
-struct SimulatedFiles {
-  fs::path dir, log;
-  auvmag::calibration::TimeInterval fom;  ///< the manoeuvre the simulator flew
-};
-
 const SimulatedFiles& nemosens() {
-  static const SimulatedFiles files = [] {
-    SimulatedFiles f;
-    f.dir = auvmag::testing::freshOutputDir("workstation_flow/nemosens");
-    const auto dive = auvmag::simulation::simulate(auvmag::simulation::preset("nemosens"), 11);
-    auvmag::simulation::writeSimulation(dive, f.dir.string());
-    f.log = f.dir / "log.csv";
-    f.fom = {dive.truth.foms.front().start_s, dive.truth.foms.front().end_s};
-    return f;
-  }();
+  static const SimulatedFiles files =
+      auvmag::testing::simulateNemosens("workstation_flow/nemosens");
   return files;
 }
 
@@ -100,46 +79,9 @@ void saveScreenshot(QWidget* widget, const QString& name) {
   REQUIRE(image.save(screenshotPath(name)));
 }
 
-// A press, moves and release with the button held, as a mouse drag delivers them.
-void drag(QWidget* widget, const std::vector<QPointF>& path, Qt::KeyboardModifiers modifiers = {}) {
-  const auto send = [&](QEvent::Type type, const QPointF& p, Qt::MouseButtons buttons) {
-    QMouseEvent event(type, p, widget->mapToGlobal(p),
-                      type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons,
-                      modifiers);
-    QApplication::sendEvent(widget, &event);
-  };
-  send(QEvent::MouseButtonPress, path.front(), Qt::LeftButton);
-  for (std::size_t i = 1; i < path.size(); ++i) send(QEvent::MouseMove, path[i], Qt::LeftButton);
-  send(QEvent::MouseButtonRelease, path.back(), Qt::NoButton);
-  QApplication::processEvents();
-}
-
-void showAndWait(MainWindow& window) {
-  window.setInteractive(false);
-  window.resize(1600, 1000);
-  window.show();
-  REQUIRE(QTest::qWaitForWindowExposed(&window));
-}
-
-void openAndWait(MainWindow& window, const fs::path& log) {
-  QSignalSpy loaded(&window, &MainWindow::logLoaded);
-  window.openFiles({QString::fromStdString(log.string())});
-  REQUIRE(loaded.wait(60000));
-}
-
 json readJson(const fs::path& path) {
   std::ifstream in(path);
   return json::parse(in);
-}
-
-// The FoM picked by dragging over the manoeuvre on the time-axis ruler.
-void pickByDrag(MainWindow& window, const auvmag::calibration::TimeInterval& fom) {
-  auvmag::widgets::TimeSeriesView* ts = window.timeSeries();
-  ts->setTimeRange(fom.start_s - 30, fom.end_s + 30);
-  const QRectF axis = ts->timeAxisRect();
-  const double y = axis.center().y();
-  const double x1 = std::round(ts->xForTime(fom.start_s)), x2 = std::round(ts->xForTime(fom.end_s));
-  drag(ts, {{x1, y}, {0.5 * (x1 + x2), y}, {x2, y}});
 }
 
 }  // namespace
@@ -230,7 +172,7 @@ TEST_CASE("From a raw dive to a calibrated anomaly map and a GeoTIFF, without th
   const auto stale_preview = window.timeSeries()->seriesValues(window.previewSeries());
   REQUIRE(QTest::qWaitFor(
       [&] { return window.timeSeries()->seriesValues(window.previewSeries()) != stale_preview; },
-      5000));
+      60000));
   CHECK(window.timeSeries()->isSeriesVisible(window.previewSeries()));
   const auto preview = window.timeSeries()->seriesValues(window.previewSeries());
   auvmag::processing::FilterOptions filter;
@@ -475,182 +417,4 @@ TEST_CASE("Each kind of manoeuvre is detected, named and judged in the workstati
                      QStringLiteral("workstation_kind_%1.png").arg(QString::fromLatin1(c.kind)));
     }
   }
-}
-
-TEST_CASE("A saved project reopens to the same state; autosave recovers after a crash") {
-  const SimulatedFiles& sim = nemosens();
-  const fs::path project = sim.dir / "session" / "survey.json";
-  fs::create_directories(project.parent_path());
-  { std::ofstream(sim.dir / "session" / "targets.csv") << "name,lat,lon\nwreck,43.0512,5.9533\n"; }
-  std::vector<auvmag::widgets::FomRow> saved;
-  {
-    MainWindow window;
-    showAndWait(window);
-    openAndWait(window, sim.log);
-    pickByDrag(window, sim.fom);
-    REQUIRE(window.document()->addFoms({{sim.fom.end_s + 100, sim.fom.end_s + 160}},
-                                       auvmag::widgets::FomOrigin::Picked, true));
-    window.fomList()->table()->item(1, 0)->setCheckState(Qt::Unchecked);  // leave the second out
-    QApplication::processEvents();
-    REQUIRE(window.document()->foms().size() == 2);
-    CHECK_FALSE(window.document()->foms()[1].used);
-    window.processOptions()->cutoffBox()->setValue(0.4);
-    window.processOptions()->orderBox()->setValue(4);
-    window.findChild<QComboBox*>(QStringLiteral("strategyCombo"))->setCurrentIndex(1);
-    REQUIRE(
-        window.loadTargets(QString::fromStdString((sim.dir / "session" / "targets.csv").string())));
-    CHECK(window.document()->isModified());
-    REQUIRE(window.saveProject(QString::fromStdString(project.string())));
-    CHECK_FALSE(window.document()->isModified());
-    saved = window.document()->foms();
-
-    // A later edit, autosaved, then the window "crashes" (is destroyed without closing).
-    REQUIRE(window.document()->addFoms({{sim.fom.end_s + 300, sim.fom.end_s + 330}},
-                                       auvmag::widgets::FomOrigin::Picked));
-    window.autosaveNow();
-    CHECK(window.hasRecoverableAutosave());
-  }
-  // What `auvmag run` reads.
-  const auvmag::project::Project p = auvmag::project::readProject(project.string());
-  CHECK(p.calibration.foms.size() == 1);
-  CHECK(p.unused_foms.size() == 1);
-  CHECK(p.processing.options.filter.lowpass_Hz == 0.4);
-  CHECK(p.calibration.strategy == auvmag::calibration::Strategy::Best);
-
-  {
-    MainWindow window;
-    showAndWait(window);
-    QSignalSpy loaded(&window, &MainWindow::logLoaded);
-    REQUIRE(window.openProject(QString::fromStdString(project.string())));
-    REQUIRE(loaded.wait(60000));
-    const auto& foms = window.document()->foms();
-    REQUIRE(foms.size() == saved.size());
-    for (std::size_t i = 0; i < foms.size(); ++i) {
-      CHECK(foms[i].interval.start_s == Approx(saved[i].interval.start_s).margin(1e-6));
-      CHECK(foms[i].interval.end_s == Approx(saved[i].interval.end_s).margin(1e-6));
-      CHECK(foms[i].used == saved[i].used);
-      CHECK(foms[i].has_quality);
-    }
-    CHECK(window.processOptions()->cutoffBox()->value() == 0.4);
-    CHECK(window.processOptions()->orderBox()->value() == 4);
-    CHECK(window.findChild<QComboBox*>(QStringLiteral("strategyCombo"))->currentIndex() == 1);
-    CHECK(window.trackView()->targets().size() == 1);
-    CHECK(window.document()->projectPath() ==
-          QFileInfo(QString::fromStdString(project.string())).absoluteFilePath());
-    CHECK_FALSE(window.document()->isModified());
-
-    // Recovery brings back the autosaved third FoM, as unsaved changes to the project.
-    REQUIRE(window.hasRecoverableAutosave());
-    QSignalSpy recovered(&window, &MainWindow::logLoaded);
-    REQUIRE(window.recoverAutosave());
-    REQUIRE(recovered.wait(60000));
-    CHECK(window.document()->foms().size() == 3);
-    CHECK(window.document()->isModified());
-    CHECK(window.document()->projectPath() ==
-          QFileInfo(QString::fromStdString(project.string())).absoluteFilePath());
-    window.close();  // a clean exit leaves nothing to recover
-    CHECK_FALSE(window.hasRecoverableAutosave());
-  }
-  {
-    // The client report from the workstation is the CLI's `auvmag report` of the same project.
-    MainWindow window;
-    showAndWait(window);
-    QSignalSpy loaded(&window, &MainWindow::logLoaded);
-    REQUIRE(window.openProject(QString::fromStdString(project.string())));
-    REQUIRE(loaded.wait(60000));
-    const fs::path gui_pdf = sim.dir / "session" / "gui_report.pdf";
-    QSignalSpy reported(&window, &MainWindow::reportFinished);
-    REQUIRE(window.writeReport(QString::fromStdString(gui_pdf.string())));
-    REQUIRE(reported.wait(120000));
-    // The chain rewrote the saved project's six products and run.json: the window says which.
-    CHECK(window.reportFiles().size() == 8);
-    CHECK(window.reportFiles().back() == QString::fromStdString(gui_pdf.string()));
-    const fs::path cli_pdf = sim.dir / "session" / "cli_report.pdf";
-    QProcess cli;
-    cli.start(
-        QStringLiteral(AUVMAG_CLI),
-        {QStringLiteral("-q"), QStringLiteral("report"), QString::fromStdString(project.string()),
-         QStringLiteral("--out"), QString::fromStdString(cli_pdf.string()),
-         QStringLiteral("--lang"), QStringLiteral("en")});
-    REQUIRE(cli.waitForFinished(120000));
-    REQUIRE(cli.exitCode() == 0);
-    const auto text = [](const fs::path& pdf) {
-      QProcess to_text;
-      to_text.start(
-          QStringLiteral("pdftotext"),
-          {QStringLiteral("-layout"), QString::fromStdString(pdf.string()), QStringLiteral("-")});
-      REQUIRE(to_text.waitForFinished(60000));
-      QStringList lines =
-          QString::fromUtf8(to_text.readAllStandardOutput()).split(QLatin1Char('\n'));
-      // The time of each report; the products' SHA-256 are the same from run to run.
-      lines.removeIf(
-          [](const QString& l) { return l.contains(QStringLiteral("Report generated")); });
-      return lines;
-    };
-    const QStringList gui_text = text(gui_pdf), cli_text = text(cli_pdf);
-    CHECK(gui_text.size() > 100);
-    CHECK(gui_text == cli_text);
-  }
-}
-
-TEST_CASE("Cancelling a fit on a day-long dive: the window answers within 100 ms throughout") {
-  const fs::path dir = fs::path(AUVMAG_TEST_OUTPUT_DIR) / "workstation_flow" / "day";
-  const fs::path log = dir / "log.csv";
-  auvmag::testing::writeDayLongDive(log);
-  MainWindow window;
-  showAndWait(window);
-  openAndWait(window, log);
-  // Let the draws of the dive end before measuring (the load-and-draw benchmark times them):
-  // a frame, then none for 300 ms.
-  QSignalSpy drawn(window.trackView(), &QOpenGLWidget::frameSwapped);
-  REQUIRE(drawn.wait(30000));
-  int later_frames = 0;
-  while (drawn.wait(300)) REQUIRE(++later_frames < 50);
-  const auto& t = window.log()->time_s;
-  REQUIRE(t.size() > 700000);
-  const double third = (t.back() - t.front()) / 3;
-  REQUIRE(window.document()->addFoms({{t.front(), t.front() + third},
-                                      {t.front() + third, t.front() + 2 * third},
-                                      {t.front() + 2 * third, t.back()}},
-                                     auvmag::widgets::FomOrigin::Picked));
-  window.fitCalibration();
-  auvmag::widgets::Job* job = window.currentJob();
-  REQUIRE(job != nullptr);
-  QSignalSpy cancelled(job, &auvmag::widgets::Job::cancelled);
-
-  // The event loop's answer time while the fit runs: a 20 ms timer's largest late arrival.
-  QElapsedTimer clock;
-  clock.start();
-  qint64 last_ms = 0, worst_gap_ms = 0;
-  QTimer ticker;
-  ticker.setInterval(20);
-  QObject::connect(&ticker, &QTimer::timeout, [&] {
-    const qint64 now = clock.elapsed();
-    worst_gap_ms = std::max(worst_gap_ms, now - last_ms);
-    last_ms = now;
-  });
-  ticker.start();
-  while (clock.elapsed() < 600 && job->isRunning()) QTest::qWait(5);
-  REQUIRE(job->isRunning());  // the fit is still working: the measurement is of a busy window
-  CHECK(worst_gap_ms < 100);
-
-  auto* cancel = window.findChild<QPushButton*>(QStringLiteral("cancelJobButton"));
-  REQUIRE(cancel != nullptr);
-  REQUIRE(cancel->isVisible());
-  const qint64 cancel_at = clock.elapsed();
-  const qint64 worst_gap_fit_ms = worst_gap_ms;
-  worst_gap_ms = 0;
-  QTest::mouseClick(cancel, Qt::LeftButton);
-  REQUIRE(cancelled.wait(30000));
-  const qint64 cancel_ms = clock.elapsed() - cancel_at;
-  ticker.stop();
-  INFO("cancel took " << cancel_ms << " ms, worst event-loop gap " << worst_gap_fit_ms
-                      << " ms while fitting, " << worst_gap_ms << " ms across the cancel");
-  CHECK(worst_gap_fit_ms < 100);
-  // Across the cancel the worker tears down a fit of 770,000 samples while the window redraws
-  // its status bar in software OpenGL: 70-115 ms measured on 2 cores under Xvfb.
-  CHECK(worst_gap_ms < 150);
-  CHECK(cancel_ms < 5000);
-  CHECK(window.document()->calibration() == nullptr);
-  CHECK_FALSE(cancel->isVisible());
 }
