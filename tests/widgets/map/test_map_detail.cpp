@@ -23,13 +23,7 @@
 #include "map_testing.hpp"
 #include "widgets/utm_test_grid.hpp"
 
-using auvmag::testing::map::colourDistance;
-using auvmag::testing::map::kLat0_deg;
-using auvmag::testing::map::kLon0_deg;
-using auvmag::testing::map::localPixel;
-using auvmag::testing::map::show;
-using auvmag::testing::map::surveyFrame;
-using auvmag::testing::map::surveyPixel;
+using namespace auvmag::testing::map;
 using auvmag::widgets::MapLayer;
 using auvmag::widgets::TrackMapView;
 

@@ -14,8 +14,7 @@
 #include "map/TrackMapView.hpp"
 #include "map_testing.hpp"
 
-using auvmag::testing::map::frame;
-using auvmag::testing::map::surveyFrame;
+using namespace auvmag::testing::map;
 using auvmag::widgets::DiveTrack;
 using auvmag::widgets::TrackMapView;
 

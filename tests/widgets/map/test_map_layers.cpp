@@ -29,14 +29,7 @@
 #include "test_output.hpp"
 #include "widgets/utm_test_grid.hpp"
 
-using auvmag::testing::map::colourDistance;
-using auvmag::testing::map::frame;
-using auvmag::testing::map::kLat0_deg;
-using auvmag::testing::map::kLon0_deg;
-using auvmag::testing::map::linesLog;
-using auvmag::testing::map::show;
-using auvmag::testing::map::surveyFrame;
-using auvmag::testing::map::surveyPixel;
+using namespace auvmag::testing::map;
 using auvmag::widgets::ColourScale;
 using auvmag::widgets::ColourStretch;
 using auvmag::widgets::MapLayer;

@@ -14,9 +14,7 @@
 #include "map_testing.hpp"
 #include "test_output.hpp"
 
-using auvmag::testing::map::frame;
-using auvmag::testing::map::linesLog;
-using auvmag::testing::map::surveyFrame;
+using namespace auvmag::testing::map;
 using auvmag::widgets::MapLayer;
 using auvmag::widgets::MapPick;
 using auvmag::widgets::TrackMapView;

@@ -8,21 +8,17 @@ target_compile_definitions(test_widgets_workstation PRIVATE
 vtk_module_autoinit(TARGETS test_widgets_workstation MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
 
-auvmag_add_test(widgets/workstation_flow GUI OWN_MAIN
-  SOURCES test_workstation_flow.cpp
-  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test nlohmann_json::nlohmann_json)
-target_compile_definitions(test_widgets_workstation_flow PRIVATE AUVMAG_CLI="$<TARGET_FILE:auvmag>")
-add_dependencies(test_widgets_workstation_flow auvmag)
-vtk_module_autoinit(TARGETS test_widgets_workstation_flow MODULES
-  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
-
-auvmag_add_test(widgets/workstation_session GUI OWN_MAIN
-  SOURCES test_workstation_session.cpp
-  LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test)
-target_compile_definitions(test_widgets_workstation_session PRIVATE AUVMAG_CLI="$<TARGET_FILE:auvmag>")
-add_dependencies(test_widgets_workstation_session auvmag)
-vtk_module_autoinit(TARGETS test_widgets_workstation_session MODULES
-  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+# The analyst's path (flow) and the session (save, reopen, report, cancel), each against the CLI.
+foreach(flow workstation_flow workstation_session)
+  auvmag_add_test(widgets/${flow} GUI OWN_MAIN
+    SOURCES test_${flow}.cpp flow_main.cpp
+    LIBS auvmag::workstation_ui auvmag::widgets Qt6::Test nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_widgets_${flow} PRIVATE AUVMAG_CLI="$<TARGET_FILE:auvmag>"
+    AUVMAG_TEST_SETTINGS="auvmag-${flow}-test")
+  add_dependencies(test_widgets_${flow} auvmag)
+  vtk_module_autoinit(TARGETS test_widgets_${flow} MODULES
+    VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+endforeach()
 
 auvmag_add_benchmark(workstation GUI
   SOURCES bench_workstation.cpp

@@ -6,7 +6,6 @@
 // cancelling are test_workstation_session.cpp's. Screenshots of every main view go to
 // test-output/screenshots.
 
-#define CATCH_CONFIG_RUNNER
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
 #include <vtkRenderer.h>
@@ -44,20 +43,9 @@
 #include "workstation_testing.hpp"
 
 namespace fs = std::filesystem;
-using auvmag::testing::drag;
-using auvmag::testing::openAndWait;
-using auvmag::testing::pickByDrag;
-using auvmag::testing::showAndWait;
-using auvmag::testing::SimulatedFiles;
+using namespace auvmag::testing;
 using auvmag::workstation::MainWindow;
 using nlohmann::json;
-
-int main(int argc, char** argv) {
-  auvmag::testing::prepareVtkApplication();
-  QApplication app(argc, argv);
-  auvmag::testing::useTestSettings("auvmag-workstation-flow-test");
-  return Catch::Session().run(argc, argv);
-}
 
 namespace {
 
@@ -68,8 +56,7 @@ QString screenshotPath(const QString& name) {
 }
 
 const SimulatedFiles& nemosens() {
-  static const SimulatedFiles files =
-      auvmag::testing::simulateNemosens("workstation_flow/nemosens");
+  static const SimulatedFiles files = simulateNemosens("workstation_flow/nemosens");
   return files;
 }
 

@@ -3,7 +3,6 @@
 // report written from the window is the CLI's `auvmag report` of the same project, and a fit
 // on a day-long dive is cancelled while the event loop keeps answering within 100 ms.
 
-#define CATCH_CONFIG_RUNNER
 #include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -32,28 +31,13 @@
 #include "workstation_testing.hpp"
 
 namespace fs = std::filesystem;
-using auvmag::testing::openAndWait;
-using auvmag::testing::pickByDrag;
-using auvmag::testing::showAndWait;
-using auvmag::testing::SimulatedFiles;
+using namespace auvmag::testing;
 using auvmag::workstation::MainWindow;
-
-int main(int argc, char** argv) {
-  // Mesa's software OpenGL draws on the thread that asks, not on helper threads the GUI thread
-  // would sleep on: the window's drawing is then its thread's own time, which the cancel test
-  // tells from the time other programs hold the cores (runQueueWaitMs).
-  qputenv("LP_NUM_THREADS", "0");
-  auvmag::testing::prepareVtkApplication();
-  QApplication app(argc, argv);
-  auvmag::testing::useTestSettings("auvmag-workstation-session-test");
-  return Catch::Session().run(argc, argv);
-}
 
 namespace {
 
 const SimulatedFiles& nemosens() {
-  static const SimulatedFiles files =
-      auvmag::testing::simulateNemosens("workstation_session/nemosens");
+  static const SimulatedFiles files = simulateNemosens("workstation_session/nemosens");
   return files;
 }
 
