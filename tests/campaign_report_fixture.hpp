@@ -16,7 +16,9 @@ namespace auvmag::testing {
 inline project::RunReport handMadeDiveRun(double start_s, double std_raw_nT, double std_cal_nT,
                                           const std::string& warning) {
   project::RunReport run;
-  run.log.time_s = {start_s, start_s + 1800, start_s + 3600};
+  run.log.samples = 3;
+  run.log.start_s = start_s;
+  run.log.end_s = start_s + 3600;
   run.log.report.files = {"/data/" + std::to_string(static_cast<long long>(start_s)) + ".csv"};
   run.log.report.warnings = {warning};
   calibration::FomRecord record;

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <system_error>
+#include <utility>
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
@@ -101,24 +102,32 @@ void levelSurvey(const Project& p, RunReport& report, const Progress* progress) 
   }
 }
 
-void runChain(const Project& p, const pipeline::CalibrationOutcome* given, RunReport& report,
-              const Progress* progress) {
+// The log is returned for processing to take: the run keeps only its summary.
+io::DiveLog readAndCalibrate(const Project& p, const pipeline::CalibrationOutcome* given,
+                             RunReport& report, const Progress* progress) {
   const Progress read_progress = stageProgress(progress, 0.0, 0.25);
-  report.log = io::readDiveLog(p.logs, p.read, &read_progress);
-  report.warnings = report.log.report.warnings;
+  io::DiveLog log = io::readDiveLog(p.logs, p.read, &read_progress);
+  report.warnings = log.report.warnings;
 
   if (progress) progress->update(0.25, "calibrating");
-  report.calibration = given ? *given : pipeline::calibrate(report.log, p.calibration, progress);
+  report.calibration = given ? *given : pipeline::calibrate(log, p.calibration, progress);
   pipeline::requireAcceptable(report.calibration, p.calibration,
                               "set \"accept_failed\": true in " + p.path + "'s calibration");
   if (!p.outputs.params.empty()) {
     writeText(p.outputs.params, report.calibration.params_json_text);
     report.written.push_back(p.outputs.params);
   }
+  report.log = summarizeLog(log, report.calibration.foms);
+  return log;
+}
 
+void runChain(const Project& p, const pipeline::CalibrationOutcome* given, RunReport& report,
+              const Progress* progress) {
+  io::DiveLog log = readAndCalibrate(p, given, report, progress);
   const Progress process_progress = stageProgress(progress, 0.35, 0.6);
   report.processing =
-      pipeline::process(report.log, report.calibration.params, p.processing, &process_progress);
+      pipeline::process(std::move(log), report.calibration.params, p.processing, &process_progress);
+  std::vector<double>().swap(report.processing.cleaned_nT);
   processing::ProcessedSurvey& survey = report.processing.processed.survey;
   const auto& process_warnings = report.processing.processed.report.warnings;
   report.warnings.insert(report.warnings.end(), process_warnings.begin(), process_warnings.end());

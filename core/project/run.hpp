@@ -9,13 +9,13 @@
 
 #include "export/geopackage.hpp"
 #include "gridding/grid.hpp"
-#include "io/dive_log.hpp"
 #include "pipeline/calibrate.hpp"
 #include "pipeline/crossovers.hpp"
 #include "pipeline/level.hpp"
 #include "pipeline/process.hpp"
 #include "pipeline/targets.hpp"
 #include "pipeline/transforms.hpp"
+#include "project/log_summary.hpp"
 #include "project/manifest.hpp"
 #include "project/project.hpp"
 
@@ -26,8 +26,10 @@ class Progress;
 namespace auvmag::project {
 
 struct RunReport {
-  io::DiveLog log;
+  /// What the report shows of the log: processing takes the log itself and frees it.
+  LogSummary log;
   pipeline::CalibrationOutcome calibration;
+  /// Without cleaned_nT (no product or page shows it; the workstation processes on its own).
   pipeline::ProcessOutcome processing;
   /// With Project::levelling.enabled: the corrections and the residual's crossings.
   std::optional<pipeline::LevelOutcome> levelling;

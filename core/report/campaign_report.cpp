@@ -17,12 +17,10 @@ DiveReport diveReport(const project::Dive& dive, const project::RunReport& run) 
   DiveReport d;
   d.name = dive.name;
   d.log_files = run.log.report.files;
-  d.samples = run.log.size();
+  d.samples = run.log.samples;
   d.profiles = run.processing.processed.survey.line_names.size();
-  if (!run.log.time_s.empty()) {
-    d.start_s = run.log.time_s.front();
-    d.end_s = run.log.time_s.back();
-  }
+  d.start_s = run.log.start_s;
+  d.end_s = run.log.end_s;
   d.calibration_source = dive.calibration_source;
   if (dive.calibration_source == project::CalibrationSource::FromDive)
     d.calibration_from = dive.calibration_dive;
@@ -129,8 +127,8 @@ void describeCampaign(const project::Campaign& campaign, const project::Campaign
     r.end_s = std::max(r.end_s, d.end_s);
   }
   if (!std::isfinite(r.start_s)) r.start_s = r.end_s = kNaN;
-  latLonBounds(run.merge.survey.lat_deg, run.merge.survey.lon_deg, r.lat_min_deg, r.lat_max_deg,
-               r.lon_min_deg, r.lon_max_deg);
+  project::latLonBounds(run.merge.survey.lat_deg, run.merge.survey.lon_deg, r.lat_min_deg,
+                        r.lat_max_deg, r.lon_min_deg, r.lon_max_deg);
 }
 
 }  // namespace

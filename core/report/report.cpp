@@ -39,7 +39,7 @@ double valueAt(const std::vector<double>& channel, std::size_t i) {
 
 FomSeries fomSeries(const project::RunReport& run, const calibration::Olsen9& params,
                     std::size_t index, const gridding::UtmZone* zone) {
-  const io::DiveLog& log = run.log;
+  const io::DiveLog& log = run.log.fom_samples;
   FomSeries s = fomTableRow(run, index);
   const auto first = std::lower_bound(log.time_s.begin(), log.time_s.end(), s.interval.start_s);
   const auto last = std::upper_bound(first, log.time_s.end(), s.interval.end_s);
@@ -127,25 +127,10 @@ std::pair<double, double> quantileRange(const std::vector<const gridding::Grid*>
   return {quantile(v, lo), quantile(std::move(v), hi)};
 }
 
-void latLonBounds(const std::vector<double>& lat_deg, const std::vector<double>& lon_deg,
-                  double& lat_min_deg, double& lat_max_deg, double& lon_min_deg,
-                  double& lon_max_deg) {
-  lat_min_deg = lon_min_deg = std::numeric_limits<double>::infinity();
-  lat_max_deg = lon_max_deg = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < std::min(lat_deg.size(), lon_deg.size()); ++i) {
-    if (!std::isfinite(lat_deg[i]) || !std::isfinite(lon_deg[i])) continue;
-    lat_min_deg = std::min(lat_min_deg, lat_deg[i]);
-    lat_max_deg = std::max(lat_max_deg, lat_deg[i]);
-    lon_min_deg = std::min(lon_min_deg, lon_deg[i]);
-    lon_max_deg = std::max(lon_max_deg, lon_deg[i]);
-  }
-  if (!std::isfinite(lat_min_deg)) lat_min_deg = lat_max_deg = lon_min_deg = lon_max_deg = kNaN;
-}
-
 namespace {
 
 // Title-page facts: the survey's name, its logs, time span and bounding box.
-void describeSurvey(const project::Project& p, const io::DiveLog& log, ReportData& r) {
+void describeSurvey(const project::Project& p, const project::LogSummary& log, ReportData& r) {
   r.software_version = AUVMAG_VERSION;
   r.project_path = p.path;
   const fs::path project_file(p.path);
@@ -155,13 +140,13 @@ void describeSurvey(const project::Project& p, const io::DiveLog& log, ReportDat
     if (!folder.empty()) r.survey_name = folder;
   }
   r.log_files = log.report.files;
-  r.samples = log.size();
-  if (!log.time_s.empty()) {
-    r.start_s = log.time_s.front();
-    r.end_s = log.time_s.back();
-  }
-  latLonBounds(log.lat_deg, log.hasPosition() ? log.lon_deg : std::vector<double>{}, r.lat_min_deg,
-               r.lat_max_deg, r.lon_min_deg, r.lon_max_deg);
+  r.samples = log.samples;
+  r.start_s = log.start_s;
+  r.end_s = log.end_s;
+  r.lat_min_deg = log.lat_min_deg;
+  r.lat_max_deg = log.lat_max_deg;
+  r.lon_min_deg = log.lon_min_deg;
+  r.lon_max_deg = log.lon_max_deg;
   r.settings = flattenJson(project::projectJsonText(p, p.path));
   // The FoMs' numbers are the workstation's names for them, not a setting of the run.
   const std::string fom_ids = "calibration.fom_ids.";
@@ -247,7 +232,7 @@ ReportData buildReport(const project::Project& p, const Progress* progress) {
   r.params = run.calibration.params;
   const gridding::UtmZone zone{run.grid.utm_zone, run.grid.northern};
   for (std::size_t i = 0; i < run.calibration.foms.size(); ++i) {
-    r.foms.push_back(fomSeries(run, r.params.params, i, run.log.hasPosition() ? &zone : nullptr));
+    r.foms.push_back(fomSeries(run, r.params.params, i, run.log.has_position ? &zone : nullptr));
   }
   r.processing = run.processing.processed.report;
   r.calibration = run.calibration.result;

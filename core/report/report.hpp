@@ -139,11 +139,6 @@ struct ReportData {
 /// the report. Throws what runProject and readTargetsCsv throw; Cancelled on cancel.
 ReportData buildReport(const project::Project& project, const Progress* progress = nullptr);
 
-/// The positions' bounding box (WGS84 degrees, non-finite pairs left out); NaN without any.
-void latLonBounds(const std::vector<double>& lat_deg, const std::vector<double>& lon_deg,
-                  double& lat_min_deg, double& lat_max_deg, double& lon_min_deg,
-                  double& lon_max_deg);
-
 /// FoM `index` of the run as Table 1 shows it: interval, quality, params.json's record and the
 /// heading effects, without the samples of the figures.
 FomSeries fomTableRow(const project::RunReport& run, std::size_t index);

@@ -9,6 +9,7 @@
 
 #include "common/error.hpp"
 #include "common/time.hpp"
+#include "io/dive_log.hpp"
 #include "pipeline/process.hpp"
 #include "processing/processed_csv.hpp"
 #include "project/cleaning_json.hpp"
@@ -177,7 +178,8 @@ TEST_CASE("cleaning key: auvmag run replays it through pipeline::process") {
   pipeline::ProcessSettings settings;
   std::ofstream(dir / "cleaning.json") << cleaning;
   settings.options.cleaning = project::readCleaningFile((dir / "cleaning.json").string());
-  const auto direct = pipeline::process(run.log, run.calibration.params, settings);
+  const auto direct =
+      pipeline::process(io::readDiveLog(p.logs, p.read), run.calibration.params, settings);
   REQUIRE(written.flag.size() == dive.log.size());
   CHECK(written.flag == direct.processed.survey.flag);
   std::size_t masked = 0, in_descent = 0;

@@ -12,6 +12,7 @@
 #include "common/statistics.hpp"
 #include "common/time.hpp"
 #include "export/geotiff.hpp"
+#include "io/dive_log.hpp"
 #include "project/project.hpp"
 #include "report/report.hpp"
 #include "simulation/presets.hpp"
@@ -143,6 +144,19 @@ TEST_CASE("buildReport on the nemosens survey: the numbers of params.json and th
   REQUIRE(radius_m > 1.0);
   REQUIRE(f.heading_deg.size() == f.time_s.size());
   REQUIRE(std::isfinite(f.pitch_deg.front()));
+  // The run frees its log once processed: the figures come from what it kept, every sample
+  // of the manoeuvre with its attitude.
+  const auvmag::io::DiveLog log = auvmag::io::readDiveLog(project.logs, project.read);
+  std::size_t in_fom = 0;
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    if (log.time_s[i] < r.foms[0].interval.start_s || log.time_s[i] > r.foms[0].interval.end_s)
+      continue;
+    REQUIRE(f.time_s.at(in_fom) == log.time_s[i]);
+    REQUIRE(f.heading_deg.at(in_fom) == log.heading_deg[i]);
+    ++in_fom;
+  }
+  REQUIRE(f.time_s.size() == in_fom);
+  REQUIRE(in_fom > 1000);
 
   // Table 2: the numbers of crossovers_summary.json, and the differences behind them.
   std::ifstream summary_file(project.outputs.crossovers_summary);
