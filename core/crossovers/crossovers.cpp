@@ -23,13 +23,13 @@ bool onProfile(const TrackColumns& c, std::size_t i) {
 
 Plane project(const TrackColumns& c, const Progress* progress) {
   const std::size_t n = c.time_s->size();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> lat(n, nan), lon(n, nan);
+  const std::vector<double>& lat = *c.lat_deg;
+  const std::vector<double>& lon = *c.lon_deg;
+  std::vector<bool> on_profile(n, false);
   double lat_lo = 90, lat_hi = -90, lon_lo = 180, lon_hi = -180;
   for (std::size_t i = 0; i < n; ++i) {
     if (!onProfile(c, i)) continue;
-    lat[i] = (*c.lat_deg)[i];
-    lon[i] = (*c.lon_deg)[i];
+    on_profile[i] = true;
     lat_lo = std::min(lat_lo, lat[i]);
     lat_hi = std::max(lat_hi, lat[i]);
     lon_lo = std::min(lon_lo, lon[i]);
@@ -39,7 +39,7 @@ Plane project(const TrackColumns& c, const Progress* progress) {
   Plane p;
   const geodesy::LocalProjection local(0.5 * (lat_lo + lat_hi), 0.5 * (lon_lo + lon_hi));
   const Progress stage = stageProgress(progress, 0.0, 0.3);
-  local.toLocal(lat, lon, p.x_m, p.y_m, &stage);
+  local.toLocal(lat, lon, p.x_m, p.y_m, &stage, &on_profile);
   return p;
 }
 
@@ -186,12 +186,15 @@ Buckets bucketSegments(const Tracks& tracks, const std::vector<std::uint32_t>& s
   }
   for (std::size_t k = 0; k < ncells; ++k) start[k + 1] += start[k];
   b.ids.resize(start[ncells]);
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  // start[k] is bucket k's fill position, so the cell array is not copied (at 10 M cells that
+  // is 40 MB): it walks to its bucket's end, which the shift below makes bucket k + 1's start.
   for (std::uint32_t i : seg) {
     const CellBox box = tracks.box(i);
     for (std::int64_t iy = box.iy0; iy <= box.iy1; ++iy)
-      for (std::int64_t ix = box.ix0; ix <= box.ix1; ++ix) b.ids[fill[iy * grid.nx + ix]++] = i;
+      for (std::int64_t ix = box.ix0; ix <= box.ix1; ++ix) b.ids[start[iy * grid.nx + ix]++] = i;
   }
+  std::copy_backward(start.begin(), start.end() - 1, start.end());
+  start[0] = 0;
   return b;
 }
 

@@ -44,7 +44,8 @@ LocalProjection::LatLon LocalProjection::toGeographic(double east_m, double nort
 
 void LocalProjection::toLocal(const std::vector<double>& lat_deg,
                               const std::vector<double>& lon_deg, std::vector<double>& east_m,
-                              std::vector<double>& north_m, const Progress* progress) const {
+                              std::vector<double>& north_m, const Progress* progress,
+                              const std::vector<bool>* keep) const {
   const std::size_t n = std::min(lat_deg.size(), lon_deg.size());
   east_m.assign(n, std::numeric_limits<double>::quiet_NaN());
   north_m.assign(n, std::numeric_limits<double>::quiet_NaN());
@@ -55,7 +56,7 @@ void LocalProjection::toLocal(const std::vector<double>& lat_deg,
   for (std::size_t i = 0; i < n; ++i) {
     if (progress && i % kReportEvery == 0) progress->update(double(i) / double(n), "projecting");
     const double lat = lat_deg[i], lon = lon_deg[i];
-    if (!std::isfinite(lat) || !std::isfinite(lon)) continue;
+    if (!std::isfinite(lat) || !std::isfinite(lon) || (keep && !(*keep)[i])) continue;
     if (!(std::abs(lat - knot_lat) + std::abs(lon - knot_lon) < kKnotDeg)) {
       knot_lat = lat;
       knot_lon = lon;

@@ -39,10 +39,12 @@ class LocalProjection {
 
   /// Every sample of a track (NaN positions give NaN), within 1 µm of toLocal at a fraction of
   /// its cost: a sample is carried from the last exactly projected one, a few metres away at
-  /// most, by the projection's Jacobian there. Progress is reported as "projecting".
+  /// most, by the projection's Jacobian there. Progress is reported as "projecting". With
+  /// `keep`, the samples it does not keep are NaN as if their position were unknown (the
+  /// caller needs no masked copy of the track).
   void toLocal(const std::vector<double>& lat_deg, const std::vector<double>& lon_deg,
                std::vector<double>& east_m, std::vector<double>& north_m,
-               const Progress* progress = nullptr) const;
+               const Progress* progress = nullptr, const std::vector<bool>* keep = nullptr) const;
 
  private:
   double lat0_deg_ = 0;
