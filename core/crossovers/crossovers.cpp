@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 #include "common/error.hpp"
 #include "geodesy/local_projection.hpp"
@@ -173,7 +174,9 @@ struct Buckets {
   std::vector<std::uint32_t> start, ids;
 };
 
-Buckets bucketSegments(const Tracks& tracks, const std::vector<std::uint32_t>& seg) {
+// Takes the segment list: the buckets hold every segment, so it is freed before the
+// intersections (44 MB at 11 M samples).
+Buckets bucketSegments(const Tracks& tracks, std::vector<std::uint32_t> seg) {
   const Grid& grid = tracks.grid;
   const std::size_t ncells = static_cast<std::size_t>(grid.nx * grid.ny);
   Buckets b;
@@ -275,10 +278,10 @@ CrossoverResult findCrossovers(const TrackColumns& c, const std::string& field_n
   result.line_names = *c.line_names;
 
   const Plane plane = project(c, progress);
-  const Segments segments = findSegments(plane, *c.line);
+  Segments segments = findSegments(plane, *c.line);
   if (segments.first.empty()) return result;
   const Tracks tracks{plane.x_m, plane.y_m, *c.line, c.time_s->size(), gridOver(segments)};
-  const Buckets buckets = bucketSegments(tracks, segments.first);
+  const Buckets buckets = bucketSegments(tracks, std::move(segments.first));
   if (progress) progress->update(0.5, "intersecting");
 
   const std::size_t ncells = buckets.start.size() - 1;

@@ -90,10 +90,14 @@ std::vector<Sample> blockMedian(const std::vector<double>& east_m,
       out.push_back({median(x), median(y), median(z)});
     }
   });
+  // Freed as soon as done with: the thinning is the grid step's peak of memory.
+  order = {};
+  start = {};
   std::vector<Sample> thinned;
   thinned.reserve(filled);
-  for (const std::vector<Sample>& piece : pieces) {
+  for (std::vector<Sample>& piece : pieces) {
     thinned.insert(thinned.end(), piece.begin(), piece.end());
+    piece = {};
   }
   return thinned;
 }
