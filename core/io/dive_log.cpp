@@ -45,6 +45,7 @@ constexpr double kReadShare = 0.9;  // of the progress bar; resampling takes the
 struct Stream {
   std::vector<ParsedFile*> files;
   std::vector<Channel> channels;
+  std::vector<Channel> stored;  ///< the channels read (ParsedFile::stored)
   std::vector<double> time_s;
   std::array<std::vector<double>, kChannelCount> values;
   std::vector<std::int32_t> line;
@@ -114,7 +115,7 @@ void appendOrDropOverlap(Stream& s, ParsedFile& f, IssueLog& issues) {
   append(s.time_s, f.time_s);
   s.source.append(f.source, first_kept);
   f.source = {};
-  for (Channel c : f.channels) {
+  for (Channel c : f.stored) {
     if (c == Channel::line)
       append(s.line, f.line);
     else
@@ -131,13 +132,17 @@ std::vector<Stream> groupStreams(std::vector<ParsedFile>& files, IssueLog& issue
       streams.push_back({});
       it = streams.end() - 1;
       it->channels = f.channels;
+      it->stored = f.stored;
     }
     it->files.push_back(&f);
   }
   for (Stream& s : streams) {
-    std::stable_sort(s.files.begin(), s.files.end(), [](const ParsedFile* a, const ParsedFile* b) {
-      return a->time_s.front() < b->time_s.front();
-    });
+    // A windowed read may keep no row of a file: its first usable time orders it then.
+    auto start = [](const ParsedFile* f) {
+      return f->time_s.empty() ? f->first_time_s : f->time_s.front();
+    };
+    std::stable_sort(s.files.begin(), s.files.end(),
+                     [&](const ParsedFile* a, const ParsedFile* b) { return start(a) < start(b); });
     std::vector<ParsedFile*> order = s.files;
     s.files.clear();
     for (ParsedFile* f : order) {
@@ -193,10 +198,13 @@ void reportGaps(const Stream& s, const std::vector<Bracket>& brackets,
     g.end_s = time_s[runs[r].last];
     g.samples = runs[r].last - runs[r].first + 1;
     if (r < kWarned) {
-      const bool outside = g.start_s < s.time_s.front() || g.end_s > s.time_s.back();
-      std::string why = outside ? "outside its time span " + formatIsoTime(s.time_s.front()) +
-                                      " to " + formatIsoTime(s.time_s.back())
-                                : "in a gap longer than " + seconds(max_gap_s) + " s";
+      const bool outside =
+          s.time_s.empty() || g.start_s < s.time_s.front() || g.end_s > s.time_s.back();
+      std::string why = s.time_s.empty()
+                            ? "no row within " + seconds(max_gap_s) + " s of the time windows"
+                        : outside ? "outside its time span " + formatIsoTime(s.time_s.front()) +
+                                        " to " + formatIsoTime(s.time_s.back())
+                                  : "in a gap longer than " + seconds(max_gap_s) + " s";
       report.warnings.push_back(g.file + " (" + g.channels + "): no value for " +
                                 std::to_string(g.samples) + " samples from " +
                                 formatIsoTime(g.start_s) + " to " + formatIsoTime(g.end_s) + " (" +
@@ -215,6 +223,9 @@ void validate(const ReadOptions& options) {
   if (!(options.max_skipped_pct >= 0 && options.max_skipped_pct <= 100)) {
     throw Error("the share of rows that may be skipped must be 0 to 100 %");
   }
+  for (const TimeInterval& w : options.time_windows)
+    if (!(std::isfinite(w.start_s) && std::isfinite(w.end_s) && w.start_s <= w.end_s))
+      throw Error("a time window to read must have a start before its end (Unix seconds)");
 }
 
 // A file that loses more than a few rows is not the file the user thinks it is (another
@@ -223,17 +234,43 @@ void refuseManySkipped(const std::vector<ParsedFile>& files, const ReadOptions& 
                        const IssueLog& issues) {
   for (const ParsedFile& f : files) {
     const std::size_t skipped = issues.skipped(f.index);
-    if (f.rows_read == 0 || skipped == 0) continue;
-    const double pct = 100.0 * double(skipped) / double(f.rows_read);
+    // Rows outside the time windows were not examined.
+    const std::size_t examined = f.rows_read - f.rows_outside_windows;
+    if (examined == 0 || skipped == 0) continue;
+    const double pct = 100.0 * double(skipped) / double(examined);
     if (pct <= options.max_skipped_pct) continue;
     const RecordIssue& first = *issues.first(f.index);
     std::ostringstream s;
     s.precision(3);
-    s << skipped << " of " << f.rows_read << " data rows (" << pct
+    s << skipped << " of " << examined << " data rows (" << pct
       << " %) were skipped, more than the " << options.max_skipped_pct
       << " % allowed (--max-skipped); the first: " << first.reason;
     throw InputError(f.name, first.line, first.column, s.str());
   }
+}
+
+std::string windowsText(const std::vector<TimeInterval>& windows) {
+  std::string text;
+  for (const TimeInterval& w : windows)
+    text += (text.empty() ? "" : ", ") + formatIsoTime(w.start_s) + " to " + formatIsoTime(w.end_s);
+  return text;
+}
+
+void refuseEmptyWindows(const Stream& mag, const ReadOptions& options) {
+  if (!mag.time_s.empty()) return;
+  std::string files;
+  for (const ParsedFile* f : mag.files) files += (files.empty() ? "" : ", ") + f->name;
+  throw Error("no magnetometer sample of " + files + " lies in the time windows read (" +
+              windowsText(options.time_windows) + "); check the windows against the log's times");
+}
+
+// The parser reserves generously (address space, not memory); a loaded log holds only its
+// samples, so its size is what it costs.
+void shrinkChannels(DiveLog& log) {
+  log.time_s.shrink_to_fit();
+  for (std::size_t i = 0; i < kChannelCount; ++i)
+    if (kMembers[i]) (log.*kMembers[i]).shrink_to_fit();
+  log.line.shrink_to_fit();
 }
 
 DiveLog assemble(std::vector<ParsedFile>& files, const ReadOptions& options, IssueLog& issues,
@@ -244,10 +281,14 @@ DiveLog assemble(std::vector<ParsedFile>& files, const ReadOptions& options, Iss
   for (const ParsedFile& f : files) {
     report.files.push_back(f.name);
     report.rows_read += f.rows_read;
+    report.rows_outside_windows += f.rows_outside_windows;
+    report.channels_in_files.set(static_cast<std::size_t>(Channel::time));
+    for (Channel c : f.channels) report.channels_in_files.set(static_cast<std::size_t>(c));
     report.warnings.insert(report.warnings.end(), f.warnings.begin(), f.warnings.end());
   }
   std::vector<Stream> streams = groupStreams(files, issues);
   Stream& mag = magnetometerStream(streams);
+  refuseEmptyWindows(mag, options);
   if (progress) progress->update(kReadShare, "resampling dive log");
 
   std::array<const Stream*, kChannelCount> source{};
@@ -274,16 +315,17 @@ DiveLog assemble(std::vector<ParsedFile>& files, const ReadOptions& options, Iss
     else
       out = interpolateLinear(s.values[i], *brackets);
   };
-  for (Channel c : mag.channels) take(mag, c, nullptr);
+  for (Channel c : mag.stored) take(mag, c, nullptr);
   for (Stream& s : streams) {
-    if (&s == &mag) continue;
+    if (&s == &mag || s.stored.empty()) continue;
     const std::vector<Bracket> brackets = bracketTimes(s.time_s, log.time_s, options.max_gap_s);
-    for (Channel c : s.channels) take(s, c, &brackets);
+    for (Channel c : s.stored) take(s, c, &brackets);
     reportGaps(s, brackets, log.time_s, options.max_gap_s, report);
     if (progress) progress->checkCancelled();
   }
   for (double& h : log.heading_deg)
     if (std::isfinite(h)) h = wrap360(h);
+  shrinkChannels(log);
   log.line_names = names.release();
   issues.finish(report);
   if (progress) progress->update(1.0, "dive log read");
@@ -359,7 +401,13 @@ std::string DiveLog::sourcePlace(std::size_t i) const {
 LogSummary summarize(const DiveLog& log, double max_gap_s) {
   LogSummary s;
   s.samples = log.size();
-  s.columns = log.channelNames();
+  // A read of some channels still names every column the files have.
+  if (log.report.channels_in_files.any()) {
+    for (std::size_t i = 0; i < kChannelCount; ++i)
+      if (log.report.channels_in_files[i]) s.columns.emplace_back(channelName(Channel(i)));
+  } else {
+    s.columns = log.channelNames();
+  }
   if (log.time_s.empty()) return s;
   s.start_s = log.time_s.front();
   s.end_s = log.time_s.back();

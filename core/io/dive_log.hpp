@@ -35,10 +35,20 @@ struct StreamGap {
   std::size_t samples = 0;  ///< magnetometer samples that got NaN
 };
 
+/// A set of docs/spec.md §1 channels (bit i is Channel i), e.g. the ones a step needs.
+using ChannelSet = std::bitset<kChannelCount>;
+/// Every channel: what a read keeps unless told otherwise.
+inline ChannelSet allChannels() { return ChannelSet().set(); }
+
 struct LoadReport {
   std::vector<std::string> files;
   std::size_t rows_read = 0;     ///< data rows seen in all files (not comments or headers)
-  std::size_t rows_skipped = 0;  ///< rows not used; rows_read - rows_skipped rows contributed
+  std::size_t rows_skipped = 0;  ///< rows refused for a problem (listed in `skipped`)
+  /// Rows left out because their time is outside every ReadOptions::time_windows; rows_read -
+  /// rows_skipped - rows_outside_windows rows contributed.
+  std::size_t rows_outside_windows = 0;
+  /// Every channel some file has a column for, read or not (ReadOptions::channels).
+  ChannelSet channels_in_files;
   /// Skipped rows in file order, at most kMaxListedIssues of them (rows_skipped has the count).
   std::vector<RecordIssue> skipped;
   std::vector<StreamGap> gaps;
@@ -77,11 +87,6 @@ struct DiveLog {
   /// Names (docs/spec.md §1 spelling) of the channels present, in §1 order, "time" first.
   std::vector<std::string> channelNames() const;
 };
-
-/// A set of docs/spec.md §1 channels (bit i is Channel i), e.g. the ones a step needs.
-using ChannelSet = std::bitset<kChannelCount>;
-/// Every channel: what a read keeps unless told otherwise.
-inline ChannelSet allChannels() { return ChannelSet().set(); }
 
 struct ReadOptions {
   /// A gap longer than this in a non-magnetometer stream leaves NaN (seconds).

@@ -145,8 +145,11 @@ std::string delimiterName(char d) {
 }
 
 struct Column {
-  int channel = -1;  ///< Channel index, -1 = ignored
+  int channel = -1;     ///< Channel index, -1 = ignored
+  bool stored = false;  ///< its values are read (ReadOptions::channels); time always is
 };
+
+enum class RowFate { keep, skip, outside_windows };
 
 class FileParser {
  public:
@@ -220,6 +223,7 @@ class FileParser {
                              std::to_string(seen[c]) + " and " + std::to_string(i + 1) + ")");
       seen[c] = i + 1;
       columns_[i].channel = static_cast<int>(c);
+      columns_[i].stored = *channel == Channel::time || options_.channels[c];
     }
     const auto time_index = static_cast<std::size_t>(Channel::time);
     if (!seen[time_index]) {
@@ -229,8 +233,12 @@ class FileParser {
       throw InputError(name_, header.number, 0, what + "; columns found: " + out_.columns_found);
     }
     out_.time_column = seen[time_index];
-    for (std::size_t c = 1; c < kChannelCount; ++c)
-      if (seen[c]) out_.channels.push_back(static_cast<Channel>(c));
+    for (std::size_t c = 1; c < kChannelCount; ++c) {
+      if (!seen[c]) continue;
+      out_.channels.push_back(static_cast<Channel>(c));
+      if (options_.channels[c]) out_.stored.push_back(static_cast<Channel>(c));
+    }
+    setWindows();
     if (!unknown.empty()) {
       std::string w = name_ + ": ignored unknown columns: ";
       for (std::size_t i = 0; i < unknown.size(); ++i) w += (i ? ", " : "") + unknown[i];
@@ -241,6 +249,20 @@ class FileParser {
       out_.warnings.push_back(name_ + ": delimiter " + delimiterName(delimiter_) +
                               " detected from the header (no commas in it)");
     }
+  }
+
+  // The magnetometer stream keeps the samples inside the windows; the other streams keep what
+  // the interpolation onto those samples reads: every row within max_gap_s of a window.
+  void setWindows() {
+    const bool magnetometer = std::any_of(out_.channels.begin(), out_.channels.end(), isMag);
+    const double margin_s = magnetometer ? 0.0 : options_.max_gap_s;
+    for (const TimeInterval& w : options_.time_windows)
+      windows_.push_back({w.start_s - margin_s, w.end_s + margin_s});
+  }
+
+  bool insideWindows(double t) const {
+    return std::any_of(windows_.begin(), windows_.end(),
+                       [t](const TimeInterval& w) { return t >= w.start_s && t <= w.end_s; });
   }
 
   // A ';'- or tab-separated file often writes 1,5 for 1.5; reading that as a number would be
@@ -267,7 +289,7 @@ class FileParser {
     const std::size_t estimate =
         remaining / std::max<std::size_t>(first.text.size() / 2 + 1, 2) + 16;
     out_.time_s.reserve(estimate);
-    for (Channel c : out_.channels) {
+    for (Channel c : out_.stored) {
       if (c == Channel::line)
         out_.line.reserve(estimate);
       else
@@ -306,12 +328,23 @@ class FileParser {
     return std::string(channelName(static_cast<Channel>(columns_[field].channel)));
   }
 
-  // Parses one data row into row_; returns false (after recording why) if it is unusable.
-  bool parseRow(const TextLine& line) {
+  // Parses one data row into row_; a skipped row has its reason recorded. A windowed read
+  // parses the time first, and nothing else of a row outside every window.
+  RowFate parseRow(const TextLine& line) {
     splitFields(line.text, delimiter_, fields_);
     constexpr std::size_t kRowsCheckedForDecimalCommas = 20;
     if (check_decimal_commas_ && out_.rows_read <= kRowsCheckedForDecimalCommas)
       refuseDecimalCommas(line);
+    const std::size_t time_field = out_.time_column - 1;
+    const bool time_first = !windows_.empty() && time_field < fields_.size();
+    if (time_first) {
+      if (!parseTime(line, time_field, fields_[time_field])) return RowFate::skip;
+      if (!insideWindows(row_time_)) return RowFate::outside_windows;
+    }
+    return parseFields(line, time_first) ? RowFate::keep : RowFate::skip;
+  }
+
+  bool parseFields(const TextLine& line, bool time_parsed) {
     const std::size_t expected = columns_.size();
     if (fields_.size() != expected) {
       const std::size_t column = std::min(fields_.size(), expected) + 1;
@@ -329,7 +362,7 @@ class FileParser {
     line_field_ = kNoField;
     for (std::size_t i = 0; i < expected; ++i) {
       const int ch = columns_[i].channel;
-      if (ch < 0) continue;
+      if (ch < 0 || !columns_[i].stored) continue;
       const Field& f = fields_[i];
       const auto channel = static_cast<Channel>(ch);
       if (channel == Channel::line) {
@@ -341,7 +374,7 @@ class FileParser {
         continue;
       }
       if (channel == Channel::time) {
-        if (!parseTime(line, i, f)) return false;
+        if (!time_parsed && !parseTime(line, i, f)) return false;
         continue;
       }
       if (f.text.empty()) {
@@ -393,7 +426,7 @@ class FileParser {
         return false;
       }
       t = *parsed;
-      if (out_.time_s.empty() && !hasTimeZone(f.text)) {
+      if (!have_time_ && !hasTimeZone(f.text)) {
         out_.warnings.push_back(formatLocation(name_, line.number, i + 1) + ": time " +
                                 quoted(f.text) +
                                 " names no zone (no Z or ±hh:mm): every time was read as UTC");
@@ -407,22 +440,21 @@ class FileParser {
       }
       const ColumnSpec& spec = format_.columns[static_cast<std::size_t>(Channel::time)];
       t = t * spec.scale + spec.offset;
-      if (out_.time_s.empty()) refuseTimeUnit(line, i, f.text, t);
+      if (!have_time_) refuseTimeUnit(line, i, f.text, t);
     }
     if (!(t >= kEarliestTime_s && t < kLatestTime_s)) {
       skip(line, i + 1,
            "time " + quoted(f.text) + " is outside 1900-01-01 to 2100-01-01 (the IGRF's span)");
       return false;
     }
-    if (!out_.time_s.empty() && t <= out_.time_s.back()) {
-      const std::string previous =
-          " (line " + std::to_string(out_.source.line(out_.source.size() - 1)) + ")";
-      if (t == out_.time_s.back()) {
+    if (have_time_ && t <= last_time_s_) {
+      const std::string previous = " (line " + std::to_string(last_line_) + ")";
+      if (t == last_time_s_) {
         skip(line, i + 1, "duplicated timestamp " + formatIsoTime(t, 6) + previous);
       } else {
         skip(line, i + 1,
              "timestamp goes backwards: " + formatIsoTime(t, 6) + " after " +
-                 formatIsoTime(out_.time_s.back(), 6) + previous);
+                 formatIsoTime(last_time_s_, 6) + previous);
       }
       return false;
     }
@@ -444,11 +476,20 @@ class FileParser {
         first = false;
       }
       ++out_.rows_read;
-      if (!parseRow(*line)) continue;
+      const RowFate fate = parseRow(*line);
+      if (fate == RowFate::skip) continue;
+      if (!have_time_) out_.first_time_s = row_time_;
+      have_time_ = true;
+      last_time_s_ = row_time_;
+      last_line_ = line->number;
+      if (fate == RowFate::outside_windows) {
+        ++out_.rows_outside_windows;
+        continue;
+      }
       out_.time_s.push_back(row_time_);
       out_.source.push(static_cast<std::uint16_t>(out_.index),
                        static_cast<std::uint32_t>(line->number));
-      for (Channel c : out_.channels) {
+      for (Channel c : out_.stored) {
         if (c == Channel::line)
           out_.line.push_back(row_line_);
         else
@@ -457,7 +498,7 @@ class FileParser {
     }
     if (out_.rows_read == 0)
       throw InputError(name_, out_.header_line, 0, "header only: no data rows after the header");
-    if (out_.time_s.empty()) {
+    if (!have_time_) {
       const RecordIssue& first_issue = *issues_.first(out_.index);
       throw InputError(name_, first_issue.line, first_issue.column,
                        "nothing usable: all " + std::to_string(out_.rows_read) +
@@ -477,11 +518,16 @@ class FileParser {
   ParsedFile out_;
   char delimiter_ = ',';
   std::vector<Column> columns_;
+  std::vector<TimeInterval> windows_;  ///< ReadOptions::time_windows, widened for this stream
   std::vector<Field> fields_;
   TimeFormat time_format_ = TimeFormat::automatic;
   bool time_format_known_ = false;
   std::array<double, kChannelCount> row_{};
   double row_time_ = 0;
+  // The last row with a usable time, kept or outside the windows: time order is checked on it.
+  bool have_time_ = false;
+  double last_time_s_ = 0;
+  std::size_t last_line_ = 0;
   std::int32_t row_line_ = -1;
   static constexpr std::size_t kNoField = static_cast<std::size_t>(-1);
   std::size_t line_field_ = kNoField;

@@ -66,7 +66,12 @@ struct ParsedFile {
   std::size_t time_column = 0;    ///< 1-based field index of the time column
   std::string columns_found;      ///< the header's names, for messages
   std::vector<Channel> channels;  ///< present channels other than time, in docs/spec.md §1 order
+  /// The channels whose values were read: `channels` that ReadOptions::channels keeps.
+  std::vector<Channel> stored;
   std::size_t rows_read = 0;
+  std::size_t rows_outside_windows = 0;
+  /// Time of the file's first row with a usable time, kept or not (orders a stream's files).
+  double first_time_s = 0;
   std::vector<double> time_s;
   std::array<std::vector<double>, kChannelCount> values;  ///< numeric channels
   std::vector<std::int32_t> line;                         ///< index into LineNames

@@ -5,6 +5,7 @@ auvmag_add_test(io/resample SOURCES test_resample.cpp LIBS auvmag::core)
 auvmag_add_test(io/csv_tokenizer SOURCES test_csv_tokenizer.cpp LIBS auvmag::core)
 auvmag_add_test(io/targets SOURCES test_targets.cpp LIBS auvmag::core)
 auvmag_add_test(io/log_channels SOURCES test_log_channels.cpp LIBS auvmag::core)
+auvmag_add_test(io/read_selection SOURCES test_read_selection.cpp LIBS auvmag::core)
 
 # Writes a 750,000-row docs/spec.md §1 log (~90 MB) once into the bench work dir, then measures
 # readDiveLog against a plain getline + stod reader of the same file.
