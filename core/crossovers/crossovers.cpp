@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 #include "common/error.hpp"
 #include "geodesy/local_projection.hpp"
@@ -23,13 +24,13 @@ bool onProfile(const TrackColumns& c, std::size_t i) {
 
 Plane project(const TrackColumns& c, const Progress* progress) {
   const std::size_t n = c.time_s->size();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> lat(n, nan), lon(n, nan);
+  const std::vector<double>& lat = *c.lat_deg;
+  const std::vector<double>& lon = *c.lon_deg;
+  std::vector<bool> on_profile(n, false);
   double lat_lo = 90, lat_hi = -90, lon_lo = 180, lon_hi = -180;
   for (std::size_t i = 0; i < n; ++i) {
     if (!onProfile(c, i)) continue;
-    lat[i] = (*c.lat_deg)[i];
-    lon[i] = (*c.lon_deg)[i];
+    on_profile[i] = true;
     lat_lo = std::min(lat_lo, lat[i]);
     lat_hi = std::max(lat_hi, lat[i]);
     lon_lo = std::min(lon_lo, lon[i]);
@@ -39,7 +40,7 @@ Plane project(const TrackColumns& c, const Progress* progress) {
   Plane p;
   const geodesy::LocalProjection local(0.5 * (lat_lo + lat_hi), 0.5 * (lon_lo + lon_hi));
   const Progress stage = stageProgress(progress, 0.0, 0.3);
-  local.toLocal(lat, lon, p.x_m, p.y_m, &stage);
+  local.toLocal(lat, lon, p.x_m, p.y_m, &stage, &on_profile);
   return p;
 }
 
@@ -173,7 +174,9 @@ struct Buckets {
   std::vector<std::uint32_t> start, ids;
 };
 
-Buckets bucketSegments(const Tracks& tracks, const std::vector<std::uint32_t>& seg) {
+// Takes the segment list: the buckets hold every segment, so it is freed before the
+// intersections (44 MB at 11 M samples).
+Buckets bucketSegments(const Tracks& tracks, std::vector<std::uint32_t> seg) {
   const Grid& grid = tracks.grid;
   const std::size_t ncells = static_cast<std::size_t>(grid.nx * grid.ny);
   Buckets b;
@@ -186,12 +189,15 @@ Buckets bucketSegments(const Tracks& tracks, const std::vector<std::uint32_t>& s
   }
   for (std::size_t k = 0; k < ncells; ++k) start[k + 1] += start[k];
   b.ids.resize(start[ncells]);
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  // start[k] is bucket k's fill position, so the cell array is not copied (at 10 M cells that
+  // is 40 MB): it walks to its bucket's end, which the shift below makes bucket k + 1's start.
   for (std::uint32_t i : seg) {
     const CellBox box = tracks.box(i);
     for (std::int64_t iy = box.iy0; iy <= box.iy1; ++iy)
-      for (std::int64_t ix = box.ix0; ix <= box.ix1; ++ix) b.ids[fill[iy * grid.nx + ix]++] = i;
+      for (std::int64_t ix = box.ix0; ix <= box.ix1; ++ix) b.ids[start[iy * grid.nx + ix]++] = i;
   }
+  std::copy_backward(start.begin(), start.end() - 1, start.end());
+  start[0] = 0;
   return b;
 }
 
@@ -272,10 +278,10 @@ CrossoverResult findCrossovers(const TrackColumns& c, const std::string& field_n
   result.line_names = *c.line_names;
 
   const Plane plane = project(c, progress);
-  const Segments segments = findSegments(plane, *c.line);
+  Segments segments = findSegments(plane, *c.line);
   if (segments.first.empty()) return result;
   const Tracks tracks{plane.x_m, plane.y_m, *c.line, c.time_s->size(), gridOver(segments)};
-  const Buckets buckets = bucketSegments(tracks, segments.first);
+  const Buckets buckets = bucketSegments(tracks, std::move(segments.first));
   if (progress) progress->update(0.5, "intersecting");
 
   const std::size_t ncells = buckets.start.size() - 1;
