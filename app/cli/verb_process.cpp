@@ -121,12 +121,13 @@ Runner addProcessVerb(CLI::App& app, const GlobalOptions& global) {
     const calibration::CalibrationParams params = calibration::readParamsJson(args->params);
     TerminalProgress bar(global.quiet);
     auto t0 = std::chrono::steady_clock::now();
+    args->read.channels = processing::processChannels(options);
     io::DiveLog log = io::readDiveLog(args->logs, args->read, &bar.progress());
     const double read_s = seconds(t0);
     const std::vector<std::string> log_warnings = std::move(log.report.warnings);
     // Given away: the survey takes the log's columns instead of copying them.
-    const pipeline::ProcessOutcome outcome =
-        pipeline::process(std::move(log), params, args->settings, &bar.progress());
+    const pipeline::ProcessOutcome outcome = pipeline::process(
+        std::move(log), params, args->settings, &bar.progress(), pipeline::ProcessViews::Skipped);
     const processing::ProcessResult& result = outcome.processed;
     t0 = std::chrono::steady_clock::now();
     processing::writeProcessedCsv(args->out, result.survey);

@@ -29,7 +29,8 @@ std::vector<double> levelledRawAnomaly(const processing::ProcessedSurvey& survey
 // `log` is a const io::DiveLog& or an io::DiveLog&& given away.
 template <typename Log>
 ProcessOutcome processAny(Log&& log, const calibration::CalibrationParams& params,
-                          const ProcessSettings& settings, const Progress* progress) {
+                          const ProcessSettings& settings, const Progress* progress,
+                          ProcessViews views) {
   ProcessOutcome out;
   processing::ProcessOptions options = settings.options;
   options.base_station = nullptr;
@@ -38,6 +39,10 @@ ProcessOutcome processAny(Log&& log, const calibration::CalibrationParams& param
     options.base_station = &out.base_station;
   }
   out.processed = processing::processLog(std::forward<Log>(log), params, options, progress);
+  if (views == ProcessViews::Skipped) {
+    std::vector<double>().swap(out.processed.cleaned_nT);
+    return out;
+  }
   out.cleaned_nT = std::move(out.processed.cleaned_nT);
   out.anomaly_raw_nT = levelledRawAnomaly(out.processed.survey);
   return out;
@@ -47,12 +52,13 @@ ProcessOutcome processAny(Log&& log, const calibration::CalibrationParams& param
 
 ProcessOutcome process(const io::DiveLog& log, const calibration::CalibrationParams& params,
                        const ProcessSettings& settings, const Progress* progress) {
-  return processAny(log, params, settings, progress);
+  return processAny(log, params, settings, progress, ProcessViews::Made);
 }
 
 ProcessOutcome process(io::DiveLog&& log, const calibration::CalibrationParams& params,
-                       const ProcessSettings& settings, const Progress* progress) {
-  return processAny(std::move(log), params, settings, progress);
+                       const ProcessSettings& settings, const Progress* progress,
+                       ProcessViews views) {
+  return processAny(std::move(log), params, settings, progress, views);
 }
 
 ProcessOutcome reloadProcessed(const std::string& processed_csv, const ProcessSettings& settings) {

@@ -25,10 +25,19 @@ struct ProcessOutcome {
   /// tmi_raw − igrf_f levelled by profile as `anomaly` is (NaN off profile).
   std::vector<double> anomaly_raw_nT;
   /// tmi_cal after cleaning (spikes interpolated or NaN, masks NaN), before the low-pass: the
-  /// "after" of the workstation's before/after view.
+  /// "after" of the workstation's before/after view; empty without cleaning (tmi_cal is it).
   std::vector<double> cleaned_nT;
   /// The base-station records used; empty (no time_s) without settings.base_station.
   processing::BaseStationSeries base_station;
+};
+
+/// What a process() makes beside the survey.
+enum class ProcessViews {
+  /// anomaly_raw_nT and cleaned_nT too: the workstation's views and the report's raw map.
+  Made,
+  /// Neither (left empty): for a caller that only writes processed.csv, as `auvmag process`,
+  /// so that the raw anomaly's column is not held beside the survey.
+  Skipped,
 };
 
 /// Throws what readIaga2002 and processLog throw; Cancelled on cancel.
@@ -37,7 +46,8 @@ ProcessOutcome process(const io::DiveLog& log, const calibration::CalibrationPar
 /// The same, taking the log (processing::processLog's lean overload): for callers that need
 /// only the products, as `auvmag process`. The log is left without data.
 ProcessOutcome process(io::DiveLog&& log, const calibration::CalibrationParams& params,
-                       const ProcessSettings& settings, const Progress* progress = nullptr);
+                       const ProcessSettings& settings, const Progress* progress = nullptr,
+                       ProcessViews views = ProcessViews::Made);
 
 /// The outcome of an earlier process() from the processed.csv it wrote (the workstation's
 /// reopened project): the survey, the levelled raw anomaly from its tmi_raw and igrf_f, the

@@ -132,6 +132,7 @@ CleanedRecord cleanRecord(const io::DiveLog& log, const std::vector<double>& tmi
   const std::size_t n = log.size();
   rep.flag.assign(n, 0);
   CleanedRecord out;
+  if (c.empty()) return out;
   const ChainFields chain = {{"tmi_raw", &tmi_raw_nT}, {"tmi_cal", &tmi_cal_nT}};
   const std::vector<FlagAction> action = markSpikes(log, chain, c, rep);
   std::vector<double> series = tmi_cal_nT;
@@ -161,6 +162,22 @@ CleanedRecord cleanRecord(const io::DiveLog& log, const std::vector<double>& tmi
   bridge(log.time_s, series, out.left_out, kMaxBridge_s);
   out.filter_input_nT = std::move(series);
   return out;
+}
+
+io::ChannelSet cleaningChannels(const cleaning::CleaningSettings& settings) {
+  io::ChannelSet set;
+  auto add = [&](const std::string& name) {
+    if (name == "mag_total") {
+      for (const io::Channel c : {io::Channel::mag_x, io::Channel::mag_y, io::Channel::mag_z})
+        set.set(static_cast<std::size_t>(c));
+    } else if (const auto c = io::channelFromName(name)) {
+      set.set(static_cast<std::size_t>(*c));
+    }
+  };
+  for (const cleaning::DespikeSettings& d : settings.despike) add(d.channel);
+  for (const cleaning::Mask& m : settings.masks)
+    if (m.kind == cleaning::MaskKind::Range) add(m.channel);
+  return set;
 }
 
 void leaveOut(std::vector<double>& values, const std::vector<bool>& left_out) {

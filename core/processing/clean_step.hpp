@@ -32,10 +32,16 @@ struct CleanedRecord {
 };
 
 /// Runs the cleaning of options.cleaning on the calibrated fields, filling report (flag,
-/// counts, lag). Throws Error for a bad setting or a channel the log does not have.
+/// counts, lag). Without cleaning (options.cleaning.empty()) only the flags are set, all 0,
+/// and the record is left empty: tmi_cal goes to the low-pass as it is, without a copy. Throws
+/// Error for a bad setting or a channel the log does not have.
 CleanedRecord cleanRecord(const io::DiveLog& log, const std::vector<double>& tmi_raw_nT,
                           const std::vector<double>& tmi_cal_nT, const ProcessOptions& options,
                           cleaning::CleaningReport& report);
+
+/// The log's channels the cleaning reads beyond the chain's own fields: those its despike
+/// entries and range masks name (mag_total is the three components; tmi_* are the chain's).
+io::ChannelSet cleaningChannels(const cleaning::CleaningSettings& settings);
 
 /// NaN in `values` wherever left_out is set (left_out empty = nothing).
 void leaveOut(std::vector<double>& values, const std::vector<bool>& left_out);

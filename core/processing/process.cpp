@@ -16,21 +16,55 @@
 
 namespace auvmag::processing {
 
-void applyCalibration(const io::DiveLog& log, const calibration::Olsen9& params,
-                      std::vector<double>& tmi_raw_nT, std::vector<double>& tmi_cal_nT) {
+namespace {
+
+// P⁻¹S⁻¹ once, instead of the per-call solve in Olsen9::calibratedTotal.
+struct Calibrator {
+  Eigen::Matrix3d inverse;
+  Eigen::Vector3d offset_nT;
+
+  explicit Calibrator(const calibration::Olsen9& params)
+      : inverse(params.SP().inverse()), offset_nT(params.O_nT) {}
+  void operator()(double x, double y, double z, double& raw_nT, double& cal_nT) const {
+    const Eigen::Vector3d h(x, y, z);
+    raw_nT = h.norm();
+    cal_nT = (inverse * (h - offset_nT)).norm();
+  }
+};
+
+void requireMagnetometer(const io::DiveLog& log) {
   const std::size_t n = log.size();
   if (log.mag_x_nT.size() != n || log.mag_y_nT.size() != n || log.mag_z_nT.size() != n) {
     throw Error("the log has no mag_x, mag_y, mag_z channels to calibrate");
   }
+}
+
+// The log given away: mag_x and mag_y are overwritten by tmi_raw and tmi_cal and handed over,
+// so the calibration allocates nothing while the whole log is still held.
+void calibrateInPlace(io::DiveLog& log, const calibration::Olsen9& params,
+                      std::vector<double>& tmi_raw_nT, std::vector<double>& tmi_cal_nT) {
+  requireMagnetometer(log);
+  const Calibrator calibrate(params);
+  for (std::size_t i = 0; i < log.size(); ++i)
+    calibrate(log.mag_x_nT[i], log.mag_y_nT[i], log.mag_z_nT[i], log.mag_x_nT[i], log.mag_y_nT[i]);
+  tmi_raw_nT = std::move(log.mag_x_nT);
+  tmi_cal_nT = std::move(log.mag_y_nT);
+  std::vector<double>().swap(log.mag_x_nT);
+  std::vector<double>().swap(log.mag_y_nT);
+  std::vector<double>().swap(log.mag_z_nT);
+}
+
+}  // namespace
+
+void applyCalibration(const io::DiveLog& log, const calibration::Olsen9& params,
+                      std::vector<double>& tmi_raw_nT, std::vector<double>& tmi_cal_nT) {
+  requireMagnetometer(log);
+  const std::size_t n = log.size();
   tmi_raw_nT.resize(n);
   tmi_cal_nT.resize(n);
-  // P⁻¹S⁻¹ once, instead of the per-call solve in Olsen9::calibratedTotal.
-  const Eigen::Matrix3d inv = params.SP().inverse();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d h(log.mag_x_nT[i], log.mag_y_nT[i], log.mag_z_nT[i]);
-    tmi_raw_nT[i] = h.norm();
-    tmi_cal_nT[i] = (inv * (h - params.O_nT)).norm();
-  }
+  const Calibrator calibrate(params);
+  for (std::size_t i = 0; i < n; ++i)
+    calibrate(log.mag_x_nT[i], log.mag_y_nT[i], log.mag_z_nT[i], tmi_raw_nT[i], tmi_cal_nT[i]);
 }
 
 std::vector<double> igrfTotal(const io::DiveLog& log) {
@@ -66,27 +100,45 @@ Profiles findProfiles(const io::DiveLog& log, const ProcessOptions& options) {
 std::vector<double> levelByProfile(std::vector<double> value, const std::vector<std::int32_t>& line,
                                    std::size_t profiles) {
   const std::size_t n = value.size();
-  // Counted first, so the profiles' copies take their size and not up to twice it.
-  std::vector<std::size_t> count(profiles);
-  for (std::size_t i = 0; i < n; ++i)
-    if (line[i] >= 0 && std::isfinite(value[i])) ++count[static_cast<std::size_t>(line[i])];
-  std::vector<std::vector<double>> per(profiles);
-  for (std::size_t p = 0; p < profiles; ++p) per[p].reserve(count[p]);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (line[i] >= 0 && std::isfinite(value[i]))
-      per[static_cast<std::size_t>(line[i])].push_back(value[i]);
+  // A profile is flown as one or a few runs of consecutive samples: its values are gathered
+  // from its runs one profile at a time, not every profile copied at once.
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> runs(profiles);
+  for (std::size_t i = 0; i < n;) {
+    std::size_t end = i + 1;
+    while (end < n && line[end] == line[i]) ++end;
+    if (line[i] >= 0) runs[static_cast<std::size_t>(line[i])].emplace_back(i, end);
+    i = end;
   }
   std::vector<double> level(profiles);
-  for (std::size_t p = 0; p < profiles; ++p) level[p] = median(std::move(per[p]));
+  std::vector<double> values;
+  for (std::size_t p = 0; p < profiles; ++p) {
+    values.clear();
+    for (const auto& [begin, end] : runs[p]) {
+      for (std::size_t i = begin; i < end; ++i)
+        if (std::isfinite(value[i])) values.push_back(value[i]);
+    }
+    level[p] = median(std::move(values));
+  }
   // In place: a residual handed over is not copied once more.
   for (std::size_t i = 0; i < n; ++i)
     value[i] = line[i] >= 0 ? value[i] - level[static_cast<std::size_t>(line[i])] : NAN;
   return value;
 }
 
+io::ChannelSet processChannels(const ProcessOptions& options) {
+  using io::Channel;
+  io::ChannelSet set;
+  for (const Channel c :
+       {Channel::time, Channel::lat, Channel::lon, Channel::depth, Channel::altitude,
+        Channel::pitch, Channel::mag_x, Channel::mag_y, Channel::mag_z, Channel::line})
+    set.set(static_cast<std::size_t>(c));
+  return set | cleaningChannels(options.cleaning);
+}
+
 namespace {
 
 using Column = std::vector<double> io::DiveLog::*;
+using io::Channel;
 
 // A column of the survey from the log: moved when the log is the caller's to give away (or
 // the cleaning's own lagged copy), copied otherwise.
@@ -95,19 +147,101 @@ std::vector<double> take(const io::DiveLog& log, io::DiveLog* owned, Column colu
   return log.*column;
 }
 
-// Channels of a log given away that nothing later in the chain reads, freed before the
-// IGRF, the filter and the levelling allocate theirs: the peak memory of `process` is there.
-void release(io::DiveLog* log, std::initializer_list<Column> columns) {
-  if (!log) return;
-  for (const Column c : columns) std::vector<double>().swap(log->*c);
+io::ChannelSet channelsOf(std::initializer_list<Channel> channels) {
+  io::ChannelSet set;
+  for (const Channel c : channels) set.set(static_cast<std::size_t>(c));
+  return set;
 }
 
-// What the cleaning (despike channels, lag estimate) reads and the rest of the chain does
-// not; the pitch stays for the profile detection.
-void releaseCleaningOnly(io::DiveLog* log) {
-  release(log, {&io::DiveLog::heading_deg, &io::DiveLog::roll_deg, &io::DiveLog::mag_x_nT,
-                &io::DiveLog::mag_y_nT, &io::DiveLog::mag_z_nT, &io::DiveLog::temp_degC,
-                &io::DiveLog::f_ref_nT});
+// The log's channels that do not become the survey's: each freed once the chain is done with
+// it, so that the IGRF, the filter and the levelling allocate theirs in the room it leaves.
+struct Freeable {
+  Channel channel;
+  Column member;
+};
+constexpr Freeable kFreeable[] = {
+    {Channel::heading, &io::DiveLog::heading_deg}, {Channel::pitch, &io::DiveLog::pitch_deg},
+    {Channel::roll, &io::DiveLog::roll_deg},       {Channel::mag_x, &io::DiveLog::mag_x_nT},
+    {Channel::mag_y, &io::DiveLog::mag_y_nT},      {Channel::mag_z, &io::DiveLog::mag_z_nT},
+    {Channel::temp, &io::DiveLog::temp_degC},      {Channel::f_ref, &io::DiveLog::f_ref_nT}};
+
+// Frees the freeable channels outside `keep` of a log given away (nullptr: a log lent).
+void releaseExcept(io::DiveLog* log, const io::ChannelSet& keep) {
+  if (!log) return;
+  for (const Freeable& f : kFreeable)
+    if (!keep.test(static_cast<std::size_t>(f.channel))) std::vector<double>().swap(log->*f.member);
+}
+
+// What the chain still reads of the log at each point, and whether the magnetometer's columns
+// can become tmi_raw and tmi_cal in place (the log given away, the cleaning not reading them).
+struct Keep {
+  io::ChannelSet calibration, cleaning, profiles;
+  bool in_place = false;
+};
+
+Keep keepOf(const io::DiveLog& log, const io::DiveLog* owned, const ProcessOptions& options) {
+  const io::ChannelSet magnetometer = channelsOf({Channel::mag_x, Channel::mag_y, Channel::mag_z});
+  const io::ChannelSet cleaning_reads = cleaningChannels(options.cleaning);
+  Keep k;
+  // Only the profile detection reads the pitch.
+  if (options.detect_profiles || log.line.empty()) k.profiles = channelsOf({Channel::pitch});
+  k.cleaning = k.profiles | cleaning_reads;
+  k.calibration = k.cleaning | magnetometer;
+  k.in_place = owned && (cleaning_reads & magnetometer).none();
+  return k;
+}
+
+void freeLine(io::DiveLog* log) {
+  if (log) std::vector<std::int32_t>().swap(log->line);
+}
+
+// The chain's columns between its stages.
+struct Chain {
+  std::vector<double> raw, cal, filt, igrf, base_var, anomaly;
+  CleanedRecord clean;
+  Profiles prof;
+};
+
+// anomaly = tmi_filt − base_var − igrf_f, less its profile's median.
+void level(const std::vector<double>& time_s, const ProcessOptions& options, Chain& c,
+           ProcessReport& rep) {
+  std::vector<double> residual(time_s.size());
+  if (options.base_station) {
+    ExternalCorrection e = externalCorrection(*options.base_station, time_s);
+    rep.warnings.insert(rep.warnings.end(), e.warnings.begin(), e.warnings.end());
+    c.base_var = std::move(e.variation_nT);
+  }
+  for (std::size_t i = 0; i < residual.size(); ++i) {
+    residual[i] = c.filt[i] - c.igrf[i] - (c.base_var.empty() ? 0.0 : c.base_var[i]);
+  }
+  c.anomaly = levelByProfile(std::move(residual), c.prof.line, c.prof.names.size());
+}
+
+ProcessedSurvey surveyOf(const io::DiveLog& log, io::DiveLog* owned, const io::DiveLog& nav,
+                         io::DiveLog* nav_owned, Chain& c, const ProcessReport& rep) {
+  ProcessedSurvey s;
+  const std::size_t n = log.size();
+  s.flag = rep.cleaning.flag;
+  s.time_s = owned ? std::move(owned->time_s) : log.time_s;
+  s.lat_deg = take(nav, nav_owned, &io::DiveLog::lat_deg);
+  s.lon_deg = take(nav, nav_owned, &io::DiveLog::lon_deg);
+  s.depth_m = take(nav, nav_owned, &io::DiveLog::depth_m);
+  s.line = std::move(c.prof.line);
+  s.line_names = std::move(c.prof.names);
+  s.field_names = {"tmi_raw", "tmi_cal", "tmi_filt", "igrf_f", "anomaly"};
+  // Moved one by one: assigning an initializer list would copy all five columns.
+  for (std::vector<double>* f : {&c.raw, &c.cal, &c.filt, &c.igrf, &c.anomaly})
+    s.fields.push_back(std::move(*f));
+  if (!c.base_var.empty()) {
+    s.field_names.push_back("base_var");
+    s.fields.push_back(std::move(c.base_var));
+  }
+  // The vehicle's height above the seabed (m, not nT) rides along for the targets' burial.
+  if (nav.altitude_m.size() == n) {
+    s.field_names.push_back(kAltitudeField);
+    s.fields.push_back(take(nav, nav_owned, &io::DiveLog::altitude_m));
+  }
+  return s;
 }
 
 // `owned` is the log itself when the caller gave it away, else nullptr.
@@ -117,7 +251,6 @@ ProcessResult run(const io::DiveLog& log, io::DiveLog* owned,
   using Clock = std::chrono::steady_clock;
   ProcessResult result;
   ProcessReport& rep = result.report;
-  ProcessedSurvey& s = result.survey;
   const std::size_t n = log.size();
   rep.samples = n;
   if (n == 0) throw Error("the log has no samples");
@@ -128,75 +261,48 @@ ProcessResult run(const io::DiveLog& log, io::DiveLog* owned,
     rep.stage_s.emplace_back(name, std::chrono::duration<double>(Clock::now() - t0).count());
   };
 
-  std::vector<double> raw, cal, filt, igrf, base_var;
-  stage("calibrate", 0.0, [&] { applyCalibration(log, params.params, raw, cal); });
-  // Without despiking or a lag the cleaning reads no channel of the log, and with the log's
-  // own profiles nothing reads the pitch either: freed before the cleaning's series.
-  const cleaning::CleaningSettings& clean_settings = options.cleaning;
-  if (clean_settings.despike.empty() && clean_settings.lag.mode == cleaning::LagMode::None)
-    releaseCleaningOnly(owned);
-  if (!options.detect_profiles && !log.line.empty()) release(owned, {&io::DiveLog::pitch_deg});
-  CleanedRecord clean;
-  stage("clean", 0.1, [&] { clean = cleanRecord(log, raw, cal, options, rep.cleaning); });
+  const Keep keep = keepOf(log, owned, options);
+  Chain c;
+  releaseExcept(owned, keep.calibration);
+  stage("calibrate", 0.0, [&] {
+    if (keep.in_place) {
+      calibrateInPlace(*owned, params.params, c.raw, c.cal);
+    } else {
+      applyCalibration(log, params.params, c.raw, c.cal);
+    }
+  });
+  releaseExcept(owned, keep.cleaning);
+  stage("clean", 0.1, [&] { c.clean = cleanRecord(log, c.raw, c.cal, options, rep.cleaning); });
   rep.warnings.insert(rep.warnings.end(), rep.cleaning.warnings.begin(),
                       rep.cleaning.warnings.end());
-  const bool lagged = clean.lagged.size() == n;
-  const io::DiveLog& nav = lagged ? clean.lagged : log;
-  io::DiveLog* nav_owned = lagged ? &clean.lagged : owned;
-  releaseCleaningOnly(owned);
-  releaseCleaningOnly(nav_owned);
-  stage("igrf", 0.15, [&] { igrf = igrfTotal(nav); });
+  const bool lagged = c.clean.lagged.size() == n;
+  const io::DiveLog& nav = lagged ? c.clean.lagged : log;
+  io::DiveLog* nav_owned = lagged ? &c.clean.lagged : owned;
+  releaseExcept(owned, keep.profiles);
+  releaseExcept(nav_owned, keep.profiles);
+  stage("igrf", 0.15, [&] { c.igrf = igrfTotal(nav); });
   stage("filter", 0.5, [&] {
-    filt = lowPassSegments(log.time_s, clean.filter_input_nT, options.filter, &rep.filter);
-    leaveOut(filt, clean.left_out);
-    std::vector<double>().swap(clean.filter_input_nT);
+    const bool cleaned = !options.cleaning.empty();
+    c.filt = lowPassSegments(log.time_s, cleaned ? c.clean.filter_input_nT : c.cal, options.filter,
+                             &rep.filter);
+    leaveOut(c.filt, c.clean.left_out);
+    std::vector<double>().swap(c.clean.filter_input_nT);
   });
   rep.warnings.insert(rep.warnings.end(), rep.filter.warnings.begin(), rep.filter.warnings.end());
-  Profiles prof;
-  stage("profiles", 0.7, [&] { prof = findProfiles(nav, options); });
-  rep.profiles = prof.names.size();
-  rep.profiles_from_log = prof.from_log;
-  for (std::int32_t l : prof.line) rep.samples_on_profiles += l >= 0 ? 1 : 0;
+  stage("profiles", 0.7, [&] { c.prof = findProfiles(nav, options); });
+  rep.profiles = c.prof.names.size();
+  rep.profiles_from_log = c.prof.from_log;
+  for (std::int32_t l : c.prof.line) rep.samples_on_profiles += l >= 0 ? 1 : 0;
   if (rep.profiles == 0) rep.warnings.push_back("no profile found: the anomaly column is empty");
-  release(owned, {&io::DiveLog::pitch_deg});
-  release(nav_owned, {&io::DiveLog::pitch_deg});
-
-  std::vector<double> anomaly;
-  stage("level", 0.85, [&] {
-    std::vector<double> residual(n);
-    if (options.base_station) {
-      ExternalCorrection c = externalCorrection(*options.base_station, log.time_s);
-      rep.warnings.insert(rep.warnings.end(), c.warnings.begin(), c.warnings.end());
-      base_var = std::move(c.variation_nT);
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      residual[i] = filt[i] - igrf[i] - (base_var.empty() ? 0.0 : base_var[i]);
-    }
-    anomaly = levelByProfile(std::move(residual), prof.line, prof.names.size());
-  });
-
-  flagSkipped(anomaly, rep.cleaning.flag);
-  s.flag = rep.cleaning.flag;
-  result.cleaned_nT = std::move(clean.cleaned_nT);
-  s.time_s = owned ? std::move(owned->time_s) : log.time_s;
-  s.lat_deg = take(nav, nav_owned, &io::DiveLog::lat_deg);
-  s.lon_deg = take(nav, nav_owned, &io::DiveLog::lon_deg);
-  s.depth_m = take(nav, nav_owned, &io::DiveLog::depth_m);
-  s.line = std::move(prof.line);
-  s.line_names = std::move(prof.names);
-  s.field_names = {"tmi_raw", "tmi_cal", "tmi_filt", "igrf_f", "anomaly"};
-  // Moved one by one: assigning an initializer list would copy all five columns.
-  for (std::vector<double>* f : {&raw, &cal, &filt, &igrf, &anomaly})
-    s.fields.push_back(std::move(*f));
-  if (!base_var.empty()) {
-    s.field_names.push_back("base_var");
-    s.fields.push_back(std::move(base_var));
+  for (io::DiveLog* given : {owned, nav_owned}) {
+    releaseExcept(given, {});
+    freeLine(given);
   }
-  // The vehicle's height above the seabed (m, not nT) rides along for the targets' burial.
-  if (nav.altitude_m.size() == n) {
-    s.field_names.push_back(kAltitudeField);
-    s.fields.push_back(take(nav, nav_owned, &io::DiveLog::altitude_m));
-  }
+  stage("level", 0.85, [&] { level(log.time_s, options, c, rep); });
+
+  flagSkipped(c.anomaly, rep.cleaning.flag);
+  result.cleaned_nT = std::move(c.clean.cleaned_nT);
+  result.survey = surveyOf(log, owned, nav, nav_owned, c, rep);
   if (progress) progress->update(1.0, "processed");
   return result;
 }

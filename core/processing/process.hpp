@@ -48,9 +48,15 @@ struct ProcessResult {
   ProcessedSurvey survey;
   ProcessReport report;
   /// tmi_cal after cleaning (spikes interpolated or NaN, left-out samples NaN), before the
-  /// low-pass; tmi_cal itself when there is no cleaning.
+  /// low-pass; empty when there is no cleaning (options.cleaning.empty()): tmi_cal is it.
   std::vector<double> cleaned_nT;
 };
+
+/// The log's channels processLog reads with these options: the navigation, the magnetometer,
+/// the line column, the altitude (a field of the survey), the pitch (profile detection, also
+/// for a log without a line column) and whatever the cleaning's despike and range masks name.
+/// For ReadOptions::channels, so a read for `process` keeps nothing else.
+io::ChannelSet processChannels(const ProcessOptions& options);
 
 /// tmi_raw = |H_mes| and tmi_cal = |H_cal| per sample (NaN where a component is NaN).
 void applyCalibration(const io::DiveLog& log, const calibration::Olsen9& params,
@@ -77,9 +83,10 @@ std::vector<double> levelByProfile(std::vector<double> value, const std::vector<
 /// the log lacks the magnetometer, position or depth channels the chain needs.
 ProcessResult processLog(const io::DiveLog& log, const calibration::CalibrationParams& params,
                          const ProcessOptions& options = {}, const Progress* progress = nullptr);
-/// The same, taking the log: its navigation columns become the survey's without a copy and
-/// the channels the chain no longer needs are freed before the levelling (the peak of memory).
-/// The log is left without data.
+/// The same, taking the log: its navigation columns become the survey's without a copy, its
+/// magnetometer columns become tmi_raw and tmi_cal in place (unless the cleaning reads them),
+/// and each channel is freed as soon as the chain no longer needs it. The log is left without
+/// data.
 ProcessResult processLog(io::DiveLog&& log, const calibration::CalibrationParams& params,
                          const ProcessOptions& options = {}, const Progress* progress = nullptr);
 

@@ -13,3 +13,4 @@ add_test(NAME processing/cli_process
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_process.cmake)
 set_tests_properties(processing/cli_process PROPERTIES TIMEOUT 300)
 auvmag_add_test(processing/level_pins SOURCES test_level_pins.cpp LIBS auvmag::core)
+auvmag_add_test(processing/process_memory SOURCES test_process_memory.cpp LIBS auvmag::core)
