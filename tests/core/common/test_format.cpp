@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -30,4 +32,33 @@ TEST_CASE("appendFixed extends a row in place, leaving an empty cell for NaN") {
   row += ',';
   appendFixed(row, -7.25, 1, "x");
   REQUIRE(row == "a,1.500,,-7.2");
+}
+
+TEST_CASE("formatFixed gives %.Nf's digits at and beside decimal ties, at every magnitude") {
+  // The fast path rounds |v|·10^N in double arithmetic; near a tie, or past 2^52, printf's
+  // exact rounding decides. Checked against snprintf on values of 10^-8 to 10^15, on exact
+  // decimal ties (k/2000 with 3 decimals) and on their neighbours one ulp away.
+  std::uint64_t state = 12345;
+  auto next = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return state >> 11;
+  };
+  std::size_t differ = 0;
+  char expect[400];
+  auto check = [&](double v, int decimals) {
+    std::snprintf(expect, sizeof expect, "%.*f", decimals, v);
+    if (formatFixed(v, decimals) != expect) ++differ;
+  };
+  for (int i = 0; i < 200000; ++i) {
+    const double unit = static_cast<double>(next()) * 0x1p-53 * 2 - 1;
+    check(unit * std::pow(10.0, static_cast<int>(next() % 24) - 8), static_cast<int>(next() % 10));
+    const double tie = std::round(unit * 1e6) / 2000.0;
+    for (const double v : {tie, std::nextafter(tie, 1e9), std::nextafter(tie, -1e9)}) check(v, 3);
+  }
+  for (const double v : {4503599627370496.5, 4.5e15, 9.1e15, 0.0005, 1.0005, -0.0, 5e-324})
+    for (int decimals = 0; decimals <= 9; ++decimals) check(v, decimals);
+  CHECK(differ == 0);
+  CHECK(formatFixed(-0.0, 3) == "-0.000");
+  CHECK(formatFixed(2.5, 0) == "2");
+  CHECK(formatFixed(43.05, 8) == "43.05000000");
 }
