@@ -218,10 +218,10 @@ void level(const std::vector<double>& time_s, const ProcessOptions& options, Cha
 }
 
 ProcessedSurvey surveyOf(const io::DiveLog& log, io::DiveLog* owned, const io::DiveLog& nav,
-                         io::DiveLog* nav_owned, Chain& c, const ProcessReport& rep) {
+                         io::DiveLog* nav_owned, Chain& c, ProcessReport& rep) {
   ProcessedSurvey s;
   const std::size_t n = log.size();
-  s.flag = rep.cleaning.flag;
+  s.flag = std::move(rep.cleaning.flag);
   s.time_s = owned ? std::move(owned->time_s) : log.time_s;
   s.lat_deg = take(nav, nav_owned, &io::DiveLog::lat_deg);
   s.lon_deg = take(nav, nav_owned, &io::DiveLog::lon_deg);
