@@ -22,8 +22,9 @@ namespace {
 constexpr std::size_t kNoColumn = static_cast<std::size_t>(-1);
 constexpr const char* kFlagColumn = "flag";
 constexpr std::size_t kSpecFieldCount = 5;
-// The writer's unit of work (rows) and how many units are formatted before they are written.
-constexpr std::size_t kRowsPerPiece = 32768;
+// The writer's unit of work (rows) and how many units are formatted before they are written:
+// the pieces' text is all the writer holds (about 16 MB), whatever the survey's size.
+constexpr std::size_t kRowsPerPiece = 8192;
 constexpr std::size_t kPiecesPerBatch = 8;
 
 // docs/spec.md §4 columns, in order; the five after `line` are the leading numeric fields.
