@@ -199,14 +199,11 @@ std::vector<double> lowPassSegments(const std::vector<double>& time_s,
   rep.sample_rate_Hz = runs.sample_rate_Hz;
   requireBelowNyquist(options, rep.sample_rate_Hz);
   const auto sections = butterworthLowPass(options.order, options.lowpass_Hz, rep.sample_rate_Hz);
-  std::vector<double> segment;
+  // Each segment filtered where it lies in `out`: the padded copy is the only workspace.
   for (const auto& [i, j] : runs.runs) {
-    segment.assign(values.begin() + static_cast<std::ptrdiff_t>(i),
-                   values.begin() + static_cast<std::ptrdiff_t>(j));
     ++rep.segments;
-    if (filtfilt(sections, segment)) {
+    if (filtfiltColumns(sections, out.data() + i, j - i, 1, 1)) {
       ++rep.filtered_segments;
-      std::copy(segment.begin(), segment.end(), out.begin() + static_cast<std::ptrdiff_t>(i));
     } else {
       rep.unfiltered_samples += j - i;
     }

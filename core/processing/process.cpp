@@ -222,7 +222,8 @@ ProcessedSurvey surveyOf(const io::DiveLog& log, io::DiveLog* owned, const io::D
   ProcessedSurvey s;
   const std::size_t n = log.size();
   s.flag = std::move(rep.cleaning.flag);
-  s.time_s = owned ? std::move(owned->time_s) : log.time_s;
+  // Not a conditional expression: its const result would be copied, not moved.
+  s.time_s = take(log, owned, &io::DiveLog::time_s);
   s.lat_deg = take(nav, nav_owned, &io::DiveLog::lat_deg);
   s.lon_deg = take(nav, nav_owned, &io::DiveLog::lon_deg);
   s.depth_m = take(nav, nav_owned, &io::DiveLog::depth_m);
