@@ -218,10 +218,11 @@ void level(const std::vector<double>& time_s, const ProcessOptions& options, Cha
 }
 
 ProcessedSurvey surveyOf(const io::DiveLog& log, io::DiveLog* owned, const io::DiveLog& nav,
-                         io::DiveLog* nav_owned, Chain& c, ProcessReport& rep) {
+                         io::DiveLog* nav_owned, Chain& c, const ProcessReport& rep) {
   ProcessedSurvey s;
   const std::size_t n = log.size();
-  s.flag = std::move(rep.cleaning.flag);
+  // Copied: the cleaning's summaries (the CLI's, run.json's, the report's) count its flags.
+  s.flag = rep.cleaning.flag;
   // Not a conditional expression: its const result would be copied, not moved.
   s.time_s = take(log, owned, &io::DiveLog::time_s);
   s.lat_deg = take(nav, nav_owned, &io::DiveLog::lat_deg);

@@ -36,8 +36,7 @@ struct ProcessReport {
   std::size_t samples_on_profiles = 0;
   bool profiles_from_log = false;
   FilterReport filter;
-  /// What cleaning flagged; its flag is handed over to the survey's flag column (left empty
-  /// here).
+  /// What cleaning flagged; its flag is also the survey's flag column.
   cleaning::CleaningReport cleaning;
   /// Wall time per stage, in order ("calibrate", "clean", "igrf", "filter", "profiles",
   /// "level").

@@ -98,6 +98,8 @@ TEST_CASE("process: a log given away, its channels read by the cleaning, gives t
   for (std::size_t k = 0; k < lent.survey.fields.size(); ++k)
     CHECK(sameValues(given.survey.fields[k], lent.survey.fields[k]));
   CHECK(given.survey.flag == lent.survey.flag);
+  // The summaries (the CLI's, run.json's, the report's) count the report's flags.
+  CHECK(given.report.cleaning.flag == given.survey.flag);
   CHECK(sameValues(given.cleaned_nT, lent.cleaned_nT));
   CHECK(given.cleaned_nT.size() == dive.log.size());
   CHECK(copy.temp_degC.empty());
