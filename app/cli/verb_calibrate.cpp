@@ -148,7 +148,8 @@ Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global) {
     for (const auto& text : args->foms) settings.foms.push_back(cal::parseInterval(text));
 
     TerminalProgress bar(global.quiet);
-    const io::DiveLog log = io::readDiveLog(args->logs, args->read, &bar.progress());
+    const io::DiveLog log = io::readDiveLog(
+        args->logs, pipeline::calibrationReadOptions(settings, args->read), &bar.progress());
     const pipeline::CalibrationOutcome outcome =
         pipeline::calibrate(log, settings, &bar.progress());
     bar.finish();

@@ -156,7 +156,12 @@ std::vector<Span> candidateWindows(const io::DiveLog& log, const FieldOffset& of
 std::vector<FomQuality> detectFoms(const io::DiveLog& log, const DetectOptions& options,
                                    const Progress* progress) {
   checkOptions(log, options);
-  const FieldOffset offset = estimateFieldOffset(log);
+  return detectFoms(log, estimateFieldOffset(log), options, progress);
+}
+
+std::vector<FomQuality> detectFoms(const io::DiveLog& log, const FieldOffset& offset,
+                                   const DetectOptions& options, const Progress* progress) {
+  checkOptions(log, options);
   std::vector<Span> manoeuvres;
   std::vector<FomQuality> out;
   for (const auto& [a, b] : candidateWindows(log, offset, options, progress)) {

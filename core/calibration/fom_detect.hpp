@@ -38,5 +38,9 @@ struct DetectOptions {
 /// time order. Linear in the log's length.
 std::vector<FomQuality> detectFoms(const io::DiveLog& log, const DetectOptions& options = {},
                                    const Progress* progress = nullptr);
+/// The same with the log's offset given (a caller that also assesses listed FoMs fits it once).
+std::vector<FomQuality> detectFoms(const io::DiveLog& log, const FieldOffset& offset,
+                                   const DetectOptions& options = {},
+                                   const Progress* progress = nullptr);
 
 }  // namespace auvmag::calibration

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "calibration/fom_detect.hpp"
+#include "calibration/fom_directions.hpp"
 #include "common/error.hpp"
 #include "common/progress.hpp"
 
@@ -54,6 +55,17 @@ void requireFoms(const CalibrationSettings& settings, const std::string& where) 
   }
 }
 
+io::ReadOptions calibrationReadOptions(const CalibrationSettings& settings, io::ReadOptions base) {
+  using io::Channel;
+  base.channels.reset();
+  for (Channel c : {Channel::time, Channel::lat, Channel::lon, Channel::depth, Channel::heading,
+                    Channel::pitch, Channel::roll, Channel::mag_x, Channel::mag_y, Channel::mag_z})
+    base.channels.set(static_cast<std::size_t>(c));
+  if (settings.reference == calibration::Reference::Column)
+    base.channels.set(static_cast<std::size_t>(Channel::f_ref));
+  return base;
+}
+
 CalibrationOutcome calibrate(const io::DiveLog& log, const CalibrationSettings& settings,
                              const Progress* progress) {
   requireFoms(settings, "");
@@ -61,10 +73,12 @@ CalibrationOutcome calibrate(const io::DiveLog& log, const CalibrationSettings& 
   CalibrationOutcome out;
   out.reference = settings.reference;
   out.foms = settings.foms;
+  // The quality of every FoM is measured against the whole log's offset: fitted once.
+  const calibration::FieldOffset offset = calibration::estimateFieldOffset(log);
   if (settings.detect_foms) {
     // A detected manoeuvre overlapping a listed one is that one again, or part of it.
     const std::vector<calibration::TimeInterval> listed = out.foms;
-    for (const auto& q : calibration::detectFoms(log)) {
+    for (const auto& q : calibration::detectFoms(log, offset)) {
       if (!calibration::overlapsAny(q.interval, listed)) out.foms.push_back(q.interval);
     }
     if (out.foms.empty()) {
@@ -77,7 +91,7 @@ CalibrationOutcome calibrate(const io::DiveLog& log, const CalibrationSettings& 
     if (progress) progress->update(0, "reading FoM " + std::to_string(i + 1));
     out.samples.push_back(calibration::extractSamples(log, out.foms[i], settings.reference,
                                                       settings.fit.min_samples));
-    out.quality.push_back(calibration::assessFom(log, out.foms[i]));
+    out.quality.push_back(calibration::assessFom(log, out.foms[i], offset));
   }
   // The fit gets the caller's Progress itself: Ceres polls its cancel flag between iterations.
   out.result = calibration::calibrateFoms(out.samples, settings.fit, settings.strategy, progress);
