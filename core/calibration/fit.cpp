@@ -469,10 +469,11 @@ std::string FitResult::briefReport() const {
 ResidualStats residualStats(const FitSamples& samples, const Olsen9& params) {
   ResidualStats st;
   st.samples = samples.size();
-  std::vector<double> raw(samples.size()), cal(samples.size());
+  std::vector<double> raw(samples.size());
+  std::vector<double> cal = params.calibratedTotals(samples.h_mes_nT);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     raw[i] = samples.h_mes_nT[i].norm() - samples.f_ref_nT[i];
-    cal[i] = params.calibratedTotal(samples.h_mes_nT[i]) - samples.f_ref_nT[i];
+    cal[i] -= samples.f_ref_nT[i];
   }
   st.std_raw_nT = sampleStd(raw);
   st.std_cal_nT = sampleStd(cal);

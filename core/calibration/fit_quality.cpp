@@ -50,10 +50,10 @@ FitQuality judgeFit(const FitSamples& s, const FitResult& fit, const FitOptions&
   FitQuality q;
   const std::size_t n = s.size();
   double rss_raw = 0, rss_cal = 0;
-  std::vector<double> cal(n);
+  std::vector<double> cal = fit.params.calibratedTotals(s.h_mes_nT);
   for (std::size_t i = 0; i < n; ++i) {
     const double raw = s.h_mes_nT[i].norm() - s.f_ref_nT[i];
-    cal[i] = fit.params.calibratedTotal(s.h_mes_nT[i]) - s.f_ref_nT[i];
+    cal[i] -= s.f_ref_nT[i];
     rss_raw += raw * raw;
     rss_cal += cal[i] * cal[i];
   }

@@ -43,6 +43,14 @@ double Olsen9::calibratedTotal(const Eigen::Vector3d& h_mes_nT) const {
   return calibrate(h_mes_nT).norm();
 }
 
+std::vector<double> Olsen9::calibratedTotals(const std::vector<Eigen::Vector3d>& h_mes_nT) const {
+  const Eigen::Matrix3d sp = SP();
+  std::vector<double> out(h_mes_nT.size());
+  for (std::size_t i = 0; i < h_mes_nT.size(); ++i)
+    out[i] = sp.triangularView<Eigen::Lower>().solve(h_mes_nT[i] - O_nT).norm();
+  return out;
+}
+
 Eigen::Vector3d Olsen9::measure(const Eigen::Vector3d& h_nT) const { return SP() * h_nT + O_nT; }
 
 Olsen9 Olsen9::fromAffine(const Eigen::Matrix3d& M, const Eigen::Vector3d& o_nT) {

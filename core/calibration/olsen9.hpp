@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <vector>
 
 namespace auvmag::calibration {
 
@@ -33,6 +34,8 @@ struct Olsen9 {
   Eigen::Vector3d calibrate(const Eigen::Vector3d& h_mes_nT) const;
   /// |H_cal| in nT.
   double calibratedTotal(const Eigen::Vector3d& h_mes_nT) const;
+  /// calibratedTotal of each vector, to the last bit, with S · P formed once.
+  std::vector<double> calibratedTotals(const std::vector<Eigen::Vector3d>& h_mes_nT) const;
   /// S · P · H + O: what the sensor reads for the true field H.
   Eigen::Vector3d measure(const Eigen::Vector3d& h_nT) const;
 

@@ -167,6 +167,23 @@ TEST_CASE("fom detect: a figure-8, spins and a single loop by kind") {
   }
 }
 
+TEST_CASE("fom detect: with the log's offset given, the same manoeuvres and figures") {
+  auto log = framed({{120, 3.0, 10, 20}, {120, -3.0, 10, 20}}, largeOffsets());
+  withoutAttitude(log);
+  const FieldOffset offset = estimateFieldOffset(log);
+  REQUIRE(offset.method == OffsetMethod::Circle);
+  const auto found = detectFoms(log);
+  const auto given = detectFoms(log, offset);
+  REQUIRE(found.size() == 1);
+  REQUIRE(given.size() == 1);
+  CHECK(given[0].interval.start_s == found[0].interval.start_s);
+  CHECK(given[0].interval.end_s == found[0].interval.end_s);
+  CHECK(given[0].heading_coverage_deg == found[0].heading_coverage_deg);
+  CHECK(given[0].sphere_coverage == found[0].sphere_coverage);
+  // Without the offset the headings from mag_x/mag_y do not go round: nothing is found.
+  CHECK(detectFoms(log, FieldOffset{}).empty());
+}
+
 TEST_CASE("fom detect: survey lines and their turns are not manoeuvres") {
   // Lines of 200 s joined by half turns, alternately right and left, then tie lines joined
   // by a quarter turn and half turns: the heading goes all round (gap 90°), never one sense.

@@ -1,6 +1,7 @@
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "calibration/olsen9.hpp"
 
@@ -34,6 +35,24 @@ TEST_CASE("calibrate inverts measure") {
   const Eigen::Vector3d back = p.calibrate(p.measure(h));
   REQUIRE((back - h).norm() < 1e-9);
   REQUIRE(p.calibratedTotal(p.measure(h)) == Approx(h.norm()).epsilon(1e-14));
+}
+
+TEST_CASE("calibratedTotals is calibratedTotal of each vector, to the bit") {
+  const Olsen9 p = sample();
+  std::vector<Eigen::Vector3d> h;
+  for (int k = 0; k < 360; k += 7) {
+    const double a = k * M_PI / 180.0;
+    h.push_back(p.measure({23600.0 * std::cos(a), 23600.0 * std::sin(a), 39800.0 - 50.0 * k}));
+  }
+  const std::vector<double> totals = p.calibratedTotals(h);
+  REQUIRE(totals.size() == h.size());
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    INFO(i);
+    REQUIRE(totals[i] == p.calibratedTotal(h[i]));
+    REQUIRE(totals[i] == Approx(p.calibrate(h[i]).norm()).epsilon(1e-15));
+  }
+  REQUIRE(totals[0] == Approx(std::hypot(23600.0, 39800.0)).epsilon(1e-14));
+  REQUIRE(p.calibratedTotals({}).empty());
 }
 
 TEST_CASE("an affine distortion is an Olsen model for the total field") {
