@@ -6,7 +6,10 @@
 #    program that loads GDAL and Qt as the single `auvmag` did (auvmag-report --version);
 #  - the nemosens preset's dive (36,534 rows at 10 Hz, with f_ref) calibrated on its figure-8
 #    (2,095 samples) against f_ref: `auvmag -q calibrate` (read the log, fit, write params.json)
-#    against `python3 reference_fit.py` on those samples (interpreter, imports, CSV read, fit).
+#    against `python3 reference_fit.py` on those samples (interpreter, imports, CSV read, fit);
+#  - where auvmag's time goes: the same command on a log of the figure-8's rows alone (start-up,
+#    fit, FoM quality and params.json, hardly any read), and with --out /dev/null (no fsync of
+#    params.json and its folder).
 # Times are the mean of a batch of runs, wall clock and CPU (user + system), each the best of
 # BATCHES batches (on a shared machine the best batch is the least disturbed, and CPU time
 # hardly depends on the load). OLD=path/to/an/older/auvmag adds its
@@ -92,19 +95,22 @@ if [[ -n ${OLD:-} ]]; then
 fi
 
 DIVE=$WORK/nemosens
-if [[ ! -f $DIVE/samples.csv ]]; then
+if [[ ! -f $DIVE/fom_rows.csv ]]; then
   "$AUVMAG" -q simulate --preset nemosens --seed 7 --f-ref --out "$DIVE" >/dev/null
-  # The figure-8's rows, as the peer reads them: mag_x,mag_y,mag_z,f_ref.
+  # The figure-8's rows, as the peer reads them (mag_x,mag_y,mag_z,f_ref) and as a log.
   "$PYTHON" - "$DIVE" <<'EOF'
 import csv, json, sys
 dive = sys.argv[1]
 fom = json.load(open(f"{dive}/truth.json"))["foms"][0]
-with open(f"{dive}/log.csv") as f, open(f"{dive}/samples.csv", "w") as out:
-    rows = csv.DictReader(line for line in f if not line.startswith("#"))
+with open(f"{dive}/log.csv") as f, open(f"{dive}/samples.csv", "w") as out, \
+        open(f"{dive}/fom_rows.csv", "w") as rows_out:
+    lines = [line for line in f if not line.startswith("#")]
     out.write("mag_x,mag_y,mag_z,f_ref\n")
-    for r in rows:
+    rows_out.write(lines[0])
+    for line, r in zip(lines[1:], csv.DictReader(lines)):
         if fom["start"] <= r["time"] <= fom["end"]:
             out.write(f'{r["mag_x"]},{r["mag_y"]},{r["mag_z"]},{r["f_ref"]}\n')
+            rows_out.write(line)
 with open(f"{dive}/fom.txt", "w") as out:
     out.write(f'{fom["start"]}/{fom["end"]}\n')
 EOF
@@ -116,12 +122,18 @@ calibrate=(-q calibrate "$DIVE/log.csv" --fom "$FOM" --reference column --out "$
 "$AUVMAG" "${calibrate[@]}" >/dev/null
 CAL_RUNS=$(((RUNS + 9) / 10))
 ours=$(best_ms "$CAL_RUNS" "$BATCHES" "$AUVMAG" "${calibrate[@]}")
+rows_only=$(best_ms "$CAL_RUNS" "$BATCHES" "$AUVMAG" -q calibrate "$DIVE/fom_rows.csv" --fom "$FOM" \
+  --reference column --out "$DIVE/params_fom_rows.json")
+no_sync=$(best_ms "$CAL_RUNS" "$BATCHES" "$AUVMAG" -q calibrate "$DIVE/log.csv" --fom "$FOM" \
+  --reference column --out /dev/null)
 peer=$(best_ms 2 "$BATCHES" "$PYTHON" "$PEER" "$DIVE/samples.csv")
 echo
 echo "calibrate, $ROWS-row log, $SAMPLES-sample FoM, whole commands, ms:"
 row "auvmag -q calibrate --reference column" "$ours"
 row "python3 reference_fit.py (scipy)" "$peer"
 echo "  auvmag against the scipy script: $(ratio "$peer" "$ours")"
+row "  the same on the figure-8's rows alone" "$rows_only"
+row "  the same with --out /dev/null (no fsync)" "$no_sync"
 if [[ -n ${OLD:-} ]]; then
   old_cal=$(best_ms "$CAL_RUNS" "$BATCHES" "$OLD" "${calibrate[@]}")
   row "OLD auvmag -q calibrate" "$old_cal"
