@@ -148,8 +148,10 @@ Runner addCalibrateVerb(CLI::App& app, const GlobalOptions& global) {
     for (const auto& text : args->foms) settings.foms.push_back(cal::parseInterval(text));
 
     TerminalProgress bar(global.quiet);
-    const io::DiveLog log = io::readDiveLog(
-        args->logs, pipeline::calibrationReadOptions(settings, args->read), &bar.progress());
+    // Every channel and every row, though the fit uses fewer: a row the whole read skips (a
+    // temp that is no number) must be skipped here too, or run would fit other samples; and
+    // the FoM quality is measured against the whole log's offset (estimateFieldOffset).
+    const io::DiveLog log = io::readDiveLog(args->logs, args->read, &bar.progress());
     const pipeline::CalibrationOutcome outcome =
         pipeline::calibrate(log, settings, &bar.progress());
     bar.finish();

@@ -55,17 +55,6 @@ void requireFoms(const CalibrationSettings& settings, const std::string& where) 
   }
 }
 
-io::ReadOptions calibrationReadOptions(const CalibrationSettings& settings, io::ReadOptions base) {
-  using io::Channel;
-  base.channels.reset();
-  for (Channel c : {Channel::time, Channel::lat, Channel::lon, Channel::depth, Channel::heading,
-                    Channel::pitch, Channel::roll, Channel::mag_x, Channel::mag_y, Channel::mag_z})
-    base.channels.set(static_cast<std::size_t>(c));
-  if (settings.reference == calibration::Reference::Column)
-    base.channels.set(static_cast<std::size_t>(Channel::f_ref));
-  return base;
-}
-
 CalibrationOutcome calibrate(const io::DiveLog& log, const CalibrationSettings& settings,
                              const Progress* progress) {
   requireFoms(settings, "");

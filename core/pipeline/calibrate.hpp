@@ -34,13 +34,6 @@ struct CalibrationOutcome {
 /// manoeuvre or ask for detection: callers check it before the long read of the logs.
 void requireFoms(const CalibrationSettings& settings, const std::string& where);
 
-/// `base` with the channels calibrate() uses: the magnetometer, the reference (f_ref for
-/// Reference::Column; the IGRF's lat/lon/depth are read anyway) and what the FoM quality
-/// measures (heading, pitch, roll, lat, lon, depth). No time windows: the quality is measured
-/// against the offset of the whole log's magnetometer (estimateFieldOffset), so the FoMs' rows
-/// alone would change it.
-io::ReadOptions calibrationReadOptions(const CalibrationSettings& settings, io::ReadOptions base);
-
 /// Fits settings.foms (plus the detected manoeuvres with detect_foms). Throws Error when no
 /// manoeuvre is named or found, or when the fit gives no usable solution; Cancelled on
 /// cancel. params.json names the log's files as its inputs.

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "calibration/fom_quality.hpp"
 #include "common/error.hpp"
@@ -19,7 +18,6 @@
 #include "processing/processed_csv.hpp"
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
-#include "simulation/write.hpp"
 #include "test_output.hpp"
 
 using namespace auvmag;
@@ -97,58 +95,6 @@ TEST_CASE("calibrate step: the calibration core's fit, and params.json as it rea
   for (int k = 0; k < 9; ++k) CHECK(written[k] == Approx(fitted[k]).epsilon(1e-12).margin(1e-12));
   CHECK(out.params.foms.at(0).std_cal_nT < 2.0);
   CHECK(out.params.foms.at(0).std_raw_nT > 30.0);
-}
-
-TEST_CASE("calibrate step: the channels it reads, and the whole read's params.json from them") {
-  using io::Channel;
-  pipeline::CalibrationSettings settings = onTruthFom();
-  const auto has = [](const io::ReadOptions& o, Channel c) {
-    return o.channels.test(static_cast<std::size_t>(c));
-  };
-  io::ReadOptions base;
-  base.max_gap_s = 3.5;
-  const io::ReadOptions igrf = pipeline::calibrationReadOptions(settings, base);
-  CHECK(igrf.max_gap_s == 3.5);
-  CHECK(igrf.time_windows.empty());
-  for (Channel c : {Channel::time, Channel::lat, Channel::lon, Channel::depth, Channel::heading,
-                    Channel::pitch, Channel::roll, Channel::mag_x, Channel::mag_y, Channel::mag_z})
-    CHECK(has(igrf, c));
-  for (Channel c : {Channel::altitude, Channel::line, Channel::temp, Channel::f_ref})
-    CHECK_FALSE(has(igrf, c));
-  CHECK(igrf.channels.count() == 10);
-  settings.reference = calibration::Reference::Column;
-  const io::ReadOptions column = pipeline::calibrationReadOptions(settings, base);
-  CHECK(has(column, Channel::f_ref));
-  CHECK(column.channels.count() == 11);
-
-  // A row inside the FoM whose temperature is no number: the whole read skips it, and so
-  // must calibrate's read, or calibrate and run would fit different samples.
-  simulation::SimulationConfig config = simulation::preset("nemosens");
-  config.scalar_reference.enabled = true;
-  const simulation::SimulatedDive dive = simulation::simulate(config, 11);
-  std::ostringstream csv;
-  simulation::writeLogCsv(dive, csv);
-  std::string text = csv.str();
-  const std::string stamp = formatIsoTime(dive.truth.foms.at(0).start_s + 60.0, 3);
-  const std::size_t row = text.find("\n" + stamp);
-  REQUIRE(row != std::string::npos);
-  const std::size_t row_end = text.find('\n', row + 1);
-  const std::size_t temp = text.rfind(",14.", row_end);
-  REQUIRE((temp != std::string::npos && temp > row));
-  text.replace(temp + 1, 2, "xx");
-  for (const auto reference : {calibration::Reference::Igrf, calibration::Reference::Column}) {
-    settings.reference = reference;
-    const io::DiveLog whole = io::readDiveLogFromBuffers({{"log.csv", text}});
-    REQUIRE(whole.report.rows_skipped == 1);
-    const io::DiveLog lean = io::readDiveLogFromBuffers(
-        {{"log.csv", text}}, pipeline::calibrationReadOptions(settings, {}));
-    CHECK(lean.report.rows_skipped == 1);
-    CHECK(lean.size() == whole.size());
-    const pipeline::CalibrationOutcome a = pipeline::calibrate(whole, settings);
-    const pipeline::CalibrationOutcome b = pipeline::calibrate(lean, settings);
-    CHECK(b.samples.at(0).size() == a.samples.at(0).size());
-    CHECK(b.params_json_text == a.params_json_text);
-  }
 }
 
 TEST_CASE("calibrate step: manoeuvres named, detected, or neither") {
