@@ -83,7 +83,12 @@ Runner addFomVerb(CLI::App& app, const GlobalOptions& global) {
     if (!detect->parsed()) return;
     requireDistinctPaths(logInputs(args->logs, args->read), {{args->json_path, "--json"}});
     TerminalProgress bar(global.quiet);
-    const io::DiveLog log = io::readDiveLog(args->logs, args->read, &bar.progress());
+    // What the detection and the manoeuvres' quality read (their place, attitude and field).
+    io::ReadOptions read = args->read;
+    read.channels = io::channelSet({io::Channel::lat, io::Channel::lon, io::Channel::depth,
+                                    io::Channel::heading, io::Channel::pitch, io::Channel::roll,
+                                    io::Channel::mag_x, io::Channel::mag_y, io::Channel::mag_z});
+    const io::DiveLog log = io::readDiveLog(args->logs, read, &bar.progress());
     const auto found = cal::detectFoms(log, args->detect, &bar.progress());
     bar.finish();
     std::printf("%zu candidate manoeuvre%s\n", found.size(), found.size() == 1 ? "" : "s");

@@ -91,7 +91,12 @@ Runner addInfoVerb(CLI::App& app, const GlobalOptions& global) {
   return [args, &global] {
     requireDistinctPaths(logInputs(args->logs, args->read), {{args->json_path, "--json"}});
     TerminalProgress bar(global.quiet);
-    const io::DiveLog log = io::readDiveLog(args->logs, args->read, &bar.progress());
+    // What the summary prints, and no more; the other columns are checked, not kept, so the
+    // rows skipped are the whole read's.
+    io::ReadOptions read = args->read;
+    read.channels = io::channelSet({io::Channel::lat, io::Channel::lon, io::Channel::depth});
+    read.check_unkept = true;
+    const io::DiveLog log = io::readDiveLog(args->logs, read, &bar.progress());
     bar.finish();
     const io::LogSummary summary = io::summarize(log, args->read.max_gap_s);
     printSummary(log, summary);

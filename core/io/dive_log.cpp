@@ -393,6 +393,14 @@ DiveLog readDiveLog(const std::vector<std::string>& paths, const ReadOptions& op
   return assemble(files, options, issues, names, progress);
 }
 
+std::size_t DiveLog::heldBytes() const {
+  std::size_t bytes = time_s.capacity() * sizeof(double) + line.capacity() * sizeof(std::int32_t);
+  for (const ChannelMember m : kMembers)
+    if (m) bytes += (this->*m).capacity() * sizeof(double);
+  for (const std::string& name : line_names) bytes += sizeof(std::string) + name.capacity();
+  return bytes + source.heldBytes();
+}
+
 std::string DiveLog::sourcePlace(std::size_t i) const {
   if (i >= source.size() || source.file(i) >= report.files.size()) return "";
   return formatLocation(report.files[source.file(i)], source.line(i), 0);

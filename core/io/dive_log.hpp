@@ -5,6 +5,7 @@
 #include <bitset>
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -39,6 +40,12 @@ struct StreamGap {
 using ChannelSet = std::bitset<kChannelCount>;
 /// Every channel: what a read keeps unless told otherwise.
 inline ChannelSet allChannels() { return ChannelSet().set(); }
+/// The set of these channels.
+inline ChannelSet channelSet(std::initializer_list<Channel> channels) {
+  ChannelSet set;
+  for (Channel c : channels) set.set(static_cast<std::size_t>(c));
+  return set;
+}
 
 struct LoadReport {
   std::vector<std::string> files;
@@ -84,6 +91,8 @@ struct DiveLog {
 
   std::size_t size() const { return time_s.size(); }
   bool hasPosition() const { return !lat_deg.empty() && !lon_deg.empty(); }
+  /// Memory the samples hold: every channel's capacity, the source runs, the profile names.
+  std::size_t heldBytes() const;
   /// Names (docs/spec.md §1 spelling) of the channels present, in §1 order, "time" first.
   std::vector<std::string> channelNames() const;
 };
@@ -103,6 +112,9 @@ struct ReadOptions {
   /// memory, and stay empty in the log. time is always kept; a channel the files lack stays
   /// absent, as without this set. Set by the steps from what they use, not by the user.
   ChannelSet channels = allChannels();
+  /// Still check the values of the channels not kept, as a whole read does, without storing
+  /// them: `info`, whose rows read and skipped describe the whole file.
+  bool check_unkept = false;
   /// When not empty, only samples whose time lies in one of these windows are kept (the other
   /// streams' rows are kept within max_gap_s of a window, so the interpolation onto the kept
   /// samples is the same as in a whole read). Set by the steps (a calibration needs only its

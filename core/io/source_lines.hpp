@@ -24,6 +24,7 @@ class SourceLines {
   std::uint16_t file(std::size_t i) const { return runOf(i).file; }
   std::uint32_t line(std::size_t i) const;
   std::size_t runs() const { return runs_.size(); }
+  std::size_t heldBytes() const { return runs_.capacity() * sizeof(Run); }
 
  private:
   struct Run {

@@ -97,12 +97,6 @@ void forEachChannel(const DiveLog& a, const DiveLog& b, F f) {
   f(Channel::f_ref, a.f_ref_nT, b.f_ref_nT);
 }
 
-ChannelSet channels(std::initializer_list<Channel> list) {
-  ChannelSet set;
-  for (Channel c : list) set.set(static_cast<std::size_t>(c));
-  return set;
-}
-
 // The samples of `whole` whose time lies in one of the windows.
 std::vector<std::size_t> inWindows(const DiveLog& whole, const std::vector<TimeInterval>& windows) {
   std::vector<std::size_t> kept;
@@ -147,8 +141,8 @@ TEST_CASE("A read of some channels equals the whole read's channels; the others 
   const std::vector<std::string> texts = {wholeLog(2000)};
   const DiveLog whole = read(texts);
   ReadOptions options;
-  options.channels = channels({Channel::lat, Channel::lon, Channel::depth, Channel::mag_x,
-                               Channel::mag_y, Channel::mag_z, Channel::line});
+  options.channels = channelSet({Channel::lat, Channel::lon, Channel::depth, Channel::mag_x,
+                                 Channel::mag_y, Channel::mag_z, Channel::line});
   const DiveLog part = read(texts, options);
   REQUIRE(whole.size() == 2000);
   CHECK(sameBytes(part.time_s, whole.time_s));
@@ -174,7 +168,7 @@ TEST_CASE("A read of some channels equals the whole read's channels; the others 
   CHECK(part.channelNames().size() == 1 + 7);
 
   // Without the magnetometer channels the stream holding them still gives the sample times.
-  options.channels = channels({Channel::depth});
+  options.channels = channelSet({Channel::depth});
   const DiveLog depth_only = read(texts, options);
   CHECK(sameBytes(depth_only.time_s, whole.time_s));
   CHECK(sameBytes(depth_only.depth_m, whole.depth_m));
@@ -188,10 +182,16 @@ TEST_CASE("A read of some channels does not convert the others: their bad values
   text.insert(comma + 1, "x");                                       // lon "x5.19…"
   CHECK(read({text}).report.rows_skipped == 1);
   ReadOptions options;
-  options.channels = channels({Channel::mag_x, Channel::mag_y, Channel::mag_z});
+  options.channels = channelSet({Channel::mag_x, Channel::mag_y, Channel::mag_z});
   const DiveLog log = read({text}, options);
   CHECK(log.size() == 500);
   CHECK(log.report.rows_skipped == 0);
+  // info's read: checked as a whole read, kept as a read of some channels.
+  options.check_unkept = true;
+  const DiveLog checked = read({text}, options);
+  CHECK(checked.size() == 499);
+  CHECK(checked.report.rows_skipped == 1);
+  CHECK(checked.lon_deg.empty());
 }
 
 TEST_CASE("A windowed read equals the whole read restricted to the windows") {
@@ -289,4 +289,28 @@ TEST_CASE("A windowed read still checks the time of every row and refuses an emp
                       Contains("no magnetometer sample of f0.csv lies in the time windows"));
   options.time_windows = {{kT0 + 5, kT0 + 4}};
   REQUIRE_THROWS_WITH(read({text}, options), Contains("start before its end"));
+}
+
+TEST_CASE("A loaded log holds its samples and nothing more: bytes a sample by channel set") {
+  constexpr std::size_t kRows = 20000;
+  const std::vector<std::string> texts = {wholeLog(kRows)};
+  auto bytesPerSample = [&](const ChannelSet& set) {
+    ReadOptions options;
+    options.channels = set;
+    const DiveLog log = read(texts, options);
+    REQUIRE(log.size() == kRows);
+    return static_cast<double>(log.heldBytes()) / static_cast<double>(kRows);
+  };
+  // Every channel: 13 doubles (time and 12 values) and the profile id. The source lines are one
+  // run and the 200 profile names a few bytes a sample.
+  const double names = 200.0 * (sizeof(std::string) + 15) / kRows;
+  CHECK(bytesPerSample(allChannels()) == Approx(13 * 8 + 4 + names).margin(0.5));
+  // process's set: time, lat, lon, depth, altitude, mag_x/y/z and line, all double but line.
+  // (With depth and altitude as float it would be 60; not done here, see the branch's report.)
+  CHECK(bytesPerSample(channelSet({Channel::lat, Channel::lon, Channel::depth, Channel::altitude,
+                                   Channel::mag_x, Channel::mag_y, Channel::mag_z,
+                                   Channel::line})) == Approx(8 * 8 + 4 + names).margin(0.5));
+  // info's set: time, lat, lon, depth.
+  CHECK(bytesPerSample(channelSet({Channel::lat, Channel::lon, Channel::depth})) ==
+        Approx(4 * 8).margin(0.5));
 }
