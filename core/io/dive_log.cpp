@@ -264,15 +264,6 @@ void refuseEmptyWindows(const Stream& mag, const ReadOptions& options) {
               windowsText(options.time_windows) + "); check the windows against the log's times");
 }
 
-// The parser reserves generously (address space, not memory); a loaded log holds only its
-// samples, so its size is what it costs.
-void shrinkChannels(DiveLog& log) {
-  log.time_s.shrink_to_fit();
-  for (std::size_t i = 0; i < kChannelCount; ++i)
-    if (kMembers[i]) (log.*kMembers[i]).shrink_to_fit();
-  log.line.shrink_to_fit();
-}
-
 DiveLog assemble(std::vector<ParsedFile>& files, const ReadOptions& options, IssueLog& issues,
                  LineNames& names, const Progress* progress) {
   refuseManySkipped(files, options, issues);
@@ -325,7 +316,6 @@ DiveLog assemble(std::vector<ParsedFile>& files, const ReadOptions& options, Iss
   }
   for (double& h : log.heading_deg)
     if (std::isfinite(h)) h = wrap360(h);
-  shrinkChannels(log);
   log.line_names = names.release();
   issues.finish(report);
   if (progress) progress->update(1.0, "dive log read");
@@ -393,10 +383,12 @@ DiveLog readDiveLog(const std::vector<std::string>& paths, const ReadOptions& op
   return assemble(files, options, issues, names, progress);
 }
 
+// Sizes, not capacities: the parser reserves generously, and the address space reserved and
+// never written takes no memory (shrinking to fit would copy every channel and raise the peak).
 std::size_t DiveLog::heldBytes() const {
-  std::size_t bytes = time_s.capacity() * sizeof(double) + line.capacity() * sizeof(std::int32_t);
+  std::size_t bytes = time_s.size() * sizeof(double) + line.size() * sizeof(std::int32_t);
   for (const ChannelMember m : kMembers)
-    if (m) bytes += (this->*m).capacity() * sizeof(double);
+    if (m) bytes += (this->*m).size() * sizeof(double);
   for (const std::string& name : line_names) bytes += sizeof(std::string) + name.capacity();
   return bytes + source.heldBytes();
 }

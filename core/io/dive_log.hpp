@@ -91,7 +91,7 @@ struct DiveLog {
 
   std::size_t size() const { return time_s.size(); }
   bool hasPosition() const { return !lat_deg.empty() && !lon_deg.empty(); }
-  /// Memory the samples hold: every channel's capacity, the source runs, the profile names.
+  /// Memory the samples hold: every channel's values, the source runs, the profile names.
   std::size_t heldBytes() const;
   /// Names (docs/spec.md §1 spelling) of the channels present, in §1 order, "time" first.
   std::vector<std::string> channelNames() const;

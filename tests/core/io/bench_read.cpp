@@ -64,18 +64,27 @@ void resetPeak() {
   clear << "5";
 }
 
+// Arg 0: every channel; 1: process's (time, lat, lon, depth, altitude, mag_x/y/z, line).
 void BM_readDiveLog(benchmark::State& state) {
+  using auvmag::io::Channel;
+  auvmag::io::ReadOptions options;
+  if (state.range(0) == 1)
+    options.channels =
+        auvmag::io::channelSet({Channel::lat, Channel::lon, Channel::depth, Channel::altitude,
+                                Channel::mag_x, Channel::mag_y, Channel::mag_z, Channel::line});
   const std::string path = benchLog();
+  double held_bytes = 0;
   const double bytes = static_cast<double>(std::filesystem::file_size(path));
   double peak_growth_kb = 0;
   std::size_t rows = 0;
   for (auto _ : state) {
     const long before = statusKb("VmRSS");
     resetPeak();
-    auvmag::io::DiveLog log = auvmag::io::readDiveLog({path});
+    auvmag::io::DiveLog log = auvmag::io::readDiveLog({path}, options);
     const long peak = statusKb("VmHWM");
     peak_growth_kb = std::max(peak_growth_kb, static_cast<double>(peak - before));
     rows = log.size();
+    held_bytes = static_cast<double>(log.heldBytes());
     if (rows != kRows || log.report.rows_skipped != 0) state.SkipWithError("wrong row count");
     benchmark::DoNotOptimize(log.mag_x_nT.data());
   }
@@ -88,8 +97,10 @@ void BM_readDiveLog(benchmark::State& state) {
   state.counters["peak_MB"] = peak_growth_kb * 1024 / 1e6;
   state.counters["mem/file"] = peak_growth_kb * 1024 / bytes;
   state.counters["B/sample"] = peak_growth_kb * 1024 / static_cast<double>(rows);
+  // What the loaded log holds (DiveLog::heldBytes), beside the read's peak above.
+  state.counters["held_B/sample"] = held_bytes / static_cast<double>(rows);
 }
-BENCHMARK(BM_readDiveLog)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_readDiveLog)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // The reference: what a straightforward reader does.
 void BM_getlineStodReference(benchmark::State& state) {
