@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <mutex>
 
 #include "common/error.hpp"
+#include "common/parallel.hpp"
 #include "geodesy/local_projection.hpp"
 
 namespace auvmag::crossovers {
@@ -80,14 +82,16 @@ double snapToEnds(double s) {
   return s;
 }
 
-void checkColumns(const TrackColumns& c, const std::string& field_name) {
-  if (!c.time_s || !c.lat_deg || !c.lon_deg || !c.line || !c.line_names || !c.value) {
+// The value column is checked only when `field_name` is given: the geometry does not read it.
+void checkColumns(const TrackColumns& c, const std::string* field_name) {
+  if (!c.time_s || !c.lat_deg || !c.lon_deg || !c.line || !c.line_names ||
+      (field_name && !c.value)) {
     throw Error("crossovers: a column is missing");
   }
   const std::size_t n = c.time_s->size();
   if (c.lat_deg->size() != n || c.lon_deg->size() != n || c.line->size() != n ||
-      c.value->size() != n) {
-    throw Error("crossovers: time, lat, lon, line and " + field_name +
+      (field_name && c.value->size() != n)) {
+    throw Error("crossovers: time, lat, lon, line" + (field_name ? " and " + *field_name : "") +
                 " must have the same number of samples");
   }
   for (std::int32_t id : *c.line) {
@@ -195,63 +199,85 @@ Buckets bucketSegments(const Tracks& tracks, const std::vector<std::uint32_t>& s
   return b;
 }
 
-// Adds the crossing of segment i (of the profile with the lower id) and segment j, if they cross.
-void intersect(const TrackColumns& c, const Tracks& tracks, std::uint32_t i, std::uint32_t j,
-               CrossoverResult& result) {
-  const std::vector<double>& x = tracks.x;
-  const std::vector<double>& y = tracks.y;
-  const double rx = x[i + 1] - x[i], ry = y[i + 1] - y[i];
-  const double sx = x[j + 1] - x[j], sy = y[j + 1] - y[j];
+// A segment of a bucket with what the pair test reads, gathered once per bucket rather than
+// once per pair: where tracks of many dives overlap, a bucket holds dozens of segments.
+struct BucketSegment {
+  std::uint32_t id;
+  std::int32_t line;
+  std::int64_t ix0, iy0;
+  double x0, y0, rx, ry;
+};
+
+// Adds the crossing of segment a (of the profile with the lower id) and segment b, if they cross.
+void intersect(const Tracks& tracks, const BucketSegment& a, const BucketSegment& b,
+               std::vector<CrossingPoint>& points) {
+  const double rx = a.rx, ry = a.ry;
+  const double sx = b.rx, sy = b.ry;
   const double denom = cross(rx, ry, sx, sy);
   if (!(denom * denom > kMinSinAngle * kMinSinAngle * (rx * rx + ry * ry) * (sx * sx + sy * sy))) {
     return;
   }
-  const double qx = x[j] - x[i], qy = y[j] - y[i];
+  const double qx = b.x0 - a.x0, qy = b.y0 - a.y0;
   const double ta = snapToEnds(cross(qx, qy, sx, sy) / denom);
   const double tb = snapToEnds(cross(qx, qy, rx, ry) / denom);
   if (ta < 0 || tb < 0) return;
-  if (ta >= 1 && !(ta == 1 && tracks.lastOfRun(i))) return;
-  if (tb >= 1 && !(tb == 1 && tracks.lastOfRun(j))) return;
-  const std::vector<double>& v = *c.value;
-  const double va = v[i] + ta * (v[i + 1] - v[i]);
-  const double vb = v[j] + tb * (v[j + 1] - v[j]);
-  if (!std::isfinite(va) || !std::isfinite(vb)) {
-    ++result.skipped_nan;
-    return;
-  }
-  const std::vector<double>& t = *c.time_s;
-  const std::vector<double>& lat = *c.lat_deg;
-  const std::vector<double>& lon = *c.lon_deg;
-  Crossing xo;
-  xo.time_a_s = t[i] + ta * (t[i + 1] - t[i]);
-  xo.time_b_s = t[j] + tb * (t[j + 1] - t[j]);
-  xo.line_a = tracks.line[i];
-  xo.line_b = tracks.line[j];
-  xo.lat_deg = lat[i] + ta * (lat[i + 1] - lat[i]);
-  xo.lon_deg = lon[i] + ta * (lon[i + 1] - lon[i]);
-  xo.value_a = va;
-  xo.value_b = vb;
-  result.crossings.push_back(xo);
+  if (ta >= 1 && !(ta == 1 && tracks.lastOfRun(a.id))) return;
+  if (tb >= 1 && !(tb == 1 && tracks.lastOfRun(b.id))) return;
+  points.push_back({a.id, b.id, ta, tb});
 }
 
-void intersectCell(const TrackColumns& c, const Tracks& tracks, const Buckets& buckets,
-                   std::size_t cell, CrossoverResult& result) {
-  const std::uint32_t lo = buckets.start[cell], hi = buckets.start[cell + 1];
-  if (hi - lo < 2) return;
-  const std::vector<std::int32_t>& line = tracks.line;
+void gather(const Tracks& tracks, const Buckets& buckets, std::size_t cell,
+            std::vector<BucketSegment>& out) {
+  out.clear();
+  for (std::uint32_t p = buckets.start[cell]; p < buckets.start[cell + 1]; ++p) {
+    const std::uint32_t i = buckets.ids[p];
+    const CellBox box = tracks.box(i);
+    out.push_back({i, tracks.line[i], box.ix0, box.iy0, tracks.x[i], tracks.y[i],
+                   tracks.x[i + 1] - tracks.x[i], tracks.y[i + 1] - tracks.y[i]});
+  }
+}
+
+void intersectCell(const Tracks& tracks, const Buckets& buckets, std::size_t cell,
+                   std::vector<BucketSegment>& segments, std::vector<CrossingPoint>& points) {
+  if (buckets.start[cell + 1] - buckets.start[cell] < 2) return;
+  gather(tracks, buckets, cell, segments);
   const auto cell_x = static_cast<std::int64_t>(cell) % tracks.grid.nx;
   const auto cell_y = static_cast<std::int64_t>(cell) / tracks.grid.nx;
-  for (std::uint32_t p = lo; p < hi; ++p) {
-    for (std::uint32_t q = p + 1; q < hi; ++q) {
-      std::uint32_t i = buckets.ids[p], j = buckets.ids[q];
-      if (line[i] == line[j]) continue;
-      if (line[i] > line[j]) std::swap(i, j);
-      const CellBox bi = tracks.box(i), bj = tracks.box(j);
+  for (std::size_t p = 0; p < segments.size(); ++p) {
+    for (std::size_t q = p + 1; q < segments.size(); ++q) {
+      const BucketSegment* a = &segments[p];
+      const BucketSegment* b = &segments[q];
+      if (a->line == b->line) continue;
+      if (a->line > b->line) std::swap(a, b);
       // A pair sharing several cells is examined only in the first cell both boxes cover.
-      if (std::max(bi.ix0, bj.ix0) != cell_x || std::max(bi.iy0, bj.iy0) != cell_y) continue;
-      intersect(c, tracks, i, j, result);
+      if (std::max(a->ix0, b->ix0) != cell_x || std::max(a->iy0, b->iy0) != cell_y) continue;
+      intersect(tracks, *a, *b, points);
     }
   }
+}
+
+// The buckets in pieces over the cores, each piece's crossings in bucket order, joined in
+// piece order: the order of one thread's loop.
+std::vector<CrossingPoint> intersectBuckets(const Tracks& tracks, const Buckets& buckets,
+                                            const Progress* progress) {
+  const std::size_t ncells = buckets.start.size() - 1;
+  constexpr std::size_t kPieces = 64;
+  const std::size_t piece = std::max<std::size_t>(ncells / kPieces, 1);
+  std::vector<std::vector<CrossingPoint>> found((ncells + piece - 1) / piece);
+  std::mutex report;
+  std::size_t done = 0;
+  parallelPieces(ncells, piece, [&](std::size_t begin, std::size_t end) {
+    std::vector<BucketSegment> segments;
+    std::vector<CrossingPoint>& points = found[begin / piece];
+    for (std::size_t cell = begin; cell < end; ++cell)
+      intersectCell(tracks, buckets, cell, segments, points);
+    const std::lock_guard<std::mutex> lock(report);
+    done += end - begin;
+    if (progress) progress->update(0.5 + 0.5 * double(done) / double(ncells), "intersecting");
+  });
+  std::vector<CrossingPoint> points;
+  for (const auto& part : found) points.insert(points.end(), part.begin(), part.end());
+  return points;
 }
 
 void sortCrossings(std::vector<Crossing>& crossings) {
@@ -262,54 +288,107 @@ void sortCrossings(std::vector<Crossing>& crossings) {
   });
 }
 
-}  // namespace
-
-CrossoverResult findCrossovers(const TrackColumns& c, const std::string& field_name,
-                               const Progress* progress) {
-  checkColumns(c, field_name);
-  CrossoverResult result;
-  result.field = field_name;
-  result.line_names = *c.line_names;
-
-  const Plane plane = project(c, progress);
-  const Segments segments = findSegments(plane, *c.line);
-  if (segments.first.empty()) return result;
-  const Tracks tracks{plane.x_m, plane.y_m, *c.line, c.time_s->size(), gridOver(segments)};
-  const Buckets buckets = bucketSegments(tracks, segments.first);
-  if (progress) progress->update(0.5, "intersecting");
-
-  const std::size_t ncells = buckets.start.size() - 1;
-  const std::size_t report_every = std::max<std::size_t>(ncells / 20, 1);
-  for (std::size_t cell = 0; cell < ncells; ++cell) {
-    if (cell % report_every == 0 && progress) {
-      progress->update(0.5 + 0.5 * double(cell) / double(ncells), "intersecting");
-    }
-    intersectCell(c, tracks, buckets, cell, result);
-  }
-  sortCrossings(result.crossings);
-  if (progress) progress->update(1.0, "intersecting");
-  return result;
-}
-
-CrossoverResult findCrossovers(const processing::ProcessedSurvey& survey, const std::string& field,
-                               const Progress* progress) {
-  const std::vector<double>* values = nullptr;
-  if (field == "depth") values = &survey.depth_m;
-  for (std::size_t k = 0; k < survey.field_names.size() && !values; ++k) {
-    if (survey.field_names[k] == field) values = &survey.fields[k];
-  }
-  if (!values) {
-    std::string known = "depth";
-    for (const auto& name : survey.field_names) known += ", " + name;
-    throw Error("crossovers: no field \"" + field + "\" (there are: " + known + ")");
-  }
+TrackColumns surveyTracks(const processing::ProcessedSurvey& survey) {
   TrackColumns columns;
   columns.time_s = &survey.time_s;
   columns.lat_deg = &survey.lat_deg;
   columns.lon_deg = &survey.lon_deg;
   columns.line = &survey.line;
   columns.line_names = &survey.line_names;
-  columns.value = values;
+  return columns;
+}
+
+}  // namespace
+
+CrossingGeometry findCrossingGeometry(const TrackColumns& c, const Progress* progress) {
+  checkColumns(c, nullptr);
+  CrossingGeometry geometry;
+  geometry.line_names = *c.line_names;
+  geometry.samples = c.time_s->size();
+
+  const Plane plane = project(c, progress);
+  const Segments segments = findSegments(plane, *c.line);
+  if (segments.first.empty()) return geometry;
+  const Tracks tracks{plane.x_m, plane.y_m, *c.line, c.time_s->size(), gridOver(segments)};
+  const Buckets buckets = bucketSegments(tracks, segments.first);
+  if (progress) progress->update(0.5, "intersecting");
+  geometry.points = intersectBuckets(tracks, buckets, progress);
+  if (progress) progress->update(1.0, "intersecting");
+  return geometry;
+}
+
+CrossoverResult crossingsAt(const CrossingGeometry& geometry, const TrackColumns& c,
+                            const std::string& field_name) {
+  checkColumns(c, &field_name);
+  if (c.time_s->size() != geometry.samples || *c.line_names != geometry.line_names)
+    throw Error("crossovers: the geometry is of other tracks than " + field_name + "'s");
+  CrossoverResult result;
+  result.field = field_name;
+  result.line_names = geometry.line_names;
+  const std::vector<double>& v = *c.value;
+  const std::vector<double>& t = *c.time_s;
+  const std::vector<double>& lat = *c.lat_deg;
+  const std::vector<double>& lon = *c.lon_deg;
+  for (const CrossingPoint& p : geometry.points) {
+    const std::uint32_t i = p.i, j = p.j;
+    const double va = v[i] + p.ta * (v[i + 1] - v[i]);
+    const double vb = v[j] + p.tb * (v[j + 1] - v[j]);
+    if (!std::isfinite(va) || !std::isfinite(vb)) {
+      ++result.skipped_nan;
+      continue;
+    }
+    Crossing xo;
+    xo.time_a_s = t[i] + p.ta * (t[i + 1] - t[i]);
+    xo.time_b_s = t[j] + p.tb * (t[j + 1] - t[j]);
+    xo.line_a = (*c.line)[i];
+    xo.line_b = (*c.line)[j];
+    xo.lat_deg = lat[i] + p.ta * (lat[i + 1] - lat[i]);
+    xo.lon_deg = lon[i] + p.ta * (lon[i + 1] - lon[i]);
+    xo.value_a = va;
+    xo.value_b = vb;
+    result.crossings.push_back(xo);
+  }
+  sortCrossings(result.crossings);
+  return result;
+}
+
+CrossoverResult findCrossovers(const TrackColumns& c, const std::string& field_name,
+                               const Progress* progress) {
+  checkColumns(c, &field_name);
+  return crossingsAt(findCrossingGeometry(c, progress), c, field_name);
+}
+
+CrossingGeometry findCrossingGeometry(const processing::ProcessedSurvey& survey,
+                                      const Progress* progress) {
+  return findCrossingGeometry(surveyTracks(survey), progress);
+}
+
+namespace {
+
+const std::vector<double>& surveyField(const processing::ProcessedSurvey& survey,
+                                       const std::string& field) {
+  if (field == "depth") return survey.depth_m;
+  for (std::size_t k = 0; k < survey.field_names.size(); ++k) {
+    if (survey.field_names[k] == field) return survey.fields[k];
+  }
+  std::string known = "depth";
+  for (const auto& name : survey.field_names) known += ", " + name;
+  throw Error("crossovers: no field \"" + field + "\" (there are: " + known + ")");
+}
+
+}  // namespace
+
+CrossoverResult crossingsAt(const CrossingGeometry& geometry,
+                            const processing::ProcessedSurvey& survey, const std::string& field) {
+  TrackColumns columns = surveyTracks(survey);
+  columns.value = &surveyField(survey, field);
+  return crossingsAt(geometry, columns, field);
+}
+
+CrossoverResult findCrossovers(const processing::ProcessedSurvey& survey, const std::string& field,
+                               const Progress* progress) {
+  TrackColumns columns = surveyTracks(survey);
+  columns.value = &surveyField(survey, field);
   return findCrossovers(columns, field, progress);
 }
 

@@ -52,6 +52,36 @@ struct TrackColumns {
   const std::vector<double>* value = nullptr;  ///< the field compared at crossings (nT)
 };
 
+/// Where two different profiles cross, whatever the field: segment i (of profile a) at
+/// parameter ta meets segment j at tb, segment k joining samples k and k + 1.
+struct CrossingPoint {
+  std::uint32_t i = 0, j = 0;
+  double ta = 0, tb = 0;
+};
+
+/// The crossings of a survey's tracks before any field is read at them. A survey's fields
+/// share its tracks, so one geometry serves every field's crossings (the crossover table of
+/// five fields, the levelling residual's): projecting and intersecting is most of the cost.
+struct CrossingGeometry {
+  std::vector<std::string> line_names;
+  std::vector<CrossingPoint> points;  ///< in the order found, before any sorting
+  std::size_t samples = 0;            ///< of the columns it was found on
+};
+
+/// The crossings of `columns` (its value is not read). Throws, reports progress and honours
+/// cancellation as findCrossovers.
+CrossingGeometry findCrossingGeometry(const TrackColumns& columns,
+                                      const Progress* progress = nullptr);
+/// findCrossovers's result from a geometry of the same columns (the same time, lat, lon and
+/// line arrays): the same crossings, bit for bit. Throws Error when the columns do not match.
+CrossoverResult crossingsAt(const CrossingGeometry& geometry, const TrackColumns& columns,
+                            const std::string& field_name);
+CrossoverResult crossingsAt(const CrossingGeometry& geometry,
+                            const processing::ProcessedSurvey& survey, const std::string& field);
+/// The geometry of a processed survey's tracks.
+CrossingGeometry findCrossingGeometry(const processing::ProcessedSurvey& survey,
+                                      const Progress* progress = nullptr);
+
 /// Every crossing of two different profiles. Consecutive samples of the same profile are joined
 /// by a segment; a crossing exactly at a sample is found once. Segments that are parallel or
 /// collinear give no crossing point (an overlap of two profiles is not a crossing). Throws Error

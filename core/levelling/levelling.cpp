@@ -64,16 +64,32 @@ std::vector<double> applyLevelling(const processing::ProcessedSurvey& s,
   return out;
 }
 
-SurveyLevelling levelSurvey(const processing::ProcessedSurvey& s, const LevelOptions& options,
-                            const Progress* progress) {
+namespace {
+
+// The residual's crossings from `geometry`, else found on the survey's tracks.
+SurveyLevelling levelOn(const processing::ProcessedSurvey& s, const LevelOptions& options,
+                        const crossovers::CrossingGeometry* geometry, const Progress* progress) {
   SurveyLevelling out;
   const std::vector<double> residual = levellingResidual(s);
   const crossovers::TrackColumns columns{&s.time_s, &s.lat_deg,    &s.lon_deg,
                                          &s.line,   &s.line_names, &residual};
-  out.residual_crossings = crossovers::findCrossovers(columns, kResidualField, progress);
+  out.residual_crossings = geometry ? crossovers::crossingsAt(*geometry, columns, kResidualField)
+                                    : crossovers::findCrossovers(columns, kResidualField, progress);
   out.result = solveLevelling(out.residual_crossings, profileStartTimes(s), options);
   out.anomaly_lev_nT = applyLevelling(s, residual, out.result);
   return out;
+}
+
+}  // namespace
+
+SurveyLevelling levelSurvey(const processing::ProcessedSurvey& s, const LevelOptions& options,
+                            const Progress* progress) {
+  return levelOn(s, options, nullptr, progress);
+}
+
+SurveyLevelling levelSurvey(const processing::ProcessedSurvey& s, const LevelOptions& options,
+                            const crossovers::CrossingGeometry& geometry) {
+  return levelOn(s, options, &geometry, nullptr);
 }
 
 void writeCorrectionsCsv(const std::string& path, const LevelResult& result) {

@@ -94,6 +94,9 @@ struct SurveyLevelling {
 };
 SurveyLevelling levelSurvey(const processing::ProcessedSurvey& survey, const LevelOptions& options,
                             const Progress* progress = nullptr);
+/// The same on the survey's crossing geometry found beforehand.
+SurveyLevelling levelSurvey(const processing::ProcessedSurvey& survey, const LevelOptions& options,
+                            const crossovers::CrossingGeometry& geometry);
 
 /// line,offset_nT,drift_nT_per_s,t0,crossings (t0 ISO 8601; uncorrected profiles have empty
 /// correction cells), written atomically.

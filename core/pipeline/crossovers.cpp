@@ -27,12 +27,16 @@ CrossoverTable tabulate(crossovers::CrossoverResult result) {
 
 CrossoverOutcome analyseCrossovers(const processing::ProcessedSurvey& survey,
                                    const CrossoverSettings& settings, const Progress* progress) {
+  if (settings.fields.empty()) return {};
+  return analyseCrossovers(survey, settings, crossovers::findCrossingGeometry(survey, progress));
+}
+
+CrossoverOutcome analyseCrossovers(const processing::ProcessedSurvey& survey,
+                                   const CrossoverSettings& settings,
+                                   const crossovers::CrossingGeometry& geometry) {
   CrossoverOutcome out;
-  const double n = static_cast<double>(settings.fields.size());
-  for (std::size_t i = 0; i < settings.fields.size(); ++i) {
-    const Progress part = stageProgress(progress, double(i) / n, double(i + 1) / n);
-    out.tables.push_back(tabulate(crossovers::findCrossovers(survey, settings.fields[i], &part)));
-  }
+  for (const std::string& field : settings.fields)
+    out.tables.push_back(tabulate(crossovers::crossingsAt(geometry, survey, field)));
   return out;
 }
 

@@ -36,9 +36,14 @@ struct CrossoverOutcome {
 /// The summary and per-profile table of one field's crossings.
 CrossoverTable tabulate(crossovers::CrossoverResult result);
 
-/// Throws Error for a field processed.csv lacks; Cancelled on cancel.
+/// Throws Error for a field processed.csv lacks; Cancelled on cancel. The fields share one
+/// crossing geometry (crossovers::findCrossingGeometry).
 CrossoverOutcome analyseCrossovers(const processing::ProcessedSurvey& survey,
                                    const CrossoverSettings& settings,
                                    const Progress* progress = nullptr);
+/// The same on the survey's geometry found beforehand (shared with the levelling).
+CrossoverOutcome analyseCrossovers(const processing::ProcessedSurvey& survey,
+                                   const CrossoverSettings& settings,
+                                   const crossovers::CrossingGeometry& geometry);
 
 }  // namespace auvmag::pipeline

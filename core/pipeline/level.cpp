@@ -8,9 +8,9 @@
 
 namespace auvmag::pipeline {
 
-LevelOutcome level(processing::ProcessedSurvey& survey, const LevellingSettings& settings,
-                   const Progress* progress) {
-  levelling::SurveyLevelling lev = levelling::levelSurvey(survey, settings.options, progress);
+namespace {
+
+LevelOutcome adopt(processing::ProcessedSurvey& survey, levelling::SurveyLevelling lev) {
   const auto it =
       std::find(survey.field_names.begin(), survey.field_names.end(), levelling::kLevelledField);
   if (it == survey.field_names.end()) {
@@ -23,6 +23,18 @@ LevelOutcome level(processing::ProcessedSurvey& survey, const LevellingSettings&
   out.result = std::move(lev.result);
   out.residual = tabulate(std::move(lev.residual_crossings));
   return out;
+}
+
+}  // namespace
+
+LevelOutcome level(processing::ProcessedSurvey& survey, const LevellingSettings& settings,
+                   const Progress* progress) {
+  return adopt(survey, levelling::levelSurvey(survey, settings.options, progress));
+}
+
+LevelOutcome level(processing::ProcessedSurvey& survey, const LevellingSettings& settings,
+                   const crossovers::CrossingGeometry& geometry) {
+  return adopt(survey, levelling::levelSurvey(survey, settings.options, geometry));
 }
 
 CrossoverSettings withLevelledField(CrossoverSettings fields, const LevellingSettings& settings) {

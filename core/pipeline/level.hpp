@@ -27,6 +27,9 @@ struct LevelOutcome {
 /// Throws what solveLevelling throws; Cancelled on cancel.
 LevelOutcome level(processing::ProcessedSurvey& survey, const LevellingSettings& settings,
                    const Progress* progress = nullptr);
+/// The same on the survey's crossing geometry found beforehand (shared with the crossovers).
+LevelOutcome level(processing::ProcessedSurvey& survey, const LevellingSettings& settings,
+                   const crossovers::CrossingGeometry& geometry);
 
 /// The crossover fields with anomaly_lev added when levelling is on and it is not there.
 CrossoverSettings withLevelledField(CrossoverSettings fields, const LevellingSettings& settings);

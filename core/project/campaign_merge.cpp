@@ -197,27 +197,31 @@ void writeMergeManifest(const Campaign& c, const RunManifest& m) {
 void mergeSteps(const Campaign& c, MergeReport& m, const Progress* progress) {
   readDives(c, m, progress);
   const Project p = mergeProject(c);
+  // One geometry for the levelling and every field: the dives' tracks overlap, and finding
+  // where 12 M samples cross is most of the merge.
+  const Progress geometry_progress = stageProgress(progress, 0.3, 0.5);
+  const crossovers::CrossingGeometry geometry =
+      crossovers::findCrossingGeometry(m.survey, &geometry_progress);
   if (c.levelling.enabled) {
-    if (progress) progress->update(0.3, "levelling the campaign");
-    m.levelling = pipeline::level(m.survey, c.levelling);
+    if (progress) progress->update(0.5, "levelling the campaign");
+    m.levelling = pipeline::level(m.survey, c.levelling, geometry);
     m.warnings = m.levelling->result.warnings;
     levelling::writeCorrectionsCsv(p.outputs.corrections, m.levelling->result);
     m.written.push_back(p.outputs.corrections);
   }
-  if (progress) progress->update(0.35, "writing processed.csv");
+  if (progress) progress->update(0.5, "writing processed.csv");
   processing::writeProcessedCsv(p.outputs.processed, m.survey);
   m.written.push_back(p.outputs.processed);
 
-  const Progress crossover_progress = stageProgress(progress, 0.4, 0.6);
   m.crossovers = pipeline::analyseCrossovers(
-      m.survey, pipeline::withLevelledField(c.crossovers, c.levelling), &crossover_progress);
+      m.survey, pipeline::withLevelledField(c.crossovers, c.levelling), geometry);
   for (const pipeline::CrossoverTable& t : m.crossovers.tables) {
     m.split.push_back({t.result.field, t.summary, partSummary(t.result, m.dive_of_line, true),
                        partSummary(t.result, m.dive_of_line, false)});
   }
   const pipeline::CrossoverTable* grid_table = m.crossovers.find(c.grid.field);
   const crossovers::CrossoverResult grid_crossings =
-      grid_table ? grid_table->result : crossovers::findCrossovers(m.survey, c.grid.field);
+      grid_table ? grid_table->result : crossovers::crossingsAt(geometry, m.survey, c.grid.field);
   crossovers::writeCrossoversCsv(p.outputs.crossovers, grid_crossings);
   writeText(p.outputs.crossovers_summary, splitSummariesText(m));
   m.written.insert(m.written.end(), {p.outputs.crossovers, p.outputs.crossovers_summary});
