@@ -316,3 +316,87 @@ TEST_CASE("simulated survey: differences of the true field are what changed betw
   CHECK(sn.std_nT > 0.75);
   CHECK(sn.std_nT < 1.6);
 }
+
+namespace {
+
+// Three passes over the same three east and three north lines, each pass a few cm off the
+// others and 10 nT above the one before, sampled every 0.15 m: the buckets hold the segments of
+// every pass, as where a campaign's dives overlay the same lines.
+SurveyBuilder overlaidPasses() {
+  SurveyBuilder b;
+  const double offsets_m[] = {0.0, 0.02, 0.05};
+  double t = kT0;
+  for (int pass = 0; pass < 3; ++pass) {
+    const double d = offsets_m[pass];
+    for (int k = 0; k < 3; ++k) {
+      const std::string id = std::to_string(pass) + "/" + std::to_string(k);
+      t = b.straight("E" + id, t + 10, -60, 20.0 * k - 20 + d, 60, 20.0 * k - 20 + d, 10.0 * pass,
+                     1.5, 0.1);
+      t = b.straight("N" + id, t + 10, 40.0 * k - 40 + d, -60, 40.0 * k - 40 + d, 60, 10.0 * pass,
+                     1.5, 0.1);
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("overlaid passes: every east line crosses every north line once, parallels never") {
+  const SurveyBuilder b = overlaidPasses();
+  const xo::CrossoverResult r = xo::findCrossovers(b.s, "anomaly");
+  // 9 east lines (3 per pass) × 9 north lines.
+  REQUIRE(r.crossings.size() == 81);
+  std::set<std::pair<std::int32_t, std::int32_t>> pairs;
+  for (const xo::Crossing& c : r.crossings) {
+    const std::string a = r.line_names[c.line_a], bn = r.line_names[c.line_b];
+    INFO(a << " x " << bn);
+    CHECK(a[0] != bn[0]);
+    pairs.insert({c.line_a, c.line_b});
+    // The field is linear: the difference is the passes' offsets apart.
+    const int pass_a = a[1] - '0', pass_b = bn[1] - '0';
+    CHECK(c.difference() == Approx(10.0 * (pass_a - pass_b)).margin(1e-4));
+  }
+  CHECK(pairs.size() == 81);
+}
+
+TEST_CASE("one crossing geometry reads every field as findCrossovers does, bit for bit") {
+  SurveyBuilder b = overlaidPasses();
+  b.s.field_names.push_back("tmi_filt");
+  b.s.fields.push_back(b.s.fields[0]);
+  for (double& v : b.s.fields[1]) v = 2 * v - 47000;
+  const xo::CrossingGeometry geometry = xo::findCrossingGeometry(b.s);
+  REQUIRE(geometry.points.size() == 81);
+  // A NaN at the start of a crossing's segment: that crossing is skipped in tmi_filt alone.
+  b.s.fields[1][geometry.points[0].i] = kNaN;
+  for (const std::string field : {"anomaly", "tmi_filt", "depth"}) {
+    INFO(field);
+    const xo::CrossoverResult once = xo::findCrossovers(b.s, field);
+    const xo::CrossoverResult shared = xo::crossingsAt(geometry, b.s, field);
+    CHECK(shared.skipped_nan == once.skipped_nan);
+    REQUIRE(shared.crossings.size() == once.crossings.size());
+    for (std::size_t k = 0; k < once.crossings.size(); ++k) {
+      const xo::Crossing &x = shared.crossings[k], &y = once.crossings[k];
+      CHECK(x.line_a == y.line_a);
+      CHECK(x.line_b == y.line_b);
+      CHECK(x.time_a_s == y.time_a_s);
+      CHECK(x.time_b_s == y.time_b_s);
+      CHECK(x.lat_deg == y.lat_deg);
+      CHECK(x.lon_deg == y.lon_deg);
+      CHECK(x.value_a == y.value_a);
+      CHECK(x.value_b == y.value_b);
+    }
+  }
+  const xo::CrossoverResult filt = xo::crossingsAt(geometry, b.s, "tmi_filt");
+  CHECK(filt.skipped_nan >= 1);
+  CHECK(filt.crossings.size() + filt.skipped_nan == 81);
+  CHECK(xo::crossingsAt(geometry, b.s, "anomaly").skipped_nan == 0);
+
+  ProcessedSurvey other = b.s;
+  other.time_s.pop_back();
+  other.lat_deg.pop_back();
+  other.lon_deg.pop_back();
+  other.line.pop_back();
+  other.fields[0].pop_back();
+  CHECK_THROWS_AS(xo::crossingsAt(geometry, other, "anomaly"), auvmag::Error);
+  CHECK_THROWS_AS(xo::crossingsAt(geometry, b.s, "tmi_cal"), auvmag::Error);
+}
