@@ -163,27 +163,11 @@ std::vector<ManifestFile> mergeInputs(const Campaign& c) {
 }
 
 std::string mergeManifestText(const Campaign& c, const RunManifest& m) {
-  const auto files = [](const std::vector<ManifestFile>& list) {
-    ordered out = ordered::array();
-    for (const ManifestFile& f : list)
-      out.push_back({{"role", f.role},
-                     {"path", f.path},
-                     {"file", f.file},
-                     {"size_bytes", f.size_bytes},
-                     {"sha256", f.sha256}});
-    return out;
-  };
-  ordered j;
-  j["status"] = m.status;
-  if (!m.error.empty()) j["error"] = m.error;
-  j["auvmag_version"] = AUVMAG_VERSION;
-  j["started_utc"] = m.started_utc;
-  j["finished_utc"] = nullptr;
-  if (!m.finished_utc.empty()) j["finished_utc"] = m.finished_utc;
+  ordered j = manifestHeadJson(m);
   j["dives"] = ordered::array();
   for (const Dive& d : c.dives) j["dives"].push_back(d.name);
-  j["inputs"] = files(m.inputs);
-  j["products"] = files(m.products);
+  j["inputs"] = manifestFilesJson(m.inputs);
+  j["products"] = manifestFilesJson(m.products);
   const ordered settings = ordered::parse(projectJsonText(mergeProject(c), c.path));
   for (const char* key : {"crossovers", "levelling", "grid"})
     if (settings.contains(key)) j["settings"][key] = settings[key];

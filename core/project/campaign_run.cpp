@@ -33,6 +33,17 @@ pipeline::CalibrationOutcome sourceCalibration(const Campaign& c, const Dive& di
   return outcome;
 }
 
+// What the source dive's fit read: its logs and their format.
+std::vector<NamedPath> sourceFiles(const Campaign& c, const Dive& dive) {
+  const Project& source = c.dives[c.diveIndex(dive.calibration_dive)].project;
+  const std::string role = "calibration.from_dive " + dive.calibration_dive + " ";
+  std::vector<NamedPath> out;
+  for (std::size_t i = 0; i < source.logs.size(); ++i)
+    out.push_back({source.logs[i], role + "logs[" + std::to_string(i) + "]"});
+  out.push_back({source.read.format, role + "format"});
+  return out;
+}
+
 // Every dive's share of the whole, summed: each worker sets its own, one report at a time.
 // The stage counts the dives done rather than naming one dive's step, which would change
 // with every report of the dives running side by side.
@@ -75,7 +86,7 @@ RunReport runDive(const Campaign& c, std::size_t i, const Progress* progress) {
   const Progress fit_progress = stageProgress(progress, 0.0, 0.3);
   const pipeline::CalibrationOutcome outcome = sourceCalibration(c, dive, &fit_progress);
   const Progress run_progress = stageProgress(progress, 0.3, 1.0);
-  return runProjectCalibrated(dive.project, outcome, &run_progress);
+  return runProjectCalibrated(dive.project, outcome, sourceFiles(c, dive), &run_progress);
 }
 
 CampaignReport runCampaign(const Campaign& c, unsigned threads, const Progress* progress) {

@@ -20,18 +20,6 @@ namespace fs = std::filesystem;
 
 fs::path projectFolder(const Project& p) { return fs::absolute(p.path).parent_path(); }
 
-nlohmann::ordered_json filesJson(const std::vector<ManifestFile>& files) {
-  auto list = nlohmann::ordered_json::array();
-  for (const ManifestFile& f : files) {
-    list.push_back({{"role", f.role},
-                    {"path", f.path},
-                    {"file", f.file},
-                    {"size_bytes", f.size_bytes},
-                    {"sha256", f.sha256}});
-  }
-  return list;
-}
-
 nlohmann::ordered_json stepsJson(const std::vector<RecordedStep>& steps) {
   auto list = nlohmann::ordered_json::array();
   for (const RecordedStep& s : steps) {
@@ -77,9 +65,11 @@ std::string manifestPath(const Project& p) {
   return (fs::path(p.outputs.dir) / "run.json").string();
 }
 
-std::vector<ManifestFile> describeInputs(const Project& p) {
+std::vector<ManifestFile> describeInputs(const Project& p, const std::vector<NamedPath>& also) {
+  std::vector<NamedPath> inputs = projectInputs(p);
+  inputs.insert(inputs.end(), also.begin(), also.end());
   std::vector<ManifestFile> files;
-  for (const NamedPath& input : projectInputs(p)) {
+  for (const NamedPath& input : inputs) {
     if (input.path.empty()) continue;
     files.push_back(describeFile(
         input.path, input.role == "the project file" ? "project" : input.role, projectFolder(p)));
@@ -136,7 +126,19 @@ nlohmann::ordered_json cleaningJson(const cleaning::CleaningSettings& s, const C
 
 }  // namespace
 
-std::string manifestJsonText(const Project& p, const RunManifest& m) {
+nlohmann::ordered_json manifestFilesJson(const std::vector<ManifestFile>& files) {
+  auto list = nlohmann::ordered_json::array();
+  for (const ManifestFile& f : files) {
+    list.push_back({{"role", f.role},
+                    {"path", f.path},
+                    {"file", f.file},
+                    {"size_bytes", f.size_bytes},
+                    {"sha256", f.sha256}});
+  }
+  return list;
+}
+
+nlohmann::ordered_json manifestHeadJson(const RunManifest& m) {
   nlohmann::ordered_json j;
   j["status"] = m.status;
   if (!m.error.empty()) j["error"] = m.error;
@@ -144,8 +146,13 @@ std::string manifestJsonText(const Project& p, const RunManifest& m) {
   j["started_utc"] = m.started_utc;
   j["finished_utc"] = nullptr;
   if (!m.finished_utc.empty()) j["finished_utc"] = m.finished_utc;
-  j["inputs"] = filesJson(m.inputs);
-  j["products"] = filesJson(m.products);
+  return j;
+}
+
+std::string manifestJsonText(const Project& p, const RunManifest& m) {
+  nlohmann::ordered_json j = manifestHeadJson(m);
+  j["inputs"] = manifestFilesJson(m.inputs);
+  j["products"] = manifestFilesJson(m.products);
   if (!m.steps.empty()) j["steps"] = stepsJson(m.steps);
   if (m.cleaning) j["cleaning"] = cleaningJson(p.processing.options.cleaning, *m.cleaning);
   j["settings"] = nlohmann::ordered_json::parse(projectJsonText(p, p.path));

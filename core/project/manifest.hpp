@@ -57,9 +57,11 @@ std::string utcNow();
 /// outputs.dir/run.json.
 std::string manifestPath(const Project& project);
 
-/// Every file the project reads (the project file, logs, format, base station, targets), hashed.
-/// Throws Error naming a file that cannot be read.
-std::vector<ManifestFile> describeInputs(const Project& project);
+/// Every file the project reads (the project file, logs, format, base station, targets), and
+/// the files of `also` (paths as projectInputs gives them), hashed. Throws Error naming a file
+/// that cannot be read.
+std::vector<ManifestFile> describeInputs(const Project& project,
+                                         const std::vector<NamedPath>& also = {});
 /// A product the run wrote (its absolute path, one of projectOutputs), hashed.
 ManifestFile describeProduct(const Project& project, const std::string& path);
 

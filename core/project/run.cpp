@@ -176,7 +176,7 @@ void recordStop(const Project& p, RunManifest& manifest, const RunReport& report
 namespace {
 
 RunReport runWith(const Project& p, const pipeline::CalibrationOutcome* given,
-                  const Progress* progress) {
+                  const std::vector<NamedPath>& fitted_on, const Progress* progress) {
   if (!given) pipeline::requireFoms(p.calibration, p.path);
   requireDistinctPaths(projectInputs(p), projectOutputs(p));
   std::error_code ec;
@@ -184,7 +184,7 @@ RunReport runWith(const Project& p, const pipeline::CalibrationOutcome* given,
   if (ec) throw Error("cannot create the output folder " + p.outputs.dir + ": " + ec.message());
 
   // Before any product is replaced: a reader of run.json never takes a mix for one run.
-  RunManifest manifest{"running", utcNow(), "", "", describeInputs(p), {}, {}, {}};
+  RunManifest manifest{"running", utcNow(), "", "", describeInputs(p, fitted_on), {}, {}, {}};
   writeManifest(p, manifest);
   RunReport report;
   try {
@@ -217,12 +217,12 @@ RunReport runWith(const Project& p, const pipeline::CalibrationOutcome* given,
 }  // namespace
 
 RunReport runProject(const Project& p, const Progress* progress) {
-  return runWith(p, nullptr, progress);
+  return runWith(p, nullptr, {}, progress);
 }
 
 RunReport runProjectCalibrated(const Project& p, const pipeline::CalibrationOutcome& calibration,
-                               const Progress* progress) {
-  return runWith(p, &calibration, progress);
+                               const std::vector<NamedPath>& fitted_on, const Progress* progress) {
+  return runWith(p, &calibration, fitted_on, progress);
 }
 
 }  // namespace auvmag::project

@@ -57,8 +57,11 @@ struct RunReport {
 RunReport runProject(const Project& project, const Progress* progress = nullptr);
 /// As runProject with the calibration step's outcome given instead of fitted from
 /// project.calibration: a campaign's dive calibrated on another dive's FoMs (campaign.hpp).
+/// `fitted_on`: the files that calibration was fitted on (the other dive's logs), listed in
+/// run.json's inputs beside the project's own.
 RunReport runProjectCalibrated(const Project& project,
                                const pipeline::CalibrationOutcome& calibration,
+                               const std::vector<NamedPath>& fitted_on,
                                const Progress* progress = nullptr);
 
 /// The crossings as GeoPackage records (profile names instead of indices).

@@ -14,4 +14,4 @@ auvmag_add_test(project/run_targets SOURCES test_run_targets.cpp LIBS auvmag::co
 auvmag_add_test(project/transforms_key SOURCES test_transforms_key.cpp
   LIBS auvmag::core nlohmann_json::nlohmann_json)
 auvmag_add_test(project/campaign_json SOURCES test_campaign_json.cpp LIBS auvmag::core)
-auvmag_add_test(project/campaign_run SOURCES test_campaign_run.cpp LIBS auvmag::core)
+auvmag_add_test(project/campaign_run SOURCES test_campaign_run.cpp LIBS auvmag::core nlohmann_json::nlohmann_json)

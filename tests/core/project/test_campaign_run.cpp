@@ -2,6 +2,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
 #include <tuple>
@@ -138,6 +139,31 @@ void checkGivenParams(const project::Campaign& c) {
 
 }  // namespace
 
+namespace {
+
+// D03 is calibrated on D01's logs: its run.json lists them among its inputs, hashed as D01's
+// own run.json hashes them, beside its own log.
+void checkFittedOn(const fs::path& dir) {
+  const auto inputs = [&](const char* dive) {
+    return nlohmann::json::parse(fileText(dir / "out" / dive / "run.json"))["inputs"];
+  };
+  const auto find = [](const nlohmann::json& list, const std::string& role) {
+    for (const auto& f : list)
+      if (f["role"] == role) return f;
+    FAIL("no input " << role << " in " << list.dump());
+    return nlohmann::json();
+  };
+  const nlohmann::json d01 = inputs("D01"), d03 = inputs("D03");
+  const nlohmann::json source = find(d03, "calibration.from_dive D01 logs[0]");
+  CHECK(source["path"] == "d1/log.csv");
+  CHECK(source["sha256"] == find(d01, "logs[0]")["sha256"]);
+  CHECK(source["size_bytes"] == fs::file_size(dir / "d1/log.csv"));
+  CHECK(find(d03, "logs[0]")["path"] == "d3/log.csv");
+  for (const auto& f : d01) CHECK(f["role"].get<std::string>().rfind("calibration.", 0) != 0);
+}
+
+}  // namespace
+
 TEST_CASE("campaigns: dives in parallel give the bytes of dives one by one, split crossings") {
   const fs::path dir = auvmag::testing::freshOutputDir("campaign_run");
   const project::Campaign c = writeCampaign(dir, simulateDives(dir));
@@ -170,6 +196,7 @@ TEST_CASE("campaigns: dives in parallel give the bytes of dives one by one, spli
   REQUIRE(fileText(dir / "out/D03/params.json") == fileText(dir / "out/D01/params.json"));
   REQUIRE(fileText(dir / "out/D04/params.json") == kGiven);
   REQUIRE(fileText(dir / "out/D02/params.json") != fileText(dir / "out/D01/params.json"));
+  checkFittedOn(dir);
 
   // Profiles renamed <dive>/<line>, in dive order; anomaly_lev levelled across the dives.
   REQUIRE(m.survey.line_names.front().rfind("D01/", 0) == 0);
