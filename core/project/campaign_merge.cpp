@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/parallel.hpp"
 #include "common/progress.hpp"
 #include "export/geopackage.hpp"
 #include "export/geotiff.hpp"
@@ -91,19 +94,28 @@ void appendDive(MergeReport& m, const std::string& name, const processing::Proce
   }
 }
 
-// One dive's samples in memory at a time beside the merged ones.
+// Reading a processed.csv is one thread's work: as many dives read at once as there are
+// cores (two on a survey laptop), appended in dive order, and only those in memory beside the
+// merged samples.
 void readDives(const Campaign& c, MergeReport& m, const Progress* progress) {
-  for (std::size_t i = 0; i < c.dives.size(); ++i) {
-    if (progress) progress->update(0.3 * double(i) / double(c.dives.size()), "reading dives");
-    const processing::ProcessedSurvey dive =
-        processing::readProcessedCsv(c.dives[i].project.outputs.processed);
-    if (i == 0) {
-      m.survey.field_names = dive.field_names;
-      m.survey.fields.resize(dive.field_names.size());
+  const std::size_t n = c.dives.size();
+  const std::size_t at_once = std::max(1u, std::thread::hardware_concurrency());
+  for (std::size_t first = 0; first < n; first += at_once) {
+    if (progress) progress->update(0.3 * double(first) / double(n), "reading dives");
+    std::vector<processing::ProcessedSurvey> dives(std::min(at_once, n - first));
+    parallelPieces(dives.size(), 1, [&](std::size_t k, std::size_t) {
+      dives[k] = processing::readProcessedCsv(c.dives[first + k].project.outputs.processed);
+    });
+    for (std::size_t k = 0; k < dives.size(); ++k) {
+      if (first + k == 0) {
+        m.survey.field_names = dives[k].field_names;
+        m.survey.fields.resize(dives[k].field_names.size());
+      }
+      keepSharedFields(m.survey, dives[k]);
+      m.dive_samples.push_back(dives[k].size());
+      appendDive(m, c.dives[first + k].name, dives[k]);
+      dives[k] = {};
     }
-    keepSharedFields(m.survey, dive);
-    m.dive_samples.push_back(dive.size());
-    appendDive(m, c.dives[i].name, dive);
   }
 }
 
@@ -154,11 +166,16 @@ Project mergeProject(const Campaign& c) {
 // merge's run.json must not change with them.
 std::vector<ManifestFile> mergeInputs(const Campaign& c) {
   const fs::path base = fs::absolute(c.path).parent_path();
-  std::vector<ManifestFile> out{describeFile(c.path, "campaign", base)};
-  for (std::size_t i = 0; i < c.dives.size(); ++i) {
-    const std::string at = "dives[" + std::to_string(i) + "] " + c.dives[i].name;
-    out.push_back(describeFile(c.dives[i].project.outputs.processed, at + " processed.csv", base));
-  }
+  std::vector<ManifestFile> out(c.dives.size() + 1);
+  // Hashing 12 dives' processed.csv is seconds of one core's work.
+  parallelPieces(out.size(), 1, [&](std::size_t k, std::size_t) {
+    if (k == 0) {
+      out[k] = describeFile(c.path, "campaign", base);
+      return;
+    }
+    const std::string at = "dives[" + std::to_string(k - 1) + "] " + c.dives[k - 1].name;
+    out[k] = describeFile(c.dives[k - 1].project.outputs.processed, at + " processed.csv", base);
+  });
   return out;
 }
 
@@ -193,9 +210,11 @@ void mergeSteps(const Campaign& c, MergeReport& m, const Progress* progress) {
     levelling::writeCorrectionsCsv(p.outputs.corrections, m.levelling->result);
     m.written.push_back(p.outputs.corrections);
   }
-  if (progress) progress->update(0.5, "writing processed.csv");
-  processing::writeProcessedCsv(p.outputs.processed, m.survey);
-  m.written.push_back(p.outputs.processed);
+  // The survey is not changed from here on: processed.csv (1.5 GB for 12 M samples) is written
+  // beside the crossovers, the mosaic and the GeoPackage, whose writing is one thread's work.
+  const std::size_t processed_at = m.written.size();
+  std::future<void> processed = std::async(
+      std::launch::async, [&] { processing::writeProcessedCsv(p.outputs.processed, m.survey); });
 
   m.crossovers = pipeline::analyseCrossovers(
       m.survey, pipeline::withLevelledField(c.crossovers, c.levelling), geometry);
@@ -223,6 +242,9 @@ void mergeSteps(const Campaign& c, MergeReport& m, const Progress* progress) {
   gpkg.epsg = m.mosaic.epsg();
   exporting::writeGeoPackage(p.outputs.geopackage, m.survey, &rows, gpkg);
   m.written.push_back(p.outputs.geopackage);
+  if (progress) progress->update(0.98, "writing processed.csv");
+  processed.get();
+  m.written.insert(m.written.begin() + std::ptrdiff_t(processed_at), p.outputs.processed);
   if (progress) progress->update(1.0, "done");
 }
 
@@ -242,7 +264,7 @@ MergeReport mergeCampaign(const Campaign& c, const Progress* progress) {
       m.manifest.status = status;
       m.manifest.error = error;
       m.manifest.finished_utc = utcNow();
-      for (const auto& f : m.written) m.manifest.products.push_back(describeProduct(p, f));
+      m.manifest.products = describeProducts(p, m.written);
       writeMergeManifest(c, m.manifest);
     } catch (...) {
     }
@@ -256,7 +278,7 @@ MergeReport mergeCampaign(const Campaign& c, const Progress* progress) {
     stop("failed", e.what());
     throw;
   }
-  for (const auto& f : m.written) m.manifest.products.push_back(describeProduct(p, f));
+  m.manifest.products = describeProducts(p, m.written);
   m.manifest.status = "complete";
   m.manifest.finished_utc = utcNow();
   writeMergeManifest(c, m.manifest);

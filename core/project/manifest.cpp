@@ -9,6 +9,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/json_text.hpp"
+#include "common/parallel.hpp"
 #include "common/sha256.hpp"
 #include "common/time.hpp"
 #include "project/manifest_file.hpp"
@@ -83,6 +84,14 @@ ManifestFile describeProduct(const Project& p, const std::string& path) {
     if (output.path == path) role = output.role;
   }
   return describeFile(path, role, fs::absolute(p.outputs.dir).lexically_normal());
+}
+
+std::vector<ManifestFile> describeProducts(const Project& p,
+                                           const std::vector<std::string>& paths) {
+  std::vector<ManifestFile> out(paths.size());
+  parallelPieces(paths.size(), 1,
+                 [&](std::size_t k, std::size_t) { out[k] = describeProduct(p, paths[k]); });
+  return out;
 }
 
 CleaningCounts cleaningCounts(const cleaning::CleaningReport& r) {

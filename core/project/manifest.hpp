@@ -64,6 +64,9 @@ std::vector<ManifestFile> describeInputs(const Project& project,
                                          const std::vector<NamedPath>& also = {});
 /// A product the run wrote (its absolute path, one of projectOutputs), hashed.
 ManifestFile describeProduct(const Project& project, const std::string& path);
+/// describeProduct of each, in that order, hashed on every core.
+std::vector<ManifestFile> describeProducts(const Project& project,
+                                           const std::vector<std::string>& paths);
 
 /// A step's record for run.json: `stamps`, and its products relative to outputs.dir.
 RecordedStep recordStep(const Project& project, const ProjectStamps& stamps, Step step);
