@@ -107,7 +107,9 @@ struct MergeReport {
 MergeReport mergeCampaign(const Campaign& campaign, const Progress* progress = nullptr);
 
 struct CampaignReport {
-  std::vector<RunReport> dives;  ///< in campaign order
+  /// In campaign order, each without its samples (the log's channels but time_s, the processed
+  /// survey's columns and fields, the grid): those are in the dive's products.
+  std::vector<RunReport> dives;
   MergeReport merge;
 };
 

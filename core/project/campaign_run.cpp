@@ -76,6 +76,35 @@ class SharedProgress {
   double to_;
 };
 
+// A campaign's caller reads a dive's tables, warnings, products, log files and time span; its
+// samples and grid are in its products, and twelve dives of a million samples held through
+// the merge would take 3 GB beside it.
+void releaseSamples(RunReport& r) {
+  io::DiveLog& log = r.log;
+  log.lat_deg = {};
+  log.lon_deg = {};
+  log.depth_m = {};
+  log.altitude_m = {};
+  log.heading_deg = {};
+  log.pitch_deg = {};
+  log.roll_deg = {};
+  log.mag_x_nT = {};
+  log.mag_y_nT = {};
+  log.mag_z_nT = {};
+  log.temp_degC = {};
+  log.f_ref_nT = {};
+  log.line = {};
+  processing::ProcessedSurvey& s = r.processing.processed.survey;
+  s.time_s = {};
+  s.lat_deg = {};
+  s.lon_deg = {};
+  s.depth_m = {};
+  for (auto& field : s.fields) field = {};
+  s.line = {};
+  s.flag = {};
+  r.grid = {};
+}
+
 }  // namespace
 
 RunReport runDive(const Campaign& c, std::size_t i, const Progress* progress) {
@@ -107,6 +136,7 @@ CampaignReport runCampaign(const Campaign& c, unsigned threads, const Progress* 
     for (std::size_t i = next++; i < n && !stop; i = next++) {
       try {
         report.dives[i] = runDive(c, i, dive_progress[i].get());
+        releaseSamples(report.dives[i]);
       } catch (...) {
         errors[i] = std::current_exception();
         // One dive failing (or Cancel) stops the others at their next report.
