@@ -79,30 +79,36 @@ class SharedProgress {
 // A campaign's caller reads a dive's tables, warnings, products, log files and time span; its
 // samples and grid are in its products, and twelve dives of a million samples held through
 // the merge would take 3 GB beside it.
+// `v = {}` would keep the capacity (it assigns an empty initializer list).
+template <class T>
+void release(std::vector<T>& v) {
+  std::vector<T>().swap(v);
+}
+
 void releaseSamples(RunReport& r) {
   io::DiveLog& log = r.log;
-  log.lat_deg = {};
-  log.lon_deg = {};
-  log.depth_m = {};
-  log.altitude_m = {};
-  log.heading_deg = {};
-  log.pitch_deg = {};
-  log.roll_deg = {};
-  log.mag_x_nT = {};
-  log.mag_y_nT = {};
-  log.mag_z_nT = {};
-  log.temp_degC = {};
-  log.f_ref_nT = {};
-  log.line = {};
+  release(log.lat_deg);
+  release(log.lon_deg);
+  release(log.depth_m);
+  release(log.altitude_m);
+  release(log.heading_deg);
+  release(log.pitch_deg);
+  release(log.roll_deg);
+  release(log.mag_x_nT);
+  release(log.mag_y_nT);
+  release(log.mag_z_nT);
+  release(log.temp_degC);
+  release(log.f_ref_nT);
+  release(log.line);
   processing::ProcessedSurvey& s = r.processing.processed.survey;
-  s.time_s = {};
-  s.lat_deg = {};
-  s.lon_deg = {};
-  s.depth_m = {};
-  for (auto& field : s.fields) field = {};
-  s.line = {};
-  s.flag = {};
-  r.grid = {};
+  release(s.time_s);
+  release(s.lat_deg);
+  release(s.lon_deg);
+  release(s.depth_m);
+  for (auto& field : s.fields) release(field);
+  release(s.line);
+  release(s.flag);
+  r.grid = gridding::Grid{};
 }
 
 }  // namespace
