@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/parallel.hpp"
 #include "common/progress.hpp"
 #include "export/geopackage.hpp"
 #include "export/geotiff.hpp"
@@ -91,19 +94,28 @@ void appendDive(MergeReport& m, const std::string& name, const processing::Proce
   }
 }
 
-// One dive's samples in memory at a time beside the merged ones.
+// Reading a processed.csv is one thread's work: as many dives read at once as there are
+// cores (two on a survey laptop), appended in dive order, and only those in memory beside the
+// merged samples.
 void readDives(const Campaign& c, MergeReport& m, const Progress* progress) {
-  for (std::size_t i = 0; i < c.dives.size(); ++i) {
-    if (progress) progress->update(0.3 * double(i) / double(c.dives.size()), "reading dives");
-    const processing::ProcessedSurvey dive =
-        processing::readProcessedCsv(c.dives[i].project.outputs.processed);
-    if (i == 0) {
-      m.survey.field_names = dive.field_names;
-      m.survey.fields.resize(dive.field_names.size());
+  const std::size_t n = c.dives.size();
+  const std::size_t at_once = std::max(1u, std::thread::hardware_concurrency());
+  for (std::size_t first = 0; first < n; first += at_once) {
+    if (progress) progress->update(0.3 * double(first) / double(n), "reading dives");
+    std::vector<processing::ProcessedSurvey> dives(std::min(at_once, n - first));
+    parallelPieces(dives.size(), 1, [&](std::size_t k, std::size_t) {
+      dives[k] = processing::readProcessedCsv(c.dives[first + k].project.outputs.processed);
+    });
+    for (std::size_t k = 0; k < dives.size(); ++k) {
+      if (first + k == 0) {
+        m.survey.field_names = dives[k].field_names;
+        m.survey.fields.resize(dives[k].field_names.size());
+      }
+      keepSharedFields(m.survey, dives[k]);
+      m.dive_samples.push_back(dives[k].size());
+      appendDive(m, c.dives[first + k].name, dives[k]);
+      dives[k] = {};
     }
-    keepSharedFields(m.survey, dive);
-    m.dive_samples.push_back(dive.size());
-    appendDive(m, c.dives[i].name, dive);
   }
 }
 
@@ -154,36 +166,25 @@ Project mergeProject(const Campaign& c) {
 // merge's run.json must not change with them.
 std::vector<ManifestFile> mergeInputs(const Campaign& c) {
   const fs::path base = fs::absolute(c.path).parent_path();
-  std::vector<ManifestFile> out{describeFile(c.path, "campaign", base)};
-  for (std::size_t i = 0; i < c.dives.size(); ++i) {
-    const std::string at = "dives[" + std::to_string(i) + "] " + c.dives[i].name;
-    out.push_back(describeFile(c.dives[i].project.outputs.processed, at + " processed.csv", base));
-  }
+  std::vector<ManifestFile> out(c.dives.size() + 1);
+  // Hashing 12 dives' processed.csv is seconds of one core's work.
+  parallelPieces(out.size(), 1, [&](std::size_t k, std::size_t) {
+    if (k == 0) {
+      out[k] = describeFile(c.path, "campaign", base);
+      return;
+    }
+    const std::string at = "dives[" + std::to_string(k - 1) + "] " + c.dives[k - 1].name;
+    out[k] = describeFile(c.dives[k - 1].project.outputs.processed, at + " processed.csv", base);
+  });
   return out;
 }
 
 std::string mergeManifestText(const Campaign& c, const RunManifest& m) {
-  const auto files = [](const std::vector<ManifestFile>& list) {
-    ordered out = ordered::array();
-    for (const ManifestFile& f : list)
-      out.push_back({{"role", f.role},
-                     {"path", f.path},
-                     {"file", f.file},
-                     {"size_bytes", f.size_bytes},
-                     {"sha256", f.sha256}});
-    return out;
-  };
-  ordered j;
-  j["status"] = m.status;
-  if (!m.error.empty()) j["error"] = m.error;
-  j["auvmag_version"] = AUVMAG_VERSION;
-  j["started_utc"] = m.started_utc;
-  j["finished_utc"] = nullptr;
-  if (!m.finished_utc.empty()) j["finished_utc"] = m.finished_utc;
+  ordered j = manifestHeadJson(m);
   j["dives"] = ordered::array();
   for (const Dive& d : c.dives) j["dives"].push_back(d.name);
-  j["inputs"] = files(m.inputs);
-  j["products"] = files(m.products);
+  j["inputs"] = manifestFilesJson(m.inputs);
+  j["products"] = manifestFilesJson(m.products);
   const ordered settings = ordered::parse(projectJsonText(mergeProject(c), c.path));
   for (const char* key : {"crossovers", "levelling", "grid"})
     if (settings.contains(key)) j["settings"][key] = settings[key];
@@ -197,27 +198,33 @@ void writeMergeManifest(const Campaign& c, const RunManifest& m) {
 void mergeSteps(const Campaign& c, MergeReport& m, const Progress* progress) {
   readDives(c, m, progress);
   const Project p = mergeProject(c);
+  // One geometry for the levelling and every field: the dives' tracks overlap, and finding
+  // where 12 M samples cross is most of the merge.
+  const Progress geometry_progress = stageProgress(progress, 0.3, 0.5);
+  const crossovers::CrossingGeometry geometry =
+      crossovers::findCrossingGeometry(m.survey, &geometry_progress);
   if (c.levelling.enabled) {
-    if (progress) progress->update(0.3, "levelling the campaign");
-    m.levelling = pipeline::level(m.survey, c.levelling);
+    if (progress) progress->update(0.5, "levelling the campaign");
+    m.levelling = pipeline::level(m.survey, c.levelling, geometry);
     m.warnings = m.levelling->result.warnings;
     levelling::writeCorrectionsCsv(p.outputs.corrections, m.levelling->result);
     m.written.push_back(p.outputs.corrections);
   }
-  if (progress) progress->update(0.35, "writing processed.csv");
-  processing::writeProcessedCsv(p.outputs.processed, m.survey);
-  m.written.push_back(p.outputs.processed);
+  // The survey is not changed from here on: processed.csv (1.5 GB for 12 M samples) is written
+  // beside the crossovers, the mosaic and the GeoPackage, whose writing is one thread's work.
+  const std::size_t processed_at = m.written.size();
+  std::future<void> processed = std::async(
+      std::launch::async, [&] { processing::writeProcessedCsv(p.outputs.processed, m.survey); });
 
-  const Progress crossover_progress = stageProgress(progress, 0.4, 0.6);
   m.crossovers = pipeline::analyseCrossovers(
-      m.survey, pipeline::withLevelledField(c.crossovers, c.levelling), &crossover_progress);
+      m.survey, pipeline::withLevelledField(c.crossovers, c.levelling), geometry);
   for (const pipeline::CrossoverTable& t : m.crossovers.tables) {
     m.split.push_back({t.result.field, t.summary, partSummary(t.result, m.dive_of_line, true),
                        partSummary(t.result, m.dive_of_line, false)});
   }
   const pipeline::CrossoverTable* grid_table = m.crossovers.find(c.grid.field);
   const crossovers::CrossoverResult grid_crossings =
-      grid_table ? grid_table->result : crossovers::findCrossovers(m.survey, c.grid.field);
+      grid_table ? grid_table->result : crossovers::crossingsAt(geometry, m.survey, c.grid.field);
   crossovers::writeCrossoversCsv(p.outputs.crossovers, grid_crossings);
   writeText(p.outputs.crossovers_summary, splitSummariesText(m));
   m.written.insert(m.written.end(), {p.outputs.crossovers, p.outputs.crossovers_summary});
@@ -235,6 +242,9 @@ void mergeSteps(const Campaign& c, MergeReport& m, const Progress* progress) {
   gpkg.epsg = m.mosaic.epsg();
   exporting::writeGeoPackage(p.outputs.geopackage, m.survey, &rows, gpkg);
   m.written.push_back(p.outputs.geopackage);
+  if (progress) progress->update(0.98, "writing processed.csv");
+  processed.get();
+  m.written.insert(m.written.begin() + std::ptrdiff_t(processed_at), p.outputs.processed);
   if (progress) progress->update(1.0, "done");
 }
 
@@ -254,7 +264,7 @@ MergeReport mergeCampaign(const Campaign& c, const Progress* progress) {
       m.manifest.status = status;
       m.manifest.error = error;
       m.manifest.finished_utc = utcNow();
-      for (const auto& f : m.written) m.manifest.products.push_back(describeProduct(p, f));
+      m.manifest.products = describeProducts(p, m.written);
       writeMergeManifest(c, m.manifest);
     } catch (...) {
     }
@@ -268,7 +278,7 @@ MergeReport mergeCampaign(const Campaign& c, const Progress* progress) {
     stop("failed", e.what());
     throw;
   }
-  for (const auto& f : m.written) m.manifest.products.push_back(describeProduct(p, f));
+  m.manifest.products = describeProducts(p, m.written);
   m.manifest.status = "complete";
   m.manifest.finished_utc = utcNow();
   writeMergeManifest(c, m.manifest);

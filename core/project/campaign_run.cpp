@@ -33,6 +33,17 @@ pipeline::CalibrationOutcome sourceCalibration(const Campaign& c, const Dive& di
   return outcome;
 }
 
+// What the source dive's fit read: its logs and their format.
+std::vector<NamedPath> sourceFiles(const Campaign& c, const Dive& dive) {
+  const Project& source = c.dives[c.diveIndex(dive.calibration_dive)].project;
+  const std::string role = "calibration.from_dive " + dive.calibration_dive + " ";
+  std::vector<NamedPath> out;
+  for (std::size_t i = 0; i < source.logs.size(); ++i)
+    out.push_back({source.logs[i], role + "logs[" + std::to_string(i) + "]"});
+  out.push_back({source.read.format, role + "format"});
+  return out;
+}
+
 // Every dive's share of the whole, summed: each worker sets its own, one report at a time.
 // The stage counts the dives done rather than naming one dive's step, which would change
 // with every report of the dives running side by side.
@@ -65,6 +76,41 @@ class SharedProgress {
   double to_;
 };
 
+// A campaign's caller reads a dive's tables, warnings, products, log files and time span; its
+// samples and grid are in its products, and twelve dives of a million samples held through
+// the merge would take 3 GB beside it.
+// `v = {}` would keep the capacity (it assigns an empty initializer list).
+template <class T>
+void release(std::vector<T>& v) {
+  std::vector<T>().swap(v);
+}
+
+void releaseSamples(RunReport& r) {
+  io::DiveLog& log = r.log;
+  release(log.lat_deg);
+  release(log.lon_deg);
+  release(log.depth_m);
+  release(log.altitude_m);
+  release(log.heading_deg);
+  release(log.pitch_deg);
+  release(log.roll_deg);
+  release(log.mag_x_nT);
+  release(log.mag_y_nT);
+  release(log.mag_z_nT);
+  release(log.temp_degC);
+  release(log.f_ref_nT);
+  release(log.line);
+  processing::ProcessedSurvey& s = r.processing.processed.survey;
+  release(s.time_s);
+  release(s.lat_deg);
+  release(s.lon_deg);
+  release(s.depth_m);
+  for (auto& field : s.fields) release(field);
+  release(s.line);
+  release(s.flag);
+  r.grid = gridding::Grid{};
+}
+
 }  // namespace
 
 RunReport runDive(const Campaign& c, std::size_t i, const Progress* progress) {
@@ -75,7 +121,7 @@ RunReport runDive(const Campaign& c, std::size_t i, const Progress* progress) {
   const Progress fit_progress = stageProgress(progress, 0.0, 0.3);
   const pipeline::CalibrationOutcome outcome = sourceCalibration(c, dive, &fit_progress);
   const Progress run_progress = stageProgress(progress, 0.3, 1.0);
-  return runProjectCalibrated(dive.project, outcome, &run_progress);
+  return runProjectCalibrated(dive.project, outcome, sourceFiles(c, dive), &run_progress);
 }
 
 CampaignReport runCampaign(const Campaign& c, unsigned threads, const Progress* progress) {
@@ -96,6 +142,7 @@ CampaignReport runCampaign(const Campaign& c, unsigned threads, const Progress* 
     for (std::size_t i = next++; i < n && !stop; i = next++) {
       try {
         report.dives[i] = runDive(c, i, dive_progress[i].get());
+        releaseSamples(report.dives[i]);
       } catch (...) {
         errors[i] = std::current_exception();
         // One dive failing (or Cancel) stops the others at their next report.

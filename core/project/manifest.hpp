@@ -57,11 +57,16 @@ std::string utcNow();
 /// outputs.dir/run.json.
 std::string manifestPath(const Project& project);
 
-/// Every file the project reads (the project file, logs, format, base station, targets), hashed.
-/// Throws Error naming a file that cannot be read.
-std::vector<ManifestFile> describeInputs(const Project& project);
+/// Every file the project reads (the project file, logs, format, base station, targets), and
+/// the files of `also` (paths as projectInputs gives them), hashed. Throws Error naming a file
+/// that cannot be read.
+std::vector<ManifestFile> describeInputs(const Project& project,
+                                         const std::vector<NamedPath>& also = {});
 /// A product the run wrote (its absolute path, one of projectOutputs), hashed.
 ManifestFile describeProduct(const Project& project, const std::string& path);
+/// describeProduct of each, in that order, hashed on every core.
+std::vector<ManifestFile> describeProducts(const Project& project,
+                                           const std::vector<std::string>& paths);
 
 /// A step's record for run.json: `stamps`, and its products relative to outputs.dir.
 RecordedStep recordStep(const Project& project, const ProjectStamps& stamps, Step step);
