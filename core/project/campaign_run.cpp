@@ -76,9 +76,9 @@ class SharedProgress {
   double to_;
 };
 
-// A campaign's caller reads a dive's tables, warnings, products, log files and time span; its
-// samples and grid are in its products, and twelve dives of a million samples held through
-// the merge would take 3 GB beside it.
+// A campaign's caller reads a dive's tables, warnings, products, log summary and time span; its
+// survey and grid are in its products, and twelve dives of a million samples held through the
+// merge would take 3 GB beside it (the run keeps only a summary of the log).
 // `v = {}` would keep the capacity (it assigns an empty initializer list).
 template <class T>
 void release(std::vector<T>& v) {
@@ -86,20 +86,6 @@ void release(std::vector<T>& v) {
 }
 
 void releaseSamples(RunReport& r) {
-  io::DiveLog& log = r.log;
-  release(log.lat_deg);
-  release(log.lon_deg);
-  release(log.depth_m);
-  release(log.altitude_m);
-  release(log.heading_deg);
-  release(log.pitch_deg);
-  release(log.roll_deg);
-  release(log.mag_x_nT);
-  release(log.mag_y_nT);
-  release(log.mag_z_nT);
-  release(log.temp_degC);
-  release(log.f_ref_nT);
-  release(log.line);
   processing::ProcessedSurvey& s = r.processing.processed.survey;
   release(s.time_s);
   release(s.lat_deg);
