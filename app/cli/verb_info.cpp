@@ -91,11 +91,9 @@ Runner addInfoVerb(CLI::App& app, const GlobalOptions& global) {
   return [args, &global] {
     requireDistinctPaths(logInputs(args->logs, args->read), {{args->json_path, "--json"}});
     TerminalProgress bar(global.quiet);
-    // What the summary prints, and no more; the other columns are checked, not kept, so the
-    // rows skipped are the whole read's.
+    // What the summary prints, and no more.
     io::ReadOptions read = args->read;
     read.channels = io::channelSet({io::Channel::lat, io::Channel::lon, io::Channel::depth});
-    read.check_unkept = true;
     const io::DiveLog log = io::readDiveLog(args->logs, read, &bar.progress());
     bar.finish();
     const io::LogSummary summary = io::summarize(log, args->read.max_gap_s);

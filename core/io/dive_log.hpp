@@ -108,13 +108,12 @@ struct ReadOptions {
   double max_field_nT = 1e6;
   /// Share of a file's data rows (percent) that may be skipped before the read is refused.
   double max_skipped_pct = 1.0;
-  /// The channels to keep. The others are skipped while parsing, so they take no time and no
-  /// memory, and stay empty in the log. time is always kept; a channel the files lack stays
-  /// absent, as without this set. Set by the steps from what they use, not by the user.
+  /// The channels to keep. The others are checked as in a whole read but not stored, so they
+  /// take no memory and stay empty in the log, and a read skips the same rows whatever it
+  /// keeps (a bad value `process` ignored would otherwise stay in its survey and not in `run`'s).
+  /// time is always kept; a channel the files lack stays absent, as without this set. Set by the
+  /// steps from what they use, not by the user.
   ChannelSet channels = allChannels();
-  /// Still check the values of the channels not kept, as a whole read does, without storing
-  /// them: `info`, whose rows read and skipped describe the whole file.
-  bool check_unkept = false;
   /// When not empty, only samples whose time lies in one of these windows are kept (the other
   /// streams' rows are kept within max_gap_s of a window, so the interpolation onto the kept
   /// samples is the same as in a whole read). Set by the steps (a calibration needs only its

@@ -145,8 +145,7 @@ std::string delimiterName(char d) {
 }
 
 struct Column {
-  int channel = -1;     ///< Channel index, -1 = ignored
-  bool parsed = false;  ///< its values are checked (ReadOptions::channels, ::check_unkept)
+  int channel = -1;  ///< Channel index, -1 = ignored
 };
 
 enum class RowFate { keep, skip, outside_windows };
@@ -223,8 +222,6 @@ class FileParser {
                              std::to_string(seen[c]) + " and " + std::to_string(i + 1) + ")");
       seen[c] = i + 1;
       columns_[i].channel = static_cast<int>(c);
-      columns_[i].parsed =
-          *channel == Channel::time || options_.channels[c] || options_.check_unkept;
     }
     const auto time_index = static_cast<std::size_t>(Channel::time);
     if (!seen[time_index]) {
@@ -363,7 +360,7 @@ class FileParser {
     line_field_ = kNoField;
     for (std::size_t i = 0; i < expected; ++i) {
       const int ch = columns_[i].channel;
-      if (ch < 0 || !columns_[i].parsed) continue;
+      if (ch < 0) continue;
       const Field& f = fields_[i];
       const auto channel = static_cast<Channel>(ch);
       if (channel == Channel::line) {

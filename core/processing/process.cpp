@@ -127,12 +127,10 @@ std::vector<double> levelByProfile(std::vector<double> value, const std::vector<
 
 io::ChannelSet processChannels(const ProcessOptions& options) {
   using io::Channel;
-  io::ChannelSet set;
-  for (const Channel c :
-       {Channel::time, Channel::lat, Channel::lon, Channel::depth, Channel::altitude,
-        Channel::pitch, Channel::mag_x, Channel::mag_y, Channel::mag_z, Channel::line})
-    set.set(static_cast<std::size_t>(c));
-  return set | cleaningChannels(options.cleaning);
+  return io::channelSet({Channel::time, Channel::lat, Channel::lon, Channel::depth,
+                         Channel::altitude, Channel::pitch, Channel::mag_x, Channel::mag_y,
+                         Channel::mag_z, Channel::line}) |
+         cleaningChannels(options.cleaning);
 }
 
 namespace {
@@ -145,12 +143,6 @@ using io::Channel;
 std::vector<double> take(const io::DiveLog& log, io::DiveLog* owned, Column column) {
   if (owned) return std::move(owned->*column);
   return log.*column;
-}
-
-io::ChannelSet channelsOf(std::initializer_list<Channel> channels) {
-  io::ChannelSet set;
-  for (const Channel c : channels) set.set(static_cast<std::size_t>(c));
-  return set;
 }
 
 // The log's channels that do not become the survey's: each freed once the chain is done with
@@ -180,11 +172,12 @@ struct Keep {
 };
 
 Keep keepOf(const io::DiveLog& log, const io::DiveLog* owned, const ProcessOptions& options) {
-  const io::ChannelSet magnetometer = channelsOf({Channel::mag_x, Channel::mag_y, Channel::mag_z});
+  const io::ChannelSet magnetometer =
+      io::channelSet({Channel::mag_x, Channel::mag_y, Channel::mag_z});
   const io::ChannelSet cleaning_reads = cleaningChannels(options.cleaning);
   Keep k;
   // Only the profile detection reads the pitch.
-  if (options.detect_profiles || log.line.empty()) k.profiles = channelsOf({Channel::pitch});
+  if (options.detect_profiles || log.line.empty()) k.profiles = io::channelSet({Channel::pitch});
   k.cleaning = k.profiles | cleaning_reads;
   k.calibration = k.cleaning | magnetometer;
   k.in_place = owned && (cleaning_reads & magnetometer).none();

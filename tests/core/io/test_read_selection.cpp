@@ -175,7 +175,7 @@ TEST_CASE("A read of some channels equals the whole read's channels; the others 
   CHECK(depth_only.mag_x_nT.empty());
 }
 
-TEST_CASE("A read of some channels does not convert the others: their bad values pass") {
+TEST_CASE("A read of some channels checks the others as a whole read does") {
   std::string text = wholeLog(500);
   const std::size_t at = text.find("\n", text.find("\n") + 1) + 1;   // start of the 2nd data row
   const std::size_t comma = text.find(',', text.find(',', at) + 1);  // after lat
@@ -183,11 +183,6 @@ TEST_CASE("A read of some channels does not convert the others: their bad values
   CHECK(read({text}).report.rows_skipped == 1);
   ReadOptions options;
   options.channels = channelSet({Channel::mag_x, Channel::mag_y, Channel::mag_z});
-  const DiveLog log = read({text}, options);
-  CHECK(log.size() == 500);
-  CHECK(log.report.rows_skipped == 0);
-  // info's read: checked as a whole read, kept as a read of some channels.
-  options.check_unkept = true;
   const DiveLog checked = read({text}, options);
   CHECK(checked.size() == 499);
   CHECK(checked.report.rows_skipped == 1);
