@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <utility>
 #include <mutex>
+#include <utility>
 
 #include "common/error.hpp"
 #include "common/parallel.hpp"

@@ -16,6 +16,7 @@
 #include "processing/process.hpp"
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
+#include "test_compare.hpp"
 
 using namespace auvmag;
 using namespace auvmag::processing;
@@ -201,17 +202,7 @@ TEST_CASE("process: masks are left out, short ones bridged for the filter, long 
   CHECK(r.report.filter.segments == plain.report.filter.segments + 1);
 }
 
-namespace {
-
-// Element by element, NaN equal to NaN: the same numbers bit for bit where they are numbers.
-bool sameValues(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
-  return true;
-}
-
-}  // namespace
+using auvmag::testing::sameValues;
 
 TEST_CASE("process: a log given away gives the survey of a log lent, with and without a lag") {
   const auto dive = simulation::simulate(simulation::preset("nemosens"), 11);

@@ -9,32 +9,18 @@
 #include "processing/process.hpp"
 #include "simulation/presets.hpp"
 #include "simulation/simulator.hpp"
+#include "test_compare.hpp"
 
 using namespace auvmag;
 using namespace auvmag::processing;
 using io::Channel;
 
-namespace {
-
-io::ChannelSet setOf(std::initializer_list<Channel> channels) {
-  io::ChannelSet set;
-  for (const Channel c : channels) set.set(static_cast<std::size_t>(c));
-  return set;
-}
-
-bool sameValues(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
-  return true;
-}
-
-}  // namespace
+using auvmag::testing::sameValues;
 
 TEST_CASE("process: the channels read are the chain's and those the cleaning names") {
-  const io::ChannelSet chain =
-      setOf({Channel::time, Channel::lat, Channel::lon, Channel::depth, Channel::altitude,
-             Channel::pitch, Channel::mag_x, Channel::mag_y, Channel::mag_z, Channel::line});
+  const io::ChannelSet chain = io::channelSet(
+      {Channel::time, Channel::lat, Channel::lon, Channel::depth, Channel::altitude, Channel::pitch,
+       Channel::mag_x, Channel::mag_y, Channel::mag_z, Channel::line});
   ProcessOptions options;
   CHECK(processChannels(options) == chain);
   CHECK(processChannels(options).count() == 10);
@@ -54,16 +40,17 @@ TEST_CASE("process: the channels read are the chain's and those the cleaning nam
   steep.channel = "roll";
   options.cleaning.masks = {warm, steep};
   CHECK(cleaningChannels(options.cleaning) ==
-        setOf({Channel::f_ref, Channel::temp, Channel::roll}));
+        io::channelSet({Channel::f_ref, Channel::temp, Channel::roll}));
   CHECK(processChannels(options) ==
-        (chain | setOf({Channel::f_ref, Channel::temp, Channel::roll})));
+        (chain | io::channelSet({Channel::f_ref, Channel::temp, Channel::roll})));
 
   // A time mask reads only the times; the total of the components reads all three.
   cleaning::CleaningSettings total;
   total.despike.emplace_back();
   total.despike.back().channel = "mag_total";
   total.masks.emplace_back();
-  CHECK(cleaningChannels(total) == setOf({Channel::mag_x, Channel::mag_y, Channel::mag_z}));
+  CHECK(cleaningChannels(total) ==
+        io::channelSet({Channel::mag_x, Channel::mag_y, Channel::mag_z}));
 }
 
 TEST_CASE("process: a log given away, its channels read by the cleaning, gives the lent survey") {
