@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The issue-16 figures for large surveys, as whole commands: an 11.0 M-sample dive (900 lines of
 # 1.7 km, 2.5 m apart, 3.8 km², 13 days at 10 Hz) through info, calibrate, process, crossovers,
-# grid and run, and a campaign of 12 dives of 1,022,087 samples each through `run campaign.json`.
+# grid and run, and a campaign of 12 dives of 1,022,087 samples each through `run campaign.json`
+# (each dive gridded, then the merge levels the campaign and grids the mosaic).
 # Each line gives wall and CPU (user + system) seconds, the peak resident memory and the bytes a
 # sample of it, beside the issue's target. The data are simulated into WORK_DIR on the first run
 # (about 2 minutes of CPU and 14 GB of disk) and reused after; the products are written anew.
@@ -54,7 +55,7 @@ printf '{"survey": {"name": "bench_large"}, "logs": ["%s"], "calibration": {"fom
       "$CAMP/d$k/log.csv" "$(fom_of "$CAMP/d$k")"
     sep=", "
   done
-  printf ']}\n'
+  printf '], "levelling": {"model": "constant"}, "grid": {"cell_m": 1.5}}\n'
 } >"$CAMP/campaign.json"
 CAMPAIGN_SAMPLES=0
 for k in 01 02 03 04 05 06 07 08 09 10 11 12; do
